@@ -1,0 +1,232 @@
+//! Every Zenoh key expression of Twinmesh, built by one function each.
+//!
+//! ```text
+//! fleet/<robot>/telemetry/<stream>    robot -> mesh   JointState, GripperState, DriveState,
+//!                                                     ControllerStatus, Event
+//! fleet/<robot>/cmd/<command>         twin -> robot   JointTrajectory, TwistCommand,
+//!                                                     GripperCommand, EStop, ModeCommand
+//! fleet/<robot>/alive                 liveliness token of a robot's edge agent
+//! twin/<robot>/state                  queryable: TwinState (a get on twin/*/state answers
+//!                                     once per robot)
+//! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
+//! ```
+//!
+//! `<robot>` is a robot id: ASCII letters, digits, `-` and `_` ([`validate_robot_id`]).
+//! `@core` is a verbatim chunk: Zenoh wildcards never match it, so `twin/*/state` cannot
+//! collide with the twin's own diagnostics.
+
+use crate::messages::command::CommandKind;
+use crate::messages::telemetry::Stream;
+
+/// Why a robot id cannot be used in a key.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RobotIdError {
+    /// Empty id.
+    #[error("robot id is empty")]
+    Empty,
+    /// Longer than [`MAX_ROBOT_ID_LEN`].
+    #[error("robot id `{0}` is longer than {MAX_ROBOT_ID_LEN} characters")]
+    TooLong(String),
+    /// A character outside `[A-Za-z0-9_-]`.
+    #[error("robot id `{id}` contains `{ch}`; use only ASCII letters, digits, `-` and `_`")]
+    BadChar {
+        /// The id.
+        id: String,
+        /// The first bad character.
+        ch: char,
+    },
+}
+
+/// Longest robot id accepted.
+pub const MAX_ROBOT_ID_LEN: usize = 64;
+
+/// Checks that `id` can be a `<robot>` chunk.
+///
+/// # Example
+/// ```
+/// assert!(protocol::keys::validate_robot_id("jackal-1").is_ok());
+/// assert!(protocol::keys::validate_robot_id("a/b").is_err());
+/// ```
+pub fn validate_robot_id(id: &str) -> Result<(), RobotIdError> {
+    if id.is_empty() {
+        return Err(RobotIdError::Empty);
+    }
+    if id.len() > MAX_ROBOT_ID_LEN {
+        return Err(RobotIdError::TooLong(id.to_owned()));
+    }
+    if let Some(ch) = id
+        .chars()
+        .find(|c| !(c.is_ascii_alphanumeric() || *c == '-' || *c == '_'))
+    {
+        return Err(RobotIdError::BadChar {
+            id: id.to_owned(),
+            ch,
+        });
+    }
+    Ok(())
+}
+
+/// `fleet/<robot>/telemetry/<stream>`
+#[must_use]
+pub fn telemetry(robot: &str, stream: Stream) -> String {
+    format!("fleet/{robot}/telemetry/{stream}")
+}
+
+/// `fleet/<robot>/telemetry/*`: every telemetry stream of one robot.
+#[must_use]
+pub fn telemetry_of(robot: &str) -> String {
+    format!("fleet/{robot}/telemetry/*")
+}
+
+/// `fleet/*/telemetry/*`: every telemetry stream of every robot.
+pub const TELEMETRY_ALL: &str = "fleet/*/telemetry/*";
+
+/// `fleet/<robot>/cmd/<command>`
+#[must_use]
+pub fn command(robot: &str, command: CommandKind) -> String {
+    format!("fleet/{robot}/cmd/{command}")
+}
+
+/// `fleet/<robot>/cmd/*`: every command of one robot.
+#[must_use]
+pub fn commands_of(robot: &str) -> String {
+    format!("fleet/{robot}/cmd/*")
+}
+
+/// `fleet/<robot>/alive`
+#[must_use]
+pub fn alive(robot: &str) -> String {
+    format!("fleet/{robot}/alive")
+}
+
+/// `fleet/*/alive`: the liveliness tokens of every robot.
+pub const ALIVE_ALL: &str = "fleet/*/alive";
+
+/// `twin/<robot>/state`
+#[must_use]
+pub fn twin_state(robot: &str) -> String {
+    format!("twin/{robot}/state")
+}
+
+/// `twin/*/state`: the mirrored state of every robot, one reply per robot.
+pub const TWIN_STATE_ALL: &str = "twin/*/state";
+
+/// `twin/@core/<instance>/stats`
+#[must_use]
+pub fn twin_stats(instance: &str) -> String {
+    format!("twin/@core/{instance}/stats")
+}
+
+/// `twin/@core/*/stats`: the counters of every twin-core instance.
+pub const TWIN_STATS_ALL: &str = "twin/@core/*/stats";
+
+/// A Twinmesh key taken apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParsedKey<'a> {
+    /// `fleet/<robot>/telemetry/<stream>`; `stream` is `None` for an unknown stream name.
+    Telemetry {
+        /// Robot id.
+        robot: &'a str,
+        /// Stream, if known.
+        stream: Option<Stream>,
+    },
+    /// `fleet/<robot>/cmd/<command>`; `command` is `None` for an unknown command name.
+    Command {
+        /// Robot id.
+        robot: &'a str,
+        /// Command, if known.
+        command: Option<CommandKind>,
+    },
+    /// `fleet/<robot>/alive`
+    Alive {
+        /// Robot id.
+        robot: &'a str,
+    },
+    /// `twin/<robot>/state`
+    TwinState {
+        /// Robot id.
+        robot: &'a str,
+    },
+}
+
+/// Takes a concrete key apart; `None` if it is not a Twinmesh key of a known layout.
+///
+/// # Example
+/// ```
+/// use protocol::keys::{parse, ParsedKey};
+/// use protocol::messages::telemetry::Stream;
+/// assert_eq!(
+///     parse("fleet/jackal-1/telemetry/drive"),
+///     Some(ParsedKey::Telemetry { robot: "jackal-1", stream: Some(Stream::Drive) })
+/// );
+/// ```
+#[must_use]
+pub fn parse(key: &str) -> Option<ParsedKey<'_>> {
+    let parts: Vec<&str> = key.split('/').collect();
+    match parts.as_slice() {
+        ["fleet", robot, "telemetry", stream] => Some(ParsedKey::Telemetry {
+            robot,
+            stream: Stream::parse(stream),
+        }),
+        ["fleet", robot, "cmd", command] => Some(ParsedKey::Command {
+            robot,
+            command: CommandKind::parse(command),
+        }),
+        ["fleet", robot, "alive"] => Some(ParsedKey::Alive { robot }),
+        ["twin", robot, "state"] => Some(ParsedKey::TwinState { robot }),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builders_and_parser_agree() {
+        for s in Stream::ALL {
+            let k = telemetry("wiring-1", s);
+            assert_eq!(
+                parse(&k),
+                Some(ParsedKey::Telemetry {
+                    robot: "wiring-1",
+                    stream: Some(s)
+                })
+            );
+        }
+        for c in CommandKind::ALL {
+            let k = command("jetcobot-1", c);
+            assert_eq!(
+                parse(&k),
+                Some(ParsedKey::Command {
+                    robot: "jetcobot-1",
+                    command: Some(c)
+                })
+            );
+        }
+        assert_eq!(parse(&alive("r")), Some(ParsedKey::Alive { robot: "r" }));
+        assert_eq!(
+            parse(&twin_state("r")),
+            Some(ParsedKey::TwinState { robot: "r" })
+        );
+        assert_eq!(parse("fleet/r/telemetry"), None);
+        assert_eq!(
+            parse("fleet/r/telemetry/bogus"),
+            Some(ParsedKey::Telemetry {
+                robot: "r",
+                stream: None
+            })
+        );
+    }
+
+    #[test]
+    fn robot_ids() {
+        assert!(validate_robot_id("wiring_7-A").is_ok());
+        assert_eq!(validate_robot_id(""), Err(RobotIdError::Empty));
+        assert!(matches!(
+            validate_robot_id("x*"),
+            Err(RobotIdError::BadChar { ch: '*', .. })
+        ));
+        assert!(validate_robot_id(&"a".repeat(65)).is_err());
+    }
+}

@@ -1,0 +1,22 @@
+//! The shared vocabulary of Twinmesh.
+//!
+//! Everything two nodes must agree on lives here and nowhere else:
+//!
+//! * [`keys`]: every Zenoh key expression, built by one function each;
+//! * [`messages`]: the typed documents that travel on those keys;
+//! * [`codec`]: the one entry point that turns documents into bytes and back, checking the
+//!   schema name and version of every document it decodes;
+//! * [`robots`]: the robot descriptions (joints, limits, D-H tables, base dimensions) of the
+//!   three robot kinds, loaded from the JSON files under `protocol/robots/`.
+//!
+//! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the robot
+//! descriptions are embedded at compile time).
+
+pub mod codec;
+pub mod keys;
+pub mod messages;
+pub mod robots;
+pub mod time;
+
+pub use codec::{decode, encode, DecodeError, Document, JSON_ENCODING};
+pub use robots::{RobotDescription, RobotKind};

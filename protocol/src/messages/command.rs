@@ -1,0 +1,240 @@
+//! Commands, sent to a robot on `fleet/<robot>/cmd/<command>`.
+//!
+//! Commands are published at a higher Zenoh priority than telemetry (e-stop at the highest)
+//! with congestion control `Block`, so they are neither dropped nor queued behind monitoring
+//! data.
+
+use serde::{Deserialize, Serialize};
+
+use crate::codec::{check_finite, Document};
+use crate::messages::telemetry::ControllerMode;
+use crate::time::now_ns;
+
+/// The command kinds; the last chunk of a command key.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CommandKind {
+    /// [`JointTrajectory`].
+    Trajectory,
+    /// [`TwistCommand`].
+    Twist,
+    /// [`GripperCommand`].
+    Gripper,
+    /// [`EStop`].
+    Estop,
+    /// [`ModeCommand`].
+    Mode,
+}
+
+impl CommandKind {
+    /// Every command kind.
+    pub const ALL: [CommandKind; 5] = [
+        CommandKind::Trajectory,
+        CommandKind::Twist,
+        CommandKind::Gripper,
+        CommandKind::Estop,
+        CommandKind::Mode,
+    ];
+
+    /// The key chunk of this command.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CommandKind::Trajectory => "trajectory",
+            CommandKind::Twist => "twist",
+            CommandKind::Gripper => "gripper",
+            CommandKind::Estop => "estop",
+            CommandKind::Mode => "mode",
+        }
+    }
+
+    /// Parses a key chunk.
+    #[must_use]
+    pub fn parse(chunk: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.as_str() == chunk)
+    }
+}
+
+impl std::fmt::Display for CommandKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Who issued a command, and when.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CommandHeader {
+    /// Issuer, e.g. `twin-core` or `twinctl`.
+    pub issuer: String,
+    /// Emission time, nanoseconds since the Unix epoch.
+    pub stamp_ns: u64,
+}
+
+impl CommandHeader {
+    /// A header stamped now.
+    #[must_use]
+    pub fn now(issuer: &str) -> Self {
+        Self {
+            issuer: issuer.to_owned(),
+            stamp_ns: now_ns(),
+        }
+    }
+}
+
+/// One point of a [`JointTrajectory`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrajectoryPoint {
+    /// Time of this point after the trajectory starts, s.
+    pub time_from_start_s: f64,
+    /// Joint positions (rad or m), in the trajectory's `joint_names` order.
+    pub positions: Vec<f64>,
+    /// Joint velocities at this point (rad/s or m/s); empty when not specified.
+    #[serde(default)]
+    pub velocities: Vec<f64>,
+}
+
+/// A timed joint trajectory, like ROS `trajectory_msgs/JointTrajectory`, with an id that makes
+/// dispatch idempotent.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JointTrajectory {
+    /// Issuer and emission time.
+    pub header: CommandHeader,
+    /// Unique id; a controller never executes the same id twice.
+    pub id: String,
+    /// Joint names, in the robot description's order.
+    pub joint_names: Vec<String>,
+    /// At least one point, with strictly increasing `time_from_start_s`.
+    pub points: Vec<TrajectoryPoint>,
+}
+
+impl Document for JointTrajectory {
+    const SCHEMA: &'static str = "twinmesh.joint_trajectory";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        if self.id.is_empty() {
+            return Err("id is empty".into());
+        }
+        if self.points.is_empty() {
+            return Err("trajectory has no points".into());
+        }
+        let n = self.joint_names.len();
+        let mut last_t = f64::NEG_INFINITY;
+        for (i, p) in self.points.iter().enumerate() {
+            if p.positions.len() != n {
+                return Err(format!(
+                    "point {i} has {} positions for {n} joints",
+                    p.positions.len()
+                ));
+            }
+            if !p.velocities.is_empty() && p.velocities.len() != n {
+                return Err(format!(
+                    "point {i} has {} velocities for {n} joints",
+                    p.velocities.len()
+                ));
+            }
+            check_finite(&format!("points[{i}].positions"), &p.positions)?;
+            check_finite(&format!("points[{i}].velocities"), &p.velocities)?;
+            if !p.time_from_start_s.is_finite() || p.time_from_start_s < 0.0 {
+                return Err(format!(
+                    "point {i} has time_from_start_s {}",
+                    p.time_from_start_s
+                ));
+            }
+            if p.time_from_start_s <= last_t {
+                return Err(format!(
+                    "point {i}: time_from_start_s {} does not increase",
+                    p.time_from_start_s
+                ));
+            }
+            last_t = p.time_from_start_s;
+        }
+        Ok(())
+    }
+}
+
+/// A velocity command for a mobile base (teleoperation, path tracking).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TwistCommand {
+    /// Issuer and emission time.
+    pub header: CommandHeader,
+    /// Forward speed, m/s.
+    pub linear: f64,
+    /// Yaw rate, rad/s.
+    pub angular: f64,
+    /// The controller stops the base if no newer twist arrives within this time, s.
+    pub timeout_s: f64,
+}
+
+impl Document for TwistCommand {
+    const SCHEMA: &'static str = "twinmesh.twist";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        check_finite("linear/angular/timeout_s", &[self.linear, self.angular, self.timeout_s])?;
+        if self.timeout_s <= 0.0 {
+            return Err(format!("timeout_s {} must be positive", self.timeout_s));
+        }
+        Ok(())
+    }
+}
+
+/// Gripper command: the opening to move the jaws to.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GripperCommand {
+    /// Issuer and emission time.
+    pub header: CommandHeader,
+    /// Target opening, percent of the stroke, 0..=100.
+    pub opening_pct: f64,
+    /// Diameter of the cable presented to the jaws, when known (the emulator's physics uses it;
+    /// `None` means nothing between the jaws).
+    pub cable_diameter_mm: Option<f64>,
+}
+
+impl Document for GripperCommand {
+    const SCHEMA: &'static str = "twinmesh.gripper_command";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        if !(0.0..=100.0).contains(&self.opening_pct) {
+            return Err(format!("opening_pct {} is outside 0..=100", self.opening_pct));
+        }
+        if let Some(d) = self.cable_diameter_mm {
+            if !(d.is_finite() && d > 0.0) {
+                return Err(format!("cable_diameter_mm {d} must be positive"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Emergency stop: engage halts the robot on the next control tick, whatever it is doing;
+/// release lets it accept motion commands again.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EStop {
+    /// Issuer and emission time.
+    pub header: CommandHeader,
+    /// True to engage, false to release.
+    pub engage: bool,
+    /// Why.
+    pub reason: String,
+}
+
+impl Document for EStop {
+    const SCHEMA: &'static str = "twinmesh.estop";
+    const VERSION: u32 = 1;
+}
+
+/// Switch the controller's operating mode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeCommand {
+    /// Issuer and emission time.
+    pub header: CommandHeader,
+    /// The mode to switch to.
+    pub mode: ControllerMode,
+}
+
+impl Document for ModeCommand {
+    const SCHEMA: &'static str = "twinmesh.mode";
+    const VERSION: u32 = 1;
+}

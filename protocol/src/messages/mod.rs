@@ -1,0 +1,12 @@
+//! Every document type that travels on a Twinmesh key, one file per direction of traffic:
+//!
+//! * [`telemetry`]: robot -> mesh, on `fleet/<robot>/telemetry/<stream>`;
+//! * [`command`]: twin or operator -> robot, on `fleet/<robot>/cmd/<command>`;
+//! * [`twin`]: what twin-core answers on `twin/<robot>/...` and `twin/@core/...`.
+//!
+//! Units are SI unless the field name says otherwise (`current_ma`, `opening_pct`,
+//! `cable_diameter_mm`, `stamp_ns`).
+
+pub mod command;
+pub mod telemetry;
+pub mod twin;

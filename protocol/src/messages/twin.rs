@@ -1,0 +1,157 @@
+//! What twin-core answers: the mirrored state of a robot (`twin/<robot>/state`), the twin's own
+//! counters (`twin/@core/<instance>/stats`) and the error document of every `reply_err`.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::codec::Document;
+use crate::messages::telemetry::{
+    ControllerMode, MotorState, Pose2D, TrajectoryProgress, Twist,
+};
+use crate::robots::RobotKind;
+
+/// Mirrored joints.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct MirroredJoints {
+    /// Joint names, in the robot description's order.
+    pub names: Vec<String>,
+    /// Last measured positions (rad or m).
+    pub position: Vec<f64>,
+    /// Last measured velocities (rad/s or m/s).
+    pub velocity: Vec<f64>,
+    /// Last measured efforts.
+    pub effort: Vec<f64>,
+}
+
+/// Mirrored gripper.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MirroredGripper {
+    /// Jaw opening, percent.
+    pub opening_pct: f64,
+    /// Motor current, mA.
+    pub current_ma: f64,
+    /// In contact with an object.
+    pub gripping: bool,
+    /// Cable between the jaws, when known.
+    pub cable_diameter_mm: Option<f64>,
+}
+
+/// Mirrored controller status.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MirroredStatus {
+    /// Operating mode.
+    pub mode: ControllerMode,
+    /// E-stop engaged.
+    pub estop: bool,
+    /// Why the e-stop was engaged.
+    pub estop_reason: Option<String>,
+    /// Controller tick of the last status.
+    pub tick: u64,
+    /// Current or last trajectory.
+    pub trajectory: Option<TrajectoryProgress>,
+    /// Active faults.
+    pub faults: Vec<String>,
+}
+
+/// Per-robot reception counters of the mirror.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct StreamCounters {
+    /// Documents accepted.
+    pub received: u64,
+    /// Documents missing, counted from gaps in `seq`.
+    pub lost: u64,
+    /// Documents rejected (malformed, wrong version, wrong robot, ...).
+    pub rejected: u64,
+}
+
+/// The twin's mirror of one robot, the answer of `twin/<robot>/state`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TwinState {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// True while the robot's liveliness token `fleet/<robot>/alive` is present.
+    pub online: bool,
+    /// Emission stamp of the newest telemetry mirrored, ns since the Unix epoch.
+    pub last_stamp_ns: u64,
+    /// Time the newest telemetry was mirrored, ns since the Unix epoch (twin's clock).
+    pub last_update_ns: u64,
+    /// Joints.
+    pub joints: MirroredJoints,
+    /// Gripper, for robots with one.
+    pub gripper: Option<MirroredGripper>,
+    /// Base pose, for mobile robots.
+    pub pose: Option<Pose2D>,
+    /// Base twist, for mobile robots.
+    pub twist: Option<Twist>,
+    /// Drive motors, for mobile robots.
+    pub motors: Option<Vec<MotorState>>,
+    /// Controller status.
+    pub status: Option<MirroredStatus>,
+    /// Emission-to-mirror latency of the newest telemetry, ms.
+    pub latency_ms: f64,
+    /// Reception counters over all streams.
+    pub counters: StreamCounters,
+}
+
+impl Document for TwinState {
+    const SCHEMA: &'static str = "twinmesh.twin_state";
+    const VERSION: u32 = 1;
+}
+
+/// Latency percentiles, ms.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LatencySummary {
+    /// Samples.
+    pub count: u64,
+    /// Median, ms.
+    pub p50_ms: f64,
+    /// 99th percentile, ms.
+    pub p99_ms: f64,
+    /// Maximum, ms.
+    pub max_ms: f64,
+}
+
+/// Counters of one twin-core instance, the answer of `twin/@core/<instance>/stats`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TwinStats {
+    /// Instance id.
+    pub instance: String,
+    /// Robots mirrored.
+    pub robots: u64,
+    /// Robots online.
+    pub online: u64,
+    /// Telemetry documents accepted, all robots.
+    pub received: u64,
+    /// Documents missing, counted from `seq` gaps, all robots.
+    pub lost: u64,
+    /// Rejections by reason (`not_json`, `unsupported_version`, `bad_key`, ...).
+    pub rejected: BTreeMap<String, u64>,
+    /// Queries answered.
+    pub queries: u64,
+    /// Queries answered with an error.
+    pub query_errors: u64,
+    /// Emission-to-mirror latency since start (or since the last reset).
+    pub latency: LatencySummary,
+}
+
+impl Document for TwinStats {
+    const SCHEMA: &'static str = "twinmesh.twin_stats";
+    const VERSION: u32 = 1;
+}
+
+/// The payload of every error reply (`reply_err`) of a Twinmesh service.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ErrorReply {
+    /// Stable code, e.g. `unknown_robot`, `bad_parameters`.
+    pub code: String,
+    /// What was wrong, with the value, and what to do.
+    pub message: String,
+}
+
+impl Document for ErrorReply {
+    const SCHEMA: &'static str = "twinmesh.error";
+    const VERSION: u32 = 1;
+}

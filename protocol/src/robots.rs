@@ -1,0 +1,444 @@
+//! Robot descriptions of the three robot kinds, as data.
+//!
+//! The descriptions live in `protocol/robots/<kind>.json` (in the units of the seed documents,
+//! named in each field) and are embedded at compile time; [`RobotKind::description`] returns
+//! them converted to SI. Edge agents and twin-core both read them from here and nowhere else.
+
+use std::sync::LazyLock;
+
+use serde::{Deserialize, Serialize};
+
+/// The robot kinds of the interface contract.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RobotKind {
+    /// Seed 000: 6-axis arm on a 4.4 m linear rail with a servo-electric gripper (7 DOF).
+    Wiring7,
+    /// Seed 001: Clearpath Jackal class 4-wheel differential drive.
+    Jackal,
+    /// Seed 002: JetCobot (myCobot 280 class) 6-axis cobot.
+    Jetcobot,
+}
+
+impl RobotKind {
+    /// Every kind.
+    pub const ALL: [RobotKind; 3] = [RobotKind::Wiring7, RobotKind::Jackal, RobotKind::Jetcobot];
+
+    /// The contract name of the kind.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            RobotKind::Wiring7 => "wiring7",
+            RobotKind::Jackal => "jackal",
+            RobotKind::Jetcobot => "jetcobot",
+        }
+    }
+
+    /// The description of this kind.
+    #[must_use]
+    pub fn description(self) -> &'static RobotDescription {
+        match self {
+            RobotKind::Wiring7 => &WIRING7,
+            RobotKind::Jackal => &JACKAL,
+            RobotKind::Jetcobot => &JETCOBOT,
+        }
+    }
+}
+
+impl std::fmt::Display for RobotKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// An unknown robot kind name.
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("unknown robot kind `{0}`; known kinds: wiring7, jackal, jetcobot")]
+pub struct UnknownKind(pub String);
+
+impl std::str::FromStr for RobotKind {
+    type Err = UnknownKind;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        RobotKind::ALL
+            .into_iter()
+            .find(|k| k.as_str() == s)
+            .ok_or_else(|| UnknownKind(s.to_owned()))
+    }
+}
+
+/// Joint type, as in URDF.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointType {
+    /// Rotation with limits.
+    Revolute,
+    /// Rotation without limits (wheels).
+    Continuous,
+    /// Translation (the wiring robot's rail).
+    Prismatic,
+}
+
+/// One joint, in SI units (rad or m; per second; per second squared).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JointSpec {
+    /// Joint name.
+    pub name: String,
+    /// Joint type.
+    pub joint_type: JointType,
+    /// Lower position limit (`-inf` for continuous joints).
+    pub lower: f64,
+    /// Upper position limit (`+inf` for continuous joints).
+    pub upper: f64,
+    /// Velocity limit.
+    pub max_velocity: f64,
+    /// Acceleration limit.
+    pub max_acceleration: f64,
+    /// Home position, where the emulator starts.
+    pub home: f64,
+}
+
+impl JointSpec {
+    /// Clamps a position into the joint's limits.
+    #[must_use]
+    pub fn clamp(&self, position: f64) -> f64 {
+        position.clamp(self.lower, self.upper)
+    }
+
+    /// True if `position` is within the limits.
+    #[must_use]
+    pub fn within_limits(&self, position: f64) -> bool {
+        (self.lower..=self.upper).contains(&position)
+    }
+}
+
+/// D-H convention of a table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DhConvention {
+    /// Standard (distal) D-H: `Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)`.
+    Standard,
+    /// Modified (proximal, Craig) D-H: `Rot_x(alpha) Trans_x(a) Rot_z(theta) Trans_z(d)`.
+    Modified,
+}
+
+/// One D-H row, in SI units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DhRow {
+    /// The joint this row belongs to.
+    pub joint: String,
+    /// Link twist, rad.
+    pub alpha: f64,
+    /// Link length, m.
+    pub a: f64,
+    /// Link offset, m.
+    pub d: f64,
+    /// Constant added to the joint variable, rad.
+    pub theta_offset: f64,
+}
+
+/// A D-H table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DhTable {
+    /// Convention of the rows.
+    pub convention: DhConvention,
+    /// Rows, base to tip.
+    pub rows: Vec<DhRow>,
+}
+
+/// The linear rail of the wiring robot: a prismatic joint that translates the arm's base.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RailSpec {
+    /// Name of the prismatic joint.
+    pub joint: String,
+    /// Unit direction of travel in the world frame.
+    pub axis: [f64; 3],
+}
+
+/// A gripper.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GripperSpec {
+    /// Jaw gap at 100 % opening, mm.
+    pub stroke_mm: f64,
+    /// Motor current above which the gripped cable is damaged, mA (seed 000: 55 mA).
+    pub damage_current_ma: f64,
+    /// Stall current of the gripper motor, mA.
+    pub max_current_ma: f64,
+}
+
+/// A differential-drive mobile base.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MobileBaseSpec {
+    /// Body length, mm.
+    pub length_mm: f64,
+    /// Body width, mm.
+    pub width_mm: f64,
+    /// Body height, mm.
+    pub height_mm: f64,
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Maximum payload, kg.
+    pub max_payload_kg: f64,
+    /// Number of drive motors.
+    pub motor_count: u32,
+    /// Rated power per motor, W.
+    pub motor_power_w: f64,
+    /// Planetary gearbox ratio.
+    pub gear_ratio: f64,
+    /// Top speed, m/s.
+    pub max_speed_m_s: f64,
+    /// Top yaw rate, rad/s.
+    pub max_yaw_rate_rad_s: f64,
+    /// Acceleration limit, m/s².
+    pub max_acceleration_m_s2: f64,
+    /// Wheel radius, m.
+    pub wheel_radius_m: f64,
+    /// Distance between the left and right wheel centres (H of seed 001 eq. 6), m.
+    pub track_m: f64,
+    /// Radius of the body's enclosing circle, m (seed 001: about 0.34 m).
+    pub body_radius_m: f64,
+    /// Motor names.
+    pub motors: Vec<String>,
+}
+
+/// Everything Twinmesh knows about a robot kind, in SI units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RobotDescription {
+    /// The kind.
+    pub kind: RobotKind,
+    /// Human title.
+    pub title: String,
+    /// Where the numbers come from.
+    pub source: String,
+    /// Joints, in the order of every joint array on the wire.
+    pub joints: Vec<JointSpec>,
+    /// The rail, for the wiring robot.
+    pub rail: Option<RailSpec>,
+    /// The arm's D-H table, for arms.
+    pub dh: Option<DhTable>,
+    /// The gripper, for robots with one.
+    pub gripper: Option<GripperSpec>,
+    /// The mobile base, for the jackal.
+    pub mobile_base: Option<MobileBaseSpec>,
+}
+
+impl RobotDescription {
+    /// Joint names in wire order.
+    #[must_use]
+    pub fn joint_names(&self) -> Vec<String> {
+        self.joints.iter().map(|j| j.name.clone()).collect()
+    }
+
+    /// Home positions in wire order.
+    #[must_use]
+    pub fn home(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.home).collect()
+    }
+
+    /// True for robots that move on wheels.
+    #[must_use]
+    pub fn is_mobile(&self) -> bool {
+        self.mobile_base.is_some()
+    }
+}
+
+// ---- the files' own (seed-unit) layout -------------------------------------------------------
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileJoint {
+    name: String,
+    #[serde(rename = "type")]
+    joint_type: JointType,
+    unit: String,
+    #[serde(default)]
+    lower: Option<f64>,
+    #[serde(default)]
+    upper: Option<f64>,
+    max_velocity: f64,
+    max_acceleration: f64,
+    home: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileDhRow {
+    joint: String,
+    alpha_deg: f64,
+    a_mm: f64,
+    d_mm: f64,
+    offset_deg: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileDh {
+    convention: DhConvention,
+    #[serde(default)]
+    #[allow(dead_code)] // documentation inside the data file
+    note: Option<String>,
+    rows: Vec<FileDhRow>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileRail {
+    joint: String,
+    axis: [f64; 3],
+    #[serde(default)]
+    #[allow(dead_code)] // documentation inside the data file
+    note: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileGripper {
+    stroke_mm: f64,
+    damage_current_ma: f64,
+    max_current_ma: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileDescription {
+    kind: RobotKind,
+    title: String,
+    source: String,
+    joints: Vec<FileJoint>,
+    #[serde(default)]
+    rail: Option<FileRail>,
+    #[serde(default)]
+    dh: Option<FileDh>,
+    #[serde(default)]
+    gripper: Option<FileGripper>,
+    #[serde(default)]
+    mobile_base: Option<MobileBaseSpec>,
+}
+
+fn convert(file: FileDescription) -> Result<RobotDescription, String> {
+    let mut joints = Vec::with_capacity(file.joints.len());
+    for j in file.joints {
+        let scale = match j.unit.as_str() {
+            "deg" => std::f64::consts::PI / 180.0,
+            "m" | "rad" => 1.0,
+            other => return Err(format!("joint {}: unknown unit `{other}`", j.name)),
+        };
+        let (lower, upper) = match (j.joint_type, j.lower, j.upper) {
+            (JointType::Continuous, None, None) => (f64::NEG_INFINITY, f64::INFINITY),
+            (JointType::Continuous, _, _) => {
+                return Err(format!("continuous joint {} must not have limits", j.name))
+            }
+            (_, Some(lo), Some(hi)) if lo < hi => (lo * scale, hi * scale),
+            _ => return Err(format!("joint {} needs lower < upper", j.name)),
+        };
+        joints.push(JointSpec {
+            name: j.name,
+            joint_type: j.joint_type,
+            lower,
+            upper,
+            max_velocity: j.max_velocity * scale,
+            max_acceleration: j.max_acceleration * scale,
+            home: j.home * scale,
+        });
+    }
+    let deg = std::f64::consts::PI / 180.0;
+    let dh = file.dh.map(|t| DhTable {
+        convention: t.convention,
+        rows: t
+            .rows
+            .into_iter()
+            .map(|r| DhRow {
+                joint: r.joint,
+                alpha: r.alpha_deg * deg,
+                a: r.a_mm / 1000.0,
+                d: r.d_mm / 1000.0,
+                theta_offset: r.offset_deg * deg,
+            })
+            .collect(),
+    });
+    Ok(RobotDescription {
+        kind: file.kind,
+        title: file.title,
+        source: file.source,
+        joints,
+        rail: file.rail.map(|r| RailSpec {
+            joint: r.joint,
+            axis: r.axis,
+        }),
+        dh,
+        gripper: file.gripper.map(|g| GripperSpec {
+            stroke_mm: g.stroke_mm,
+            damage_current_ma: g.damage_current_ma,
+            max_current_ma: g.max_current_ma,
+        }),
+        mobile_base: file.mobile_base,
+    })
+}
+
+fn load(kind: RobotKind, text: &str) -> RobotDescription {
+    let file: FileDescription = serde_json::from_str(text)
+        .unwrap_or_else(|e| panic!("protocol/robots/{kind}.json is invalid: {e}"));
+    assert_eq!(file.kind, kind, "protocol/robots/{kind}.json has the wrong kind");
+    convert(file).unwrap_or_else(|e| panic!("protocol/robots/{kind}.json: {e}"))
+}
+
+// The files are part of the build and checked by the tests below, so these never panic in a
+// binary that passed its tests.
+static WIRING7: LazyLock<RobotDescription> =
+    LazyLock::new(|| load(RobotKind::Wiring7, include_str!("../robots/wiring7.json")));
+static JACKAL: LazyLock<RobotDescription> =
+    LazyLock::new(|| load(RobotKind::Jackal, include_str!("../robots/jackal.json")));
+static JETCOBOT: LazyLock<RobotDescription> =
+    LazyLock::new(|| load(RobotKind::Jetcobot, include_str!("../robots/jetcobot.json")));
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_description_loads_and_is_consistent() {
+        for kind in RobotKind::ALL {
+            let d = kind.description();
+            assert_eq!(d.kind, kind);
+            assert!(!d.joints.is_empty());
+            for j in &d.joints {
+                assert!(j.within_limits(j.home), "{kind} {} home out of limits", j.name);
+                assert!(j.max_velocity > 0.0 && j.max_acceleration > 0.0);
+            }
+            if let Some(dh) = &d.dh {
+                let revolute = d
+                    .joints
+                    .iter()
+                    .filter(|j| j.joint_type == JointType::Revolute)
+                    .count();
+                assert_eq!(dh.rows.len(), revolute, "{kind}: one D-H row per arm joint");
+            }
+        }
+    }
+
+    #[test]
+    fn seed_numbers() {
+        let w = RobotKind::Wiring7.description();
+        assert_eq!(w.joints.len(), 7);
+        assert!((w.joints[0].upper - 4.4).abs() < 1e-12);
+        let dh = w.dh.as_ref().unwrap();
+        assert!((dh.rows[0].d - 0.2).abs() < 1e-12);
+        assert!((dh.rows[2].a - 0.3).abs() < 1e-12);
+        assert!((w.gripper.as_ref().unwrap().damage_current_ma - 55.0).abs() < 1e-12);
+        let j = RobotKind::Jackal.description();
+        let base = j.mobile_base.as_ref().unwrap();
+        assert_eq!(base.motor_count, 4);
+        assert!((base.mass_kg - 17.0).abs() < 1e-12);
+        assert!((base.gear_ratio - 16.0).abs() < 1e-12);
+        let c = RobotKind::Jetcobot.description();
+        assert_eq!(c.joints.len(), 6);
+        assert!((c.dh.as_ref().unwrap().rows[0].d - 0.13156).abs() < 1e-12);
+    }
+
+    #[test]
+    fn kinds_parse() {
+        assert_eq!("jackal".parse::<RobotKind>().unwrap(), RobotKind::Jackal);
+        let err = "ur5".parse::<RobotKind>().unwrap_err();
+        assert!(err.to_string().contains("known kinds"));
+    }
+}
