@@ -1,1 +1,67 @@
+//! Zenoh plumbing shared by every Twinmesh node and tool.
+//!
+//! * [`ZenohArgs`]: the `--connect`, `--listen`, `--zenoh-config` flags every binary takes, and
+//!   the [`zenoh::Config`] they build (multicast scouting off unless asked for);
+//! * [`publish`]: typed publishers that encode with [`protocol::encode`] and declare
+//!   `application/json`, at the priority and congestion control of their traffic class;
+//! * [`query`]: typed `get` helpers that decode replies and error replies;
+//! * [`shutdown`]: the shutdown signal binaries pass into `run(config, shutdown)`.
+//!
+//! One Zenoh session per process: binaries open it once with [`open_session`] and hand it to
+//! the node.
 
+pub mod args;
+pub mod publish;
+pub mod query;
+pub mod shutdown;
+
+pub use args::ZenohArgs;
+pub use publish::{Traffic, TypedPublisher};
+
+/// Errors of the Zenoh plumbing.
+#[derive(Debug, thiserror::Error)]
+pub enum LinkError {
+    /// The Zenoh configuration could not be built.
+    #[error("zenoh configuration: {0}")]
+    Config(String),
+    /// A Zenoh operation failed.
+    #[error("zenoh {op}: {message}")]
+    Zenoh {
+        /// The operation, e.g. `open session`, `declare publisher fleet/x/telemetry/joints`.
+        op: String,
+        /// Zenoh's message.
+        message: String,
+    },
+    /// A document could not be encoded.
+    #[error(transparent)]
+    Encode(#[from] protocol::codec::EncodeError),
+}
+
+impl LinkError {
+    /// Wraps a Zenoh error with the operation that failed.
+    pub fn zenoh(op: impl Into<String>, err: &zenoh::Error) -> Self {
+        Self::Zenoh {
+            op: op.into(),
+            message: err.to_string(),
+        }
+    }
+}
+
+/// Opens the process's one Zenoh session from the common flags.
+pub async fn open_session(args: &ZenohArgs) -> Result<zenoh::Session, LinkError> {
+    let config = args.to_config()?;
+    zenoh::open(config)
+        .await
+        .map_err(|e| LinkError::zenoh("open session", &e))
+}
+
+/// Installs the `tracing` subscriber of a binary: human-readable logs on stderr, filtered by
+/// `RUST_LOG` (default `info`, with Zenoh's own logs at `warn`).
+pub fn init_tracing() {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,zenoh=warn,zenoh_transport=warn"));
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .try_init();
+}

@@ -1,0 +1,579 @@
+//! The emulated robot controller (and its PLC logic): modes, e-stop, trajectory execution,
+//! idempotent dispatch, events. One [`Controller`] per robot; no I/O.
+
+use std::collections::{HashSet, VecDeque};
+
+use protocol::messages::command::{EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand};
+use protocol::messages::telemetry::{
+    ControllerMode, Pose2D, Severity, TrajectoryPhase, TrajectoryProgress,
+};
+use protocol::robots::RobotDescription;
+use protocol::RobotKind;
+use rand::rngs::StdRng;
+use rand::SeedableRng;
+
+use crate::emulator::drive::DriveReading;
+use crate::emulator::gripper::GripperReading;
+use crate::emulator::servo::JointMeasurement;
+use crate::emulator::{
+    ActiveTrajectory, ArmServo, DriveEmulator, DriveParams, GripperEmulator, GripperParams,
+    ServoParams,
+};
+
+/// How many trajectory ids a controller remembers to refuse duplicates.
+pub const REMEMBERED_IDS: usize = 4096;
+
+/// Position error below which a finished trajectory counts as reached (rad or m).
+pub const GOAL_TOLERANCE: f64 = 1.0e-3;
+
+/// Time after a trajectory's end within which it must settle, s.
+pub const SETTLE_TIMEOUT_S: f64 = 5.0;
+
+/// A command as the controller receives it.
+#[derive(Debug, Clone)]
+pub enum Incoming {
+    /// A trajectory.
+    Trajectory(JointTrajectory),
+    /// A twist.
+    Twist(TwistCommand),
+    /// A gripper command.
+    Gripper(GripperCommand),
+    /// An e-stop engage or release.
+    EStop(EStop),
+    /// A mode switch.
+    Mode(ModeCommand),
+    /// A command that could not be decoded; the controller reports it as an event.
+    Malformed {
+        /// The command key chunk.
+        command: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// An event to publish.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PendingEvent {
+    /// Severity.
+    pub severity: Severity,
+    /// Code.
+    pub code: &'static str,
+    /// Text.
+    pub message: String,
+    /// Tick.
+    pub tick: u64,
+    /// Subject id.
+    pub subject: Option<String>,
+}
+
+/// Everything the emulator measured on one tick.
+#[derive(Debug, Clone)]
+pub struct TickOutput {
+    /// Joints.
+    pub joints: JointMeasurement,
+    /// Gripper, for robots with one.
+    pub gripper: Option<GripperReading>,
+    /// Drive, for mobile robots.
+    pub drive: Option<DriveReading>,
+}
+
+/// Physical imperfections and parameters of one emulated robot.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EmulatorParams {
+    /// Servos.
+    pub servo: ServoParams,
+    /// Gripper.
+    pub gripper: GripperParams,
+    /// Drive.
+    pub drive: DriveParams,
+}
+
+/// One emulated robot controller.
+#[derive(Debug)]
+pub struct Controller {
+    robot: String,
+    description: &'static RobotDescription,
+    mode: ControllerMode,
+    estop: bool,
+    estop_reason: Option<String>,
+    servo: ArmServo,
+    hold: Vec<f64>,
+    gripper: Option<GripperEmulator>,
+    drive: Option<DriveEmulator>,
+    active: Option<ActiveTrajectory>,
+    last: Option<TrajectoryProgress>,
+    seen_ids: HashSet<String>,
+    seen_order: VecDeque<String>,
+    tick: u64,
+    rng: StdRng,
+    faults: Vec<String>,
+    events: Vec<PendingEvent>,
+    status_changed: bool,
+}
+
+impl Controller {
+    /// A controller at its robot's home position, in auto mode, e-stop released.
+    #[must_use]
+    pub fn new(robot: &str, kind: RobotKind, params: EmulatorParams, seed: u64) -> Self {
+        let description = kind.description();
+        let home = description.home();
+        Self {
+            robot: robot.to_owned(),
+            description,
+            mode: ControllerMode::Auto,
+            estop: false,
+            estop_reason: None,
+            servo: ArmServo::new(&description.joints, &home, params.servo),
+            hold: home,
+            gripper: description
+                .gripper
+                .clone()
+                .map(|g| GripperEmulator::new(g, params.gripper)),
+            drive: description
+                .mobile_base
+                .clone()
+                .map(|b| DriveEmulator::new(b, params.drive, Pose2D { x: 1.0, y: 1.0, heading: 0.0 })),
+            active: None,
+            last: None,
+            seen_ids: HashSet::new(),
+            seen_order: VecDeque::new(),
+            tick: 0,
+            rng: StdRng::seed_from_u64(seed),
+            faults: Vec::new(),
+            events: Vec::new(),
+            status_changed: true,
+        }
+    }
+
+    /// Robot id.
+    #[must_use]
+    pub fn robot(&self) -> &str {
+        &self.robot
+    }
+
+    /// Robot description.
+    #[must_use]
+    pub fn description(&self) -> &'static RobotDescription {
+        self.description
+    }
+
+    /// Control ticks completed.
+    #[must_use]
+    pub fn tick(&self) -> u64 {
+        self.tick
+    }
+
+    /// Mode.
+    #[must_use]
+    pub fn mode(&self) -> ControllerMode {
+        self.mode
+    }
+
+    /// E-stop engaged, and why.
+    #[must_use]
+    pub fn estop(&self) -> (bool, Option<&str>) {
+        (self.estop, self.estop_reason.as_deref())
+    }
+
+    /// Current or last trajectory.
+    #[must_use]
+    pub fn trajectory(&self) -> Option<TrajectoryProgress> {
+        match &self.active {
+            Some(a) => Some(TrajectoryProgress {
+                id: a.id.clone(),
+                phase: TrajectoryPhase::Executing,
+                progress: a.progress(),
+                abort_reason: None,
+            }),
+            None => self.last.clone(),
+        }
+    }
+
+    /// Active faults.
+    #[must_use]
+    pub fn faults(&self) -> &[String] {
+        &self.faults
+    }
+
+    /// True positions of the joints.
+    #[must_use]
+    pub fn positions(&self) -> Vec<f64> {
+        self.servo.positions()
+    }
+
+    /// Takes the events raised since the last call.
+    pub fn take_events(&mut self) -> Vec<PendingEvent> {
+        std::mem::take(&mut self.events)
+    }
+
+    /// True once after anything in the status changed (mode, e-stop, trajectory phase).
+    pub fn take_status_changed(&mut self) -> bool {
+        std::mem::replace(&mut self.status_changed, false)
+    }
+
+    fn event(&mut self, severity: Severity, code: &'static str, message: String, subject: Option<String>) {
+        self.events.push(PendingEvent {
+            severity,
+            code,
+            message,
+            tick: self.tick,
+            subject,
+        });
+    }
+
+    fn reject(&mut self, what: &str, reason: String, subject: Option<String>) {
+        self.event(
+            Severity::Warning,
+            "command.rejected",
+            format!("{what} rejected: {reason}"),
+            subject,
+        );
+    }
+
+    fn finish(&mut self, phase: TrajectoryPhase, reason: Option<String>) {
+        if let Some(a) = self.active.take() {
+            let code = match phase {
+                TrajectoryPhase::Completed => "trajectory.completed",
+                _ => "trajectory.aborted",
+            };
+            let message = match &reason {
+                Some(r) => format!("trajectory {} aborted: {r}", a.id),
+                None => format!("trajectory {} completed in {:.3} s", a.id, a.elapsed_s),
+            };
+            let severity = if phase == TrajectoryPhase::Completed {
+                Severity::Info
+            } else {
+                Severity::Warning
+            };
+            self.event(severity, code, message, Some(a.id.clone()));
+            let progress = if phase == TrajectoryPhase::Completed {
+                1.0
+            } else {
+                a.progress()
+            };
+            self.last = Some(TrajectoryProgress {
+                id: a.id,
+                phase,
+                progress,
+                abort_reason: reason,
+            });
+            self.hold = self.servo.positions();
+            self.status_changed = true;
+        }
+    }
+
+    /// Applies a command; everything it refuses becomes an event.
+    pub fn handle(&mut self, cmd: Incoming) {
+        match cmd {
+            Incoming::EStop(e) => self.handle_estop(&e),
+            Incoming::Trajectory(t) => self.handle_trajectory(&t),
+            Incoming::Twist(t) => self.handle_twist(&t),
+            Incoming::Gripper(g) => self.handle_gripper(&g),
+            Incoming::Mode(m) => self.handle_mode(&m),
+            Incoming::Malformed { command, reason } => {
+                self.reject(&format!("`{command}` command"), reason, None);
+            }
+        }
+    }
+
+    fn handle_estop(&mut self, e: &EStop) {
+        if e.engage {
+            let was = self.estop;
+            self.estop = true;
+            self.estop_reason = Some(format!("{} (from {})", e.reason, e.header.issuer));
+            self.servo.halt();
+            if let Some(d) = &mut self.drive {
+                d.halt();
+            }
+            if let Some(g) = &mut self.gripper {
+                g.halt();
+            }
+            self.finish(TrajectoryPhase::Aborted, Some("e-stop".into()));
+            if !was {
+                self.event(
+                    Severity::Alarm,
+                    "estop.engaged",
+                    format!("e-stop engaged by {}: {}", e.header.issuer, e.reason),
+                    None,
+                );
+            }
+        } else if self.estop {
+            self.estop = false;
+            self.estop_reason = None;
+            self.hold = self.servo.positions();
+            self.event(
+                Severity::Info,
+                "estop.released",
+                format!("e-stop released by {}", e.header.issuer),
+                None,
+            );
+        }
+        self.status_changed = true;
+    }
+
+    fn remember(&mut self, id: &str) -> bool {
+        if self.seen_ids.contains(id) {
+            return false;
+        }
+        self.seen_ids.insert(id.to_owned());
+        self.seen_order.push_back(id.to_owned());
+        if self.seen_order.len() > REMEMBERED_IDS {
+            if let Some(old) = self.seen_order.pop_front() {
+                self.seen_ids.remove(&old);
+            }
+        }
+        true
+    }
+
+    fn handle_trajectory(&mut self, t: &JointTrajectory) {
+        let subject = Some(t.id.clone());
+        if self.seen_ids.contains(&t.id) {
+            self.event(
+                Severity::Info,
+                "trajectory.duplicate",
+                format!("trajectory {} was already received; not executed again", t.id),
+                subject,
+            );
+            return;
+        }
+        if self.estop {
+            self.remember(&t.id);
+            return self.reject(&format!("trajectory {}", t.id), "e-stop is engaged".into(), subject);
+        }
+        if self.mode != ControllerMode::Auto {
+            self.remember(&t.id);
+            return self.reject(
+                &format!("trajectory {}", t.id),
+                format!("controller is in {} mode; switch to auto first", self.mode),
+                subject,
+            );
+        }
+        if self.description.is_mobile() {
+            self.remember(&t.id);
+            return self.reject(
+                &format!("trajectory {}", t.id),
+                format!("a {} is driven by twist commands, not joint trajectories", self.description.kind),
+                subject,
+            );
+        }
+        match ActiveTrajectory::accept(t, self.description, &self.servo.positions()) {
+            Ok(active) => {
+                self.remember(&t.id);
+                if self.active.is_some() {
+                    self.finish(TrajectoryPhase::Aborted, Some(format!("superseded by {}", t.id)));
+                }
+                self.event(
+                    Severity::Info,
+                    "trajectory.accepted",
+                    format!(
+                        "trajectory {} accepted: {} points, {:.3} s",
+                        t.id,
+                        t.points.len(),
+                        active.duration_s()
+                    ),
+                    subject,
+                );
+                self.active = Some(active);
+                self.status_changed = true;
+            }
+            Err(e) => {
+                self.remember(&t.id);
+                self.reject(&format!("trajectory {}", t.id), e.to_string(), subject);
+            }
+        }
+    }
+
+    fn handle_twist(&mut self, t: &TwistCommand) {
+        if self.estop {
+            return self.reject("twist", "e-stop is engaged".into(), None);
+        }
+        match &mut self.drive {
+            Some(d) => d.command(t.linear, t.angular, t.timeout_s),
+            None => self.reject(
+                "twist",
+                format!("a {} has no mobile base", self.description.kind),
+                None,
+            ),
+        }
+    }
+
+    fn handle_gripper(&mut self, g: &GripperCommand) {
+        if self.estop {
+            return self.reject("gripper", "e-stop is engaged".into(), None);
+        }
+        match &mut self.gripper {
+            Some(gr) => gr.command(g.opening_pct, g.cable_diameter_mm),
+            None => self.reject(
+                "gripper",
+                format!("a {} has no gripper", self.description.kind),
+                None,
+            ),
+        }
+    }
+
+    fn handle_mode(&mut self, m: &ModeCommand) {
+        if m.mode == self.mode {
+            return;
+        }
+        if self.active.is_some() {
+            self.finish(TrajectoryPhase::Aborted, Some(format!("mode switched to {}", m.mode)));
+        }
+        self.mode = m.mode;
+        self.event(
+            Severity::Info,
+            "mode.changed",
+            format!("mode switched to {} by {}", m.mode, m.header.issuer),
+            None,
+        );
+        self.status_changed = true;
+    }
+
+    /// Advances the robot by one control period `dt` and measures it.
+    pub fn step(&mut self, dt: f64) -> TickOutput {
+        self.tick += 1;
+        let n = self.servo.len();
+        let drive = if let Some(d) = &mut self.drive {
+            let reading = d.step(dt, &mut self.rng);
+            if self.estop {
+                self.servo.halt();
+            } else {
+                self.servo.set_velocities(&reading.wheel_speeds, dt);
+            }
+            Some(reading)
+        } else {
+            None
+        };
+        if drive.is_none() && !self.estop {
+            let (reference, velocity) = match &mut self.active {
+                Some(a) => {
+                    a.elapsed_s += dt;
+                    a.sample(a.elapsed_s)
+                }
+                None => (self.hold.clone(), vec![0.0; n]),
+            };
+            self.servo.step(&reference, &velocity, dt);
+            if let Some(a) = &self.active {
+                if a.elapsed_s >= a.duration_s() {
+                    let err = a
+                        .goal()
+                        .iter()
+                        .zip(self.servo.positions())
+                        .map(|(g, q)| (g - q).abs())
+                        .fold(0.0, f64::max);
+                    if err < GOAL_TOLERANCE {
+                        self.finish(TrajectoryPhase::Completed, None);
+                    } else if a.elapsed_s > a.duration_s() + SETTLE_TIMEOUT_S {
+                        self.finish(
+                            TrajectoryPhase::Aborted,
+                            Some(format!("did not settle: error {err:.4} after {SETTLE_TIMEOUT_S} s")),
+                        );
+                    }
+                }
+            }
+        }
+        let gripper = if let Some(g) = &mut self.gripper {
+            let r = g.step(dt, &mut self.rng);
+            let damage = self.description.gripper.as_ref().map_or(f64::INFINITY, |s| s.damage_current_ma);
+            let over = r.current_ma > damage;
+            let has = self.faults.iter().any(|f| f == "gripper.overcurrent");
+            if over && !has {
+                self.faults.push("gripper.overcurrent".into());
+                self.event(
+                    Severity::Alarm,
+                    "gripper.overcurrent",
+                    format!("gripper current {:.1} mA above the damage level {damage:.0} mA", r.current_ma),
+                    None,
+                );
+                self.status_changed = true;
+            } else if !over && has {
+                self.faults.retain(|f| f != "gripper.overcurrent");
+                self.status_changed = true;
+            }
+            Some(r)
+        } else {
+            None
+        };
+        let joints = self.servo.measure(&mut self.rng);
+        TickOutput {
+            joints,
+            gripper,
+            drive,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use protocol::messages::command::{CommandHeader, TrajectoryPoint};
+
+    fn goal(id: &str, positions: Vec<f64>, t: f64, kind: RobotKind) -> Incoming {
+        Incoming::Trajectory(JointTrajectory {
+            header: CommandHeader::now("test"),
+            id: id.into(),
+            joint_names: kind.description().joint_names(),
+            points: vec![TrajectoryPoint {
+                time_from_start_s: t,
+                positions,
+                velocities: vec![],
+            }],
+        })
+    }
+
+    #[test]
+    fn executes_a_goal_once_and_reports_completion() {
+        let mut c = Controller::new("c1", RobotKind::Jetcobot, EmulatorParams::default(), 7);
+        let target = vec![0.3, 0.2, -0.4, 0.1, 0.5, -0.6];
+        c.handle(goal("g1", target.clone(), 1.0, RobotKind::Jetcobot));
+        for _ in 0..200 {
+            c.step(0.01);
+        }
+        let p = c.trajectory().unwrap();
+        assert_eq!(p.phase, TrajectoryPhase::Completed);
+        for (q, g) in c.positions().iter().zip(&target) {
+            assert!((q - g).abs() < GOAL_TOLERANCE);
+        }
+        c.take_events();
+        c.handle(goal("g1", vec![0.0; 6], 1.0, RobotKind::Jetcobot));
+        let ev = c.take_events();
+        assert_eq!(ev[0].code, "trajectory.duplicate");
+        c.step(0.01);
+        assert_eq!(c.trajectory().unwrap().phase, TrajectoryPhase::Completed);
+    }
+
+    #[test]
+    fn estop_halts_on_the_next_tick_mid_trajectory() {
+        let mut c = Controller::new("w1", RobotKind::Wiring7, EmulatorParams::default(), 7);
+        let mut target = RobotKind::Wiring7.description().home();
+        target[0] = 3.0;
+        c.handle(goal("g", target, 4.0, RobotKind::Wiring7));
+        for _ in 0..100 {
+            c.step(0.01);
+        }
+        let before = c.positions();
+        assert!(c.servo.velocities()[0] > 0.1);
+        c.handle(Incoming::EStop(EStop {
+            header: CommandHeader::now("test"),
+            engage: true,
+            reason: "test".into(),
+        }));
+        let out = c.step(0.01);
+        assert!(out.joints.velocity.iter().all(|v| v.abs() < 1e-3));
+        assert_eq!(c.positions(), before);
+        assert_eq!(c.trajectory().unwrap().phase, TrajectoryPhase::Aborted);
+        c.handle(goal("g2", RobotKind::Wiring7.description().home(), 1.0, RobotKind::Wiring7));
+        assert!(c.take_events().iter().any(|e| e.code == "command.rejected"));
+    }
+
+    #[test]
+    fn refuses_what_the_robot_cannot_do() {
+        let mut c = Controller::new("j1", RobotKind::Jackal, EmulatorParams::default(), 7);
+        c.handle(Incoming::Gripper(GripperCommand {
+            header: CommandHeader::now("t"),
+            opening_pct: 10.0,
+            cable_diameter_mm: None,
+        }));
+        let ev = c.take_events();
+        assert!(ev[0].message.contains("no gripper"), "{:?}", ev[0]);
+    }
+}

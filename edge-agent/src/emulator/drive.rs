@@ -1,0 +1,267 @@
+//! Four-motor differential (skid) drive emulation of the jackal.
+//!
+//! Kinematics after seed 001 eq. 6 with no slip: `v = r/2 (wL + wR)`, `omega = r/H (wR - wL)`,
+//! inverted to get the wheel speeds of a commanded twist. The base follows its commanded twist
+//! within acceleration limits. Per wheel, the traction force is the share of
+//! `m a + C_rr m g` plus the skid-steer scrub force of turning (`mu_t m g L / (4 H)`, opposite on
+//! the two sides); the motor current is `tau_motor / K_t + I_0` with
+//! `tau_motor = F r / (G eta)`, and the terminal voltage `K_e omega_motor + I R`.
+
+use protocol::messages::telemetry::{MotorState, Pose2D, Twist};
+use protocol::robots::MobileBaseSpec;
+use rand::Rng;
+use rand_distr::{Distribution, Normal};
+
+const GRAVITY: f64 = 9.81;
+
+/// Physics parameters of the emulated drive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DriveParams {
+    /// Payload carried, kg.
+    pub payload_kg: f64,
+    /// Rolling-resistance coefficient.
+    pub rolling_resistance: f64,
+    /// Skid-steer turning-resistance coefficient.
+    pub turn_resistance: f64,
+    /// Gearbox efficiency.
+    pub gear_efficiency: f64,
+    /// Motor torque constant, N·m/A (= back-EMF constant, V·s/rad).
+    pub k_t: f64,
+    /// Winding resistance, ohm.
+    pub winding_ohm: f64,
+    /// No-load current, A.
+    pub no_load_a: f64,
+    /// Supply voltage, V.
+    pub supply_v: f64,
+    /// Encoder counts per motor revolution (after quadrature).
+    pub encoder_cpr: f64,
+    /// Yaw acceleration limit, rad/s².
+    pub max_yaw_acceleration: f64,
+    /// Standard deviation of the current reading, A.
+    pub current_noise_a: f64,
+    /// Standard deviation of the voltage reading, V.
+    pub voltage_noise_v: f64,
+}
+
+impl Default for DriveParams {
+    fn default() -> Self {
+        Self {
+            payload_kg: 0.0,
+            rolling_resistance: 0.03,
+            turn_resistance: 0.25,
+            gear_efficiency: 0.85,
+            k_t: 0.066,
+            winding_ohm: 0.3,
+            no_load_a: 0.3,
+            supply_v: 24.0,
+            encoder_cpr: 4096.0,
+            max_yaw_acceleration: 6.0,
+            current_noise_a: 0.02,
+            voltage_noise_v: 0.05,
+        }
+    }
+}
+
+/// The emulated drive.
+#[derive(Debug, Clone)]
+pub struct DriveEmulator {
+    base: MobileBaseSpec,
+    params: DriveParams,
+    command: Twist,
+    command_expires_s: f64,
+    clock_s: f64,
+    twist: Twist,
+    accel: (f64, f64),
+    pose: Pose2D,
+    motor_angle: [f64; 4],
+}
+
+/// One drive reading.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DriveReading {
+    /// Motors: front_left, rear_left, front_right, rear_right.
+    pub motors: Vec<MotorState>,
+    /// Pose.
+    pub pose: Pose2D,
+    /// Twist.
+    pub twist: Twist,
+    /// Wheel speeds (rad/s) in joint order.
+    pub wheel_speeds: [f64; 4],
+}
+
+impl DriveEmulator {
+    /// A base at rest at `pose`.
+    #[must_use]
+    pub fn new(base: MobileBaseSpec, params: DriveParams, pose: Pose2D) -> Self {
+        Self {
+            base,
+            params,
+            command: Twist::default(),
+            command_expires_s: 0.0,
+            clock_s: 0.0,
+            twist: Twist::default(),
+            accel: (0.0, 0.0),
+            pose,
+            motor_angle: [0.0; 4],
+        }
+    }
+
+    /// Commands a twist, held for `timeout_s` unless a newer one arrives.
+    pub fn command(&mut self, linear: f64, angular: f64, timeout_s: f64) {
+        self.command = Twist {
+            linear: linear.clamp(-self.base.max_speed_m_s, self.base.max_speed_m_s),
+            angular: angular.clamp(-self.base.max_yaw_rate_rad_s, self.base.max_yaw_rate_rad_s),
+        };
+        self.command_expires_s = self.clock_s + timeout_s;
+    }
+
+    /// Stops the base at once (e-stop: motors short-braked).
+    pub fn halt(&mut self) {
+        self.command = Twist::default();
+        self.twist = Twist::default();
+        self.accel = (0.0, 0.0);
+    }
+
+    /// Wheel speeds (left, right), rad/s, for a body twist.
+    #[must_use]
+    pub fn wheel_speeds(&self, twist: Twist) -> (f64, f64) {
+        let r = self.base.wheel_radius_m;
+        let h = self.base.track_m;
+        (
+            (twist.linear - twist.angular * h / 2.0) / r,
+            (twist.linear + twist.angular * h / 2.0) / r,
+        )
+    }
+
+    /// Advances by `dt` and returns a reading.
+    pub fn step(&mut self, dt: f64, rng: &mut impl Rng) -> DriveReading {
+        self.clock_s += dt;
+        let target = if self.clock_s > self.command_expires_s {
+            Twist::default()
+        } else {
+            self.command
+        };
+        let p = &self.params;
+        let max_dv = self.base.max_acceleration_m_s2 * dt;
+        let max_dw = p.max_yaw_acceleration * dt;
+        let dv = (target.linear - self.twist.linear).clamp(-max_dv, max_dv);
+        let dw = (target.angular - self.twist.angular).clamp(-max_dw, max_dw);
+        self.accel = (dv / dt, dw / dt);
+        let v_mid = self.twist.linear + dv / 2.0;
+        let w_mid = self.twist.angular + dw / 2.0;
+        self.twist.linear += dv;
+        self.twist.angular += dw;
+        // Integrate the pose at the midpoint heading (no slip: seed 001's assumptions).
+        let h_mid = self.pose.heading + w_mid * dt / 2.0;
+        self.pose.x += v_mid * h_mid.cos() * dt;
+        self.pose.y += v_mid * h_mid.sin() * dt;
+        self.pose.heading = wrap_angle(self.pose.heading + w_mid * dt);
+
+        let (wl, wr) = self.wheel_speeds(self.twist);
+        let wheel_speeds = [wl, wl, wr, wr];
+        let mass = self.base.mass_kg + p.payload_kg;
+        let r = self.base.wheel_radius_m;
+        let g = self.base.gear_ratio;
+        // Per-wheel longitudinal force: acceleration and rolling resistance shared by four
+        // wheels; the yaw acceleration and the skid scrub moment as opposite forces per side.
+        let inertia_yaw = mass * (self.base.length_mm.powi(2) + self.base.width_mm.powi(2)) / 12.0e6;
+        let scrub_moment = p.turn_resistance * mass * GRAVITY * (self.base.length_mm / 1000.0) / 4.0
+            * (self.twist.angular / 0.2).tanh();
+        let yaw_moment = inertia_yaw * self.accel.1 + scrub_moment;
+        let side_force = yaw_moment / self.base.track_m / 2.0; // per wheel, + on the right
+        let noise_i = Normal::new(0.0, p.current_noise_a.max(0.0)).ok();
+        let noise_v = Normal::new(0.0, p.voltage_noise_v.max(0.0)).ok();
+        let mut motors = Vec::with_capacity(4);
+        for (i, name) in self.base.motors.iter().enumerate().take(4) {
+            let w = wheel_speeds[i];
+            let rolling = p.rolling_resistance * mass * GRAVITY / 4.0 * (w / 0.5).tanh();
+            let side = if i < 2 { -side_force } else { side_force };
+            let force = mass * self.accel.0 / 4.0 + rolling + side;
+            let torque_motor = force * r / (g * p.gear_efficiency);
+            let omega_motor = w * g;
+            let current = torque_motor / p.k_t + p.no_load_a * (omega_motor / 10.0).tanh();
+            let voltage = (p.k_t * omega_motor + current * p.winding_ohm)
+                .clamp(-p.supply_v, p.supply_v);
+            self.motor_angle[i] += omega_motor * dt;
+            let counts = (self.motor_angle[i] / std::f64::consts::TAU * p.encoder_cpr).round() as i64;
+            motors.push(MotorState {
+                name: name.clone(),
+                current_a: current + noise_i.map_or(0.0, |n| n.sample(rng)),
+                voltage_v: voltage + noise_v.map_or(0.0, |n| n.sample(rng)),
+                wheel_speed_rad_s: w,
+                encoder_count: counts,
+            });
+        }
+        DriveReading {
+            motors,
+            pose: self.pose,
+            twist: self.twist,
+            wheel_speeds,
+        }
+    }
+}
+
+/// Wraps an angle into (-pi, pi].
+#[must_use]
+pub fn wrap_angle(a: f64) -> f64 {
+    let mut x = a % std::f64::consts::TAU;
+    if x > std::f64::consts::PI {
+        x -= std::f64::consts::TAU;
+    } else if x <= -std::f64::consts::PI {
+        x += std::f64::consts::TAU;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use protocol::RobotKind;
+    use rand::SeedableRng;
+
+    fn drive() -> DriveEmulator {
+        let base = RobotKind::Jackal.description().mobile_base.clone().unwrap();
+        DriveEmulator::new(base, DriveParams::default(), Pose2D::default())
+    }
+
+    #[test]
+    fn straight_line_matches_the_kinematics() {
+        let mut d = drive();
+        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        d.command(0.5, 0.0, 100.0);
+        let mut r = d.step(0.01, &mut rng);
+        for _ in 0..1000 {
+            r = d.step(0.01, &mut rng);
+        }
+        // 10 s at 0.5 m/s after a 0.25 s ramp.
+        assert!((r.pose.x - (0.5 * 10.01 - 0.5 * 0.25 * 0.5)).abs() < 0.02, "{}", r.pose.x);
+        let (wl, wr) = (r.wheel_speeds[0], r.wheel_speeds[2]);
+        let v = 0.098 / 2.0 * (wl + wr);
+        assert!((v - 0.5).abs() < 1e-9);
+        assert!(r.motors.iter().all(|m| m.current_a > 0.0));
+    }
+
+    #[test]
+    fn turning_on_the_spot_costs_current_and_watchdog_stops() {
+        let mut d = drive();
+        let mut rng = rand::rngs::StdRng::seed_from_u64(4);
+        d.command(0.0, 1.0, 0.5);
+        let mut r = d.step(0.01, &mut rng);
+        for _ in 0..40 {
+            r = d.step(0.01, &mut rng);
+        }
+        assert!(r.twist.angular > 0.9);
+        assert!(r.motors[0].wheel_speed_rad_s < 0.0 && r.motors[2].wheel_speed_rad_s > 0.0);
+        assert!(r.motors[2].current_a > 1.0, "{}", r.motors[2].current_a);
+        for _ in 0..200 {
+            r = d.step(0.01, &mut rng);
+        }
+        assert!(r.twist.angular.abs() < 1e-9, "watchdog stops the base");
+    }
+
+    #[test]
+    fn wraps_angles() {
+        assert!((wrap_angle(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+        assert!((wrap_angle(-0.5) + 0.5).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,115 @@
+//! Typed publishers: one traffic class per kind of data.
+
+use std::marker::PhantomData;
+
+use protocol::Document;
+use zenoh::bytes::Encoding;
+use zenoh::qos::{CongestionControl, Priority};
+use zenoh::Session;
+
+use crate::LinkError;
+
+/// The traffic classes of Twinmesh and their Zenoh QoS.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Traffic {
+    /// Telemetry: `Priority::Data`, congestion control `Drop` (a newer sample supersedes a
+    /// dropped one; never stall the control loop).
+    Telemetry,
+    /// Events and alarms: `Priority::Data`, congestion control `Block` (none may be lost).
+    Event,
+    /// Commands: `Priority::InteractiveHigh`, `Block`, express (ahead of all monitoring data).
+    Command,
+    /// Safety commands (e-stop): `Priority::RealTime`, `Block`, express: ahead of everything.
+    Safety,
+}
+
+impl Traffic {
+    /// Zenoh priority of the class.
+    #[must_use]
+    pub fn priority(self) -> Priority {
+        match self {
+            Traffic::Telemetry | Traffic::Event => Priority::Data,
+            Traffic::Command => Priority::InteractiveHigh,
+            Traffic::Safety => Priority::RealTime,
+        }
+    }
+
+    /// Zenoh congestion control of the class.
+    #[must_use]
+    pub fn congestion_control(self) -> CongestionControl {
+        match self {
+            Traffic::Telemetry => CongestionControl::Drop,
+            Traffic::Event | Traffic::Command | Traffic::Safety => CongestionControl::Block,
+        }
+    }
+
+    /// Whether messages of the class skip batching.
+    #[must_use]
+    pub fn express(self) -> bool {
+        matches!(self, Traffic::Command | Traffic::Safety)
+    }
+}
+
+/// A publisher of one document type on one key.
+#[derive(Debug)]
+pub struct TypedPublisher<T> {
+    inner: zenoh::pubsub::Publisher<'static>,
+    _doc: PhantomData<fn(&T)>,
+}
+
+impl<T: Document> TypedPublisher<T> {
+    /// Declares the publisher on `key` with the QoS of `traffic`.
+    pub async fn declare(session: &Session, key: String, traffic: Traffic) -> Result<Self, LinkError> {
+        let op = format!("declare publisher {key}");
+        let inner = session
+            .declare_publisher(key)
+            .encoding(Encoding::APPLICATION_JSON)
+            .priority(traffic.priority())
+            .congestion_control(traffic.congestion_control())
+            .express(traffic.express())
+            .await
+            .map_err(|e| LinkError::zenoh(op, &e))?;
+        Ok(Self {
+            inner,
+            _doc: PhantomData,
+        })
+    }
+
+    /// Encodes and publishes a document.
+    pub async fn put(&self, doc: &T) -> Result<(), LinkError> {
+        let bytes = protocol::encode(doc)?;
+        self.put_encoded(bytes).await
+    }
+
+    /// Publishes bytes already produced by [`protocol::encode`] for this document type.
+    pub async fn put_encoded(&self, bytes: Vec<u8>) -> Result<(), LinkError> {
+        self.inner
+            .put(bytes)
+            .await
+            .map_err(|e| LinkError::zenoh(format!("put {}", self.inner.key_expr()), &e))
+    }
+
+    /// The key this publisher writes.
+    #[must_use]
+    pub fn key(&self) -> &str {
+        self.inner.key_expr().as_str()
+    }
+}
+
+/// Publishes one document on `key` without declaring a publisher (commands, one-off events).
+pub async fn put_once<T: Document>(
+    session: &Session,
+    key: &str,
+    doc: &T,
+    traffic: Traffic,
+) -> Result<(), LinkError> {
+    let bytes = protocol::encode(doc)?;
+    session
+        .put(key, bytes)
+        .encoding(Encoding::APPLICATION_JSON)
+        .priority(traffic.priority())
+        .congestion_control(traffic.congestion_control())
+        .express(traffic.express())
+        .await
+        .map_err(|e| LinkError::zenoh(format!("put {key}"), &e))
+}

@@ -1,0 +1,120 @@
+//! Typed queries: `get` a selector, decode every reply and every error reply.
+
+use std::time::Duration;
+
+use protocol::messages::twin::ErrorReply;
+use protocol::{DecodeError, Document};
+use zenoh::query::{ConsolidationMode, QueryTarget};
+use zenoh::Session;
+
+use crate::LinkError;
+
+/// One reply of a typed query.
+#[derive(Debug)]
+pub enum Reply<T> {
+    /// A document of the expected type.
+    Doc {
+        /// Key of the reply.
+        key: String,
+        /// The document.
+        doc: T,
+    },
+    /// An error reply of the service.
+    Error(ErrorReply),
+    /// A reply that could not be decoded.
+    Undecodable {
+        /// Key of the reply (empty for error replies).
+        key: String,
+        /// Why.
+        error: DecodeError,
+    },
+}
+
+/// Gets `selector` and returns every reply, unconsolidated (one per replying key and
+/// queryable), within `timeout`.
+pub async fn get<T: Document>(
+    session: &Session,
+    selector: &str,
+    timeout: Duration,
+) -> Result<Vec<Reply<T>>, LinkError> {
+    let replies = session
+        .get(selector)
+        .consolidation(ConsolidationMode::None)
+        .target(QueryTarget::All)
+        .timeout(timeout)
+        .await
+        .map_err(|e| LinkError::zenoh(format!("get {selector}"), &e))?;
+    let mut out = Vec::new();
+    while let Ok(reply) = replies.recv_async().await {
+        match reply.result() {
+            Ok(sample) => {
+                let key = sample.key_expr().as_str().to_owned();
+                let bytes = sample.payload().to_bytes();
+                out.push(match protocol::decode::<T>(&bytes) {
+                    Ok(doc) => Reply::Doc { key, doc },
+                    Err(error) => Reply::Undecodable { key, error },
+                });
+            }
+            Err(err) => {
+                let bytes = err.payload().to_bytes();
+                out.push(match protocol::decode::<ErrorReply>(&bytes) {
+                    Ok(e) => Reply::Error(e),
+                    Err(error) => Reply::Undecodable {
+                        key: String::new(),
+                        error,
+                    },
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Why a single-answer query gave no document.
+#[derive(Debug, thiserror::Error)]
+pub enum QueryError {
+    /// The transport failed.
+    #[error(transparent)]
+    Link(#[from] LinkError),
+    /// Nobody answered.
+    #[error("no reply to `{selector}` within {timeout_ms} ms; is twin-core running and reachable?")]
+    NoReply {
+        /// The selector.
+        selector: String,
+        /// The timeout.
+        timeout_ms: u128,
+    },
+    /// The service answered with an error.
+    #[error("{}: {}", .0.code, .0.message)]
+    Service(ErrorReply),
+    /// The reply could not be decoded.
+    #[error("reply on `{key}` could not be decoded: {error}")]
+    Undecodable {
+        /// Key.
+        key: String,
+        /// Why.
+        error: DecodeError,
+    },
+}
+
+/// Gets `selector` and returns its first document, or the service's error.
+pub async fn get_one<T: Document>(
+    session: &Session,
+    selector: &str,
+    timeout: Duration,
+) -> Result<T, QueryError> {
+    let mut error = None;
+    for reply in get::<T>(session, selector, timeout).await? {
+        match reply {
+            Reply::Doc { doc, .. } => return Ok(doc),
+            Reply::Error(e) => error = Some(QueryError::Service(e)),
+            Reply::Undecodable { key, error: e } => {
+                error = Some(QueryError::Undecodable { key, error: e });
+            }
+        }
+    }
+    Err(error.unwrap_or(QueryError::NoReply {
+        selector: selector.to_owned(),
+        timeout_ms: timeout.as_millis(),
+    }))
+}
