@@ -1,0 +1,75 @@
+//! Configuration of an edge-agent process.
+
+use meshlink::ZenohArgs;
+use protocol::RobotKind;
+
+use crate::controller::EmulatorParams;
+
+/// Everything an edge-agent process needs.
+#[derive(Debug, Clone)]
+pub struct AgentConfig {
+    /// Kind of every robot of this process.
+    pub kind: RobotKind,
+    /// Robot id (with `count` > 1, the prefix of `<robot>-1` .. `<robot>-<count>`).
+    pub robot: String,
+    /// Number of robots emulated by this process.
+    pub count: usize,
+    /// Control and telemetry rate, Hz.
+    pub rate_hz: f64,
+    /// Rate of the periodic status document, Hz (it is also sent on every change).
+    pub status_rate_hz: f64,
+    /// Seed of the emulators' noise (robot `i` uses `seed + i`).
+    pub seed: u64,
+    /// Physics parameters and imperfections.
+    pub params: EmulatorParams,
+    /// Zenoh flags.
+    pub zenoh: ZenohArgs,
+}
+
+impl AgentConfig {
+    /// A configuration for one robot with default physics.
+    #[must_use]
+    pub fn new(kind: RobotKind, robot: &str) -> Self {
+        Self {
+            kind,
+            robot: robot.to_owned(),
+            count: 1,
+            rate_hz: 50.0,
+            status_rate_hz: 10.0,
+            seed: 1,
+            params: EmulatorParams::default(),
+            zenoh: ZenohArgs::default(),
+        }
+    }
+
+    /// The robot ids of this process.
+    #[must_use]
+    pub fn robot_ids(&self) -> Vec<String> {
+        if self.count == 1 {
+            vec![self.robot.clone()]
+        } else {
+            (1..=self.count).map(|i| format!("{}-{i}", self.robot)).collect()
+        }
+    }
+
+    /// Checks the configuration.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.count == 0 {
+            return Err("--count must be at least 1".into());
+        }
+        if !(self.rate_hz > 0.0 && self.rate_hz <= 10_000.0) {
+            return Err(format!("--rate-hz {} must be in (0, 10000]", self.rate_hz));
+        }
+        if !(self.status_rate_hz > 0.0) {
+            return Err(format!("--status-rate-hz {} must be positive", self.status_rate_hz));
+        }
+        for id in self.robot_ids() {
+            protocol::keys::validate_robot_id(&id).map_err(|e| e.to_string())?;
+        }
+        let s = &self.params.servo;
+        if !(s.lag_s >= 0.0 && s.position_noise >= 0.0 && s.velocity_noise >= 0.0) {
+            return Err("servo lag and noise must not be negative".into());
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,78 @@
+//! `edge-agent`: emulates one robot controller, or a fleet of one kind, on the Twinmesh.
+
+use anyhow::Context;
+use clap::Parser;
+use edge_agent::controller::EmulatorParams;
+use edge_agent::emulator::{DriveParams, GripperParams, ServoParams};
+use edge_agent::AgentConfig;
+use meshlink::ZenohArgs;
+use protocol::RobotKind;
+
+/// Emulate robot controllers and publish their telemetry on Zenoh.
+#[derive(Debug, Parser)]
+#[command(name = "edge-agent", version, about)]
+struct Cli {
+    /// Robot kind: wiring7, jackal or jetcobot.
+    #[arg(long)]
+    kind: RobotKind,
+    /// Robot id; with --count N > 1 the robots are <robot>-1 .. <robot>-N.
+    #[arg(long)]
+    robot: String,
+    /// Number of robots in this process (one Zenoh session for all).
+    #[arg(long, default_value_t = 1)]
+    count: usize,
+    /// Control and telemetry rate, Hz.
+    #[arg(long, default_value_t = 50.0)]
+    rate_hz: f64,
+    /// Rate of the periodic controller status, Hz (also sent on every change).
+    #[arg(long, default_value_t = 10.0)]
+    status_rate_hz: f64,
+    /// Seed of the emulators' noise.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Servo lag time constant, s.
+    #[arg(long, default_value_t = ServoParams::default().lag_s)]
+    servo_lag_s: f64,
+    /// Standard deviation of measured joint positions, rad (m for the rail).
+    #[arg(long, default_value_t = ServoParams::default().position_noise)]
+    position_noise: f64,
+    /// Payload carried by a jackal, kg.
+    #[arg(long, default_value_t = 0.0)]
+    payload_kg: f64,
+    #[command(flatten)]
+    zenoh: ZenohArgs,
+}
+
+fn main() -> anyhow::Result<()> {
+    meshlink::init_tracing();
+    let cli = Cli::parse();
+    let params = EmulatorParams {
+        servo: ServoParams {
+            lag_s: cli.servo_lag_s,
+            position_noise: cli.position_noise,
+            ..ServoParams::default()
+        },
+        gripper: GripperParams::default(),
+        drive: DriveParams {
+            payload_kg: cli.payload_kg,
+            ..DriveParams::default()
+        },
+    };
+    let config = AgentConfig {
+        kind: cli.kind,
+        robot: cli.robot,
+        count: cli.count,
+        rate_hz: cli.rate_hz,
+        status_rate_hz: cli.status_rate_hz,
+        seed: cli.seed,
+        params,
+        zenoh: cli.zenoh,
+    };
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the tokio runtime")?;
+    runtime
+        .block_on(edge_agent::run(config, meshlink::shutdown::signal()))
+        .context("edge-agent failed")
+}

@@ -1,0 +1,352 @@
+//! The agent's Zenoh side: per robot, telemetry publishers, a command subscriber and a
+//! liveliness token; one control loop ticks every robot of the process.
+
+use std::future::Future;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use meshlink::{LinkError, Traffic, TypedPublisher};
+use protocol::keys;
+use protocol::messages::command::{
+    CommandHeader, CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
+};
+use protocol::messages::telemetry::{
+    ControllerStatus, DriveState, Event, GripperState, Header, JointState, Stream,
+};
+use protocol::{DecodeError, RobotKind};
+use tokio::sync::mpsc;
+use zenoh::sample::{Sample, SampleKind};
+use zenoh::Session;
+
+use crate::config::AgentConfig;
+use crate::controller::{Controller, Incoming, TickOutput};
+
+/// Commands a robot can have queued between two ticks before new ones are refused.
+pub const INBOX_CAPACITY: usize = 1024;
+
+/// Errors of an edge-agent process.
+#[derive(Debug, thiserror::Error)]
+pub enum AgentError {
+    /// Bad configuration.
+    #[error("invalid configuration: {0}")]
+    Config(String),
+    /// Zenoh failed.
+    #[error(transparent)]
+    Link(#[from] LinkError),
+}
+
+/// What the command subscriber shares with the control loop.
+#[derive(Debug)]
+struct Inbox {
+    tx: mpsc::Sender<Incoming>,
+    /// Set when an e-stop could not be queued: the loop engages it anyway.
+    estop_overflow: AtomicBool,
+    dropped: AtomicU64,
+}
+
+impl Inbox {
+    fn receive(&self, sample: &Sample) {
+        if sample.kind() != SampleKind::Put {
+            return;
+        }
+        let key = sample.key_expr().as_str();
+        let chunk = key.rsplit('/').next().unwrap_or_default();
+        let bytes = sample.payload().to_bytes();
+        let incoming = match CommandKind::parse(chunk) {
+            Some(kind) => decode_command(kind, &bytes),
+            None => Incoming::Malformed {
+                command: chunk.to_owned(),
+                reason: format!(
+                    "unknown command `{chunk}`; known: trajectory, twist, gripper, estop, mode"
+                ),
+            },
+        };
+        let is_estop = matches!(incoming, Incoming::EStop(ref e) if e.engage);
+        if self.tx.try_send(incoming).is_err() {
+            self.dropped.fetch_add(1, Ordering::Relaxed);
+            if is_estop {
+                self.estop_overflow.store(true, Ordering::SeqCst);
+            }
+        }
+    }
+}
+
+fn decode_command(kind: CommandKind, bytes: &[u8]) -> Incoming {
+    fn malformed(kind: CommandKind, e: &DecodeError) -> Incoming {
+        Incoming::Malformed {
+            command: kind.to_string(),
+            reason: e.to_string(),
+        }
+    }
+    match kind {
+        CommandKind::Trajectory => protocol::decode::<JointTrajectory>(bytes)
+            .map_or_else(|e| malformed(kind, &e), Incoming::Trajectory),
+        CommandKind::Twist => protocol::decode::<TwistCommand>(bytes)
+            .map_or_else(|e| malformed(kind, &e), Incoming::Twist),
+        CommandKind::Gripper => protocol::decode::<GripperCommand>(bytes)
+            .map_or_else(|e| malformed(kind, &e), Incoming::Gripper),
+        CommandKind::Estop => {
+            protocol::decode::<EStop>(bytes).map_or_else(|e| malformed(kind, &e), Incoming::EStop)
+        }
+        CommandKind::Mode => protocol::decode::<ModeCommand>(bytes)
+            .map_or_else(|e| malformed(kind, &e), Incoming::Mode),
+    }
+}
+
+#[derive(Debug, Default)]
+struct Seqs {
+    joints: u64,
+    gripper: u64,
+    drive: u64,
+    status: u64,
+    events: u64,
+}
+
+/// One robot of the process: its controller and its Zenoh declarations.
+struct RobotNode {
+    controller: Controller,
+    kind: RobotKind,
+    names: Vec<String>,
+    rx: mpsc::Receiver<Incoming>,
+    inbox: Arc<Inbox>,
+    joints: TypedPublisher<JointState>,
+    gripper: Option<TypedPublisher<GripperState>>,
+    drive: Option<TypedPublisher<DriveState>>,
+    status: TypedPublisher<ControllerStatus>,
+    events: TypedPublisher<Event>,
+    seqs: Seqs,
+    _subscriber: zenoh::pubsub::Subscriber<()>,
+    _token: zenoh::liveliness::LivelinessToken,
+}
+
+impl RobotNode {
+    async fn declare(
+        session: &Session,
+        id: &str,
+        config: &AgentConfig,
+        index: u64,
+    ) -> Result<Self, AgentError> {
+        let kind = config.kind;
+        let description = kind.description();
+        let (tx, rx) = mpsc::channel(INBOX_CAPACITY);
+        let inbox = Arc::new(Inbox {
+            tx,
+            estop_overflow: AtomicBool::new(false),
+            dropped: AtomicU64::new(0),
+        });
+        let cb_inbox = Arc::clone(&inbox);
+        let commands = keys::commands_of(id);
+        let subscriber = session
+            .declare_subscriber(commands.clone())
+            .callback(move |sample| cb_inbox.receive(&sample))
+            .await
+            .map_err(|e| LinkError::zenoh(format!("declare subscriber {commands}"), &e))?;
+        let joints =
+            TypedPublisher::declare(session, keys::telemetry(id, Stream::Joints), Traffic::Telemetry)
+                .await?;
+        let gripper = match description.gripper {
+            Some(_) => Some(
+                TypedPublisher::declare(session, keys::telemetry(id, Stream::Gripper), Traffic::Telemetry)
+                    .await?,
+            ),
+            None => None,
+        };
+        let drive = match description.mobile_base {
+            Some(_) => Some(
+                TypedPublisher::declare(session, keys::telemetry(id, Stream::Drive), Traffic::Telemetry)
+                    .await?,
+            ),
+            None => None,
+        };
+        // Status changes and events must not be lost: they go with congestion control Block.
+        let status =
+            TypedPublisher::declare(session, keys::telemetry(id, Stream::Status), Traffic::Event).await?;
+        let events =
+            TypedPublisher::declare(session, keys::telemetry(id, Stream::Events), Traffic::Event).await?;
+        let alive = keys::alive(id);
+        let token = session
+            .liveliness()
+            .declare_token(alive.clone())
+            .await
+            .map_err(|e| LinkError::zenoh(format!("declare liveliness token {alive}"), &e))?;
+        Ok(Self {
+            controller: Controller::new(id, kind, config.params, config.seed.wrapping_add(index)),
+            kind,
+            names: description.joint_names(),
+            rx,
+            inbox,
+            joints,
+            gripper,
+            drive,
+            status,
+            events,
+            seqs: Seqs::default(),
+            _subscriber: subscriber,
+            _token: token,
+        })
+    }
+
+    fn header(&self, seq: &mut u64) -> Header {
+        let h = Header {
+            robot: self.controller.robot().to_owned(),
+            kind: self.kind,
+            seq: *seq,
+            stamp_ns: protocol::time::now_ns(),
+        };
+        *seq += 1;
+        h
+    }
+
+    /// One control tick: commands, physics, telemetry.
+    async fn tick(&mut self, dt: f64, status_due: bool) -> Result<(), LinkError> {
+        if self.inbox.estop_overflow.swap(false, Ordering::SeqCst) {
+            self.controller.handle(Incoming::EStop(EStop {
+                header: CommandHeader::now("edge-agent"),
+                engage: true,
+                reason: "an e-stop arrived while the command queue was full".into(),
+            }));
+        }
+        while let Ok(cmd) = self.rx.try_recv() {
+            self.controller.handle(cmd);
+        }
+        let TickOutput {
+            joints,
+            gripper,
+            drive,
+        } = self.controller.step(dt);
+        let mut seq = self.seqs.joints;
+        let doc = JointState {
+            header: self.header(&mut seq),
+            names: self.names.clone(),
+            position: joints.position,
+            velocity: joints.velocity,
+            effort: joints.effort,
+        };
+        self.seqs.joints = seq;
+        self.joints.put(&doc).await?;
+        if let (Some(p), Some(r)) = (&self.gripper, gripper) {
+            let mut seq = self.seqs.gripper;
+            let doc = GripperState {
+                header: self.header(&mut seq),
+                opening_pct: r.opening_pct,
+                current_ma: r.current_ma,
+                gripping: r.gripping,
+                cable_diameter_mm: r.cable_diameter_mm,
+            };
+            self.seqs.gripper = seq;
+            p.put(&doc).await?;
+        }
+        if let (Some(p), Some(r)) = (&self.drive, drive) {
+            let mut seq = self.seqs.drive;
+            let doc = DriveState {
+                header: self.header(&mut seq),
+                motors: r.motors,
+                pose: r.pose,
+                twist: r.twist,
+            };
+            self.seqs.drive = seq;
+            p.put(&doc).await?;
+        }
+        for e in self.controller.take_events() {
+            let mut seq = self.seqs.events;
+            let doc = Event {
+                header: self.header(&mut seq),
+                severity: e.severity,
+                code: e.code.to_owned(),
+                message: e.message,
+                tick: e.tick,
+                subject: e.subject,
+            };
+            self.seqs.events = seq;
+            tracing::info!(robot = %doc.header.robot, code = %doc.code, "{}", doc.message);
+            self.events.put(&doc).await?;
+        }
+        if self.controller.take_status_changed() || status_due {
+            let mut seq = self.seqs.status;
+            let (estop, reason) = self.controller.estop();
+            let doc = ControllerStatus {
+                header: self.header(&mut seq),
+                mode: self.controller.mode(),
+                estop,
+                estop_reason: reason.map(str::to_owned),
+                tick: self.controller.tick(),
+                control_rate_hz: 1.0 / dt,
+                trajectory: self.controller.trajectory(),
+                faults: self.controller.faults().to_vec(),
+            };
+            self.seqs.status = seq;
+            self.status.put(&doc).await?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs an edge-agent process until `shutdown` resolves.
+pub async fn run(config: AgentConfig, shutdown: impl Future<Output = ()>) -> Result<(), AgentError> {
+    config.validate().map_err(AgentError::Config)?;
+    let session = meshlink::open_session(&config.zenoh).await?;
+    let result = serve(&session, &config, shutdown).await;
+    if let Err(e) = session.close().await {
+        tracing::warn!("closing the zenoh session: {e}");
+    }
+    result
+}
+
+/// Runs the agent's robots on an open session until `shutdown` resolves.
+pub async fn serve(
+    session: &Session,
+    config: &AgentConfig,
+    shutdown: impl Future<Output = ()>,
+) -> Result<(), AgentError> {
+    config.validate().map_err(AgentError::Config)?;
+    let mut robots = Vec::with_capacity(config.count);
+    for (i, id) in config.robot_ids().iter().enumerate() {
+        robots.push(RobotNode::declare(session, id, config, i as u64).await?);
+    }
+    tracing::info!(
+        kind = %config.kind,
+        robots = robots.len(),
+        rate_hz = config.rate_hz,
+        "edge agent running: {}",
+        summarize(&config.robot_ids())
+    );
+    let dt = 1.0 / config.rate_hz;
+    let status_every = (config.rate_hz / config.status_rate_hz).round().max(1.0) as u64;
+    let mut interval = tokio::time::interval(Duration::from_secs_f64(dt));
+    interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Burst);
+    tokio::pin!(shutdown);
+    let mut tick: u64 = 0;
+    loop {
+        tokio::select! {
+            biased;
+            () = &mut shutdown => break,
+            _ = interval.tick() => {
+                tick += 1;
+                let status_due = tick % status_every == 0;
+                for r in &mut robots {
+                    if let Err(e) = r.tick(dt, status_due).await {
+                        tracing::warn!(robot = r.controller.robot(), "publishing telemetry: {e}");
+                    }
+                }
+            }
+        }
+    }
+    for r in &robots {
+        let dropped = r.inbox.dropped.load(Ordering::Relaxed);
+        if dropped > 0 {
+            tracing::warn!(robot = r.controller.robot(), dropped, "commands refused because the queue was full");
+        }
+    }
+    tracing::info!("edge agent stopped");
+    drop(robots);
+    Ok(())
+}
+
+fn summarize(ids: &[String]) -> String {
+    match ids {
+        [] => String::new(),
+        [one] => one.clone(),
+        [first, .., last] => format!("{first} .. {last}"),
+    }
+}

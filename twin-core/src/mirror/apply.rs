@@ -1,0 +1,175 @@
+//! Checking and applying one telemetry sample.
+
+use protocol::keys::{self, ParsedKey};
+use protocol::messages::telemetry::{
+    ControllerStatus, DriveState, Event, GripperState, Header, JointState, Stream,
+};
+use protocol::messages::twin::{
+    MirroredGripper, MirroredJoints, MirroredStatus, StreamCounters, TwinState,
+};
+
+use super::{stream_index, Entry, Mirror, Rejection};
+
+/// A decoded telemetry document.
+enum Doc {
+    Joints(JointState),
+    Gripper(GripperState),
+    Drive(DriveState),
+    Status(ControllerStatus),
+    Event(Event),
+}
+
+impl Doc {
+    fn header(&self) -> &Header {
+        match self {
+            Doc::Joints(d) => &d.header,
+            Doc::Gripper(d) => &d.header,
+            Doc::Drive(d) => &d.header,
+            Doc::Status(d) => &d.header,
+            Doc::Event(d) => &d.header,
+        }
+    }
+}
+
+fn decode(stream: Stream, bytes: &[u8]) -> Result<Doc, Rejection> {
+    Ok(match stream {
+        Stream::Joints => Doc::Joints(protocol::decode(bytes)?),
+        Stream::Gripper => Doc::Gripper(protocol::decode(bytes)?),
+        Stream::Drive => Doc::Drive(protocol::decode(bytes)?),
+        Stream::Status => Doc::Status(protocol::decode(bytes)?),
+        Stream::Events => Doc::Event(protocol::decode(bytes)?),
+    })
+}
+
+pub(super) fn ingest(mirror: &Mirror, key: &str, bytes: &[u8], now_ns: u64) -> Result<(), Rejection> {
+    let Some(ParsedKey::Telemetry { robot, stream }) = keys::parse(key) else {
+        return Err(Rejection::BadKey(key.to_owned()));
+    };
+    let result = check_and_apply(mirror, robot, stream, key, bytes, now_ns);
+    if result.is_err() {
+        mirror.with_inner(|robots, _, _, _| {
+            if let Some(e) = robots.get_mut(robot) {
+                e.state.counters.rejected += 1;
+            }
+        });
+    }
+    result
+}
+
+fn check_and_apply(
+    mirror: &Mirror,
+    robot: &str,
+    stream: Option<Stream>,
+    key: &str,
+    bytes: &[u8],
+    now_ns: u64,
+) -> Result<(), Rejection> {
+    let Some(stream) = stream else {
+        let chunk = key.rsplit('/').next().unwrap_or_default();
+        return Err(Rejection::UnknownStream(chunk.to_owned()));
+    };
+    let doc = decode(stream, bytes)?;
+    let header = doc.header().clone();
+    if header.robot != robot {
+        return Err(Rejection::RobotMismatch {
+            key: robot.to_owned(),
+            header: header.robot,
+        });
+    }
+    let description = header.kind.description();
+    if let Doc::Joints(j) = &doc {
+        if j.names.len() != description.joints.len()
+            || j.names.iter().zip(&description.joints).any(|(a, b)| *a != b.name)
+        {
+            return Err(Rejection::JointMismatch {
+                robot: robot.to_owned(),
+                kind: header.kind.to_string(),
+                expected: description.joint_names(),
+                found: j.names.clone(),
+            });
+        }
+    }
+    let latency_ms = mirror.record_latency(header.stamp_ns, now_ns);
+    mirror.with_inner(|robots, online, received, lost| {
+        let entry = robots.entry(robot.to_owned()).or_insert_with(|| Entry {
+            state: TwinState {
+                robot: robot.to_owned(),
+                kind: header.kind,
+                online: online.contains(robot),
+                last_stamp_ns: 0,
+                last_update_ns: 0,
+                joints: MirroredJoints {
+                    names: description.joint_names(),
+                    position: description.home(),
+                    velocity: vec![0.0; description.joints.len()],
+                    effort: vec![0.0; description.joints.len()],
+                },
+                gripper: None,
+                pose: None,
+                twist: None,
+                motors: None,
+                status: None,
+                latency_ms: 0.0,
+                counters: StreamCounters::default(),
+            },
+            last_seq: [None; 5],
+        });
+        if entry.state.kind != header.kind {
+            return Err(Rejection::KindMismatch {
+                robot: robot.to_owned(),
+                known: entry.state.kind.to_string(),
+                found: header.kind.to_string(),
+            });
+        }
+        // Loss accounting from seq gaps; a seq that goes backwards is an agent restart.
+        let idx = stream_index(stream);
+        if let Some(last) = entry.last_seq[idx] {
+            if header.seq > last + 1 {
+                let gap = header.seq - last - 1;
+                entry.state.counters.lost += gap;
+                *lost += gap;
+            }
+        }
+        entry.last_seq[idx] = Some(header.seq);
+        entry.state.counters.received += 1;
+        *received += 1;
+        let s = &mut entry.state;
+        s.last_stamp_ns = s.last_stamp_ns.max(header.stamp_ns);
+        s.last_update_ns = now_ns;
+        s.latency_ms = latency_ms;
+        match doc {
+            Doc::Joints(j) => {
+                s.joints.position = j.position;
+                s.joints.velocity = j.velocity;
+                s.joints.effort = j.effort;
+            }
+            Doc::Gripper(g) => {
+                s.gripper = Some(MirroredGripper {
+                    opening_pct: g.opening_pct,
+                    current_ma: g.current_ma,
+                    gripping: g.gripping,
+                    cable_diameter_mm: g.cable_diameter_mm,
+                });
+            }
+            Doc::Drive(d) => {
+                s.pose = Some(d.pose);
+                s.twist = Some(d.twist);
+                s.motors = Some(d.motors);
+            }
+            Doc::Status(st) => {
+                s.status = Some(MirroredStatus {
+                    mode: st.mode,
+                    estop: st.estop,
+                    estop_reason: st.estop_reason,
+                    tick: st.tick,
+                    trajectory: st.trajectory,
+                    faults: st.faults,
+                });
+            }
+            Doc::Event(e) => {
+                tracing::debug!(robot, code = %e.code, "{}", e.message);
+            }
+        }
+        Ok(())
+    })
+}

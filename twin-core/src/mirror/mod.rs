@@ -1,0 +1,205 @@
+//! The mirror: the latest state of every robot, fed by telemetry and liveliness.
+//!
+//! [`Mirror::ingest`] takes one telemetry sample (key and bytes), checks it and applies it; a
+//! sample that fails any check is counted by reason in [`Rejections`] and logged (rate
+//! limited), never applied. The mirror does no I/O itself: the node feeds it.
+
+mod apply;
+mod rejections;
+
+use std::collections::{BTreeMap, HashMap, HashSet};
+
+use hdrhistogram::Histogram;
+use parking_lot::Mutex;
+use protocol::messages::telemetry::Stream;
+use protocol::messages::twin::{LatencySummary, TwinState};
+use protocol::RobotKind;
+
+pub use rejections::{Rejection, Rejections};
+
+/// Per-robot bookkeeping next to its published state.
+#[derive(Debug, Clone)]
+pub(crate) struct Entry {
+    pub(crate) state: TwinState,
+    /// Last `seq` seen per stream, indexed like [`Stream::ALL`].
+    pub(crate) last_seq: [Option<u64>; 5],
+}
+
+#[derive(Debug)]
+struct Inner {
+    robots: HashMap<String, Entry>,
+    online: HashSet<String>,
+    received: u64,
+    lost: u64,
+}
+
+/// The mirror of every robot.
+#[derive(Debug)]
+pub struct Mirror {
+    inner: Mutex<Inner>,
+    rejections: Rejections,
+    latency_us: Mutex<Histogram<u64>>,
+}
+
+impl Default for Mirror {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A summary of the mirror for statistics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MirrorSummary {
+    /// Robots with telemetry.
+    pub robots: u64,
+    /// Robots online.
+    pub online: u64,
+    /// Documents accepted.
+    pub received: u64,
+    /// Documents missing (seq gaps).
+    pub lost: u64,
+    /// Rejections by reason.
+    pub rejected: BTreeMap<String, u64>,
+    /// Emission-to-mirror latency.
+    pub latency: LatencySummary,
+}
+
+impl Mirror {
+    /// An empty mirror.
+    #[must_use]
+    pub fn new() -> Self {
+        Self {
+            inner: Mutex::new(Inner {
+                robots: HashMap::new(),
+                online: HashSet::new(),
+                received: 0,
+                lost: 0,
+            }),
+            rejections: Rejections::default(),
+            latency_us: Mutex::new(
+                Histogram::new_with_bounds(1, 3_600_000_000, 3).unwrap_or_else(|_| {
+                    Histogram::new(3).unwrap_or_else(|_| unreachable!("3 significant figures is valid"))
+                }),
+            ),
+        }
+    }
+
+    /// Applies one telemetry sample received on `key` at `now_ns`.
+    ///
+    /// # Errors
+    /// The rejection, already counted and logged.
+    pub fn ingest(&self, key: &str, bytes: &[u8], now_ns: u64) -> Result<(), Rejection> {
+        let result = apply::ingest(self, key, bytes, now_ns);
+        if let Err(r) = &result {
+            self.rejections.record(key, r);
+        }
+        result
+    }
+
+    /// Marks a robot online or offline (its liveliness token appeared or vanished).
+    pub fn set_online(&self, robot: &str, online: bool) {
+        let mut inner = self.inner.lock();
+        if online {
+            inner.online.insert(robot.to_owned());
+        } else {
+            inner.online.remove(robot);
+        }
+        if let Some(e) = inner.robots.get_mut(robot) {
+            e.state.online = online;
+        }
+    }
+
+    /// The state of one robot.
+    #[must_use]
+    pub fn state(&self, robot: &str) -> Option<TwinState> {
+        self.inner.lock().robots.get(robot).map(|e| e.state.clone())
+    }
+
+    /// The states of every robot matching `filter`, sorted by robot id.
+    #[must_use]
+    pub fn states(&self, filter: impl Fn(&TwinState) -> bool) -> Vec<TwinState> {
+        let inner = self.inner.lock();
+        let mut v: Vec<TwinState> = inner
+            .robots
+            .values()
+            .map(|e| &e.state)
+            .filter(|s| filter(s))
+            .cloned()
+            .collect();
+        v.sort_by(|a, b| a.robot.cmp(&b.robot));
+        v
+    }
+
+    /// Robot ids with telemetry, sorted.
+    #[must_use]
+    pub fn robot_ids(&self) -> Vec<String> {
+        let mut ids: Vec<String> = self.inner.lock().robots.keys().cloned().collect();
+        ids.sort();
+        ids
+    }
+
+    /// Kind of a robot, if mirrored.
+    #[must_use]
+    pub fn kind(&self, robot: &str) -> Option<RobotKind> {
+        self.inner.lock().robots.get(robot).map(|e| e.state.kind)
+    }
+
+    /// Counters and latency.
+    #[must_use]
+    pub fn summary(&self) -> MirrorSummary {
+        let (robots, online, received, lost) = {
+            let inner = self.inner.lock();
+            (
+                inner.robots.len() as u64,
+                inner.robots.values().filter(|e| e.state.online).count() as u64,
+                inner.received,
+                inner.lost,
+            )
+        };
+        let h = self.latency_us.lock();
+        let ms = |us: u64| us as f64 / 1000.0;
+        MirrorSummary {
+            robots,
+            online,
+            received,
+            lost,
+            rejected: self.rejections.counts(),
+            latency: LatencySummary {
+                count: h.len(),
+                p50_ms: ms(h.value_at_quantile(0.5)),
+                p99_ms: ms(h.value_at_quantile(0.99)),
+                max_ms: ms(h.max()),
+            },
+        }
+    }
+
+    /// Resets the latency histogram and the received/lost/rejected counters (benchmarks).
+    pub fn reset_counters(&self) {
+        let mut inner = self.inner.lock();
+        inner.received = 0;
+        inner.lost = 0;
+        for e in inner.robots.values_mut() {
+            e.state.counters = protocol::messages::twin::StreamCounters::default();
+        }
+        drop(inner);
+        self.rejections.reset();
+        self.latency_us.lock().reset();
+    }
+
+    pub(crate) fn record_latency(&self, stamp_ns: u64, now_ns: u64) -> f64 {
+        let us = now_ns.saturating_sub(stamp_ns) / 1000;
+        self.latency_us.lock().saturating_record(us.max(1));
+        now_ns.saturating_sub(stamp_ns) as f64 / 1.0e6
+    }
+
+    pub(crate) fn with_inner<R>(&self, f: impl FnOnce(&mut HashMap<String, Entry>, &HashSet<String>, &mut u64, &mut u64) -> R) -> R {
+        let mut guard = self.inner.lock();
+        let inner = &mut *guard;
+        f(&mut inner.robots, &inner.online, &mut inner.received, &mut inner.lost)
+    }
+}
+
+/// Index of a stream in per-stream arrays.
+pub(crate) fn stream_index(s: Stream) -> usize {
+    Stream::ALL.iter().position(|x| *x == s).unwrap_or(0)
+}

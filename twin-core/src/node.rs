@@ -1,0 +1,177 @@
+//! twin-core's Zenoh side: the telemetry and liveliness subscribers that feed the mirror, and
+//! the queryables of its services.
+
+use std::future::Future;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use meshlink::LinkError;
+use protocol::keys::{self, ParsedKey};
+use zenoh::bytes::Encoding;
+use zenoh::query::Query;
+use zenoh::sample::SampleKind;
+use zenoh::Session;
+
+use crate::config::TwinConfig;
+use crate::mirror::Mirror;
+use crate::services::{self, stats::QueryCounters, ServiceReply};
+
+/// Errors of a twin-core process.
+#[derive(Debug, thiserror::Error)]
+pub enum TwinError {
+    /// Bad configuration.
+    #[error("invalid configuration: {0}")]
+    Config(String),
+    /// Zenoh failed.
+    #[error(transparent)]
+    Link(#[from] LinkError),
+}
+
+/// A running twin: its mirror and its Zenoh declarations. Dropping it undeclares everything.
+#[derive(Debug)]
+pub struct TwinCore {
+    mirror: Arc<Mirror>,
+    instance: String,
+    _telemetry: zenoh::pubsub::Subscriber<()>,
+    _liveliness: zenoh::pubsub::Subscriber<()>,
+    tasks: Vec<tokio::task::JoinHandle<()>>,
+}
+
+impl TwinCore {
+    /// Declares the twin's subscribers and queryables on `session`.
+    pub async fn start(session: &Session, config: &TwinConfig) -> Result<Self, TwinError> {
+        config.validate().map_err(TwinError::Config)?;
+        let mirror = Arc::new(Mirror::new());
+
+        let m = Arc::clone(&mirror);
+        let telemetry = session
+            .declare_subscriber(keys::TELEMETRY_ALL)
+            .callback(move |sample| {
+                if sample.kind() != SampleKind::Put {
+                    return;
+                }
+                let bytes = sample.payload().to_bytes();
+                let _ = m.ingest(sample.key_expr().as_str(), &bytes, protocol::time::now_ns());
+            })
+            .await
+            .map_err(|e| LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e))?;
+
+        let m = Arc::clone(&mirror);
+        let liveliness = session
+            .liveliness()
+            .declare_subscriber(keys::ALIVE_ALL)
+            .history(true)
+            .callback(move |sample| {
+                if let Some(ParsedKey::Alive { robot }) = keys::parse(sample.key_expr().as_str()) {
+                    let online = sample.kind() == SampleKind::Put;
+                    tracing::info!(robot, online, "liveliness");
+                    m.set_online(robot, online);
+                }
+            })
+            .await
+            .map_err(|e| LinkError::zenoh(format!("declare liveliness subscriber {}", keys::ALIVE_ALL), &e))?;
+
+        let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
+        let mut tasks = Vec::new();
+
+        let state_q = session
+            .declare_queryable(keys::TWIN_STATE_ALL)
+            .await
+            .map_err(|e| LinkError::zenoh(format!("declare queryable {}", keys::TWIN_STATE_ALL), &e))?;
+        let (m, c) = (Arc::clone(&mirror), Arc::clone(&counters));
+        tasks.push(tokio::spawn(async move {
+            while let Ok(query) = state_q.recv_async().await {
+                let replies =
+                    services::state::answer(&m, query.key_expr(), query.parameters().as_str());
+                send(&query, replies, &c).await;
+            }
+        }));
+
+        let stats_key = keys::twin_stats(&config.instance);
+        let stats_q = session
+            .declare_queryable(stats_key.clone())
+            .await
+            .map_err(|e| LinkError::zenoh(format!("declare queryable {stats_key}"), &e))?;
+        let (m, c, instance) = (Arc::clone(&mirror), Arc::clone(&counters), config.instance.clone());
+        tasks.push(tokio::spawn(async move {
+            while let Ok(query) = stats_q.recv_async().await {
+                let q = QueryCounters {
+                    queries: c.0.load(Ordering::Relaxed),
+                    errors: c.1.load(Ordering::Relaxed),
+                };
+                let reply = services::stats::answer(&m, &instance, query.parameters().as_str(), q);
+                send(&query, vec![reply], &c).await;
+            }
+        }));
+
+        tracing::info!(instance = %config.instance, "twin-core serving {} and {}", keys::TWIN_STATE_ALL, keys::twin_stats(&config.instance));
+        Ok(Self {
+            mirror,
+            instance: config.instance.clone(),
+            _telemetry: telemetry,
+            _liveliness: liveliness,
+            tasks,
+        })
+    }
+
+    /// The mirror.
+    #[must_use]
+    pub fn mirror(&self) -> &Arc<Mirror> {
+        &self.mirror
+    }
+
+    /// Instance id.
+    #[must_use]
+    pub fn instance(&self) -> &str {
+        &self.instance
+    }
+}
+
+impl Drop for TwinCore {
+    fn drop(&mut self) {
+        for t in &self.tasks {
+            t.abort();
+        }
+    }
+}
+
+async fn send(query: &Query, replies: Vec<ServiceReply>, counters: &(AtomicU64, AtomicU64)) {
+    counters.0.fetch_add(1, Ordering::Relaxed);
+    for r in replies {
+        let result = match r {
+            ServiceReply::Ok { key, payload } => {
+                query
+                    .reply(key, payload)
+                    .encoding(Encoding::APPLICATION_JSON)
+                    .await
+            }
+            ServiceReply::Err(payload) => {
+                counters.1.fetch_add(1, Ordering::Relaxed);
+                query.reply_err(payload).encoding(Encoding::APPLICATION_JSON).await
+            }
+        };
+        if let Err(e) = result {
+            tracing::warn!(selector = %query.selector(), "reply failed: {e}");
+        }
+    }
+}
+
+/// Runs a twin-core process until `shutdown` resolves.
+pub async fn run(config: TwinConfig, shutdown: impl Future<Output = ()>) -> Result<(), TwinError> {
+    config.validate().map_err(TwinError::Config)?;
+    let session = meshlink::open_session(&config.zenoh).await?;
+    let twin = TwinCore::start(&session, &config).await;
+    let result = match twin {
+        Ok(twin) => {
+            shutdown.await;
+            tracing::info!("twin-core stopping");
+            drop(twin);
+            Ok(())
+        }
+        Err(e) => Err(e),
+    };
+    if let Err(e) = session.close().await {
+        tracing::warn!("closing the zenoh session: {e}");
+    }
+    result
+}

@@ -1,0 +1,56 @@
+//! `twin/@core/<instance>/stats`: the counters of one twin-core instance.
+//!
+//! Parameter `reset=true` returns the counters and then resets them (benchmarks use it after
+//! a warm-up).
+
+use protocol::keys;
+use protocol::messages::twin::TwinStats;
+
+use super::{error_reply, parse_parameters, ServiceReply};
+use crate::mirror::Mirror;
+
+/// Query counters of the node.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct QueryCounters {
+    /// Queries answered.
+    pub queries: u64,
+    /// Queries answered with an error.
+    pub errors: u64,
+}
+
+/// Answers a stats query.
+#[must_use]
+pub fn answer(mirror: &Mirror, instance: &str, parameters: &str, q: QueryCounters) -> ServiceReply {
+    let reset = match parse_parameters(parameters, &["reset"]) {
+        Ok(p) => match p.first() {
+            None | Some((_, "false")) => false,
+            Some((_, "true" | "")) => true,
+            Some((_, v)) => {
+                return error_reply("bad_parameters", format!("reset=`{v}` must be true or false"))
+            }
+        },
+        Err(e) => return error_reply("bad_parameters", e),
+    };
+    let s = mirror.summary();
+    if reset {
+        mirror.reset_counters();
+    }
+    let doc = TwinStats {
+        instance: instance.to_owned(),
+        robots: s.robots,
+        online: s.online,
+        received: s.received,
+        lost: s.lost,
+        rejected: s.rejected,
+        queries: q.queries,
+        query_errors: q.errors,
+        latency: s.latency,
+    };
+    match protocol::encode(&doc) {
+        Ok(payload) => ServiceReply::Ok {
+            key: keys::twin_stats(instance),
+            payload,
+        },
+        Err(e) => error_reply("internal", e.to_string()),
+    }
+}
