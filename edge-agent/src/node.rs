@@ -192,6 +192,7 @@ impl RobotNode {
             robot: self.controller.robot().to_owned(),
             kind: self.kind,
             seq: *seq,
+            tick: self.controller.tick(),
             stamp_ns: protocol::time::now_ns(),
         };
         *seq += 1;

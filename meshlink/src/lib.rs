@@ -32,6 +32,14 @@ pub enum LinkError {
         /// Zenoh's message.
         message: String,
     },
+    /// Nobody subscribes to a key a command had to reach.
+    #[error("nobody subscribes to `{key}` (waited {timeout_ms} ms): the robot is offline or unreachable; nothing was sent")]
+    Unmatched {
+        /// The key.
+        key: String,
+        /// How long we waited.
+        timeout_ms: u128,
+    },
     /// A document could not be encoded.
     #[error(transparent)]
     Encode(#[from] protocol::codec::EncodeError),

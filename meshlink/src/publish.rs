@@ -113,3 +113,40 @@ pub async fn put_once<T: Document>(
         .await
         .map_err(|e| LinkError::zenoh(format!("put {key}"), &e))
 }
+
+/// Publishes one document on `key` once a subscriber for it is reachable, waiting up to
+/// `timeout` for one to appear (peers learn about each other by gossip a few milliseconds
+/// after a session opens; a command sent before that would reach nobody).
+///
+/// # Errors
+/// [`LinkError::Unmatched`] when no subscriber appeared in time: the robot is offline or
+/// unreachable, and the command was not sent.
+pub async fn put_matched<T: Document>(
+    session: &Session,
+    key: &str,
+    doc: &T,
+    traffic: Traffic,
+    timeout: std::time::Duration,
+) -> Result<(), LinkError> {
+    let publisher = TypedPublisher::<T>::declare(session, key.to_owned(), traffic).await?;
+    let deadline = tokio::time::Instant::now() + timeout;
+    loop {
+        let matched = publisher
+            .inner
+            .matching_status()
+            .await
+            .map_err(|e| LinkError::zenoh(format!("matching status of {key}"), &e))?
+            .matching();
+        if matched {
+            break;
+        }
+        if tokio::time::Instant::now() >= deadline {
+            return Err(LinkError::Unmatched {
+                key: key.to_owned(),
+                timeout_ms: timeout.as_millis(),
+            });
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(2)).await;
+    }
+    publisher.put(doc).await
+}

@@ -1,1 +1,117 @@
-fn main() {}
+//! `twinctl`: the Twinmesh operator CLI over Zenoh.
+
+mod bench;
+mod control;
+mod inspect;
+mod render;
+
+use std::time::Duration;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use meshlink::ZenohArgs;
+
+/// Operate a Twinmesh: list robots, inspect and watch their twins, command them.
+///
+/// With no --connect, --listen or --zenoh-config, twinctl connects to tcp/127.0.0.1:7447,
+/// where the README's demo twin-core listens.
+#[derive(Debug, Parser)]
+#[command(name = "twinctl", version, about)]
+struct Cli {
+    /// Print JSON instead of tables (one document per line).
+    #[arg(long, global = true)]
+    json: bool,
+    /// How long to wait for replies, ms.
+    #[arg(long, global = true, default_value_t = 2000)]
+    timeout_ms: u64,
+    #[command(flatten)]
+    zenoh: ZenohArgs,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// List every mirrored robot (a get on twin/*/state).
+    Robots(inspect::RobotsArgs),
+    /// Show the mirrored state of one robot.
+    State {
+        /// Robot id.
+        robot: String,
+    },
+    /// Follow the mirrored state of one robot live.
+    Watch(inspect::WatchArgs),
+    /// Engage (or release) a robot's emergency stop.
+    Estop(control::EstopArgs),
+    /// Move an arm to a joint goal (a one-point timed trajectory).
+    Move(control::MoveArgs),
+    /// Drive a mobile robot with a velocity command.
+    Twist(control::TwistArgs),
+    /// Command a gripper opening.
+    Gripper(control::GripperArgs),
+    /// Switch a controller's mode (auto or manual).
+    Mode(control::ModeArgs),
+    /// Benchmarks that print a table and write a results file.
+    #[command(subcommand)]
+    Bench(bench::BenchCommand),
+}
+
+/// What every subcommand gets.
+#[derive(Debug)]
+pub struct Ctx {
+    /// The process's Zenoh session.
+    pub session: zenoh::Session,
+    /// JSON output.
+    pub json: bool,
+    /// Reply timeout.
+    pub timeout: Duration,
+}
+
+fn main() -> std::process::ExitCode {
+    meshlink::init_tracing();
+    match real_main() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn real_main() -> anyhow::Result<()> {
+    let mut cli = Cli::parse();
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the tokio runtime")?;
+    runtime.block_on(async move {
+        // Benchmarks start their own processes and sessions.
+        if let Command::Bench(b) = cli.command {
+            return bench::run(b, &cli.zenoh).await;
+        }
+        if cli.zenoh.is_unconfigured() {
+            cli.zenoh.connect = vec!["tcp/127.0.0.1:7447".into()];
+        }
+        let session = meshlink::open_session(&cli.zenoh)
+            .await
+            .context("opening the Zenoh session")?;
+        let ctx = Ctx {
+            session,
+            json: cli.json,
+            timeout: Duration::from_millis(cli.timeout_ms),
+        };
+        let result = match cli.command {
+            Command::Robots(a) => inspect::robots(&ctx, &a).await,
+            Command::State { robot } => inspect::state(&ctx, &robot).await,
+            Command::Watch(a) => inspect::watch(&ctx, &a).await,
+            Command::Estop(a) => control::estop(&ctx, &a).await,
+            Command::Move(a) => control::move_joints(&ctx, &a).await,
+            Command::Twist(a) => control::twist(&ctx, &a).await,
+            Command::Gripper(a) => control::gripper(&ctx, &a).await,
+            Command::Mode(a) => control::mode(&ctx, &a).await,
+            Command::Bench(_) => unreachable!("handled above"),
+        };
+        let _ = ctx.session.close().await;
+        result
+    })
+}

@@ -66,6 +66,8 @@ pub struct Header {
     /// Per robot and stream, starts at 0 and increases by one per published document, so a
     /// receiver can count what it missed.
     pub seq: u64,
+    /// Control tick of the controller loop that produced the document (the status's `tick`).
+    pub tick: u64,
     /// Emission time, nanoseconds since the Unix epoch.
     pub stamp_ns: u64,
 }
@@ -304,7 +306,8 @@ pub struct Event {
     pub code: String,
     /// Human-readable text.
     pub message: String,
-    /// Control tick at which the event happened.
+    /// Control tick at which the event happened (commands are handled between ticks: an
+    /// event at tick `k` precedes the physics step of tick `k + 1`).
     pub tick: u64,
     /// The command or trajectory id the event is about, if any.
     pub subject: Option<String>,

@@ -89,8 +89,7 @@ fn check_and_apply(
             });
         }
     }
-    let latency_ms = mirror.record_latency(header.stamp_ns, now_ns);
-    mirror.with_inner(|robots, online, received, lost| {
+    let applied = mirror.with_inner(|robots, online, received, lost| {
         let entry = robots.entry(robot.to_owned()).or_insert_with(|| Entry {
             state: TwinState {
                 robot: robot.to_owned(),
@@ -136,7 +135,6 @@ fn check_and_apply(
         let s = &mut entry.state;
         s.last_stamp_ns = s.last_stamp_ns.max(header.stamp_ns);
         s.last_update_ns = now_ns;
-        s.latency_ms = latency_ms;
         match doc {
             Doc::Joints(j) => {
                 s.joints.position = j.position;
@@ -171,5 +169,14 @@ fn check_and_apply(
             }
         }
         Ok(())
-    })
+    });
+    applied?;
+    // Latency runs from emission to the moment the mirror holds the new state.
+    let latency_ms = mirror.record_latency(header.stamp_ns, protocol::time::now_ns());
+    mirror.with_inner(|robots, _, _, _| {
+        if let Some(e) = robots.get_mut(robot) {
+            e.state.latency_ms = latency_ms;
+        }
+    });
+    Ok(())
 }

@@ -1,0 +1,380 @@
+//! `estop`, `move`, `twist`, `gripper`, `mode`: commanding robots.
+//!
+//! Every command subscribes to the robot's events and status before it is sent, so twinctl can
+//! report what the controller did with it (accepted, completed, refused and why).
+
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context};
+use meshlink::publish::put_matched;
+use meshlink::Traffic;
+use protocol::keys;
+use protocol::messages::command::{
+    CommandHeader, CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand,
+    TrajectoryPoint, TwistCommand,
+};
+use protocol::messages::telemetry::{ControllerMode, ControllerStatus, Event, Stream};
+use protocol::robots::JointType;
+use protocol::Document;
+use zenoh::handlers::FifoChannelHandler;
+use zenoh::pubsub::Subscriber;
+use zenoh::sample::Sample;
+
+use crate::inspect::one_state;
+use crate::Ctx;
+
+const ISSUER: &str = "twinctl";
+
+/// A subscription to one telemetry stream of one robot, decoded.
+struct Watch<T> {
+    sub: Subscriber<FifoChannelHandler<Sample>>,
+    _doc: std::marker::PhantomData<T>,
+}
+
+impl<T: Document> Watch<T> {
+    async fn new(ctx: &Ctx, robot: &str, stream: Stream) -> anyhow::Result<Self> {
+        let sub = ctx
+            .session
+            .declare_subscriber(keys::telemetry(robot, stream))
+            .await
+            .map_err(|e| anyhow::anyhow!("subscribing to {robot}'s {stream}: {e}"))?;
+        Ok(Self {
+            sub,
+            _doc: std::marker::PhantomData,
+        })
+    }
+
+    /// The next document before `deadline`, or `None`.
+    async fn next(&self, deadline: Instant) -> Option<T> {
+        loop {
+            let left = deadline.checked_duration_since(Instant::now())?;
+            match tokio::time::timeout(left, self.sub.recv_async()).await {
+                Ok(Ok(sample)) => {
+                    if let Ok(doc) = protocol::decode::<T>(&sample.payload().to_bytes()) {
+                        return Some(doc);
+                    }
+                }
+                _ => return None,
+            }
+        }
+    }
+}
+
+fn new_id() -> String {
+    let millis = protocol::time::now_ns() / 1_000_000;
+    format!("twinctl-{millis}-{:04x}", rand::random::<u16>())
+}
+
+/// `twinctl estop`
+#[derive(Debug, clap::Args)]
+pub struct EstopArgs {
+    /// Robot id.
+    robot: String,
+    /// Release the e-stop instead of engaging it.
+    #[arg(long)]
+    release: bool,
+    /// Reason, recorded by the controller.
+    #[arg(long, default_value = "operator e-stop")]
+    reason: String,
+}
+
+pub async fn estop(ctx: &Ctx, args: &EstopArgs) -> anyhow::Result<()> {
+    keys::validate_robot_id(&args.robot)?;
+    let status = Watch::<ControllerStatus>::new(ctx, &args.robot, Stream::Status).await?;
+    let doc = EStop {
+        header: CommandHeader::now(ISSUER),
+        engage: !args.release,
+        reason: args.reason.clone(),
+    };
+    // An e-stop goes straight to the robot at the highest priority, whether or not the twin
+    // knows the robot.
+    put_matched(&ctx.session, &keys::command(&args.robot, CommandKind::Estop), &doc, Traffic::Safety, ctx.timeout).await?;
+    let sent = Instant::now();
+    let deadline = sent + ctx.timeout;
+    while let Some(s) = status.next(deadline).await {
+        if s.estop == doc.engage {
+            let what = if doc.engage { "engaged" } else { "released" };
+            if ctx.json {
+                println!(
+                    "{}",
+                    serde_json::json!({"robot": args.robot, "estop": doc.engage, "confirmed_tick": s.tick,
+                        "confirmed_after_ms": sent.elapsed().as_secs_f64() * 1e3})
+                );
+            } else {
+                println!(
+                    "e-stop {what} on {} (controller tick {}, confirmed after {:.1} ms)",
+                    args.robot,
+                    s.tick,
+                    sent.elapsed().as_secs_f64() * 1e3
+                );
+            }
+            return Ok(());
+        }
+    }
+    bail!(
+        "e-stop sent to `{}` but its controller did not confirm within {} ms; is the robot online?",
+        args.robot,
+        ctx.timeout.as_millis()
+    )
+}
+
+/// `twinctl move`
+#[derive(Debug, clap::Args)]
+pub struct MoveArgs {
+    /// Robot id.
+    robot: String,
+    /// Joint goal, comma-separated, in the robot's joint order (rad, m for the rail).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, required = true)]
+    joints: Vec<f64>,
+    /// Read revolute joint values in degrees.
+    #[arg(long)]
+    degrees: bool,
+    /// Duration of the move, s (default: from the joints' velocity limits, at half speed).
+    #[arg(long)]
+    duration_s: Option<f64>,
+    /// Trajectory id (default: generated).
+    #[arg(long)]
+    id: Option<String>,
+    /// Wait until the controller reports completion and show the mirrored result.
+    #[arg(long)]
+    wait: bool,
+}
+
+pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
+    let state = one_state(ctx, &args.robot).await?;
+    let description = state.kind.description();
+    if description.is_mobile() {
+        bail!(
+            "`{}` is a {}: it moves with `twinctl twist`, not joint goals",
+            args.robot,
+            state.kind
+        );
+    }
+    let n = description.joints.len();
+    if args.joints.len() != n {
+        bail!(
+            "`{}` is a {} with {n} joints ({}); --joints has {} values",
+            args.robot,
+            state.kind,
+            description.joint_names().join(", "),
+            args.joints.len()
+        );
+    }
+    let mut goal = Vec::with_capacity(n);
+    for (j, &v) in description.joints.iter().zip(&args.joints) {
+        let v = if args.degrees && j.joint_type == JointType::Revolute {
+            v.to_radians()
+        } else {
+            v
+        };
+        if !j.within_limits(v) {
+            let unit = if j.joint_type == JointType::Prismatic { "m" } else { "rad" };
+            bail!(
+                "joint `{}` goal {v:.4} {unit} is outside its limits [{:.4}, {:.4}] {unit}",
+                j.name,
+                j.lower,
+                j.upper
+            );
+        }
+        goal.push(v);
+    }
+    let duration_s = match args.duration_s {
+        Some(d) if d > 0.0 && d.is_finite() => d,
+        Some(d) => bail!("--duration-s {d} must be positive"),
+        None => description
+            .joints
+            .iter()
+            .zip(goal.iter().zip(&state.joints.position))
+            .map(|(j, (g, q))| (g - q).abs() / (0.5 * j.max_velocity))
+            .fold(0.2, f64::max),
+    };
+    let id = args.id.clone().unwrap_or_else(new_id);
+    let traj = JointTrajectory {
+        header: CommandHeader::now(ISSUER),
+        id: id.clone(),
+        joint_names: description.joint_names(),
+        points: vec![TrajectoryPoint {
+            time_from_start_s: duration_s,
+            positions: goal.clone(),
+            velocities: vec![],
+        }],
+    };
+    let events = Watch::<Event>::new(ctx, &args.robot, Stream::Events).await?;
+    put_matched(&ctx.session, &keys::command(&args.robot, CommandKind::Trajectory), &traj, Traffic::Command, ctx.timeout).await?;
+    let deadline = Instant::now() + ctx.timeout + Duration::from_secs_f64(duration_s + 10.0);
+    let accept_deadline = Instant::now() + ctx.timeout;
+    let mut accepted = false;
+    loop {
+        let limit = if accepted || args.wait { deadline } else { accept_deadline };
+        let Some(e) = events.next(limit).await else {
+            if accepted {
+                bail!("trajectory {id} was accepted but did not finish in time");
+            }
+            bail!("`{}` did not acknowledge trajectory {id} within {} ms; is it online?", args.robot, ctx.timeout.as_millis());
+        };
+        if e.subject.as_deref() != Some(id.as_str()) {
+            continue;
+        }
+        match e.code.as_str() {
+            "trajectory.accepted" => {
+                accepted = true;
+                if !args.wait {
+                    report(ctx, &id, "accepted", &e.message);
+                    return Ok(());
+                }
+            }
+            "trajectory.completed" => break,
+            "trajectory.duplicate" => {
+                report(ctx, &id, "duplicate", &e.message);
+                return Ok(());
+            }
+            "trajectory.aborted" | "command.rejected" => bail!("{}", e.message),
+            _ => {}
+        }
+    }
+    // The mirror must show the result, not just the controller's word for it.
+    let mut last_err = f64::INFINITY;
+    let mirror_deadline = Instant::now() + ctx.timeout;
+    while Instant::now() < mirror_deadline {
+        let s = one_state(ctx, &args.robot).await?;
+        last_err = goal
+            .iter()
+            .zip(&s.joints.position)
+            .map(|(g, q)| (g - q).abs())
+            .fold(0.0, f64::max);
+        if last_err < 2.0e-3 {
+            if ctx.json {
+                println!(
+                    "{}",
+                    serde_json::json!({"id": id, "result": "completed", "robot": args.robot,
+                        "mirrored_position": s.joints.position, "max_error": last_err})
+                );
+            } else {
+                println!(
+                    "trajectory {id} completed; mirror of {} is at the goal (max joint error {last_err:.2e})",
+                    args.robot
+                );
+            }
+            return Ok(());
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    bail!("trajectory {id} completed but the mirror is {last_err:.4} away from the goal")
+}
+
+fn report(ctx: &Ctx, id: &str, result: &str, message: &str) {
+    if ctx.json {
+        println!("{}", serde_json::json!({"id": id, "result": result, "message": message}));
+    } else {
+        println!("{message}");
+    }
+}
+
+/// Sends a command and reports a refusal the controller raises within `wait`.
+async fn send_checked<T: Document>(
+    ctx: &Ctx,
+    robot: &str,
+    kind: CommandKind,
+    doc: &T,
+    accepted_code: Option<&str>,
+) -> anyhow::Result<()> {
+    keys::validate_robot_id(robot)?;
+    let _ = one_state(ctx, robot).await?;
+    let events = Watch::<Event>::new(ctx, robot, Stream::Events).await?;
+    put_matched(&ctx.session, &keys::command(robot, kind), doc, Traffic::Command, ctx.timeout)
+        .await
+        .context("sending the command")?;
+    let deadline = Instant::now() + Duration::from_millis(300).min(ctx.timeout);
+    while let Some(e) = events.next(deadline).await {
+        if e.code == "command.rejected" {
+            bail!("{}", e.message);
+        }
+        if accepted_code == Some(e.code.as_str()) {
+            report(ctx, "", "ok", &e.message);
+            return Ok(());
+        }
+    }
+    report(ctx, "", "sent", &format!("{kind} command sent to {robot}"));
+    Ok(())
+}
+
+/// `twinctl twist`
+#[derive(Debug, clap::Args)]
+pub struct TwistArgs {
+    /// Robot id.
+    robot: String,
+    /// Forward speed, m/s.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    linear: f64,
+    /// Yaw rate, rad/s.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    angular: f64,
+    /// How long the robot keeps this velocity, s.
+    #[arg(long, default_value_t = 1.0)]
+    duration_s: f64,
+}
+
+pub async fn twist(ctx: &Ctx, args: &TwistArgs) -> anyhow::Result<()> {
+    let doc = TwistCommand {
+        header: CommandHeader::now(ISSUER),
+        linear: args.linear,
+        angular: args.angular,
+        timeout_s: args.duration_s,
+    };
+    doc.validate().map_err(|e| anyhow::anyhow!(e))?;
+    send_checked(ctx, &args.robot, CommandKind::Twist, &doc, None).await
+}
+
+/// `twinctl gripper`
+#[derive(Debug, clap::Args)]
+pub struct GripperArgs {
+    /// Robot id.
+    robot: String,
+    /// Target opening, % of the stroke.
+    #[arg(long)]
+    opening_pct: f64,
+    /// Diameter of the cable between the jaws, mm.
+    #[arg(long)]
+    cable_mm: Option<f64>,
+}
+
+pub async fn gripper(ctx: &Ctx, args: &GripperArgs) -> anyhow::Result<()> {
+    let doc = GripperCommand {
+        header: CommandHeader::now(ISSUER),
+        opening_pct: args.opening_pct,
+        cable_diameter_mm: args.cable_mm,
+    };
+    doc.validate().map_err(|e| anyhow::anyhow!(e))?;
+    send_checked(ctx, &args.robot, CommandKind::Gripper, &doc, None).await
+}
+
+/// `twinctl mode`
+#[derive(Debug, clap::Args)]
+pub struct ModeArgs {
+    /// Robot id.
+    robot: String,
+    /// `auto` or `manual`.
+    #[arg(value_parser = parse_mode)]
+    mode: ControllerMode,
+}
+
+fn parse_mode(s: &str) -> Result<ControllerMode, String> {
+    match s {
+        "auto" => Ok(ControllerMode::Auto),
+        "manual" => Ok(ControllerMode::Manual),
+        _ => Err(format!("mode `{s}` is not auto or manual")),
+    }
+}
+
+pub async fn mode(ctx: &Ctx, args: &ModeArgs) -> anyhow::Result<()> {
+    let state = one_state(ctx, &args.robot).await?;
+    if state.status.as_ref().is_some_and(|s| s.mode == args.mode) {
+        report(ctx, "", "unchanged", &format!("{} is already in {} mode", args.robot, args.mode));
+        return Ok(());
+    }
+    let doc = ModeCommand {
+        header: CommandHeader::now(ISSUER),
+        mode: args.mode,
+    };
+    send_checked(ctx, &args.robot, CommandKind::Mode, &doc, Some("mode.changed")).await
+}
