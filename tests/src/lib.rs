@@ -1,1 +1,246 @@
+//! Harness for Twinmesh's integration tests: start the real binaries on 127.0.0.1 with free
+//! ports and multicast scouting off, talk to them over real Zenoh links, and clean up.
 
+use std::net::TcpListener;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::{Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context};
+
+/// Serialises the process-heavy tests of one test binary: the machine has two cores, and
+/// several meshes at once would only measure the scheduler.
+pub fn serial() -> MutexGuard<'static, ()> {
+    static LOCK: Mutex<()> = Mutex::new(());
+    LOCK.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// A free TCP port on 127.0.0.1.
+pub fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .unwrap_or_else(|e| panic!("no free port on 127.0.0.1: {e}"))
+}
+
+/// `tcp/127.0.0.1:<port>`
+#[must_use]
+pub fn endpoint(port: u16) -> String {
+    format!("tcp/127.0.0.1:{port}")
+}
+
+/// The directory holding the workspace's binaries (`target/<profile>`).
+pub fn bin_dir() -> PathBuf {
+    // Test executables live in target/<profile>/deps.
+    let exe = std::env::current_exe().unwrap_or_else(|e| panic!("current_exe: {e}"));
+    exe.parent()
+        .and_then(Path::parent)
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| panic!("unexpected test executable path {}", exe.display()))
+}
+
+/// Path of a workspace binary, with a clear message if it was not built.
+pub fn bin(name: &str) -> PathBuf {
+    let p = bin_dir().join(name);
+    assert!(
+        p.exists(),
+        "{} not found; build the workspace binaries first (cargo test --workspace builds them)",
+        p.display()
+    );
+    p
+}
+
+/// A child process that is killed when dropped; its output goes to a log file.
+#[derive(Debug)]
+pub struct Proc {
+    name: String,
+    child: Child,
+    log: PathBuf,
+}
+
+impl Proc {
+    /// Starts binary `name` with `args`, logging to a temporary file.
+    pub fn start(name: &str, args: &[String]) -> Self {
+        let log = std::env::temp_dir().join(format!(
+            "twinmesh-test-{}-{}-{}.log",
+            name,
+            std::process::id(),
+            free_port()
+        ));
+        let file = std::fs::File::create(&log).unwrap_or_else(|e| panic!("{}: {e}", log.display()));
+        let err = file.try_clone().unwrap_or_else(|e| panic!("{e}"));
+        let child = Command::new(bin(name))
+            .args(args)
+            .env("RUST_LOG", "info,zenoh=warn")
+            .stdout(Stdio::from(file))
+            .stderr(Stdio::from(err))
+            .spawn()
+            .unwrap_or_else(|e| panic!("starting {name}: {e}"));
+        Self {
+            name: name.to_owned(),
+            child,
+            log,
+        }
+    }
+
+    /// The process's log so far.
+    #[must_use]
+    pub fn log(&self) -> String {
+        std::fs::read_to_string(&self.log).unwrap_or_default()
+    }
+
+    /// True while the process runs.
+    pub fn is_running(&mut self) -> bool {
+        matches!(self.child.try_wait(), Ok(None))
+    }
+
+    /// Name of the binary.
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+}
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        if std::thread::panicking() {
+            eprintln!("---- log of {} ----\n{}", self.name, self.log());
+        }
+        let _ = std::fs::remove_file(&self.log);
+    }
+}
+
+/// Output of a finished command.
+#[derive(Debug)]
+pub struct Output {
+    /// Exit success.
+    pub success: bool,
+    /// Stdout.
+    pub stdout: String,
+    /// Stderr.
+    pub stderr: String,
+}
+
+/// Runs binary `name` to completion (killed after `timeout`).
+pub fn run(name: &str, args: &[String], timeout: Duration) -> anyhow::Result<Output> {
+    let mut child = Command::new(bin(name))
+        .args(args)
+        .env("RUST_LOG", "warn")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .with_context(|| format!("starting {name}"))?;
+    let start = Instant::now();
+    loop {
+        if child.try_wait()?.is_some() {
+            break;
+        }
+        if start.elapsed() > timeout {
+            let _ = child.kill();
+            let out = child.wait_with_output()?;
+            bail!(
+                "{name} {args:?} did not finish within {timeout:?}\nstdout: {}\nstderr: {}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let out = child.wait_with_output()?;
+    Ok(Output {
+        success: out.status.success(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    })
+}
+
+/// A twin-core and edge agents on loopback.
+#[derive(Debug)]
+pub struct Mesh {
+    /// Port twin-core listens on.
+    pub port: u16,
+    /// The processes.
+    pub procs: Vec<Proc>,
+}
+
+impl Mesh {
+    /// Starts twin-core listening on a free port.
+    #[must_use]
+    pub fn twin() -> Self {
+        let port = free_port();
+        let twin = Proc::start("twin-core", &["--listen".into(), endpoint(port)]);
+        Self {
+            port,
+            procs: vec![twin],
+        }
+    }
+
+    /// Starts an edge agent for `robot` of `kind` connected to the twin, with extra flags.
+    pub fn agent(&mut self, kind: &str, robot: &str, extra: &[&str]) {
+        let mut args = vec![
+            "--kind".into(),
+            kind.into(),
+            "--robot".into(),
+            robot.into(),
+            "--connect".into(),
+            endpoint(self.port),
+            "--listen".into(),
+            endpoint(free_port()),
+        ];
+        args.extend(extra.iter().map(|s| (*s).to_owned()));
+        self.procs.push(Proc::start("edge-agent", &args));
+    }
+
+    /// A twin and one robot of each kind: `wiring7-1`, `jackal-1`, `jetcobot-1`.
+    #[must_use]
+    pub fn demo() -> Self {
+        let mut m = Self::twin();
+        for kind in ["wiring7", "jackal", "jetcobot"] {
+            m.agent(kind, &format!("{kind}-1"), &[]);
+        }
+        m
+    }
+
+    /// The twin's endpoint.
+    #[must_use]
+    pub fn endpoint(&self) -> String {
+        endpoint(self.port)
+    }
+
+    /// `--connect <twin endpoint>` for a tool.
+    #[must_use]
+    pub fn connect_args(&self) -> Vec<String> {
+        vec!["--connect".into(), self.endpoint()]
+    }
+}
+
+/// Opens the test's own Zenoh session, connected to `endpoint`, multicast off.
+pub async fn session(endpoint: &str) -> zenoh::Session {
+    let mut c = zenoh::Config::default();
+    let set = |c: &mut zenoh::Config, k: &str, v: &str| {
+        c.insert_json5(k, v).unwrap_or_else(|e| panic!("{k}: {e}"));
+    };
+    set(&mut c, "scouting/multicast/enabled", "false");
+    set(&mut c, "connect/endpoints", &format!("[\"{endpoint}\"]"));
+    set(&mut c, "listen/endpoints", &format!("[\"{}\"]", self::endpoint(free_port())));
+    zenoh::open(c).await.unwrap_or_else(|e| panic!("zenoh open: {e}"))
+}
+
+/// Polls `f` every 10 ms until it returns `Some`, or fails after `timeout` with `what`.
+pub async fn wait_for<T, F, Fut>(timeout: Duration, what: &str, mut f: F) -> T
+where
+    F: FnMut() -> Fut,
+    Fut: std::future::Future<Output = Option<T>>,
+{
+    let start = Instant::now();
+    loop {
+        if let Some(v) = f().await {
+            return v;
+        }
+        assert!(start.elapsed() < timeout, "timed out after {timeout:?} waiting for {what}");
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+}

@@ -1,0 +1,369 @@
+//! End-to-end tests of the spine: real `twin-core`, `edge-agent` and `twinctl` processes on
+//! 127.0.0.1 with free ports and multicast scouting off.
+
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+use meshlink::query::{self, Reply};
+use protocol::keys;
+use protocol::messages::telemetry::{Event, JointState, Stream};
+use protocol::messages::twin::{TwinState, TwinStats};
+use protocol::RobotKind;
+use twinmesh_tests::{run, serial, session, wait_for, Mesh};
+use zenoh::sample::Sample;
+
+const T: Duration = Duration::from_secs(2);
+
+async fn states(s: &zenoh::Session) -> BTreeMap<String, TwinState> {
+    query::get::<TwinState>(s, keys::TWIN_STATE_ALL, T)
+        .await
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|r| match r {
+            Reply::Doc { doc, .. } => Some((doc.robot.clone(), doc)),
+            _ => None,
+        })
+        .collect()
+}
+
+async fn stats(s: &zenoh::Session) -> TwinStats {
+    query::get_one::<TwinStats>(s, &keys::twin_stats("twin-core"), T)
+        .await
+        .unwrap_or_else(|e| panic!("stats: {e}"))
+}
+
+async fn wait_mirrored(s: &zenoh::Session, robots: &[&str], timeout: Duration) -> BTreeMap<String, TwinState> {
+    wait_for(timeout, "every robot mirrored and online", || async {
+        let st = states(s).await;
+        robots
+            .iter()
+            .all(|r| st.get(*r).is_some_and(|x| x.online && x.status.is_some()))
+            .then_some(st)
+    })
+    .await
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn three_robots_are_mirrored_within_one_second_and_answer_wildcard_once_each() {
+    let _g = serial();
+    let mesh = Mesh::twin();
+    let s = session(&mesh.endpoint()).await;
+    let mut mesh = mesh;
+    for kind in ["wiring7", "jackal", "jetcobot"] {
+        mesh.agent(kind, &format!("{kind}-1"), &[]);
+    }
+    // "Start" is when each agent's session is up, i.e. its liveliness token is visible.
+    let live = s
+        .liveliness()
+        .declare_subscriber(keys::ALIVE_ALL)
+        .history(true)
+        .await
+        .unwrap();
+    let mut up = std::collections::HashSet::new();
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while up.len() < 3 {
+        let left = deadline.saturating_duration_since(Instant::now());
+        let sample = tokio::time::timeout(left, live.recv_async())
+            .await
+            .expect("agents did not come up")
+            .unwrap();
+        up.insert(sample.key_expr().as_str().to_owned());
+    }
+    let started = Instant::now();
+    let robots = ["wiring7-1", "jackal-1", "jetcobot-1"];
+    let st = wait_mirrored(&s, &robots, Duration::from_secs(1)).await;
+    eprintln!("all three robots mirrored {:?} after their agents came up", started.elapsed());
+
+    // One reply per robot on the wildcard, unconsolidated.
+    let replies = query::get::<TwinState>(&s, keys::TWIN_STATE_ALL, T).await.unwrap();
+    let mut keys_seen: Vec<String> = replies
+        .iter()
+        .map(|r| match r {
+            Reply::Doc { key, .. } => key.clone(),
+            other => panic!("unexpected reply {other:?}"),
+        })
+        .collect();
+    keys_seen.sort();
+    assert_eq!(keys_seen, vec!["twin/jackal-1/state", "twin/jetcobot-1/state", "twin/wiring7-1/state"]);
+    assert_eq!(st["wiring7-1"].kind, RobotKind::Wiring7);
+    assert_eq!(st["wiring7-1"].joints.names.len(), 7);
+    assert_eq!(st["wiring7-1"].joints.names[0], "rail");
+    assert!(st["wiring7-1"].gripper.is_some());
+    let jackal = &st["jackal-1"];
+    assert_eq!(jackal.kind, RobotKind::Jackal);
+    assert!(jackal.pose.is_some() && jackal.motors.as_ref().is_some_and(|m| m.len() == 4));
+    assert_eq!(st["jetcobot-1"].joints.names.len(), 6);
+
+    // Filters.
+    let only = query::get::<TwinState>(&s, &format!("{}?kind=jackal", keys::TWIN_STATE_ALL), T)
+        .await
+        .unwrap();
+    assert_eq!(only.len(), 1);
+    drop(mesh);
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn move_reaches_the_goal_and_the_mirror_shows_it() {
+    let _g = serial();
+    let mesh = Mesh::demo();
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["wiring7-1", "jetcobot-1"], Duration::from_secs(30)).await;
+    let goal = [1.2, 0.3, 0.6, -1.2, 0.2, 0.5, -0.4];
+    let mut args = mesh.connect_args();
+    args.extend(["--json".into(), "move".into(), "wiring7-1".into(), "--wait".into()]);
+    args.push(format!(
+        "--joints={}",
+        goal.iter().map(f64::to_string).collect::<Vec<_>>().join(",")
+    ));
+    let out = run("twinctl", &args, Duration::from_secs(60)).unwrap();
+    assert!(out.success, "twinctl move failed: {}\n{}", out.stdout, out.stderr);
+    let result: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert_eq!(result["result"], "completed", "{result}");
+
+    // Our own query of the mirror agrees.
+    let st = states(&s).await;
+    let w = &st["wiring7-1"];
+    for (q, g) in w.joints.position.iter().zip(goal) {
+        assert!((q - g).abs() < 2e-3, "mirrored {q} vs goal {g}");
+    }
+    let traj = w.status.as_ref().and_then(|s| s.trajectory.clone()).unwrap();
+    assert_eq!(traj.phase, protocol::messages::telemetry::TrajectoryPhase::Completed);
+
+    // Resending the same id is acknowledged as a duplicate and not executed again.
+    let id = result["id"].as_str().unwrap().to_owned();
+    let mut args = mesh.connect_args();
+    args.extend(["--json".into(), "move".into(), "wiring7-1".into(), "--joints=0.5,0,0,0,0,0,0".into()]);
+    args.push(format!("--id={id}"));
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(out.success, "{}", out.stderr);
+    let dup: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert_eq!(dup["result"], "duplicate", "{dup}");
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let st = states(&s).await;
+    assert!((st["wiring7-1"].joints.position[0] - goal[0]).abs() < 2e-3, "duplicate was executed");
+
+    // A goal outside the limits is refused before anything is sent.
+    let mut args = mesh.connect_args();
+    args.extend(["move".into(), "jetcobot-1".into(), "--degrees".into(), "--joints=0,170,0,0,0,0".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(!out.success);
+    assert!(out.stderr.contains("joint2") && out.stderr.contains("outside its limits"), "{}", out.stderr);
+}
+
+fn decode<T: protocol::Document>(sample: &Sample) -> T {
+    protocol::decode(&sample.payload().to_bytes()).unwrap()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn estop_halts_a_moving_robot_within_two_control_periods() {
+    let _g = serial();
+    let mut mesh = Mesh::twin();
+    mesh.agent("wiring7", "wiring7-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["wiring7-1"], Duration::from_secs(30)).await;
+    let joints = s
+        .declare_subscriber(keys::telemetry("wiring7-1", Stream::Joints))
+        .await
+        .unwrap();
+    let events = s
+        .declare_subscriber(keys::telemetry("wiring7-1", Stream::Events))
+        .await
+        .unwrap();
+    // A long rail move: 0.5 m -> 4.0 m over 6 s.
+    let mut args = mesh.connect_args();
+    args.extend(["move".into(), "wiring7-1".into(), "--duration-s=6".into()]);
+    args.push("--joints=4.0,0,0.785,-1.571,0,0.785,0".into());
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(out.success, "{}", out.stderr);
+    // Wait until the rail really moves.
+    let mut last: Option<JointState> = None;
+    while last.as_ref().is_none_or(|j| j.velocity[0] < 0.3) {
+        let j: JointState = decode(&joints.recv_async().await.unwrap());
+        last = Some(j);
+    }
+    let mut args = mesh.connect_args();
+    args.extend(["estop".into(), "wiring7-1".into(), "--reason=test".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(out.success, "{}", out.stderr);
+    let engaged: Event = loop {
+        let e: Event = decode(&events.recv_async().await.unwrap());
+        if e.code == "estop.engaged" {
+            break e;
+        }
+    };
+    let k = engaged.tick;
+    // Collect joint samples around the e-stop.
+    let mut samples: Vec<JointState> = Vec::new();
+    while samples.last().is_none_or(|j| j.header.tick < k + 10) {
+        samples.push(decode(&joints.recv_async().await.unwrap()));
+    }
+    let before = samples.iter().rev().find(|j| j.header.tick <= k).expect("a sample before the e-stop");
+    assert!(before.velocity[0] > 0.3, "the rail was moving before the e-stop: {:?}", before.velocity);
+    let after: Vec<&JointState> = samples.iter().filter(|j| j.header.tick > k).collect();
+    let first_halted = after
+        .iter()
+        .find(|j| j.velocity.iter().all(|v| v.abs() < 1e-3))
+        .expect("robot halted");
+    let periods = first_halted.header.tick - k;
+    eprintln!("halted {periods} control period(s) after the e-stop was handled at tick {k}");
+    assert!(periods <= 2, "halted only {periods} control periods after the e-stop");
+    // And it stays where it stopped.
+    for w in after.windows(2) {
+        assert!((w[1].position[0] - w[0].position[0]).abs() < 1e-3, "moved after e-stop");
+    }
+    let st = states(&s).await;
+    assert!(st["wiring7-1"].status.as_ref().unwrap().estop);
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn unknown_robot_and_bad_parameters_get_error_replies() {
+    let _g = serial();
+    let mut mesh = Mesh::twin();
+    mesh.agent("jetcobot", "jetcobot-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["jetcobot-1"], Duration::from_secs(30)).await;
+    match query::get_one::<TwinState>(&s, &keys::twin_state("nobody"), T).await {
+        Err(query::QueryError::Service(e)) => {
+            assert_eq!(e.code, "unknown_robot");
+            assert!(e.message.contains("nobody") && e.message.contains("jetcobot-1"), "{}", e.message);
+        }
+        other => panic!("expected an error reply, got {other:?}"),
+    }
+    for bad in ["twin/*/state?colour=red", "twin/*/state?kind=ur5", "twin/*/state?online=maybe"] {
+        match query::get_one::<TwinState>(&s, bad, T).await {
+            Err(query::QueryError::Service(e)) => assert_eq!(e.code, "bad_parameters", "{bad}: {}", e.message),
+            other => panic!("{bad}: expected an error reply, got {other:?}"),
+        }
+    }
+    let mut args = mesh.connect_args();
+    args.extend(["state".into(), "nobody".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(!out.success);
+    assert!(out.stderr.contains("robot `nobody` is unknown; known: jetcobot-1"), "{}", out.stderr);
+    let st = stats(&s).await;
+    assert!(st.query_errors >= 4, "{st:?}");
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_good_telemetry_flows() {
+    let _g = serial();
+    let mut mesh = Mesh::twin();
+    mesh.agent("jetcobot", "jetcobot-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    let before = wait_mirrored(&s, &["jetcobot-1"], Duration::from_secs(30)).await;
+    let received_before = before["jetcobot-1"].counters.received;
+
+    // A valid document to corrupt in several ways.
+    let joints = s
+        .declare_subscriber(keys::telemetry("jetcobot-1", Stream::Joints))
+        .await
+        .unwrap();
+    let good = joints.recv_async().await.unwrap().payload().to_bytes().to_vec();
+    let good_text = String::from_utf8(good).unwrap();
+    let key = keys::telemetry("jetcobot-1", Stream::Joints);
+    let bad: Vec<(&str, String, &str)> = vec![
+        ("not_json", "{{{ not json".into(), key.as_str()),
+        ("unsupported_version", good_text.replace(r#""version":1"#, r#""version":7"#), key.as_str()),
+        ("wrong_schema", good_text.replace("twinmesh.joint_state", "twinmesh.drive_state"), key.as_str()),
+        ("missing_schema", r#"{"names":[]}"#.into(), key.as_str()),
+        ("malformed", r#"{"schema":"twinmesh.joint_state","version":1,"names":7}"#.into(), key.as_str()),
+        ("robot_mismatch", good_text.clone(), "fleet/impostor/telemetry/joints"),
+        ("unknown_stream", good_text.clone(), "fleet/jetcobot-1/telemetry/sonar"),
+    ];
+    for (_, payload, k) in &bad {
+        for _ in 0..3 {
+            s.put(*k, payload.clone()).await.unwrap();
+        }
+    }
+    // Invalid by its own invariants: arrays of different lengths.
+    let invalid = good_text.replacen(r#""velocity":["#, r#""velocity":[0.0,"#, 1);
+    s.put(key.as_str(), invalid).await.unwrap();
+
+    let expected: BTreeMap<String, u64> = bad
+        .iter()
+        .map(|(r, _, _)| ((*r).to_owned(), 3))
+        .chain(std::iter::once(("invalid".to_owned(), 1)))
+        .collect();
+    let st = wait_for(Duration::from_secs(10), "every rejection counted", || async {
+        let st = stats(&s).await;
+        (st.rejected == expected).then_some(st)
+    })
+    .await;
+    assert_eq!(st.rejected, expected);
+
+    // Good telemetry kept flowing and the mirror is intact.
+    let after = wait_for(Duration::from_secs(10), "good telemetry after the bad", || async {
+        let st = states(&s).await;
+        st.get("jetcobot-1")
+            .filter(|x| x.counters.received > received_before + 20)
+            .cloned()
+    })
+    .await;
+    assert!(after.online);
+    assert_eq!(after.joints.position.len(), 6);
+    assert!(after.joints.position.iter().all(|p| p.abs() < 0.01), "{:?}", after.joints.position);
+    assert!(after.counters.rejected >= 13, "{:?}", after.counters);
+    assert!(!states(&s).await.contains_key("impostor"));
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn python_eclipse_zenoh_client_gets_every_twin_state() {
+    let _g = serial();
+    let mesh = Mesh::demo();
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["wiring7-1", "jackal-1", "jetcobot-1"], Duration::from_secs(30)).await;
+    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("python/get_states.py");
+    let out = std::process::Command::new("python3")
+        .arg(&script)
+        .arg(mesh.endpoint())
+        .output()
+        .expect("python3 not found; .ci/run installs it with eclipse-zenoh");
+    assert!(
+        out.status.success(),
+        "the Python eclipse-zenoh client failed (pip install eclipse-zenoh~=1.10.0): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let replies: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let mut robots: Vec<&str> = replies.iter().map(|r| r["robot"].as_str().unwrap()).collect();
+    robots.sort_unstable();
+    assert_eq!(robots, vec!["jackal-1", "jetcobot-1", "wiring7-1"]);
+    for r in &replies {
+        assert_eq!(r["encoding"], "application/json", "{r}");
+        assert_eq!(r["schema"], "twinmesh.twin_state");
+        assert_eq!(r["version"], 1);
+        assert_eq!(r["online"], true);
+        assert_eq!(r["key"], format!("twin/{}/state", r["robot"].as_str().unwrap()));
+    }
+    let jackal = replies.iter().find(|r| r["robot"] == "jackal-1").unwrap();
+    assert_eq!(jackal["kind"], "jackal");
+    assert!(jackal["pose"]["x"].is_number());
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn twist_drives_the_jackal_and_the_mirror_follows() {
+    let _g = serial();
+    let mut mesh = Mesh::twin();
+    mesh.agent("jackal", "jackal-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    let st = wait_mirrored(&s, &["jackal-1"], Duration::from_secs(30)).await;
+    let x0 = st["jackal-1"].pose.unwrap().x;
+    let mut args = mesh.connect_args();
+    args.extend(["twist".into(), "jackal-1".into(), "--linear=0.5".into(), "--duration-s=1".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(out.success, "{}", out.stderr);
+    let moved = wait_for(Duration::from_secs(10), "the jackal to drive and stop", || async {
+        let st = states(&s).await;
+        let j = st.get("jackal-1")?;
+        let (p, tw) = (j.pose?, j.twist?);
+        (p.x - x0 > 0.3 && tw.linear.abs() < 1e-9).then_some(p)
+    })
+    .await;
+    // 1 s at 0.5 m/s with a 0.25 s ramp up and down: about 0.5 m.
+    assert!((moved.x - x0 - 0.5).abs() < 0.1, "drove {:.3} m", moved.x - x0);
+    // A gripper command to a jackal is refused with the controller's reason.
+    let mut args = mesh.connect_args();
+    args.extend(["gripper".into(), "jackal-1".into(), "--opening-pct=20".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(!out.success);
+    assert!(out.stderr.contains("a jackal has no gripper"), "{}", out.stderr);
+}
