@@ -1,0 +1,333 @@
+//! `twinctl bench telemetry`.
+//!
+//! (a) Latency: the bench publishes the same encoded `JointState` bytes, stamped just before
+//! encoding, on a robot's telemetry key (mirrored by a real `twin-core` process, which records
+//! emission-to-mirror latency) and on a raw key (recorded by a plain Zenoh subscriber in a
+//! separate process, `twinctl bench sink`), alternating which goes first. Both receivers
+//! are separate processes on the same clock.
+//!
+//! (b) Throughput: fleets of 100 and 1000 robots publish 7-joint `JointState` documents at
+//! increasing rates through declared publishers (congestion control `Drop`, as edge agents
+//! do); after each run the twin's counters say how many it mirrored. "No loss" means the twin
+//! mirrored every document the bench published.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context};
+use meshlink::query::get_one;
+use meshlink::{Traffic, TypedPublisher, ZenohArgs};
+use protocol::keys;
+use protocol::messages::telemetry::{Header, JointState, Stream};
+use protocol::messages::twin::TwinStats;
+use protocol::RobotKind;
+use zenoh::bytes::Encoding;
+
+use super::machine;
+use super::sink::{RAW_KEY, STATS_KEY};
+
+/// `twinctl bench telemetry`
+#[derive(Debug, clap::Args)]
+pub struct TelemetryArgs {
+    /// Latency phase: samples per second on each path.
+    #[arg(long, default_value_t = 500.0)]
+    latency_rate_hz: f64,
+    /// Latency phase: duration, s (after a 1 s warm-up).
+    #[arg(long, default_value_t = 5.0)]
+    latency_secs: f64,
+    /// Throughput phase: duration of each run, s.
+    #[arg(long, default_value_t = 3.0)]
+    run_secs: f64,
+    /// Throughput phase: per-robot rates (Hz) for the 100-robot fleet.
+    #[arg(long, value_delimiter = ',', default_value = "50,200,500,1000")]
+    rates_100: Vec<f64>,
+    /// Throughput phase: per-robot rates (Hz) for the 1000-robot fleet.
+    #[arg(long, value_delimiter = ',', default_value = "50,100,200")]
+    rates_1000: Vec<f64>,
+    /// Markdown results file.
+    #[arg(long, default_value = "bench-results/telemetry.md")]
+    out: PathBuf,
+}
+
+struct Child(std::process::Child);
+
+impl Drop for Child {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn free_port() -> anyhow::Result<u16> {
+    Ok(std::net::TcpListener::bind("127.0.0.1:0")?.local_addr()?.port())
+}
+
+fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
+    if !exe.exists() {
+        bail!(
+            "{} not found; build every binary first: cargo build --release --workspace",
+            exe.display()
+        );
+    }
+    let child = std::process::Command::new(exe)
+        .args(args)
+        .env("RUST_LOG", "warn")
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .with_context(|| format!("starting {}", exe.display()))?;
+    Ok(Child(child))
+}
+
+fn joint_doc(robot: &str, seq: u64) -> JointState {
+    let d = RobotKind::Wiring7.description();
+    let t = seq as f64 * 1e-3;
+    JointState {
+        header: Header {
+            robot: robot.to_owned(),
+            kind: RobotKind::Wiring7,
+            seq,
+            tick: seq,
+            stamp_ns: protocol::time::now_ns(),
+        },
+        names: d.joint_names(),
+        position: (0..7).map(|i| (t + f64::from(i)).sin() * 0.5 + 1.0).collect(),
+        velocity: (0..7).map(|i| (t + f64::from(i)).cos() * 0.1).collect(),
+        effort: (0..7).map(|i| f64::from(i) * 0.25).collect(),
+    }
+}
+
+async fn twin_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<TwinStats> {
+    let sel = format!("{}?reset={reset}", keys::twin_stats("bench-twin"));
+    Ok(get_one::<TwinStats>(session, &sel, Duration::from_secs(5)).await?)
+}
+
+async fn sink_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<serde_json::Value> {
+    let sel = format!("{STATS_KEY}?reset={reset}");
+    let replies = session
+        .get(&sel)
+        .timeout(Duration::from_secs(5))
+        .await
+        .map_err(|e| anyhow::anyhow!("get {sel}: {e}"))?;
+    let reply = replies.recv_async().await.map_err(|_| anyhow::anyhow!("the sink did not answer"))?;
+    let sample = reply.result().map_err(|e| anyhow::anyhow!("sink error: {e:?}"))?;
+    Ok(serde_json::from_slice(&sample.payload().to_bytes())?)
+}
+
+struct Run {
+    robots: usize,
+    rate_hz: f64,
+    target: f64,
+    published: u64,
+    achieved: f64,
+    received: u64,
+    lost: u64,
+}
+
+async fn throughput_run(
+    session: &zenoh::Session,
+    robots: usize,
+    rate_hz: f64,
+    secs: f64,
+    tag: &str,
+) -> anyhow::Result<Run> {
+    let mut pubs = Vec::with_capacity(robots);
+    let ids: Vec<String> = (0..robots).map(|i| format!("bench-{tag}-{i}")).collect();
+    for id in &ids {
+        pubs.push(
+            TypedPublisher::<JointState>::declare(session, keys::telemetry(id, Stream::Joints), Traffic::Telemetry)
+                .await?,
+        );
+    }
+    tokio::time::sleep(Duration::from_millis(300)).await; // declarations reach the twin
+    twin_stats(session, true).await?;
+    let period = Duration::from_secs_f64(1.0 / rate_hz);
+    let ticks = (secs * rate_hz).round() as u64;
+    let mut interval = tokio::time::interval(period);
+    interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Burst);
+    let start = Instant::now();
+    let mut published = 0u64;
+    for seq in 0..ticks {
+        interval.tick().await;
+        for (id, p) in ids.iter().zip(&pubs) {
+            p.put(&joint_doc(id, seq)).await?;
+            published += 1;
+        }
+    }
+    let elapsed = start.elapsed().as_secs_f64();
+    // Let the twin drain what is in flight.
+    let mut stats = twin_stats(session, false).await?;
+    for _ in 0..20 {
+        if stats.received >= published {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+        stats = twin_stats(session, false).await?;
+    }
+    Ok(Run {
+        robots,
+        rate_hz,
+        target: robots as f64 * rate_hz,
+        published,
+        achieved: published as f64 / elapsed,
+        received: stats.received,
+        lost: published.saturating_sub(stats.received),
+    })
+}
+
+pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
+    let exe = std::env::current_exe()?;
+    let dir = exe.parent().context("twinctl has no directory")?;
+    let (twin_port, sink_port) = (free_port()?, free_port()?);
+    let twin_ep = format!("tcp/127.0.0.1:{twin_port}");
+    let sink_ep = format!("tcp/127.0.0.1:{sink_port}");
+    let _twin = spawn(
+        &dir.join("twin-core"),
+        &["--instance".into(), "bench-twin".into(), "--listen".into(), twin_ep.clone()],
+    )?;
+    let _sink = spawn(&exe, &["--listen".into(), sink_ep.clone(), "bench".into(), "sink".into()])?;
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let session = meshlink::open_session(&ZenohArgs {
+        connect: vec![twin_ep, sink_ep],
+        ..ZenohArgs::default()
+    })
+    .await?;
+    // Wait for both receivers.
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while twin_stats(&session, false).await.is_err() || sink_stats(&session, false).await.is_err() {
+        if Instant::now() > deadline {
+            bail!("twin-core or the raw sink did not come up");
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    let machine = machine::describe();
+    println!("machine:\n{}", machine.join("\n"));
+
+    // (a) Latency.
+    eprintln!("latency: {} samples/s on each path for {} s ...", args.latency_rate_hz, args.latency_secs);
+    let mirror_pub = session
+        .declare_publisher(keys::telemetry("bench-latency", Stream::Joints))
+        .encoding(Encoding::APPLICATION_JSON)
+        .priority(Traffic::Telemetry.priority())
+        .congestion_control(Traffic::Telemetry.congestion_control())
+        .await
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let raw_pub = session
+        .declare_publisher(RAW_KEY)
+        .encoding(Encoding::APPLICATION_JSON)
+        .priority(Traffic::Telemetry.priority())
+        .congestion_control(Traffic::Telemetry.congestion_control())
+        .await
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut interval = tokio::time::interval(Duration::from_secs_f64(1.0 / args.latency_rate_hz));
+    let warmup = (args.latency_rate_hz).round() as u64;
+    let total = warmup + (args.latency_rate_hz * args.latency_secs).round() as u64;
+    for seq in 0..total {
+        if seq == warmup {
+            tokio::time::sleep(Duration::from_millis(200)).await;
+            twin_stats(&session, true).await?;
+            sink_stats(&session, true).await?;
+        }
+        interval.tick().await;
+        let doc = joint_doc("bench-latency", seq);
+        let stamp = doc.header.stamp_ns;
+        let bytes = protocol::encode(&doc)?;
+        let raw = async {
+            raw_pub
+                .put(bytes.clone())
+                .attachment(stamp.to_le_bytes().to_vec())
+                .await
+                .map_err(|e| anyhow::anyhow!("{e}"))
+        };
+        let mirror = async { mirror_pub.put(bytes.clone()).await.map_err(|e| anyhow::anyhow!("{e}")) };
+        if seq % 2 == 0 {
+            mirror.await?;
+            raw.await?;
+        } else {
+            raw.await?;
+            mirror.await?;
+        }
+    }
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let twin = twin_stats(&session, true).await?;
+    let raw = sink_stats(&session, true).await?;
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    let raw_p50 = f(&raw, "p50_ms");
+    let raw_p99 = f(&raw, "p99_ms");
+    let mut lat = String::new();
+    writeln!(lat, "| path | samples | p50 ms | p99 ms | max ms |")?;
+    writeln!(lat, "|---|---:|---:|---:|---:|")?;
+    writeln!(
+        lat,
+        "| raw Zenoh pub/sub (`bench sink` process) | {} | {raw_p50:.3} | {raw_p99:.3} | {:.3} |",
+        raw["count"], f(&raw, "max_ms")
+    )?;
+    writeln!(
+        lat,
+        "| edge publish -> twin-core mirror | {} | {:.3} | {:.3} | {:.3} |",
+        twin.latency.count, twin.latency.p50_ms, twin.latency.p99_ms, twin.latency.max_ms
+    )?;
+    writeln!(
+        lat,
+        "| ratio mirror / raw | | {:.2} | {:.2} | |",
+        twin.latency.p50_ms / raw_p50,
+        twin.latency.p99_ms / raw_p99
+    )?;
+    println!("\n(a) latency, same payload ({} bytes), same run\n{lat}", protocol::encode(&joint_doc("bench-latency", 0))?.len());
+
+    // (b) Throughput.
+    let mut runs = Vec::new();
+    for (robots, rates) in [(100usize, &args.rates_100), (1000usize, &args.rates_1000)] {
+        for (i, &rate) in rates.iter().enumerate() {
+            eprintln!("throughput: {robots} robots x {rate} Hz for {} s ...", args.run_secs);
+            let r = throughput_run(&session, robots, rate, args.run_secs, &format!("{robots}x{i}")).await?;
+            eprintln!("  published {} ({:.0}/s), mirrored {}, lost {}", r.published, r.achieved, r.received, r.lost);
+            runs.push(r);
+        }
+    }
+    let mut thr = String::new();
+    writeln!(thr, "| robots | rate Hz | target msg/s | published msg/s | published | mirrored | lost | no loss |")?;
+    writeln!(thr, "|---:|---:|---:|---:|---:|---:|---:|:---:|")?;
+    for r in &runs {
+        writeln!(
+            thr,
+            "| {} | {} | {:.0} | {:.0} | {} | {} | {} | {} |",
+            r.robots,
+            r.rate_hz,
+            r.target,
+            r.achieved,
+            r.published,
+            r.received,
+            r.lost,
+            if r.lost == 0 { "yes" } else { "no" }
+        )?;
+    }
+    let best = |n: usize| {
+        runs.iter()
+            .filter(|r| r.robots == n && r.lost == 0)
+            .map(|r| r.achieved)
+            .fold(0.0, f64::max)
+    };
+    writeln!(
+        thr,
+        "\nHighest rate mirrored with no loss: {:.0} msg/s (100 robots), {:.0} msg/s (1000 robots).",
+        best(100),
+        best(1000)
+    )?;
+    println!("(b) throughput, one twin-core\n{thr}");
+
+    let mut md = String::new();
+    writeln!(md, "# twinctl bench telemetry\n")?;
+    writeln!(md, "Command: `{}`\n", std::env::args().collect::<Vec<_>>().join(" "))?;
+    writeln!(md, "Machine:\n\n{}\n", machine.join("\n"))?;
+    writeln!(md, "## (a) Latency: edge publish to twin mirror next to raw Zenoh\n")?;
+    writeln!(md, "{lat}")?;
+    writeln!(md, "## (b) Throughput: telemetry mirrored by one twin-core\n")?;
+    writeln!(md, "{thr}")?;
+    if let Some(parent) = args.out.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    std::fs::write(&args.out, md).with_context(|| format!("writing {}", args.out.display()))?;
+    println!("results written to {}", args.out.display());
+    Ok(())
+}
