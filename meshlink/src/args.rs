@@ -56,6 +56,7 @@ impl ZenohArgs {
     /// Builds the Zenoh configuration.
     pub fn to_config(&self) -> Result<zenoh::Config, LinkError> {
         let mut multicast_from_file = false;
+        let mut queue_from_file = false;
         let mut config = match &self.zenoh_config {
             Some(path) => {
                 let text = std::fs::read_to_string(path).map_err(|e| {
@@ -66,6 +67,9 @@ impl ZenohArgs {
                 })?;
                 multicast_from_file = value
                     .pointer("/scouting/multicast/enabled")
+                    .is_some();
+                queue_from_file = value
+                    .pointer("/transport/link/tx/queue/size/data")
                     .is_some();
                 zenoh::Config::from_json5(&text).map_err(|e| {
                     LinkError::Config(format!("{}: {e}", path.display()))
@@ -96,6 +100,11 @@ impl ZenohArgs {
         }
         if !self.listen.is_empty() {
             set("listen/endpoints", json_list(&self.listen))?;
+        }
+        // A fleet agent publishes a burst of one document per robot on every tick; Zenoh's
+        // default two-batch queue for data priority drops most of a 1000-robot burst.
+        if !queue_from_file {
+            set("transport/link/tx/queue/size/data", "16".into())?;
         }
         // Twinmesh stamps every document itself; Zenoh timestamps are needed by the
         // advanced publisher caches of later features and cost nothing here.

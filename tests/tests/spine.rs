@@ -343,7 +343,10 @@ async fn python_eclipse_zenoh_client_gets_every_twin_state() {
 async fn twist_drives_the_jackal_and_the_mirror_follows() {
     let _g = serial();
     let mut mesh = Mesh::twin();
-    mesh.agent("jackal", "jackal-1", &[]);
+    // This agent also reads the deploy/ peer configuration file (--connect overrides its
+    // endpoint).
+    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/zenoh/peer.json5");
+    mesh.agent("jackal", "jackal-1", &["--zenoh-config", config.to_str().unwrap()]);
     let s = session(&mesh.endpoint()).await;
     let st = wait_mirrored(&s, &["jackal-1"], Duration::from_secs(30)).await;
     let x0 = st["jackal-1"].pose.unwrap().x;
@@ -366,4 +369,22 @@ async fn twist_drives_the_jackal_and_the_mirror_follows() {
     let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(!out.success);
     assert!(out.stderr.contains("a jackal has no gripper"), "{}", out.stderr);
+}
+
+#[test]
+fn bad_flags_get_clear_errors() {
+    let cases: Vec<(&str, Vec<&str>, &str)> = vec![
+        ("edge-agent", vec!["--kind", "ur5", "--robot", "x"], "known kinds: wiring7, jackal, jetcobot"),
+        ("edge-agent", vec!["--kind", "jackal", "--robot", "a/b"], "robot id `a/b` contains `/`"),
+        ("edge-agent", vec!["--kind", "jackal", "--robot", "j", "--rate-hz", "0"], "--rate-hz 0 must be in (0, 10000]"),
+        ("edge-agent", vec!["--kind", "jackal", "--robot", "j", "--zenoh-config", "/nonexistent/z.json5"], "/nonexistent/z.json5"),
+        ("twin-core", vec!["--connect", "carrier-pigeon"], "carrier-pigeon"),
+        ("twinctl", vec!["--connect", "tcp/127.0.0.1:1", "--timeout-ms", "300", "estop", "nobody"], "nothing was sent"),
+    ];
+    for (bin, args, expected) in cases {
+        let args: Vec<String> = args.into_iter().map(str::to_owned).collect();
+        let out = run(bin, &args, Duration::from_secs(30)).unwrap();
+        assert!(!out.success, "{bin} {args:?} should fail");
+        assert!(out.stderr.contains(expected), "{bin} {args:?}: expected `{expected}` in:\n{}", out.stderr);
+    }
 }

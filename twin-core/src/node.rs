@@ -44,6 +44,7 @@ impl TwinCore {
         let mirror = Arc::new(Mirror::new());
 
         let m = Arc::clone(&mirror);
+        let (new_keys, mut new_keys_rx) = tokio::sync::mpsc::channel::<String>(4096);
         let telemetry = session
             .declare_subscriber(keys::TELEMETRY_ALL)
             .callback(move |sample| {
@@ -51,7 +52,10 @@ impl TwinCore {
                     return;
                 }
                 let bytes = sample.payload().to_bytes();
-                let _ = m.ingest(sample.key_expr().as_str(), &bytes, protocol::time::now_ns());
+                let key = sample.key_expr().as_str();
+                if let Ok(true) = m.ingest(key, &bytes, protocol::time::now_ns()) {
+                    let _ = new_keys.try_send(key.to_owned());
+                }
             })
             .await
             .map_err(|e| LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e))?;
@@ -73,6 +77,22 @@ impl TwinCore {
 
         let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
         let mut tasks = Vec::new();
+
+        // Zenoh caches the route of a key only once a resource exists for it in the routing
+        // tables; otherwise every sample is matched against every resource, which costs
+        // O(fleet size) per sample (the robots' liveliness tokens and command subscribers are
+        // all resources). Declaring each telemetry key once, when the mirror first sees it,
+        // keeps routing O(1) per sample for any fleet size.
+        let keyexpr_session = session.clone();
+        tasks.push(tokio::spawn(async move {
+            let mut declared = Vec::new();
+            while let Some(key) = new_keys_rx.recv().await {
+                match keyexpr_session.declare_keyexpr(key.clone()).await {
+                    Ok(k) => declared.push(k),
+                    Err(e) => tracing::warn!(key, "declaring key expression: {e}"),
+                }
+            }
+        }));
 
         let state_q = session
             .declare_queryable(keys::TWIN_STATE_ALL)

@@ -41,7 +41,7 @@ fn decode(stream: Stream, bytes: &[u8]) -> Result<Doc, Rejection> {
     })
 }
 
-pub(super) fn ingest(mirror: &Mirror, key: &str, bytes: &[u8], now_ns: u64) -> Result<(), Rejection> {
+pub(super) fn ingest(mirror: &Mirror, key: &str, bytes: &[u8], now_ns: u64) -> Result<bool, Rejection> {
     let Some(ParsedKey::Telemetry { robot, stream }) = keys::parse(key) else {
         return Err(Rejection::BadKey(key.to_owned()));
     };
@@ -63,7 +63,7 @@ fn check_and_apply(
     key: &str,
     bytes: &[u8],
     now_ns: u64,
-) -> Result<(), Rejection> {
+) -> Result<bool, Rejection> {
     let Some(stream) = stream else {
         let chunk = key.rsplit('/').next().unwrap_or_default();
         return Err(Rejection::UnknownStream(chunk.to_owned()));
@@ -122,6 +122,7 @@ fn check_and_apply(
         }
         // Loss accounting from seq gaps; a seq that goes backwards is an agent restart.
         let idx = stream_index(stream);
+        let first = entry.last_seq[idx].is_none();
         if let Some(last) = entry.last_seq[idx] {
             if header.seq > last + 1 {
                 let gap = header.seq - last - 1;
@@ -168,9 +169,9 @@ fn check_and_apply(
                 tracing::debug!(robot, code = %e.code, "{}", e.message);
             }
         }
-        Ok(())
+        Ok(first)
     });
-    applied?;
+    let first = applied?;
     // Latency runs from emission to the moment the mirror holds the new state.
     let latency_ms = mirror.record_latency(header.stamp_ns, protocol::time::now_ns());
     mirror.with_inner(|robots, _, _, _| {
@@ -178,5 +179,5 @@ fn check_and_apply(
             e.state.latency_ms = latency_ms;
         }
     });
-    Ok(())
+    Ok(first)
 }

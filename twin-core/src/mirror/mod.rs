@@ -84,11 +84,12 @@ impl Mirror {
         }
     }
 
-    /// Applies one telemetry sample received on `key` at `now_ns`.
+    /// Applies one telemetry sample received on `key` at `now_ns`; returns true when this is
+    /// the first document mirrored on `key`.
     ///
     /// # Errors
     /// The rejection, already counted and logged.
-    pub fn ingest(&self, key: &str, bytes: &[u8], now_ns: u64) -> Result<(), Rejection> {
+    pub fn ingest(&self, key: &str, bytes: &[u8], now_ns: u64) -> Result<bool, Rejection> {
         let result = apply::ingest(self, key, bytes, now_ns);
         if let Err(r) = &result {
             self.rejections.record(key, r);

@@ -45,6 +45,12 @@ pub struct TelemetryArgs {
     /// Throughput phase: per-robot rates (Hz) for the 1000-robot fleet.
     #[arg(long, value_delimiter = ',', default_value = "50,100,200")]
     rates_1000: Vec<f64>,
+    /// Real-agent phase: duration of each run, s.
+    #[arg(long, default_value_t = 5.0)]
+    agent_secs: f64,
+    /// Real-agent phase: robots in the fleet process.
+    #[arg(long, default_value_t = 1000)]
+    fleet: usize,
     /// Markdown results file.
     #[arg(long, default_value = "bench-results/telemetry.md")]
     out: PathBuf,
@@ -77,6 +83,40 @@ fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
         .spawn()
         .with_context(|| format!("starting {}", exe.display()))?;
     Ok(Child(child))
+}
+
+/// A twin-core process of its own, and a session connected to it.
+struct FreshTwin {
+    session: zenoh::Session,
+    endpoint: String,
+    _child: Child,
+}
+
+impl FreshTwin {
+    async fn start(dir: &std::path::Path) -> anyhow::Result<Self> {
+        let endpoint = format!("tcp/127.0.0.1:{}", free_port()?);
+        let child = spawn(
+            &dir.join("twin-core"),
+            &["--instance".into(), "bench-twin".into(), "--listen".into(), endpoint.clone()],
+        )?;
+        let session = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while twin_stats(&session, false).await.is_err() {
+            if Instant::now() > deadline {
+                bail!("twin-core did not come up on {endpoint}");
+            }
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+        Ok(Self {
+            session,
+            endpoint,
+            _child: child,
+        })
+    }
+
+    async fn close(self) {
+        let _ = self.session.close().await;
+    }
 }
 
 fn joint_doc(robot: &str, seq: u64) -> JointState {
@@ -140,14 +180,25 @@ async fn throughput_run(
         );
     }
     tokio::time::sleep(Duration::from_millis(300)).await; // declarations reach the twin
-    twin_stats(session, true).await?;
     let period = Duration::from_secs_f64(1.0 / rate_hz);
+    // Warm-up: one second at the target rate, so the twin has seen every key once (and
+    // declared it), then a pause to drain; only then are the counters reset and measured.
+    let warmup = rate_hz.round() as u64;
     let ticks = (secs * rate_hz).round() as u64;
     let mut interval = tokio::time::interval(period);
     interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Burst);
+    for seq in 0..warmup {
+        interval.tick().await;
+        for (id, p) in ids.iter().zip(&pubs) {
+            p.put(&joint_doc(id, seq)).await?;
+        }
+    }
+    tokio::time::sleep(Duration::from_millis(1000)).await;
+    twin_stats(session, true).await?;
+    interval.reset();
     let start = Instant::now();
     let mut published = 0u64;
-    for seq in 0..ticks {
+    for seq in warmup..warmup + ticks {
         interval.tick().await;
         for (id, p) in ids.iter().zip(&pubs) {
             p.put(&joint_doc(id, seq)).await?;
@@ -173,6 +224,63 @@ async fn throughput_run(
         received: stats.received,
         lost: published.saturating_sub(stats.received),
     })
+}
+
+/// Runs a real edge-agent process for `secs` and returns (documents published, documents
+/// mirrored, seconds measured), from the twin's counters.
+async fn agent_run(
+    session: &zenoh::Session,
+    exe: &std::path::Path,
+    twin_endpoint: &str,
+    kind: &str,
+    robots: usize,
+    rate_hz: f64,
+    secs: f64,
+) -> anyhow::Result<(u64, u64, f64)> {
+    use protocol::messages::twin::TwinState;
+    let prefix = format!("agent-{kind}-{robots}");
+    let args = vec![
+        "--kind".to_owned(),
+        kind.to_owned(),
+        "--robot".to_owned(),
+        prefix.clone(),
+        "--count".to_owned(),
+        robots.to_string(),
+        "--rate-hz".to_owned(),
+        rate_hz.to_string(),
+        "--connect".to_owned(),
+        twin_endpoint.to_owned(),
+    ];
+    let agent = spawn(exe, &args)?;
+    // Wait until every robot is mirrored, then measure over `secs`.
+    let sel = format!("twin/*/state?kind={kind}");
+    let deadline = Instant::now() + Duration::from_secs(60);
+    loop {
+        let n = meshlink::query::get::<TwinState>(session, &sel, Duration::from_secs(5))
+            .await?
+            .iter()
+            .filter(|r| matches!(r, meshlink::query::Reply::Doc { doc, .. } if doc.robot.starts_with(&prefix)))
+            .count();
+        if n >= robots {
+            break;
+        }
+        if Instant::now() > deadline {
+            bail!("only {n} of {robots} agent robots were mirrored after 60 s");
+        }
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    // Let the start-up burst (declarations, first samples) settle before measuring.
+    tokio::time::sleep(Duration::from_secs(2)).await;
+    twin_stats(session, true).await?;
+    let start = Instant::now();
+    tokio::time::sleep(Duration::from_secs_f64(secs)).await;
+    let stats = twin_stats(session, false).await?;
+    let elapsed = start.elapsed().as_secs_f64();
+    drop(agent);
+    // After the reset the twin counts what it mirrored (received) and what it missed (seq
+    // gaps, lost); what was published is their sum (a tail lost after the last sample the
+    // twin saw is not observable; it is at most one document per stream).
+    Ok((stats.received + stats.lost, stats.received, elapsed))
 }
 
 pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
@@ -251,6 +359,8 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     tokio::time::sleep(Duration::from_millis(300)).await;
     let twin = twin_stats(&session, true).await?;
     let raw = sink_stats(&session, true).await?;
+    drop((mirror_pub, raw_pub));
+    let _ = session.close().await;
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     let raw_p50 = f(&raw, "p50_ms");
     let raw_p99 = f(&raw, "p99_ms");
@@ -280,7 +390,9 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     for (robots, rates) in [(100usize, &args.rates_100), (1000usize, &args.rates_1000)] {
         for (i, &rate) in rates.iter().enumerate() {
             eprintln!("throughput: {robots} robots x {rate} Hz for {} s ...", args.run_secs);
-            let r = throughput_run(&session, robots, rate, args.run_secs, &format!("{robots}x{i}")).await?;
+            let twin = FreshTwin::start(dir).await?;
+            let r = throughput_run(&twin.session, robots, rate, args.run_secs, &format!("{robots}x{i}")).await?;
+            twin.close().await;
             eprintln!("  published {} ({:.0}/s), mirrored {}, lost {}", r.published, r.achieved, r.received, r.lost);
             runs.push(r);
         }
@@ -316,6 +428,27 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     )?;
     println!("(b) throughput, one twin-core\n{thr}");
 
+    // (c) Real edge-agent processes: one robot at 1 kHz, and a fleet at 50 Hz.
+    let mut agents = String::new();
+    writeln!(agents, "| edge-agent | robots | rate Hz | documents published | mirrored | lost | mirrored msg/s |")?;
+    writeln!(agents, "|---|---:|---:|---:|---:|---:|---:|")?;
+    for (kind, robots, rate) in [("jetcobot", 1usize, 1000.0), ("jackal", args.fleet, 50.0)] {
+        eprintln!("agents: {robots} {kind} at {rate} Hz for {} s ...", args.agent_secs);
+        let twin = FreshTwin::start(dir).await?;
+        let a = agent_run(&twin.session, &dir.join("edge-agent"), &twin.endpoint, kind, robots, rate, args.agent_secs).await?;
+        twin.close().await;
+        eprintln!("  published {}, mirrored {}, lost {}", a.0, a.1, a.0.saturating_sub(a.1));
+        writeln!(
+            agents,
+            "| `--kind {kind} --count {robots} --rate-hz {rate}` | {robots} | {rate} | {} | {} | {} | {:.0} |",
+            a.0,
+            a.1,
+            a.0.saturating_sub(a.1),
+            a.1 as f64 / a.2
+        )?;
+    }
+    println!("(c) real edge-agent processes\n{agents}");
+
     let mut md = String::new();
     writeln!(md, "# twinctl bench telemetry\n")?;
     writeln!(md, "Command: `{}`\n", std::env::args().collect::<Vec<_>>().join(" "))?;
@@ -323,7 +456,22 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     writeln!(md, "## (a) Latency: edge publish to twin mirror next to raw Zenoh\n")?;
     writeln!(md, "{lat}")?;
     writeln!(md, "## (b) Throughput: telemetry mirrored by one twin-core\n")?;
+    writeln!(
+        md,
+        "Each run starts a fresh twin-core, publishes one second of warm-up at the target rate \
+         (so the twin has seen and declared every key), pauses, resets the twin's counters, then \
+         measures. The bench publisher and the twin share the machine's cores.\n"
+    )?;
     writeln!(md, "{thr}")?;
+    writeln!(md, "## (c) Real edge-agent processes mirrored by the same twin-core\n")?;
+    writeln!(
+        md,
+        "Every stream counts (joints and gripper or drive on every tick, status at 10 Hz and on change). \
+         Each run starts a fresh twin-core, waits until every robot is mirrored plus 2 s, resets the \
+         twin's counters and measures; published = mirrored + the gaps in the agents' per-stream \
+         `seq` counters. The agent process and the twin share the machine's cores.\n"
+    )?;
+    writeln!(md, "{agents}")?;
     if let Some(parent) = args.out.parent() {
         std::fs::create_dir_all(parent)?;
     }

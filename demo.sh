@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The Twinmesh demo: builds everything, then starts on this machine, in Zenoh peer mode with
+# no router, a twin-core and one emulated robot of each kind (wiring7-1, jackal-1,
+# jetcobot-1). Ctrl-C stops everything. Logs go to demo-logs/.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PORT="${TWINMESH_PORT:-7447}"
+EP="tcp/127.0.0.1:${PORT}"
+BIN=target/release
+LOGS=demo-logs
+
+echo "==> building (cargo build --release --workspace; the first build takes several minutes)"
+cargo build --release --workspace --bins
+
+if (exec 3<>"/dev/tcp/127.0.0.1/${PORT}") 2>/dev/null; then
+    echo "error: something already listens on 127.0.0.1:${PORT}; stop it or run TWINMESH_PORT=<port> ./demo.sh" >&2
+    exit 1
+fi
+
+mkdir -p "$LOGS"
+pids=()
+cleanup() {
+    trap - EXIT INT TERM
+    echo
+    echo "==> stopping the demo"
+    kill "${pids[@]}" 2>/dev/null || true
+    wait 2>/dev/null || true
+}
+trap cleanup EXIT INT TERM
+
+"$BIN/twin-core" --listen "$EP" >"$LOGS/twin-core.log" 2>&1 &
+pids+=($!)
+for kind in wiring7 jackal jetcobot; do
+    "$BIN/edge-agent" --kind "$kind" --robot "${kind}-1" --connect "$EP" >"$LOGS/${kind}-1.log" 2>&1 &
+    pids+=($!)
+done
+
+CTL=("$BIN/twinctl" --connect "$EP")
+for _ in $(seq 1 100); do
+    n=$("${CTL[@]}" --json robots 2>/dev/null | grep -c '"online":true' || true)
+    [ "$n" -ge 3 ] && break
+    sleep 0.1
+done
+
+echo
+echo "==> Twinmesh is running: twin-core on ${EP}, three emulated robots, peer mode, no router"
+"${CTL[@]}" robots
+cat <<TXT
+
+Try, in another terminal (twinctl connects to ${EP}; pass --connect to change that):
+
+  $BIN/twinctl robots                          # every mirrored robot
+  $BIN/twinctl state wiring7-1                 # the full mirrored state of one robot
+  $BIN/twinctl watch jetcobot-1                # follow it live (Ctrl-C to stop)
+  $BIN/twinctl move jetcobot-1 --degrees --joints 30,-20,45,0,30,0 --wait
+  $BIN/twinctl move wiring7-1 --degrees --joints 2.0,10,30,-60,0,30,0 --wait   # rail in m
+  $BIN/twinctl twist jackal-1 --linear 0.5 --angular 0.3 --duration-s 3
+  $BIN/twinctl estop wiring7-1                 # and: twinctl estop wiring7-1 --release
+  $BIN/twinctl --json state jackal-1           # JSON for scripts
+
+Or query the twin from Python (pip install eclipse-zenoh~=1.10.0):
+
+  python3 - <<'PY'
+  import json, zenoh
+  conf = zenoh.Config()
+  conf.insert_json5("mode", '"client"')
+  conf.insert_json5("connect/endpoints", '["${EP}"]')
+  with zenoh.open(conf) as s:
+      for r in s.get("twin/*/state"):
+          d = json.loads(r.ok.payload.to_string())
+          print(d["robot"], d["kind"], d["online"], d["joints"]["position"])
+  PY
+
+Logs: ${LOGS}/. Press Ctrl-C to stop the demo.
+TXT
+wait
