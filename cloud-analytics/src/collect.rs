@@ -84,7 +84,11 @@ pub async fn run(
         .declare_subscriber(key.clone())
         .await
         .map_err(|e| LinkError::zenoh(format!("declare subscriber {key}"), &e))?;
-    tracing::info!("collecting {} documents from {key} into {}", config.count, config.out.display());
+    tracing::info!(
+        "collecting {} documents from {key} into {}",
+        config.count,
+        config.out.display()
+    );
     let mut summary = CollectSummary::default();
     tokio::pin!(shutdown);
     while summary.written < config.count {

@@ -36,7 +36,9 @@ enum Command {
 }
 
 fn parse_stream(s: &str) -> Result<Stream, String> {
-    Stream::parse(s).ok_or_else(|| format!("unknown stream `{s}`; known: joints, gripper, drive, status, events"))
+    Stream::parse(s).ok_or_else(|| {
+        format!("unknown stream `{s}`; known: joints, gripper, drive, status, events")
+    })
 }
 
 fn main() -> anyhow::Result<()> {
@@ -47,12 +49,26 @@ fn main() -> anyhow::Result<()> {
         .build()
         .context("starting the tokio runtime")?;
     match cli.command {
-        Command::Collect { robot, stream, count, out } => {
-            let config = CollectConfig { robot, stream, count, out, zenoh: cli.zenoh };
+        Command::Collect {
+            robot,
+            stream,
+            count,
+            out,
+        } => {
+            let config = CollectConfig {
+                robot,
+                stream,
+                count,
+                out,
+                zenoh: cli.zenoh,
+            };
             let summary = runtime
                 .block_on(collect::run(config, meshlink::shutdown::signal()))
                 .context("cloud-analytics collect failed")?;
-            println!("collected {} documents ({} rejected)", summary.written, summary.rejected);
+            println!(
+                "collected {} documents ({} rejected)",
+                summary.written, summary.rejected
+            );
         }
     }
     Ok(())

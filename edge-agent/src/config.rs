@@ -48,7 +48,9 @@ impl AgentConfig {
         if self.count == 1 {
             vec![self.robot.clone()]
         } else {
-            (1..=self.count).map(|i| format!("{}-{i}", self.robot)).collect()
+            (1..=self.count)
+                .map(|i| format!("{}-{i}", self.robot))
+                .collect()
         }
     }
 
@@ -57,17 +59,23 @@ impl AgentConfig {
         if self.count == 0 {
             return Err("--count must be at least 1".into());
         }
-        if !(self.rate_hz > 0.0 && self.rate_hz <= 10_000.0) {
+        if self.rate_hz.is_nan() || self.rate_hz <= 0.0 || self.rate_hz > 10_000.0 {
             return Err(format!("--rate-hz {} must be in (0, 10000]", self.rate_hz));
         }
-        if !(self.status_rate_hz > 0.0) {
-            return Err(format!("--status-rate-hz {} must be positive", self.status_rate_hz));
+        if self.status_rate_hz.is_nan() || self.status_rate_hz <= 0.0 {
+            return Err(format!(
+                "--status-rate-hz {} must be positive",
+                self.status_rate_hz
+            ));
         }
         for id in self.robot_ids() {
             protocol::keys::validate_robot_id(&id).map_err(|e| e.to_string())?;
         }
         let s = &self.params.servo;
-        if !(s.lag_s >= 0.0 && s.position_noise >= 0.0 && s.velocity_noise >= 0.0) {
+        if [s.lag_s, s.position_noise, s.velocity_noise]
+            .iter()
+            .any(|v| v.is_nan() || *v < 0.0)
+        {
             return Err("servo lag and noise must not be negative".into());
         }
         Ok(())

@@ -3,7 +3,9 @@
 
 use std::collections::{HashSet, VecDeque};
 
-use protocol::messages::command::{EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand};
+use protocol::messages::command::{
+    EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
+};
 use protocol::messages::telemetry::{
     ControllerMode, Pose2D, Severity, TrajectoryPhase, TrajectoryProgress,
 };
@@ -129,10 +131,17 @@ impl Controller {
                 .gripper
                 .clone()
                 .map(|g| GripperEmulator::new(g, params.gripper)),
-            drive: description
-                .mobile_base
-                .clone()
-                .map(|b| DriveEmulator::new(b, params.drive, Pose2D { x: 1.0, y: 1.0, heading: 0.0 })),
+            drive: description.mobile_base.clone().map(|b| {
+                DriveEmulator::new(
+                    b,
+                    params.drive,
+                    Pose2D {
+                        x: 1.0,
+                        y: 1.0,
+                        heading: 0.0,
+                    },
+                )
+            }),
             active: None,
             last: None,
             seen_ids: HashSet::new(),
@@ -211,7 +220,13 @@ impl Controller {
         std::mem::replace(&mut self.status_changed, false)
     }
 
-    fn event(&mut self, severity: Severity, code: &'static str, message: String, subject: Option<String>) {
+    fn event(
+        &mut self,
+        severity: Severity,
+        code: &'static str,
+        message: String,
+        subject: Option<String>,
+    ) {
         self.events.push(PendingEvent {
             severity,
             code,
@@ -221,7 +236,7 @@ impl Controller {
         });
     }
 
-    fn reject(&mut self, what: &str, reason: String, subject: Option<String>) {
+    fn reject(&mut self, what: &str, reason: &str, subject: Option<String>) {
         self.event(
             Severity::Warning,
             "command.rejected",
@@ -271,7 +286,7 @@ impl Controller {
             Incoming::Gripper(g) => self.handle_gripper(&g),
             Incoming::Mode(m) => self.handle_mode(&m),
             Incoming::Malformed { command, reason } => {
-                self.reject(&format!("`{command}` command"), reason, None);
+                self.reject(&format!("`{command}` command"), &reason, None);
             }
         }
     }
@@ -331,20 +346,27 @@ impl Controller {
             self.event(
                 Severity::Info,
                 "trajectory.duplicate",
-                format!("trajectory {} was already received; not executed again", t.id),
+                format!(
+                    "trajectory {} was already received; not executed again",
+                    t.id
+                ),
                 subject,
             );
             return;
         }
         if self.estop {
             self.remember(&t.id);
-            return self.reject(&format!("trajectory {}", t.id), "e-stop is engaged".into(), subject);
+            return self.reject(
+                &format!("trajectory {}", t.id),
+                "e-stop is engaged",
+                subject,
+            );
         }
         if self.mode != ControllerMode::Auto {
             self.remember(&t.id);
             return self.reject(
                 &format!("trajectory {}", t.id),
-                format!("controller is in {} mode; switch to auto first", self.mode),
+                &format!("controller is in {} mode; switch to auto first", self.mode),
                 subject,
             );
         }
@@ -352,7 +374,10 @@ impl Controller {
             self.remember(&t.id);
             return self.reject(
                 &format!("trajectory {}", t.id),
-                format!("a {} is driven by twist commands, not joint trajectories", self.description.kind),
+                &format!(
+                    "a {} is driven by twist commands, not joint trajectories",
+                    self.description.kind
+                ),
                 subject,
             );
         }
@@ -360,7 +385,10 @@ impl Controller {
             Ok(active) => {
                 self.remember(&t.id);
                 if self.active.is_some() {
-                    self.finish(TrajectoryPhase::Aborted, Some(format!("superseded by {}", t.id)));
+                    self.finish(
+                        TrajectoryPhase::Aborted,
+                        Some(format!("superseded by {}", t.id)),
+                    );
                 }
                 self.event(
                     Severity::Info,
@@ -378,20 +406,20 @@ impl Controller {
             }
             Err(e) => {
                 self.remember(&t.id);
-                self.reject(&format!("trajectory {}", t.id), e.to_string(), subject);
+                self.reject(&format!("trajectory {}", t.id), &e.to_string(), subject);
             }
         }
     }
 
     fn handle_twist(&mut self, t: &TwistCommand) {
         if self.estop {
-            return self.reject("twist", "e-stop is engaged".into(), None);
+            return self.reject("twist", "e-stop is engaged", None);
         }
         match &mut self.drive {
             Some(d) => d.command(t.linear, t.angular, t.timeout_s),
             None => self.reject(
                 "twist",
-                format!("a {} has no mobile base", self.description.kind),
+                &format!("a {} has no mobile base", self.description.kind),
                 None,
             ),
         }
@@ -399,13 +427,13 @@ impl Controller {
 
     fn handle_gripper(&mut self, g: &GripperCommand) {
         if self.estop {
-            return self.reject("gripper", "e-stop is engaged".into(), None);
+            return self.reject("gripper", "e-stop is engaged", None);
         }
         match &mut self.gripper {
             Some(gr) => gr.command(g.opening_pct, g.cable_diameter_mm),
             None => self.reject(
                 "gripper",
-                format!("a {} has no gripper", self.description.kind),
+                &format!("a {} has no gripper", self.description.kind),
                 None,
             ),
         }
@@ -416,7 +444,10 @@ impl Controller {
             return;
         }
         if self.active.is_some() {
-            self.finish(TrajectoryPhase::Aborted, Some(format!("mode switched to {}", m.mode)));
+            self.finish(
+                TrajectoryPhase::Aborted,
+                Some(format!("mode switched to {}", m.mode)),
+            );
         }
         self.mode = m.mode;
         self.event(
@@ -465,7 +496,9 @@ impl Controller {
                     } else if a.elapsed_s > a.duration_s() + SETTLE_TIMEOUT_S {
                         self.finish(
                             TrajectoryPhase::Aborted,
-                            Some(format!("did not settle: error {err:.4} after {SETTLE_TIMEOUT_S} s")),
+                            Some(format!(
+                                "did not settle: error {err:.4} after {SETTLE_TIMEOUT_S} s"
+                            )),
                         );
                     }
                 }
@@ -473,7 +506,11 @@ impl Controller {
         }
         let gripper = if let Some(g) = &mut self.gripper {
             let r = g.step(dt, &mut self.rng);
-            let damage = self.description.gripper.as_ref().map_or(f64::INFINITY, |s| s.damage_current_ma);
+            let damage = self
+                .description
+                .gripper
+                .as_ref()
+                .map_or(f64::INFINITY, |s| s.damage_current_ma);
             let over = r.current_ma > damage;
             let has = self.faults.iter().any(|f| f == "gripper.overcurrent");
             if over && !has {
@@ -481,7 +518,10 @@ impl Controller {
                 self.event(
                     Severity::Alarm,
                     "gripper.overcurrent",
-                    format!("gripper current {:.1} mA above the damage level {damage:.0} mA", r.current_ma),
+                    format!(
+                        "gripper current {:.1} mA above the damage level {damage:.0} mA",
+                        r.current_ma
+                    ),
                     None,
                 );
                 self.status_changed = true;
@@ -561,7 +601,12 @@ mod tests {
         assert!(out.joints.velocity.iter().all(|v| v.abs() < 1e-3));
         assert_eq!(c.positions(), before);
         assert_eq!(c.trajectory().unwrap().phase, TrajectoryPhase::Aborted);
-        c.handle(goal("g2", RobotKind::Wiring7.description().home(), 1.0, RobotKind::Wiring7));
+        c.handle(goal(
+            "g2",
+            RobotKind::Wiring7.description().home(),
+            1.0,
+            RobotKind::Wiring7,
+        ));
         assert!(c.take_events().iter().any(|e| e.code == "command.rejected"));
     }
 

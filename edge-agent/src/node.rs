@@ -142,28 +142,41 @@ impl RobotNode {
             .callback(move |sample| cb_inbox.receive(&sample))
             .await
             .map_err(|e| LinkError::zenoh(format!("declare subscriber {commands}"), &e))?;
-        let joints =
-            TypedPublisher::declare(session, keys::telemetry(id, Stream::Joints), Traffic::Telemetry)
-                .await?;
+        let joints = TypedPublisher::declare(
+            session,
+            keys::telemetry(id, Stream::Joints),
+            Traffic::Telemetry,
+        )
+        .await?;
         let gripper = match description.gripper {
             Some(_) => Some(
-                TypedPublisher::declare(session, keys::telemetry(id, Stream::Gripper), Traffic::Telemetry)
-                    .await?,
+                TypedPublisher::declare(
+                    session,
+                    keys::telemetry(id, Stream::Gripper),
+                    Traffic::Telemetry,
+                )
+                .await?,
             ),
             None => None,
         };
         let drive = match description.mobile_base {
             Some(_) => Some(
-                TypedPublisher::declare(session, keys::telemetry(id, Stream::Drive), Traffic::Telemetry)
-                    .await?,
+                TypedPublisher::declare(
+                    session,
+                    keys::telemetry(id, Stream::Drive),
+                    Traffic::Telemetry,
+                )
+                .await?,
             ),
             None => None,
         };
         // Status changes and events must not be lost: they go with congestion control Block.
         let status =
-            TypedPublisher::declare(session, keys::telemetry(id, Stream::Status), Traffic::Event).await?;
+            TypedPublisher::declare(session, keys::telemetry(id, Stream::Status), Traffic::Event)
+                .await?;
         let events =
-            TypedPublisher::declare(session, keys::telemetry(id, Stream::Events), Traffic::Event).await?;
+            TypedPublisher::declare(session, keys::telemetry(id, Stream::Events), Traffic::Event)
+                .await?;
         let alive = keys::alive(id);
         let token = session
             .liveliness()
@@ -284,7 +297,10 @@ impl RobotNode {
 }
 
 /// Runs an edge-agent process until `shutdown` resolves.
-pub async fn run(config: AgentConfig, shutdown: impl Future<Output = ()>) -> Result<(), AgentError> {
+pub async fn run(
+    config: AgentConfig,
+    shutdown: impl Future<Output = ()>,
+) -> Result<(), AgentError> {
     config.validate().map_err(AgentError::Config)?;
     let session = meshlink::open_session(&config.zenoh).await?;
     let result = serve(&session, &config, shutdown).await;
@@ -336,7 +352,11 @@ pub async fn serve(
     for r in &robots {
         let dropped = r.inbox.dropped.load(Ordering::Relaxed);
         if dropped > 0 {
-            tracing::warn!(robot = r.controller.robot(), dropped, "commands refused because the queue was full");
+            tracing::warn!(
+                robot = r.controller.robot(),
+                dropped,
+                "commands refused because the queue was full"
+            );
         }
     }
     tracing::info!("edge agent stopped");

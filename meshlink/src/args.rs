@@ -65,15 +65,12 @@ impl ZenohArgs {
                 let value: serde_json::Value = json5::from_str(&text).map_err(|e| {
                     LinkError::Config(format!("{} is not valid JSON5: {e}", path.display()))
                 })?;
-                multicast_from_file = value
-                    .pointer("/scouting/multicast/enabled")
-                    .is_some();
+                multicast_from_file = value.pointer("/scouting/multicast/enabled").is_some();
                 queue_from_file = value
                     .pointer("/transport/link/tx/queue/size/data")
                     .is_some();
-                zenoh::Config::from_json5(&text).map_err(|e| {
-                    LinkError::Config(format!("{}: {e}", path.display()))
-                })?
+                zenoh::Config::from_json5(&text)
+                    .map_err(|e| LinkError::Config(format!("{}: {e}", path.display())))?
             }
             None => zenoh::Config::default(),
         };
@@ -108,7 +105,10 @@ impl ZenohArgs {
         }
         // Twinmesh stamps every document itself; Zenoh timestamps are needed by the
         // advanced publisher caches of later features and cost nothing here.
-        set("timestamping/enabled", r#"{ router: true, peer: true, client: true }"#.into())?;
+        set(
+            "timestamping/enabled",
+            r"{ router: true, peer: true, client: true }".into(),
+        )?;
         Ok(config)
     }
 }

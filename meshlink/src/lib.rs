@@ -66,8 +66,9 @@ pub async fn open_session(args: &ZenohArgs) -> Result<zenoh::Session, LinkError>
 /// Installs the `tracing` subscriber of a binary: human-readable logs on stderr, filtered by
 /// `RUST_LOG` (default `info`, with Zenoh's own logs at `warn`).
 pub fn init_tracing() {
-    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,zenoh=warn,zenoh_transport=warn"));
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
+        tracing_subscriber::EnvFilter::new("info,zenoh=warn,zenoh_transport=warn")
+    });
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)

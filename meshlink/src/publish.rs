@@ -9,7 +9,7 @@ use zenoh::Session;
 
 use crate::LinkError;
 
-/// The traffic classes of Twinmesh and their Zenoh QoS.
+/// The traffic classes of Twinmesh and their Zenoh `QoS`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Traffic {
     /// Telemetry: `Priority::Data`, congestion control `Drop` (a newer sample supersedes a
@@ -58,8 +58,12 @@ pub struct TypedPublisher<T> {
 }
 
 impl<T: Document> TypedPublisher<T> {
-    /// Declares the publisher on `key` with the QoS of `traffic`.
-    pub async fn declare(session: &Session, key: String, traffic: Traffic) -> Result<Self, LinkError> {
+    /// Declares the publisher on `key` with the `QoS` of `traffic`.
+    pub async fn declare(
+        session: &Session,
+        key: String,
+        traffic: Traffic,
+    ) -> Result<Self, LinkError> {
         let op = format!("declare publisher {key}");
         let inner = session
             .declare_publisher(key)

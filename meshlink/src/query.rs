@@ -77,7 +77,9 @@ pub enum QueryError {
     #[error(transparent)]
     Link(#[from] LinkError),
     /// Nobody answered.
-    #[error("no reply to `{selector}` within {timeout_ms} ms; is twin-core running and reachable?")]
+    #[error(
+        "no reply to `{selector}` within {timeout_ms} ms; is twin-core running and reachable?"
+    )]
     NoReply {
         /// The selector.
         selector: String,

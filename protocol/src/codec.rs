@@ -59,7 +59,9 @@ pub enum DecodeError {
         found: String,
     },
     /// The document is of the right type but another schema version.
-    #[error("schema `{schema}` version {found} is not supported (this build speaks version {expected})")]
+    #[error(
+        "schema `{schema}` version {found} is not supported (this build speaks version {expected})"
+    )]
     UnsupportedVersion {
         /// The schema name.
         schema: &'static str,
@@ -222,9 +224,15 @@ mod tests {
 
     #[test]
     fn rejects_each_failure_with_its_own_reason() {
-        assert_eq!(decode::<EStop>(b"not json").unwrap_err().reason(), "not_json");
+        assert_eq!(
+            decode::<EStop>(b"not json").unwrap_err().reason(),
+            "not_json"
+        );
         assert_eq!(decode::<EStop>(b"[1,2]").unwrap_err().reason(), "not_json");
-        assert_eq!(decode::<EStop>(b"{}").unwrap_err().reason(), "missing_schema");
+        assert_eq!(
+            decode::<EStop>(b"{}").unwrap_err().reason(),
+            "missing_schema"
+        );
         assert_eq!(
             decode::<EStop>(br#"{"schema":"twinmesh.mode","version":1}"#)
                 .unwrap_err()

@@ -16,7 +16,7 @@ pub enum RobotKind {
     Wiring7,
     /// Seed 001: Clearpath Jackal class 4-wheel differential drive.
     Jackal,
-    /// Seed 002: JetCobot (myCobot 280 class) 6-axis cobot.
+    /// Seed 002: `JetCobot` (myCobot 280 class) 6-axis cobot.
     Jetcobot,
 }
 
@@ -378,7 +378,10 @@ fn convert(file: FileDescription) -> Result<RobotDescription, String> {
 fn load(kind: RobotKind, text: &str) -> RobotDescription {
     let file: FileDescription = serde_json::from_str(text)
         .unwrap_or_else(|e| panic!("protocol/robots/{kind}.json is invalid: {e}"));
-    assert_eq!(file.kind, kind, "protocol/robots/{kind}.json has the wrong kind");
+    assert_eq!(
+        file.kind, kind,
+        "protocol/robots/{kind}.json has the wrong kind"
+    );
     convert(file).unwrap_or_else(|e| panic!("protocol/robots/{kind}.json: {e}"))
 }
 
@@ -402,7 +405,11 @@ mod tests {
             assert_eq!(d.kind, kind);
             assert!(!d.joints.is_empty());
             for j in &d.joints {
-                assert!(j.within_limits(j.home), "{kind} {} home out of limits", j.name);
+                assert!(
+                    j.within_limits(j.home),
+                    "{kind} {} home out of limits",
+                    j.name
+                );
                 assert!(j.max_velocity > 0.0 && j.max_acceleration > 0.0);
             }
             if let Some(dh) = &d.dh {

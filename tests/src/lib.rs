@@ -4,24 +4,23 @@
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::{Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 
 /// Serialises the process-heavy tests of one test binary: the machine has two cores, and
 /// several meshes at once would only measure the scheduler.
-pub fn serial() -> MutexGuard<'static, ()> {
-    static LOCK: Mutex<()> = Mutex::new(());
-    LOCK.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+pub async fn serial() -> tokio::sync::MutexGuard<'static, ()> {
+    static LOCK: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
+    LOCK.lock().await
 }
 
 /// A free TCP port on 127.0.0.1.
+#[must_use]
 pub fn free_port() -> u16 {
     TcpListener::bind("127.0.0.1:0")
         .and_then(|l| l.local_addr())
-        .map(|a| a.port())
-        .unwrap_or_else(|e| panic!("no free port on 127.0.0.1: {e}"))
+        .map_or_else(|e| panic!("no free port on 127.0.0.1: {e}"), |a| a.port())
 }
 
 /// `tcp/127.0.0.1:<port>`
@@ -34,13 +33,14 @@ pub fn endpoint(port: u16) -> String {
 pub fn bin_dir() -> PathBuf {
     // Test executables live in target/<profile>/deps.
     let exe = std::env::current_exe().unwrap_or_else(|e| panic!("current_exe: {e}"));
-    exe.parent()
-        .and_then(Path::parent)
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| panic!("unexpected test executable path {}", exe.display()))
+    exe.parent().and_then(Path::parent).map_or_else(
+        || panic!("unexpected test executable path {}", exe.display()),
+        Path::to_path_buf,
+    )
 }
 
 /// Path of a workspace binary, with a clear message if it was not built.
+#[must_use]
 pub fn bin(name: &str) -> PathBuf {
     let p = bin_dir().join(name);
     assert!(
@@ -61,6 +61,7 @@ pub struct Proc {
 
 impl Proc {
     /// Starts binary `name` with `args`, logging to a temporary file.
+    #[must_use]
     pub fn start(name: &str, args: &[String]) -> Self {
         let log = std::env::temp_dir().join(format!(
             "twinmesh-test-{}-{}-{}.log",
@@ -225,8 +226,14 @@ pub async fn session(endpoint: &str) -> zenoh::Session {
     };
     set(&mut c, "scouting/multicast/enabled", "false");
     set(&mut c, "connect/endpoints", &format!("[\"{endpoint}\"]"));
-    set(&mut c, "listen/endpoints", &format!("[\"{}\"]", self::endpoint(free_port())));
-    zenoh::open(c).await.unwrap_or_else(|e| panic!("zenoh open: {e}"))
+    set(
+        &mut c,
+        "listen/endpoints",
+        &format!("[\"{}\"]", self::endpoint(free_port())),
+    );
+    zenoh::open(c)
+        .await
+        .unwrap_or_else(|e| panic!("zenoh open: {e}"))
 }
 
 /// Polls `f` every 10 ms until it returns `Some`, or fails after `timeout` with `what`.
@@ -240,7 +247,10 @@ where
         if let Some(v) = f().await {
             return v;
         }
-        assert!(start.elapsed() < timeout, "timed out after {timeout:?} waiting for {what}");
+        assert!(
+            start.elapsed() < timeout,
+            "timed out after {timeout:?} waiting for {what}"
+        );
         tokio::time::sleep(Duration::from_millis(10)).await;
     }
 }

@@ -1,3 +1,5 @@
+//! (Integration tests unwrap freely: a panic is the failure report.)
+#![allow(clippy::unwrap_used)]
 //! End-to-end tests of the spine: real `twin-core`, `edge-agent` and `twinctl` processes on
 //! 127.0.0.1 with free ports and multicast scouting off.
 
@@ -32,7 +34,11 @@ async fn stats(s: &zenoh::Session) -> TwinStats {
         .unwrap_or_else(|e| panic!("stats: {e}"))
 }
 
-async fn wait_mirrored(s: &zenoh::Session, robots: &[&str], timeout: Duration) -> BTreeMap<String, TwinState> {
+async fn wait_mirrored(
+    s: &zenoh::Session,
+    robots: &[&str],
+    timeout: Duration,
+) -> BTreeMap<String, TwinState> {
     wait_for(timeout, "every robot mirrored and online", || async {
         let st = states(s).await;
         robots
@@ -45,7 +51,7 @@ async fn wait_mirrored(s: &zenoh::Session, robots: &[&str], timeout: Duration) -
 
 #[tokio::test(flavor = "multi_thread")]
 async fn three_robots_are_mirrored_within_one_second_and_answer_wildcard_once_each() {
-    let _g = serial();
+    let _g = serial().await;
     let mesh = Mesh::twin();
     let s = session(&mesh.endpoint()).await;
     let mut mesh = mesh;
@@ -72,10 +78,15 @@ async fn three_robots_are_mirrored_within_one_second_and_answer_wildcard_once_ea
     let started = Instant::now();
     let robots = ["wiring7-1", "jackal-1", "jetcobot-1"];
     let st = wait_mirrored(&s, &robots, Duration::from_secs(1)).await;
-    eprintln!("all three robots mirrored {:?} after their agents came up", started.elapsed());
+    eprintln!(
+        "all three robots mirrored {:?} after their agents came up",
+        started.elapsed()
+    );
 
     // One reply per robot on the wildcard, unconsolidated.
-    let replies = query::get::<TwinState>(&s, keys::TWIN_STATE_ALL, T).await.unwrap();
+    let replies = query::get::<TwinState>(&s, keys::TWIN_STATE_ALL, T)
+        .await
+        .unwrap();
     let mut keys_seen: Vec<String> = replies
         .iter()
         .map(|r| match r {
@@ -84,7 +95,14 @@ async fn three_robots_are_mirrored_within_one_second_and_answer_wildcard_once_ea
         })
         .collect();
     keys_seen.sort();
-    assert_eq!(keys_seen, vec!["twin/jackal-1/state", "twin/jetcobot-1/state", "twin/wiring7-1/state"]);
+    assert_eq!(
+        keys_seen,
+        vec![
+            "twin/jackal-1/state",
+            "twin/jetcobot-1/state",
+            "twin/wiring7-1/state"
+        ]
+    );
     assert_eq!(st["wiring7-1"].kind, RobotKind::Wiring7);
     assert_eq!(st["wiring7-1"].joints.names.len(), 7);
     assert_eq!(st["wiring7-1"].joints.names[0], "rail");
@@ -104,19 +122,31 @@ async fn three_robots_are_mirrored_within_one_second_and_answer_wildcard_once_ea
 
 #[tokio::test(flavor = "multi_thread")]
 async fn move_reaches_the_goal_and_the_mirror_shows_it() {
-    let _g = serial();
+    let _g = serial().await;
     let mesh = Mesh::demo();
     let s = session(&mesh.endpoint()).await;
     wait_mirrored(&s, &["wiring7-1", "jetcobot-1"], Duration::from_secs(30)).await;
     let goal = [1.2, 0.3, 0.6, -1.2, 0.2, 0.5, -0.4];
     let mut args = mesh.connect_args();
-    args.extend(["--json".into(), "move".into(), "wiring7-1".into(), "--wait".into()]);
+    args.extend([
+        "--json".into(),
+        "move".into(),
+        "wiring7-1".into(),
+        "--wait".into(),
+    ]);
     args.push(format!(
         "--joints={}",
-        goal.iter().map(f64::to_string).collect::<Vec<_>>().join(",")
+        goal.iter()
+            .map(f64::to_string)
+            .collect::<Vec<_>>()
+            .join(",")
     ));
     let out = run("twinctl", &args, Duration::from_secs(60)).unwrap();
-    assert!(out.success, "twinctl move failed: {}\n{}", out.stdout, out.stderr);
+    assert!(
+        out.success,
+        "twinctl move failed: {}\n{}",
+        out.stdout, out.stderr
+    );
     let result: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
     assert_eq!(result["result"], "completed", "{result}");
 
@@ -126,13 +156,25 @@ async fn move_reaches_the_goal_and_the_mirror_shows_it() {
     for (q, g) in w.joints.position.iter().zip(goal) {
         assert!((q - g).abs() < 2e-3, "mirrored {q} vs goal {g}");
     }
-    let traj = w.status.as_ref().and_then(|s| s.trajectory.clone()).unwrap();
-    assert_eq!(traj.phase, protocol::messages::telemetry::TrajectoryPhase::Completed);
+    let traj = w
+        .status
+        .as_ref()
+        .and_then(|s| s.trajectory.clone())
+        .unwrap();
+    assert_eq!(
+        traj.phase,
+        protocol::messages::telemetry::TrajectoryPhase::Completed
+    );
 
     // Resending the same id is acknowledged as a duplicate and not executed again.
     let id = result["id"].as_str().unwrap().to_owned();
     let mut args = mesh.connect_args();
-    args.extend(["--json".into(), "move".into(), "wiring7-1".into(), "--joints=0.5,0,0,0,0,0,0".into()]);
+    args.extend([
+        "--json".into(),
+        "move".into(),
+        "wiring7-1".into(),
+        "--joints=0.5,0,0,0,0,0,0".into(),
+    ]);
     args.push(format!("--id={id}"));
     let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(out.success, "{}", out.stderr);
@@ -140,14 +182,26 @@ async fn move_reaches_the_goal_and_the_mirror_shows_it() {
     assert_eq!(dup["result"], "duplicate", "{dup}");
     tokio::time::sleep(Duration::from_millis(300)).await;
     let st = states(&s).await;
-    assert!((st["wiring7-1"].joints.position[0] - goal[0]).abs() < 2e-3, "duplicate was executed");
+    assert!(
+        (st["wiring7-1"].joints.position[0] - goal[0]).abs() < 2e-3,
+        "duplicate was executed"
+    );
 
     // A goal outside the limits is refused before anything is sent.
     let mut args = mesh.connect_args();
-    args.extend(["move".into(), "jetcobot-1".into(), "--degrees".into(), "--joints=0,170,0,0,0,0".into()]);
+    args.extend([
+        "move".into(),
+        "jetcobot-1".into(),
+        "--degrees".into(),
+        "--joints=0,170,0,0,0,0".into(),
+    ]);
     let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(!out.success);
-    assert!(out.stderr.contains("joint2") && out.stderr.contains("outside its limits"), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("joint2") && out.stderr.contains("outside its limits"),
+        "{}",
+        out.stderr
+    );
 }
 
 fn decode<T: protocol::Document>(sample: &Sample) -> T {
@@ -156,7 +210,7 @@ fn decode<T: protocol::Document>(sample: &Sample) -> T {
 
 #[tokio::test(flavor = "multi_thread")]
 async fn estop_halts_a_moving_robot_within_two_control_periods() {
-    let _g = serial();
+    let _g = serial().await;
     let mut mesh = Mesh::twin();
     mesh.agent("wiring7", "wiring7-1", &[]);
     let s = session(&mesh.endpoint()).await;
@@ -197,8 +251,16 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
     while samples.last().is_none_or(|j| j.header.tick < k + 10) {
         samples.push(decode(&joints.recv_async().await.unwrap()));
     }
-    let before = samples.iter().rev().find(|j| j.header.tick <= k).expect("a sample before the e-stop");
-    assert!(before.velocity[0] > 0.3, "the rail was moving before the e-stop: {:?}", before.velocity);
+    let before = samples
+        .iter()
+        .rev()
+        .find(|j| j.header.tick <= k)
+        .expect("a sample before the e-stop");
+    assert!(
+        before.velocity[0] > 0.3,
+        "the rail was moving before the e-stop: {:?}",
+        before.velocity
+    );
     let after: Vec<&JointState> = samples.iter().filter(|j| j.header.tick > k).collect();
     let first_halted = after
         .iter()
@@ -206,10 +268,16 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
         .expect("robot halted");
     let periods = first_halted.header.tick - k;
     eprintln!("halted {periods} control period(s) after the e-stop was handled at tick {k}");
-    assert!(periods <= 2, "halted only {periods} control periods after the e-stop");
+    assert!(
+        periods <= 2,
+        "halted only {periods} control periods after the e-stop"
+    );
     // And it stays where it stopped.
     for w in after.windows(2) {
-        assert!((w[1].position[0] - w[0].position[0]).abs() < 1e-3, "moved after e-stop");
+        assert!(
+            (w[1].position[0] - w[0].position[0]).abs() < 1e-3,
+            "moved after e-stop"
+        );
     }
     let st = states(&s).await;
     assert!(st["wiring7-1"].status.as_ref().unwrap().estop);
@@ -217,7 +285,7 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
 
 #[tokio::test(flavor = "multi_thread")]
 async fn unknown_robot_and_bad_parameters_get_error_replies() {
-    let _g = serial();
+    let _g = serial().await;
     let mut mesh = Mesh::twin();
     mesh.agent("jetcobot", "jetcobot-1", &[]);
     let s = session(&mesh.endpoint()).await;
@@ -225,13 +293,23 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
     match query::get_one::<TwinState>(&s, &keys::twin_state("nobody"), T).await {
         Err(query::QueryError::Service(e)) => {
             assert_eq!(e.code, "unknown_robot");
-            assert!(e.message.contains("nobody") && e.message.contains("jetcobot-1"), "{}", e.message);
+            assert!(
+                e.message.contains("nobody") && e.message.contains("jetcobot-1"),
+                "{}",
+                e.message
+            );
         }
         other => panic!("expected an error reply, got {other:?}"),
     }
-    for bad in ["twin/*/state?colour=red", "twin/*/state?kind=ur5", "twin/*/state?online=maybe"] {
+    for bad in [
+        "twin/*/state?colour=red",
+        "twin/*/state?kind=ur5",
+        "twin/*/state?online=maybe",
+    ] {
         match query::get_one::<TwinState>(&s, bad, T).await {
-            Err(query::QueryError::Service(e)) => assert_eq!(e.code, "bad_parameters", "{bad}: {}", e.message),
+            Err(query::QueryError::Service(e)) => {
+                assert_eq!(e.code, "bad_parameters", "{bad}: {}", e.message);
+            }
             other => panic!("{bad}: expected an error reply, got {other:?}"),
         }
     }
@@ -239,14 +317,20 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
     args.extend(["state".into(), "nobody".into()]);
     let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(!out.success);
-    assert!(out.stderr.contains("robot `nobody` is unknown; known: jetcobot-1"), "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("robot `nobody` is unknown; known: jetcobot-1"),
+        "{}",
+        out.stderr
+    );
     let st = stats(&s).await;
     assert!(st.query_errors >= 4, "{st:?}");
 }
 
 #[tokio::test(flavor = "multi_thread")]
-async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_good_telemetry_flows() {
-    let _g = serial();
+async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_good_telemetry_flows()
+{
+    let _g = serial().await;
     let mut mesh = Mesh::twin();
     mesh.agent("jetcobot", "jetcobot-1", &[]);
     let s = session(&mesh.endpoint()).await;
@@ -258,17 +342,43 @@ async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_goo
         .declare_subscriber(keys::telemetry("jetcobot-1", Stream::Joints))
         .await
         .unwrap();
-    let good = joints.recv_async().await.unwrap().payload().to_bytes().to_vec();
+    let good = joints
+        .recv_async()
+        .await
+        .unwrap()
+        .payload()
+        .to_bytes()
+        .to_vec();
     let good_text = String::from_utf8(good).unwrap();
     let key = keys::telemetry("jetcobot-1", Stream::Joints);
     let bad: Vec<(&str, String, &str)> = vec![
         ("not_json", "{{{ not json".into(), key.as_str()),
-        ("unsupported_version", good_text.replace(r#""version":1"#, r#""version":7"#), key.as_str()),
-        ("wrong_schema", good_text.replace("twinmesh.joint_state", "twinmesh.drive_state"), key.as_str()),
+        (
+            "unsupported_version",
+            good_text.replace(r#""version":1"#, r#""version":7"#),
+            key.as_str(),
+        ),
+        (
+            "wrong_schema",
+            good_text.replace("twinmesh.joint_state", "twinmesh.drive_state"),
+            key.as_str(),
+        ),
         ("missing_schema", r#"{"names":[]}"#.into(), key.as_str()),
-        ("malformed", r#"{"schema":"twinmesh.joint_state","version":1,"names":7}"#.into(), key.as_str()),
-        ("robot_mismatch", good_text.clone(), "fleet/impostor/telemetry/joints"),
-        ("unknown_stream", good_text.clone(), "fleet/jetcobot-1/telemetry/sonar"),
+        (
+            "malformed",
+            r#"{"schema":"twinmesh.joint_state","version":1,"names":7}"#.into(),
+            key.as_str(),
+        ),
+        (
+            "robot_mismatch",
+            good_text.clone(),
+            "fleet/impostor/telemetry/joints",
+        ),
+        (
+            "unknown_stream",
+            good_text.clone(),
+            "fleet/jetcobot-1/telemetry/sonar",
+        ),
     ];
     for (_, payload, k) in &bad {
         for _ in 0..3 {
@@ -284,34 +394,51 @@ async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_goo
         .map(|(r, _, _)| ((*r).to_owned(), 3))
         .chain(std::iter::once(("invalid".to_owned(), 1)))
         .collect();
-    let st = wait_for(Duration::from_secs(10), "every rejection counted", || async {
-        let st = stats(&s).await;
-        (st.rejected == expected).then_some(st)
-    })
+    let st = wait_for(
+        Duration::from_secs(10),
+        "every rejection counted",
+        || async {
+            let st = stats(&s).await;
+            (st.rejected == expected).then_some(st)
+        },
+    )
     .await;
     assert_eq!(st.rejected, expected);
 
     // Good telemetry kept flowing and the mirror is intact.
-    let after = wait_for(Duration::from_secs(10), "good telemetry after the bad", || async {
-        let st = states(&s).await;
-        st.get("jetcobot-1")
-            .filter(|x| x.counters.received > received_before + 20)
-            .cloned()
-    })
+    let after = wait_for(
+        Duration::from_secs(10),
+        "good telemetry after the bad",
+        || async {
+            let st = states(&s).await;
+            st.get("jetcobot-1")
+                .filter(|x| x.counters.received > received_before + 20)
+                .cloned()
+        },
+    )
     .await;
     assert!(after.online);
     assert_eq!(after.joints.position.len(), 6);
-    assert!(after.joints.position.iter().all(|p| p.abs() < 0.01), "{:?}", after.joints.position);
+    assert!(
+        after.joints.position.iter().all(|p| p.abs() < 0.01),
+        "{:?}",
+        after.joints.position
+    );
     assert!(after.counters.rejected >= 13, "{:?}", after.counters);
     assert!(!states(&s).await.contains_key("impostor"));
 }
 
 #[tokio::test(flavor = "multi_thread")]
 async fn python_eclipse_zenoh_client_gets_every_twin_state() {
-    let _g = serial();
+    let _g = serial().await;
     let mesh = Mesh::demo();
     let s = session(&mesh.endpoint()).await;
-    wait_mirrored(&s, &["wiring7-1", "jackal-1", "jetcobot-1"], Duration::from_secs(30)).await;
+    wait_mirrored(
+        &s,
+        &["wiring7-1", "jackal-1", "jetcobot-1"],
+        Duration::from_secs(30),
+    )
+    .await;
     let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("python/get_states.py");
     let out = std::process::Command::new("python3")
         .arg(&script)
@@ -324,7 +451,10 @@ async fn python_eclipse_zenoh_client_gets_every_twin_state() {
         String::from_utf8_lossy(&out.stderr)
     );
     let replies: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
-    let mut robots: Vec<&str> = replies.iter().map(|r| r["robot"].as_str().unwrap()).collect();
+    let mut robots: Vec<&str> = replies
+        .iter()
+        .map(|r| r["robot"].as_str().unwrap())
+        .collect();
     robots.sort_unstable();
     assert_eq!(robots, vec!["jackal-1", "jetcobot-1", "wiring7-1"]);
     for r in &replies {
@@ -332,7 +462,10 @@ async fn python_eclipse_zenoh_client_gets_every_twin_state() {
         assert_eq!(r["schema"], "twinmesh.twin_state");
         assert_eq!(r["version"], 1);
         assert_eq!(r["online"], true);
-        assert_eq!(r["key"], format!("twin/{}/state", r["robot"].as_str().unwrap()));
+        assert_eq!(
+            r["key"],
+            format!("twin/{}/state", r["robot"].as_str().unwrap())
+        );
     }
     let jackal = replies.iter().find(|r| r["robot"] == "jackal-1").unwrap();
     assert_eq!(jackal["kind"], "jackal");
@@ -341,50 +474,118 @@ async fn python_eclipse_zenoh_client_gets_every_twin_state() {
 
 #[tokio::test(flavor = "multi_thread")]
 async fn twist_drives_the_jackal_and_the_mirror_follows() {
-    let _g = serial();
+    let _g = serial().await;
     let mut mesh = Mesh::twin();
     // This agent also reads the deploy/ peer configuration file (--connect overrides its
     // endpoint).
-    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/zenoh/peer.json5");
-    mesh.agent("jackal", "jackal-1", &["--zenoh-config", config.to_str().unwrap()]);
+    let config =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/zenoh/peer.json5");
+    mesh.agent(
+        "jackal",
+        "jackal-1",
+        &["--zenoh-config", config.to_str().unwrap()],
+    );
     let s = session(&mesh.endpoint()).await;
     let st = wait_mirrored(&s, &["jackal-1"], Duration::from_secs(30)).await;
     let x0 = st["jackal-1"].pose.unwrap().x;
     let mut args = mesh.connect_args();
-    args.extend(["twist".into(), "jackal-1".into(), "--linear=0.5".into(), "--duration-s=1".into()]);
+    args.extend([
+        "twist".into(),
+        "jackal-1".into(),
+        "--linear=0.5".into(),
+        "--duration-s=1".into(),
+    ]);
     let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(out.success, "{}", out.stderr);
-    let moved = wait_for(Duration::from_secs(10), "the jackal to drive and stop", || async {
-        let st = states(&s).await;
-        let j = st.get("jackal-1")?;
-        let (p, tw) = (j.pose?, j.twist?);
-        (p.x - x0 > 0.3 && tw.linear.abs() < 1e-9).then_some(p)
-    })
+    let moved = wait_for(
+        Duration::from_secs(10),
+        "the jackal to drive and stop",
+        || async {
+            let st = states(&s).await;
+            let j = st.get("jackal-1")?;
+            let (p, tw) = (j.pose?, j.twist?);
+            (p.x - x0 > 0.3 && tw.linear.abs() < 1e-9).then_some(p)
+        },
+    )
     .await;
     // 1 s at 0.5 m/s with a 0.25 s ramp up and down: about 0.5 m.
-    assert!((moved.x - x0 - 0.5).abs() < 0.1, "drove {:.3} m", moved.x - x0);
+    assert!(
+        (moved.x - x0 - 0.5).abs() < 0.1,
+        "drove {:.3} m",
+        moved.x - x0
+    );
     // A gripper command to a jackal is refused with the controller's reason.
     let mut args = mesh.connect_args();
-    args.extend(["gripper".into(), "jackal-1".into(), "--opening-pct=20".into()]);
+    args.extend([
+        "gripper".into(),
+        "jackal-1".into(),
+        "--opening-pct=20".into(),
+    ]);
     let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(!out.success);
-    assert!(out.stderr.contains("a jackal has no gripper"), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("a jackal has no gripper"),
+        "{}",
+        out.stderr
+    );
 }
 
 #[test]
 fn bad_flags_get_clear_errors() {
     let cases: Vec<(&str, Vec<&str>, &str)> = vec![
-        ("edge-agent", vec!["--kind", "ur5", "--robot", "x"], "known kinds: wiring7, jackal, jetcobot"),
-        ("edge-agent", vec!["--kind", "jackal", "--robot", "a/b"], "robot id `a/b` contains `/`"),
-        ("edge-agent", vec!["--kind", "jackal", "--robot", "j", "--rate-hz", "0"], "--rate-hz 0 must be in (0, 10000]"),
-        ("edge-agent", vec!["--kind", "jackal", "--robot", "j", "--zenoh-config", "/nonexistent/z.json5"], "/nonexistent/z.json5"),
-        ("twin-core", vec!["--connect", "carrier-pigeon"], "carrier-pigeon"),
-        ("twinctl", vec!["--connect", "tcp/127.0.0.1:1", "--timeout-ms", "300", "estop", "nobody"], "nothing was sent"),
+        (
+            "edge-agent",
+            vec!["--kind", "ur5", "--robot", "x"],
+            "known kinds: wiring7, jackal, jetcobot",
+        ),
+        (
+            "edge-agent",
+            vec!["--kind", "jackal", "--robot", "a/b"],
+            "robot id `a/b` contains `/`",
+        ),
+        (
+            "edge-agent",
+            vec!["--kind", "jackal", "--robot", "j", "--rate-hz", "0"],
+            "--rate-hz 0 must be in (0, 10000]",
+        ),
+        (
+            "edge-agent",
+            vec![
+                "--kind",
+                "jackal",
+                "--robot",
+                "j",
+                "--zenoh-config",
+                "/nonexistent/z.json5",
+            ],
+            "/nonexistent/z.json5",
+        ),
+        (
+            "twin-core",
+            vec!["--connect", "carrier-pigeon"],
+            "carrier-pigeon",
+        ),
+        (
+            "twinctl",
+            vec![
+                "--connect",
+                "tcp/127.0.0.1:1",
+                "--timeout-ms",
+                "300",
+                "estop",
+                "nobody",
+            ],
+            "nothing was sent",
+        ),
     ];
     for (bin, args, expected) in cases {
         let args: Vec<String> = args.into_iter().map(str::to_owned).collect();
         let out = run(bin, &args, Duration::from_secs(30)).unwrap();
         assert!(!out.success, "{bin} {args:?} should fail");
-        assert!(out.stderr.contains(expected), "{bin} {args:?}: expected `{expected}` in:\n{}", out.stderr);
+        assert!(
+            out.stderr.contains(expected),
+            "{bin} {args:?}: expected `{expected}` in:\n{}",
+            out.stderr
+        );
     }
 }

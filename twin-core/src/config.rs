@@ -23,7 +23,11 @@ impl TwinConfig {
 
     /// Checks the configuration.
     pub fn validate(&self) -> Result<(), String> {
-        protocol::keys::validate_robot_id(&self.instance)
-            .map_err(|e| format!("--instance: {}", e.to_string().replace("robot id", "instance id")))
+        protocol::keys::validate_robot_id(&self.instance).map_err(|e| {
+            format!(
+                "--instance: {}",
+                e.to_string().replace("robot id", "instance id")
+            )
+        })
     }
 }

@@ -58,7 +58,9 @@ impl TwinCore {
                 }
             })
             .await
-            .map_err(|e| LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e))?;
+            .map_err(|e| {
+                LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e)
+            })?;
 
         let m = Arc::clone(&mirror);
         let liveliness = session
@@ -73,7 +75,12 @@ impl TwinCore {
                 }
             })
             .await
-            .map_err(|e| LinkError::zenoh(format!("declare liveliness subscriber {}", keys::ALIVE_ALL), &e))?;
+            .map_err(|e| {
+                LinkError::zenoh(
+                    format!("declare liveliness subscriber {}", keys::ALIVE_ALL),
+                    &e,
+                )
+            })?;
 
         let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
         let mut tasks = Vec::new();
@@ -97,7 +104,9 @@ impl TwinCore {
         let state_q = session
             .declare_queryable(keys::TWIN_STATE_ALL)
             .await
-            .map_err(|e| LinkError::zenoh(format!("declare queryable {}", keys::TWIN_STATE_ALL), &e))?;
+            .map_err(|e| {
+                LinkError::zenoh(format!("declare queryable {}", keys::TWIN_STATE_ALL), &e)
+            })?;
         let (m, c) = (Arc::clone(&mirror), Arc::clone(&counters));
         tasks.push(tokio::spawn(async move {
             while let Ok(query) = state_q.recv_async().await {
@@ -112,7 +121,11 @@ impl TwinCore {
             .declare_queryable(stats_key.clone())
             .await
             .map_err(|e| LinkError::zenoh(format!("declare queryable {stats_key}"), &e))?;
-        let (m, c, instance) = (Arc::clone(&mirror), Arc::clone(&counters), config.instance.clone());
+        let (m, c, instance) = (
+            Arc::clone(&mirror),
+            Arc::clone(&counters),
+            config.instance.clone(),
+        );
         tasks.push(tokio::spawn(async move {
             while let Ok(query) = stats_q.recv_async().await {
                 let q = QueryCounters {
@@ -167,7 +180,10 @@ async fn send(query: &Query, replies: Vec<ServiceReply>, counters: &(AtomicU64, 
             }
             ServiceReply::Err(payload) => {
                 counters.1.fetch_add(1, Ordering::Relaxed);
-                query.reply_err(payload).encoding(Encoding::APPLICATION_JSON).await
+                query
+                    .reply_err(payload)
+                    .encoding(Encoding::APPLICATION_JSON)
+                    .await
             }
         };
         if let Err(e) = result {

@@ -88,7 +88,14 @@ pub async fn estop(ctx: &Ctx, args: &EstopArgs) -> anyhow::Result<()> {
     };
     // An e-stop goes straight to the robot at the highest priority, whether or not the twin
     // knows the robot.
-    put_matched(&ctx.session, &keys::command(&args.robot, CommandKind::Estop), &doc, Traffic::Safety, ctx.timeout).await?;
+    put_matched(
+        &ctx.session,
+        &keys::command(&args.robot, CommandKind::Estop),
+        &doc,
+        Traffic::Safety,
+        ctx.timeout,
+    )
+    .await?;
     let sent = Instant::now();
     let deadline = sent + ctx.timeout;
     while let Some(s) = status.next(deadline).await {
@@ -124,7 +131,12 @@ pub struct MoveArgs {
     /// Robot id.
     robot: String,
     /// Joint goal, comma-separated, in the robot's joint order (rad, m for the rail).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, required = true)]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        required = true
+    )]
     joints: Vec<f64>,
     /// Read revolute joint values in degrees.
     #[arg(long)]
@@ -150,34 +162,7 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
             state.kind
         );
     }
-    let n = description.joints.len();
-    if args.joints.len() != n {
-        bail!(
-            "`{}` is a {} with {n} joints ({}); --joints has {} values",
-            args.robot,
-            state.kind,
-            description.joint_names().join(", "),
-            args.joints.len()
-        );
-    }
-    let mut goal = Vec::with_capacity(n);
-    for (j, &v) in description.joints.iter().zip(&args.joints) {
-        let v = if args.degrees && j.joint_type == JointType::Revolute {
-            v.to_radians()
-        } else {
-            v
-        };
-        if !j.within_limits(v) {
-            let unit = if j.joint_type == JointType::Prismatic { "m" } else { "rad" };
-            bail!(
-                "joint `{}` goal {v:.4} {unit} is outside its limits [{:.4}, {:.4}] {unit}",
-                j.name,
-                j.lower,
-                j.upper
-            );
-        }
-        goal.push(v);
-    }
+    let goal = goal_from_args(args, &state)?;
     let duration_s = match args.duration_s {
         Some(d) if d > 0.0 && d.is_finite() => d,
         Some(d) => bail!("--duration-s {d} must be positive"),
@@ -200,17 +185,32 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         }],
     };
     let events = Watch::<Event>::new(ctx, &args.robot, Stream::Events).await?;
-    put_matched(&ctx.session, &keys::command(&args.robot, CommandKind::Trajectory), &traj, Traffic::Command, ctx.timeout).await?;
+    put_matched(
+        &ctx.session,
+        &keys::command(&args.robot, CommandKind::Trajectory),
+        &traj,
+        Traffic::Command,
+        ctx.timeout,
+    )
+    .await?;
     let deadline = Instant::now() + ctx.timeout + Duration::from_secs_f64(duration_s + 10.0);
     let accept_deadline = Instant::now() + ctx.timeout;
     let mut accepted = false;
     loop {
-        let limit = if accepted || args.wait { deadline } else { accept_deadline };
+        let limit = if accepted || args.wait {
+            deadline
+        } else {
+            accept_deadline
+        };
         let Some(e) = events.next(limit).await else {
             if accepted {
                 bail!("trajectory {id} was accepted but did not finish in time");
             }
-            bail!("`{}` did not acknowledge trajectory {id} within {} ms; is it online?", args.robot, ctx.timeout.as_millis());
+            bail!(
+                "`{}` did not acknowledge trajectory {id} within {} ms; is it online?",
+                args.robot,
+                ctx.timeout.as_millis()
+            );
         };
         if e.subject.as_deref() != Some(id.as_str()) {
             continue;
@@ -232,11 +232,57 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
             _ => {}
         }
     }
-    // The mirror must show the result, not just the controller's word for it.
+    confirm_in_mirror(ctx, &args.robot, &id, &goal).await
+}
+
+/// The joint goal of `move`, in SI units, checked against the robot's limits.
+fn goal_from_args(
+    args: &MoveArgs,
+    state: &protocol::messages::twin::TwinState,
+) -> anyhow::Result<Vec<f64>> {
+    let description = state.kind.description();
+    let n = description.joints.len();
+    if args.joints.len() != n {
+        bail!(
+            "`{}` is a {} with {n} joints ({}); --joints has {} values",
+            args.robot,
+            state.kind,
+            description.joint_names().join(", "),
+            args.joints.len()
+        );
+    }
+    let mut goal = Vec::with_capacity(n);
+    for (j, &v) in description.joints.iter().zip(&args.joints) {
+        let v = if args.degrees && j.joint_type == JointType::Revolute {
+            v.to_radians()
+        } else {
+            v
+        };
+        if !j.within_limits(v) {
+            let unit = if j.joint_type == JointType::Prismatic {
+                "m"
+            } else {
+                "rad"
+            };
+            bail!(
+                "joint `{}` goal {v:.4} {unit} is outside its limits [{:.4}, {:.4}] {unit}",
+                j.name,
+                j.lower,
+                j.upper
+            );
+        }
+        goal.push(v);
+    }
+    Ok(goal)
+}
+
+/// Waits until the mirror shows `goal`: the twin must show the result, not just take the
+/// controller's word for it.
+async fn confirm_in_mirror(ctx: &Ctx, robot: &str, id: &str, goal: &[f64]) -> anyhow::Result<()> {
     let mut last_err = f64::INFINITY;
     let mirror_deadline = Instant::now() + ctx.timeout;
     while Instant::now() < mirror_deadline {
-        let s = one_state(ctx, &args.robot).await?;
+        let s = one_state(ctx, robot).await?;
         last_err = goal
             .iter()
             .zip(&s.joints.position)
@@ -246,13 +292,12 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
             if ctx.json {
                 println!(
                     "{}",
-                    serde_json::json!({"id": id, "result": "completed", "robot": args.robot,
+                    serde_json::json!({"id": id, "result": "completed", "robot": robot,
                         "mirrored_position": s.joints.position, "max_error": last_err})
                 );
             } else {
                 println!(
-                    "trajectory {id} completed; mirror of {} is at the goal (max joint error {last_err:.2e})",
-                    args.robot
+                    "trajectory {id} completed; mirror of {robot} is at the goal (max joint error {last_err:.2e})"
                 );
             }
             return Ok(());
@@ -264,7 +309,10 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
 
 fn report(ctx: &Ctx, id: &str, result: &str, message: &str) {
     if ctx.json {
-        println!("{}", serde_json::json!({"id": id, "result": result, "message": message}));
+        println!(
+            "{}",
+            serde_json::json!({"id": id, "result": result, "message": message})
+        );
     } else {
         println!("{message}");
     }
@@ -281,9 +329,15 @@ async fn send_checked<T: Document>(
     keys::validate_robot_id(robot)?;
     let _ = one_state(ctx, robot).await?;
     let events = Watch::<Event>::new(ctx, robot, Stream::Events).await?;
-    put_matched(&ctx.session, &keys::command(robot, kind), doc, Traffic::Command, ctx.timeout)
-        .await
-        .context("sending the command")?;
+    put_matched(
+        &ctx.session,
+        &keys::command(robot, kind),
+        doc,
+        Traffic::Command,
+        ctx.timeout,
+    )
+    .await
+    .context("sending the command")?;
     let deadline = Instant::now() + Duration::from_millis(300).min(ctx.timeout);
     while let Some(e) = events.next(deadline).await {
         if e.code == "command.rejected" {
@@ -369,12 +423,24 @@ fn parse_mode(s: &str) -> Result<ControllerMode, String> {
 pub async fn mode(ctx: &Ctx, args: &ModeArgs) -> anyhow::Result<()> {
     let state = one_state(ctx, &args.robot).await?;
     if state.status.as_ref().is_some_and(|s| s.mode == args.mode) {
-        report(ctx, "", "unchanged", &format!("{} is already in {} mode", args.robot, args.mode));
+        report(
+            ctx,
+            "",
+            "unchanged",
+            &format!("{} is already in {} mode", args.robot, args.mode),
+        );
         return Ok(());
     }
     let doc = ModeCommand {
         header: CommandHeader::now(ISSUER),
         mode: args.mode,
     };
-    send_checked(ctx, &args.robot, CommandKind::Mode, &doc, Some("mode.changed")).await
+    send_checked(
+        ctx,
+        &args.robot,
+        CommandKind::Mode,
+        &doc,
+        Some("mode.changed"),
+    )
+    .await
 }

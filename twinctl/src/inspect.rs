@@ -1,5 +1,7 @@
 //! `robots`, `state`, `watch`: reading the twin.
 
+use std::fmt::Write as _;
+
 use std::time::Duration;
 
 use anyhow::{bail, Context};
@@ -68,12 +70,25 @@ pub async fn robots(ctx: &Ctx, args: &RobotsArgs) -> anyhow::Result<()> {
         println!("no robots mirrored (is an edge-agent connected to the twin?)");
         return Ok(());
     }
-    let mut t = render::table(&["robot", "kind", "online", "mode", "e-stop", "age ms", "latency ms", "trajectory"]);
+    let mut t = render::table(&[
+        "robot",
+        "kind",
+        "online",
+        "mode",
+        "e-stop",
+        "age ms",
+        "latency ms",
+        "trajectory",
+    ]);
     for s in &states {
         t.add_row(render::robot_row(s));
     }
     println!("{t}");
-    println!("{} robots, {} online", states.len(), states.iter().filter(|s| s.online).count());
+    println!(
+        "{} robots, {} online",
+        states.len(),
+        states.iter().filter(|s| s.online).count()
+    );
     Ok(())
 }
 
@@ -134,17 +149,29 @@ pub async fn watch(ctx: &Ctx, args: &WatchArgs) -> anyhow::Result<()> {
                 joints.join(" ")
             );
             if let Some(p) = &s.pose {
-                line.push_str(&format!(" pose=({:.3}, {:.3}, {:.1}°)", p.x, p.y, p.heading.to_degrees()));
+                let _ = write!(
+                    line,
+                    " pose=({:.3}, {:.3}, {:.1}°)",
+                    p.x,
+                    p.y,
+                    p.heading.to_degrees()
+                );
             }
             if let Some(g) = &s.gripper {
-                line.push_str(&format!(" gripper={:.1}% {:.1}mA", g.opening_pct, g.current_ma));
+                let _ = write!(line, " gripper={:.1}% {:.1}mA", g.opening_pct, g.current_ma);
             }
             if let Some(st) = &s.status {
                 if st.estop {
                     line.push_str(" E-STOP");
                 }
                 if let Some(t) = &st.trajectory {
-                    line.push_str(&format!(" traj={} {:?} {:.0}%", t.id, t.phase, t.progress * 100.0));
+                    let _ = write!(
+                        line,
+                        " traj={} {:?} {:.0}%",
+                        t.id,
+                        t.phase,
+                        t.progress * 100.0
+                    );
                 }
             }
             println!("{line}");

@@ -1,5 +1,7 @@
 //! Human-readable tables of twin documents.
 
+use std::fmt::Write as _;
+
 use comfy_table::presets::UTF8_BORDERS_ONLY;
 use comfy_table::{Cell, Table};
 use protocol::messages::twin::TwinState;
@@ -33,7 +35,11 @@ pub fn robot_row(s: &TwinState) -> Vec<String> {
     let (mode, estop, traj) = match &s.status {
         Some(st) => (
             st.mode.to_string(),
-            if st.estop { "ENGAGED".to_owned() } else { "-".to_owned() },
+            if st.estop {
+                "ENGAGED".to_owned()
+            } else {
+                "-".to_owned()
+            },
             st.trajectory.as_ref().map_or("-".to_owned(), |t| {
                 format!("{} {:?} {:.0}%", t.id, t.phase, t.progress * 100.0).to_lowercase()
             }),
@@ -55,7 +61,16 @@ pub fn robot_row(s: &TwinState) -> Vec<String> {
 /// The full state of one robot as text.
 pub fn state_text(s: &TwinState) -> String {
     let mut out = String::new();
-    let mut head = table(&["robot", "kind", "online", "mode", "e-stop", "age ms", "latency ms", "trajectory"]);
+    let mut head = table(&[
+        "robot",
+        "kind",
+        "online",
+        "mode",
+        "e-stop",
+        "age ms",
+        "latency ms",
+        "trajectory",
+    ]);
     head.add_row(robot_row(s));
     out.push_str(&head.to_string());
     out.push('\n');
@@ -64,7 +79,12 @@ pub fn state_text(s: &TwinState) -> String {
         let p = s.joints.position.get(i).copied().unwrap_or(f64::NAN);
         let v = s.joints.velocity.get(i).copied().unwrap_or(f64::NAN);
         let e = s.joints.effort.get(i).copied().unwrap_or(f64::NAN);
-        joints.add_row(vec![name.clone(), joint_value(s, i, p), format!("{v:.4}"), format!("{e:.3}")]);
+        joints.add_row(vec![
+            name.clone(),
+            joint_value(s, i, p),
+            format!("{v:.4}"),
+            format!("{e:.3}"),
+        ]);
     }
     out.push_str(&joints.to_string());
     out.push('\n');
@@ -74,7 +94,8 @@ pub fn state_text(s: &TwinState) -> String {
             format!("{:.1}", g.opening_pct),
             format!("{:.2}", g.current_ma),
             g.gripping.to_string(),
-            g.cable_diameter_mm.map_or("-".into(), |d| format!("{d:.2}")),
+            g.cable_diameter_mm
+                .map_or("-".into(), |d| format!("{d:.2}")),
         ]);
         out.push_str(&t.to_string());
         out.push('\n');
@@ -107,15 +128,16 @@ pub fn state_text(s: &TwinState) -> String {
     }
     if let Some(st) = &s.status {
         if !st.faults.is_empty() {
-            out.push_str(&format!("faults: {}\n", st.faults.join(", ")));
+            let _ = writeln!(out, "faults: {}", st.faults.join(", "));
         }
         if let Some(r) = &st.estop_reason {
-            out.push_str(&format!("e-stop reason: {r}\n"));
+            let _ = writeln!(out, "e-stop reason: {r}");
         }
     }
-    out.push_str(&format!(
-        "telemetry: {} received, {} lost, {} rejected\n",
+    let _ = writeln!(
+        out,
+        "telemetry: {} received, {} lost, {} rejected",
         s.counters.received, s.counters.lost, s.counters.rejected
-    ));
+    );
     out
 }

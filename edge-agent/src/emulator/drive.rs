@@ -79,7 +79,7 @@ pub struct DriveEmulator {
 /// One drive reading.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DriveReading {
-    /// Motors: front_left, rear_left, front_right, rear_right.
+    /// Motors: `front_left`, `rear_left`, `front_right`, `rear_right`.
     pub motors: Vec<MotorState>,
     /// Pose.
     pub pose: Pose2D,
@@ -164,8 +164,10 @@ impl DriveEmulator {
         let g = self.base.gear_ratio;
         // Per-wheel longitudinal force: acceleration and rolling resistance shared by four
         // wheels; the yaw acceleration and the skid scrub moment as opposite forces per side.
-        let inertia_yaw = mass * (self.base.length_mm.powi(2) + self.base.width_mm.powi(2)) / 12.0e6;
-        let scrub_moment = p.turn_resistance * mass * GRAVITY * (self.base.length_mm / 1000.0) / 4.0
+        let inertia_yaw =
+            mass * (self.base.length_mm.powi(2) + self.base.width_mm.powi(2)) / 12.0e6;
+        let scrub_moment = p.turn_resistance * mass * GRAVITY * (self.base.length_mm / 1000.0)
+            / 4.0
             * (self.twist.angular / 0.2).tanh();
         let yaw_moment = inertia_yaw * self.accel.1 + scrub_moment;
         let side_force = yaw_moment / self.base.track_m / 2.0; // per wheel, + on the right
@@ -180,10 +182,11 @@ impl DriveEmulator {
             let torque_motor = force * r / (g * p.gear_efficiency);
             let omega_motor = w * g;
             let current = torque_motor / p.k_t + p.no_load_a * (omega_motor / 10.0).tanh();
-            let voltage = (p.k_t * omega_motor + current * p.winding_ohm)
-                .clamp(-p.supply_v, p.supply_v);
+            let voltage =
+                (p.k_t * omega_motor + current * p.winding_ohm).clamp(-p.supply_v, p.supply_v);
             self.motor_angle[i] += omega_motor * dt;
-            let counts = (self.motor_angle[i] / std::f64::consts::TAU * p.encoder_cpr).round() as i64;
+            let counts =
+                (self.motor_angle[i] / std::f64::consts::TAU * p.encoder_cpr).round() as i64;
             motors.push(MotorState {
                 name: name.clone(),
                 current_a: current + noise_i.map_or(0.0, |n| n.sample(rng)),
@@ -234,7 +237,11 @@ mod tests {
             r = d.step(0.01, &mut rng);
         }
         // 10 s at 0.5 m/s after a 0.25 s ramp.
-        assert!((r.pose.x - (0.5 * 10.01 - 0.5 * 0.25 * 0.5)).abs() < 0.02, "{}", r.pose.x);
+        assert!(
+            (r.pose.x - (0.5 * 10.01 - 0.5 * 0.25 * 0.5)).abs() < 0.02,
+            "{}",
+            r.pose.x
+        );
         let (wl, wr) = (r.wheel_speeds[0], r.wheel_speeds[2]);
         let v = 0.098 / 2.0 * (wl + wr);
         assert!((v - 0.5).abs() < 1e-9);

@@ -110,7 +110,9 @@ impl GripperEmulator {
         let max_step = self.params.speed_pct_s * dt;
         self.opening_pct += (self.target_pct - self.opening_pct).clamp(-max_step, max_step);
         // The jaws cannot close further than the cable lets them.
-        let cable_pct = self.cable_mm.map(|d| (d / self.spec.stroke_mm * 100.0).min(100.0));
+        let cable_pct = self
+            .cable_mm
+            .map(|d| (d / self.spec.stroke_mm * 100.0).min(100.0));
         let measured_opening = match cable_pct {
             Some(c) => self.opening_pct.max(c.min(100.0)),
             None => self.opening_pct,
@@ -172,8 +174,15 @@ mod tests {
             r = g.step(0.01, &mut rng);
         }
         assert!(r.gripping);
-        assert!((r.opening_pct - 50.0).abs() < 1e-9, "jaws rest on the 2 mm cable");
+        assert!(
+            (r.opening_pct - 50.0).abs() < 1e-9,
+            "jaws rest on the 2 mm cable"
+        );
         let expected = g.steady_current_ma(20.0, Some(2.0));
-        assert!((r.current_ma - expected).abs() < 1.0, "{} vs {expected}", r.current_ma);
+        assert!(
+            (r.current_ma - expected).abs() < 1.0,
+            "{} vs {expected}",
+            r.current_ma
+        );
     }
 }

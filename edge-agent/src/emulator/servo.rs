@@ -100,7 +100,11 @@ impl ArmServo {
     /// limit and reached within its acceleration limit; positions stay within limits.
     pub fn step(&mut self, reference: &[f64], reference_velocity: &[f64], dt: f64) {
         let lag = self.params.lag_s.max(dt);
-        for (j, (&r, &vr)) in self.joints.iter_mut().zip(reference.iter().zip(reference_velocity)) {
+        for (j, (&r, &vr)) in self
+            .joints
+            .iter_mut()
+            .zip(reference.iter().zip(reference_velocity))
+        {
             let vmax = j.spec.max_velocity;
             let amax = j.spec.max_acceleration;
             // Track the reference, but never ask for more speed than can be shed before
@@ -159,8 +163,16 @@ impl ArmServo {
             m.position.push(j.q + noise(pn));
             m.velocity.push(j.v + noise(vn));
             // Effort of a geared servo: inertia, viscous and Coulomb friction.
-            let inertia = if j.spec.joint_type == JointType::Prismatic { 40.0 } else { 0.5 };
-            let coulomb = if j.v.abs() > 1e-6 { 0.2 * j.v.signum() } else { 0.0 };
+            let inertia = if j.spec.joint_type == JointType::Prismatic {
+                40.0
+            } else {
+                0.5
+            };
+            let coulomb = if j.v.abs() > 1e-6 {
+                0.2 * j.v.signum()
+            } else {
+                0.0
+            };
             m.effort.push(inertia * j.a + 0.8 * j.v + coulomb);
         }
         m

@@ -163,7 +163,11 @@ impl ActiveTrajectory {
         if t >= self.times[last] || last == 0 {
             return (self.positions[last].clone(), vec![0.0; n]);
         }
-        let seg = self.times.partition_point(|&ti| ti <= t).saturating_sub(1).min(last - 1);
+        let seg = self
+            .times
+            .partition_point(|&ti| ti <= t)
+            .saturating_sub(1)
+            .min(last - 1);
         let (t0, t1) = (self.times[seg], self.times[seg + 1]);
         let h = t1 - t0;
         let s = ((t - t0) / h).clamp(0.0, 1.0);
@@ -240,7 +244,10 @@ mod tests {
         let t = traj(names, vec![(1.0, vec![0.6, 0.5, 0.4, 0.3, 0.2, 0.1])]);
         let a = ActiveTrajectory::accept(&t, d, &[0.0; 6]).unwrap();
         assert!((a.goal()[0] - 0.1).abs() < 1e-12);
-        let t = traj(d.joint_names(), vec![(1.0, vec![0.0, 9.0, 0.0, 0.0, 0.0, 0.0])]);
+        let t = traj(
+            d.joint_names(),
+            vec![(1.0, vec![0.0, 9.0, 0.0, 0.0, 0.0, 0.0])],
+        );
         let err = ActiveTrajectory::accept(&t, d, &[0.0; 6]).unwrap_err();
         assert!(matches!(err, TrajectoryError::OutOfLimits { ref joint, .. } if joint == "joint2"));
         let t = traj(vec!["elbow".into()], vec![(1.0, vec![0.0])]);

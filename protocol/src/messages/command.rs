@@ -171,7 +171,10 @@ impl Document for TwistCommand {
     const VERSION: u32 = 1;
 
     fn validate(&self) -> Result<(), String> {
-        check_finite("linear/angular/timeout_s", &[self.linear, self.angular, self.timeout_s])?;
+        check_finite(
+            "linear/angular/timeout_s",
+            &[self.linear, self.angular, self.timeout_s],
+        )?;
         if self.timeout_s <= 0.0 {
             return Err(format!("timeout_s {} must be positive", self.timeout_s));
         }
@@ -197,7 +200,10 @@ impl Document for GripperCommand {
 
     fn validate(&self) -> Result<(), String> {
         if !(0.0..=100.0).contains(&self.opening_pct) {
-            return Err(format!("opening_pct {} is outside 0..=100", self.opening_pct));
+            return Err(format!(
+                "opening_pct {} is outside 0..=100",
+                self.opening_pct
+            ));
         }
         if let Some(d) = self.cable_diameter_mm {
             if !(d.is_finite() && d > 0.0) {

@@ -133,9 +133,15 @@ impl Document for GripperState {
     const VERSION: u32 = 1;
 
     fn validate(&self) -> Result<(), String> {
-        check_finite("opening_pct/current_ma", &[self.opening_pct, self.current_ma])?;
+        check_finite(
+            "opening_pct/current_ma",
+            &[self.opening_pct, self.current_ma],
+        )?;
         if !(0.0..=100.0).contains(&self.opening_pct) {
-            return Err(format!("opening_pct {} is outside 0..=100", self.opening_pct));
+            return Err(format!(
+                "opening_pct {} is outside 0..=100",
+                self.opening_pct
+            ));
         }
         Ok(())
     }
@@ -181,7 +187,7 @@ pub struct Twist {
 pub struct DriveState {
     /// Sender and emission time.
     pub header: Header,
-    /// Four motors: front_left, rear_left, front_right, rear_right.
+    /// Four motors: `front_left`, `rear_left`, `front_right`, `rear_right`.
     pub motors: Vec<MotorState>,
     /// Odometry pose of the base in the world frame.
     pub pose: Pose2D,

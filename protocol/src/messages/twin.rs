@@ -6,9 +6,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::codec::Document;
-use crate::messages::telemetry::{
-    ControllerMode, MotorState, Pose2D, TrajectoryProgress, Twist,
-};
+use crate::messages::telemetry::{ControllerMode, MotorState, Pose2D, TrajectoryProgress, Twist};
 use crate::robots::RobotKind;
 
 /// Mirrored joints.

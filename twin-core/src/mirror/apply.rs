@@ -41,7 +41,12 @@ fn decode(stream: Stream, bytes: &[u8]) -> Result<Doc, Rejection> {
     })
 }
 
-pub(super) fn ingest(mirror: &Mirror, key: &str, bytes: &[u8], now_ns: u64) -> Result<bool, Rejection> {
+pub(super) fn ingest(
+    mirror: &Mirror,
+    key: &str,
+    bytes: &[u8],
+    now_ns: u64,
+) -> Result<bool, Rejection> {
     let Some(ParsedKey::Telemetry { robot, stream }) = keys::parse(key) else {
         return Err(Rejection::BadKey(key.to_owned()));
     };
@@ -79,7 +84,10 @@ fn check_and_apply(
     let description = header.kind.description();
     if let Doc::Joints(j) = &doc {
         if j.names.len() != description.joints.len()
-            || j.names.iter().zip(&description.joints).any(|(a, b)| *a != b.name)
+            || j.names
+                .iter()
+                .zip(&description.joints)
+                .any(|(a, b)| *a != b.name)
         {
             return Err(Rejection::JointMismatch {
                 robot: robot.to_owned(),
@@ -133,42 +141,7 @@ fn check_and_apply(
         entry.last_seq[idx] = Some(header.seq);
         entry.state.counters.received += 1;
         *received += 1;
-        let s = &mut entry.state;
-        s.last_stamp_ns = s.last_stamp_ns.max(header.stamp_ns);
-        s.last_update_ns = now_ns;
-        match doc {
-            Doc::Joints(j) => {
-                s.joints.position = j.position;
-                s.joints.velocity = j.velocity;
-                s.joints.effort = j.effort;
-            }
-            Doc::Gripper(g) => {
-                s.gripper = Some(MirroredGripper {
-                    opening_pct: g.opening_pct,
-                    current_ma: g.current_ma,
-                    gripping: g.gripping,
-                    cable_diameter_mm: g.cable_diameter_mm,
-                });
-            }
-            Doc::Drive(d) => {
-                s.pose = Some(d.pose);
-                s.twist = Some(d.twist);
-                s.motors = Some(d.motors);
-            }
-            Doc::Status(st) => {
-                s.status = Some(MirroredStatus {
-                    mode: st.mode,
-                    estop: st.estop,
-                    estop_reason: st.estop_reason,
-                    tick: st.tick,
-                    trajectory: st.trajectory,
-                    faults: st.faults,
-                });
-            }
-            Doc::Event(e) => {
-                tracing::debug!(robot, code = %e.code, "{}", e.message);
-            }
-        }
+        apply_doc(&mut entry.state, doc, header.stamp_ns, now_ns);
         Ok(first)
     });
     let first = applied?;
@@ -180,4 +153,43 @@ fn check_and_apply(
         }
     });
     Ok(first)
+}
+
+/// Copies a checked document into the mirrored state.
+fn apply_doc(s: &mut TwinState, doc: Doc, stamp_ns: u64, now_ns: u64) {
+    s.last_stamp_ns = s.last_stamp_ns.max(stamp_ns);
+    s.last_update_ns = now_ns;
+    match doc {
+        Doc::Joints(j) => {
+            s.joints.position = j.position;
+            s.joints.velocity = j.velocity;
+            s.joints.effort = j.effort;
+        }
+        Doc::Gripper(g) => {
+            s.gripper = Some(MirroredGripper {
+                opening_pct: g.opening_pct,
+                current_ma: g.current_ma,
+                gripping: g.gripping,
+                cable_diameter_mm: g.cable_diameter_mm,
+            });
+        }
+        Doc::Drive(d) => {
+            s.pose = Some(d.pose);
+            s.twist = Some(d.twist);
+            s.motors = Some(d.motors);
+        }
+        Doc::Status(st) => {
+            s.status = Some(MirroredStatus {
+                mode: st.mode,
+                estop: st.estop,
+                estop_reason: st.estop_reason,
+                tick: st.tick,
+                trajectory: st.trajectory,
+                faults: st.faults,
+            });
+        }
+        Doc::Event(e) => {
+            tracing::debug!(robot = %e.header.robot, code = %e.code, "{}", e.message);
+        }
+    }
 }

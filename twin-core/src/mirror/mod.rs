@@ -78,7 +78,8 @@ impl Mirror {
             rejections: Rejections::default(),
             latency_us: Mutex::new(
                 Histogram::new_with_bounds(1, 3_600_000_000, 3).unwrap_or_else(|_| {
-                    Histogram::new(3).unwrap_or_else(|_| unreachable!("3 significant figures is valid"))
+                    Histogram::new(3)
+                        .unwrap_or_else(|_| unreachable!("3 significant figures is valid"))
                 }),
             ),
         }
@@ -193,10 +194,18 @@ impl Mirror {
         now_ns.saturating_sub(stamp_ns) as f64 / 1.0e6
     }
 
-    pub(crate) fn with_inner<R>(&self, f: impl FnOnce(&mut HashMap<String, Entry>, &HashSet<String>, &mut u64, &mut u64) -> R) -> R {
+    pub(crate) fn with_inner<R>(
+        &self,
+        f: impl FnOnce(&mut HashMap<String, Entry>, &HashSet<String>, &mut u64, &mut u64) -> R,
+    ) -> R {
         let mut guard = self.inner.lock();
         let inner = &mut *guard;
-        f(&mut inner.robots, &inner.online, &mut inner.received, &mut inner.lost)
+        f(
+            &mut inner.robots,
+            &inner.online,
+            &mut inner.received,
+            &mut inner.lost,
+        )
     }
 }
 

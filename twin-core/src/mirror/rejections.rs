@@ -36,7 +36,9 @@ pub enum Rejection {
         found: String,
     },
     /// Joint names do not match the robot description.
-    #[error("robot `{robot}`: joint names {found:?} do not match the {kind} description {expected:?}")]
+    #[error(
+        "robot `{robot}`: joint names {found:?} do not match the {kind} description {expected:?}"
+    )]
     JointMismatch {
         /// Robot id.
         robot: String,
@@ -80,7 +82,12 @@ impl Rejections {
             *n
         };
         if n <= 10 || n % 1000 == 0 {
-            tracing::warn!(key, reason = r.reason(), count = n, "telemetry rejected: {r}");
+            tracing::warn!(
+                key,
+                reason = r.reason(),
+                count = n,
+                "telemetry rejected: {r}"
+            );
         }
     }
 

@@ -39,7 +39,11 @@ pub fn parse_parameters<'a>(
         if !allowed.contains(&k) {
             return Err(format!(
                 "unknown parameter `{k}`; supported: {}",
-                if allowed.is_empty() { "none".to_owned() } else { allowed.join(", ") }
+                if allowed.is_empty() {
+                    "none".to_owned()
+                } else {
+                    allowed.join(", ")
+                }
             ));
         }
         out.push((k, v));

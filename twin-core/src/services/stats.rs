@@ -26,7 +26,10 @@ pub fn answer(mirror: &Mirror, instance: &str, parameters: &str, q: QueryCounter
             None | Some((_, "false")) => false,
             Some((_, "true" | "")) => true,
             Some((_, v)) => {
-                return error_reply("bad_parameters", format!("reset=`{v}` must be true or false"))
+                return error_reply(
+                    "bad_parameters",
+                    format!("reset=`{v}` must be true or false"),
+                )
             }
         },
         Err(e) => return error_reply("bad_parameters", e),

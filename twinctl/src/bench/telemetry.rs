@@ -66,7 +66,9 @@ impl Drop for Child {
 }
 
 fn free_port() -> anyhow::Result<u16> {
-    Ok(std::net::TcpListener::bind("127.0.0.1:0")?.local_addr()?.port())
+    Ok(std::net::TcpListener::bind("127.0.0.1:0")?
+        .local_addr()?
+        .port())
 }
 
 fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
@@ -97,7 +99,12 @@ impl FreshTwin {
         let endpoint = format!("tcp/127.0.0.1:{}", free_port()?);
         let child = spawn(
             &dir.join("twin-core"),
-            &["--instance".into(), "bench-twin".into(), "--listen".into(), endpoint.clone()],
+            &[
+                "--instance".into(),
+                "bench-twin".into(),
+                "--listen".into(),
+                endpoint.clone(),
+            ],
         )?;
         let session = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
         let deadline = Instant::now() + Duration::from_secs(20);
@@ -131,7 +138,9 @@ fn joint_doc(robot: &str, seq: u64) -> JointState {
             stamp_ns: protocol::time::now_ns(),
         },
         names: d.joint_names(),
-        position: (0..7).map(|i| (t + f64::from(i)).sin() * 0.5 + 1.0).collect(),
+        position: (0..7)
+            .map(|i| (t + f64::from(i)).sin() * 0.5 + 1.0)
+            .collect(),
         velocity: (0..7).map(|i| (t + f64::from(i)).cos() * 0.1).collect(),
         effort: (0..7).map(|i| f64::from(i) * 0.25).collect(),
     }
@@ -149,8 +158,13 @@ async fn sink_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<ser
         .timeout(Duration::from_secs(5))
         .await
         .map_err(|e| anyhow::anyhow!("get {sel}: {e}"))?;
-    let reply = replies.recv_async().await.map_err(|_| anyhow::anyhow!("the sink did not answer"))?;
-    let sample = reply.result().map_err(|e| anyhow::anyhow!("sink error: {e:?}"))?;
+    let reply = replies
+        .recv_async()
+        .await
+        .map_err(|_| anyhow::anyhow!("the sink did not answer"))?;
+    let sample = reply
+        .result()
+        .map_err(|e| anyhow::anyhow!("sink error: {e:?}"))?;
     Ok(serde_json::from_slice(&sample.payload().to_bytes())?)
 }
 
@@ -175,8 +189,12 @@ async fn throughput_run(
     let ids: Vec<String> = (0..robots).map(|i| format!("bench-{tag}-{i}")).collect();
     for id in &ids {
         pubs.push(
-            TypedPublisher::<JointState>::declare(session, keys::telemetry(id, Stream::Joints), Traffic::Telemetry)
-                .await?,
+            TypedPublisher::<JointState>::declare(
+                session,
+                keys::telemetry(id, Stream::Joints),
+                Traffic::Telemetry,
+            )
+            .await?,
         );
     }
     tokio::time::sleep(Duration::from_millis(300)).await; // declarations reach the twin
@@ -193,7 +211,7 @@ async fn throughput_run(
             p.put(&joint_doc(id, seq)).await?;
         }
     }
-    tokio::time::sleep(Duration::from_millis(1000)).await;
+    tokio::time::sleep(Duration::from_secs(1)).await;
     twin_stats(session, true).await?;
     interval.reset();
     let start = Instant::now();
@@ -286,14 +304,41 @@ async fn agent_run(
 pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     let exe = std::env::current_exe()?;
     let dir = exe.parent().context("twinctl has no directory")?;
+    let machine = machine::describe();
+    println!("machine:\n{}", machine.join("\n"));
+    let lat = latency_phase(&exe, dir, args).await?;
+    let thr = throughput_phase(dir, args).await?;
+    let agents = agents_phase(dir, args).await?;
+    write_results(args, &machine, &lat, &thr, &agents)
+}
+
+/// (a): latency of the mirror path next to the raw path; returns the markdown table.
+async fn latency_phase(
+    exe: &std::path::Path,
+    dir: &std::path::Path,
+    args: &TelemetryArgs,
+) -> anyhow::Result<String> {
     let (twin_port, sink_port) = (free_port()?, free_port()?);
     let twin_ep = format!("tcp/127.0.0.1:{twin_port}");
     let sink_ep = format!("tcp/127.0.0.1:{sink_port}");
     let _twin = spawn(
         &dir.join("twin-core"),
-        &["--instance".into(), "bench-twin".into(), "--listen".into(), twin_ep.clone()],
+        &[
+            "--instance".into(),
+            "bench-twin".into(),
+            "--listen".into(),
+            twin_ep.clone(),
+        ],
     )?;
-    let _sink = spawn(&exe, &["--listen".into(), sink_ep.clone(), "bench".into(), "sink".into()])?;
+    let _sink = spawn(
+        exe,
+        &[
+            "--listen".into(),
+            sink_ep.clone(),
+            "bench".into(),
+            "sink".into(),
+        ],
+    )?;
     tokio::time::sleep(Duration::from_millis(500)).await;
     let session = meshlink::open_session(&ZenohArgs {
         connect: vec![twin_ep, sink_ep],
@@ -308,11 +353,11 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
         }
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
-    let machine = machine::describe();
-    println!("machine:\n{}", machine.join("\n"));
-
     // (a) Latency.
-    eprintln!("latency: {} samples/s on each path for {} s ...", args.latency_rate_hz, args.latency_secs);
+    eprintln!(
+        "latency: {} samples/s on each path for {} s ...",
+        args.latency_rate_hz, args.latency_secs
+    );
     let mirror_pub = session
         .declare_publisher(keys::telemetry("bench-latency", Stream::Joints))
         .encoding(Encoding::APPLICATION_JSON)
@@ -347,7 +392,12 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
                 .await
                 .map_err(|e| anyhow::anyhow!("{e}"))
         };
-        let mirror = async { mirror_pub.put(bytes.clone()).await.map_err(|e| anyhow::anyhow!("{e}")) };
+        let mirror = async {
+            mirror_pub
+                .put(bytes.clone())
+                .await
+                .map_err(|e| anyhow::anyhow!("{e}"))
+        };
         if seq % 2 == 0 {
             mirror.await?;
             raw.await?;
@@ -361,39 +411,34 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     let raw = sink_stats(&session, true).await?;
     drop((mirror_pub, raw_pub));
     let _ = session.close().await;
-    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
-    let raw_p50 = f(&raw, "p50_ms");
-    let raw_p99 = f(&raw, "p99_ms");
-    let mut lat = String::new();
-    writeln!(lat, "| path | samples | p50 ms | p99 ms | max ms |")?;
-    writeln!(lat, "|---|---:|---:|---:|---:|")?;
-    writeln!(
-        lat,
-        "| raw Zenoh pub/sub (`bench sink` process) | {} | {raw_p50:.3} | {raw_p99:.3} | {:.3} |",
-        raw["count"], f(&raw, "max_ms")
-    )?;
-    writeln!(
-        lat,
-        "| edge publish -> twin-core mirror | {} | {:.3} | {:.3} | {:.3} |",
-        twin.latency.count, twin.latency.p50_ms, twin.latency.p99_ms, twin.latency.max_ms
-    )?;
-    writeln!(
-        lat,
-        "| ratio mirror / raw | | {:.2} | {:.2} | |",
-        twin.latency.p50_ms / raw_p50,
-        twin.latency.p99_ms / raw_p99
-    )?;
-    println!("\n(a) latency, same payload ({} bytes), same run\n{lat}", protocol::encode(&joint_doc("bench-latency", 0))?.len());
+    let lat = latency_table(&twin, &raw)?;
+    Ok(lat)
+}
 
+/// (b): the highest no-loss rate for fleets of 100 and 1000 robots; returns the markdown.
+async fn throughput_phase(dir: &std::path::Path, args: &TelemetryArgs) -> anyhow::Result<String> {
     // (b) Throughput.
     let mut runs = Vec::new();
     for (robots, rates) in [(100usize, &args.rates_100), (1000usize, &args.rates_1000)] {
         for (i, &rate) in rates.iter().enumerate() {
-            eprintln!("throughput: {robots} robots x {rate} Hz for {} s ...", args.run_secs);
+            eprintln!(
+                "throughput: {robots} robots x {rate} Hz for {} s ...",
+                args.run_secs
+            );
             let twin = FreshTwin::start(dir).await?;
-            let r = throughput_run(&twin.session, robots, rate, args.run_secs, &format!("{robots}x{i}")).await?;
+            let r = throughput_run(
+                &twin.session,
+                robots,
+                rate,
+                args.run_secs,
+                &format!("{robots}x{i}"),
+            )
+            .await?;
             twin.close().await;
-            eprintln!("  published {} ({:.0}/s), mirrored {}, lost {}", r.published, r.achieved, r.received, r.lost);
+            eprintln!(
+                "  published {} ({:.0}/s), mirrored {}, lost {}",
+                r.published, r.achieved, r.received, r.lost
+            );
             runs.push(r);
         }
     }
@@ -428,16 +473,38 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     )?;
     println!("(b) throughput, one twin-core\n{thr}");
 
+    Ok(thr)
+}
+
+/// (c): real edge-agent processes; returns the markdown table.
+async fn agents_phase(dir: &std::path::Path, args: &TelemetryArgs) -> anyhow::Result<String> {
     // (c) Real edge-agent processes: one robot at 1 kHz, and a fleet at 50 Hz.
     let mut agents = String::new();
     writeln!(agents, "| edge-agent | robots | rate Hz | documents published | mirrored | lost | mirrored msg/s |")?;
     writeln!(agents, "|---|---:|---:|---:|---:|---:|---:|")?;
     for (kind, robots, rate) in [("jetcobot", 1usize, 1000.0), ("jackal", args.fleet, 50.0)] {
-        eprintln!("agents: {robots} {kind} at {rate} Hz for {} s ...", args.agent_secs);
+        eprintln!(
+            "agents: {robots} {kind} at {rate} Hz for {} s ...",
+            args.agent_secs
+        );
         let twin = FreshTwin::start(dir).await?;
-        let a = agent_run(&twin.session, &dir.join("edge-agent"), &twin.endpoint, kind, robots, rate, args.agent_secs).await?;
+        let a = agent_run(
+            &twin.session,
+            &dir.join("edge-agent"),
+            &twin.endpoint,
+            kind,
+            robots,
+            rate,
+            args.agent_secs,
+        )
+        .await?;
         twin.close().await;
-        eprintln!("  published {}, mirrored {}, lost {}", a.0, a.1, a.0.saturating_sub(a.1));
+        eprintln!(
+            "  published {}, mirrored {}, lost {}",
+            a.0,
+            a.1,
+            a.0.saturating_sub(a.1)
+        );
         writeln!(
             agents,
             "| `--kind {kind} --count {robots} --rate-hz {rate}` | {robots} | {rate} | {} | {} | {} | {:.0} |",
@@ -449,13 +516,65 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
     }
     println!("(c) real edge-agent processes\n{agents}");
 
+    Ok(agents)
+}
+
+fn latency_table(twin: &TwinStats, raw: &serde_json::Value) -> anyhow::Result<String> {
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    let raw_p50 = f(raw, "p50_ms");
+    let raw_p99 = f(raw, "p99_ms");
+    let mut lat = String::new();
+    writeln!(lat, "| path | samples | p50 ms | p99 ms | max ms |")?;
+    writeln!(lat, "|---|---:|---:|---:|---:|")?;
+    writeln!(
+        lat,
+        "| raw Zenoh pub/sub (`bench sink` process) | {} | {raw_p50:.3} | {raw_p99:.3} | {:.3} |",
+        raw["count"],
+        f(raw, "max_ms")
+    )?;
+    writeln!(
+        lat,
+        "| edge publish -> twin-core mirror | {} | {:.3} | {:.3} | {:.3} |",
+        twin.latency.count, twin.latency.p50_ms, twin.latency.p99_ms, twin.latency.max_ms
+    )?;
+    writeln!(
+        lat,
+        "| ratio mirror / raw | | {:.2} | {:.2} | |",
+        twin.latency.p50_ms / raw_p50,
+        twin.latency.p99_ms / raw_p99
+    )?;
+    println!(
+        "\n(a) latency, same payload ({} bytes), same run\n{lat}",
+        protocol::encode(&joint_doc("bench-latency", 0))?.len()
+    );
+
+    Ok(lat)
+}
+
+fn write_results(
+    args: &TelemetryArgs,
+    machine: &[String],
+    lat: &str,
+    thr: &str,
+    agents: &str,
+) -> anyhow::Result<()> {
     let mut md = String::new();
     writeln!(md, "# twinctl bench telemetry\n")?;
-    writeln!(md, "Command: `{}`\n", std::env::args().collect::<Vec<_>>().join(" "))?;
+    writeln!(
+        md,
+        "Command: `{}`\n",
+        std::env::args().collect::<Vec<_>>().join(" ")
+    )?;
     writeln!(md, "Machine:\n\n{}\n", machine.join("\n"))?;
-    writeln!(md, "## (a) Latency: edge publish to twin mirror next to raw Zenoh\n")?;
+    writeln!(
+        md,
+        "## (a) Latency: edge publish to twin mirror next to raw Zenoh\n"
+    )?;
     writeln!(md, "{lat}")?;
-    writeln!(md, "## (b) Throughput: telemetry mirrored by one twin-core\n")?;
+    writeln!(
+        md,
+        "## (b) Throughput: telemetry mirrored by one twin-core\n"
+    )?;
     writeln!(
         md,
         "Each run starts a fresh twin-core, publishes one second of warm-up at the target rate \
@@ -463,7 +582,10 @@ pub async fn run(args: &TelemetryArgs) -> anyhow::Result<()> {
          measures. The bench publisher and the twin share the machine's cores.\n"
     )?;
     writeln!(md, "{thr}")?;
-    writeln!(md, "## (c) Real edge-agent processes mirrored by the same twin-core\n")?;
+    writeln!(
+        md,
+        "## (c) Real edge-agent processes mirrored by the same twin-core\n"
+    )?;
     writeln!(
         md,
         "Every stream counts (joints and gripper or drive on every tick, status at 10 Hz and on change). \
