@@ -38,7 +38,7 @@ done
 
 CTL=("$BIN/twinctl" --connect "$EP")
 for _ in $(seq 1 100); do
-    n=$("${CTL[@]}" --json robots 2>/dev/null | grep -c '"online":true' || true)
+    n=$("${CTL[@]}" --json robots 2>/dev/null | grep -c '"online":true,.*"status":{"mode"' || true)
     [ "$n" -ge 3 ] && break
     sleep 0.1
 done

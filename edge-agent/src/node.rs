@@ -22,6 +22,9 @@ use zenoh::Session;
 use crate::config::AgentConfig;
 use crate::controller::{Controller, Incoming, TickOutput};
 
+/// Physics steps a robot may take in one loop iteration to catch up with wall time.
+pub const MAX_CATCH_UP: u64 = 10;
+
 /// Commands a robot can have queued between two ticks before new ones are refused.
 pub const INBOX_CAPACITY: usize = 1024;
 
@@ -213,7 +216,9 @@ impl RobotNode {
     }
 
     /// One control tick: commands, physics, telemetry.
-    async fn tick(&mut self, dt: f64, status_due: bool) -> Result<(), LinkError> {
+    /// One control period: commands, `steps` physics steps of `dt` (more than one only when
+    /// the loop fell behind), then one set of telemetry documents.
+    async fn tick(&mut self, dt: f64, steps: u64, status_due: bool) -> Result<(), LinkError> {
         if self.inbox.estop_overflow.swap(false, Ordering::SeqCst) {
             self.controller.handle(Incoming::EStop(EStop {
                 header: CommandHeader::now("edge-agent"),
@@ -224,11 +229,15 @@ impl RobotNode {
         while let Ok(cmd) = self.rx.try_recv() {
             self.controller.handle(cmd);
         }
+        let mut out = self.controller.step(dt);
+        for _ in 1..steps {
+            out = self.controller.step(dt);
+        }
         let TickOutput {
             joints,
             gripper,
             drive,
-        } = self.controller.step(dt);
+        } = out;
         let mut seq = self.seqs.joints;
         let doc = JointState {
             header: self.header(&mut seq),
@@ -331,23 +340,37 @@ pub async fn serve(
     let dt = 1.0 / config.rate_hz;
     let status_every = (config.rate_hz / config.status_rate_hz).round().max(1.0) as u64;
     let mut interval = tokio::time::interval(Duration::from_secs_f64(dt));
-    interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Burst);
+    // A controller never bursts: when the loop falls behind (an overloaded machine), the
+    // physics catches up with several fixed steps (at most MAX_CATCH_UP) and the robot
+    // publishes once; telemetry then comes at a lower rate, with `tick` jumping.
+    interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     tokio::pin!(shutdown);
-    let mut tick: u64 = 0;
+    let started = tokio::time::Instant::now();
+    let mut loops: u64 = 0;
+    let mut steps_done: u64 = 0;
+    let mut skipped: u64 = 0;
     loop {
         tokio::select! {
             biased;
             () = &mut shutdown => break,
             _ = interval.tick() => {
-                tick += 1;
-                let status_due = tick % status_every == 0;
+                loops += 1;
+                let due = (started.elapsed().as_secs_f64() / dt).floor() as u64 + 1;
+                let behind = due.saturating_sub(steps_done).max(1);
+                let steps = behind.min(MAX_CATCH_UP);
+                skipped += behind - steps;
+                steps_done += behind;
+                let status_due = loops % status_every == 0;
                 for r in &mut robots {
-                    if let Err(e) = r.tick(dt, status_due).await {
+                    if let Err(e) = r.tick(dt, steps, status_due).await {
                         tracing::warn!(robot = r.controller.robot(), "publishing telemetry: {e}");
                     }
                 }
             }
         }
+    }
+    if skipped > 0 {
+        tracing::warn!(skipped, "the control loop fell behind by more than {MAX_CATCH_UP} periods; physics steps were skipped");
     }
     for r in &robots {
         let dropped = r.inbox.dropped.load(Ordering::Relaxed);

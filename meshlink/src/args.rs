@@ -14,7 +14,8 @@ pub struct ZenohArgs {
     /// Zenoh endpoint to connect to, e.g. `tcp/127.0.0.1:7447` (repeatable).
     #[arg(long = "connect", value_name = "ENDPOINT")]
     pub connect: Vec<String>,
-    /// Zenoh endpoint to listen on, e.g. `tcp/127.0.0.1:7447` (repeatable).
+    /// Zenoh endpoint to listen on, e.g. `tcp/127.0.0.1:7447` (repeatable; default: an
+    /// ephemeral port on 127.0.0.1, or what the configuration file says).
     #[arg(long = "listen", value_name = "ENDPOINT")]
     pub listen: Vec<String>,
     /// A Zenoh configuration file (JSON5); the flags above are applied on top of it.
@@ -97,6 +98,10 @@ impl ZenohArgs {
         }
         if !self.listen.is_empty() {
             set("listen/endpoints", json_list(&self.listen))?;
+        } else if self.zenoh_config.is_none() {
+            // Zenoh's default listens on every interface; a node that was not told where to
+            // listen stays on loopback (multi-host deployments pass --listen or a config file).
+            set("listen/endpoints", r#"["tcp/127.0.0.1:0"]"#.into())?;
         }
         // A fleet agent publishes a burst of one document per robot on every tick; Zenoh's
         // default two-batch queue for data priority drops most of a 1000-robot burst.

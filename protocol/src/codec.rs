@@ -163,6 +163,18 @@ pub fn encode<T: Document>(doc: &T) -> Result<Vec<u8>, EncodeError> {
 /// assert_eq!(err.reason(), "unsupported_version");
 /// ```
 pub fn decode<T: Document>(bytes: &[u8]) -> Result<T, DecodeError> {
+    // Fast path: documents written by `encode` start with their schema and version, so one
+    // parse suffices; documents from other writers (any key order) take the probe below.
+    if let Some(version) = leading_version(bytes, T::SCHEMA) {
+        if version != T::VERSION {
+            return Err(DecodeError::UnsupportedVersion {
+                schema: T::SCHEMA,
+                expected: T::VERSION,
+                found: version,
+            });
+        }
+        return parse_body(bytes);
+    }
     let probe: Probe<'_> = serde_json::from_slice(bytes).map_err(DecodeError::NotJson)?;
     let (Some(schema), Some(version)) = (probe.schema, probe.version) else {
         return Err(DecodeError::MissingSchema {
@@ -183,15 +195,39 @@ pub fn decode<T: Document>(bytes: &[u8]) -> Result<T, DecodeError> {
             found: version,
         });
     }
-    let doc: T = serde_json::from_slice(bytes).map_err(|source| DecodeError::Malformed {
-        schema: T::SCHEMA,
-        source,
+    parse_body(bytes)
+}
+
+fn parse_body<T: Document>(bytes: &[u8]) -> Result<T, DecodeError> {
+    let doc: T = serde_json::from_slice(bytes).map_err(|source| {
+        if source.is_syntax() || source.is_eof() {
+            DecodeError::NotJson(source)
+        } else {
+            DecodeError::Malformed {
+                schema: T::SCHEMA,
+                source,
+            }
+        }
     })?;
     doc.validate().map_err(|reason| DecodeError::Invalid {
         schema: T::SCHEMA,
         reason,
     })?;
     Ok(doc)
+}
+
+/// The version of a document that starts exactly as [`encode`] writes `schema`'s documents:
+/// `{"schema":"<schema>","version":<digits>,`.
+fn leading_version(bytes: &[u8], schema: &str) -> Option<u32> {
+    let rest = bytes
+        .strip_prefix(br#"{"schema":""#)?
+        .strip_prefix(schema.as_bytes())?
+        .strip_prefix(br#"","version":"#)?;
+    let digits = rest.iter().take_while(|b| b.is_ascii_digit()).count();
+    if digits == 0 || !matches!(rest.get(digits), Some(b',' | b'}')) {
+        return None;
+    }
+    std::str::from_utf8(&rest[..digits]).ok()?.parse().ok()
 }
 
 /// Checks that every value is finite; used by `validate` implementations.
@@ -214,6 +250,16 @@ mod tests {
             reason: "unit test".into(),
         })
         .unwrap()
+    }
+
+    #[test]
+    fn other_key_orders_and_whitespace_decode_too() {
+        let text = r#"{ "engage": true, "reason": "x", "version": 1,
+            "header": {"issuer": "py", "stamp_ns": 5}, "schema": "twinmesh.estop" }"#;
+        let doc: EStop = decode(text.as_bytes()).unwrap();
+        assert_eq!(doc.header.issuer, "py");
+        let truncated = &estop_bytes()[..30];
+        assert_eq!(decode::<EStop>(truncated).unwrap_err().reason(), "not_json");
     }
 
     #[test]

@@ -40,7 +40,7 @@ pub struct TelemetryArgs {
     #[arg(long, default_value_t = 3.0)]
     run_secs: f64,
     /// Throughput phase: per-robot rates (Hz) for the 100-robot fleet.
-    #[arg(long, value_delimiter = ',', default_value = "50,200,500,1000")]
+    #[arg(long, value_delimiter = ',', default_value = "50,200,500,1000,2000")]
     rates_100: Vec<f64>,
     /// Throughput phase: per-robot rates (Hz) for the 1000-robot fleet.
     #[arg(long, value_delimiter = ',', default_value = "50,100,200")]
