@@ -44,10 +44,7 @@ fn parse_stream(s: &str) -> Result<Stream, String> {
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
     let cli = Cli::parse();
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     match cli.command {
         Command::Collect {
             robot,

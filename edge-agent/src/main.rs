@@ -68,10 +68,7 @@ fn main() -> anyhow::Result<()> {
         params,
         zenoh: cli.zenoh,
     };
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime
         .block_on(edge_agent::run(config, meshlink::shutdown::signal()))
         .context("edge-agent failed")

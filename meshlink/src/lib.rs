@@ -63,6 +63,13 @@ pub async fn open_session(args: &ZenohArgs) -> Result<zenoh::Session, LinkError>
         .map_err(|e| LinkError::zenoh("open session", &e))
 }
 
+/// The multi-thread tokio runtime every Twinmesh binary runs on (Zenoh needs one).
+pub fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+}
+
 /// Installs the `tracing` subscriber of a binary: human-readable logs on stderr, filtered by
 /// `RUST_LOG` (default `info`, with Zenoh's own logs at `warn`).
 pub fn init_tracing() {

@@ -45,7 +45,7 @@ pub fn bin(name: &str) -> PathBuf {
     let p = bin_dir().join(name);
     assert!(
         p.exists(),
-        "{} not found; build the workspace binaries first (cargo test --workspace builds them)",
+        "{} not found; build the binaries first: cargo build --workspace --bins && cargo test --workspace",
         p.display()
     );
     p

@@ -598,3 +598,45 @@ fn bad_flags_get_clear_errors() {
         );
     }
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn cloud_analytics_collects_a_stream_from_the_mesh() {
+    let _g = serial().await;
+    let mut mesh = Mesh::twin();
+    mesh.agent("wiring7", "wiring7-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["wiring7-1"], Duration::from_secs(30)).await;
+    let out_file =
+        std::env::temp_dir().join(format!("twinmesh-collect-{}.jsonl", std::process::id()));
+    let mut args = mesh.connect_args();
+    args.extend([
+        "collect".into(),
+        "--robot=wiring7-1".into(),
+        "--stream=gripper".into(),
+        "--count=25".into(),
+        format!("--out={}", out_file.display()),
+    ]);
+    let out =
+        tokio::task::spawn_blocking(move || run("cloud-analytics", &args, Duration::from_secs(60)))
+            .await
+            .unwrap()
+            .unwrap();
+    assert!(out.success, "{}", out.stderr);
+    assert!(
+        out.stdout.contains("collected 25 documents (0 rejected)"),
+        "{}",
+        out.stdout
+    );
+    let text = std::fs::read_to_string(&out_file).unwrap();
+    let docs: Vec<protocol::messages::telemetry::GripperState> = text
+        .lines()
+        .map(|l| protocol::decode(l.as_bytes()).unwrap())
+        .collect();
+    assert_eq!(docs.len(), 25);
+    assert!(
+        docs.windows(2)
+            .all(|w| w[1].header.seq == w[0].header.seq + 1),
+        "consecutive, none lost"
+    );
+    let _ = std::fs::remove_file(out_file);
+}

@@ -23,10 +23,7 @@ fn main() -> anyhow::Result<()> {
         instance: cli.instance,
         zenoh: cli.zenoh,
     };
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime
         .block_on(twin_core::run(config, meshlink::shutdown::signal()))
         .context("twin-core failed")

@@ -70,16 +70,7 @@ pub async fn robots(ctx: &Ctx, args: &RobotsArgs) -> anyhow::Result<()> {
         println!("no robots mirrored (is an edge-agent connected to the twin?)");
         return Ok(());
     }
-    let mut t = render::table(&[
-        "robot",
-        "kind",
-        "online",
-        "mode",
-        "e-stop",
-        "age ms",
-        "latency ms",
-        "trajectory",
-    ]);
+    let mut t = render::table(&render::ROBOT_COLUMNS);
     for s in &states {
         t.add_row(render::robot_row(s));
     }

@@ -80,10 +80,7 @@ fn main() -> std::process::ExitCode {
 
 fn real_main() -> anyhow::Result<()> {
     let mut cli = Cli::parse();
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime.block_on(async move {
         // Benchmarks start their own processes and sessions.
         if let Command::Bench(b) = cli.command {

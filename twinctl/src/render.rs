@@ -7,6 +7,18 @@ use comfy_table::{Cell, Table};
 use protocol::messages::twin::TwinState;
 use protocol::robots::JointType;
 
+/// Columns of [`robot_row`].
+pub const ROBOT_COLUMNS: [&str; 8] = [
+    "robot",
+    "kind",
+    "online",
+    "mode",
+    "e-stop",
+    "age ms",
+    "latency ms",
+    "trajectory",
+];
+
 /// A table with the house style.
 pub fn table(header: &[&str]) -> Table {
     let mut t = Table::new();
@@ -61,16 +73,7 @@ pub fn robot_row(s: &TwinState) -> Vec<String> {
 /// The full state of one robot as text.
 pub fn state_text(s: &TwinState) -> String {
     let mut out = String::new();
-    let mut head = table(&[
-        "robot",
-        "kind",
-        "online",
-        "mode",
-        "e-stop",
-        "age ms",
-        "latency ms",
-        "trajectory",
-    ]);
+    let mut head = table(&ROBOT_COLUMNS);
     head.add_row(robot_row(s));
     out.push_str(&head.to_string());
     out.push('\n');
