@@ -1,0 +1,4 @@
+//! Closed-form inverse kinematics of the two arms.
+
+pub mod jetcobot;
+pub mod wiring7;

@@ -1,0 +1,19 @@
+//! Kinematics of the Twinmesh robots. **No I/O**: pure functions of the robot descriptions in
+//! `protocol` and of joint values.
+//!
+//! * [`chain`]: the arms as D-H chains (standard for `wiring7`, modified/Craig for `jetcobot`,
+//!   see the module doc for the two traps of the seeds), forward kinematics of every link frame;
+//! * [`jacobian`]: geometric Jacobian, condition number, manipulability;
+//! * [`ik`]: the closed-form inverse kinematics of both arms (all branches), the wiring robot's
+//!   rail optimisation, the choice among candidates;
+//! * [`diff_drive`]: seed 001 eq. 6, forward and inverse, odometry.
+//!
+//! Units: metres and radians; poses are `nalgebra::Isometry3<f64>` in the world frame.
+
+pub mod chain;
+pub mod diff_drive;
+pub mod ik;
+pub mod jacobian;
+
+pub use chain::{Chain, ChainError};
+pub use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
