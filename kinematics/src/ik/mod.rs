@@ -1,4 +1,167 @@
 //! Closed-form inverse kinematics of the two arms.
+//!
+//! Both arms have three parallel axes after a vertical joint 1, with a lateral offset `d4`
+//! along those axes, so joint 1 has two closed-form branches (the seeds' "simple formulas",
+//! which ignore `d4`, do not hold). [`wiring7`] adds a spherical wrist (ZYZ) and the rail;
+//! [`jetcobot`] is UR-like (wrist offsets `d5`, `d6`). Each returns every valid candidate and
+//! the chosen one.
 
 pub mod jetcobot;
 pub mod wiring7;
+
+use nalgebra::{Isometry3, Vector3};
+
+use crate::chain::{Chain, ChainError};
+use crate::jacobian;
+
+/// Why no joint solution is returned.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IkError {
+    /// The pose is out of the arm's reach.
+    #[error("pose is unreachable: {0}")]
+    Unreachable(String),
+    /// The pose is at a singularity where the closed form has no unique answer.
+    #[error("pose is singular: {0}")]
+    Singular(String),
+    /// Solutions exist but none within the joint limits.
+    #[error("{found} closed-form solutions, none within the joint limits")]
+    OutOfLimits {
+        /// Solutions found before the limit check.
+        found: usize,
+    },
+    /// The chain could not be evaluated.
+    #[error(transparent)]
+    Chain(#[from] ChainError),
+    /// `near` has the wrong number of joints.
+    #[error("the previous configuration has {found} joints, the arm {expected}")]
+    NearLength {
+        /// Expected.
+        expected: usize,
+        /// Found.
+        found: usize,
+    },
+}
+
+/// An IK answer: the chosen configuration and every valid candidate (the chosen one included).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IkSolution {
+    /// The chosen configuration, in the robot's joint order.
+    pub joints: Vec<f64>,
+    /// Every closed-form solution within the joint limits.
+    pub candidates: Vec<Vec<f64>>,
+}
+
+/// Wraps an angle into (-pi, pi].
+#[must_use]
+pub fn wrap(a: f64) -> f64 {
+    let mut x = a % std::f64::consts::TAU;
+    if x > std::f64::consts::PI {
+        x -= std::f64::consts::TAU;
+    } else if x <= -std::f64::consts::PI {
+        x += std::f64::consts::TAU;
+    }
+    x
+}
+
+/// The variants of a revolute joint value within `[lower, upper]` (joints with a range over
+/// 360 degrees admit `q` and `q +- 2 pi`).
+pub(crate) fn within(q: f64, lower: f64, upper: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    for k in -2..=2 {
+        let v = q + f64::from(k) * std::f64::consts::TAU;
+        if v >= lower - 1e-12 && v <= upper + 1e-12 {
+            out.push(v.clamp(lower, upper));
+        }
+    }
+    out
+}
+
+/// Expands one solution (one value per joint) into every combination of its joints' in-limit
+/// variants.
+pub(crate) fn expand(values: &[f64], chain_joints: &[protocol::robots::JointSpec]) -> Vec<Vec<f64>> {
+    let mut out: Vec<Vec<f64>> = vec![Vec::with_capacity(values.len())];
+    for (v, spec) in values.iter().zip(chain_joints) {
+        let options = if spec.joint_type == protocol::robots::JointType::Revolute {
+            within(*v, spec.lower, spec.upper)
+        } else if spec.within_limits(*v) {
+            vec![*v]
+        } else {
+            vec![]
+        };
+        let mut next = Vec::with_capacity(out.len() * options.len());
+        for partial in &out {
+            for o in &options {
+                let mut p = partial.clone();
+                p.push(*o);
+                next.push(p);
+            }
+        }
+        out = next;
+    }
+    out
+}
+
+/// The selection rule of seed 000: `argmin kappa(J(q)) + gamma ||q - q_prev||`; with no
+/// previous configuration, the best-conditioned candidate.
+#[must_use]
+pub fn choose(chain: &Chain, candidates: &[Vec<f64>], near: Option<&[f64]>, gamma: f64) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for (i, q) in candidates.iter().enumerate() {
+        let kappa = jacobian::jacobian(chain, q).map_or(f64::INFINITY, |j| jacobian::condition_number(&j));
+        let dist = near.map_or(0.0, |p| {
+            q.iter().zip(p).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt()
+        });
+        let kappa = if kappa.is_finite() { kappa } else { 1e12 };
+        let cost = kappa + gamma * dist;
+        if best.is_none_or(|(_, c)| cost < c) {
+            best = Some((i, cost));
+        }
+    }
+    best.map(|(i, _)| i)
+}
+
+/// Joint 1 of an arm whose point `p` (in the arm's base frame) lies at the signed distance
+/// `d4` from the vertical plane through the base axis spanned by the arm: both branches.
+pub(crate) fn shoulder_branches(p: &Vector3<f64>, d4: f64) -> Result<[f64; 2], IkError> {
+    let r = p.x.hypot(p.y);
+    if r < d4.abs() + 1e-12 {
+        return Err(IkError::Unreachable(format!(
+            "the wrist is {:.4} m from the base axis, inside the {:.4} m shoulder offset",
+            r,
+            d4.abs()
+        )));
+    }
+    let phi = p.y.atan2(p.x);
+    let s = (d4 / r).asin();
+    Ok([wrap(phi + s), wrap(phi + std::f64::consts::PI - s)])
+}
+
+/// Planar 2R: angles `(t2, t3)` with `x = a2 c2 + a3 c23`, `y = a2 s2 + a3 s23`, both elbows.
+pub(crate) fn planar_2r(x: f64, y: f64, a2: f64, a3: f64) -> Result<[(f64, f64); 2], IkError> {
+    let c3 = (x * x + y * y - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
+    if c3 > 1.0 + 1e-9 || c3 < -1.0 - 1e-9 {
+        return Err(IkError::Unreachable(format!(
+            "the wrist is {:.4} m from the shoulder; the arm reaches {:.4} to {:.4} m",
+            x.hypot(y),
+            (a2.abs() - a3.abs()).abs(),
+            a2.abs() + a3.abs()
+        )));
+    }
+    let c3 = c3.clamp(-1.0, 1.0);
+    let mut out = [(0.0, 0.0); 2];
+    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+        let t3 = sign * c3.acos();
+        let t2 = y.atan2(x) - (a3 * t3.sin()).atan2(a2 + a3 * t3.cos());
+        out[k] = (wrap(t2), t3);
+    }
+    Ok(out)
+}
+
+/// Round-trip check used by the solvers: drops candidates whose FK misses the target (a
+/// numerical safety net, never expected to trigger).
+pub(crate) fn verified(chain: &Chain, target: &Isometry3<f64>, q: &[f64]) -> bool {
+    chain.fk(q).is_ok_and(|t| {
+        (t.translation.vector - target.translation.vector).norm() < 1e-7
+            && t.rotation.angle_to(&target.rotation) < 1e-7
+    })
+}
