@@ -3,7 +3,7 @@
 //! Two traps of the seeds, and how Twinmesh resolves them:
 //!
 //! * **Seed 000's rail.** Its base-translation matrix puts `d7` in the x entry, while its text
-//!   says the rail translates the base "along the Y_W" axis. We follow the text: the wiring
+//!   says the rail translates the base "along the `Y_W`" axis. We follow the text: the wiring
 //!   robot's base frame is `T_W_B(d7) = Trans(0, d7, 0)`, the rail's zero at the world origin
 //!   (`protocol/robots/wiring7.json` carries the axis `[0, 1, 0]`). The arm then uses standard
 //!   D-H (`Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)`) as the seed prints it.
@@ -158,18 +158,12 @@ impl Chain {
             // Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)
             DhConvention::Standard => {
                 let (s, c) = th.sin_cos();
-                Isometry3::from_parts(
-                    Translation3::new(link.a * c, link.a * s, link.d),
-                    rz * rx,
-                )
+                Isometry3::from_parts(Translation3::new(link.a * c, link.a * s, link.d), rz * rx)
             }
             // Rot_x(alpha) Trans_x(a) Rot_z(theta) Trans_z(d)
             DhConvention::Modified => {
                 let (s, c) = link.alpha.sin_cos();
-                Isometry3::from_parts(
-                    Translation3::new(link.a, -s * link.d, c * link.d),
-                    rx * rz,
-                )
+                Isometry3::from_parts(Translation3::new(link.a, -s * link.d, c * link.d), rx * rz)
             }
         }
     }
@@ -246,7 +240,10 @@ mod tests {
         let z = |i: usize| f[i] * Vector3::z();
         // Modified D-H: joint i turns about the z axis of frame i.
         assert!(z(2).cross(&z(3)).norm() < 1e-12 && z(3).cross(&z(4)).norm() < 1e-12);
-        assert!(z(1).dot(&z(2)).abs() < 1e-12, "joint 2 is perpendicular to joint 1");
+        assert!(
+            z(1).dot(&z(2)).abs() < 1e-12,
+            "joint 2 is perpendicular to joint 1"
+        );
     }
 
     /// The flange's horizontal reach from the base axis is about 300 mm, like the myCobot 280's
@@ -256,19 +253,41 @@ mod tests {
         let arm = Chain::of(RobotKind::Jetcobot).unwrap();
         let mut best: f64 = 0.0;
         let n = 12;
-        for a in 0..n { for b in 0..n { for c in 0..n { for d in 0..n {
-            let q = [0.0, -2.3 + 4.6 * f64::from(a) / f64::from(n), -2.6 + 5.2 * f64::from(b) / f64::from(n),
-                     -2.5 + 5.0 * f64::from(c) / f64::from(n), -2.8 + 5.6 * f64::from(d) / f64::from(n), 0.0];
-            let p = arm.fk(&q).unwrap().translation.vector;
-            best = best.max((p.x * p.x + p.y * p.y).sqrt());
-        }}}}
+        for a in 0..n {
+            for b in 0..n {
+                for c in 0..n {
+                    for d in 0..n {
+                        let q = [
+                            0.0,
+                            -2.3 + 4.6 * f64::from(a) / f64::from(n),
+                            -2.6 + 5.2 * f64::from(b) / f64::from(n),
+                            -2.5 + 5.0 * f64::from(c) / f64::from(n),
+                            -2.8 + 5.6 * f64::from(d) / f64::from(n),
+                            0.0,
+                        ];
+                        let p = arm.fk(&q).unwrap().translation.vector;
+                        best = best.max((p.x * p.x + p.y * p.y).sqrt());
+                    }
+                }
+            }
+        }
         assert!((0.28..0.34).contains(&best), "reach {best} m");
     }
 
     #[test]
     fn wrong_joint_count_is_a_typed_error() {
         let arm = Chain::of(RobotKind::Jetcobot).unwrap();
-        assert!(matches!(arm.fk(&[0.0; 5]), Err(ChainError::JointCount { expected: 6, found: 5, .. })));
-        assert!(matches!(Chain::of(RobotKind::Jackal), Err(ChainError::NotAnArm(RobotKind::Jackal))));
+        assert!(matches!(
+            arm.fk(&[0.0; 5]),
+            Err(ChainError::JointCount {
+                expected: 6,
+                found: 5,
+                ..
+            })
+        ));
+        assert!(matches!(
+            Chain::of(RobotKind::Jackal),
+            Err(ChainError::NotAnArm(RobotKind::Jackal))
+        ));
     }
 }

@@ -25,7 +25,8 @@ pub fn jacobian(chain: &Chain, q: &[f64]) -> Result<DMatrix<f64>, ChainError> {
         };
         let z: Vector3<f64> = f.rotation * Vector3::z();
         let p = f.translation.vector;
-        j.fixed_view_mut::<3, 1>(0, col + i).copy_from(&z.cross(&(p_e - p)));
+        j.fixed_view_mut::<3, 1>(0, col + i)
+            .copy_from(&z.cross(&(p_e - p)));
         j.fixed_view_mut::<3, 1>(3, col + i).copy_from(&z);
     }
     Ok(j)
@@ -72,7 +73,10 @@ mod tests {
                 let dr = (t1.rotation * t0.rotation.inverse()).scaled_axis() / h;
                 for r in 0..3 {
                     assert!((j[(r, c)] - dp[r]).abs() < 1e-5, "{kind} col {c} row {r}");
-                    assert!((j[(r + 3, c)] - dr[r]).abs() < 1e-5, "{kind} col {c} rot {r}");
+                    assert!(
+                        (j[(r + 3, c)] - dr[r]).abs() < 1e-5,
+                        "{kind} col {c} rot {r}"
+                    );
                 }
             }
             assert!(condition_number(&j).is_finite());

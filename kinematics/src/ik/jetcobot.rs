@@ -1,4 +1,4 @@
-//! Closed-form IK of the JetCobot: UR-like geometry, up to 8 solutions.
+//! Closed-form IK of the `JetCobot`: UR-like geometry, up to 8 solutions.
 //!
 //! Seed 002's modified D-H chain is rewritten as the equivalent standard chain
 //! (`alpha = [pi/2, 0, 0, pi/2, -pi/2, 0]`, `a = [0, a2, a3, 0, 0, 0]`,
@@ -126,9 +126,8 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
                 }
             };
             // R14 = Rz(t2 + t3 + t4) Rx(pi/2).
-            let m = (t14.rotation
-                * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -half_pi))
-            .to_rotation_matrix();
+            let m = (t14.rotation * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -half_pi))
+                .to_rotation_matrix();
             let t234 = m[(1, 0)].atan2(m[(0, 0)]);
             for (t2, t3) in elbows {
                 let t4 = wrap(t234 - t2 - t3);
@@ -138,23 +137,25 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
             }
         }
     }
-    finish(&chain, description, target, raw, near, last_err)
+    finish(&chain, description, target, &raw, near, last_err)
 }
 
 pub(crate) fn finish(
     chain: &Chain,
     description: &protocol::robots::RobotDescription,
     target: &Isometry3<f64>,
-    raw: Vec<Vec<f64>>,
+    raw: &[Vec<f64>],
     near: Option<&[f64]>,
     last_err: Option<IkError>,
 ) -> Result<IkSolution, IkError> {
     if raw.is_empty() {
-        return Err(last_err.unwrap_or_else(|| IkError::Unreachable("no branch reaches the pose".into())));
+        return Err(
+            last_err.unwrap_or_else(|| IkError::Unreachable("no branch reaches the pose".into()))
+        );
     }
     let found = raw.len();
     let mut candidates: Vec<Vec<f64>> = Vec::new();
-    for q in &raw {
+    for q in raw {
         for v in expand(q, &description.joints) {
             if verified(chain, target, &v)
                 && !candidates
@@ -173,7 +174,12 @@ pub(crate) fn finish(
         Some(n) => candidates
             .iter()
             .enumerate()
-            .map(|(i, c)| (i, c.iter().zip(n).map(|(a, b)| (a - b) * (a - b)).sum::<f64>()))
+            .map(|(i, c)| {
+                (
+                    i,
+                    c.iter().zip(n).map(|(a, b)| (a - b) * (a - b)).sum::<f64>(),
+                )
+            })
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .map_or(0, |(i, _)| i),
         None => choose(chain, &candidates, None, 0.0).unwrap_or(0),
@@ -197,7 +203,11 @@ mod tests {
         let mut max_err: f64 = 0.0;
         let mut counts = [0usize; 9];
         for _ in 0..10_000 {
-            let q: Vec<f64> = d.joints.iter().map(|j| rng.random_range(j.lower..j.upper)).collect();
+            let q: Vec<f64> = d
+                .joints
+                .iter()
+                .map(|j| rng.random_range(j.lower..j.upper))
+                .collect();
             let pose = chain.fk(&q).unwrap();
             let sol = match solve(&pose, Some(&q)) {
                 Ok(s) => s,
@@ -210,7 +220,9 @@ mod tests {
             }
             // The generating configuration is among the candidates.
             assert!(
-                sol.candidates.iter().any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
+                sol.candidates
+                    .iter()
+                    .any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
                 "{q:?} not found among {:?}",
                 sol.candidates
             );

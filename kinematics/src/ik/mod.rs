@@ -78,7 +78,10 @@ pub(crate) fn within(q: f64, lower: f64, upper: f64) -> Vec<f64> {
 
 /// Expands one solution (one value per joint) into every combination of its joints' in-limit
 /// variants.
-pub(crate) fn expand(values: &[f64], chain_joints: &[protocol::robots::JointSpec]) -> Vec<Vec<f64>> {
+pub(crate) fn expand(
+    values: &[f64],
+    chain_joints: &[protocol::robots::JointSpec],
+) -> Vec<Vec<f64>> {
     let mut out: Vec<Vec<f64>> = vec![Vec::with_capacity(values.len())];
     for (v, spec) in values.iter().zip(chain_joints) {
         let options = if spec.joint_type == protocol::robots::JointType::Revolute {
@@ -104,12 +107,22 @@ pub(crate) fn expand(values: &[f64], chain_joints: &[protocol::robots::JointSpec
 /// The selection rule of seed 000: `argmin kappa(J(q)) + gamma ||q - q_prev||`; with no
 /// previous configuration, the best-conditioned candidate.
 #[must_use]
-pub fn choose(chain: &Chain, candidates: &[Vec<f64>], near: Option<&[f64]>, gamma: f64) -> Option<usize> {
+pub fn choose(
+    chain: &Chain,
+    candidates: &[Vec<f64>],
+    near: Option<&[f64]>,
+    gamma: f64,
+) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (i, q) in candidates.iter().enumerate() {
-        let kappa = jacobian::jacobian(chain, q).map_or(f64::INFINITY, |j| jacobian::condition_number(&j));
+        let kappa =
+            jacobian::jacobian(chain, q).map_or(f64::INFINITY, |j| jacobian::condition_number(&j));
         let dist = near.map_or(0.0, |p| {
-            q.iter().zip(p).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt()
+            q.iter()
+                .zip(p)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt()
         });
         let kappa = if kappa.is_finite() { kappa } else { 1e12 };
         let cost = kappa + gamma * dist;
@@ -139,7 +152,7 @@ pub(crate) fn shoulder_branches(p: &Vector3<f64>, d4: f64) -> Result<[f64; 2], I
 /// Planar 2R: angles `(t2, t3)` with `x = a2 c2 + a3 c23`, `y = a2 s2 + a3 s23`, both elbows.
 pub(crate) fn planar_2r(x: f64, y: f64, a2: f64, a3: f64) -> Result<[(f64, f64); 2], IkError> {
     let c3 = (x * x + y * y - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
-    if c3 > 1.0 + 1e-9 || c3 < -1.0 - 1e-9 {
+    if !(-1.0 - 1e-9..=1.0 + 1e-9).contains(&c3) {
         return Err(IkError::Unreachable(format!(
             "the wrist is {:.4} m from the shoulder; the arm reaches {:.4} to {:.4} m",
             x.hypot(y),
