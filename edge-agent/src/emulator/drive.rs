@@ -1,7 +1,7 @@
 //! Four-motor differential (skid) drive emulation of the jackal.
 //!
-//! Kinematics after seed 001 eq. 6 with no slip: `v = r/2 (wL + wR)`, `omega = r/H (wR - wL)`,
-//! inverted to get the wheel speeds of a commanded twist. The base follows its commanded twist
+//! Kinematics after seed 001 eq. 6 with no slip (`kinematics::diff_drive`, shared with the
+//! twin): the wheel speeds of the commanded twist, within the wheel speed limit. The base follows its commanded twist
 //! within acceleration limits. Per wheel, the traction force is the share of
 //! `m a + C_rr m g` plus the skid-steer scrub force of turning (`mu_t m g L / (4 H)`, opposite on
 //! the two sides); the motor current is `tau_motor / K_t + I_0` with
@@ -66,6 +66,7 @@ impl Default for DriveParams {
 #[derive(Debug, Clone)]
 pub struct DriveEmulator {
     base: MobileBaseSpec,
+    drive: kinematics::diff_drive::DiffDrive,
     params: DriveParams,
     command: Twist,
     command_expires_s: f64,
@@ -94,6 +95,7 @@ impl DriveEmulator {
     #[must_use]
     pub fn new(base: MobileBaseSpec, params: DriveParams, pose: Pose2D) -> Self {
         Self {
+            drive: kinematics::diff_drive::DiffDrive::new(&base, base.max_speed_m_s / base.wheel_radius_m),
             base,
             params,
             command: Twist::default(),
@@ -108,10 +110,13 @@ impl DriveEmulator {
 
     /// Commands a twist, held for `timeout_s` unless a newer one arrives.
     pub fn command(&mut self, linear: f64, angular: f64, timeout_s: f64) {
-        self.command = Twist {
+        let wanted = Twist {
             linear: linear.clamp(-self.base.max_speed_m_s, self.base.max_speed_m_s),
             angular: angular.clamp(-self.base.max_yaw_rate_rad_s, self.base.max_yaw_rate_rad_s),
         };
+        // Within the wheel speed limit, keeping the commanded curvature.
+        let (l, r, _) = self.drive.inverse_limited(wanted);
+        self.command = self.drive.forward(l, r);
         self.command_expires_s = self.clock_s + timeout_s;
     }
 
@@ -125,12 +130,7 @@ impl DriveEmulator {
     /// Wheel speeds (left, right), rad/s, for a body twist.
     #[must_use]
     pub fn wheel_speeds(&self, twist: Twist) -> (f64, f64) {
-        let r = self.base.wheel_radius_m;
-        let h = self.base.track_m;
-        (
-            (twist.linear - twist.angular * h / 2.0) / r,
-            (twist.linear + twist.angular * h / 2.0) / r,
-        )
+        self.drive.inverse(twist)
     }
 
     /// Advances by `dt` and returns a reading.
@@ -151,11 +151,15 @@ impl DriveEmulator {
         let w_mid = self.twist.angular + dw / 2.0;
         self.twist.linear += dv;
         self.twist.angular += dw;
-        // Integrate the pose at the midpoint heading (no slip: seed 001's assumptions).
-        let h_mid = self.pose.heading + w_mid * dt / 2.0;
-        self.pose.x += v_mid * h_mid.cos() * dt;
-        self.pose.y += v_mid * h_mid.sin() * dt;
-        self.pose.heading = wrap_angle(self.pose.heading + w_mid * dt);
+        // Odometry with the mean twist of the step (no slip: seed 001's assumptions).
+        self.pose = kinematics::diff_drive::integrate(
+            self.pose,
+            Twist {
+                linear: v_mid,
+                angular: w_mid,
+            },
+            dt,
+        );
 
         let (wl, wr) = self.wheel_speeds(self.twist);
         let wheel_speeds = [wl, wl, wr, wr];
@@ -204,17 +208,7 @@ impl DriveEmulator {
     }
 }
 
-/// Wraps an angle into (-pi, pi].
-#[must_use]
-pub fn wrap_angle(a: f64) -> f64 {
-    let mut x = a % std::f64::consts::TAU;
-    if x > std::f64::consts::PI {
-        x -= std::f64::consts::TAU;
-    } else if x <= -std::f64::consts::PI {
-        x += std::f64::consts::TAU;
-    }
-    x
-}
+pub use kinematics::diff_drive::wrap_angle;
 
 #[cfg(test)]
 mod tests {
