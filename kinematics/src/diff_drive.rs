@@ -21,11 +21,14 @@ impl DiffDrive {
     #[must_use]
     pub fn jackal() -> Self {
         let d = RobotKind::Jackal.description();
-        let base = d
-            .mobile_base
-            .as_ref()
-            .unwrap_or_else(|| unreachable!("the jackal description has a mobile base (tested in protocol)"));
-        let max = d.joints.iter().map(|j| j.max_velocity).fold(f64::INFINITY, f64::min);
+        let base = d.mobile_base.as_ref().unwrap_or_else(|| {
+            unreachable!("the jackal description has a mobile base (tested in protocol)")
+        });
+        let max = d
+            .joints
+            .iter()
+            .map(|j| j.max_velocity)
+            .fold(f64::INFINITY, f64::min);
         Self::new(base, max)
     }
 
@@ -105,7 +108,10 @@ pub fn integrate(pose: Pose2D, twist: Twist, dt: f64) -> Pose2D {
     let dh = twist.angular * dt;
     let (x, y) = if dh.abs() < 1e-9 {
         let h = pose.heading + dh / 2.0;
-        (pose.x + twist.linear * dt * h.cos(), pose.y + twist.linear * dt * h.sin())
+        (
+            pose.x + twist.linear * dt * h.cos(),
+            pose.y + twist.linear * dt * h.sin(),
+        )
     } else {
         let radius = twist.linear / twist.angular;
         (
@@ -127,10 +133,16 @@ mod tests {
     #[test]
     fn forward_inverse_and_limits() {
         let d = DiffDrive::jackal();
-        let (l, r) = d.inverse(Twist { linear: 0.0, angular: 1.0 });
+        let (l, r) = d.inverse(Twist {
+            linear: 0.0,
+            angular: 1.0,
+        });
         assert!((l + r).abs() < 1e-12 && r > 0.0, "turns on the spot");
         // 2 m/s is the jackal's top speed: 2 / 0.098 = 20.4 rad/s.
-        let (l, r, k) = d.inverse_limited(Twist { linear: 2.0, angular: 1.0 });
+        let (l, r, k) = d.inverse_limited(Twist {
+            linear: 2.0,
+            angular: 1.0,
+        });
         assert!(k < 1.0 && l.abs().max(r.abs()) <= d.max_wheel_speed_rad_s + 1e-12);
         let t = d.forward(l, r);
         assert!((t.angular / t.linear - 0.5).abs() < 1e-12, "curvature kept");
@@ -138,7 +150,10 @@ mod tests {
 
     #[test]
     fn integration_of_small_steps_matches_one_big_arc() {
-        let tw = Twist { linear: 0.5, angular: 0.3 };
+        let tw = Twist {
+            linear: 0.5,
+            angular: 0.3,
+        };
         let mut p = Pose2D::default();
         for _ in 0..1000 {
             p = integrate(p, tw, 0.01);

@@ -73,9 +73,13 @@ pub fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
 /// Installs the `tracing` subscriber of a binary: human-readable logs on stderr, filtered by
 /// `RUST_LOG` (default `info`, with Zenoh's own logs at `warn`).
 pub fn init_tracing() {
-    let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
-        tracing_subscriber::EnvFilter::new("info,zenoh=warn,zenoh_transport=warn")
-    });
+    init_tracing_with("info,zenoh=warn,zenoh_transport=warn");
+}
+
+/// Installs the `tracing` subscriber with `default` as the filter when `RUST_LOG` is unset.
+pub fn init_tracing_with(default: &str) {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(default));
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)

@@ -120,3 +120,48 @@ pub async fn get_one<T: Document>(
         timeout_ms: timeout.as_millis(),
     }))
 }
+
+/// Sends `request` as the payload of a get on `selector` (a service call) and returns the
+/// first reply document, or the service's error.
+pub async fn call<Req: Document, Rep: Document>(
+    session: &Session,
+    selector: &str,
+    request: &Req,
+    timeout: Duration,
+) -> Result<Rep, QueryError> {
+    let bytes = protocol::encode(request).map_err(LinkError::from)?;
+    let replies = session
+        .get(selector)
+        .payload(bytes)
+        .encoding(zenoh::bytes::Encoding::APPLICATION_JSON)
+        .timeout(timeout)
+        .await
+        .map_err(|e| LinkError::zenoh(format!("get {selector}"), &e))?;
+    let mut error = None;
+    while let Ok(reply) = replies.recv_async().await {
+        match reply.result() {
+            Ok(sample) => {
+                let key = sample.key_expr().as_str().to_owned();
+                match protocol::decode::<Rep>(&sample.payload().to_bytes()) {
+                    Ok(doc) => return Ok(doc),
+                    Err(e) => error = Some(QueryError::Undecodable { key, error: e }),
+                }
+            }
+            Err(err) => {
+                error = Some(
+                    match protocol::decode::<ErrorReply>(&err.payload().to_bytes()) {
+                        Ok(e) => QueryError::Service(e),
+                        Err(e) => QueryError::Undecodable {
+                            key: String::new(),
+                            error: e,
+                        },
+                    },
+                );
+            }
+        }
+    }
+    Err(error.unwrap_or(QueryError::NoReply {
+        selector: selector.to_owned(),
+        timeout_ms: timeout.as_millis(),
+    }))
+}

@@ -8,6 +8,8 @@
 //! fleet/<robot>/alive                 liveliness token of a robot's edge agent
 //! twin/<robot>/state                  queryable: TwinState (a get on twin/*/state answers
 //!                                     once per robot)
+//! twin/<robot>/fk                     queryable: FkRequest (query payload) -> FkReply
+//! twin/<robot>/ik                     queryable: IkRequest (query payload) -> IkReply
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
 //! ```
 //!
@@ -111,6 +113,24 @@ pub fn twin_state(robot: &str) -> String {
 /// `twin/*/state`: the mirrored state of every robot, one reply per robot.
 pub const TWIN_STATE_ALL: &str = "twin/*/state";
 
+/// `twin/<robot>/fk`
+#[must_use]
+pub fn twin_fk(robot: &str) -> String {
+    format!("twin/{robot}/fk")
+}
+
+/// `twin/*/fk`: the forward-kinematics service of every robot.
+pub const TWIN_FK_ALL: &str = "twin/*/fk";
+
+/// `twin/<robot>/ik`
+#[must_use]
+pub fn twin_ik(robot: &str) -> String {
+    format!("twin/{robot}/ik")
+}
+
+/// `twin/*/ik`: the inverse-kinematics service of every robot.
+pub const TWIN_IK_ALL: &str = "twin/*/ik";
+
 /// `twin/@core/<instance>/stats`
 #[must_use]
 pub fn twin_stats(instance: &str) -> String {
@@ -147,6 +167,13 @@ pub enum ParsedKey<'a> {
         /// Robot id.
         robot: &'a str,
     },
+    /// `twin/<robot>/<service>` for any other service (`fk`, `ik`, ...).
+    TwinService {
+        /// Robot id.
+        robot: &'a str,
+        /// Service name.
+        service: &'a str,
+    },
 }
 
 /// Takes a concrete key apart; `None` if it is not a Twinmesh key of a known layout.
@@ -174,6 +201,9 @@ pub fn parse(key: &str) -> Option<ParsedKey<'_>> {
         }),
         ["fleet", robot, "alive"] => Some(ParsedKey::Alive { robot }),
         ["twin", robot, "state"] => Some(ParsedKey::TwinState { robot }),
+        ["twin", robot, service] if !robot.starts_with('@') => {
+            Some(ParsedKey::TwinService { robot, service })
+        }
         _ => None,
     }
 }

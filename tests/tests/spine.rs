@@ -246,8 +246,8 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
         }
     };
     let k = engaged.tick;
-    // Collect joint samples around the e-stop.
-    let mut samples: Vec<JointState> = Vec::new();
+    // Collect joint samples around the e-stop, starting with the last one seen moving.
+    let mut samples: Vec<JointState> = last.into_iter().collect();
     while samples.last().is_none_or(|j| j.header.tick < k + 10) {
         samples.push(decode(&joints.recv_async().await.unwrap()));
     }
@@ -334,6 +334,12 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
     );
     let st = stats(&s).await;
     assert!(st.query_errors >= 4, "{st:?}");
+    // An e-stop for a robot nobody serves is not sent into the void.
+    let mut args = mesh.connect_args();
+    args.extend(["--timeout-ms=300".into(), "estop".into(), "nobody".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    assert!(!out.success);
+    assert!(out.stderr.contains("nothing was sent"), "{}", out.stderr);
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -576,15 +582,8 @@ fn bad_flags_get_clear_errors() {
         ),
         (
             "twinctl",
-            vec![
-                "--connect",
-                "tcp/127.0.0.1:1",
-                "--timeout-ms",
-                "300",
-                "estop",
-                "nobody",
-            ],
-            "nothing was sent",
+            vec!["--connect", "tcp/127.0.0.1:1", "estop", "nobody"],
+            "is a twin-core or router listening on tcp/127.0.0.1:1?",
         ),
     ];
     for (bin, args, expected) in cases {
@@ -639,4 +638,138 @@ async fn cloud_analytics_collects_a_stream_from_the_mesh() {
         "consecutive, none lost"
     );
     let _ = std::fs::remove_file(out_file);
+}
+
+fn parse_json(out: &twinmesh_tests::Output) -> serde_json::Value {
+    assert!(out.success, "{}\n{}", out.stdout, out.stderr);
+    serde_json::from_str(out.stdout.trim()).unwrap_or_else(|e| panic!("{e}: {}", out.stdout))
+}
+
+fn csv(v: &serde_json::Value) -> String {
+    let mut flat = Vec::new();
+    match v {
+        serde_json::Value::Array(items) => {
+            for i in items {
+                match i {
+                    serde_json::Value::Array(row) => {
+                        flat.extend(row.iter().map(ToString::to_string));
+                    }
+                    other => flat.push(other.to_string()),
+                }
+            }
+        }
+        other => flat.push(other.to_string()),
+    }
+    flat.join(",")
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn twinctl_fk_and_ik_round_trip_through_the_twin_services() {
+    let _g = serial().await;
+    let mesh = Mesh::demo();
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(
+        &s,
+        &["wiring7-1", "jetcobot-1", "jackal-1"],
+        Duration::from_secs(30),
+    )
+    .await;
+    let ctl = |args: &[&str]| {
+        let mut a = mesh.connect_args();
+        a.push("--json".into());
+        a.extend(args.iter().map(|s| (*s).to_owned()));
+        run("twinctl", &a, Duration::from_secs(30)).unwrap()
+    };
+    // The stretched wiring arm at rail 0: a2 + a3 = 0.55 m out along x, d4 + d6 = 0.25 m to
+    // -y, d1 = 0.2 m up; flange axes aligned with the world.
+    let home = parse_json(&ctl(&["fk", "wiring7-1", "--joints=0,0,0,0,0,0,0"]));
+    let p: Vec<f64> = home["position_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert!(
+        (p[0] - 0.55).abs() < 1e-12 && (p[1] + 0.25).abs() < 1e-12 && (p[2] - 0.2).abs() < 1e-12,
+        "{home}"
+    );
+    assert_eq!(
+        home.as_object().unwrap().len(),
+        2,
+        "exactly position_m and rotation: {home}"
+    );
+
+    for (robot, q) in [
+        ("jetcobot-1", "0.3,-0.4,0.9,-0.2,0.6,1.1"),
+        ("wiring7-1", "1.7,0.4,0.5,-0.9,0.3,0.7,-0.2"),
+    ] {
+        let pose = parse_json(&ctl(&["fk", robot, &format!("--joints={q}")]));
+        let position = format!("--position={}", csv(&pose["position_m"]));
+        let rotation = format!("--rotation={}", csv(&pose["rotation"]));
+        let near = format!("--near={q}");
+        let sol = parse_json(&ctl(&["ik", robot, &position, &rotation, &near]));
+        let joints = sol["joints"].as_array().unwrap();
+        assert!(!sol["candidates"].as_array().unwrap().is_empty());
+        // FK of the chosen solution gives the pose back.
+        let joints_csv = format!("--joints={}", csv(&sol["joints"]));
+        let back = parse_json(&ctl(&["fk", robot, &joints_csv]));
+        for (a, b) in back["position_m"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(pose["position_m"].as_array().unwrap())
+        {
+            assert!(
+                (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-9,
+                "{robot}: {back} vs {pose}"
+            );
+        }
+        if robot == "jetcobot-1" {
+            // With --near the generating configuration itself is chosen.
+            for (a, b) in joints.iter().zip(q.split(',')) {
+                assert!(
+                    (a.as_f64().unwrap() - b.parse::<f64>().unwrap()).abs() < 1e-9,
+                    "{sol}"
+                );
+            }
+        }
+    }
+    // Errors: unreachable, not a rotation, no arm, unknown robot.
+    let out = ctl(&[
+        "ik",
+        "jetcobot-1",
+        "--position=1,0,0",
+        "--rotation=1,0,0,0,1,0,0,0,1",
+    ]);
+    assert!(
+        !out.success && out.stderr.contains("unreachable"),
+        "{}",
+        out.stderr
+    );
+    let out = ctl(&[
+        "ik",
+        "jetcobot-1",
+        "--position=0.1,0,0.2",
+        "--rotation=1,0,0,0,2,0,0,0,1",
+    ]);
+    assert!(
+        !out.success && out.stderr.contains("not a rotation matrix"),
+        "{}",
+        out.stderr
+    );
+    let out = ctl(&["fk", "jackal-1"]);
+    assert!(
+        !out.success && out.stderr.contains("no_arm"),
+        "{}",
+        out.stderr
+    );
+    let out = ctl(&["fk", "nobody"]);
+    assert!(
+        !out.success && out.stderr.contains("robot `nobody` is unknown"),
+        "{}",
+        out.stderr
+    );
+    // Without --joints, fk uses the mirrored configuration.
+    let mirrored = parse_json(&ctl(&["fk", "jetcobot-1"]));
+    assert!(mirrored["position_m"].is_array());
 }

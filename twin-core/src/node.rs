@@ -82,7 +82,6 @@ impl TwinCore {
                 )
             })?;
 
-        let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
         let mut tasks = Vec::new();
 
         // Zenoh caches the route of a key only once a resource exists for it in the routing
@@ -101,41 +100,7 @@ impl TwinCore {
             }
         }));
 
-        let state_q = session
-            .declare_queryable(keys::TWIN_STATE_ALL)
-            .await
-            .map_err(|e| {
-                LinkError::zenoh(format!("declare queryable {}", keys::TWIN_STATE_ALL), &e)
-            })?;
-        let (m, c) = (Arc::clone(&mirror), Arc::clone(&counters));
-        tasks.push(tokio::spawn(async move {
-            while let Ok(query) = state_q.recv_async().await {
-                let replies =
-                    services::state::answer(&m, query.key_expr(), query.parameters().as_str());
-                send(&query, replies, &c).await;
-            }
-        }));
-
-        let stats_key = keys::twin_stats(&config.instance);
-        let stats_q = session
-            .declare_queryable(stats_key.clone())
-            .await
-            .map_err(|e| LinkError::zenoh(format!("declare queryable {stats_key}"), &e))?;
-        let (m, c, instance) = (
-            Arc::clone(&mirror),
-            Arc::clone(&counters),
-            config.instance.clone(),
-        );
-        tasks.push(tokio::spawn(async move {
-            while let Ok(query) = stats_q.recv_async().await {
-                let q = QueryCounters {
-                    queries: c.0.load(Ordering::Relaxed),
-                    errors: c.1.load(Ordering::Relaxed),
-                };
-                let reply = services::stats::answer(&m, &instance, query.parameters().as_str(), q);
-                send(&query, vec![reply], &c).await;
-            }
-        }));
+        tasks.extend(declare_services(session, &mirror, config).await?);
 
         tracing::info!(instance = %config.instance, "twin-core serving {} and {}", keys::TWIN_STATE_ALL, keys::twin_stats(&config.instance));
         Ok(Self {
@@ -166,6 +131,102 @@ impl Drop for TwinCore {
             t.abort();
         }
     }
+}
+
+/// Declares the twin's queryables; each is answered from its own task.
+async fn declare_services(
+    session: &Session,
+    mirror: &Arc<Mirror>,
+    config: &TwinConfig,
+) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
+    let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
+    let mut tasks = Vec::new();
+    let m = Arc::clone(mirror);
+    tasks.push(
+        serve(
+            session,
+            keys::TWIN_STATE_ALL.to_owned(),
+            Arc::clone(&counters),
+            move |q| services::state::answer(&m, q.key_expr(), q.parameters().as_str()),
+        )
+        .await?,
+    );
+    let m = Arc::clone(mirror);
+    tasks.push(
+        serve(
+            session,
+            keys::TWIN_FK_ALL.to_owned(),
+            Arc::clone(&counters),
+            move |q| {
+                let payload = q.payload().map(|p| p.to_bytes().into_owned());
+                vec![services::kinematics::fk(
+                    &m,
+                    q.key_expr(),
+                    payload.as_deref(),
+                )]
+            },
+        )
+        .await?,
+    );
+    let m = Arc::clone(mirror);
+    tasks.push(
+        serve(
+            session,
+            keys::TWIN_IK_ALL.to_owned(),
+            Arc::clone(&counters),
+            move |q| {
+                let payload = q.payload().map(|p| p.to_bytes().into_owned());
+                vec![services::kinematics::ik(
+                    &m,
+                    q.key_expr(),
+                    payload.as_deref(),
+                )]
+            },
+        )
+        .await?,
+    );
+
+    let stats_key = keys::twin_stats(&config.instance);
+    let (m, c, instance) = (
+        Arc::clone(mirror),
+        Arc::clone(&counters),
+        config.instance.clone(),
+    );
+    tasks.push(
+        serve(session, stats_key, Arc::clone(&counters), move |q| {
+            let counts = QueryCounters {
+                queries: c.0.load(Ordering::Relaxed),
+                errors: c.1.load(Ordering::Relaxed),
+            };
+            vec![services::stats::answer(
+                &m,
+                &instance,
+                q.parameters().as_str(),
+                counts,
+            )]
+        })
+        .await?,
+    );
+    Ok(tasks)
+}
+
+/// Declares a queryable on `key` and answers its queries from a task with `answer`.
+async fn serve(
+    session: &Session,
+    key: String,
+    counters: Arc<(AtomicU64, AtomicU64)>,
+    answer: impl Fn(&Query) -> Vec<ServiceReply> + Send + 'static,
+) -> Result<tokio::task::JoinHandle<()>, TwinError> {
+    let queryable = session
+        .declare_queryable(key.clone())
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare queryable {key}"), &e))?;
+    Ok(tokio::spawn(async move {
+        while let Ok(query) = queryable.recv_async().await {
+            let replies = answer(&query);
+            send(&query, replies, &counters).await;
+        }
+    }))
 }
 
 async fn send(query: &Query, replies: Vec<ServiceReply>, counters: &(AtomicU64, AtomicU64)) {

@@ -3,6 +3,7 @@
 mod bench;
 mod control;
 mod inspect;
+mod kin;
 mod render;
 
 use std::time::Duration;
@@ -14,7 +15,8 @@ use meshlink::ZenohArgs;
 /// Operate a Twinmesh: list robots, inspect and watch their twins, command them.
 ///
 /// With no --connect, --listen or --zenoh-config, twinctl connects to tcp/127.0.0.1:7447,
-/// where the README's demo twin-core listens.
+/// where the README's demo twin-core listens. Without --zenoh-mode or a configuration file it
+/// joins as a Zenoh client of that node.
 #[derive(Debug, Parser)]
 #[command(name = "twinctl", version, about)]
 struct Cli {
@@ -51,6 +53,10 @@ enum Command {
     Gripper(control::GripperArgs),
     /// Switch a controller's mode (auto or manual).
     Mode(control::ModeArgs),
+    /// Forward kinematics of an arm: the flange pose in the world frame.
+    Fk(kin::FkArgs),
+    /// Inverse kinematics of an arm: every joint solution of a flange pose.
+    Ik(kin::IkArgs),
     /// Benchmarks that print a table and write a results file.
     #[command(subcommand)]
     Bench(bench::BenchCommand),
@@ -68,7 +74,7 @@ pub struct Ctx {
 }
 
 fn main() -> std::process::ExitCode {
-    meshlink::init_tracing();
+    meshlink::init_tracing_with("warn,zenoh=error");
     match real_main() {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
@@ -89,9 +95,17 @@ fn real_main() -> anyhow::Result<()> {
         if cli.zenoh.is_unconfigured() {
             cli.zenoh.connect = vec!["tcp/127.0.0.1:7447".into()];
         }
-        let session = meshlink::open_session(&cli.zenoh)
-            .await
-            .context("opening the Zenoh session")?;
+        // A short-lived tool joins as a Zenoh client of the peer it connects to (which routes
+        // for it), not as a peer of the whole mesh.
+        if cli.zenoh.mode.is_none() && cli.zenoh.zenoh_config.is_none() {
+            cli.zenoh.mode = Some("client".into());
+        }
+        let session = meshlink::open_session(&cli.zenoh).await.with_context(|| {
+            format!(
+                "opening the Zenoh session (is a twin-core or router listening on {}?)",
+                cli.zenoh.connect.join(", ")
+            )
+        })?;
         let ctx = Ctx {
             session,
             json: cli.json,
@@ -106,6 +120,8 @@ fn real_main() -> anyhow::Result<()> {
             Command::Twist(a) => control::twist(&ctx, &a).await,
             Command::Gripper(a) => control::gripper(&ctx, &a).await,
             Command::Mode(a) => control::mode(&ctx, &a).await,
+            Command::Fk(a) => kin::fk(&ctx, &a).await,
+            Command::Ik(a) => kin::ik(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };
         let _ = ctx.session.close().await;

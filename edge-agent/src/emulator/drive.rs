@@ -95,7 +95,10 @@ impl DriveEmulator {
     #[must_use]
     pub fn new(base: MobileBaseSpec, params: DriveParams, pose: Pose2D) -> Self {
         Self {
-            drive: kinematics::diff_drive::DiffDrive::new(&base, base.max_speed_m_s / base.wheel_radius_m),
+            drive: kinematics::diff_drive::DiffDrive::new(
+                &base,
+                base.max_speed_m_s / base.wheel_radius_m,
+            ),
             base,
             params,
             command: Twist::default(),

@@ -125,7 +125,8 @@ pub fn choose(
                 .sqrt()
         });
         let kappa = if kappa.is_finite() { kappa } else { 1e12 };
-        let cost = kappa + gamma * dist;
+        // A tiny weight on the distance breaks ties when gamma is 0.
+        let cost = kappa + gamma.max(1e-9) * dist;
         if best.is_none_or(|(_, c)| cost < c) {
             best = Some((i, cost));
         }

@@ -153,3 +153,85 @@ impl Document for ErrorReply {
     const SCHEMA: &'static str = "twinmesh.error";
     const VERSION: u32 = 1;
 }
+
+/// A pose in the world frame: position in metres and a rotation matrix (rows).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PoseDoc {
+    /// Position, m.
+    pub position_m: [f64; 3],
+    /// Rotation matrix, row by row.
+    pub rotation: [[f64; 3]; 3],
+}
+
+/// Request of `twin/<robot>/fk` (the query payload).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FkRequest {
+    /// Joint values in the robot's joint order (for wiring7 the rail in metres first); `None`
+    /// for the mirrored configuration.
+    pub joints: Option<Vec<f64>>,
+}
+
+impl Document for FkRequest {
+    const SCHEMA: &'static str = "twinmesh.fk_request";
+    const VERSION: u32 = 1;
+}
+
+/// Answer of `twin/<robot>/fk`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FkReply {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// The joint values used.
+    pub joints: Vec<f64>,
+    /// The flange (last D-H frame) in the world frame.
+    pub flange: PoseDoc,
+    /// Every frame: the arm's base, then one per link (the last is the flange).
+    pub frames: Vec<PoseDoc>,
+}
+
+impl Document for FkReply {
+    const SCHEMA: &'static str = "twinmesh.fk_reply";
+    const VERSION: u32 = 1;
+}
+
+/// Request of `twin/<robot>/ik` (the query payload): a flange pose in the world frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IkRequest {
+    /// Target flange pose.
+    pub pose: PoseDoc,
+    /// The previous configuration, for the continuity choice; `None` chooses by conditioning.
+    pub near: Option<Vec<f64>>,
+}
+
+impl Document for IkRequest {
+    const SCHEMA: &'static str = "twinmesh.ik_request";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        crate::codec::check_finite("pose.position_m", &self.pose.position_m)?;
+        for row in &self.pose.rotation {
+            crate::codec::check_finite("pose.rotation", row)?;
+        }
+        Ok(())
+    }
+}
+
+/// Answer of `twin/<robot>/ik`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IkReply {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// The chosen configuration.
+    pub joints: Vec<f64>,
+    /// Every solution within the joint limits.
+    pub candidates: Vec<Vec<f64>>,
+}
+
+impl Document for IkReply {
+    const SCHEMA: &'static str = "twinmesh.ik_reply";
+    const VERSION: u32 = 1;
+}

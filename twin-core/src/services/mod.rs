@@ -1,6 +1,7 @@
 //! The twin's Zenoh services. Each service is a pure function from a request (key expression,
 //! parameters) and the mirror to replies; [`crate::node`] wires them to queryables.
 
+pub mod kinematics;
 pub mod state;
 pub mod stats;
 
@@ -26,6 +27,21 @@ pub fn error_reply(code: &str, message: String) -> ServiceReply {
         message,
     };
     ServiceReply::Err(protocol::encode(&doc).unwrap_or_else(|_| b"{}".to_vec()))
+}
+
+/// The error reply for a robot the mirror does not know, listing the known ones.
+#[must_use]
+pub fn unknown_robot(mirror: &crate::mirror::Mirror, robot: &str) -> ServiceReply {
+    let known = mirror.robot_ids();
+    let known = if known.is_empty() {
+        "none yet".to_owned()
+    } else {
+        known.join(", ")
+    };
+    error_reply(
+        "unknown_robot",
+        format!("robot `{robot}` is unknown; known: {known}"),
+    )
 }
 
 /// Parses `k=v;k=v` selector parameters, refusing names not in `allowed`.

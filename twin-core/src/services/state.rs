@@ -8,7 +8,7 @@ use protocol::keys;
 use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
-use super::{error_reply, parse_parameters, ServiceReply};
+use super::{error_reply, parse_parameters, unknown_robot, ServiceReply};
 use crate::mirror::Mirror;
 
 /// Answers a state query for `key_expr` with `parameters`.
@@ -45,16 +45,7 @@ pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, parameters: &str) -> Vec<
     });
     if states.is_empty() && !is_wild(key_expr.as_str()) {
         let robot = key_expr.as_str().split('/').nth(1).unwrap_or_default();
-        let known = mirror.robot_ids();
-        let known = if known.is_empty() {
-            "none yet".to_owned()
-        } else {
-            known.join(", ")
-        };
-        return vec![error_reply(
-            "unknown_robot",
-            format!("robot `{robot}` is unknown; known: {known}"),
-        )];
+        return vec![unknown_robot(mirror, robot)];
     }
     states
         .into_iter()
