@@ -14,6 +14,7 @@ pub mod chain;
 pub mod diff_drive;
 pub mod ik;
 pub mod jacobian;
+pub mod urdf;
 
 pub use chain::{Chain, ChainError};
 pub use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};

@@ -34,6 +34,17 @@ impl RobotKind {
         }
     }
 
+    /// The URDF description of this kind (`protocol/robots/<kind>.urdf`, generated from the
+    /// JSON description by `protocol/robots/gen_urdf.py`).
+    #[must_use]
+    pub fn urdf(self) -> &'static str {
+        match self {
+            RobotKind::Wiring7 => include_str!("../robots/wiring7.urdf"),
+            RobotKind::Jackal => include_str!("../robots/jackal.urdf"),
+            RobotKind::Jetcobot => include_str!("../robots/jetcobot.urdf"),
+        }
+    }
+
     /// The description of this kind.
     #[must_use]
     pub fn description(self) -> &'static RobotDescription {
