@@ -11,6 +11,7 @@
 //! the node.
 
 pub mod args;
+pub mod machine;
 pub mod publish;
 pub mod query;
 pub mod shutdown;

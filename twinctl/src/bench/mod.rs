@@ -1,7 +1,6 @@
 //! `twinctl bench ...`: benchmarks that start the real binaries, print a table and write a
 //! results file with the machine they ran on.
 
-mod machine;
 mod sink;
 mod telemetry;
 

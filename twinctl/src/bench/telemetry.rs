@@ -24,7 +24,7 @@ use protocol::messages::twin::TwinStats;
 use protocol::RobotKind;
 use zenoh::bytes::Encoding;
 
-use super::machine;
+use meshlink::machine;
 use super::sink::{RAW_KEY, STATS_KEY};
 
 /// `twinctl bench telemetry`

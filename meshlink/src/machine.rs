@@ -1,4 +1,4 @@
-//! A description of the machine a benchmark ran on.
+//! A description of the machine a benchmark ran on (benchmarks commit it with their results).
 
 use std::process::Command;
 
