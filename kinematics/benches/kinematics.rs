@@ -9,6 +9,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::Criterion;
+use k::InverseKinematicsSolver as _;
 use kinematics::ik::{jetcobot, wiring7};
 use kinematics::Chain;
 use protocol::RobotKind;
@@ -27,7 +28,9 @@ fn k_arm(kind: RobotKind) -> k::SerialChain<f64> {
     let path = std::env::temp_dir().join(format!("twinmesh-bench-{kind}.urdf"));
     std::fs::write(&path, kind.urdf()).unwrap_or_else(|e| panic!("{e}"));
     let chain = k::Chain::<f64>::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
-    let end = chain.find("flange_mount").unwrap_or_else(|| panic!("no flange_mount in {kind}"));
+    let end = chain
+        .find("flange_mount")
+        .unwrap_or_else(|| panic!("no flange_mount in {kind}"));
     k::SerialChain::from_end(end)
 }
 
@@ -71,7 +74,10 @@ fn main() {
         let ours = Chain::of(kind).unwrap_or_else(|e| panic!("{e}"));
         let theirs = k_arm(kind);
         let qs: Vec<Vec<f64>> = (0..256).map(|_| random_q(kind, &mut rng)).collect();
-        let poses: Vec<_> = qs.iter().map(|q| ours.fk(q).unwrap_or_else(|e| panic!("{e}"))).collect();
+        let poses: Vec<_> = qs
+            .iter()
+            .map(|q| ours.fk(q).unwrap_or_else(|e| panic!("{e}")))
+            .collect();
 
         c.bench_function(&format!("{kind}/fk_all_frames/ours"), |b| {
             let mut i = 0;
@@ -124,22 +130,22 @@ fn main() {
         });
         let solve_k = |i: usize| -> bool {
             let j = i % poses.len();
-            let _ = theirs.set_joint_positions_clamped(&starts[j]);
+            let () = theirs.set_joint_positions_clamped(&starts[j]);
             theirs.update_transforms();
             let target = k_pose(&poses[j]);
             if kind == RobotKind::Wiring7 {
                 // Hold the rail where the target was generated, as our fixed-rail solver does.
                 let mut fixed = starts[j].clone();
                 fixed[0] = qs[j][0];
-                let _ = theirs.set_joint_positions_clamped(&fixed);
+                let () = theirs.set_joint_positions_clamped(&fixed);
                 let constraints = k::Constraints {
                     ignored_joint_names: vec!["rail".into()],
                     ..k::Constraints::default()
                 };
-                use k::InverseKinematicsSolver as _;
-                solver.solve_with_constraints(&theirs, &target, &constraints).is_ok()
+                solver
+                    .solve_with_constraints(&theirs, &target, &constraints)
+                    .is_ok()
             } else {
-                use k::InverseKinematicsSolver as _;
                 solver.solve(&theirs, &target).is_ok()
             }
         };
@@ -162,7 +168,11 @@ fn main() {
         rows.push(Row {
             case: format!(
                 "{kind}: IK{}",
-                if kind == RobotKind::Wiring7 { " (rail fixed)" } else { "" }
+                if kind == RobotKind::Wiring7 {
+                    " (rail fixed)"
+                } else {
+                    ""
+                }
             ),
             ours_ns: ours_ik,
             k_ns: Some(k_ik),
@@ -185,21 +195,30 @@ fn main() {
 
     let mut md = String::new();
     let _ = writeln!(md, "# cargo bench -p kinematics\n");
-    let _ = writeln!(md, "Machine:\n\n{}\n", meshlink::machine::describe().join("\n"));
+    let _ = writeln!(
+        md,
+        "Machine:\n\n{}\n",
+        meshlink::machine::describe().join("\n")
+    );
     let _ = writeln!(md, "| case | ours ns/call | k ns/call | k / ours | notes |");
     let _ = writeln!(md, "|---|---:|---:|---:|---|");
     for r in &rows {
         let (k, ratio) = r.k_ns.map_or(("-".into(), "-".into()), |k| {
             (format!("{k:.0}"), format!("{:.1}x", k / r.ours_ns))
         });
-        let _ = writeln!(md, "| {} | {:.0} | {k} | {ratio} | {} |", r.case, r.ours_ns, r.note);
+        let _ = writeln!(
+            md,
+            "| {} | {:.0} | {k} | {ratio} | {} |",
+            r.case, r.ours_ns, r.note
+        );
     }
     let _ = writeln!(
         md,
         "\nMedian of 21 batches in one run; criterion's own estimates are in target/criterion."
     );
     println!("\n{md}");
-    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench-results/kinematics.md");
+    let out =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench-results/kinematics.md");
     if std::env::args().any(|a| a == "--bench") {
         std::fs::write(&out, &md).unwrap_or_else(|e| panic!("writing {}: {e}", out.display()));
         println!("results written to {}", out.display());

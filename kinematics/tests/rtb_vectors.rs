@@ -15,7 +15,12 @@ fn fk_matches_robotics_toolbox_for_python() {
     let mut worst: f64 = 0.0;
     for v in vectors {
         let kind: RobotKind = v["kind"].as_str().unwrap().parse().unwrap();
-        let q: Vec<f64> = v["joints"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let q: Vec<f64> = v["joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
         let m = v["flange"].as_array().unwrap();
         let ours = Chain::of(kind).unwrap().fk(&q).unwrap().to_homogeneous();
         for r in 0..4 {
@@ -29,13 +34,21 @@ fn fk_matches_robotics_toolbox_for_python() {
         let sol = match kind {
             RobotKind::Jetcobot => jetcobot::solve(&target, Some(&q)).unwrap(),
             _ => wiring7::solve_at_rail(&target, q[0], Some(&q))
-                .map(|c| kinematics::ik::IkSolution { joints: c[0].clone(), candidates: c })
+                .map(|c| kinematics::ik::IkSolution {
+                    joints: c[0].clone(),
+                    candidates: c,
+                })
                 .unwrap(),
         };
         assert!(
-            sol.candidates.iter().any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
+            sol.candidates
+                .iter()
+                .any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
             "{kind} {q:?}"
         );
     }
-    assert!(worst < 1e-12, "largest difference from the toolbox: {worst:e}");
+    assert!(
+        worst < 1e-12,
+        "largest difference from the toolbox: {worst:e}"
+    );
 }

@@ -73,7 +73,12 @@ fn std_link(theta: f64, d: f64, a: f64, alpha: f64) -> Isometry3<f64> {
 /// assert!(sol.joints.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-9));
 /// ```
 pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution, IkError> {
-    let chain = Chain::of(RobotKind::Jetcobot)?;
+    static CHAIN: std::sync::OnceLock<Result<Chain, crate::chain::ChainError>> =
+        std::sync::OnceLock::new();
+    let chain = CHAIN
+        .get_or_init(|| Chain::of(RobotKind::Jetcobot))
+        .as_ref()
+        .map_err(|e| IkError::Chain(e.clone()))?;
     let description = RobotKind::Jetcobot.description();
     if let Some(n) = near {
         if n.len() != 6 {
@@ -83,7 +88,7 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
             });
         }
     }
-    let u = params(&chain);
+    let u = params(chain);
     let half_pi = std::f64::consts::FRAC_PI_2;
     let p = target.translation.vector;
     let r = target.rotation.to_rotation_matrix();
@@ -137,7 +142,7 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
             }
         }
     }
-    finish(&chain, description, target, &raw, near, last_err)
+    finish(chain, description, target, &raw, near, last_err)
 }
 
 pub(crate) fn finish(
@@ -156,11 +161,14 @@ pub(crate) fn finish(
     let found = raw.len();
     let mut candidates: Vec<Vec<f64>> = Vec::new();
     for q in raw {
+        // Variants 360 degrees apart have the same FK: verify the closed-form value once.
+        if !verified(chain, target, q) {
+            continue;
+        }
         for v in expand(q, &description.joints) {
-            if verified(chain, target, &v)
-                && !candidates
-                    .iter()
-                    .any(|c| c.iter().zip(&v).all(|(a, b)| (a - b).abs() < 1e-9))
+            if !candidates
+                .iter()
+                .any(|c| c.iter().zip(&v).all(|(a, b)| (a - b).abs() < 1e-9))
             {
                 candidates.push(v);
             }

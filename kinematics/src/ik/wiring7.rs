@@ -49,7 +49,12 @@ struct Arm {
     mid: Vec<f64>,
 }
 
-fn arm() -> Result<Arm, IkError> {
+fn arm() -> Result<&'static Arm, IkError> {
+    static ARM: std::sync::OnceLock<Result<Arm, IkError>> = std::sync::OnceLock::new();
+    ARM.get_or_init(build_arm).as_ref().map_err(Clone::clone)
+}
+
+fn build_arm() -> Result<Arm, IkError> {
     let chain = Chain::of(RobotKind::Wiring7)?;
     let d = RobotKind::Wiring7.description();
     let l = &chain.links;
@@ -75,7 +80,7 @@ pub fn solve_at_rail(
     rail_m: f64,
     near: Option<&[f64]>,
 ) -> Result<Vec<Vec<f64>>, IkError> {
-    solve_at(&arm()?, target, rail_m, near)
+    solve_at(arm()?, target, rail_m, near)
 }
 
 fn solve_at(
@@ -144,11 +149,14 @@ fn solve_at(
     let found = raw.len();
     let mut out: Vec<Vec<f64>> = Vec::new();
     for q in &raw {
+        // Variants 360 degrees apart have the same FK: verify the closed-form value once.
+        if !super::verified(&a.chain, target, q) {
+            continue;
+        }
         for v in super::expand(q, &description.joints) {
-            if super::verified(&a.chain, target, &v)
-                && !out
-                    .iter()
-                    .any(|c| c.iter().zip(&v).all(|(x, y)| (x - y).abs() < 1e-9))
+            if !out
+                .iter()
+                .any(|c| c.iter().zip(&v).all(|(x, y)| (x - y).abs() < 1e-9))
             {
                 out.push(v);
             }
@@ -171,21 +179,33 @@ fn rail_cost(
     let dy = target.translation.vector.dot(&a.axis) - rail;
     let offset = DMatrix::from_column_slice(3, 1, (a.axis * dy).as_slice());
     let mut best: Option<(f64, Vec<f64>)> = None;
+    // Candidates 360 degrees apart share their Jacobian: one pseudo-inverse per arm posture.
+    let mut postures: Vec<(Vec<f64>, f64)> = Vec::new();
     for q in candidates {
-        let Ok(j) = jacobian::jacobian(&a.chain, &q) else {
-            continue;
+        let key: Vec<f64> = q.iter().map(|v| wrap(*v)).collect();
+        let reach = if let Some((_, r)) = postures
+            .iter()
+            .find(|(k, _)| k.iter().zip(&key).all(|(a, b)| (a - b).abs() < 1e-9))
+        {
+            *r
+        } else {
+            let Ok(j) = jacobian::jacobian(&a.chain, &q) else {
+                continue;
+            };
+            let ja: DMatrix<f64> = j.view((0, 1), (3, 6)).into_owned();
+            let Ok(pinv) = ja.pseudo_inverse(1e-12) else {
+                continue;
+            };
+            let r = (&pinv * &offset).norm_squared();
+            postures.push((key, r));
+            r
         };
-        let ja: DMatrix<f64> = j.view((0, 1), (3, 6)).into_owned();
-        let Ok(pinv) = ja.pseudo_inverse(1e-12) else {
-            continue;
-        };
-        let v = &pinv * &offset;
         let mid: f64 = q[1..]
             .iter()
             .zip(&a.mid)
             .map(|(x, m)| (x - m) * (x - m))
             .sum();
-        let c = v.norm_squared() + LAMBDA * mid;
+        let c = reach + LAMBDA * mid;
         if best.as_ref().is_none_or(|(bc, _)| c < *bc) {
             best = Some((c, q));
         }
@@ -250,7 +270,7 @@ pub fn brute_force_rail(target: &Isometry3<f64>, near: Option<&[f64]>) -> Option
     let mut best: Option<(f64, f64)> = None;
     for k in 0..=n {
         let x = a.rail.0 + (a.rail.1 - a.rail.0) * k as f64 / n as f64;
-        if let Some((c, _)) = rail_cost(&a, target, x, near) {
+        if let Some((c, _)) = rail_cost(a, target, x, near) {
             if best.is_none_or(|(_, bc)| c < bc) {
                 best = Some((x, c));
             }
@@ -263,7 +283,7 @@ pub fn brute_force_rail(target: &Isometry3<f64>, near: Option<&[f64]>) -> Option
 /// [`brute_force_rail`]).
 #[must_use]
 pub fn optimised_rail(target: &Isometry3<f64>, near: Option<&[f64]>) -> Option<(f64, f64)> {
-    optimise_rail(&arm().ok()?, target, near)
+    optimise_rail(arm().ok()?, target, near)
 }
 
 /// Hierarchical IK: the optimised rail position, then every arm solution there within the
@@ -288,18 +308,18 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
             });
         }
     }
-    let Some((rail, _)) = optimise_rail(&a, target, near) else {
+    let Some((rail, _)) = optimise_rail(a, target, near) else {
         // Say why, from the rail position nearest to the target.
         let py = target
             .translation
             .vector
             .dot(&a.axis)
             .clamp(a.rail.0, a.rail.1);
-        return Err(solve_at(&a, target, py, near).err().unwrap_or_else(|| {
+        return Err(solve_at(a, target, py, near).err().unwrap_or_else(|| {
             IkError::Unreachable("no rail position within 0-4.4 m reaches the pose".into())
         }));
     };
-    let candidates = solve_at(&a, target, rail, near)?;
+    let candidates = solve_at(a, target, rail, near)?;
     let pick = choose(&a.chain, &candidates, near, GAMMA).unwrap_or(0);
     Ok(IkSolution {
         joints: candidates[pick].clone(),

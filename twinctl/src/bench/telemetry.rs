@@ -24,8 +24,8 @@ use protocol::messages::twin::TwinStats;
 use protocol::RobotKind;
 use zenoh::bytes::Encoding;
 
-use meshlink::machine;
 use super::sink::{RAW_KEY, STATS_KEY};
+use meshlink::machine;
 
 /// `twinctl bench telemetry`
 #[derive(Debug, clap::Args)]
