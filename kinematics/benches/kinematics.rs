@@ -133,19 +133,7 @@ fn main() {
             let () = theirs.set_joint_positions_clamped(&starts[j]);
             theirs.update_transforms();
             let target = k_pose(&poses[j]);
-            if kind == RobotKind::Wiring7 {
-                // Hold the rail where the target was generated, as our fixed-rail solver does.
-                let mut fixed = starts[j].clone();
-                fixed[0] = qs[j][0];
-                let () = theirs.set_joint_positions_clamped(&fixed);
-                let constraints = k::Constraints {
-                    ignored_joint_names: vec!["rail".into()],
-                    ..k::Constraints::default()
-                };
-                solver
-                    .solve_with_constraints(&theirs, &target, &constraints)
-                    .is_ok()
-            } else {
+            {
                 solver.solve(&theirs, &target).is_ok()
             }
         };
@@ -177,7 +165,8 @@ fn main() {
             ours_ns: ours_ik,
             k_ns: Some(k_ik),
             note: format!(
-                "success: ours {ours_ok}/{n} (all branches), k {k_ok}/{n} (start within 0.3 rad)"
+                "success: ours {ours_ok}/{n} (all branches), k {k_ok}/{n} (one answer, start within 0.3 rad{})",
+                if kind == RobotKind::Wiring7 { "; k moves the rail too, 7-DOF pseudo-inverse" } else { "" }
             ),
         });
         if kind == RobotKind::Wiring7 {
