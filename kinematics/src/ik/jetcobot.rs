@@ -112,9 +112,17 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
         let a5 = c5.clamp(-1.0, 1.0).acos();
         for t5 in [a5, -a5] {
             let s5 = t5.sin();
-            let t6 = if s5.abs() < 1e-9 {
-                // Wrist singularity: joints 4 and 6 are aligned; keep joint 6 where it was.
-                near.map_or(0.0, |n| n[5] + u.offsets[5])
+            // acos amplifies round-off near +-1: treat |sin(theta5)| < 1e-7 as singular.
+            let t6 = if s5.abs() < 1e-7 {
+                // Wrist singularity: joints 2, 3, 4 and 6 are parallel; joint 6 keeps its
+                // previous value.
+                let Some(n) = near else {
+                    last_err = Some(IkError::Singular(
+                        "wrist singularity: joint 6 is parallel to joints 2-4 (joint 5 at 0 or 180 degrees); give the previous configuration to resolve it".into(),
+                    ));
+                    continue;
+                };
+                n[5] + u.offsets[5]
             } else {
                 (-(y6.dot(&z1)) / s5).atan2(x6.dot(&z1) / s5)
             };
@@ -175,7 +183,11 @@ pub(crate) fn finish(
         }
     }
     if candidates.is_empty() {
-        return Err(IkError::OutOfLimits { found });
+        // A skipped singular posture is the more useful explanation.
+        return Err(match last_err {
+            Some(e @ IkError::Singular(_)) => e,
+            _ => IkError::OutOfLimits { found },
+        });
     }
     let pick = match near {
         // The nearest to the previous configuration.
@@ -237,6 +249,46 @@ mod tests {
         }
         assert!(max_err < 1e-9, "max FK(IK) error {max_err} m");
         assert!(counts[8] > 0, "some poses have all 8 solutions: {counts:?}");
+    }
+
+    #[test]
+    fn wrist_singularity_needs_the_previous_configuration() {
+        let chain = Chain::of(RobotKind::Jetcobot).unwrap();
+        // theta5 = -offset5 puts the D-H angle of joint 5 at 0.
+        let q = [0.2, -0.5, 0.8, 0.3, -std::f64::consts::FRAC_PI_2, 0.4];
+        let pose = chain.fk(&q).unwrap();
+        // Without a previous configuration the singular posture is left out (other branches
+        // of the same pose may remain); with one it is found.
+        match solve(&pose, None) {
+            Err(IkError::Singular(_)) => {}
+            Ok(sol) => assert!(!sol
+                .candidates
+                .iter()
+                .any(|c| (c[4] - q[4]).abs() < 1e-6 && (c[1] - q[1]).abs() < 1e-6)),
+            Err(e) => panic!("{e}"),
+        }
+        let sol = solve(&pose, Some(&q)).unwrap();
+        assert!(
+            sol.joints.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6),
+            "{:?}",
+            sol.joints
+        );
+        let t = chain.fk(&sol.joints).unwrap();
+        assert!((t.translation.vector - pose.translation.vector).norm() < 1e-9);
+        assert!(t.rotation.angle_to(&pose.rotation) < 1e-9);
+        // Near (not at) the singularity the closed form still round-trips.
+        let q = [
+            0.2,
+            -0.5,
+            0.8,
+            0.3,
+            -std::f64::consts::FRAC_PI_2 + 1e-6,
+            0.4,
+        ];
+        let pose = chain.fk(&q).unwrap();
+        let sol = solve(&pose, Some(&q)).unwrap();
+        let t = chain.fk(&sol.joints).unwrap();
+        assert!((t.translation.vector - pose.translation.vector).norm() < 1e-9);
     }
 
     #[test]

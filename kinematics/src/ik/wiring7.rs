@@ -118,10 +118,16 @@ fn solve_at(
             let m = (r03.inverse() * tb.rotation * rx(half_pi)).to_rotation_matrix();
             let m = m.matrix();
             let sb = m[(0, 2)].hypot(m[(1, 2)]);
-            let wrists: Vec<(f64, f64, f64)> = if sb < 1e-9 {
-                // theta5 = 0: only theta4 + theta6 is defined.
+            let wrists: Vec<(f64, f64, f64)> = if sb < 1e-7 {
+                // theta5 = 0: only theta4 + theta6 is defined; theta4 keeps its previous value.
+                let Some(n) = near else {
+                    last_err = Some(IkError::Singular(
+                        "wrist singularity: joints 4 and 6 are aligned (joint 5 at 0); give the previous configuration to resolve them".into(),
+                    ));
+                    continue;
+                };
                 let sum = m[(1, 0)].atan2(m[(0, 0)]);
-                let t4 = near.map_or(0.0, |n| n[4]);
+                let t4 = n[4];
                 vec![(t4, 0.0, wrap(sum - t4))]
             } else {
                 let b = sb.atan2(m[(2, 2)]);
@@ -163,7 +169,11 @@ fn solve_at(
         }
     }
     if out.is_empty() {
-        return Err(IkError::OutOfLimits { found });
+        // A skipped singular posture is the more useful explanation.
+        return Err(match last_err {
+            Some(e @ IkError::Singular(_)) => e,
+            _ => IkError::OutOfLimits { found },
+        });
     }
     Ok(out)
 }
@@ -390,6 +400,35 @@ mod tests {
             worst < 1e-2,
             "the optimiser is far from the brute force: {gaps:?}"
         );
+    }
+
+    #[test]
+    fn wrist_singularity_needs_the_previous_configuration() {
+        let chain = Chain::of(RobotKind::Wiring7).unwrap();
+        let q = [1.0, 0.3, 0.6, -1.1, 0.5, 0.0, 0.7];
+        let pose = chain.fk(&q).unwrap();
+        match solve_at_rail(&pose, 1.0, None) {
+            Err(IkError::Singular(_)) => {}
+            Ok(c) => assert!(
+                !c.iter()
+                    .any(|s| s[5].abs() < 1e-6 && (s[2] - q[2]).abs() < 1e-6),
+                "{c:?}"
+            ),
+            Err(e) => panic!("{e}"),
+        }
+        let c = solve_at_rail(&pose, 1.0, Some(&q)).unwrap();
+        assert!(
+            c.iter()
+                .any(|s| s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
+            "{c:?}"
+        );
+        let q = [1.0, 0.3, 0.6, -1.1, 0.5, 1e-7, 0.7];
+        let pose = chain.fk(&q).unwrap();
+        let c = solve_at_rail(&pose, 1.0, Some(&q)).unwrap();
+        for s in &c {
+            let t = chain.fk(s).unwrap();
+            assert!((t.translation.vector - pose.translation.vector).norm() < 1e-9);
+        }
     }
 
     #[test]
