@@ -179,6 +179,33 @@ fn main() {
                 k_ns: None,
                 note: "scan at 20 mm + golden section to 0.01 mm, all branches at each step".into(),
             });
+            // The rail optimiser against a brute-force scan of the whole travel at 1 mm.
+            let targets = 20;
+            let mut gaps = Vec::new();
+            let mut brute_ns = 0.0;
+            for pose in poses.iter().take(targets) {
+                let (Some((_, opt)), t) = (wiring7::optimised_rail(pose, None), Instant::now())
+                else {
+                    continue;
+                };
+                let brute = wiring7::brute_force_rail(pose, None);
+                brute_ns += t.elapsed().as_secs_f64() * 1e9;
+                if let Some((_, b)) = brute {
+                    gaps.push(opt - b);
+                }
+            }
+            let worst = gaps.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let mean = gaps.iter().sum::<f64>() / gaps.len().max(1) as f64;
+            let better = gaps.iter().filter(|g| **g <= 0.0).count();
+            rows.push(Row {
+                case: "wiring7: rail by brute force (1 mm over 0-4.4 m)".into(),
+                ours_ns: brute_ns / targets as f64,
+                k_ns: None,
+                note: format!(
+                    "cost gap optimiser - brute force over {} targets: mean {mean:.2e}, worst {worst:.2e}; optimiser at or below brute force on {better}",
+                    gaps.len()
+                ),
+            });
         }
     }
 
