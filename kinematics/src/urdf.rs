@@ -72,7 +72,9 @@ pub struct UrdfChain {
     pub joints: Vec<UrdfJoint>,
 }
 
-fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
+/// The pose of a URDF `<origin>`.
+#[must_use]
+pub fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
     Isometry3::from_parts(
         Translation3::new(p.xyz[0], p.xyz[1], p.xyz[2]),
         UnitQuaternion::from_euler_angles(p.rpy[0], p.rpy[1], p.rpy[2]),
@@ -162,6 +164,115 @@ impl UrdfChain {
     }
 }
 
+/// One joint of a [`UrdfTree`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct TreeJoint {
+    /// Joint name.
+    pub name: String,
+    /// Index of the parent link.
+    pub parent: usize,
+    /// Index of the child link.
+    pub child: usize,
+    /// Fixed transform from the parent link to the joint frame.
+    pub origin: Isometry3<f64>,
+    /// Motion, `None` for fixed joints.
+    pub motion: Option<Motion>,
+    /// Index of the joint's value in the robot's joint order.
+    pub index: Option<usize>,
+}
+
+/// Every link of a robot's URDF and the joints between them, parents before children.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UrdfTree {
+    /// Kind.
+    pub kind: RobotKind,
+    /// Link names; link 0 is the root.
+    pub links: Vec<String>,
+    /// Joints in topological order.
+    pub joints: Vec<TreeJoint>,
+}
+
+impl UrdfTree {
+    /// The tree of `kind`'s URDF.
+    pub fn of(kind: RobotKind) -> Result<Self, UrdfError> {
+        let robot = urdf_rs::read_from_string(kind.urdf()).map_err(|e| UrdfError::Parse {
+            kind,
+            message: e.to_string(),
+        })?;
+        let names = kind.description().joint_names();
+        let children: std::collections::HashSet<&str> =
+            robot.joints.iter().map(|j| j.child.link.as_str()).collect();
+        let root = robot
+            .links
+            .iter()
+            .find(|l| !children.contains(l.name.as_str()))
+            .map(|l| l.name.clone())
+            .ok_or_else(|| UrdfError::NoChain {
+                kind,
+                root: "?".into(),
+                tip: "?".into(),
+            })?;
+        let mut links = vec![root];
+        let mut joints = Vec::new();
+        let mut frontier = 0;
+        while frontier < links.len() {
+            let parent = links[frontier].clone();
+            for j in robot.joints.iter().filter(|j| j.parent.link == parent) {
+                let axis =
+                    Unit::new_normalize(Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]));
+                let motion = match j.joint_type {
+                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                        Some(Motion::Revolute(axis))
+                    }
+                    urdf_rs::JointType::Prismatic => Some(Motion::Prismatic(axis)),
+                    _ => None,
+                };
+                let index = match motion {
+                    Some(_) => Some(names.iter().position(|n| *n == j.name).ok_or_else(|| {
+                        UrdfError::UnknownJoint {
+                            kind,
+                            joint: j.name.clone(),
+                        }
+                    })?),
+                    None => None,
+                };
+                links.push(j.child.link.clone());
+                joints.push(TreeJoint {
+                    name: j.name.clone(),
+                    parent: frontier,
+                    child: links.len() - 1,
+                    origin: pose(&j.origin),
+                    motion,
+                    index,
+                });
+            }
+            frontier += 1;
+        }
+        Ok(Self {
+            kind,
+            links,
+            joints,
+        })
+    }
+
+    /// The pose of every link (indexed like [`UrdfTree::links`]) for joint values `q`.
+    #[must_use]
+    pub fn link_poses(&self, q: &[f64]) -> Vec<Isometry3<f64>> {
+        let mut poses = vec![Isometry3::identity(); self.links.len()];
+        for j in &self.joints {
+            let mut t = poses[j.parent] * j.origin;
+            let v = j.index.and_then(|i| q.get(i)).copied().unwrap_or(0.0);
+            match j.motion {
+                Some(Motion::Revolute(axis)) => t *= UnitQuaternion::from_axis_angle(&axis, v),
+                Some(Motion::Prismatic(axis)) => t *= Translation3::from(axis.into_inner() * v),
+                None => {}
+            }
+            poses[j.child] = t;
+        }
+        poses
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +305,23 @@ mod tests {
                 "{kind}: {max_mm} mm, {max_deg} deg"
             );
         }
+    }
+
+    #[test]
+    fn tree_poses_agree_with_the_chain() {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+            let tree = UrdfTree::of(kind).unwrap();
+            let chain = UrdfChain::arm(kind).unwrap();
+            let q: Vec<f64> = (0..kind.description().joints.len())
+                .map(|i| 0.1 * i as f64 + 0.2)
+                .collect();
+            let poses = tree.link_poses(&q);
+            let flange = tree.links.iter().position(|l| l == "flange").unwrap();
+            let a = poses[flange];
+            let b = chain.fk(&q);
+            assert!((a.translation.vector - b.translation.vector).norm() < 1e-12);
+        }
+        assert_eq!(UrdfTree::of(RobotKind::Jackal).unwrap().links.len(), 5);
     }
 
     #[test]

@@ -1,0 +1,11 @@
+//! Collision worlds and motion planning for the Twinmesh arms and the jackal. **No network
+//! I/O**: everything here is a function of robot descriptions, scene documents and joint
+//! values; twin-core's services wrap it.
+//!
+//! * [`collision`]: a robot's links as parry shapes from its URDF collision geometry, posed by
+//!   forward kinematics along the URDF tree, an allowed-collision matrix, scene objects, yes/no
+//!   checks and distance queries.
+//! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
+
+pub mod collision;
+pub mod scene;
