@@ -12,6 +12,18 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use serde::{Deserialize, Serialize};
 
+/// The cell scene of a robot kind (`deploy/scenes/`, embedded at compile time): the wiring
+/// bench with its grid of guiding pillars, the JetCobot cell with its fixed obstacle, the
+/// jackal's 10 x 10 m floor with two cylinders.
+#[must_use]
+pub fn default_scene(kind: protocol::RobotKind) -> &'static str {
+    match kind {
+        protocol::RobotKind::Wiring7 => include_str!("../../deploy/scenes/wiring-bench.json"),
+        protocol::RobotKind::Jetcobot => include_str!("../../deploy/scenes/jetcobot-cell.json"),
+        protocol::RobotKind::Jackal => include_str!("../../deploy/scenes/jackal-floor.json"),
+    }
+}
+
 /// A primitive shape.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
@@ -182,6 +194,24 @@ impl SceneDoc {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn default_scenes_parse() {
+        for kind in protocol::RobotKind::ALL {
+            let doc = SceneDoc::parse(default_scene(kind)).unwrap();
+            assert!(!doc.placed().unwrap().is_empty(), "{kind}");
+        }
+        let bench = SceneDoc::parse(default_scene(protocol::RobotKind::Wiring7)).unwrap();
+        assert_eq!(
+            bench
+                .placed()
+                .unwrap()
+                .iter()
+                .filter(|p| p.name.starts_with("pillar"))
+                .count(),
+            63
+        );
+    }
 
     #[test]
     fn grids_expand_and_bad_input_is_named() {

@@ -135,6 +135,9 @@ pub struct CollisionWorld {
     pub allowed: Vec<Vec<bool>>,
     /// Scene objects: name, shape, pose.
     pub scene: Vec<(String, SharedShape, Isometry3<f64>)>,
+    /// Per link: true when a joint moves it relative to the world. Links that never move (the
+    /// base standing on its table, the rail's bed) are not checked against the scene.
+    pub moves: Vec<bool>,
 }
 
 impl CollisionWorld {
@@ -214,11 +217,16 @@ impl CollisionWorld {
                 (p.name.clone(), shape, pose)
             })
             .collect();
+        let mut moves = vec![false; tree.links.len()];
+        for j in &tree.joints {
+            moves[j.child] = moves[j.parent] || j.motion.is_some();
+        }
         Ok(Self {
             tree,
             shapes,
             allowed,
             scene,
+            moves,
         })
     }
 
@@ -237,7 +245,9 @@ impl CollisionWorld {
     pub fn check(&self, q: &[f64]) -> Option<Collision> {
         let posed = self.posed(q);
         for (i, a) in self.shapes.iter().enumerate() {
-            for (name, shape, pose) in &self.scene {
+            let scene: &[(String, SharedShape, Isometry3<f64>)] =
+                if self.moves[a.link] { &self.scene } else { &[] };
+            for (name, shape, pose) in scene {
                 if query::intersection_test(&posed[i], a.shape.as_ref(), pose, shape.as_ref())
                     .unwrap_or(true)
                 {
@@ -277,6 +287,9 @@ impl CollisionWorld {
         let posed = self.posed(q);
         let mut best: Option<Clearance> = None;
         for (i, a) in self.shapes.iter().enumerate() {
+            if !self.moves[a.link] {
+                continue;
+            }
             for (name, shape, pose) in &self.scene {
                 let d = query::distance(&posed[i], a.shape.as_ref(), pose, shape.as_ref())
                     .unwrap_or(0.0);
@@ -329,6 +342,21 @@ mod tests {
                 hits > 20 && hits < 1900,
                 "{kind}: {hits} of 2000 in self-collision"
             );
+        }
+    }
+
+    #[test]
+    fn homes_are_free_in_their_cells() {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+            let scene = SceneDoc::parse(crate::scene::default_scene(kind))
+                .unwrap()
+                .placed()
+                .unwrap();
+            let w = CollisionWorld::new(kind, &scene).unwrap();
+            let home = kind.description().home();
+            assert_eq!(w.check(&home), None, "{kind}");
+            let c = w.clearance(&home).unwrap();
+            assert!(c.distance_m > 0.01, "{kind}: {c:?}");
         }
     }
 
