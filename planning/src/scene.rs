@@ -13,7 +13,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use serde::{Deserialize, Serialize};
 
 /// The cell scene of a robot kind (`deploy/scenes/`, embedded at compile time): the wiring
-/// bench with its grid of guiding pillars, the JetCobot cell with its fixed obstacle, the
+/// bench with its grid of guiding pillars, the `JetCobot` cell with its fixed obstacle, the
 /// jackal's 10 x 10 m floor with two cylinders.
 #[must_use]
 pub fn default_scene(kind: protocol::RobotKind) -> &'static str {
