@@ -8,4 +8,5 @@
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
 
 pub mod collision;
+pub mod rrt;
 pub mod scene;
