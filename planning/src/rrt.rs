@@ -1,4 +1,4 @@
-//! RRTConnect (Kuffner and LaValle, 2000) in joint space, for any number of joints.
+//! `RRTConnect` (the bidirectional RRT of J. Kuffner and S. `LaValle`, 2000) in joint space, for any number of joints.
 //!
 //! Two trees grow from the start and the goal; each iteration extends one tree towards a
 //! random sample and then greedily connects the other tree to the new node, swapping roles.
