@@ -8,5 +8,6 @@
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
 
 pub mod collision;
+pub mod post;
 pub mod rrt;
 pub mod scene;
