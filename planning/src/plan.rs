@@ -1,0 +1,226 @@
+//! The planning pipeline of an arm: goal (joints, or a flange pose through the IK), `RRTConnect`,
+//! shortcutting, smoothing and timing, and the protocol's timed trajectory.
+
+use std::time::Instant;
+
+use kinematics::ik::{jetcobot, wiring7, IkError};
+use nalgebra::Isometry3;
+use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoint};
+use protocol::RobotKind;
+
+use crate::collision::CollisionWorld;
+use crate::post::{shortcut, time_parameterize};
+use crate::rrt::{rrt_connect, PlanError, RrtOptions};
+
+/// A goal.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Goal {
+    /// A joint configuration.
+    Joints(Vec<f64>),
+    /// A flange pose in the world frame; the IK candidate nearest to the start that is not in
+    /// collision is planned to.
+    Pose(Isometry3<f64>),
+}
+
+/// Why a plan failed, with a machine-readable code.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PipelineError {
+    /// The planner failed.
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// The pose goal has no IK solution.
+    #[error("goal pose has no joint solution: {0}")]
+    Unreachable(#[from] IkError),
+    /// Every IK solution of the pose goal is in collision.
+    #[error("all {0} joint solutions of the goal pose are in collision")]
+    GoalPoseInCollision(usize),
+    /// The robot has no arm.
+    #[error("a {0} has no arm to plan for")]
+    NotAnArm(RobotKind),
+}
+
+impl PipelineError {
+    /// A stable code for error replies.
+    #[must_use]
+    pub fn code(&self) -> &'static str {
+        match self {
+            PipelineError::Plan(PlanError::StartInCollision(_)) => "start_in_collision",
+            PipelineError::Plan(PlanError::GoalInCollision(_))
+            | PipelineError::GoalPoseInCollision(_) => "goal_in_collision",
+            PipelineError::Plan(PlanError::Timeout { .. }) => "timeout",
+            PipelineError::Plan(PlanError::OutOfLimits { .. } | PlanError::Dimension { .. }) => {
+                "bad_request"
+            }
+            PipelineError::Unreachable(_) => "unreachable",
+            PipelineError::NotAnArm(_) => "no_arm",
+        }
+    }
+}
+
+/// A planned, timed trajectory and its statistics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Planned {
+    /// The trajectory command (id and header filled by the caller).
+    pub trajectory: JointTrajectory,
+    /// Time to find the path, ms.
+    pub planning_time_ms: f64,
+    /// Time of shortcutting, smoothing and timing, ms.
+    pub post_time_ms: f64,
+    /// Waypoints found by `RRTConnect`.
+    pub waypoints_raw: usize,
+    /// Waypoints after post-processing.
+    pub waypoints: usize,
+    /// Joint-space path length of the final path.
+    pub path_length: f64,
+    /// Duration of the trajectory, s.
+    pub duration_s: f64,
+    /// The goal configuration planned to.
+    pub goal: Vec<f64>,
+}
+
+fn goal_joints(
+    world: &CollisionWorld,
+    kind: RobotKind,
+    start: &[f64],
+    goal: &Goal,
+) -> Result<Vec<f64>, PipelineError> {
+    match goal {
+        Goal::Joints(q) => Ok(q.clone()),
+        Goal::Pose(pose) => {
+            let sol = match kind {
+                RobotKind::Jetcobot => jetcobot::solve(pose, Some(start))?,
+                RobotKind::Wiring7 => wiring7::solve(pose, Some(start))?,
+                RobotKind::Jackal => return Err(PipelineError::NotAnArm(kind)),
+            };
+            let dist = |q: &[f64]| {
+                q.iter()
+                    .zip(start)
+                    .map(|(a, b)| (a - b) * (a - b))
+                    .sum::<f64>()
+            };
+            let mut free: Vec<&Vec<f64>> = sol
+                .candidates
+                .iter()
+                .filter(|q| world.check(q).is_none())
+                .collect();
+            free.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
+            free.first()
+                .map(|q| (*q).clone())
+                .ok_or(PipelineError::GoalPoseInCollision(sol.candidates.len()))
+        }
+    }
+}
+
+/// Plans from `start` to `goal` for `kind` in `world`.
+pub fn plan(
+    world: &CollisionWorld,
+    kind: RobotKind,
+    start: &[f64],
+    goal: &Goal,
+    o: &RrtOptions,
+) -> Result<Planned, PipelineError> {
+    let d = kind.description();
+    if d.is_mobile() {
+        return Err(PipelineError::NotAnArm(kind));
+    }
+    let limits: Vec<(f64, f64)> = d.joints.iter().map(|j| (j.lower, j.upper)).collect();
+    let vmax: Vec<f64> = d.joints.iter().map(|j| j.max_velocity).collect();
+    let amax: Vec<f64> = d.joints.iter().map(|j| j.max_acceleration).collect();
+    let t0 = Instant::now();
+    let goal_q = goal_joints(world, kind, start, goal)?;
+    let raw = rrt_connect(world, &limits, start, &goal_q, o)?;
+    let planning_time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let t1 = Instant::now();
+    let short = shortcut(world, &raw.waypoints, o.edge_resolution, 50, o.seed);
+    let timed = time_parameterize(world, &short, &vmax, &amax, o.edge_resolution);
+    let post_time_ms = t1.elapsed().as_secs_f64() * 1e3;
+    let path_length = short
+        .windows(2)
+        .map(|w| {
+            w[0].iter()
+                .zip(&w[1])
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .sum();
+    let duration_s = timed.last().map_or(0.0, |p| p.time_s);
+    // The first point is the start itself (time 0): the trajectory begins where the robot is.
+    let points = timed
+        .iter()
+        .skip(1)
+        .map(|p| TrajectoryPoint {
+            time_from_start_s: p.time_s,
+            positions: p.positions.clone(),
+            velocities: p.velocities.clone(),
+        })
+        .collect();
+    Ok(Planned {
+        trajectory: JointTrajectory {
+            header: CommandHeader::now("twin-core"),
+            id: String::new(),
+            joint_names: d.joint_names(),
+            points,
+        },
+        planning_time_ms,
+        post_time_ms,
+        waypoints_raw: raw.waypoints.len(),
+        waypoints: short.len(),
+        path_length,
+        duration_s,
+        goal: goal_q,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{default_scene, SceneDoc};
+    use kinematics::Chain;
+
+    #[test]
+    fn plans_to_joint_and_pose_goals() {
+        let kind = RobotKind::Jetcobot;
+        let scene = SceneDoc::parse(default_scene(kind))
+            .unwrap()
+            .placed()
+            .unwrap();
+        let world = CollisionWorld::new(kind, &scene).unwrap();
+        let start = vec![0.0, -0.3, 0.6, -0.3, 0.0, 0.0];
+        let goal = vec![1.2, -0.5, 0.9, -0.4, 0.3, 0.5];
+        let p = plan(
+            &world,
+            kind,
+            &start,
+            &Goal::Joints(goal.clone()),
+            &RrtOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(p.trajectory.points.last().unwrap().positions, goal);
+        assert!(p.duration_s > 0.0 && p.waypoints >= 2);
+        let mut t = p.trajectory.clone();
+        t.id = "t1".into();
+        protocol::Document::validate(&t).unwrap();
+        let pose = Chain::of(kind).unwrap().fk(&goal).unwrap();
+        let p = plan(
+            &world,
+            kind,
+            &start,
+            &Goal::Pose(pose),
+            &RrtOptions::default(),
+        )
+        .unwrap();
+        let end = Chain::of(kind).unwrap().fk(&p.goal).unwrap();
+        assert!((end.translation.vector - pose.translation.vector).norm() < 1e-9);
+        let far = Isometry3::translation(2.0, 0.0, 0.2);
+        let err = plan(
+            &world,
+            kind,
+            &start,
+            &Goal::Pose(far),
+            &RrtOptions::default(),
+        )
+        .unwrap_err();
+        assert_eq!(err.code(), "unreachable");
+    }
+}
