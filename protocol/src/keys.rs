@@ -10,6 +10,7 @@
 //!                                     once per robot)
 //! twin/<robot>/fk                     queryable: FkRequest (query payload) -> FkReply
 //! twin/<robot>/ik                     queryable: IkRequest (query payload) -> IkReply
+//! twin/<robot>/plan                   queryable: PlanRequest (query payload) -> PlanReply
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
 //! ```
 //!
@@ -130,6 +131,15 @@ pub fn twin_ik(robot: &str) -> String {
 
 /// `twin/*/ik`: the inverse-kinematics service of every robot.
 pub const TWIN_IK_ALL: &str = "twin/*/ik";
+
+/// `twin/<robot>/plan`
+#[must_use]
+pub fn twin_plan(robot: &str) -> String {
+    format!("twin/{robot}/plan")
+}
+
+/// `twin/*/plan`: the planning service of every robot.
+pub const TWIN_PLAN_ALL: &str = "twin/*/plan";
 
 /// `twin/@core/<instance>/stats`
 #[must_use]

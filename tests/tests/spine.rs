@@ -773,3 +773,79 @@ async fn twinctl_fk_and_ik_round_trip_through_the_twin_services() {
     let mirrored = parse_json(&ctl(&["fk", "jetcobot-1"]));
     assert!(mirrored["position_m"].is_array());
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn twinctl_plan_returns_a_timed_collision_free_trajectory_or_a_coded_error() {
+    let _g = serial().await;
+    let mut mesh = Mesh::twin();
+    mesh.agent("jetcobot", "jetcobot-1", &[]);
+    mesh.agent("jackal", "jackal-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["jetcobot-1", "jackal-1"], Duration::from_secs(30)).await;
+    let ctl = |args: &[&str]| {
+        let mut a = mesh.connect_args();
+        a.push("--json".into());
+        a.extend(args.iter().map(|s| (*s).to_owned()));
+        run("twinctl", &a, Duration::from_secs(60)).unwrap()
+    };
+    let goal = [1.2, -0.5, 0.9, -0.4, 0.3, 0.5];
+    let reply = parse_json(&ctl(&[
+        "plan",
+        "jetcobot-1",
+        "--goal-joints=1.2,-0.5,0.9,-0.4,0.3,0.5",
+        "--seed=7",
+    ]));
+    assert_eq!(reply["schema"], "twinmesh.plan_reply");
+    let points = reply["trajectory"]["points"].as_array().unwrap();
+    let last: Vec<f64> = points.last().unwrap()["positions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(last, goal);
+    let stats = &reply["stats"];
+    for k in [
+        "planning_time_ms",
+        "post_time_ms",
+        "path_length",
+        "duration_s",
+    ] {
+        assert!(stats[k].as_f64().unwrap() >= 0.0, "{k}: {stats}");
+    }
+    assert!(stats["waypoints"].as_u64().unwrap() >= 2);
+    // The trajectory is a valid protocol command.
+    let traj: protocol::messages::command::JointTrajectory =
+        serde_json::from_value(reply["trajectory"].clone()).unwrap();
+    protocol::Document::validate(&traj).unwrap();
+    // Errors come with their codes.
+    let out = ctl(&["plan", "jetcobot-1", "--goal-joints=0,2.3,0,0,0,0"]);
+    assert!(
+        !out.success && out.stderr.contains("goal_in_collision") && out.stderr.contains("table"),
+        "{}",
+        out.stderr
+    );
+    let out = ctl(&["plan", "jetcobot-1", "--goal-pose=1,0,0,1,0,0,0,1,0,0,0,1"]);
+    assert!(
+        !out.success && out.stderr.contains("unreachable"),
+        "{}",
+        out.stderr
+    );
+    let out = ctl(&["plan", "jackal-1", "--goal-joints=0"]);
+    assert!(
+        !out.success && out.stderr.contains("no_arm"),
+        "{}",
+        out.stderr
+    );
+    let out = ctl(&[
+        "plan",
+        "jetcobot-1",
+        "--goal-joints=0,0,0,0,0,0",
+        "--start=0,2.3,0,0,0,0",
+    ]);
+    assert!(
+        !out.success && out.stderr.contains("start_in_collision"),
+        "{}",
+        out.stderr
+    );
+}

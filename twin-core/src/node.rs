@@ -186,6 +186,19 @@ async fn declare_services(
         .await?,
     );
 
+    let m = Arc::clone(mirror);
+    tasks.push(
+        serve(
+            session,
+            keys::TWIN_PLAN_ALL.to_owned(),
+            Arc::clone(&counters),
+            move |q| {
+                let payload = q.payload().map(|p| p.to_bytes().into_owned());
+                vec![services::plan::answer(&m, q.key_expr(), payload.as_deref())]
+            },
+        )
+        .await?,
+    );
     let stats_key = keys::twin_stats(&config.instance);
     let (m, c, instance) = (
         Arc::clone(mirror),

@@ -157,3 +157,95 @@ pub async fn ik(ctx: &Ctx, args: &IkArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// `twinctl plan`
+#[derive(Debug, clap::Args)]
+pub struct PlanArgs {
+    /// Robot id.
+    robot: String,
+    /// Goal joints, in the robot's joint order.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        conflicts_with = "goal_pose"
+    )]
+    goal_joints: Option<Vec<f64>>,
+    /// Goal flange pose: x,y,z then the rotation matrix row by row (12 values).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    goal_pose: Option<Vec<f64>>,
+    /// Start joints (default: the mirrored joints).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    start: Option<Vec<f64>>,
+    /// RNG seed of the planner.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Planning time budget, ms.
+    #[arg(long)]
+    time_budget_ms: Option<f64>,
+}
+
+pub async fn plan(ctx: &Ctx, args: &PlanArgs) -> anyhow::Result<()> {
+    use protocol::messages::twin::{PlanGoal, PlanOptionsDoc, PlanReply, PlanRequest};
+    keys::validate_robot_id(&args.robot)?;
+    let pose = match &args.goal_pose {
+        Some(v) if v.len() == 12 => Some(PoseDoc {
+            position_m: [v[0], v[1], v[2]],
+            rotation: [[v[3], v[4], v[5]], [v[6], v[7], v[8]], [v[9], v[10], v[11]]],
+        }),
+        Some(v) => bail!(
+            "--goal-pose needs 12 values (x,y,z and the rotation row by row), got {}",
+            v.len()
+        ),
+        None => None,
+    };
+    if pose.is_none() && args.goal_joints.is_none() {
+        bail!("give --goal-joints or --goal-pose");
+    }
+    let request = PlanRequest {
+        goal: PlanGoal {
+            joints: args.goal_joints.clone(),
+            pose,
+        },
+        start: args.start.clone(),
+        options: PlanOptionsDoc {
+            seed: args.seed,
+            time_budget_ms: args.time_budget_ms,
+        },
+    };
+    let timeout = ctx.timeout
+        + std::time::Duration::from_secs_f64(args.time_budget_ms.unwrap_or(2000.0) / 1000.0);
+    let reply: PlanReply = call(
+        &ctx.session,
+        &keys::twin_plan(&args.robot),
+        &request,
+        timeout,
+    )
+    .await
+    .with_context(|| format!("planning for `{}`", args.robot))?;
+    if ctx.json {
+        println!("{}", String::from_utf8_lossy(&protocol::encode(&reply)?));
+        return Ok(());
+    }
+    let s = &reply.stats;
+    let mut t = render::table(&[
+        "trajectory",
+        "planning ms",
+        "post ms",
+        "waypoints raw",
+        "waypoints",
+        "path length",
+        "duration s",
+    ]);
+    t.add_row(vec![
+        reply.trajectory.id.clone(),
+        format!("{:.3}", s.planning_time_ms),
+        format!("{:.3}", s.post_time_ms),
+        s.waypoints_raw.to_string(),
+        s.waypoints.to_string(),
+        format!("{:.3}", s.path_length),
+        format!("{:.3}", s.duration_s),
+    ]);
+    println!("{t}");
+    Ok(())
+}

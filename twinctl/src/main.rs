@@ -57,6 +57,8 @@ enum Command {
     Fk(kin::FkArgs),
     /// Inverse kinematics of an arm: every joint solution of a flange pose.
     Ik(kin::IkArgs),
+    /// Plan a collision-free, timed trajectory for an arm in its cell (not dispatched).
+    Plan(kin::PlanArgs),
     /// Benchmarks that print a table and write a results file.
     #[command(subcommand)]
     Bench(bench::BenchCommand),
@@ -122,6 +124,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Mode(a) => control::mode(&ctx, &a).await,
             Command::Fk(a) => kin::fk(&ctx, &a).await,
             Command::Ik(a) => kin::ik(&ctx, &a).await,
+            Command::Plan(a) => kin::plan(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };
         let _ = ctx.session.close().await;

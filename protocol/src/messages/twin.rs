@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::codec::Document;
+use crate::messages::command::JointTrajectory;
 use crate::messages::telemetry::{ControllerMode, MotorState, Pose2D, TrajectoryProgress, Twist};
 use crate::robots::RobotKind;
 
@@ -233,5 +234,87 @@ pub struct IkReply {
 
 impl Document for IkReply {
     const SCHEMA: &'static str = "twinmesh.ik_reply";
+    const VERSION: u32 = 1;
+}
+
+/// The goal of a plan request: joints or a flange pose (exactly one).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanGoal {
+    /// A joint configuration.
+    #[serde(default)]
+    pub joints: Option<Vec<f64>>,
+    /// A flange pose in the world frame.
+    #[serde(default)]
+    pub pose: Option<PoseDoc>,
+}
+
+/// Options of a plan request.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlanOptionsDoc {
+    /// RNG seed (default 1): the same request with the same seed gives the same plan.
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// Planning time budget, ms (default 2000).
+    #[serde(default)]
+    pub time_budget_ms: Option<f64>,
+}
+
+/// Request of `twin/<robot>/plan`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanRequest {
+    /// Goal.
+    pub goal: PlanGoal,
+    /// Start configuration; default: the mirrored joints.
+    #[serde(default)]
+    pub start: Option<Vec<f64>>,
+    /// Options.
+    #[serde(default)]
+    pub options: PlanOptionsDoc,
+}
+
+impl Document for PlanRequest {
+    const SCHEMA: &'static str = "twinmesh.plan_request";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        match (&self.goal.joints, &self.goal.pose) {
+            (Some(_), None) | (None, Some(_)) => Ok(()),
+            _ => Err("goal needs exactly one of `joints` and `pose`".into()),
+        }
+    }
+}
+
+/// Statistics of a plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanStats {
+    /// Time to find a path, ms.
+    pub planning_time_ms: f64,
+    /// Time of shortcutting, smoothing and timing, ms.
+    pub post_time_ms: f64,
+    /// Waypoints of the raw path.
+    pub waypoints_raw: usize,
+    /// Waypoints after post-processing.
+    pub waypoints: usize,
+    /// Joint-space path length.
+    pub path_length: f64,
+    /// Duration of the timed trajectory, s.
+    pub duration_s: f64,
+}
+
+/// Answer of `twin/<robot>/plan`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanReply {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// The timed trajectory (with a fresh id), ready to be dispatched.
+    pub trajectory: JointTrajectory,
+    /// Statistics.
+    pub stats: PlanStats,
+}
+
+impl Document for PlanReply {
+    const SCHEMA: &'static str = "twinmesh.plan_reply";
     const VERSION: u32 = 1;
 }

@@ -2,6 +2,7 @@
 //! parameters) and the mirror to replies; [`crate::node`] wires them to queryables.
 
 pub mod kinematics;
+pub mod plan;
 pub mod state;
 pub mod stats;
 
