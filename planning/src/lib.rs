@@ -8,6 +8,7 @@
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
 
 pub mod collision;
+pub mod mobile;
 pub mod plan;
 pub mod post;
 pub mod rrt;
