@@ -849,3 +849,31 @@ async fn twinctl_plan_returns_a_timed_collision_free_trajectory_or_a_coded_error
         out.stderr
     );
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn seed_002_experiment_runs_twelve_sequential_trials_through_the_plan_service() {
+    let _g = serial().await;
+    let mut mesh = Mesh::twin();
+    mesh.agent("jetcobot", "jetcobot-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["jetcobot-1"], Duration::from_secs(30)).await;
+    let mut args = mesh.connect_args();
+    args.extend(["--json".into(), "experiment".into(), "jetcobot-12".into()]);
+    let out = run("twinctl", &args, Duration::from_secs(120)).unwrap();
+    let doc = parse_json(&out);
+    let trials = doc["trials"].as_array().unwrap();
+    let names: Vec<&str> = trials.iter().map(|t| t["name"].as_str().unwrap()).collect();
+    assert_eq!(
+        names,
+        ["A", "B", "C", "D", "E", "F", "G", "H", "I", "J", "K", "L"]
+    );
+    for t in trials {
+        assert_eq!(t["success"], true, "{t}");
+        assert!(t["planning_time_ms"].as_f64().unwrap() > 0.0);
+        assert!(t["waypoints"].as_u64().unwrap() >= 2);
+        assert!(t["duration_s"].as_f64().unwrap() > 0.0);
+    }
+    assert_eq!(doc["summary"]["succeeded"], 12);
+    assert!(doc["summary"]["planning_time_ms"]["mean"].as_f64().unwrap() > 0.0);
+    assert_eq!(doc["seed"]["waypoints"]["mean"], 38.5);
+}

@@ -2,6 +2,7 @@
 
 mod bench;
 mod control;
+mod experiment;
 mod inspect;
 mod kin;
 mod render;
@@ -59,6 +60,8 @@ enum Command {
     Ik(kin::IkArgs),
     /// Plan a collision-free, timed trajectory for an arm in its cell (not dispatched).
     Plan(kin::PlanArgs),
+    /// Run a seed experiment through the twin (`jetcobot-12`: seed 002's 12 planning trials).
+    Experiment(experiment::ExperimentArgs),
     /// Benchmarks that print a table and write a results file.
     #[command(subcommand)]
     Bench(bench::BenchCommand),
@@ -125,6 +128,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Fk(a) => kin::fk(&ctx, &a).await,
             Command::Ik(a) => kin::ik(&ctx, &a).await,
             Command::Plan(a) => kin::plan(&ctx, &a).await,
+            Command::Experiment(a) => experiment::run(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };
         let _ = ctx.session.close().await;
