@@ -1,0 +1,223 @@
+//! Planning benchmark: our `RRTConnect` (alone and with post-processing) next to the `rrt`
+//! crate's `dual_rrt_connect` on the same problems with the same collision function, in the
+//! same run: the seed 002 scenario (12 sequential trials, 20 seeds each) and random
+//! collision-free start/goal pairs per arm in its cell.
+//!
+//! `cargo bench -p planning [-- --pairs N]` prints a table and writes
+//! `bench-results/planning.md` with the machine. The `rrt` crate checks only the nodes it
+//! adds, not the edges between them; its paths are therefore re-checked with our edge check
+//! at the same resolution, and a path that crosses an obstacle counts as a failure.
+
+use std::cell::RefCell;
+use std::fmt::Write as _;
+use std::time::{Duration, Instant};
+
+use planning::collision::CollisionWorld;
+use planning::plan::{plan, Goal};
+use planning::rrt::{edge_free, rrt_connect, RrtOptions};
+use planning::scene::{default_scene, SceneDoc};
+use protocol::RobotKind;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+
+struct Stats {
+    times_ms: Vec<f64>,
+    ok: usize,
+    n: usize,
+}
+
+impl Stats {
+    fn new() -> Self {
+        Self {
+            times_ms: Vec::new(),
+            ok: 0,
+            n: 0,
+        }
+    }
+    fn row(&mut self) -> String {
+        self.times_ms.sort_by(f64::total_cmp);
+        let q = |p: f64| {
+            if self.times_ms.is_empty() {
+                f64::NAN
+            } else {
+                self.times_ms[((self.times_ms.len() - 1) as f64 * p).round() as usize]
+            }
+        };
+        format!(
+            "{:.3} | {:.3} | {:.3} | {}/{} ({:.1} %)",
+            q(0.5),
+            q(0.95),
+            q(1.0),
+            self.ok,
+            self.n,
+            100.0 * self.ok as f64 / self.n.max(1) as f64
+        )
+    }
+}
+
+fn world(kind: RobotKind) -> CollisionWorld {
+    let scene = SceneDoc::parse(default_scene(kind))
+        .and_then(|d| d.placed())
+        .unwrap_or_else(|e| panic!("{e}"));
+    CollisionWorld::new(kind, &scene).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn limits(kind: RobotKind) -> Vec<(f64, f64)> {
+    kind.description()
+        .joints
+        .iter()
+        .map(|j| (j.lower, j.upper))
+        .collect()
+}
+
+/// Runs the three planners on one problem and records them.
+fn run_problem(
+    w: &CollisionWorld,
+    kind: RobotKind,
+    start: &[f64],
+    goal: &[f64],
+    seed: u64,
+    s: &mut [Stats; 3],
+) {
+    let lim = limits(kind);
+    let o = RrtOptions {
+        seed,
+        time_budget: Duration::from_secs(5),
+        ..RrtOptions::default()
+    };
+    // Ours, search only.
+    let t = Instant::now();
+    let r = rrt_connect(w, &lim, start, goal, &o);
+    s[0].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    s[0].n += 1;
+    s[0].ok += usize::from(r.is_ok());
+    // Ours, with shortcutting, smoothing and timing.
+    let t = Instant::now();
+    let r = plan(w, kind, start, &Goal::Joints(goal.to_vec()), &o);
+    s[1].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    s[1].n += 1;
+    s[1].ok += usize::from(r.is_ok());
+    // The rrt crate, with the same collision function and step.
+    let rng = RefCell::new(StdRng::seed_from_u64(seed));
+    let t = Instant::now();
+    let r = rrt::dual_rrt_connect(
+        start,
+        goal,
+        |q: &[f64]| w.check(q).is_none(),
+        || {
+            lim.iter()
+                .map(|&(lo, hi)| rng.borrow_mut().random_range(lo..hi))
+                .collect()
+        },
+        o.max_step,
+        o.max_iterations,
+    );
+    s[2].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    s[2].n += 1;
+    let valid = r.is_ok_and(|p| {
+        p.windows(2)
+            .all(|e| edge_free(w, &e[0], &e[1], o.edge_resolution))
+    });
+    s[2].ok += usize::from(valid);
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let pairs = args
+        .iter()
+        .position(|a| a == "--pairs")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1000usize);
+    let mut md = String::new();
+    let _ = writeln!(md, "# cargo bench -p planning\n");
+    let _ = writeln!(
+        md,
+        "Machine:\n\n{}\n",
+        meshlink::machine::describe().join("\n")
+    );
+    let _ = writeln!(
+        md,
+        "| problem set | planner | median ms | p95 ms | max ms | success |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|");
+    let names = [
+        "ours: RRTConnect",
+        "ours: RRTConnect + post-processing",
+        "rrt crate: dual_rrt_connect",
+    ];
+
+    // The seed 002 scenario: 12 sequential trials, 20 seeds each.
+    let exp: serde_json::Value =
+        serde_json::from_str(include_str!("../../deploy/experiments/jetcobot-12.json"))
+            .unwrap_or_default();
+    let w = world(RobotKind::Jetcobot);
+    let mut s = [Stats::new(), Stats::new(), Stats::new()];
+    let to_vec = |v: &serde_json::Value| -> Vec<f64> {
+        v.as_array()
+            .map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect())
+            .unwrap_or_default()
+    };
+    for seed in 1..=20 {
+        let mut start = to_vec(&exp["start"]);
+        for t in exp["trials"].as_array().into_iter().flatten() {
+            let goal = to_vec(&t["goal_joints"]);
+            run_problem(&w, RobotKind::Jetcobot, &start, &goal, seed, &mut s);
+            start = goal;
+        }
+    }
+    for (name, st) in names.iter().zip(s.iter_mut()) {
+        let _ = writeln!(
+            md,
+            "| jetcobot-12 (12 trials x 20 seeds) | {name} | {} |",
+            st.row()
+        );
+    }
+
+    // Random collision-free pairs per arm.
+    for kind in [RobotKind::Jetcobot, RobotKind::Wiring7] {
+        let w = world(kind);
+        let lim = limits(kind);
+        let mut rng = StdRng::seed_from_u64(77);
+        let mut s = [Stats::new(), Stats::new(), Stats::new()];
+        let mut done = 0;
+        while done < pairs {
+            let a: Vec<f64> = lim
+                .iter()
+                .map(|&(lo, hi)| rng.random_range(lo..hi))
+                .collect();
+            let b: Vec<f64> = lim
+                .iter()
+                .map(|&(lo, hi)| rng.random_range(lo..hi))
+                .collect();
+            if w.check(&a).is_some() || w.check(&b).is_some() {
+                continue;
+            }
+            run_problem(&w, kind, &a, &b, done as u64 + 1, &mut s);
+            done += 1;
+            if done % 100 == 0 {
+                eprintln!("{kind}: {done}/{pairs} pairs");
+            }
+        }
+        for (name, st) in names.iter().zip(s.iter_mut()) {
+            let _ = writeln!(
+                md,
+                "| {kind}: {pairs} random free pairs | {name} | {} |",
+                st.row()
+            );
+        }
+    }
+    let _ = writeln!(
+        md,
+        "\nSame collision function (`CollisionWorld::check`), step 0.5 and 20,000 iterations for both \
+         planners; ours checks every edge at 0.02, the rrt crate only its nodes (its paths are \
+         re-checked here at 0.02 and count as failures when they cross an obstacle)."
+    );
+    println!("\n{md}");
+    if args.iter().any(|a| a == "--bench") {
+        let out =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench-results/planning.md");
+        std::fs::write(&out, &md).unwrap_or_else(|e| panic!("writing {}: {e}", out.display()));
+        println!("results written to {}", out.display());
+    }
+}
