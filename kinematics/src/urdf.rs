@@ -63,6 +63,32 @@ pub enum Motion {
     Prismatic(Unit<Vector3<f64>>),
 }
 
+/// A URDF joint's motion and the index of its value in the robot's joint order.
+fn joint_motion(
+    kind: RobotKind,
+    names: &[String],
+    j: &urdf_rs::Joint,
+) -> Result<(Option<Motion>, Option<usize>), UrdfError> {
+    let axis = Unit::new_normalize(Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]));
+    let motion = match j.joint_type {
+        urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+            Some(Motion::Revolute(axis))
+        }
+        urdf_rs::JointType::Prismatic => Some(Motion::Prismatic(axis)),
+        _ => None,
+    };
+    let index = match motion {
+        Some(_) => Some(names.iter().position(|n| *n == j.name).ok_or_else(|| {
+            UrdfError::UnknownJoint {
+                kind,
+                joint: j.name.clone(),
+            }
+        })?),
+        None => None,
+    };
+    Ok((motion, index))
+}
+
 /// The chain of joints from `world` to a tip link of a robot's URDF.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UrdfChain {
@@ -104,24 +130,7 @@ impl UrdfChain {
                     tip: tip.into(),
                 });
             };
-            let axis =
-                Unit::new_normalize(Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]));
-            let motion = match j.joint_type {
-                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
-                    Some(Motion::Revolute(axis))
-                }
-                urdf_rs::JointType::Prismatic => Some(Motion::Prismatic(axis)),
-                _ => None,
-            };
-            let index = match motion {
-                Some(_) => Some(names.iter().position(|n| *n == j.name).ok_or_else(|| {
-                    UrdfError::UnknownJoint {
-                        kind,
-                        joint: j.name.clone(),
-                    }
-                })?),
-                None => None,
-            };
+            let (motion, index) = joint_motion(kind, &names, j)?;
             let limits = (j.joint_type == urdf_rs::JointType::Revolute
                 || j.joint_type == urdf_rs::JointType::Prismatic)
                 .then_some((j.limit.lower, j.limit.upper));
@@ -218,24 +227,7 @@ impl UrdfTree {
         while frontier < links.len() {
             let parent = links[frontier].clone();
             for j in robot.joints.iter().filter(|j| j.parent.link == parent) {
-                let axis =
-                    Unit::new_normalize(Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]));
-                let motion = match j.joint_type {
-                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
-                        Some(Motion::Revolute(axis))
-                    }
-                    urdf_rs::JointType::Prismatic => Some(Motion::Prismatic(axis)),
-                    _ => None,
-                };
-                let index = match motion {
-                    Some(_) => Some(names.iter().position(|n| *n == j.name).ok_or_else(|| {
-                        UrdfError::UnknownJoint {
-                            kind,
-                            joint: j.name.clone(),
-                        }
-                    })?),
-                    None => None,
-                };
+                let (motion, index) = joint_motion(kind, &names, j)?;
                 links.push(j.child.link.clone());
                 joints.push(TreeJoint {
                     name: j.name.clone(),
