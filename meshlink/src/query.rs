@@ -37,11 +37,27 @@ pub async fn get<T: Document>(
     selector: &str,
     timeout: Duration,
 ) -> Result<Vec<Reply<T>>, LinkError> {
-    let replies = session
+    fetch(session, selector, None, timeout).await
+}
+
+/// The one `get` of this module: with an optional JSON request payload.
+async fn fetch<T: Document>(
+    session: &Session,
+    selector: &str,
+    payload: Option<Vec<u8>>,
+    timeout: Duration,
+) -> Result<Vec<Reply<T>>, LinkError> {
+    let mut get = session
         .get(selector)
         .consolidation(ConsolidationMode::None)
         .target(QueryTarget::All)
-        .timeout(timeout)
+        .timeout(timeout);
+    if let Some(bytes) = payload {
+        get = get
+            .payload(bytes)
+            .encoding(zenoh::bytes::Encoding::APPLICATION_JSON);
+    }
+    let replies = get
         .await
         .map_err(|e| LinkError::zenoh(format!("get {selector}"), &e))?;
     let mut out = Vec::new();
@@ -105,20 +121,11 @@ pub async fn get_one<T: Document>(
     selector: &str,
     timeout: Duration,
 ) -> Result<T, QueryError> {
-    let mut error = None;
-    for reply in get::<T>(session, selector, timeout).await? {
-        match reply {
-            Reply::Doc { doc, .. } => return Ok(doc),
-            Reply::Error(e) => error = Some(QueryError::Service(e)),
-            Reply::Undecodable { key, error: e } => {
-                error = Some(QueryError::Undecodable { key, error: e });
-            }
-        }
-    }
-    Err(error.unwrap_or(QueryError::NoReply {
-        selector: selector.to_owned(),
-        timeout_ms: timeout.as_millis(),
-    }))
+    first_doc(
+        get::<T>(session, selector, timeout).await?,
+        selector,
+        timeout,
+    )
 }
 
 /// Sends `request` as the payload of a get on `selector` (a service call) and returns the
@@ -130,33 +137,23 @@ pub async fn call<Req: Document, Rep: Document>(
     timeout: Duration,
 ) -> Result<Rep, QueryError> {
     let bytes = protocol::encode(request).map_err(LinkError::from)?;
-    let replies = session
-        .get(selector)
-        .payload(bytes)
-        .encoding(zenoh::bytes::Encoding::APPLICATION_JSON)
-        .timeout(timeout)
-        .await
-        .map_err(|e| LinkError::zenoh(format!("get {selector}"), &e))?;
+    let replies = fetch::<Rep>(session, selector, Some(bytes), timeout).await?;
+    first_doc(replies, selector, timeout)
+}
+
+/// The first document of `replies`, else the last error, else "no reply".
+fn first_doc<T>(
+    replies: Vec<Reply<T>>,
+    selector: &str,
+    timeout: Duration,
+) -> Result<T, QueryError> {
     let mut error = None;
-    while let Ok(reply) = replies.recv_async().await {
-        match reply.result() {
-            Ok(sample) => {
-                let key = sample.key_expr().as_str().to_owned();
-                match protocol::decode::<Rep>(&sample.payload().to_bytes()) {
-                    Ok(doc) => return Ok(doc),
-                    Err(e) => error = Some(QueryError::Undecodable { key, error: e }),
-                }
-            }
-            Err(err) => {
-                error = Some(
-                    match protocol::decode::<ErrorReply>(&err.payload().to_bytes()) {
-                        Ok(e) => QueryError::Service(e),
-                        Err(e) => QueryError::Undecodable {
-                            key: String::new(),
-                            error: e,
-                        },
-                    },
-                );
+    for reply in replies {
+        match reply {
+            Reply::Doc { doc, .. } => return Ok(doc),
+            Reply::Error(e) => error = Some(QueryError::Service(e)),
+            Reply::Undecodable { key, error: e } => {
+                error = Some(QueryError::Undecodable { key, error: e });
             }
         }
     }
