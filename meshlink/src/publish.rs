@@ -100,24 +100,6 @@ impl<T: Document> TypedPublisher<T> {
     }
 }
 
-/// Publishes one document on `key` without declaring a publisher (commands, one-off events).
-pub async fn put_once<T: Document>(
-    session: &Session,
-    key: &str,
-    doc: &T,
-    traffic: Traffic,
-) -> Result<(), LinkError> {
-    let bytes = protocol::encode(doc)?;
-    session
-        .put(key, bytes)
-        .encoding(Encoding::APPLICATION_JSON)
-        .priority(traffic.priority())
-        .congestion_control(traffic.congestion_control())
-        .express(traffic.express())
-        .await
-        .map_err(|e| LinkError::zenoh(format!("put {key}"), &e))
-}
-
 /// Publishes one document on `key` once a subscriber for it is reachable, waiting up to
 /// `timeout` for one to appear (peers learn about each other by gossip a few milliseconds
 /// after a session opens; a command sent before that would reach nobody).
