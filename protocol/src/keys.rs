@@ -12,6 +12,8 @@
 //! twin/<robot>/ik                     queryable: IkRequest (query payload) -> IkReply
 //! twin/<robot>/plan                   queryable: PlanRequest (query payload) -> PlanReply
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
+//! bench/raw/joints                    raw Zenoh baseline of `twinctl bench telemetry`
+//! bench/sink/stats                    queryable: LatencySummary of that baseline
 //! ```
 //!
 //! `<robot>` is a robot id: ASCII letters, digits, `-` and `_` ([`validate_robot_id`]).
@@ -149,6 +151,12 @@ pub fn twin_stats(instance: &str) -> String {
 
 /// `twin/@core/*/stats`: the counters of every twin-core instance.
 pub const TWIN_STATS_ALL: &str = "twin/@core/*/stats";
+
+/// `bench/raw/joints`: the raw Zenoh baseline of the telemetry benchmark.
+pub const BENCH_RAW: &str = "bench/raw/joints";
+
+/// `bench/sink/stats`: the baseline subscriber's latency summary.
+pub const BENCH_SINK_STATS: &str = "bench/sink/stats";
 
 /// A Twinmesh key taken apart.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -113,6 +113,11 @@ pub struct LatencySummary {
     pub max_ms: f64,
 }
 
+impl Document for LatencySummary {
+    const SCHEMA: &'static str = "twinmesh.latency_summary";
+    const VERSION: u32 = 1;
+}
+
 /// Counters of one twin-core instance, the answer of `twin/@core/<instance>/stats`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TwinStats {

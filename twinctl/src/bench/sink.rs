@@ -8,10 +8,8 @@ use hdrhistogram::Histogram;
 use meshlink::ZenohArgs;
 use std::sync::Mutex;
 
-/// Key the raw samples are published on.
-pub const RAW_KEY: &str = "bench/raw/joints";
-/// Key of the sink's statistics.
-pub const STATS_KEY: &str = "bench/sink/stats";
+use protocol::keys::{BENCH_RAW as RAW_KEY, BENCH_SINK_STATS as STATS_KEY};
+use protocol::messages::twin::LatencySummary;
 
 /// `twinctl bench sink`
 #[derive(Debug, clap::Args)]
@@ -48,19 +46,20 @@ pub async fn run(_args: &SinkArgs, zenoh: &ZenohArgs) -> anyhow::Result<()> {
     while let Ok(query) = q.recv_async().await {
         let doc = {
             let mut h = hist.lock().map_err(|_| anyhow::anyhow!("poisoned"))?;
-            let doc = serde_json::json!({
-                "count": h.len(),
-                "p50_ms": h.value_at_quantile(0.5) as f64 / 1000.0,
-                "p99_ms": h.value_at_quantile(0.99) as f64 / 1000.0,
-                "max_ms": h.max() as f64 / 1000.0,
-            });
+            let doc = LatencySummary {
+                count: h.len(),
+                p50_ms: h.value_at_quantile(0.5) as f64 / 1000.0,
+                p99_ms: h.value_at_quantile(0.99) as f64 / 1000.0,
+                max_ms: h.max() as f64 / 1000.0,
+            };
             if query.parameters().as_str().contains("reset=true") {
                 h.reset();
             }
             doc
         };
         query
-            .reply(STATS_KEY, doc.to_string())
+            .reply(STATS_KEY, protocol::encode(&doc)?)
+            .encoding(zenoh::bytes::Encoding::APPLICATION_JSON)
             .await
             .map_err(|e| anyhow::anyhow!("{e}"))
             .context("replying")?;

@@ -20,12 +20,12 @@ use meshlink::query::get_one;
 use meshlink::{Traffic, TypedPublisher, ZenohArgs};
 use protocol::keys;
 use protocol::messages::telemetry::{Header, JointState, Stream};
-use protocol::messages::twin::TwinStats;
+use protocol::messages::twin::{LatencySummary, TwinStats};
 use protocol::RobotKind;
 use zenoh::bytes::Encoding;
 
-use super::sink::{RAW_KEY, STATS_KEY};
 use meshlink::machine;
+use protocol::keys::{BENCH_RAW as RAW_KEY, BENCH_SINK_STATS as STATS_KEY};
 
 /// `twinctl bench telemetry`
 #[derive(Debug, clap::Args)]
@@ -151,21 +151,9 @@ async fn twin_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<Twi
     Ok(get_one::<TwinStats>(session, &sel, Duration::from_secs(5)).await?)
 }
 
-async fn sink_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<serde_json::Value> {
+async fn sink_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<LatencySummary> {
     let sel = format!("{STATS_KEY}?reset={reset}");
-    let replies = session
-        .get(&sel)
-        .timeout(Duration::from_secs(5))
-        .await
-        .map_err(|e| anyhow::anyhow!("get {sel}: {e}"))?;
-    let reply = replies
-        .recv_async()
-        .await
-        .map_err(|_| anyhow::anyhow!("the sink did not answer"))?;
-    let sample = reply
-        .result()
-        .map_err(|e| anyhow::anyhow!("sink error: {e:?}"))?;
-    Ok(serde_json::from_slice(&sample.payload().to_bytes())?)
+    Ok(get_one::<LatencySummary>(session, &sel, Duration::from_secs(5)).await?)
 }
 
 struct Run {
@@ -271,7 +259,7 @@ async fn agent_run(
     ];
     let agent = spawn(exe, &args)?;
     // Wait until every robot is mirrored, then measure over `secs`.
-    let sel = format!("twin/*/state?kind={kind}");
+    let sel = format!("{}?kind={kind}", keys::TWIN_STATE_ALL);
     let deadline = Instant::now() + Duration::from_secs(60);
     loop {
         let n = meshlink::query::get::<TwinState>(session, &sel, Duration::from_secs(5))
@@ -519,18 +507,15 @@ async fn agents_phase(dir: &std::path::Path, args: &TelemetryArgs) -> anyhow::Re
     Ok(agents)
 }
 
-fn latency_table(twin: &TwinStats, raw: &serde_json::Value) -> anyhow::Result<String> {
-    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
-    let raw_p50 = f(raw, "p50_ms");
-    let raw_p99 = f(raw, "p99_ms");
+fn latency_table(twin: &TwinStats, raw: &LatencySummary) -> anyhow::Result<String> {
+    let (raw_p50, raw_p99) = (raw.p50_ms, raw.p99_ms);
     let mut lat = String::new();
     writeln!(lat, "| path | samples | p50 ms | p99 ms | max ms |")?;
     writeln!(lat, "|---|---:|---:|---:|---:|")?;
     writeln!(
         lat,
         "| raw Zenoh pub/sub (`bench sink` process) | {} | {raw_p50:.3} | {raw_p99:.3} | {:.3} |",
-        raw["count"],
-        f(raw, "max_ms")
+        raw.count, raw.max_ms
     )?;
     writeln!(
         lat,
