@@ -133,6 +133,9 @@ impl Drop for TwinCore {
     }
 }
 
+/// A service answering a query from its key expression and request payload.
+type RequestService = fn(&Mirror, &zenoh::key_expr::KeyExpr<'_>, Option<&[u8]>) -> ServiceReply;
+
 /// Declares the twin's queryables; each is answered from its own task.
 async fn declare_services(
     session: &Session,
@@ -151,54 +154,23 @@ async fn declare_services(
         )
         .await?,
     );
-    let m = Arc::clone(mirror);
-    tasks.push(
-        serve(
-            session,
-            keys::TWIN_FK_ALL.to_owned(),
-            Arc::clone(&counters),
-            move |q| {
+    // The request/reply services: the request is the query payload.
+    let requests: [(&str, RequestService); 3] = [
+        (keys::TWIN_FK_ALL, services::kinematics::fk),
+        (keys::TWIN_IK_ALL, services::kinematics::ik),
+        (keys::TWIN_PLAN_ALL, services::plan::answer),
+    ];
+    for (key, answer) in requests {
+        let m = Arc::clone(mirror);
+        tasks.push(
+            serve(session, key.to_owned(), Arc::clone(&counters), move |q| {
                 let payload = q.payload().map(|p| p.to_bytes().into_owned());
-                vec![services::kinematics::fk(
-                    &m,
-                    q.key_expr(),
-                    payload.as_deref(),
-                )]
-            },
-        )
-        .await?,
-    );
-    let m = Arc::clone(mirror);
-    tasks.push(
-        serve(
-            session,
-            keys::TWIN_IK_ALL.to_owned(),
-            Arc::clone(&counters),
-            move |q| {
-                let payload = q.payload().map(|p| p.to_bytes().into_owned());
-                vec![services::kinematics::ik(
-                    &m,
-                    q.key_expr(),
-                    payload.as_deref(),
-                )]
-            },
-        )
-        .await?,
-    );
+                vec![answer(&m, q.key_expr(), payload.as_deref())]
+            })
+            .await?,
+        );
+    }
 
-    let m = Arc::clone(mirror);
-    tasks.push(
-        serve(
-            session,
-            keys::TWIN_PLAN_ALL.to_owned(),
-            Arc::clone(&counters),
-            move |q| {
-                let payload = q.payload().map(|p| p.to_bytes().into_owned());
-                vec![services::plan::answer(&m, q.key_expr(), payload.as_deref())]
-            },
-        )
-        .await?,
-    );
     let stats_key = keys::twin_stats(&config.instance);
     let (m, c, instance) = (
         Arc::clone(mirror),

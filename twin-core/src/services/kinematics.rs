@@ -11,7 +11,7 @@ use protocol::messages::twin::{FkReply, FkRequest, IkReply, IkRequest, PoseDoc};
 use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
-use super::{error_reply, unknown_robot, ServiceReply};
+use super::{encode_reply, error_reply, unknown_robot, ServiceReply};
 use crate::mirror::Mirror;
 
 /// A pose as a document.
@@ -171,15 +171,5 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
             };
             error_reply(code, format!("robot `{robot}`: {e}"))
         }
-    }
-}
-
-fn encode_reply<T: protocol::Document>(key: &str, doc: &T) -> ServiceReply {
-    match protocol::encode(doc) {
-        Ok(payload) => ServiceReply::Ok {
-            key: key.to_owned(),
-            payload,
-        },
-        Err(e) => error_reply("internal", e.to_string()),
     }
 }

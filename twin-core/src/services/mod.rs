@@ -30,6 +30,18 @@ pub fn error_reply(code: &str, message: String) -> ServiceReply {
     ServiceReply::Err(protocol::encode(&doc).unwrap_or_else(|_| b"{}".to_vec()))
 }
 
+/// Encodes a document as the reply on `key`.
+#[must_use]
+pub fn encode_reply<T: protocol::Document>(key: &str, doc: &T) -> ServiceReply {
+    match protocol::encode(doc) {
+        Ok(payload) => ServiceReply::Ok {
+            key: key.to_owned(),
+            payload,
+        },
+        Err(e) => error_reply("internal", e.to_string()),
+    }
+}
+
 /// The error reply for a robot the mirror does not know, listing the known ones.
 #[must_use]
 pub fn unknown_robot(mirror: &crate::mirror::Mirror, robot: &str) -> ServiceReply {

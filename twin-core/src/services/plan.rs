@@ -17,7 +17,7 @@ use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
 use super::kinematics::pose_of;
-use super::{error_reply, unknown_robot, ServiceReply};
+use super::{encode_reply, error_reply, unknown_robot, ServiceReply};
 use crate::mirror::Mirror;
 
 /// The collision world of a kind in its default cell, built once.
@@ -114,13 +114,7 @@ pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -
                     duration_s: p.duration_s,
                 },
             };
-            match protocol::encode(&doc) {
-                Ok(payload) => ServiceReply::Ok {
-                    key: keys::twin_plan(robot),
-                    payload,
-                },
-                Err(e) => error_reply("internal", e.to_string()),
-            }
+            encode_reply(&keys::twin_plan(robot), &doc)
         }
         Err(e) => error_reply(e.code(), format!("robot `{robot}`: {e}")),
     }

@@ -6,7 +6,7 @@
 use protocol::keys;
 use protocol::messages::twin::TwinStats;
 
-use super::{error_reply, parse_parameters, ServiceReply};
+use super::{encode_reply, error_reply, parse_parameters, ServiceReply};
 use crate::mirror::Mirror;
 
 /// Query counters of the node.
@@ -49,11 +49,5 @@ pub fn answer(mirror: &Mirror, instance: &str, parameters: &str, q: QueryCounter
         query_errors: q.errors,
         latency: s.latency,
     };
-    match protocol::encode(&doc) {
-        Ok(payload) => ServiceReply::Ok {
-            key: keys::twin_stats(instance),
-            payload,
-        },
-        Err(e) => error_reply("internal", e.to_string()),
-    }
+    encode_reply(&keys::twin_stats(instance), &doc)
 }
