@@ -14,6 +14,7 @@ pub mod chain;
 pub mod diff_drive;
 pub mod ik;
 pub mod jacobian;
+pub mod spline;
 pub mod urdf;
 
 pub use chain::{Chain, ChainError};

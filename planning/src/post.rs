@@ -2,8 +2,8 @@
 //! smoothing re-checked for collisions, and time parameterisation within per-joint velocity and
 //! acceleration limits.
 //!
-//! The timed result is a cubic Hermite spline through the waypoints (the edge agent samples
-//! exactly this spline): interior velocities from the neighbouring segments (Catmull-Rom
+//! The timed result is a cubic Hermite spline through the waypoints
+//! (`kinematics::spline::hermite`, which the edge agent samples too): interior velocities from the neighbouring segments (Catmull-Rom
 //! style, zero where the path turns back in a joint), zero at both ends. Each segment's
 //! duration is the shortest for which the segment's peak velocity and acceleration stay within
 //! every joint's limits (found by bisection on the closed-form peaks). Where the smoothed
@@ -12,6 +12,8 @@
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
+
+use kinematics::spline::hermite;
 
 use crate::collision::CollisionWorld;
 use crate::rrt::edge_free;
@@ -222,15 +224,8 @@ fn spline_free(
     let mut q = vec![0.0; p0.len()];
     for i in 1..steps {
         let s = i as f64 / steps as f64;
-        let (s2, s3) = (s * s, s * s * s);
-        let (h00, h10, h01, h11) = (
-            2.0 * s3 - 3.0 * s2 + 1.0,
-            s3 - 2.0 * s2 + s,
-            -2.0 * s3 + 3.0 * s2,
-            s3 - s2,
-        );
         for j in 0..q.len() {
-            q[j] = h00 * p0[j] + h10 * t * v0[j] + h01 * p1[j] + h11 * t * v1[j];
+            q[j] = hermite(p0[j], p1[j], v0[j], v1[j], t, s).0;
         }
         if world.check(&q).is_some() {
             return false;

@@ -176,18 +176,9 @@ impl ActiveTrajectory {
         let mut vel = vec![0.0; n];
         match (&self.velocities[seg], &self.velocities[seg + 1]) {
             (Some(v0), Some(v1)) => {
-                let (s2, s3) = (s * s, s * s * s);
-                let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-                let h10 = s3 - 2.0 * s2 + s;
-                let h01 = -2.0 * s3 + 3.0 * s2;
-                let h11 = s3 - s2;
-                let d00 = (6.0 * s2 - 6.0 * s) / h;
-                let d10 = 3.0 * s2 - 4.0 * s + 1.0;
-                let d01 = (-6.0 * s2 + 6.0 * s) / h;
-                let d11 = 3.0 * s2 - 2.0 * s;
                 for i in 0..n {
-                    pos[i] = h00 * p0[i] + h10 * h * v0[i] + h01 * p1[i] + h11 * h * v1[i];
-                    vel[i] = d00 * p0[i] + d10 * v0[i] + d01 * p1[i] + d11 * v1[i];
+                    (pos[i], vel[i]) =
+                        kinematics::spline::hermite(p0[i], p1[i], v0[i], v1[i], h, s);
                 }
             }
             _ => {
