@@ -15,7 +15,6 @@ use std::time::{Duration, Instant};
 use planning::collision::CollisionWorld;
 use planning::plan::{plan, Goal};
 use planning::rrt::{edge_free, rrt_connect, RrtOptions};
-use planning::scene::{default_scene, SceneDoc};
 use protocol::RobotKind;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -56,18 +55,11 @@ impl Stats {
 }
 
 fn world(kind: RobotKind) -> CollisionWorld {
-    let scene = SceneDoc::parse(default_scene(kind))
-        .and_then(|d| d.placed())
-        .unwrap_or_else(|e| panic!("{e}"));
-    CollisionWorld::new(kind, &scene).unwrap_or_else(|e| panic!("{e}"))
+    CollisionWorld::in_default_cell(kind).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn limits(kind: RobotKind) -> Vec<(f64, f64)> {
-    kind.description()
-        .joints
-        .iter()
-        .map(|j| (j.lower, j.upper))
-        .collect()
+    kind.description().limits()
 }
 
 /// Runs the three planners on one problem and records them.

@@ -305,17 +305,12 @@ impl PurePursuit {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{default_scene, SceneDoc};
+    use crate::scene::default_placed;
     use kinematics::diff_drive::integrate;
     use protocol::RobotKind;
 
     fn floor() -> Floor {
-        Floor::from_scene(
-            &SceneDoc::parse(default_scene(RobotKind::Jackal))
-                .unwrap()
-                .placed()
-                .unwrap(),
-        )
+        Floor::from_scene(&default_placed(RobotKind::Jackal).unwrap())
     }
 
     #[test]

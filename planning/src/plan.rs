@@ -123,9 +123,7 @@ pub fn plan(
     if d.is_mobile() {
         return Err(PipelineError::NotAnArm(kind));
     }
-    let limits: Vec<(f64, f64)> = d.joints.iter().map(|j| (j.lower, j.upper)).collect();
-    let vmax: Vec<f64> = d.joints.iter().map(|j| j.max_velocity).collect();
-    let amax: Vec<f64> = d.joints.iter().map(|j| j.max_acceleration).collect();
+    let (limits, vmax, amax) = (d.limits(), d.max_velocities(), d.max_accelerations());
     let t0 = Instant::now();
     let goal_q = goal_joints(world, kind, start, goal)?;
     let raw = rrt_connect(world, &limits, start, &goal_q, o)?;
@@ -175,17 +173,12 @@ pub fn plan(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{default_scene, SceneDoc};
     use kinematics::Chain;
 
     #[test]
     fn plans_to_joint_and_pose_goals() {
         let kind = RobotKind::Jetcobot;
-        let scene = SceneDoc::parse(default_scene(kind))
-            .unwrap()
-            .placed()
-            .unwrap();
-        let world = CollisionWorld::new(kind, &scene).unwrap();
+        let world = CollisionWorld::in_default_cell(kind).unwrap();
         let start = vec![0.0, -0.3, 0.6, -0.3, 0.0, 0.0];
         let goal = vec![1.2, -0.5, 0.9, -0.4, 0.3, 0.5];
         let p = plan(

@@ -238,21 +238,14 @@ fn spline_free(
 mod tests {
     use super::*;
     use crate::rrt::{rrt_connect, RrtOptions};
-    use crate::scene::{default_scene, SceneDoc};
     use protocol::RobotKind;
 
     #[test]
     fn shortcut_and_timing_keep_the_path_free_and_within_limits() {
         let kind = RobotKind::Jetcobot;
-        let scene = SceneDoc::parse(default_scene(kind))
-            .unwrap()
-            .placed()
-            .unwrap();
-        let world = CollisionWorld::new(kind, &scene).unwrap();
+        let world = CollisionWorld::in_default_cell(kind).unwrap();
         let d = kind.description();
-        let limits: Vec<(f64, f64)> = d.joints.iter().map(|j| (j.lower, j.upper)).collect();
-        let vmax: Vec<f64> = d.joints.iter().map(|j| j.max_velocity).collect();
-        let amax: Vec<f64> = d.joints.iter().map(|j| j.max_acceleration).collect();
+        let (limits, vmax, amax) = (d.limits(), d.max_velocities(), d.max_accelerations());
         let o = RrtOptions::default();
         let mut rng = StdRng::seed_from_u64(3);
         let mut sample = || -> Vec<f64> {

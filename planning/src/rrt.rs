@@ -295,21 +295,11 @@ pub fn rrt_connect(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{default_scene, SceneDoc};
     use protocol::RobotKind;
 
     fn cell(kind: RobotKind) -> (CollisionWorld, Vec<(f64, f64)>) {
-        let scene = SceneDoc::parse(default_scene(kind))
-            .unwrap()
-            .placed()
-            .unwrap();
-        let world = CollisionWorld::new(kind, &scene).unwrap();
-        let limits = kind
-            .description()
-            .joints
-            .iter()
-            .map(|j| (j.lower, j.upper))
-            .collect();
+        let world = CollisionWorld::in_default_cell(kind).unwrap();
+        let limits = kind.description().limits();
         (world, limits)
     }
 

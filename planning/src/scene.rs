@@ -24,6 +24,11 @@ pub fn default_scene(kind: protocol::RobotKind) -> &'static str {
     }
 }
 
+/// The placed objects of [`default_scene`].
+pub fn default_placed(kind: protocol::RobotKind) -> Result<Vec<Placed>, SceneError> {
+    SceneDoc::parse(default_scene(kind))?.placed()
+}
+
 /// A primitive shape.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]

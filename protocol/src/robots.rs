@@ -246,6 +246,24 @@ impl RobotDescription {
         self.joints.iter().map(|j| j.home).collect()
     }
 
+    /// Position limits (lower, upper) in wire order.
+    #[must_use]
+    pub fn limits(&self) -> Vec<(f64, f64)> {
+        self.joints.iter().map(|j| (j.lower, j.upper)).collect()
+    }
+
+    /// Velocity limits in wire order.
+    #[must_use]
+    pub fn max_velocities(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.max_velocity).collect()
+    }
+
+    /// Acceleration limits in wire order.
+    #[must_use]
+    pub fn max_accelerations(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.max_acceleration).collect()
+    }
+
     /// True for robots that move on wheels.
     #[must_use]
     pub fn is_mobile(&self) -> bool {

@@ -19,6 +19,9 @@ pub enum CollisionError {
     /// The URDF could not be used.
     #[error(transparent)]
     Urdf(#[from] UrdfError),
+    /// The cell's scene document is invalid.
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
 }
 
 /// A shape attached to a link.
@@ -141,6 +144,11 @@ pub struct CollisionWorld {
 }
 
 impl CollisionWorld {
+    /// The world of `kind` in its default cell (`deploy/scenes/`).
+    pub fn in_default_cell(kind: RobotKind) -> Result<Self, CollisionError> {
+        Self::new(kind, &crate::scene::default_placed(kind)?)
+    }
+
     /// The world of `kind` in a scene.
     pub fn new(kind: RobotKind, scene: &[Placed]) -> Result<Self, CollisionError> {
         let tree = UrdfTree::of(kind)?;
@@ -348,11 +356,7 @@ mod tests {
     #[test]
     fn homes_are_free_in_their_cells() {
         for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
-            let scene = SceneDoc::parse(crate::scene::default_scene(kind))
-                .unwrap()
-                .placed()
-                .unwrap();
-            let w = CollisionWorld::new(kind, &scene).unwrap();
+            let w = CollisionWorld::in_default_cell(kind).unwrap();
             let home = kind.description().home();
             assert_eq!(w.check(&home), None, "{kind}");
             let c = w.clearance(&home).unwrap();

@@ -10,7 +10,6 @@ use std::time::Duration;
 use planning::collision::CollisionWorld;
 use planning::plan::{plan, Goal};
 use planning::rrt::RrtOptions;
-use planning::scene::{default_scene, SceneDoc};
 use protocol::keys::{self, ParsedKey};
 use protocol::messages::twin::{PlanReply, PlanRequest, PlanStats};
 use protocol::RobotKind;
@@ -26,12 +25,7 @@ fn world(kind: RobotKind) -> Result<&'static CollisionWorld, String> {
         [OnceLock::new(), OnceLock::new(), OnceLock::new()];
     let i = RobotKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     WORLDS[i]
-        .get_or_init(|| {
-            let scene = SceneDoc::parse(default_scene(kind))
-                .and_then(|d| d.placed())
-                .map_err(|e| e.to_string())?;
-            CollisionWorld::new(kind, &scene).map_err(|e| e.to_string())
-        })
+        .get_or_init(|| CollisionWorld::in_default_cell(kind).map_err(|e| e.to_string()))
         .as_ref()
         .map_err(Clone::clone)
 }
