@@ -6,6 +6,7 @@ use std::time::Instant;
 use kinematics::ik::{jetcobot, wiring7, IkError};
 use nalgebra::Isometry3;
 use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoint};
+use protocol::messages::twin::PlanStats;
 use protocol::RobotKind;
 
 use crate::collision::CollisionWorld;
@@ -62,18 +63,8 @@ impl PipelineError {
 pub struct Planned {
     /// The trajectory command (id and header filled by the caller).
     pub trajectory: JointTrajectory,
-    /// Time to find the path, ms.
-    pub planning_time_ms: f64,
-    /// Time of shortcutting, smoothing and timing, ms.
-    pub post_time_ms: f64,
-    /// Waypoints found by `RRTConnect`.
-    pub waypoints_raw: usize,
-    /// Waypoints after post-processing.
-    pub waypoints: usize,
-    /// Joint-space path length of the final path.
-    pub path_length: f64,
-    /// Duration of the trajectory, s.
-    pub duration_s: f64,
+    /// Planning and post-processing times, waypoints, path length, duration.
+    pub stats: PlanStats,
     /// The goal configuration planned to.
     pub goal: Vec<f64>,
 }
@@ -160,12 +151,14 @@ pub fn plan(
             joint_names: d.joint_names(),
             points,
         },
-        planning_time_ms,
-        post_time_ms,
-        waypoints_raw: raw.waypoints.len(),
-        waypoints: short.len(),
-        path_length,
-        duration_s,
+        stats: PlanStats {
+            planning_time_ms,
+            post_time_ms,
+            waypoints_raw: raw.waypoints.len(),
+            waypoints: short.len(),
+            path_length,
+            duration_s,
+        },
         goal: goal_q,
     })
 }
@@ -190,7 +183,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(p.trajectory.points.last().unwrap().positions, goal);
-        assert!(p.duration_s > 0.0 && p.waypoints >= 2);
+        assert!(p.stats.duration_s > 0.0 && p.stats.waypoints >= 2);
         let mut t = p.trajectory.clone();
         t.id = "t1".into();
         protocol::Document::validate(&t).unwrap();

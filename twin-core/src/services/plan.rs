@@ -11,7 +11,7 @@ use planning::collision::CollisionWorld;
 use planning::plan::{plan, Goal};
 use planning::rrt::RrtOptions;
 use protocol::keys::{self, ParsedKey};
-use protocol::messages::twin::{PlanReply, PlanRequest, PlanStats};
+use protocol::messages::twin::{PlanReply, PlanRequest};
 use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
@@ -99,14 +99,7 @@ pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -
                 robot: robot.to_owned(),
                 kind,
                 trajectory,
-                stats: PlanStats {
-                    planning_time_ms: p.planning_time_ms,
-                    post_time_ms: p.post_time_ms,
-                    waypoints_raw: p.waypoints_raw,
-                    waypoints: p.waypoints,
-                    path_length: p.path_length,
-                    duration_s: p.duration_s,
-                },
+                stats: p.stats,
             };
             encode_reply(&keys::twin_plan(robot), &doc)
         }
