@@ -15,7 +15,7 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use protocol::RobotKind;
 
-use super::{choose, expand, planar_2r, shoulder_branches, verified, wrap, IkError, IkSolution};
+use super::{candidates, choose, planar_2r, shoulder_branches, wrap, IkError, IkSolution};
 use crate::chain::Chain;
 
 /// Parameters of the standard-equivalent chain.
@@ -161,34 +161,7 @@ pub(crate) fn finish(
     near: Option<&[f64]>,
     last_err: Option<IkError>,
 ) -> Result<IkSolution, IkError> {
-    if raw.is_empty() {
-        return Err(
-            last_err.unwrap_or_else(|| IkError::Unreachable("no branch reaches the pose".into()))
-        );
-    }
-    let found = raw.len();
-    let mut candidates: Vec<Vec<f64>> = Vec::new();
-    for q in raw {
-        // Variants 360 degrees apart have the same FK: verify the closed-form value once.
-        if !verified(chain, target, q) {
-            continue;
-        }
-        for v in expand(q, &description.joints) {
-            if !candidates
-                .iter()
-                .any(|c| c.iter().zip(&v).all(|(a, b)| (a - b).abs() < 1e-9))
-            {
-                candidates.push(v);
-            }
-        }
-    }
-    if candidates.is_empty() {
-        // A skipped singular posture is the more useful explanation.
-        return Err(match last_err {
-            Some(e @ IkError::Singular(_)) => e,
-            _ => IkError::OutOfLimits { found },
-        });
-    }
+    let candidates = candidates(chain, &description.joints, target, raw, last_err)?;
     let pick = match near {
         // The nearest to the previous configuration.
         Some(n) => candidates

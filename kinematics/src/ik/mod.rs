@@ -179,3 +179,43 @@ pub(crate) fn verified(chain: &Chain, target: &Isometry3<f64>, q: &[f64]) -> boo
             && t.rotation.angle_to(&target.rotation) < 1e-7
     })
 }
+
+/// Every in-limit variant of the closed-form solutions `raw` whose FK reaches `target`,
+/// without duplicates; with none, the most useful error (`last_err` from the branches, a
+/// skipped singular posture, or the limits).
+pub(crate) fn candidates(
+    chain: &Chain,
+    joints: &[protocol::robots::JointSpec],
+    target: &Isometry3<f64>,
+    raw: &[Vec<f64>],
+    last_err: Option<IkError>,
+) -> Result<Vec<Vec<f64>>, IkError> {
+    if raw.is_empty() {
+        return Err(
+            last_err.unwrap_or_else(|| IkError::Unreachable("no branch reaches the pose".into()))
+        );
+    }
+    let mut out: Vec<Vec<f64>> = Vec::new();
+    for q in raw {
+        // Variants 360 degrees apart have the same FK: verify the closed-form value once.
+        if !verified(chain, target, q) {
+            continue;
+        }
+        for v in expand(q, joints) {
+            if !out
+                .iter()
+                .any(|c| c.iter().zip(&v).all(|(x, y)| (x - y).abs() < 1e-9))
+            {
+                out.push(v);
+            }
+        }
+    }
+    if out.is_empty() {
+        // A skipped singular posture is the more useful explanation.
+        return Err(match last_err {
+            Some(e @ IkError::Singular(_)) => e,
+            _ => IkError::OutOfLimits { found: raw.len() },
+        });
+    }
+    Ok(out)
+}

@@ -147,35 +147,7 @@ fn solve_at(
             }
         }
     }
-    if raw.is_empty() {
-        return Err(
-            last_err.unwrap_or_else(|| IkError::Unreachable("no branch reaches the pose".into()))
-        );
-    }
-    let found = raw.len();
-    let mut out: Vec<Vec<f64>> = Vec::new();
-    for q in &raw {
-        // Variants 360 degrees apart have the same FK: verify the closed-form value once.
-        if !super::verified(&a.chain, target, q) {
-            continue;
-        }
-        for v in super::expand(q, &description.joints) {
-            if !out
-                .iter()
-                .any(|c| c.iter().zip(&v).all(|(x, y)| (x - y).abs() < 1e-9))
-            {
-                out.push(v);
-            }
-        }
-    }
-    if out.is_empty() {
-        // A skipped singular posture is the more useful explanation.
-        return Err(match last_err {
-            Some(e @ IkError::Singular(_)) => e,
-            _ => IkError::OutOfLimits { found },
-        });
-    }
-    Ok(out)
+    super::candidates(&a.chain, &description.joints, target, &raw, last_err)
 }
 
 /// The rail cost of seed 000 at `rail`: the lowest cost over the arm solutions there.
