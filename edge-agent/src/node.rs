@@ -106,6 +106,19 @@ struct Seqs {
     events: u64,
 }
 
+/// The header of the next document of a stream whose counter is `seq`, stamped now.
+fn next_header(controller: &Controller, kind: RobotKind, seq: &mut u64) -> Header {
+    let h = Header {
+        robot: controller.robot().to_owned(),
+        kind,
+        seq: *seq,
+        tick: controller.tick(),
+        stamp_ns: protocol::time::now_ns(),
+    };
+    *seq += 1;
+    h
+}
+
 /// One robot of the process: its controller and its Zenoh declarations.
 struct RobotNode {
     controller: Controller,
@@ -203,19 +216,6 @@ impl RobotNode {
         })
     }
 
-    fn header(&self, seq: &mut u64) -> Header {
-        let h = Header {
-            robot: self.controller.robot().to_owned(),
-            kind: self.kind,
-            seq: *seq,
-            tick: self.controller.tick(),
-            stamp_ns: protocol::time::now_ns(),
-        };
-        *seq += 1;
-        h
-    }
-
-    /// One control tick: commands, physics, telemetry.
     /// One control period: commands, `steps` physics steps of `dt` (more than one only when
     /// the loop fell behind), then one set of telemetry documents.
     async fn tick(&mut self, dt: f64, steps: u64, status_due: bool) -> Result<(), LinkError> {
@@ -238,58 +238,49 @@ impl RobotNode {
             gripper,
             drive,
         } = out;
-        let mut seq = self.seqs.joints;
         let doc = JointState {
-            header: self.header(&mut seq),
+            header: next_header(&self.controller, self.kind, &mut self.seqs.joints),
             names: self.names.clone(),
             position: joints.position,
             velocity: joints.velocity,
             effort: joints.effort,
         };
-        self.seqs.joints = seq;
         self.joints.put(&doc).await?;
         if let (Some(p), Some(r)) = (&self.gripper, gripper) {
-            let mut seq = self.seqs.gripper;
             let doc = GripperState {
-                header: self.header(&mut seq),
+                header: next_header(&self.controller, self.kind, &mut self.seqs.gripper),
                 opening_pct: r.opening_pct,
                 current_ma: r.current_ma,
                 gripping: r.gripping,
                 cable_diameter_mm: r.cable_diameter_mm,
             };
-            self.seqs.gripper = seq;
             p.put(&doc).await?;
         }
         if let (Some(p), Some(r)) = (&self.drive, drive) {
-            let mut seq = self.seqs.drive;
             let doc = DriveState {
-                header: self.header(&mut seq),
+                header: next_header(&self.controller, self.kind, &mut self.seqs.drive),
                 motors: r.motors,
                 pose: r.pose,
                 twist: r.twist,
             };
-            self.seqs.drive = seq;
             p.put(&doc).await?;
         }
         for e in self.controller.take_events() {
-            let mut seq = self.seqs.events;
             let doc = Event {
-                header: self.header(&mut seq),
+                header: next_header(&self.controller, self.kind, &mut self.seqs.events),
                 severity: e.severity,
                 code: e.code.to_owned(),
                 message: e.message,
                 tick: e.tick,
                 subject: e.subject,
             };
-            self.seqs.events = seq;
             tracing::info!(robot = %doc.header.robot, code = %doc.code, "{}", doc.message);
             self.events.put(&doc).await?;
         }
         if self.controller.take_status_changed() || status_due {
-            let mut seq = self.seqs.status;
             let (estop, reason) = self.controller.estop();
             let doc = ControllerStatus {
-                header: self.header(&mut seq),
+                header: next_header(&self.controller, self.kind, &mut self.seqs.status),
                 mode: self.controller.mode(),
                 estop,
                 estop_reason: reason.map(str::to_owned),
@@ -298,7 +289,6 @@ impl RobotNode {
                 trajectory: self.controller.trajectory(),
                 faults: self.controller.faults().to_vec(),
             };
-            self.seqs.status = seq;
             self.status.put(&doc).await?;
         }
         Ok(())
