@@ -15,6 +15,20 @@ use protocol::messages::telemetry::{Pose2D, Twist};
 
 use crate::scene::{Placed, ShapeDoc};
 
+/// The parameter `t` in `[0, 1]` of the point of segment `a`-`b` closest to `p`, and the
+/// distance from `p` to it.
+#[must_use]
+pub fn closest_on_segment(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (t, (a.0 + t * dx - p.0).hypot(a.1 + t * dy - p.1))
+}
+
 /// A circular obstacle on the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Disc {
@@ -71,17 +85,9 @@ impl Floor {
     }
 
     fn segment_clear(&self, a: (f64, f64), b: (f64, f64), inflation: f64) -> bool {
-        self.discs.iter().all(|d| {
-            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-            let len2 = dx * dx + dy * dy;
-            let t = if len2 > 0.0 {
-                (((d.x - a.0) * dx + (d.y - a.1) * dy) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let (px, py) = (a.0 + t * dx, a.1 + t * dy);
-            (px - d.x).hypot(py - d.y) > d.radius_m + inflation
-        })
+        self.discs
+            .iter()
+            .all(|d| closest_on_segment((d.x, d.y), a, b).1 > d.radius_m + inflation)
     }
 }
 
@@ -253,15 +259,7 @@ impl PurePursuit {
         // path after the closest point.
         let mut best = (0, f64::INFINITY, 0.0);
         for k in 0..path.len() - 1 {
-            let (a, b) = (path[k], path[k + 1]);
-            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-            let len2 = dx * dx + dy * dy;
-            let t = if len2 > 0.0 {
-                (((pose.x - a.0) * dx + (pose.y - a.1) * dy) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let d = (a.0 + t * dx - pose.x).hypot(a.1 + t * dy - pose.y);
+            let (t, d) = closest_on_segment((pose.x, pose.y), path[k], path[k + 1]);
             if d < best.1 {
                 best = (k, d, t);
             }
@@ -348,13 +346,7 @@ mod tests {
             min_clear = min_clear.min(f.clearance(pose.x, pose.y));
             let dev = path
                 .windows(2)
-                .map(|w| {
-                    let (a, b) = (w[0], w[1]);
-                    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-                    let t = (((pose.x - a.0) * dx + (pose.y - a.1) * dy) / (dx * dx + dy * dy))
-                        .clamp(0.0, 1.0);
-                    (a.0 + t * dx - pose.x).hypot(a.1 + t * dy - pose.y)
-                })
+                .map(|w| closest_on_segment((pose.x, pose.y), w[0], w[1]).1)
                 .fold(f64::INFINITY, f64::min);
             max_dev = max_dev.max(dev);
             steps += 1;
