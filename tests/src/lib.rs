@@ -211,6 +211,14 @@ impl Mesh {
         endpoint(self.port)
     }
 
+    /// Runs `twinctl` connected to the twin with `args` to completion (killed after 120 s).
+    #[must_use]
+    pub fn twinctl(&self, args: &[&str]) -> Output {
+        let mut a = self.connect_args();
+        a.extend(args.iter().map(|s| (*s).to_owned()));
+        run("twinctl", &a, Duration::from_secs(120)).unwrap_or_else(|e| panic!("twinctl: {e}"))
+    }
+
     /// `--connect <twin endpoint>` for a tool.
     #[must_use]
     pub fn connect_args(&self) -> Vec<String> {

@@ -127,21 +127,14 @@ async fn move_reaches_the_goal_and_the_mirror_shows_it() {
     let s = session(&mesh.endpoint()).await;
     wait_mirrored(&s, &["wiring7-1", "jetcobot-1"], Duration::from_secs(30)).await;
     let goal = [1.2, 0.3, 0.6, -1.2, 0.2, 0.5, -0.4];
-    let mut args = mesh.connect_args();
-    args.extend([
-        "--json".into(),
-        "move".into(),
-        "wiring7-1".into(),
-        "--wait".into(),
-    ]);
-    args.push(format!(
+    let joints = format!(
         "--joints={}",
         goal.iter()
             .map(f64::to_string)
             .collect::<Vec<_>>()
             .join(",")
-    ));
-    let out = run("twinctl", &args, Duration::from_secs(60)).unwrap();
+    );
+    let out = mesh.twinctl(&["--json", "move", "wiring7-1", "--wait", &joints]);
     assert!(
         out.success,
         "twinctl move failed: {}\n{}",
@@ -168,15 +161,14 @@ async fn move_reaches_the_goal_and_the_mirror_shows_it() {
 
     // Resending the same id is acknowledged as a duplicate and not executed again.
     let id = result["id"].as_str().unwrap().to_owned();
-    let mut args = mesh.connect_args();
-    args.extend([
-        "--json".into(),
-        "move".into(),
-        "wiring7-1".into(),
-        "--joints=0.5,0,0,0,0,0,0".into(),
+    let same_id = format!("--id={id}");
+    let out = mesh.twinctl(&[
+        "--json",
+        "move",
+        "wiring7-1",
+        "--joints=0.5,0,0,0,0,0,0",
+        &same_id,
     ]);
-    args.push(format!("--id={id}"));
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
     assert!(out.success, "{}", out.stderr);
     let dup: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
     assert_eq!(dup["result"], "duplicate", "{dup}");
@@ -188,14 +180,7 @@ async fn move_reaches_the_goal_and_the_mirror_shows_it() {
     );
 
     // A goal outside the limits is refused before anything is sent.
-    let mut args = mesh.connect_args();
-    args.extend([
-        "move".into(),
-        "jetcobot-1".into(),
-        "--degrees".into(),
-        "--joints=0,170,0,0,0,0".into(),
-    ]);
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&["move", "jetcobot-1", "--degrees", "--joints=0,170,0,0,0,0"]);
     assert!(!out.success);
     assert!(
         out.stderr.contains("joint2") && out.stderr.contains("outside its limits"),
@@ -224,10 +209,12 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
         .await
         .unwrap();
     // A long rail move: 0.5 m -> 4.0 m over 6 s.
-    let mut args = mesh.connect_args();
-    args.extend(["move".into(), "wiring7-1".into(), "--duration-s=6".into()]);
-    args.push("--joints=4.0,0,0.785,-1.571,0,0.785,0".into());
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&[
+        "move",
+        "wiring7-1",
+        "--duration-s=6",
+        "--joints=4.0,0,0.785,-1.571,0,0.785,0",
+    ]);
     assert!(out.success, "{}", out.stderr);
     // Wait until the rail really moves.
     let mut last: Option<JointState> = None;
@@ -235,9 +222,7 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
         let j: JointState = decode(&joints.recv_async().await.unwrap());
         last = Some(j);
     }
-    let mut args = mesh.connect_args();
-    args.extend(["estop".into(), "wiring7-1".into(), "--reason=test".into()]);
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&["estop", "wiring7-1", "--reason=test"]);
     assert!(out.success, "{}", out.stderr);
     let engaged: Event = loop {
         let e: Event = decode(&events.recv_async().await.unwrap());
@@ -322,9 +307,7 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
             other => panic!("{bad}: expected an error reply, got {other:?}"),
         }
     }
-    let mut args = mesh.connect_args();
-    args.extend(["state".into(), "nobody".into()]);
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&["state", "nobody"]);
     assert!(!out.success);
     assert!(
         out.stderr
@@ -335,9 +318,7 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
     let st = stats(&s).await;
     assert!(st.query_errors >= 4, "{st:?}");
     // An e-stop for a robot nobody serves is not sent into the void.
-    let mut args = mesh.connect_args();
-    args.extend(["--timeout-ms=300".into(), "estop".into(), "nobody".into()]);
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&["--timeout-ms=300", "estop", "nobody"]);
     assert!(!out.success);
     assert!(out.stderr.contains("nothing was sent"), "{}", out.stderr);
 }
@@ -503,14 +484,7 @@ async fn twist_drives_the_jackal_and_the_mirror_follows() {
     let s = session(&mesh.endpoint()).await;
     let st = wait_mirrored(&s, &["jackal-1"], Duration::from_secs(30)).await;
     let x0 = st["jackal-1"].pose.unwrap().x;
-    let mut args = mesh.connect_args();
-    args.extend([
-        "twist".into(),
-        "jackal-1".into(),
-        "--linear=0.5".into(),
-        "--duration-s=1".into(),
-    ]);
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&["twist", "jackal-1", "--linear=0.5", "--duration-s=1"]);
     assert!(out.success, "{}", out.stderr);
     let moved = wait_for(
         Duration::from_secs(10),
@@ -530,13 +504,7 @@ async fn twist_drives_the_jackal_and_the_mirror_follows() {
         moved.x - x0
     );
     // A gripper command to a jackal is refused with the controller's reason.
-    let mut args = mesh.connect_args();
-    args.extend([
-        "gripper".into(),
-        "jackal-1".into(),
-        "--opening-pct=20".into(),
-    ]);
-    let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+    let out = mesh.twinctl(&["gripper", "jackal-1", "--opening-pct=20"]);
     assert!(!out.success);
     assert!(
         out.stderr.contains("a jackal has no gripper"),
@@ -674,12 +642,7 @@ async fn twinctl_fk_and_ik_round_trip_through_the_twin_services() {
         Duration::from_secs(30),
     )
     .await;
-    let ctl = |args: &[&str]| {
-        let mut a = mesh.connect_args();
-        a.push("--json".into());
-        a.extend(args.iter().map(|s| (*s).to_owned()));
-        run("twinctl", &a, Duration::from_secs(30)).unwrap()
-    };
+    let ctl = |args: &[&str]| mesh.twinctl(&[&["--json"], args].concat());
     // The stretched wiring arm at rail 0: a2 + a3 = 0.55 m out along x, d4 + d6 = 0.25 m to
     // -y, d1 = 0.2 m up; flange axes aligned with the world.
     let home = parse_json(&ctl(&["fk", "wiring7-1", "--joints=0,0,0,0,0,0,0"]));
@@ -782,12 +745,7 @@ async fn twinctl_plan_returns_a_timed_collision_free_trajectory_or_a_coded_error
     mesh.agent("jackal", "jackal-1", &[]);
     let s = session(&mesh.endpoint()).await;
     wait_mirrored(&s, &["jetcobot-1", "jackal-1"], Duration::from_secs(30)).await;
-    let ctl = |args: &[&str]| {
-        let mut a = mesh.connect_args();
-        a.push("--json".into());
-        a.extend(args.iter().map(|s| (*s).to_owned()));
-        run("twinctl", &a, Duration::from_secs(60)).unwrap()
-    };
+    let ctl = |args: &[&str]| mesh.twinctl(&[&["--json"], args].concat());
     let goal = [1.2, -0.5, 0.9, -0.4, 0.3, 0.5];
     let reply = parse_json(&ctl(&[
         "plan",
@@ -857,9 +815,7 @@ async fn seed_002_experiment_runs_twelve_sequential_trials_through_the_plan_serv
     mesh.agent("jetcobot", "jetcobot-1", &[]);
     let s = session(&mesh.endpoint()).await;
     wait_mirrored(&s, &["jetcobot-1"], Duration::from_secs(30)).await;
-    let mut args = mesh.connect_args();
-    args.extend(["--json".into(), "experiment".into(), "jetcobot-12".into()]);
-    let out = run("twinctl", &args, Duration::from_secs(120)).unwrap();
+    let out = mesh.twinctl(&["--json", "experiment", "jetcobot-12"]);
     let doc = parse_json(&out);
     let trials = doc["trials"].as_array().unwrap();
     let names: Vec<&str> = trials.iter().map(|t| t["name"].as_str().unwrap()).collect();
