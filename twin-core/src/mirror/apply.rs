@@ -52,11 +52,9 @@ pub(super) fn ingest(
     };
     let result = check_and_apply(mirror, robot, stream, key, bytes, now_ns);
     if result.is_err() {
-        mirror.with_inner(|robots, _, _, _| {
-            if let Some(e) = robots.get_mut(robot) {
-                e.state.counters.rejected += 1;
-            }
-        });
+        if let Some(e) = mirror.lock().robots.get_mut(robot) {
+            e.state.counters.rejected += 1;
+        }
     }
     result
 }
@@ -97,30 +95,36 @@ fn check_and_apply(
             });
         }
     }
-    let applied = mirror.with_inner(|robots, online, received, lost| {
-        let entry = robots.entry(robot.to_owned()).or_insert_with(|| Entry {
-            state: TwinState {
-                robot: robot.to_owned(),
-                kind: header.kind,
-                online: online.contains(robot),
-                last_stamp_ns: 0,
-                last_update_ns: 0,
-                joints: MirroredJoints {
-                    names: description.joint_names(),
-                    position: description.home(),
-                    velocity: vec![0.0; description.joints.len()],
-                    effort: vec![0.0; description.joints.len()],
+    let (first, latency_ns) = {
+        let mut guard = mirror.lock();
+        let inner = &mut *guard;
+        let online = &inner.online;
+        let entry = inner
+            .robots
+            .entry(robot.to_owned())
+            .or_insert_with(|| Entry {
+                state: TwinState {
+                    robot: robot.to_owned(),
+                    kind: header.kind,
+                    online: online.contains(robot),
+                    last_stamp_ns: 0,
+                    last_update_ns: 0,
+                    joints: MirroredJoints {
+                        names: description.joint_names(),
+                        position: description.home(),
+                        velocity: vec![0.0; description.joints.len()],
+                        effort: vec![0.0; description.joints.len()],
+                    },
+                    gripper: None,
+                    pose: None,
+                    twist: None,
+                    motors: None,
+                    status: None,
+                    latency_ms: 0.0,
+                    counters: StreamCounters::default(),
                 },
-                gripper: None,
-                pose: None,
-                twist: None,
-                motors: None,
-                status: None,
-                latency_ms: 0.0,
-                counters: StreamCounters::default(),
-            },
-            last_seq: [None; 5],
-        });
+                last_seq: [None; 5],
+            });
         if entry.state.kind != header.kind {
             return Err(Rejection::KindMismatch {
                 robot: robot.to_owned(),
@@ -135,23 +139,19 @@ fn check_and_apply(
             if header.seq > last + 1 {
                 let gap = header.seq - last - 1;
                 entry.state.counters.lost += gap;
-                *lost += gap;
+                inner.lost += gap;
             }
         }
         entry.last_seq[idx] = Some(header.seq);
         entry.state.counters.received += 1;
-        *received += 1;
+        inner.received += 1;
         apply_doc(&mut entry.state, doc, header.stamp_ns, now_ns);
-        Ok(first)
-    });
-    let first = applied?;
-    // Latency runs from emission to the moment the mirror holds the new state.
-    let latency_ms = mirror.record_latency(header.stamp_ns, protocol::time::now_ns());
-    mirror.with_inner(|robots, _, _, _| {
-        if let Some(e) = robots.get_mut(robot) {
-            e.state.latency_ms = latency_ms;
-        }
-    });
+        // Latency runs from emission to the moment the mirror holds the new state.
+        let latency_ns = protocol::time::now_ns().saturating_sub(header.stamp_ns);
+        entry.state.latency_ms = latency_ns as f64 / 1.0e6;
+        (first, latency_ns)
+    };
+    mirror.record_latency(latency_ns);
     Ok(first)
 }
 

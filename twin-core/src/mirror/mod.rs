@@ -26,11 +26,11 @@ pub(crate) struct Entry {
 }
 
 #[derive(Debug)]
-struct Inner {
-    robots: HashMap<String, Entry>,
-    online: HashSet<String>,
-    received: u64,
-    lost: u64,
+pub(crate) struct Inner {
+    pub(crate) robots: HashMap<String, Entry>,
+    pub(crate) online: HashSet<String>,
+    pub(crate) received: u64,
+    pub(crate) lost: u64,
 }
 
 /// The mirror of every robot.
@@ -188,24 +188,14 @@ impl Mirror {
         self.latency_us.lock().reset();
     }
 
-    pub(crate) fn record_latency(&self, stamp_ns: u64, now_ns: u64) -> f64 {
-        let us = now_ns.saturating_sub(stamp_ns) / 1000;
-        self.latency_us.lock().saturating_record(us.max(1));
-        now_ns.saturating_sub(stamp_ns) as f64 / 1.0e6
+    pub(crate) fn record_latency(&self, latency_ns: u64) {
+        self.latency_us
+            .lock()
+            .saturating_record((latency_ns / 1000).max(1));
     }
 
-    pub(crate) fn with_inner<R>(
-        &self,
-        f: impl FnOnce(&mut HashMap<String, Entry>, &HashSet<String>, &mut u64, &mut u64) -> R,
-    ) -> R {
-        let mut guard = self.inner.lock();
-        let inner = &mut *guard;
-        f(
-            &mut inner.robots,
-            &inner.online,
-            &mut inner.received,
-            &mut inner.lost,
-        )
+    pub(crate) fn lock(&self) -> parking_lot::MutexGuard<'_, Inner> {
+        self.inner.lock()
     }
 }
 
