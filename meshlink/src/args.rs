@@ -12,20 +12,20 @@ use crate::LinkError;
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct ZenohArgs {
     /// Zenoh endpoint to connect to, e.g. `tcp/127.0.0.1:7447` (repeatable).
-    #[arg(long = "connect", value_name = "ENDPOINT")]
+    #[arg(long = "connect", value_name = "ENDPOINT", global = true)]
     pub connect: Vec<String>,
     /// Zenoh endpoint to listen on, e.g. `tcp/127.0.0.1:7447` (repeatable; default: an
     /// ephemeral port on 127.0.0.1, or what the configuration file says).
-    #[arg(long = "listen", value_name = "ENDPOINT")]
+    #[arg(long = "listen", value_name = "ENDPOINT", global = true)]
     pub listen: Vec<String>,
     /// A Zenoh configuration file (JSON5); the flags above are applied on top of it.
-    #[arg(long = "zenoh-config", value_name = "FILE")]
+    #[arg(long = "zenoh-config", value_name = "FILE", global = true)]
     pub zenoh_config: Option<PathBuf>,
     /// Zenoh mode: `peer` (default, no router needed) or `client` (through a router).
-    #[arg(long = "zenoh-mode", value_name = "MODE")]
+    #[arg(long = "zenoh-mode", value_name = "MODE", global = true)]
     pub mode: Option<String>,
     /// Turn on multicast scouting (off by default).
-    #[arg(long = "multicast-scouting")]
+    #[arg(long = "multicast-scouting", global = true)]
     pub multicast_scouting: bool,
 }
 

@@ -317,6 +317,25 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
     );
     let st = stats(&s).await;
     assert!(st.query_errors >= 4, "{st:?}");
+    // The Zenoh flags are accepted after the subcommand too.
+    let after = run(
+        "twinctl",
+        &[
+            "state".into(),
+            "nobody".into(),
+            "--connect".into(),
+            mesh.endpoint(),
+        ],
+        Duration::from_secs(30),
+    )
+    .unwrap();
+    assert!(
+        after
+            .stderr
+            .contains("robot `nobody` is unknown; known: jetcobot-1"),
+        "{}",
+        after.stderr
+    );
     // An e-stop for a robot nobody serves is not sent into the void.
     let out = mesh.twinctl(&["--timeout-ms=300", "estop", "nobody"]);
     assert!(!out.success);
