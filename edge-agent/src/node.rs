@@ -67,9 +67,21 @@ impl Inbox {
         };
         let is_estop = matches!(incoming, Incoming::EStop(ref e) if e.engage);
         if self.tx.try_send(incoming).is_err() {
-            self.dropped.fetch_add(1, Ordering::Relaxed);
+            let n = self.dropped.fetch_add(1, Ordering::Relaxed) + 1;
             if is_estop {
                 self.estop_overflow.store(true, Ordering::SeqCst);
+            }
+            if n <= 10 || n % 1000 == 0 {
+                tracing::warn!(
+                    key,
+                    refused = n,
+                    "command queue full: command refused{}",
+                    if is_estop {
+                        " (the e-stop is engaged on the next tick anyway)"
+                    } else {
+                        ""
+                    }
+                );
             }
         }
     }
