@@ -16,7 +16,7 @@ use rand::{Rng, SeedableRng};
 use kinematics::spline::hermite;
 
 use crate::collision::CollisionWorld;
-use crate::rrt::edge_free;
+use crate::rrt::{bisection_order, edge_free};
 
 /// Removes waypoints: random shortcuts (`attempts`, seeded) and then a greedy pass, every
 /// new edge checked at `resolution`.
@@ -222,16 +222,13 @@ fn spline_free(
         .fold(0.0, f64::max);
     let steps = ((span / resolution).ceil() as usize).max(2) * 2;
     let mut q = vec![0.0; p0.len()];
-    for i in 1..steps {
+    bisection_order(steps).all(|i| {
         let s = i as f64 / steps as f64;
         for j in 0..q.len() {
             q[j] = hermite(p0[j], p1[j], v0[j], v1[j], t, s).0;
         }
-        if world.check(&q).is_some() {
-            return false;
-        }
-    }
-    true
+        world.check(&q).is_none()
+    })
 }
 
 #[cfg(test)]

@@ -139,16 +139,28 @@ pub fn edge_free(world: &CollisionWorld, a: &[f64], b: &[f64], resolution: f64) 
         .fold(0.0, f64::max);
     let steps = (span / resolution).ceil() as usize;
     let mut q = vec![0.0; a.len()];
-    for k in 1..steps {
+    bisection_order(steps).all(|k| {
         let s = k as f64 / steps as f64;
         for (i, v) in q.iter_mut().enumerate() {
             *v = a[i] + s * (b[i] - a[i]);
         }
-        if world.check(&q).is_some() {
-            return false;
-        }
-    }
-    true
+        world.check(&q).is_none()
+    })
+}
+
+/// The interior sample indices `1..steps` of an edge, every one of them, in bisection order
+/// (the middle first, then the quarters, ...): a blocked edge is usually blocked somewhere in
+/// its middle, so it is refused after a few checks instead of after half of them.
+pub(crate) fn bisection_order(steps: usize) -> impl Iterator<Item = usize> {
+    let top = steps.next_power_of_two();
+    std::iter::successors(Some(top), |s| (*s > 1).then_some(s / 2))
+        .take_while(|s| *s > 1)
+        .flat_map(move |stride| {
+            let half = stride / 2;
+            (1..)
+                .map(move |m| (2 * m - 1) * half)
+                .take_while(move |k| *k < steps)
+        })
 }
 
 fn steer(from: &[f64], to: &[f64], max_step: f64) -> (Vec<f64>, bool) {
@@ -295,6 +307,19 @@ pub fn rrt_connect(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bisection_order_visits_every_interior_sample_once() {
+        for steps in [0, 1, 2, 3, 5, 8, 13, 64, 100] {
+            let mut seen: Vec<usize> = bisection_order(steps).collect();
+            if steps > 2 {
+                assert_eq!(seen[0], steps.next_power_of_two() / 2, "middle first");
+            }
+            seen.sort_unstable();
+            let want: Vec<usize> = (1..steps).collect();
+            assert_eq!(seen, want, "steps {steps}");
+        }
+    }
     use protocol::RobotKind;
 
     fn cell(kind: RobotKind) -> (CollisionWorld, Vec<(f64, f64)>) {

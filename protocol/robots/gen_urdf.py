@@ -12,8 +12,14 @@ Arms: the D-H chain becomes a chain of revolute joints about their local z axes.
     Tz commutes with Rz, so joint i's origin is Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i) Rz(off_i).
   The rail of wiring7 is a prismatic joint along the world y axis (see kinematics::chain).
   The last link frame `flange` is the last D-H frame; `tool0` is an alias of it.
-Collision geometry is simplified: a cylinder along each link segment, boxes for the rail, the
-carriage and the bases, a box for the gripper. The jackal: a base box and four wheel cylinders.
+Collision geometry is simplified where collisions are unlikely: a cylinder along each link
+segment, boxes for the rail, the carriage and the bases, a box for the JetCobot's gripper. As
+seed 000 asks, the wiring robot's last three links and its gripper are detailed meshes instead:
+each mesh (`meshes/wiring7/*.stl`, ASCII STL written here too) is one convex part, the way a
+convex decomposition (V-HACD) splits a CAD body, so a link is the union of its parts: joint
+housings, motor bodies, the tool flange, the gripper's palm and its two tapered fingers. The
+gripper points out along the last joint axis (the flange's -y, see kinematics::ik::wiring7).
+The jackal: a base box and four wheel cylinders.
 """
 import json
 import math
@@ -82,6 +88,129 @@ def cylinder_between(v, radius):
     )
 
 
+# ---- convex mesh parts (ASCII STL) ----
+
+def sub(a, b):
+    return [a[i] - b[i] for i in range(3)]
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def prism(radius, a0, a1, axis, centre, sides=16):
+    """An n-gon prism (a faceted cylinder) along `axis` ("x", "y" or "z") from a0 to a1,
+    its axis through `centre` (the other two coordinates). Returns (vertices, faces)."""
+    idx = {"x": 0, "y": 1, "z": 2}[axis]
+    u, v = [i for i in range(3) if i != idx]
+    ring = []
+    for k in range(sides):
+        t = 2 * math.pi * (k + 0.5) / sides
+        ring.append((radius * math.cos(t), radius * math.sin(t)))
+    verts = []
+    for a in (a0, a1):
+        for (cu, cv) in ring:
+            p = [0.0, 0.0, 0.0]
+            p[idx] = a
+            p[u] = centre[u] + cu
+            p[v] = centre[v] + cv
+            verts.append(p)
+    faces = []
+    for k in range(sides):
+        n = (k + 1) % sides
+        faces.append([k, n, sides + n, sides + k])
+    faces.append(list(range(sides - 1, -1, -1)))
+    faces.append(list(range(sides, 2 * sides)))
+    return verts, faces
+
+
+def hexahedron(lo, hi, taper=None):
+    """A box from corner lo to corner hi; with taper = (axis, scale_u, scale_v) the face at
+    hi[axis] is scaled about its centre (a frustum: a tapered finger)."""
+    verts = []
+    for z in (lo[2], hi[2]):
+        for y in (lo[1], hi[1]):
+            for x in (lo[0], hi[0]):
+                verts.append([x, y, z])
+    # (lo and hi may be swapped on an axis: the tapered face is the one at hi.)
+    if taper:
+        axis, su, sv = taper
+        idx = {"x": 0, "y": 1, "z": 2}[axis]
+        u, v = [i for i in range(3) if i != idx]
+        cu, cv = (lo[u] + hi[u]) / 2, (lo[v] + hi[v]) / 2
+        for p in verts:
+            if p[idx] == hi[idx]:
+                p[u] = cu + (p[u] - cu) * su
+                p[v] = cv + (p[v] - cv) * sv
+    # vertex index = x + 2y + 4z (bits)
+    faces = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+    return verts, faces
+
+
+def stl(name, part):
+    verts, faces = part
+    centroid = [sum(p[i] for p in verts) / len(verts) for i in range(3)]
+    out = [f"solid {name}"]
+    for f in faces:
+        for k in range(1, len(f) - 1):
+            tri = [verts[f[0]], verts[f[k]], verts[f[k + 1]]]
+            n = cross(sub(tri[1], tri[0]), sub(tri[2], tri[0]))
+            mid = [sum(p[i] for p in tri) / 3 for i in range(3)]
+            if sum(n[i] * (mid[i] - centroid[i]) for i in range(3)) < 0:
+                tri = [tri[0], tri[2], tri[1]]
+                n = [-x for x in n]
+            ln = math.sqrt(sum(x * x for x in n)) or 1.0
+            out.append("  facet normal " + " ".join(f"{x / ln:.9g}" for x in n))
+            out.append("    outer loop")
+            for p in tri:
+                out.append("      vertex " + " ".join(f"{x:.9g}" for x in p))
+            out.append("    endloop")
+            out.append("  endfacet")
+    out.append(f"endsolid {name}")
+    return "\n".join(out) + "\n"
+
+
+def wiring7_meshes(desc):
+    """The detailed parts of the wiring robot (link frames as in the URDF: link4 and link6
+    run along their z axes; joint 5's axis is link4's y; link6 leaves link5 along -y)."""
+    stroke = desc["gripper"]["stroke_mm"] / 1000
+    gap = stroke / 2
+    return {
+        "link4": {
+            "link4_body": prism(0.045, 0.0, 0.11, "z", [0, 0, 0]),
+            "link4_housing": prism(0.05, -0.055, 0.055, "y", [0, 0, 0.15]),
+        },
+        "link5": {
+            "link5_housing": prism(0.042, -0.05, 0.045, "y", [0, 0, 0], sides=12),
+            "link5_motor": hexahedron([-0.03, 0.045, -0.03], [0.03, 0.075, 0.03]),
+        },
+        "link6": {
+            "link6_body": prism(0.04, 0.05, 0.088, "z", [0, 0, 0]),
+            "link6_flange": prism(0.05, 0.088, 0.1, "z", [0, 0, 0], sides=24),
+        },
+        "flange": {
+            "gripper_palm": hexahedron([-0.035, -0.032, -0.025], [0.035, 0.0, 0.025]),
+            "gripper_finger_left": hexahedron(
+                [gap, -0.032, -0.01], [gap + 0.012, -0.07, 0.01], ("y", 0.5, 0.7)
+            ),
+            "gripper_finger_right": hexahedron(
+                [-gap - 0.012, -0.032, -0.01], [-gap, -0.07, 0.01], ("y", 0.5, 0.7)
+            ),
+        },
+    }
+
+
+def mesh_collisions(parts):
+    return [
+        f'    <collision name="{name}"><origin xyz="0 0 0" rpy="0 0 0"/>'
+        f'<geometry><mesh filename="package://twinmesh_robots/meshes/{MESH_DIR}/{name}.stl"/></geometry></collision>'
+        for name in parts
+    ]
+
+
+MESH_DIR = "wiring7"
+
+
 def limits(j):
     scale = math.pi / 180 if j["unit"] == "deg" else 1.0
     return (
@@ -90,7 +219,8 @@ def limits(j):
     )
 
 
-def arm(desc, radius, base_box, gripper_box):
+def arm(desc, radius, base_box, gripper_box, meshes=None):
+    meshes = meshes or {}
     dh = desc["dh"]
     rows = dh["rows"]
     deg = math.pi / 180
@@ -165,9 +295,12 @@ def arm(desc, radius, base_box, gripper_box):
             else:
                 seg = [0.0, 0.0, 0.0]
         out.append(f'  <link name="{link}">')
-        cyl = cylinder_between(seg, radius)
-        if cyl:
-            out.append(cyl)
+        if link in meshes:
+            out.extend(mesh_collisions(meshes[link]))
+        else:
+            cyl = cylinder_between(seg, radius)
+            if cyl:
+                out.append(cyl)
         out.append("  </link>")
         parent = link
     # The flange: the last D-H frame.
@@ -176,7 +309,9 @@ def arm(desc, radius, base_box, gripper_box):
     else:
         xyz, rot = [0.0, 0.0, 0.0], [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
     out.append('  <link name="flange">')
-    if gripper_box:
+    if "flange" in meshes:
+        out.extend(mesh_collisions(meshes["flange"]))
+    elif gripper_box:
         out.append(
             f'    <collision><origin xyz="0 0 {gripper_box[2] / 2}" rpy="0 0 0"/>'
             f'<geometry><box size="{fmt(gripper_box)}"/></geometry></collision>'
@@ -235,21 +370,30 @@ def main():
     check = "--check" in sys.argv[1:]
     stale = []
     for kind, make in [
-        ("wiring7", lambda d: arm(d, 0.045, [0.3, 0.3, 0.1], [0.04, 0.06, 0.08])),
+        ("wiring7", lambda d: arm(d, 0.045, [0.3, 0.3, 0.1], None, wiring7_meshes(d))),
         ("jetcobot", lambda d: arm(d, 0.025, [0.1, 0.1, 0.08], [0.03, 0.06, 0.05])),
         ("jackal", jackal),
     ]:
         with open(os.path.join(HERE, f"{kind}.json")) as f:
             desc = json.load(f)
-        path = os.path.join(HERE, f"{kind}.urdf")
-        text = make(desc)
-        if check:
-            with open(path) as f:
-                if f.read() != text:
+        files = {os.path.join(HERE, f"{kind}.urdf"): make(desc)}
+        if kind == "wiring7":
+            for parts in wiring7_meshes(desc).values():
+                for name, part in parts.items():
+                    files[os.path.join(HERE, "meshes", MESH_DIR, f"{name}.stl")] = stl(name, part)
+        for path, text in files.items():
+            if check:
+                try:
+                    with open(path) as f:
+                        current = f.read()
+                except FileNotFoundError:
+                    current = None
+                if current != text:
                     stale.append(path)
-        else:
-            with open(path, "w") as f:
-                f.write(text)
+            else:
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                with open(path, "w") as f:
+                    f.write(text)
     if stale:
         print("stale (run python3 protocol/robots/gen_urdf.py):", ", ".join(stale))
         sys.exit(1)

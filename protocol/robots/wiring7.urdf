@@ -23,17 +23,23 @@
   </link>
   <joint name="joint4" type="revolute"><parent link="link3"/><child link="link4"/><origin xyz="0.29999999999999999 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-6.2831853071795862" upper="6.2831853071795862" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link4">
-    <collision><origin xyz="0 0 0.074999999999999997" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.14999999999999999"/></geometry></collision>
+    <collision name="link4_body"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link4_body.stl"/></geometry></collision>
+    <collision name="link4_housing"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link4_housing.stl"/></geometry></collision>
   </link>
   <joint name="joint5" type="revolute"><parent link="link4"/><child link="link5"/><origin xyz="0 0 0.14999999999999999" rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link5">
+    <collision name="link5_housing"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link5_housing.stl"/></geometry></collision>
+    <collision name="link5_motor"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link5_motor.stl"/></geometry></collision>
   </link>
   <joint name="joint6" type="revolute"><parent link="link5"/><child link="link6"/><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-6.2831853071795862" upper="6.2831853071795862" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link6">
-    <collision><origin xyz="0 0 0.050000000000000003" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.10000000000000001"/></geometry></collision>
+    <collision name="link6_body"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link6_body.stl"/></geometry></collision>
+    <collision name="link6_flange"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link6_flange.stl"/></geometry></collision>
   </link>
   <link name="flange">
-    <collision><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><box size="0.040000000000000001 0.059999999999999998 0.080000000000000002"/></geometry></collision>
+    <collision name="gripper_palm"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_palm.stl"/></geometry></collision>
+    <collision name="gripper_finger_left"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_finger_left.stl"/></geometry></collision>
+    <collision name="gripper_finger_right"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_finger_right.stl"/></geometry></collision>
   </link>
   <joint name="flange_mount" type="fixed"><parent link="link6"/><child link="flange"/><origin xyz="0 0 0.10000000000000001" rpy="-1.5707963267948966 0 0"/></joint>
   <link name="tool0"/>

@@ -45,6 +45,26 @@ impl RobotKind {
         }
     }
 
+    /// The collision meshes that this kind's URDF references, as `(path, ASCII STL)` with
+    /// paths relative to `protocol/robots/meshes/`.
+    #[must_use]
+    pub fn meshes(self) -> &'static [(&'static str, &'static str)] {
+        match self {
+            RobotKind::Wiring7 => WIRING7_MESHES,
+            RobotKind::Jackal | RobotKind::Jetcobot => &[],
+        }
+    }
+
+    /// The ASCII STL of a mesh the URDF references (`package://twinmesh_robots/meshes/<path>`).
+    #[must_use]
+    pub fn mesh(self, filename: &str) -> Option<&'static str> {
+        let path = filename.strip_prefix(MESH_PACKAGE)?;
+        self.meshes()
+            .iter()
+            .find(|(p, _)| *p == path)
+            .map(|(_, text)| *text)
+    }
+
     /// The description of this kind.
     #[must_use]
     pub fn description(self) -> &'static RobotDescription {
@@ -55,6 +75,49 @@ impl RobotKind {
         }
     }
 }
+
+/// How the URDFs name their mesh files: `package://twinmesh_robots/meshes/<path>`.
+pub const MESH_PACKAGE: &str = "package://twinmesh_robots/meshes/";
+
+/// The wiring robot's detailed collision parts (written by `protocol/robots/gen_urdf.py`).
+const WIRING7_MESHES: &[(&str, &str)] = &[
+    (
+        "wiring7/link4_body.stl",
+        include_str!("../robots/meshes/wiring7/link4_body.stl"),
+    ),
+    (
+        "wiring7/link4_housing.stl",
+        include_str!("../robots/meshes/wiring7/link4_housing.stl"),
+    ),
+    (
+        "wiring7/link5_housing.stl",
+        include_str!("../robots/meshes/wiring7/link5_housing.stl"),
+    ),
+    (
+        "wiring7/link5_motor.stl",
+        include_str!("../robots/meshes/wiring7/link5_motor.stl"),
+    ),
+    (
+        "wiring7/link6_body.stl",
+        include_str!("../robots/meshes/wiring7/link6_body.stl"),
+    ),
+    (
+        "wiring7/link6_flange.stl",
+        include_str!("../robots/meshes/wiring7/link6_flange.stl"),
+    ),
+    (
+        "wiring7/gripper_palm.stl",
+        include_str!("../robots/meshes/wiring7/gripper_palm.stl"),
+    ),
+    (
+        "wiring7/gripper_finger_left.stl",
+        include_str!("../robots/meshes/wiring7/gripper_finger_left.stl"),
+    ),
+    (
+        "wiring7/gripper_finger_right.stl",
+        include_str!("../robots/meshes/wiring7/gripper_finger_right.stl"),
+    ),
+];
 
 impl std::fmt::Display for RobotKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -450,6 +513,26 @@ mod tests {
                 assert_eq!(dh.rows.len(), revolute, "{kind}: one D-H row per arm joint");
             }
         }
+    }
+
+    #[test]
+    fn every_mesh_the_urdfs_reference_is_embedded_and_no_other() {
+        for kind in RobotKind::ALL {
+            let referenced: Vec<&str> = kind
+                .urdf()
+                .split("filename=\"")
+                .skip(1)
+                .map(|rest| rest.split('"').next().unwrap())
+                .collect();
+            for f in &referenced {
+                let stl = kind
+                    .mesh(f)
+                    .unwrap_or_else(|| panic!("{kind}: {f} not embedded"));
+                assert!(stl.starts_with("solid ") && stl.contains("facet normal"));
+            }
+            assert_eq!(referenced.len(), kind.meshes().len(), "{kind}");
+        }
+        assert!(RobotKind::Wiring7.mesh("package://other/x.stl").is_none());
     }
 
     #[test]

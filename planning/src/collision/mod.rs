@@ -7,6 +7,7 @@
 
 use kinematics::urdf::{UrdfError, UrdfTree};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::query;
 use parry3d_f64::shape::SharedShape;
 use protocol::RobotKind;
@@ -22,6 +23,58 @@ pub enum CollisionError {
     /// The cell's scene document is invalid.
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
+    /// A collision mesh the URDF references is missing or unusable.
+    #[error("{kind}: collision mesh `{file}` of link `{link}`: {message}")]
+    Mesh {
+        /// The robot kind.
+        kind: RobotKind,
+        /// The link.
+        link: String,
+        /// The mesh file as the URDF names it.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// A URDF mesh as a convex part: the convex hull of its vertices, scaled. Every mesh of our
+/// robots is one convex part (see `protocol/robots/gen_urdf.py`), so the hull is the mesh.
+fn mesh_shape(
+    kind: RobotKind,
+    link: &str,
+    filename: &str,
+    scale: Option<[f64; 3]>,
+) -> Result<SharedShape, CollisionError> {
+    let err = |message: String| CollisionError::Mesh {
+        kind,
+        link: link.to_owned(),
+        file: filename.to_owned(),
+        message,
+    };
+    let text = kind.mesh(filename).ok_or_else(|| {
+        err(format!(
+            "not one of the embedded meshes ({})",
+            protocol::robots::MESH_PACKAGE
+        ))
+    })?;
+    let mesh = stl_io::read_stl(&mut std::io::Cursor::new(text.as_bytes()))
+        .map_err(|e| err(format!("not a readable STL: {e}")))?;
+    let s = scale.unwrap_or([1.0; 3]);
+    let points: Vec<nalgebra::Point3<f64>> = mesh
+        .vertices
+        .iter()
+        .map(|v| {
+            nalgebra::Point3::new(
+                f64::from(v[0]) * s[0],
+                f64::from(v[1]) * s[1],
+                f64::from(v[2]) * s[2],
+            )
+        })
+        .collect();
+    if points.len() < 4 {
+        return Err(err(format!("{} vertices, a solid needs 4", points.len())));
+    }
+    SharedShape::convex_hull(&points).ok_or_else(|| err("its vertices span no volume".to_owned()))
 }
 
 /// A shape attached to a link.
@@ -127,6 +180,19 @@ fn always_touching(
     out
 }
 
+/// A fixed object of the cell.
+#[derive(Debug, Clone)]
+pub struct SceneObject {
+    /// Its name in the scene document.
+    pub name: String,
+    /// The shape.
+    pub shape: SharedShape,
+    /// Its pose in the world.
+    pub pose: Isometry3<f64>,
+    /// Its world bounding box (the broad phase: a link's box that misses it skips the exact test).
+    pub aabb: Aabb,
+}
+
 /// A robot and its cell.
 #[derive(Debug, Clone)]
 pub struct CollisionWorld {
@@ -136,8 +202,8 @@ pub struct CollisionWorld {
     pub shapes: Vec<LinkShape>,
     /// `allowed[a][b]`: links a and b may touch.
     pub allowed: Vec<Vec<bool>>,
-    /// Scene objects: name, shape, pose.
-    pub scene: Vec<(String, SharedShape, Isometry3<f64>)>,
+    /// Scene objects.
+    pub scene: Vec<SceneObject>,
     /// Per link: true when a joint moves it relative to the world. Links that never move (the
     /// base standing on its table, the rail's bed) are not checked against the scene.
     pub moves: Vec<bool>,
@@ -172,7 +238,9 @@ impl CollisionWorld {
                         SharedShape::capsule_z(length / 2.0, *radius)
                     }
                     urdf_rs::Geometry::Sphere { radius } => SharedShape::ball(*radius),
-                    urdf_rs::Geometry::Mesh { .. } => continue,
+                    urdf_rs::Geometry::Mesh { filename, scale } => {
+                        mesh_shape(kind, &link.name, filename, scale.map(|v| v.0))?
+                    }
                 };
                 shapes.push(LinkShape {
                     link: index,
@@ -222,7 +290,13 @@ impl CollisionWorld {
                 } else {
                     p.pose
                 };
-                (p.name.clone(), shape, pose)
+                let aabb = shape.compute_aabb(&pose);
+                SceneObject {
+                    name: p.name.clone(),
+                    shape,
+                    pose,
+                    aabb,
+                }
             })
             .collect();
         let mut moves = vec![false; tree.links.len()];
@@ -249,25 +323,40 @@ impl CollisionWorld {
     }
 
     /// The first collision of configuration `q` (self or scene), if any.
+    ///
+    /// Broad phase first: the exact (GJK) test runs only for pairs whose world bounding boxes
+    /// overlap.
     #[must_use]
     pub fn check(&self, q: &[f64]) -> Option<Collision> {
         let posed = self.posed(q);
+        let boxes: Vec<Aabb> = self
+            .shapes
+            .iter()
+            .zip(&posed)
+            .map(|(s, p)| s.shape.compute_aabb(p))
+            .collect();
         for (i, a) in self.shapes.iter().enumerate() {
-            let scene: &[(String, SharedShape, Isometry3<f64>)] =
-                if self.moves[a.link] { &self.scene } else { &[] };
-            for (name, shape, pose) in scene {
-                if query::intersection_test(&posed[i], a.shape.as_ref(), pose, shape.as_ref())
-                    .unwrap_or(true)
-                {
-                    return Some(Collision {
-                        link: self.tree.links[a.link].clone(),
-                        other: name.clone(),
-                        with_scene: true,
-                    });
+            if self.moves[a.link] {
+                for o in &self.scene {
+                    if boxes[i].intersects(&o.aabb)
+                        && query::intersection_test(
+                            &posed[i],
+                            a.shape.as_ref(),
+                            &o.pose,
+                            o.shape.as_ref(),
+                        )
+                        .unwrap_or(true)
+                    {
+                        return Some(Collision {
+                            link: self.tree.links[a.link].clone(),
+                            other: o.name.clone(),
+                            with_scene: true,
+                        });
+                    }
                 }
             }
             for (j, b) in self.shapes.iter().enumerate().skip(i + 1) {
-                if self.allowed[a.link][b.link] {
+                if self.allowed[a.link][b.link] || !boxes[i].intersects(&boxes[j]) {
                     continue;
                 }
                 if query::intersection_test(
@@ -298,14 +387,14 @@ impl CollisionWorld {
             if !self.moves[a.link] {
                 continue;
             }
-            for (name, shape, pose) in &self.scene {
-                let d = query::distance(&posed[i], a.shape.as_ref(), pose, shape.as_ref())
+            for o in &self.scene {
+                let d = query::distance(&posed[i], a.shape.as_ref(), &o.pose, o.shape.as_ref())
                     .unwrap_or(0.0);
                 if best.as_ref().is_none_or(|b| d < b.distance_m) {
                     best = Some(Clearance {
                         distance_m: d,
                         link: self.tree.links[a.link].clone(),
-                        object: name.clone(),
+                        object: o.name.clone(),
                     });
                 }
             }
@@ -362,6 +451,48 @@ mod tests {
             let c = w.clearance(&home).unwrap();
             assert!(c.distance_m > 0.01, "{kind}: {c:?}");
         }
+    }
+
+    #[test]
+    fn the_wiring_wrist_and_gripper_are_detailed_convex_meshes() {
+        use crate::scene::{Placed, ShapeDoc};
+        let w = CollisionWorld::new(RobotKind::Wiring7, &[]).unwrap();
+        for link in ["link4", "link5", "link6", "flange"] {
+            let i = w.tree.links.iter().position(|l| l == link).unwrap();
+            let parts: Vec<_> = w.shapes.iter().filter(|s| s.link == i).collect();
+            assert!(parts.len() >= 2, "{link}: {} parts", parts.len());
+            for p in parts {
+                assert!(p.shape.as_convex_polyhedron().is_some(), "{link}");
+            }
+        }
+        // The rest stays simple: capsules and boxes.
+        let i = w.tree.links.iter().position(|l| l == "link2").unwrap();
+        assert!(w
+            .shapes
+            .iter()
+            .any(|s| s.link == i && s.shape.as_capsule().is_some()));
+
+        // A 2 mm wire held between the fingers, 5 cm out along the approach (flange -y) and
+        // across the fingers (flange z): free. Moved 8 mm sideways it is inside a finger. One
+        // box around the gripper could not tell the two apart.
+        let home = RobotKind::Wiring7.description().home();
+        let flange =
+            w.tree.link_poses(&home)[w.tree.links.iter().position(|l| l == "flange").unwrap()];
+        let wire = |x: f64| Placed {
+            name: "wire".into(),
+            shape: ShapeDoc::Cylinder {
+                radius_m: 0.001,
+                length_m: 0.015,
+            },
+            pose: flange * Isometry3::translation(x, -0.055, 0.0),
+        };
+        let held = CollisionWorld::new(RobotKind::Wiring7, &[wire(0.0)]).unwrap();
+        assert_eq!(held.check(&home), None);
+        let c = held.clearance(&home).unwrap();
+        assert!(c.distance_m > 0.0005 && c.distance_m < 0.004, "{c:?}");
+        let hit = CollisionWorld::new(RobotKind::Wiring7, &[wire(0.008)]).unwrap();
+        let c = hit.check(&home).expect("the finger touches the wire");
+        assert_eq!((c.link.as_str(), c.other.as_str()), ("flange", "wire"));
     }
 
     #[test]
