@@ -72,11 +72,12 @@ impl AgentConfig {
             protocol::keys::validate_robot_id(&id).map_err(|e| e.to_string())?;
         }
         let s = &self.params.servo;
-        if [s.lag_s, s.position_noise, s.velocity_noise]
+        s.model.validate()?;
+        if [s.position_noise, s.velocity_noise]
             .iter()
             .any(|v| v.is_nan() || *v < 0.0)
         {
-            return Err("servo lag and noise must not be negative".into());
+            return Err("servo noise must not be negative".into());
         }
         Ok(())
     }

@@ -17,9 +17,10 @@ use rand::SeedableRng;
 use crate::emulator::drive::DriveReading;
 use crate::emulator::gripper::GripperReading;
 use crate::emulator::servo::JointMeasurement;
+use kinematics::trajectory::TimedTrajectory;
+
 use crate::emulator::{
-    ActiveTrajectory, ArmServo, DriveEmulator, DriveParams, GripperEmulator, GripperParams,
-    ServoParams,
+    ArmServo, DriveEmulator, DriveParams, GripperEmulator, GripperParams, ServoParams,
 };
 
 /// How many trajectory ids a controller remembers to refuse duplicates.
@@ -102,7 +103,7 @@ pub struct Controller {
     hold: Vec<f64>,
     gripper: Option<GripperEmulator>,
     drive: Option<DriveEmulator>,
-    active: Option<ActiveTrajectory>,
+    active: Option<TimedTrajectory>,
     last: Option<TrajectoryProgress>,
     seen_ids: HashSet<String>,
     seen_order: VecDeque<String>,
@@ -381,7 +382,7 @@ impl Controller {
                 subject,
             );
         }
-        match ActiveTrajectory::accept(t, self.description, &self.servo.positions()) {
+        match TimedTrajectory::accept(t, self.description, &self.servo.positions()) {
             Ok(active) => {
                 self.remember(&t.id);
                 if self.active.is_some() {
@@ -478,7 +479,7 @@ impl Controller {
             let (reference, velocity) = match &mut self.active {
                 Some(a) => {
                     a.elapsed_s += dt;
-                    a.sample(a.elapsed_s)
+                    a.sample(self.servo.reference_time(a.elapsed_s))
                 }
                 None => (self.hold.clone(), vec![0.0; n]),
             };

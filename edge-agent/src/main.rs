@@ -5,6 +5,7 @@ use clap::Parser;
 use edge_agent::controller::EmulatorParams;
 use edge_agent::emulator::{DriveParams, GripperParams, ServoParams};
 use edge_agent::AgentConfig;
+use kinematics::servo::ServoModel;
 use meshlink::ZenohArgs;
 use protocol::RobotKind;
 
@@ -30,9 +31,16 @@ struct Cli {
     /// Seed of the emulators' noise.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Servo lag time constant, s.
-    #[arg(long, default_value_t = ServoParams::default().lag_s)]
+    /// Servo position-loop time constant, s.
+    #[arg(long, default_value_t = ServoParams::default().model.lag_s)]
     servo_lag_s: f64,
+    /// Fraction of the reference velocity the servos feed forward, 0..=1 (less: the joints
+    /// trail a moving reference).
+    #[arg(long, default_value_t = ServoParams::default().model.feedforward)]
+    servo_feedforward: f64,
+    /// Servo actuation dead time, s.
+    #[arg(long, default_value_t = ServoParams::default().model.dead_time_s)]
+    servo_dead_time_s: f64,
     /// Standard deviation of measured joint positions, rad (m for the rail).
     #[arg(long, default_value_t = ServoParams::default().position_noise)]
     position_noise: f64,
@@ -48,7 +56,11 @@ fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     let params = EmulatorParams {
         servo: ServoParams {
-            lag_s: cli.servo_lag_s,
+            model: ServoModel {
+                lag_s: cli.servo_lag_s,
+                feedforward: cli.servo_feedforward,
+                dead_time_s: cli.servo_dead_time_s,
+            },
             position_noise: cli.position_noise,
             ..ServoParams::default()
         },

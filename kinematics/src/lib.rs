@@ -6,7 +6,10 @@
 //! * [`jacobian`]: geometric Jacobian, condition number, manipulability;
 //! * [`ik`]: the closed-form inverse kinematics of both arms (all branches), the wiring robot's
 //!   rail optimisation, the choice among candidates;
-//! * [`diff_drive`]: seed 001 eq. 6, forward and inverse, odometry.
+//! * [`diff_drive`]: seed 001 eq. 6, forward and inverse, odometry;
+//! * [`servo`]: the joint servo model the edge emulates and the twin rehearses with;
+//! * [`spline`]: the cubic Hermite segment of every timed trajectory;
+//! * [`trajectory`]: a commanded trajectory checked against a robot and sampled.
 //!
 //! Units: metres and radians; poses are `nalgebra::Isometry3<f64>` in the world frame.
 
@@ -14,7 +17,9 @@ pub mod chain;
 pub mod diff_drive;
 pub mod ik;
 pub mod jacobian;
+pub mod servo;
 pub mod spline;
+pub mod trajectory;
 pub mod urdf;
 
 pub use chain::{Chain, ChainError};

@@ -6,10 +6,14 @@
 //!   forward kinematics along the URDF tree, an allowed-collision matrix, scene objects, yes/no
 //!   checks and distance queries.
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
+//! * [`rrt`], [`post`], [`plan`]: `RRTConnect`, post-processing, the pipeline.
+//! * [`rehearse`]: simulation mode, a trajectory stepped on the virtual robot.
+//! * [`mobile`]: the jackal's floor planner and path tracker.
 
 pub mod collision;
 pub mod mobile;
 pub mod plan;
 pub mod post;
+pub mod rehearse;
 pub mod rrt;
 pub mod scene;

@@ -137,17 +137,22 @@ pub fn time_parameterize(
                 )
             })
             .collect();
+        // A segment at rest at both ends is the straight edge the planner checked (the
+        // spline only changes its timing): it is not re-checked, which also bounds this loop
+        // (every round zeroes at least one more waypoint velocity).
+        let at_rest = |k: usize| vel[k].iter().chain(&vel[k + 1]).all(|v| *v == 0.0);
         let bad: Vec<usize> = (0..n - 1)
             .filter(|&k| {
-                !spline_free(
-                    world,
-                    &path[k],
-                    &path[k + 1],
-                    &vel[k],
-                    &vel[k + 1],
-                    durations[k],
-                    resolution,
-                )
+                !at_rest(k)
+                    && !spline_free(
+                        world,
+                        &path[k],
+                        &path[k + 1],
+                        &vel[k],
+                        &vel[k + 1],
+                        durations[k],
+                        resolution,
+                    )
             })
             .collect();
         if bad.is_empty() {

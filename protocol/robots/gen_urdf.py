@@ -178,7 +178,7 @@ def wiring7_meshes(desc):
     return {
         "link4": {
             "link4_body": prism(0.045, 0.0, 0.11, "z", [0, 0, 0]),
-            "link4_housing": prism(0.05, -0.055, 0.055, "y", [0, 0, 0.15]),
+            "link4_housing": prism(0.038, -0.05, 0.05, "y", [0, 0, 0.15]),
         },
         "link5": {
             "link5_housing": prism(0.042, -0.05, 0.045, "y", [0, 0, 0], sides=12),

@@ -11,6 +11,10 @@
 //! twin/<robot>/fk                     queryable: FkRequest (query payload) -> FkReply
 //! twin/<robot>/ik                     queryable: IkRequest (query payload) -> IkReply
 //! twin/<robot>/plan                   queryable: PlanRequest (query payload) -> PlanReply
+//! twin/<robot>/rehearse               queryable: RehearseRequest -> RehearseReply (simulation
+//!                                     mode: the trajectory stepped on the virtual robot)
+//! twin/<robot>/execute                queryable: ExecuteRequest -> ExecuteReply (plan,
+//!                                     rehearse, dispatch, wait for completion, compare)
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
 //! bench/raw/joints                    raw Zenoh baseline of `twinctl bench telemetry`
 //! bench/sink/stats                    queryable: LatencySummary of that baseline
@@ -142,6 +146,24 @@ pub fn twin_plan(robot: &str) -> String {
 
 /// `twin/*/plan`: the planning service of every robot.
 pub const TWIN_PLAN_ALL: &str = "twin/*/plan";
+
+/// `twin/<robot>/rehearse`
+#[must_use]
+pub fn twin_rehearse(robot: &str) -> String {
+    format!("twin/{robot}/rehearse")
+}
+
+/// `twin/*/rehearse`: the rehearsal (simulation-mode) service of every robot.
+pub const TWIN_REHEARSE_ALL: &str = "twin/*/rehearse";
+
+/// `twin/<robot>/execute`
+#[must_use]
+pub fn twin_execute(robot: &str) -> String {
+    format!("twin/{robot}/execute")
+}
+
+/// `twin/*/execute`: the execution service of every robot.
+pub const TWIN_EXECUTE_ALL: &str = "twin/*/execute";
 
 /// `twin/@core/<instance>/stats`
 #[must_use]

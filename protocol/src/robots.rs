@@ -76,6 +76,59 @@ impl RobotKind {
     }
 }
 
+/// The parameters of a joint servo model (`kinematics::servo` runs it): the edge emulates a
+/// robot with its true values, the twin rehearses with its estimates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ServoModel {
+    /// Time constant of the position loop, s (how fast a position error decays).
+    pub lag_s: f64,
+    /// Fraction of the reference velocity fed forward, 0..=1 (1: a perfect feed-forward, the
+    /// joint tracks a moving reference with no steady lag; less: it trails by
+    /// `(1 - ff) * v * lag`).
+    pub feedforward: f64,
+    /// Actuation dead time, s: the servo acts on the reference this late.
+    pub dead_time_s: f64,
+}
+
+impl ServoModel {
+    /// An ideal servo model: fast loop, full feed-forward, no dead time (what a twin assumes
+    /// before it has seen the robot move).
+    pub const NOMINAL: ServoModel = ServoModel {
+        lag_s: 0.04,
+        feedforward: 1.0,
+        dead_time_s: 0.0,
+    };
+
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// A message naming the parameter out of range.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.lag_s.is_finite() && self.lag_s > 0.0) {
+            return Err(format!("servo lag_s {} must be positive", self.lag_s));
+        }
+        if !(0.0..=1.0).contains(&self.feedforward) {
+            return Err(format!(
+                "servo feedforward {} must be within 0..=1",
+                self.feedforward
+            ));
+        }
+        if !(self.dead_time_s.is_finite() && (0.0..=1.0).contains(&self.dead_time_s)) {
+            return Err(format!(
+                "servo dead_time_s {} must be within 0..=1 s",
+                self.dead_time_s
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Default for ServoModel {
+    fn default() -> Self {
+        Self::NOMINAL
+    }
+}
+
 /// How the URDFs name their mesh files: `package://twinmesh_robots/meshes/<path>`.
 pub const MESH_PACKAGE: &str = "package://twinmesh_robots/meshes/";
 

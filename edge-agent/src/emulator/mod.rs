@@ -5,9 +5,7 @@
 pub mod drive;
 pub mod gripper;
 pub mod servo;
-pub mod trajectory;
 
 pub use drive::{DriveEmulator, DriveParams};
 pub use gripper::{GripperEmulator, GripperParams};
 pub use servo::{ArmServo, ServoParams};
-pub use trajectory::{ActiveTrajectory, TrajectoryError};

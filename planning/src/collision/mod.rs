@@ -207,6 +207,11 @@ pub struct CollisionWorld {
     /// Per link: true when a joint moves it relative to the world. Links that never move (the
     /// base standing on its table, the rail's bed) are not checked against the scene.
     pub moves: Vec<bool>,
+    /// A moving link closer than this to a scene object counts as a collision in [`check`]
+    /// (the planner's safety margin), m; 0 is contact.
+    ///
+    /// [`check`]: CollisionWorld::check
+    pub margin_m: f64,
 }
 
 impl CollisionWorld {
@@ -309,7 +314,15 @@ impl CollisionWorld {
             allowed,
             scene,
             moves,
+            margin_m: 0.0,
         })
+    }
+
+    /// The same world with a safety margin around the scene objects (see [`Self::margin_m`]).
+    #[must_use]
+    pub fn with_margin(mut self, margin_m: f64) -> Self {
+        self.margin_m = margin_m.max(0.0);
+        self
     }
 
     /// World poses of every link shape for joint values `q`.
@@ -337,16 +350,9 @@ impl CollisionWorld {
             .collect();
         for (i, a) in self.shapes.iter().enumerate() {
             if self.moves[a.link] {
+                let reach = boxes[i].loosened(self.margin_m);
                 for o in &self.scene {
-                    if boxes[i].intersects(&o.aabb)
-                        && query::intersection_test(
-                            &posed[i],
-                            a.shape.as_ref(),
-                            &o.pose,
-                            o.shape.as_ref(),
-                        )
-                        .unwrap_or(true)
-                    {
+                    if reach.intersects(&o.aabb) && self.touches_scene(&posed[i], a, o) {
                         return Some(Collision {
                             link: self.tree.links[a.link].clone(),
                             other: o.name.clone(),
@@ -376,6 +382,42 @@ impl CollisionWorld {
             }
         }
         None
+    }
+
+    fn touches_scene(&self, pose: &Isometry3<f64>, a: &LinkShape, o: &SceneObject) -> bool {
+        if self.margin_m > 0.0 {
+            query::distance(pose, a.shape.as_ref(), &o.pose, o.shape.as_ref())
+                .map_or(true, |d| d < self.margin_m)
+        } else {
+            query::intersection_test(pose, a.shape.as_ref(), &o.pose, o.shape.as_ref())
+                .unwrap_or(true)
+        }
+    }
+
+    /// The nearest scene object to any moving link if it is closer than `range` m (exact
+    /// distances only for objects whose bounding box is within `range` of the link's).
+    #[must_use]
+    pub fn clearance_within(&self, q: &[f64], range: f64) -> Option<Clearance> {
+        let posed = self.posed(q);
+        let mut best: Option<Clearance> = None;
+        for (i, a) in self.shapes.iter().enumerate() {
+            if !self.moves[a.link] {
+                continue;
+            }
+            let reach = a.shape.compute_aabb(&posed[i]).loosened(range);
+            for o in self.scene.iter().filter(|o| reach.intersects(&o.aabb)) {
+                let d = query::distance(&posed[i], a.shape.as_ref(), &o.pose, o.shape.as_ref())
+                    .unwrap_or(0.0);
+                if d < range && best.as_ref().is_none_or(|b| d < b.distance_m) {
+                    best = Some(Clearance {
+                        distance_m: d,
+                        link: self.tree.links[a.link].clone(),
+                        object: o.name.clone(),
+                    });
+                }
+            }
+        }
+        best
     }
 
     /// The nearest scene object to any link (the safety rule's distance), `None` without scene.

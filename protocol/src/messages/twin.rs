@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::codec::Document;
 use crate::messages::command::JointTrajectory;
 use crate::messages::telemetry::{ControllerMode, MotorState, Pose2D, TrajectoryProgress, Twist};
-use crate::robots::RobotKind;
+use crate::robots::{RobotKind, ServoModel};
 
 /// Mirrored joints.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -321,5 +321,225 @@ pub struct PlanReply {
 
 impl Document for PlanReply {
     const SCHEMA: &'static str = "twinmesh.plan_reply";
+    const VERSION: u32 = 1;
+}
+
+/// What a rehearsal found first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ViolationKind {
+    /// A position outside a joint's limits.
+    JointLimit,
+    /// A reference velocity above a joint's limit.
+    VelocityLimit,
+    /// Two links, or a link and a scene object, in contact.
+    Collision,
+    /// A link closer to a scene object than the collision radius.
+    Proximity,
+}
+
+/// The first violation of a rehearsal.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Violation {
+    /// What.
+    pub kind: ViolationKind,
+    /// When, s after the trajectory starts.
+    pub time_s: f64,
+    /// The joint (limits).
+    #[serde(default)]
+    pub joint: Option<String>,
+    /// The robot link (collision, proximity).
+    #[serde(default)]
+    pub link: Option<String>,
+    /// The other link or scene object.
+    #[serde(default)]
+    pub other: Option<String>,
+    /// Distance to the scene object, m (proximity; 0 for a collision).
+    #[serde(default)]
+    pub distance_m: Option<f64>,
+    /// The offending value (position or velocity, SI).
+    #[serde(default)]
+    pub value: Option<f64>,
+    /// The limit it broke.
+    #[serde(default)]
+    pub limit: Option<f64>,
+    /// Human-readable text.
+    pub message: String,
+}
+
+/// The result of stepping a trajectory on the virtual robot (simulation mode).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rehearsal {
+    /// True when no violation was found.
+    pub passed: bool,
+    /// The first violation.
+    pub violation: Option<Violation>,
+    /// Control steps simulated.
+    pub steps: u64,
+    /// The control rate stepped at, Hz.
+    pub control_rate_hz: f64,
+    /// Simulated time until the virtual robot settled at the goal, s.
+    pub simulated_s: f64,
+    /// Smallest distance of any moving link to a scene object, m (within the reporting
+    /// range; `None` when nothing came that close).
+    pub min_clearance_m: Option<f64>,
+    /// The servo model the virtual robot ran with.
+    pub model: ServoModel,
+    /// Wall time of the rehearsal, ms.
+    pub rehearsal_time_ms: f64,
+}
+
+/// Request of `twin/<robot>/rehearse` and, with `force`, of `twin/<robot>/execute`: either a
+/// goal (planned first) or a ready trajectory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RehearseRequest {
+    /// Goal to plan to.
+    #[serde(default)]
+    pub goal: Option<PlanGoal>,
+    /// A trajectory to rehearse as it is.
+    #[serde(default)]
+    pub trajectory: Option<JointTrajectory>,
+    /// Planning options.
+    #[serde(default)]
+    pub options: PlanOptionsDoc,
+}
+
+fn one_of_goal_and_trajectory(
+    goal: Option<&PlanGoal>,
+    trajectory: Option<&JointTrajectory>,
+) -> Result<(), String> {
+    match (goal, trajectory) {
+        (Some(g), None) => match (&g.joints, &g.pose) {
+            (Some(_), None) | (None, Some(_)) => Ok(()),
+            _ => Err("goal needs exactly one of `joints` and `pose`".into()),
+        },
+        (None, Some(t)) => t.validate(),
+        _ => Err("give exactly one of `goal` and `trajectory`".into()),
+    }
+}
+
+impl Document for RehearseRequest {
+    const SCHEMA: &'static str = "twinmesh.rehearse_request";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        one_of_goal_and_trajectory(self.goal.as_ref(), self.trajectory.as_ref())
+    }
+}
+
+/// Answer of `twin/<robot>/rehearse`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RehearseReply {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// The trajectory rehearsed.
+    pub trajectory: JointTrajectory,
+    /// Its plan statistics, when the twin planned it.
+    pub plan: Option<PlanStats>,
+    /// The rehearsal.
+    pub rehearsal: Rehearsal,
+}
+
+impl Document for RehearseReply {
+    const SCHEMA: &'static str = "twinmesh.rehearse_reply";
+    const VERSION: u32 = 1;
+}
+
+/// Request of `twin/<robot>/execute`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExecuteRequest {
+    /// Goal to plan to.
+    #[serde(default)]
+    pub goal: Option<PlanGoal>,
+    /// A trajectory to execute as it is (its id makes the dispatch idempotent).
+    #[serde(default)]
+    pub trajectory: Option<JointTrajectory>,
+    /// Dispatch even when the rehearsal fails.
+    #[serde(default)]
+    pub force: bool,
+    /// Planning options.
+    #[serde(default)]
+    pub options: PlanOptionsDoc,
+}
+
+impl Document for ExecuteRequest {
+    const SCHEMA: &'static str = "twinmesh.execute_request";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        one_of_goal_and_trajectory(self.goal.as_ref(), self.trajectory.as_ref())
+    }
+}
+
+/// Seed 002 eq. 3 adapted to the Twinmesh pipeline: where the time of one execution goes, ms.
+/// Edge times come from the Zenoh timestamps of the edge's own publications.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LatencyBreakdown {
+    /// Planning and post-processing (0 for a given trajectory).
+    pub planning_ms: f64,
+    /// Rehearsal on the virtual robot.
+    pub rehearsal_ms: f64,
+    /// Dispatch by the twin to acceptance by the edge controller.
+    pub twin_to_edge_ms: f64,
+    /// Acceptance to completion on the edge.
+    pub edge_execution_ms: f64,
+    /// Completion on the edge to the twin seeing it.
+    pub edge_to_twin_ms: f64,
+    /// From the request to the twin seeing completion.
+    pub total_ms: f64,
+}
+
+/// How the measured motion compares with the rehearsed one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Deviation {
+    /// RMS over joints and samples of measured minus rehearsed position, rad (m for the rail).
+    pub rms: f64,
+    /// Largest absolute difference.
+    pub max: f64,
+    /// Measured samples compared.
+    pub samples: usize,
+}
+
+/// Answer of `twin/<robot>/execute`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExecuteReply {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// The id dispatched.
+    pub trajectory_id: String,
+    /// Plan statistics, when the twin planned.
+    pub plan: Option<PlanStats>,
+    /// The rehearsal before dispatch.
+    pub rehearsal: Rehearsal,
+    /// True when dispatched although the rehearsal failed.
+    pub forced: bool,
+    /// True when the controller reported completion.
+    pub completed: bool,
+    /// Why not, when not (`trajectory.aborted` or `estop.engaged` text).
+    pub aborted: Option<String>,
+    /// Largest |goal - measured| over joints at the end, rad (m for the rail).
+    pub final_error_rad: f64,
+    /// Seed 002 eq. 4: max over joints and time of `|q_twin(t - dt) - q_robot(t)|`, deg, with
+    /// `dt` the measured twin-to-edge latency (the virtual robot's start aligned with the
+    /// physical start).
+    pub sync_error_deg: f64,
+    /// The same without latency compensation (the virtual robot started at dispatch).
+    pub sync_error_uncompensated_deg: f64,
+    /// Rehearsed vs measured, with the model the rehearsal used.
+    pub deviation: Deviation,
+    /// The servo model re-estimated from this execution (used by the next rehearsal).
+    pub model_after: ServoModel,
+    /// Rehearsed vs measured again, with `model_after` (the improvement).
+    pub deviation_after: Deviation,
+    /// Where the time went.
+    pub latency_ms: LatencyBreakdown,
+}
+
+impl Document for ExecuteReply {
+    const SCHEMA: &'static str = "twinmesh.execute_reply";
     const VERSION: u32 = 1;
 }

@@ -1,4 +1,5 @@
-//! Sampling a commanded joint trajectory.
+//! A commanded joint trajectory, checked against a robot and sampled: the edge agent executes
+//! it, twin-core rehearses it, both through this one definition.
 //!
 //! A trajectory starts where the robot is when the controller accepts it: the segment from the
 //! current positions to the first point takes that point's `time_from_start_s` (so a single
@@ -42,7 +43,7 @@ pub enum TrajectoryError {
 
 /// A trajectory being executed, its points reordered into the robot's joint order.
 #[derive(Debug, Clone)]
-pub struct ActiveTrajectory {
+pub struct TimedTrajectory {
     /// Trajectory id.
     pub id: String,
     times: Vec<f64>,
@@ -52,7 +53,7 @@ pub struct ActiveTrajectory {
     pub elapsed_s: f64,
 }
 
-impl ActiveTrajectory {
+impl TimedTrajectory {
     /// Checks `traj` against the robot and prepares it to start from `current` positions.
     pub fn accept(
         traj: &JointTrajectory,
@@ -177,8 +178,7 @@ impl ActiveTrajectory {
         match (&self.velocities[seg], &self.velocities[seg + 1]) {
             (Some(v0), Some(v1)) => {
                 for i in 0..n {
-                    (pos[i], vel[i]) =
-                        kinematics::spline::hermite(p0[i], p1[i], v0[i], v1[i], h, s);
+                    (pos[i], vel[i]) = crate::spline::hermite(p0[i], p1[i], v0[i], v1[i], h, s);
                 }
             }
             _ => {
@@ -218,7 +218,7 @@ mod tests {
     fn single_point_is_a_timed_move_from_current_positions() {
         let d = RobotKind::Jetcobot.description();
         let t = traj(d.joint_names(), vec![(2.0, vec![1.0; 6])]);
-        let a = ActiveTrajectory::accept(&t, d, &[0.0; 6]).unwrap();
+        let a = TimedTrajectory::accept(&t, d, &[0.0; 6]).unwrap();
         let (p, v) = a.sample(1.0);
         assert!(p.iter().all(|x| (x - 0.5).abs() < 1e-9), "{p:?}");
         assert!(v.iter().all(|x| x.abs() > 0.0));
@@ -233,16 +233,16 @@ mod tests {
         let mut names = d.joint_names();
         names.reverse();
         let t = traj(names, vec![(1.0, vec![0.6, 0.5, 0.4, 0.3, 0.2, 0.1])]);
-        let a = ActiveTrajectory::accept(&t, d, &[0.0; 6]).unwrap();
+        let a = TimedTrajectory::accept(&t, d, &[0.0; 6]).unwrap();
         assert!((a.goal()[0] - 0.1).abs() < 1e-12);
         let t = traj(
             d.joint_names(),
             vec![(1.0, vec![0.0, 9.0, 0.0, 0.0, 0.0, 0.0])],
         );
-        let err = ActiveTrajectory::accept(&t, d, &[0.0; 6]).unwrap_err();
+        let err = TimedTrajectory::accept(&t, d, &[0.0; 6]).unwrap_err();
         assert!(matches!(err, TrajectoryError::OutOfLimits { ref joint, .. } if joint == "joint2"));
         let t = traj(vec!["elbow".into()], vec![(1.0, vec![0.0])]);
-        assert!(ActiveTrajectory::accept(&t, d, &[0.0; 6])
+        assert!(TimedTrajectory::accept(&t, d, &[0.0; 6])
             .unwrap_err()
             .to_string()
             .contains("joint1"));
