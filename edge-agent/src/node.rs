@@ -46,6 +46,10 @@ struct Inbox {
     /// Set when an e-stop could not be queued: the loop engages it anyway.
     estop_overflow: AtomicBool,
     dropped: AtomicU64,
+    /// Set when a command arrived; the loop handles it at once (not at the next tick).
+    pending: AtomicBool,
+    /// Wakes the control loop of the process.
+    wake: Arc<tokio::sync::Notify>,
 }
 
 impl Inbox {
@@ -66,7 +70,10 @@ impl Inbox {
             },
         };
         let is_estop = matches!(incoming, Incoming::EStop(ref e) if e.engage);
-        if self.tx.try_send(incoming).is_err() {
+        let queued = self.tx.try_send(incoming);
+        self.pending.store(true, Ordering::SeqCst);
+        self.wake.notify_one();
+        if queued.is_err() {
             let n = self.dropped.fetch_add(1, Ordering::Relaxed) + 1;
             if is_estop {
                 self.estop_overflow.store(true, Ordering::SeqCst);
@@ -154,6 +161,7 @@ impl RobotNode {
         id: &str,
         config: &AgentConfig,
         index: u64,
+        wake: &Arc<tokio::sync::Notify>,
     ) -> Result<Self, AgentError> {
         let kind = config.kind;
         let description = kind.description();
@@ -162,6 +170,8 @@ impl RobotNode {
             tx,
             estop_overflow: AtomicBool::new(false),
             dropped: AtomicU64::new(0),
+            pending: AtomicBool::new(false),
+            wake: Arc::clone(wake),
         });
         let cb_inbox = Arc::clone(&inbox);
         let commands = keys::commands_of(id);
@@ -231,16 +241,7 @@ impl RobotNode {
     /// One control period: commands, `steps` physics steps of `dt` (more than one only when
     /// the loop fell behind), then one set of telemetry documents.
     async fn tick(&mut self, dt: f64, steps: u64, status_due: bool) -> Result<(), LinkError> {
-        if self.inbox.estop_overflow.swap(false, Ordering::SeqCst) {
-            self.controller.handle(Incoming::EStop(EStop {
-                header: CommandHeader::now("edge-agent"),
-                engage: true,
-                reason: "an e-stop arrived while the command queue was full".into(),
-            }));
-        }
-        while let Ok(cmd) = self.rx.try_recv() {
-            self.controller.handle(cmd);
-        }
+        self.handle_commands();
         let mut out = self.controller.step(dt);
         for _ in 1..steps {
             out = self.controller.step(dt);
@@ -277,6 +278,37 @@ impl RobotNode {
             };
             p.put(&doc).await?;
         }
+        self.publish_events(dt, status_due).await
+    }
+
+    /// Hands every queued command to the controller (commands are handled as they arrive,
+    /// between two physics steps).
+    fn handle_commands(&mut self) {
+        self.inbox.pending.store(false, Ordering::SeqCst);
+        if self.inbox.estop_overflow.swap(false, Ordering::SeqCst) {
+            self.controller.handle(Incoming::EStop(EStop {
+                header: CommandHeader::now("edge-agent"),
+                engage: true,
+                reason: "an e-stop arrived while the command queue was full".into(),
+            }));
+        }
+        while let Ok(cmd) = self.rx.try_recv() {
+            self.controller.handle(cmd);
+        }
+    }
+
+    /// Commands that arrived since the last tick: handled now, their events and the changed
+    /// status published at once (an acknowledgement does not wait for the next tick).
+    async fn on_commands(&mut self, dt: f64) -> Result<(), LinkError> {
+        if !self.inbox.pending.load(Ordering::SeqCst) {
+            return Ok(());
+        }
+        self.handle_commands();
+        self.publish_events(dt, false).await
+    }
+
+    /// Publishes the controller's pending events, and its status when it changed or is due.
+    async fn publish_events(&mut self, dt: f64, status_due: bool) -> Result<(), LinkError> {
         for e in self.controller.take_events() {
             let doc = Event {
                 header: next_header(&self.controller, self.kind, &mut self.seqs.events),
@@ -329,8 +361,9 @@ pub async fn serve(
 ) -> Result<(), AgentError> {
     config.validate().map_err(AgentError::Config)?;
     let mut robots = Vec::with_capacity(config.count);
+    let wake = Arc::new(tokio::sync::Notify::new());
     for (i, id) in config.robot_ids().iter().enumerate() {
-        robots.push(RobotNode::declare(session, id, config, i as u64).await?);
+        robots.push(RobotNode::declare(session, id, config, i as u64, &wake).await?);
     }
     tracing::info!(
         kind = %config.kind,
@@ -355,6 +388,13 @@ pub async fn serve(
         tokio::select! {
             biased;
             () = &mut shutdown => break,
+            () = wake.notified() => {
+                for r in &mut robots {
+                    if let Err(e) = r.on_commands(dt).await {
+                        tracing::warn!(robot = r.controller.robot(), "publishing events: {e}");
+                    }
+                }
+            }
             _ = interval.tick() => {
                 loops += 1;
                 let due = (started.elapsed().as_secs_f64() / dt).floor() as u64 + 1;

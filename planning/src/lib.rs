@@ -8,8 +8,10 @@
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
 //! * [`rrt`], [`post`], [`plan`]: `RRTConnect`, post-processing, the pipeline.
 //! * [`rehearse`]: simulation mode, a trajectory stepped on the virtual robot.
+//! * [`calibrate`]: rehearsed vs measured motion, and the servo model re-estimated from it.
 //! * [`mobile`]: the jackal's floor planner and path tracker.
 
+pub mod calibrate;
 pub mod collision;
 pub mod mobile;
 pub mod plan;

@@ -15,6 +15,8 @@
 //!                                     mode: the trajectory stepped on the virtual robot)
 //! twin/<robot>/execute                queryable: ExecuteRequest -> ExecuteReply (plan,
 //!                                     rehearse, dispatch, wait for completion, compare)
+//! twin/<robot>/alarms                 the twin's alarm Events (interlocks: over-current,
+//!                                     proximity), published
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
 //! bench/raw/joints                    raw Zenoh baseline of `twinctl bench telemetry`
 //! bench/sink/stats                    queryable: LatencySummary of that baseline
@@ -164,6 +166,15 @@ pub fn twin_execute(robot: &str) -> String {
 
 /// `twin/*/execute`: the execution service of every robot.
 pub const TWIN_EXECUTE_ALL: &str = "twin/*/execute";
+
+/// `twin/<robot>/alarms`: the twin's alarm events about a robot (interlock trips).
+#[must_use]
+pub fn twin_alarms(robot: &str) -> String {
+    format!("twin/{robot}/alarms")
+}
+
+/// `twin/*/alarms`: every alarm the twin raises.
+pub const TWIN_ALARMS_ALL: &str = "twin/*/alarms";
 
 /// `twin/@core/<instance>/stats`
 #[must_use]

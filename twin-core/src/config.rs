@@ -9,6 +9,8 @@ pub struct TwinConfig {
     pub instance: String,
     /// Zenoh flags.
     pub zenoh: ZenohArgs,
+    /// Safety interlocks.
+    pub safety: crate::safety::SafetyConfig,
 }
 
 impl TwinConfig {
@@ -18,11 +20,21 @@ impl TwinConfig {
         Self {
             instance: "twin-core".into(),
             zenoh,
+            safety: crate::safety::SafetyConfig::default(),
         }
     }
 
     /// Checks the configuration.
     pub fn validate(&self) -> Result<(), String> {
+        let r = self.safety.collision_radius_m;
+        if !(r.is_finite() && r >= 0.0) {
+            return Err(format!("--collision-radius-m {r} must be a distance >= 0"));
+        }
+        if let Some(l) = self.safety.current_limit_ma {
+            if !(l.is_finite() && l > 0.0) {
+                return Err(format!("--current-limit-ma {l} must be positive"));
+            }
+        }
         protocol::keys::validate_robot_id(&self.instance).map_err(|e| {
             format!(
                 "--instance: {}",

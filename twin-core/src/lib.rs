@@ -4,12 +4,19 @@
 //! * [`mirror`]: the latest state of every robot (no I/O);
 //! * [`services`]: the answers of `twin/<robot>/state` and `twin/@core/<instance>/stats`
 //!   (pure functions of the mirror);
+//! * [`taps`]: per-robot telemetry taps for tasks that follow a robot live;
+//! * [`execute`]: the virtual-physical loop of one motion (plan, rehearse, dispatch, watch,
+//!   compare, re-estimate the servo model);
+//! * [`safety`]: the interlocks (gripper over-current, proximity) that e-stop a robot;
 //! * [`node`]: the Zenoh wiring; [`run`] is what the `twin-core` binary calls.
 
 pub mod config;
+pub mod execute;
 pub mod mirror;
 pub mod node;
+pub mod safety;
 pub mod services;
+pub mod taps;
 
 pub use config::TwinConfig;
 pub use node::{run, TwinCore, TwinError};

@@ -3,6 +3,7 @@
 use anyhow::Context;
 use clap::Parser;
 use meshlink::ZenohArgs;
+use twin_core::safety::SafetyConfig;
 use twin_core::TwinConfig;
 
 /// Mirror every robot's telemetry and serve `twin/<robot>/state` over Zenoh.
@@ -12,6 +13,15 @@ struct Cli {
     /// Instance id (the `<instance>` of `twin/@core/<instance>/stats`).
     #[arg(long, default_value = "twin-core")]
     instance: String,
+    /// Gripper current that trips the e-stop, mA (default: each robot's damage level).
+    #[arg(long)]
+    current_limit_ma: Option<f64>,
+    /// A moving link closer than this to a scene object trips the e-stop, m.
+    #[arg(long, default_value_t = SafetyConfig::default().collision_radius_m)]
+    collision_radius_m: f64,
+    /// Turn the safety interlocks off (the robots' own limits still hold).
+    #[arg(long)]
+    no_interlocks: bool,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -22,6 +32,11 @@ fn main() -> anyhow::Result<()> {
     let config = TwinConfig {
         instance: cli.instance,
         zenoh: cli.zenoh,
+        safety: SafetyConfig {
+            enabled: !cli.no_interlocks,
+            current_limit_ma: cli.current_limit_ma,
+            collision_radius_m: cli.collision_radius_m,
+        },
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

@@ -13,8 +13,13 @@ use zenoh::sample::SampleKind;
 use zenoh::Session;
 
 use crate::config::TwinConfig;
+use crate::execute::Executor;
 use crate::mirror::Mirror;
+use crate::safety::Changed;
+use crate::services::rehearse::ServoModels;
 use crate::services::{self, stats::QueryCounters, ServiceReply};
+use crate::taps::{TapSample, Taps};
+use protocol::messages::telemetry::Stream;
 
 /// Errors of a twin-core process.
 #[derive(Debug, thiserror::Error)]
@@ -31,6 +36,7 @@ pub enum TwinError {
 #[derive(Debug)]
 pub struct TwinCore {
     mirror: Arc<Mirror>,
+    models: Arc<ServoModels>,
     instance: String,
     _telemetry: zenoh::pubsub::Subscriber<()>,
     _liveliness: zenoh::pubsub::Subscriber<()>,
@@ -42,25 +48,20 @@ impl TwinCore {
     pub async fn start(session: &Session, config: &TwinConfig) -> Result<Self, TwinError> {
         config.validate().map_err(TwinError::Config)?;
         let mirror = Arc::new(Mirror::new());
+        let taps = Arc::new(Taps::default());
+        let models = Arc::new(ServoModels::default());
 
-        let m = Arc::clone(&mirror);
+        let changed = Arc::new(Changed::default());
+        let interlocks = config.safety.enabled;
         let (new_keys, mut new_keys_rx) = tokio::sync::mpsc::channel::<String>(4096);
-        let telemetry = session
-            .declare_subscriber(keys::TELEMETRY_ALL)
-            .callback(move |sample| {
-                if sample.kind() != SampleKind::Put {
-                    return;
-                }
-                let bytes = sample.payload().to_bytes();
-                let key = sample.key_expr().as_str();
-                if let Ok(true) = m.ingest(key, &bytes, protocol::time::now_ns()) {
-                    let _ = new_keys.try_send(key.to_owned());
-                }
-            })
-            .await
-            .map_err(|e| {
-                LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e)
-            })?;
+        let telemetry = declare_telemetry(
+            session,
+            Arc::clone(&mirror),
+            Arc::clone(&taps),
+            interlocks.then(|| Arc::clone(&changed)),
+            new_keys,
+        )
+        .await?;
 
         let m = Arc::clone(&mirror);
         let liveliness = session
@@ -83,6 +84,15 @@ impl TwinCore {
             })?;
 
         let mut tasks = Vec::new();
+        if interlocks {
+            tasks.push(tokio::spawn(crate::safety::monitor(
+                session.clone(),
+                Arc::clone(&mirror),
+                changed,
+                config.safety,
+                format!("twin-core/{}/safety", config.instance),
+            )));
+        }
 
         // Zenoh caches the route of a key only once a resource exists for it in the routing
         // tables; otherwise every sample is matched against every resource, which costs
@@ -100,11 +110,19 @@ impl TwinCore {
             }
         }));
 
-        tasks.extend(declare_services(session, &mirror, config).await?);
+        let executor = Executor {
+            session: session.clone(),
+            mirror: Arc::clone(&mirror),
+            taps,
+            models: Arc::clone(&models),
+            issuer: format!("twin-core/{}", config.instance),
+        };
+        tasks.extend(declare_services(session, executor, config).await?);
 
         tracing::info!(instance = %config.instance, "twin-core serving {} and {}", keys::TWIN_STATE_ALL, keys::twin_stats(&config.instance));
         Ok(Self {
             mirror,
+            models,
             instance: config.instance.clone(),
             _telemetry: telemetry,
             _liveliness: liveliness,
@@ -116,6 +134,12 @@ impl TwinCore {
     #[must_use]
     pub fn mirror(&self) -> &Arc<Mirror> {
         &self.mirror
+    }
+
+    /// The servo models the twin rehearses with, per robot.
+    #[must_use]
+    pub fn models(&self) -> &Arc<ServoModels> {
+        &self.models
     }
 
     /// Instance id.
@@ -133,15 +157,70 @@ impl Drop for TwinCore {
     }
 }
 
+/// The telemetry subscriber: every sample goes into the mirror; accepted ones are offered to
+/// the taps and mark the robot for the interlocks (`changed`, when they are on). New keys go
+/// to `new_keys` to be declared.
+async fn declare_telemetry(
+    session: &Session,
+    m: Arc<Mirror>,
+    t: Arc<Taps>,
+    ch: Option<Arc<Changed>>,
+    new_keys: tokio::sync::mpsc::Sender<String>,
+) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
+    session
+        .declare_subscriber(keys::TELEMETRY_ALL)
+        .callback(move |sample| {
+            if sample.kind() != SampleKind::Put {
+                return;
+            }
+            let bytes = sample.payload().to_bytes();
+            let key = sample.key_expr().as_str();
+            let received_ns = protocol::time::now_ns();
+            let accepted = m.ingest(key, &bytes, received_ns);
+            if let Ok(true) = accepted {
+                let _ = new_keys.try_send(key.to_owned());
+            }
+            if accepted.is_ok() && (t.any() || ch.is_some()) {
+                if let Some(ParsedKey::Telemetry {
+                    robot,
+                    stream: Some(stream),
+                }) = keys::parse(key)
+                {
+                    if let Some(ch) = &ch {
+                        if matches!(stream, Stream::Joints | Stream::Gripper) {
+                            ch.mark(robot);
+                        }
+                    }
+                    if !t.any() {
+                        return;
+                    }
+                    t.offer(
+                        robot,
+                        &TapSample {
+                            stream,
+                            bytes: bytes.into_owned(),
+                            source_ns: sample.timestamp().map(|ts| ts.get_time().as_nanos()),
+                            received_ns,
+                        },
+                    );
+                }
+            }
+        })
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e))
+        .map_err(TwinError::from)
+}
+
 /// A service answering a query from its key expression and request payload.
 type RequestService = fn(&Mirror, &zenoh::key_expr::KeyExpr<'_>, Option<&[u8]>) -> ServiceReply;
 
 /// Declares the twin's queryables; each is answered from its own task.
 async fn declare_services(
     session: &Session,
-    mirror: &Arc<Mirror>,
+    executor: Executor,
     config: &TwinConfig,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
+    let (mirror, models) = (&Arc::clone(&executor.mirror), &Arc::clone(&executor.models));
     let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
     let mut tasks = Vec::new();
     let m = Arc::clone(mirror);
@@ -170,6 +249,35 @@ async fn declare_services(
             .await?,
         );
     }
+
+    let (m, sm) = (Arc::clone(mirror), Arc::clone(models));
+    tasks.push(
+        serve(
+            session,
+            keys::TWIN_REHEARSE_ALL.to_owned(),
+            Arc::clone(&counters),
+            move |q| {
+                let payload = q.payload().map(|p| p.to_bytes().into_owned());
+                vec![services::rehearse::answer(
+                    &m,
+                    &sm,
+                    q.key_expr(),
+                    payload.as_deref(),
+                )]
+            },
+        )
+        .await?,
+    );
+
+    tasks.push(
+        serve_concurrently(
+            session,
+            keys::TWIN_EXECUTE_ALL,
+            executor,
+            Arc::clone(&counters),
+        )
+        .await?,
+    );
 
     let stats_key = keys::twin_stats(&config.instance);
     let (m, c, instance) = (
@@ -210,6 +318,31 @@ async fn serve(
         while let Ok(query) = queryable.recv_async().await {
             let replies = answer(&query);
             send(&query, replies, &counters).await;
+        }
+    }))
+}
+
+/// Declares the execute queryable: every query runs in its own task (an execution lasts as
+/// long as the motion), so robots execute concurrently.
+async fn serve_concurrently(
+    session: &Session,
+    key: &str,
+    executor: Executor,
+    counters: Arc<(AtomicU64, AtomicU64)>,
+) -> Result<tokio::task::JoinHandle<()>, TwinError> {
+    let queryable = session
+        .declare_queryable(key)
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare queryable {key}"), &e))?;
+    let executor = Arc::new(executor);
+    Ok(tokio::spawn(async move {
+        while let Ok(query) = queryable.recv_async().await {
+            let (executor, counters) = (Arc::clone(&executor), Arc::clone(&counters));
+            tokio::spawn(async move {
+                let payload = query.payload().map(|p| p.to_bytes().into_owned());
+                let reply = executor.answer(query.key_expr(), payload.as_deref()).await;
+                send(&query, vec![reply], &counters).await;
+            });
         }
     }))
 }

@@ -158,11 +158,9 @@ pub async fn ik(ctx: &Ctx, args: &IkArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `twinctl plan`
+/// A goal on the command line: joints or a flange pose, and planner options.
 #[derive(Debug, clap::Args)]
-pub struct PlanArgs {
-    /// Robot id.
-    robot: String,
+pub struct GoalArgs {
     /// Goal joints, in the robot's joint order.
     #[arg(
         long,
@@ -170,51 +168,81 @@ pub struct PlanArgs {
         allow_hyphen_values = true,
         conflicts_with = "goal_pose"
     )]
-    goal_joints: Option<Vec<f64>>,
+    pub goal_joints: Option<Vec<f64>>,
     /// Goal flange pose: x,y,z then the rotation matrix row by row (12 values).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-    goal_pose: Option<Vec<f64>>,
+    pub goal_pose: Option<Vec<f64>>,
+    /// RNG seed of the planner.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Planning time budget, ms.
+    #[arg(long)]
+    pub time_budget_ms: Option<f64>,
+}
+
+impl GoalArgs {
+    /// The goal, if one was given.
+    pub fn goal(&self) -> anyhow::Result<Option<protocol::messages::twin::PlanGoal>> {
+        let pose = match &self.goal_pose {
+            Some(v) if v.len() == 12 => Some(PoseDoc {
+                position_m: [v[0], v[1], v[2]],
+                rotation: [[v[3], v[4], v[5]], [v[6], v[7], v[8]], [v[9], v[10], v[11]]],
+            }),
+            Some(v) => bail!(
+                "--goal-pose needs 12 values (x,y,z and the rotation row by row), got {}",
+                v.len()
+            ),
+            None => None,
+        };
+        if pose.is_none() && self.goal_joints.is_none() {
+            return Ok(None);
+        }
+        Ok(Some(protocol::messages::twin::PlanGoal {
+            joints: self.goal_joints.clone(),
+            pose,
+        }))
+    }
+
+    /// The planner options.
+    #[must_use]
+    pub fn options(&self) -> protocol::messages::twin::PlanOptionsDoc {
+        protocol::messages::twin::PlanOptionsDoc {
+            seed: self.seed,
+            time_budget_ms: self.time_budget_ms,
+        }
+    }
+
+    /// The planning time budget, for query timeouts.
+    #[must_use]
+    pub fn budget(&self) -> std::time::Duration {
+        std::time::Duration::from_secs_f64(self.time_budget_ms.unwrap_or(2000.0) / 1000.0)
+    }
+}
+
+/// `twinctl plan`
+#[derive(Debug, clap::Args)]
+pub struct PlanArgs {
+    /// Robot id.
+    robot: String,
+    #[command(flatten)]
+    goal: GoalArgs,
     /// Start joints (default: the mirrored joints).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     start: Option<Vec<f64>>,
-    /// RNG seed of the planner.
-    #[arg(long)]
-    seed: Option<u64>,
-    /// Planning time budget, ms.
-    #[arg(long)]
-    time_budget_ms: Option<f64>,
 }
 
 pub async fn plan(ctx: &Ctx, args: &PlanArgs) -> anyhow::Result<()> {
-    use protocol::messages::twin::{PlanGoal, PlanOptionsDoc, PlanReply, PlanRequest};
+    use protocol::messages::twin::{PlanReply, PlanRequest};
     keys::validate_robot_id(&args.robot)?;
-    let pose = match &args.goal_pose {
-        Some(v) if v.len() == 12 => Some(PoseDoc {
-            position_m: [v[0], v[1], v[2]],
-            rotation: [[v[3], v[4], v[5]], [v[6], v[7], v[8]], [v[9], v[10], v[11]]],
-        }),
-        Some(v) => bail!(
-            "--goal-pose needs 12 values (x,y,z and the rotation row by row), got {}",
-            v.len()
-        ),
-        None => None,
-    };
-    if pose.is_none() && args.goal_joints.is_none() {
+    let Some(goal) = args.goal.goal()? else {
         bail!("give --goal-joints or --goal-pose");
-    }
-    let request = PlanRequest {
-        goal: PlanGoal {
-            joints: args.goal_joints.clone(),
-            pose,
-        },
-        start: args.start.clone(),
-        options: PlanOptionsDoc {
-            seed: args.seed,
-            time_budget_ms: args.time_budget_ms,
-        },
     };
-    let timeout = ctx.timeout
-        + std::time::Duration::from_secs_f64(args.time_budget_ms.unwrap_or(2000.0) / 1000.0);
+    let request = PlanRequest {
+        goal,
+        start: args.start.clone(),
+        options: args.goal.options(),
+    };
+    let timeout = ctx.timeout + args.goal.budget();
     let reply: PlanReply = call(
         &ctx.session,
         &keys::twin_plan(&args.robot),

@@ -1,6 +1,7 @@
 //! `twinctl`: the Twinmesh operator CLI over Zenoh.
 
 mod bench;
+mod closed_loop;
 mod control;
 mod experiment;
 mod inspect;
@@ -60,6 +61,12 @@ enum Command {
     Ik(kin::IkArgs),
     /// Plan a collision-free, timed trajectory for an arm in its cell (not dispatched).
     Plan(kin::PlanArgs),
+    /// Rehearse a motion on the virtual robot (simulation mode): plan to a goal or take a
+    /// trajectory file, step it at the control rate, report pass or the first violation.
+    Rehearse(closed_loop::MotionArgs),
+    /// Plan, rehearse, dispatch and wait for completion; report sync error, deviation and the
+    /// latency decomposition. Exits non-zero on a failed rehearsal or an aborted motion.
+    Execute(closed_loop::ExecuteArgs),
     /// Run a seed experiment through the twin (`jetcobot-12`: seed 002's 12 planning trials).
     Experiment(experiment::ExperimentArgs),
     /// Benchmarks that print a table and write a results file.
@@ -128,6 +135,8 @@ fn real_main() -> anyhow::Result<()> {
             Command::Fk(a) => kin::fk(&ctx, &a).await,
             Command::Ik(a) => kin::ik(&ctx, &a).await,
             Command::Plan(a) => kin::plan(&ctx, &a).await,
+            Command::Rehearse(a) => closed_loop::rehearse(&ctx, &a).await,
+            Command::Execute(a) => closed_loop::execute(&ctx, &a).await,
             Command::Experiment(a) => experiment::run(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };

@@ -47,6 +47,9 @@ pub struct MirroredStatus {
     pub estop_reason: Option<String>,
     /// Controller tick of the last status.
     pub tick: u64,
+    /// The controller's control rate, Hz.
+    #[serde(default)]
+    pub control_rate_hz: f64,
     /// Current or last trajectory.
     pub trajectory: Option<TrajectoryProgress>,
     /// Active faults.

@@ -184,6 +184,7 @@ fn apply_doc(s: &mut TwinState, doc: Doc, stamp_ns: u64, now_ns: u64) {
                 estop: st.estop,
                 estop_reason: st.estop_reason,
                 tick: st.tick,
+                control_rate_hz: st.control_rate_hz,
                 trajectory: st.trajectory,
                 faults: st.faults,
             });

@@ -3,6 +3,7 @@
 
 pub mod kinematics;
 pub mod plan;
+pub mod rehearse;
 pub mod state;
 pub mod stats;
 

@@ -11,7 +11,10 @@ use planning::collision::CollisionWorld;
 use planning::plan::{plan, Goal};
 use planning::rrt::RrtOptions;
 use protocol::keys::{self, ParsedKey};
-use protocol::messages::twin::{PlanReply, PlanRequest};
+use protocol::messages::command::JointTrajectory;
+use protocol::messages::twin::{
+    PlanGoal, PlanOptionsDoc, PlanReply, PlanRequest, PlanStats, TwinState,
+};
 use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
@@ -19,20 +22,43 @@ use super::kinematics::pose_of;
 use super::{encode_reply, error_reply, unknown_robot, ServiceReply};
 use crate::mirror::Mirror;
 
-/// The collision world of a kind in its default cell, built once.
-fn world(kind: RobotKind) -> Result<&'static CollisionWorld, String> {
-    static WORLDS: [OnceLock<Result<CollisionWorld, String>>; 3] =
+/// The planner's safety margin: a plan keeps every moving link at least this far from the
+/// scene, m (the rehearsal's collision radius is smaller, so a plan passes its rehearsal).
+pub const PLAN_MARGIN_M: f64 = 0.01;
+
+/// The collision worlds of a kind in its default cell.
+#[derive(Debug)]
+pub struct Worlds {
+    /// With the planner's safety margin.
+    pub planning: CollisionWorld,
+    /// Contact only (rehearsal and the safety monitor measure distances themselves).
+    pub exact: CollisionWorld,
+}
+
+/// The worlds of a kind, built once.
+pub fn worlds(kind: RobotKind) -> Result<&'static Worlds, String> {
+    static WORLDS: [OnceLock<Result<Worlds, String>>; 3] =
         [OnceLock::new(), OnceLock::new(), OnceLock::new()];
     let i = RobotKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     WORLDS[i]
-        .get_or_init(|| CollisionWorld::in_default_cell(kind).map_err(|e| e.to_string()))
+        .get_or_init(|| {
+            let exact = CollisionWorld::in_default_cell(kind).map_err(|e| e.to_string())?;
+            Ok(Worlds {
+                planning: exact.clone().with_margin(PLAN_MARGIN_M),
+                exact,
+            })
+        })
         .as_ref()
         .map_err(Clone::clone)
 }
 
-/// Answers `twin/<robot>/plan`.
-#[must_use]
-pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> ServiceReply {
+/// The robot of a concrete `twin/<robot>/<service>` key and its mirrored state, if it has an
+/// arm; otherwise the error reply.
+pub(crate) fn arm_robot<'a>(
+    mirror: &Mirror,
+    key_expr: &'a KeyExpr<'_>,
+    service: &str,
+) -> Result<(&'a str, TwinState), ServiceReply> {
     let robot = match keys::parse(key_expr.as_str()) {
         Some(ParsedKey::TwinService { robot, .. })
             if !robot.contains('*') && !robot.contains('$') =>
@@ -40,69 +66,103 @@ pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -
             robot
         }
         _ => {
-            return error_reply(
+            return Err(error_reply(
                 "bad_request",
-                format!("`plan` answers for one robot: query twin/<robot>/plan, not {key_expr}"),
-            )
+                format!(
+                "`{service}` answers for one robot: query twin/<robot>/{service}, not {key_expr}"
+            ),
+            ))
         }
     };
     let Some(state) = mirror.state(robot) else {
-        return unknown_robot(mirror, robot);
+        return Err(unknown_robot(mirror, robot));
     };
     let kind = state.kind;
     if kind.description().is_mobile() {
-        return error_reply(
+        return Err(error_reply(
             "no_arm",
             format!("robot `{robot}` is a {kind}: it has no arm to plan for"),
-        );
+        ));
     }
+    Ok((robot, state))
+}
+
+/// Decodes a request payload, or the error reply.
+pub(crate) fn request<T: protocol::Document>(
+    payload: Option<&[u8]>,
+    example: &str,
+) -> Result<T, ServiceReply> {
     let Some(bytes) = payload.filter(|p| !p.is_empty()) else {
-        return error_reply("bad_request", "plan needs a twinmesh.plan_request payload: {\"goal\":{\"joints\":[..]}} or {\"goal\":{\"pose\":{..}}}".into());
+        return Err(error_reply(
+            "bad_request",
+            format!("needs a {} payload: {example}", T::SCHEMA),
+        ));
     };
-    let request = match protocol::decode::<PlanRequest>(bytes) {
-        Ok(r) => r,
-        Err(e) => return error_reply("bad_request", e.to_string()),
-    };
-    let goal = match (&request.goal.joints, &request.goal.pose) {
+    protocol::decode::<T>(bytes).map_err(|e| error_reply("bad_request", e.to_string()))
+}
+
+/// Plans for `robot` (mirrored as `state`) to `goal` from `start` (default: the mirrored
+/// joints): the trajectory with a fresh id, and its statistics.
+pub(crate) fn plan_to(
+    robot: &str,
+    state: &TwinState,
+    goal: &PlanGoal,
+    start: Option<Vec<f64>>,
+    options: &PlanOptionsDoc,
+) -> Result<(JointTrajectory, PlanStats), ServiceReply> {
+    let kind = state.kind;
+    let goal = match (&goal.joints, &goal.pose) {
         (Some(q), _) => Goal::Joints(q.clone()),
-        (None, Some(p)) => match pose_of(p) {
-            Ok(t) => Goal::Pose(t),
-            Err(e) => return error_reply("bad_request", e),
-        },
-        (None, None) => return error_reply("bad_request", "goal needs joints or pose".into()),
+        (None, Some(p)) => Goal::Pose(pose_of(p).map_err(|e| error_reply("bad_request", e))?),
+        (None, None) => {
+            return Err(error_reply(
+                "bad_request",
+                "goal needs joints or pose".into(),
+            ))
+        }
     };
-    let start = request.start.clone().unwrap_or(state.joints.position);
-    let world = match world(kind) {
-        Ok(w) => w,
-        Err(e) => return error_reply("internal", format!("collision world of {kind}: {e}")),
-    };
-    let mut options = RrtOptions::default();
-    if let Some(seed) = request.options.seed {
-        options.seed = seed;
+    let start = start.unwrap_or_else(|| state.joints.position.clone());
+    let world = &worlds(kind)
+        .map_err(|e| error_reply("internal", format!("collision world of {kind}: {e}")))?
+        .planning;
+    let mut o = RrtOptions::default();
+    if let Some(seed) = options.seed {
+        o.seed = seed;
     }
-    if let Some(ms) = request.options.time_budget_ms {
+    if let Some(ms) = options.time_budget_ms {
         if !(ms.is_finite() && ms > 0.0) {
-            return error_reply(
+            return Err(error_reply(
                 "bad_request",
                 format!("options.time_budget_ms {ms} must be positive"),
-            );
+            ));
         }
-        options.time_budget = Duration::from_secs_f64(ms / 1000.0);
+        o.time_budget = Duration::from_secs_f64(ms / 1000.0);
     }
     // Planning is CPU work of up to the time budget: keep it off the async workers' toes.
-    let result = tokio::task::block_in_place(|| plan(world, kind, &start, &goal, &options));
-    match result {
-        Ok(p) => {
-            let mut trajectory = p.trajectory;
-            trajectory.id = format!("plan-{robot}-{}", protocol::time::now_ns());
-            let doc = PlanReply {
-                robot: robot.to_owned(),
-                kind,
-                trajectory,
-                stats: p.stats,
-            };
-            encode_reply(&keys::twin_plan(robot), &doc)
-        }
-        Err(e) => error_reply(e.code(), format!("robot `{robot}`: {e}")),
-    }
+    let p = tokio::task::block_in_place(|| plan(world, kind, &start, &goal, &o))
+        .map_err(|e| error_reply(e.code(), format!("robot `{robot}`: {e}")))?;
+    let mut trajectory = p.trajectory;
+    trajectory.id = format!("plan-{robot}-{}", protocol::time::now_ns());
+    Ok((trajectory, p.stats))
+}
+
+/// Answers `twin/<robot>/plan`.
+#[must_use]
+pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> ServiceReply {
+    let run = || -> Result<ServiceReply, ServiceReply> {
+        let (robot, state) = arm_robot(mirror, key_expr, "plan")?;
+        let req: PlanRequest = request(
+            payload,
+            "{\"goal\":{\"joints\":[..]}} or {\"goal\":{\"pose\":{..}}}",
+        )?;
+        let (trajectory, stats) = plan_to(robot, &state, &req.goal, req.start, &req.options)?;
+        let doc = PlanReply {
+            robot: robot.to_owned(),
+            kind: state.kind,
+            trajectory,
+            stats,
+        };
+        Ok(encode_reply(&keys::twin_plan(robot), &doc))
+    };
+    run().unwrap_or_else(|e| e)
 }

@@ -1,0 +1,408 @@
+//! `twin/<robot>/execute`: the virtual-physical loop of one motion.
+//!
+//! 1. Plan (or take the given trajectory) and rehearse it on the virtual robot; a failed
+//!    rehearsal is refused (`rehearsal_failed`) unless the request forces it.
+//! 2. Dispatch it on `fleet/<robot>/cmd/trajectory` (commands' traffic class: above all
+//!    monitoring data, congestion control `Block`; only the e-stop ranks higher) and watch the
+//!    robot's telemetry through a tap: the controller's `trajectory.accepted`, the joints while
+//!    it moves, and `trajectory.completed`, `trajectory.aborted` or `estop.engaged`.
+//! 3. Compare: seed 002 eq. 4's sync error (the virtual robot's motion against the measured
+//!    one, aligned at the physical start, i.e. shifted by the measured twin-to-edge latency,
+//!    and without that compensation), the deviation, and the latency decomposition (seed 002
+//!    eq. 3) from Zenoh timestamps. Then re-estimate the robot's servo model from the measured
+//!    motion for the next rehearsal (seed 000's "reality optimising virtuality").
+//!
+//! Errors: the plan service's codes, `offline`, `rehearsal_failed`, `duplicate` (the robot
+//! has executed this trajectory id before: nothing moves), `rejected` (the controller refused
+//! it), `not_acknowledged`, `timeout`.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use meshlink::publish::{put_matched, Traffic};
+use planning::calibrate::{compare, fit_servo_model};
+use protocol::keys;
+use protocol::messages::command::{CommandHeader, CommandKind};
+use protocol::messages::telemetry::{Event, JointState, Stream};
+use protocol::messages::twin::{ExecuteReply, ExecuteRequest, LatencyBreakdown};
+use zenoh::key_expr::KeyExpr;
+use zenoh::Session;
+
+use crate::mirror::Mirror;
+use crate::services::plan::{arm_robot, request};
+use crate::services::rehearse::{control_rate, rehearse_on, trajectory_of, ServoModels};
+use crate::services::{encode_reply, error_reply, ServiceReply};
+use crate::taps::{TapSample, Taps};
+
+/// How long the controller has to acknowledge a trajectory.
+const ACK_TIMEOUT: Duration = Duration::from_secs(2);
+/// How long past its nominal duration a trajectory may take.
+const COMPLETION_MARGIN: Duration = Duration::from_secs(10);
+
+/// What an execution needs from the twin.
+#[derive(Debug, Clone)]
+pub struct Executor {
+    /// The twin's session (dispatch).
+    pub session: Session,
+    /// The mirror.
+    pub mirror: Arc<Mirror>,
+    /// Telemetry taps.
+    pub taps: Arc<Taps>,
+    /// Servo models per robot.
+    pub models: Arc<ServoModels>,
+    /// Issuer name in command headers.
+    pub issuer: String,
+}
+
+fn ns_of(t: &zenoh::time::Timestamp) -> u64 {
+    t.get_time().as_nanos()
+}
+
+/// A measured joint sample: controller tick and positions.
+struct Measured {
+    tick: u64,
+    position: Vec<f64>,
+}
+
+/// How the edge's part of an execution ended.
+struct EdgeRun {
+    accepted_tick: u64,
+    accepted_ns: u64,
+    done_ns: u64,
+    done_received_ns: u64,
+    completed: bool,
+    aborted: Option<String>,
+    joints: Vec<Measured>,
+}
+
+impl Executor {
+    /// Answers one `twin/<robot>/execute` query.
+    pub async fn answer(&self, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> ServiceReply {
+        match self.run(key_expr, payload).await {
+            Ok(r) | Err(r) => r,
+        }
+    }
+
+    async fn run(
+        &self,
+        key_expr: &KeyExpr<'_>,
+        payload: Option<&[u8]>,
+    ) -> Result<ServiceReply, ServiceReply> {
+        let t_request = protocol::time::now_ns();
+        let (robot, state) = arm_robot(&self.mirror, key_expr, "execute")?;
+        let robot = robot.to_owned();
+        let req: ExecuteRequest = request(
+            payload,
+            "{\"goal\":{\"joints\":[..]},\"force\":false} or {\"trajectory\":{..}}",
+        )?;
+        if !state.online {
+            return Err(error_reply(
+                "offline",
+                format!("robot `{robot}` is offline: nothing dispatched"),
+            ));
+        }
+        let (mut trajectory, plan) = trajectory_of(
+            &robot,
+            &state,
+            req.goal.as_ref(),
+            req.trajectory.as_ref(),
+            &req.options,
+        )?;
+        let planning_ms = plan
+            .as_ref()
+            .map_or(0.0, |p| p.planning_time_ms + p.post_time_ms);
+        let rehearsed = rehearse_on(&state, &self.models, &trajectory)?;
+        if !rehearsed.report.passed && !req.force {
+            let why = rehearsed
+                .report
+                .violation
+                .as_ref()
+                .map_or_else(|| "failed".to_owned(), |v| v.message.clone());
+            return Err(error_reply(
+                "rehearsal_failed",
+                format!("robot `{robot}`: rehearsal failed, nothing dispatched: {why}"),
+            ));
+        }
+        let start = state.joints.position.clone();
+        let rate = control_rate(&state);
+        let model_before = self.models.get(&robot);
+
+        // Watch before dispatching, so that no acknowledgement can be missed.
+        let mut tap = self.taps.watch(&robot, 65_536);
+        trajectory.header = CommandHeader::now(&self.issuer);
+        let t_dispatch = ns_of(&self.session.new_timestamp());
+        put_matched(
+            &self.session,
+            &keys::command(&robot, CommandKind::Trajectory),
+            &trajectory,
+            Traffic::Command,
+            Duration::from_secs(1),
+        )
+        .await
+        .map_err(|e| error_reply("offline", format!("robot `{robot}`: {e}")))?;
+        let nominal = trajectory
+            .points
+            .last()
+            .map_or(0.0, |p| p.time_from_start_s);
+        let edge = watch_execution(&mut tap.rx, &robot, &trajectory.id, nominal).await?;
+        drop(tap);
+
+        let doc = self.evaluate(Evaluation {
+            robot: &robot,
+            kind: state.kind,
+            trajectory: &trajectory,
+            plan,
+            planning_ms,
+            rehearsed: &rehearsed,
+            start: &start,
+            rate,
+            model_before,
+            t_request,
+            t_dispatch,
+            edge,
+        });
+        Ok(encode_reply(&keys::twin_execute(&robot), &doc))
+    }
+}
+
+/// Everything the comparison after an execution needs.
+struct Evaluation<'a> {
+    robot: &'a str,
+    kind: protocol::RobotKind,
+    trajectory: &'a protocol::messages::command::JointTrajectory,
+    plan: Option<protocol::messages::twin::PlanStats>,
+    planning_ms: f64,
+    rehearsed: &'a planning::rehearse::Rehearsed,
+    start: &'a [f64],
+    rate: f64,
+    model_before: kinematics::servo::ServoModel,
+    t_request: u64,
+    t_dispatch: u64,
+    edge: EdgeRun,
+}
+
+impl Executor {
+    /// Compares the measured motion with the rehearsed one, re-estimates the servo model.
+    fn evaluate(&self, e: Evaluation<'_>) -> ExecuteReply {
+        let Evaluation {
+            robot,
+            trajectory,
+            plan,
+            planning_ms,
+            rehearsed,
+            start,
+            rate,
+            model_before,
+            t_request,
+            t_dispatch,
+            edge,
+            ..
+        } = e;
+        // Compare the measured motion with the rehearsed one, on the robot's own clock
+        // (control ticks since acceptance: the physics step after the accepting tick is the
+        // first of the motion).
+        let dt = 1.0 / rate;
+        let measured: Vec<(f64, Vec<f64>)> = edge
+            .joints
+            .iter()
+            .filter(|m| m.tick > edge.accepted_tick)
+            .map(|m| {
+                (
+                    (m.tick - edge.accepted_tick) as f64 * dt,
+                    m.position.clone(),
+                )
+            })
+            .collect();
+        let twin_to_edge_s = edge.accepted_ns.saturating_sub(t_dispatch) as f64 * 1e-9;
+        let deviation = compare(&rehearsed.motion, start, &measured, 0.0);
+        // Uncompensated: the virtual robot started at dispatch, so at robot time t it is
+        // twin_to_edge later into its motion.
+        let uncompensated = compare(&rehearsed.motion, start, &measured, twin_to_edge_s);
+        let description = e.kind.description();
+        let (model_after, deviation_after) = tokio::task::block_in_place(|| {
+            fit_servo_model(
+                description,
+                trajectory,
+                start,
+                rate,
+                &measured,
+                model_before,
+            )
+        });
+        self.models.set(robot, model_after);
+        let goal = description
+            .joints
+            .iter()
+            .map(|j| j.name.clone())
+            .map(|name| {
+                let k = trajectory.joint_names.iter().position(|n| *n == name);
+                k.and_then(|k| trajectory.points.last().map(|p| p.positions[k]))
+            })
+            .collect::<Option<Vec<f64>>>()
+            .unwrap_or_default();
+        let final_error_rad = edge.joints.last().map_or(f64::NAN, |m| {
+            m.position
+                .iter()
+                .zip(&goal)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+        });
+        tracing::info!(
+            robot,
+            id = %trajectory.id,
+            completed = edge.completed,
+            sync_error_deg = deviation.max.to_degrees(),
+            "execution finished"
+        );
+        ExecuteReply {
+            robot: robot.to_owned(),
+            kind: e.kind,
+            trajectory_id: trajectory.id.clone(),
+            plan,
+            forced: !rehearsed.report.passed,
+            rehearsal: rehearsed.report.clone(),
+            completed: edge.completed,
+            aborted: edge.aborted,
+            final_error_rad,
+            sync_error_deg: deviation.max.to_degrees(),
+            sync_error_uncompensated_deg: uncompensated.max.to_degrees(),
+            deviation,
+            model_after,
+            deviation_after,
+            latency_ms: LatencyBreakdown {
+                planning_ms,
+                rehearsal_ms: rehearsed.report.rehearsal_time_ms,
+                twin_to_edge_ms: twin_to_edge_s * 1e3,
+                edge_execution_ms: edge.done_ns.saturating_sub(edge.accepted_ns) as f64 * 1e-6,
+                edge_to_twin_ms: edge.done_received_ns.saturating_sub(edge.done_ns) as f64 * 1e-6,
+                total_ms: edge.done_received_ns.saturating_sub(t_request) as f64 * 1e-6,
+            },
+        }
+    }
+}
+
+/// Follows the robot's telemetry from dispatch to the end of the trajectory `id`.
+async fn watch_execution(
+    rx: &mut tokio::sync::mpsc::Receiver<TapSample>,
+    robot: &str,
+    id: &str,
+    nominal_s: f64,
+) -> Result<EdgeRun, ServiceReply> {
+    let ack_deadline = tokio::time::Instant::now() + ACK_TIMEOUT;
+    let done_deadline =
+        ack_deadline + Duration::from_secs_f64(nominal_s.max(0.0)) + COMPLETION_MARGIN;
+    let mut run: Option<EdgeRun> = None;
+    let mut joints: Vec<Measured> = Vec::new();
+    loop {
+        let deadline = if run.is_some() {
+            done_deadline
+        } else {
+            ack_deadline
+        };
+        let sample = match tokio::time::timeout_at(deadline, rx.recv()).await {
+            Ok(Some(s)) => s,
+            Ok(None) => {
+                return Err(error_reply("internal", "telemetry tap closed".into()));
+            }
+            Err(_) if run.is_none() => {
+                return Err(error_reply(
+                    "not_acknowledged",
+                    format!(
+                        "robot `{robot}` did not acknowledge trajectory {id} within {} ms",
+                        ACK_TIMEOUT.as_millis()
+                    ),
+                ));
+            }
+            Err(_) => {
+                return Err(error_reply(
+                    "timeout",
+                    format!(
+                        "robot `{robot}` did not finish trajectory {id} within its {nominal_s:.1} s plus {} s",
+                        COMPLETION_MARGIN.as_secs()
+                    ),
+                ));
+            }
+        };
+        let source_ns = sample.source_ns.unwrap_or(sample.received_ns);
+        match sample.stream {
+            Stream::Joints => {
+                if let Ok(j) = protocol::decode::<JointState>(&sample.bytes) {
+                    joints.push(Measured {
+                        tick: j.header.tick,
+                        position: j.position,
+                    });
+                }
+            }
+            Stream::Events => {
+                let Ok(e) = protocol::decode::<Event>(&sample.bytes) else {
+                    continue;
+                };
+                if let Some(end) =
+                    on_event(&e, robot, id, &mut run, &mut joints, source_ns, &sample)?
+                {
+                    return Ok(end);
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// One event of the robot during an execution: `Some` when the execution is over.
+fn on_event(
+    e: &Event,
+    robot: &str,
+    id: &str,
+    run: &mut Option<EdgeRun>,
+    joints: &mut Vec<Measured>,
+    source_ns: u64,
+    sample: &TapSample,
+) -> Result<Option<EdgeRun>, ServiceReply> {
+    let about = e.subject.as_deref() == Some(id);
+    match (e.code.as_str(), about) {
+        ("trajectory.accepted", true) => {
+            *run = Some(EdgeRun {
+                accepted_tick: e.tick,
+                accepted_ns: source_ns,
+                done_ns: 0,
+                done_received_ns: 0,
+                completed: false,
+                aborted: None,
+                joints: Vec::new(),
+            });
+            joints.clear();
+        }
+        ("trajectory.duplicate", true) => {
+            return Err(error_reply(
+                "duplicate",
+                format!("robot `{robot}` has already executed trajectory {id}; it was not executed again"),
+            ));
+        }
+        ("command.rejected", true) => {
+            return Err(error_reply(
+                "rejected",
+                format!("robot `{robot}` refused trajectory {id}: {}", e.message),
+            ));
+        }
+        ("trajectory.completed" | "trajectory.aborted", true) | ("estop.engaged", _) => {
+            if let Some(mut r) = run.take() {
+                r.done_ns = source_ns;
+                r.done_received_ns = sample.received_ns;
+                r.completed = e.code == "trajectory.completed";
+                if !r.completed {
+                    r.aborted = Some(e.message.clone());
+                }
+                r.joints = std::mem::take(joints);
+                return Ok(Some(r));
+            }
+            if e.code == "estop.engaged" {
+                return Err(error_reply(
+                    "rejected",
+                    format!("robot `{robot}` is e-stopped: {}", e.message),
+                ));
+            }
+        }
+        _ => {}
+    }
+    Ok(None)
+}

@@ -1,0 +1,132 @@
+//! Taps: a running execution (or any other twin task) watches one robot's telemetry as it
+//! arrives, next to the mirror. The telemetry callback offers each sample to the taps of its
+//! robot without blocking: a tap whose queue is full loses the sample and counts it.
+
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::Arc;
+
+use parking_lot::Mutex;
+use protocol::messages::telemetry::Stream;
+use tokio::sync::mpsc;
+
+/// One telemetry sample as a tap sees it.
+#[derive(Debug, Clone)]
+pub struct TapSample {
+    /// The stream.
+    pub stream: Stream,
+    /// The payload (already accepted by the mirror).
+    pub bytes: Vec<u8>,
+    /// The Zenoh timestamp of the publication (the edge's clock), ns since the Unix epoch.
+    pub source_ns: Option<u64>,
+    /// When twin-core received it, ns since the Unix epoch.
+    pub received_ns: u64,
+}
+
+type Senders = Vec<(u64, mpsc::Sender<TapSample>)>;
+
+/// The taps of every robot.
+#[derive(Debug, Default)]
+pub struct Taps {
+    inner: Mutex<HashMap<String, Senders>>,
+    active: AtomicUsize,
+    next_id: AtomicU64,
+    dropped: AtomicU64,
+}
+
+/// A tap on one robot; dropping it removes the tap.
+#[derive(Debug)]
+pub struct Tap {
+    taps: Arc<Taps>,
+    robot: String,
+    id: u64,
+    /// The samples.
+    pub rx: mpsc::Receiver<TapSample>,
+}
+
+impl Drop for Tap {
+    fn drop(&mut self) {
+        let mut inner = self.taps.inner.lock();
+        if let Some(v) = inner.get_mut(&self.robot) {
+            v.retain(|(id, _)| *id != self.id);
+            if v.is_empty() {
+                inner.remove(&self.robot);
+            }
+        }
+        self.taps.active.fetch_sub(1, Ordering::Relaxed);
+    }
+}
+
+impl Taps {
+    /// Taps `robot`'s telemetry, queueing up to `capacity` samples.
+    #[must_use]
+    pub fn watch(self: &Arc<Self>, robot: &str, capacity: usize) -> Tap {
+        let (tx, rx) = mpsc::channel(capacity.max(1));
+        let id = self.next_id.fetch_add(1, Ordering::Relaxed);
+        self.inner
+            .lock()
+            .entry(robot.to_owned())
+            .or_default()
+            .push((id, tx));
+        self.active.fetch_add(1, Ordering::Relaxed);
+        Tap {
+            taps: Arc::clone(self),
+            robot: robot.to_owned(),
+            id,
+            rx,
+        }
+    }
+
+    /// True when any tap is open (the callback's fast path).
+    #[must_use]
+    pub fn any(&self) -> bool {
+        self.active.load(Ordering::Relaxed) > 0
+    }
+
+    /// Offers a sample to `robot`'s taps; never blocks.
+    pub fn offer(&self, robot: &str, sample: &TapSample) {
+        let inner = self.inner.lock();
+        if let Some(v) = inner.get(robot) {
+            for (_, tx) in v {
+                if tx.try_send(sample.clone()).is_err() {
+                    self.dropped.fetch_add(1, Ordering::Relaxed);
+                }
+            }
+        }
+    }
+
+    /// Samples lost because a tap's queue was full.
+    #[must_use]
+    pub fn dropped(&self) -> u64 {
+        self.dropped.load(Ordering::Relaxed)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn offers_reach_only_open_taps_of_the_robot() {
+        let taps = Arc::new(Taps::default());
+        assert!(!taps.any());
+        let mut a = taps.watch("r1", 2);
+        let s = TapSample {
+            stream: Stream::Joints,
+            bytes: vec![1],
+            source_ns: None,
+            received_ns: 0,
+        };
+        taps.offer("r2", &s);
+        taps.offer("r1", &s);
+        assert!(a.rx.try_recv().is_ok());
+        assert!(a.rx.try_recv().is_err());
+        for _ in 0..3 {
+            taps.offer("r1", &s);
+        }
+        assert_eq!(taps.dropped(), 1);
+        drop(a);
+        assert!(!taps.any());
+        taps.offer("r1", &s);
+    }
+}
