@@ -304,7 +304,10 @@ impl Controller {
             if let Some(g) = &mut self.gripper {
                 g.halt();
             }
-            self.finish(TrajectoryPhase::Aborted, Some("e-stop".into()));
+            self.finish(
+                TrajectoryPhase::Aborted,
+                Some(format!("e-stop by {}: {}", e.header.issuer, e.reason)),
+            );
             if !was {
                 self.event(
                     Severity::Alarm,
