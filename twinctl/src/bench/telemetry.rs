@@ -56,7 +56,7 @@ pub struct TelemetryArgs {
     out: PathBuf,
 }
 
-struct Child(std::process::Child);
+pub(super) struct Child(std::process::Child);
 
 impl Drop for Child {
     fn drop(&mut self) {
@@ -65,13 +65,13 @@ impl Drop for Child {
     }
 }
 
-fn free_port() -> anyhow::Result<u16> {
+pub(super) fn free_port() -> anyhow::Result<u16> {
     Ok(std::net::TcpListener::bind("127.0.0.1:0")?
         .local_addr()?
         .port())
 }
 
-fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
+pub(super) fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
     if !exe.exists() {
         bail!(
             "{} not found; build every binary first: cargo build --release --workspace",
@@ -88,14 +88,14 @@ fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
 }
 
 /// A twin-core process of its own, and a session connected to it.
-struct FreshTwin {
-    session: zenoh::Session,
-    endpoint: String,
+pub(super) struct FreshTwin {
+    pub(super) session: zenoh::Session,
+    pub(super) endpoint: String,
     _child: Child,
 }
 
 impl FreshTwin {
-    async fn start(dir: &std::path::Path) -> anyhow::Result<Self> {
+    pub(super) async fn start(dir: &std::path::Path) -> anyhow::Result<Self> {
         let endpoint = format!("tcp/127.0.0.1:{}", free_port()?);
         let child = spawn(
             &dir.join("twin-core"),
@@ -121,7 +121,7 @@ impl FreshTwin {
         })
     }
 
-    async fn close(self) {
+    pub(super) async fn close(self) {
         let _ = self.session.close().await;
     }
 }
@@ -146,7 +146,7 @@ fn joint_doc(robot: &str, seq: u64) -> JointState {
     }
 }
 
-async fn twin_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<TwinStats> {
+pub(super) async fn twin_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<TwinStats> {
     let sel = format!("{}?reset={reset}", keys::twin_stats("bench-twin"));
     Ok(get_one::<TwinStats>(session, &sel, Duration::from_secs(5)).await?)
 }
