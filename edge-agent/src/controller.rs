@@ -420,7 +420,10 @@ impl Controller {
             return self.reject("twist", "e-stop is engaged", None);
         }
         match &mut self.drive {
-            Some(d) => d.command(t.linear, t.angular, t.timeout_s),
+            Some(d) => {
+                d.command(t.linear, t.angular, t.timeout_s);
+                d.set_command_stamp(t.header.stamp_ns);
+            }
             None => self.reject(
                 "twist",
                 &format!("a {} has no mobile base", self.description.kind),

@@ -275,6 +275,7 @@ impl RobotNode {
                 motors: r.motors,
                 pose: r.pose,
                 twist: r.twist,
+                command_stamp_ns: r.command_stamp_ns,
             };
             p.put(&doc).await?;
         }

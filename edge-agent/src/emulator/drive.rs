@@ -1,7 +1,10 @@
 //! Four-motor differential (skid) drive emulation of the jackal.
 //!
-//! Kinematics after seed 001 eq. 6 with no slip (`kinematics::diff_drive`, shared with the
-//! twin): the wheel speeds of the commanded twist, within the wheel speed limit. The base follows its commanded twist
+//! Kinematics after seed 001 eq. 6 (`kinematics::diff_drive`, shared with the twin): the wheels
+//! turn at the speeds of the commanded twist, within the wheel speed limit; the base itself
+//! moves with tyre slip (longitudinal, and a yaw skid that grows with lateral acceleration), so
+//! its pose (the tracked ground truth in the drive telemetry) drifts from what eq. 6 says,
+//! most in fast turns, as seed 001 observed. The base follows its commanded twist
 //! within acceleration limits. Per wheel, the traction force is the share of
 //! `m a + C_rr m g` plus the skid-steer scrub force of turning (`mu_t m g L / (4 H)`, opposite on
 //! the two sides); the motor current is `tau_motor / K_t + I_0` with
@@ -41,6 +44,11 @@ pub struct DriveParams {
     pub current_noise_a: f64,
     /// Standard deviation of the voltage reading, V.
     pub voltage_noise_v: f64,
+    /// Longitudinal tyre slip: the base moves this fraction less than its wheels roll.
+    pub slip_longitudinal: f64,
+    /// Skid in turns: the base yaws this fraction less than the wheels' kinematic yaw rate per
+    /// m/s² of lateral acceleration (`|v omega|`), at most half.
+    pub slip_yaw_per_m_s2: f64,
 }
 
 impl Default for DriveParams {
@@ -58,6 +66,8 @@ impl Default for DriveParams {
             max_yaw_acceleration: 6.0,
             current_noise_a: 0.02,
             voltage_noise_v: 0.05,
+            slip_longitudinal: 0.002,
+            slip_yaw_per_m_s2: 0.08,
         }
     }
 }
@@ -75,6 +85,7 @@ pub struct DriveEmulator {
     accel: (f64, f64),
     pose: Pose2D,
     motor_angle: [f64; 4],
+    command_stamp_ns: Option<u64>,
 }
 
 /// One drive reading.
@@ -88,6 +99,8 @@ pub struct DriveReading {
     pub twist: Twist,
     /// Wheel speeds (rad/s) in joint order.
     pub wheel_speeds: [f64; 4],
+    /// Emission stamp of the twist command in effect.
+    pub command_stamp_ns: Option<u64>,
 }
 
 impl DriveEmulator {
@@ -108,7 +121,14 @@ impl DriveEmulator {
             accel: (0.0, 0.0),
             pose,
             motor_angle: [0.0; 4],
+            command_stamp_ns: None,
         }
+    }
+
+    /// Remembers the emission stamp of the twist command in effect (echoed in readings, so the
+    /// twin can measure command-to-mirror latency).
+    pub fn set_command_stamp(&mut self, stamp_ns: u64) {
+        self.command_stamp_ns = Some(stamp_ns);
     }
 
     /// Commands a twist, held for `timeout_s` unless a newer one arrives.
@@ -154,12 +174,14 @@ impl DriveEmulator {
         let w_mid = self.twist.angular + dw / 2.0;
         self.twist.linear += dv;
         self.twist.angular += dw;
-        // Odometry with the mean twist of the step (no slip: seed 001's assumptions).
+        // The wheels roll at the kinematic speeds of the twist (seed 001 eq. 6); the base moves
+        // with the tyres' slip: a little less forward, and less yaw the harder it turns.
+        let yaw_slip = (p.slip_yaw_per_m_s2 * (v_mid * w_mid).abs()).min(0.5);
         self.pose = kinematics::diff_drive::integrate(
             self.pose,
             Twist {
-                linear: v_mid,
-                angular: w_mid,
+                linear: v_mid * (1.0 - p.slip_longitudinal),
+                angular: w_mid * (1.0 - yaw_slip),
             },
             dt,
         );
@@ -207,6 +229,7 @@ impl DriveEmulator {
             pose: self.pose,
             twist: self.twist,
             wheel_speeds,
+            command_stamp_ns: self.command_stamp_ns,
         }
     }
 }

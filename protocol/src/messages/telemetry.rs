@@ -193,6 +193,10 @@ pub struct DriveState {
     pub pose: Pose2D,
     /// Measured body twist.
     pub twist: Twist,
+    /// Emission stamp (`header.stamp_ns`) of the twist command in effect, echoed so that
+    /// receivers can measure command-to-telemetry latency.
+    #[serde(default)]
+    pub command_stamp_ns: Option<u64>,
 }
 
 impl Document for DriveState {

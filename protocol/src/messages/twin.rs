@@ -36,6 +36,48 @@ pub struct MirroredGripper {
     pub cable_diameter_mm: Option<f64>,
 }
 
+/// Running statistics of a latency, ms.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct RunningLatency {
+    /// Samples.
+    pub count: u64,
+    /// Mean.
+    pub mean_ms: f64,
+    /// Smallest.
+    pub min_ms: f64,
+    /// Largest.
+    pub max_ms: f64,
+    /// Standard deviation.
+    pub std_ms: f64,
+    /// The latest.
+    pub last_ms: f64,
+    /// Sum of squared deviations (Welford's running variance).
+    #[serde(default)]
+    pub m2: f64,
+}
+
+impl RunningLatency {
+    /// Adds a sample.
+    pub fn add(&mut self, ms: f64) {
+        self.count += 1;
+        if self.count == 1 {
+            self.min_ms = ms;
+            self.max_ms = ms;
+        }
+        self.min_ms = self.min_ms.min(ms);
+        self.max_ms = self.max_ms.max(ms);
+        self.last_ms = ms;
+        let delta = ms - self.mean_ms;
+        self.mean_ms += delta / self.count as f64;
+        self.m2 += delta * (ms - self.mean_ms);
+        self.std_ms = if self.count > 1 {
+            (self.m2 / (self.count - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+    }
+}
+
 /// Mirrored controller status.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MirroredStatus {
@@ -88,6 +130,15 @@ pub struct TwinState {
     pub pose: Option<Pose2D>,
     /// Base twist, for mobile robots.
     pub twist: Option<Twist>,
+    /// Mobile robots: the twin's own pose of the robot, seed 001 eq. 6 (no slip) integrated
+    /// from the mirrored wheel speeds, started at the first reported pose. Its distance to
+    /// `pose` (the robot's tracked pose) is the twin's synchronisation error.
+    #[serde(default)]
+    pub twin_pose: Option<Pose2D>,
+    /// Mobile robots: latency from a twist command's emission to the mirror holding the first
+    /// drive telemetry that reports it in effect.
+    #[serde(default)]
+    pub command_latency: Option<RunningLatency>,
     /// Drive motors, for mobile robots.
     pub motors: Option<Vec<MotorState>>,
     /// Controller status.

@@ -118,12 +118,16 @@ fn check_and_apply(
                     gripper: None,
                     pose: None,
                     twist: None,
+                    twin_pose: None,
+                    command_latency: None,
                     motors: None,
                     status: None,
                     latency_ms: 0.0,
                     counters: StreamCounters::default(),
                 },
                 last_seq: [None; 5],
+                last_joints: None,
+                last_command_stamp: None,
             });
         if entry.state.kind != header.kind {
             return Err(Rejection::KindMismatch {
@@ -145,7 +149,7 @@ fn check_and_apply(
         entry.last_seq[idx] = Some(header.seq);
         entry.state.counters.received += 1;
         inner.received += 1;
-        apply_doc(&mut entry.state, doc, header.stamp_ns, now_ns);
+        apply_doc(entry, doc, &header, now_ns);
         // Latency runs from emission to the moment the mirror holds the new state.
         let latency_ns = protocol::time::now_ns().saturating_sub(header.stamp_ns);
         entry.state.latency_ms = latency_ns as f64 / 1.0e6;
@@ -155,9 +159,41 @@ fn check_and_apply(
     Ok(first)
 }
 
+/// The twin's dead reckoning of a mobile robot: seed 001 eq. 6 from the wheel speeds of a
+/// joints sample, over the time since the previous one (by control ticks when the control
+/// rate is known, else by the edge's stamps).
+fn dead_reckon(e: &mut Entry, velocity: &[f64], tick: u64, stamp_ns: u64) {
+    let Some(pose) = e.state.twin_pose else {
+        e.last_joints = Some((tick, stamp_ns));
+        return;
+    };
+    let Some((last_tick, last_stamp)) = e.last_joints.replace((tick, stamp_ns)) else {
+        return;
+    };
+    let rate = e.state.status.as_ref().map_or(0.0, |s| s.control_rate_hz);
+    let dt = if rate > 0.0 && tick > last_tick {
+        (tick - last_tick) as f64 / rate
+    } else {
+        stamp_ns.saturating_sub(last_stamp) as f64 * 1e-9
+    };
+    if velocity.len() < 4 || !(dt > 0.0 && dt < 1.0) {
+        return;
+    }
+    // Wheel joints: front_left, rear_left, front_right, rear_right.
+    let left = 0.5 * (velocity[0] + velocity[1]);
+    let right = 0.5 * (velocity[2] + velocity[3]);
+    let twist = kinematics::diff_drive::DiffDrive::jackal().forward(left, right);
+    e.state.twin_pose = Some(kinematics::diff_drive::integrate(pose, twist, dt));
+}
+
 /// Copies a checked document into the mirrored state.
-fn apply_doc(s: &mut TwinState, doc: Doc, stamp_ns: u64, now_ns: u64) {
-    s.last_stamp_ns = s.last_stamp_ns.max(stamp_ns);
+fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
+    let mobile = e.state.kind.description().is_mobile();
+    if let (true, Doc::Joints(j)) = (mobile, &doc) {
+        dead_reckon(e, &j.velocity, header.tick, header.stamp_ns);
+    }
+    let s = &mut e.state;
+    s.last_stamp_ns = s.last_stamp_ns.max(header.stamp_ns);
     s.last_update_ns = now_ns;
     match doc {
         Doc::Joints(j) => {
@@ -174,6 +210,18 @@ fn apply_doc(s: &mut TwinState, doc: Doc, stamp_ns: u64, now_ns: u64) {
             });
         }
         Doc::Drive(d) => {
+            if s.twin_pose.is_none() {
+                s.twin_pose = Some(d.pose);
+            }
+            if let Some(c) = d.command_stamp_ns {
+                if e.last_command_stamp != Some(c) {
+                    e.last_command_stamp = Some(c);
+                    let ms = protocol::time::now_ns().saturating_sub(c) as f64 * 1e-6;
+                    s.command_latency
+                        .get_or_insert_with(Default::default)
+                        .add(ms);
+                }
+            }
             s.pose = Some(d.pose);
             s.twist = Some(d.twist);
             s.motors = Some(d.motors);

@@ -23,6 +23,10 @@ pub(crate) struct Entry {
     pub(crate) state: TwinState,
     /// Last `seq` seen per stream, indexed like [`Stream::ALL`].
     pub(crate) last_seq: [Option<u64>; 5],
+    /// Tick and stamp of the last joints sample (the twin's dead reckoning of mobile robots).
+    pub(crate) last_joints: Option<(u64, u64)>,
+    /// The twist command stamp the robot last reported in effect.
+    pub(crate) last_command_stamp: Option<u64>,
 }
 
 #[derive(Debug)]
