@@ -67,7 +67,7 @@ impl Default for DriveParams {
             current_noise_a: 0.02,
             voltage_noise_v: 0.05,
             slip_longitudinal: 0.002,
-            slip_yaw_per_m_s2: 0.08,
+            slip_yaw_per_m_s2: 0.03,
         }
     }
 }

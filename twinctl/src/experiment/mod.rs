@@ -1,5 +1,14 @@
-//! `twinctl experiment jetcobot-12`: seed 002's 12 sequential planning trials through the
-//! twin's plan service, with the seed's Table 3 figures side by side.
+//! `twinctl experiment <name>`: the seeds' experiments through the real mesh, each printing the
+//! seed's table shape next to our figures (`--json` too).
+//!
+//! * `jetcobot-12`: seed 002's 12 sequential trials A-L through the twin's plan service (with
+//!   `--execute`: through its execute service, rehearsed and run on the robot, with the sync
+//!   error and the latency decomposition per trial);
+//! * `jackal-infinity`, `jackal-a-b`: seed 001's synchronisation and virtual-controls-real
+//!   tests ([`jackal`]).
+
+mod jackal;
+mod plot;
 
 use anyhow::{bail, Context};
 use meshlink::query::{call, Reply};
@@ -13,14 +22,24 @@ use crate::Ctx;
 /// `twinctl experiment`
 #[derive(Debug, clap::Args)]
 pub struct ExperimentArgs {
-    /// Experiment: `jetcobot-12` (deploy/experiments/jetcobot-12.json).
+    /// Experiment: `jetcobot-12` (deploy/experiments/jetcobot-12.json), `jackal-infinity`,
+    /// `jackal-a-b`.
     name: String,
-    /// Robot to plan for (default: the first mirrored robot of the experiment's kind).
+    /// Robot (default: the first mirrored robot of the experiment's kind).
     #[arg(long)]
     robot: Option<String>,
     /// Planner seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// `jetcobot-12`: execute every trial on the robot (rehearsed first), not only plan it.
+    #[arg(long)]
+    execute: bool,
+    /// `jackal-infinity`: how long to drive, s (seed 001: 200); `jackal-a-b`: time limit.
+    #[arg(long, default_value_t = 200.0)]
+    duration_s: f64,
+    /// Where the PNG plots go.
+    #[arg(long, default_value = "experiment-results")]
+    out_dir: std::path::PathBuf,
 }
 
 #[derive(Debug, Deserialize)]
@@ -48,8 +67,10 @@ struct Experiment {
 
 fn experiment(name: &str) -> anyhow::Result<Experiment> {
     let text = match name {
-        "jetcobot-12" => include_str!("../../deploy/experiments/jetcobot-12.json"),
-        other => bail!("unknown experiment `{other}`; known: jetcobot-12"),
+        "jetcobot-12" => include_str!("../../../deploy/experiments/jetcobot-12.json"),
+        other => {
+            bail!("unknown experiment `{other}`; known: jetcobot-12, jackal-infinity, jackal-a-b")
+        }
     };
     serde_json::from_str(text).context("deploy/experiments/jetcobot-12.json")
 }
@@ -168,6 +189,17 @@ fn print_text(trials: &[serde_json::Value], sf: &SeedFigures, summary: &serde_js
 }
 
 pub async fn run(ctx: &Ctx, args: &ExperimentArgs) -> anyhow::Result<()> {
+    match args.name.as_str() {
+        "jackal-infinity" => {
+            let robot = find_robot(ctx, protocol::RobotKind::Jackal, args.robot.as_deref()).await?;
+            return jackal::infinity(ctx, &robot, args.duration_s, &args.out_dir).await;
+        }
+        "jackal-a-b" => {
+            let robot = find_robot(ctx, protocol::RobotKind::Jackal, args.robot.as_deref()).await?;
+            return jackal::a_to_b(ctx, &robot, args.duration_s).await;
+        }
+        _ => {}
+    }
     let exp = experiment(&args.name)?;
     let robot = find_robot(ctx, exp.robot_kind, args.robot.as_deref()).await?;
     let mut start = exp.start.clone();
