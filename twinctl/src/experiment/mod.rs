@@ -7,6 +7,7 @@
 //! * `jackal-infinity`, `jackal-a-b`: seed 001's synchronisation and virtual-controls-real
 //!   tests ([`jackal`]).
 
+mod executed;
 mod jackal;
 mod plot;
 
@@ -43,26 +44,26 @@ pub struct ExperimentArgs {
 }
 
 #[derive(Debug, Deserialize)]
-struct Trial {
-    name: String,
-    goal_joints: Vec<f64>,
+pub(crate) struct Trial {
+    pub(crate) name: String,
+    pub(crate) goal_joints: Vec<f64>,
 }
 
 #[derive(Debug, Deserialize)]
-struct SeedFigures {
-    planning_time_s: [f64; 2],
-    waypoints: [f64; 2],
-    robot_execution_s: f64,
-    total_s: f64,
+pub(crate) struct SeedFigures {
+    pub(crate) planning_time_s: [f64; 2],
+    pub(crate) waypoints: [f64; 2],
+    pub(crate) robot_execution_s: f64,
+    pub(crate) total_s: f64,
 }
 
 #[derive(Debug, Deserialize)]
-struct Experiment {
-    name: String,
-    robot_kind: protocol::RobotKind,
-    start: Vec<f64>,
-    trials: Vec<Trial>,
-    seed_figures: SeedFigures,
+pub(crate) struct Experiment {
+    pub(crate) name: String,
+    pub(crate) robot_kind: protocol::RobotKind,
+    pub(crate) start: Vec<f64>,
+    pub(crate) trials: Vec<Trial>,
+    pub(crate) seed_figures: SeedFigures,
 }
 
 fn experiment(name: &str) -> anyhow::Result<Experiment> {
@@ -75,7 +76,7 @@ fn experiment(name: &str) -> anyhow::Result<Experiment> {
     serde_json::from_str(text).context("deploy/experiments/jetcobot-12.json")
 }
 
-fn mean_std(v: &[f64]) -> (f64, f64) {
+pub(crate) fn mean_std(v: &[f64]) -> (f64, f64) {
     if v.is_empty() {
         return (f64::NAN, f64::NAN);
     }
@@ -89,7 +90,7 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
     (m, var.sqrt())
 }
 
-fn pearson(x: &[f64], y: &[f64]) -> f64 {
+pub(crate) fn pearson(x: &[f64], y: &[f64]) -> f64 {
     let (mx, _) = mean_std(x);
     let (my, _) = mean_std(y);
     let cov: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
@@ -202,6 +203,9 @@ pub async fn run(ctx: &Ctx, args: &ExperimentArgs) -> anyhow::Result<()> {
     }
     let exp = experiment(&args.name)?;
     let robot = find_robot(ctx, exp.robot_kind, args.robot.as_deref()).await?;
+    if args.execute {
+        return executed::run(ctx, &exp, &robot, args.seed).await;
+    }
     let mut start = exp.start.clone();
     let mut trials = Vec::new();
     let (mut plan_ms, mut post_ms, mut wps, mut durs) = (vec![], vec![], vec![], vec![]);
@@ -269,6 +273,6 @@ pub async fn run(ctx: &Ctx, args: &ExperimentArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     print_text(&trials, sf, &summary);
-    println!("Execution, latencies and T_tot come with dispatch to the robot (closed-loop issue).");
+    println!("With --execute every trial is also rehearsed and run on the robot (sync error, latency decomposition, T_tot).");
     Ok(())
 }
