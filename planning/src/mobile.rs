@@ -10,7 +10,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use kinematics::diff_drive::DiffDrive;
+use kinematics::diff_drive::{wrap_angle, DiffDrive};
 use protocol::messages::telemetry::{Pose2D, Twist};
 
 use crate::scene::{Placed, ShapeDoc};
@@ -233,6 +233,9 @@ pub fn plan_floor(
     Ok(out)
 }
 
+/// Yaw rate of a pure-pursuit tracker that turns on the spot towards its target, rad/s.
+pub const TURN_IN_PLACE_RAD_S: f64 = 1.0;
+
 /// Pure-pursuit path tracker.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PurePursuit {
@@ -287,10 +290,17 @@ impl PurePursuit {
         let l = dx.hypot(dy).max(1e-6);
         let alpha = dy.atan2(dx) - pose.heading;
         let kappa = 2.0 * alpha.sin() / l;
-        let mut v = self.speed_m_s.min(to_goal).max(0.05);
-        if alpha.cos() < 0.0 {
-            v = 0.05; // facing away: turn nearly on the spot
+        let alpha = wrap_angle(alpha);
+        if alpha.cos() < 0.3 {
+            // Facing away from the target (more than about 70 degrees): turn on the spot
+            // towards it first.
+            let (wl, wr, _) = self.drive.inverse_limited(Twist {
+                linear: 0.0,
+                angular: alpha.signum() * TURN_IN_PLACE_RAD_S,
+            });
+            return Some(self.drive.forward(wl, wr));
         }
+        let mut v = self.speed_m_s.min(to_goal).max(0.05);
         v /= 1.0 + 0.5 * kappa.abs();
         let (wl, wr, _) = self.drive.inverse_limited(Twist {
             linear: v,

@@ -283,3 +283,81 @@ async fn gripper_over_current_trips_the_twins_interlock_with_an_alarm() {
     let reason = st.status.unwrap().estop_reason.unwrap_or_default();
     assert!(reason.contains("gripper.overcurrent"), "{reason}");
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn teleop_from_a_script_drives_the_jackal_and_reports_the_twins_latency() {
+    let _g = serial().await;
+    let mut mesh = Mesh::twin();
+    mesh.agent("jackal", "jk-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    let before = ready(&s, "jk-1").await.pose.unwrap();
+    let script = std::env::temp_dir().join(format!("twinmesh-{}-teleop.txt", std::process::id()));
+    std::fs::write(&script, "# forward, then a turn\n1.0 0.5 0\n1.0 0.3 0.8\n").unwrap();
+    let out = mesh.twinctl(&[
+        "--json",
+        "teleop",
+        "jk-1",
+        "--script",
+        script.to_str().unwrap(),
+    ]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert!(v["latency_samples"].as_u64().unwrap() > 10, "{v}");
+    let l = &v["command_to_mirror_ms"];
+    assert!(
+        l["min"].as_f64().unwrap() > 0.0
+            && l["max"].as_f64().unwrap() >= l["mean"].as_f64().unwrap()
+    );
+    let after = state(&s, "jk-1").await.unwrap().pose.unwrap();
+    let moved = (after.x - before.x).hypot(after.y - before.y);
+    assert!(moved > 0.4, "moved {moved} m");
+    assert!((after.heading - before.heading).abs() > 0.3, "{after:?}");
+    // A bad script line is named.
+    std::fs::write(&script, "1.0 fast 0\n").unwrap();
+    let out = mesh.twinctl(&["teleop", "jk-1", "--script", script.to_str().unwrap()]);
+    assert!(
+        !out.success && out.stderr.contains(":1: linear_m_s `fast`"),
+        "{}",
+        out.stderr
+    );
+    let _ = std::fs::remove_file(script);
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_jackal_experiments_run_through_the_mesh() {
+    let _g = serial().await;
+    let mut mesh = Mesh::twin();
+    mesh.agent("jackal", "jk-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    ready(&s, "jk-1").await;
+    let out = mesh.twinctl(&["--json", "experiment", "jackal-a-b", "--duration-s", "60"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    let sm = &v["summary"];
+    assert_eq!(sm["completed"], true, "{sm}");
+    assert_eq!(sm["obstacles_avoided"], true, "{sm}");
+    assert!(sm["final_distance_to_b_m"].as_f64().unwrap() < 0.1, "{sm}");
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-exp", std::process::id()));
+    let out = mesh.twinctl(&[
+        "--json",
+        "experiment",
+        "jackal-infinity",
+        "--duration-s",
+        "14",
+        "--out-dir",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    let sm = &v["summary"];
+    assert!(sm["samples"].as_u64().unwrap() > 100, "{sm}");
+    // The twin's eq. 6 pose slips away from the robot's in the turn, not on the straight run.
+    let straight = sm["initial_straight"]["heading_mae_deg"].as_f64().unwrap();
+    let turning = sm["turning"]["heading_mae_deg"].as_f64().unwrap();
+    assert!(turning > straight, "{sm}");
+    for p in sm["plots"].as_array().unwrap() {
+        let bytes = std::fs::read(p.as_str().unwrap()).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}

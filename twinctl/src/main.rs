@@ -7,6 +7,7 @@ mod experiment;
 mod inspect;
 mod kin;
 mod render;
+mod teleop;
 
 use std::time::Duration;
 
@@ -67,6 +68,9 @@ enum Command {
     /// Plan, rehearse, dispatch and wait for completion; report sync error, deviation and the
     /// latency decomposition. Exits non-zero on a failed rehearsal or an aborted motion.
     Execute(closed_loop::ExecuteArgs),
+    /// Drive a jackal by velocity commands from the keyboard or a script; prints the
+    /// command-to-mirror latency the twin measured.
+    Teleop(teleop::TeleopArgs),
     /// Run a seed experiment through the twin (`jetcobot-12`: seed 002's 12 planning trials).
     Experiment(experiment::ExperimentArgs),
     /// Benchmarks that print a table and write a results file.
@@ -137,6 +141,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Plan(a) => kin::plan(&ctx, &a).await,
             Command::Rehearse(a) => closed_loop::rehearse(&ctx, &a).await,
             Command::Execute(a) => closed_loop::execute(&ctx, &a).await,
+            Command::Teleop(a) => teleop::run(&ctx, &a).await,
             Command::Experiment(a) => experiment::run(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };
