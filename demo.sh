@@ -53,7 +53,12 @@ Try, in another terminal (twinctl connects to ${EP}; pass --connect to change th
   $BIN/twinctl robots                          # every mirrored robot
   $BIN/twinctl state wiring7-1                 # the full mirrored state of one robot
   $BIN/twinctl watch jetcobot-1                # follow it live (Ctrl-C to stop)
-  $BIN/twinctl move jetcobot-1 --degrees --joints 30,-20,45,0,30,0 --wait
+  $BIN/twinctl execute jetcobot-1 --goal-joints 0.5,-0.3,0.4,0.2,0.1,0.3   # plan, rehearse, run
+  $BIN/twinctl rehearse wiring7-1 --goal-joints 2.0,0.2,0.8,-1.2,0,0.6,0  # simulation mode only
+  $BIN/twinctl experiment jetcobot-12 --execute   # seed 002's 12 trials on the robot
+  $BIN/twinctl experiment jackal-a-b              # seed 001: the twin drives A(1,1) -> B(8,8)
+  $BIN/twinctl teleop jackal-1                    # drive it from the keyboard (q quits)
+  $BIN/twinctl move jetcobot-1 --degrees --joints 30,-20,45,0,30,0 --wait   # direct, no plan
   $BIN/twinctl move wiring7-1 --degrees --joints 2.0,10,30,-60,0,30,0 --wait   # rail in m
   $BIN/twinctl twist jackal-1 --linear 0.5 --angular 0.3 --duration-s 3
   $BIN/twinctl estop wiring7-1                 # and: twinctl estop wiring7-1 --release

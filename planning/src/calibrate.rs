@@ -75,6 +75,28 @@ const PARAMS: [(Setter, f64, f64); 3] = [
 /// The golden ratio's conjugate, for the line searches.
 const PHI: f64 = 0.618_033_988_749_894_9;
 
+/// Largest absolute difference over the joints `select` picks (by index) and every measured
+/// sample, predicted read at `t + shift_s` (seed 002 eq. 4 with `shift_s` the latency).
+#[must_use]
+pub fn max_error(
+    predicted: &[(f64, Vec<f64>)],
+    start: &[f64],
+    measured: &[(f64, Vec<f64>)],
+    shift_s: f64,
+    select: impl Fn(usize) -> bool,
+) -> f64 {
+    let mut max: f64 = 0.0;
+    for (t, q) in measured {
+        let p = position_at(predicted, start, t + shift_s);
+        for (i, (a, b)) in p.iter().zip(q).enumerate() {
+            if select(i) {
+                max = max.max((a - b).abs());
+            }
+        }
+    }
+    max
+}
+
 /// Re-estimates the servo model from one execution: coordinate descent with golden-section
 /// line searches over the lag, the feed-forward and the dead time, minimising the RMS
 /// deviation between the model's motion along `trajectory` and the `measured` one. Returns

@@ -20,11 +20,12 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use meshlink::publish::{put_matched, Traffic};
-use planning::calibrate::{compare, fit_servo_model};
+use planning::calibrate::{compare, fit_servo_model, max_error};
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, CommandKind};
 use protocol::messages::telemetry::{Event, JointState, Stream};
 use protocol::messages::twin::{ExecuteReply, ExecuteRequest, LatencyBreakdown};
+use protocol::robots::JointType;
 use zenoh::key_expr::KeyExpr;
 use zenoh::Session;
 
@@ -215,9 +216,8 @@ impl Executor {
             .collect();
         let twin_to_edge_s = edge.accepted_ns.saturating_sub(t_dispatch) as f64 * 1e-9;
         let deviation = compare(&rehearsed.motion, start, &measured, 0.0);
-        // Uncompensated: the virtual robot started at dispatch, so at robot time t it is
-        // twin_to_edge later into its motion.
-        let uncompensated = compare(&rehearsed.motion, start, &measured, twin_to_edge_s);
+        let (sync_deg, sync_uncompensated_deg, sync_prismatic_m) =
+            sync_errors(e.kind, &rehearsed.motion, start, &measured, twin_to_edge_s);
         let description = e.kind.description();
         let (model_after, deviation_after) = tokio::task::block_in_place(|| {
             fit_servo_model(
@@ -251,7 +251,7 @@ impl Executor {
             robot,
             id = %trajectory.id,
             completed = edge.completed,
-            sync_error_deg = deviation.max.to_degrees(),
+            deviation_rms = deviation.rms,
             "execution finished"
         );
         ExecuteReply {
@@ -264,8 +264,9 @@ impl Executor {
             completed: edge.completed,
             aborted: edge.aborted,
             final_error_rad,
-            sync_error_deg: deviation.max.to_degrees(),
-            sync_error_uncompensated_deg: uncompensated.max.to_degrees(),
+            sync_error_deg: sync_deg,
+            sync_error_uncompensated_deg: sync_uncompensated_deg,
+            sync_error_prismatic_m: sync_prismatic_m,
             deviation,
             model_after,
             deviation_after,
@@ -279,6 +280,32 @@ impl Executor {
             },
         }
     }
+}
+
+/// Seed 002 eq. 4: over the revolute joints in degrees, compensated (the virtual start aligned
+/// with the physical one) and not (shifted by the twin-to-edge latency); over the prismatic
+/// joints in metres.
+fn sync_errors(
+    kind: protocol::RobotKind,
+    motion: &[(f64, Vec<f64>)],
+    start: &[f64],
+    measured: &[(f64, Vec<f64>)],
+    twin_to_edge_s: f64,
+) -> (f64, f64, Option<f64>) {
+    let joints = &kind.description().joints;
+    let prismatic = |i: usize| {
+        joints
+            .get(i)
+            .is_some_and(|j| j.joint_type == JointType::Prismatic)
+    };
+    let revolute = |i: usize| i < joints.len() && !prismatic(i);
+    (
+        max_error(motion, start, measured, 0.0, revolute).to_degrees(),
+        max_error(motion, start, measured, twin_to_edge_s, revolute).to_degrees(),
+        (0..joints.len())
+            .any(prismatic)
+            .then(|| max_error(motion, start, measured, 0.0, prismatic)),
+    )
 }
 
 /// Follows the robot's telemetry from dispatch to the end of the trajectory `id`.

@@ -577,12 +577,16 @@ pub struct ExecuteReply {
     pub aborted: Option<String>,
     /// Largest |goal - measured| over joints at the end, rad (m for the rail).
     pub final_error_rad: f64,
-    /// Seed 002 eq. 4: max over joints and time of `|q_twin(t - dt) - q_robot(t)|`, deg, with
+    /// Seed 002 eq. 4 over the revolute joints: max over joints and time of
+    /// `|q_twin(t - dt) - q_robot(t)|`, deg, with
     /// `dt` the measured twin-to-edge latency (the virtual robot's start aligned with the
     /// physical start).
     pub sync_error_deg: f64,
     /// The same without latency compensation (the virtual robot started at dispatch).
     pub sync_error_uncompensated_deg: f64,
+    /// Eq. 4 over the prismatic joints (the wiring robot's rail), m; `None` without one.
+    #[serde(default)]
+    pub sync_error_prismatic_m: Option<f64>,
     /// Rehearsed vs measured, with the model the rehearsal used.
     pub deviation: Deviation,
     /// The servo model re-estimated from this execution (used by the next rehearsal).
