@@ -7,3 +7,4 @@
 //! `edge-agent` or `twin-core`.
 
 pub mod collect;
+pub mod nn;

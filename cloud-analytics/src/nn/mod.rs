@@ -1,0 +1,9 @@
+//! The seeds' models, written here (fast, seeded, no framework): the BP network
+//! ([`mlp`]), particle swarm optimisation of its initial weights ([`pso`]).
+
+// Numeric kernels index several parallel arrays by the same counter; iterator chains would
+// hide that.
+#[allow(clippy::needless_range_loop)]
+pub mod mlp;
+#[allow(clippy::needless_range_loop)]
+pub mod pso;
