@@ -8,7 +8,9 @@
 //! current is `I = idle + spring * opening + contact_ma * delta^1.5`, up to the motor's stall
 //! current. With the seed 000 defaults, 12 of the 110 full-factorial runs (11 diameters x 10
 //! openings) exceed the 55 mA damage level before noise. The controller reports the current
-//! through a sliding-average filter, as seed 000 processes it.
+//! through a sliding-average filter, as seed 000 processes it. Each grip draws its contact
+//! coefficient's factor from `N(1, contact_spread)` (cables and jaws differ from run to run),
+//! so repeated runs scatter as a real experiment's do.
 
 use std::collections::VecDeque;
 
@@ -31,6 +33,9 @@ pub struct GripperParams {
     pub current_noise_ma: f64,
     /// Length of the sliding-average filter, samples.
     pub filter_len: usize,
+    /// Run-to-run spread of the contact (cable stiffness, insulation, jaw wear): each grip
+    /// draws the contact coefficient's factor from `N(1, spread)`.
+    pub contact_spread: f64,
 }
 
 impl Default for GripperParams {
@@ -42,6 +47,7 @@ impl Default for GripperParams {
             speed_pct_s: 200.0,
             current_noise_ma: 0.3,
             filter_len: 8,
+            contact_spread: 0.08,
         }
     }
 }
@@ -68,6 +74,8 @@ pub struct GripperEmulator {
     opening_pct: f64,
     cable_mm: Option<f64>,
     window: VecDeque<f64>,
+    contact_factor: f64,
+    draw_contact: bool,
 }
 
 impl GripperEmulator {
@@ -81,6 +89,8 @@ impl GripperEmulator {
             opening_pct: 100.0,
             cable_mm: None,
             window: VecDeque::new(),
+            contact_factor: 1.0,
+            draw_contact: false,
         }
     }
 
@@ -88,6 +98,8 @@ impl GripperEmulator {
     pub fn command(&mut self, opening_pct: f64, cable_mm: Option<f64>) {
         self.target_pct = opening_pct.clamp(0.0, 100.0);
         self.cable_mm = cable_mm;
+        // A new grip: this cable's contact differs a little from the last one's.
+        self.draw_contact = cable_mm.is_some();
     }
 
     /// The steady current for a commanded opening on a cable (no noise, no filter), mA.
@@ -118,7 +130,15 @@ impl GripperEmulator {
             None => self.opening_pct,
         };
         let gripping = cable_pct.is_some_and(|c| self.opening_pct < c);
-        let raw = self.steady_current_ma(self.opening_pct, self.cable_mm)
+        if self.draw_contact {
+            self.draw_contact = false;
+            self.contact_factor = Normal::new(1.0, self.params.contact_spread.max(0.0))
+                .map_or(1.0, |n| n.sample(rng))
+                .max(0.5);
+        }
+        let idle = self.steady_current_ma(self.opening_pct, None);
+        let contact = self.steady_current_ma(self.opening_pct, self.cable_mm) - idle;
+        let raw = (idle + self.contact_factor * contact).min(self.spec.max_current_ma)
             + Normal::new(0.0, self.params.current_noise_ma.max(0.0))
                 .map_or(0.0, |n| n.sample(rng));
         self.window.push_back(raw);
@@ -165,6 +185,29 @@ mod tests {
     }
 
     #[test]
+    fn repeated_grips_scatter_around_the_nominal_current() {
+        let mut g = gripper();
+        let mut rng = rand::rngs::StdRng::seed_from_u64(4);
+        let nominal = g.steady_current_ma(30.0, Some(2.5));
+        let mut seen = Vec::new();
+        for _ in 0..40 {
+            g.command(30.0, Some(2.5));
+            let mut r = g.step(0.01, &mut rng);
+            for _ in 0..100 {
+                r = g.step(0.01, &mut rng);
+            }
+            seen.push(r.current_ma);
+        }
+        let mean = seen.iter().sum::<f64>() / 40.0;
+        let spread = seen.iter().map(|c| (c - mean).abs()).fold(0.0, f64::max);
+        assert!(
+            (mean - nominal).abs() < 0.05 * nominal,
+            "{mean} vs {nominal}"
+        );
+        assert!(spread > 0.02 * nominal, "grips should differ: {seen:?}");
+    }
+
+    #[test]
     fn jaws_move_and_the_filter_settles() {
         let mut g = gripper();
         let mut rng = rand::rngs::StdRng::seed_from_u64(1);
@@ -178,9 +221,10 @@ mod tests {
             (r.opening_pct - 50.0).abs() < 1e-9,
             "jaws rest on the 2 mm cable"
         );
+        // The nominal steady current, within this grip's contact spread (8 %, 3 sigma).
         let expected = g.steady_current_ma(20.0, Some(2.0));
         assert!(
-            (r.current_ma - expected).abs() < 1.0,
+            (r.current_ma - expected).abs() < 0.25 * expected,
             "{} vs {expected}",
             r.current_ma
         );
