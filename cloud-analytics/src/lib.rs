@@ -7,4 +7,5 @@
 //! `edge-agent` or `twin-core`.
 
 pub mod collect;
+pub mod dataset;
 pub mod nn;

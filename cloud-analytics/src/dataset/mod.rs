@@ -1,0 +1,210 @@
+//! Data sets collected through the mesh, saved as CSV next to a metadata file with their
+//! generation parameters and the SHA-256 of the CSV (checked on every load).
+//!
+//! * [`gripper`]: seed 000's full-factorial gripper experiment.
+
+pub mod gripper;
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+/// Why a data set cannot be saved, loaded or exported.
+#[derive(Debug, thiserror::Error)]
+pub enum DatasetError {
+    /// File trouble.
+    #[error("{path}: {message}")]
+    File {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
+    /// The CSV does not match its recorded hash.
+    #[error("{path}: content hash {found} differs from the recorded {recorded}: the file was changed after collection")]
+    Tampered {
+        /// The CSV.
+        path: PathBuf,
+        /// Recorded hash.
+        recorded: String,
+        /// Hash of the file now.
+        found: String,
+    },
+}
+
+/// The metadata of a saved data set (`<name>.meta.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Meta {
+    /// Data set name (`gripper`, ...).
+    pub name: String,
+    /// Where it was collected from.
+    pub source: String,
+    /// Collection time, ns since the Unix epoch.
+    pub created_ns: u64,
+    /// Generation parameters.
+    pub parameters: serde_json::Value,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Rows.
+    pub rows: usize,
+    /// SHA-256 of the CSV file, hex.
+    pub sha256: String,
+}
+
+fn file_err(path: &Path, e: impl std::fmt::Display) -> DatasetError {
+    DatasetError::File {
+        path: path.to_owned(),
+        message: e.to_string(),
+    }
+}
+
+/// The CSV and metadata paths of data set `name` in `dir`.
+#[must_use]
+pub fn paths(dir: &Path, name: &str) -> (PathBuf, PathBuf) {
+    (
+        dir.join(format!("{name}.csv")),
+        dir.join(format!("{name}.meta.json")),
+    )
+}
+
+fn sha256_hex(bytes: &[u8]) -> String {
+    use std::fmt::Write as _;
+    Sha256::digest(bytes)
+        .iter()
+        .fold(String::with_capacity(64), |mut s, b| {
+            let _ = write!(s, "{b:02x}");
+            s
+        })
+}
+
+/// Writes `rows` under `columns` as CSV bytes.
+fn csv_bytes(
+    path: &Path,
+    columns: &[String],
+    rows: &[Vec<String>],
+) -> Result<Vec<u8>, DatasetError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(columns).map_err(|e| file_err(path, e))?;
+    for r in rows {
+        w.write_record(r).map_err(|e| file_err(path, e))?;
+    }
+    w.into_inner().map_err(|e| file_err(path, e))
+}
+
+/// Saves a data set: `<dir>/<name>.csv` and `<dir>/<name>.meta.json`.
+pub fn save(
+    dir: &Path,
+    name: &str,
+    source: &str,
+    parameters: serde_json::Value,
+    columns: &[&str],
+    rows: &[Vec<String>],
+) -> Result<Meta, DatasetError> {
+    std::fs::create_dir_all(dir).map_err(|e| file_err(dir, e))?;
+    let (csv_path, meta_path) = paths(dir, name);
+    let columns: Vec<String> = columns.iter().map(|c| (*c).to_owned()).collect();
+    let bytes = csv_bytes(&csv_path, &columns, rows)?;
+    std::fs::write(&csv_path, &bytes).map_err(|e| file_err(&csv_path, e))?;
+    let meta = Meta {
+        name: name.to_owned(),
+        source: source.to_owned(),
+        created_ns: protocol::time::now_ns(),
+        parameters,
+        columns,
+        rows: rows.len(),
+        sha256: sha256_hex(&bytes),
+    };
+    let text = serde_json::to_string_pretty(&meta).map_err(|e| file_err(&meta_path, e))?;
+    std::fs::write(&meta_path, text).map_err(|e| file_err(&meta_path, e))?;
+    Ok(meta)
+}
+
+/// Loads a data set, checking its hash: the metadata and the rows (as strings).
+pub fn load(dir: &Path, name: &str) -> Result<(Meta, Vec<Vec<String>>), DatasetError> {
+    let (csv_path, meta_path) = paths(dir, name);
+    let meta: Meta =
+        serde_json::from_slice(&std::fs::read(&meta_path).map_err(|e| file_err(&meta_path, e))?)
+            .map_err(|e| file_err(&meta_path, e))?;
+    let bytes = std::fs::read(&csv_path).map_err(|e| file_err(&csv_path, e))?;
+    let found = sha256_hex(&bytes);
+    if found != meta.sha256 {
+        return Err(DatasetError::Tampered {
+            path: csv_path,
+            recorded: meta.sha256,
+            found,
+        });
+    }
+    let mut r = csv::Reader::from_reader(bytes.as_slice());
+    let mut rows = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| file_err(&csv_path, e))?;
+        rows.push(rec.iter().map(str::to_owned).collect());
+    }
+    Ok((meta, rows))
+}
+
+/// Exports the gripper data set for training: the runs that did not damage the cable, as
+/// `diameter_mm,opening_pct,label` with the measured current (mA) as the label.
+pub fn export_gripper(dir: &Path, out: &Path) -> Result<usize, DatasetError> {
+    let (meta, rows) = load(dir, "gripper")?;
+    let col = |name: &str| {
+        meta.columns
+            .iter()
+            .position(|c| c == name)
+            .ok_or_else(|| file_err(&paths(dir, "gripper").0, format!("no column `{name}`")))
+    };
+    let (d, o, c, damaged) = (
+        col("diameter_mm")?,
+        col("opening_pct")?,
+        col("current_ma")?,
+        col("damaged")?,
+    );
+    let kept: Vec<Vec<String>> = rows
+        .iter()
+        .filter(|r| r[damaged] != "true")
+        .map(|r| vec![r[d].clone(), r[o].clone(), r[c].clone()])
+        .collect();
+    let columns = ["diameter_mm", "opening_pct", "label"].map(str::to_owned);
+    let bytes = csv_bytes(out, &columns, &kept)?;
+    std::fs::write(out, bytes).map_err(|e| file_err(out, e))?;
+    Ok(kept.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn saved_sets_load_and_a_changed_file_is_refused() {
+        let dir = std::env::temp_dir().join(format!("twinmesh-ds-{}", std::process::id()));
+        let rows = vec![
+            vec!["0.5".into(), "10".into(), "12.5".into(), "false".into()],
+            vec!["3.5".into(), "10".into(), "80.0".into(), "true".into()],
+        ];
+        let cols = ["diameter_mm", "opening_pct", "current_ma", "damaged"];
+        let meta = save(
+            &dir,
+            "gripper",
+            "test",
+            serde_json::json!({"k": 1}),
+            &cols,
+            &rows,
+        )
+        .unwrap();
+        assert_eq!(meta.rows, 2);
+        let (m, back) = load(&dir, "gripper").unwrap();
+        assert_eq!((m, back), (meta, rows));
+        let out = dir.join("export.csv");
+        assert_eq!(export_gripper(&dir, &out).unwrap(), 1);
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert_eq!(text, "diameter_mm,opening_pct,label\n0.5,10,12.5\n");
+        let (csv_path, _) = paths(&dir, "gripper");
+        std::fs::write(&csv_path, "diameter_mm\n9\n").unwrap();
+        assert!(matches!(
+            load(&dir, "gripper"),
+            Err(DatasetError::Tampered { .. })
+        ));
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
