@@ -8,4 +8,5 @@
 
 pub mod collect;
 pub mod dataset;
+pub mod experiment;
 pub mod nn;

@@ -36,6 +36,115 @@ enum Command {
     /// Data sets collected through the mesh, saved with their parameters and content hash.
     #[command(subcommand)]
     Dataset(DatasetCommand),
+    /// The seeds' model experiments on a saved data set: `pso-bp` (seed 000 Table 2).
+    Experiment {
+        /// Experiment: `pso-bp`.
+        name: String,
+        /// Directory of the data sets.
+        #[arg(long, default_value = "data")]
+        dir: std::path::PathBuf,
+        /// Seeds (one training run per model and seed).
+        #[arg(long, value_delimiter = ',', default_value = "1,2,3,4,5")]
+        seeds: Vec<u64>,
+        /// Print the results as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Also write a markdown report here.
+        #[arg(long)]
+        report: Option<std::path::PathBuf>,
+    },
+}
+
+fn experiment(
+    name: &str,
+    dir: &std::path::Path,
+    seeds: &[u64],
+    json: bool,
+    report: Option<&std::path::Path>,
+) -> anyhow::Result<()> {
+    use cloud_analytics::experiment::{pso_bp, ModelReport};
+    if name != "pso-bp" {
+        anyhow::bail!("unknown experiment `{name}`; known: pso-bp");
+    }
+    let tmp = std::env::temp_dir().join(format!("twinmesh-export-{}.csv", std::process::id()));
+    cloud_analytics::dataset::export_gripper(dir, &tmp)?;
+    let mut rdr = csv::Reader::from_path(&tmp)?;
+    let mut rows = Vec::new();
+    for rec in rdr.records() {
+        let rec = rec?;
+        let f = |i: usize| -> anyhow::Result<f64> { Ok(rec[i].parse::<f64>()?) };
+        rows.push((f(0)?, f(1)?, f(2)?));
+    }
+    let _ = std::fs::remove_file(&tmp);
+    if rows.len() < 10 {
+        anyhow::bail!(
+            "the gripper data set has {} usable rows; collect the full experiment first",
+            rows.len()
+        );
+    }
+    let bar = indicatif::ProgressBar::new(2 * seeds.len() as u64).with_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} trainings")?,
+    );
+    bar.set_message("BPNN and PSO-BP");
+    let r = pso_bp(&rows, seeds, |_, _| bar.inc(1));
+    bar.finish_and_clear();
+    let metrics = |m: &ModelReport| {
+        serde_json::json!({
+            "r2": m.r2.mean, "r2_std": m.r2.std, "rmse": m.rmse.mean, "rmse_std": m.rmse.std,
+            "mae": m.mae.mean, "mae_std": m.mae.std, "mape": m.mape.mean, "mape_std": m.mape.std,
+            "max_error": m.max_error.mean, "max_error_std": m.max_error.std,
+            "train_ms": m.train_ms.mean, "inference_us": m.inference_us,
+        })
+    };
+    let doc = serde_json::json!({
+        "experiment": "pso-bp", "rows": r.rows, "train_rows": r.train_rows, "test_rows": r.test_rows,
+        "seeds": r.seeds,
+        "models": {"bpnn": metrics(&r.bpnn), "pso_bp": metrics(&r.pso_bp)},
+        "seed_000_table_2": {
+            "bpnn": {"r2": 0.924, "rmse": 1.42, "mae": 1.15, "mape": 8.7, "max_error": 1.7},
+            "pso_bp": {"r2": 0.981, "rmse": 0.68, "mae": 0.52, "mape": 3.2, "max_error": 0.2},
+        },
+        "pso_curve": r.pso_curve,
+    });
+    let mut md = String::new();
+    {
+        use std::fmt::Write as _;
+        let _ = writeln!(
+            md,
+            "| model | R2 | RMSE mA | MAE mA | MAPE % | max error mA | training ms |"
+        );
+        let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
+        for (name, m) in [("BPNN", &r.bpnn), ("PSO-BP", &r.pso_bp)] {
+            let _ = writeln!(
+                md,
+                "| {name} (ours, {} seeds) | {:.3} +- {:.3} | {:.2} +- {:.2} | {:.2} +- {:.2} | {:.1} +- {:.1} | {:.2} +- {:.2} | {:.1} |",
+                r.seeds.len(), m.r2.mean, m.r2.std, m.rmse.mean, m.rmse.std, m.mae.mean, m.mae.std,
+                m.mape.mean, m.mape.std, m.max_error.mean, m.max_error.std, m.train_ms.mean
+            );
+        }
+        let _ = writeln!(
+            md,
+            "| BPNN (seed 000) | 0.924 | 1.42 | 1.15 | 8.7 | 1.7 | - |"
+        );
+        let _ = writeln!(
+            md,
+            "| PSO-BP (seed 000) | 0.981 | 0.68 | 0.52 | 3.2 | 0.2 | - |"
+        );
+        let _ = writeln!(
+            md,
+            "\n{} rows ({} train / {} test per seed, stratified by diameter); inference {:.2} us per sample (PSO-BP).",
+            r.rows, r.train_rows, r.test_rows, r.pso_bp.inference_us
+        );
+    }
+    if let Some(path) = report {
+        std::fs::write(path, format!("# cloud-analytics experiment pso-bp\n\n{md}"))?;
+    }
+    if json {
+        println!("{doc}");
+    } else {
+        println!("{md}");
+    }
+    Ok(())
 }
 
 #[derive(Debug, Subcommand)]
@@ -186,6 +295,13 @@ fn main() -> anyhow::Result<()> {
             );
         }
         Command::Dataset(cmd) => runtime.block_on(dataset(cmd, &cli.zenoh))?,
+        Command::Experiment {
+            name,
+            dir,
+            seeds,
+            json,
+            report,
+        } => experiment(&name, &dir, &seeds, json, report.as_deref())?,
     }
     Ok(())
 }

@@ -171,8 +171,16 @@ impl Mesh {
     /// Starts twin-core listening on a free port.
     #[must_use]
     pub fn twin() -> Self {
+        Self::twin_with(&[])
+    }
+
+    /// Starts twin-core listening on a free port, with extra flags.
+    #[must_use]
+    pub fn twin_with(extra: &[&str]) -> Self {
         let port = free_port();
-        let twin = Proc::start("twin-core", &["--listen".into(), endpoint(port)]);
+        let mut args = vec!["--listen".into(), endpoint(port)];
+        args.extend(extra.iter().map(|s| (*s).to_owned()));
+        let twin = Proc::start("twin-core", &args);
         Self {
             port,
             procs: vec![twin],

@@ -16,3 +16,109 @@ fn committed_urdf_files_are_what_the_generator_writes() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
+    let _g = twinmesh_tests::serial().await;
+    // The damage runs would trip the twin's over-current interlock: the experiment runs with
+    // the interlocks off (with them on, it stops with a clear error, checked below).
+    let mut mesh = twinmesh_tests::Mesh::twin_with(&["--no-interlocks"]);
+    mesh.agent("wiring7", "w-data", &[]);
+    let s = twinmesh_tests::session(&mesh.endpoint()).await;
+    twinmesh_tests::wait_for(
+        std::time::Duration::from_secs(10),
+        "w-data mirrored",
+        || async {
+            meshlink::query::get_one::<protocol::messages::twin::TwinState>(
+                &s,
+                &protocol::keys::twin_state("w-data"),
+                std::time::Duration::from_secs(1),
+            )
+            .await
+            .ok()
+            .filter(|st| st.gripper.is_some())
+        },
+    )
+    .await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-gripper", std::process::id()));
+    let mut args = mesh.connect_args();
+    args.extend(
+        [
+            "dataset",
+            "collect",
+            "gripper",
+            "--robot",
+            "w-data",
+            "--dir",
+            dir.to_str().unwrap(),
+            "--diameters-mm",
+            "0.5,3.5",
+            "--openings-pct",
+            "10,100",
+            "--samples",
+            "5",
+        ]
+        .map(str::to_owned),
+    );
+    let out =
+        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(60)).unwrap();
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stdout.contains("4 runs, 1 above 55 mA"),
+        "{}",
+        out.stdout
+    );
+    let csv = dir.join("export.csv");
+    let args = [
+        "dataset",
+        "export",
+        "gripper",
+        "--dir",
+        dir.to_str().unwrap(),
+        "--out",
+        csv.to_str().unwrap(),
+    ]
+    .map(str::to_owned);
+    let out =
+        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(10)).unwrap();
+    assert!(out.success, "{}", out.stderr);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "diameter_mm,opening_pct,label");
+    assert_eq!(lines.len(), 4, "{text}");
+    // Thin cable, nearly closed jaws: the idle current; thick cable squeezed: left out.
+    let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
+    assert!((first[2] - 10.8).abs() < 1.0, "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+    drop(mesh);
+
+    let mut mesh = twinmesh_tests::Mesh::twin();
+    mesh.agent("wiring7", "w-data2", &[]);
+    tokio::time::sleep(std::time::Duration::from_secs(2)).await;
+    let mut args = mesh.connect_args();
+    args.extend(
+        [
+            "dataset",
+            "collect",
+            "gripper",
+            "--robot",
+            "w-data2",
+            "--dir",
+            dir.to_str().unwrap(),
+            "--diameters-mm",
+            "3.5",
+            "--openings-pct",
+            "10,100",
+        ]
+        .map(str::to_owned),
+    );
+    let out =
+        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(60)).unwrap();
+    assert!(!out.success);
+    assert!(
+        out.stderr.contains("e-stopped during run") && out.stderr.contains("--no-interlocks"),
+        "{}",
+        out.stderr
+    );
+    assert!(!dir.join("gripper.csv").exists(), "nothing saved");
+}

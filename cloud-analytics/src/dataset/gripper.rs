@@ -14,7 +14,7 @@ use meshlink::publish::put_matched;
 use meshlink::{LinkError, Traffic, TypedPublisher};
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, CommandKind, GripperCommand};
-use protocol::messages::telemetry::{GripperState, Stream};
+use protocol::messages::telemetry::{ControllerStatus, GripperState, Stream};
 use serde::{Deserialize, Serialize};
 use tokio::sync::mpsc;
 use zenoh::Session;
@@ -65,6 +65,17 @@ pub enum GripperError {
     /// Zenoh failed, or the robot is not there.
     #[error(transparent)]
     Link(#[from] LinkError),
+    /// The robot was e-stopped during the experiment (by the twin's interlock, say): the
+    /// remaining runs would measure a halted gripper.
+    #[error("robot `{robot}` was e-stopped during run {run} ({reason}); nothing was saved. Run the experiment with the twin's interlocks off (`twin-core --no-interlocks`) or on the agent alone: its damage runs trip the over-current interlock")]
+    EStopped {
+        /// Robot.
+        robot: String,
+        /// The run (1-based) during which it happened.
+        run: usize,
+        /// The e-stop reason the controller reported.
+        reason: String,
+    },
     /// The robot sent too little gripper telemetry.
     #[error("robot `{robot}` sent {got} of {want} gripper samples within {timeout_s} s (is it a wiring7 robot, and running?)")]
     Starved {
@@ -106,6 +117,20 @@ pub async fn collect(
         })
         .await
         .map_err(|e| LinkError::zenoh(format!("declare subscriber {key}"), &e))?;
+    let estop: std::sync::Arc<parking_lot::Mutex<Option<String>>> = std::sync::Arc::default();
+    let flag = std::sync::Arc::clone(&estop);
+    let status_key = keys::telemetry(robot, Stream::Status);
+    let _status = session
+        .declare_subscriber(&status_key)
+        .callback(move |s| {
+            if let Ok(st) = protocol::decode::<ControllerStatus>(&s.payload().to_bytes()) {
+                if st.estop {
+                    *flag.lock() = Some(st.estop_reason.unwrap_or_else(|| "no reason".into()));
+                }
+            }
+        })
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare subscriber {status_key}"), &e))?;
     let cmd_key = keys::command(robot, CommandKind::Gripper);
     put_matched(
         session,
@@ -139,6 +164,13 @@ pub async fn collect(
                         })
                     }
                 }
+            }
+            if let Some(reason) = estop.lock().clone() {
+                return Err(GripperError::EStopped {
+                    robot: robot.to_owned(),
+                    run: runs.len() + 1,
+                    reason,
+                });
             }
             let current_ma = got.iter().sum::<f64>() / got.len() as f64;
             let run = GripperRun {
