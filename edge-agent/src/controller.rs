@@ -4,7 +4,7 @@
 use std::collections::{HashSet, VecDeque};
 
 use protocol::messages::command::{
-    EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
+    EStop, FaultCommand, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
 };
 use protocol::messages::telemetry::{
     ControllerMode, Pose2D, Severity, TrajectoryPhase, TrajectoryProgress,
@@ -45,6 +45,8 @@ pub enum Incoming {
     EStop(EStop),
     /// A mode switch.
     Mode(ModeCommand),
+    /// A fault injection (test bench).
+    Fault(FaultCommand),
     /// A command that could not be decoded; the controller reports it as an event.
     Malformed {
         /// The command key chunk.
@@ -286,6 +288,7 @@ impl Controller {
             Incoming::Twist(t) => self.handle_twist(&t),
             Incoming::Gripper(g) => self.handle_gripper(&g),
             Incoming::Mode(m) => self.handle_mode(&m),
+            Incoming::Fault(f) => self.handle_fault(&f),
             Incoming::Malformed { command, reason } => {
                 self.reject(&format!("`{command}` command"), &reason, None);
             }
@@ -430,6 +433,35 @@ impl Controller {
                 None,
             ),
         }
+    }
+
+    fn handle_fault(&mut self, f: &FaultCommand) {
+        let Some(d) = &mut self.drive else {
+            return self.reject(
+                "fault",
+                &format!(
+                    "a {} has no drive to inject {:?} into",
+                    self.description.kind, f.fault
+                ),
+                None,
+            );
+        };
+        d.set_fault(f.fault, f.severity);
+        let code = format!("{:?}", f.fault);
+        self.faults.retain(|x| !x.starts_with('F'));
+        if f.fault != protocol::messages::command::DriveFault::F0 {
+            self.faults.push(code.clone());
+        }
+        self.status_changed = true;
+        self.event(
+            Severity::Info,
+            "fault.injected",
+            format!(
+                "drive fault {code} injected at severity {:.2} by {}",
+                f.severity, f.header.issuer
+            ),
+            None,
+        );
     }
 
     fn handle_gripper(&mut self, g: &GripperCommand) {

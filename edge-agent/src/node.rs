@@ -9,7 +9,8 @@ use std::time::Duration;
 use meshlink::{LinkError, Traffic, TypedPublisher};
 use protocol::keys;
 use protocol::messages::command::{
-    CommandHeader, CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
+    CommandHeader, CommandKind, EStop, FaultCommand, GripperCommand, JointTrajectory, ModeCommand,
+    TwistCommand,
 };
 use protocol::messages::telemetry::{
     ControllerStatus, DriveState, Event, GripperState, Header, JointState, Stream,
@@ -65,7 +66,7 @@ impl Inbox {
             None => Incoming::Malformed {
                 command: chunk.to_owned(),
                 reason: format!(
-                    "unknown command `{chunk}`; known: trajectory, twist, gripper, estop, mode"
+                    "unknown command `{chunk}`; known: trajectory, twist, gripper, estop, mode, fault"
                 ),
             },
         };
@@ -113,6 +114,8 @@ fn decode_command(kind: CommandKind, bytes: &[u8]) -> Incoming {
         }
         CommandKind::Mode => protocol::decode::<ModeCommand>(bytes)
             .map_or_else(|e| malformed(kind, &e), Incoming::Mode),
+        CommandKind::Fault => protocol::decode::<FaultCommand>(bytes)
+            .map_or_else(|e| malformed(kind, &e), Incoming::Fault),
     }
 }
 

@@ -444,3 +444,34 @@ pub async fn mode(ctx: &Ctx, args: &ModeArgs) -> anyhow::Result<()> {
     )
     .await
 }
+
+/// `twinctl fault`
+#[derive(Debug, clap::Args)]
+pub struct FaultArgs {
+    /// Robot id (an emulated jackal).
+    robot: String,
+    /// Fault: F0 (clear), F1 bearing wear, F2 broken gear tooth, F3 open motor phase, F4 tyre
+    /// pressure loss, F5 encoder signal loss.
+    #[arg(value_parser = parse_fault)]
+    fault: protocol::messages::command::DriveFault,
+    /// Severity, 0..=1 (0.1 incipient, 1 fully developed).
+    #[arg(long, default_value_t = 1.0)]
+    severity: f64,
+}
+
+fn parse_fault(s: &str) -> Result<protocol::messages::command::DriveFault, String> {
+    protocol::messages::command::DriveFault::ALL
+        .into_iter()
+        .find(|f| format!("{f:?}").eq_ignore_ascii_case(s))
+        .ok_or_else(|| format!("unknown fault `{s}`; known: F0, F1, F2, F3, F4, F5"))
+}
+
+pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
+    let doc = protocol::messages::command::FaultCommand {
+        header: CommandHeader::now(ISSUER),
+        fault: args.fault,
+        severity: args.severity,
+    };
+    doc.validate().map_err(|e| anyhow::anyhow!(e))?;
+    send_checked(ctx, &args.robot, CommandKind::Fault, &doc, None).await
+}

@@ -68,6 +68,8 @@ enum Command {
     /// Plan, rehearse, dispatch and wait for completion; report sync error, deviation and the
     /// latency decomposition. Exits non-zero on a failed rehearsal or an aborted motion.
     Execute(closed_loop::ExecuteArgs),
+    /// Inject a drive fault into an emulated jackal (the test bench): F0 clears it.
+    Fault(control::FaultArgs),
     /// Drive a jackal by velocity commands from the keyboard or a script; prints the
     /// command-to-mirror latency the twin measured.
     Teleop(teleop::TeleopArgs),
@@ -142,6 +144,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Rehearse(a) => closed_loop::rehearse(&ctx, &a).await,
             Command::Execute(a) => closed_loop::execute(&ctx, &a).await,
             Command::Teleop(a) => teleop::run(&ctx, &a).await,
+            Command::Fault(a) => control::fault(&ctx, &a).await,
             Command::Experiment(a) => experiment::run(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };

@@ -4,12 +4,33 @@
 //! turn at the speeds of the commanded twist, within the wheel speed limit; the base itself
 //! moves with tyre slip (longitudinal, and a yaw skid that grows with lateral acceleration), so
 //! its pose (the tracked ground truth in the drive telemetry) drifts from what eq. 6 says,
-//! most in fast turns, as seed 001 observed. The base follows its commanded twist
+//! most in fast turns, as seed 001 observed.
+//!
+//! Injected faults (seed 001 Table 1; `severity` 0..=1 scales every effect, 0.1 is incipient):
+//! * F1, early bearing wear of the front-left motor: extra friction current and a current
+//!   ripple at the bearing's outer-race defect frequency `BPFO = n/2 (1 - d/D) f_r` (8 balls,
+//!   `d/D = 0.25`: 3.0 times the motor shaft frequency).
+//! * F2, a partly broken tooth of the front-right reducer's 20-tooth pinion: a current impulse
+//!   once per pinion revolution, which puts sidebands `f_mesh +- f_r` around the gear-mesh
+//!   frequency.
+//! * F3, one phase of the rear-right motor driver open: two phases carry the torque, the
+//!   current rises by up to half, with a ripple at twice the electrical frequency (4 pole
+//!   pairs).
+//! * F4, pressure loss of the left tyres: their rolling radius shrinks by up to 4 % (the base
+//!   covers less ground on the left and yaws towards it) and their rolling resistance grows by
+//!   up to 80 % (more current on the left motors).
+//! * F5, intermittent signal loss of the rear-left encoder: bursts of 2-6 control ticks (each
+//!   tick starts one with probability `0.2 severity`) in which its count freezes and its speed
+//!   reads zero.
+//!
+//! Telemetry samples at the control rate, so frequencies above its Nyquist limit appear
+//! aliased, as they would on a real controller sampling at that rate. The base follows its commanded twist
 //! within acceleration limits. Per wheel, the traction force is the share of
 //! `m a + C_rr m g` plus the skid-steer scrub force of turning (`mu_t m g L / (4 H)`, opposite on
 //! the two sides); the motor current is `tau_motor / K_t + I_0` with
 //! `tau_motor = F r / (G eta)`, and the terminal voltage `K_e omega_motor + I R`.
 
+use protocol::messages::command::DriveFault;
 use protocol::messages::telemetry::{MotorState, Pose2D, Twist};
 use protocol::robots::MobileBaseSpec;
 use rand::Rng;
@@ -86,6 +107,11 @@ pub struct DriveEmulator {
     pose: Pose2D,
     motor_angle: [f64; 4],
     command_stamp_ns: Option<u64>,
+    fault: DriveFault,
+    severity: f64,
+    /// Ticks of encoder signal loss left (F5).
+    dropout: u32,
+    frozen_count: i64,
 }
 
 /// One drive reading.
@@ -122,7 +148,28 @@ impl DriveEmulator {
             pose,
             motor_angle: [0.0; 4],
             command_stamp_ns: None,
+            fault: DriveFault::F0,
+            severity: 0.0,
+            dropout: 0,
+            frozen_count: 0,
         }
+    }
+
+    /// Injects a drive fault (`F0` clears it) at `severity` in `0..=1`.
+    pub fn set_fault(&mut self, fault: DriveFault, severity: f64) {
+        self.fault = fault;
+        self.severity = if fault == DriveFault::F0 {
+            0.0
+        } else {
+            severity.clamp(0.0, 1.0)
+        };
+        self.dropout = 0;
+    }
+
+    /// The injected fault and its severity.
+    #[must_use]
+    pub fn fault(&self) -> (DriveFault, f64) {
+        (self.fault, self.severity)
     }
 
     /// Remembers the emission stamp of the twist command in effect (echoed in readings, so the
@@ -177,14 +224,32 @@ impl DriveEmulator {
         // The wheels roll at the kinematic speeds of the twist (seed 001 eq. 6); the base moves
         // with the tyres' slip: a little less forward, and less yaw the harder it turns.
         let yaw_slip = (p.slip_yaw_per_m_s2 * (v_mid * w_mid).abs()).min(0.5);
+        // F4: the soft left tyres roll on a smaller radius, so the left side covers less
+        // ground than its wheel speed says and the base yaws towards it.
+        let (v_eff, w_eff) = if self.fault == DriveFault::F4 {
+            let eps = F4_RADIUS_LOSS * self.severity;
+            let half = self.base.track_m / 2.0;
+            let (vl, vr) = (v_mid - w_mid * half, v_mid + w_mid * half);
+            let vl = vl * (1.0 - eps);
+            (f64::midpoint(vl, vr), (vr - vl) / self.base.track_m)
+        } else {
+            (v_mid, w_mid)
+        };
         self.pose = kinematics::diff_drive::integrate(
             self.pose,
             Twist {
-                linear: v_mid * (1.0 - p.slip_longitudinal),
-                angular: w_mid * (1.0 - yaw_slip),
+                linear: v_eff * (1.0 - p.slip_longitudinal),
+                angular: w_eff * (1.0 - yaw_slip),
             },
             dt,
         );
+        // F5: intermittent encoder signal loss on the rear-left motor.
+        if self.fault == DriveFault::F5
+            && self.dropout == 0
+            && rng.random::<f64>() < 0.2 * self.severity
+        {
+            self.dropout = rng.random_range(2..=6);
+        }
 
         let (wl, wr) = self.wheel_speeds(self.twist);
         let wheel_speeds = [wl, wl, wr, wr];
@@ -205,25 +270,39 @@ impl DriveEmulator {
         let mut motors = Vec::with_capacity(4);
         for (i, name) in self.base.motors.iter().enumerate().take(4) {
             let w = wheel_speeds[i];
-            let rolling = p.rolling_resistance * mass * GRAVITY / 4.0 * (w / 0.5).tanh();
+            let mut rolling = p.rolling_resistance * mass * GRAVITY / 4.0 * (w / 0.5).tanh();
+            if self.fault == DriveFault::F4 && i < 2 {
+                rolling *= 1.0 + F4_ROLLING_GAIN * self.severity;
+            }
             let side = if i < 2 { -side_force } else { side_force };
             let force = mass * self.accel.0 / 4.0 + rolling + side;
             let torque_motor = force * r / (g * p.gear_efficiency);
             let omega_motor = w * g;
-            let current = torque_motor / p.k_t + p.no_load_a * (omega_motor / 10.0).tanh();
+            let mut current = torque_motor / p.k_t + p.no_load_a * (omega_motor / 10.0).tanh();
+            current += self.fault_current(i, current, self.motor_angle[i], omega_motor);
             let voltage =
                 (p.k_t * omega_motor + current * p.winding_ohm).clamp(-p.supply_v, p.supply_v);
             self.motor_angle[i] += omega_motor * dt;
-            let counts =
+            let mut counts =
                 (self.motor_angle[i] / std::f64::consts::TAU * p.encoder_cpr).round() as i64;
+            let mut speed_reading = w;
+            if i == 1 && self.fault == DriveFault::F5 {
+                if self.dropout > 0 {
+                    counts = self.frozen_count;
+                    speed_reading = 0.0;
+                } else {
+                    self.frozen_count = counts;
+                }
+            }
             motors.push(MotorState {
                 name: name.clone(),
                 current_a: current + noise_i.map_or(0.0, |n| n.sample(rng)),
                 voltage_v: voltage + noise_v.map_or(0.0, |n| n.sample(rng)),
-                wheel_speed_rad_s: w,
+                wheel_speed_rad_s: speed_reading,
                 encoder_count: counts,
             });
         }
+        self.dropout = self.dropout.saturating_sub(1);
         DriveReading {
             motors,
             pose: self.pose,
@@ -234,11 +313,115 @@ impl DriveEmulator {
     }
 }
 
+impl DriveEmulator {
+    /// The extra current of motor `i` under the injected fault, A (see the module doc).
+    fn fault_current(&self, i: usize, current: f64, angle: f64, omega_motor: f64) -> f64 {
+        let s = self.severity;
+        if s <= 0.0 {
+            return 0.0;
+        }
+        match (self.fault, i) {
+            // F1, front-left bearing: friction and the outer-race defect frequency
+            // BPFO = n/2 (1 - d/D) f_r = 3.0 f_r (8 balls, d/D = 0.25) in the current.
+            (DriveFault::F1, 0) => {
+                s * (F1_FRICTION_A * omega_motor.signum()
+                    + F1_RIPPLE_A * (BPFO_ORDER * angle).sin())
+            }
+            // F2, front-right reducer: the broken tooth of the 20-tooth pinion hits once per
+            // pinion revolution (sidebands f_mesh +- f_r around the gear-mesh frequency).
+            (DriveFault::F2, 2) => {
+                let phase = (angle / std::f64::consts::TAU).rem_euclid(1.0);
+                s * F2_IMPULSE_A
+                    * (-((phase - 0.5) / 0.04).powi(2) / 2.0).exp()
+                    * omega_motor.signum()
+            }
+            // F3, rear-right driver with one phase open: two phases carry the torque (the
+            // current rises by half) with a ripple at twice the electrical frequency (4 pole
+            // pairs: 8 f_r).
+            (DriveFault::F3, 3) => {
+                s * current.abs().max(0.2)
+                    * (0.5 + 0.4 * (2.0 * POLE_PAIRS * angle).sin().abs())
+                    * current.signum()
+            }
+            _ => 0.0,
+        }
+    }
+}
+
+/// F1: extra bearing friction at full severity, A.
+const F1_FRICTION_A: f64 = 0.12;
+/// F1: current ripple at the bearing defect frequency at full severity, A.
+const F1_RIPPLE_A: f64 = 0.15;
+/// F1: the outer-race defect frequency in orders of the motor shaft speed.
+const BPFO_ORDER: f64 = 3.0;
+/// F2: the broken tooth's current impulse at full severity, A.
+const F2_IMPULSE_A: f64 = 0.5;
+/// F3: motor pole pairs.
+const POLE_PAIRS: f64 = 4.0;
+/// F4: the left tyres' rolling-radius loss at full severity.
+const F4_RADIUS_LOSS: f64 = 0.04;
+/// F4: the left tyres' extra rolling resistance at full severity (fraction).
+const F4_ROLLING_GAIN: f64 = 0.8;
+
 pub use kinematics::diff_drive::wrap_angle;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn run_with(fault: DriveFault, severity: f64) -> (Vec<DriveReading>, Pose2D) {
+        let d = protocol::RobotKind::Jackal.description();
+        let base = d.mobile_base.clone().unwrap();
+        let mut e = DriveEmulator::new(base, DriveParams::default(), Pose2D::default());
+        e.set_fault(fault, severity);
+        e.command(0.5, 0.0, 100.0);
+        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        let readings: Vec<DriveReading> = (0..1000).map(|_| e.step(0.002, &mut rng)).collect();
+        let pose = readings.last().unwrap().pose;
+        (readings, pose)
+    }
+
+    fn rms_current(r: &[DriveReading], motor: usize) -> f64 {
+        let tail = &r[500..];
+        (tail
+            .iter()
+            .map(|x| x.motors[motor].current_a.powi(2))
+            .sum::<f64>()
+            / tail.len() as f64)
+            .sqrt()
+    }
+
+    #[test]
+    fn each_fault_leaves_its_signature() {
+        let (normal, p0) = run_with(DriveFault::F0, 0.0);
+        let (f1, _) = run_with(DriveFault::F1, 1.0);
+        assert!(rms_current(&f1, 0) > rms_current(&normal, 0) + 0.05);
+        let (f2, _) = run_with(DriveFault::F2, 1.0);
+        let peak = |r: &[DriveReading], m: usize| {
+            r[500..]
+                .iter()
+                .map(|x| x.motors[m].current_a)
+                .fold(f64::MIN, f64::max)
+        };
+        assert!(peak(&f2, 2) > peak(&normal, 2) + 0.2);
+        let (f3, _) = run_with(DriveFault::F3, 1.0);
+        assert!(rms_current(&f3, 3) > 1.3 * rms_current(&normal, 3));
+        let (f4, p4) = run_with(DriveFault::F4, 1.0);
+        assert!(p4.heading > p0.heading + 0.005, "{p4:?} vs {p0:?}");
+        assert!(rms_current(&f4, 0) > rms_current(&normal, 0));
+        let (f5, _) = run_with(DriveFault::F5, 1.0);
+        let zeros = |r: &[DriveReading]| {
+            r.iter()
+                .filter(|x| x.motors[1].wheel_speed_rad_s == 0.0)
+                .count()
+        };
+        assert!(
+            zeros(&f5) > 50 && zeros(&normal) < 5,
+            "{} {}",
+            zeros(&f5),
+            zeros(&normal)
+        );
+    }
     use protocol::RobotKind;
     use rand::SeedableRng;
 

@@ -24,16 +24,19 @@ pub enum CommandKind {
     Estop,
     /// [`ModeCommand`].
     Mode,
+    /// [`FaultCommand`] (emulated robots only: the test bench's fault injection).
+    Fault,
 }
 
 impl CommandKind {
     /// Every command kind.
-    pub const ALL: [CommandKind; 5] = [
+    pub const ALL: [CommandKind; 6] = [
         CommandKind::Trajectory,
         CommandKind::Twist,
         CommandKind::Gripper,
         CommandKind::Estop,
         CommandKind::Mode,
+        CommandKind::Fault,
     ];
 
     /// The key chunk of this command.
@@ -45,6 +48,7 @@ impl CommandKind {
             CommandKind::Gripper => "gripper",
             CommandKind::Estop => "estop",
             CommandKind::Mode => "mode",
+            CommandKind::Fault => "fault",
         }
     }
 
@@ -243,4 +247,63 @@ pub struct ModeCommand {
 impl Document for ModeCommand {
     const SCHEMA: &'static str = "twinmesh.mode";
     const VERSION: u32 = 1;
+}
+
+/// The drive faults of seed 001's Table 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum DriveFault {
+    /// Normal.
+    F0,
+    /// Early motor-bearing wear (front-left motor).
+    F1,
+    /// Partial tooth breakage of a reducer gear (front-right gearbox).
+    F2,
+    /// Motor-driver single-phase open circuit (rear-right motor).
+    F3,
+    /// One-sided tyre pressure loss (left side).
+    F4,
+    /// Intermittent encoder signal loss (rear-left encoder).
+    F5,
+}
+
+impl DriveFault {
+    /// Every fault class, F0 first.
+    pub const ALL: [DriveFault; 6] = [
+        DriveFault::F0,
+        DriveFault::F1,
+        DriveFault::F2,
+        DriveFault::F3,
+        DriveFault::F4,
+        DriveFault::F5,
+    ];
+
+    /// The class index, 0..=5.
+    #[must_use]
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Injects a drive fault into an emulated robot (the test bench; a controller bridging real
+/// hardware refuses it). `F0` clears the fault.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FaultCommand {
+    /// Issuer and emission time.
+    pub header: CommandHeader,
+    /// The fault.
+    pub fault: DriveFault,
+    /// Severity, 0..=1: 0.1 is incipient, 1 fully developed.
+    pub severity: f64,
+}
+
+impl Document for FaultCommand {
+    const SCHEMA: &'static str = "twinmesh.fault_command";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        if !(0.0..=1.0).contains(&self.severity) {
+            return Err(format!("severity {} must be within 0..=1", self.severity));
+        }
+        Ok(())
+    }
 }
