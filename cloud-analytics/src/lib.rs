@@ -9,4 +9,5 @@
 pub mod collect;
 pub mod dataset;
 pub mod experiment;
+pub mod features;
 pub mod nn;
