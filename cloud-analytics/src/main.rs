@@ -151,11 +151,19 @@ fn experiment(
 enum DatasetCommand {
     /// Run a data-collection experiment on a robot and save the data set in `--dir`.
     Collect {
-        /// Data set: `gripper` (seed 000's full-factorial experiment on a wiring7 robot).
+        /// Data set: `gripper` (seed 000's full-factorial experiment on a wiring7 robot) or
+        /// `drive-faults` (seed 001's fault windows from a jackal fleet: `--robot <prefix>
+        /// --count N` for the agent's robots `<prefix>-1..N`).
         name: String,
-        /// The robot to run it on.
+        /// The robot to run it on (for `drive-faults`, the fleet's id prefix).
         #[arg(long)]
         robot: String,
+        /// `drive-faults`: robots in the fleet.
+        #[arg(long, default_value_t = 1)]
+        count: usize,
+        /// `drive-faults`: windows per class.
+        #[arg(long, default_value_t = 2000)]
+        windows_per_class: usize,
         /// Directory of the data sets.
         #[arg(long, default_value = "data")]
         dir: std::path::PathBuf,
@@ -183,6 +191,55 @@ enum DatasetCommand {
     },
 }
 
+async fn collect_drive(
+    zenoh: &ZenohArgs,
+    prefix: &str,
+    count: usize,
+    windows_per_class: usize,
+    dir: &std::path::Path,
+) -> anyhow::Result<()> {
+    use cloud_analytics::dataset::{self, drive};
+    let robots: Vec<String> = if count <= 1 {
+        vec![prefix.to_owned()]
+    } else {
+        (1..=count).map(|i| format!("{prefix}-{i}")).collect()
+    };
+    for r in &robots {
+        protocol::keys::validate_robot_id(r)?;
+    }
+    let plan = drive::DrivePlan {
+        windows_per_class,
+        ..drive::DrivePlan::default()
+    };
+    let session = meshlink::open_session(zenoh).await?;
+    let bar = indicatif::ProgressBar::new((windows_per_class * 6) as u64).with_style(
+        indicatif::ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} windows, {eta} left",
+        )?,
+    );
+    bar.set_message(format!("drive faults on {} jackals", robots.len()));
+    let rows = drive::collect(&session, &robots, &plan, |n| bar.set_position(n as u64)).await?;
+    bar.finish();
+    let cols = drive::columns();
+    let cols: Vec<&str> = cols.iter().map(String::as_str).collect();
+    let meta = dataset::save(
+        dir,
+        "drive-faults",
+        &format!("{} jackals ({prefix}) through the mesh", robots.len()),
+        serde_json::json!({"plan": plan, "robots": robots.len()}),
+        &cols,
+        &rows,
+    )?;
+    println!(
+        "drive-faults: {} windows, saved to {} (sha256 {})",
+        rows.len(),
+        dir.display(),
+        meta.sha256
+    );
+    let _ = session.close().await;
+    Ok(())
+}
+
 async fn dataset(cmd: DatasetCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
     use cloud_analytics::dataset::{self, gripper};
     match cmd {
@@ -193,9 +250,14 @@ async fn dataset(cmd: DatasetCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
             diameters_mm,
             openings_pct,
             samples,
+            count,
+            windows_per_class,
         } => {
+            if name == "drive-faults" {
+                return collect_drive(zenoh, &robot, count, windows_per_class, &dir).await;
+            }
             if name != "gripper" {
-                anyhow::bail!("unknown data set `{name}`; known: gripper");
+                anyhow::bail!("unknown data set `{name}`; known: gripper, drive-faults");
             }
             protocol::keys::validate_robot_id(&robot)?;
             let mut plan = gripper::GripperPlan {
@@ -252,10 +314,11 @@ async fn dataset(cmd: DatasetCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
             let _ = session.close().await;
         }
         DatasetCommand::Export { name, dir, out } => {
-            if name != "gripper" {
-                anyhow::bail!("unknown data set `{name}`; known: gripper");
-            }
-            let n = dataset::export_gripper(&dir, &out)?;
+            let n = match name.as_str() {
+                "gripper" => dataset::export_gripper(&dir, &out)?,
+                "drive-faults" => dataset::export_drive_faults(&dir, &out)?,
+                _ => anyhow::bail!("unknown data set `{name}`; known: gripper, drive-faults"),
+            };
             println!("exported {n} rows to {}", out.display());
         }
     }

@@ -1,8 +1,10 @@
 //! Data sets collected through the mesh, saved as CSV next to a metadata file with their
 //! generation parameters and the SHA-256 of the CSV (checked on every load).
 //!
-//! * [`gripper`]: seed 000's full-factorial gripper experiment.
+//! * [`gripper`]: seed 000's full-factorial gripper experiment;
+//! * [`drive`]: seed 001's drive-fault windows from a jackal fleet.
 
+pub mod drive;
 pub mod gripper;
 
 use std::path::{Path, PathBuf};
@@ -166,6 +168,23 @@ pub fn export_gripper(dir: &Path, out: &Path) -> Result<usize, DatasetError> {
         .map(|r| vec![r[d].clone(), r[o].clone(), r[c].clone()])
         .collect();
     let columns = ["diameter_mm", "opening_pct", "label"].map(str::to_owned);
+    let bytes = csv_bytes(out, &columns, &kept)?;
+    std::fs::write(out, bytes).map_err(|e| file_err(out, e))?;
+    Ok(kept.len())
+}
+
+/// Exports the drive-fault data set for training: every feature column and `label` (the
+/// condition columns `severity` and `speed_m_s` are left out: a classifier must not see them).
+pub fn export_drive_faults(dir: &Path, out: &Path) -> Result<usize, DatasetError> {
+    let (meta, rows) = load(dir, "drive-faults")?;
+    let keep: Vec<usize> = (0..meta.columns.len())
+        .filter(|i| !matches!(meta.columns[*i].as_str(), "severity" | "speed_m_s"))
+        .collect();
+    let columns: Vec<String> = keep.iter().map(|i| meta.columns[*i].clone()).collect();
+    let kept: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| keep.iter().map(|i| r[*i].clone()).collect())
+        .collect();
     let bytes = csv_bytes(out, &columns, &kept)?;
     std::fs::write(out, bytes).map_err(|e| file_err(out, e))?;
     Ok(kept.len())
