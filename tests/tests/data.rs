@@ -122,3 +122,67 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     );
     assert!(!dir.join("gripper.csv").exists(), "nothing saved");
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_run_time() {
+    let _g = twinmesh_tests::serial().await;
+    let mut mesh = twinmesh_tests::Mesh::twin();
+    mesh.agent("jackal", "flt", &["--count", "6"]);
+    tokio::time::sleep(std::time::Duration::from_secs(2)).await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-faults", std::process::id()));
+    let mut args = mesh.connect_args();
+    args.extend(
+        [
+            "dataset",
+            "collect",
+            "drive-faults",
+            "--robot",
+            "flt",
+            "--count",
+            "6",
+            "--windows-per-class",
+            "3",
+            "--dir",
+            dir.to_str().unwrap(),
+        ]
+        .map(str::to_owned),
+    );
+    let out =
+        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(90)).unwrap();
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stdout.contains("drive-faults: 18 windows"),
+        "{}",
+        out.stdout
+    );
+    let csv = dir.join("export.csv");
+    let args = [
+        "dataset",
+        "export",
+        "drive-faults",
+        "--dir",
+        dir.to_str().unwrap(),
+        "--out",
+        csv.to_str().unwrap(),
+    ]
+    .map(str::to_owned);
+    let out =
+        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(10)).unwrap();
+    assert!(out.success, "{}", out.stderr);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    assert_eq!(header.last(), Some(&"label"));
+    assert!(
+        !header.contains(&"severity") && header.len() == 181,
+        "{}",
+        header.len()
+    );
+    for class in ["F0", "F1", "F2", "F3", "F4", "F5"] {
+        let n = text
+            .lines()
+            .filter(|l| l.ends_with(&format!(",{class}")))
+            .count();
+        assert_eq!(n, 3, "{class}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
