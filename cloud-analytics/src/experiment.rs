@@ -212,3 +212,89 @@ mod tests {
         assert!(r.pso_curve.windows(2).all(|w| w[1] <= w[0]));
     }
 }
+
+/// The drive-fault baseline: multinomial logistic regression on the z-scored features.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BaselineReport {
+    /// Windows.
+    pub rows: usize,
+    /// Training / test windows.
+    pub train_rows: usize,
+    /// Test windows.
+    pub test_rows: usize,
+    /// Test metrics.
+    pub test: crate::nn::logistic::Classification,
+    /// Test accuracy on incipient faults (severity below 0.3, F0 excluded).
+    pub incipient_accuracy: f64,
+    /// Test accuracy on developed faults (severity 0.3 and above).
+    pub developed_accuracy: f64,
+    /// Training time, ms.
+    pub train_ms: f64,
+}
+
+/// One drive-fault window: features, class, severity.
+pub type Window = (Vec<f64>, usize, f64);
+
+/// Trains and tests the baseline on `windows` (a stratified 85/15 split, seeded).
+#[must_use]
+pub fn drive_baseline(windows: &[Window], seed: u64) -> BaselineReport {
+    use crate::nn::logistic::{classification, Logistic};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let strata: Vec<i64> = windows.iter().map(|w| w.1 as i64).collect();
+    let (train, test) = stratified_split(&strata, 0.15, &mut rng);
+    let nf = windows.first().map_or(0, |w| w.0.len());
+    // z-score on the training rows.
+    let mut mean = vec![0.0; nf];
+    let mut sd = vec![0.0; nf];
+    for i in &train {
+        for (m, v) in mean.iter_mut().zip(&windows[*i].0) {
+            *m += v;
+        }
+    }
+    for m in &mut mean {
+        *m /= train.len().max(1) as f64;
+    }
+    for i in &train {
+        for (k, v) in windows[*i].0.iter().enumerate() {
+            sd[k] += (v - mean[k]).powi(2);
+        }
+    }
+    for s in &mut sd {
+        *s = (*s / train.len().max(1) as f64).sqrt().max(1e-12);
+    }
+    let z = |idx: &[usize]| -> Vec<f64> {
+        idx.iter()
+            .flat_map(|i| {
+                windows[*i]
+                    .0
+                    .iter()
+                    .enumerate()
+                    .map(|(k, v)| (v - mean[k]) / sd[k])
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (xt, xs) = (z(&train), z(&test));
+    let yt: Vec<usize> = train.iter().map(|i| windows[*i].1).collect();
+    let t0 = Instant::now();
+    let model = Logistic::train(&xt, &yt, nf, 6, 0.05, 300, 1e-4);
+    let train_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let pred: Vec<usize> = (0..test.len())
+        .map(|r| model.predict(&xs[r * nf..(r + 1) * nf]))
+        .collect();
+    let truth: Vec<usize> = test.iter().map(|i| windows[*i].1).collect();
+    let acc = |keep: &dyn Fn(usize) -> bool| {
+        let sel: Vec<usize> = (0..test.len()).filter(|r| keep(*r)).collect();
+        sel.iter().filter(|r| pred[**r] == truth[**r]).count() as f64 / sel.len().max(1) as f64
+    };
+    let sev = |r: usize| windows[test[r]].2;
+    BaselineReport {
+        rows: windows.len(),
+        train_rows: train.len(),
+        test_rows: test.len(),
+        test: classification(&truth, &pred, 6),
+        incipient_accuracy: acc(&|r| truth[r] != 0 && sev(r) < 0.3),
+        developed_accuracy: acc(&|r| truth[r] != 0 && sev(r) >= 0.3),
+        train_ms,
+    }
+}

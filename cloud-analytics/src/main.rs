@@ -63,8 +63,11 @@ fn experiment(
     report: Option<&std::path::Path>,
 ) -> anyhow::Result<()> {
     use cloud_analytics::experiment::{pso_bp, ModelReport};
+    if name == "drive-baseline" {
+        return drive_baseline(dir, seeds.first().copied().unwrap_or(1), json);
+    }
     if name != "pso-bp" {
-        anyhow::bail!("unknown experiment `{name}`; known: pso-bp");
+        anyhow::bail!("unknown experiment `{name}`; known: pso-bp, drive-baseline");
     }
     let tmp = std::env::temp_dir().join(format!("twinmesh-export-{}.csv", std::process::id()));
     cloud_analytics::dataset::export_gripper(dir, &tmp)?;
@@ -189,6 +192,57 @@ enum DatasetCommand {
         #[arg(long)]
         out: std::path::PathBuf,
     },
+}
+
+fn drive_baseline(dir: &std::path::Path, seed: u64, json: bool) -> anyhow::Result<()> {
+    let (meta, rows) = cloud_analytics::dataset::load(dir, "drive-faults")?;
+    let col = |n: &str| meta.columns.iter().position(|c| c == n);
+    let (Some(label), Some(sev)) = (col("label"), col("severity")) else {
+        anyhow::bail!("the drive-faults data set has no `label` or `severity` column");
+    };
+    let speed = col("speed_m_s");
+    let mut windows = Vec::with_capacity(rows.len());
+    for (n, r) in rows.iter().enumerate() {
+        let class = ["F0", "F1", "F2", "F3", "F4", "F5"]
+            .iter()
+            .position(|c| *c == r[label])
+            .ok_or_else(|| anyhow::anyhow!("row {}: unknown label `{}`", n + 2, r[label]))?;
+        let mut f = Vec::with_capacity(r.len());
+        for (i, v) in r.iter().enumerate() {
+            if i != label && i != sev && Some(i) != speed {
+                f.push(v.parse::<f64>().map_err(|e| {
+                    anyhow::anyhow!("row {}, column {}: {e}", n + 2, meta.columns[i])
+                })?);
+            }
+        }
+        windows.push((f, class, r[sev].parse::<f64>()?));
+    }
+    let r = cloud_analytics::experiment::drive_baseline(&windows, seed);
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({"experiment": "drive-baseline", "models": {"logistic_regression": r}})
+        );
+        return Ok(());
+    }
+    println!(
+        "logistic regression on {} windows ({} train / {} test): accuracy {:.1} %, macro P/R/F1 {:.1} / {:.1} / {:.1} %; incipient faults (severity < 0.3) {:.1} %, developed {:.1} %; trained in {:.0} ms",
+        r.rows,
+        r.train_rows,
+        r.test_rows,
+        100.0 * r.test.accuracy,
+        100.0 * r.test.macro_precision,
+        100.0 * r.test.macro_recall,
+        100.0 * r.test.macro_f1,
+        100.0 * r.incipient_accuracy,
+        100.0 * r.developed_accuracy,
+        r.train_ms
+    );
+    println!("confusion (rows: truth F0..F5, columns: predicted):");
+    for (c, row) in r.test.confusion.iter().enumerate() {
+        println!("  F{c}: {row:?}");
+    }
+    Ok(())
 }
 
 async fn collect_drive(

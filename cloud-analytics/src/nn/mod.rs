@@ -5,6 +5,8 @@
 // Numeric kernels index several parallel arrays by the same counter; iterator chains would
 // hide that.
 pub mod ga;
+#[allow(clippy::needless_range_loop)]
+pub mod logistic;
 pub mod metrics;
 #[allow(clippy::needless_range_loop)]
 pub mod mlp;
