@@ -230,15 +230,9 @@ impl Executor {
             )
         });
         self.models.set(robot, model_after);
-        let goal = description
-            .joints
-            .iter()
-            .map(|j| j.name.clone())
-            .map(|name| {
-                let k = trajectory.joint_names.iter().position(|n| *n == name);
-                k.and_then(|k| trajectory.points.last().map(|p| p.positions[k]))
-            })
-            .collect::<Option<Vec<f64>>>()
+        // The goal in the robot's joint order (the trajectory may name its joints in any order).
+        let goal = kinematics::trajectory::TimedTrajectory::accept(trajectory, description, start)
+            .map(|t| t.goal().to_vec())
             .unwrap_or_default();
         let final_error_rad = edge.joints.last().map_or(f64::NAN, |m| {
             m.position
