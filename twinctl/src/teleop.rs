@@ -12,14 +12,12 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::{bail, Context};
-use meshlink::publish::put_matched;
 use meshlink::query::get_one;
-use meshlink::{Traffic, TypedPublisher};
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, TwistCommand};
 use protocol::messages::twin::TwinState;
 use serde_json::json;
 
+use crate::control::TwistStream;
 use crate::{render, Ctx};
 
 /// `twinctl teleop`
@@ -132,15 +130,6 @@ impl Input {
     }
 }
 
-fn twist(linear: f64, angular: f64, timeout_s: f64) -> TwistCommand {
-    TwistCommand {
-        header: CommandHeader::now("twinctl-teleop"),
-        linear,
-        angular,
-        timeout_s,
-    }
-}
-
 pub async fn run(ctx: &Ctx, args: &TeleopArgs) -> anyhow::Result<()> {
     keys::validate_robot_id(&args.robot)?;
     if !(args.rate_hz.is_finite() && args.rate_hz > 0.0 && args.rate_hz <= 200.0) {
@@ -179,8 +168,7 @@ pub async fn run(ctx: &Ctx, args: &TeleopArgs) -> anyhow::Result<()> {
         }
     };
     let period = Duration::from_secs_f64(1.0 / args.rate_hz);
-    let key = keys::command(&args.robot, CommandKind::Twist);
-    let result = drive(ctx, &key, &state_key, &mut input, period, first).await;
+    let result = drive(ctx, &args.robot, &state_key, &mut input, period, first).await;
     if matches!(input, Input::Keyboard { .. }) {
         crossterm::terminal::disable_raw_mode()?;
     }
@@ -192,28 +180,20 @@ pub async fn run(ctx: &Ctx, args: &TeleopArgs) -> anyhow::Result<()> {
 /// (one per period in which the mirror saw a new command take effect) and the commands sent.
 async fn drive(
     ctx: &Ctx,
-    key: &str,
+    robot: &str,
     state_key: &str,
     input: &mut Input,
     period: Duration,
     first: TwinState,
 ) -> anyhow::Result<(Vec<f64>, u64)> {
     let hold = 3.0 * period.as_secs_f64();
-    put_matched(
-        &ctx.session,
-        key,
-        &twist(0.0, 0.0, hold),
-        Traffic::Command,
-        ctx.timeout,
-    )
-    .await?;
-    let publisher = TypedPublisher::declare(&ctx.session, key.to_owned(), Traffic::Command).await?;
+    let publisher = TwistStream::open(ctx, robot, "twinctl-teleop", hold).await?;
     let mut seen = first.command_latency.map_or(0, |l| l.count);
     let mut latencies = Vec::new();
     let mut sent = 0u64;
     let mut next = tokio::time::Instant::now();
     while let Some((v, w)) = input.poll()? {
-        publisher.put(&twist(v, w, hold)).await?;
+        publisher.send(v, w).await?;
         sent += 1;
         next += period;
         tokio::time::sleep_until(next).await;
@@ -226,7 +206,7 @@ async fn drive(
             }
         }
     }
-    publisher.put(&twist(0.0, 0.0, hold)).await?;
+    publisher.send(0.0, 0.0).await?;
     Ok((latencies, sent))
 }
 

@@ -16,18 +16,16 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 use kinematics::diff_drive::{wrap_angle, DiffDrive};
-use meshlink::publish::put_matched;
 use meshlink::query::get_one;
-use meshlink::{Traffic, TypedPublisher};
 use planning::mobile::{closest_on_segment, plan_floor, Floor, PurePursuit};
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, TwistCommand};
 use protocol::messages::telemetry::Pose2D;
 use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
 use serde_json::json;
 
 use super::plot;
+use crate::control::TwistStream;
 use crate::{render, Ctx};
 
 /// The control period of the experiments' command loops.
@@ -37,29 +35,6 @@ async fn state(ctx: &Ctx, robot: &str) -> anyhow::Result<TwinState> {
     get_one::<TwinState>(&ctx.session, &keys::twin_state(robot), ctx.timeout)
         .await
         .with_context(|| format!("state of `{robot}`"))
-}
-
-fn twist(linear: f64, angular: f64) -> TwistCommand {
-    TwistCommand {
-        header: CommandHeader::now("twinctl-experiment"),
-        linear,
-        angular,
-        timeout_s: 0.3,
-    }
-}
-
-async fn publisher(ctx: &Ctx, robot: &str) -> anyhow::Result<TypedPublisher<TwistCommand>> {
-    let key = keys::command(robot, CommandKind::Twist);
-    // The first command waits for the robot's subscriber (so nothing goes into the void).
-    put_matched(
-        &ctx.session,
-        &key,
-        &twist(0.0, 0.0),
-        Traffic::Command,
-        ctx.timeout,
-    )
-    .await?;
-    Ok(TypedPublisher::declare(&ctx.session, key, Traffic::Command).await?)
 }
 
 /// `twin` moved into the frame where `twin0` coincides with `real0`: the twin's dead reckoning
@@ -212,7 +187,7 @@ pub async fn infinity(
     let (Some(real0), Some(twin0)) = (first.pose, first.twin_pose) else {
         bail!("`{robot}` has no mirrored pose yet (is it a jackal, and online?)");
     };
-    let publisher = publisher(ctx, robot).await?;
+    let publisher = TwistStream::open(ctx, robot, "twinctl-experiment", 0.3).await?;
     let start = Instant::now();
     let mut next = tokio::time::Instant::now();
     // (t, position error m, heading error rad, segment, settled in the segment)
@@ -232,7 +207,7 @@ pub async fn infinity(
         if (seg, turn) != (segment.1, segment.2) {
             segment = (t, seg, turn);
         }
-        publisher.put(&twist(v, w)).await?;
+        publisher.send(v, w).await?;
         let st = state(ctx, robot).await?;
         if let (Some(real), Some(tw)) = (st.pose, st.twin_pose) {
             let twin = aligned(tw, twin0, real0);
@@ -244,7 +219,7 @@ pub async fn infinity(
         next += PERIOD;
         tokio::time::sleep_until(next).await;
     }
-    publisher.put(&twist(0.0, 0.0)).await?;
+    publisher.send(0.0, 0.0).await?;
     if rows.is_empty() {
         bail!("no pose samples from `{robot}`");
     }
@@ -380,7 +355,7 @@ pub async fn a_to_b(ctx: &Ctx, robot: &str, timeout_s: f64) -> anyhow::Result<()
         drive: DiffDrive::jackal(),
     };
     let latency_before = first.command_latency.map_or(0, |l| l.count);
-    let publisher = publisher(ctx, robot).await?;
+    let publisher = TwistStream::open(ctx, robot, "twinctl-experiment", 0.3).await?;
     let start = Instant::now();
     let mut next = tokio::time::Instant::now();
     let (mut deviations, mut clearance, mut travelled) = (Vec::new(), f64::INFINITY, 0.0);
@@ -403,11 +378,11 @@ pub async fn a_to_b(ctx: &Ctx, robot: &str, timeout_s: f64) -> anyhow::Result<()
             completed = true;
             break;
         };
-        publisher.put(&twist(t.linear, t.angular)).await?;
+        publisher.send(t.linear, t.angular).await?;
         next += PERIOD;
         tokio::time::sleep_until(next).await;
     }
-    publisher.put(&twist(0.0, 0.0)).await?;
+    publisher.send(0.0, 0.0).await?;
     let elapsed = start.elapsed().as_secs_f64();
     let after = state(ctx, robot).await?;
     let lat = after.command_latency.unwrap_or_default();
