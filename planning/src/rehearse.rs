@@ -59,6 +59,70 @@ pub struct Rehearsed {
     pub motion: Vec<(f64, Vec<f64>)>,
 }
 
+/// The virtual robot: the trajectory sampled `dead_time_s` late and the servo model stepped
+/// at the control rate, until it settles (within `1e-4` of the goal) or `settle_s` after the
+/// trajectory's end.
+struct VirtualRobot {
+    timed: TimedTrajectory,
+    servo: ServoArm,
+    dt: f64,
+    settle_s: f64,
+    k: u64,
+}
+
+/// One control step of the virtual robot.
+struct Step {
+    /// Index, 1-based.
+    k: u64,
+    /// Time after the start, s.
+    t: f64,
+    /// The reference velocity the servo was given.
+    reference_velocity: Vec<f64>,
+    /// Positions after the step.
+    q: Vec<f64>,
+    /// The virtual robot settled, or ran out of time: this is the last step.
+    last: bool,
+}
+
+impl VirtualRobot {
+    fn new(
+        description: &RobotDescription,
+        trajectory: &JointTrajectory,
+        start: &[f64],
+        model: ServoModel,
+        control_rate_hz: f64,
+        settle_s: f64,
+    ) -> Result<Self, TrajectoryError> {
+        Ok(Self {
+            timed: TimedTrajectory::accept(trajectory, description, start)?,
+            servo: ServoArm::new(&description.joints, start, model),
+            dt: 1.0 / control_rate_hz,
+            settle_s,
+            k: 0,
+        })
+    }
+
+    fn step(&mut self) -> Step {
+        self.k += 1;
+        let t = self.k as f64 * self.dt;
+        let (r, v) = self.timed.sample(self.servo.reference_time(t));
+        self.servo.step(&r, &v, self.dt);
+        let q = self.servo.positions();
+        let end = self.timed.duration_s();
+        let settled = t >= end
+            && q.iter()
+                .zip(self.timed.goal())
+                .all(|(a, b)| (a - b).abs() < 1e-4);
+        Step {
+            k: self.k,
+            t,
+            reference_velocity: v,
+            q,
+            last: settled || t > end + self.settle_s,
+        }
+    }
+}
+
 /// Simulates the servo model along `trajectory` from `start`, without any checks: the
 /// predicted motion `(t, q)` at the control rate until it settles (within `1e-4` of the goal)
 /// or `settle_s` after the end.
@@ -73,23 +137,19 @@ pub fn simulate(
     control_rate_hz: f64,
     settle_s: f64,
 ) -> Result<Vec<(f64, Vec<f64>)>, TrajectoryError> {
-    let timed = TimedTrajectory::accept(trajectory, description, start)?;
-    let mut servo = ServoArm::new(&description.joints, start, model);
-    let dt = 1.0 / control_rate_hz;
+    let mut robot = VirtualRobot::new(
+        description,
+        trajectory,
+        start,
+        model,
+        control_rate_hz,
+        settle_s,
+    )?;
     let mut out = Vec::new();
-    let mut k = 0u64;
     loop {
-        k += 1;
-        let t = k as f64 * dt;
-        let (r, v) = timed.sample(servo.reference_time(t));
-        servo.step(&r, &v, dt);
-        let q = servo.positions();
-        let settled = t >= timed.duration_s()
-            && q.iter()
-                .zip(timed.goal())
-                .all(|(a, b)| (a - b).abs() < 1e-4);
-        out.push((t, q));
-        if settled || t > timed.duration_s() + settle_s {
+        let step = robot.step();
+        out.push((step.t, step.q));
+        if step.last {
             return Ok(out);
         }
     }
@@ -183,7 +243,6 @@ pub fn rehearse(
     o: &RehearsalOptions,
 ) -> Rehearsed {
     let t0 = Instant::now();
-    let dt = 1.0 / o.control_rate_hz;
     let finish = |violation: Option<Violation>,
                   steps: u64,
                   simulated_s: f64,
@@ -201,22 +260,31 @@ pub fn rehearse(
         },
         motion,
     };
-    let timed = match TimedTrajectory::accept(trajectory, description, start) {
-        Ok(t) => t,
+    let mut robot = match VirtualRobot::new(
+        description,
+        trajectory,
+        start,
+        o.model,
+        o.control_rate_hz,
+        o.settle_s,
+    ) {
+        Ok(r) => r,
         Err(e) => {
             let v = limit_violation(trajectory, &e);
             return finish(Some(v), 0, 0.0, None, Vec::new());
         }
     };
-    let mut servo = ServoArm::new(&description.joints, start, o.model);
     let mut motion = Vec::new();
-    let mut prev = servo.positions();
+    let mut prev = robot.servo.positions();
     let mut min_clearance: Option<f64> = None;
-    let mut k = 0u64;
     loop {
-        k += 1;
-        let t = k as f64 * dt;
-        let (r, v) = timed.sample(servo.reference_time(t));
+        let Step {
+            k,
+            t,
+            reference_velocity: v,
+            q,
+            last,
+        } = robot.step();
         for (j, spec) in description.joints.iter().enumerate() {
             if v[j].abs() > spec.max_velocity * (1.0 + 1e-6) + 1e-9 {
                 let vio = Violation {
@@ -236,8 +304,6 @@ pub fn rehearse(
                 return finish(Some(vio), k, t, min_clearance, motion);
             }
         }
-        servo.step(&r, &v, dt);
-        let q = servo.positions();
         // The step and the configurations between it and the previous one.
         let span = q
             .iter()
@@ -248,18 +314,14 @@ pub fn rehearse(
         for s in 1..=subs {
             let f = s as f64 / subs as f64;
             let qs: Vec<f64> = prev.iter().zip(&q).map(|(a, b)| a + f * (b - a)).collect();
-            let ts = t - dt + f * dt;
+            let ts = t - robot.dt + f * robot.dt;
             if let Some(vio) = check_configuration(world, &qs, ts, o, &mut min_clearance) {
                 return finish(Some(vio), k, t, min_clearance, motion);
             }
         }
-        let settled = t >= timed.duration_s()
-            && q.iter()
-                .zip(timed.goal())
-                .all(|(a, b)| (a - b).abs() < 1e-4);
         motion.push((t, q.clone()));
         prev = q;
-        if settled || t > timed.duration_s() + o.settle_s {
+        if last {
             return finish(None, k, t, min_clearance, motion);
         }
     }
