@@ -171,14 +171,7 @@ fn report(
     machine: &[String],
     conditions: &mut [(&str, &mut Series, &mut Series)],
 ) -> anyhow::Result<String> {
-    let mut md = String::new();
-    writeln!(md, "# twinctl bench commands\n")?;
-    writeln!(
-        md,
-        "Command: `{}`\n",
-        std::env::args().collect::<Vec<_>>().join(" ")
-    )?;
-    writeln!(md, "Machine:\n\n{}\n", machine.join("\n"))?;
+    let mut md = super::results_head("twinctl bench commands", machine);
     writeln!(md, "| condition | command | n | to edge p50 ms | to edge p99 ms | round trip p50 ms | round trip p99 ms | round trip max ms |")?;
     writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|")?;
     for (condition, e, t) in conditions.iter_mut() {
@@ -274,11 +267,7 @@ pub async fn run(args: &CommandsArgs) -> anyhow::Result<()> {
         ],
     )?;
     println!("\n{md}");
-    if let Some(parent) = args.out.parent() {
-        std::fs::create_dir_all(parent)?;
-    }
-    std::fs::write(&args.out, &md).with_context(|| format!("writing {}", args.out.display()))?;
-    println!("results written to {}", args.out.display());
+    super::write_results(&args.out, &md)?;
     twin.close().await;
     Ok(())
 }

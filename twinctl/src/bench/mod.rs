@@ -28,3 +28,23 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
         BenchCommand::Sink(a) => sink::run(&a, zenoh).await,
     }
 }
+
+/// The head of a results file: title, the command line, the machine.
+fn results_head(title: &str, machine: &[String]) -> String {
+    format!(
+        "# {title}\n\nCommand: `{}`\n\nMachine:\n\n{}\n\n",
+        std::env::args().collect::<Vec<_>>().join(" "),
+        machine.join("\n")
+    )
+}
+
+/// Writes a results file (creating its directory) and says where.
+fn write_results(out: &std::path::Path, md: &str) -> anyhow::Result<()> {
+    use anyhow::Context as _;
+    if let Some(parent) = out.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    std::fs::write(out, md).with_context(|| format!("writing {}", out.display()))?;
+    println!("results written to {}", out.display());
+    Ok(())
+}

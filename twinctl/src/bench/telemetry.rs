@@ -543,14 +543,7 @@ fn write_results(
     thr: &str,
     agents: &str,
 ) -> anyhow::Result<()> {
-    let mut md = String::new();
-    writeln!(md, "# twinctl bench telemetry\n")?;
-    writeln!(
-        md,
-        "Command: `{}`\n",
-        std::env::args().collect::<Vec<_>>().join(" ")
-    )?;
-    writeln!(md, "Machine:\n\n{}\n", machine.join("\n"))?;
+    let mut md = super::results_head("twinctl bench telemetry", machine);
     writeln!(
         md,
         "## (a) Latency: edge publish to twin mirror next to raw Zenoh\n"
@@ -579,10 +572,6 @@ fn write_results(
          `seq` counters. The agent process and the twin share the machine's cores.\n"
     )?;
     writeln!(md, "{agents}")?;
-    if let Some(parent) = args.out.parent() {
-        std::fs::create_dir_all(parent)?;
-    }
-    std::fs::write(&args.out, md).with_context(|| format!("writing {}", args.out.display()))?;
-    println!("results written to {}", args.out.display());
+    super::write_results(&args.out, &md)?;
     Ok(())
 }
