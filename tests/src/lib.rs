@@ -222,9 +222,16 @@ impl Mesh {
     /// Runs `twinctl` connected to the twin with `args` to completion (killed after 120 s).
     #[must_use]
     pub fn twinctl(&self, args: &[&str]) -> Output {
+        self.tool("twinctl", args, Duration::from_secs(120))
+    }
+
+    /// Runs binary `name` connected to the twin with `args` to completion (killed after
+    /// `timeout`).
+    #[must_use]
+    pub fn tool(&self, name: &str, args: &[&str], timeout: Duration) -> Output {
         let mut a = self.connect_args();
         a.extend(args.iter().map(|s| (*s).to_owned()));
-        run("twinctl", &a, Duration::from_secs(120)).unwrap_or_else(|e| panic!("twinctl: {e}"))
+        run(name, &a, timeout).unwrap_or_else(|e| panic!("{name}: {e}"))
     }
 
     /// `--connect <twin endpoint>` for a tool.

@@ -36,6 +36,16 @@ async fn ready(s: &zenoh::Session, robot: &str) -> TwinState {
     .await
 }
 
+/// A twin and one robot (`kind`, id `robot`, extra agent flags), the test's session, and the
+/// robot's first mirrored state.
+async fn one_robot(kind: &str, robot: &str, extra: &[&str]) -> (Mesh, zenoh::Session, TwinState) {
+    let mut mesh = Mesh::twin();
+    mesh.agent(kind, robot, extra);
+    let s = session(&mesh.endpoint()).await;
+    let st = ready(&s, robot).await;
+    (mesh, s, st)
+}
+
 fn trajectory(kind: RobotKind, id: &str, goal: Vec<f64>, duration_s: f64) -> JointTrajectory {
     JointTrajectory {
         header: CommandHeader::now("test"),
@@ -93,10 +103,7 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
 #[tokio::test(flavor = "multi_thread")]
 async fn an_executed_plan_reaches_its_goal_the_mirror_agrees_and_the_twin_learns_the_servo() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("jetcobot", "jc-1", &["--seed", "3"]);
-    let s = session(&mesh.endpoint()).await;
-    ready(&s, "jc-1").await;
+    let (mesh, s, _) = one_robot("jetcobot", "jc-1", &["--seed", "3"]).await;
     let mut replies = Vec::new();
     for goal in ["0.5,-0.3,0.4,0.2,0.1,0.3", "-0.4,0.2,0.5,-0.2,0.3,-0.3"] {
         let out = mesh.twinctl(&[
@@ -145,10 +152,7 @@ async fn an_executed_plan_reaches_its_goal_the_mirror_agrees_and_the_twin_learns
 #[tokio::test(flavor = "multi_thread")]
 async fn the_rehearsal_refuses_a_colliding_trajectory_and_nothing_moves() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("jetcobot", "jc-1", &[]);
-    let s = session(&mesh.endpoint()).await;
-    let before = ready(&s, "jc-1").await;
+    let (mesh, s, before) = one_robot("jetcobot", "jc-1", &[]).await;
     let goal = blocked_goal(&before.joints.position);
     let path = write_json(
         "blocked",
@@ -179,10 +183,7 @@ async fn the_rehearsal_refuses_a_colliding_trajectory_and_nothing_moves() {
 #[tokio::test(flavor = "multi_thread")]
 async fn a_forced_colliding_motion_is_stopped_by_the_proximity_interlock() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("jetcobot", "jc-1", &[]);
-    let s = session(&mesh.endpoint()).await;
-    let before = ready(&s, "jc-1").await;
+    let (mesh, s, before) = one_robot("jetcobot", "jc-1", &[]).await;
     let goal = blocked_goal(&before.joints.position);
     let path = write_json(
         "forced",
@@ -212,10 +213,7 @@ async fn a_forced_colliding_motion_is_stopped_by_the_proximity_interlock() {
 #[tokio::test(flavor = "multi_thread")]
 async fn a_duplicate_trajectory_id_is_never_executed_twice() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("jetcobot", "jc-1", &[]);
-    let s = session(&mesh.endpoint()).await;
-    let before = ready(&s, "jc-1").await;
+    let (mesh, s, before) = one_robot("jetcobot", "jc-1", &[]).await;
     let mut goal = before.joints.position.clone();
     goal[0] += 0.4;
     let path = write_json(
@@ -251,10 +249,7 @@ async fn a_duplicate_trajectory_id_is_never_executed_twice() {
 #[tokio::test(flavor = "multi_thread")]
 async fn gripper_over_current_trips_the_twins_interlock_with_an_alarm() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("wiring7", "w-1", &[]);
-    let s = session(&mesh.endpoint()).await;
-    ready(&s, "w-1").await;
+    let (mesh, s, _) = one_robot("wiring7", "w-1", &[]).await;
     let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel::<Event>();
     let _sub = s
         .declare_subscriber(keys::TWIN_ALARMS_ALL)
@@ -287,10 +282,8 @@ async fn gripper_over_current_trips_the_twins_interlock_with_an_alarm() {
 #[tokio::test(flavor = "multi_thread")]
 async fn teleop_from_a_script_drives_the_jackal_and_reports_the_twins_latency() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("jackal", "jk-1", &[]);
-    let s = session(&mesh.endpoint()).await;
-    let before = ready(&s, "jk-1").await.pose.unwrap();
+    let (mesh, s, first) = one_robot("jackal", "jk-1", &[]).await;
+    let before = first.pose.unwrap();
     let script = std::env::temp_dir().join(format!("twinmesh-{}-teleop.txt", std::process::id()));
     std::fs::write(&script, "# forward, then a turn\n1.0 0.5 0\n1.0 0.3 0.8\n").unwrap();
     let out = mesh.twinctl(&[
@@ -326,10 +319,7 @@ async fn teleop_from_a_script_drives_the_jackal_and_reports_the_twins_latency() 
 #[tokio::test(flavor = "multi_thread")]
 async fn the_jackal_experiments_run_through_the_mesh() {
     let _g = serial().await;
-    let mut mesh = Mesh::twin();
-    mesh.agent("jackal", "jk-1", &[]);
-    let s = session(&mesh.endpoint()).await;
-    ready(&s, "jk-1").await;
+    let (mesh, _s, _) = one_robot("jackal", "jk-1", &[]).await;
     let out = mesh.twinctl(&["--json", "experiment", "jackal-a-b", "--duration-s", "60"]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();

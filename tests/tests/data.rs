@@ -41,9 +41,9 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     )
     .await;
     let dir = std::env::temp_dir().join(format!("twinmesh-{}-gripper", std::process::id()));
-    let mut args = mesh.connect_args();
-    args.extend(
-        [
+    let out = mesh.tool(
+        "cloud-analytics",
+        &[
             "dataset",
             "collect",
             "gripper",
@@ -57,11 +57,9 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
             "10,100",
             "--samples",
             "5",
-        ]
-        .map(str::to_owned),
+        ],
+        std::time::Duration::from_secs(60),
     );
-    let out =
-        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(60)).unwrap();
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     assert!(
         out.stdout.contains("4 runs, 1 above 55 mA"),
@@ -69,18 +67,19 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
         out.stdout
     );
     let csv = dir.join("export.csv");
-    let args = [
-        "dataset",
-        "export",
-        "gripper",
-        "--dir",
-        dir.to_str().unwrap(),
-        "--out",
-        csv.to_str().unwrap(),
-    ]
-    .map(str::to_owned);
-    let out =
-        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(10)).unwrap();
+    let out = mesh.tool(
+        "cloud-analytics",
+        &[
+            "dataset",
+            "export",
+            "gripper",
+            "--dir",
+            dir.to_str().unwrap(),
+            "--out",
+            csv.to_str().unwrap(),
+        ],
+        std::time::Duration::from_secs(10),
+    );
     assert!(out.success, "{}", out.stderr);
     let text = std::fs::read_to_string(&csv).unwrap();
     let lines: Vec<&str> = text.lines().collect();
@@ -95,9 +94,9 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     let mut mesh = twinmesh_tests::Mesh::twin();
     mesh.agent("wiring7", "w-data2", &[]);
     tokio::time::sleep(std::time::Duration::from_secs(2)).await;
-    let mut args = mesh.connect_args();
-    args.extend(
-        [
+    let out = mesh.tool(
+        "cloud-analytics",
+        &[
             "dataset",
             "collect",
             "gripper",
@@ -109,11 +108,9 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
             "3.5",
             "--openings-pct",
             "10,100",
-        ]
-        .map(str::to_owned),
+        ],
+        std::time::Duration::from_secs(60),
     );
-    let out =
-        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(60)).unwrap();
     assert!(!out.success);
     assert!(
         out.stderr.contains("e-stopped during run") && out.stderr.contains("--no-interlocks"),
@@ -130,9 +127,9 @@ async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_
     mesh.agent("jackal", "flt", &["--count", "6"]);
     tokio::time::sleep(std::time::Duration::from_secs(2)).await;
     let dir = std::env::temp_dir().join(format!("twinmesh-{}-faults", std::process::id()));
-    let mut args = mesh.connect_args();
-    args.extend(
-        [
+    let out = mesh.tool(
+        "cloud-analytics",
+        &[
             "dataset",
             "collect",
             "drive-faults",
@@ -144,11 +141,9 @@ async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_
             "3",
             "--dir",
             dir.to_str().unwrap(),
-        ]
-        .map(str::to_owned),
+        ],
+        std::time::Duration::from_secs(90),
     );
-    let out =
-        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(90)).unwrap();
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     assert!(
         out.stdout.contains("drive-faults: 18 windows"),
@@ -156,18 +151,19 @@ async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_
         out.stdout
     );
     let csv = dir.join("export.csv");
-    let args = [
-        "dataset",
-        "export",
-        "drive-faults",
-        "--dir",
-        dir.to_str().unwrap(),
-        "--out",
-        csv.to_str().unwrap(),
-    ]
-    .map(str::to_owned);
-    let out =
-        twinmesh_tests::run("cloud-analytics", &args, std::time::Duration::from_secs(10)).unwrap();
+    let out = mesh.tool(
+        "cloud-analytics",
+        &[
+            "dataset",
+            "export",
+            "drive-faults",
+            "--dir",
+            dir.to_str().unwrap(),
+            "--out",
+            csv.to_str().unwrap(),
+        ],
+        std::time::Duration::from_secs(10),
+    );
     assert!(out.success, "{}", out.stderr);
     let text = std::fs::read_to_string(&csv).unwrap();
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
