@@ -7,6 +7,7 @@
 //! * [`ik`]: the closed-form inverse kinematics of both arms (all branches), the wiring robot's
 //!   rail optimisation, the choice among candidates;
 //! * [`diff_drive`]: seed 001 eq. 6, forward and inverse, odometry;
+//! * [`optimize`]: golden-section search;
 //! * [`servo`]: the joint servo model the edge emulates and the twin rehearses with;
 //! * [`spline`]: the cubic Hermite segment of every timed trajectory;
 //! * [`trajectory`]: a commanded trajectory checked against a robot and sampled.
@@ -17,6 +18,7 @@ pub mod chain;
 pub mod diff_drive;
 pub mod ik;
 pub mod jacobian;
+pub mod optimize;
 pub mod servo;
 pub mod spline;
 pub mod trajectory;

@@ -2,6 +2,7 @@
 //! it rehearsed with the motion the robot reported, and re-estimates the servo model it
 //! rehearses with so that the next rehearsal predicts better.
 
+use kinematics::optimize::golden_section;
 use kinematics::servo::ServoModel;
 use protocol::messages::command::JointTrajectory;
 use protocol::messages::twin::Deviation;
@@ -129,26 +130,8 @@ pub fn fit_servo_model(
                 set(&mut m, v);
                 cost(m).rms
             };
-            let (mut a, mut b) = (lo, hi);
-            let mut c = b - PHI * (b - a);
-            let mut d = a + PHI * (b - a);
-            let (mut fc, mut fd) = (eval(c), eval(d));
-            for _ in 0..18 {
-                if fc < fd {
-                    b = d;
-                    d = c;
-                    fd = fc;
-                    c = b - PHI * (b - a);
-                    fc = eval(c);
-                } else {
-                    a = c;
-                    c = d;
-                    fc = fd;
-                    d = a + PHI * (b - a);
-                    fd = eval(d);
-                }
-            }
-            let v = if fc < fd { c } else { d };
+            // 18 golden-section steps: the bracket shrinks to 0.618^18 of the range.
+            let (v, _) = golden_section(eval, lo, hi, (hi - lo) * PHI.powi(18));
             let mut m = best;
             set(&mut m, v);
             let dev = cost(m);

@@ -216,30 +216,12 @@ fn optimise_rail(a: &Arm, target: &Isometry3<f64>, near: Option<&[f64]>) -> Opti
         }
     }
     let (x0, c0) = best?;
-    let (mut l, mut h) = (
+    let (l, h) = (
         (x0 - RAIL_SCAN_STEP_M).max(lo),
         (x0 + RAIL_SCAN_STEP_M).min(hi),
     );
-    let g = 0.5 * (5f64.sqrt() - 1.0);
     let f = |x: f64| rail_cost(a, target, x, near).map_or(f64::INFINITY, |(c, _)| c);
-    let (mut x1, mut x2) = (h - g * (h - l), l + g * (h - l));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    while h - l > RAIL_TOLERANCE_M {
-        if f1 <= f2 {
-            h = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = h - g * (h - l);
-            f1 = f(x1);
-        } else {
-            l = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = l + g * (h - l);
-            f2 = f(x2);
-        }
-    }
-    let (xr, cr) = if f1 <= f2 { (x1, f1) } else { (x2, f2) };
+    let (xr, cr) = crate::optimize::golden_section(f, l, h, RAIL_TOLERANCE_M);
     Some(if cr <= c0 { (xr, cr) } else { (x0, c0) })
 }
 
