@@ -9,5 +9,4 @@
 pub mod collect;
 pub mod dataset;
 pub mod experiment;
-pub mod features;
 pub mod nn;

@@ -195,28 +195,10 @@ enum DatasetCommand {
 }
 
 fn drive_baseline(dir: &std::path::Path, seed: u64, json: bool) -> anyhow::Result<()> {
-    let (meta, rows) = cloud_analytics::dataset::load(dir, "drive-faults")?;
-    let col = |n: &str| meta.columns.iter().position(|c| c == n);
-    let (Some(label), Some(sev)) = (col("label"), col("severity")) else {
-        anyhow::bail!("the drive-faults data set has no `label` or `severity` column");
-    };
-    let speed = col("speed_m_s");
-    let mut windows = Vec::with_capacity(rows.len());
-    for (n, r) in rows.iter().enumerate() {
-        let class = ["F0", "F1", "F2", "F3", "F4", "F5"]
-            .iter()
-            .position(|c| *c == r[label])
-            .ok_or_else(|| anyhow::anyhow!("row {}: unknown label `{}`", n + 2, r[label]))?;
-        let mut f = Vec::with_capacity(r.len());
-        for (i, v) in r.iter().enumerate() {
-            if i != label && i != sev && Some(i) != speed {
-                f.push(v.parse::<f64>().map_err(|e| {
-                    anyhow::anyhow!("row {}, column {}: {e}", n + 2, meta.columns[i])
-                })?);
-            }
-        }
-        windows.push((f, class, r[sev].parse::<f64>()?));
-    }
+    let set = cloud_analytics::dataset::load_drive(dir)?;
+    let windows: Vec<_> = (0..set.features.len())
+        .map(|i| (set.features[i].clone(), set.class[i], set.severity[i]))
+        .collect();
     let r = cloud_analytics::experiment::drive_baseline(&windows, seed);
     if json {
         println!(

@@ -447,6 +447,13 @@ impl Controller {
             );
         };
         d.set_fault(f.fault, f.severity);
+        let condition = f.condition.map(|c| {
+            d.set_condition(c.payload_kg, c.slope_deg);
+            format!(
+                ", payload {:.1} kg, slope {:.1} degrees",
+                c.payload_kg, c.slope_deg
+            )
+        });
         let code = format!("{:?}", f.fault);
         self.faults.retain(|x| !x.starts_with('F'));
         if f.fault != protocol::messages::command::DriveFault::F0 {
@@ -457,8 +464,10 @@ impl Controller {
             Severity::Info,
             "fault.injected",
             format!(
-                "drive fault {code} injected at severity {:.2} by {}",
-                f.severity, f.header.issuer
+                "drive fault {code} injected at severity {:.2}{} by {}",
+                f.severity,
+                condition.unwrap_or_default(),
+                f.header.issuer
             ),
             None,
         );

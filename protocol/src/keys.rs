@@ -176,6 +176,52 @@ pub fn twin_alarms(robot: &str) -> String {
 /// `twin/*/alarms`: every alarm the twin raises.
 pub const TWIN_ALARMS_ALL: &str = "twin/*/alarms";
 
+/// `twin/<robot>/diagnosis`: the twin's online fault diagnosis of a jackal's drive (published
+/// per window, and answered to a get with the latest).
+#[must_use]
+pub fn twin_diagnosis(robot: &str) -> String {
+    format!("twin/{robot}/diagnosis")
+}
+
+/// `twin/*/diagnosis`: every robot's diagnosis.
+pub const TWIN_DIAGNOSIS_ALL: &str = "twin/*/diagnosis";
+
+/// `twin/<robot>/clamp`: the twin's adaptive clamping service (gripper opening for a cable
+/// diameter, from the deployed current model).
+#[must_use]
+pub fn twin_clamp(robot: &str) -> String {
+    format!("twin/{robot}/clamp")
+}
+
+/// `analytics/models/<name>/<version>`: a model in the registry; `<version>` is `latest` or
+/// `v<N>` (a get answers with the model document).
+#[must_use]
+pub fn model(name: &str, version: Option<u32>) -> String {
+    match version {
+        Some(v) => format!("analytics/models/{name}/v{v}"),
+        None => format!("analytics/models/{name}/latest"),
+    }
+}
+
+/// `analytics/models/**`: the registry's queryable.
+pub const MODELS_ALL: &str = "analytics/models/**";
+
+/// `analytics/models/<name>/publish`: a get with a model document as payload publishes it
+/// (the registry answers with its assigned version).
+#[must_use]
+pub fn model_publish(name: &str) -> String {
+    format!("analytics/models/{name}/publish")
+}
+
+/// `analytics/models/<name>/announce`: the registry announces every published version here.
+#[must_use]
+pub fn model_announce(name: &str) -> String {
+    format!("analytics/models/{name}/announce")
+}
+
+/// `analytics/models/*/announce`: every model's announcements.
+pub const MODEL_ANNOUNCE_ALL: &str = "analytics/models/*/announce";
+
 /// `twin/@core/<instance>/stats`
 #[must_use]
 pub fn twin_stats(instance: &str) -> String {

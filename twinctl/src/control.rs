@@ -457,6 +457,12 @@ pub struct FaultArgs {
     /// Severity, 0..=1 (0.1 incipient, 1 fully developed).
     #[arg(long, default_value_t = 1.0)]
     severity: f64,
+    /// Also set the bench condition: payload carried, kg (with `--slope-deg`; default 0).
+    #[arg(long)]
+    payload_kg: Option<f64>,
+    /// Also set the bench condition: ground slope, degrees (with `--payload-kg`; default 0).
+    #[arg(long)]
+    slope_deg: Option<f64>,
 }
 
 fn parse_fault(s: &str) -> Result<protocol::messages::command::DriveFault, String> {
@@ -471,6 +477,12 @@ pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
         header: CommandHeader::now(ISSUER),
         fault: args.fault,
         severity: args.severity,
+        condition: (args.payload_kg.is_some() || args.slope_deg.is_some()).then(|| {
+            protocol::messages::command::BenchCondition {
+                payload_kg: args.payload_kg.unwrap_or(0.0),
+                slope_deg: args.slope_deg.unwrap_or(0.0),
+            }
+        }),
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
     send_checked(ctx, &args.robot, CommandKind::Fault, &doc, None).await

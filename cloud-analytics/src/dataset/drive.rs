@@ -1,13 +1,14 @@
 //! Seed 001's drive-fault data set, collected through the mesh from a fleet of jackal edge
 //! agents: each robot in turn gets a random condition (a fault class F0-F5 injected at a random
-//! severity from incipient 0.1 to 1, and a speed: constant in 0.2-1.0 m/s or a sinusoidal
-//! 0.2-1.0 m/s sweep, forward or backward, sometimes turning), drives it for one window, and the
-//! window of drive telemetry (every motor's current, voltage and speed) becomes one feature
-//! vector ([`crate::features`]) labelled with the fault. The classes overlap because the
-//! severity goes down to incipient, the speed changes what every signal looks like, the
-//! measurement noise is the emulator's, and F0 shares the fleet with the others.
+//! severity from incipient 0.1 to 1, and an operating condition, [`Operating`]), drives it for
+//! one window, and the window of drive telemetry (every motor's current, voltage and speed)
+//! becomes one feature vector ([`crate::features`]) labelled with the fault. The fault and the
+//! bench condition (payload, slope) are runtime commands of the agent (`fleet/<robot>/cmd/fault`).
 //!
-//! Not yet varied here: the load (`edge-agent --payload-kg` is per process) and the slope.
+//! The classes overlap because the severity goes down to incipient, the speed (0.2-1.0 m/s,
+//! forward and backward, sweeping or turning), the payload (0-15 kg) and the grade (up to 10
+//! degrees up or down) change what every signal looks like more than an incipient fault does,
+//! and the measurement noise is the emulator's.
 
 use std::collections::HashMap;
 use std::time::Duration;
@@ -15,7 +16,7 @@ use std::time::Duration;
 use meshlink::{LinkError, Traffic, TypedPublisher};
 use protocol::keys;
 use protocol::messages::command::{
-    CommandHeader, CommandKind, DriveFault, FaultCommand, TwistCommand,
+    BenchCondition, CommandHeader, CommandKind, DriveFault, FaultCommand, TwistCommand,
 };
 use protocol::messages::telemetry::{DriveState, Stream};
 use rand::{Rng, SeedableRng};
@@ -23,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use tokio::sync::mpsc;
 use zenoh::Session;
 
-use crate::features::{feature_names, window_features};
+use models::features::{drive_feature_names, drive_window_features};
 
 /// The collection's design.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,27 +50,88 @@ impl Default for DrivePlan {
     }
 }
 
+/// The operating conditions of seed 001's Table 4, plus a mixed one, each drawn for a sixth
+/// of the windows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Operating {
+    /// Constant 0.5 m/s, straight, no payload, flat ground.
+    Constant,
+    /// Speed sweeping sinusoidally over 0.2-1.0 m/s, no payload, flat.
+    Variable,
+    /// +15 kg payload, constant speed 0.2-1.0 m/s, flat.
+    Load15,
+    /// A 5 degree slope (the grade along the heading varies with the heading), 0.2-1.0 m/s.
+    Slope5,
+    /// A 10 degree slope, 0.2-1.0 m/s.
+    Slope10,
+    /// Constant 0.2-1.0 m/s, forward or backward, turning in a third of the windows, payload
+    /// 0-10 kg, flat.
+    Mixed,
+}
+
+impl Operating {
+    /// Every condition, in Table 4's order, then `Mixed`.
+    pub const ALL: [Operating; 6] = [
+        Operating::Constant,
+        Operating::Variable,
+        Operating::Load15,
+        Operating::Slope5,
+        Operating::Slope10,
+        Operating::Mixed,
+    ];
+
+    /// The column value.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Operating::Constant => "constant",
+            Operating::Variable => "variable",
+            Operating::Load15 => "load15",
+            Operating::Slope5 => "slope5",
+            Operating::Slope10 => "slope10",
+            Operating::Mixed => "mixed",
+        }
+    }
+
+    /// The condition of a column value.
+    #[must_use]
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|o| o.name() == s)
+    }
+}
+
 /// One robot's current condition.
 #[derive(Debug, Clone, Copy)]
 struct Condition {
     fault: DriveFault,
     severity: f64,
+    operating: Operating,
     speed: f64,
     sweep: bool,
     turn: f64,
+    payload_kg: f64,
+    slope_deg: f64,
 }
 
+/// The columns that describe a window's condition (not features: a classifier must not see
+/// them).
+pub const CONDITION_COLUMNS: [&str; 5] = [
+    "severity",
+    "speed_m_s",
+    "payload_kg",
+    "slope_deg",
+    "condition",
+];
+
 /// The column names of the data set: features of every motor's current, voltage and speed,
-/// then `severity`, `speed_m_s` and `label`.
+/// then the condition columns `severity`, `speed_m_s`, `payload_kg`, `slope_deg`, `condition`
+/// and the `label`.
 #[must_use]
 pub fn columns() -> Vec<String> {
-    let mut c = Vec::new();
-    for m in 0..4 {
-        for s in ["current", "voltage", "speed"] {
-            c.extend(feature_names(&format!("m{m}_{s}")));
-        }
-    }
-    c.extend(["severity", "speed_m_s", "label"].map(str::to_owned));
+    let mut c = drive_feature_names();
+    c.extend(CONDITION_COLUMNS.map(str::to_owned));
+    c.push("label".to_owned());
     c
 }
 
@@ -130,21 +192,38 @@ pub async fn collect(
         let least = *per_class.iter().min().unwrap_or(&0);
         let open: Vec<usize> = (0..6).filter(|c| per_class[*c] == least).collect();
         let fault = DriveFault::ALL[open[rng.random_range(0..open.len())]];
-        Condition {
+        let operating = Operating::ALL[rng.random_range(0..Operating::ALL.len())];
+        let mut c = Condition {
             fault,
             severity: if fault == DriveFault::F0 {
                 0.0
             } else {
                 rng.random_range(0.1..1.0)
             },
-            speed: rng.random_range(0.2..1.0) * if rng.random_bool(0.2) { -1.0 } else { 1.0 },
-            sweep: rng.random_bool(0.3),
-            turn: if rng.random_bool(0.3) {
-                rng.random_range(-0.8..0.8)
-            } else {
-                0.0
-            },
+            operating,
+            speed: rng.random_range(0.2..1.0),
+            sweep: false,
+            turn: 0.0,
+            payload_kg: 0.0,
+            slope_deg: 0.0,
+        };
+        match operating {
+            Operating::Constant => c.speed = 0.5,
+            Operating::Variable => c.sweep = true,
+            Operating::Load15 => c.payload_kg = 15.0,
+            Operating::Slope5 => c.slope_deg = 5.0,
+            Operating::Slope10 => c.slope_deg = 10.0,
+            Operating::Mixed => {
+                if rng.random_bool(0.25) {
+                    c.speed = -c.speed;
+                }
+                if rng.random_bool(0.35) {
+                    c.turn = rng.random_range(-0.8..0.8);
+                }
+                c.payload_kg = rng.random_range(0.0..10.0);
+            }
         }
+        c
     };
     for r in robots {
         let c = draw(&mut rng, &per_class);
@@ -175,22 +254,15 @@ pub async fn collect(
         }
         let class = cond.fault.index();
         if per_class[class] < plan.windows_per_class {
-            let mut row: Vec<String> = Vec::new();
-            for m in 0..4 {
-                let series =
-                    |f: fn(&protocol::messages::telemetry::MotorState) -> f64| -> Vec<f64> {
-                        buf.iter().map(|s| s.motors.get(m).map_or(0.0, f)).collect()
-                    };
-                for x in [
-                    series(|s| s.current_a),
-                    series(|s| s.voltage_v),
-                    series(|s| s.wheel_speed_rad_s),
-                ] {
-                    row.extend(window_features(&x).iter().map(|v| format!("{v:.6}")));
-                }
-            }
+            let mut row: Vec<String> = drive_window_features(&buf.iter())
+                .iter()
+                .map(|v| format!("{v:.6}"))
+                .collect();
             row.push(format!("{:.3}", cond.severity));
             row.push(format!("{:.3}", cond.speed));
+            row.push(format!("{:.1}", cond.payload_kg));
+            row.push(format!("{:.1}", cond.slope_deg));
+            row.push(cond.operating.name().to_owned());
             row.push(format!("{:?}", cond.fault));
             rows.push(row);
             per_class[class] += 1;
@@ -214,9 +286,12 @@ pub async fn collect(
         let clear = Condition {
             fault: DriveFault::F0,
             severity: 0.0,
+            operating: Operating::Constant,
             speed: 0.0,
             sweep: false,
             turn: 0.0,
+            payload_kg: 0.0,
+            slope_deg: 0.0,
         };
         apply(&faults[r], &twists[r], &clear, 0.0).await?;
     }
@@ -230,7 +305,7 @@ async fn twist(
     phase: f64,
 ) -> Result<(), LinkError> {
     let v = if c.sweep {
-        c.speed.signum() * (0.6 + 0.4 * (phase * 1.3).sin())
+        0.6 + 0.4 * (phase * 1.3).sin()
     } else {
         c.speed
     };
@@ -253,6 +328,10 @@ async fn apply(
         header: CommandHeader::now("cloud-analytics"),
         fault: c.fault,
         severity: c.severity,
+        condition: Some(BenchCondition {
+            payload_kg: c.payload_kg,
+            slope_deg: c.slope_deg,
+        }),
     })
     .await?;
     twist(t, c, phase).await

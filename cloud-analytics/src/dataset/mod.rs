@@ -174,11 +174,12 @@ pub fn export_gripper(dir: &Path, out: &Path) -> Result<usize, DatasetError> {
 }
 
 /// Exports the drive-fault data set for training: every feature column and `label` (the
-/// condition columns `severity` and `speed_m_s` are left out: a classifier must not see them).
+/// condition columns, [`drive::CONDITION_COLUMNS`], are left out: a classifier must not see
+/// them).
 pub fn export_drive_faults(dir: &Path, out: &Path) -> Result<usize, DatasetError> {
     let (meta, rows) = load(dir, "drive-faults")?;
     let keep: Vec<usize> = (0..meta.columns.len())
-        .filter(|i| !matches!(meta.columns[*i].as_str(), "severity" | "speed_m_s"))
+        .filter(|i| !drive::CONDITION_COLUMNS.contains(&meta.columns[*i].as_str()))
         .collect();
     let columns: Vec<String> = keep.iter().map(|i| meta.columns[*i].clone()).collect();
     let kept: Vec<Vec<String>> = rows
@@ -188,6 +189,76 @@ pub fn export_drive_faults(dir: &Path, out: &Path) -> Result<usize, DatasetError
     let bytes = csv_bytes(out, &columns, &kept)?;
     std::fs::write(out, bytes).map_err(|e| file_err(out, e))?;
     Ok(kept.len())
+}
+
+/// The drive-fault data set, typed: one entry per window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DriveSet {
+    /// The data set's metadata (its hash identifies the data a model was trained on).
+    pub meta: Meta,
+    /// Feature names.
+    pub feature_names: Vec<String>,
+    /// Features per window.
+    pub features: Vec<Vec<f64>>,
+    /// Class per window (0..=5 for F0..F5).
+    pub class: Vec<usize>,
+    /// Fault severity per window.
+    pub severity: Vec<f64>,
+    /// Operating condition per window.
+    pub operating: Vec<drive::Operating>,
+}
+
+/// Loads the drive-fault data set (hash checked) with typed columns; a bad cell is an error
+/// naming its row and column.
+pub fn load_drive(dir: &Path) -> Result<DriveSet, DatasetError> {
+    let (meta, rows) = load(dir, "drive-faults")?;
+    let csv_path = paths(dir, "drive-faults").0;
+    let col = |name: &str| {
+        meta.columns
+            .iter()
+            .position(|c| c == name)
+            .ok_or_else(|| file_err(&csv_path, format!("no column `{name}`")))
+    };
+    let (label, sev, cond) = (col("label")?, col("severity")?, col("condition")?);
+    let features_at: Vec<usize> = (0..meta.columns.len())
+        .filter(|i| *i != label && !drive::CONDITION_COLUMNS.contains(&meta.columns[*i].as_str()))
+        .collect();
+    let mut set = DriveSet {
+        feature_names: features_at
+            .iter()
+            .map(|i| meta.columns[*i].clone())
+            .collect(),
+        features: Vec::with_capacity(rows.len()),
+        class: Vec::with_capacity(rows.len()),
+        severity: Vec::with_capacity(rows.len()),
+        operating: Vec::with_capacity(rows.len()),
+        meta: meta.clone(),
+    };
+    for (n, r) in rows.iter().enumerate() {
+        let bad = |c: usize, e: &dyn std::fmt::Display| {
+            file_err(
+                &csv_path,
+                format!("row {}, column `{}`: {e}", n + 2, meta.columns[c]),
+            )
+        };
+        let class = ["F0", "F1", "F2", "F3", "F4", "F5"]
+            .iter()
+            .position(|c| *c == r[label])
+            .ok_or_else(|| bad(label, &format!("unknown label `{}`", r[label])))?;
+        let mut f = Vec::with_capacity(features_at.len());
+        for &i in &features_at {
+            f.push(r[i].parse::<f64>().map_err(|e| bad(i, &e))?);
+        }
+        set.features.push(f);
+        set.class.push(class);
+        set.severity
+            .push(r[sev].parse::<f64>().map_err(|e| bad(sev, &e))?);
+        set.operating.push(
+            drive::Operating::parse(&r[cond])
+                .ok_or_else(|| bad(cond, &format!("unknown condition `{}`", r[cond])))?,
+        );
+    }
+    Ok(set)
 }
 
 #[cfg(test)]

@@ -5,10 +5,9 @@
 // Numeric kernels index several parallel arrays by the same counter; iterator chains would
 // hide that.
 pub mod ga;
+pub use models::mlp;
 #[allow(clippy::needless_range_loop)]
 pub mod logistic;
 pub mod metrics;
-#[allow(clippy::needless_range_loop)]
-pub mod mlp;
 #[allow(clippy::needless_range_loop)]
 pub mod pso;

@@ -23,6 +23,11 @@
 //!   tick starts one with probability `0.2 severity`) in which its count freezes and its speed
 //!   reads zero.
 //!
+//! Bench conditions (`FaultCommand::condition`): a payload adds to the mass in every force
+//! below; on a slope rising along the world x axis the robot climbs the grade
+//! `atan(tan(slope) cos(heading))`, which adds `m g sin(grade)` to the traction force and
+//! scales the rolling resistance's normal force by `cos(grade)`.
+//!
 //! Telemetry samples at the control rate, so frequencies above its Nyquist limit appear
 //! aliased, as they would on a real controller sampling at that rate. The base follows its commanded twist
 //! within acceleration limits. Per wheel, the traction force is the share of
@@ -109,6 +114,8 @@ pub struct DriveEmulator {
     command_stamp_ns: Option<u64>,
     fault: DriveFault,
     severity: f64,
+    /// Ground slope (rad), rising along the world x axis.
+    slope_rad: f64,
     /// Ticks of encoder signal loss left (F5).
     dropout: u32,
     frozen_count: i64,
@@ -150,6 +157,7 @@ impl DriveEmulator {
             command_stamp_ns: None,
             fault: DriveFault::F0,
             severity: 0.0,
+            slope_rad: 0.0,
             dropout: 0,
             frozen_count: 0,
         }
@@ -164,6 +172,18 @@ impl DriveEmulator {
             severity.clamp(0.0, 1.0)
         };
         self.dropout = 0;
+    }
+
+    /// Sets the bench condition: the payload carried (kg) and the ground slope (degrees).
+    pub fn set_condition(&mut self, payload_kg: f64, slope_deg: f64) {
+        self.params.payload_kg = payload_kg.max(0.0);
+        self.slope_rad = slope_deg.to_radians();
+    }
+
+    /// The bench condition: payload (kg) and slope (degrees).
+    #[must_use]
+    pub fn condition(&self) -> (f64, f64) {
+        (self.params.payload_kg, self.slope_rad.to_degrees())
     }
 
     /// The injected fault and its severity.
@@ -265,17 +285,21 @@ impl DriveEmulator {
             * (self.twist.angular / 0.2).tanh();
         let yaw_moment = inertia_yaw * self.accel.1 + scrub_moment;
         let side_force = yaw_moment / self.base.track_m / 2.0; // per wheel, + on the right
+                                                               // The grade climbed along the heading on the slope, and its force per wheel.
+        let grade = (self.slope_rad.tan() * self.pose.heading.cos()).atan();
+        let grade_force = mass * GRAVITY * grade.sin() / 4.0;
         let noise_i = Normal::new(0.0, p.current_noise_a.max(0.0)).ok();
         let noise_v = Normal::new(0.0, p.voltage_noise_v.max(0.0)).ok();
         let mut motors = Vec::with_capacity(4);
         for (i, name) in self.base.motors.iter().enumerate().take(4) {
             let w = wheel_speeds[i];
-            let mut rolling = p.rolling_resistance * mass * GRAVITY / 4.0 * (w / 0.5).tanh();
+            let mut rolling =
+                p.rolling_resistance * mass * GRAVITY * grade.cos() / 4.0 * (w / 0.5).tanh();
             if self.fault == DriveFault::F4 && i < 2 {
                 rolling *= 1.0 + F4_ROLLING_GAIN * self.severity;
             }
             let side = if i < 2 { -side_force } else { side_force };
-            let force = mass * self.accel.0 / 4.0 + rolling + side;
+            let force = mass * self.accel.0 / 4.0 + rolling + side + grade_force;
             let torque_motor = force * r / (g * p.gear_efficiency);
             let omega_motor = w * g;
             let mut current = torque_motor / p.k_t + p.no_load_a * (omega_motor / 10.0).tanh();
@@ -467,6 +491,39 @@ mod tests {
             r = d.step(0.01, &mut rng);
         }
         assert!(r.twist.angular.abs() < 1e-9, "watchdog stops the base");
+    }
+
+    #[test]
+    fn load_and_slope_raise_the_current_uphill_and_lower_it_downhill() {
+        let mean_current = |payload: f64, slope: f64, heading: f64| {
+            let base = RobotKind::Jackal.description().mobile_base.clone().unwrap();
+            let start = Pose2D {
+                heading,
+                ..Pose2D::default()
+            };
+            let mut d = DriveEmulator::new(base, DriveParams::default(), start);
+            d.set_condition(payload, slope);
+            assert_eq!(d.condition(), (payload, slope));
+            let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+            d.command(0.5, 0.0, 100.0);
+            let r: Vec<DriveReading> = (0..300).map(|_| d.step(0.01, &mut rng)).collect();
+            r[100..]
+                .iter()
+                .map(|x| x.motors.iter().map(|m| m.current_a).sum::<f64>())
+                .sum::<f64>()
+                / 200.0
+        };
+        let flat = mean_current(0.0, 0.0, 0.0);
+        let loaded = mean_current(15.0, 0.0, 0.0);
+        let up = mean_current(0.0, 10.0, 0.0);
+        let down = mean_current(0.0, 10.0, std::f64::consts::PI);
+        let across = mean_current(0.0, 10.0, std::f64::consts::FRAC_PI_2);
+        // +15 kg on 17 kg: the rolling-resistance share of the current (not the no-load
+        // current) grows by 15/17.
+        assert!(loaded > flat * 1.2, "{loaded} vs {flat}");
+        assert!(up > 2.0 * flat, "{up} vs {flat}");
+        assert!(down < 0.0, "downhill the motors brake: {down}");
+        assert!((across - flat).abs() < 0.1 * flat, "{across} vs {flat}");
     }
 
     #[test]

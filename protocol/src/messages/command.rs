@@ -294,6 +294,20 @@ pub struct FaultCommand {
     pub fault: DriveFault,
     /// Severity, 0..=1: 0.1 is incipient, 1 fully developed.
     pub severity: f64,
+    /// The test bench's operating condition from now on (payload, slope); absent: unchanged.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub condition: Option<BenchCondition>,
+}
+
+/// The operating condition of an emulated drive on the test bench (seed 001's extra
+/// conditions: extra load, driving on a slope).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct BenchCondition {
+    /// Payload carried, kg (0..=50).
+    pub payload_kg: f64,
+    /// Slope of the ground, degrees (-20..=20): the ground rises along the world x axis, so
+    /// the grade the robot climbs is `slope_deg * cos(heading)`.
+    pub slope_deg: f64,
 }
 
 impl Document for FaultCommand {
@@ -303,6 +317,14 @@ impl Document for FaultCommand {
     fn validate(&self) -> Result<(), String> {
         if !(0.0..=1.0).contains(&self.severity) {
             return Err(format!("severity {} must be within 0..=1", self.severity));
+        }
+        if let Some(c) = &self.condition {
+            if !(0.0..=50.0).contains(&c.payload_kg) {
+                return Err(format!("payload_kg {} must be within 0..=50", c.payload_kg));
+            }
+            if !(-20.0..=20.0).contains(&c.slope_deg) {
+                return Err(format!("slope_deg {} must be within -20..=20", c.slope_deg));
+            }
         }
         Ok(())
     }

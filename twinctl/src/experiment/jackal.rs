@@ -24,7 +24,6 @@ use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
 use serde_json::json;
 
-use super::plot;
 use crate::control::TwistStream;
 use crate::{render, Ctx};
 
@@ -97,7 +96,7 @@ fn write_plots(
 ) -> anyhow::Result<Vec<std::path::PathBuf>> {
     let cm = |v: &[f64]| v.iter().map(|x| x * 100.0).collect::<Vec<f64>>();
     let hist_pos = out_dir.join("jackal-infinity-position-error.png");
-    plot::histograms(
+    plots::histograms(
         &hist_pos,
         "Position error, twin (eq. 6, no slip) vs robot",
         "position error, cm",
@@ -105,7 +104,7 @@ fn write_plots(
         30,
     )?;
     let hist_head = out_dir.join("jackal-infinity-heading-error.png");
-    plot::histograms(
+    plots::histograms(
         &hist_head,
         "Heading error, twin vs robot",
         "heading error, degrees",
@@ -115,9 +114,10 @@ fn write_plots(
     let series = out_dir.join("jackal-infinity-error-over-time.png");
     let pos_t: Vec<(f64, f64)> = rows.iter().map(|r| (r.0, r.1 * 100.0)).collect();
     let head_t: Vec<(f64, f64)> = rows.iter().map(|r| (r.0, r.2.to_degrees())).collect();
-    plot::lines(
+    plots::lines(
         &series,
         "Twin vs robot over time (figure-of-eight, 0.5 m/s)",
+        "time, s",
         "error (cm, degrees)",
         &[("position, cm", &pos_t), ("heading, degrees", &head_t)],
     )?;

@@ -9,7 +9,6 @@
 
 mod executed;
 mod jackal;
-mod plot;
 
 use anyhow::{bail, Context};
 use meshlink::query::{call, Reply};

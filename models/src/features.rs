@@ -1,9 +1,53 @@
 //! Feature vectors of a window of one signal (a motor's current, voltage or speed): time-domain
 //! statistics and the spectrum's band energies (FFT by `rustfft`), the inputs of the fault
-//! classifiers.
+//! classifiers; [`drive_window_features`] is the whole vector of a window of drive telemetry,
+//! computed the same way by the data-set collector and by the twin's online diagnosis.
 
+use protocol::messages::telemetry::{DriveState, MotorState};
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
+
+/// Drive samples per diagnosis window (1.28 s at 50 Hz).
+pub const DRIVE_WINDOW_SAMPLES: usize = 64;
+
+/// The names of [`drive_window_features`]' outputs: per motor (`m0`..`m3`) and signal
+/// (`current`, `voltage`, `speed`), the [`feature_names`].
+#[must_use]
+pub fn drive_feature_names() -> Vec<String> {
+    let mut c = Vec::new();
+    for m in 0..4 {
+        for s in ["current", "voltage", "speed"] {
+            c.extend(feature_names(&format!("m{m}_{s}")));
+        }
+    }
+    c
+}
+
+/// The features of a window of drive telemetry: [`window_features`] of every motor's current,
+/// voltage and wheel speed (a missing motor reads zero).
+#[must_use]
+pub fn drive_window_features<'a, I>(window: &I) -> Vec<f64>
+where
+    I: Iterator<Item = &'a DriveState> + Clone,
+{
+    let mut out = Vec::with_capacity(4 * 3 * 15);
+    for m in 0..4 {
+        let series = |f: fn(&MotorState) -> f64| -> Vec<f64> {
+            window
+                .clone()
+                .map(|s| s.motors.get(m).map_or(0.0, f))
+                .collect()
+        };
+        for x in [
+            series(|s| s.current_a),
+            series(|s| s.voltage_v),
+            series(|s| s.wheel_speed_rad_s),
+        ] {
+            out.extend(window_features(&x));
+        }
+    }
+    out
+}
 
 /// Frequency bands of the spectrum features, as fractions of the Nyquist frequency.
 pub const BANDS: [(f64, f64); 6] = [
