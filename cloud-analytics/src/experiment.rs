@@ -32,7 +32,9 @@ pub struct MeanStd {
     pub std: f64,
 }
 
-fn mean_std(v: &[f64]) -> MeanStd {
+/// Mean and sample standard deviation of `v`.
+#[must_use]
+pub fn mean_std(v: &[f64]) -> MeanStd {
     let n = v.len().max(1) as f64;
     let mean = v.iter().sum::<f64>() / n;
     let std = if v.len() > 1 {

@@ -8,5 +8,6 @@
 
 pub mod collect;
 pub mod dataset;
+pub mod diagnosis;
 pub mod experiment;
 pub mod nn;

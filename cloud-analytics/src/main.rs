@@ -49,9 +49,12 @@ enum Command {
         /// Print the results as JSON.
         #[arg(long)]
         json: bool,
-        /// Also write a markdown report here.
+        /// Also write a markdown report here (and the experiment's PNG plots next to it).
         #[arg(long)]
         report: Option<std::path::PathBuf>,
+        /// `ga-bp`: the models to run, comma-separated: `bpnn`, `ga_bp`, `pso_bp`, `svm`, `random_forest` (default: all).
+        #[arg(long, value_delimiter = ',')]
+        models: Option<Vec<String>>,
     },
 }
 
@@ -61,13 +64,17 @@ fn experiment(
     seeds: &[u64],
     json: bool,
     report: Option<&std::path::Path>,
+    models: Option<&[String]>,
 ) -> anyhow::Result<()> {
     use cloud_analytics::experiment::{pso_bp, ModelReport};
     if name == "drive-baseline" {
         return drive_baseline(dir, seeds.first().copied().unwrap_or(1), json);
     }
+    if name == "ga-bp" {
+        return ga_bp(dir, seeds, json, report, models);
+    }
     if name != "pso-bp" {
-        anyhow::bail!("unknown experiment `{name}`; known: pso-bp, drive-baseline");
+        anyhow::bail!("unknown experiment `{name}`; known: pso-bp, ga-bp, drive-baseline");
     }
     let tmp = std::env::temp_dir().join(format!("twinmesh-export-{}.csv", std::process::id()));
     cloud_analytics::dataset::export_gripper(dir, &tmp)?;
@@ -192,6 +199,70 @@ enum DatasetCommand {
         #[arg(long)]
         out: std::path::PathBuf,
     },
+}
+
+/// Seed 001's diagnosis experiment; with `--report <file.md>` the PNG plots go next to it.
+fn ga_bp(
+    dir: &std::path::Path,
+    seeds: &[u64],
+    json: bool,
+    report: Option<&std::path::Path>,
+    models: Option<&[String]>,
+) -> anyhow::Result<()> {
+    use cloud_analytics::diagnosis::{self, Settings, MODELS};
+    let set = cloud_analytics::dataset::load_drive(dir)?;
+    let mut settings = Settings {
+        seeds: seeds.to_vec(),
+        ..Settings::default()
+    };
+    if let Some(m) = models {
+        if let Some(bad) = m.iter().find(|m| !MODELS.contains(&m.as_str())) {
+            anyhow::bail!("unknown model `{bad}`; known: {}", MODELS.join(", "));
+        }
+        settings.models = m.to_vec();
+    }
+    let bars = indicatif::MultiProgress::new();
+    let style =
+        indicatif::ProgressStyle::with_template("{prefix:>24} [{bar:40}] {pos}/{len} {msg}")?;
+    let bar = bars.add(indicatif::ProgressBar::new(0).with_style(style));
+    let started = std::time::Instant::now();
+    let r = diagnosis::ga_bp(&set, &settings, |seed, model, stage, done, total| {
+        bar.set_prefix(format!("seed {seed} {model} {stage}"));
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    })
+    .map_err(anyhow::Error::msg)?;
+    bar.finish_and_clear();
+    tracing::info!(
+        "ga-bp experiment finished in {:.0} s",
+        started.elapsed().as_secs_f64()
+    );
+    let md = r.to_markdown();
+    if let Some(path) = report {
+        let dir = path.parent().unwrap_or(std::path::Path::new("."));
+        let pngs = r.plots(dir)?;
+        let names: Vec<String> = pngs
+            .iter()
+            .filter_map(|p| {
+                p.file_name()
+                    .map(|f| format!("![{0}]({0})", f.to_string_lossy()))
+            })
+            .collect();
+        std::fs::write(
+            path,
+            format!(
+                "# cloud-analytics experiment ga-bp (seed 001)\n\nData set sha256 {}.\n\n{md}\n{}\n",
+                set.meta.sha256,
+                names.join("\n\n")
+            ),
+        )?;
+    }
+    if json {
+        println!("{}", r.to_json());
+    } else {
+        println!("{md}");
+    }
+    Ok(())
 }
 
 fn drive_baseline(dir: &std::path::Path, seed: u64, json: bool) -> anyhow::Result<()> {
@@ -400,7 +471,15 @@ fn main() -> anyhow::Result<()> {
             seeds,
             json,
             report,
-        } => experiment(&name, &dir, &seeds, json, report.as_deref())?,
+            models,
+        } => experiment(
+            &name,
+            &dir,
+            &seeds,
+            json,
+            report.as_deref(),
+            models.as_deref(),
+        )?,
     }
     Ok(())
 }

@@ -39,13 +39,17 @@ pub enum ModelError {
 }
 
 /// An affine scaling per column: `scaled = (x - offset) / scale` (z-score: mean and standard
-/// deviation; min-max: minimum and range).
+/// deviation; min-max: minimum and range), then limited to `[-clip, clip]` if set (seed 001's
+/// 3-sigma outlier treatment: an outlier is pulled back to 3 standard deviations).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Scaler {
     /// Subtracted per column.
     pub offset: Vec<f64>,
     /// Divided by per column (never zero).
     pub scale: Vec<f64>,
+    /// Scaled values are limited to `[-clip, clip]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clip: Option<f64>,
 }
 
 impl Scaler {
@@ -75,16 +79,18 @@ impl Scaler {
                 .iter()
                 .map(|v| (v / f64::max(count, 1.0)).sqrt().max(1e-12))
                 .collect(),
+            clip: None,
         }
     }
 
     /// Scales `x` into `out`.
     pub fn apply_into(&self, x: &[f64], out: &mut Vec<f64>) {
         out.clear();
+        let clip = self.clip.unwrap_or(f64::INFINITY);
         out.extend(
             x.iter()
                 .zip(self.offset.iter().zip(&self.scale))
-                .map(|(v, (o, s))| (v - o) / s),
+                .map(|(v, (o, s))| ((v - o) / s).clamp(-clip, clip)),
         );
     }
 
@@ -281,12 +287,14 @@ mod tests {
             input_scaler: Scaler {
                 offset: vec![0.5, 10.0],
                 scale: vec![3.0, 90.0],
+                clip: None,
             },
             task: Task::Regression {
                 outputs: vec!["current_ma".into()],
                 output_scaler: Scaler {
                     offset: vec![10.0],
                     scale: vec![45.0],
+                    clip: None,
                 },
             },
             network: Mlp::new(2, 3, 1, Hidden::Relu, Output::Linear, vec![0.1; n]),
@@ -332,6 +340,11 @@ mod tests {
         let rows = [[1.0, 10.0], [3.0, 30.0]];
         let s = Scaler::z_score(rows.iter().map(<[f64; 2]>::as_slice), 2);
         assert_eq!(s.apply(&[2.0, 20.0]), vec![0.0, 0.0]);
+        let clipped = Scaler {
+            clip: Some(3.0),
+            ..s.clone()
+        };
+        assert_eq!(clipped.apply(&[100.0, 20.0]), vec![3.0, 0.0]);
         assert!((s.invert(1, 1.0) - 30.0).abs() < 1e-12);
     }
 }

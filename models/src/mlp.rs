@@ -118,6 +118,26 @@ impl Mlp {
         total / b.n.max(1) as f64
     }
 
+    /// Seed 001's error `E`: half the mean (over rows) squared distance between the outputs
+    /// (probabilities for softmax) and the targets, with parameters `p`.
+    #[must_use]
+    pub fn half_mse_with(&self, p: &[f64], b: &Batch<'_>) -> f64 {
+        let mut h = vec![0.0; self.n_hidden];
+        let mut out = vec![0.0; self.n_out];
+        let mut total = 0.0;
+        for r in 0..b.n {
+            let x = &b.x[r * self.n_in..(r + 1) * self.n_in];
+            let y = &b.y[r * self.n_out..(r + 1) * self.n_out];
+            forward(self, p, x, &mut h, &mut out);
+            total += out
+                .iter()
+                .zip(y)
+                .map(|(o, t)| (o - t) * (o - t))
+                .sum::<f64>();
+        }
+        0.5 * total / b.n.max(1) as f64
+    }
+
     /// Mean loss with the network's own parameters.
     #[must_use]
     pub fn loss(&self, b: &Batch<'_>) -> f64 {
@@ -192,14 +212,33 @@ impl Scratch {
     }
 }
 
+/// `a . b` with four independent accumulators, so the compiler can keep them in SIMD lanes
+/// (a single running sum is a dependency chain it may not reorder).
+#[inline]
+#[must_use]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0_f64; 4];
+    let chunks = n / 4;
+    for c in 0..chunks {
+        let i = 4 * c;
+        acc[0] += a[i] * b[i];
+        acc[1] += a[i + 1] * b[i + 1];
+        acc[2] += a[i + 2] * b[i + 2];
+        acc[3] += a[i + 3] * b[i + 3];
+    }
+    let mut tail = 0.0;
+    for i in 4 * chunks..n {
+        tail += a[i] * b[i];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
 fn forward(net: &Mlp, p: &[f64], x: &[f64], h: &mut [f64], out: &mut [f64]) {
     let (b1_at, w2_at, b2_at) = net.split();
     for j in 0..net.n_hidden {
-        let w = &p[j * net.n_in..(j + 1) * net.n_in];
-        let mut z = p[b1_at + j];
-        for (wi, xi) in w.iter().zip(x) {
-            z += wi * xi;
-        }
+        let z = p[b1_at + j] + dot(&p[j * net.n_in..(j + 1) * net.n_in], x);
         h[j] = match net.hidden {
             Hidden::Relu => z.max(0.0),
             Hidden::Sigmoid => 1.0 / (1.0 + (-z).exp()),

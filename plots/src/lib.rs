@@ -152,7 +152,7 @@ pub fn lines(
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(|x| e(&x))?;
-    let colors = [BLUE, RED, GREEN, MAGENTA];
+    let colors = [BLUE, RED, GREEN, MAGENTA, BLACK, CYAN];
     for (i, (label, s)) in series.iter().enumerate() {
         let c = colors[i % colors.len()];
         chart

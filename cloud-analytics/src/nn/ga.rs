@@ -31,6 +31,8 @@ pub struct Ga {
     pub elite: usize,
     /// Tournament size of the parent selection.
     pub tournament: usize,
+    /// Threads evaluating a generation's chromosomes.
+    pub threads: usize,
 }
 
 impl Default for Ga {
@@ -46,6 +48,7 @@ impl Default for Ga {
             mutation_sigma: 0.3,
             elite: 2,
             tournament: 3,
+            threads: 1,
         }
     }
 }
@@ -96,7 +99,7 @@ impl Ga {
         &self,
         n_in: usize,
         n_out: usize,
-        error: impl Fn(usize, &[f64]) -> f64,
+        error: impl Fn(usize, &[f64]) -> f64 + Sync,
         rng: &mut impl Rng,
         mut progress: impl FnMut(usize),
     ) -> Evolved {
@@ -107,16 +110,19 @@ impl Ga {
         let len = Mlp::param_count(n_in, h_hi, n_out);
         let b = self.bound;
         let eval = |c: &Chromosome| error(c.hidden, &decode(c, n_in, h_hi, n_out));
-        let mut pop: Vec<(Chromosome, f64)> = (0..self.population.max(2))
-            .map(|_| {
-                let c = Chromosome {
-                    hidden: rng.random_range(h_lo..=h_hi),
-                    genes: (0..len).map(|_| rng.random_range(-b..b)).collect(),
-                };
-                let e = eval(&c);
-                (c, e)
+        // Chromosomes are drawn in order (the RNG stays sequential, so a seed gives one
+        // result), then evaluated on `threads` threads.
+        let evaluate = |cs: Vec<Chromosome>| -> Vec<(Chromosome, f64)> {
+            let errors = super::par_map(&cs, self.threads, eval);
+            cs.into_iter().zip(errors).collect()
+        };
+        let first: Vec<Chromosome> = (0..self.population.max(2))
+            .map(|_| Chromosome {
+                hidden: rng.random_range(h_lo..=h_hi),
+                genes: (0..len).map(|_| rng.random_range(-b..b)).collect(),
             })
             .collect();
+        let mut pop = evaluate(first);
         let noise = Normal::new(0.0, self.mutation_sigma.max(1e-12)).ok();
         let mut curve = Vec::with_capacity(self.generations);
         for generation in 0..self.generations {
@@ -126,7 +132,8 @@ impl Ga {
                 .take(self.elite.min(pop.len()))
                 .cloned()
                 .collect();
-            while next.len() < pop.len() {
+            let mut children = Vec::with_capacity(pop.len());
+            while next.len() + children.len() < pop.len() {
                 let pa = self.pick(&pop, rng);
                 let pb = self.pick(&pop, rng);
                 let mut child = pa.clone();
@@ -150,9 +157,9 @@ impl Ga {
                     child.hidden =
                         (child.hidden as i64 + step).clamp(h_lo as i64, h_hi as i64) as usize;
                 }
-                let e = eval(&child);
-                next.push((child, e));
+                children.push(child);
             }
+            next.extend(evaluate(children));
             pop = next;
             let best = pop.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
             curve.push(1.0 / (best + self.delta));

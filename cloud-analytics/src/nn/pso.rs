@@ -22,6 +22,8 @@ pub struct Pso {
     pub bound: f64,
     /// Velocity limit per dimension.
     pub max_velocity: f64,
+    /// Threads evaluating the swarm's positions.
+    pub threads: usize,
 }
 
 impl Default for Pso {
@@ -35,6 +37,7 @@ impl Default for Pso {
             inertia_end: 0.4,
             bound: 1.0,
             max_velocity: 0.5,
+            threads: 1,
         }
     }
 }
@@ -52,10 +55,12 @@ pub struct Found {
 
 impl Pso {
     /// Minimises `cost` over `dim` dimensions; `progress` is called after every iteration.
+    /// Synchronous updates: every particle moves, then the swarm is evaluated (on `threads`
+    /// threads), then the personal and global bests are updated.
     pub fn minimize(
         &self,
         dim: usize,
-        cost: impl Fn(&[f64]) -> f64,
+        cost: impl Fn(&[f64]) -> f64 + Sync,
         rng: &mut impl Rng,
         mut progress: impl FnMut(usize),
     ) -> Found {
@@ -66,7 +71,11 @@ impl Pso {
             .map(|_| rng.random_range(-self.max_velocity..self.max_velocity))
             .collect();
         let mut pbest = x.clone();
-        let mut pcost: Vec<f64> = (0..n).map(|i| cost(&x[i * dim..(i + 1) * dim])).collect();
+        let evaluate = |x: &[f64]| -> Vec<f64> {
+            let rows: Vec<&[f64]> = x.chunks(dim.max(1)).collect();
+            super::par_map(&rows, self.threads, |p| cost(p))
+        };
+        let mut pcost: Vec<f64> = evaluate(&x);
         let g = (0..n)
             .min_by(|a, c| pcost[*a].total_cmp(&pcost[*c]))
             .unwrap_or(0);
@@ -90,7 +99,9 @@ impl Pso {
                         .clamp(-self.max_velocity, self.max_velocity);
                     x[k] = (x[k] + v[k]).clamp(-b, b);
                 }
-                let c = cost(&x[i * dim..(i + 1) * dim]);
+            }
+            let costs = evaluate(&x);
+            for (i, &c) in costs.iter().enumerate() {
                 if c < pcost[i] {
                     pcost[i] = c;
                     pbest[i * dim..(i + 1) * dim].copy_from_slice(&x[i * dim..(i + 1) * dim]);
