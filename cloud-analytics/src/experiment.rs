@@ -109,6 +109,22 @@ fn net(params: Vec<f64>) -> Mlp {
     Mlp::new(2, HIDDEN, 1, Hidden::Relu, Output::Linear, params)
 }
 
+/// Seed 000's PSO-BP on scaled rows: PSO over the 2-10-1 network's weights minimising the
+/// training MSE, then Adam from the swarm's best; `progress(iteration)` during the search.
+/// Returns the network and PSO's best MSE per iteration.
+pub fn fit_pso_bp(
+    batch: &Batch<'_>,
+    rng: &mut impl Rng,
+    progress: impl FnMut(usize),
+) -> (Mlp, Vec<f64>) {
+    let n_params = Mlp::param_count(2, HIDDEN, 1);
+    let probe = net(vec![0.0; n_params]);
+    let found = Pso::default().minimize(n_params, |p| probe.loss_with(p, batch), rng, progress);
+    let mut m = net(found.best);
+    ADAM.train(&mut m, batch, |_, _| {});
+    (m, found.curve)
+}
+
 /// Runs the experiment; `progress(seed_index, stage)` reports each finished stage.
 #[must_use]
 pub fn pso_bp(rows: &[Row], seeds: &[u64], mut progress: impl FnMut(usize, &str)) -> PsoBpReport {
@@ -163,14 +179,10 @@ pub fn pso_bp(rows: &[Row], seeds: &[u64], mut progress: impl FnMut(usize, &str)
         progress(si, "bpnn");
         // PSO-BP.
         let t0 = Instant::now();
-        let probe = net(vec![0.0; n_params]);
-        let found =
-            Pso::default().minimize(n_params, |p| probe.loss_with(p, &batch), &mut rng, |_| {});
+        let (m, pso_curve) = fit_pso_bp(&batch, &mut rng, |_| {});
         if si == 0 {
-            curve.clone_from(&found.curve);
+            curve = pso_curve;
         }
-        let mut m = net(found.best);
-        ADAM.train(&mut m, &batch, |_, _| {});
         ps_ms.push(t0.elapsed().as_secs_f64() * 1e3);
         let (metrics, us) = evaluate(&m);
         ps.push(metrics);

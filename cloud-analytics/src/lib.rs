@@ -1,13 +1,13 @@
-//! cloud-analytics: collects data sets from the mesh (and, in later issues, trains the PSO-BP
-//! and GA-BP models and deploys them back to the twin).
-//!
-//! What exists today is the collection step: [`collect::run`] subscribes to a telemetry
-//! stream of one robot or of every robot, checks every document with the protocol codec, and
-//! writes the valid ones as JSON lines. It depends on `protocol` and `meshlink` only, never on
-//! `edge-agent` or `twin-core`.
+//! cloud-analytics: collects data sets from the mesh ([`dataset`], [`collect`]), runs the
+//! seeds' model experiments ([`experiment`]: seed 000's PSO-BP; [`diagnosis`]: seed 001's
+//! GA-BP and baselines), trains the models the twin runs ([`train`]) and serves them from a
+//! registry over Zenoh ([`registry`]). It depends on `protocol`, `meshlink` and `models`
+//! (the network and features it shares with the twin), never on `edge-agent` or `twin-core`.
 
 pub mod collect;
 pub mod dataset;
 pub mod diagnosis;
 pub mod experiment;
 pub mod nn;
+pub mod registry;
+pub mod train;

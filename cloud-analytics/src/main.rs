@@ -6,6 +6,8 @@ use cloud_analytics::collect::{self, CollectConfig};
 use meshlink::ZenohArgs;
 use protocol::messages::telemetry::Stream;
 
+mod deploy;
+
 /// Collect data sets from the Twinmesh.
 #[derive(Debug, Parser)]
 #[command(name = "cloud-analytics", version, about)]
@@ -32,6 +34,35 @@ enum Command {
         /// Output file.
         #[arg(long)]
         out: std::path::PathBuf,
+    },
+    /// Train a model the twin runs: `drive-faults` (GA-BP) or `gripper-current` (PSO-BP).
+    Train {
+        /// Model: `drive-faults` or `gripper-current`.
+        name: String,
+        /// Directory of the data sets.
+        #[arg(long, default_value = "data")]
+        dir: std::path::PathBuf,
+        /// Where to write the model document.
+        #[arg(long)]
+        out: std::path::PathBuf,
+        /// Seed of the split and the training.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// `drive-faults`: GA generations (default: seed 001's 300).
+        #[arg(long)]
+        generations: Option<usize>,
+        /// Also publish it in the registry.
+        #[arg(long)]
+        publish: bool,
+    },
+    /// Models in the registry: publish, get.
+    #[command(subcommand)]
+    Model(deploy::ModelCommand),
+    /// Serve the model registry from a directory (`<dir>/<name>/v<N>.json`).
+    Registry {
+        /// The registry's directory.
+        #[arg(long, default_value = "data/models")]
+        dir: std::path::PathBuf,
     },
     /// Data sets collected through the mesh, saved with their parameters and content hash.
     #[command(subcommand)]
@@ -465,6 +496,24 @@ fn main() -> anyhow::Result<()> {
             );
         }
         Command::Dataset(cmd) => runtime.block_on(dataset(cmd, &cli.zenoh))?,
+        Command::Train {
+            name,
+            dir,
+            out,
+            seed,
+            generations,
+            publish,
+        } => runtime.block_on(deploy::train(
+            &cli.zenoh,
+            &name,
+            &dir,
+            &out,
+            seed,
+            generations,
+            publish,
+        ))?,
+        Command::Model(cmd) => runtime.block_on(deploy::model(&cli.zenoh, cmd))?,
+        Command::Registry { dir } => runtime.block_on(deploy::serve(cli.zenoh, dir))?,
         Command::Experiment {
             name,
             dir,
