@@ -112,6 +112,13 @@ async fn publish_file(zenoh: &ZenohArgs, file: &Path) -> anyhow::Result<()> {
     let doc: ModelDocument = protocol::decode(&bytes)
         .with_context(|| format!("{} is not a model document", file.display()))?;
     let session = meshlink::open_session(zenoh).await?;
+    meshlink::query::wait_matched(
+        &session,
+        &keys::model_publish(&doc.name),
+        Duration::from_secs(10),
+    )
+    .await
+    .context("no model registry is reachable (start `cloud-analytics registry`)")?;
     let reply: PublishReply = meshlink::query::call(
         &session,
         &keys::model_publish(&doc.name),
@@ -134,6 +141,9 @@ pub async fn model(zenoh: &ZenohArgs, cmd: ModelCommand) -> anyhow::Result<()> {
         ModelCommand::Get { name, version, out } => {
             let session = meshlink::open_session(zenoh).await?;
             let key = keys::model(&name, version);
+            meshlink::query::wait_matched(&session, &key, Duration::from_secs(10))
+                .await
+                .context("no model registry is reachable (start `cloud-analytics registry`)")?;
             let doc: ModelDocument =
                 meshlink::query::get_one(&session, &key, Duration::from_secs(5))
                     .await

@@ -269,6 +269,7 @@ impl RobotNode {
                 current_ma: r.current_ma,
                 gripping: r.gripping,
                 cable_diameter_mm: r.cable_diameter_mm,
+                commanded_pct: Some(r.commanded_pct),
             };
             p.put(&doc).await?;
         }

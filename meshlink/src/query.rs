@@ -162,3 +162,37 @@ fn first_doc<T>(
         timeout_ms: timeout.as_millis(),
     }))
 }
+
+/// Waits until a queryable for `key` is reachable (peers learn about each other by gossip
+/// after a session opens; a get sent before that reaches nobody), up to `timeout`.
+///
+/// # Errors
+/// [`LinkError::Unmatched`] when none appeared in time.
+pub async fn wait_matched(
+    session: &Session,
+    key: &str,
+    timeout: Duration,
+) -> Result<(), LinkError> {
+    let querier = session
+        .declare_querier(key.to_owned())
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare querier {key}"), &e))?;
+    let deadline = tokio::time::Instant::now() + timeout;
+    loop {
+        let matched = querier
+            .matching_status()
+            .await
+            .map_err(|e| LinkError::zenoh(format!("matching status of {key}"), &e))?
+            .matching();
+        if matched {
+            return Ok(());
+        }
+        if tokio::time::Instant::now() >= deadline {
+            return Err(LinkError::Unmatched {
+                key: key.to_owned(),
+                timeout_ms: timeout.as_millis(),
+            });
+        }
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+}

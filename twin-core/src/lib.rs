@@ -10,6 +10,8 @@
 //! * [`safety`]: the interlocks (gripper over-current, proximity) that e-stop a robot;
 //! * [`node`]: the Zenoh wiring; [`run`] is what the `twin-core` binary calls.
 
+pub mod alarms;
+pub mod analytics;
 pub mod config;
 pub mod execute;
 pub mod mirror;

@@ -40,6 +40,7 @@ pub struct TwinCore {
     instance: String,
     _telemetry: zenoh::pubsub::Subscriber<()>,
     _liveliness: zenoh::pubsub::Subscriber<()>,
+    analytics: crate::analytics::Analytics,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -110,6 +111,8 @@ impl TwinCore {
             }
         }));
 
+        let analytics = crate::analytics::start(session, Arc::clone(&mirror)).await?;
+
         let executor = Executor {
             session: session.clone(),
             mirror: Arc::clone(&mirror),
@@ -126,8 +129,15 @@ impl TwinCore {
             instance: config.instance.clone(),
             _telemetry: telemetry,
             _liveliness: liveliness,
+            analytics,
             tasks,
         })
+    }
+
+    /// The models in use.
+    #[must_use]
+    pub fn deployed(&self) -> &crate::analytics::Deployed {
+        &self.analytics.deployed
     }
 
     /// The mirror.

@@ -21,7 +21,7 @@ use meshlink::publish::{put_matched, Traffic};
 use parking_lot::Mutex;
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, CommandKind, EStop};
-use protocol::messages::telemetry::{Event, Header, Severity};
+use protocol::messages::telemetry::Severity;
 use protocol::messages::twin::TwinState;
 use tokio::sync::Notify;
 use zenoh::Session;
@@ -130,7 +130,7 @@ pub async fn monitor(
     config: SafetyConfig,
     issuer: String,
 ) {
-    let mut alarm_seq: HashMap<String, u64> = HashMap::new();
+    let mut alarms = crate::alarms::Alarms::new(session.clone());
     // Until a tripped robot reports its e-stop, its mirrored state still shows the cause: it
     // is not assessed again for a while.
     let mut tripped: HashMap<String, tokio::time::Instant> = HashMap::new();
@@ -168,35 +168,16 @@ pub async fn monitor(
             {
                 tracing::error!(robot, "interlock e-stop could not be sent: {e}");
             }
-            let seq = alarm_seq.entry(robot.clone()).or_insert(0);
-            let alarm = Event {
-                header: Header {
-                    robot: robot.clone(),
-                    kind: state.kind,
-                    seq: *seq,
-                    tick: state.status.as_ref().map_or(0, |s| s.tick),
-                    stamp_ns: protocol::time::now_ns(),
-                },
-                severity: Severity::Alarm,
-                code: format!("interlock.{}", trip.code),
-                message: trip.message,
-                tick: state.status.as_ref().map_or(0, |s| s.tick),
-                subject: None,
-            };
-            *seq += 1;
-            match protocol::encode(&alarm) {
-                Ok(bytes) => {
-                    if let Err(e) = session
-                        .put(keys::twin_alarms(&robot), bytes)
-                        .encoding(zenoh::bytes::Encoding::APPLICATION_JSON)
-                        .congestion_control(zenoh::qos::CongestionControl::Block)
-                        .await
-                    {
-                        tracing::warn!(robot, "publishing the alarm: {e}");
-                    }
-                }
-                Err(e) => tracing::warn!(robot, "encoding the alarm: {e}"),
-            }
+            alarms
+                .raise(
+                    &robot,
+                    state.kind,
+                    state.status.as_ref().map_or(0, |s| s.tick),
+                    Severity::Alarm,
+                    &format!("interlock.{}", trip.code),
+                    trip.message,
+                )
+                .await;
             tripped.insert(robot, tokio::time::Instant::now());
         }
     }

@@ -63,6 +63,8 @@ pub struct GripperReading {
     pub gripping: bool,
     /// Cable between the jaws.
     pub cable_diameter_mm: Option<f64>,
+    /// Commanded opening, %.
+    pub commanded_pct: f64,
 }
 
 /// The emulated gripper.
@@ -151,6 +153,7 @@ impl GripperEmulator {
             current_ma: filtered.max(0.0),
             gripping,
             cable_diameter_mm: self.cable_mm,
+            commanded_pct: self.target_pct,
         }
     }
 }

@@ -126,6 +126,10 @@ pub struct GripperState {
     pub gripping: bool,
     /// Diameter of the cable between the jaws, when the controller knows it.
     pub cable_diameter_mm: Option<f64>,
+    /// The commanded opening, % (on a cable the jaws stop at the cable, so `opening_pct` is
+    /// what they reached, not what was asked), when the controller reports it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub commanded_pct: Option<f64>,
 }
 
 impl Document for GripperState {

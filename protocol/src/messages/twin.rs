@@ -34,6 +34,9 @@ pub struct MirroredGripper {
     pub gripping: bool,
     /// Cable between the jaws, when known.
     pub cable_diameter_mm: Option<f64>,
+    /// Commanded opening, percent, when the controller reports it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub commanded_pct: Option<f64>,
 }
 
 /// Running statistics of a latency, ms.

@@ -207,6 +207,7 @@ fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
                 current_ma: g.current_ma,
                 gripping: g.gripping,
                 cable_diameter_mm: g.cable_diameter_mm,
+                commanded_pct: g.commanded_pct,
             });
         }
         Doc::Drive(d) => {

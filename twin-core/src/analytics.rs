@@ -1,0 +1,657 @@
+//! The deployed models, run online (seed 000's and seed 001's intelligent services).
+//!
+//! * Loading: at start the twin asks the registry for the latest `drive-faults` and
+//!   `gripper-current` models (and asks again every few seconds while one is missing); every
+//!   announcement of a newer version on `analytics/models/*/announce` is fetched by version
+//!   and swapped in without a restart. A document that does not check is refused and the
+//!   model in use stays.
+//! * Fault diagnosis: every jackal's drive telemetry is cut into sliding windows of
+//!   [`DRIVE_WINDOW_SAMPLES`] samples, one every [`HOP_SAMPLES`]; each window's features
+//!   (`models::features`, the code the data set was built with) go through the classifier, and
+//!   a [`Diagnosis`] is published on `twin/<robot>/diagnosis` (a get there answers with the
+//!   latest). Windows of a robot standing still (mean wheel surface speed below
+//!   [`MOVING_M_S`]) are not diagnosed: the classifier was trained on driving robots, and a
+//!   drive at rest shows none of the faults' signatures. The reported fault is the majority of the last [`VOTE_WINDOWS`] windows; when it
+//!   changes from F0 to a fault an alarm `diagnosis.fault` is raised on `twin/<robot>/alarms`,
+//!   and `diagnosis.cleared` when it returns to F0.
+//! * Adaptive clamping: `twin/<robot>/clamp` answers the tightest gripper opening whose
+//!   predicted current for the cable stays at or below the damage level minus a margin.
+//! * Current mismatch: while a wiring gripper holds a cable of known diameter, the measured
+//!   current is compared with the prediction; [`MISMATCH_SAMPLES`] samples in a row further
+//!   than the tolerance (4 x the model's RMSE, at least [`MISMATCH_MIN_MA`]) raise
+//!   `gripper.current_mismatch`.
+
+use std::collections::{HashMap, VecDeque};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use meshlink::LinkError;
+use models::document::{DRIVE_FAULTS, GRIPPER_CURRENT};
+use models::features::{drive_window_features, DRIVE_WINDOW_SAMPLES};
+use models::ModelDocument;
+use parking_lot::RwLock;
+use protocol::keys::{self, ParsedKey};
+use protocol::messages::analytics::{ClampReply, ClampRequest, Diagnosis, ModelAnnouncement};
+use protocol::messages::command::DriveFault;
+use protocol::messages::telemetry::{DriveState, GripperState, Severity, Stream};
+use protocol::RobotKind;
+use zenoh::bytes::Encoding;
+use zenoh::query::Query;
+use zenoh::Session;
+
+use crate::alarms::Alarms;
+use crate::mirror::Mirror;
+use crate::services::{self, ServiceReply};
+
+/// Mean wheel surface speed below which a window is not diagnosed, m/s.
+pub const MOVING_M_S: f64 = 0.15;
+/// New samples between two diagnosed windows.
+pub const HOP_SAMPLES: usize = 16;
+/// Windows in the majority vote of the reported fault.
+pub const VOTE_WINDOWS: usize = 5;
+/// Consecutive mismatching gripper samples that raise the alarm.
+pub const MISMATCH_SAMPLES: usize = 5;
+/// Smallest mismatch tolerance, mA.
+pub const MISMATCH_MIN_MA: f64 = 5.0;
+/// Default clamping margin below the damage current, mA.
+pub const CLAMP_MARGIN_MA: f64 = 5.0;
+
+/// The models in use.
+#[derive(Debug, Default)]
+pub struct Deployed {
+    drive: RwLock<Option<Arc<ModelDocument>>>,
+    gripper: RwLock<Option<Arc<ModelDocument>>>,
+    has_drive: AtomicBool,
+    has_gripper: AtomicBool,
+}
+
+impl Deployed {
+    fn slot(&self, name: &str) -> Option<(&RwLock<Option<Arc<ModelDocument>>>, &AtomicBool)> {
+        match name {
+            DRIVE_FAULTS => Some((&self.drive, &self.has_drive)),
+            GRIPPER_CURRENT => Some((&self.gripper, &self.has_gripper)),
+            _ => None,
+        }
+    }
+
+    /// The version in use of model `name`.
+    #[must_use]
+    pub fn version(&self, name: &str) -> Option<u32> {
+        self.slot(name)
+            .and_then(|(s, _)| s.read().as_ref().map(|m| m.model_version))
+    }
+
+    /// Installs `doc` if it checks, fits its slot and is newer; says what happened.
+    fn install(&self, doc: ModelDocument) -> Result<bool, String> {
+        let (slot, flag) = self
+            .slot(&doc.name)
+            .ok_or_else(|| format!("the twin runs no model named `{}`", doc.name))?;
+        doc.check().map_err(|e| e.to_string())?;
+        match (doc.name.as_str(), &doc.task) {
+            (DRIVE_FAULTS, models::Task::Classification { classes })
+                if classes.len() == DriveFault::ALL.len()
+                    && doc.network.n_in == models::features::drive_feature_names().len() => {}
+            (GRIPPER_CURRENT, models::Task::Regression { outputs, .. })
+                if outputs.len() == 1 && doc.network.n_in == 2 => {}
+            _ => {
+                return Err(format!(
+                    "model `{}` v{} has the wrong shape for its use ({} inputs, {:?})",
+                    doc.name, doc.model_version, doc.network.n_in, doc.task
+                ))
+            }
+        }
+        let mut s = slot.write();
+        if s.as_ref()
+            .is_some_and(|m| m.model_version >= doc.model_version)
+        {
+            return Ok(false);
+        }
+        tracing::info!(
+            model = doc.name,
+            version = doc.model_version,
+            "loaded model {} v{} ({}, {} hidden)",
+            doc.name,
+            doc.model_version,
+            doc.algorithm,
+            doc.network.n_hidden
+        );
+        *s = Some(Arc::new(doc));
+        flag.store(true, Ordering::Release);
+        Ok(true)
+    }
+
+    fn drive(&self) -> Option<Arc<ModelDocument>> {
+        self.drive.read().clone()
+    }
+
+    fn gripper(&self) -> Option<Arc<ModelDocument>> {
+        self.gripper.read().clone()
+    }
+}
+
+/// The running analytics: subscribers, queryables and tasks. Dropping it stops them.
+#[derive(Debug)]
+pub struct Analytics {
+    /// The models in use.
+    pub deployed: Arc<Deployed>,
+    _subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
+    _queryables: Vec<zenoh::query::Queryable<()>>,
+    tasks: Vec<tokio::task::JoinHandle<()>>,
+}
+
+impl Drop for Analytics {
+    fn drop(&mut self) {
+        for t in &self.tasks {
+            t.abort();
+        }
+    }
+}
+
+enum Input {
+    Drive(String, DriveState),
+    Gripper(String, GripperState),
+    Announcement(ModelAnnouncement),
+    DiagnosisQuery(Query),
+    ClampQuery(Query),
+}
+
+/// Starts the analytics on `session`.
+pub async fn start(session: &Session, mirror: Arc<Mirror>) -> Result<Analytics, LinkError> {
+    let deployed = Arc::new(Deployed::default());
+    let (tx, rx) = tokio::sync::mpsc::unbounded_channel::<Input>();
+    let mut subs = Vec::new();
+    let d = Arc::clone(&deployed);
+    let t = tx.clone();
+    subs.push(
+        session
+            .declare_subscriber(keys::telemetry("*", Stream::Drive))
+            .callback(move |s| {
+                if !d.has_drive.load(Ordering::Acquire) {
+                    return;
+                }
+                let Some(ParsedKey::Telemetry { robot, .. }) = keys::parse(s.key_expr().as_str())
+                else {
+                    return;
+                };
+                if let Ok(doc) = protocol::decode::<DriveState>(&s.payload().to_bytes()) {
+                    let _ = t.send(Input::Drive(robot.to_owned(), doc));
+                }
+            })
+            .await
+            .map_err(|e| LinkError::zenoh("declare drive subscriber", &e))?,
+    );
+    let d = Arc::clone(&deployed);
+    let t = tx.clone();
+    subs.push(
+        session
+            .declare_subscriber(keys::telemetry("*", Stream::Gripper))
+            .callback(move |s| {
+                if !d.has_gripper.load(Ordering::Acquire) {
+                    return;
+                }
+                let Some(ParsedKey::Telemetry { robot, .. }) = keys::parse(s.key_expr().as_str())
+                else {
+                    return;
+                };
+                if let Ok(doc) = protocol::decode::<GripperState>(&s.payload().to_bytes()) {
+                    let _ = t.send(Input::Gripper(robot.to_owned(), doc));
+                }
+            })
+            .await
+            .map_err(|e| LinkError::zenoh("declare gripper subscriber", &e))?,
+    );
+    let t = tx.clone();
+    subs.push(
+        session
+            .declare_subscriber(keys::MODEL_ANNOUNCE_ALL)
+            .callback(move |s| {
+                match protocol::decode::<ModelAnnouncement>(&s.payload().to_bytes()) {
+                    Ok(a) => {
+                        let _ = t.send(Input::Announcement(a));
+                    }
+                    Err(e) => tracing::warn!(key = %s.key_expr(), "bad model announcement: {e}"),
+                }
+            })
+            .await
+            .map_err(|e| LinkError::zenoh("declare announcement subscriber", &e))?,
+    );
+    let mut queryables = Vec::new();
+    let t = tx.clone();
+    queryables.push(
+        session
+            .declare_queryable(keys::TWIN_DIAGNOSIS_ALL)
+            .callback(move |q| {
+                let _ = t.send(Input::DiagnosisQuery(q));
+            })
+            .await
+            .map_err(|e| LinkError::zenoh("declare diagnosis queryable", &e))?,
+    );
+    let t = tx.clone();
+    queryables.push(
+        session
+            .declare_queryable(keys::twin_clamp("*"))
+            .callback(move |q| {
+                let _ = t.send(Input::ClampQuery(q));
+            })
+            .await
+            .map_err(|e| LinkError::zenoh("declare clamp queryable", &e))?,
+    );
+    let loader = tokio::spawn(fetch_missing(session.clone(), Arc::clone(&deployed)));
+    let worker = tokio::spawn(work(session.clone(), mirror, Arc::clone(&deployed), rx));
+    Ok(Analytics {
+        deployed,
+        _subscribers: subs,
+        _queryables: queryables,
+        tasks: vec![loader, worker],
+    })
+}
+
+/// Fetches `name` (latest, or a version) from the registry and installs it.
+async fn fetch(session: &Session, deployed: &Deployed, name: &str, version: Option<u32>) {
+    let key = keys::model(name, version);
+    match meshlink::query::get_one::<ModelDocument>(session, &key, Duration::from_secs(3)).await {
+        Ok(doc) => {
+            if let Err(e) = deployed.install(doc) {
+                tracing::warn!(model = name, "refused {key}: {e}");
+            }
+        }
+        Err(e) => tracing::debug!(model = name, "{key}: {e}"),
+    }
+}
+
+/// Asks for the latest version of every model the twin does not have yet, every 5 s.
+async fn fetch_missing(session: Session, deployed: Arc<Deployed>) {
+    loop {
+        for name in [DRIVE_FAULTS, GRIPPER_CURRENT] {
+            if deployed.version(name).is_none() {
+                fetch(&session, &deployed, name, None).await;
+            }
+        }
+        tokio::time::sleep(Duration::from_secs(5)).await;
+    }
+}
+
+/// One robot's diagnosis state.
+#[derive(Debug, Default)]
+struct DriveWindow {
+    samples: VecDeque<DriveState>,
+    since_last: usize,
+    votes: VecDeque<usize>,
+    reported: usize,
+    windows: u64,
+    latest: Option<Vec<u8>>,
+}
+
+#[derive(Debug, Default)]
+struct GripperWatch {
+    mismatched: usize,
+    alarmed: bool,
+}
+
+async fn work(
+    session: Session,
+    mirror: Arc<Mirror>,
+    deployed: Arc<Deployed>,
+    mut rx: tokio::sync::mpsc::UnboundedReceiver<Input>,
+) {
+    let mut alarms = Alarms::new(session.clone());
+    let mut drives: HashMap<String, DriveWindow> = HashMap::new();
+    let mut grippers: HashMap<String, GripperWatch> = HashMap::new();
+    while let Some(input) = rx.recv().await {
+        match input {
+            Input::Announcement(a) => {
+                if deployed
+                    .version(&a.name)
+                    .is_none_or(|v| v < a.model_version)
+                {
+                    fetch(&session, &deployed, &a.name, Some(a.model_version)).await;
+                }
+            }
+            Input::Drive(robot, d) => {
+                let Some(model) = deployed.drive() else {
+                    continue;
+                };
+                let w = drives.entry(robot.clone()).or_default();
+                let tick = d.header.tick;
+                w.samples.push_back(d);
+                while w.samples.len() > DRIVE_WINDOW_SAMPLES {
+                    w.samples.pop_front();
+                }
+                w.since_last += 1;
+                if w.samples.len() < DRIVE_WINDOW_SAMPLES || w.since_last < HOP_SAMPLES {
+                    continue;
+                }
+                w.since_last = 0;
+                diagnose(&session, &mut alarms, &robot, tick, w, &model).await;
+            }
+            Input::Gripper(robot, g) => {
+                let Some(model) = deployed.gripper() else {
+                    continue;
+                };
+                let watch = grippers.entry(robot.clone()).or_default();
+                check_gripper(&mut alarms, &robot, &g, watch, &model).await;
+            }
+            Input::DiagnosisQuery(q) => {
+                let key = q.key_expr().clone();
+                let mut any = false;
+                for (robot, w) in &drives {
+                    let k = keys::twin_diagnosis(robot);
+                    let Some(bytes) = &w.latest else { continue };
+                    if zenoh::key_expr::KeyExpr::new(k.as_str()).is_ok_and(|ke| ke.intersects(&key))
+                    {
+                        any = true;
+                        let _ = q
+                            .reply(k, bytes.as_slice())
+                            .encoding(Encoding::APPLICATION_JSON)
+                            .await;
+                    }
+                }
+                if !any && !key.as_str().contains('*') {
+                    let why = if deployed.drive().is_none() {
+                        "no drive-faults model is deployed (start `cloud-analytics registry` with one)".to_owned()
+                    } else {
+                        format!("no diagnosis yet for `{key}`: the twin needs {DRIVE_WINDOW_SAMPLES} drive samples of a jackal")
+                    };
+                    reply(&q, services::error_reply("no_diagnosis", why)).await;
+                }
+            }
+            Input::ClampQuery(q) => {
+                let r = clamp(&q, &mirror, deployed.gripper().as_deref());
+                reply(&q, r).await;
+            }
+        }
+    }
+}
+
+async fn reply(q: &Query, r: ServiceReply) {
+    let result = match r {
+        ServiceReply::Ok { key, payload } => {
+            q.reply(key, payload)
+                .encoding(Encoding::APPLICATION_JSON)
+                .await
+        }
+        ServiceReply::Err(payload) => {
+            q.reply_err(payload)
+                .encoding(Encoding::APPLICATION_JSON)
+                .await
+        }
+    };
+    if let Err(e) = result {
+        tracing::warn!(selector = %q.selector(), "reply failed: {e}");
+    }
+}
+
+fn fault_name(f: DriveFault) -> &'static str {
+    match f {
+        DriveFault::F0 => "normal",
+        DriveFault::F1 => "motor-bearing wear",
+        DriveFault::F2 => "reducer gear tooth breakage",
+        DriveFault::F3 => "motor-driver open phase",
+        DriveFault::F4 => "tyre pressure loss",
+        DriveFault::F5 => "encoder signal loss",
+    }
+}
+
+#[allow(clippy::too_many_lines)]
+async fn diagnose(
+    session: &Session,
+    alarms: &mut Alarms,
+    robot: &str,
+    tick: u64,
+    w: &mut DriveWindow,
+    model: &ModelDocument,
+) {
+    let radius = RobotKind::Jackal
+        .description()
+        .mobile_base
+        .as_ref()
+        .map_or(0.098, |b| b.wheel_radius_m);
+    let motors = w
+        .samples
+        .iter()
+        .map(|s| s.motors.len())
+        .sum::<usize>()
+        .max(1);
+    let surface = radius
+        * w.samples
+            .iter()
+            .flat_map(|s| s.motors.iter().map(|m| m.wheel_speed_rad_s.abs()))
+            .sum::<f64>()
+        / motors as f64;
+    if surface < MOVING_M_S {
+        return;
+    }
+    let x = drive_window_features(&w.samples.iter());
+    let (class, probabilities) = match model.classify(&x) {
+        Ok(r) => r,
+        Err(e) => {
+            tracing::warn!(robot, "diagnosis: {e}");
+            return;
+        }
+    };
+    w.windows += 1;
+    w.votes.push_back(class);
+    while w.votes.len() > VOTE_WINDOWS {
+        w.votes.pop_front();
+    }
+    let mut counts = [0usize; 6];
+    for v in &w.votes {
+        counts[(*v).min(5)] += 1;
+    }
+    // The majority of the recent windows; a tie keeps what is reported.
+    let top = (0..6)
+        .max_by_key(|c| (counts[*c], *c == w.reported))
+        .unwrap_or(0);
+    let previous = w.reported;
+    if counts[top] * 2 > w.votes.len() {
+        w.reported = top;
+    }
+    let doc = Diagnosis {
+        robot: robot.to_owned(),
+        stamp_ns: protocol::time::now_ns(),
+        model: model.name.clone(),
+        model_version: model.model_version,
+        window_class: DriveFault::ALL[class.min(5)],
+        probabilities,
+        fault: DriveFault::ALL[w.reported],
+        windows: w.windows,
+    };
+    match protocol::encode(&doc) {
+        Ok(bytes) => {
+            if let Err(e) = session
+                .put(keys::twin_diagnosis(robot), bytes.clone())
+                .encoding(Encoding::APPLICATION_JSON)
+                .await
+            {
+                tracing::warn!(robot, "publishing the diagnosis: {e}");
+            }
+            w.latest = Some(bytes);
+        }
+        Err(e) => tracing::warn!(robot, "encoding the diagnosis: {e}"),
+    }
+    if w.reported != previous {
+        let f = DriveFault::ALL[w.reported];
+        let p = doc.probabilities[w.reported];
+        if f == DriveFault::F0 {
+            tracing::info!(robot, "drive fault cleared");
+            alarms
+                .raise(
+                    robot,
+                    RobotKind::Jackal,
+                    tick,
+                    Severity::Info,
+                    "diagnosis.cleared",
+                    format!(
+                        "drive diagnosed normal again (p {p:.2}, {} v{})",
+                        model.name, model.model_version
+                    ),
+                )
+                .await;
+        } else {
+            tracing::warn!(robot, fault = ?f, "drive fault diagnosed");
+            alarms
+                .raise(
+                    robot,
+                    RobotKind::Jackal,
+                    tick,
+                    Severity::Alarm,
+                    "diagnosis.fault",
+                    format!(
+                        "drive fault {f:?} ({}) diagnosed in {} of the last {} windows (p {p:.2}, {} v{})",
+                        fault_name(f),
+                        counts[w.reported],
+                        w.votes.len(),
+                        model.name,
+                        model.model_version
+                    ),
+                )
+                .await;
+        }
+    }
+}
+
+fn predicted_current(model: &ModelDocument, diameter_mm: f64, opening_pct: f64) -> Option<f64> {
+    model
+        .predict(&[diameter_mm, opening_pct])
+        .ok()
+        .and_then(|v| v.first().copied())
+}
+
+async fn check_gripper(
+    alarms: &mut Alarms,
+    robot: &str,
+    g: &GripperState,
+    watch: &mut GripperWatch,
+    model: &ModelDocument,
+) {
+    let (true, Some(d)) = (g.gripping, g.cable_diameter_mm) else {
+        watch.mismatched = 0;
+        watch.alarmed = false;
+        return;
+    };
+    let opening = g.commanded_pct.unwrap_or(g.opening_pct);
+    let Some(predicted) = predicted_current(model, d, opening) else {
+        return;
+    };
+    let rmse = model.metrics.get("rmse").copied().unwrap_or(1.0);
+    let tolerance = (4.0 * rmse).max(MISMATCH_MIN_MA);
+    if (g.current_ma - predicted).abs() <= tolerance {
+        watch.mismatched = 0;
+        watch.alarmed = false;
+        return;
+    }
+    watch.mismatched += 1;
+    if watch.mismatched >= MISMATCH_SAMPLES && !watch.alarmed {
+        watch.alarmed = true;
+        tracing::warn!(robot, "gripper current mismatch");
+        alarms
+            .raise(
+                robot,
+                g.header.kind,
+                g.header.tick,
+                Severity::Alarm,
+                "gripper.current_mismatch",
+                format!(
+                    "gripper current {:.1} mA on a {d:.2} mm cable at {:.0} % opening, predicted {predicted:.1} mA ({} v{}): off by more than {tolerance:.1} mA for {MISMATCH_SAMPLES} samples (wrong cable, worn jaws or a sensor fault)",
+                    g.current_ma, opening, model.name, model.model_version
+                ),
+            )
+            .await;
+    }
+}
+
+/// The clamping service: the tightest opening (0.5 % steps) whose predicted current stays at
+/// or below the damage current minus the margin.
+#[allow(clippy::single_match_else)]
+fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceReply {
+    let key = q.key_expr().as_str();
+    let Some(robot) = key
+        .strip_prefix("twin/")
+        .and_then(|k| k.strip_suffix("/clamp"))
+        .filter(|r| !r.contains('*'))
+    else {
+        return services::error_reply(
+            "bad_request",
+            format!("ask `twin/<robot>/clamp` for one robot, not `{key}`"),
+        );
+    };
+    let Some(kind) = mirror.kind(robot) else {
+        return services::unknown_robot(mirror, robot);
+    };
+    let Some(gripper) = kind.description().gripper.clone() else {
+        return services::error_reply(
+            "no_gripper",
+            format!("robot `{robot}` ({kind}) has no gripper"),
+        );
+    };
+    let request = match q.payload() {
+        Some(p) => match protocol::decode::<ClampRequest>(&p.to_bytes()) {
+            Ok(r) => r,
+            Err(e) => return services::error_reply("bad_request", e.to_string()),
+        },
+        None => {
+            let params = match services::parse_parameters(
+                q.parameters().as_str(),
+                &["cable_diameter_mm", "margin_ma"],
+            ) {
+                Ok(p) => p,
+                Err(e) => return services::error_reply("bad_parameters", e),
+            };
+            let mut r = ClampRequest {
+                cable_diameter_mm: f64::NAN,
+                margin_ma: None,
+            };
+            for (k, v) in params {
+                let Ok(x) = v.parse::<f64>() else {
+                    return services::error_reply(
+                        "bad_parameters",
+                        format!("{k}={v} is not a number"),
+                    );
+                };
+                match k {
+                    "cable_diameter_mm" => r.cable_diameter_mm = x,
+                    _ => r.margin_ma = Some(x),
+                }
+            }
+            r
+        }
+    };
+    if let Err(e) = protocol::Document::validate(&request) {
+        return services::error_reply("bad_request", e);
+    }
+    let Some(model) = model else {
+        return services::error_reply(
+            "no_model",
+            "no gripper-current model is deployed (start `cloud-analytics registry` with one)"
+                .into(),
+        );
+    };
+    let margin = request.margin_ma.unwrap_or(CLAMP_MARGIN_MA);
+    let limit = gripper.damage_current_ma - margin;
+    let d = request.cable_diameter_mm;
+    let best = (20..=200).map(|k| f64::from(k) * 0.5).find_map(|o| {
+        predicted_current(model, d, o)
+            .filter(|c| *c <= limit)
+            .map(|c| (o, c))
+    });
+    match best {
+        Some((opening_pct, predicted_current_ma)) => services::encode_reply(
+            key,
+            &ClampReply {
+                opening_pct,
+                predicted_current_ma,
+                damage_current_ma: gripper.damage_current_ma,
+                margin_ma: margin,
+                model_version: model.model_version,
+            },
+        ),
+        None => services::error_reply(
+            "no_safe_opening",
+            format!(
+                "no opening from 10 to 100 % keeps the predicted current for a {d} mm cable at or below {limit:.1} mA ({} mA damage level - {margin} mA margin)",
+                gripper.damage_current_ma
+            ),
+        ),
+    }
+}
