@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The Twinmesh demo: builds everything, then starts on this machine, in Zenoh peer mode with
-# no router, a twin-core and one emulated robot of each kind (wiring7-1, jackal-1,
-# jetcobot-1). Ctrl-C stops everything. Logs go to demo-logs/.
+# no router, a twin-core, one emulated robot of each kind (wiring7-1, jackal-1, jetcobot-1)
+# and the model registry serving the committed GA-BP and PSO-BP models (data/models, copied to
+# demo-logs/models so that publishing in the demo leaves the repository alone). Ctrl-C stops
+# everything. Logs go to demo-logs/.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -36,6 +38,10 @@ for kind in wiring7 jackal jetcobot; do
     pids+=($!)
 done
 
+rm -rf "$LOGS/models" && cp -r data/models "$LOGS/models"
+"$BIN/cloud-analytics" --connect "$EP" registry --dir "$LOGS/models" >"$LOGS/registry.log" 2>&1 &
+pids+=($!)
+
 CTL=("$BIN/twinctl" --connect "$EP")
 for _ in $(seq 1 100); do
     n=$("${CTL[@]}" --json robots 2>/dev/null | grep -c '"online":true,.*"status":{"mode"' || true)
@@ -44,7 +50,7 @@ for _ in $(seq 1 100); do
 done
 
 echo
-echo "==> Twinmesh is running: twin-core on ${EP}, three emulated robots, peer mode, no router"
+echo "==> Twinmesh is running: twin-core on ${EP}, three emulated robots, the model registry, peer mode, no router"
 "${CTL[@]}" robots
 cat <<TXT
 
@@ -62,6 +68,11 @@ Try, in another terminal (twinctl connects to ${EP}; pass --connect to change th
   $BIN/twinctl move wiring7-1 --degrees --joints 2.0,10,30,-60,0,30,0 --wait   # rail in m
   $BIN/twinctl twist jackal-1 --linear 0.5 --angular 0.3 --duration-s 3
   $BIN/twinctl estop wiring7-1                 # and: twinctl estop wiring7-1 --release
+  $BIN/twinctl twist jackal-1 --linear 0.5 --duration-s 20 &   # drive, then:
+  $BIN/twinctl fault jackal-1 F3 --severity 0.5  # inject a fault (F0 clears it)
+  $BIN/twinctl diagnosis jackal-1              # the twin's online GA-BP diagnosis
+  $BIN/twinctl clamp wiring7-1 --cable-mm 2.0  # adaptive clamping from the PSO-BP model
+  $BIN/cloud-analytics --connect ${EP} model get drive-faults   # the registry
   $BIN/twinctl --json state jackal-1           # JSON for scripts
 
 Or query the twin from Python (pip install eclipse-zenoh~=1.10.0):

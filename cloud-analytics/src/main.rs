@@ -6,6 +6,7 @@ use cloud_analytics::collect::{self, CollectConfig};
 use meshlink::ZenohArgs;
 use protocol::messages::telemetry::Stream;
 
+mod bench;
 mod deploy;
 
 /// Collect data sets from the Twinmesh.
@@ -58,6 +59,22 @@ enum Command {
     /// Models in the registry: publish, get.
     #[command(subcommand)]
     Model(deploy::ModelCommand),
+    /// Training and inference times, side by side with the Python peers; prints a table and
+    /// writes the results file.
+    Bench {
+        /// Directory of the data sets.
+        #[arg(long, default_value = "data")]
+        dir: std::path::PathBuf,
+        /// The registry directory with the deployed models (for the inference timing).
+        #[arg(long, default_value = "data/models")]
+        models: std::path::PathBuf,
+        /// Skip the Python peers.
+        #[arg(long)]
+        no_peers: bool,
+        /// Results file.
+        #[arg(long, default_value = "bench-results/analytics.md")]
+        out: std::path::PathBuf,
+    },
     /// Serve the model registry from a directory (`<dir>/<name>/v<N>.json`).
     Registry {
         /// The registry's directory.
@@ -513,6 +530,12 @@ fn main() -> anyhow::Result<()> {
             publish,
         ))?,
         Command::Model(cmd) => runtime.block_on(deploy::model(&cli.zenoh, cmd))?,
+        Command::Bench {
+            dir,
+            models,
+            no_peers,
+            out,
+        } => bench::run(&dir, &models, !no_peers, &out)?,
         Command::Registry { dir } => runtime.block_on(deploy::serve(cli.zenoh, dir))?,
         Command::Experiment {
             name,

@@ -226,6 +226,13 @@ async fn adaptive_clamping_stays_below_the_damage_level_and_a_current_mismatch_r
     })
     .await;
     assert!(clamp.predicted_current_ma <= 50.0 + 1e-9, "{clamp:?}");
+    let out = mesh.twinctl(&["clamp", "wc", "--cable-mm", "2.0"]);
+    assert!(
+        out.success && out.stdout.contains("gripper-current v1"),
+        "{}{}",
+        out.stdout,
+        out.stderr
+    );
     assert!((10.0..=100.0).contains(&clamp.opening_pct), "{clamp:?}");
     // The gripper closes at that opening on the 2 mm cable: the measured current stays below
     // the 55 mA damage level and near the prediction.

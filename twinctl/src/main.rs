@@ -1,5 +1,6 @@
 //! `twinctl`: the Twinmesh operator CLI over Zenoh.
 
+mod analytics;
 mod bench;
 mod closed_loop;
 mod control;
@@ -70,6 +71,10 @@ enum Command {
     Execute(closed_loop::ExecuteArgs),
     /// Inject a drive fault into an emulated jackal (the test bench): F0 clears it.
     Fault(control::FaultArgs),
+    /// The twin's online fault diagnosis of a jackal (the deployed GA-BP model).
+    Diagnosis(analytics::DiagnosisArgs),
+    /// Adaptive clamping: the gripper opening the deployed PSO-BP model gives for a cable.
+    Clamp(analytics::ClampArgs),
     /// Drive a jackal by velocity commands from the keyboard or a script; prints the
     /// command-to-mirror latency the twin measured.
     Teleop(teleop::TeleopArgs),
@@ -145,6 +150,8 @@ fn real_main() -> anyhow::Result<()> {
             Command::Execute(a) => closed_loop::execute(&ctx, &a).await,
             Command::Teleop(a) => teleop::run(&ctx, &a).await,
             Command::Fault(a) => control::fault(&ctx, &a).await,
+            Command::Diagnosis(a) => analytics::diagnosis(&ctx, &a).await,
+            Command::Clamp(a) => analytics::clamp(&ctx, &a).await,
             Command::Experiment(a) => experiment::run(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };
