@@ -40,6 +40,8 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
         ..Settings::default()
     };
     let prep = diagnosis::prepare(&set, 1);
+    let bar = indicatif::ProgressBar::new_spinner();
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
     let mut rows: Vec<(String, String, String, String)> = Vec::new();
     let acc = |net: &models::mlp::Mlp| {
         let nf = prep.n_features;
@@ -57,10 +59,10 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
             .count() as f64
             / n.max(1) as f64
     };
-    eprintln!(
-        "GA-BP: GA (50 x 300) then BP on {} training windows ...",
+    bar.set_message(format!(
+        "GA-BP: GA (50 x 300) then BP on {} training windows",
         prep.train.class.len()
-    );
+    ));
     let (ga_bp, ga_bp_s) = secs(|| diagnosis::train_ga_bp(&prep, &settings, 1, |_, _, _| {}));
     let ga_only = Settings {
         sgd: Sgd {
@@ -89,7 +91,7 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
         ),
         String::new(),
     ));
-    eprintln!("PSO-BP classifier, BPNN ...");
+    bar.set_message("PSO-BP classifier, BPNN");
     let (pso, pso_s) = secs(|| diagnosis::train_pso_bp(&prep, &settings, 1, |_, _, _| {}));
     rows.push((
         "PSO-BP classifier (PSO 50 x 200 + BP)".into(),
@@ -112,15 +114,11 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
     let drive_csv = tmp.join("drive-faults.csv");
     cloud_analytics::dataset::export_gripper(dir, &gripper_csv)?;
     cloud_analytics::dataset::export_drive_faults(dir, &drive_csv)?;
-    let mut g = Vec::new();
-    for rec in csv::Reader::from_path(&gripper_csv)?.records() {
-        let rec = rec?;
-        g.push([
-            rec[0].parse::<f64>()?,
-            rec[1].parse::<f64>()?,
-            rec[2].parse::<f64>()?,
-        ]);
-    }
+    let g: Vec<[f64; 3]> = cloud_analytics::dataset::load_gripper_rows(dir)?
+        .1
+        .iter()
+        .map(|r| [r.0, r.1, r.2])
+        .collect();
     let mm = |k: usize| {
         let (lo, hi) = g
             .iter()
@@ -201,7 +199,7 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
     let mut peer_rows: Vec<(String, String, String)> = Vec::new();
     let mut versions = String::new();
     if peers {
-        eprintln!("Python peers (scikit-learn, pygad, pyswarms) on the same exported data ...");
+        bar.set_message("Python peers (scikit-learn, pygad, pyswarms) on the same exported data");
         let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("bench/peers.py");
         let out = std::process::Command::new("python3")
             .arg(&script)
@@ -243,6 +241,7 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
             }
         }
     }
+    bar.finish_and_clear();
     let _ = std::fs::remove_dir_all(&tmp);
     let mut md = String::from("# cloud-analytics bench\n\n");
     for l in meshlink::machine::describe() {

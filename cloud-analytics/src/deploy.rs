@@ -68,18 +68,16 @@ pub async fn train(
             doc
         }
         models::document::GRIPPER_CURRENT => {
-            let tmp =
-                std::env::temp_dir().join(format!("twinmesh-train-{}.csv", std::process::id()));
-            cloud_analytics::dataset::export_gripper(dir, &tmp)?;
-            let mut rows = Vec::new();
-            for rec in csv::Reader::from_path(&tmp)?.records() {
-                let rec = rec?;
-                let f = |i: usize| -> anyhow::Result<f64> { Ok(rec[i].parse::<f64>()?) };
-                rows.push((f(0)?, f(1)?, f(2)?));
-            }
-            let _ = std::fs::remove_file(&tmp);
-            let (meta, _) = cloud_analytics::dataset::load(dir, "gripper")?;
-            cloud_analytics::train::gripper_current(&rows, &meta.sha256, seed)
+            let (meta, rows) = cloud_analytics::dataset::load_gripper_rows(dir)?;
+            let bar = indicatif::ProgressBar::new(200).with_style(
+                indicatif::ProgressStyle::with_template("{prefix:>10} [{bar:40}] {pos}/{len}")?,
+            );
+            bar.set_prefix("PSO");
+            let doc = cloud_analytics::train::gripper_current(&rows, &meta.sha256, seed, |i| {
+                bar.set_position(i as u64);
+            });
+            bar.finish_and_clear();
+            doc
         }
         other => anyhow::bail!("unknown model `{other}`; known: drive-faults, gripper-current"),
     };

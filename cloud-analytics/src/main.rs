@@ -124,16 +124,7 @@ fn experiment(
     if name != "pso-bp" {
         anyhow::bail!("unknown experiment `{name}`; known: pso-bp, ga-bp, drive-baseline");
     }
-    let tmp = std::env::temp_dir().join(format!("twinmesh-export-{}.csv", std::process::id()));
-    cloud_analytics::dataset::export_gripper(dir, &tmp)?;
-    let mut rdr = csv::Reader::from_path(&tmp)?;
-    let mut rows = Vec::new();
-    for rec in rdr.records() {
-        let rec = rec?;
-        let f = |i: usize| -> anyhow::Result<f64> { Ok(rec[i].parse::<f64>()?) };
-        rows.push((f(0)?, f(1)?, f(2)?));
-    }
-    let _ = std::fs::remove_file(&tmp);
+    let (_, rows) = cloud_analytics::dataset::load_gripper_rows(dir)?;
     if rows.len() < 10 {
         anyhow::bail!(
             "the gripper data set has {} usable rows; collect the full experiment first",
@@ -195,7 +186,27 @@ fn experiment(
         );
     }
     if let Some(path) = report {
-        std::fs::write(path, format!("# cloud-analytics experiment pso-bp\n\n{md}"))?;
+        let png = path
+            .parent()
+            .unwrap_or(std::path::Path::new("."))
+            .join("pso-bp-convergence.png");
+        let curve: Vec<(f64, f64)> = r
+            .pso_curve
+            .iter()
+            .enumerate()
+            .map(|(i, c)| ((i + 1) as f64, *c))
+            .collect();
+        plots::lines(
+            &png,
+            "PSO-BP: best training MSE (scaled) per PSO iteration (first seed)",
+            "iteration",
+            "MSE",
+            &[("swarm best", &curve)],
+        )?;
+        std::fs::write(
+            path,
+            format!("# cloud-analytics experiment pso-bp\n\n{md}\n![pso-bp-convergence.png](pso-bp-convergence.png)\n"),
+        )?;
     }
     if json {
         println!("{doc}");

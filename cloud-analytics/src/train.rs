@@ -62,9 +62,14 @@ pub fn drive_faults(
     }
 }
 
-/// Trains the gripper-current regressor (PSO-BP) on the usable runs `rows`.
-#[must_use]
-pub fn gripper_current(rows: &[Row], dataset_sha256: &str, seed: u64) -> ModelDocument {
+/// Trains the gripper-current regressor (PSO-BP) on the usable runs `rows`;
+/// `progress(iteration)` during the deployed model's PSO search.
+pub fn gripper_current(
+    rows: &[Row],
+    dataset_sha256: &str,
+    seed: u64,
+    mut progress: impl FnMut(usize),
+) -> ModelDocument {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let scalers = |idx: &[usize]| {
         (
@@ -73,7 +78,7 @@ pub fn gripper_current(rows: &[Row], dataset_sha256: &str, seed: u64) -> ModelDo
             MinMax::fit(idx.iter().map(|i| rows[*i].2)),
         )
     };
-    let fit = |idx: &[usize], rng: &mut rand::rngs::StdRng| {
+    let fit = |idx: &[usize], rng: &mut rand::rngs::StdRng, progress: &mut dyn FnMut(usize)| {
         let (sd, so, sc) = scalers(idx);
         let x: Vec<f64> = idx
             .iter()
@@ -87,14 +92,14 @@ pub fn gripper_current(rows: &[Row], dataset_sha256: &str, seed: u64) -> ModelDo
                 n: idx.len(),
             },
             rng,
-            |_| {},
+            progress,
         );
         (m, sd, so, sc)
     };
     // Held-out metrics first, then the deployed model on every row.
     let strata: Vec<i64> = rows.iter().map(|r| (r.0 * 10.0).round() as i64).collect();
     let (train, test) = stratified_split(&strata, 20.0 / 98.0, &mut rng);
-    let (m, sd, so, sc) = fit(&train, &mut rng);
+    let (m, sd, so, sc) = fit(&train, &mut rng, &mut |_| {});
     let truth: Vec<f64> = test.iter().map(|i| rows[*i].2).collect();
     let pred: Vec<f64> = test
         .iter()
@@ -102,7 +107,7 @@ pub fn gripper_current(rows: &[Row], dataset_sha256: &str, seed: u64) -> ModelDo
         .collect();
     let r = regression(&truth, &pred);
     let all: Vec<usize> = (0..rows.len()).collect();
-    let (m, sd, so, sc) = fit(&all, &mut rng);
+    let (m, sd, so, sc) = fit(&all, &mut rng, &mut progress);
     let span = |s: &MinMax| (s.max - s.min).max(1e-12);
     ModelDocument {
         name: GRIPPER_CURRENT.into(),

@@ -173,6 +173,44 @@ pub fn export_gripper(dir: &Path, out: &Path) -> Result<usize, DatasetError> {
     Ok(kept.len())
 }
 
+/// One usable gripper run: `(diameter_mm, opening_pct, current_ma)`.
+pub type GripperRow = (f64, f64, f64);
+
+/// The usable gripper runs (damage runs left out), and the data set's metadata.
+pub fn load_gripper_rows(dir: &Path) -> Result<(Meta, Vec<GripperRow>), DatasetError> {
+    let (meta, rows) = load(dir, "gripper")?;
+    let csv_path = paths(dir, "gripper").0;
+    let col = |name: &str| {
+        meta.columns
+            .iter()
+            .position(|c| c == name)
+            .ok_or_else(|| file_err(&csv_path, format!("no column `{name}`")))
+    };
+    let (d, o, c, damaged) = (
+        col("diameter_mm")?,
+        col("opening_pct")?,
+        col("current_ma")?,
+        col("damaged")?,
+    );
+    let mut out = Vec::new();
+    for (n, r) in rows
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r[damaged] != "true")
+    {
+        let num = |i: usize| {
+            r[i].parse::<f64>().map_err(|e| {
+                file_err(
+                    &csv_path,
+                    format!("row {}, column `{}`: {e}", n + 2, meta.columns[i]),
+                )
+            })
+        };
+        out.push((num(d)?, num(o)?, num(c)?));
+    }
+    Ok((meta, out))
+}
+
 /// Exports the drive-fault data set for training: every feature column and `label` (the
 /// condition columns, [`drive::CONDITION_COLUMNS`], are left out: a classifier must not see
 /// them).

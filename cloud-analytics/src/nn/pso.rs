@@ -55,8 +55,9 @@ pub struct Found {
 
 impl Pso {
     /// Minimises `cost` over `dim` dimensions; `progress` is called after every iteration.
-    /// Synchronous updates: every particle moves, then the swarm is evaluated (on `threads`
-    /// threads), then the personal and global bests are updated.
+    /// On one thread the updates are asynchronous (each particle is evaluated as it moves,
+    /// and the global best follows at once); on several, synchronous: every particle moves,
+    /// the swarm is evaluated on `threads` threads, then the bests are updated.
     pub fn minimize(
         &self,
         dim: usize,
@@ -89,6 +90,22 @@ impl Pso {
                 0.0
             };
             let w = self.inertia_start + (self.inertia_end - self.inertia_start) * f;
+            let sequential = self.threads <= 1;
+            let mut improve = |i: usize,
+                               c: f64,
+                               x: &[f64],
+                               pcost: &mut [f64],
+                               pbest: &mut [f64],
+                               gbest: &mut [f64]| {
+                if c < pcost[i] {
+                    pcost[i] = c;
+                    pbest[i * dim..(i + 1) * dim].copy_from_slice(&x[i * dim..(i + 1) * dim]);
+                    if c < gcost {
+                        gcost = c;
+                        gbest.copy_from_slice(&x[i * dim..(i + 1) * dim]);
+                    }
+                }
+            };
             for i in 0..n {
                 for d in 0..dim {
                     let k = i * dim + d;
@@ -99,16 +116,16 @@ impl Pso {
                         .clamp(-self.max_velocity, self.max_velocity);
                     x[k] = (x[k] + v[k]).clamp(-b, b);
                 }
+                if sequential {
+                    // Asynchronous update: the next particle already follows this one's best.
+                    let c = cost(&x[i * dim..(i + 1) * dim]);
+                    improve(i, c, &x, &mut pcost, &mut pbest, &mut gbest);
+                }
             }
-            let costs = evaluate(&x);
-            for (i, &c) in costs.iter().enumerate() {
-                if c < pcost[i] {
-                    pcost[i] = c;
-                    pbest[i * dim..(i + 1) * dim].copy_from_slice(&x[i * dim..(i + 1) * dim]);
-                    if c < gcost {
-                        gcost = c;
-                        gbest.copy_from_slice(&x[i * dim..(i + 1) * dim]);
-                    }
+            if !sequential {
+                let costs = evaluate(&x);
+                for (i, &c) in costs.iter().enumerate() {
+                    improve(i, c, &x, &mut pcost, &mut pbest, &mut gbest);
                 }
             }
             curve.push(gcost);
@@ -138,5 +155,17 @@ mod tests {
         assert!(a.cost < 1e-6, "{}", a.cost);
         assert!(a.curve.windows(2).all(|w| w[1] <= w[0]));
         assert_eq!(run(1), a);
+        // Synchronous on two threads: also converges, also seeded.
+        let par = |seed| {
+            let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+            Pso {
+                threads: 2,
+                ..Pso::default()
+            }
+            .minimize(8, cost, &mut rng, |_| {})
+        };
+        let p = par(1);
+        assert!(p.cost < 1e-6, "{}", p.cost);
+        assert_eq!(par(1), p);
     }
 }
