@@ -130,6 +130,14 @@ struct Probe<'a> {
     version: Option<u32>,
 }
 
+/// The schema name and version a JSON document declares, without decoding the rest (`None`
+/// for bytes that are not a JSON object or declare neither).
+#[must_use]
+pub fn probe(bytes: &[u8]) -> Option<(String, Option<u32>)> {
+    let p: Probe<'_> = serde_json::from_slice(bytes).ok()?;
+    p.schema.map(|s| (s.into_owned(), p.version))
+}
+
 /// Encodes a document as JSON with its schema name and version.
 ///
 /// # Example

@@ -16,6 +16,7 @@ pub mod codec;
 pub mod keys;
 pub mod messages;
 pub mod robots;
+pub mod schemas;
 pub mod time;
 
 pub use codec::{decode, encode, DecodeError, Document, JSON_ENCODING};

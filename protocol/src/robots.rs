@@ -9,7 +9,19 @@ use std::sync::LazyLock;
 use serde::{Deserialize, Serialize};
 
 /// The robot kinds of the interface contract.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    Serialize,
+    Deserialize,
+    schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum RobotKind {
     /// Seed 000: 6-axis arm on a 4.4 m linear rail with a servo-electric gripper (7 DOF).
@@ -78,7 +90,7 @@ impl RobotKind {
 
 /// The parameters of a joint servo model (`kinematics::servo` runs it): the edge emulates a
 /// robot with its true values, the twin rehearses with its estimates.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ServoModel {
     /// Time constant of the position loop, s (how fast a position error decays).
     pub lag_s: f64,
@@ -195,7 +207,7 @@ impl std::str::FromStr for RobotKind {
 }
 
 /// Joint type, as in URDF.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum JointType {
     /// Rotation with limits.
@@ -207,7 +219,7 @@ pub enum JointType {
 }
 
 /// One joint, in SI units (rad or m; per second; per second squared).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct JointSpec {
     /// Joint name.
     pub name: String,
@@ -240,7 +252,7 @@ impl JointSpec {
 }
 
 /// D-H convention of a table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum DhConvention {
     /// Standard (distal) D-H: `Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)`.
@@ -250,7 +262,7 @@ pub enum DhConvention {
 }
 
 /// One D-H row, in SI units.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct DhRow {
     /// The joint this row belongs to.
     pub joint: String,
@@ -265,7 +277,7 @@ pub struct DhRow {
 }
 
 /// A D-H table.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct DhTable {
     /// Convention of the rows.
     pub convention: DhConvention,
@@ -274,7 +286,7 @@ pub struct DhTable {
 }
 
 /// The linear rail of the wiring robot: a prismatic joint that translates the arm's base.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct RailSpec {
     /// Name of the prismatic joint.
     pub joint: String,
@@ -283,7 +295,7 @@ pub struct RailSpec {
 }
 
 /// A gripper.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct GripperSpec {
     /// Jaw gap at 100 % opening, mm.
     pub stroke_mm: f64,
@@ -294,7 +306,7 @@ pub struct GripperSpec {
 }
 
 /// A differential-drive mobile base.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct MobileBaseSpec {
     /// Body length, mm.
     pub length_mm: f64,
@@ -329,7 +341,7 @@ pub struct MobileBaseSpec {
 }
 
 /// Everything Twinmesh knows about a robot kind, in SI units.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct RobotDescription {
     /// The kind.
     pub kind: RobotKind,

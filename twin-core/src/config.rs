@@ -11,6 +11,8 @@ pub struct TwinConfig {
     pub zenoh: ZenohArgs,
     /// Safety interlocks.
     pub safety: crate::safety::SafetyConfig,
+    /// The recorder role (`--record <dir>`).
+    pub record: Option<recorder::RecordConfig>,
 }
 
 impl TwinConfig {
@@ -21,6 +23,7 @@ impl TwinConfig {
             instance: "twin-core".into(),
             zenoh,
             safety: crate::safety::SafetyConfig::default(),
+            record: None,
         }
     }
 
@@ -33,6 +36,14 @@ impl TwinConfig {
         if let Some(l) = self.safety.current_limit_ma {
             if !(l.is_finite() && l > 0.0) {
                 return Err(format!("--current-limit-ma {l} must be positive"));
+            }
+        }
+        if let Some(r) = &self.record {
+            if r.sync_interval.is_zero() || r.max_file_bytes < 1 << 20 || r.max_file_age.is_zero() {
+                return Err(
+                    "--record-sync-ms, --record-max-file-s must be positive and --record-max-file-mib at least 1"
+                        .into(),
+                );
             }
         }
         protocol::keys::validate_robot_id(&self.instance).map_err(|e| {

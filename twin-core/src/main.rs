@@ -22,6 +22,19 @@ struct Cli {
     /// Turn the safety interlocks off (the robots' own limits still hold).
     #[arg(long)]
     no_interlocks: bool,
+    /// Record every telemetry, command, event and twin message to MCAP files in this
+    /// directory (rotated, chunked, zstd; synced every `--record-sync-ms`).
+    #[arg(long)]
+    record: Option<std::path::PathBuf>,
+    /// Start a new recording file at this size, MiB.
+    #[arg(long, default_value_t = 512)]
+    record_max_file_mib: u64,
+    /// Start a new recording file at this age, s.
+    #[arg(long, default_value_t = 600)]
+    record_max_file_s: u64,
+    /// Close the chunk and fsync the recording this often, ms (a crash loses at most this).
+    #[arg(long, default_value_t = 1000)]
+    record_sync_ms: u64,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -37,6 +50,13 @@ fn main() -> anyhow::Result<()> {
             current_limit_ma: cli.current_limit_ma,
             collision_radius_m: cli.collision_radius_m,
         },
+        record: cli.record.map(|dir| {
+            let mut r = recorder::RecordConfig::new(dir);
+            r.max_file_bytes = cli.record_max_file_mib << 20;
+            r.max_file_age = std::time::Duration::from_secs(cli.record_max_file_s);
+            r.sync_interval = std::time::Duration::from_millis(cli.record_sync_ms);
+            r
+        }),
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

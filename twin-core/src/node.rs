@@ -41,6 +41,7 @@ pub struct TwinCore {
     _telemetry: zenoh::pubsub::Subscriber<()>,
     _liveliness: zenoh::pubsub::Subscriber<()>,
     analytics: crate::analytics::Analytics,
+    recorder: Option<recorder::Recorder>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -112,6 +113,14 @@ impl TwinCore {
         }));
 
         let analytics = crate::analytics::start(session, Arc::clone(&mirror)).await?;
+        let recorder = match &config.record {
+            Some(r) => Some(
+                recorder::Recorder::start(session, r.clone())
+                    .await
+                    .map_err(|e| TwinError::Config(format!("--record: {e}")))?,
+            ),
+            None => None,
+        };
 
         let executor = Executor {
             session: session.clone(),
@@ -130,8 +139,15 @@ impl TwinCore {
             _telemetry: telemetry,
             _liveliness: liveliness,
             analytics,
+            recorder,
             tasks,
         })
+    }
+
+    /// The recorder's counters, when recording.
+    #[must_use]
+    pub fn recorder_stats(&self) -> Option<&recorder::RecorderStats> {
+        self.recorder.as_ref().map(|r| &*r.stats)
     }
 
     /// The models in use.

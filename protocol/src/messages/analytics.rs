@@ -12,7 +12,7 @@ use crate::codec::Document;
 use crate::messages::command::DriveFault;
 
 /// A model version published in the registry.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ModelAnnouncement {
     /// Model name (`drive-faults`, `gripper-current`).
     pub name: String,
@@ -34,7 +34,7 @@ impl Document for ModelAnnouncement {
 }
 
 /// The registry's answer to a publish request.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PublishReply {
     /// The announcement it sent.
     pub announcement: ModelAnnouncement,
@@ -47,7 +47,7 @@ impl Document for PublishReply {
 
 /// One online diagnosis of a jackal's drive: the deployed classifier on the latest window of
 /// mirrored drive telemetry.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Diagnosis {
     /// Robot id.
     pub robot: String,
@@ -85,7 +85,7 @@ impl Document for Diagnosis {
 }
 
 /// A request for an adaptive clamping opening.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ClampRequest {
     /// Cable diameter, mm.
     pub cable_diameter_mm: f64,
@@ -115,7 +115,7 @@ impl Document for ClampRequest {
 }
 
 /// The opening the twin chose for a cable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ClampReply {
     /// Gripper opening to command, % (the tightest grip whose predicted current stays at or
     /// below `damage_current_ma - margin_ma`).

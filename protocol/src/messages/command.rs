@@ -11,7 +11,7 @@ use crate::messages::telemetry::ControllerMode;
 use crate::time::now_ns;
 
 /// The command kinds; the last chunk of a command key.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CommandKind {
     /// [`JointTrajectory`].
@@ -66,7 +66,7 @@ impl std::fmt::Display for CommandKind {
 }
 
 /// Who issued a command, and when.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct CommandHeader {
     /// Issuer, e.g. `twin-core` or `twinctl`.
     pub issuer: String,
@@ -86,7 +86,7 @@ impl CommandHeader {
 }
 
 /// One point of a [`JointTrajectory`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TrajectoryPoint {
     /// Time of this point after the trajectory starts, s.
     pub time_from_start_s: f64,
@@ -99,7 +99,7 @@ pub struct TrajectoryPoint {
 
 /// A timed joint trajectory, like ROS `trajectory_msgs/JointTrajectory`, with an id that makes
 /// dispatch idempotent.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct JointTrajectory {
     /// Issuer and emission time.
     pub header: CommandHeader,
@@ -158,7 +158,7 @@ impl Document for JointTrajectory {
 }
 
 /// A velocity command for a mobile base (teleoperation, path tracking).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TwistCommand {
     /// Issuer and emission time.
     pub header: CommandHeader,
@@ -187,7 +187,7 @@ impl Document for TwistCommand {
 }
 
 /// Gripper command: the opening to move the jaws to.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct GripperCommand {
     /// Issuer and emission time.
     pub header: CommandHeader,
@@ -220,7 +220,7 @@ impl Document for GripperCommand {
 
 /// Emergency stop: engage halts the robot on the next control tick, whatever it is doing;
 /// release lets it accept motion commands again.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct EStop {
     /// Issuer and emission time.
     pub header: CommandHeader,
@@ -236,7 +236,7 @@ impl Document for EStop {
 }
 
 /// Switch the controller's operating mode.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ModeCommand {
     /// Issuer and emission time.
     pub header: CommandHeader,
@@ -250,7 +250,19 @@ impl Document for ModeCommand {
 }
 
 /// The drive faults of seed 001's Table 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    PartialOrd,
+    Ord,
+    Serialize,
+    Deserialize,
+    schemars::JsonSchema,
+)]
 pub enum DriveFault {
     /// Normal.
     F0,
@@ -286,7 +298,7 @@ impl DriveFault {
 
 /// Injects a drive fault into an emulated robot (the test bench; a controller bridging real
 /// hardware refuses it). `F0` clears the fault.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct FaultCommand {
     /// Issuer and emission time.
     pub header: CommandHeader,
@@ -301,7 +313,7 @@ pub struct FaultCommand {
 
 /// The operating condition of an emulated drive on the test bench (seed 001's extra
 /// conditions: extra load, driving on a slope).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct BenchCondition {
     /// Payload carried, kg (0..=50).
     pub payload_kg: f64,

@@ -6,7 +6,7 @@ use crate::codec::{check_finite, Document};
 use crate::robots::RobotKind;
 
 /// The telemetry streams of a robot; the last chunk of its telemetry key.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Stream {
     /// [`JointState`].
@@ -57,7 +57,7 @@ impl std::fmt::Display for Stream {
 }
 
 /// Who sent a telemetry document, and when.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Header {
     /// Robot id, the `<robot>` chunk of the key.
     pub robot: String,
@@ -76,7 +76,7 @@ pub struct Header {
 ///
 /// Positions are radians for revolute and continuous joints and metres for prismatic ones (the
 /// wiring robot's rail); velocities rad/s or m/s; efforts N·m or N.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct JointState {
     /// Sender and emission time.
     pub header: Header,
@@ -114,7 +114,7 @@ impl Document for JointState {
 }
 
 /// The gripper: commanded opening, motor current, and whether it holds something.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct GripperState {
     /// Sender and emission time.
     pub header: Header,
@@ -152,7 +152,7 @@ impl Document for GripperState {
 }
 
 /// One drive motor of a wheeled robot.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct MotorState {
     /// Motor name, e.g. `front_left`.
     pub name: String,
@@ -167,7 +167,7 @@ pub struct MotorState {
 }
 
 /// A planar pose: position in metres, heading in radians (counter-clockwise from +x).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Pose2D {
     /// x, m.
     pub x: f64,
@@ -178,7 +178,7 @@ pub struct Pose2D {
 }
 
 /// A planar body twist: forward speed m/s, yaw rate rad/s.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Twist {
     /// Forward speed, m/s.
     pub linear: f64,
@@ -187,7 +187,7 @@ pub struct Twist {
 }
 
 /// The drive system of a 4-wheel differential-drive robot (the jackal).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct DriveState {
     /// Sender and emission time.
     pub header: Header,
@@ -228,7 +228,7 @@ impl Document for DriveState {
 }
 
 /// Operating mode of a robot controller.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ControllerMode {
     /// Program execution: the controller executes trajectories sent by the twin.
@@ -247,7 +247,7 @@ impl std::fmt::Display for ControllerMode {
 }
 
 /// Where a trajectory is in its life.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum TrajectoryPhase {
     /// Being executed.
@@ -259,7 +259,7 @@ pub enum TrajectoryPhase {
 }
 
 /// Progress of the controller's current or most recent trajectory.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TrajectoryProgress {
     /// The trajectory's id.
     pub id: String,
@@ -272,7 +272,7 @@ pub struct TrajectoryProgress {
 }
 
 /// Controller status: mode, e-stop, trajectory progress, active faults.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ControllerStatus {
     /// Sender and emission time.
     pub header: Header,
@@ -298,7 +298,9 @@ impl Document for ControllerStatus {
 }
 
 /// Severity of an [`Event`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Severity {
     /// Informational.
@@ -310,7 +312,7 @@ pub enum Severity {
 }
 
 /// An event or alarm raised by a controller.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Event {
     /// Sender and emission time.
     pub header: Header,

@@ -11,7 +11,7 @@ use crate::messages::telemetry::{ControllerMode, MotorState, Pose2D, TrajectoryP
 use crate::robots::{RobotKind, ServoModel};
 
 /// Mirrored joints.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct MirroredJoints {
     /// Joint names, in the robot description's order.
     pub names: Vec<String>,
@@ -24,7 +24,7 @@ pub struct MirroredJoints {
 }
 
 /// Mirrored gripper.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct MirroredGripper {
     /// Jaw opening, percent.
     pub opening_pct: f64,
@@ -40,7 +40,7 @@ pub struct MirroredGripper {
 }
 
 /// Running statistics of a latency, ms.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct RunningLatency {
     /// Samples.
     pub count: u64,
@@ -82,7 +82,7 @@ impl RunningLatency {
 }
 
 /// Mirrored controller status.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct MirroredStatus {
     /// Operating mode.
     pub mode: ControllerMode,
@@ -102,7 +102,7 @@ pub struct MirroredStatus {
 }
 
 /// Per-robot reception counters of the mirror.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct StreamCounters {
     /// Documents accepted.
     pub received: u64,
@@ -113,7 +113,7 @@ pub struct StreamCounters {
 }
 
 /// The twin's mirror of one robot, the answer of `twin/<robot>/state`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TwinState {
     /// Robot id.
     pub robot: String,
@@ -158,7 +158,7 @@ impl Document for TwinState {
 }
 
 /// Latency percentiles, ms.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct LatencySummary {
     /// Samples.
     pub count: u64,
@@ -176,7 +176,7 @@ impl Document for LatencySummary {
 }
 
 /// Counters of one twin-core instance, the answer of `twin/@core/<instance>/stats`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TwinStats {
     /// Instance id.
     pub instance: String,
@@ -204,7 +204,7 @@ impl Document for TwinStats {
 }
 
 /// The payload of every error reply (`reply_err`) of a Twinmesh service.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ErrorReply {
     /// Stable code, e.g. `unknown_robot`, `bad_parameters`.
     pub code: String,
@@ -218,7 +218,7 @@ impl Document for ErrorReply {
 }
 
 /// A pose in the world frame: position in metres and a rotation matrix (rows).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PoseDoc {
     /// Position, m.
     pub position_m: [f64; 3],
@@ -227,7 +227,7 @@ pub struct PoseDoc {
 }
 
 /// Request of `twin/<robot>/fk` (the query payload).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct FkRequest {
     /// Joint values in the robot's joint order (for wiring7 the rail in metres first); `None`
     /// for the mirrored configuration.
@@ -240,7 +240,7 @@ impl Document for FkRequest {
 }
 
 /// Answer of `twin/<robot>/fk`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct FkReply {
     /// Robot id.
     pub robot: String,
@@ -260,7 +260,7 @@ impl Document for FkReply {
 }
 
 /// Request of `twin/<robot>/ik` (the query payload): a flange pose in the world frame.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct IkRequest {
     /// Target flange pose.
     pub pose: PoseDoc,
@@ -282,7 +282,7 @@ impl Document for IkRequest {
 }
 
 /// Answer of `twin/<robot>/ik`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct IkReply {
     /// Robot id.
     pub robot: String,
@@ -300,7 +300,7 @@ impl Document for IkReply {
 }
 
 /// The goal of a plan request: joints or a flange pose (exactly one).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PlanGoal {
     /// A joint configuration.
     #[serde(default)]
@@ -311,7 +311,7 @@ pub struct PlanGoal {
 }
 
 /// Options of a plan request.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PlanOptionsDoc {
     /// RNG seed (default 1): the same request with the same seed gives the same plan.
     #[serde(default)]
@@ -322,7 +322,7 @@ pub struct PlanOptionsDoc {
 }
 
 /// Request of `twin/<robot>/plan`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PlanRequest {
     /// Goal.
     pub goal: PlanGoal,
@@ -347,7 +347,7 @@ impl Document for PlanRequest {
 }
 
 /// Statistics of a plan.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PlanStats {
     /// Time to find a path, ms.
     pub planning_time_ms: f64,
@@ -364,7 +364,7 @@ pub struct PlanStats {
 }
 
 /// Answer of `twin/<robot>/plan`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct PlanReply {
     /// Robot id.
     pub robot: String,
@@ -382,7 +382,7 @@ impl Document for PlanReply {
 }
 
 /// What a rehearsal found first.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ViolationKind {
     /// A position outside a joint's limits.
@@ -396,7 +396,7 @@ pub enum ViolationKind {
 }
 
 /// The first violation of a rehearsal.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Violation {
     /// What.
     pub kind: ViolationKind,
@@ -425,7 +425,7 @@ pub struct Violation {
 }
 
 /// The result of stepping a trajectory on the virtual robot (simulation mode).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Rehearsal {
     /// True when no violation was found.
     pub passed: bool,
@@ -448,7 +448,7 @@ pub struct Rehearsal {
 
 /// Request of `twin/<robot>/rehearse` and, with `force`, of `twin/<robot>/execute`: either a
 /// goal (planned first) or a ready trajectory.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct RehearseRequest {
     /// Goal to plan to.
     #[serde(default)]
@@ -485,7 +485,7 @@ impl Document for RehearseRequest {
 }
 
 /// Answer of `twin/<robot>/rehearse`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct RehearseReply {
     /// Robot id.
     pub robot: String,
@@ -505,7 +505,7 @@ impl Document for RehearseReply {
 }
 
 /// Request of `twin/<robot>/execute`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ExecuteRequest {
     /// Goal to plan to.
     #[serde(default)]
@@ -532,7 +532,7 @@ impl Document for ExecuteRequest {
 
 /// Seed 002 eq. 3 adapted to the Twinmesh pipeline: where the time of one execution goes, ms.
 /// Edge times come from the Zenoh timestamps of the edge's own publications.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct LatencyBreakdown {
     /// Planning and post-processing (0 for a given trajectory).
     pub planning_ms: f64,
@@ -549,7 +549,7 @@ pub struct LatencyBreakdown {
 }
 
 /// How the measured motion compares with the rehearsed one.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Deviation {
     /// RMS over joints and samples of measured minus rehearsed position, rad (m for the rail).
     pub rms: f64,
@@ -560,7 +560,7 @@ pub struct Deviation {
 }
 
 /// Answer of `twin/<robot>/execute`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ExecuteReply {
     /// Robot id.
     pub robot: String,

@@ -1,0 +1,176 @@
+//! (Integration tests unwrap freely: a panic is the failure report.)
+#![allow(clippy::unwrap_used)]
+//! The recorder role of twin-core (`--record <dir>`), checked with the Python `mcap` library.
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use meshlink::publish::{Traffic, TypedPublisher};
+use protocol::keys;
+use protocol::messages::command::{CommandHeader, CommandKind, TwistCommand};
+use protocol::messages::twin::TwinState;
+use twinmesh_tests::{session, wait_for, Mesh};
+
+fn mcap_files(dir: &Path) -> Vec<PathBuf> {
+    let mut f: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    f.sort();
+    f
+}
+
+/// The Python `mcap` reader's view of the files.
+fn python_count(files: &[PathBuf], stream: bool) -> serde_json::Value {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("python/mcap_count.py");
+    let mut cmd = std::process::Command::new("python3");
+    cmd.arg(script);
+    if stream {
+        cmd.arg("--stream");
+    }
+    let out = cmd
+        .args(files)
+        .output()
+        .expect("python3 (.ci/run installs mcap)");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+async fn mirrored(s: &zenoh::Session, robot: &str) {
+    wait_for(Duration::from_secs(15), "the robot mirrored", || async {
+        meshlink::query::get_one::<TwinState>(s, &keys::twin_state(robot), Duration::from_secs(1))
+            .await
+            .ok()
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_recording_holds_every_published_message_with_json_schema_channels() {
+    let _g = twinmesh_tests::serial().await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-record", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut mesh = Mesh::twin_with(&["--record", dir.to_str().unwrap()]);
+    mesh.agent("jackal", "rj", &[]);
+    mesh.agent("wiring7", "rw", &[]);
+    let s = session(&mesh.endpoint()).await;
+    mirrored(&s, "rj").await;
+    mirrored(&s, "rw").await;
+    // Commands published by this test: the recording must hold each of them.
+    let twist = TypedPublisher::<TwistCommand>::declare(
+        &s,
+        keys::command("rj", CommandKind::Twist),
+        Traffic::Command,
+    )
+    .await
+    .unwrap();
+    for _ in 0..20 {
+        twist
+            .put(&TwistCommand {
+                header: CommandHeader::now("test"),
+                linear: 0.3,
+                angular: 0.1,
+                timeout_s: 0.5,
+            })
+            .await
+            .unwrap();
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    // Stop the agents (nothing more is published), give the recorder time, stop the twin.
+    for p in mesh.procs.iter_mut().skip(1) {
+        p.kill_now();
+    }
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    assert!(
+        mesh.procs[0].terminate(Duration::from_secs(20)),
+        "twin-core stops cleanly"
+    );
+    let files = mcap_files(&dir);
+    assert!(!files.is_empty(), "no recording in {}", dir.display());
+    let r = python_count(&files, false);
+    assert!(
+        r["summary"].as_array().unwrap().iter().all(|b| b == true),
+        "{r}"
+    );
+    assert_eq!(r["json_ok"], true);
+    let topics = r["topics"].as_object().unwrap();
+    assert_eq!(topics["fleet/rj/cmd/twist"], 20, "{r}");
+    // Every telemetry stream of both robots: the agent numbers what it publishes from 0, so
+    // the recording holds all of it when it has every number once, from the first ones (a
+    // sample published in the instant before the agent's Zenoh link is up reaches nobody).
+    for robot in ["rj", "rw"] {
+        let streams: &[&str] = if robot == "rj" {
+            &["joints", "drive", "status"]
+        } else {
+            &["joints", "gripper", "status"]
+        };
+        for stream in streams {
+            let topic = format!("fleet/{robot}/telemetry/{stream}");
+            let count = topics[&topic].as_u64().unwrap();
+            let seq = &r["seq"][&topic];
+            let (first, last) = (seq[0].as_u64().unwrap(), seq[1].as_u64().unwrap());
+            assert!(
+                first <= 2,
+                "{topic}: recorded from the start, first seq {first}"
+            );
+            assert_eq!(
+                count,
+                last - first + 1,
+                "{topic}: every published message once"
+            );
+            // 50 Hz telemetry, 10 Hz status, for the few seconds of the run.
+            let least = if *stream == "status" { 5 } else { 50 };
+            assert!(count > least, "{topic}: {count}");
+            let schema = &r["schemas"][&topic];
+            assert_eq!(
+                schema[0],
+                format!(
+                    "twinmesh.{}",
+                    match *stream {
+                        "joints" => "joint_state",
+                        "drive" => "drive_state",
+                        "gripper" => "gripper_state",
+                        _ => "controller_status",
+                    }
+                )
+            );
+            assert_eq!(schema[1], "jsonschema");
+            assert_eq!(schema[2], "json");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_recorder_killed_with_sigkill_leaves_a_readable_file() {
+    let _g = twinmesh_tests::serial().await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-record-kill", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut mesh = Mesh::twin_with(&["--record", dir.to_str().unwrap(), "--record-sync-ms", "500"]);
+    mesh.agent("jackal", "rk", &[]);
+    let s = session(&mesh.endpoint()).await;
+    mirrored(&s, "rk").await;
+    tokio::time::sleep(Duration::from_secs(3)).await;
+    mesh.procs[0].kill_now();
+    let files = mcap_files(&dir);
+    assert_eq!(files.len(), 1);
+    let r = python_count(&files, true);
+    assert_eq!(r["json_ok"], true);
+    let topic = "fleet/rk/telemetry/drive";
+    let count = r["topics"][topic].as_u64().unwrap();
+    let seq = &r["seq"][topic];
+    // At 50 Hz for 3 s, synced every 0.5 s: at least 2 s of drive telemetry survive, every
+    // message up to the last synced chunk, none missing.
+    assert!(count >= 100, "{r}");
+    assert_eq!(
+        count,
+        seq[1].as_u64().unwrap() - seq[0].as_u64().unwrap() + 1,
+        "{r}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
