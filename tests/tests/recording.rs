@@ -101,8 +101,9 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     let topics = r["topics"].as_object().unwrap();
     assert_eq!(topics["fleet/rj/cmd/twist"], 20, "{r}");
     // Every telemetry stream of both robots: the agent numbers what it publishes from 0, so
-    // the recording holds all of it when it has every number once, from the first ones (a
-    // sample published in the instant before the agent's Zenoh link is up reaches nobody).
+    // the recording holds all of it when it has every number once, from the first ones (the
+    // samples an agent publishes before its Zenoh link and the twin's subscription have
+    // reached it, a few control ticks, reach nobody: at most half a second is allowed).
     for robot in ["rj", "rw"] {
         let streams: &[&str] = if robot == "rj" {
             &["joints", "drive", "status"]
@@ -115,7 +116,7 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
             let seq = &r["seq"][&topic];
             let (first, last) = (seq[0].as_u64().unwrap(), seq[1].as_u64().unwrap());
             assert!(
-                first <= 2,
+                first <= 25,
                 "{topic}: recorded from the start, first seq {first}"
             );
             assert_eq!(
