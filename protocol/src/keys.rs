@@ -186,6 +186,16 @@ pub fn twin_diagnosis(robot: &str) -> String {
 /// `twin/*/diagnosis`: every robot's diagnosis.
 pub const TWIN_DIAGNOSIS_ALL: &str = "twin/*/diagnosis";
 
+/// `twin/<robot>/history/<stream>`: the recorded telemetry of one stream, for a `_time`
+/// range (answered by the recorder role).
+#[must_use]
+pub fn twin_history(robot: &str, stream: Stream) -> String {
+    format!("twin/{robot}/history/{}", stream.as_str())
+}
+
+/// `twin/*/history/*`: the recorder's history queryable.
+pub const TWIN_HISTORY_ALL: &str = "twin/*/history/*";
+
 /// `twin/<robot>/clamp`: the twin's adaptive clamping service (gripper opening for a cable
 /// diameter, from the deployed current model).
 #[must_use]

@@ -16,6 +16,9 @@
 //!   closed, written and `fdatasync`ed. A recorder killed with SIGKILL leaves a file without a
 //!   summary whose every chunk up to the last sync is complete: a streaming reader (the Python
 //!   `mcap` reader) reads every message up to there, at most one interval is lost.
+//! * History: [`history`] answers `twin/<robot>/history/<stream>?_time=[..]` from the closed
+//!   files' chunk indexes and an in-memory window of the recent telemetry (twice the file age,
+//!   so it always covers the file being written).
 //! * The Zenoh callbacks only `try_send` into a bounded queue ([`QUEUE`] samples); a full
 //!   queue drops the sample and counts it ([`RecorderStats::dropped`]); one thread writes.
 
@@ -29,7 +32,10 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use meshlink::LinkError;
+use zenoh::bytes::Encoding;
 use zenoh::Session;
+
+pub mod history;
 
 /// Samples queued between the Zenoh callbacks and the writer thread.
 pub const QUEUE: usize = 200_000;
@@ -66,13 +72,14 @@ pub struct RecordConfig {
 }
 
 impl RecordConfig {
-    /// Defaults: 512 MiB or 10 minutes per file, sync every second, 1 MiB zstd chunks.
+    /// Defaults: 512 MiB or 1 minute per file (history older than the in-memory window is
+    /// read from closed files), sync every second, 1 MiB zstd chunks.
     #[must_use]
     pub fn new(dir: impl Into<PathBuf>) -> Self {
         Self {
             dir: dir.into(),
             max_file_bytes: 512 << 20,
-            max_file_age: Duration::from_secs(600),
+            max_file_age: Duration::from_secs(60),
             sync_interval: Duration::from_secs(1),
             chunk_bytes: 1 << 20,
             compression: Compression::Zstd,
@@ -161,6 +168,7 @@ pub struct McapSink {
     schemas: HashMap<String, u16>,
     seq: u64,
     stats: Arc<RecorderStats>,
+    history: Option<history::Shared>,
 }
 
 impl std::fmt::Debug for McapSink {
@@ -187,7 +195,15 @@ impl McapSink {
             schemas: HashMap::new(),
             seq: 0,
             stats,
+            history: None,
         })
+    }
+
+    /// Keeps `history` up to date (recent telemetry, closed files).
+    #[must_use]
+    pub fn with_history(mut self, history: history::Shared) -> Self {
+        self.history = Some(history);
+        self
     }
 
     /// The file being written, if one is open.
@@ -235,10 +251,16 @@ impl McapSink {
     /// Closes the current file (summary and footer written, synced).
     pub fn close(&mut self) -> Result<(), RecordError> {
         if let Some(mut w) = self.writer.take() {
-            w.finish().map_err(|e| file_err(&self.path, e))?;
+            let summary = w.finish().map_err(|e| file_err(&self.path, e))?;
             drop(w);
             if let Some(f) = self.file.take() {
                 f.sync_all().map_err(|e| file_err(&self.path, e))?;
+            }
+            if let (Some(h), Some(stats)) = (&self.history, summary.stats) {
+                h.lock().closed(history::ClosedFile {
+                    path: self.path.clone(),
+                    span_ns: (stats.message_start_time, stats.message_end_time),
+                });
             }
             tracing::info!(file = %self.path.display(), "recording closed");
         }
@@ -323,6 +345,11 @@ impl McapSink {
         )
         .map_err(|e| file_err(&path, e))?;
         self.stats.written.fetch_add(1, Ordering::Relaxed);
+        if let Some(h) = &self.history {
+            if s.key.contains("/telemetry/") {
+                h.lock().push(&s.key, s.log_ns, &s.payload);
+            }
+        }
         Ok(())
     }
 }
@@ -363,6 +390,8 @@ fn write_loop(rx: &Receiver<Sample>, mut sink: McapSink) {
 /// and closes the file.
 pub struct Recorder {
     subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
+    _history: zenoh::query::Queryable<()>,
+    history_task: tokio::task::JoinHandle<()>,
     sender: Option<SyncSender<Sample>>,
     thread: Option<std::thread::JoinHandle<()>>,
     /// Counters.
@@ -384,7 +413,10 @@ impl Recorder {
     /// Subscribes to [`RECORDED`] on `session` and starts writing into `config.dir`.
     pub async fn start(session: &Session, config: RecordConfig) -> Result<Self, RecordError> {
         let stats = Arc::new(RecorderStats::default());
-        let sink = McapSink::new(config, Arc::clone(&stats))?;
+        let history: history::Shared = Arc::new(parking_lot::Mutex::new(history::History::new(
+            config.max_file_age * 2,
+        )));
+        let sink = McapSink::new(config, Arc::clone(&stats))?.with_history(Arc::clone(&history));
         let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(QUEUE);
         let thread = std::thread::Builder::new()
             .name("recorder".into())
@@ -417,8 +449,25 @@ impl Recorder {
                     .map_err(|e| LinkError::zenoh(format!("declare subscriber {key}"), &e))?,
             );
         }
+        let (qtx, mut qrx) = tokio::sync::mpsc::unbounded_channel::<zenoh::query::Query>();
+        let queryable = session
+            .declare_queryable(protocol::keys::TWIN_HISTORY_ALL)
+            .callback(move |q| {
+                let _ = qtx.send(q);
+            })
+            .await
+            .map_err(|e| LinkError::zenoh("declare history queryable", &e))?;
+        let id = *session.new_timestamp().get_id();
+        let history_task = tokio::spawn(async move {
+            while let Some(q) = qrx.recv().await {
+                let h = Arc::clone(&history);
+                tokio::spawn(async move { answer(&h, q, id).await });
+            }
+        });
         Ok(Self {
             subscribers,
+            _history: queryable,
+            history_task,
             sender: Some(tx),
             thread: Some(thread),
             stats,
@@ -426,8 +475,91 @@ impl Recorder {
     }
 }
 
+async fn reply_error(q: &zenoh::query::Query, code: &str, message: String) {
+    let doc = protocol::messages::twin::ErrorReply {
+        code: code.into(),
+        message,
+    };
+    if let Ok(bytes) = protocol::encode(&doc) {
+        let _ = q
+            .reply_err(bytes)
+            .encoding(Encoding::APPLICATION_JSON)
+            .await;
+    }
+}
+
+/// Answers one history query: one reply per sample, timestamped with its recorded
+/// `log_time` (the time the range selects on).
+async fn answer(history: &history::Shared, q: zenoh::query::Query, id: zenoh::time::TimestampId) {
+    let key = q.key_expr().as_str().to_owned();
+    let parts: Vec<&str> = key.split('/').collect();
+    let (robot, stream) = match parts.as_slice() {
+        ["twin", robot, "history", stream] if !robot.contains('*') && !stream.contains('*') => {
+            (*robot, *stream)
+        }
+        _ => {
+            return reply_error(
+                &q,
+                "bad_request",
+                format!(
+                    "ask `twin/<robot>/history/<stream>` for one robot and stream, not `{key}`"
+                ),
+            )
+            .await
+        }
+    };
+    let Some(stream) = protocol::messages::telemetry::Stream::ALL
+        .into_iter()
+        .find(|s| s.as_str() == stream)
+    else {
+        return reply_error(
+            &q,
+            "bad_request",
+            format!("unknown stream `{stream}`; known: joints, gripper, drive, status, events"),
+        )
+        .await;
+    };
+    let (from, to) = match history::range_of(q.parameters()) {
+        Ok(r) => r,
+        Err(e) => return reply_error(&q, "bad_parameters", e).await,
+    };
+    let topic = protocol::keys::telemetry(robot, stream);
+    let (files, recent, until) = history.lock().plan(&topic, from, to);
+    let found = tokio::task::spawn_blocking(move || {
+        let mut all = Vec::new();
+        for f in &files {
+            all.extend(history::from_file(f, &topic, from, to, until)?);
+        }
+        all.extend(recent);
+        Ok::<_, String>(all)
+    })
+    .await;
+    match found {
+        Ok(Ok(samples)) => {
+            for (log_ns, payload) in samples {
+                let stamp = zenoh::time::Timestamp::new(
+                    zenoh::time::NTP64::from(Duration::from_nanos(log_ns)),
+                    id,
+                );
+                if let Err(e) = q
+                    .reply(key.as_str(), payload.as_ref())
+                    .encoding(Encoding::APPLICATION_JSON)
+                    .timestamp(stamp)
+                    .await
+                {
+                    tracing::warn!("history reply: {e}");
+                    return;
+                }
+            }
+        }
+        Ok(Err(e)) => reply_error(&q, "storage", e).await,
+        Err(e) => reply_error(&q, "internal", e.to_string()).await,
+    }
+}
+
 impl Drop for Recorder {
     fn drop(&mut self) {
+        self.history_task.abort();
         // Undeclare first (the callbacks hold senders), then let the thread drain and close.
         self.subscribers.clear();
         self.sender = None;

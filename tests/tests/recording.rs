@@ -175,3 +175,91 @@ async fn a_recorder_killed_with_sigkill_leaves_a_readable_file() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every reply of a history query: (recorded log time ns, header seq).
+async fn history(s: &zenoh::Session, selector: &str) -> Vec<(u64, u64)> {
+    let replies = s
+        .get(selector)
+        .consolidation(zenoh::query::ConsolidationMode::None)
+        .timeout(Duration::from_secs(10))
+        .await
+        .unwrap();
+    let mut out = Vec::new();
+    while let Ok(r) = replies.recv_async().await {
+        let sample = r.result().unwrap_or_else(|e| {
+            panic!(
+                "{selector}: {}",
+                String::from_utf8_lossy(&e.payload().to_bytes())
+            )
+        });
+        let ts = sample
+            .timestamp()
+            .expect("history replies carry the log time");
+        let doc: serde_json::Value = serde_json::from_slice(&sample.payload().to_bytes()).unwrap();
+        out.push((
+            ts.get_time().to_duration().as_nanos() as u64,
+            doc["header"]["seq"].as_u64().unwrap(),
+        ));
+    }
+    out
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_history_query_returns_exactly_the_samples_in_its_range() {
+    let _g = twinmesh_tests::serial().await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-history", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    // One file per second: the range spans closed files and the file being written.
+    let mut mesh = Mesh::twin_with(&[
+        "--record",
+        dir.to_str().unwrap(),
+        "--record-max-file-s",
+        "1",
+    ]);
+    mesh.agent("jackal", "rh", &[]);
+    let s = session(&mesh.endpoint()).await;
+    mirrored(&s, "rh").await;
+    tokio::time::sleep(Duration::from_secs(5)).await;
+    let key = keys::twin_history("rh", protocol::messages::telemetry::Stream::Drive);
+    let all = history(&s, &key).await;
+    assert!(all.len() > 150, "{} samples", all.len());
+    assert!(mcap_files(&dir).len() >= 3, "rotated every second");
+    // Oldest first, each sample once, no gap.
+    assert!(all
+        .windows(2)
+        .all(|w| w[1].0 >= w[0].0 && w[1].1 == w[0].1 + 1));
+    // A range in the middle (Zenoh's time-range syntax, absolute RFC 3339 bounds).
+    let t0 = all[all.len() / 5].0;
+    let t1 = all[all.len() * 3 / 5].0;
+    let at = |ns: u64| std::time::UNIX_EPOCH + Duration::from_nanos(ns);
+    let range: zenoh::query::TimeRange = zenoh::query::TimeRange::<std::time::SystemTime> {
+        start: zenoh::query::TimeBound::Inclusive(at(t0)),
+        end: zenoh::query::TimeBound::Inclusive(at(t1)),
+    }
+    .into();
+    let part = history(&s, &format!("{key}?_time={range}")).await;
+    // RFC 3339 in the selector keeps microseconds: compare at that resolution.
+    let us = |ns: u64| ns / 1000;
+    let expected: Vec<(u64, u64)> = all
+        .iter()
+        .filter(|(t, _)| us(*t) >= us(t0) && us(*t) <= us(t1))
+        .copied()
+        .collect();
+    assert!(!part.is_empty());
+    assert_eq!(part, expected);
+    // twinctl reads it too, and names a bad request.
+    let out = mesh.twinctl(&["history", "rh", "drive", "--since", "10m"]);
+    assert!(
+        out.success && out.stdout.contains("samples of fleet/rh/telemetry/drive"),
+        "{}{}",
+        out.stdout,
+        out.stderr
+    );
+    let out = mesh.twinctl(&["history", "rh", "drive", "--since", "10 minutes"]);
+    assert!(
+        !out.success && out.stderr.contains("needs a unit") || out.stderr.contains("not a number"),
+        "{}",
+        out.stderr
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

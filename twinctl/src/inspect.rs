@@ -173,3 +173,101 @@ pub async fn watch(ctx: &Ctx, args: &WatchArgs) -> anyhow::Result<()> {
         }
     }
 }
+
+/// `twinctl history`
+#[derive(Debug, clap::Args)]
+pub struct HistoryArgs {
+    /// Robot id.
+    robot: String,
+    /// Stream: joints, gripper, drive, status or events.
+    stream: String,
+    /// How far back: a number and a unit (`ms`, `s`, `m`, `h`, `d`), e.g. `10m`.
+    #[arg(long, default_value = "1m")]
+    since: String,
+    /// Up to how long ago (default: now), same syntax.
+    #[arg(long)]
+    until: Option<String>,
+}
+
+fn time_offset(s: &str) -> anyhow::Result<String> {
+    let unit_at = s
+        .find(|c: char| c.is_ascii_alphabetic())
+        .ok_or_else(|| anyhow::anyhow!("`{s}` needs a unit: ms, s, m, h or d (e.g. 10m)"))?;
+    let (n, unit) = s.split_at(unit_at);
+    let n: f64 = n
+        .parse()
+        .map_err(|_| anyhow::anyhow!("`{s}`: `{n}` is not a number (e.g. 10m)"))?;
+    if !(n.is_finite() && n >= 0.0 && matches!(unit, "ms" | "s" | "m" | "h" | "d")) {
+        bail!("`{s}`: use a non-negative number and one of ms, s, m, h, d (e.g. 10m)");
+    }
+    Ok(format!("now(-{n}{unit})"))
+}
+
+pub async fn history(ctx: &Ctx, args: &HistoryArgs) -> anyhow::Result<()> {
+    let stream = protocol::messages::telemetry::Stream::ALL
+        .into_iter()
+        .find(|s| s.as_str() == args.stream)
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "unknown stream `{}`; known: joints, gripper, drive, status, events",
+                args.stream
+            )
+        })?;
+    let until = args.until.as_deref().map(time_offset).transpose()?;
+    let selector = format!(
+        "{}?_time=[{}..{}]",
+        protocol::keys::twin_history(&args.robot, stream),
+        time_offset(&args.since)?,
+        until.unwrap_or_default()
+    );
+    let started = std::time::Instant::now();
+    let replies = ctx
+        .session
+        .get(&selector)
+        .consolidation(zenoh::query::ConsolidationMode::None)
+        .timeout(ctx.timeout)
+        .await
+        .map_err(|e| anyhow::anyhow!("get {selector}: {e}"))?;
+    let mut stamps = Vec::new();
+    let mut any_reply = false;
+    while let Ok(reply) = replies.recv_async().await {
+        any_reply = true;
+        match reply.result() {
+            Ok(sample) => {
+                let bytes = sample.payload().to_bytes();
+                if ctx.json {
+                    println!("{}", String::from_utf8_lossy(&bytes));
+                }
+                let stamp = serde_json::from_slice::<serde_json::Value>(&bytes)
+                    .ok()
+                    .and_then(|v| v["header"]["stamp_ns"].as_u64());
+                stamps.extend(stamp);
+            }
+            Err(e) => {
+                let text = String::from_utf8_lossy(&e.payload().to_bytes()).into_owned();
+                match protocol::decode::<protocol::messages::twin::ErrorReply>(text.as_bytes()) {
+                    Ok(err) => bail!("{}: {}", err.code, err.message),
+                    Err(_) => bail!("error reply: {text}"),
+                }
+            }
+        }
+    }
+    if !any_reply {
+        bail!("no reply to {selector}: is twin-core running with --record <dir>?");
+    }
+    if !ctx.json {
+        let span = match (stamps.first(), stamps.last()) {
+            (Some(a), Some(b)) => {
+                format!(", {:.1} s of telemetry", b.saturating_sub(*a) as f64 / 1e9)
+            }
+            _ => String::new(),
+        };
+        println!(
+            "{} samples of {}{span} (query answered in {:.0} ms)",
+            stamps.len(),
+            protocol::keys::telemetry(&args.robot, stream),
+            started.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    Ok(())
+}

@@ -47,6 +47,9 @@ enum Command {
     },
     /// Follow the mirrored state of one robot live.
     Watch(inspect::WatchArgs),
+    /// Recorded telemetry of one robot and stream over a time range (from a twin-core
+    /// running with `--record`).
+    History(inspect::HistoryArgs),
     /// Engage (or release) a robot's emergency stop.
     Estop(control::EstopArgs),
     /// Move an arm to a joint goal (a one-point timed trajectory).
@@ -138,6 +141,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Robots(a) => inspect::robots(&ctx, &a).await,
             Command::State { robot } => inspect::state(&ctx, &robot).await,
             Command::Watch(a) => inspect::watch(&ctx, &a).await,
+            Command::History(a) => inspect::history(&ctx, &a).await,
             Command::Estop(a) => control::estop(&ctx, &a).await,
             Command::Move(a) => control::move_joints(&ctx, &a).await,
             Command::Twist(a) => control::twist(&ctx, &a).await,
