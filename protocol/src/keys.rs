@@ -193,6 +193,9 @@ pub fn twin_history(robot: &str, stream: Stream) -> String {
     format!("twin/{robot}/history/{}", stream.as_str())
 }
 
+/// The Zenoh attachment that marks a replayed telemetry sample (`twinctl replay`).
+pub const REPLAY_ATTACHMENT: &[u8] = b"twinmesh-replay";
+
 /// `twin/*/history/*`: the recorder's history queryable.
 pub const TWIN_HISTORY_ALL: &str = "twin/*/history/*";
 

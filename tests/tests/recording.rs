@@ -263,3 +263,96 @@ async fn a_history_query_returns_exactly_the_samples_in_its_range() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_replay_reproduces_the_mirrored_states_and_commands_nothing() {
+    let _g = twinmesh_tests::serial().await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-{}-replay", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    // Record a wiring robot moving.
+    let mut live = Mesh::twin_with(&["--record", dir.to_str().unwrap()]);
+    live.agent("wiring7", "rp", &[]);
+    let s = session(&live.endpoint()).await;
+    mirrored(&s, "rp").await;
+    let out = live.twinctl(&[
+        "move",
+        "rp",
+        "--degrees",
+        "--joints",
+        "1.0,20,40,-50,10,20,30",
+        "--wait",
+    ]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let recorded =
+        meshlink::query::get_one::<TwinState>(&s, &keys::twin_state("rp"), Duration::from_secs(1))
+            .await
+            .unwrap();
+    live.procs[1].kill_now();
+    tokio::time::sleep(Duration::from_millis(1200)).await;
+    assert!(live.procs[0].terminate(Duration::from_secs(20)));
+    drop(s);
+    drop(live);
+    let files = mcap_files(&dir);
+    assert_eq!(files.len(), 1);
+
+    // A fresh twin, no robot: the replay alone makes it mirror rp.
+    let replay_twin = Mesh::twin();
+    let s = session(&replay_twin.endpoint()).await;
+    let commands = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(0));
+    let c = std::sync::Arc::clone(&commands);
+    let _cmds = s
+        .declare_subscriber(keys::commands_of("rp"))
+        .callback(move |_| {
+            c.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        })
+        .await
+        .unwrap();
+    // This session reaches the twin (so it would see any command) before the replay starts.
+    wait_for(Duration::from_secs(15), "the replay twin", || async {
+        meshlink::query::get_one::<protocol::messages::twin::TwinStats>(
+            &s,
+            &keys::twin_stats("twin-core"),
+            Duration::from_secs(1),
+        )
+        .await
+        .ok()
+    })
+    .await;
+    let out = replay_twin.twinctl(&["replay", files[0].to_str().unwrap(), "--speed", "4"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stderr.contains("nothing replayed is sent as a command"),
+        "{}",
+        out.stderr
+    );
+    let replayed =
+        meshlink::query::get_one::<TwinState>(&s, &keys::twin_state("rp"), Duration::from_secs(2))
+            .await
+            .unwrap();
+    assert!(replayed.replayed && !recorded.replayed);
+    for (a, b) in replayed
+        .joints
+        .position
+        .iter()
+        .zip(&recorded.joints.position)
+    {
+        assert!(
+            (a - b).abs() < 1e-3,
+            "{:?} vs {:?}",
+            replayed.joints.position,
+            recorded.joints.position
+        );
+    }
+    // The recording held the move command: it was not replayed, and the twin refuses to
+    // command the replayed robot.
+    let out = replay_twin.twinctl(&["execute", "rp", "--goal-joints", "1.0,0.1,0.2,0.3,0,0,0"]);
+    assert!(
+        !out.success && out.stderr.contains("replay"),
+        "{}{}",
+        out.stdout,
+        out.stderr
+    );
+    assert_eq!(commands.load(std::sync::atomic::Ordering::Relaxed), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}

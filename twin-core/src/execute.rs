@@ -12,7 +12,7 @@
 //!    eq. 3) from Zenoh timestamps. Then re-estimate the robot's servo model from the measured
 //!    motion for the next rehearsal (seed 000's "reality optimising virtuality").
 //!
-//! Errors: the plan service's codes, `offline`, `rehearsal_failed`, `duplicate` (the robot
+//! Errors: the plan service's codes, `replayed` (the mirrored robot is a replay), `offline`, `rehearsal_failed`, `duplicate` (the robot
 //! has executed this trajectory id before: nothing moves), `rejected` (the controller refused
 //! it), `not_acknowledged`, `timeout`.
 
@@ -96,6 +96,14 @@ impl Executor {
             payload,
             "{\"goal\":{\"joints\":[..]},\"force\":false} or {\"trajectory\":{..}}",
         )?;
+        if state.replayed {
+            return Err(error_reply(
+                "replayed",
+                format!(
+                    "robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot"
+                ),
+            ));
+        }
         if !state.online {
             return Err(error_reply(
                 "offline",

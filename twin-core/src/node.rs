@@ -202,7 +202,10 @@ async fn declare_telemetry(
             let bytes = sample.payload().to_bytes();
             let key = sample.key_expr().as_str();
             let received_ns = protocol::time::now_ns();
-            let accepted = m.ingest(key, &bytes, received_ns);
+            let replayed = sample
+                .attachment()
+                .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
+            let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
             if let Ok(true) = accepted {
                 let _ = new_keys.try_send(key.to_owned());
             }

@@ -145,7 +145,8 @@ pub async fn monitor(
             {
                 continue;
             }
-            let Some(state) = mirror.state(&robot) else {
+            // A replay is not a robot: nothing is ever sent to it.
+            let Some(state) = mirror.state(&robot).filter(|s| !s.replayed) else {
                 continue;
             };
             let Some(trip) = tokio::task::block_in_place(|| assess(&state, &config)) else {

@@ -8,6 +8,7 @@ mod experiment;
 mod inspect;
 mod kin;
 mod render;
+mod replay;
 mod teleop;
 
 use std::time::Duration;
@@ -50,6 +51,9 @@ enum Command {
     /// Recorded telemetry of one robot and stream over a time range (from a twin-core
     /// running with `--record`).
     History(inspect::HistoryArgs),
+    /// Replay a recording's telemetry into the mesh (marked as a replay; commands are never
+    /// replayed).
+    Replay(replay::ReplayArgs),
     /// Engage (or release) a robot's emergency stop.
     Estop(control::EstopArgs),
     /// Move an arm to a joint goal (a one-point timed trajectory).
@@ -142,6 +146,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::State { robot } => inspect::state(&ctx, &robot).await,
             Command::Watch(a) => inspect::watch(&ctx, &a).await,
             Command::History(a) => inspect::history(&ctx, &a).await,
+            Command::Replay(a) => replay::replay(&ctx, &a).await,
             Command::Estop(a) => control::estop(&ctx, &a).await,
             Command::Move(a) => control::move_joints(&ctx, &a).await,
             Command::Twist(a) => control::twist(&ctx, &a).await,

@@ -150,6 +150,10 @@ pub struct TwinState {
     pub latency_ms: f64,
     /// Reception counters over all streams.
     pub counters: StreamCounters,
+    /// The mirrored telemetry is a replay of a recording (`twinctl replay`), not a live
+    /// robot: the twin sends it no command.
+    #[serde(default)]
+    pub replayed: bool,
 }
 
 impl Document for TwinState {

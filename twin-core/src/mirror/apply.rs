@@ -46,11 +46,17 @@ pub(super) fn ingest(
     key: &str,
     bytes: &[u8],
     now_ns: u64,
+    replayed: bool,
 ) -> Result<bool, Rejection> {
     let Some(ParsedKey::Telemetry { robot, stream }) = keys::parse(key) else {
         return Err(Rejection::BadKey(key.to_owned()));
     };
     let result = check_and_apply(mirror, robot, stream, key, bytes, now_ns);
+    if result.is_ok() {
+        if let Some(e) = mirror.lock().robots.get_mut(robot) {
+            e.state.replayed = replayed;
+        }
+    }
     if result.is_err() {
         if let Some(e) = mirror.lock().robots.get_mut(robot) {
             e.state.counters.rejected += 1;
@@ -124,6 +130,7 @@ fn check_and_apply(
                     status: None,
                     latency_ms: 0.0,
                     counters: StreamCounters::default(),
+                    replayed: false,
                 },
                 last_seq: [None; 5],
                 last_joints: None,

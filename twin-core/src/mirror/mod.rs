@@ -95,7 +95,22 @@ impl Mirror {
     /// # Errors
     /// The rejection, already counted and logged.
     pub fn ingest(&self, key: &str, bytes: &[u8], now_ns: u64) -> Result<bool, Rejection> {
-        let result = apply::ingest(self, key, bytes, now_ns);
+        self.ingest_marked(key, bytes, now_ns, false)
+    }
+
+    /// [`Mirror::ingest`] of a sample that may be a replay (`replayed`: it carried the replay
+    /// attachment); the robot's state says whether its latest telemetry was replayed.
+    ///
+    /// # Errors
+    /// The rejection, already counted and logged.
+    pub fn ingest_marked(
+        &self,
+        key: &str,
+        bytes: &[u8],
+        now_ns: u64,
+        replayed: bool,
+    ) -> Result<bool, Rejection> {
+        let result = apply::ingest(self, key, bytes, now_ns, replayed);
         if let Err(r) = &result {
             self.rejections.record(key, r);
         }
