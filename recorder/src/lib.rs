@@ -35,6 +35,7 @@ use meshlink::LinkError;
 use zenoh::bytes::Encoding;
 use zenoh::Session;
 
+pub mod foxglove;
 pub mod history;
 
 /// Samples queued between the Zenoh callbacks and the writer thread.
@@ -169,6 +170,7 @@ pub struct McapSink {
     seq: u64,
     stats: Arc<RecorderStats>,
     history: Option<history::Shared>,
+    deriver: foxglove::Deriver,
 }
 
 impl std::fmt::Debug for McapSink {
@@ -196,6 +198,7 @@ impl McapSink {
             seq: 0,
             stats,
             history: None,
+            deriver: foxglove::Deriver::default(),
         })
     }
 
@@ -244,6 +247,7 @@ impl McapSink {
         self.opened = Instant::now();
         self.channels.clear();
         self.schemas.clear();
+        self.deriver.new_file();
         self.stats.files.fetch_add(1, Ordering::Relaxed);
         Ok(())
     }
@@ -316,21 +320,70 @@ impl McapSink {
         Ok(id)
     }
 
-    /// Writes one sample.
+    /// The id of Foxglove schema `name` in this file (added on first use).
+    fn foxglove_schema_id(
+        w: &mut mcap::Writer<BufWriter<SharedFile>>,
+        schemas: &mut HashMap<String, u16>,
+        name: &str,
+        path: &Path,
+    ) -> Result<u16, RecordError> {
+        if let Some(id) = schemas.get(name) {
+            return Ok(*id);
+        }
+        let data = if name == "foxglove.FrameTransforms" {
+            foxglove::schema::<foxglove::FrameTransforms>(name)
+        } else {
+            foxglove::schema::<foxglove::SceneUpdate>(name)
+        };
+        let id = w
+            .add_schema(name, "jsonschema", &data)
+            .map_err(|e| file_err(path, e))?;
+        schemas.insert(name.to_owned(), id);
+        Ok(id)
+    }
+
+    /// Writes one sample, and the visual channels derived from it ([`foxglove`]).
     pub fn write(&mut self, s: &Sample) -> Result<(), RecordError> {
         self.rotate_if_due()?;
+        self.put(&s.key, &s.payload, s.log_ns, s.publish_ns, None)?;
+        self.stats.written.fetch_add(1, Ordering::Relaxed);
+        if let Some(h) = &self.history {
+            if s.key.contains("/telemetry/") {
+                h.lock().push(&s.key, s.log_ns, &s.payload);
+            }
+        }
+        for (topic, schema, bytes) in self.deriver.derive(&s.key, &s.payload, s.log_ns) {
+            self.put(&topic, &bytes, s.log_ns, s.log_ns, Some(schema))?;
+        }
+        Ok(())
+    }
+
+    /// Writes one message on `key`'s channel (created on first use with the document's
+    /// schema, or the named Foxglove schema).
+    fn put(
+        &mut self,
+        key: &str,
+        payload: &[u8],
+        log_ns: u64,
+        publish_ns: u64,
+        foxglove: Option<&'static str>,
+    ) -> Result<(), RecordError> {
         let path = self.path.clone();
         let Some(w) = self.writer.as_mut() else {
             return Ok(());
         };
-        if !self.channels.contains_key(&s.key) {
-            let schema_id = Self::schema_id(w, &mut self.schemas, &s.payload, &path)?;
+        if !self.channels.contains_key(key) {
+            let schema_id = if let Some(name) = foxglove {
+                Self::foxglove_schema_id(w, &mut self.schemas, name, &path)?
+            } else {
+                Self::schema_id(w, &mut self.schemas, payload, &path)?
+            };
             let id = w
-                .add_channel(schema_id, &s.key, "json", &BTreeMap::new())
+                .add_channel(schema_id, key, "json", &BTreeMap::new())
                 .map_err(|e| file_err(&path, e))?;
-            self.channels.insert(s.key.clone(), (id, 0));
+            self.channels.insert(key.to_owned(), (id, 0));
         }
-        let Some(channel) = self.channels.get_mut(&s.key) else {
+        let Some(channel) = self.channels.get_mut(key) else {
             return Ok(());
         };
         channel.1 = channel.1.wrapping_add(1);
@@ -338,19 +391,12 @@ impl McapSink {
             &mcap::records::MessageHeader {
                 channel_id: channel.0,
                 sequence: channel.1,
-                log_time: s.log_ns,
-                publish_time: s.publish_ns,
+                log_time: log_ns,
+                publish_time: publish_ns,
             },
-            &s.payload,
+            payload,
         )
-        .map_err(|e| file_err(&path, e))?;
-        self.stats.written.fetch_add(1, Ordering::Relaxed);
-        if let Some(h) = &self.history {
-            if s.key.contains("/telemetry/") {
-                h.lock().push(&s.key, s.log_ns, &s.payload);
-            }
-        }
-        Ok(())
+        .map_err(|e| file_err(&path, e))
     }
 }
 

@@ -3,7 +3,8 @@
 
 Usage: mcap_count.py [--stream] FILE...  Prints one JSON document:
 {"topics": {topic: count}, "schemas": {topic: [schema name, schema encoding, message encoding]},
- "seq": {topic: [smallest, largest header.seq]} (telemetry), "files": n, "summary": bool per
+ "seq": {topic: [smallest, largest header.seq]} (telemetry), "first": {derived topic: its first
+ message}, "files": n, "summary": bool per
  file, "json_ok": every payload parsed as JSON}.
 With --stream the files are read as a stream (NonSeekingReader: no summary needed, as for a
 file whose writer was killed) and reading stops cleanly at a truncated record.
@@ -20,6 +21,7 @@ def main():
     stream = "--stream" in args
     files = [a for a in args if a != "--stream"]
     topics, schemas, seqs, summaries, json_ok = {}, {}, {}, [], True
+    first = {}
     for path in files:
         with open(path, "rb") as f:
             reader = NonSeekingReader(f) if stream else make_reader(f)
@@ -36,6 +38,8 @@ def main():
                     except ValueError:
                         json_ok = False
                         continue
+                    if channel.topic.startswith("derived/") and channel.topic not in first:
+                        first[channel.topic] = doc
                     seq = doc.get("header", {}).get("seq") if isinstance(doc, dict) else None
                     if isinstance(seq, int):
                         lo, hi = seqs.get(channel.topic, [seq, seq])
@@ -44,7 +48,7 @@ def main():
                 if not stream:
                     raise
                 print(f"stopped at a truncated record: {type(e).__name__}: {e}", file=sys.stderr)
-    print(json.dumps({"topics": topics, "schemas": schemas, "seq": seqs, "files": len(files),
+    print(json.dumps({"topics": topics, "schemas": schemas, "seq": seqs, "first": first, "files": len(files),
                       "summary": summaries, "json_ok": json_ok}))
 
 

@@ -1,5 +1,5 @@
 //! (Integration tests unwrap freely: a panic is the failure report.)
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::too_many_lines)]
 //! The recorder role of twin-core (`--record <dir>`), checked with the Python `mcap` library.
 
 use std::path::{Path, PathBuf};
@@ -144,6 +144,42 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
             assert_eq!(schema[2], "json");
         }
     }
+    // The derived visual channels for Foxglove's 3D panel.
+    assert_eq!(
+        r["schemas"]["derived/rw/frames"][0],
+        "foxglove.FrameTransforms"
+    );
+    assert_eq!(r["schemas"]["derived/rw/scene"][0], "foxglove.SceneUpdate");
+    assert_eq!(
+        r["schemas"]["derived/rj/frames"][0],
+        "foxglove.FrameTransforms"
+    );
+    let frames = &r["first"]["derived/rw/frames"]["transforms"];
+    let children: Vec<&str> = frames
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["child_frame_id"].as_str().unwrap())
+        .collect();
+    assert!(
+        children.len() >= 8 && children.iter().all(|c| c.starts_with("rw/")),
+        "{children:?}"
+    );
+    assert!(frames[0]["rotation"]["w"].is_number() && frames[0]["timestamp"]["sec"].is_number());
+    let scene = &r["first"]["derived/rw/scene"]["entities"][0];
+    assert_eq!(scene["frame_id"], "world");
+    assert!(
+        !scene["cylinders"].as_array().unwrap().is_empty()
+            || !scene["cubes"].as_array().unwrap().is_empty(),
+        "{scene}"
+    );
+    // At most 10 frame updates per second per robot.
+    let frames_n = topics["derived/rw/frames"].as_u64().unwrap();
+    let joints_n = topics["fleet/rw/telemetry/joints"].as_u64().unwrap();
+    assert!(
+        frames_n > 5 && frames_n * 4 < joints_n,
+        "{frames_n} frames for {joints_n} joint states"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
