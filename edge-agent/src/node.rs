@@ -370,6 +370,14 @@ pub async fn serve(
     for (i, id) in config.robot_ids().iter().enumerate() {
         robots.push(RobotNode::declare(session, id, config, i as u64, &wake).await?);
     }
+    // Telemetry published before the mesh's subscriptions have reached this process reaches
+    // nobody: the first robot waits (up to 3 s) for a subscriber of its joints before the
+    // control loop starts; with no twin in reach the agent starts anyway.
+    if let Some(first) = robots.first() {
+        if !first.joints.wait_matched(Duration::from_secs(3)).await {
+            tracing::info!("no subscriber of the telemetry yet: publishing anyway");
+        }
+    }
     tracing::info!(
         kind = %config.kind,
         robots = robots.len(),

@@ -93,6 +93,26 @@ impl<T: Document> TypedPublisher<T> {
             .map_err(|e| LinkError::zenoh(format!("put {}", self.inner.key_expr()), &e))
     }
 
+    /// Waits until a subscriber of this key is reachable, up to `timeout`; returns whether
+    /// one is.
+    pub async fn wait_matched(&self, timeout: std::time::Duration) -> bool {
+        let deadline = tokio::time::Instant::now() + timeout;
+        loop {
+            if self
+                .inner
+                .matching_status()
+                .await
+                .is_ok_and(|m| m.matching())
+            {
+                return true;
+            }
+            if tokio::time::Instant::now() >= deadline {
+                return false;
+            }
+            tokio::time::sleep(std::time::Duration::from_millis(5)).await;
+        }
+    }
+
     /// The key this publisher writes.
     #[must_use]
     pub fn key(&self) -> &str {

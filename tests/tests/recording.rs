@@ -100,10 +100,9 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     assert_eq!(r["json_ok"], true);
     let topics = r["topics"].as_object().unwrap();
     assert_eq!(topics["fleet/rj/cmd/twist"], 20, "{r}");
-    // Every telemetry stream of both robots: the agent numbers what it publishes from 0, so
-    // the recording holds all of it when it has every number once, from the first ones (the
-    // samples an agent publishes before its Zenoh link and the twin's subscription have
-    // reached it, a few control ticks, reach nobody: at most half a second is allowed).
+    // Every telemetry stream of both robots: the agent numbers what it publishes from 0 (and
+    // starts once the twin's subscription has reached it), so the recording holds all of it
+    // when it has every number once, from 0.
     for robot in ["rj", "rw"] {
         let streams: &[&str] = if robot == "rj" {
             &["joints", "drive", "status"]
@@ -115,10 +114,7 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
             let count = topics[&topic].as_u64().unwrap();
             let seq = &r["seq"][&topic];
             let (first, last) = (seq[0].as_u64().unwrap(), seq[1].as_u64().unwrap());
-            assert!(
-                first <= 25,
-                "{topic}: recorded from the start, first seq {first}"
-            );
+            assert_eq!(first, 0, "{topic}: recorded from the start");
             assert_eq!(
                 count,
                 last - first + 1,
