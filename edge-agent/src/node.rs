@@ -373,8 +373,12 @@ pub async fn serve(
     // Telemetry published before the mesh's subscriptions have reached this process reaches
     // nobody: the first robot waits (up to 3 s) for a subscriber of its joints before the
     // control loop starts; with no twin in reach the agent starts anyway.
+    // A peer's declarations arrive one after another: once the first matches, a short
+    // settle lets the others (the recorder's next to the mirror's) arrive too.
     if let Some(first) = robots.first() {
-        if !first.joints.wait_matched(Duration::from_secs(3)).await {
+        if first.joints.wait_matched(Duration::from_secs(3)).await {
+            tokio::time::sleep(Duration::from_millis(250)).await;
+        } else {
             tracing::info!("no subscriber of the telemetry yet: publishing anyway");
         }
     }

@@ -167,6 +167,13 @@ pub fn twin_execute(robot: &str) -> String {
 /// `twin/*/execute`: the execution service of every robot.
 pub const TWIN_EXECUTE_ALL: &str = "twin/*/execute";
 
+/// `twin/<robot>/plans`: every plan, rehearsal and execution reply the twin gave about a
+/// robot (so that recordings hold them).
+#[must_use]
+pub fn twin_plans(robot: &str) -> String {
+    format!("twin/{robot}/plans")
+}
+
 /// `twin/<robot>/alarms`: the twin's alarm events about a robot (interlock trips).
 #[must_use]
 pub fn twin_alarms(robot: &str) -> String {

@@ -343,10 +343,11 @@ async fn serve(
         .declare_queryable(key.clone())
         .await
         .map_err(|e| LinkError::zenoh(format!("declare queryable {key}"), &e))?;
+    let session = session.clone();
     Ok(tokio::spawn(async move {
         while let Ok(query) = queryable.recv_async().await {
             let replies = answer(&query);
-            send(&query, replies, &counters).await;
+            send(&session, &query, replies, &counters).await;
         }
     }))
 }
@@ -364,23 +365,42 @@ async fn serve_concurrently(
         .await
         .map_err(|e| LinkError::zenoh(format!("declare queryable {key}"), &e))?;
     let executor = Arc::new(executor);
+    let session = session.clone();
     Ok(tokio::spawn(async move {
         while let Ok(query) = queryable.recv_async().await {
             let (executor, counters) = (Arc::clone(&executor), Arc::clone(&counters));
+            let session = session.clone();
             tokio::spawn(async move {
                 let payload = query.payload().map(|p| p.to_bytes().into_owned());
                 let reply = executor.answer(query.key_expr(), payload.as_deref()).await;
-                send(&query, vec![reply], &counters).await;
+                send(&session, &query, vec![reply], &counters).await;
             });
         }
     }))
 }
 
-async fn send(query: &Query, replies: Vec<ServiceReply>, counters: &(AtomicU64, AtomicU64)) {
+/// Sends a service's replies. The successful answers of `plan`, `rehearse` and `execute` are
+/// also published on `twin/<robot>/plans`, so that a recording holds every plan.
+async fn send(
+    session: &Session,
+    query: &Query,
+    replies: Vec<ServiceReply>,
+    counters: &(AtomicU64, AtomicU64),
+) {
     counters.0.fetch_add(1, Ordering::Relaxed);
     for r in replies {
         let result = match r {
             ServiceReply::Ok { key, payload } => {
+                let parts: Vec<&str> = key.split('/').collect();
+                if let ["twin", robot, "plan" | "rehearse" | "execute"] = parts.as_slice() {
+                    if let Err(e) = session
+                        .put(keys::twin_plans(robot), payload.clone())
+                        .encoding(Encoding::APPLICATION_JSON)
+                        .await
+                    {
+                        tracing::warn!(robot, "publishing the plan: {e}");
+                    }
+                }
                 query
                     .reply(key, payload)
                     .encoding(Encoding::APPLICATION_JSON)
