@@ -1,8 +1,10 @@
 //! Derived visual channels, so that a recording opens in Foxglove's 3D panel:
 //!
-//! * `derived/<robot>/frames` (`foxglove.FrameTransforms`): `world` -> `<robot>/<link>` for
-//!   every link of the robot's URDF, posed by FK of the recorded joint positions (the jackal's
-//!   `<robot>/base_link` from its recorded pose), at most [`FRAME_RATE_HZ`] per robot;
+//! * `derived/<robot>/frames` (`foxglove.FrameTransforms`): `<robot>/<link>` for every link
+//!   of the robot's URDF, posed by FK of the recorded joint positions, at most
+//!   [`FRAME_RATE_HZ`] per robot and stream: an arm's links from `world`; a mobile robot's
+//!   links from its root link (the wheels by their recorded angles), and the root link from
+//!   `world` by the recorded pose of the drive;
 //! * `derived/<robot>/scene` (`foxglove.SceneUpdate`): the robot kind's scene objects
 //!   (`deploy/scenes/`: boxes, cylinders, spheres) in `world`, written once per file when the
 //!   robot first appears in it, so every file stands alone.
@@ -237,15 +239,12 @@ impl Deriver {
         else {
             return Vec::new();
         };
-        let (kind, transforms) = match stream {
+        let (kind, joints, base) = match stream {
             Stream::Joints => {
                 let Ok(j) = protocol::decode::<JointState>(payload) else {
                     return Vec::new();
                 };
-                if j.header.kind.description().is_mobile() {
-                    return Vec::new();
-                }
-                (j.header.kind, None)
+                (j.header.kind, Some(j.position), None)
             }
             Stream::Drive => {
                 let Ok(d) = protocol::decode::<DriveState>(payload) else {
@@ -256,15 +255,7 @@ impl Deriver {
                     nalgebra::Vector3::new(p.x, p.y, 0.0),
                     nalgebra::Vector3::new(0.0, 0.0, p.heading),
                 );
-                (
-                    d.header.kind,
-                    Some(vec![frame(
-                        log_ns,
-                        "world",
-                        &format!("{robot}/base_link"),
-                        &iso,
-                    )]),
-                )
+                (d.header.kind, None, Some(iso))
             }
             _ => return Vec::new(),
         };
@@ -274,29 +265,38 @@ impl Deriver {
                 out.push((format!("derived/{robot}/scene"), "foxglove.SceneUpdate", s));
             }
         }
-        let last = self.last_frame_ns.entry(robot.to_owned()).or_insert(0);
+        let last = self
+            .last_frame_ns
+            .entry(format!("{robot}/{}", stream.as_str()))
+            .or_insert(0);
         if log_ns.saturating_sub(*last) < 1_000_000_000 / FRAME_RATE_HZ {
             return out;
         }
         *last = log_ns;
-        let transforms = if let Some(t) = transforms {
-            t
-        } else {
-            let Ok(j) = protocol::decode::<JointState>(payload) else {
-                return out;
-            };
-            let tree = self
-                .trees
-                .entry(kind)
-                .or_insert_with(|| kinematics::urdf::UrdfTree::of(kind).ok());
-            let Some(tree) = tree else {
-                return out;
-            };
-            tree.link_poses(&j.position)
-                .iter()
-                .zip(&tree.links)
-                .map(|(p, link)| frame(log_ns, "world", &format!("{robot}/{link}"), p))
-                .collect()
+        let tree = self
+            .trees
+            .entry(kind)
+            .or_insert_with(|| kinematics::urdf::UrdfTree::of(kind).ok());
+        let Some(tree) = tree else {
+            return out;
+        };
+        let root = format!("{robot}/{}", tree.links[0]);
+        let transforms: Vec<FrameTransform> = match (joints, base) {
+            (Some(q), _) => {
+                let parent = if kind.description().is_mobile() {
+                    root.as_str()
+                } else {
+                    "world"
+                };
+                tree.link_poses(&q)
+                    .iter()
+                    .zip(&tree.links)
+                    .skip(usize::from(parent != "world"))
+                    .map(|(p, link)| frame(log_ns, parent, &format!("{robot}/{link}"), p))
+                    .collect()
+            }
+            (None, Some(iso)) => vec![frame(log_ns, "world", &root, &iso)],
+            (None, None) => return out,
         };
         if let Ok(bytes) = serde_json::to_vec(&FrameTransforms { transforms }) {
             out.push((
