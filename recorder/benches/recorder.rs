@@ -133,50 +133,57 @@ fn main() {
     ));
 
     // History: 11 minutes of 20 jackals at 50 Hz, one-minute files.
-    let hd = dir.join("history");
-    let config = RecordConfig::new(&hd);
-    let history = Arc::new(parking_lot::Mutex::new(History::new(
-        config.max_file_age * 2,
-    )));
-    let mut sink = McapSink::new(config, Arc::new(RecorderStats::default()))
-        .unwrap_or_else(|e| panic!("{e}"))
-        .with_history(Arc::clone(&history));
-    let t_start = 1_797_000_000_000_000_000u64;
-    let ticks = 11 * 60 * 50u64;
-    for k in 0..ticks {
-        let log_ns = t_start + k * 20_000_000;
-        if k > 0 && k % (60 * 50) == 0 {
-            sink.close().unwrap_or_else(|e| panic!("{e}"));
+    let mut history_rows = Vec::new();
+    for (label, window_s) in [
+        ("files (default 120 s window)", 120u64),
+        ("memory (11-minute window)", 660),
+    ] {
+        let hd = dir.join(format!("history-{window_s}"));
+        let config = RecordConfig::new(&hd);
+        let history = Arc::new(parking_lot::Mutex::new(History::new(
+            std::time::Duration::from_secs(window_s),
+        )));
+        let mut sink = McapSink::new(config, Arc::new(RecorderStats::default()))
+            .unwrap_or_else(|e| panic!("{e}"))
+            .with_history(Arc::clone(&history));
+        let t_start = 1_797_000_000_000_000_000u64;
+        let ticks = 11 * 60 * 50u64;
+        for k in 0..ticks {
+            let log_ns = t_start + k * 20_000_000;
+            if k > 0 && k % (60 * 50) == 0 {
+                sink.close().unwrap_or_else(|e| panic!("{e}"));
+            }
+            for r in 0..20 {
+                let robot = format!("j{r}");
+                sink.write(&Sample {
+                    key: format!("fleet/{robot}/telemetry/drive"),
+                    payload: drive(&robot, k),
+                    log_ns,
+                    publish_ns: log_ns,
+                })
+                .unwrap_or_else(|e| panic!("{e}"));
+            }
         }
-        for r in 0..20 {
-            let robot = format!("j{r}");
-            sink.write(&Sample {
-                key: format!("fleet/{robot}/telemetry/drive"),
-                payload: drive(&robot, k),
-                log_ns,
-                publish_ns: log_ns,
-            })
-            .unwrap_or_else(|e| panic!("{e}"));
+        let end = t_start + ticks * 20_000_000;
+        let from = end - 600 * 1_000_000_000;
+        let topic = "fleet/j3/telemetry/drive";
+        let mut times = Vec::new();
+        let mut count = 0;
+        for _ in 0..5 {
+            let t0 = Instant::now();
+            let (files, recent, until) = history.lock().plan(topic, from, end);
+            let mut all = Vec::new();
+            for f in &files {
+                all.extend(from_file(f, topic, from, end, until).unwrap_or_else(|e| panic!("{e}")));
+            }
+            all.extend(recent);
+            count = all.len();
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
         }
+        times.sort_by(f64::total_cmp);
+        let _ = sink.close();
+        history_rows.push((label, count, times[times.len() / 2], times[times.len() - 1]));
     }
-    let end = t_start + ticks * 20_000_000;
-    let from = end - 600 * 1_000_000_000;
-    let topic = "fleet/j3/telemetry/drive";
-    let mut times = Vec::new();
-    let mut count = 0;
-    for _ in 0..5 {
-        let t0 = Instant::now();
-        let (files, recent, until) = history.lock().plan(topic, from, end);
-        let mut all = Vec::new();
-        for f in &files {
-            all.extend(from_file(f, topic, from, end, until).unwrap_or_else(|e| panic!("{e}")));
-        }
-        all.extend(recent);
-        count = all.len();
-        times.push(t0.elapsed().as_secs_f64() * 1e3);
-    }
-    times.sort_by(f64::total_cmp);
-    let _ = sink.close();
 
     let mut md = String::from("# cargo bench -p recorder\n\nMachine:\n\n");
     let _ = writeln!(md, "{}\n", meshlink::machine::describe().join("\n"));
@@ -201,10 +208,11 @@ fn main() {
     }
     let _ = writeln!(
         md,
-        "\n## History: the last 10 minutes of one jackal's drive telemetry\n\n11 minutes of 20 jackals at 50 Hz in one-minute files; `History::plan` + `from_file` (the queryable's code, without Zenoh), 5 runs.\n\n| samples | median ms | max ms |\n|---:|---:|---:|\n| {count} | {:.1} | {:.1} |",
-        times[times.len() / 2],
-        times[times.len() - 1]
+        "\n## History: the last 10 minutes of one jackal's drive telemetry\n\n11 minutes of 20 jackals at 50 Hz in one-minute files; `History::plan` + `from_file` (the queryable's code, without Zenoh), 5 runs.\n\n| answered from | samples | median ms | max ms |\n|---|---:|---:|---:|"
     );
+    for (label, count, median, max) in &history_rows {
+        let _ = writeln!(md, "| {label} | {count} | {median:.1} | {max:.1} |");
+    }
     println!("{md}");
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench-results/recorder.md");
     if let Err(e) = std::fs::write(&out, &md) {

@@ -64,22 +64,30 @@ impl History {
         self.closed.push(file);
     }
 
-    /// The closed files overlapping `[from, to]` and the recent samples of `key` in the range
-    /// after the last closed message (so nothing is answered twice).
+    /// What answers `[from, to]` for `key`: when the in-memory window reaches back to `from`,
+    /// the window alone; otherwise the closed files overlapping the range and the recent
+    /// samples after the last closed message (so nothing is answered twice).
     #[must_use]
     pub fn plan(&self, key: &str, from_ns: u64, to_ns: u64) -> (Vec<ClosedFile>, Samples, u64) {
-        let files = self
-            .closed
-            .iter()
-            .filter(|f| f.span_ns.0 <= to_ns && f.span_ns.1 >= from_ns)
-            .cloned()
-            .collect();
-        let recent = self
-            .recent
-            .get(key)
+        let queue = self.recent.get(key);
+        // The window reaches back to the range's start: it alone answers.
+        let covered = queue
+            .and_then(|q| q.front())
+            .is_some_and(|(t, _)| *t <= from_ns);
+        let after = if covered { 0 } else { self.closed_until_ns };
+        let files = if covered {
+            Vec::new()
+        } else {
+            self.closed
+                .iter()
+                .filter(|f| f.span_ns.0 <= to_ns && f.span_ns.1 >= from_ns)
+                .cloned()
+                .collect()
+        };
+        let recent = queue
             .map(|q| {
                 q.iter()
-                    .filter(|(t, _)| *t > self.closed_until_ns && *t >= from_ns && *t <= to_ns)
+                    .filter(|(t, _)| (after == 0 || *t > after) && *t >= from_ns && *t <= to_ns)
                     .cloned()
                     .collect()
             })
@@ -167,3 +175,52 @@ pub fn range_of(parameters: &zenoh::query::Parameters<'_>) -> Result<(u64, u64),
 
 /// The shared history of a running recorder.
 pub type Shared = Arc<Mutex<History>>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const S: u64 = 1_000_000_000;
+
+    fn filled(window_s: u64) -> History {
+        // 100 s of one sample per second; files closed at 30 s and 60 s.
+        let mut h = History::new(Duration::from_secs(window_s));
+        for t in 0..100u64 {
+            h.push("k", t * S, &t.to_le_bytes());
+            if t == 29 || t == 59 {
+                h.closed(ClosedFile {
+                    path: PathBuf::from(format!("f{t}.mcap")),
+                    span_ns: (t.saturating_sub(29) * S, t * S),
+                });
+            }
+        }
+        h
+    }
+
+    #[test]
+    fn a_range_the_window_covers_is_answered_from_memory_alone() {
+        let h = filled(120);
+        let (files, recent, _) = h.plan("k", 10 * S, 70 * S);
+        assert!(files.is_empty());
+        let times: Vec<u64> = recent.iter().map(|r| r.0 / S).collect();
+        assert_eq!(times, (10..=70).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn an_older_range_reads_the_files_and_the_window_after_them() {
+        let h = filled(50);
+        // The window holds 50..99; the range starts at 10.
+        let (files, recent, until) = h.plan("k", 10 * S, 70 * S);
+        assert_eq!(files.len(), 2);
+        assert_eq!(until, 59 * S);
+        let times: Vec<u64> = recent.iter().map(|r| r.0 / S).collect();
+        assert_eq!(times, (60..=70).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn an_unknown_key_has_no_recent_samples() {
+        let h = filled(120);
+        let (_, recent, _) = h.plan("other", 0, u64::MAX);
+        assert!(recent.is_empty());
+    }
+}

@@ -70,6 +70,9 @@ pub struct RecordConfig {
     pub chunk_bytes: u64,
     /// Chunk compression.
     pub compression: Compression,
+    /// Recent telemetry kept in memory per key for history queries (at least twice the file
+    /// age, so it covers the file being written); a range it covers is answered from memory.
+    pub history_window: Duration,
 }
 
 impl RecordConfig {
@@ -84,6 +87,7 @@ impl RecordConfig {
             sync_interval: Duration::from_secs(1),
             chunk_bytes: 1 << 20,
             compression: Compression::Zstd,
+            history_window: Duration::from_secs(120),
         }
     }
 }
@@ -460,7 +464,7 @@ impl Recorder {
     pub async fn start(session: &Session, config: RecordConfig) -> Result<Self, RecordError> {
         let stats = Arc::new(RecorderStats::default());
         let history: history::Shared = Arc::new(parking_lot::Mutex::new(history::History::new(
-            config.max_file_age * 2,
+            config.history_window.max(config.max_file_age * 2),
         )));
         let sink = McapSink::new(config, Arc::clone(&stats))?.with_history(Arc::clone(&history));
         let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(QUEUE);
