@@ -128,6 +128,18 @@ impl Deployed {
     fn gripper(&self) -> Option<Arc<ModelDocument>> {
         self.gripper.read().clone()
     }
+
+    /// The deployed gripper-current model's prediction for a cable and an opening, mA, and
+    /// the model's version (`None` while no model is loaded).
+    #[must_use]
+    pub fn predict_gripper_current(
+        &self,
+        diameter_mm: f64,
+        opening_pct: f64,
+    ) -> Option<(f64, u32)> {
+        let m = self.gripper()?;
+        predicted_current(&m, diameter_mm, opening_pct).map(|c| (c, m.model_version))
+    }
 }
 
 /// The running analytics: subscribers, queryables and tasks. Dropping it stops them.

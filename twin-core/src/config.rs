@@ -13,6 +13,8 @@ pub struct TwinConfig {
     pub safety: crate::safety::SafetyConfig,
     /// The recorder role (`--record <dir>`).
     pub record: Option<recorder::RecordConfig>,
+    /// The web HMI's address (`--http`; port 0: any free port).
+    pub http: Option<std::net::SocketAddr>,
 }
 
 impl TwinConfig {
@@ -24,6 +26,7 @@ impl TwinConfig {
             zenoh,
             safety: crate::safety::SafetyConfig::default(),
             record: None,
+            http: None,
         }
     }
 

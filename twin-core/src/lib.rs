@@ -8,12 +8,14 @@
 //! * [`execute`]: the virtual-physical loop of one motion (plan, rehearse, dispatch, watch,
 //!   compare, re-estimate the servo model);
 //! * [`safety`]: the interlocks (gripper over-current, proximity) that e-stop a robot;
+//! * [`hmi`]: the web page (`--http`): 3D view, charts, alarms and controls;
 //! * [`node`]: the Zenoh wiring; [`run`] is what the `twin-core` binary calls.
 
 pub mod alarms;
 pub mod analytics;
 pub mod config;
 pub mod execute;
+pub mod hmi;
 pub mod mirror;
 pub mod node;
 pub mod safety;

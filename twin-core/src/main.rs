@@ -35,6 +35,14 @@ struct Cli {
     /// Close the chunk and fsync the recording this often, ms (a crash loses at most this).
     #[arg(long, default_value_t = 1000)]
     record_sync_ms: u64,
+    /// Recent telemetry kept in memory for history queries, s (at least twice the file age;
+    /// about 10 MB per 50 Hz stream per 10 minutes). Older ranges are read from the files.
+    #[arg(long, default_value_t = 120)]
+    record_window_s: u64,
+    /// Serve the web HMI (3D view, charts, alarms, controls) on this address, e.g.
+    /// `127.0.0.1:8080` (port 0: any free port; the address is logged).
+    #[arg(long)]
+    http: Option<std::net::SocketAddr>,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -55,8 +63,10 @@ fn main() -> anyhow::Result<()> {
             r.max_file_bytes = cli.record_max_file_mib << 20;
             r.max_file_age = std::time::Duration::from_secs(cli.record_max_file_s);
             r.sync_interval = std::time::Duration::from_millis(cli.record_sync_ms);
+            r.history_window = std::time::Duration::from_secs(cli.record_window_s);
             r
         }),
+        http: cli.http,
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

@@ -42,6 +42,7 @@ pub struct TwinCore {
     _liveliness: zenoh::pubsub::Subscriber<()>,
     analytics: crate::analytics::Analytics,
     recorder: Option<recorder::Recorder>,
+    hmi: Option<crate::hmi::Hmi>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -130,6 +131,20 @@ impl TwinCore {
             issuer: format!("twin-core/{}", config.instance),
         };
         tasks.extend(declare_services(session, executor, config).await?);
+        let hmi = match config.http {
+            Some(addr) => Some(
+                crate::hmi::start(
+                    session,
+                    Arc::clone(&mirror),
+                    Arc::clone(&analytics.deployed),
+                    addr,
+                    &config.instance,
+                    config.record.is_some(),
+                )
+                .await?,
+            ),
+            None => None,
+        };
 
         tracing::info!(instance = %config.instance, "twin-core serving {} and {}", keys::TWIN_STATE_ALL, keys::twin_stats(&config.instance));
         Ok(Self {
@@ -140,6 +155,7 @@ impl TwinCore {
             _liveliness: liveliness,
             analytics,
             recorder,
+            hmi,
             tasks,
         })
     }
@@ -148,6 +164,12 @@ impl TwinCore {
     #[must_use]
     pub fn recorder_stats(&self) -> Option<&recorder::RecorderStats> {
         self.recorder.as_ref().map(|r| &*r.stats)
+    }
+
+    /// The web HMI's address, when serving it.
+    #[must_use]
+    pub fn http_addr(&self) -> Option<std::net::SocketAddr> {
+        self.hmi.as_ref().map(|h| h.addr)
     }
 
     /// The models in use.

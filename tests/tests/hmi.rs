@@ -1,0 +1,126 @@
+//! (Integration tests unwrap freely: a panic is the failure report; each test is one scenario.)
+#![allow(clippy::unwrap_used)]
+//! The web HMI in a real headless Chromium (Debian's `chromium`, driven by `playwright-core`
+//! from `tests/web`, both installed by `.ci/run`): the page loads with no console errors and
+//! no request off the twin's host, the 3D canvas draws more than its background, values update,
+//! plan / rehearse / execute / teleoperation go through the twin's services and show their
+//! errors, the fleet view lists and filters 100+ robots, and pressing E-STOP halts the
+//! emulated robot (checked here, over Zenoh, on the twin's mirror).
+
+use std::path::Path;
+use std::time::Duration;
+
+use protocol::keys;
+use protocol::messages::twin::TwinState;
+use twinmesh_tests::{free_port, session, wait_for, Mesh};
+
+const FLEET: usize = 100;
+
+async fn state(s: &zenoh::Session, robot: &str) -> Option<TwinState> {
+    meshlink::query::get_one::<TwinState>(s, &keys::twin_state(robot), Duration::from_secs(2))
+        .await
+        .ok()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
+    let _serial = twinmesh_tests::serial().await;
+    let web = Path::new(env!("CARGO_MANIFEST_DIR")).join("web");
+    assert!(
+        web.join("node_modules/playwright-core").is_dir(),
+        "tests/web needs its npm packages: npm ci --prefix tests/web (.ci/run does it)"
+    );
+    let http = format!("127.0.0.1:{}", free_port());
+    let mut mesh = Mesh::twin_with(&["--http", &http]);
+    for kind in ["wiring7", "jackal", "jetcobot"] {
+        mesh.agent(kind, &format!("{kind}-1"), &[]);
+    }
+    mesh.agent("jackal", "fleet", &["--count", &FLEET.to_string()]);
+    let s = session(&mesh.endpoint()).await;
+    wait_for(
+        Duration::from_secs(30),
+        "the twin mirrors every robot",
+        || async {
+            let replies =
+                meshlink::query::get::<TwinState>(&s, keys::TWIN_STATE_ALL, Duration::from_secs(2))
+                    .await
+                    .ok()?;
+            (replies.len() >= FLEET + 3).then_some(())
+        },
+    )
+    .await;
+
+    let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hmi-screenshot.png");
+    let url = format!("http://{http}/");
+    let node = tokio::process::Command::new("node")
+        .arg(web.join("hmi.mjs"))
+        .args([
+            url.as_str(),
+            "wiring7-1",
+            "jackal-1",
+            &(FLEET + 3).to_string(),
+            &shot.to_string_lossy(),
+        ])
+        .kill_on_drop(true)
+        .output();
+    let out = tokio::time::timeout(Duration::from_secs(240), node)
+        .await
+        .expect("the browser test finishes within 240 s")
+        .expect("node (Node.js) runs tests/web/hmi.mjs");
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    let report: serde_json::Value = serde_json::from_str(stdout.trim())
+        .unwrap_or_else(|e| panic!("hmi.mjs printed no report ({e}): {stdout}\n{stderr}"));
+    println!("{}", serde_json::to_string_pretty(&report).unwrap());
+    assert!(
+        out.status.success(),
+        "the browser test failed at `{}`: {}\nconsole errors: {}\nforeign requests: {}",
+        report["failed"],
+        report["detail"],
+        report["console_errors"],
+        report["foreign_requests"]
+    );
+    assert_eq!(report["console_errors"], serde_json::json!([]));
+    assert!(report["fleet_rows"].as_u64().unwrap() >= (FLEET + 3) as u64);
+    assert_eq!(report["filtered_rows"], 1);
+    assert!(
+        report["canvas"]["non_background_fraction"]
+            .as_f64()
+            .unwrap()
+            > 0.01
+    );
+    assert!(report["service_error_shown"]
+        .as_str()
+        .unwrap()
+        .contains("outside"));
+    assert!(report["execute_result"]
+        .as_str()
+        .unwrap()
+        .contains("aborted: e-stop"));
+    assert!(shot.is_file(), "the screenshot {}", shot.display());
+    println!("screenshot: {}", shot.display());
+
+    // The emulated robot halted: e-stop engaged in its controller, and it does not move.
+    let a = wait_for(Duration::from_secs(5), "wiring7-1 e-stopped", || async {
+        state(&s, "wiring7-1")
+            .await
+            .filter(|st| st.status.as_ref().is_some_and(|x| x.estop))
+    })
+    .await;
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let b = state(&s, "wiring7-1").await.unwrap();
+    let moved = a
+        .joints
+        .position
+        .iter()
+        .zip(&b.joints.position)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        moved < 1e-3,
+        "the e-stopped robot still moves: {moved} in 0.5 s"
+    );
+    assert!(b.joints.velocity.iter().all(|v| v.abs() < 1e-3));
+}

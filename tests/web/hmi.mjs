@@ -1,0 +1,179 @@
+// Drives twin-core's web page in the machine's headless Chromium (playwright-core, no
+// downloaded browser): node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>
+// Prints one JSON document with what it saw; exits non-zero, naming the step, when a step fails.
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const [url, arm, jackal, fleetSize, shot] = process.argv.slice(2);
+if (!url || !arm || !jackal || !fleetSize || !shot) {
+  console.error('usage: node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>');
+  process.exit(2);
+}
+const out = { console_errors: [], expected_http_errors: [], steps: [] };
+let current = 'start';
+// Steps that provoke an error answer of the twin: the browser logs the 4xx response.
+const PROVOKING = new Set(['a goal outside the limits shows the twin\'s error']);
+let browser;
+
+function fail(step, detail) {
+  out.failed = step;
+  out.detail = String(detail);
+  console.log(JSON.stringify(out));
+  process.exit(1);
+}
+
+async function step(name, fn) {
+  current = name;
+  try {
+    const r = await fn();
+    out.steps.push(name);
+    return r;
+  } catch (e) {
+    if (browser) await browser.close().catch(() => {});
+    fail(name, e && e.stack ? e.stack : e);
+  }
+}
+
+browser = await step('launch chromium', () => chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+}));
+const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+page.on('console', (m) => {
+  if (m.type() !== 'error') return;
+  if (PROVOKING.has(current) && /status of 4\d\d/.test(m.text())) out.expected_http_errors.push(`${current}: ${m.text()}`);
+  else out.console_errors.push(`${current}: ${m.text()}`);
+});
+out.foreign_requests = [];
+page.on('request', (r) => { if (new URL(r.url()).host !== new URL(url).host) out.foreign_requests.push(r.url()); });
+page.on('pageerror', (e) => out.console_errors.push(`page error: ${e.message}`));
+page.on('requestfailed', (r) => out.console_errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));
+
+await step('load the page', () => page.goto(url, { waitUntil: 'load' }));
+await step('the fleet arrives over the WebSocket', () => page.waitForFunction(
+  (n) => window.twinmesh && window.twinmesh.fleet.total >= n, Number(fleetSize), { timeout: 20000 }));
+await step('the 3D view poses robots', () => page.waitForFunction(
+  () => document.querySelector('#canvas-wrap canvas') && window.twinmesh && window.twinmesh.fleet.rows.length > 0, null, { timeout: 10000 }));
+await page.waitForTimeout(1500);
+
+// The canvas draws something other than its background.
+out.canvas = await step('read the canvas', () => page.evaluate(() => {
+  const c = document.querySelector('#canvas-wrap canvas');
+  const t = document.createElement('canvas');
+  t.width = c.width; t.height = c.height;
+  const g = t.getContext('2d');
+  g.drawImage(c, 0, 0);
+  const d = g.getImageData(0, 0, t.width, t.height).data;
+  const bg = [0x1b, 0x23, 0x30];
+  let other = 0;
+  const colors = new Set();
+  for (let i = 0; i < d.length; i += 16) {
+    const diff = Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]);
+    if (diff > 24) other++;
+    colors.add(d[i] << 16 | d[i + 1] << 8 | d[i + 2]);
+  }
+  return { width: t.width, height: t.height, non_background_fraction: other / (d.length / 16), colors: colors.size };
+}));
+if (!(out.canvas.non_background_fraction > 0.01 && out.canvas.colors > 8)) fail('the canvas draws more than its background', JSON.stringify(out.canvas));
+
+// The fleet view lists every robot and filters them.
+await step('open the fleet view', () => page.click('button[data-view="fleet"]'));
+out.fleet_rows = await step('fleet rows', () => page.waitForFunction(
+  () => document.querySelectorAll('#fleet-table tbody tr').length, null, { timeout: 5000 }).then(h => h.jsonValue()));
+await step('filter the fleet', () => page.fill('#filter', 'jetcobot'));
+out.filtered_rows = await step('the filter applies', () => page.waitForFunction(
+  () => { const r = [...document.querySelectorAll('#fleet-table tbody tr')]; return r.length > 0 && r.every(x => x.dataset.robot.includes('jetcobot')) && r.length; }, null, { timeout: 5000 }).then(h => h.jsonValue()));
+out.fleet_count = await page.textContent('#fleet-count');
+// Responsiveness with the whole fleet listed: animation frames in 2 s (reported, not judged).
+await page.fill('#filter', '');
+out.fps_fleet_view = await page.evaluate(() => new Promise((res) => {
+  let n = 0; const t0 = performance.now();
+  const f = () => { n++; if (performance.now() - t0 < 2000) requestAnimationFrame(f); else res(n / 2); };
+  requestAnimationFrame(f);
+}));
+
+// The arm's own view: values update while it moves.
+await step('open the arm from the fleet table', async () => {
+  await page.fill('#filter', arm);
+  await page.waitForSelector(`#fleet-table tbody tr[data-robot="${arm}"]`, { timeout: 5000 });
+  await page.click(`#fleet-table tbody tr[data-robot="${arm}"]`);
+  await page.waitForFunction((a) => window.twinmesh.view === 'robot' && window.twinmesh.detail && window.twinmesh.detail.robot === a && window.twinmesh.charts, arm, { timeout: 10000 });
+});
+await step('plan a motion from the page', async () => {
+  await page.fill('#goal', '1.0, 10, 30, -60, 0, 30, 0');
+  await page.click('#plan');
+  await page.waitForFunction(() => /^plan: \d+ waypoints/.test(document.querySelector('#result').textContent), null, { timeout: 15000 });
+});
+out.plan_result = await page.textContent('#result');
+await step('a goal outside the limits shows the twin\'s error', async () => {
+  await page.fill('#goal', '0, 0, 500, 0, 0, 0, 0');
+  await page.click('#rehearse');
+  await page.waitForFunction(() => document.querySelector('#result').classList.contains('error'), null, { timeout: 10000 });
+});
+out.service_error_shown = await page.textContent('#result');
+await step('a malformed goal shows its error', async () => {
+  await page.fill('#goal', '1, 2');
+  await page.click('#rehearse');
+  await page.waitForFunction(() => document.querySelector('#result').classList.contains('error'), null, { timeout: 5000 });
+});
+out.error_shown = await page.textContent('#result');
+const tickBefore = await page.textContent('dd[data-k="tick"]');
+await step('execute from the page', async () => {
+  // A long rail travel (several seconds): from wherever the rail is to the far end.
+  const rail = await page.evaluate(() => window.twinmesh.detail.joints.position[0]);
+  await page.fill('#goal', `${rail > 2 ? 0.3 : 3.8}, 10, 30, -60, 0, 30, 0`);
+  await page.click('#execute');
+  await page.waitForFunction(() => /executing|accepted/.test((document.querySelector('dd[data-k="motion"]') || {}).textContent || ''), null, { timeout: 15000 });
+});
+const jointsA = await page.textContent('dd[data-k="joints"]');
+await page.waitForTimeout(300);
+const jointsB = await page.textContent('dd[data-k="joints"]');
+const tickAfter = await page.textContent('dd[data-k="tick"]');
+out.values = { joints_before: jointsA, joints_after: jointsB, tick_before: tickBefore, tick_after: tickAfter };
+if (jointsA === jointsB || tickBefore === tickAfter) fail('values update over time', JSON.stringify(out.values));
+out.chart_samples = await page.evaluate(() => window.twinmesh.charts.joints.samples);
+
+await step('press E-STOP', () => page.click('#estop'));
+await step('the page shows the e-stop engaged', () => page.waitForFunction(
+  () => /ENGAGED/.test((document.querySelector('dd[data-k="e-stop"]') || {}).textContent || ''), null, { timeout: 5000 }));
+out.estop_status = await page.textContent('dd[data-k="e-stop"]');
+await step('the e-stop alarm is listed', () => page.waitForFunction(
+  () => /estop/i.test(document.querySelector('#alarms').textContent), null, { timeout: 5000 }));
+out.execute_result = await step('the execute reports the abort', () => page.waitForFunction(
+  () => /not completed|failed/.test(document.querySelector('#result').textContent), null, { timeout: 15000 }).then(() => page.textContent('#result')));
+
+// Teleoperation of the jackal: hold the forward button.
+await step('select the jackal', async () => {
+  await page.click('button[data-view="robot"]');
+  await page.selectOption('#robot-select', jackal).catch(async () => {
+    await page.click('button[data-view="fleet"]');
+    await page.fill('#filter', jackal);
+    await page.click(`#fleet-table tbody tr[data-robot="${jackal}"]`);
+  });
+  await page.waitForFunction((j) => window.twinmesh.detail && window.twinmesh.detail.robot === j && !document.querySelector('#teleop').hidden, jackal, { timeout: 10000 });
+});
+const poseBefore = await page.textContent('dd[data-k="pose"]');
+await step('drive forward from the pad', async () => {
+  const b = await page.$('.pad button[data-twist="1,0"]');
+  const box = await b.boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.waitForTimeout(1500);
+  await page.mouse.up();
+  await page.waitForTimeout(300);
+});
+const poseAfter = await page.textContent('dd[data-k="pose"]');
+out.teleop = { pose_before: poseBefore, pose_after: poseAfter };
+if (poseBefore === poseAfter) fail('teleoperation moves the jackal', JSON.stringify(out.teleop));
+
+await page.click('button[data-view="overview"]');
+await page.waitForTimeout(1000);
+await step('save a screenshot', () => page.screenshot({ path: shot }));
+const png = PNG.sync.read(await import('node:fs').then(fs => fs.readFileSync(shot)));
+out.screenshot = { path: shot, width: png.width, height: png.height };
+await browser.close();
+console.log(JSON.stringify(out));
+if (out.console_errors.length) process.exit(3);
+if (out.foreign_requests.length) process.exit(4);

@@ -1,0 +1,289 @@
+//! What the page draws: each robot kind's link geometry (from its URDF, the same description
+//! the planner's collision model is built from) and its cell's scene objects, and every link's
+//! pose for a mirrored state (FK through the URDF tree, the same as the recordings' frames).
+
+use std::collections::HashMap;
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use protocol::messages::twin::TwinState;
+use protocol::RobotKind;
+use serde::Serialize;
+
+/// A primitive or mesh, in the frame of its link or of the world. Cylinders and capsules are
+/// along their local z (URDF's convention).
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Geometry {
+    /// Full edge lengths, m.
+    Box {
+        /// Size.
+        size: [f64; 3],
+    },
+    /// Along local z.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length, m.
+        length: f64,
+    },
+    /// Along local z.
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Length of the straight part, m.
+        length: f64,
+    },
+    /// A sphere.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// An STL file served by the page (`/meshes/...`).
+    Mesh {
+        /// URL.
+        url: String,
+        /// Scale per axis.
+        scale: [f64; 3],
+    },
+}
+
+/// A geometry with its pose: position (m) and quaternion `[x, y, z, w]`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Shape {
+    /// Name (scene objects) or empty.
+    pub name: String,
+    /// Geometry.
+    pub geometry: Geometry,
+    /// Position, m.
+    pub position: [f64; 3],
+    /// Orientation `[x, y, z, w]`.
+    pub quaternion: [f64; 4],
+}
+
+/// A link and its shapes.
+#[derive(Debug, Clone, Serialize)]
+pub struct LinkModel {
+    /// Link name.
+    pub name: String,
+    /// Shapes in the link frame.
+    pub shapes: Vec<Shape>,
+}
+
+/// A joint of the kind, for the control form.
+#[derive(Debug, Clone, Serialize)]
+pub struct JointInfo {
+    /// Name.
+    pub name: String,
+    /// Lower limit (rad or m).
+    pub lower: f64,
+    /// Upper limit.
+    pub upper: f64,
+    /// Prismatic (m) rather than revolute (rad).
+    pub prismatic: bool,
+}
+
+/// Everything the page needs to draw a robot kind in its cell.
+#[derive(Debug, Clone, Serialize)]
+pub struct KindModel {
+    /// Kind.
+    pub kind: RobotKind,
+    /// Mobile base (posed in the world by the drive telemetry).
+    pub mobile: bool,
+    /// Links in the order of the live frames' poses.
+    pub links: Vec<LinkModel>,
+    /// The cell's scene objects, in the world frame.
+    pub scene: Vec<Shape>,
+    /// Joints.
+    pub joints: Vec<JointInfo>,
+    /// The gripper's cable-damage current, mA, for robots with a gripper.
+    pub damage_current_ma: Option<f64>,
+}
+
+/// The models of every kind and the URDF trees that pose them.
+#[derive(Debug)]
+pub struct Models {
+    models: HashMap<RobotKind, KindModel>,
+    trees: HashMap<RobotKind, kinematics::urdf::UrdfTree>,
+}
+
+fn quat(q: &UnitQuaternion<f64>) -> [f64; 4] {
+    [q.i, q.j, q.k, q.w]
+}
+
+fn placed(name: &str, geometry: Geometry, pose: &Isometry3<f64>) -> Shape {
+    let t = pose.translation.vector;
+    Shape {
+        name: name.to_owned(),
+        geometry,
+        position: [t.x, t.y, t.z],
+        quaternion: quat(&pose.rotation),
+    }
+}
+
+fn geometry(kind: RobotKind, g: &urdf_rs::Geometry) -> Result<Geometry, String> {
+    Ok(match g {
+        urdf_rs::Geometry::Box { size } => Geometry::Box { size: size.0 },
+        urdf_rs::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
+            radius: *radius,
+            length: *length,
+        },
+        urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule {
+            radius: *radius,
+            length: *length,
+        },
+        urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
+        urdf_rs::Geometry::Mesh { filename, scale } => {
+            let path = filename
+                .strip_prefix(protocol::robots::MESH_PACKAGE)
+                .ok_or_else(|| format!("{kind}: mesh `{filename}` is outside the package"))?;
+            Geometry::Mesh {
+                url: format!("/meshes/{path}"),
+                scale: scale.map_or([1.0; 3], |s| s.0),
+            }
+        }
+    })
+}
+
+fn kind_model(kind: RobotKind, tree: &kinematics::urdf::UrdfTree) -> Result<KindModel, String> {
+    let robot = urdf_rs::read_from_string(kind.urdf()).map_err(|e| format!("{kind}: {e}"))?;
+    let mut links = Vec::new();
+    for name in &tree.links {
+        let link = robot
+            .links
+            .iter()
+            .find(|l| &l.name == name)
+            .ok_or_else(|| format!("{kind}: link `{name}` missing"))?;
+        // Visual geometry where the URDF has it, else the collision geometry.
+        let elements: Vec<(&urdf_rs::Pose, &urdf_rs::Geometry)> = if link.visual.is_empty() {
+            link.collision
+                .iter()
+                .map(|c| (&c.origin, &c.geometry))
+                .collect()
+        } else {
+            link.visual
+                .iter()
+                .map(|v| (&v.origin, &v.geometry))
+                .collect()
+        };
+        let mut shapes = Vec::new();
+        for (origin, g) in elements {
+            shapes.push(placed(
+                "",
+                geometry(kind, g)?,
+                &kinematics::urdf::pose(origin),
+            ));
+        }
+        links.push(LinkModel {
+            name: name.clone(),
+            shapes,
+        });
+    }
+    let scene = planning::scene::default_placed(kind)
+        .map_err(|e| format!("{kind} scene: {e}"))?
+        .iter()
+        .map(|p| {
+            let g = match p.shape {
+                planning::scene::ShapeDoc::Box { size_m } => Geometry::Box { size: size_m },
+                planning::scene::ShapeDoc::Cylinder { radius_m, length_m } => Geometry::Cylinder {
+                    radius: radius_m,
+                    length: length_m,
+                },
+                planning::scene::ShapeDoc::Sphere { radius_m } => {
+                    Geometry::Sphere { radius: radius_m }
+                }
+            };
+            placed(&p.name, g, &p.pose)
+        })
+        .collect();
+    let d = kind.description();
+    let joints = d
+        .joints
+        .iter()
+        .map(|j| JointInfo {
+            name: j.name.clone(),
+            lower: if j.lower.is_finite() {
+                j.lower
+            } else {
+                -std::f64::consts::PI
+            },
+            upper: if j.upper.is_finite() {
+                j.upper
+            } else {
+                std::f64::consts::PI
+            },
+            prismatic: j.joint_type == protocol::robots::JointType::Prismatic,
+        })
+        .collect();
+    Ok(KindModel {
+        kind,
+        mobile: d.is_mobile(),
+        links,
+        scene,
+        joints,
+        damage_current_ma: d.gripper.as_ref().map(|g| g.damage_current_ma),
+    })
+}
+
+impl Models {
+    /// The models of every kind.
+    pub fn new() -> Result<Self, String> {
+        let mut models = HashMap::new();
+        let mut trees = HashMap::new();
+        for kind in RobotKind::ALL {
+            let tree = kinematics::urdf::UrdfTree::of(kind).map_err(|e| e.to_string())?;
+            models.insert(kind, kind_model(kind, &tree)?);
+            trees.insert(kind, tree);
+        }
+        Ok(Self { models, trees })
+    }
+
+    /// The model of `kind`.
+    #[must_use]
+    pub fn model(&self, kind: RobotKind) -> Option<&KindModel> {
+        self.models.get(&kind)
+    }
+
+    /// Every link's world pose for a mirrored state, as `[x, y, z, qx, qy, qz, qw]` rounded
+    /// to 0.1 mm and 1e-5: mobile robots are placed by their tracked pose.
+    #[must_use]
+    pub fn link_poses(&self, state: &TwinState) -> Vec<[f64; 7]> {
+        let Some(tree) = self.trees.get(&state.kind) else {
+            return Vec::new();
+        };
+        let base = state.pose.as_ref().map_or_else(Isometry3::identity, |p| {
+            Isometry3::from_parts(
+                Translation3::new(p.x, p.y, 0.0),
+                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), p.heading),
+            )
+        });
+        tree.link_poses(&state.joints.position)
+            .iter()
+            .map(|p| {
+                let w = base * p;
+                let t = w.translation.vector;
+                let q = w.rotation;
+                let r = |v: f64, s: f64| (v * s).round() / s;
+                [
+                    r(t.x, 1e4),
+                    r(t.y, 1e4),
+                    r(t.z, 1e4),
+                    r(q.i, 1e5),
+                    r(q.j, 1e5),
+                    r(q.k, 1e5),
+                    r(q.w, 1e5),
+                ]
+            })
+            .collect()
+    }
+}
+
+/// The STL text of a mesh under `/meshes/<path>`.
+#[must_use]
+pub fn mesh(path: &str) -> Option<&'static str> {
+    RobotKind::ALL.into_iter().find_map(|k| {
+        k.meshes()
+            .iter()
+            .find(|(p, _)| *p == path)
+            .map(|(_, stl)| *stl)
+    })
+}

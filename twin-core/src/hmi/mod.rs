@@ -1,0 +1,187 @@
+//! The web HMI (`twin-core --http <addr>`): a page served with its front-end packages embedded
+//! (no CDN, works offline), a WebSocket that streams the mirror (link poses for the 3D view,
+//! the selected robot's state for the charts and the status panel, the fleet table, the alarm
+//! list), and a JSON API for the controls.
+//!
+//! Every control goes through the twin's own services, exactly as `twinctl` uses them: plan,
+//! rehearse and execute are Zenoh queries on `twin/<robot>/{plan,rehearse,execute}`; e-stop,
+//! mode and twist are commands on `fleet/<robot>/cmd/...` with the same traffic classes
+//! (e-stop at `RealTime` priority, express). Their errors go back to the page as
+//! `{"code": .., "message": ..}` with an HTTP status.
+
+mod api;
+pub mod assets;
+pub mod geometry;
+mod live;
+
+use std::collections::{HashMap, VecDeque};
+use std::net::SocketAddr;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use parking_lot::Mutex;
+use protocol::keys::{self, ParsedKey};
+use protocol::messages::analytics::Diagnosis;
+use protocol::messages::telemetry::{Event, Severity, Stream};
+use serde::Serialize;
+use zenoh::Session;
+
+use crate::analytics::Deployed;
+use crate::mirror::Mirror;
+use crate::TwinError;
+
+/// Alarms and events the page keeps, newest last.
+pub const ALARM_LIST: usize = 200;
+
+/// One entry of the alarm list.
+#[derive(Debug, Clone, Serialize)]
+pub struct AlarmEntry {
+    /// Number in the list (grows by one per entry).
+    pub n: u64,
+    /// Robot.
+    pub robot: String,
+    /// `twin` (the twin's interlocks and models) or `robot` (the controller's own events).
+    pub source: &'static str,
+    /// Severity.
+    pub severity: Severity,
+    /// Stable code.
+    pub code: String,
+    /// Text.
+    pub message: String,
+    /// Emission stamp, ns.
+    pub stamp_ns: u64,
+}
+
+/// What the HTTP handlers share.
+#[derive(Debug)]
+pub struct Shared {
+    session: Session,
+    mirror: Arc<Mirror>,
+    deployed: Arc<Deployed>,
+    models: geometry::Models,
+    issuer: String,
+    recording: bool,
+    alarms: Mutex<VecDeque<AlarmEntry>>,
+    alarm_count: AtomicU64,
+    diagnosis: Mutex<HashMap<String, Diagnosis>>,
+}
+
+impl Shared {
+    fn push_alarm(&self, robot: &str, source: &'static str, e: Event) {
+        let n = self.alarm_count.fetch_add(1, Ordering::Relaxed) + 1;
+        let mut list = self.alarms.lock();
+        list.push_back(AlarmEntry {
+            n,
+            robot: robot.to_owned(),
+            source,
+            severity: e.severity,
+            code: e.code,
+            message: e.message,
+            stamp_ns: e.header.stamp_ns,
+        });
+        while list.len() > ALARM_LIST {
+            list.pop_front();
+        }
+    }
+}
+
+/// A running web HMI; dropping it stops the server.
+#[derive(Debug)]
+pub struct Hmi {
+    /// The address it listens on.
+    pub addr: SocketAddr,
+    task: tokio::task::JoinHandle<()>,
+    _subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
+}
+
+impl Drop for Hmi {
+    fn drop(&mut self) {
+        self.task.abort();
+    }
+}
+
+/// Starts the page on `addr` (port 0: any free port).
+pub async fn start(
+    session: &Session,
+    mirror: Arc<Mirror>,
+    deployed: Arc<Deployed>,
+    addr: SocketAddr,
+    instance: &str,
+    recording: bool,
+) -> Result<Hmi, TwinError> {
+    let models = geometry::Models::new().map_err(TwinError::Config)?;
+    let shared = Arc::new(Shared {
+        session: session.clone(),
+        mirror,
+        deployed,
+        models,
+        issuer: format!("twin-core/{instance}/hmi"),
+        recording,
+        alarms: Mutex::new(VecDeque::new()),
+        alarm_count: AtomicU64::new(0),
+        diagnosis: Mutex::new(HashMap::new()),
+    });
+
+    let mut subscribers = Vec::new();
+    // The twin's alarms (interlocks, models) and the controllers' warnings and alarms.
+    for (key, source) in [
+        (keys::TWIN_ALARMS_ALL.to_owned(), "twin"),
+        (keys::telemetry("*", Stream::Events), "robot"),
+    ] {
+        let s = Arc::clone(&shared);
+        let sub = session
+            .declare_subscriber(key.clone())
+            .callback(move |sample| {
+                let Ok(e) = protocol::decode::<Event>(&sample.payload().to_bytes()) else {
+                    return;
+                };
+                if source == "robot" && e.severity == Severity::Info {
+                    return;
+                }
+                let robot = match keys::parse(sample.key_expr().as_str()) {
+                    Some(ParsedKey::Telemetry { robot, .. }) => robot.to_owned(),
+                    _ => e.header.robot.clone(),
+                };
+                s.push_alarm(&robot, source, e);
+            })
+            .await
+            .map_err(|e| meshlink::LinkError::zenoh(format!("declare subscriber {key}"), &e))?;
+        subscribers.push(sub);
+    }
+    let s = Arc::clone(&shared);
+    subscribers.push(
+        session
+            .declare_subscriber(keys::TWIN_DIAGNOSIS_ALL)
+            .callback(move |sample| {
+                if let Ok(d) = protocol::decode::<Diagnosis>(&sample.payload().to_bytes()) {
+                    s.diagnosis.lock().insert(d.robot.clone(), d);
+                }
+            })
+            .await
+            .map_err(|e| {
+                meshlink::LinkError::zenoh(
+                    format!("declare subscriber {}", keys::TWIN_DIAGNOSIS_ALL),
+                    &e,
+                )
+            })?,
+    );
+
+    let listener = tokio::net::TcpListener::bind(addr)
+        .await
+        .map_err(|e| TwinError::Config(format!("--http {addr}: cannot listen: {e}")))?;
+    let addr = listener
+        .local_addr()
+        .map_err(|e| TwinError::Config(format!("--http {addr}: {e}")))?;
+    let app = api::router(shared);
+    let task = tokio::spawn(async move {
+        if let Err(e) = axum::serve(listener, app).await {
+            tracing::error!("web HMI server failed: {e}");
+        }
+    });
+    tracing::info!("web HMI at http://{addr}/");
+    Ok(Hmi {
+        addr,
+        task,
+        _subscribers: subscribers,
+    })
+}
