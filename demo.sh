@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The Twinmesh demo: builds everything, then starts on this machine, in Zenoh peer mode with
-# no router, a twin-core, one emulated robot of each kind (wiring7-1, jackal-1, jetcobot-1)
+# no router, a twin-core (recording the mesh to demo-logs/recording and serving the web HMI on
+# http://127.0.0.1:8080/), one emulated robot of each kind (wiring7-1, jackal-1, jetcobot-1)
 # and the model registry serving the committed GA-BP and PSO-BP models (data/models, copied to
 # demo-logs/models so that publishing in the demo leaves the repository alone). Ctrl-C stops
 # everything. Logs go to demo-logs/.
@@ -9,6 +10,7 @@ cd "$(dirname "$0")"
 
 PORT="${TWINMESH_PORT:-7447}"
 EP="tcp/127.0.0.1:${PORT}"
+HTTP_PORT="${TWINMESH_HTTP_PORT:-8080}"
 BIN=target/release
 LOGS=demo-logs
 
@@ -17,6 +19,10 @@ cargo build --release --workspace --bins
 
 if (exec 3<>"/dev/tcp/127.0.0.1/${PORT}") 2>/dev/null; then
     echo "error: something already listens on 127.0.0.1:${PORT}; stop it or run TWINMESH_PORT=<port> ./demo.sh" >&2
+    exit 1
+fi
+if (exec 3<>"/dev/tcp/127.0.0.1/${HTTP_PORT}") 2>/dev/null; then
+    echo "error: something already listens on 127.0.0.1:${HTTP_PORT}; stop it or run TWINMESH_HTTP_PORT=<port> ./demo.sh" >&2
     exit 1
 fi
 
@@ -31,7 +37,7 @@ cleanup() {
 }
 trap cleanup EXIT INT TERM
 
-"$BIN/twin-core" --listen "$EP" >"$LOGS/twin-core.log" 2>&1 &
+"$BIN/twin-core" --listen "$EP" --http "127.0.0.1:${HTTP_PORT}" --record "$LOGS/recording" >"$LOGS/twin-core.log" 2>&1 &
 pids+=($!)
 for kind in wiring7 jackal jetcobot; do
     "$BIN/edge-agent" --kind "$kind" --robot "${kind}-1" --connect "$EP" >"$LOGS/${kind}-1.log" 2>&1 &
@@ -51,6 +57,7 @@ done
 
 echo
 echo "==> Twinmesh is running: twin-core on ${EP}, three emulated robots, the model registry, peer mode, no router"
+echo "==> Web HMI: http://127.0.0.1:${HTTP_PORT}/   (3D twin, charts, alarms, controls; recording to ${LOGS}/recording)"
 "${CTL[@]}" robots
 cat <<TXT
 

@@ -30,7 +30,7 @@ struct Cli {
     #[arg(long, default_value_t = 512)]
     record_max_file_mib: u64,
     /// Start a new recording file at this age, s.
-    #[arg(long, default_value_t = 600)]
+    #[arg(long, default_value_t = 60)]
     record_max_file_s: u64,
     /// Close the chunk and fsync the recording this often, ms (a crash loses at most this).
     #[arg(long, default_value_t = 1000)]
