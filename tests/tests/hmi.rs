@@ -3,7 +3,7 @@
 //! The web HMI in a real headless Chromium (Debian's `chromium`, driven by `playwright-core`
 //! from `tests/web`, both installed by `.ci/run`): the page loads with no console errors and
 //! no request off the twin's host, the 3D canvas draws more than its background, values update,
-//! plan / rehearse / execute / teleoperation go through the twin's services and show their
+//! plan / rehearse / execute / adaptive clamping / teleoperation go through the twin's services and show their
 //! errors, the fleet view lists and filters 100+ robots, and pressing E-STOP halts the
 //! emulated robot (checked here, over Zenoh, on the twin's mirror).
 
@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use protocol::keys;
 use protocol::messages::twin::TwinState;
-use twinmesh_tests::{free_port, session, wait_for, Mesh};
+use twinmesh_tests::{endpoint, free_port, session, wait_for, Mesh, Proc};
 
 const FLEET: usize = 100;
 
@@ -36,6 +36,20 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         mesh.agent(kind, &format!("{kind}-1"), &[]);
     }
     mesh.agent("jackal", "fleet", &["--count", &FLEET.to_string()]);
+    // The model registry on the committed models (read only: nothing is published).
+    let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models");
+    mesh.procs.push(Proc::start(
+        "cloud-analytics",
+        &[
+            "--connect".into(),
+            mesh.endpoint(),
+            "--listen".into(),
+            endpoint(free_port()),
+            "registry".into(),
+            "--dir".into(),
+            models.to_string_lossy().into_owned(),
+        ],
+    ));
     let s = session(&mesh.endpoint()).await;
     wait_for(
         Duration::from_secs(30),
@@ -99,6 +113,14 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         .as_str()
         .unwrap()
         .contains("aborted: e-stop"));
+    assert!(report["clamp"]
+        .as_str()
+        .unwrap()
+        .contains("gripper-current v"));
+    assert!(report["gripper_prediction"]
+        .as_str()
+        .unwrap()
+        .contains("mA"));
     assert!(shot.is_file(), "the screenshot {}", shot.display());
     println!("screenshot: {}", shot.display());
 

@@ -107,6 +107,17 @@ await step('plan a motion from the page', async () => {
   await page.waitForFunction(() => /^plan: \d+ waypoints/.test(document.querySelector('#result').textContent), null, { timeout: 15000 });
 });
 out.plan_result = await page.textContent('#result');
+await step('adaptive clamp from the deployed model, then grip', async () => {
+  await page.fill('#cable-mm', '2.0');
+  await page.click('#clamp');
+  await page.waitForFunction(() => /^adaptive clamp for 2\.0 mm: open/.test(document.querySelector('#result').textContent), null, { timeout: 15000 });
+  out.clamp = await page.textContent('#result');
+  await page.click('#grip');
+  await page.waitForFunction(() => /cable 2 mm/.test((document.querySelector('dd[data-k="gripper"]') || {}).textContent || ''), null, { timeout: 10000 });
+  await page.waitForFunction(() => document.querySelector('dd[data-k="predicted"]'), null, { timeout: 10000 });
+});
+out.gripper_status = await page.textContent('dd[data-k="gripper"]');
+out.gripper_prediction = await page.textContent('dd[data-k="predicted"]');
 await step('a goal outside the limits shows the twin\'s error', async () => {
   await page.fill('#goal', '0, 0, 500, 0, 0, 0, 0');
   await page.click('#rehearse');

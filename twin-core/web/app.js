@@ -293,6 +293,7 @@ function renderStatus(st, m) {
   }
   $('#status').innerHTML = rows.map(([k, v, cls]) => `<dt>${k}</dt><dd data-k="${k}" class="${cls || ''}">${esc(v)}</dd>`).join('');
   $('#progress-bar').style.width = tr ? `${Math.round(tr.progress * 100)}%` : '0';
+  $('#gripper-controls').hidden = !st.gripper;
   const mobile = !!st.pose;
   $('#teleop').hidden = !mobile;
   $('#goal').disabled = mobile;
@@ -382,6 +383,16 @@ $('#fill-current').addEventListener('click', () => {
 $('#mode-auto').addEventListener('click', (e) => run(e.target, 'mode auto', async () => { await api('POST', robotPath('mode'), { mode: 'auto' }); return 'mode auto sent'; }));
 $('#mode-manual').addEventListener('click', (e) => run(e.target, 'mode manual', async () => { await api('POST', robotPath('mode'), { mode: 'manual' }); return 'mode manual sent'; }));
 $('#estop-release').addEventListener('click', (e) => run(e.target, 'release', async () => { await api('POST', robotPath('estop'), { engage: false, reason: 'released from the web HMI' }); return 'e-stop release sent'; }));
+
+$('#clamp').addEventListener('click', (e) => run(e.target, 'adaptive clamp', async () => {
+  const r = await api('POST', robotPath('clamp'), { cable_diameter_mm: Number($('#cable-mm').value) });
+  $('#opening-pct').value = r.opening_pct.toFixed(0);
+  return `adaptive clamp for ${$('#cable-mm').value} mm: open ${fmt(r.opening_pct, 1)} %, predicted ${fmt(r.predicted_current_ma, 1)} mA (damage ${fmt(r.damage_current_ma, 0)} mA, margin ${fmt(r.margin_ma, 0)} mA, gripper-current v${r.model_version})`;
+}));
+$('#grip').addEventListener('click', (e) => run(e.target, 'gripper', async () => {
+  await api('POST', robotPath('gripper'), { opening_pct: Number($('#opening-pct').value), cable_diameter_mm: Number($('#cable-mm').value) });
+  return `gripper: ${$('#opening-pct').value} % on a ${$('#cable-mm').value} mm cable sent`;
+}));
 
 async function estop() {
   if (!ui.selected) return estopAll();

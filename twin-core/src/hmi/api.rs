@@ -13,7 +13,10 @@ use axum::{Json, Router};
 use meshlink::publish::{put_matched, Traffic};
 use meshlink::query::QueryError;
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, EStop, ModeCommand, TwistCommand};
+use protocol::messages::analytics::{ClampReply, ClampRequest};
+use protocol::messages::command::{
+    CommandHeader, CommandKind, EStop, GripperCommand, ModeCommand, TwistCommand,
+};
 use protocol::messages::telemetry::{ControllerMode, Stream};
 use protocol::messages::twin::{
     ExecuteReply, ExecuteRequest, PlanReply, PlanRequest, RehearseReply, RehearseRequest, TwinState,
@@ -95,6 +98,8 @@ pub fn router(shared: Arc<Shared>) -> Router {
         .route("/api/robots/{robot}/estop", post(estop))
         .route("/api/robots/{robot}/mode", post(mode))
         .route("/api/robots/{robot}/twist", post(twist))
+        .route("/api/robots/{robot}/gripper", post(gripper))
+        .route("/api/robots/{robot}/clamp", post(clamp))
         .route("/api/estop-all", post(estop_all))
         .route("/api/alarms", get(alarms))
         .route("/api/kinds/{kind}/model", get(model))
@@ -577,6 +582,55 @@ async fn twist(
         robot,
         sent: "twist",
     }))
+}
+
+#[derive(Deserialize)]
+struct GripperBody {
+    opening_pct: f64,
+    #[serde(default)]
+    cable_diameter_mm: Option<f64>,
+}
+
+async fn gripper(
+    State(s): State<Arc<Shared>>,
+    Path(robot): Path<String>,
+    body: Bytes,
+) -> ApiResult<Json<Sent>> {
+    let st = commandable(&s, &robot)?;
+    if st.gripper.is_none() {
+        return Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "no_gripper",
+            format!("`{robot}` ({}) has no gripper", st.kind),
+        ));
+    }
+    let b: GripperBody = serde_json::from_slice(&body)
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e.to_string()))?;
+    let doc = GripperCommand {
+        header: CommandHeader::now(&s.issuer),
+        opening_pct: b.opening_pct,
+        cable_diameter_mm: b.cable_diameter_mm,
+    };
+    doc.validate()
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e))?;
+    send(&s, &robot, CommandKind::Gripper, &doc, Traffic::Command).await?;
+    Ok(Json(Sent {
+        robot,
+        sent: "gripper",
+    }))
+}
+
+/// The twin's adaptive clamping (`twin/<robot>/clamp`, the deployed PSO-BP model).
+async fn clamp(
+    State(s): State<Arc<Shared>>,
+    Path(robot): Path<String>,
+    body: Bytes,
+) -> ApiResult<Json<ClampReply>> {
+    mirrored(&s, &robot)?;
+    let req: ClampRequest = request(&body)?;
+    Ok(Json(
+        meshlink::query::call(&s.session, &keys::twin_clamp(&robot), &req, PLAN_TIMEOUT).await?,
+    ))
 }
 
 async fn alarms(State(s): State<Arc<Shared>>) -> Json<Vec<super::AlarmEntry>> {
