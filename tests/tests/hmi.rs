@@ -1,5 +1,5 @@
 //! (Integration tests unwrap freely: a panic is the failure report; each test is one scenario.)
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::too_many_lines)]
 //! The web HMI in a real headless Chromium (Debian's `chromium`, driven by `playwright-core`
 //! from `tests/web`, both installed by `.ci/run`): the page loads with no console errors and
 //! no request off the twin's host, the 3D canvas draws more than its background, values update,
