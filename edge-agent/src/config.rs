@@ -22,6 +22,9 @@ pub struct AgentConfig {
     pub seed: u64,
     /// Physics parameters and imperfections.
     pub params: EmulatorParams,
+    /// Telemetry kept per key for recovery after a partition, s (0: plain publishers). A
+    /// twin-core with `--recover` fetches what it missed from this cache.
+    pub cache_s: f64,
     /// Zenoh flags.
     pub zenoh: ZenohArgs,
 }
@@ -38,6 +41,7 @@ impl AgentConfig {
             status_rate_hz: 10.0,
             seed: 1,
             params: EmulatorParams::default(),
+            cache_s: 0.0,
             zenoh: ZenohArgs::default(),
         }
     }
@@ -54,8 +58,21 @@ impl AgentConfig {
         }
     }
 
+    /// Samples of a stream published at `rate_hz` that the cache keeps (0: no cache).
+    #[must_use]
+    pub fn cache_samples(&self, rate_hz: f64) -> usize {
+        if self.cache_s > 0.0 {
+            (self.cache_s * rate_hz).ceil().max(1.0) as usize
+        } else {
+            0
+        }
+    }
+
     /// Checks the configuration.
     pub fn validate(&self) -> Result<(), String> {
+        if !(self.cache_s.is_finite() && (0.0..=3600.0).contains(&self.cache_s)) {
+            return Err(format!("--cache-s {} must be in 0..=3600", self.cache_s));
+        }
         if self.count == 0 {
             return Err("--count must be at least 1".into());
         }

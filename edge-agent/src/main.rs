@@ -47,6 +47,10 @@ struct Cli {
     /// Payload carried by a jackal, kg.
     #[arg(long, default_value_t = 0.0)]
     payload_kg: f64,
+    /// Keep this many seconds of telemetry per key in an advanced-publisher cache, so that a
+    /// twin-core with `--recover` gets what a partition made it miss (0: off).
+    #[arg(long, default_value_t = 0.0)]
+    cache_s: f64,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -78,6 +82,7 @@ fn main() -> anyhow::Result<()> {
         status_rate_hz: cli.status_rate_hz,
         seed: cli.seed,
         params,
+        cache_s: cli.cache_s,
         zenoh: cli.zenoh,
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;

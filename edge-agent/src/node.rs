@@ -183,18 +183,20 @@ impl RobotNode {
             .callback(move |sample| cb_inbox.receive(&sample))
             .await
             .map_err(|e| LinkError::zenoh(format!("declare subscriber {commands}"), &e))?;
-        let joints = TypedPublisher::declare(
+        let joints = TypedPublisher::declare_cached(
             session,
             keys::telemetry(id, Stream::Joints),
             Traffic::Telemetry,
+            config.cache_samples(config.rate_hz),
         )
         .await?;
         let gripper = match description.gripper {
             Some(_) => Some(
-                TypedPublisher::declare(
+                TypedPublisher::declare_cached(
                     session,
                     keys::telemetry(id, Stream::Gripper),
                     Traffic::Telemetry,
+                    config.cache_samples(config.rate_hz),
                 )
                 .await?,
             ),
@@ -202,22 +204,34 @@ impl RobotNode {
         };
         let drive = match description.mobile_base {
             Some(_) => Some(
-                TypedPublisher::declare(
+                TypedPublisher::declare_cached(
                     session,
                     keys::telemetry(id, Stream::Drive),
                     Traffic::Telemetry,
+                    config.cache_samples(config.rate_hz),
                 )
                 .await?,
             ),
             None => None,
         };
         // Status changes and events must not be lost: they go with congestion control Block.
-        let status =
-            TypedPublisher::declare(session, keys::telemetry(id, Stream::Status), Traffic::Event)
-                .await?;
-        let events =
-            TypedPublisher::declare(session, keys::telemetry(id, Stream::Events), Traffic::Event)
-                .await?;
+        // Every status and event of the window (a status per change and `status_rate_hz`; events
+        // are rare: the same depth as the status).
+        let status_cache = config.cache_samples(config.status_rate_hz.max(10.0) * 2.0);
+        let status = TypedPublisher::declare_cached(
+            session,
+            keys::telemetry(id, Stream::Status),
+            Traffic::Event,
+            status_cache,
+        )
+        .await?;
+        let events = TypedPublisher::declare_cached(
+            session,
+            keys::telemetry(id, Stream::Events),
+            Traffic::Event,
+            status_cache,
+        )
+        .await?;
         let alive = keys::alive(id);
         let token = session
             .liveliness()

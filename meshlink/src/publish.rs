@@ -53,9 +53,30 @@ impl Traffic {
 /// A publisher of one document type on one key.
 #[derive(Debug)]
 pub struct TypedPublisher<T> {
-    inner: zenoh::pubsub::Publisher<'static>,
+    inner: Inner,
     _doc: PhantomData<fn(&T)>,
 }
+
+/// A plain Zenoh publisher, or zenoh-ext's advanced publisher with a cache of the last
+/// samples, sequence numbers and sporadic heartbeats, from which an advanced subscriber
+/// recovers what a partition made it miss.
+enum Inner {
+    Plain(zenoh::pubsub::Publisher<'static>),
+    Cached(zenoh_ext::AdvancedPublisher<'static>),
+}
+
+impl std::fmt::Debug for Inner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Inner::Plain(p) => write!(f, "Plain({})", p.key_expr()),
+            Inner::Cached(p) => write!(f, "Cached({})", p.key_expr()),
+        }
+    }
+}
+
+/// Heartbeat period of cached publishers: the last sequence number is announced this often
+/// (only when it changed), so a subscriber also recovers the last samples before a silence.
+pub const HEARTBEAT: std::time::Duration = std::time::Duration::from_millis(500);
 
 impl<T: Document> TypedPublisher<T> {
     /// Declares the publisher on `key` with the `QoS` of `traffic`.
@@ -64,15 +85,39 @@ impl<T: Document> TypedPublisher<T> {
         key: String,
         traffic: Traffic,
     ) -> Result<Self, LinkError> {
+        Self::declare_cached(session, key, traffic, 0).await
+    }
+
+    /// Declares the publisher on `key`; with `cache_samples > 0` an advanced publisher keeping
+    /// that many samples for recovery by advanced subscribers (needs timestamping, which
+    /// [`crate::ZenohArgs`] turns on).
+    pub async fn declare_cached(
+        session: &Session,
+        key: String,
+        traffic: Traffic,
+        cache_samples: usize,
+    ) -> Result<Self, LinkError> {
+        use zenoh_ext::AdvancedPublisherBuilderExt;
         let op = format!("declare publisher {key}");
-        let inner = session
+        let builder = session
             .declare_publisher(key)
             .encoding(Encoding::APPLICATION_JSON)
             .priority(traffic.priority())
             .congestion_control(traffic.congestion_control())
-            .express(traffic.express())
-            .await
-            .map_err(|e| LinkError::zenoh(op, &e))?;
+            .express(traffic.express());
+        let inner = if cache_samples == 0 {
+            Inner::Plain(builder.await.map_err(|e| LinkError::zenoh(op, &e))?)
+        } else {
+            Inner::Cached(
+                builder
+                    .cache(zenoh_ext::CacheConfig::default().max_samples(cache_samples))
+                    .sample_miss_detection(
+                        zenoh_ext::MissDetectionConfig::default().sporadic_heartbeat(HEARTBEAT),
+                    )
+                    .await
+                    .map_err(|e| LinkError::zenoh(op, &e))?,
+            )
+        };
         Ok(Self {
             inner,
             _doc: PhantomData,
@@ -87,10 +132,18 @@ impl<T: Document> TypedPublisher<T> {
 
     /// Publishes bytes already produced by [`protocol::encode`] for this document type.
     pub async fn put_encoded(&self, bytes: Vec<u8>) -> Result<(), LinkError> {
-        self.inner
-            .put(bytes)
-            .await
-            .map_err(|e| LinkError::zenoh(format!("put {}", self.inner.key_expr()), &e))
+        match &self.inner {
+            Inner::Plain(p) => p.put(bytes).await,
+            Inner::Cached(p) => p.put(bytes).await,
+        }
+        .map_err(|e| LinkError::zenoh(format!("put {}", self.key()), &e))
+    }
+
+    async fn matching(&self) -> bool {
+        match &self.inner {
+            Inner::Plain(p) => p.matching_status().await.is_ok_and(|m| m.matching()),
+            Inner::Cached(p) => p.matching_status().await.is_ok_and(|m| m.matching()),
+        }
     }
 
     /// Waits until a subscriber of this key is reachable, up to `timeout`; returns whether
@@ -98,12 +151,7 @@ impl<T: Document> TypedPublisher<T> {
     pub async fn wait_matched(&self, timeout: std::time::Duration) -> bool {
         let deadline = tokio::time::Instant::now() + timeout;
         loop {
-            if self
-                .inner
-                .matching_status()
-                .await
-                .is_ok_and(|m| m.matching())
-            {
+            if self.matching().await {
                 return true;
             }
             if tokio::time::Instant::now() >= deadline {
@@ -116,7 +164,10 @@ impl<T: Document> TypedPublisher<T> {
     /// The key this publisher writes.
     #[must_use]
     pub fn key(&self) -> &str {
-        self.inner.key_expr().as_str()
+        match &self.inner {
+            Inner::Plain(p) => p.key_expr().as_str(),
+            Inner::Cached(p) => p.key_expr().as_str(),
+        }
     }
 }
 
@@ -137,13 +188,7 @@ pub async fn put_matched<T: Document>(
     let publisher = TypedPublisher::<T>::declare(session, key.to_owned(), traffic).await?;
     let deadline = tokio::time::Instant::now() + timeout;
     loop {
-        let matched = publisher
-            .inner
-            .matching_status()
-            .await
-            .map_err(|e| LinkError::zenoh(format!("matching status of {key}"), &e))?
-            .matching();
-        if matched {
+        if publisher.matching().await {
             break;
         }
         if tokio::time::Instant::now() >= deadline {
@@ -155,4 +200,40 @@ pub async fn put_matched<T: Document>(
         tokio::time::sleep(std::time::Duration::from_millis(2)).await;
     }
     publisher.put(doc).await
+}
+
+/// A telemetry subscriber: plain, or (with `recover`) zenoh-ext's advanced subscriber that
+/// detects sequence gaps of cached publishers and fetches the missed samples from their
+/// caches (after a partition, the samples published during the cut arrive, in order).
+#[derive(Debug)]
+pub enum TelemetrySubscriber {
+    /// Plain.
+    Plain(zenoh::pubsub::Subscriber<()>),
+    /// Recovering.
+    Recovering(zenoh_ext::AdvancedSubscriber<()>),
+}
+
+/// Declares a subscriber on `key` calling `callback` for every sample (see
+/// [`TelemetrySubscriber`]).
+pub async fn subscribe_telemetry(
+    session: &Session,
+    key: &str,
+    recover: bool,
+    callback: impl Fn(zenoh::sample::Sample) + Send + Sync + 'static,
+) -> Result<TelemetrySubscriber, LinkError> {
+    use zenoh_ext::AdvancedSubscriberBuilderExt;
+    let op = || format!("declare subscriber {key}");
+    let builder = session
+        .declare_subscriber(key.to_owned())
+        .callback(callback);
+    Ok(if recover {
+        TelemetrySubscriber::Recovering(
+            builder
+                .recovery(zenoh_ext::RecoveryConfig::default().heartbeat())
+                .await
+                .map_err(|e| LinkError::zenoh(op(), &e))?,
+        )
+    } else {
+        TelemetrySubscriber::Plain(builder.await.map_err(|e| LinkError::zenoh(op(), &e))?)
+    })
 }

@@ -73,6 +73,9 @@ pub struct RecordConfig {
     /// Recent telemetry kept in memory per key for history queries (at least twice the file
     /// age, so it covers the file being written); a range it covers is answered from memory.
     pub history_window: Duration,
+    /// Subscribe to the robots' keys with recovery from the edge agents' caches
+    /// (`twin-core --recover`).
+    pub recover: bool,
 }
 
 impl RecordConfig {
@@ -88,6 +91,7 @@ impl RecordConfig {
             chunk_bytes: 1 << 20,
             compression: Compression::Zstd,
             history_window: Duration::from_secs(120),
+            recover: false,
         }
     }
 }
@@ -439,7 +443,7 @@ fn write_loop(rx: &Receiver<Sample>, mut sink: McapSink) {
 /// A running recorder: its subscribers and writer thread. Dropping it stops the recording
 /// and closes the file.
 pub struct Recorder {
-    subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
+    subscribers: Vec<meshlink::publish::TelemetrySubscriber>,
     _history: zenoh::query::Queryable<()>,
     history_task: tokio::task::JoinHandle<()>,
     sender: Option<SyncSender<Sample>>,
@@ -466,6 +470,7 @@ impl Recorder {
         let history: history::Shared = Arc::new(parking_lot::Mutex::new(history::History::new(
             config.history_window.max(config.max_file_age * 2),
         )));
+        let recover = config.recover;
         let sink = McapSink::new(config, Arc::clone(&stats))?.with_history(Arc::clone(&history));
         let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(QUEUE);
         let thread = std::thread::Builder::new()
@@ -476,27 +481,27 @@ impl Recorder {
         for key in RECORDED {
             let tx = tx.clone();
             let st = Arc::clone(&stats);
+            let callback = move |s: zenoh::sample::Sample| {
+                st.received.fetch_add(1, Ordering::Relaxed);
+                let log_ns = protocol::time::now_ns();
+                let sample = Sample {
+                    key: s.key_expr().as_str().to_owned(),
+                    payload: s.payload().to_bytes().into_owned(),
+                    log_ns,
+                    publish_ns: s.timestamp().map_or(log_ns, ntp64_to_ns),
+                };
+                match tx.try_send(sample) {
+                    Ok(()) => {}
+                    Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) => {
+                        st.dropped.fetch_add(1, Ordering::Relaxed);
+                    }
+                }
+            };
+            // The robots' keys through a recovering subscriber when asked: what a partition
+            // held back is recorded when the link returns.
+            let recover = recover && key.starts_with("fleet/");
             subscribers.push(
-                session
-                    .declare_subscriber(key)
-                    .callback(move |s| {
-                        st.received.fetch_add(1, Ordering::Relaxed);
-                        let log_ns = protocol::time::now_ns();
-                        let sample = Sample {
-                            key: s.key_expr().as_str().to_owned(),
-                            payload: s.payload().to_bytes().into_owned(),
-                            log_ns,
-                            publish_ns: s.timestamp().map_or(log_ns, ntp64_to_ns),
-                        };
-                        match tx.try_send(sample) {
-                            Ok(()) => {}
-                            Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) => {
-                                st.dropped.fetch_add(1, Ordering::Relaxed);
-                            }
-                        }
-                    })
-                    .await
-                    .map_err(|e| LinkError::zenoh(format!("declare subscriber {key}"), &e))?,
+                meshlink::publish::subscribe_telemetry(session, key, recover, callback).await?,
             );
         }
         let (qtx, mut qrx) = tokio::sync::mpsc::unbounded_channel::<zenoh::query::Query>();

@@ -15,6 +15,9 @@ pub struct TwinConfig {
     pub record: Option<recorder::RecordConfig>,
     /// The web HMI's address (`--http`; port 0: any free port).
     pub http: Option<std::net::SocketAddr>,
+    /// Subscribe to telemetry with recovery from the agents' caches (`--recover`): after a
+    /// partition the mirror and the recorder get what was published during the cut.
+    pub recover: bool,
 }
 
 impl TwinConfig {
@@ -27,6 +30,7 @@ impl TwinConfig {
             safety: crate::safety::SafetyConfig::default(),
             record: None,
             http: None,
+            recover: false,
         }
     }
 

@@ -43,6 +43,10 @@ struct Cli {
     /// `127.0.0.1:8080` (port 0: any free port; the address is logged).
     #[arg(long)]
     http: Option<std::net::SocketAddr>,
+    /// Recover telemetry missed during a partition from the edge agents' caches (agents run
+    /// with `--cache-s`): the mirror and the recording get every sample, in order.
+    #[arg(long)]
+    recover: bool,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -64,9 +68,11 @@ fn main() -> anyhow::Result<()> {
             r.max_file_age = std::time::Duration::from_secs(cli.record_max_file_s);
             r.sync_interval = std::time::Duration::from_millis(cli.record_sync_ms);
             r.history_window = std::time::Duration::from_secs(cli.record_window_s);
+            r.recover = cli.recover;
             r
         }),
         http: cli.http,
+        recover: cli.recover,
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

@@ -38,7 +38,7 @@ pub struct TwinCore {
     mirror: Arc<Mirror>,
     models: Arc<ServoModels>,
     instance: String,
-    _telemetry: zenoh::pubsub::Subscriber<()>,
+    _telemetry: meshlink::publish::TelemetrySubscriber,
     _liveliness: zenoh::pubsub::Subscriber<()>,
     analytics: crate::analytics::Analytics,
     recorder: Option<recorder::Recorder>,
@@ -59,6 +59,7 @@ impl TwinCore {
         let (new_keys, mut new_keys_rx) = tokio::sync::mpsc::channel::<String>(4096);
         let telemetry = declare_telemetry(
             session,
+            config.recover,
             Arc::clone(&mirror),
             Arc::clone(&taps),
             interlocks.then(|| Arc::clone(&changed)),
@@ -210,56 +211,54 @@ impl Drop for TwinCore {
 /// to `new_keys` to be declared.
 async fn declare_telemetry(
     session: &Session,
+    recover: bool,
     m: Arc<Mirror>,
     t: Arc<Taps>,
     ch: Option<Arc<Changed>>,
     new_keys: tokio::sync::mpsc::Sender<String>,
-) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
-    session
-        .declare_subscriber(keys::TELEMETRY_ALL)
-        .callback(move |sample| {
-            if sample.kind() != SampleKind::Put {
-                return;
-            }
-            let bytes = sample.payload().to_bytes();
-            let key = sample.key_expr().as_str();
-            let received_ns = protocol::time::now_ns();
-            let replayed = sample
-                .attachment()
-                .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
-            let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
-            if let Ok(true) = accepted {
-                let _ = new_keys.try_send(key.to_owned());
-            }
-            if accepted.is_ok() && (t.any() || ch.is_some()) {
-                if let Some(ParsedKey::Telemetry {
-                    robot,
-                    stream: Some(stream),
-                }) = keys::parse(key)
-                {
-                    if let Some(ch) = &ch {
-                        if matches!(stream, Stream::Joints | Stream::Gripper) {
-                            ch.mark(robot);
-                        }
+) -> Result<meshlink::publish::TelemetrySubscriber, TwinError> {
+    meshlink::publish::subscribe_telemetry(session, keys::TELEMETRY_ALL, recover, move |sample| {
+        if sample.kind() != SampleKind::Put {
+            return;
+        }
+        let bytes = sample.payload().to_bytes();
+        let key = sample.key_expr().as_str();
+        let received_ns = protocol::time::now_ns();
+        let replayed = sample
+            .attachment()
+            .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
+        let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
+        if let Ok(true) = accepted {
+            let _ = new_keys.try_send(key.to_owned());
+        }
+        if accepted.is_ok() && (t.any() || ch.is_some()) {
+            if let Some(ParsedKey::Telemetry {
+                robot,
+                stream: Some(stream),
+            }) = keys::parse(key)
+            {
+                if let Some(ch) = &ch {
+                    if matches!(stream, Stream::Joints | Stream::Gripper) {
+                        ch.mark(robot);
                     }
-                    if !t.any() {
-                        return;
-                    }
-                    t.offer(
-                        robot,
-                        &TapSample {
-                            stream,
-                            bytes: bytes.into_owned(),
-                            source_ns: sample.timestamp().map(|ts| ts.get_time().as_nanos()),
-                            received_ns,
-                        },
-                    );
                 }
+                if !t.any() {
+                    return;
+                }
+                t.offer(
+                    robot,
+                    &TapSample {
+                        stream,
+                        bytes: bytes.into_owned(),
+                        source_ns: sample.timestamp().map(|ts| ts.get_time().as_nanos()),
+                        received_ns,
+                    },
+                );
             }
-        })
-        .await
-        .map_err(|e| LinkError::zenoh(format!("declare subscriber {}", keys::TELEMETRY_ALL), &e))
-        .map_err(TwinError::from)
+        }
+    })
+    .await
+    .map_err(TwinError::from)
 }
 
 /// A service answering a query from its key expression and request payload.
