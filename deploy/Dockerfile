@@ -1,0 +1,15 @@
+# One image with every Twinmesh binary and zenohd 1.10.2; the compose file picks the role.
+# Build from the repository root: docker build -f deploy/Dockerfile -t twinmesh .
+FROM rust:1.95-bookworm AS build
+RUN apt-get update && apt-get install -y --no-install-recommends nodejs npm && rm -rf /var/lib/apt/lists/*
+WORKDIR /src
+COPY . .
+RUN cargo build --release --workspace --bins \
+ && cargo install zenohd --version 1.10.2 --locked --root /out \
+ && cp target/release/edge-agent target/release/twin-core target/release/cloud-analytics target/release/twinctl /out/bin/
+
+FROM debian:bookworm-slim
+COPY --from=build /out/bin/ /usr/local/bin/
+COPY deploy/zenoh/ /etc/twinmesh/
+COPY data/models/ /var/lib/twinmesh/models/
+WORKDIR /var/lib/twinmesh

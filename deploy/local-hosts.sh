@@ -1,0 +1,222 @@
+#!/usr/bin/env bash
+# Three "hosts" on one machine: network namespaces tm-edge-a, tm-edge-b and tm-cloud joined by
+# veth links (edge-a 10.77.1.2 <-> cloud 10.77.1.1, edge-b 10.77.2.2 <-> cloud 10.77.2.1), a
+# zenohd router in each, edge agents on the edges (Zenoh clients of their router, with
+# --cache-s), twin-core (--recover --record --http), and the model registry in the cloud.
+#
+#   deploy/local-hosts.sh up       create the namespaces and start everything
+#   deploy/local-hosts.sh test     up (if needed), run the scenarios, print the results table,
+#                                  down; exits non-zero when a scenario fails (KEEP=1: stay up)
+#   deploy/local-hosts.sh status   the twin's robot table, from the cloud namespace
+#   deploy/local-hosts.sh down     stop everything and delete the namespaces
+#
+# Needs root (ip netns), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked) and the
+# release binaries (cargo build --release --workspace --bins; TWINMESH_BIN overrides).
+# Addresses exist only inside the namespaces; nothing listens on the machine's own interfaces.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+BIN="${TWINMESH_BIN:-target/release}"
+ZENOHD="${ZENOHD:-$(command -v zenohd || echo "$HOME/.cargo/bin/zenohd")}"
+STATE="${TWINMESH_HOSTS_DIR:-/tmp/twinmesh-hosts}"
+CLIENT=deploy/zenoh/client.json5
+EDGE_A_JACKALS=5
+
+die() { echo "error: $*" >&2; exit 1; }
+in_ns() { local ns="$1"; shift; ip netns exec "tm-$ns" "$@"; }
+ctl() { in_ns cloud "$BIN/twinctl" --zenoh-config "$CLIENT" "$@"; }
+now_ms() { date +%s%3N; }
+
+# start <host> <name> <command...>: runs it in the host's namespace, logs to $STATE/logs.
+start() {
+    local host="$1" name="$2"; shift 2
+    in_ns "$host" "$@" >"$STATE/logs/$name.log" 2>&1 &
+    echo $! >"$STATE/pids/$name"
+}
+stop() {
+    local f="$STATE/pids/$1"
+    [ -f "$f" ] || return 0
+    kill "-${2:-TERM}" "$(cat "$f")" 2>/dev/null || true
+    rm -f "$f"
+}
+
+start_twin() {
+    start cloud twin-core "$BIN/twin-core" --zenoh-config "$CLIENT" --recover \
+        --record "$STATE/recording" --http 127.0.0.1:8080
+}
+
+robots_online() {
+    ctl --json robots 2>/dev/null | python3 -c '
+import json, sys
+rows = [json.loads(l) for l in sys.stdin if l.strip()]
+rows = rows[0] if len(rows) == 1 and isinstance(rows[0], list) else rows
+print(sum(1 for r in rows if r.get("online")))' 2>/dev/null || echo 0
+}
+
+wait_online() {
+    local want="$1" deadline=$(( $(date +%s) + ${2:-30} ))
+    while [ "$(robots_online)" -lt "$want" ]; do
+        [ "$(date +%s)" -lt "$deadline" ] || return 1
+        sleep 0.1
+    done
+}
+
+up() {
+    [ "$(id -u)" = 0 ] || die "network namespaces need root"
+    [ -x "$ZENOHD" ] || die "zenohd not found: cargo install zenohd --version 1.10.2 --locked (or set ZENOHD)"
+    for b in edge-agent twin-core twinctl cloud-analytics; do
+        [ -x "$BIN/$b" ] || die "$BIN/$b missing: cargo build --release --workspace --bins (or set TWINMESH_BIN)"
+    done
+    if ip netns list | grep -q '^tm-cloud'; then die "already up (deploy/local-hosts.sh down first)"; fi
+    rm -rf "$STATE" && mkdir -p "$STATE/logs" "$STATE/pids"
+    for h in edge-a edge-b cloud; do
+        ip netns add "tm-$h"
+        ip -n "tm-$h" link set lo up
+    done
+    for s in a b; do
+        local n=1; [ "$s" = b ] && n=2
+        ip link add "tm-$s-c" type veth peer name "tm-c-$s"
+        ip link set "tm-$s-c" netns "tm-edge-$s"
+        ip link set "tm-c-$s" netns tm-cloud
+        ip -n "tm-edge-$s" addr add "10.77.$n.2/24" dev "tm-$s-c"
+        ip -n tm-cloud addr add "10.77.$n.1/24" dev "tm-c-$s"
+        ip -n "tm-edge-$s" link set "tm-$s-c" up
+        ip -n tm-cloud link set "tm-c-$s" up
+    done
+    start cloud zenohd-cloud "$ZENOHD" -c deploy/zenoh/router-cloud.json5 \
+        -l tcp/10.77.1.1:7447 -l tcp/10.77.2.1:7447 -l tcp/127.0.0.1:7447
+    start edge-a zenohd-edge-a "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
+        -l tcp/127.0.0.1:7447 -e tcp/10.77.1.1:7447
+    start edge-b zenohd-edge-b "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
+        -l tcp/127.0.0.1:7447 -e tcp/10.77.2.1:7447
+    sleep 1
+    start_twin
+    mkdir -p "$STATE/models" && cp -r data/models/. "$STATE/models/"
+    start cloud registry "$BIN/cloud-analytics" --zenoh-config "$CLIENT" registry --dir "$STATE/models"
+    start edge-a agents-a-jackal "$BIN/edge-agent" --zenoh-config "$CLIENT" --kind jackal \
+        --robot a --count "$EDGE_A_JACKALS" --cache-s 15
+    start edge-a agent-a-wiring "$BIN/edge-agent" --zenoh-config "$CLIENT" --kind wiring7 \
+        --robot a-wiring --cache-s 15
+    start edge-b agent-b-jetcobot "$BIN/edge-agent" --zenoh-config "$CLIENT" --kind jetcobot \
+        --robot b-jetcobot --cache-s 15
+    wait_online $((EDGE_A_JACKALS + 2)) 60 || die "the twin does not see every robot online (logs: $STATE/logs)"
+    echo "up: edge-a (${EDGE_A_JACKALS} jackals a-1.., wiring7 a-wiring), edge-b (jetcobot b-jetcobot), cloud (zenohd, twin-core, registry); logs in $STATE/logs"
+}
+
+down() {
+    for f in "$STATE"/pids/*; do
+        [ -f "$f" ] && stop "$(basename "$f")"
+    done
+    sleep 0.5
+    for h in edge-a edge-b cloud; do
+        ip netns pids "tm-$h" 2>/dev/null | xargs -r kill -9 2>/dev/null || true
+        ip netns del "tm-$h" 2>/dev/null || true
+    done
+    echo "down"
+}
+
+# The seq numbers of a robot's stream in the twin's history: "count missing first last".
+history_gaps() {
+    ctl --json --timeout-ms 10000 history "$1" "$2" --since "${3:-120s}" | python3 -c '
+import json, sys
+seqs = sorted({json.loads(l)["header"]["seq"] for l in sys.stdin if l.strip().startswith("{")})
+if not seqs:
+    print("0 0 0 0"); sys.exit()
+print(len(seqs), seqs[-1] - seqs[0] + 1 - len(seqs), seqs[0], seqs[-1])'
+}
+
+# Largest gap between consecutive samples of the history, ms.
+history_max_gap_ms() {
+    ctl --json --timeout-ms 10000 history "$1" "$2" --since "${3:-120s}" | python3 -c '
+import json, sys
+t = sorted(json.loads(l)["header"]["stamp_ns"] for l in sys.stdin if l.strip().startswith("{"))
+print(round(max((b - a for a, b in zip(t, t[1:])), default=0) / 1e6))'
+}
+
+RESULTS=()
+FAILED=0
+report() { RESULTS+=("$(printf '| %-10s | %-44s | %12s | %-4s |' "$1" "$2" "$3" "$4")"); [ "$4" = ok ] || [ "$4" = info ] || FAILED=1; }
+
+scenario_partition() {
+    local robot=a-1 t0 t_off t_on offline_ms=-1 reconnect_ms=-1 refused=fail
+    t0=$(now_ms)
+    ip -n tm-edge-a link set tm-a-c down
+    for _ in $(seq 1 100); do
+        if ctl --json state "$robot" 2>/dev/null | grep -q '"online":false'; then
+            t_off=$(now_ms); offline_ms=$((t_off - t0)); break
+        fi
+        sleep 0.05
+    done
+    if ctl execute a-wiring --goal-joints 1.0,0.2,0.5,-1.0,0,0.5,0 >"$STATE/logs/refused.out" 2>&1; then
+        refused=fail
+    elif grep -q offline "$STATE/logs/refused.out"; then
+        refused=ok
+    fi
+    sleep $(( 10 - ($(now_ms) - t0) / 1000 ))
+    ip -n tm-edge-a link set tm-a-c up
+    t_on=$(now_ms)
+    for _ in $(seq 1 400); do
+        if ctl --json state "$robot" 2>/dev/null | grep -q '"online":true'; then
+            reconnect_ms=$(( $(now_ms) - t_on )); break
+        fi
+        sleep 0.05
+    done
+    sleep 3
+    read -r n missing first last < <(history_gaps "$robot" drive 60s)
+    report partition "robot marked offline after the cut, ms" "$offline_ms" "$([ "$offline_ms" -ge 0 ] && echo ok || echo FAIL)"
+    report partition "execute to a cut-off robot refused (offline)" "$refused" "$([ "$refused" = ok ] && echo ok || echo FAIL)"
+    report partition "reconnection after the link returns, ms" "$reconnect_ms" "$([ "$reconnect_ms" -ge 0 ] && echo ok || echo FAIL)"
+    report partition "drive samples in history (seq $first..$last)" "$n" info
+    report partition "samples lost during the 10 s cut" "$missing" "$([ "$n" -gt 0 ] && [ "$missing" = 0 ] && echo ok || echo FAIL)"
+}
+
+scenario_restart() {
+    local id t_kill t_up rebuild_ms=-1 accepted outage_ms gap_ms
+    id="restart-$(date +%s)"
+    ctl --json execute a-wiring --goal-joints 3.5,0.2,0.5,-1.0,0,0.5,0 >"$STATE/logs/restart-execute.out" 2>&1 &
+    local exec_pid=$!
+    sleep 1.5
+    t_kill=$(now_ms)
+    stop twin-core KILL
+    sleep 1
+    start_twin
+    t_up=$(now_ms)
+    if wait_online $((EDGE_A_JACKALS + 2)) 20; then rebuild_ms=$(( $(now_ms) - t_up )); fi
+    outage_ms=$(( $(now_ms) - t_kill ))
+    wait "$exec_pid" 2>/dev/null || true
+    sleep 8   # the motion finishes on the edge
+    accepted=$(ctl --json history a-wiring events --since 60s 2>/dev/null | grep -c '"trajectory.accepted"' || true)
+    gap_ms=$(history_max_gap_ms a-1 drive 30s)
+    report restart "mirror complete after the restart, ms" "$rebuild_ms" "$([ "$rebuild_ms" -ge 0 ] && echo ok || echo FAIL)"
+    report restart "trajectory accepted by the robot (times)" "$accepted" "$([ "$accepted" -le 1 ] && echo ok || echo FAIL)"
+    report restart "outage (kill to mirror complete), ms" "$outage_ms" info
+    report restart "largest gap in the new recording, ms" "$gap_ms" info
+}
+
+scenario_estop() {
+    local ms
+    ms=$(ctl --json estop b-jetcobot | python3 -c 'import json,sys; print(round(json.load(sys.stdin)["confirmed_after_ms"], 1))' || echo -1)
+    ctl estop b-jetcobot --release >/dev/null 2>&1 || true
+    report estop "e-stop cloud -> edge-b, confirmed, ms" "$ms" "$(python3 -c "print('ok' if $ms >= 0 else 'FAIL')")"
+}
+
+run_tests() {
+    if ! ip netns list | grep -q '^tm-cloud'; then up; fi
+    scenario_estop
+    scenario_partition
+    scenario_restart
+    echo
+    echo "| scenario   | figure                                       |        value | ok   |"
+    echo "|------------|----------------------------------------------|-------------:|------|"
+    printf '%s\n' "${RESULTS[@]}"
+    [ "${KEEP:-0}" = 1 ] || down >/dev/null
+    return "$FAILED"
+}
+
+case "${1:-}" in
+    up) up ;;
+    down) down ;;
+    status) ctl robots ;;
+    test) run_tests ;;
+    *) echo "usage: $0 up|down|status|test" >&2; exit 2 ;;
+esac
