@@ -36,7 +36,9 @@ start() {
 stop() {
     local f="$STATE/pids/$1"
     [ -f "$f" ] || return 0
-    kill "-${2:-TERM}" "$(cat "$f")" 2>/dev/null || true
+    local pid; pid=$(cat "$f")
+    kill "-${2:-TERM}" "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
     rm -f "$f"
 }
 
@@ -125,12 +127,23 @@ if not seqs:
 print(len(seqs), seqs[-1] - seqs[0] + 1 - len(seqs), seqs[0], seqs[-1])'
 }
 
-# Largest gap between consecutive samples of the history, ms.
-history_max_gap_ms() {
-    ctl --json --timeout-ms 10000 history "$1" "$2" --since "${3:-120s}" | python3 -c '
-import json, sys
-t = sorted(json.loads(l)["header"]["stamp_ns"] for l in sys.stdin if l.strip().startswith("{"))
-print(round(max((b - a for a, b in zip(t, t[1:])), default=0) / 1e6))'
+# Largest gap between consecutive recorded messages of a topic over every file of the
+# recording (the killed recorder's files included), ms, read with the Python mcap library.
+recording_max_gap_ms() {
+    python3 - "$1" "$STATE"/recording/*.mcap <<'PY'
+import sys
+from mcap.reader import make_reader
+topic, times = sys.argv[1], []
+for path in sys.argv[2:]:
+    with open(path, "rb") as f:
+        try:
+            for _, channel, message in make_reader(f).iter_messages(topics=[topic]):
+                times.append(message.log_time)
+        except Exception:
+            pass  # a file cut by SIGKILL: its complete chunks were read
+times.sort()
+print(round(max((b - a for a, b in zip(times, times[1:])), default=0) / 1e6))
+PY
 }
 
 RESULTS=()
@@ -186,11 +199,11 @@ scenario_restart() {
     wait "$exec_pid" 2>/dev/null || true
     sleep 8   # the motion finishes on the edge
     accepted=$(ctl --json history a-wiring events --since 60s 2>/dev/null | grep -c '"trajectory.accepted"' || true)
-    gap_ms=$(history_max_gap_ms a-1 drive 30s)
+    gap_ms=$(recording_max_gap_ms fleet/a-1/telemetry/drive)
     report restart "mirror complete after the restart, ms" "$rebuild_ms" "$([ "$rebuild_ms" -ge 0 ] && echo ok || echo FAIL)"
     report restart "trajectory accepted by the robot (times)" "$accepted" "$([ "$accepted" -le 1 ] && echo ok || echo FAIL)"
     report restart "outage (kill to mirror complete), ms" "$outage_ms" info
-    report restart "largest gap in the new recording, ms" "$gap_ms" info
+    report restart "largest gap of a-1's recording across it, ms" "$gap_ms" "$([ "$gap_ms" -le $((outage_ms + 1500)) ] && echo ok || echo FAIL)"
 }
 
 scenario_estop() {
