@@ -2,7 +2,8 @@
 #![allow(clippy::unwrap_used, clippy::too_many_lines)]
 //! The web HMI in a real headless Chromium (Debian's `chromium`, driven by `playwright-core`
 //! from `tests/web`, both installed by `.ci/run`): the page loads with no console errors and
-//! no request off the twin's host, the 3D canvas draws more than its background, values update,
+//! no request off the twin's host, the 3D canvas draws more than its background, the charts
+//! hold the recorder's history, values update,
 //! plan / rehearse / execute / adaptive clamping / teleoperation go through the twin's services and show their
 //! errors, the fleet view lists and filters 100+ robots, and pressing E-STOP halts the
 //! emulated robot (checked here, over Zenoh, on the twin's mirror).
@@ -31,7 +32,9 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         "tests/web needs its npm packages: npm ci --prefix tests/web (.ci/run does it)"
     );
     let http = format!("127.0.0.1:{}", free_port());
-    let mut mesh = Mesh::twin_with(&["--http", &http]);
+    let record = std::env::temp_dir().join(format!("twinmesh-hmi-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&record);
+    let mut mesh = Mesh::twin_with(&["--http", &http, "--record", record.to_str().unwrap()]);
     for kind in ["wiring7", "jackal", "jetcobot"] {
         mesh.agent(kind, &format!("{kind}-1"), &[]);
     }
@@ -121,6 +124,7 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         .as_str()
         .unwrap()
         .contains("mA"));
+    assert!(report["history_span_s"].as_f64().unwrap() > 5.0);
     assert!(shot.is_file(), "the screenshot {}", shot.display());
     println!("screenshot: {}", shot.display());
 
@@ -145,4 +149,6 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         "the e-stopped robot still moves: {moved} in 0.5 s"
     );
     assert!(b.joints.velocity.iter().all(|v| v.abs() < 1e-3));
+    drop(mesh);
+    let _ = std::fs::remove_dir_all(&record);
 }

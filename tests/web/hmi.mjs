@@ -101,6 +101,11 @@ await step('open the arm from the fleet table', async () => {
   await page.click(`#fleet-table tbody tr[data-robot="${arm}"]`);
   await page.waitForFunction((a) => window.twinmesh.view === 'robot' && window.twinmesh.detail && window.twinmesh.detail.robot === a && window.twinmesh.charts, arm, { timeout: 10000 });
 });
+// The charts are filled with the recorder's last minute (twin-core records in this test).
+out.history_span_s = await step('the charts hold the recorder\'s history', () => page.waitForFunction(() => {
+  const d = window.twinmesh.charts.joints.data[0];
+  return d.length > 1 && d[d.length - 1] - d[0] > 5 && d[d.length - 1] - d[0];
+}, null, { timeout: 15000 }).then(h => h.jsonValue()));
 await step('plan a motion from the page', async () => {
   await page.fill('#goal', '1.0, 10, 30, -60, 0, 30, 0');
   await page.click('#plan');

@@ -205,23 +205,26 @@ async function fillHistory(robot, c) {
   if (!ui.info || !ui.info.recording) return;
   const get = (stream) => api('GET', `/api/robots/${encodeURIComponent(robot)}/history/${stream}?since_s=60`).catch(e => { console.info(`history ${stream}: ${e.message}`); return []; });
   if (c.joints || c.railChart) {
+    const joints = [], rail = [];
     let prev = null;
     for (const d of await get('joints')) {
       const t = d.header.stamp_ns / 1e9;
-      if (c.joints) c.joints.push(t, c.revolute.map(i => d.position[i] / DEG));
+      if (c.joints) joints.push([t, c.revolute.map(i => d.position[i] / DEG)]);
       if (c.railChart) {
         const v = d.velocity[c.rail];
         const a = prev && t > prev.t ? (v - prev.v) / (t - prev.t) : null;
         prev = { t, v };
-        c.railChart.push(t, [d.position[c.rail], v, a]);
+        rail.push([t, [d.position[c.rail], v, a]]);
       }
     }
+    if (c.joints) c.joints.prepend(joints);
+    if (c.railChart) c.railChart.prepend(rail);
   }
-  if (c.gripper) for (const d of await get('gripper')) c.gripper.push(d.header.stamp_ns / 1e9, [d.current_ma, null, c.model.damage_current_ma]);
-  if (c.wheels) for (const d of await get('drive')) {
-    const t = d.header.stamp_ns / 1e9;
-    c.wheels.push(t, d.motors.map(m => m.wheel_speed_rad_s));
-    c.currents.push(t, d.motors.map(m => m.current_a));
+  if (c.gripper) c.gripper.prepend((await get('gripper')).map(d => [d.header.stamp_ns / 1e9, [d.current_ma, null, c.model.damage_current_ma]]));
+  if (c.wheels) {
+    const drive = await get('drive');
+    c.wheels.prepend(drive.map(d => [d.header.stamp_ns / 1e9, d.motors.map(m => m.wheel_speed_rad_s)]));
+    c.currents.prepend(drive.map(d => [d.header.stamp_ns / 1e9, d.motors.map(m => m.current_a)]));
   }
 }
 

@@ -49,6 +49,24 @@ export class Chart {
     if (now - this.last > REDRAW_MS) this.redraw();
   }
 
+  // Puts older samples (the recorder's history) in front of what the chart holds:
+  // `points` is [[t_s, values], ...] in time order; samples not older than the first held one
+  // are skipped.
+  prepend(points) {
+    const first = this.data[0].length ? this.data[0][0] : Infinity;
+    const older = points.filter(([t]) => t < first);
+    if (!older.length) return;
+    this.data[0].unshift(...older.map(([t]) => t));
+    for (let i = 1; i < this.data.length; i++) {
+      this.data[i].unshift(...older.map(([, v]) => (v[i - 1] == null || !isFinite(v[i - 1]) ? null : v[i - 1])));
+    }
+    const cut = this.data[0][this.data[0].length - 1] - WINDOW_S;
+    let k = 0;
+    while (k < this.data[0].length && this.data[0][k] < cut) k++;
+    if (k) this.data.forEach(a => a.splice(0, k));
+    this.dirty = true;
+  }
+
   redraw() {
     if (!this.dirty) return;
     this.dirty = false;

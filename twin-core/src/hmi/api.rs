@@ -290,17 +290,23 @@ async fn history(
         keys::twin_history(&robot, stream),
         (since * 1e3) as u64
     );
-    let replies = s
-        .session
+    // The replies come from this process's own recorder: they are handed to this callback
+    // synchronously on the replying task, so it must never block (a bounded handler that
+    // fills up would stall the runtime's workers while this handler waits to drain it).
+    let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel();
+    s.session
         .get(selector.as_str())
         .consolidation(zenoh::query::ConsolidationMode::None)
         .timeout(PLAN_TIMEOUT)
+        .callback(move |reply| {
+            let _ = tx.send(reply);
+        })
         .await
         .map_err(|e| ApiError::new(StatusCode::BAD_GATEWAY, "link", e.to_string()))?;
     let mut body = Vec::with_capacity(64 * 1024);
     body.push(b'[');
     let mut n = 0usize;
-    while let Ok(reply) = replies.recv_async().await {
+    while let Some(reply) = rx.recv().await {
         match reply.result() {
             Ok(sample) => {
                 if n > 0 {
