@@ -9,6 +9,7 @@
 #                                  down; exits non-zero when a scenario fails (KEEP=1: stay up)
 #   deploy/local-hosts.sh status   the twin's robot table, from the cloud namespace
 #   deploy/local-hosts.sh down     stop everything and delete the namespaces
+#   (ACL=0: routers without access control, to see what the security scenario's rules stop)
 #
 # Needs root (ip netns), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked) and the
 # release binaries (cargo build --release --workspace --bins; TWINMESH_BIN overrides).
@@ -63,6 +64,35 @@ wait_online() {
     done
 }
 
+# Access control (Zenoh ACL, by the interface a message comes in on). Edge routers: nothing
+# that connects locally (agents, or anyone else on the edge host) may put a command; commands
+# come only over the uplink from the cloud, where the twin is. Cloud router: each edge link may
+# carry only its own site's robots (edge-a: fleet/a-*, edge-b: fleet/b-*) and no command.
+# ACL=0 starts the routers without access control (the security scenario then fails: that is
+# how to see what the rules stop).
+acl_switch() { if [ "${ACL:-1}" = 0 ]; then sed 's/enabled: true/enabled: false/'; else cat; fi; }
+acl_edge() {
+    cat <<'JSON'
+{enabled: true, default_permission: "allow",
+ rules: [{id: "no-local-commands", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/*/cmd/**"]}],
+ subjects: [{id: "local", interfaces: ["lo"]}],
+ policies: [{rules: ["no-local-commands"], subjects: ["local"]}]}
+JSON
+}
+acl_cloud() {
+    cat <<'JSON'
+{enabled: true, default_permission: "allow",
+ rules: [
+  {id: "not-b-from-a", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/b-$*/**"]},
+  {id: "not-a-from-b", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/a-$*/**"]},
+  {id: "no-edge-commands", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/*/cmd/**"]}],
+ subjects: [{id: "edge-a", interfaces: ["tm-c-a"]}, {id: "edge-b", interfaces: ["tm-c-b"]}],
+ policies: [
+  {rules: ["not-b-from-a", "no-edge-commands"], subjects: ["edge-a"]},
+  {rules: ["not-a-from-b", "no-edge-commands"], subjects: ["edge-b"]}]}
+JSON
+}
+
 up() {
     [ "$(id -u)" = 0 ] || die "network namespaces need root"
     [ -x "$ZENOHD" ] || die "zenohd not found: cargo install zenohd --version 1.10.2 --locked (or set ZENOHD)"
@@ -86,11 +116,12 @@ up() {
         ip -n tm-cloud link set "tm-c-$s" up
     done
     start cloud zenohd-cloud "$ZENOHD" -c deploy/zenoh/router-cloud.json5 \
-        -l tcp/10.77.1.1:7447 -l tcp/10.77.2.1:7447 -l tcp/127.0.0.1:7447
+        -l tcp/10.77.1.1:7447 -l tcp/10.77.2.1:7447 -l tcp/127.0.0.1:7447 \
+        --cfg "access_control:$(acl_cloud | acl_switch)"
     start edge-a zenohd-edge-a "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
-        -l tcp/127.0.0.1:7447 -e tcp/10.77.1.1:7447
+        -l tcp/127.0.0.1:7447 -e tcp/10.77.1.1:7447 --cfg "access_control:$(acl_edge | acl_switch)"
     start edge-b zenohd-edge-b "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
-        -l tcp/127.0.0.1:7447 -e tcp/10.77.2.1:7447
+        -l tcp/127.0.0.1:7447 -e tcp/10.77.2.1:7447 --cfg "access_control:$(acl_edge | acl_switch)"
     sleep 1
     start_twin
     mkdir -p "$STATE/models" && cp -r data/models/. "$STATE/models/"
@@ -213,9 +244,44 @@ scenario_estop() {
     report estop "e-stop cloud -> edge-b, confirmed, ms" "$ms" "$(python3 -c "print('ok' if $ms >= 0 else 'FAIL')")"
 }
 
+# An intruder on edge-a (a local Zenoh session, the Python eclipse-zenoh client) tries to
+# e-stop a robot of its own site and to spoof the telemetry of edge-b's robot.
+scenario_security() {
+    local estop spoofed
+    in_ns edge-a python3 - <<'PY' >"$STATE/logs/intruder.out" 2>&1 || true
+import json, time, zenoh
+conf = zenoh.Config()
+conf.insert_json5("mode", '"client"')
+conf.insert_json5("connect/endpoints", '["tcp/127.0.0.1:7447"]')
+conf.insert_json5("scouting/multicast/enabled", "false")
+with zenoh.open(conf) as s:
+    stop = {"schema": "twinmesh.estop", "version": 1, "header": {"issuer": "intruder", "stamp_ns": time.time_ns()}, "engage": True, "reason": "intruder"}
+    for _ in range(10):
+        s.put("fleet/a-1/cmd/estop", json.dumps(stop), encoding=zenoh.Encoding.APPLICATION_JSON)
+        time.sleep(0.05)
+    for i in range(100):
+        doc = {"schema": "twinmesh.joint_state", "version": 1,
+               "header": {"robot": "b-jetcobot", "kind": "jetcobot", "seq": 10**9 + i, "tick": 10**9 + i, "stamp_ns": time.time_ns()},
+               "names": ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6"],
+               "position": [1.0] * 6, "velocity": [0.0] * 6, "effort": [0.0] * 6}
+        s.put("fleet/b-jetcobot/telemetry/joints", json.dumps(doc), encoding=zenoh.Encoding.APPLICATION_JSON)
+        time.sleep(0.02)
+print("intruder done")
+PY
+    sleep 1
+    estop=$(ctl --json state a-1 | python3 -c 'import json,sys; d=json.load(sys.stdin); print("engaged" if (d.get("status") or {}).get("estop") else "not engaged")')
+    spoofed=$(ctl --json history b-jetcobot joints --since 20s | python3 -c '
+import json, sys
+print(sum(1 for l in sys.stdin if l.strip().startswith("{") and json.loads(l)["header"]["seq"] >= 10**9))')
+    report security "intruder e-stop of a-1 on its own edge" "$estop" "$([ "$estop" = "not engaged" ] && echo ok || echo FAIL)"
+    report security "spoofed b-jetcobot samples recorded" "$spoofed" "$([ "$spoofed" = 0 ] && echo ok || echo FAIL)"
+    grep -q "intruder done" "$STATE/logs/intruder.out" || report security "intruder ran (logs/intruder.out)" no FAIL
+}
+
 run_tests() {
     if ! ip netns list | grep -q '^tm-cloud'; then up; fi
     scenario_estop
+    scenario_security
     scenario_partition
     scenario_restart
     echo
