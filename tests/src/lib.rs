@@ -257,6 +257,23 @@ impl Mesh {
         run(name, &a, timeout).unwrap_or_else(|e| panic!("{name}: {e}"))
     }
 
+    /// Starts `cloud-analytics registry` on the model directory `dir`, connected to the twin.
+    #[must_use]
+    pub fn registry(&self, dir: &Path) -> Proc {
+        Proc::start(
+            "cloud-analytics",
+            &[
+                "--connect".into(),
+                self.endpoint(),
+                "--listen".into(),
+                endpoint(free_port()),
+                "registry".into(),
+                "--dir".into(),
+                dir.to_string_lossy().into_owned(),
+            ],
+        )
+    }
+
     /// `--connect <twin endpoint>` for a tool.
     #[must_use]
     pub fn connect_args(&self) -> Vec<String> {
@@ -280,6 +297,21 @@ pub async fn session(endpoint: &str) -> zenoh::Session {
     zenoh::open(c)
         .await
         .unwrap_or_else(|e| panic!("zenoh open: {e}"))
+}
+
+/// The twin's mirrored state of `robot` (`twin/<robot>/state`), `None` without an answer
+/// within 1 s.
+pub async fn twin_state(
+    s: &zenoh::Session,
+    robot: &str,
+) -> Option<protocol::messages::twin::TwinState> {
+    meshlink::query::get_one(
+        s,
+        &protocol::keys::twin_state(robot),
+        Duration::from_secs(1),
+    )
+    .await
+    .ok()
 }
 
 /// Polls `f` every 10 ms until it returns `Some`, or fails after `timeout` with `what`.

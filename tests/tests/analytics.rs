@@ -15,7 +15,7 @@ use protocol::messages::analytics::{ClampReply, ClampRequest, Diagnosis};
 use protocol::messages::command::{CommandHeader, CommandKind, DriveFault, TwistCommand};
 use protocol::messages::telemetry::Event;
 use protocol::messages::twin::TwinState;
-use twinmesh_tests::{endpoint, free_port, session, wait_for, Mesh, Proc};
+use twinmesh_tests::{session, wait_for, Mesh};
 
 /// A copy of the committed registry (`data/models`) in a fresh directory.
 fn registry_copy(tag: &str) -> PathBuf {
@@ -31,21 +31,6 @@ fn registry_copy(tag: &str) -> PathBuf {
         .unwrap_or_else(|e| panic!("{name} v1 is committed in data/models: {e}"));
     }
     dst
-}
-
-fn registry(mesh: &Mesh, dir: &Path) -> Proc {
-    Proc::start(
-        "cloud-analytics",
-        &[
-            "--connect".into(),
-            mesh.endpoint(),
-            "--listen".into(),
-            endpoint(free_port()),
-            "registry".into(),
-            "--dir".into(),
-            dir.to_string_lossy().into_owned(),
-        ],
-    )
 }
 
 async fn diagnosis(s: &zenoh::Session, robot: &str) -> Option<Diagnosis> {
@@ -79,7 +64,7 @@ async fn an_injected_f3_is_diagnosed_within_seconds_and_a_new_model_version_is_p
     let dir = registry_copy("diag");
     let mut mesh = Mesh::twin();
     mesh.agent("jackal", "jd", &[]);
-    let mut reg = registry(&mesh, &dir);
+    let mut reg = mesh.registry(&dir);
     let s = session(&mesh.endpoint()).await;
     wait_for(Duration::from_secs(15), "jd mirrored", || async {
         meshlink::query::get_one::<TwinState>(&s, &keys::twin_state("jd"), Duration::from_secs(1))
@@ -208,7 +193,7 @@ async fn adaptive_clamping_stays_below_the_damage_level_and_a_current_mismatch_r
     let dir = registry_copy("clamp");
     let mut mesh = Mesh::twin();
     mesh.agent("wiring7", "wc", &[]);
-    let _reg = registry(&mesh, &dir);
+    let _reg = mesh.registry(&dir);
     let s = session(&mesh.endpoint()).await;
     let request = ClampRequest {
         cable_diameter_mm: 2.0,

@@ -13,15 +13,9 @@ use std::time::Duration;
 
 use protocol::keys;
 use protocol::messages::twin::TwinState;
-use twinmesh_tests::{endpoint, free_port, session, wait_for, Mesh, Proc};
+use twinmesh_tests::{free_port, session, twin_state, wait_for, Mesh};
 
 const FLEET: usize = 100;
-
-async fn state(s: &zenoh::Session, robot: &str) -> Option<TwinState> {
-    meshlink::query::get_one::<TwinState>(s, &keys::twin_state(robot), Duration::from_secs(2))
-        .await
-        .ok()
-}
 
 #[tokio::test(flavor = "multi_thread")]
 async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
@@ -41,18 +35,7 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     mesh.agent("jackal", "fleet", &["--count", &FLEET.to_string()]);
     // The model registry on the committed models (read only: nothing is published).
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models");
-    mesh.procs.push(Proc::start(
-        "cloud-analytics",
-        &[
-            "--connect".into(),
-            mesh.endpoint(),
-            "--listen".into(),
-            endpoint(free_port()),
-            "registry".into(),
-            "--dir".into(),
-            models.to_string_lossy().into_owned(),
-        ],
-    ));
+    mesh.procs.push(mesh.registry(&models));
     let s = session(&mesh.endpoint()).await;
     wait_for(
         Duration::from_secs(30),
@@ -130,13 +113,13 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
 
     // The emulated robot halted: e-stop engaged in its controller, and it does not move.
     let a = wait_for(Duration::from_secs(5), "wiring7-1 e-stopped", || async {
-        state(&s, "wiring7-1")
+        twin_state(&s, "wiring7-1")
             .await
             .filter(|st| st.status.as_ref().is_some_and(|x| x.estop))
     })
     .await;
     tokio::time::sleep(Duration::from_millis(500)).await;
-    let b = state(&s, "wiring7-1").await.unwrap();
+    let b = twin_state(&s, "wiring7-1").await.unwrap();
     let moved = a
         .joints
         .position

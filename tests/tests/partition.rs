@@ -12,8 +12,7 @@ use std::time::{Duration, Instant};
 
 use protocol::keys;
 use protocol::messages::telemetry::{JointState, Stream};
-use protocol::messages::twin::TwinState;
-use twinmesh_tests::{endpoint, free_port, session, wait_for, Mesh, Proc};
+use twinmesh_tests::{endpoint, free_port, session, twin_state, wait_for, Mesh, Proc};
 
 /// A TCP forwarder from `port` to `upstream` that can be cut: cutting closes every open
 /// connection and refuses new ones until it is restored.
@@ -68,12 +67,6 @@ impl Forwarder {
     }
 }
 
-async fn state(s: &zenoh::Session, robot: &str) -> Option<TwinState> {
-    meshlink::query::get_one::<TwinState>(s, &keys::twin_state(robot), Duration::from_secs(1))
-        .await
-        .ok()
-}
-
 #[tokio::test(flavor = "multi_thread")]
 async fn telemetry_published_during_a_partition_reaches_the_history() {
     let _serial = twinmesh_tests::serial().await;
@@ -104,17 +97,17 @@ async fn telemetry_published_during_a_partition_reaches_the_history() {
     );
     let s = session(&mesh.endpoint()).await;
     wait_for(Duration::from_secs(15), "cut-1 mirrored online", || async {
-        state(&s, "cut-1").await.filter(|st| st.online)
+        twin_state(&s, "cut-1").await.filter(|st| st.online)
     })
     .await;
     tokio::time::sleep(Duration::from_secs(1)).await;
-    let before = state(&s, "cut-1").await.unwrap();
+    let before = twin_state(&s, "cut-1").await.unwrap();
 
     // The cut: 10 s while the agent keeps publishing at 50 Hz.
     forwarder.cut();
     let cut_at = Instant::now();
     let offline = wait_for(Duration::from_secs(5), "cut-1 marked offline", || async {
-        state(&s, "cut-1").await.filter(|st| !st.online)
+        twin_state(&s, "cut-1").await.filter(|st| !st.online)
     })
     .await;
     let offline_after = cut_at.elapsed();
@@ -131,13 +124,13 @@ async fn telemetry_published_during_a_partition_reaches_the_history() {
     forwarder.restore();
     let restored_at = Instant::now();
     wait_for(Duration::from_secs(20), "cut-1 back online", || async {
-        state(&s, "cut-1").await.filter(|st| st.online)
+        twin_state(&s, "cut-1").await.filter(|st| st.online)
     })
     .await;
     let reconnect = restored_at.elapsed();
     // Let the recovery queries and the recorder's next chunk complete.
     tokio::time::sleep(Duration::from_secs(3)).await;
-    let after = state(&s, "cut-1").await.unwrap();
+    let after = twin_state(&s, "cut-1").await.unwrap();
 
     // The history of the whole run: every joints sample from before the cut to after it.
     let replies = s
