@@ -18,6 +18,9 @@
 //! twin/<robot>/alarms                 the twin's alarm Events (interlocks: over-current,
 //!                                     proximity), published
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
+//! twin/@core/<instance>/member        liveliness token of a sharded twin-core instance
+//!                                     (`--shard`): the members share the fleet by
+//!                                     [`crate::shard::owner`]
 //! bench/raw/joints                    raw Zenoh baseline of `twinctl bench telemetry`
 //! bench/sink/stats                    queryable: LatencySummary of that baseline
 //! ```
@@ -250,6 +253,23 @@ pub fn twin_stats(instance: &str) -> String {
 
 /// `twin/@core/*/stats`: the counters of every twin-core instance.
 pub const TWIN_STATS_ALL: &str = "twin/@core/*/stats";
+
+/// `twin/@core/<instance>/member`: the liveliness token of a sharded twin-core instance.
+#[must_use]
+pub fn twin_member(instance: &str) -> String {
+    format!("twin/@core/{instance}/member")
+}
+
+/// `twin/@core/*/member`: every sharded twin-core instance's token.
+pub const TWIN_MEMBER_ALL: &str = "twin/@core/*/member";
+
+/// The instance of a `twin/@core/<instance>/member` key.
+#[must_use]
+pub fn parse_member(key: &str) -> Option<&str> {
+    key.strip_prefix("twin/@core/")?
+        .strip_suffix("/member")
+        .filter(|i| !i.is_empty() && !i.contains('/'))
+}
 
 /// `bench/raw/joints`: the raw Zenoh baseline of the telemetry benchmark.
 pub const BENCH_RAW: &str = "bench/raw/joints";

@@ -7,7 +7,8 @@
 //! * [`codec`]: the one entry point that turns documents into bytes and back, checking the
 //!   schema name and version of every document it decodes;
 //! * [`robots`]: the robot descriptions (joints, limits, D-H tables, base dimensions) of the
-//!   three robot kinds, loaded from the JSON files under `protocol/robots/`.
+//!   three robot kinds, loaded from the JSON files under `protocol/robots/`;
+//! * [`shard`]: which twin-core instance of a sharded twin owns a robot.
 //!
 //! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the robot
 //! descriptions are embedded at compile time).
@@ -17,6 +18,7 @@ pub mod keys;
 pub mod messages;
 pub mod robots;
 pub mod schemas;
+pub mod shard;
 pub mod time;
 
 pub use codec::{decode, encode, DecodeError, Document, JSON_ENCODING};

@@ -43,6 +43,7 @@ use zenoh::Session;
 use crate::alarms::Alarms;
 use crate::mirror::Mirror;
 use crate::services::{self, ServiceReply};
+use crate::shard::Shard;
 
 /// Mean wheel surface speed below which a window is not diagnosed, m/s.
 pub const MOVING_M_S: f64 = 0.15;
@@ -169,49 +170,35 @@ enum Input {
 }
 
 /// Starts the analytics on `session`.
-pub async fn start(session: &Session, mirror: Arc<Mirror>) -> Result<Analytics, LinkError> {
+pub async fn start(
+    session: &Session,
+    mirror: Arc<Mirror>,
+    shard: Arc<Shard>,
+) -> Result<Analytics, LinkError> {
     let deployed = Arc::new(Deployed::default());
     let (tx, rx) = tokio::sync::mpsc::unbounded_channel::<Input>();
     let mut subs = Vec::new();
-    let d = Arc::clone(&deployed);
-    let t = tx.clone();
     subs.push(
-        session
-            .declare_subscriber(keys::telemetry("*", Stream::Drive))
-            .callback(move |s| {
-                if !d.has_drive.load(Ordering::Acquire) {
-                    return;
-                }
-                let Some(ParsedKey::Telemetry { robot, .. }) = keys::parse(s.key_expr().as_str())
-                else {
-                    return;
-                };
-                if let Ok(doc) = protocol::decode::<DriveState>(&s.payload().to_bytes()) {
-                    let _ = t.send(Input::Drive(robot.to_owned(), doc));
-                }
-            })
-            .await
-            .map_err(|e| LinkError::zenoh("declare drive subscriber", &e))?,
+        model_input(
+            session,
+            Stream::Drive,
+            (&deployed, |d| &d.has_drive),
+            &shard,
+            &tx,
+            Input::Drive,
+        )
+        .await?,
     );
-    let d = Arc::clone(&deployed);
-    let t = tx.clone();
     subs.push(
-        session
-            .declare_subscriber(keys::telemetry("*", Stream::Gripper))
-            .callback(move |s| {
-                if !d.has_gripper.load(Ordering::Acquire) {
-                    return;
-                }
-                let Some(ParsedKey::Telemetry { robot, .. }) = keys::parse(s.key_expr().as_str())
-                else {
-                    return;
-                };
-                if let Ok(doc) = protocol::decode::<GripperState>(&s.payload().to_bytes()) {
-                    let _ = t.send(Input::Gripper(robot.to_owned(), doc));
-                }
-            })
-            .await
-            .map_err(|e| LinkError::zenoh("declare gripper subscriber", &e))?,
+        model_input(
+            session,
+            Stream::Gripper,
+            (&deployed, |d| &d.has_gripper),
+            &shard,
+            &tx,
+            Input::Gripper,
+        )
+        .await?,
     );
     let t = tx.clone();
     subs.push(
@@ -229,34 +216,76 @@ pub async fn start(session: &Session, mirror: Arc<Mirror>) -> Result<Analytics, 
             .map_err(|e| LinkError::zenoh("declare announcement subscriber", &e))?,
     );
     let mut queryables = Vec::new();
-    let t = tx.clone();
+    let (t, sh) = (tx.clone(), Arc::clone(&shard));
     queryables.push(
         session
             .declare_queryable(keys::TWIN_DIAGNOSIS_ALL)
             .callback(move |q| {
-                let _ = t.send(Input::DiagnosisQuery(q));
+                if sh.answers(q.key_expr().as_str()) {
+                    let _ = t.send(Input::DiagnosisQuery(q));
+                }
             })
             .await
             .map_err(|e| LinkError::zenoh("declare diagnosis queryable", &e))?,
     );
-    let t = tx.clone();
+    let (t, sh) = (tx.clone(), Arc::clone(&shard));
     queryables.push(
         session
             .declare_queryable(keys::twin_clamp("*"))
             .callback(move |q| {
-                let _ = t.send(Input::ClampQuery(q));
+                if sh.answers(q.key_expr().as_str()) {
+                    let _ = t.send(Input::ClampQuery(q));
+                }
             })
             .await
             .map_err(|e| LinkError::zenoh("declare clamp queryable", &e))?,
     );
     let loader = tokio::spawn(fetch_missing(session.clone(), Arc::clone(&deployed)));
-    let worker = tokio::spawn(work(session.clone(), mirror, Arc::clone(&deployed), rx));
+    let worker = tokio::spawn(work(
+        session.clone(),
+        mirror,
+        shard,
+        Arc::clone(&deployed),
+        rx,
+    ));
     Ok(Analytics {
         deployed,
         _subscribers: subs,
         _queryables: queryables,
         tasks: vec![loader, worker],
     })
+}
+
+/// A subscriber on `stream` of every robot this instance owns that hands decoded documents to
+/// the worker while a model for them is loaded (`has_model`), and drops them otherwise.
+async fn model_input<T: protocol::Document + Send + 'static>(
+    session: &Session,
+    stream: Stream,
+    (deployed, has_model): (&Arc<Deployed>, fn(&Deployed) -> &AtomicBool),
+    shard: &Arc<Shard>,
+    tx: &tokio::sync::mpsc::UnboundedSender<Input>,
+    wrap: fn(String, T) -> Input,
+) -> Result<zenoh::pubsub::Subscriber<()>, LinkError> {
+    let (d, sh, t) = (Arc::clone(deployed), Arc::clone(shard), tx.clone());
+    session
+        .declare_subscriber(keys::telemetry("*", stream))
+        .callback(move |s| {
+            if !has_model(&d).load(Ordering::Acquire) {
+                return;
+            }
+            let Some(ParsedKey::Telemetry { robot, .. }) = keys::parse(s.key_expr().as_str())
+            else {
+                return;
+            };
+            if !sh.owns(robot) {
+                return;
+            }
+            if let Ok(doc) = protocol::decode::<T>(&s.payload().to_bytes()) {
+                let _ = t.send(wrap(robot.to_owned(), doc));
+            }
+        })
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare {} subscriber", stream.as_str()), &e))
 }
 
 /// Fetches `name` (latest, or a version) from the registry and installs it.
@@ -304,6 +333,7 @@ struct GripperWatch {
 async fn work(
     session: Session,
     mirror: Arc<Mirror>,
+    shard: Arc<Shard>,
     deployed: Arc<Deployed>,
     mut rx: tokio::sync::mpsc::UnboundedReceiver<Input>,
 ) {
@@ -347,7 +377,8 @@ async fn work(
             Input::DiagnosisQuery(q) => {
                 let key = q.key_expr().clone();
                 let mut any = false;
-                for (robot, w) in &drives {
+                // A robot that passed to another shard member is that member's to answer.
+                for (robot, w) in drives.iter().filter(|(r, _)| shard.owns(r)) {
                     let k = keys::twin_diagnosis(robot);
                     let Some(bytes) = &w.latest else { continue };
                     if zenoh::key_expr::KeyExpr::new(k.as_str()).is_ok_and(|ke| ke.intersects(&key))

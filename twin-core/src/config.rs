@@ -18,6 +18,8 @@ pub struct TwinConfig {
     /// Subscribe to telemetry with recovery from the agents' caches (`--recover`): after a
     /// partition the mirror and the recorder get what was published during the cut.
     pub recover: bool,
+    /// Join the sharded twin (`--shard`): share the fleet with the other members.
+    pub shard: bool,
 }
 
 impl TwinConfig {
@@ -31,6 +33,7 @@ impl TwinConfig {
             record: None,
             http: None,
             recover: false,
+            shard: false,
         }
     }
 

@@ -8,6 +8,7 @@
 //! * [`execute`]: the virtual-physical loop of one motion (plan, rehearse, dispatch, watch,
 //!   compare, re-estimate the servo model);
 //! * [`safety`]: the interlocks (gripper over-current, proximity) that e-stop a robot;
+//! * [`shard`]: the sharded twin (`--shard`): which robots this instance owns;
 //! * [`hmi`]: the web page (`--http`): 3D view, charts, alarms and controls;
 //! * [`node`]: the Zenoh wiring; [`run`] is what the `twin-core` binary calls.
 
@@ -20,6 +21,7 @@ pub mod mirror;
 pub mod node;
 pub mod safety;
 pub mod services;
+pub mod shard;
 pub mod taps;
 
 pub use config::TwinConfig;

@@ -47,6 +47,11 @@ struct Cli {
     /// with `--cache-s`): the mirror and the recording get every sample, in order.
     #[arg(long)]
     recover: bool,
+    /// Share the fleet with the other twin-core instances started with `--shard` (each
+    /// needs its own `--instance`): each owns a subset of the robots (rendezvous hashing over
+    /// the members' liveliness tokens), and a dead member's robots pass to the others.
+    #[arg(long)]
+    shard: bool,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -73,6 +78,7 @@ fn main() -> anyhow::Result<()> {
         }),
         http: cli.http,
         recover: cli.recover,
+        shard: cli.shard,
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

@@ -18,6 +18,7 @@ use crate::mirror::Mirror;
 use crate::safety::Changed;
 use crate::services::rehearse::ServoModels;
 use crate::services::{self, stats::QueryCounters, ServiceReply};
+use crate::shard::Shard;
 use crate::taps::{TapSample, Taps};
 use protocol::messages::telemetry::Stream;
 
@@ -38,6 +39,11 @@ pub struct TwinCore {
     mirror: Arc<Mirror>,
     models: Arc<ServoModels>,
     instance: String,
+    shard: Arc<Shard>,
+    _membership: Option<(
+        zenoh::liveliness::LivelinessToken,
+        zenoh::pubsub::Subscriber<()>,
+    )>,
     _telemetry: meshlink::publish::TelemetrySubscriber,
     _liveliness: zenoh::pubsub::Subscriber<()>,
     analytics: crate::analytics::Analytics,
@@ -54,12 +60,30 @@ impl TwinCore {
         let taps = Arc::new(Taps::default());
         let models = Arc::new(ServoModels::default());
 
+        let mut tasks = Vec::new();
+        let (shard, membership) = if config.shard {
+            let shard = Arc::new(Shard::member(&config.instance));
+            let (membership, task) = join_shard(
+                session,
+                &shard,
+                &config.instance,
+                Arc::clone(&mirror),
+                Arc::clone(&taps),
+            )
+            .await?;
+            tasks.push(task);
+            (shard, Some(membership))
+        } else {
+            (Arc::new(Shard::whole(&config.instance)), None)
+        };
+
         let changed = Arc::new(Changed::default());
         let interlocks = config.safety.enabled;
-        let (new_keys, mut new_keys_rx) = tokio::sync::mpsc::channel::<String>(4096);
+        let (new_keys, new_keys_rx) = tokio::sync::mpsc::channel::<String>(4096);
         let telemetry = declare_telemetry(
             session,
             config.recover,
+            Arc::clone(&shard),
             Arc::clone(&mirror),
             Arc::clone(&taps),
             interlocks.then(|| Arc::clone(&changed)),
@@ -67,27 +91,8 @@ impl TwinCore {
         )
         .await?;
 
-        let m = Arc::clone(&mirror);
-        let liveliness = session
-            .liveliness()
-            .declare_subscriber(keys::ALIVE_ALL)
-            .history(true)
-            .callback(move |sample| {
-                if let Some(ParsedKey::Alive { robot }) = keys::parse(sample.key_expr().as_str()) {
-                    let online = sample.kind() == SampleKind::Put;
-                    tracing::info!(robot, online, "liveliness");
-                    m.set_online(robot, online);
-                }
-            })
-            .await
-            .map_err(|e| {
-                LinkError::zenoh(
-                    format!("declare liveliness subscriber {}", keys::ALIVE_ALL),
-                    &e,
-                )
-            })?;
+        let liveliness = follow_robots(session, Arc::clone(&mirror)).await?;
 
-        let mut tasks = Vec::new();
         if interlocks {
             tasks.push(tokio::spawn(crate::safety::monitor(
                 session.clone(),
@@ -98,23 +103,10 @@ impl TwinCore {
             )));
         }
 
-        // Zenoh caches the route of a key only once a resource exists for it in the routing
-        // tables; otherwise every sample is matched against every resource, which costs
-        // O(fleet size) per sample (the robots' liveliness tokens and command subscribers are
-        // all resources). Declaring each telemetry key once, when the mirror first sees it,
-        // keeps routing O(1) per sample for any fleet size.
-        let keyexpr_session = session.clone();
-        tasks.push(tokio::spawn(async move {
-            let mut declared = Vec::new();
-            while let Some(key) = new_keys_rx.recv().await {
-                match keyexpr_session.declare_keyexpr(key.clone()).await {
-                    Ok(k) => declared.push(k),
-                    Err(e) => tracing::warn!(key, "declaring key expression: {e}"),
-                }
-            }
-        }));
+        tasks.push(tokio::spawn(declare_new_keys(session.clone(), new_keys_rx)));
 
-        let analytics = crate::analytics::start(session, Arc::clone(&mirror)).await?;
+        let analytics =
+            crate::analytics::start(session, Arc::clone(&mirror), Arc::clone(&shard)).await?;
         let recorder = match &config.record {
             Some(r) => Some(
                 recorder::Recorder::start(session, r.clone())
@@ -131,7 +123,7 @@ impl TwinCore {
             models: Arc::clone(&models),
             issuer: format!("twin-core/{}", config.instance),
         };
-        tasks.extend(declare_services(session, executor, config).await?);
+        tasks.extend(declare_services(session, executor, Arc::clone(&shard), config).await?);
         let hmi = match config.http {
             Some(addr) => Some(
                 crate::hmi::start(
@@ -152,6 +144,8 @@ impl TwinCore {
             mirror,
             models,
             instance: config.instance.clone(),
+            shard,
+            _membership: membership,
             _telemetry: telemetry,
             _liveliness: liveliness,
             analytics,
@@ -196,6 +190,138 @@ impl TwinCore {
     pub fn instance(&self) -> &str {
         &self.instance
     }
+
+    /// Which robots this instance owns.
+    #[must_use]
+    pub fn shard(&self) -> &Arc<Shard> {
+        &self.shard
+    }
+}
+
+/// Follows the robots' liveliness tokens: the mirror's online flags.
+async fn follow_robots(
+    session: &Session,
+    m: Arc<Mirror>,
+) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
+    let subscriber = session
+        .liveliness()
+        .declare_subscriber(keys::ALIVE_ALL)
+        .history(true)
+        .callback(move |sample| {
+            if let Some(ParsedKey::Alive { robot }) = keys::parse(sample.key_expr().as_str()) {
+                let online = sample.kind() == SampleKind::Put;
+                tracing::info!(robot, online, "liveliness");
+                m.set_online(robot, online);
+            }
+        })
+        .await
+        .map_err(|e| {
+            LinkError::zenoh(
+                format!("declare liveliness subscriber {}", keys::ALIVE_ALL),
+                &e,
+            )
+        })?;
+    Ok(subscriber)
+}
+
+/// Zenoh caches the route of a key only once a resource exists for it in the routing tables;
+/// otherwise every sample is matched against every resource, which costs O(fleet size) per
+/// sample (the robots' liveliness tokens and command subscribers are all resources).
+/// Declaring each telemetry key once, when the mirror first sees it, keeps routing O(1) per
+/// sample for any fleet size.
+async fn declare_new_keys(session: Session, mut new_keys: tokio::sync::mpsc::Receiver<String>) {
+    let mut declared = Vec::new();
+    while let Some(key) = new_keys.recv().await {
+        match session.declare_keyexpr(key.clone()).await {
+            Ok(k) => declared.push(k),
+            Err(e) => tracing::warn!(key, "declaring key expression: {e}"),
+        }
+    }
+}
+
+/// Joins the sharded twin: declares this instance's member token, follows every member's
+/// (the current ones are in hand before this returns, so the instance does not start out
+/// claiming the whole fleet), and on every change forgets the robots it no longer owns.
+async fn join_shard(
+    session: &Session,
+    shard: &Arc<Shard>,
+    instance: &str,
+    mirror: Arc<Mirror>,
+    taps: Arc<Taps>,
+) -> Result<
+    (
+        (
+            zenoh::liveliness::LivelinessToken,
+            zenoh::pubsub::Subscriber<()>,
+        ),
+        tokio::task::JoinHandle<()>,
+    ),
+    TwinError,
+> {
+    let own = keys::twin_member(instance);
+    let token = session
+        .liveliness()
+        .declare_token(own.as_str())
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare liveliness token {own}"), &e))?;
+    let changed = Arc::new(tokio::sync::Notify::new());
+    let (s, c) = (Arc::clone(shard), Arc::clone(&changed));
+    let subscriber = session
+        .liveliness()
+        .declare_subscriber(keys::TWIN_MEMBER_ALL)
+        .history(true)
+        .callback(move |sample| {
+            if let Some(member) = keys::parse_member(sample.key_expr().as_str()) {
+                if s.set_member(member, sample.kind() == SampleKind::Put) {
+                    c.notify_one();
+                }
+            }
+        })
+        .await
+        .map_err(|e| {
+            LinkError::zenoh(
+                format!("declare liveliness subscriber {}", keys::TWIN_MEMBER_ALL),
+                &e,
+            )
+        })?;
+    let replies = session
+        .liveliness()
+        .get(keys::TWIN_MEMBER_ALL)
+        .timeout(std::time::Duration::from_secs(2))
+        .await
+        .map_err(|e| LinkError::zenoh(format!("get {}", keys::TWIN_MEMBER_ALL), &e))?;
+    while let Ok(reply) = replies.recv_async().await {
+        if let Ok(sample) = reply.result() {
+            if let Some(member) = keys::parse_member(sample.key_expr().as_str()) {
+                shard.set_member(member, true);
+            }
+        }
+    }
+    tracing::info!(members = ?shard.members(), "joined the sharded twin as {instance}");
+    let s = Arc::clone(shard);
+    let task = tokio::spawn(async move {
+        // A sample being ingested while the members change may re-add a robot just handed
+        // over; a sweep shortly after each change and one every second remove it again.
+        let keep = |r: &str| s.owns(r) || taps.watching(r);
+        loop {
+            let change = tokio::select! {
+                () = changed.notified() => true,
+                () = tokio::time::sleep(std::time::Duration::from_secs(1)) => false,
+            };
+            let mut dropped = mirror.retain_robots(keep);
+            if change {
+                tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+                dropped += mirror.retain_robots(keep);
+                tracing::info!(
+                    members = ?s.members(),
+                    robots = mirror.robot_ids().len(),
+                    handed_over = dropped,
+                    "shard members changed"
+                );
+            }
+        }
+    });
+    Ok(((token, subscriber), task))
 }
 
 impl Drop for TwinCore {
@@ -212,6 +338,7 @@ impl Drop for TwinCore {
 async fn declare_telemetry(
     session: &Session,
     recover: bool,
+    shard: Arc<Shard>,
     m: Arc<Mirror>,
     t: Arc<Taps>,
     ch: Option<Arc<Changed>>,
@@ -221,8 +348,17 @@ async fn declare_telemetry(
         if sample.kind() != SampleKind::Put {
             return;
         }
-        let bytes = sample.payload().to_bytes();
         let key = sample.key_expr().as_str();
+        if shard.enabled() {
+            // Other members' robots are dropped by key, before any decoding (unless an
+            // execution of this instance still follows the robot).
+            let robot = key.strip_prefix("fleet/").and_then(|r| r.split('/').next());
+            if robot.is_some_and(|r| !shard.owns(r) && !t.watching(r)) {
+                shard.note_dropped();
+                return;
+            }
+        }
+        let bytes = sample.payload().to_bytes();
         let received_ns = protocol::time::now_ns();
         let replayed = sample
             .attachment()
@@ -268,18 +404,21 @@ type RequestService = fn(&Mirror, &zenoh::key_expr::KeyExpr<'_>, Option<&[u8]>) 
 async fn declare_services(
     session: &Session,
     executor: Executor,
+    shard: Arc<Shard>,
     config: &TwinConfig,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     let (mirror, models) = (&Arc::clone(&executor.mirror), &Arc::clone(&executor.models));
     let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
     let mut tasks = Vec::new();
-    let m = Arc::clone(mirror);
+    let (m, sh) = (Arc::clone(mirror), Arc::clone(&shard));
     tasks.push(
         serve(
             session,
             keys::TWIN_STATE_ALL.to_owned(),
-            Arc::clone(&counters),
-            move |q| services::state::answer(&m, q.key_expr(), q.parameters().as_str()),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+            move |q| {
+                services::state::answer(&m, q.key_expr(), q.parameters().as_str(), |r| sh.owns(r))
+            },
         )
         .await?,
     );
@@ -292,10 +431,15 @@ async fn declare_services(
     for (key, answer) in requests {
         let m = Arc::clone(mirror);
         tasks.push(
-            serve(session, key.to_owned(), Arc::clone(&counters), move |q| {
-                let payload = q.payload().map(|p| p.to_bytes().into_owned());
-                vec![answer(&m, q.key_expr(), payload.as_deref())]
-            })
+            serve(
+                session,
+                key.to_owned(),
+                (Arc::clone(&counters), Arc::clone(&shard)),
+                move |q| {
+                    let payload = q.payload().map(|p| p.to_bytes().into_owned());
+                    vec![answer(&m, q.key_expr(), payload.as_deref())]
+                },
+            )
             .await?,
         );
     }
@@ -305,7 +449,7 @@ async fn declare_services(
         serve(
             session,
             keys::TWIN_REHEARSE_ALL.to_owned(),
-            Arc::clone(&counters),
+            (Arc::clone(&counters), Arc::clone(&shard)),
             move |q| {
                 let payload = q.payload().map(|p| p.to_bytes().into_owned());
                 vec![services::rehearse::answer(
@@ -324,40 +468,51 @@ async fn declare_services(
             session,
             keys::TWIN_EXECUTE_ALL,
             executor,
-            Arc::clone(&counters),
+            (Arc::clone(&counters), Arc::clone(&shard)),
         )
         .await?,
     );
 
     let stats_key = keys::twin_stats(&config.instance);
-    let (m, c, instance) = (
+    let (m, c, sh, instance) = (
         Arc::clone(mirror),
         Arc::clone(&counters),
+        Arc::clone(&shard),
         config.instance.clone(),
     );
     tasks.push(
-        serve(session, stats_key, Arc::clone(&counters), move |q| {
-            let counts = QueryCounters {
-                queries: c.0.load(Ordering::Relaxed),
-                errors: c.1.load(Ordering::Relaxed),
-            };
-            vec![services::stats::answer(
-                &m,
-                &instance,
-                q.parameters().as_str(),
-                counts,
-            )]
-        })
+        serve(
+            session,
+            stats_key,
+            (Arc::clone(&counters), shard),
+            move |q| {
+                let counts = QueryCounters {
+                    queries: c.0.load(Ordering::Relaxed),
+                    errors: c.1.load(Ordering::Relaxed),
+                };
+                vec![services::stats::answer(
+                    &m,
+                    &sh,
+                    &instance,
+                    q.parameters().as_str(),
+                    counts,
+                )]
+            },
+        )
         .await?,
     );
     Ok(tasks)
 }
 
-/// Declares a queryable on `key` and answers its queries from a task with `answer`.
+/// The query counters (queries, errors) and the shard that decides which queries to answer.
+type Gate = (Arc<(AtomicU64, AtomicU64)>, Arc<Shard>);
+
+/// Declares a queryable on `key` and answers its queries from a task with `answer`; a query
+/// naming a robot another shard member owns is let go without a reply (its owner answers).
 async fn serve(
     session: &Session,
     key: String,
-    counters: Arc<(AtomicU64, AtomicU64)>,
+    (counters, shard): Gate,
     answer: impl Fn(&Query) -> Vec<ServiceReply> + Send + 'static,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
     let queryable = session
@@ -367,6 +522,9 @@ async fn serve(
     let session = session.clone();
     Ok(tokio::spawn(async move {
         while let Ok(query) = queryable.recv_async().await {
+            if !shard.answers(query.key_expr().as_str()) {
+                continue;
+            }
             let replies = answer(&query);
             send(&session, &query, replies, &counters).await;
         }
@@ -379,7 +537,7 @@ async fn serve_concurrently(
     session: &Session,
     key: &str,
     executor: Executor,
-    counters: Arc<(AtomicU64, AtomicU64)>,
+    (counters, shard): Gate,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
     let queryable = session
         .declare_queryable(key)
@@ -389,6 +547,9 @@ async fn serve_concurrently(
     let session = session.clone();
     Ok(tokio::spawn(async move {
         while let Ok(query) = queryable.recv_async().await {
+            if !shard.answers(query.key_expr().as_str()) {
+                continue;
+            }
             let (executor, counters) = (Arc::clone(&executor), Arc::clone(&counters));
             let session = session.clone();
             tokio::spawn(async move {

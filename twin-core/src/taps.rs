@@ -83,6 +83,12 @@ impl Taps {
         self.active.load(Ordering::Relaxed) > 0
     }
 
+    /// True when `robot` has an open tap.
+    #[must_use]
+    pub fn watching(&self, robot: &str) -> bool {
+        self.any() && self.inner.lock().contains_key(robot)
+    }
+
     /// Offers a sample to `robot`'s taps; never blocks.
     pub fn offer(&self, robot: &str, sample: &TapSample) {
         let inner = self.inner.lock();

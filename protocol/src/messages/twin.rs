@@ -200,6 +200,21 @@ pub struct TwinStats {
     pub query_errors: u64,
     /// Emission-to-mirror latency since start (or since the last reset).
     pub latency: LatencySummary,
+    /// The sharded twin (`--shard`): members and what this instance left to them. Absent
+    /// for an instance that owns the whole fleet.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardStats>,
+}
+
+/// A sharded twin-core instance's view of the shard.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct ShardStats {
+    /// The members this instance sees (itself included), sorted.
+    pub members: Vec<String>,
+    /// Telemetry samples dropped because another member owns the robot (since the last reset).
+    pub dropped_not_owned: u64,
+    /// How often the member set changed since start.
+    pub member_changes: u64,
 }
 
 impl Document for TwinStats {

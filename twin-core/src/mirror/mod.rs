@@ -130,6 +130,15 @@ impl Mirror {
         }
     }
 
+    /// Forgets every robot for which `keep` is false (a sharded instance lost it); returns how
+    /// many were dropped.
+    pub fn retain_robots(&self, keep: impl Fn(&str) -> bool) -> usize {
+        let mut inner = self.inner.lock();
+        let before = inner.robots.len();
+        inner.robots.retain(|robot, _| keep(robot));
+        before - inner.robots.len()
+    }
+
     /// The state of one robot.
     #[must_use]
     pub fn state(&self, robot: &str) -> Option<TwinState> {

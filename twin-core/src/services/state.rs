@@ -12,8 +12,14 @@ use super::{error_reply, parse_parameters, unknown_robot, ServiceReply};
 use crate::mirror::Mirror;
 
 /// Answers a state query for `key_expr` with `parameters`.
+/// Only robots `owns` accepts are answered (a sharded instance's own).
 #[must_use]
-pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, parameters: &str) -> Vec<ServiceReply> {
+pub fn answer(
+    mirror: &Mirror,
+    key_expr: &KeyExpr<'_>,
+    parameters: &str,
+    owns: impl Fn(&str) -> bool,
+) -> Vec<ServiceReply> {
     let params = match parse_parameters(parameters, &["kind", "online"]) {
         Ok(p) => p,
         Err(e) => return vec![error_reply("bad_parameters", e)],
@@ -39,7 +45,8 @@ pub fn answer(mirror: &Mirror, key_expr: &KeyExpr<'_>, parameters: &str) -> Vec<
         }
     }
     let states = mirror.states(|s| {
-        kind.is_none_or(|k| s.kind == k)
+        owns(&s.robot)
+            && kind.is_none_or(|k| s.kind == k)
             && online.is_none_or(|o| s.online == o)
             && KeyExpr::new(keys::twin_state(&s.robot)).is_ok_and(|k| key_expr.intersects(&k))
     });

@@ -4,10 +4,11 @@
 //! a warm-up).
 
 use protocol::keys;
-use protocol::messages::twin::TwinStats;
+use protocol::messages::twin::{ShardStats, TwinStats};
 
 use super::{encode_reply, error_reply, parse_parameters, ServiceReply};
 use crate::mirror::Mirror;
+use crate::shard::Shard;
 
 /// Query counters of the node.
 #[derive(Debug, Clone, Copy, Default)]
@@ -20,7 +21,13 @@ pub struct QueryCounters {
 
 /// Answers a stats query.
 #[must_use]
-pub fn answer(mirror: &Mirror, instance: &str, parameters: &str, q: QueryCounters) -> ServiceReply {
+pub fn answer(
+    mirror: &Mirror,
+    shard: &Shard,
+    instance: &str,
+    parameters: &str,
+    q: QueryCounters,
+) -> ServiceReply {
     let reset = match parse_parameters(parameters, &["reset"]) {
         Ok(p) => match p.first() {
             None | Some((_, "false")) => false,
@@ -35,8 +42,14 @@ pub fn answer(mirror: &Mirror, instance: &str, parameters: &str, q: QueryCounter
         Err(e) => return error_reply("bad_parameters", e),
     };
     let s = mirror.summary();
+    let shard_stats = shard.enabled().then(|| ShardStats {
+        members: shard.members(),
+        dropped_not_owned: shard.dropped(),
+        member_changes: shard.changes(),
+    });
     if reset {
         mirror.reset_counters();
+        shard.reset_counters();
     }
     let doc = TwinStats {
         instance: instance.to_owned(),
@@ -48,6 +61,7 @@ pub fn answer(mirror: &Mirror, instance: &str, parameters: &str, q: QueryCounter
         queries: q.queries,
         query_errors: q.errors,
         latency: s.latency,
+        shard: shard_stats,
     };
     encode_reply(&keys::twin_stats(instance), &doc)
 }
