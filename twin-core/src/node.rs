@@ -79,7 +79,7 @@ impl TwinCore {
 
         let changed = Arc::new(Changed::default());
         let interlocks = config.safety.enabled;
-        let (new_keys, new_keys_rx) = tokio::sync::mpsc::channel::<String>(4096);
+        let (new_keys, new_keys_rx) = tokio::sync::mpsc::unbounded_channel::<String>();
         let telemetry = declare_telemetry(
             session,
             config.recover,
@@ -227,9 +227,13 @@ async fn follow_robots(
 /// Zenoh caches the route of a key only once a resource exists for it in the routing tables;
 /// otherwise every sample is matched against every resource, which costs O(fleet size) per
 /// sample (the robots' liveliness tokens and command subscribers are all resources).
-/// Declaring each telemetry key once, when the mirror first sees it, keeps routing O(1) per
+/// Declaring each telemetry key once, when the mirror first sees it (or a sharded instance
+/// first drops it: another member owns the robot), keeps routing O(1) per
 /// sample for any fleet size.
-async fn declare_new_keys(session: Session, mut new_keys: tokio::sync::mpsc::Receiver<String>) {
+async fn declare_new_keys(
+    session: Session,
+    mut new_keys: tokio::sync::mpsc::UnboundedReceiver<String>,
+) {
     let mut declared = Vec::new();
     while let Some(key) = new_keys.recv().await {
         match session.declare_keyexpr(key.clone()).await {
@@ -342,7 +346,7 @@ async fn declare_telemetry(
     m: Arc<Mirror>,
     t: Arc<Taps>,
     ch: Option<Arc<Changed>>,
-    new_keys: tokio::sync::mpsc::Sender<String>,
+    new_keys: tokio::sync::mpsc::UnboundedSender<String>,
 ) -> Result<meshlink::publish::TelemetrySubscriber, TwinError> {
     meshlink::publish::subscribe_telemetry(session, keys::TELEMETRY_ALL, recover, move |sample| {
         if sample.kind() != SampleKind::Put {
@@ -354,7 +358,11 @@ async fn declare_telemetry(
             // execution of this instance still follows the robot).
             let robot = key.strip_prefix("fleet/").and_then(|r| r.split('/').next());
             if robot.is_some_and(|r| !shard.owns(r) && !t.watching(r)) {
-                shard.note_dropped();
+                // Dropped keys need a declared resource too, or Zenoh matches every one of
+                // their samples against every resource (see `declare_new_keys`).
+                if shard.note_dropped(key) {
+                    let _ = new_keys.send(key.to_owned());
+                }
                 return;
             }
         }
@@ -365,7 +373,7 @@ async fn declare_telemetry(
             .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
         let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
         if let Ok(true) = accepted {
-            let _ = new_keys.try_send(key.to_owned());
+            let _ = new_keys.send(key.to_owned());
         }
         if accepted.is_ok() && (t.any() || ch.is_some()) {
             if let Some(ParsedKey::Telemetry {

@@ -22,7 +22,7 @@
 //!
 //! Without `--shard` an instance owns every robot ([`Shard::whole`]).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashSet};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use parking_lot::RwLock;
@@ -35,6 +35,7 @@ pub struct Shard {
     enabled: bool,
     members: RwLock<BTreeSet<String>>,
     dropped: AtomicU64,
+    dropped_keys: RwLock<HashSet<String>>,
     changes: AtomicU64,
 }
 
@@ -57,6 +58,7 @@ impl Shard {
             enabled,
             members: RwLock::new(BTreeSet::from([me.to_owned()])),
             dropped: AtomicU64::new(0),
+            dropped_keys: RwLock::new(HashSet::new()),
             changes: AtomicU64::new(0),
         }
     }
@@ -93,9 +95,14 @@ impl Shard {
         }
     }
 
-    /// Counts a telemetry sample dropped because another member owns the robot.
-    pub fn note_dropped(&self) {
+    /// Counts a telemetry sample dropped because another member owns the robot; true the
+    /// first time a sample on `key` is dropped.
+    pub fn note_dropped(&self, key: &str) -> bool {
         self.dropped.fetch_add(1, Ordering::Relaxed);
+        if self.dropped_keys.read().contains(key) {
+            return false;
+        }
+        self.dropped_keys.write().insert(key.to_owned())
     }
 
     /// Adds or removes a member (its token appeared or vanished); true when the set changed.

@@ -2,6 +2,7 @@
 //! results file with the machine they ran on.
 
 mod commands;
+mod shard;
 mod sink;
 mod telemetry;
 
@@ -16,6 +17,9 @@ pub enum BenchCommand {
     /// E-stop (command to robot halted) and trajectory command round-trip latency, idle and
     /// while a 1000-robot fleet floods telemetry.
     Commands(commands::CommandsArgs),
+    /// The sharded twin: a 2000-robot fleet on two agent processes mirrored by 1 and by 2
+    /// `twin-core --shard` instances, per-instance throughput and take-over time.
+    Shard(shard::ShardArgs),
     /// The raw Zenoh subscriber of the latency baseline (started by `bench telemetry`).
     #[command(hide = true)]
     Sink(sink::SinkArgs),
@@ -25,6 +29,7 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
     match cmd {
         BenchCommand::Telemetry(a) => telemetry::run(&a).await,
         BenchCommand::Commands(a) => commands::run(&a).await,
+        BenchCommand::Shard(a) => shard::run(&a).await,
         BenchCommand::Sink(a) => sink::run(&a, zenoh).await,
     }
 }
