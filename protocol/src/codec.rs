@@ -36,9 +36,22 @@ pub trait Document: Serialize + DeserializeOwned {
     }
 }
 
+/// The largest document [`decode`] accepts, bytes (4 MiB). The largest Twinmesh documents
+/// (planned trajectories, execution reports, models) are a few hundred KiB; anything bigger is
+/// refused before it is parsed.
+pub const MAX_DOCUMENT_BYTES: usize = 4 << 20;
+
 /// Why bytes could not be turned into the expected document.
 #[derive(Debug, thiserror::Error)]
 pub enum DecodeError {
+    /// Larger than [`MAX_DOCUMENT_BYTES`].
+    #[error("payload of {size} bytes is larger than the {max} bytes a document may have")]
+    TooLarge {
+        /// The payload's size.
+        size: usize,
+        /// [`MAX_DOCUMENT_BYTES`].
+        max: usize,
+    },
     /// Not UTF-8 JSON, or not a JSON object.
     #[error("payload is not a JSON object: {0}")]
     NotJson(#[source] serde_json::Error),
@@ -94,6 +107,7 @@ impl DecodeError {
     #[must_use]
     pub fn reason(&self) -> &'static str {
         match self {
+            Self::TooLarge { .. } => "too_large",
             Self::NotJson(_) => "not_json",
             Self::MissingSchema { .. } => "missing_schema",
             Self::WrongSchema { .. } => "wrong_schema",
@@ -134,6 +148,9 @@ struct Probe<'a> {
 /// for bytes that are not a JSON object or declare neither).
 #[must_use]
 pub fn probe(bytes: &[u8]) -> Option<(String, Option<u32>)> {
+    if bytes.len() > MAX_DOCUMENT_BYTES {
+        return None;
+    }
     let p: Probe<'_> = serde_json::from_slice(bytes).ok()?;
     p.schema.map(|s| (s.into_owned(), p.version))
 }
@@ -171,6 +188,12 @@ pub fn encode<T: Document>(doc: &T) -> Result<Vec<u8>, EncodeError> {
 /// assert_eq!(err.reason(), "unsupported_version");
 /// ```
 pub fn decode<T: Document>(bytes: &[u8]) -> Result<T, DecodeError> {
+    if bytes.len() > MAX_DOCUMENT_BYTES {
+        return Err(DecodeError::TooLarge {
+            size: bytes.len(),
+            max: MAX_DOCUMENT_BYTES,
+        });
+    }
     // Fast path: documents written by `encode` start with their schema and version, so one
     // parse suffices; documents from other writers (any key order) take the probe below.
     if let Some(version) = leading_version(bytes, T::SCHEMA) {
@@ -268,6 +291,17 @@ mod tests {
         assert_eq!(doc.header.issuer, "py");
         let truncated = &estop_bytes()[..30];
         assert_eq!(decode::<EStop>(truncated).unwrap_err().reason(), "not_json");
+    }
+
+    #[test]
+    fn oversized_payloads_are_refused_before_parsing() {
+        let mut big = br#"{"schema":"twinmesh.estop","version":1,"reason":""#.to_vec();
+        big.resize(MAX_DOCUMENT_BYTES + 1, b'x');
+        let err = decode::<EStop>(&big).unwrap_err();
+        assert_eq!(err.reason(), "too_large");
+        assert!(err
+            .to_string()
+            .contains(&(MAX_DOCUMENT_BYTES + 1).to_string()));
     }
 
     #[test]

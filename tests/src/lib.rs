@@ -59,10 +59,42 @@ pub struct Proc {
     log: PathBuf,
 }
 
+/// The `zenohd` router (Zenoh's own, `cargo install zenohd --version 1.10.2 --locked`, which
+/// `.ci/run` does): `$ZENOHD`, else `zenohd` on the `PATH`, else `~/.cargo/bin/zenohd`.
+#[must_use]
+pub fn zenohd() -> PathBuf {
+    if let Some(p) = std::env::var_os("ZENOHD") {
+        return PathBuf::from(p);
+    }
+    let on_path = std::env::var_os("PATH").and_then(|paths| {
+        std::env::split_paths(&paths)
+            .map(|d| d.join("zenohd"))
+            .find(|p| p.is_file())
+    });
+    let home = std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo/bin/zenohd"));
+    on_path.or(home.filter(|p| p.is_file())).unwrap_or_else(|| {
+        panic!("zenohd not found: cargo install zenohd --version 1.10.2 --locked (or set ZENOHD)")
+    })
+}
+
+/// The workspace's root directory (for `deploy/` and `tests/python/` scripts).
+#[must_use]
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map_or_else(|| panic!("tests/ has no parent"), Path::to_path_buf)
+}
+
 impl Proc {
-    /// Starts binary `name` with `args`, logging to a temporary file.
+    /// Starts binary `name` of the workspace with `args`, logging to a temporary file.
     #[must_use]
     pub fn start(name: &str, args: &[String]) -> Self {
+        Self::start_program(name, &bin(name), args)
+    }
+
+    /// Starts the program at `path` with `args` (named `name` in logs).
+    #[must_use]
+    pub fn start_program(name: &str, path: &Path, args: &[String]) -> Self {
         let log = std::env::temp_dir().join(format!(
             "twinmesh-test-{}-{}-{}.log",
             name,
@@ -71,7 +103,7 @@ impl Proc {
         ));
         let file = std::fs::File::create(&log).unwrap_or_else(|e| panic!("{}: {e}", log.display()));
         let err = file.try_clone().unwrap_or_else(|e| panic!("{e}"));
-        let child = Command::new(bin(name))
+        let child = Command::new(path)
             .args(args)
             .env("RUST_LOG", "info,zenoh=warn")
             .stdout(Stdio::from(file))
@@ -148,8 +180,10 @@ pub struct Output {
     pub stderr: String,
 }
 
-/// Runs binary `name` to completion (killed after `timeout`).
+/// Runs binary `name` to completion (killed after `timeout`). Its output is read while it
+/// runs (a child writing more than a pipe holds would otherwise block forever).
 pub fn run(name: &str, args: &[String], timeout: Duration) -> anyhow::Result<Output> {
+    use std::io::Read as _;
     let mut child = Command::new(bin(name))
         .args(args)
         .env("RUST_LOG", "warn")
@@ -157,27 +191,42 @@ pub fn run(name: &str, args: &[String], timeout: Duration) -> anyhow::Result<Out
         .stderr(Stdio::piped())
         .spawn()
         .with_context(|| format!("starting {name}"))?;
+    let drain = |pipe: Option<Box<dyn std::io::Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut buf = Vec::new();
+            if let Some(mut p) = pipe {
+                let _ = p.read_to_end(&mut buf);
+            }
+            String::from_utf8_lossy(&buf).into_owned()
+        })
+    };
+    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as _));
+    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as _));
     let start = Instant::now();
-    loop {
-        if child.try_wait()?.is_some() {
-            break;
+    let status = loop {
+        if let Some(status) = child.try_wait()? {
+            break Some(status);
         }
         if start.elapsed() > timeout {
             let _ = child.kill();
-            let out = child.wait_with_output()?;
-            bail!(
-                "{name} {args:?} did not finish within {timeout:?}\nstdout: {}\nstderr: {}",
-                String::from_utf8_lossy(&out.stdout),
-                String::from_utf8_lossy(&out.stderr)
-            );
+            let _ = child.wait();
+            break None;
         }
         std::thread::sleep(Duration::from_millis(10));
-    }
-    let out = child.wait_with_output()?;
+    };
+    let (stdout, stderr) = (
+        stdout.join().unwrap_or_default(),
+        stderr.join().unwrap_or_default(),
+    );
+    let Some(status) = status else {
+        bail!(
+            "{name} {args:?} did not finish within {timeout:?}\nstdout: {stdout}\nstderr: {stderr}"
+        );
+    };
     Ok(Output {
-        success: out.status.success(),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        success: status.success(),
+        stdout,
+        stderr,
     })
 }
 

@@ -1,0 +1,287 @@
+//! (Integration tests unwrap freely: a panic is the failure report; each test is one scenario.)
+#![allow(clippy::unwrap_used, clippy::too_many_lines)]
+//! The secured mesh on loopback: a cloud and an edge zenohd router (Zenoh's own, as deployed)
+//! joined by mutual TLS, with the access control and size limit that `deploy/secure.py`
+//! generates from certificates made by `deploy/certs.sh`. twin-core (identity `twin-core`) and
+//! the operator's tools (`operator`) on the cloud router, the agent of robot `a-1` (identity
+//! `edge-a`) on the edge router. Intruders are the Python eclipse-zenoh client: a `guest`
+//! (authenticated, read-only), the edge's own identity misbehaving, and a session with no
+//! certificate.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Duration;
+
+use protocol::keys;
+use protocol::messages::twin::{TwinState, TwinStats};
+use twinmesh_tests::{free_port, wait_for, workspace_root, zenohd, Proc};
+
+fn run(program: &str, args: &[&str]) -> String {
+    let out = Command::new(program)
+        .args(args)
+        .current_dir(workspace_root())
+        .output()
+        .unwrap_or_else(|e| panic!("{program}: {e}"));
+    assert!(
+        out.status.success(),
+        "{program} {args:?} failed: {}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn router(name: &str, config: &str, role: &[&str], certs: &Path, endpoints: &[String]) -> Proc {
+    let root = workspace_root();
+    let mut args = vec![
+        "-c".to_owned(),
+        root.join("deploy/zenoh").join(config).display().to_string(),
+    ];
+    args.extend(endpoints.iter().cloned());
+    let mut secure = vec!["deploy/secure.py", "router"];
+    secure.extend(role);
+    let certs = certs.display().to_string();
+    secure.extend(["--certs", &certs]);
+    args.extend(run("python3", &secure).lines().map(str::to_owned));
+    Proc::start_program(name, &zenohd(), &args)
+}
+
+/// A client configuration for `identity` connecting to `port`.
+fn client(certs: &Path, identity: &str, port: u16) -> PathBuf {
+    let out = certs.join(format!("{identity}.client.json5"));
+    let (c, o) = (certs.display().to_string(), out.display().to_string());
+    let ep = format!("tls/127.0.0.1:{port}");
+    run(
+        "python3",
+        &[
+            "deploy/secure.py",
+            "client",
+            "--certs",
+            &c,
+            "--identity",
+            identity,
+            "--connect",
+            &ep,
+            "--out",
+            &o,
+        ],
+    );
+    out
+}
+
+/// Runs the Python intruder with `config`; returns (exit code, output).
+fn intruder(config: &Path, action: &str, robot: &str) -> (i32, String) {
+    let script = workspace_root().join("tests/python/intruder.py");
+    let out = Command::new("python3")
+        .arg(script)
+        .arg(config)
+        .args([action, robot])
+        .output()
+        .unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.code().unwrap_or(-1), text)
+}
+
+async fn state(s: &zenoh::Session, robot: &str) -> Option<TwinState> {
+    meshlink::query::get_one(s, &keys::twin_state(robot), Duration::from_secs(2))
+        .await
+        .ok()
+}
+
+async fn stats(s: &zenoh::Session) -> TwinStats {
+    meshlink::query::get_one(s, &keys::twin_stats("twin-core"), Duration::from_secs(2))
+        .await
+        .unwrap()
+}
+
+fn twinctl(config: &Path, args: &[&str]) -> twinmesh_tests::Output {
+    let mut a = vec!["--zenoh-config".to_owned(), config.display().to_string()];
+    a.extend(args.iter().map(|s| (*s).to_owned()));
+    twinmesh_tests::run("twinctl", &a, Duration::from_secs(60)).unwrap()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
+    let _serial = twinmesh_tests::serial().await;
+    let certs = std::env::temp_dir().join(format!("twinmesh-security-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&certs);
+    let c = certs.display().to_string();
+    run("deploy/certs.sh", &[&c]);
+    let (pc, pe) = (free_port(), free_port());
+    let _cloud = router(
+        "zenohd-cloud",
+        "router-cloud.json5",
+        &["cloud", "--sites", "a,b"],
+        &certs,
+        &[format!("--cfg=listen/endpoints:[\"tls/127.0.0.1:{pc}\"]")],
+    );
+    let _edge = router(
+        "zenohd-edge-a",
+        "router-edge.json5",
+        &["edge", "--site", "a"],
+        &certs,
+        &[
+            format!("--cfg=listen/endpoints:[\"tls/127.0.0.1:{pe}\"]"),
+            format!("--cfg=connect/endpoints:[\"tls/127.0.0.1:{pc}\"]"),
+        ],
+    );
+    let twin_conf = client(&certs, "twin-core", pc);
+    let operator = client(&certs, "operator", pc);
+    let edge_a = client(&certs, "edge-a", pe);
+    let guest = client(&certs, "guest", pe);
+    let _twin = Proc::start(
+        "twin-core",
+        &[
+            "--zenoh-config".into(),
+            twin_conf.display().to_string(),
+            "--record".into(),
+            certs.join("recording").display().to_string(),
+        ],
+    );
+    let _agent = Proc::start(
+        "edge-agent",
+        &[
+            "--kind".into(),
+            "jetcobot".into(),
+            "--robot".into(),
+            "a-1".into(),
+            "--zenoh-config".into(),
+            edge_a.display().to_string(),
+        ],
+    );
+    let s = zenoh::open(zenoh::Config::from_file(&operator).unwrap())
+        .await
+        .unwrap();
+    let first = wait_for(
+        Duration::from_secs(30),
+        "a-1 mirrored through both routers",
+        || async { state(&s, "a-1").await.filter(|st| st.online) },
+    )
+    .await;
+    println!(
+        "a-1 mirrored through mTLS routers, seq {:?}",
+        first.counters
+    );
+
+    // A guest (read-only) and the edge's own identity cannot e-stop the robot.
+    for (who, conf) in [("guest", &guest), ("edge-a", &edge_a)] {
+        let (code, out) = intruder(conf, "estop", "a-1");
+        assert_eq!(code, 0, "{who}: {out}");
+        tokio::time::sleep(Duration::from_millis(500)).await;
+        let st = state(&s, "a-1").await.unwrap();
+        assert!(
+            !st.status.as_ref().is_some_and(|x| x.estop),
+            "{who}'s e-stop reached the robot: {st:?}"
+        );
+    }
+    // A session without a certificate is not let in at all.
+    let no_cert = certs.join("nocert.client.json5");
+    let mut conf: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&edge_a).unwrap()).unwrap();
+    let tls = conf["transport"]["link"]["tls"].as_object_mut().unwrap();
+    for k in [
+        "connect_private_key",
+        "connect_certificate",
+        "listen_private_key",
+        "listen_certificate",
+    ] {
+        tls.remove(k);
+    }
+    std::fs::write(&no_cert, conf.to_string()).unwrap();
+    let (code, out) = intruder(&no_cert, "estop", "a-1");
+    assert_eq!(code, 3, "a session without a certificate opened: {out}");
+
+    // Spoofing: edge-a's identity may not publish another site's robot, a guest not even
+    // its own site's.
+    let (code, out) = intruder(&edge_a, "spoof", "b-1");
+    assert_eq!(code, 0, "{out}");
+    let (code, out) = intruder(&guest, "spoof", "a-1");
+    assert_eq!(code, 0, "{out}");
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    assert!(
+        state(&s, "b-1").await.is_none(),
+        "b-1 was mirrored from edge-a's spoofing"
+    );
+    let history = twinctl(
+        &operator,
+        &["--json", "history", "a-1", "joints", "--since", "30s"],
+    );
+    let spoofed = history
+        .stdout
+        .lines()
+        .filter(|l| l.contains(&format!("\"seq\":{}", 1_000_000_000)))
+        .count();
+    assert_eq!(spoofed, 0, "spoofed a-1 samples reached the twin");
+
+    // Malformed payloads on a robot's own key are rejected by the twin and counted; an
+    // oversized one is dropped by the routers' size limit; a-1 keeps being mirrored.
+    let before = stats(&s).await;
+    let (code, out) = intruder(&edge_a, "garbage", "a-1");
+    assert_eq!(code, 0, "{out}");
+    let (code, out) = intruder(&edge_a, "oversized", "a-1");
+    assert_eq!(code, 0, "{out}");
+    let after = wait_for(Duration::from_secs(5), "the rejections counted", || async {
+        let st = stats(&s).await;
+        let n: u64 = st.rejected.values().sum();
+        (n >= before.rejected.values().sum::<u64>() + 4).then_some(st)
+    })
+    .await;
+    println!("rejected by reason: {:?}", after.rejected);
+    assert!(after.rejected.get("not_json").copied().unwrap_or(0) >= 2);
+    assert!(
+        after
+            .rejected
+            .get("unsupported_version")
+            .copied()
+            .unwrap_or(0)
+            >= 1
+    );
+    assert_eq!(
+        after.rejected.get("too_large"),
+        before.rejected.get("too_large")
+    );
+    assert_eq!(
+        after.lost, before.lost,
+        "a-1's own telemetry was lost meanwhile"
+    );
+    let seq_before = state(&s, "a-1").await.unwrap().counters;
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let seq_after = state(&s, "a-1").await.unwrap().counters;
+    assert_ne!(seq_before, seq_after, "a-1 is no longer mirrored");
+
+    // The operator's e-stop and the twin's own command (execute) do reach the robot.
+    let out = twinctl(&operator, &["estop", "a-1"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    wait_for(
+        Duration::from_secs(5),
+        "a-1 e-stopped by the operator",
+        || async {
+            state(&s, "a-1")
+                .await
+                .filter(|st| st.status.as_ref().is_some_and(|x| x.estop))
+        },
+    )
+    .await;
+    let out = twinctl(&operator, &["estop", "a-1", "--release"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let out = twinctl(
+        &operator,
+        &[
+            "execute",
+            "a-1",
+            "--goal-joints",
+            "0.3,0.2,-0.3,0.1,0.2,0.1",
+        ],
+    );
+    assert!(
+        out.success,
+        "execute through the twin failed: {}{}",
+        out.stdout, out.stderr
+    );
+    let _ = s.close().await;
+    let _ = std::fs::remove_dir_all(&certs);
+}
