@@ -3,13 +3,15 @@
 # veth links (edge-a 10.77.1.2 <-> cloud 10.77.1.1, edge-b 10.77.2.2 <-> cloud 10.77.2.1), a
 # zenohd router in each, edge agents on the edges (Zenoh clients of their router, with
 # --cache-s), twin-core (--recover --record --http), and the model registry in the cloud.
+# Every link is mutual TLS with certificates made by deploy/certs.sh, and the routers run the
+# default-deny access control of deploy/secure.py: identities by certificate common name.
 #
 #   deploy/local-hosts.sh up       create the namespaces and start everything
 #   deploy/local-hosts.sh test     up (if needed), run the scenarios, print the results table,
 #                                  down; exits non-zero when a scenario fails (KEEP=1: stay up)
 #   deploy/local-hosts.sh status   the twin's robot table, from the cloud namespace
 #   deploy/local-hosts.sh down     stop everything and delete the namespaces
-#   (ACL=0: routers without access control, to see what the security scenario's rules stop)
+#   (ACL=0: routers without access control, still TLS: see what the security scenario's rules stop)
 #
 # Needs root (ip netns), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked) and the
 # release binaries (cargo build --release --workspace --bins; TWINMESH_BIN overrides).
@@ -20,12 +22,13 @@ cd "$(dirname "$0")/.."
 BIN="${TWINMESH_BIN:-target/release}"
 ZENOHD="${ZENOHD:-$(command -v zenohd || echo "$HOME/.cargo/bin/zenohd")}"
 STATE="${TWINMESH_HOSTS_DIR:-/tmp/twinmesh-hosts}"
-CLIENT=deploy/zenoh/client.json5
+CERTS="$STATE/certs"
 EDGE_A_JACKALS=5
 
 die() { echo "error: $*" >&2; exit 1; }
 in_ns() { local ns="$1"; shift; ip netns exec "tm-$ns" "$@"; }
-ctl() { in_ns cloud "$BIN/twinctl" --zenoh-config "$CLIENT" "$@"; }
+client() { echo "$STATE/clients/$1.json5"; }
+ctl() { in_ns cloud "$BIN/twinctl" --zenoh-config "$(client operator)" "$@"; }
 now_ms() { date +%s%3N; }
 
 # start <host> <name> <command...>: runs it in the host's namespace, logs to $STATE/logs.
@@ -44,7 +47,7 @@ stop() {
 }
 
 start_twin() {
-    start cloud twin-core "$BIN/twin-core" --zenoh-config "$CLIENT" --recover \
+    start cloud twin-core "$BIN/twin-core" --zenoh-config "$(client twin-core)" --recover \
         --record "$STATE/recording" --http 127.0.0.1:8080
 }
 
@@ -64,33 +67,31 @@ wait_online() {
     done
 }
 
-# Access control (Zenoh ACL, by the interface a message comes in on). Edge routers: nothing
-# that connects locally (agents, or anyone else on the edge host) may put a command; commands
-# come only over the uplink from the cloud, where the twin is. Cloud router: each edge link may
-# carry only its own site's robots (edge-a: fleet/a-*, edge-b: fleet/b-*) and no command.
-# ACL=0 starts the routers without access control (the security scenario then fails: that is
-# how to see what the rules stop).
-acl_switch() { if [ "${ACL:-1}" = 0 ]; then sed 's/enabled: true/enabled: false/'; else cat; fi; }
-acl_edge() {
-    cat <<'JSON'
-{enabled: true, default_permission: "allow",
- rules: [{id: "no-local-commands", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/*/cmd/**"]}],
- subjects: [{id: "local", interfaces: ["lo"]}],
- policies: [{rules: ["no-local-commands"], subjects: ["local"]}]}
-JSON
+# The routers' TLS, access control and size limit (deploy/secure.py), one --cfg per line;
+# ACL=0 leaves the access control out (still mutual TLS).
+router_opts() {
+    python3 deploy/secure.py router "$@" --certs "$CERTS" | { if [ "${ACL:-1}" = 0 ]; then grep -v '^--cfg=access_control:'; else cat; fi; }
 }
-acl_cloud() {
-    cat <<'JSON'
-{enabled: true, default_permission: "allow",
- rules: [
-  {id: "not-b-from-a", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/b-$*/**"]},
-  {id: "not-a-from-b", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/a-$*/**"]},
-  {id: "no-edge-commands", permission: "deny", flows: ["ingress"], messages: ["put", "delete"], key_exprs: ["fleet/*/cmd/**"]}],
- subjects: [{id: "edge-a", interfaces: ["tm-c-a"]}, {id: "edge-b", interfaces: ["tm-c-b"]}],
- policies: [
-  {rules: ["not-b-from-a", "no-edge-commands"], subjects: ["edge-a"]},
-  {rules: ["not-a-from-b", "no-edge-commands"], subjects: ["edge-b"]}]}
-JSON
+
+# Client configurations per identity (deploy/secure.py client): the cloud's processes connect
+# to the cloud router, each edge's to its own.
+make_clients() {
+    mkdir -p "$STATE/clients"
+    for id in twin-core operator analytics; do
+        python3 deploy/secure.py client --certs "$CERTS" --identity "$id" --connect tls/127.0.0.1:7447 --out "$(client "$id")"
+    done
+    for s in a b; do
+        python3 deploy/secure.py client --certs "$CERTS" --identity "edge-$s" --connect tls/127.0.0.1:7447 --out "$(client "edge-$s")"
+    done
+    python3 deploy/secure.py client --certs "$CERTS" --identity guest --connect tls/127.0.0.1:7447 --out "$(client guest)"
+    # A session without a certificate (the CA only): the routers do not let it in.
+    python3 - "$(client edge-a)" "$(client nocert)" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+for k in ("connect_private_key", "connect_certificate", "listen_private_key", "listen_certificate"):
+    c["transport"]["link"]["tls"].pop(k)
+json.dump(c, open(sys.argv[2], "w"))
+PY
 }
 
 up() {
@@ -101,6 +102,9 @@ up() {
     done
     if ip netns list | grep -q '^tm-cloud'; then die "already up (deploy/local-hosts.sh down first)"; fi
     rm -rf "$STATE" && mkdir -p "$STATE/logs" "$STATE/pids"
+    deploy/certs.sh "$CERTS" router-cloud=10.77.1.1,10.77.2.1 router-edge-a=10.77.1.2 \
+        router-edge-b=10.77.2.2 twin-core operator analytics edge-a edge-b guest >"$STATE/logs/certs.log"
+    make_clients
     for h in edge-a edge-b cloud; do
         ip netns add "tm-$h"
         ip -n "tm-$h" link set lo up
@@ -115,22 +119,25 @@ up() {
         ip -n "tm-edge-$s" link set "tm-$s-c" up
         ip -n tm-cloud link set "tm-c-$s" up
     done
+    local cloud_opts edge_a_opts edge_b_opts
+    mapfile -t cloud_opts < <(router_opts cloud --sites a,b)
+    mapfile -t edge_a_opts < <(router_opts edge --site a)
+    mapfile -t edge_b_opts < <(router_opts edge --site b)
     start cloud zenohd-cloud "$ZENOHD" -c deploy/zenoh/router-cloud.json5 \
-        -l tcp/10.77.1.1:7447 -l tcp/10.77.2.1:7447 -l tcp/127.0.0.1:7447 \
-        --cfg "access_control:$(acl_cloud | acl_switch)"
+        --cfg='listen/endpoints:["tls/10.77.1.1:7447","tls/10.77.2.1:7447","tls/127.0.0.1:7447"]' "${cloud_opts[@]}"
     start edge-a zenohd-edge-a "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
-        -l tcp/127.0.0.1:7447 -e tcp/10.77.1.1:7447 --cfg "access_control:$(acl_edge | acl_switch)"
+        --cfg='listen/endpoints:["tls/127.0.0.1:7447"]' -e tls/10.77.1.1:7447 "${edge_a_opts[@]}"
     start edge-b zenohd-edge-b "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
-        -l tcp/127.0.0.1:7447 -e tcp/10.77.2.1:7447 --cfg "access_control:$(acl_edge | acl_switch)"
+        --cfg='listen/endpoints:["tls/127.0.0.1:7447"]' -e tls/10.77.2.1:7447 "${edge_b_opts[@]}"
     sleep 1
     start_twin
     mkdir -p "$STATE/models" && cp -r data/models/. "$STATE/models/"
-    start cloud registry "$BIN/cloud-analytics" --zenoh-config "$CLIENT" registry --dir "$STATE/models"
-    start edge-a agents-a-jackal "$BIN/edge-agent" --zenoh-config "$CLIENT" --kind jackal \
+    start cloud registry "$BIN/cloud-analytics" --zenoh-config "$(client analytics)" registry --dir "$STATE/models"
+    start edge-a agents-a-jackal "$BIN/edge-agent" --zenoh-config "$(client edge-a)" --kind jackal \
         --robot a --count "$EDGE_A_JACKALS" --cache-s 15
-    start edge-a agent-a-wiring "$BIN/edge-agent" --zenoh-config "$CLIENT" --kind wiring7 \
+    start edge-a agent-a-wiring "$BIN/edge-agent" --zenoh-config "$(client edge-a)" --kind wiring7 \
         --robot a-wiring --cache-s 15
-    start edge-b agent-b-jetcobot "$BIN/edge-agent" --zenoh-config "$CLIENT" --kind jetcobot \
+    start edge-b agent-b-jetcobot "$BIN/edge-agent" --zenoh-config "$(client edge-b)" --kind jetcobot \
         --robot b-jetcobot --cache-s 15
     wait_online $((EDGE_A_JACKALS + 2)) 60 || die "the twin does not see every robot online (logs: $STATE/logs)"
     echo "up: edge-a (${EDGE_A_JACKALS} jackals a-1.., wiring7 a-wiring), edge-b (jetcobot b-jetcobot), cloud (zenohd, twin-core, registry); logs in $STATE/logs"
@@ -244,38 +251,25 @@ scenario_estop() {
     report estop "e-stop cloud -> edge-b, confirmed, ms" "$ms" "$(python3 -c "print('ok' if $ms >= 0 else 'FAIL')")"
 }
 
-# An intruder on edge-a (a local Zenoh session, the Python eclipse-zenoh client) tries to
-# e-stop a robot of its own site and to spoof the telemetry of edge-b's robot.
+# Intruders on edge-a (tests/python/intruder.py, the Python eclipse-zenoh client): a guest
+# (valid certificate, read-only) and the site's own agent identity try to e-stop a-1; edge-a's
+# identity tries to spoof edge-b's robot; a session without a certificate tries to connect.
 scenario_security() {
-    local estop spoofed
-    in_ns edge-a python3 - <<'PY' >"$STATE/logs/intruder.out" 2>&1 || true
-import json, time, zenoh
-conf = zenoh.Config()
-conf.insert_json5("mode", '"client"')
-conf.insert_json5("connect/endpoints", '["tcp/127.0.0.1:7447"]')
-conf.insert_json5("scouting/multicast/enabled", "false")
-with zenoh.open(conf) as s:
-    stop = {"schema": "twinmesh.estop", "version": 1, "header": {"issuer": "intruder", "stamp_ns": time.time_ns()}, "engage": True, "reason": "intruder"}
-    for _ in range(10):
-        s.put("fleet/a-1/cmd/estop", json.dumps(stop), encoding=zenoh.Encoding.APPLICATION_JSON)
-        time.sleep(0.05)
-    for i in range(100):
-        doc = {"schema": "twinmesh.joint_state", "version": 1,
-               "header": {"robot": "b-jetcobot", "kind": "jetcobot", "seq": 10**9 + i, "tick": 10**9 + i, "stamp_ns": time.time_ns()},
-               "names": ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6"],
-               "position": [1.0] * 6, "velocity": [0.0] * 6, "effort": [0.0] * 6}
-        s.put("fleet/b-jetcobot/telemetry/joints", json.dumps(doc), encoding=zenoh.Encoding.APPLICATION_JSON)
-        time.sleep(0.02)
-print("intruder done")
-PY
+    local estop spoofed nocert out="$STATE/logs/intruder.out"
+    : >"$out"
+    in_ns edge-a python3 tests/python/intruder.py "$(client guest)" estop a-1 >>"$out" 2>&1 || true
+    in_ns edge-a python3 tests/python/intruder.py "$(client edge-a)" estop a-1 >>"$out" 2>&1 || true
+    in_ns edge-a python3 tests/python/intruder.py "$(client edge-a)" spoof b-jetcobot >>"$out" 2>&1 || true
+    nocert=$(in_ns edge-a python3 tests/python/intruder.py "$(client nocert)" estop a-1 2>&1 | grep -c '^open failed' || true)
     sleep 1
     estop=$(ctl --json state a-1 | python3 -c 'import json,sys; d=json.load(sys.stdin); print("engaged" if (d.get("status") or {}).get("estop") else "not engaged")')
     spoofed=$(ctl --json history b-jetcobot joints --since 20s | python3 -c '
 import json, sys
 print(sum(1 for l in sys.stdin if l.strip().startswith("{") and json.loads(l)["header"]["seq"] >= 10**9))')
-    report security "intruder e-stop of a-1 on its own edge" "$estop" "$([ "$estop" = "not engaged" ] && echo ok || echo FAIL)"
-    report security "spoofed b-jetcobot samples recorded" "$spoofed" "$([ "$spoofed" = 0 ] && echo ok || echo FAIL)"
-    grep -q "intruder done" "$STATE/logs/intruder.out" || report security "intruder ran (logs/intruder.out)" no FAIL
+    report security "guest and edge-a e-stops of a-1" "$estop" "$([ "$estop" = "not engaged" ] && echo ok || echo FAIL)"
+    report security "b-jetcobot samples spoofed by edge-a recorded" "$spoofed" "$([ "$spoofed" = 0 ] && echo ok || echo FAIL)"
+    report security "session without a certificate refused" "$([ "$nocert" = 1 ] && echo yes || echo no)" "$([ "$nocert" = 1 ] && echo ok || echo FAIL)"
+    [ "$(grep -c '^done' "$out")" = 3 ] || report security "intruders ran (logs/intruder.out)" no FAIL
 }
 
 run_tests() {
