@@ -10,6 +10,9 @@
 #   deploy/local-hosts.sh test     up (if needed), run the scenarios, print the results table,
 #                                  down; exits non-zero when a scenario fails (KEEP=1: stay up)
 #   deploy/local-hosts.sh status   the twin's robot table, from the cloud namespace
+#   deploy/local-hosts.sh scale    the sharded twin: 2 x SCALE_ROBOTS (1000) jackals at 50 Hz on
+#                                  the two edges, SCALE_INSTANCES (2) twin-core --shard in the
+#                                  cloud: per-instance throughput, take-over time
 #   deploy/local-hosts.sh down     stop everything and delete the namespaces
 #   (ACL=0: routers without access control, still TLS: see what the security scenario's rules stop)
 #
@@ -94,7 +97,8 @@ json.dump(c, open(sys.argv[2], "w"))
 PY
 }
 
-up() {
+# The namespaces, their links, the certificates and the three routers.
+net_up() {
     [ "$(id -u)" = 0 ] || die "network namespaces need root"
     [ -x "$ZENOHD" ] || die "zenohd not found: cargo install zenohd --version 1.10.2 --locked (or set ZENOHD)"
     for b in edge-agent twin-core twinctl cloud-analytics; do
@@ -130,6 +134,10 @@ up() {
     start edge-b zenohd-edge-b "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
         --cfg='listen/endpoints:["tls/127.0.0.1:7447"]' -e tls/10.77.2.1:7447 "${edge_b_opts[@]}"
     sleep 1
+}
+
+up() {
+    net_up
     start_twin
     mkdir -p "$STATE/models" && cp -r data/models/. "$STATE/models/"
     start cloud registry "$BIN/cloud-analytics" --zenoh-config "$(client analytics)" registry --dir "$STATE/models"
@@ -141,6 +149,67 @@ up() {
         --robot b-jetcobot --cache-s 15
     wait_online $((EDGE_A_JACKALS + 2)) 60 || die "the twin does not see every robot online (logs: $STATE/logs)"
     echo "up: edge-a (${EDGE_A_JACKALS} jackals a-1.., wiring7 a-wiring), edge-b (jetcobot b-jetcobot), cloud (zenohd, twin-core, registry); logs in $STATE/logs"
+}
+
+# The sharded twin across the hosts: SCALE_ROBOTS jackals at 50 Hz per edge (two agent
+# processes, one per edge host), mirrored by SCALE_INSTANCES `twin-core --shard` instances in
+# the cloud; each instance's counters over 10 s, then the take-over time after killing one.
+scale() {
+    local per_edge="${SCALE_ROBOTS:-1000}" instances="${SCALE_INSTANCES:-2}" secs="${SCALE_SECS:-10}"
+    if ip netns list | grep -q '^tm-cloud'; then die "already up (deploy/local-hosts.sh down first)"; fi
+    net_up
+    for i in $(seq 1 "$instances"); do
+        start cloud "twin-shard-$i" "$BIN/twin-core" --zenoh-config "$(client twin-core)" --shard --instance "shard-$i"
+    done
+    start edge-a scale-a "$BIN/edge-agent" --zenoh-config "$(client edge-a)" --kind jackal --robot a --count "$per_edge"
+    start edge-b scale-b "$BIN/edge-agent" --zenoh-config "$(client edge-b)" --kind jackal --robot b --count "$per_edge"
+    local rc=0
+    in_ns cloud python3 - "$(client operator)" "$instances" $((2 * per_edge)) "$secs" "$STATE/pids/twin-shard-$instances" <<'PY' || rc=$?
+import json, os, signal, sys, time
+import zenoh
+conf, instances, fleet, secs, victim = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
+
+def stats(s, reset=False):
+    sel = "twin/@core/*/stats" + ("?reset=true" if reset else "")
+    out = {}
+    for r in s.get(sel, timeout=5):
+        if r.ok is not None:
+            d = json.loads(r.ok.payload.to_string())
+            out[d["instance"]] = d
+    return out
+
+def wait_all(s, members, timeout):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        st = stats(s)
+        if len(st) == members and sum(d["robots"] for d in st.values()) == fleet and all(len(d["shard"]["members"]) == members for d in st.values()):
+            return time.time() - t0
+        time.sleep(0.1)
+    raise SystemExit(f"after {timeout} s: {len(st)} instances, {sum(d['robots'] for d in st.values())} of {fleet} robots mirrored")
+
+with zenoh.open(zenoh.Config.from_file(conf)) as s:
+    wait_all(s, instances, 180)
+    time.sleep(2)
+    stats(s, reset=True)
+    t0 = time.time()
+    time.sleep(secs)
+    st = stats(s)
+    dt = time.time() - t0
+    print(f"| instance | robots owned | mirrored msg/s | lost % | dropped by key msg/s | p50 ms | p99 ms |")
+    print(f"|---|---:|---:|---:|---:|---:|---:|")
+    for name, d in sorted(st.items()):
+        lost = 100 * d["lost"] / max(1, d["received"] + d["lost"])
+        print(f"| {name} | {d['robots']} | {d['received'] / dt:.0f} | {lost:.2f} | {d['shard']['dropped_not_owned'] / dt:.0f} | {d['latency']['p50_ms']:.1f} | {d['latency']['p99_ms']:.1f} |")
+    total = sum(d["received"] for d in st.values()) / dt
+    lost = sum(d["lost"] for d in st.values())
+    print(f"| all | {fleet} | {total:.0f} | {100 * lost / max(1, lost + sum(d['received'] for d in st.values())):.2f} | | | |")
+    if instances > 1:
+        os.kill(int(open(victim).read()), signal.SIGKILL)
+        t = wait_all(s, instances - 1, 60)
+        print(f"\nshard-{instances} killed: the others mirror all {fleet} robots after {t:.2f} s")
+PY
+    [ "${KEEP:-0}" = 1 ] || down >/dev/null
+    return "$rc"
 }
 
 down() {
@@ -291,5 +360,6 @@ case "${1:-}" in
     down) down ;;
     status) ctl robots ;;
     test) run_tests ;;
-    *) echo "usage: $0 up|down|status|test" >&2; exit 2 ;;
+    scale) scale ;;
+    *) echo "usage: $0 up|down|status|test|scale" >&2; exit 2 ;;
 esac
