@@ -35,9 +35,11 @@ ctl() { in_ns cloud "$BIN/twinctl" --zenoh-config "$(client operator)" "$@"; }
 now_ms() { date +%s%3N; }
 
 # start <host> <name> <command...>: runs it in the host's namespace, logs to $STATE/logs.
+# `ip netns exec` execs the command, so $! is the command's own pid (a function here would
+# put a subshell in between, and `stop` would kill the subshell, not the process).
 start() {
     local host="$1" name="$2"; shift 2
-    in_ns "$host" "$@" >"$STATE/logs/$name.log" 2>&1 &
+    ip netns exec "tm-$host" "$@" >"$STATE/logs/$name.log" 2>&1 &
     echo $! >"$STATE/pids/$name"
 }
 stop() {
@@ -234,22 +236,27 @@ if not seqs:
 print(len(seqs), seqs[-1] - seqs[0] + 1 - len(seqs), seqs[0], seqs[-1])'
 }
 
-# Largest gap between consecutive recorded messages of a topic over every file of the
-# recording (the killed recorder's files included), ms, read with the Python mcap library.
-recording_max_gap_ms() {
-    python3 - "$1" "$STATE"/recording/*.mcap <<'PY'
+# recording_scan <topic> <since epoch ms> [text]: "<largest gap ms> <messages> <files> <with text>"
+# for the recorded messages of a topic logged since then, over every file of the recording,
+# read with the Python mcap library as a stream (the killed recorder's file has no summary;
+# its complete chunks are read). Samples recovered after a partition are logged when they
+# arrive, so a window that holds a partition shows it as a gap.
+recording_scan() {
+    python3 - "$1" "$2" "${3:-}" "$STATE"/recording/*.mcap <<'PY'
 import sys
-from mcap.reader import make_reader
-topic, times = sys.argv[1], []
-for path in sys.argv[2:]:
+from mcap.reader import NonSeekingReader
+topic, since, text, times, hits = sys.argv[1], int(sys.argv[2]) * 10**6, sys.argv[3].encode(), [], 0
+for path in sys.argv[4:]:
     with open(path, "rb") as f:
         try:
-            for _, channel, message in make_reader(f).iter_messages(topics=[topic]):
-                times.append(message.log_time)
+            for _, channel, message in NonSeekingReader(f).iter_messages(log_time_order=False):
+                if channel.topic == topic and message.log_time >= since:
+                    times.append(message.log_time)
+                    hits += bool(text) and text in message.data
         except Exception:
-            pass  # a file cut by SIGKILL: its complete chunks were read
+            pass  # the end of a file cut by SIGKILL
 times.sort()
-print(round(max((b - a for a, b in zip(times, times[1:])), default=0) / 1e6))
+print(round(max((b - a for a, b in zip(times, times[1:])), default=0) / 1e6), len(times), len(sys.argv) - 4, hits)
 PY
 }
 
@@ -291,11 +298,16 @@ scenario_partition() {
 }
 
 scenario_restart() {
-    local id t_kill t_up rebuild_ms=-1 accepted outage_ms gap_ms
-    id="restart-$(date +%s)"
+    local t0 t_kill t_up rebuild_ms=-1 accepted outage_ms gap_ms n_msgs n_files
+    t0=$(now_ms)
     ctl --json execute a-wiring --goal-joints 3.5,0.2,0.5,-1.0,0,0.5,0 >"$STATE/logs/restart-execute.out" 2>&1 &
     local exec_pid=$!
-    sleep 1.5
+    # Kill the twin once the robot runs the trajectory (planning and rehearsal come first).
+    for _ in $(seq 1 200); do
+        ctl --json state a-wiring 2>/dev/null | grep -q '"phase":"executing"' && break
+        sleep 0.1
+    done
+    sleep 1.5   # past one recorder sync (1 s): the robot's acceptance is on disk before the kill
     t_kill=$(now_ms)
     stop twin-core KILL
     sleep 1
@@ -305,12 +317,16 @@ scenario_restart() {
     outage_ms=$(( $(now_ms) - t_kill ))
     wait "$exec_pid" 2>/dev/null || true
     sleep 8   # the motion finishes on the edge
-    accepted=$(ctl --json history a-wiring events --since 60s 2>/dev/null | grep -c '"trajectory.accepted"' || true)
-    gap_ms=$(recording_max_gap_ms fleet/a-1/telemetry/drive)
+    # Both twins' recordings: the robot's events since the execute, a-1's drive telemetry
+    # from 3 s before the kill.
+    read -r _ _ _ accepted < <(recording_scan fleet/a-wiring/telemetry/events "$t0" trajectory.accepted)
+    read -r gap_ms n_msgs n_files _ < <(recording_scan fleet/a-1/telemetry/drive $((t_kill - 3000)))
+    grep -q 'Error' "$STATE/logs/twin-core.log" && report restart "restarted twin-core failed (logs/twin-core.log)" yes FAIL
     report restart "mirror complete after the restart, ms" "$rebuild_ms" "$([ "$rebuild_ms" -ge 0 ] && echo ok || echo FAIL)"
-    report restart "trajectory accepted by the robot (times)" "$accepted" "$([ "$accepted" -le 1 ] && echo ok || echo FAIL)"
+    report restart "trajectory accepted by the robot (times)" "$accepted" "$([ "$accepted" = 1 ] && echo ok || echo FAIL)"
     report restart "outage (kill to mirror complete), ms" "$outage_ms" info
-    report restart "largest gap of a-1's recording across it, ms" "$gap_ms" "$([ "$gap_ms" -le $((outage_ms + 1500)) ] && echo ok || echo FAIL)"
+    report restart "a-1 drive samples recorded around it, files" "$n_msgs in $n_files" "$([ "$n_files" -ge 2 ] && [ "$n_msgs" -gt 300 ] && echo ok || echo FAIL)"
+    report restart "largest gap of a-1's recording across it, ms" "$gap_ms" "$([ "$n_msgs" -gt 300 ] && [ "$gap_ms" -le $((outage_ms + 1500)) ] && echo ok || echo FAIL)"
 }
 
 scenario_estop() {
