@@ -77,6 +77,19 @@ pub fn zenohd() -> PathBuf {
     })
 }
 
+/// Waits until something listens on `127.0.0.1:port` (a Zenoh client exits when its router
+/// is not there yet, so tests start clients only once the router listens).
+pub fn wait_listening(port: u16, timeout: Duration) {
+    let start = Instant::now();
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(
+            start.elapsed() < timeout,
+            "nothing listens on 127.0.0.1:{port} after {timeout:?}"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// The workspace's root directory (for `deploy/` and `tests/python/` scripts).
 #[must_use]
 pub fn workspace_root() -> PathBuf {

@@ -79,6 +79,8 @@ async fn telemetry_published_during_a_partition_reaches_the_history() {
         "--record-window-s",
         "600",
     ]);
+    // The agent is a Zenoh client: it gives up if the twin is not there when it starts.
+    twinmesh_tests::wait_listening(mesh.port, Duration::from_secs(30));
     let forwarder = Forwarder::start(mesh.port).await;
     let _agent = Proc::start(
         "edge-agent",

@@ -14,7 +14,7 @@ use std::time::Duration;
 
 use protocol::keys;
 use protocol::messages::twin::{TwinState, TwinStats};
-use twinmesh_tests::{free_port, wait_for, workspace_root, zenohd, Proc};
+use twinmesh_tests::{free_port, wait_for, wait_listening, workspace_root, zenohd, Proc};
 
 fn run(program: &str, args: &[&str]) -> String {
     let out = Command::new(program)
@@ -110,7 +110,8 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
     let certs = std::env::temp_dir().join(format!("twinmesh-security-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&certs);
     let c = certs.display().to_string();
-    run("deploy/certs.sh", &[&c]);
+    let certs_sh = workspace_root().join("deploy/certs.sh");
+    run(certs_sh.to_str().unwrap(), &[&c]);
     let (pc, pe) = (free_port(), free_port());
     let _cloud = router(
         "zenohd-cloud",
@@ -119,6 +120,7 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
         &certs,
         &[format!("--cfg=listen/endpoints:[\"tls/127.0.0.1:{pc}\"]")],
     );
+    wait_listening(pc, Duration::from_secs(30));
     let _edge = router(
         "zenohd-edge-a",
         "router-edge.json5",
@@ -129,6 +131,8 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
             format!("--cfg=connect/endpoints:[\"tls/127.0.0.1:{pc}\"]"),
         ],
     );
+    // Clients give up if their router is not there yet.
+    wait_listening(pe, Duration::from_secs(30));
     let twin_conf = client(&certs, "twin-core", pc);
     let operator = client(&certs, "operator", pc);
     let edge_a = client(&certs, "edge-a", pe);
