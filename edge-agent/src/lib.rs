@@ -5,6 +5,7 @@
 //! * [`node`]: the Zenoh side: telemetry publishers, command subscribers, liveliness, the
 //!   control loop; [`run`] is what the `edge-agent` binary calls.
 
+pub mod bridge;
 pub mod config;
 pub mod controller;
 pub mod emulator;

@@ -1,0 +1,4 @@
+//! Bridges to real devices (`edge-agent --source modbus|opcua`, issue 10, in progress): the
+//! mapping file that says where each telemetry field and command lives on the device.
+
+pub mod mapping;
