@@ -2,3 +2,4 @@
 //! mapping file that says where each telemetry field and command lives on the device.
 
 pub mod mapping;
+pub mod values;
