@@ -2,4 +2,5 @@
 //! mapping file that says where each telemetry field and command lives on the device.
 
 pub mod mapping;
+pub mod sample;
 pub mod values;
