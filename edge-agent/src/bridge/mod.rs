@@ -2,5 +2,6 @@
 //! mapping file that says where each telemetry field and command lives on the device.
 
 pub mod mapping;
+pub mod modbus;
 pub mod sample;
 pub mod values;
