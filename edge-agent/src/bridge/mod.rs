@@ -3,5 +3,6 @@
 
 pub mod mapping;
 pub mod modbus;
+pub mod run;
 pub mod sample;
 pub mod values;
