@@ -13,12 +13,18 @@ use protocol::RobotKind;
 #[derive(Debug, Parser)]
 #[command(name = "edge-agent", version, about)]
 struct Cli {
-    /// Robot kind: wiring7, jackal or jetcobot.
-    #[arg(long)]
-    kind: RobotKind,
+    /// Robot kind: wiring7, jackal or jetcobot (the emulator; a bridge takes it from its
+    /// mapping file).
+    #[arg(long, required_unless_present = "mapping")]
+    kind: Option<RobotKind>,
     /// Robot id; with --count N > 1 the robots are <robot>-1 .. <robot>-N.
-    #[arg(long)]
-    robot: String,
+    #[arg(long, required_unless_present = "mapping")]
+    robot: Option<String>,
+    /// Bridge a real device instead of emulating: its mapping file (TOML; see
+    /// edge-agent/src/bridge/mapping.rs), which names the robot, its kind, the protocol
+    /// (modbus) and the device's address.
+    #[arg(long, conflicts_with_all = ["kind", "robot", "count"])]
+    mapping: Option<std::path::PathBuf>,
     /// Number of robots in this process (one Zenoh session for all).
     #[arg(long, default_value_t = 1)]
     count: usize,
@@ -58,6 +64,25 @@ struct Cli {
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
     let cli = Cli::parse();
+    if let Some(path) = &cli.mapping {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("reading the mapping file {}", path.display()))?;
+        let mapping = edge_agent::bridge::mapping::parse(&text)
+            .with_context(|| format!("mapping file {}", path.display()))?;
+        let runtime = meshlink::runtime().context("starting the tokio runtime")?;
+        return runtime
+            .block_on(edge_agent::bridge::run::run(
+                mapping,
+                &cli.zenoh,
+                meshlink::shutdown::signal(),
+            ))
+            .context("edge-agent (bridge) failed");
+    }
+    let (Some(kind), Some(robot)) = (cli.kind, cli.robot.clone()) else {
+        anyhow::bail!(
+            "--kind and --robot are needed to emulate a robot (or --mapping to bridge one)"
+        );
+    };
     let params = EmulatorParams {
         servo: ServoParams {
             model: ServoModel {
@@ -75,8 +100,8 @@ fn main() -> anyhow::Result<()> {
         },
     };
     let config = AgentConfig {
-        kind: cli.kind,
-        robot: cli.robot,
+        kind,
+        robot,
         count: cli.count,
         rate_hz: cli.rate_hz,
         status_rate_hz: cli.status_rate_hz,

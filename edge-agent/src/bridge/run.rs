@@ -28,6 +28,9 @@ pub enum BridgeError {
     /// Zenoh failed.
     #[error(transparent)]
     Link(#[from] LinkError),
+    /// The mapping's source has no bridge here.
+    #[error(transparent)]
+    Unsupported(#[from] UnsupportedSource),
 }
 
 /// Backoff between connection attempts: from `FIRST` doubling up to `MAX`.
@@ -135,6 +138,31 @@ async fn connect(
         tokio::time::sleep(*backoff).await;
         *backoff = (*backoff * 2).min(MAX);
     }
+}
+
+/// Why the bridge cannot run this mapping.
+#[derive(Debug, thiserror::Error)]
+#[error("source `opcua` is not supported by this build yet; use source = \"modbus\"")]
+pub struct UnsupportedSource;
+
+/// The bridge process: one Zenoh session, the bridge of `m` until `shutdown` resolves.
+///
+/// # Errors
+/// The session or a declaration failed, or the mapping's source is not supported.
+pub async fn run(
+    m: Mapping,
+    zenoh: &meshlink::ZenohArgs,
+    shutdown: impl Future<Output = ()>,
+) -> Result<(), BridgeError> {
+    if m.source != super::mapping::Source::Modbus {
+        return Err(BridgeError::Unsupported(UnsupportedSource));
+    }
+    let session = meshlink::open_session(zenoh).await?;
+    let result = run_modbus(&session, m, shutdown).await;
+    if let Err(e) = session.close().await {
+        tracing::warn!("closing the zenoh session: {e}");
+    }
+    result
 }
 
 /// Runs the bridge of `m` (a Modbus mapping) on `session` until `shutdown` resolves.
