@@ -27,6 +27,9 @@ pub struct AgentConfig {
     pub cache_s: f64,
     /// Zenoh flags.
     pub zenoh: ZenohArgs,
+    /// Serve the robot's PLC over Modbus TCP on this address with the registers of this
+    /// mapping (`--plc-listen`, `--plc-mapping`; one robot per process).
+    pub plc: Option<(std::net::SocketAddr, crate::bridge::mapping::Mapping)>,
 }
 
 impl AgentConfig {
@@ -43,6 +46,7 @@ impl AgentConfig {
             params: EmulatorParams::default(),
             cache_s: 0.0,
             zenoh: ZenohArgs::default(),
+            plc: None,
         }
     }
 
@@ -75,6 +79,17 @@ impl AgentConfig {
         }
         if self.count == 0 {
             return Err("--count must be at least 1".into());
+        }
+        if let Some((_, m)) = &self.plc {
+            if self.count != 1 {
+                return Err("--plc-listen serves one robot: use --count 1".into());
+            }
+            if m.kind != self.kind {
+                return Err(format!(
+                    "--plc-mapping is for a {} and this agent emulates a {}",
+                    m.kind, self.kind
+                ));
+            }
         }
         if self.rate_hz.is_nan() || self.rate_hz <= 0.0 || self.rate_hz > 10_000.0 {
             return Err(format!("--rate-hz {} must be in (0, 10000]", self.rate_hz));

@@ -57,6 +57,14 @@ struct Cli {
     /// twin-core with `--recover` gets what a partition made it miss (0: off).
     #[arg(long, default_value_t = 0.0)]
     cache_s: f64,
+    /// Serve the emulated robot's PLC over Modbus TCP on this address (with --plc-mapping;
+    /// one robot per process).
+    #[arg(long, requires = "plc_mapping")]
+    plc_listen: Option<std::net::SocketAddr>,
+    /// The PLC's register map: a mapping file (e.g. deploy/mappings/wiring7-plc.toml); its
+    /// reads are the registers the PLC writes its state to, its writes the command registers.
+    #[arg(long, requires = "plc_listen")]
+    plc_mapping: Option<std::path::PathBuf>,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -99,6 +107,16 @@ fn main() -> anyhow::Result<()> {
             ..DriveParams::default()
         },
     };
+    let plc = match (cli.plc_listen, &cli.plc_mapping) {
+        (Some(addr), Some(path)) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading the PLC mapping {}", path.display()))?;
+            let map = edge_agent::bridge::mapping::parse(&text)
+                .with_context(|| format!("PLC mapping {}", path.display()))?;
+            Some((addr, map))
+        }
+        _ => None,
+    };
     let config = AgentConfig {
         kind,
         robot,
@@ -109,6 +127,7 @@ fn main() -> anyhow::Result<()> {
         params,
         cache_s: cli.cache_s,
         zenoh: cli.zenoh,
+        plc,
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

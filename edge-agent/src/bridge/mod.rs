@@ -3,6 +3,7 @@
 
 pub mod mapping;
 pub mod modbus;
+pub mod plc;
 pub mod run;
 pub mod sample;
 pub mod values;
