@@ -114,3 +114,75 @@ type = "bool"
     .await;
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn an_asyncua_server_is_mirrored_and_commanded_through_the_bridge() {
+    let _serial = twinmesh_tests::serial().await;
+    let port = free_port();
+    let server = Proc::start_program(
+        "opcua_server.py",
+        std::path::Path::new("python3"),
+        &[
+            workspace_root()
+                .join("tests/python/opcua_server.py")
+                .display()
+                .to_string(),
+            port.to_string(),
+        ],
+    );
+    wait_listening(port, Duration::from_secs(30));
+    let dir = std::env::temp_dir().join(format!("twinmesh-bridge-ua-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mapping = dir.join("ua.toml");
+    std::fs::write(
+        &mapping,
+        format!(
+            r#"robot = "ua-1"
+kind = "wiring7"
+source = "opcua"
+address = "opc.tcp://127.0.0.1:{port}/twin"
+poll_hz = 20
+
+[[read]]
+field = "joints.position.rail"
+node = "ns=2;s=Robot.Rail"
+unit = "m"
+
+[[write]]
+field = "cmd.estop"
+node = "ns=2;s=Cmd.EStop"
+type = "bool"
+"#
+        ),
+    )
+    .unwrap();
+    let mesh = Mesh::twin();
+    let _bridge = Proc::start(
+        "edge-agent",
+        &[
+            "--mapping".into(),
+            mapping.display().to_string(),
+            "--connect".into(),
+            mesh.endpoint(),
+        ],
+    );
+    let s = session(&mesh.endpoint()).await;
+    let st = wait_for(Duration::from_secs(30), "ua-1 mirrored online", || async {
+        twin_state(&s, "ua-1").await.filter(|st| st.online)
+    })
+    .await;
+    assert!((st.joints.position[0] - 1.2345).abs() < 1e-9, "{st:?}");
+    let _ = mesh.twinctl(&["estop", "ua-1"]);
+    wait_for(
+        Duration::from_secs(10),
+        "the server's EStop node set",
+        || async { server.log().contains("estop=True").then_some(()) },
+    )
+    .await;
+    drop(server);
+    wait_for(Duration::from_secs(15), "ua-1 offline", || async {
+        twin_state(&s, "ua-1").await.filter(|st| !st.online)
+    })
+    .await;
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -79,6 +79,8 @@ pub enum ValueType {
     I32,
     /// IEEE 754 single (two registers).
     F32,
+    /// IEEE 754 double (four registers; OPC UA `Double`).
+    F64,
     /// A boolean (a register, non-zero is true).
     Bool,
 }
@@ -89,6 +91,7 @@ impl ValueType {
     pub fn registers(self) -> u16 {
         match self {
             Self::U32 | Self::I32 | Self::F32 => 2,
+            Self::F64 => 4,
             _ => 1,
         }
     }
@@ -660,7 +663,7 @@ type = "bool"
             "{e}"
         );
 
-        let e = error_of(&GOOD.replace("type = \"f32\"", "type = \"f64\""));
+        let e = error_of(&GOOD.replace("type = \"f32\"", "type = \"f128\""));
         assert_eq!(e.line, 9, "{e}");
 
         let e = error_of(&GOOD.replace("scale = 0.1", "scale = 0.1\nbyte_order = \"x\""));

@@ -3,6 +3,7 @@
 
 pub mod mapping;
 pub mod modbus;
+pub mod opcua;
 pub mod plc;
 pub mod run;
 pub mod sample;

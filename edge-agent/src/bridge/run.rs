@@ -18,9 +18,10 @@ use protocol::messages::telemetry::{
 use tokio::sync::mpsc;
 use zenoh::Session;
 
+use super::mapping::Source;
 use super::mapping::{Mapping, Point, WriteField};
-use super::modbus::{self, ModbusError};
 use super::sample::{self, Seqs};
+use super::{modbus, opcua};
 
 /// Why the bridge stopped.
 #[derive(Debug, thiserror::Error)]
@@ -28,9 +29,6 @@ pub enum BridgeError {
     /// Zenoh failed.
     #[error(transparent)]
     Link(#[from] LinkError),
-    /// The mapping's source has no bridge here.
-    #[error(transparent)]
-    Unsupported(#[from] UnsupportedSource),
 }
 
 /// Backoff between connection attempts: from `FIRST` doubling up to `MAX`.
@@ -114,62 +112,121 @@ async fn command_subscriber(
         .map_err(|e| LinkError::zenoh(format!("declare subscriber {commands}"), &e))?)
 }
 
-/// Connects to the device, retrying with `backoff` (doubled after each failure, up to `MAX`).
-async fn connect(
-    addr: std::net::SocketAddr,
-    m: &Mapping,
-    backoff: &mut Duration,
-) -> tokio_modbus::client::Context {
-    loop {
-        let attempt = tokio::time::timeout(
-            Duration::from_secs(2),
-            tokio_modbus::client::tcp::connect_slave(addr, tokio_modbus::Slave(m.unit_id)),
-        )
-        .await;
-        match attempt {
-            Ok(Ok(ctx)) => return ctx,
-            Ok(Err(e)) => {
-                tracing::warn!(device = %m.address, "bridge: cannot connect: {e}; retrying in {backoff:?}");
-            }
-            Err(_) => {
-                tracing::warn!(device = %m.address, "bridge: connect timed out; retrying in {backoff:?}");
-            }
+/// A connected device.
+enum Device {
+    Modbus {
+        ctx: tokio_modbus::client::Context,
+        plan: Vec<(u16, u16)>,
+    },
+    Opcua {
+        session: std::sync::Arc<::opcua::client::Session>,
+        event_loop: tokio::task::JoinHandle<::opcua::types::StatusCode>,
+    },
+}
+
+impl Drop for Device {
+    fn drop(&mut self) {
+        if let Self::Opcua { event_loop, .. } = self {
+            event_loop.abort();
         }
-        tokio::time::sleep(*backoff).await;
-        *backoff = (*backoff * 2).min(MAX);
     }
 }
 
-/// Why the bridge cannot run this mapping.
-#[derive(Debug, thiserror::Error)]
-#[error("source `opcua` is not supported by this build yet; use source = \"modbus\"")]
-pub struct UnsupportedSource;
+impl Device {
+    /// Connects to the device of `m`, retrying with `backoff` (doubled after each failure, up
+    /// to `MAX`).
+    async fn connect(m: &Mapping, backoff: &mut Duration) -> Self {
+        loop {
+            let attempt = match m.source {
+                Source::Modbus => match m.address.parse() {
+                    Ok(addr) => tokio::time::timeout(
+                        Duration::from_secs(2),
+                        tokio_modbus::client::tcp::connect_slave(
+                            addr,
+                            tokio_modbus::Slave(m.unit_id),
+                        ),
+                    )
+                    .await
+                    .map_err(|_| "connect timed out".to_owned())
+                    .and_then(|r| r.map_err(|e| e.to_string()))
+                    .map(|ctx| Self::Modbus {
+                        ctx,
+                        plan: modbus::read_plan(&m.reads),
+                    }),
+                    Err(_) => Err(format!("`{}` is not host:port", m.address)),
+                },
+                Source::Opcua => opcua::connect(m)
+                    .await
+                    .map(|(session, event_loop)| Self::Opcua {
+                        session,
+                        event_loop,
+                    })
+                    .map_err(|e| e.to_string()),
+            };
+            match attempt {
+                Ok(d) => return d,
+                Err(e) => {
+                    tracing::warn!(device = %m.address, "bridge: cannot connect: {e}; retrying in {backoff:?}");
+                }
+            }
+            tokio::time::sleep(*backoff).await;
+            *backoff = (*backoff * 2).min(MAX);
+        }
+    }
+
+    async fn read(
+        &mut self,
+        m: &Mapping,
+    ) -> Result<HashMap<super::mapping::ReadField, f64>, String> {
+        match self {
+            Self::Modbus { ctx, plan } => modbus::read_all(ctx, m, plan)
+                .await
+                .map_err(|e| e.to_string()),
+            Self::Opcua { session, .. } => {
+                opcua::read_all(session, m).await.map_err(|e| e.to_string())
+            }
+        }
+    }
+
+    async fn write(
+        &mut self,
+        m: &Mapping,
+        p: &Point<WriteField>,
+        value: f64,
+    ) -> Result<(), String> {
+        match self {
+            Self::Modbus { ctx, .. } => modbus::write_point(ctx, &m.address, p, value)
+                .await
+                .map_err(|e| e.to_string()),
+            Self::Opcua { session, .. } => opcua::write_point(session, &m.address, p, value)
+                .await
+                .map_err(|e| e.to_string()),
+        }
+    }
+}
 
 /// The bridge process: one Zenoh session, the bridge of `m` until `shutdown` resolves.
 ///
 /// # Errors
-/// The session or a declaration failed, or the mapping's source is not supported.
+/// The session or a declaration failed.
 pub async fn run(
     m: Mapping,
     zenoh: &meshlink::ZenohArgs,
     shutdown: impl Future<Output = ()>,
 ) -> Result<(), BridgeError> {
-    if m.source != super::mapping::Source::Modbus {
-        return Err(BridgeError::Unsupported(UnsupportedSource));
-    }
     let session = meshlink::open_session(zenoh).await?;
-    let result = run_modbus(&session, m, shutdown).await;
+    let result = run_device(&session, m, shutdown).await;
     if let Err(e) = session.close().await {
         tracing::warn!("closing the zenoh session: {e}");
     }
     result
 }
 
-/// Runs the bridge of `m` (a Modbus mapping) on `session` until `shutdown` resolves.
+/// Runs the bridge of `m` (Modbus or OPC UA) on `session` until `shutdown` resolves.
 ///
 /// # Errors
 /// Zenoh declarations failed (device failures are retried, never fatal).
-pub async fn run_modbus(
+pub async fn run_device(
     session: &Session,
     m: Mapping,
     shutdown: impl Future<Output = ()>,
@@ -197,25 +254,20 @@ pub async fn run_modbus(
     let _subscriber = command_subscriber(session, &m, tx).await?;
     let by_field: HashMap<WriteField, Point<WriteField>> =
         m.writes.iter().map(|p| (p.field, p.clone())).collect();
-    let plan = modbus::read_plan(&m.reads);
-    let addr: std::net::SocketAddr = m
-        .address
-        .parse()
-        .map_err(|_| LinkError::Config(format!("modbus address `{}`", m.address)))?;
     let period = Duration::from_secs_f64(1.0 / m.poll_hz);
     let mut seqs = Seqs::default();
     let mut tick = 0u64;
     let mut backoff = FIRST;
     tokio::pin!(shutdown);
     loop {
-        let mut ctx = tokio::select! {
+        let mut device = tokio::select! {
             () = &mut shutdown => return Ok(()),
-            ctx = connect(addr, &m, &mut backoff) => ctx,
+            d = Device::connect(&m, &mut backoff) => d,
         };
         let mut token = None;
         let mut interval = tokio::time::interval(period);
         interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
-        let failure: ModbusError = loop {
+        let failure: String = loop {
             tokio::select! {
                 () = &mut shutdown => return Ok(()),
                 Some(writes) = rx.recv() => {
@@ -224,13 +276,13 @@ pub async fn run_modbus(
                             tracing::warn!(?field, "bridge: the mapping has no register for this command field");
                             continue;
                         };
-                        if let Err(e) = modbus::write_point(&mut ctx, &m.address, p, value).await {
+                        if let Err(e) = device.write(&m, p, value).await {
                             tracing::warn!("bridge: {e}");
                         }
                     }
                 }
                 _ = interval.tick() => {
-                    let values = match modbus::read_all(&mut ctx, &m, &plan).await {
+                    let values = match device.read(&m).await {
                         Ok(v) => v,
                         Err(e) => break e,
                     };
@@ -249,6 +301,7 @@ pub async fn run_modbus(
             }
         };
         drop(token);
+        drop(device);
         tracing::warn!(robot = %id, "bridge: {failure}; robot offline, reconnecting in {backoff:?}");
         tokio::time::sleep(backoff).await;
         backoff = (backoff * 2).min(MAX);
@@ -324,7 +377,7 @@ type = "bool"
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let s2 = session.clone();
         let bridge = tokio::spawn(async move {
-            run_modbus(&s2, m, async {
+            run_device(&s2, m, async {
                 let _ = stopped.await;
             })
             .await

@@ -60,6 +60,14 @@ pub fn decode<F>(p: &Point<F>, words: &[u16]) -> Result<f64, ValueError> {
         ValueType::U32 => f64::from(join(words, p.order)),
         ValueType::I32 => f64::from(join(words, p.order) as i32),
         ValueType::F32 => f64::from(f32::from_bits(join(words, p.order))),
+        ValueType::F64 => {
+            let (a, b) = (join(&words[0..2], p.order), join(&words[2..4], p.order));
+            let bits = match p.order {
+                WordOrder::Big => (u64::from(a) << 32) | u64::from(b),
+                WordOrder::Little => (u64::from(b) << 32) | u64::from(a),
+            };
+            f64::from_bits(bits)
+        }
     };
     Ok((raw * p.scale + p.offset) * p.unit.to_protocol())
 }
@@ -98,6 +106,17 @@ pub fn encode<F>(p: &Point<F>, value: f64) -> Result<Vec<u16>, ValueError> {
                 return Err(out_of_range());
             }
             split(f.to_bits(), p.order)
+        }
+        ValueType::F64 => {
+            if !raw.is_finite() {
+                return Err(out_of_range());
+            }
+            let bits = raw.to_bits();
+            let (hi, lo) = ((bits >> 32) as u32, (bits & 0xffff_ffff) as u32);
+            match p.order {
+                WordOrder::Big => [split(hi, p.order), split(lo, p.order)].concat(),
+                WordOrder::Little => [split(lo, p.order), split(hi, p.order)].concat(),
+            }
         }
     })
 }
@@ -154,6 +173,7 @@ mod tests {
     fn encode_inverts_decode_and_refuses_what_does_not_fit() {
         for (t, v) in [
             (ValueType::F32, 0.731),
+            (ValueType::F64, -12.345_678_9),
             (ValueType::I32, -1.25),
             (ValueType::U32, 3.5),
             (ValueType::I16, -0.5),

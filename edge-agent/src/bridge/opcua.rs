@@ -1,0 +1,216 @@
+//! OPC UA (async-opcua client): reads of the mapped nodes' values and writes of commands. The
+//! mapping's `type` is the node's data type for writes; reads accept any numeric or boolean
+//! value, then scale, offset and unit as for registers.
+
+use std::collections::HashMap;
+use std::str::FromStr;
+use std::sync::Arc;
+
+use opcua::client::{ClientBuilder, IdentityToken, Session};
+use opcua::types::{
+    AttributeId, DataValue, MessageSecurityMode, NodeId, NumericRange, ReadValueId,
+    TimestampsToReturn, UserTokenPolicy, Variant, WriteValue,
+};
+
+use super::mapping::{Location, Mapping, Point, ReadField, Unit, ValueType};
+
+/// An OPC UA request that failed.
+#[derive(Debug, thiserror::Error)]
+pub enum OpcuaError {
+    /// No session, or a service failed.
+    #[error("opc ua {endpoint}: {message}")]
+    Service {
+        /// The endpoint.
+        endpoint: String,
+        /// What the client or server said.
+        message: String,
+    },
+    /// A node answered with a bad status or a value of another type.
+    #[error("opc ua {endpoint}: node {node}: {message}")]
+    Node {
+        /// The endpoint.
+        endpoint: String,
+        /// The node id.
+        node: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+fn node_of<F>(p: &Point<F>) -> Option<NodeId> {
+    match &p.location {
+        Location::Node(n) => NodeId::from_str(n).ok(),
+        Location::Register(_) => None,
+    }
+}
+
+/// A variant as a number (booleans 0 or 1).
+#[must_use]
+pub fn number(v: &Variant) -> Option<f64> {
+    Some(match v {
+        Variant::Boolean(b) => f64::from(u8::from(*b)),
+        Variant::SByte(x) => f64::from(*x),
+        Variant::Byte(x) => f64::from(*x),
+        Variant::Int16(x) => f64::from(*x),
+        Variant::UInt16(x) => f64::from(*x),
+        Variant::Int32(x) => f64::from(*x),
+        Variant::UInt32(x) => f64::from(*x),
+        Variant::Float(x) => f64::from(*x),
+        Variant::Double(x) => *x,
+        _ => return None,
+    })
+}
+
+/// The variant of the point's type holding the raw value of protocol value `value`.
+#[must_use]
+pub fn variant<F>(p: &Point<F>, value: f64) -> Option<Variant> {
+    let raw = (value / p.unit.to_protocol() - p.offset) / p.scale;
+    let r = raw.round();
+    Some(match p.value_type {
+        ValueType::Bool => Variant::Boolean(raw != 0.0),
+        ValueType::U16 => Variant::UInt16(u16::try_from(r as i64).ok()?),
+        ValueType::I16 => Variant::Int16(i16::try_from(r as i64).ok()?),
+        ValueType::U32 => Variant::UInt32(u32::try_from(r as i64).ok()?),
+        ValueType::I32 => Variant::Int32(i32::try_from(r as i64).ok()?),
+        ValueType::F32 => Variant::Float(raw as f32),
+        ValueType::F64 => Variant::Double(raw),
+    })
+}
+
+/// Connects to the endpoint of `m` (security None, anonymous): the session and its event loop
+/// task (aborted with the returned handle).
+///
+/// # Errors
+/// The endpoint could not be reached.
+pub async fn connect(
+    m: &Mapping,
+) -> Result<
+    (
+        Arc<Session>,
+        tokio::task::JoinHandle<opcua::types::StatusCode>,
+    ),
+    OpcuaError,
+> {
+    let err = |message: String| OpcuaError::Service {
+        endpoint: m.address.clone(),
+        message,
+    };
+    let mut client = ClientBuilder::new()
+        .application_name("twinmesh edge-agent")
+        .application_uri("urn:twinmesh:edge-agent")
+        // Security None still wants an application instance certificate: a self-signed one
+        // made once in a directory of ours (not the working directory).
+        .pki_dir(std::env::temp_dir().join("twinmesh-opcua-pki"))
+        .create_sample_keypair(true)
+        .trust_server_certs(true)
+        .session_retry_limit(0)
+        .client()
+        .map_err(|e| err(format!("client configuration: {e:?}")))?;
+    let endpoint: opcua::types::EndpointDescription = (
+        m.address.as_str(),
+        "None",
+        MessageSecurityMode::None,
+        UserTokenPolicy::anonymous(),
+    )
+        .into();
+    let (session, event_loop) = client
+        .connect_to_endpoint_directly(endpoint, IdentityToken::Anonymous)
+        .map_err(|e| err(e.to_string()))?;
+    let handle = event_loop.spawn();
+    if !tokio::time::timeout(
+        std::time::Duration::from_secs(3),
+        session.wait_for_connection(),
+    )
+    .await
+    .unwrap_or(false)
+    {
+        handle.abort();
+        return Err(err("no connection within 3 s".into()));
+    }
+    Ok((session, handle))
+}
+
+/// Reads every mapped node of `m`, in protocol units.
+///
+/// # Errors
+/// The read failed, or a node has a bad status or a non-numeric value.
+pub async fn read_all(
+    session: &Session,
+    m: &Mapping,
+) -> Result<HashMap<ReadField, f64>, OpcuaError> {
+    let ids: Vec<ReadValueId> = m
+        .reads
+        .iter()
+        .filter_map(node_of)
+        .map(ReadValueId::from)
+        .collect();
+    let values: Vec<DataValue> = session
+        .read(&ids, TimestampsToReturn::Neither, 0.0)
+        .await
+        .map_err(|e| OpcuaError::Service {
+            endpoint: m.address.clone(),
+            message: e.to_string(),
+        })?;
+    let mut out = HashMap::new();
+    for (p, dv) in m.reads.iter().zip(values) {
+        let node = match &p.location {
+            Location::Node(n) => n.clone(),
+            Location::Register(r) => r.to_string(),
+        };
+        let bad = |message: String| OpcuaError::Node {
+            endpoint: m.address.clone(),
+            node: node.clone(),
+            message,
+        };
+        if let Some(status) = dv.status {
+            if !status.is_good() {
+                return Err(bad(format!("status {status}")));
+            }
+        }
+        let raw = dv
+            .value
+            .as_ref()
+            .and_then(number)
+            .ok_or_else(|| bad(format!("value {:?} is not a number", dv.value)))?;
+        let unit: Unit = p.unit;
+        out.insert(p.field, (raw * p.scale + p.offset) * unit.to_protocol());
+    }
+    Ok(out)
+}
+
+/// Writes `value` (protocol units) to the point's node.
+///
+/// # Errors
+/// The value does not fit the node's type, or the write failed.
+pub async fn write_point<F>(
+    session: &Session,
+    endpoint: &str,
+    p: &Point<F>,
+    value: f64,
+) -> Result<(), OpcuaError> {
+    let node = node_of(p).ok_or_else(|| OpcuaError::Service {
+        endpoint: endpoint.to_owned(),
+        message: "a point without a node in an OPC UA mapping".into(),
+    })?;
+    let bad = |message: String| OpcuaError::Node {
+        endpoint: endpoint.to_owned(),
+        node: node.to_string(),
+        message,
+    };
+    let v =
+        variant(p, value).ok_or_else(|| bad(format!("{value} does not fit {:?}", p.value_type)))?;
+    let results = session
+        .write(&[WriteValue {
+            node_id: node.clone(),
+            attribute_id: AttributeId::Value as u32,
+            index_range: NumericRange::None,
+            value: DataValue::value_only(v),
+        }])
+        .await
+        .map_err(|e| bad(e.to_string()))?;
+    match results.first() {
+        Some(s) if s.is_good() => Ok(()),
+        Some(s) => Err(bad(format!("write refused: {s}"))),
+        None => Err(bad("no write result".into())),
+    }
+}

@@ -1,0 +1,40 @@
+"""An asyncua OPC UA server playing the cell's OPC UA side (third-party peer of the bridge
+tests).
+
+    python3 opcua_server.py <port>
+
+Endpoint opc.tcp://127.0.0.1:<port>/twin, security None, anonymous. Namespace 2 holds
+`ns=2;s=Robot.Rail` (Double, 1.2345, m) and the writable command `ns=2;s=Cmd.EStop`
+(Boolean). Prints `ready` when it serves and `estop=<value>` whenever the command changes.
+"""
+import asyncio
+import sys
+
+from asyncua import Server, ua
+
+
+async def main():
+    port = int(sys.argv[1])
+    server = Server()
+    await server.init()
+    server.set_endpoint(f"opc.tcp://127.0.0.1:{port}/twin")
+    server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
+    idx = await server.register_namespace("urn:twinmesh:test-cell")
+    assert idx == 2, idx
+    objects = server.nodes.objects
+    robot = await objects.add_object(ua.NodeId("Robot", idx), "Robot")
+    await robot.add_variable(ua.NodeId("Robot.Rail", idx), "Rail", 1.2345, ua.VariantType.Double)
+    estop = await robot.add_variable(ua.NodeId("Cmd.EStop", idx), "EStop", False, ua.VariantType.Boolean)
+    await estop.set_writable()
+    async with server:
+        print("ready", flush=True)
+        last = None
+        while True:
+            v = await estop.read_value()
+            if v != last:
+                print(f"estop={v}", flush=True)
+                last = v
+            await asyncio.sleep(0.05)
+
+
+asyncio.run(main())
