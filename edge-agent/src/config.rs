@@ -27,9 +27,10 @@ pub struct AgentConfig {
     pub cache_s: f64,
     /// Zenoh flags.
     pub zenoh: ZenohArgs,
-    /// Serve the robot's PLC over Modbus TCP on this address with the registers of this
-    /// mapping (`--plc-listen`, `--plc-mapping`; one robot per process).
-    pub plc: Option<(std::net::SocketAddr, crate::bridge::mapping::Mapping)>,
+    /// Serve the robot's PLC on these addresses, each with the points of its mapping: Modbus
+    /// TCP or OPC UA by the mapping's `source` (`--plc-listen`, `--plc-mapping`, in pairs; one
+    /// robot per process).
+    pub plc: Vec<(std::net::SocketAddr, crate::bridge::mapping::Mapping)>,
 }
 
 impl AgentConfig {
@@ -46,7 +47,7 @@ impl AgentConfig {
             params: EmulatorParams::default(),
             cache_s: 0.0,
             zenoh: ZenohArgs::default(),
-            plc: None,
+            plc: Vec::new(),
         }
     }
 
@@ -80,7 +81,7 @@ impl AgentConfig {
         if self.count == 0 {
             return Err("--count must be at least 1".into());
         }
-        if let Some((_, m)) = &self.plc {
+        for (_, m) in &self.plc {
             if self.count != 1 {
                 return Err("--plc-listen serves one robot: use --count 1".into());
             }

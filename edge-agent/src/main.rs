@@ -13,6 +13,10 @@ use protocol::RobotKind;
 #[derive(Debug, Parser)]
 #[command(name = "edge-agent", version, about)]
 struct Cli {
+    /// Where the robot's state comes from: the built-in emulator, or a real device bridged
+    /// over Modbus TCP or OPC UA (with --mapping).
+    #[arg(long, value_enum, default_value_t = Source::Emulator)]
+    source: Source,
     /// Robot kind: wiring7, jackal or jetcobot (the emulator; a bridge takes it from its
     /// mapping file).
     #[arg(long, required_unless_present = "mapping")]
@@ -20,9 +24,9 @@ struct Cli {
     /// Robot id; with --count N > 1 the robots are <robot>-1 .. <robot>-N.
     #[arg(long, required_unless_present = "mapping")]
     robot: Option<String>,
-    /// Bridge a real device instead of emulating: its mapping file (TOML; see
-    /// edge-agent/src/bridge/mapping.rs), which names the robot, its kind, the protocol
-    /// (modbus) and the device's address.
+    /// The device's mapping file with --source modbus|opcua (TOML; see
+    /// edge-agent/src/bridge/mapping.rs and deploy/mappings/): the robot, its kind, the
+    /// device's address and where each telemetry field and command lives on it.
     #[arg(long, conflicts_with_all = ["kind", "robot", "count"])]
     mapping: Option<std::path::PathBuf>,
     /// Number of robots in this process (one Zenoh session for all).
@@ -57,26 +61,58 @@ struct Cli {
     /// twin-core with `--recover` gets what a partition made it miss (0: off).
     #[arg(long, default_value_t = 0.0)]
     cache_s: f64,
-    /// Serve the emulated robot's PLC over Modbus TCP on this address (with --plc-mapping;
-    /// one robot per process).
+    /// Serve the emulated robot's PLC on this address (with --plc-mapping; one robot per
+    /// process). Repeat the pair to serve both protocols.
     #[arg(long, requires = "plc_mapping")]
-    plc_listen: Option<std::net::SocketAddr>,
-    /// The PLC's register map: a mapping file (e.g. deploy/mappings/wiring7-plc.toml); its
-    /// reads are the registers the PLC writes its state to, its writes the command registers.
+    plc_listen: Vec<std::net::SocketAddr>,
+    /// The PLC's points for the --plc-listen of the same position: a mapping file whose
+    /// `source` picks Modbus TCP (deploy/mappings/wiring7-plc.toml) or OPC UA
+    /// (deploy/mappings/wiring7-opcua.toml); its reads are where the PLC puts the
+    /// controller's state, its writes the command points.
     #[arg(long, requires = "plc_listen")]
-    plc_mapping: Option<std::path::PathBuf>,
+    plc_mapping: Vec<std::path::PathBuf>,
     #[command(flatten)]
     zenoh: ZenohArgs,
+}
+
+/// Where a robot's state comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Source {
+    /// The built-in controller emulator.
+    Emulator,
+    /// A Modbus TCP device (PLC), by --mapping.
+    Modbus,
+    /// An OPC UA server, by --mapping.
+    Opcua,
+}
+
+fn read_mapping(path: &std::path::Path) -> anyhow::Result<edge_agent::bridge::mapping::Mapping> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading the mapping file {}", path.display()))?;
+    edge_agent::bridge::mapping::parse(&text)
+        .with_context(|| format!("mapping file {}", path.display()))
 }
 
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
     let cli = Cli::parse();
     if let Some(path) = &cli.mapping {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("reading the mapping file {}", path.display()))?;
-        let mapping = edge_agent::bridge::mapping::parse(&text)
-            .with_context(|| format!("mapping file {}", path.display()))?;
+        let mapping = read_mapping(path)?;
+        let wanted = match cli.source {
+            Source::Emulator => anyhow::bail!(
+                "--mapping bridges a device: give --source modbus or --source opcua with it"
+            ),
+            Source::Modbus => edge_agent::bridge::mapping::Source::Modbus,
+            Source::Opcua => edge_agent::bridge::mapping::Source::Opcua,
+        };
+        if mapping.source != wanted {
+            anyhow::bail!(
+                "mapping file {}: its source is {}, not {} as --source says",
+                path.display(),
+                format!("{:?}", mapping.source).to_lowercase(),
+                format!("{wanted:?}").to_lowercase()
+            );
+        }
         let runtime = meshlink::runtime().context("starting the tokio runtime")?;
         return runtime
             .block_on(edge_agent::bridge::run::run(
@@ -85,6 +121,12 @@ fn main() -> anyhow::Result<()> {
                 meshlink::shutdown::signal(),
             ))
             .context("edge-agent (bridge) failed");
+    }
+    if cli.source != Source::Emulator {
+        anyhow::bail!(
+            "--source {} needs --mapping <file>: the device's address and points",
+            format!("{:?}", cli.source).to_lowercase()
+        );
     }
     let (Some(kind), Some(robot)) = (cli.kind, cli.robot.clone()) else {
         anyhow::bail!(
@@ -107,16 +149,19 @@ fn main() -> anyhow::Result<()> {
             ..DriveParams::default()
         },
     };
-    let plc = match (cli.plc_listen, &cli.plc_mapping) {
-        (Some(addr), Some(path)) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading the PLC mapping {}", path.display()))?;
-            let map = edge_agent::bridge::mapping::parse(&text)
-                .with_context(|| format!("PLC mapping {}", path.display()))?;
-            Some((addr, map))
-        }
-        _ => None,
-    };
+    if cli.plc_listen.len() != cli.plc_mapping.len() {
+        anyhow::bail!(
+            "{} --plc-listen and {} --plc-mapping: give them in pairs",
+            cli.plc_listen.len(),
+            cli.plc_mapping.len()
+        );
+    }
+    let plc = cli
+        .plc_listen
+        .iter()
+        .zip(&cli.plc_mapping)
+        .map(|(addr, path)| Ok((*addr, read_mapping(path)?)))
+        .collect::<anyhow::Result<Vec<_>>>()?;
     let config = AgentConfig {
         kind,
         robot,

@@ -154,7 +154,7 @@ struct RobotNode {
     status: TypedPublisher<ControllerStatus>,
     events: TypedPublisher<Event>,
     seqs: Seqs,
-    plc: Option<crate::bridge::plc::Plc>,
+    plcs: Vec<crate::bridge::plc::Plc>,
     _subscriber: zenoh::pubsub::Subscriber<()>,
     _token: zenoh::liveliness::LivelinessToken,
 }
@@ -251,7 +251,7 @@ impl RobotNode {
             status,
             events,
             seqs: Seqs::default(),
-            plc: None,
+            plcs: Vec::new(),
             _subscriber: subscriber,
             _token: token,
         })
@@ -260,7 +260,7 @@ impl RobotNode {
     /// One control period: commands, `steps` physics steps of `dt` (more than one only when
     /// the loop fell behind), then one set of telemetry documents.
     async fn tick(&mut self, dt: f64, steps: u64, status_due: bool) -> Result<(), LinkError> {
-        if let Some(plc) = self.plc.as_mut() {
+        for plc in &mut self.plcs {
             for cmd in plc.commands(&self.controller.positions(), &self.names) {
                 self.controller.handle(cmd);
             }
@@ -282,7 +282,7 @@ impl RobotNode {
             velocity: joints.velocity,
             effort: joints.effort,
         };
-        if let Some(plc) = &self.plc {
+        for plc in &self.plcs {
             plc.publish(&crate::bridge::plc::PlcState {
                 position: &doc.position,
                 velocity: &doc.velocity,
@@ -291,6 +291,9 @@ impl RobotNode {
                 estop: self.controller.estop().0,
                 manual: self.controller.mode()
                     == protocol::messages::telemetry::ControllerMode::Manual,
+                moving: self.controller.trajectory().is_some_and(|t| {
+                    t.phase == protocol::messages::telemetry::TrajectoryPhase::Executing
+                }),
             });
         }
         self.joints.put(&doc).await?;
@@ -376,15 +379,6 @@ impl RobotNode {
     }
 }
 
-/// Aborts its task when dropped.
-struct AbortOnDrop(tokio::task::JoinHandle<()>);
-
-impl Drop for AbortOnDrop {
-    fn drop(&mut self) {
-        self.0.abort();
-    }
-}
-
 /// Runs an edge-agent process until `shutdown` resolves.
 pub async fn run(
     config: AgentConfig,
@@ -411,19 +405,15 @@ pub async fn serve(
     for (i, id) in config.robot_ids().iter().enumerate() {
         robots.push(RobotNode::declare(session, id, config, i as u64, &wake).await?);
     }
-    let mut _plc_server = None;
-    if let (Some((addr, map)), Some(robot)) = (&config.plc, robots.first_mut()) {
-        let listener = tokio::net::TcpListener::bind(addr)
-            .await
-            .map_err(|e| AgentError::Config(format!("--plc-listen {addr}: {e}")))?;
-        let bank = crate::bridge::modbus::RegisterBank::new(u16::MAX);
-        robot.plc = Some(crate::bridge::plc::Plc::new(bank.clone(), map.clone()));
-        tracing::info!(%addr, "PLC serving Modbus TCP");
-        _plc_server = Some(AbortOnDrop(tokio::spawn(async move {
-            if let Err(e) = bank.serve(listener, std::future::pending()).await {
-                tracing::warn!("PLC Modbus server: {e}");
-            }
-        })));
+    let mut plc_servers = Vec::new();
+    if let Some(robot) = robots.first_mut() {
+        for (addr, map) in &config.plc {
+            let (plc, server) = crate::bridge::plc::serve(*addr, map)
+                .await
+                .map_err(|e| AgentError::Config(format!("--plc-listen {addr}: {e}")))?;
+            robot.plcs.push(plc);
+            plc_servers.push(server);
+        }
     }
     // Telemetry published before the mesh's subscriptions have reached this process reaches
     // nobody: the first robot waits (up to 3 s) for a subscriber of its joints before the

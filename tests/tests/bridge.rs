@@ -1,9 +1,14 @@
 //! (Integration tests unwrap freely: a panic is the failure report; each test is one scenario.)
-#![allow(clippy::unwrap_used)]
-//! The Modbus bridge against a third-party PLC: a `pymodbus` TCP server
-//! (`tests/python/modbus_plc.py`) plays the device; `edge-agent --mapping` bridges it into a
-//! real twin-core. Its registers appear in the twin's mirror, a twin command lands in its
-//! command register, and when the PLC stops answering the robot goes offline until it returns.
+#![allow(clippy::unwrap_used, clippy::too_many_lines)]
+//! The device bridges against third-party peers. A `pymodbus` TCP server
+//! (`tests/python/modbus_plc.py`) plays the PLC and an `asyncua` server
+//! (`tests/python/opcua_server.py`) the cell's OPC UA side; `edge-agent --source modbus|opcua
+//! --mapping` bridges each into a real twin-core: their values appear in the twin's mirror, a
+//! twin command lands in their command register or node, and a device that stops answering
+//! takes its robot offline (the Modbus one online again when it returns). The emulated PLC
+//! (`edge-agent --plc-listen`) is checked the other way round: pymodbus and asyncua clients
+//! (`tests/python/plc_client.py`) read its state and write its e-stop, and both bridges carry a
+//! `twinctl move` and the e-stop through it.
 
 use std::time::Duration;
 
@@ -79,6 +84,8 @@ type = "bool"
     let _bridge = Proc::start(
         "edge-agent",
         &[
+            "--source".into(),
+            "modbus".into(),
             "--mapping".into(),
             mapping.display().to_string(),
             "--connect".into(),
@@ -160,6 +167,8 @@ type = "bool"
     let _bridge = Proc::start(
         "edge-agent",
         &[
+            "--source".into(),
+            "opcua".into(),
             "--mapping".into(),
             mapping.display().to_string(),
             "--connect".into(),
@@ -184,5 +193,201 @@ type = "bool"
         twin_state(&s, "ua-1").await.filter(|st| !st.online)
     })
     .await;
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A third-party client (`tests/python/plc_client.py`, pymodbus or asyncua) on the emulated
+/// PLC: JSON of what it read, or of what it wrote.
+fn plc_client(proto: &str, port: u16, args: &[&str]) -> serde_json::Value {
+    let mut a = vec![
+        workspace_root()
+            .join("tests/python/plc_client.py")
+            .display()
+            .to_string(),
+        proto.to_owned(),
+        port.to_string(),
+    ];
+    a.extend(args.iter().map(|s| (*s).to_owned()));
+    let out = std::process::Command::new("python3")
+        .args(&a)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "plc_client.py {a:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// A shipped mapping file pointed at `address` with robot id `robot`.
+fn shipped_mapping(dir: &std::path::Path, file: &str, robot: &str, address: &str) -> String {
+    let text =
+        std::fs::read_to_string(workspace_root().join("deploy/mappings").join(file)).unwrap();
+    let out: Vec<String> = text
+        .lines()
+        .map(|line| {
+            if line.starts_with("robot = ") {
+                format!("robot = \"{robot}\"")
+            } else if line.starts_with("address = ") {
+                format!("address = \"{address}\"")
+            } else {
+                line.to_owned()
+            }
+        })
+        .collect();
+    let out = out.join("\n");
+    let path = dir.join(file);
+    std::fs::write(&path, out).unwrap();
+    path.display().to_string()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_emulated_plc_serves_modbus_and_opcua_clients_and_bridges_back_into_the_twin() {
+    let _serial = twinmesh_tests::serial().await;
+    let (mb, ua) = (free_port(), free_port());
+    let mut mesh = Mesh::twin();
+    let maps = workspace_root().join("deploy/mappings");
+    mesh.agent(
+        "wiring7",
+        "cell-1",
+        &[
+            "--plc-listen",
+            &format!("127.0.0.1:{mb}"),
+            "--plc-mapping",
+            &maps.join("wiring7-plc.toml").display().to_string(),
+            "--plc-listen",
+            &format!("127.0.0.1:{ua}"),
+            "--plc-mapping",
+            &maps.join("wiring7-opcua.toml").display().to_string(),
+        ],
+    );
+    wait_listening(mb, Duration::from_secs(20));
+    wait_listening(ua, Duration::from_secs(20));
+    let s = session(&mesh.endpoint()).await;
+    let cell = wait_for(Duration::from_secs(20), "cell-1 mirrored", || async {
+        twin_state(&s, "cell-1").await.filter(|st| st.online)
+    })
+    .await;
+
+    // pymodbus and asyncua read what the twin mirrors (the robot at rest).
+    let q = &cell.joints.position;
+    let m = plc_client("modbus", mb, &["read"]);
+    assert!(
+        (m["rail_mm"].as_f64().unwrap() - q[0] * 1000.0).abs() < 0.5,
+        "{m} vs {q:?}"
+    );
+    assert!(
+        (m["joint3_deg"].as_f64().unwrap() - q[3].to_degrees()).abs() < 0.05,
+        "{m}"
+    );
+    assert_eq!(m["estop"], 0, "{m}");
+    let u = plc_client("opcua", ua, &["read"]);
+    assert_eq!(u["ns"], 2, "{u}");
+    assert!(u["browsed"].as_u64().unwrap() >= 12, "{u}");
+    assert!(
+        (u["Rail"].as_f64().unwrap() - q[0] * 1000.0).abs() < 0.5,
+        "{u} vs {q:?}"
+    );
+    assert!(
+        (u["Joint3"].as_f64().unwrap() - q[3].to_degrees()).abs() < 0.05,
+        "{u}"
+    );
+    assert_eq!(u["Moving"], false, "{u}");
+
+    // The Modbus bridge of the emulated PLC: a twinctl move to the bridged robot is written to
+    // the goal and move registers, acknowledged, reported complete when the PLC stops moving,
+    // and both the bridged and the emulated mirror reach the goal.
+    let dir = std::env::temp_dir().join(format!("twinmesh-bridge-plc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mb_map = shipped_mapping(
+        &dir,
+        "wiring7-plc.toml",
+        "cell-1-mb",
+        &format!("127.0.0.1:{mb}"),
+    );
+    let ua_map = shipped_mapping(
+        &dir,
+        "wiring7-opcua.toml",
+        "cell-1-ua",
+        &format!("opc.tcp://127.0.0.1:{ua}/"),
+    );
+    let bridge_args = |source: &str, map: &str| {
+        vec![
+            "--source".to_owned(),
+            source.to_owned(),
+            "--mapping".to_owned(),
+            map.to_owned(),
+            "--connect".to_owned(),
+            mesh.endpoint(),
+        ]
+    };
+    let _mb_bridge = Proc::start("edge-agent", &bridge_args("modbus", &mb_map));
+    let _ua_bridge = Proc::start("edge-agent", &bridge_args("opcua", &ua_map));
+    for robot in ["cell-1-mb", "cell-1-ua"] {
+        wait_for(
+            Duration::from_secs(30),
+            &format!("{robot} online"),
+            || async { twin_state(&s, robot).await.filter(|st| st.online) },
+        )
+        .await;
+    }
+    let goal = [0.6, 0.2, -0.3, 0.4, 0.1, -0.2, 0.3];
+    let goal_arg = goal.map(|g| g.to_string()).join(",");
+    let out = mesh.twinctl(&[
+        "--json",
+        "move",
+        "cell-1-mb",
+        "--joints",
+        &goal_arg,
+        "--wait",
+    ]);
+    assert!(
+        out.success,
+        "twinctl move through the bridge: {}{}",
+        out.stdout, out.stderr
+    );
+    let done: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert_eq!(done["result"], "completed", "{done}");
+    let cell = twin_state(&s, "cell-1").await.unwrap();
+    for (g, q) in goal.iter().zip(&cell.joints.position) {
+        assert!(
+            (g - q).abs() < 2e-3,
+            "emulated robot not at the goal: {:?}",
+            cell.joints.position
+        );
+    }
+    let ua_state = wait_for(
+        Duration::from_secs(10),
+        "the OPC UA bridge sees the goal",
+        || async {
+            twin_state(&s, "cell-1-ua")
+                .await
+                .filter(|st| (st.joints.position[0] - goal[0]).abs() < 2e-3)
+        },
+    )
+    .await;
+    assert!(
+        (ua_state.joints.position[4] - goal[4]).abs() < 2e-3,
+        "{ua_state:?}"
+    );
+
+    // asyncua writes the PLC's e-stop node: the emulated robot stops, both bridges report it.
+    let w = plc_client("opcua", ua, &["estop", "1"]);
+    assert_eq!(w["written"], true, "{w}");
+    for robot in ["cell-1", "cell-1-mb", "cell-1-ua"] {
+        wait_for(
+            Duration::from_secs(10),
+            &format!("{robot} e-stopped"),
+            || async {
+                twin_state(&s, robot)
+                    .await
+                    .filter(|st| st.status.as_ref().is_some_and(|x| x.estop))
+            },
+        )
+        .await;
+    }
+    let m = plc_client("modbus", mb, &["read"]);
+    assert_eq!(m["estop"], 1, "{m}");
     let _ = std::fs::remove_dir_all(&dir);
 }

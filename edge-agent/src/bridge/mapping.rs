@@ -12,7 +12,7 @@
 //! [[read]]
 //! field = "joints.position.rail" # joints.position.<joint>, joints.velocity.<joint>,
 //!                                # gripper.opening_pct, gripper.current_ma, status.estop,
-//!                                # status.manual
+//!                                # status.manual, status.moving (a move in progress)
 //! register = 0                   # a holding register (0-based), or node = "ns=2;s=Rail"
 //! type = "f32"                   # u16 | i16 | u32 | i32 | f32 | bool (default u16)
 //! order = "big"                  # word order of 32-bit values: big (high word first) | little
@@ -156,6 +156,8 @@ pub enum ReadField {
     Estop,
     /// Manual mode.
     Manual,
+    /// The device is executing a move (the bridge reports a trajectory complete when it ends).
+    Moving,
 }
 
 /// A command field written to the device.
@@ -417,13 +419,14 @@ fn read_field(
         "gripper.current_ma" => ReadField::GripperCurrent,
         "status.estop" => ReadField::Estop,
         "status.manual" => ReadField::Manual,
+        "status.moving" => ReadField::Moving,
         _ => {
             if let Some(j) = s.strip_prefix("joints.position.") {
                 ReadField::JointPosition(joint_index(cx, name, f, j, joints)?)
             } else if let Some(j) = s.strip_prefix("joints.velocity.") {
                 ReadField::JointVelocity(joint_index(cx, name, f, j, joints)?)
             } else {
-                return cx.err(f.span(), &format!("{name}.field"), format!("`{s}` is not a telemetry field; use joints.position.<joint>, joints.velocity.<joint>, gripper.opening_pct, gripper.current_ma, status.estop or status.manual"));
+                return cx.err(f.span(), &format!("{name}.field"), format!("`{s}` is not a telemetry field; use joints.position.<joint>, joints.velocity.<joint>, gripper.opening_pct, gripper.current_ma, status.estop, status.manual or status.moving"));
             }
         }
     })

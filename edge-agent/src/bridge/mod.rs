@@ -4,6 +4,7 @@
 pub mod mapping;
 pub mod modbus;
 pub mod opcua;
+pub mod opcua_server;
 pub mod plc;
 pub mod run;
 pub mod sample;

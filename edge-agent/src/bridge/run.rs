@@ -13,14 +13,14 @@ use protocol::messages::command::{
     CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand,
 };
 use protocol::messages::telemetry::{
-    ControllerMode, ControllerStatus, GripperState, JointState, Stream,
+    ControllerMode, ControllerStatus, Event, GripperState, JointState, Severity, Stream,
 };
 use tokio::sync::mpsc;
 use zenoh::Session;
 
 use super::mapping::Source;
-use super::mapping::{Mapping, Point, WriteField};
-use super::sample::{self, Seqs};
+use super::mapping::{Mapping, Point, ReadField, WriteField};
+use super::sample::{self, Note, Seqs, Tracker};
 use super::{modbus, opcua};
 
 /// Why the bridge stopped.
@@ -38,9 +38,20 @@ const MAX: Duration = Duration::from_secs(5);
 /// A command for the device: the writes it becomes, in order.
 type Writes = Vec<(WriteField, f64)>;
 
+/// A twin command as the device gets it.
+#[derive(Debug, Clone, PartialEq)]
+struct DeviceCommand {
+    /// The writes, in order.
+    writes: Writes,
+    /// The trajectory id, for a move.
+    trajectory: Option<String>,
+    /// An e-stop (queued apart, written first).
+    estop: bool,
+}
+
 /// Turns a command document on `key` into the writes of the mapped command fields; `None` for
 /// a command the mapping cannot carry (logged).
-fn writes_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<Writes> {
+fn command_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<DeviceCommand> {
     let Some(ParsedKey::Command {
         command: Some(kind),
         ..
@@ -49,6 +60,7 @@ fn writes_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<Writes> {
         return None;
     };
     let names = m.kind.description().joint_names();
+    let mut trajectory = None;
     let out = match kind {
         CommandKind::Estop => {
             let c: EStop = protocol::decode(bytes).ok()?;
@@ -68,6 +80,7 @@ fn writes_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<Writes> {
         CommandKind::Trajectory => {
             // A device takes a goal, not a timed path: the last point, then the start.
             let c: JointTrajectory = protocol::decode(bytes).ok()?;
+            trajectory = Some(c.id.clone());
             let last = c.points.last()?;
             let mut w: Writes = c
                 .joint_names
@@ -85,14 +98,20 @@ fn writes_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<Writes> {
         }
         _ => return None,
     };
-    Some(out)
+    Some(DeviceCommand {
+        writes: out,
+        trajectory,
+        estop: kind == CommandKind::Estop,
+    })
 }
 
-/// The robot's command subscriber: each command becomes its writes, queued for the loop.
+/// The robot's command subscriber: each command becomes its writes, queued for the loop
+/// (e-stops in a queue of their own, which the loop serves first).
 async fn command_subscriber(
     session: &Session,
     m: &Mapping,
-    tx: mpsc::Sender<Writes>,
+    estops: mpsc::Sender<DeviceCommand>,
+    tx: mpsc::Sender<DeviceCommand>,
 ) -> Result<zenoh::pubsub::Subscriber<()>, BridgeError> {
     let cm = m.clone();
     let commands = keys::commands_of(&m.robot);
@@ -100,8 +119,9 @@ async fn command_subscriber(
         .declare_subscriber(commands.clone())
         .callback(move |s| {
             let bytes = s.payload().to_bytes();
-            if let Some(w) = writes_of(&cm, s.key_expr().as_str(), &bytes) {
-                if tx.try_send(w).is_err() {
+            if let Some(c) = command_of(&cm, s.key_expr().as_str(), &bytes) {
+                let queue = if c.estop { &estops } else { &tx };
+                if queue.try_send(c).is_err() {
                     tracing::warn!(key = %s.key_expr(), "bridge: command queue full, command dropped");
                 }
             } else {
@@ -174,10 +194,7 @@ impl Device {
         }
     }
 
-    async fn read(
-        &mut self,
-        m: &Mapping,
-    ) -> Result<HashMap<super::mapping::ReadField, f64>, String> {
+    async fn read(&mut self, m: &Mapping) -> Result<HashMap<ReadField, f64>, String> {
         match self {
             Self::Modbus { ctx, plan } => modbus::read_all(ctx, m, plan)
                 .await
@@ -232,53 +249,64 @@ pub async fn run_device(
     shutdown: impl Future<Output = ()>,
 ) -> Result<(), BridgeError> {
     let id = m.robot.clone();
-    let joints = TypedPublisher::<JointState>::declare(
-        session,
-        keys::telemetry(&id, Stream::Joints),
-        Traffic::Telemetry,
-    )
-    .await?;
-    let gripper = TypedPublisher::<GripperState>::declare(
-        session,
-        keys::telemetry(&id, Stream::Gripper),
-        Traffic::Telemetry,
-    )
-    .await?;
-    let status = TypedPublisher::<ControllerStatus>::declare(
-        session,
-        keys::telemetry(&id, Stream::Status),
-        Traffic::Event,
-    )
-    .await?;
-    let (tx, mut rx) = mpsc::channel::<Writes>(64);
-    let _subscriber = command_subscriber(session, &m, tx).await?;
+    let mut out = Outputs::declare(session, &m).await?;
+    let (etx, mut estops) = mpsc::channel::<DeviceCommand>(16);
+    let (tx, mut rx) = mpsc::channel::<DeviceCommand>(64);
+    let _subscriber = command_subscriber(session, &m, etx, tx).await?;
     let by_field: HashMap<WriteField, Point<WriteField>> =
         m.writes.iter().map(|p| (p.field, p.clone())).collect();
     let period = Duration::from_secs_f64(1.0 / m.poll_hz);
-    let mut seqs = Seqs::default();
+    let started = tokio::time::Instant::now();
+    let now_s = || started.elapsed().as_secs_f64();
+    let mut tracker = Tracker::default();
     let mut tick = 0u64;
     let mut backoff = FIRST;
+    // The last e-stop received while the device was unreachable: written first on reconnect.
+    let mut held_estop: Option<DeviceCommand> = None;
     tokio::pin!(shutdown);
     loop {
-        let mut device = tokio::select! {
-            () = &mut shutdown => return Ok(()),
-            d = Device::connect(&m, &mut backoff) => d,
+        let mut device = loop {
+            tokio::select! {
+                biased;
+                () = &mut shutdown => return Ok(()),
+                Some(c) = estops.recv() => held_estop = Some(c),
+                Some(c) = rx.recv() => {
+                    // Nothing but an e-stop waits for a device that does not answer.
+                    if let Some(tid) = c.trajectory {
+                        let note = Note { severity: Severity::Warning, code: "command.rejected", message: format!("trajectory {tid} rejected: the device at {} does not answer", m.address), subject: Some(tid) };
+                        out.event(&m, note, tick, protocol::time::now_ns()).await?;
+                    } else {
+                        tracing::warn!(device = %m.address, "bridge: command dropped, the device does not answer");
+                    }
+                }
+                d = Device::connect(&m, &mut backoff) => break d,
+            }
         };
+        if let Some(c) = held_estop.take() {
+            // A failure here is the device failing again: the poll below finds it.
+            let _ = apply(&mut device, &m, &by_field, &c).await;
+        }
         let mut token = None;
         let mut interval = tokio::time::interval(period);
         interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
         let failure: String = loop {
             tokio::select! {
+                biased;
                 () = &mut shutdown => return Ok(()),
-                Some(writes) = rx.recv() => {
-                    for (field, value) in writes {
-                        let Some(p) = by_field.get(&field) else {
-                            tracing::warn!(?field, "bridge: the mapping has no register for this command field");
-                            continue;
+                Some(c) = estops.recv() => {
+                    if let Err(e) = apply(&mut device, &m, &by_field, &c).await {
+                        let note = Note { severity: Severity::Alarm, code: "command.rejected", message: format!("e-stop not written to the device: {e}"), subject: None };
+                        out.event(&m, note, tick, protocol::time::now_ns()).await?;
+                    }
+                }
+                Some(c) = rx.recv() => {
+                    let result = apply(&mut device, &m, &by_field, &c).await;
+                    if let Some(tid) = &c.trajectory {
+                        let note = match result {
+                            Ok(()) => tracker.accepted(&m, tid, now_s()),
+                            Err(e) => Note { severity: Severity::Warning, code: "command.rejected", message: format!("trajectory {tid} rejected: {e}"), subject: Some(tid.clone()) },
                         };
-                        if let Err(e) = device.write(&m, p, value).await {
-                            tracing::warn!("bridge: {e}");
-                        }
+                        out.event(&m, note, tick, protocol::time::now_ns()).await?;
                     }
                 }
                 _ = interval.tick() => {
@@ -293,19 +321,101 @@ pub async fn run_device(
                         tracing::info!(device = %m.address, robot = %id, "bridge: device answering, robot online");
                     }
                     tick += 1;
-                    let docs = sample::documents(&m, &values, tick, protocol::time::now_ns(), &mut seqs);
-                    if let Some(d) = docs.joints { joints.put(&d).await?; }
-                    if let Some(d) = docs.gripper { gripper.put(&d).await?; }
-                    if let Some(d) = docs.status { status.put(&d).await?; }
+                    let stamp = protocol::time::now_ns();
+                    out.poll(&m, &values, tick, stamp).await?;
+                    for note in tracker.poll(&values, now_s()) {
+                        out.event(&m, note, tick, stamp).await?;
+                    }
                 }
             }
         };
+        if let Some(note) = tracker.lost() {
+            out.event(&m, note, tick, protocol::time::now_ns()).await?;
+        }
         drop(token);
         drop(device);
         tracing::warn!(robot = %id, "bridge: {failure}; robot offline, reconnecting in {backoff:?}");
         tokio::time::sleep(backoff).await;
         backoff = (backoff * 2).min(MAX);
     }
+}
+
+/// The bridged robot's publishers and their sequence numbers.
+struct Outputs {
+    joints: TypedPublisher<JointState>,
+    gripper: TypedPublisher<GripperState>,
+    status: TypedPublisher<ControllerStatus>,
+    events: TypedPublisher<Event>,
+    seqs: Seqs,
+}
+
+impl Outputs {
+    async fn declare(session: &Session, m: &Mapping) -> Result<Self, BridgeError> {
+        let key = |s: Stream| keys::telemetry(&m.robot, s);
+        Ok(Self {
+            joints: TypedPublisher::declare(session, key(Stream::Joints), Traffic::Telemetry)
+                .await?,
+            gripper: TypedPublisher::declare(session, key(Stream::Gripper), Traffic::Telemetry)
+                .await?,
+            status: TypedPublisher::declare(session, key(Stream::Status), Traffic::Event).await?,
+            events: TypedPublisher::declare(session, key(Stream::Events), Traffic::Event).await?,
+            seqs: Seqs::default(),
+        })
+    }
+
+    /// Publishes the documents of one poll.
+    async fn poll(
+        &mut self,
+        m: &Mapping,
+        values: &HashMap<ReadField, f64>,
+        tick: u64,
+        stamp_ns: u64,
+    ) -> Result<(), BridgeError> {
+        let docs = sample::documents(m, values, tick, stamp_ns, &mut self.seqs);
+        if let Some(d) = docs.joints {
+            self.joints.put(&d).await?;
+        }
+        if let Some(d) = docs.gripper {
+            self.gripper.put(&d).await?;
+        }
+        if let Some(d) = docs.status {
+            self.status.put(&d).await?;
+        }
+        Ok(())
+    }
+
+    /// Publishes an event.
+    async fn event(
+        &mut self,
+        m: &Mapping,
+        note: Note,
+        tick: u64,
+        stamp_ns: u64,
+    ) -> Result<(), BridgeError> {
+        let doc = sample::event(m, note, tick, stamp_ns, &mut self.seqs);
+        Ok(self.events.put(&doc).await?)
+    }
+}
+
+/// Writes a command's points to the device, in order; the first failure ends it.
+async fn apply(
+    device: &mut Device,
+    m: &Mapping,
+    by_field: &HashMap<WriteField, Point<WriteField>>,
+    c: &DeviceCommand,
+) -> Result<(), String> {
+    for (field, value) in &c.writes {
+        let Some(p) = by_field.get(field) else {
+            let e = format!("the mapping has no point for {field:?}");
+            tracing::warn!("bridge: {e}");
+            return Err(e);
+        };
+        if let Err(e) = device.write(m, p, *value).await {
+            tracing::warn!("bridge: {e}");
+            return Err(e);
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
