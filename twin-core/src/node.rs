@@ -198,30 +198,36 @@ impl TwinCore {
     }
 }
 
+/// A liveliness subscriber on `key` with history (the tokens alive now come first), calling
+/// `callback` with each token's key and whether it appeared (`true`) or went away.
+async fn liveliness_subscriber(
+    session: &Session,
+    key: &'static str,
+    callback: impl Fn(&str, bool) + Send + Sync + 'static,
+) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
+    Ok(session
+        .liveliness()
+        .declare_subscriber(key)
+        .history(true)
+        .callback(move |sample| {
+            callback(sample.key_expr().as_str(), sample.kind() == SampleKind::Put);
+        })
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare liveliness subscriber {key}"), &e))?)
+}
+
 /// Follows the robots' liveliness tokens: the mirror's online flags.
 async fn follow_robots(
     session: &Session,
     m: Arc<Mirror>,
 ) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
-    let subscriber = session
-        .liveliness()
-        .declare_subscriber(keys::ALIVE_ALL)
-        .history(true)
-        .callback(move |sample| {
-            if let Some(ParsedKey::Alive { robot }) = keys::parse(sample.key_expr().as_str()) {
-                let online = sample.kind() == SampleKind::Put;
-                tracing::info!(robot, online, "liveliness");
-                m.set_online(robot, online);
-            }
-        })
-        .await
-        .map_err(|e| {
-            LinkError::zenoh(
-                format!("declare liveliness subscriber {}", keys::ALIVE_ALL),
-                &e,
-            )
-        })?;
-    Ok(subscriber)
+    liveliness_subscriber(session, keys::ALIVE_ALL, move |key, online| {
+        if let Some(ParsedKey::Alive { robot }) = keys::parse(key) {
+            tracing::info!(robot, online, "liveliness");
+            m.set_online(robot, online);
+        }
+    })
+    .await
 }
 
 /// Zenoh caches the route of a key only once a resource exists for it in the routing tables;
@@ -270,24 +276,14 @@ async fn join_shard(
         .map_err(|e| LinkError::zenoh(format!("declare liveliness token {own}"), &e))?;
     let changed = Arc::new(tokio::sync::Notify::new());
     let (s, c) = (Arc::clone(shard), Arc::clone(&changed));
-    let subscriber = session
-        .liveliness()
-        .declare_subscriber(keys::TWIN_MEMBER_ALL)
-        .history(true)
-        .callback(move |sample| {
-            if let Some(member) = keys::parse_member(sample.key_expr().as_str()) {
-                if s.set_member(member, sample.kind() == SampleKind::Put) {
-                    c.notify_one();
-                }
+    let subscriber = liveliness_subscriber(session, keys::TWIN_MEMBER_ALL, move |key, alive| {
+        if let Some(member) = keys::parse_member(key) {
+            if s.set_member(member, alive) {
+                c.notify_one();
             }
-        })
-        .await
-        .map_err(|e| {
-            LinkError::zenoh(
-                format!("declare liveliness subscriber {}", keys::TWIN_MEMBER_ALL),
-                &e,
-            )
-        })?;
+        }
+    })
+    .await?;
     let replies = session
         .liveliness()
         .get(keys::TWIN_MEMBER_ALL)
