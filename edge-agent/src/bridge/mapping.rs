@@ -268,6 +268,33 @@ impl Ctx<'_> {
     }
 }
 
+/// The key written on `line` (1-based) of `text`, with its table: `read[2].type`, `poll_hz`;
+/// `(file)` when the line holds no key.
+fn key_at(text: &str, line: usize) -> String {
+    let mut table: Option<(&str, usize)> = None;
+    let mut counts: HashMap<&str, usize> = HashMap::new();
+    for (i, l) in text.lines().enumerate() {
+        let t = l.trim();
+        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.strip_suffix("]]")) {
+            let name = name.trim();
+            let n = counts.entry(name).or_default();
+            table = Some((name, *n));
+            *n += 1;
+        }
+        if i + 1 == line {
+            let Some((key, _)) = t.split_once('=') else {
+                return "(file)".to_owned();
+            };
+            let key = key.trim();
+            return match table {
+                Some((name, n)) => format!("{name}[{n}].{key}"),
+                None => key.to_owned(),
+            };
+        }
+    }
+    "(file)".to_owned()
+}
+
 /// Parses and checks a mapping file.
 ///
 /// # Errors
@@ -284,8 +311,7 @@ pub fn parse(text: &str) -> Result<Mapping, MappingError> {
                     .strip_prefix("missing field `")
                     .and_then(|m| m.split('`').next())
             })
-            .unwrap_or("(file)")
-            .to_owned();
+            .map_or_else(|| key_at(text, line), ToOwned::to_owned);
         MappingError {
             line,
             field,
@@ -667,7 +693,9 @@ type = "bool"
         );
 
         let e = error_of(&GOOD.replace("type = \"f32\"", "type = \"f128\""));
-        assert_eq!(e.line, 9, "{e}");
+        assert_eq!((e.line, e.field.as_str()), (9, "read[0].type"), "{e}");
+        let e = error_of(&GOOD.replace("scale = 0.1", "scale = \"tenth\""));
+        assert_eq!((e.line, e.field.as_str()), (15, "read[1].scale"), "{e}");
 
         let e = error_of(&GOOD.replace("scale = 0.1", "scale = 0.1\nbyte_order = \"x\""));
         assert_eq!((e.line, e.field.as_str()), (16, "byte_order"), "{e}");

@@ -124,8 +124,9 @@ pub fn serve(listener: tokio::net::TcpListener, map: &Mapping) -> Result<OpcuaPl
         .product_uri("urn:twinmesh")
         .host(addr.ip().to_string())
         .port(addr.port())
-        // No application certificate: the endpoint is security None only.
-        .create_sample_keypair(false)
+        // The endpoint is security None only, but the stack wants an application instance
+        // certificate: a self-signed one, made once in a directory of ours.
+        .create_sample_keypair(true)
         .pki_dir(std::env::temp_dir().join("twinmesh-opcua-plc-pki"))
         .trust_client_certs(true)
         .with_node_manager(simple_node_manager(

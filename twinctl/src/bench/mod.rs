@@ -1,6 +1,7 @@
 //! `twinctl bench ...`: benchmarks that start the real binaries, print a table and write a
 //! results file with the machine they ran on.
 
+mod bridge;
 mod commands;
 mod shard;
 mod sink;
@@ -20,6 +21,9 @@ pub enum BenchCommand {
     /// The sharded twin: a 2000-robot fleet on two agent processes mirrored by 1 and by 2
     /// `twin-core --shard` instances, per-instance throughput and take-over time.
     Shard(shard::ShardArgs),
+    /// Device -> twin mirror latency of the Modbus TCP and OPC UA bridges (50 Hz polling of
+    /// the emulated PLC) next to the emulator path.
+    Bridge(bridge::BridgeArgs),
     /// The raw Zenoh subscriber of the latency baseline (started by `bench telemetry`).
     #[command(hide = true)]
     Sink(sink::SinkArgs),
@@ -30,6 +34,7 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
         BenchCommand::Telemetry(a) => telemetry::run(&a).await,
         BenchCommand::Commands(a) => commands::run(&a).await,
         BenchCommand::Shard(a) => shard::run(&a).await,
+        BenchCommand::Bridge(a) => bridge::run(&a).await,
         BenchCommand::Sink(a) => sink::run(&a, zenoh).await,
     }
 }

@@ -1,0 +1,340 @@
+//! `twinctl bench bridge`: end-to-end latency from a device to the twin's mirror, for the
+//! Modbus TCP and OPC UA bridges next to the emulator path, in one run.
+//!
+//! One `edge-agent` emulates a wiring robot (`bench-cell`) and serves its PLC both as Modbus
+//! TCP registers and as an OPC UA address space (`--plc-listen`, the shipped mappings in
+//! `deploy/mappings/`); two more `edge-agent --source modbus|opcua` processes bridge that PLC
+//! as `bench-cell-mb` and `bench-cell-ua`, polling at the mappings' 50 Hz; one fresh
+//! `twin-core` mirrors all three. The bench drives the rail back and forth so that every tick
+//! has its own rail position, and:
+//!
+//! - subscribes to the emulated robot's joints: each rail position with its emission stamp,
+//!   taken in the same tick as the PLC's registers and nodes are written (the device time);
+//! - polls the twin's mirrored state of the three robots: each newly mirrored rail position
+//!   with the twin's mirror time (`last_update_ns`).
+//!
+//! A mirrored position is matched to the emulated tick with that position (Modbus holds
+//! 0.01 mm; only unambiguous matches count), and the latency is mirror time minus device time:
+//! for the emulator path that is publish -> mirror, for a bridge device write -> poll ->
+//! bridge -> mirror. Every process is on this machine's clock.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context};
+use std::sync::Mutex;
+
+use meshlink::Traffic;
+use protocol::keys;
+use protocol::messages::command::{CommandHeader, CommandKind, JointTrajectory, TrajectoryPoint};
+use protocol::messages::telemetry::{JointState, Stream};
+use protocol::RobotKind;
+
+use super::telemetry::{free_port, spawn, Child, FreshTwin};
+
+/// `twinctl bench bridge`
+#[derive(Debug, clap::Args)]
+pub struct BridgeArgs {
+    /// Rail sweeps (0.5 m -> 2.5 m or back), each `--sweep-s` long.
+    #[arg(long, default_value_t = 4)]
+    sweeps: usize,
+    /// Duration of one sweep, s.
+    #[arg(long, default_value_t = 8.0)]
+    sweep_s: f64,
+    /// The directory of the shipped mapping files.
+    #[arg(long, default_value = "deploy/mappings")]
+    mappings: PathBuf,
+    /// Markdown results file.
+    #[arg(long, default_value = "bench-results/bridge.md")]
+    out: PathBuf,
+}
+
+const EMU: &str = "bench-cell";
+const MB: &str = "bench-cell-mb";
+const UA: &str = "bench-cell-ua";
+const ROBOTS: [&str; 3] = [EMU, MB, UA];
+
+/// A shipped mapping with another robot id and device address, written to `dir`.
+fn mapping_for(
+    src: &std::path::Path,
+    dir: &std::path::Path,
+    robot: &str,
+    address: &str,
+) -> anyhow::Result<PathBuf> {
+    let text = std::fs::read_to_string(src).with_context(|| {
+        format!(
+            "reading {} (run from the workspace root or give --mappings)",
+            src.display()
+        )
+    })?;
+    let lines: Vec<String> = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("robot = ") {
+                format!("robot = \"{robot}\"")
+            } else if l.starts_with("address = ") {
+                format!("address = \"{address}\"")
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect();
+    let path = dir.join(format!("{robot}.toml"));
+    std::fs::write(&path, lines.join("\n"))?;
+    Ok(path)
+}
+
+/// Quantiles of `v` (sorted here), ms.
+fn quantiles(v: &mut [f64]) -> (f64, f64, f64, f64) {
+    v.sort_by(f64::total_cmp);
+    let q = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
+    let mean = v.iter().sum::<f64>() / v.len() as f64;
+    (q(0.5), q(0.99), v[v.len() - 1], mean)
+}
+
+/// The emulated tick whose rail position is `rail` (within `tol`), when exactly one is.
+fn device_time(series: &[(f64, u64)], rail: f64, tol: f64) -> Option<u64> {
+    let mut hits = series.iter().filter(|(p, _)| (p - rail).abs() <= tol);
+    let first = hits.next()?;
+    hits.next().is_none().then_some(first.1)
+}
+
+pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
+    let exe = std::env::current_exe()?;
+    let dir = exe.parent().context("twinctl has no directory")?;
+    let machine = meshlink::machine::describe();
+    println!("machine:\n{}", machine.join("\n"));
+    let tmp = std::env::temp_dir().join(format!("twinmesh-bench-bridge-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp)?;
+    let (mb_port, ua_port) = (free_port()?, free_port()?);
+    let mb_map = args.mappings.join("wiring7-plc.toml");
+    let ua_map = args.mappings.join("wiring7-opcua.toml");
+    let mb_bridge = mapping_for(&mb_map, &tmp, MB, &format!("127.0.0.1:{mb_port}"))?;
+    let ua_bridge = mapping_for(
+        &ua_map,
+        &tmp,
+        UA,
+        &format!("opc.tcp://127.0.0.1:{ua_port}/"),
+    )?;
+
+    let (twin, _emu, bridges) = start(
+        dir,
+        mb_port,
+        ua_port,
+        [&mb_map, &ua_map],
+        [&mb_bridge, &ua_bridge],
+    )
+    .await?;
+    let s = twin.session.clone();
+    eprintln!(
+        "all three mirrored; {} sweeps of {} s ...",
+        args.sweeps, args.sweep_s
+    );
+
+    // The device time of every emulated tick.
+    let series: Arc<Mutex<Vec<(f64, u64)>>> = Arc::default();
+    let sink = Arc::clone(&series);
+    let _sub = s
+        .declare_subscriber(keys::telemetry(EMU, Stream::Joints))
+        .callback(move |sample| {
+            if let Ok(j) = protocol::decode::<JointState>(&sample.payload().to_bytes()) {
+                if let Ok(mut v) = sink.lock() {
+                    v.push((j.position[0], j.header.stamp_ns));
+                }
+            }
+        })
+        .await
+        .map_err(|e| anyhow::anyhow!("subscribe: {e}"))?;
+
+    let seen = sweeps(&s, args).await?;
+    drop(bridges);
+    let series = series
+        .lock()
+        .map_err(|_| anyhow::anyhow!("poisoned"))?
+        .clone();
+    let table = table(&seen, &series)?;
+    println!("{table}");
+    let mut md = super::results_head("twinctl bench bridge", &machine);
+    writeln!(
+        md,
+        "A wiring robot emulated by `edge-agent --plc-listen` (Modbus TCP and OPC UA, the shipped \
+         mappings), bridged back by `edge-agent --source modbus` and `--source opcua` (50 Hz \
+         polling), all three mirrored by one twin-core, Zenoh peers on this machine. {} rail \
+         sweeps of {} s (0.5 m <-> 2.5 m). Device time = the emulated tick's stamp (the PLC's \
+         registers and nodes are written in that tick); mirror time = the twin's `last_update_ns` \
+         when the bench, polling the twin's state, first saw that rail position. Positions \
+         that match no single tick (rail at rest, the sweeps' ends) are left out; the bench polls \
+         three robots in turn, so it sees only some of the mirrored positions.\n",
+        args.sweeps, args.sweep_s
+    )?;
+    writeln!(md, "{table}")?;
+    let _ = std::fs::remove_dir_all(&tmp);
+    twin.close().await;
+    super::write_results(&args.out, &md)
+}
+
+/// Starts a fresh twin, the emulated robot with both PLC servers and the two bridges, and
+/// waits until the twin mirrors all three online.
+async fn start(
+    dir: &std::path::Path,
+    mb_port: u16,
+    ua_port: u16,
+    plc_maps: [&std::path::Path; 2],
+    bridge_maps: [&std::path::Path; 2],
+) -> anyhow::Result<(FreshTwin, Child, Vec<Child>)> {
+    let twin = FreshTwin::start(dir).await?;
+    let s = &twin.session;
+    let connect = |a: &mut Vec<String>| a.extend(["--connect".into(), twin.endpoint.clone()]);
+    let mut emu_args: Vec<String> = vec![
+        "--kind".into(),
+        "wiring7".into(),
+        "--robot".into(),
+        EMU.into(),
+        "--plc-listen".into(),
+        format!("127.0.0.1:{mb_port}"),
+        "--plc-mapping".into(),
+        plc_maps[0].display().to_string(),
+        "--plc-listen".into(),
+        format!("127.0.0.1:{ua_port}"),
+        "--plc-mapping".into(),
+        plc_maps[1].display().to_string(),
+    ];
+    connect(&mut emu_args);
+    let emu = spawn(&dir.join("edge-agent"), &emu_args)?;
+    let mut bridges = Vec::new();
+    for (source, map) in [("modbus", bridge_maps[0]), ("opcua", bridge_maps[1])] {
+        let mut a = vec![
+            "--source".into(),
+            source.into(),
+            "--mapping".into(),
+            map.display().to_string(),
+        ];
+        connect(&mut a);
+        bridges.push(spawn(&dir.join("edge-agent"), &a)?);
+    }
+    let deadline = Instant::now() + Duration::from_secs(30);
+    for r in ROBOTS {
+        loop {
+            if let Ok(st) = state(s, r).await {
+                if st.online {
+                    break;
+                }
+            }
+            if Instant::now() > deadline {
+                bail!("{r} not mirrored online within 30 s");
+            }
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
+    Ok((twin, emu, bridges))
+}
+
+/// Sweeps the rail back and forth, polling the twin's mirror of the three robots meanwhile:
+/// each robot's newly mirrored rail positions with their mirror time.
+async fn sweeps(
+    s: &zenoh::Session,
+    args: &BridgeArgs,
+) -> anyhow::Result<BTreeMap<&'static str, Vec<(f64, u64)>>> {
+    // Sweeps, and the mirror polled meanwhile.
+    let mut seen: BTreeMap<&'static str, Vec<(f64, u64)>> = BTreeMap::new();
+    let names = RobotKind::Wiring7.description().joint_names();
+    let home = state(s, EMU).await?.joints.position;
+    for k in 0..args.sweeps {
+        let mut goal = home.clone();
+        goal[0] = if k % 2 == 0 { 2.5 } else { 0.5 };
+        let traj = JointTrajectory {
+            header: CommandHeader::now("bench"),
+            id: format!("bench-sweep-{k}"),
+            joint_names: names.clone(),
+            points: vec![TrajectoryPoint {
+                time_from_start_s: args.sweep_s,
+                positions: goal,
+                velocities: vec![],
+            }],
+        };
+        meshlink::publish::put_matched(
+            s,
+            &keys::command(EMU, CommandKind::Trajectory),
+            &traj,
+            Traffic::Command,
+            Duration::from_secs(5),
+        )
+        .await?;
+        let end = Instant::now() + Duration::from_secs_f64(args.sweep_s + 1.0);
+        while Instant::now() < end {
+            for r in ROBOTS {
+                if let Ok(st) = state(s, r).await {
+                    let v = seen.entry(r).or_default();
+                    let rail = st.joints.position[0];
+                    if v.last().is_none_or(|(p, _)| (p - rail).abs() > 1e-9) {
+                        v.push((rail, st.last_update_ns));
+                    }
+                }
+            }
+        }
+    }
+    Ok(seen)
+}
+
+/// The results table: latency per path, matched as the module doc says.
+fn table(seen: &BTreeMap<&str, Vec<(f64, u64)>>, series: &[(f64, u64)]) -> anyhow::Result<String> {
+    let mut table = String::new();
+    writeln!(
+        table,
+        "| path | mirrored positions | matched | p50 ms | mean ms | p99 ms | max ms |"
+    )?;
+    writeln!(table, "|---|---:|---:|---:|---:|---:|---:|")?;
+    let mut p50s = BTreeMap::new();
+    for (r, label, tol) in [
+        (EMU, "emulator: controller publish -> twin mirror", 1e-7),
+        (
+            MB,
+            "Modbus TCP bridge: PLC registers -> 50 Hz poll -> twin mirror",
+            1.1e-5,
+        ),
+        (
+            UA,
+            "OPC UA bridge: PLC nodes -> 50 Hz read -> twin mirror",
+            1e-7,
+        ),
+    ] {
+        let obs = seen.get(r).cloned().unwrap_or_default();
+        let mut lat: Vec<f64> = obs
+            .iter()
+            .filter_map(|(rail, mirrored)| {
+                let t = device_time(series, *rail, tol)?;
+                Some((*mirrored as f64 - t as f64) / 1e6)
+            })
+            .filter(|ms| *ms >= 0.0)
+            .collect();
+        if lat.is_empty() {
+            bail!("{label}: no mirrored position matched an emulated tick");
+        }
+        let n = lat.len();
+        let (p50, p99, max, mean) = quantiles(&mut lat);
+        p50s.insert(r, p50);
+        writeln!(
+            table,
+            "| {label} | {} | {n} | {p50:.2} | {mean:.2} | {p99:.2} | {max:.2} |",
+            obs.len()
+        )?;
+    }
+    let emu = p50s[EMU].max(1e-3);
+    writeln!(
+        table,
+        "\nRatio of medians to the emulator path: Modbus {:.1}x, OPC UA {:.1}x.",
+        p50s[MB] / emu,
+        p50s[UA] / emu
+    )?;
+    Ok(table)
+}
+
+async fn state(
+    s: &zenoh::Session,
+    robot: &str,
+) -> anyhow::Result<protocol::messages::twin::TwinState> {
+    Ok(meshlink::query::get_one(s, &keys::twin_state(robot), Duration::from_secs(2)).await?)
+}
