@@ -16,7 +16,9 @@
 //! A mirrored position is matched to the emulated tick with that position (Modbus holds
 //! 0.01 mm; only unambiguous matches count), and the latency is mirror time minus device time:
 //! for the emulator path that is publish -> mirror, for a bridge device write -> poll ->
-//! bridge -> mirror. Every process is on this machine's clock.
+//! bridge -> mirror. Every process is on this machine's clock. The emulated controller cycles
+//! at `--device-rate-hz` (230 Hz: a PLC cycle of about 4 ms), so the bridges' 50 Hz polls meet
+//! the device at every phase of its cycle.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -44,6 +46,11 @@ pub struct BridgeArgs {
     /// Duration of one sweep, s.
     #[arg(long, default_value_t = 8.0)]
     sweep_s: f64,
+    /// The emulated controller's (and so the PLC's) cycle rate, Hz. A PLC cycle shorter than
+    /// the bridge's 20 ms poll period, and not a divisor of it, lets the poll's phase sweep
+    /// over the device cycle; at 50 Hz on both sides the phase would stay fixed for a run.
+    #[arg(long, default_value_t = 230.0)]
+    device_rate_hz: f64,
     /// The directory of the shipped mapping files.
     #[arg(long, default_value = "deploy/mappings")]
     mappings: PathBuf,
@@ -95,9 +102,19 @@ fn quantiles(v: &mut [f64]) -> (f64, f64, f64, f64) {
     (q(0.5), q(0.99), v[v.len() - 1], mean)
 }
 
-/// The emulated tick whose rail position is `rail` (within `tol`), when exactly one is.
-fn device_time(series: &[(f64, u64)], rail: f64, tol: f64) -> Option<u64> {
-    let mut hits = series.iter().filter(|(p, _)| (p - rail).abs() <= tol);
+/// Matched values further apart in device time than this leave the ticks between them out
+/// of the change latency, ns (a bridge polls every 20 ms).
+const GAP_NS: u64 = 50_000_000;
+
+/// How far before its mirror time a device value may have been written, ns.
+const WINDOW_NS: u64 = 500_000_000;
+
+/// The emulated tick whose rail position is `rail` (within `tol`) in the `WINDOW_NS` before
+/// `mirrored_ns`, when exactly one is.
+fn device_time(series: &[(f64, u64)], rail: f64, tol: f64, mirrored_ns: u64) -> Option<u64> {
+    let mut hits = series.iter().filter(|(p, t)| {
+        (p - rail).abs() <= tol && *t <= mirrored_ns && mirrored_ns - t <= WINDOW_NS
+    });
     let first = hits.next()?;
     hits.next().is_none().then_some(first.1)
 }
@@ -121,6 +138,7 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
     )?;
 
     let (twin, _emu, bridges) = start(
+        args.device_rate_hz,
         dir,
         mb_port,
         ua_port,
@@ -162,13 +180,19 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
         md,
         "A wiring robot emulated by `edge-agent --plc-listen` (Modbus TCP and OPC UA, the shipped \
          mappings), bridged back by `edge-agent --source modbus` and `--source opcua` (50 Hz \
-         polling), all three mirrored by one twin-core, Zenoh peers on this machine. {} rail \
+         polling), all three mirrored by one twin-core, Zenoh peers on this machine. The emulated \
+         controller and its PLC cycle at {} Hz. {} rail \
          sweeps of {} s (0.5 m <-> 2.5 m). Device time = the emulated tick's stamp (the PLC's \
          registers and nodes are written in that tick); mirror time = the twin's `last_update_ns` \
          when the bench, polling the twin's state, first saw that rail position. Positions \
          that match no single tick (rail at rest, the sweeps' ends) are left out; the bench polls \
-         three robots in turn, so it sees only some of the mirrored positions.\n",
-        args.sweeps, args.sweep_s
+         three robots in turn, so it sees only some of the mirrored positions. Change -> mirror: \
+         for every device tick of a sweep, the time until the mirror holds that tick's value or a \
+         later one (a bridge reads every 20 ms, so a change waits for the next poll: half a period \
+         on average). Age of a mirrored value: mirror time minus the device time of the value \
+         mirrored (a bridge reads the newest value, at most one device cycle old). Stamp -> mirror: \
+         mirror time minus the document's own stamp (for a bridge: from its poll answer).\n",
+        args.device_rate_hz, args.sweeps, args.sweep_s
     )?;
     writeln!(md, "{table}")?;
     let _ = std::fs::remove_dir_all(&tmp);
@@ -179,6 +203,7 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
 /// Starts a fresh twin, the emulated robot with both PLC servers and the two bridges, and
 /// waits until the twin mirrors all three online.
 async fn start(
+    device_rate_hz: f64,
     dir: &std::path::Path,
     mb_port: u16,
     ua_port: u16,
@@ -193,6 +218,8 @@ async fn start(
         "wiring7".into(),
         "--robot".into(),
         EMU.into(),
+        "--rate-hz".into(),
+        device_rate_hz.to_string(),
         "--plc-listen".into(),
         format!("127.0.0.1:{mb_port}"),
         "--plc-mapping".into(),
@@ -237,9 +264,9 @@ async fn start(
 async fn sweeps(
     s: &zenoh::Session,
     args: &BridgeArgs,
-) -> anyhow::Result<BTreeMap<&'static str, Vec<(f64, u64)>>> {
+) -> anyhow::Result<BTreeMap<&'static str, Vec<Obs>>> {
     // Sweeps, and the mirror polled meanwhile.
-    let mut seen: BTreeMap<&'static str, Vec<(f64, u64)>> = BTreeMap::new();
+    let mut seen: BTreeMap<&'static str, Vec<Obs>> = BTreeMap::new();
     let names = RobotKind::Wiring7.description().joint_names();
     let home = state(s, EMU).await?.joints.position;
     for k in 0..args.sweeps {
@@ -269,8 +296,12 @@ async fn sweeps(
                 if let Ok(st) = state(s, r).await {
                     let v = seen.entry(r).or_default();
                     let rail = st.joints.position[0];
-                    if v.last().is_none_or(|(p, _)| (p - rail).abs() > 1e-9) {
-                        v.push((rail, st.last_update_ns));
+                    if v.last().is_none_or(|o| (o.rail - rail).abs() > 1e-9) {
+                        v.push(Obs {
+                            rail,
+                            mirrored_ns: st.last_update_ns,
+                            stamp_ns: st.last_stamp_ns,
+                        });
                     }
                 }
             }
@@ -279,14 +310,23 @@ async fn sweeps(
     Ok(seen)
 }
 
+/// A newly mirrored rail position: the twin's mirror time and the document's stamp (for a
+/// bridge: when its poll answer arrived).
+#[derive(Debug, Clone, Copy)]
+struct Obs {
+    rail: f64,
+    mirrored_ns: u64,
+    stamp_ns: u64,
+}
+
 /// The results table: latency per path, matched as the module doc says.
-fn table(seen: &BTreeMap<&str, Vec<(f64, u64)>>, series: &[(f64, u64)]) -> anyhow::Result<String> {
+fn table(seen: &BTreeMap<&str, Vec<Obs>>, series: &[(f64, u64)]) -> anyhow::Result<String> {
     let mut table = String::new();
     writeln!(
         table,
-        "| path | mirrored positions | matched | p50 ms | mean ms | p99 ms | max ms |"
+        "| path | mirrored positions seen | matched to a tick | device changes | change -> mirror p50 ms | mean ms | p99 ms | max ms | age of a mirrored value p50 ms | stamp -> mirror p50 ms |"
     )?;
-    writeln!(table, "|---|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(table, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")?;
     let mut p50s = BTreeMap::new();
     for (r, label, tol) in [
         (EMU, "emulator: controller publish -> twin mirror", 1e-7),
@@ -302,24 +342,60 @@ fn table(seen: &BTreeMap<&str, Vec<(f64, u64)>>, series: &[(f64, u64)]) -> anyho
         ),
     ] {
         let obs = seen.get(r).cloned().unwrap_or_default();
-        let mut lat: Vec<f64> = obs
+        // (device time, mirror time) of every matched observation, in device time order.
+        let mut matched: Vec<(u64, u64)> = obs
             .iter()
-            .filter_map(|(rail, mirrored)| {
-                let t = device_time(series, *rail, tol)?;
-                Some((*mirrored as f64 - t as f64) / 1e6)
+            .filter_map(|o| {
+                Some((
+                    device_time(series, o.rail, tol, o.mirrored_ns)?,
+                    o.mirrored_ns,
+                ))
             })
-            .filter(|ms| *ms >= 0.0)
+            .collect();
+        matched.sort_unstable();
+        let mut age: Vec<f64> = matched
+            .iter()
+            .map(|(t, m)| (*m as f64 - *t as f64) / 1e6)
+            .collect();
+        // A change on the device at tick t is in the mirror once a value of tick t or later is:
+        // ticks between two matched values at most `GAP_NS` apart (where a value matched no
+        // single tick, the next matched one would overstate the wait).
+        let mut suffix_min: Vec<u64> = matched.iter().map(|x| x.1).collect();
+        for i in (0..suffix_min.len().saturating_sub(1)).rev() {
+            suffix_min[i] = suffix_min[i].min(suffix_min[i + 1]);
+        }
+        let mut lat: Vec<f64> = Vec::new();
+        for (i, pair) in matched.windows(2).enumerate() {
+            let (a, b) = (pair[0].0, pair[1].0);
+            if b - a > GAP_NS {
+                continue;
+            }
+            for (_, t) in series.iter().filter(|(_, t)| *t > a && *t <= b) {
+                lat.push((suffix_min[i + 1] as f64 - *t as f64) / 1e6);
+            }
+        }
+        let mut hop: Vec<f64> = obs
+            .iter()
+            .filter(|o| o.mirrored_ns >= o.stamp_ns)
+            .map(|o| (o.mirrored_ns - o.stamp_ns) as f64 / 1e6)
             .collect();
         if lat.is_empty() {
             bail!("{label}: no mirrored position matched an emulated tick");
         }
         let n = lat.len();
         let (p50, p99, max, mean) = quantiles(&mut lat);
+        let age50 = quantiles(&mut age).0;
+        let hop50 = if hop.is_empty() {
+            f64::NAN
+        } else {
+            quantiles(&mut hop).0
+        };
         p50s.insert(r, p50);
         writeln!(
             table,
-            "| {label} | {} | {n} | {p50:.2} | {mean:.2} | {p99:.2} | {max:.2} |",
-            obs.len()
+            "| {label} | {} | {} | {n} | {p50:.2} | {mean:.2} | {p99:.2} | {max:.2} | {age50:.2} | {hop50:.2} |",
+            obs.len(),
+            matched.len()
         )?;
     }
     let emu = p50s[EMU].max(1e-3);
