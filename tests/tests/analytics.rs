@@ -258,9 +258,14 @@ async fn adaptive_clamping_stays_below_the_damage_level_and_a_current_mismatch_r
             .and_then(|st| st.gripper)
             .unwrap_or(g);
     assert!(g.current_ma < 55.0, "{g:?}");
+    // The emulator draws each grip's contact stiffness from N(1, 8 %) (cables differ): the
+    // measured current may differ from the prediction by 3 standard deviations of the contact
+    // part (above the 10 mA idle and 0.08 mA/% spring currents), plus 1 mA of noise.
+    let contact_ma = clamp.predicted_current_ma - 10.0 - 0.08 * clamp.opening_pct;
+    let tolerance = 3.0 * 0.08 * contact_ma.max(0.0) + 1.0;
     assert!(
-        (g.current_ma - clamp.predicted_current_ma).abs() < 5.0,
-        "{g:?} vs {clamp:?}"
+        (g.current_ma - clamp.predicted_current_ma).abs() < tolerance,
+        "{g:?} vs {clamp:?} (tolerance {tolerance:.1} mA)"
     );
     // A bad request names the problem.
     let err = meshlink::query::get_one::<ClampReply>(
