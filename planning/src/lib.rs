@@ -19,3 +19,4 @@ pub mod post;
 pub mod rehearse;
 pub mod rrt;
 pub mod scene;
+pub mod wiring;
