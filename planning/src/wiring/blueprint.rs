@@ -106,7 +106,9 @@ impl Bench {
     /// Whether (x, y) is on the bench top.
     #[must_use]
     pub fn contains(&self, p: [f64; 2]) -> bool {
-        (0..2).all(|i| p[i] >= self.origin_m[i] - 1e-9 && p[i] <= self.origin_m[i] + self.size_m[i] + 1e-9)
+        (0..2).all(|i| {
+            p[i] >= self.origin_m[i] - 1e-9 && p[i] <= self.origin_m[i] + self.size_m[i] + 1e-9
+        })
     }
 }
 
@@ -267,7 +269,10 @@ fn positive(place: &str, v: f64) -> Result<(), BlueprintError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(BlueprintError::new(place, format!("{v} must be a positive number")))
+        Err(BlueprintError::new(
+            place,
+            format!("{v} must be a positive number"),
+        ))
     }
 }
 
@@ -287,9 +292,9 @@ fn finite(place: &str, v: &[f64]) -> Result<(), BlueprintError> {
 /// The first problem, with the segment (or table) and the field.
 pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
     let raw: RawFile = toml::from_str(text).map_err(|e| {
-        let line = e
-            .span()
-            .map_or(1, |s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+        let line = e.span().map_or(1, |s| {
+            text[..s.start.min(text.len())].matches('\n').count() + 1
+        });
         BlueprintError::new(place_of_line(text, line), e.message().to_owned())
     })?;
     let bench = raw.bench;
@@ -306,7 +311,10 @@ pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
         positive(&at("radius_mm"), grid.radius_mm)?;
         positive(&at("height_mm"), grid.height_mm)?;
         if grid.count[0] == 0 || grid.count[1] == 0 || grid.count[0] > 26 * 27 {
-            return Err(BlueprintError::new(at("count"), "rows and columns must be at least 1 (at most 702 rows)"));
+            return Err(BlueprintError::new(
+                at("count"),
+                "rows and columns must be at least 1 (at most 702 rows)",
+            ));
         }
         for r in 0..grid.count[0] {
             for c in 0..grid.count[1] {
@@ -345,17 +353,27 @@ pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
         if !bench.contains(p.position_m) {
             return Err(BlueprintError::new(
                 format!("pillar {}", p.id),
-                format!("at ({:.3}, {:.3}) m it is off the bench", p.position_m[0], p.position_m[1]),
+                format!(
+                    "at ({:.3}, {:.3}) m it is off the bench",
+                    p.position_m[0], p.position_m[1]
+                ),
             ));
         }
     }
     if raw.segment.is_empty() {
-        return Err(BlueprintError::new("segment", "the blueprint has no segment"));
+        return Err(BlueprintError::new(
+            "segment",
+            "the blueprint has no segment",
+        ));
     }
     let mut segments = Vec::new();
     let mut seen = HashMap::new();
     for (k, s) in raw.segment.into_iter().enumerate() {
-        let name = if s.id.is_empty() { format!("segment[{k}]") } else { format!("segment {}", s.id) };
+        let name = if s.id.is_empty() {
+            format!("segment[{k}]")
+        } else {
+            format!("segment {}", s.id)
+        };
         let at = |f: &str| format!("{name}: {f}");
         if seen.insert(s.id.clone(), k).is_some() {
             return Err(BlueprintError::new(at("id"), "the id is given twice"));
@@ -389,13 +407,19 @@ pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
             if !(w.wrap_deg.is_finite() && w.wrap_deg > 0.0 && w.wrap_deg < 360.0) {
                 return Err(BlueprintError::new(
                     at(&format!("route[{i}].wrap_deg")),
-                    format!("{} is not a wrap: it must be in (0, 360) degrees", w.wrap_deg),
+                    format!(
+                        "{} is not a wrap: it must be in (0, 360) degrees",
+                        w.wrap_deg
+                    ),
                 ));
             }
             if route.last().is_some_and(|(_, q): &(Wrap, usize)| *q == p) {
                 return Err(BlueprintError::new(
                     at(&format!("route[{i}].pillar")),
-                    format!("`{}` follows itself: give one wrap with the whole angle", w.pillar),
+                    format!(
+                        "`{}` follows itself: give one wrap with the whole angle",
+                        w.pillar
+                    ),
                 ));
             }
             route.push((w, p));
@@ -472,7 +496,10 @@ route = [
         let e = err(&SMALL.replace("pillar = \"A3\"", "pillar = \"Q9\""));
         assert_eq!(e.place, "segment W1: route[1].pillar", "{e}");
         assert!(e.message.contains("Q9"), "{e}");
-        let e = err(&SMALL.replace("wrap_deg = 180.0 },\n  { pillar = \"A3\"", "wrap_deg = 400.0 },\n  { pillar = \"A3\""));
+        let e = err(&SMALL.replace(
+            "wrap_deg = 180.0 },\n  { pillar = \"A3\"",
+            "wrap_deg = 400.0 },\n  { pillar = \"A3\"",
+        ));
         assert_eq!(e.place, "segment W1: route[0].wrap_deg", "{e}");
         let e = err(&SMALL.replace("[0.50, 0.70]", "[0.50, 5.10]"));
         assert_eq!(e.place, "segment W1: end.position_m", "{e}");

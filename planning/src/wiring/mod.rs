@@ -3,4 +3,6 @@
 //! ([`path`]) and joint paths by the hierarchical IK with the rail coordinated ([`ik`]).
 
 pub mod blueprint;
+pub mod ik;
+pub mod path;
 pub mod route;

@@ -56,7 +56,9 @@ impl Piece {
                 [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t],
                 (b[1] - a[1]).atan2(b[0] - a[0]),
             ),
-            Self::Arc { c, r, from, sweep, .. } => {
+            Self::Arc {
+                c, r, from, sweep, ..
+            } => {
                 let phi = from + sweep * t;
                 (
                     [c[0] + r * phi.cos(), c[1] + r * phi.sin()],
@@ -80,7 +82,9 @@ impl Piece {
                 };
                 dist(p, [a[0] + dx * t, a[1] + dy * t])
             }
-            Self::Arc { c, r, from, sweep, .. } => {
+            Self::Arc {
+                c, r, from, sweep, ..
+            } => {
                 let ang = (p[1] - c[1]).atan2(p[0] - c[0]);
                 let rel = wrap_2pi((ang - from) * sweep.signum());
                 if rel <= sweep.abs() {
@@ -229,7 +233,8 @@ pub(crate) fn route_with(
         for (j, p) in bp.pillars.iter().enumerate() {
             let need = p.radius_m + cable_r + seg.clearance_m;
             let d = piece.distance(p.position_m);
-            let wrapped = own == Some(j) || seg.route.iter().any(|(_, q)| *q == j) && d > need - 1e-6;
+            let wrapped =
+                own == Some(j) || seg.route.iter().any(|(_, q)| *q == j) && d > need - 1e-6;
             if !wrapped && d < need - 1e-6 {
                 let field = route_field(&pieces, k);
                 return Err(BlueprintError::new(
@@ -289,7 +294,10 @@ mod tests {
         let (start, _) = r.pieces[0].at(0.0);
         assert!(dist(start, [0.40, 0.50]) < 1e-12);
         // Arcs keep the radius from their pillar; the wrapped pillar is on the declared side.
-        let Piece::Arc { c, r: rad, sweep, .. } = r.pieces[1] else {
+        let Piece::Arc {
+            c, r: rad, sweep, ..
+        } = r.pieces[1]
+        else {
             panic!("{:?}", r.pieces);
         };
         assert!((c[1] - 0.8).abs() < 1e-12 && (rad - 0.0218).abs() < 1e-9);

@@ -1,0 +1,232 @@
+//! Joint paths for a gripper path (seed 000 section 3.1.3): at every point the hierarchical
+//! IK of [`kinematics::ik::wiring7`], the candidate chosen by `kappa(J) + gamma ||q - q_prev||`,
+//! and the rail by one of three policies, compared side by side:
+//!
+//! * [`Policy::Coordinated`] (ours): the rail is searched near its previous position for the
+//!   configuration closest to the previous one: the rail moves with the task and the total
+//!   joint displacement is minimised point by point (the first point takes the seed's rail
+//!   optimum);
+//! * [`Policy::FixedRail`]: the rail held at the first point's optimum for the whole segment;
+//! * [`Policy::PerPoint`]: the seed's rail optimum recomputed at every point on its own (no
+//!   coordination between points).
+//!
+//! A point is an interruption when it has no solution, or when the chosen solution is not
+//! continuous with the previous one (a joint jumps more than [`JUMP_RAD`], the rail more than
+//! [`JUMP_M`], between points [`super::path::STEP_M`] apart).
+
+use std::time::Instant;
+
+use kinematics::ik::{choose, wiring7};
+use kinematics::Chain;
+
+use super::path::SegmentPath;
+
+/// A revolute joint moving more than this between two path points breaks continuity, rad.
+pub const JUMP_RAD: f64 = 0.35;
+/// The rail moving more than this between two path points breaks continuity, m.
+pub const JUMP_M: f64 = 0.05;
+/// Half-width of the coordinated rail search around the previous rail position, m.
+pub const RAIL_WINDOW_M: f64 = 0.03;
+
+/// How the rail is chosen along a path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Policy {
+    /// Rail searched near its previous position for the least joint motion (ours).
+    Coordinated,
+    /// Rail fixed at the first point's optimum.
+    FixedRail,
+    /// The seed's rail optimum at every point independently.
+    PerPoint,
+}
+
+impl Policy {
+    /// All three, ours first.
+    pub const ALL: [Self; 3] = [Self::Coordinated, Self::FixedRail, Self::PerPoint];
+
+    /// Name in tables.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Coordinated => "coordinated rail (ours)",
+            Self::FixedRail => "rail fixed per segment",
+            Self::PerPoint => "rail optimum per point",
+        }
+    }
+}
+
+/// A joint path and its figures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointPath {
+    /// The policy.
+    pub policy: Policy,
+    /// A configuration per path point (`None`: no solution there).
+    pub q: Vec<Option<Vec<f64>>>,
+    /// Points without a continuous solution.
+    pub interruptions: usize,
+    /// Sum over the points of the arm joints' absolute motion, rad.
+    pub arm_displacement_rad: f64,
+    /// Sum of the rail's absolute motion, m.
+    pub rail_displacement_m: f64,
+    /// Time to solve the path, ms.
+    pub solve_ms: f64,
+}
+
+impl JointPath {
+    /// Interruptions per path point.
+    #[must_use]
+    pub fn interruption_rate(&self) -> f64 {
+        self.interruptions as f64 / self.q.len().max(1) as f64
+    }
+
+    /// Whether every point has a continuous solution.
+    #[must_use]
+    pub fn complete(&self) -> bool {
+        self.interruptions == 0
+    }
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// The seed's choice among the solutions with the rail at `rail`, near `prev`.
+fn at_rail(
+    chain: &Chain,
+    target: &nalgebra::Isometry3<f64>,
+    rail: f64,
+    prev: &[f64],
+) -> Option<Vec<f64>> {
+    let c = wiring7::solve_at_rail(target, rail, Some(prev)).ok()?;
+    let i = choose(chain, &c, Some(prev), wiring7::GAMMA)?;
+    Some(c[i].clone())
+}
+
+/// The coordinated step: the rail in `prev[0] +- RAIL_WINDOW_M` whose chosen configuration is
+/// closest to `prev` (golden-section search, after a coarse scan of the window).
+fn coordinated(chain: &Chain, target: &nalgebra::Isometry3<f64>, prev: &[f64]) -> Option<Vec<f64>> {
+    let (lo, hi) = (
+        (prev[0] - RAIL_WINDOW_M).max(0.0),
+        (prev[0] + RAIL_WINDOW_M).min(4.4),
+    );
+    let cost =
+        |x: f64| at_rail(chain, target, x, prev).map_or(f64::INFINITY, |q| distance(&q, prev));
+    let n = 12;
+    let (mut bx, mut bc) = (prev[0].clamp(lo, hi), cost(prev[0].clamp(lo, hi)));
+    for k in 0..=n {
+        let x = lo + (hi - lo) * f64::from(k) / f64::from(n);
+        let c = cost(x);
+        if c < bc {
+            (bx, bc) = (x, c);
+        }
+    }
+    if !bc.is_finite() {
+        return None;
+    }
+    let step = (hi - lo) / f64::from(n);
+    let (x, c) =
+        kinematics::optimize::golden_section(cost, (bx - step).max(lo), (bx + step).min(hi), 1e-5);
+    at_rail(chain, target, if c < bc { x } else { bx }, prev)
+}
+
+/// Solves every point of `path` from configuration `start` with `policy`.
+#[must_use]
+pub fn solve_path(path: &SegmentPath, start: &[f64], policy: Policy) -> JointPath {
+    let t0 = Instant::now();
+    let chain = Chain::of(protocol::RobotKind::Wiring7).ok();
+    let mut prev = start.to_vec();
+    let mut fixed_rail = None;
+    let mut q = Vec::with_capacity(path.points.len());
+    let (mut interruptions, mut arm, mut rail) = (0, 0.0, 0.0);
+    for (k, p) in path.points.iter().enumerate() {
+        let sol = match (policy, k, &chain) {
+            (_, _, None) => None,
+            (_, 0, _) | (Policy::PerPoint, _, _) => wiring7::solve(&p.flange, Some(&prev))
+                .ok()
+                .map(|s| s.joints),
+            (Policy::Coordinated, _, Some(c)) => coordinated(c, &p.flange, &prev).or_else(|| {
+                wiring7::solve(&p.flange, Some(&prev))
+                    .ok()
+                    .map(|s| s.joints)
+            }),
+            (Policy::FixedRail, _, Some(c)) => {
+                at_rail(c, &p.flange, fixed_rail.unwrap_or(prev[0]), &prev)
+            }
+        };
+        if k == 0 {
+            fixed_rail = sol.as_ref().map(|s| s[0]);
+        }
+        match &sol {
+            Some(s) => {
+                let jump = k > 0
+                    && ((s[0] - prev[0]).abs() > JUMP_M
+                        || s[1..]
+                            .iter()
+                            .zip(&prev[1..])
+                            .any(|(a, b)| (a - b).abs() > JUMP_RAD));
+                if jump {
+                    interruptions += 1;
+                }
+                rail += (s[0] - prev[0]).abs();
+                arm += s[1..]
+                    .iter()
+                    .zip(&prev[1..])
+                    .map(|(a, b)| (a - b).abs())
+                    .sum::<f64>();
+                prev.clone_from(s);
+            }
+            None => interruptions += 1,
+        }
+        q.push(sol);
+    }
+    JointPath {
+        policy,
+        q,
+        interruptions,
+        arm_displacement_rad: arm,
+        rail_displacement_m: rail,
+        solve_ms: t0.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::blueprint::{parse, tests::SMALL};
+    use super::super::path::segment_path;
+    use super::*;
+
+    #[test]
+    fn the_coordinated_rail_follows_the_route_continuously() {
+        let bp = parse(SMALL).unwrap();
+        let p = segment_path(&bp, &bp.segments[0]).unwrap();
+        let home: Vec<f64> = protocol::RobotKind::Wiring7
+            .description()
+            .joints
+            .iter()
+            .map(|j| j.home)
+            .collect();
+        let chain = Chain::of(protocol::RobotKind::Wiring7).unwrap();
+        let ours = solve_path(&p, &home, Policy::Coordinated);
+        assert!(ours.complete(), "{} interruptions", ours.interruptions);
+        // Every configuration puts the flange on the path.
+        for (q, pt) in ours.q.iter().zip(&p.points) {
+            let f = chain.fk(q.as_ref().unwrap()).unwrap();
+            assert!((f.translation.vector - pt.flange.translation.vector).norm() < 1e-6);
+        }
+        for policy in [Policy::FixedRail, Policy::PerPoint] {
+            let other = solve_path(&p, &home, policy);
+            eprintln!(
+                "{policy:?}: {} interruptions, arm {:.3} rad, rail {:.3} m",
+                other.interruptions, other.arm_displacement_rad, other.rail_displacement_m
+            );
+        }
+        eprintln!(
+            "ours: arm {:.3} rad, rail {:.3} m, {:.0} ms",
+            ours.arm_displacement_rad, ours.rail_displacement_m, ours.solve_ms
+        );
+    }
+}
