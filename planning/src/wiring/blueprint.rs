@@ -52,8 +52,8 @@ pub const WRAP_TOLERANCE_DEG: f64 = 20.0;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{place}: {message}")]
 pub struct BlueprintError {
-    /// `segment W1: route[2].pillar`, `pillar_grid[0].count`, or `line 12: `key`` for a file
-    /// that does not parse.
+    /// `segment W1: route[2].pillar`, `pillar_grid[0].count`, or `segment W1 (line 23)` for a
+    /// file that does not parse.
     pub place: String,
     /// What is wrong.
     pub message: String,
@@ -243,6 +243,120 @@ fn row_name(i: usize) -> String {
     s
 }
 
+/// The pillars of the grids and the single ones, checked.
+fn pillars(raw: &RawFile) -> Result<Vec<Pillar>, BlueprintError> {
+    let mut pillars = Vec::new();
+    for (g, grid) in raw.pillar_grid.iter().enumerate() {
+        let at = |f: &str| format!("pillar_grid[{g}].{f}");
+        finite(&at("origin_m"), &grid.origin_m)?;
+        finite(&at("step_m"), &grid.step_m)?;
+        positive(&at("radius_mm"), grid.radius_mm)?;
+        positive(&at("height_mm"), grid.height_mm)?;
+        if grid.count[0] == 0 || grid.count[1] == 0 || grid.count[0] > 26 * 27 {
+            return Err(BlueprintError::new(
+                at("count"),
+                "rows and columns must be at least 1 (at most 702 rows)",
+            ));
+        }
+        for r in 0..grid.count[0] {
+            for c in 0..grid.count[1] {
+                pillars.push(Pillar {
+                    id: format!("{}{}", row_name(r), c + 1),
+                    position_m: [
+                        grid.origin_m[0] + grid.step_m[0] * r as f64,
+                        grid.origin_m[1] + grid.step_m[1] * c as f64,
+                    ],
+                    radius_m: grid.radius_mm / 1000.0,
+                    height_m: grid.height_mm / 1000.0,
+                });
+            }
+        }
+    }
+    for (i, p) in raw.pillar.iter().enumerate() {
+        let at = |f: &str| format!("pillar[{i}].{f}");
+        finite(&at("position_m"), &p.position_m)?;
+        positive(&at("radius_mm"), p.radius_mm)?;
+        positive(&at("height_mm"), p.height_mm)?;
+        pillars.push(Pillar {
+            id: p.id.clone(),
+            position_m: p.position_m,
+            radius_m: p.radius_mm / 1000.0,
+            height_m: p.height_mm / 1000.0,
+        });
+    }
+    Ok(pillars)
+}
+/// Segment `k`, checked.
+fn segment(
+    k: usize,
+    s: RawSegment,
+    bench: &Bench,
+    index: &HashMap<&str, usize>,
+) -> Result<Segment, BlueprintError> {
+    let name = if s.id.is_empty() {
+        format!("segment[{k}]")
+    } else {
+        format!("segment {}", s.id)
+    };
+    let at = |f: &str| format!("{name}: {f}");
+    positive(&at("cable_diameter_mm"), s.cable_diameter_mm)?;
+    positive(&at("height_mm"), s.height_mm)?;
+    positive(&at("clearance_mm"), s.clearance_mm)?;
+    let speed = s.speed_mm_s.unwrap_or(50.0);
+    positive(&at("speed_mm_s"), speed)?;
+    for (end, c) in [("start", &s.start), ("end", &s.end)] {
+        finite(&at(&format!("{end}.position_m")), &c.position_m)?;
+        finite(&at(&format!("{end}.angle_deg")), &[c.angle_deg])?;
+        if !bench.contains(c.position_m) {
+            return Err(BlueprintError::new(
+                at(&format!("{end}.position_m")),
+                format!(
+                    "connector {} at ({:.3}, {:.3}) m is off the bench",
+                    c.connector, c.position_m[0], c.position_m[1]
+                ),
+            ));
+        }
+    }
+    let mut route = Vec::new();
+    for (i, w) in s.route.into_iter().enumerate() {
+        let Some(&p) = index.get(w.pillar.as_str()) else {
+            return Err(BlueprintError::new(
+                at(&format!("route[{i}].pillar")),
+                format!("no pillar `{}` on the bench", w.pillar),
+            ));
+        };
+        if !(w.wrap_deg.is_finite() && w.wrap_deg > 0.0 && w.wrap_deg < 360.0) {
+            return Err(BlueprintError::new(
+                at(&format!("route[{i}].wrap_deg")),
+                format!(
+                    "{} is not a wrap: it must be in (0, 360) degrees",
+                    w.wrap_deg
+                ),
+            ));
+        }
+        if route.last().is_some_and(|(_, q): &(Wrap, usize)| *q == p) {
+            return Err(BlueprintError::new(
+                at(&format!("route[{i}].pillar")),
+                format!(
+                    "`{}` follows itself: give one wrap with the whole angle",
+                    w.pillar
+                ),
+            ));
+        }
+        route.push((w, p));
+    }
+    Ok(Segment {
+        id: s.id,
+        cable_diameter_mm: s.cable_diameter_mm,
+        height_m: s.height_mm / 1000.0,
+        clearance_m: s.clearance_mm / 1000.0,
+        speed_m_s: speed / 1000.0,
+        start: s.start,
+        end: s.end,
+        route,
+    })
+}
+
 /// `segment W1 (line 23)` for a line inside a segment's table, `line 7` elsewhere.
 fn place_of_line(text: &str, line: usize) -> String {
     let mut segment: Option<String> = None;
@@ -303,45 +417,7 @@ pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
     for v in bench.size_m {
         positive("bench.size_m", v)?;
     }
-    let mut pillars = Vec::new();
-    for (g, grid) in raw.pillar_grid.iter().enumerate() {
-        let at = |f: &str| format!("pillar_grid[{g}].{f}");
-        finite(&at("origin_m"), &grid.origin_m)?;
-        finite(&at("step_m"), &grid.step_m)?;
-        positive(&at("radius_mm"), grid.radius_mm)?;
-        positive(&at("height_mm"), grid.height_mm)?;
-        if grid.count[0] == 0 || grid.count[1] == 0 || grid.count[0] > 26 * 27 {
-            return Err(BlueprintError::new(
-                at("count"),
-                "rows and columns must be at least 1 (at most 702 rows)",
-            ));
-        }
-        for r in 0..grid.count[0] {
-            for c in 0..grid.count[1] {
-                pillars.push(Pillar {
-                    id: format!("{}{}", row_name(r), c + 1),
-                    position_m: [
-                        grid.origin_m[0] + grid.step_m[0] * r as f64,
-                        grid.origin_m[1] + grid.step_m[1] * c as f64,
-                    ],
-                    radius_m: grid.radius_mm / 1000.0,
-                    height_m: grid.height_mm / 1000.0,
-                });
-            }
-        }
-    }
-    for (i, p) in raw.pillar.iter().enumerate() {
-        let at = |f: &str| format!("pillar[{i}].{f}");
-        finite(&at("position_m"), &p.position_m)?;
-        positive(&at("radius_mm"), p.radius_mm)?;
-        positive(&at("height_mm"), p.height_mm)?;
-        pillars.push(Pillar {
-            id: p.id.clone(),
-            position_m: p.position_m,
-            radius_m: p.radius_mm / 1000.0,
-            height_m: p.height_mm / 1000.0,
-        });
-    }
+    let pillars = pillars(&raw)?;
     let mut index: HashMap<&str, usize> = HashMap::new();
     for (i, p) in pillars.iter().enumerate() {
         if index.insert(p.id.as_str(), i).is_some() {
@@ -369,71 +445,13 @@ pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
     let mut segments = Vec::new();
     let mut seen = HashMap::new();
     for (k, s) in raw.segment.into_iter().enumerate() {
-        let name = if s.id.is_empty() {
-            format!("segment[{k}]")
-        } else {
-            format!("segment {}", s.id)
-        };
-        let at = |f: &str| format!("{name}: {f}");
         if seen.insert(s.id.clone(), k).is_some() {
-            return Err(BlueprintError::new(at("id"), "the id is given twice"));
+            return Err(BlueprintError::new(
+                format!("segment {}: id", s.id),
+                "the id is given twice",
+            ));
         }
-        positive(&at("cable_diameter_mm"), s.cable_diameter_mm)?;
-        positive(&at("height_mm"), s.height_mm)?;
-        positive(&at("clearance_mm"), s.clearance_mm)?;
-        let speed = s.speed_mm_s.unwrap_or(50.0);
-        positive(&at("speed_mm_s"), speed)?;
-        for (end, c) in [("start", &s.start), ("end", &s.end)] {
-            finite(&at(&format!("{end}.position_m")), &c.position_m)?;
-            finite(&at(&format!("{end}.angle_deg")), &[c.angle_deg])?;
-            if !bench.contains(c.position_m) {
-                return Err(BlueprintError::new(
-                    at(&format!("{end}.position_m")),
-                    format!(
-                        "connector {} at ({:.3}, {:.3}) m is off the bench",
-                        c.connector, c.position_m[0], c.position_m[1]
-                    ),
-                ));
-            }
-        }
-        let mut route = Vec::new();
-        for (i, w) in s.route.into_iter().enumerate() {
-            let Some(&p) = index.get(w.pillar.as_str()) else {
-                return Err(BlueprintError::new(
-                    at(&format!("route[{i}].pillar")),
-                    format!("no pillar `{}` on the bench", w.pillar),
-                ));
-            };
-            if !(w.wrap_deg.is_finite() && w.wrap_deg > 0.0 && w.wrap_deg < 360.0) {
-                return Err(BlueprintError::new(
-                    at(&format!("route[{i}].wrap_deg")),
-                    format!(
-                        "{} is not a wrap: it must be in (0, 360) degrees",
-                        w.wrap_deg
-                    ),
-                ));
-            }
-            if route.last().is_some_and(|(_, q): &(Wrap, usize)| *q == p) {
-                return Err(BlueprintError::new(
-                    at(&format!("route[{i}].pillar")),
-                    format!(
-                        "`{}` follows itself: give one wrap with the whole angle",
-                        w.pillar
-                    ),
-                ));
-            }
-            route.push((w, p));
-        }
-        segments.push(Segment {
-            id: s.id,
-            cable_diameter_mm: s.cable_diameter_mm,
-            height_m: s.height_mm / 1000.0,
-            clearance_m: s.clearance_mm / 1000.0,
-            speed_m_s: speed / 1000.0,
-            start: s.start,
-            end: s.end,
-            route,
-        });
+        segments.push(segment(k, s, &bench, &index)?);
     }
     Ok(Blueprint {
         name: raw.name,

@@ -230,3 +230,51 @@ mod tests {
         );
     }
 }
+
+#[cfg(test)]
+mod example {
+    use super::super::blueprint::parse;
+    use super::super::path::segment_path;
+    use super::*;
+
+    #[test]
+    fn the_example_blueprint_is_laid_without_interruption_by_the_coordinated_rail() {
+        let bp = parse(include_str!("../../../deploy/blueprints/harness-a.toml")).unwrap();
+        assert_eq!(bp.segments.len(), 3);
+        let wrapped: std::collections::HashSet<usize> = bp
+            .segments
+            .iter()
+            .flat_map(|s| s.route.iter().map(|(_, p)| *p))
+            .collect();
+        assert!(wrapped.len() >= 12);
+        let mut q: Vec<f64> = protocol::RobotKind::Wiring7
+            .description()
+            .joints
+            .iter()
+            .map(|j| j.home)
+            .collect();
+        for s in &bp.segments {
+            let p = segment_path(&bp, s).unwrap();
+            let ours = solve_path(&p, &q, Policy::Coordinated);
+            let fixed = solve_path(&p, &q, Policy::FixedRail);
+            eprintln!(
+                "{}: {} points, ours {} interruptions {:.2} rad {:.3} m {:.0} ms; fixed {} interruptions {:.2} rad",
+                s.id,
+                p.points.len(),
+                ours.interruptions,
+                ours.arm_displacement_rad,
+                ours.rail_displacement_m,
+                ours.solve_ms,
+                fixed.interruptions,
+                fixed.arm_displacement_rad
+            );
+            assert!(
+                ours.complete(),
+                "{}: {} interruptions",
+                s.id,
+                ours.interruptions
+            );
+            q = ours.q.last().unwrap().clone().unwrap();
+        }
+    }
+}

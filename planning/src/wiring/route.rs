@@ -224,7 +224,14 @@ pub(crate) fn route_with(
         }
     }
     pieces.retain(|p| p.length() > 1e-9);
-    // Clearance from every pillar the cable does not wrap there, and the bench's edges.
+    check_pieces(bp, seg, &pieces)?;
+    Ok(Route { pieces, wraps_deg })
+}
+
+/// Clearance from every pillar the cable does not wrap there, and the bench's edges.
+fn check_pieces(bp: &Blueprint, seg: &Segment, pieces: &[Piece]) -> Result<(), BlueprintError> {
+    let cable_r = seg.cable_diameter_mm / 2000.0;
+    let at = |f: String| format!("segment {}: {f}", seg.id);
     for (k, piece) in pieces.iter().enumerate() {
         let own = match piece {
             Piece::Arc { wrap, .. } => Some(seg.route[*wrap].1),
@@ -236,7 +243,7 @@ pub(crate) fn route_with(
             let wrapped =
                 own == Some(j) || seg.route.iter().any(|(_, q)| *q == j) && d > need - 1e-6;
             if !wrapped && d < need - 1e-6 {
-                let field = route_field(&pieces, k);
+                let field = route_field(pieces, k);
                 return Err(BlueprintError::new(
                     at(field),
                     format!(
@@ -252,13 +259,13 @@ pub(crate) fn route_with(
             let (q, _) = piece.at(f64::from(t) / 16.0);
             if !bp.bench.contains(q) {
                 return Err(BlueprintError::new(
-                    at(route_field(&pieces, k)),
+                    at(route_field(pieces, k)),
                     format!("the cable leaves the bench at ({:.3}, {:.3}) m", q[0], q[1]),
                 ));
             }
         }
     }
-    Ok(Route { pieces, wraps_deg })
+    Ok(())
 }
 
 /// The route entry a piece belongs to, for errors: `route[i]` of an arc or of the run that
@@ -289,7 +296,10 @@ mod tests {
             let (q, b) = w[1].at(0.0);
             assert!(dist(p, q) < 1e-9, "{w:?}");
             let da = (a - b).rem_euclid(std::f64::consts::TAU);
-            assert!(da < 1e-6 || da > std::f64::consts::TAU - 1e-6, "{a} {b}");
+            assert!(
+                !(1e-6..=std::f64::consts::TAU - 1e-6).contains(&da),
+                "{a} {b}"
+            );
         }
         let (start, _) = r.pieces[0].at(0.0);
         assert!(dist(start, [0.40, 0.50]) < 1e-12);
