@@ -230,6 +230,45 @@ pub struct Blueprint {
     pub segments: Vec<Segment>,
 }
 
+/// Thickness given to the bench's box in collision scenes, m.
+pub const BENCH_THICKNESS_M: f64 = 0.05;
+
+impl Blueprint {
+    /// The bench and its pillars as scene objects (for the collision world): the bench a box
+    /// under its top, each pillar a cylinder standing on it, named `pillar-<id>`.
+    #[must_use]
+    pub fn scene(&self) -> Vec<crate::scene::Placed> {
+        use crate::scene::{Placed, ShapeDoc};
+        let b = &self.bench;
+        let mut out = vec![Placed {
+            name: "bench".into(),
+            shape: ShapeDoc::Box {
+                size_m: [b.size_m[0], b.size_m[1], BENCH_THICKNESS_M],
+            },
+            pose: nalgebra::Isometry3::translation(
+                b.origin_m[0] + b.size_m[0] / 2.0,
+                b.origin_m[1] + b.size_m[1] / 2.0,
+                b.top_z_m - BENCH_THICKNESS_M / 2.0,
+            ),
+        }];
+        for p in &self.pillars {
+            out.push(Placed {
+                name: format!("pillar-{}", p.id),
+                shape: ShapeDoc::Cylinder {
+                    radius_m: p.radius_m,
+                    length_m: p.height_m,
+                },
+                pose: nalgebra::Isometry3::translation(
+                    p.position_m[0],
+                    p.position_m[1],
+                    b.top_z_m + p.height_m / 2.0,
+                ),
+            });
+        }
+        out
+    }
+}
+
 fn row_name(i: usize) -> String {
     let mut s = String::new();
     let mut n = i;

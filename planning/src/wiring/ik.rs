@@ -238,7 +238,7 @@ mod example {
     use super::*;
 
     #[test]
-    fn the_example_blueprint_is_laid_without_interruption_by_the_coordinated_rail() {
+    fn the_example_blueprint_is_laid_without_interruption_or_contact_by_the_coordinated_rail() {
         let bp = parse(include_str!("../../../deploy/blueprints/harness-a.toml")).unwrap();
         assert_eq!(bp.segments.len(), 3);
         let wrapped: std::collections::HashSet<usize> = bp
@@ -253,6 +253,9 @@ mod example {
             .iter()
             .map(|j| j.home)
             .collect();
+        let world =
+            crate::collision::CollisionWorld::new(protocol::RobotKind::Wiring7, &bp.scene())
+                .unwrap();
         for s in &bp.segments {
             let p = segment_path(&bp, s).unwrap();
             let ours = solve_path(&p, &q, Policy::Coordinated);
@@ -274,6 +277,14 @@ mod example {
                 s.id,
                 ours.interruptions
             );
+            let nearest = ours
+                .q
+                .iter()
+                .filter_map(|q| world.clearance_within(q.as_ref().unwrap(), 0.05))
+                .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m));
+            // The gripper keeps more than the twin's 5 mm collision radius from the pillars.
+            let nearest = nearest.unwrap();
+            assert!(nearest.distance_m > 0.005, "{}: {nearest:?}", s.id);
             q = ours.q.last().unwrap().clone().unwrap();
         }
     }
