@@ -86,6 +86,20 @@ impl JointPath {
     }
 }
 
+/// Whether the step from `a` to `b` breaks continuity ([`JUMP_RAD`], [`JUMP_M`]); a step from
+/// or to no solution does not count here.
+#[must_use]
+pub fn jumps(a: Option<&[f64]>, b: Option<&[f64]>) -> bool {
+    let (Some(a), Some(b)) = (a, b) else {
+        return false;
+    };
+    (a[0] - b[0]).abs() > JUMP_M
+        || a[1..]
+            .iter()
+            .zip(&b[1..])
+            .any(|(x, y)| (x - y).abs() > JUMP_RAD)
+}
+
 fn distance(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
@@ -162,12 +176,7 @@ pub fn solve_path(path: &SegmentPath, start: &[f64], policy: Policy) -> JointPat
         }
         match &sol {
             Some(s) => {
-                let jump = k > 0
-                    && ((s[0] - prev[0]).abs() > JUMP_M
-                        || s[1..]
-                            .iter()
-                            .zip(&prev[1..])
-                            .any(|(a, b)| (a - b).abs() > JUMP_RAD));
+                let jump = k > 0 && jumps(Some(&prev), Some(s));
                 if jump {
                     interruptions += 1;
                 }

@@ -180,3 +180,61 @@ mod tests {
         assert_eq!(p.points.last().unwrap().phase, Phase::Retreat);
     }
 }
+
+/// The held cable's position for a flange pose (the inverse of [`flange_pose`]'s offset).
+#[must_use]
+pub fn tcp_of(flange: &Isometry3<f64>) -> [f64; 3] {
+    let p = flange.translation.vector - flange.rotation * Vector3::y() * TCP_OFFSET_M;
+    [p.x, p.y, p.z]
+}
+
+/// Seed 000's 1:1 check: the distance of each executed cable position from the planned path
+/// (the polyline through `planned`), max and RMS, mm. `None` without executed positions or
+/// with fewer than two planned ones.
+#[must_use]
+pub fn deviation_mm(planned: &[[f64; 3]], executed: &[[f64; 3]]) -> Option<(f64, f64)> {
+    if planned.len() < 2 || executed.is_empty() {
+        return None;
+    }
+    let v = |a: [f64; 3]| Vector3::new(a[0], a[1], a[2]);
+    let mut max: f64 = 0.0;
+    let mut sum = 0.0;
+    for e in executed {
+        let p = v(*e);
+        let d = planned
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (v(w[0]), v(w[1]));
+                let ab = b - a;
+                let t = if ab.norm_squared() > 0.0 {
+                    ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                (p - (a + ab * t)).norm()
+            })
+            .fold(f64::INFINITY, f64::min);
+        max = max.max(d);
+        sum += d * d;
+    }
+    Some((max * 1000.0, (sum / executed.len() as f64).sqrt() * 1000.0))
+}
+
+#[cfg(test)]
+mod deviation_tests {
+    use super::*;
+
+    #[test]
+    fn deviation_is_the_distance_to_the_planned_polyline() {
+        let planned = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
+        let (max, rms) = deviation_mm(&planned, &[[0.5, 0.001, 0.0], [1.002, 0.5, 0.0]]).unwrap();
+        assert!(
+            (max - 2.0).abs() < 1e-9 && (rms - (2.5f64).sqrt()).abs() < 1e-9,
+            "{max} {rms}"
+        );
+        assert_eq!(deviation_mm(&planned, &[]), None);
+        let f = flange_pose([0.4, 1.0, 0.01], 0.3);
+        let t = tcp_of(&f);
+        assert!((t[0] - 0.4).abs() < 1e-12 && (t[2] - 0.01).abs() < 1e-12);
+    }
+}
