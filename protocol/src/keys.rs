@@ -177,6 +177,23 @@ pub fn twin_plans(robot: &str) -> String {
     format!("twin/{robot}/plans")
 }
 
+/// `twin/<robot>/wire`: the harness wiring task of a wiring robot (a blueprint planned,
+/// rehearsed and, unless asked not to, executed; answered when done).
+#[must_use]
+pub fn twin_wire(robot: &str) -> String {
+    format!("twin/{robot}/wire")
+}
+
+/// `twin/*/wire`: the wiring service of every robot.
+pub const TWIN_WIRE_ALL: &str = "twin/*/wire";
+
+/// `twin/<robot>/task`: the progress of the robot's wiring task (published while it runs,
+/// recorded).
+#[must_use]
+pub fn twin_task(robot: &str) -> String {
+    format!("twin/{robot}/task")
+}
+
 /// `twin/<robot>/alarms`: the twin's alarm events about a robot (interlock trips).
 #[must_use]
 pub fn twin_alarms(robot: &str) -> String {

@@ -6,7 +6,7 @@ use schemars::JsonSchema;
 use serde_json::{json, Value};
 
 use crate::codec::Document;
-use crate::messages::{analytics, command, telemetry, twin};
+use crate::messages::{analytics, command, telemetry, twin, wiring};
 
 /// The JSON Schema of document type `T`, envelope included.
 #[must_use]
@@ -73,6 +73,9 @@ pub fn all() -> Vec<(&'static str, u32, Value)> {
         analytics::Diagnosis,
         analytics::ClampRequest,
         analytics::ClampReply,
+        wiring::WireRequest,
+        wiring::WireReport,
+        wiring::TaskProgress,
     ]
 }
 
@@ -92,7 +95,7 @@ mod tests {
     #[test]
     fn every_document_has_a_schema_with_its_envelope() {
         let all = all();
-        assert_eq!(all.len(), 30);
+        assert_eq!(all.len(), 33);
         let mut names: Vec<&str> = all.iter().map(|a| a.0).collect();
         names.sort_unstable();
         names.dedup();

@@ -3,7 +3,8 @@
 //! * [`telemetry`]: robot -> mesh, on `fleet/<robot>/telemetry/<stream>`;
 //! * [`command`]: twin or operator -> robot, on `fleet/<robot>/cmd/<command>`;
 //! * [`twin`]: what twin-core answers on `twin/<robot>/...` and `twin/@core/...`;
-//! * [`analytics`]: the model registry's announcements and the twin's model-based results.
+//! * [`analytics`]: the model registry's announcements and the twin's model-based results;
+//! * [`wiring`]: the harness wiring task (`twin/<robot>/wire`, `twin/<robot>/task`).
 //!
 //! Units are SI unless the field name says otherwise (`current_ma`, `opening_pct`,
 //! `cable_diameter_mm`, `stamp_ns`).
@@ -12,3 +13,4 @@ pub mod analytics;
 pub mod command;
 pub mod telemetry;
 pub mod twin;
+pub mod wiring;

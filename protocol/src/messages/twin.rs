@@ -154,6 +154,12 @@ pub struct TwinState {
     /// robot: the twin sends it no command.
     #[serde(default)]
     pub replayed: bool,
+    /// The rail's position, velocity and acceleration, for robots with a rail.
+    #[serde(default)]
+    pub rail: Option<crate::messages::wiring::RailMotion>,
+    /// The robot's running (or last) wiring task.
+    #[serde(default)]
+    pub task: Option<crate::messages::wiring::TaskProgress>,
 }
 
 impl Document for TwinState {

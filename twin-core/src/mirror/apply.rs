@@ -131,9 +131,12 @@ fn check_and_apply(
                     latency_ms: 0.0,
                     counters: StreamCounters::default(),
                     replayed: false,
+                    rail: None,
+                    task: None,
                 },
                 last_seq: [None; 5],
                 last_joints: None,
+                last_rail: None,
                 last_command_stamp: None,
             });
         if entry.state.kind != header.kind {
@@ -193,6 +196,17 @@ fn dead_reckon(e: &mut Entry, velocity: &[f64], tick: u64, stamp_ns: u64) {
     e.state.twin_pose = Some(kinematics::diff_drive::integrate(pose, twist, dt));
 }
 
+/// Weight of the newest sample in the rail's smoothed acceleration (an exponential average of
+/// the velocity's differences).
+const RAIL_ACCEL_SMOOTHING: f64 = 0.3;
+
+/// The index of the rail joint of a kind with one.
+fn rail_index(kind: protocol::RobotKind) -> Option<usize> {
+    let d = kind.description();
+    let rail = d.rail.as_ref()?;
+    d.joints.iter().position(|j| j.name == rail.joint)
+}
+
 /// Copies a checked document into the mirrored state.
 fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
     let mobile = e.state.kind.description().is_mobile();
@@ -204,6 +218,24 @@ fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
     s.last_update_ns = now_ns;
     match doc {
         Doc::Joints(j) => {
+            if let Some(i) = rail_index(s.kind) {
+                let (p, v) = (j.position[i], j.velocity[i]);
+                let raw = match e.last_rail {
+                    Some((t, v0)) if header.stamp_ns > t => {
+                        (v - v0) / ((header.stamp_ns - t) as f64 * 1e-9)
+                    }
+                    _ => 0.0,
+                };
+                let a = s.rail.map_or(raw, |r| {
+                    RAIL_ACCEL_SMOOTHING * raw + (1.0 - RAIL_ACCEL_SMOOTHING) * r.acceleration_m_s2
+                });
+                e.last_rail = Some((header.stamp_ns, v));
+                s.rail = Some(protocol::messages::wiring::RailMotion {
+                    position_m: p,
+                    velocity_m_s: v,
+                    acceleration_m_s2: a,
+                });
+            }
             s.joints.position = j.position;
             s.joints.velocity = j.velocity;
             s.joints.effort = j.effort;

@@ -27,6 +27,8 @@ pub(crate) struct Entry {
     pub(crate) last_joints: Option<(u64, u64)>,
     /// The twist command stamp the robot last reported in effect.
     pub(crate) last_command_stamp: Option<u64>,
+    /// Stamp and velocity of the rail in the last joints sample.
+    pub(crate) last_rail: Option<(u64, f64)>,
 }
 
 #[derive(Debug)]
