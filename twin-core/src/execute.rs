@@ -174,6 +174,58 @@ impl Executor {
     }
 }
 
+/// A trajectory dispatched and followed to its end ([`Executor::dispatch`]).
+#[derive(Debug, Clone)]
+pub struct Dispatched {
+    /// The controller completed it.
+    pub completed: bool,
+    /// Why not, when it did not.
+    pub aborted: Option<String>,
+    /// Edge time of the acceptance and of the end, ns (Zenoh timestamps).
+    pub accepted_ns: u64,
+    /// See `accepted_ns`.
+    pub done_ns: u64,
+    /// The measured joint positions while it ran.
+    pub joints: Vec<Vec<f64>>,
+}
+
+impl Executor {
+    /// Dispatches `trajectory` to `robot` (already rehearsed by the caller) and follows it to
+    /// its end.
+    ///
+    /// # Errors
+    /// The robot is unreachable, refuses it, does not acknowledge it or does not finish it.
+    pub async fn dispatch(
+        &self,
+        robot: &str,
+        mut trajectory: protocol::messages::command::JointTrajectory,
+    ) -> Result<Dispatched, ServiceReply> {
+        let mut tap = self.taps.watch(robot, 65_536);
+        trajectory.header = CommandHeader::now(&self.issuer);
+        put_matched(
+            &self.session,
+            &keys::command(robot, CommandKind::Trajectory),
+            &trajectory,
+            Traffic::Command,
+            Duration::from_secs(1),
+        )
+        .await
+        .map_err(|e| error_reply("offline", format!("robot `{robot}`: {e}")))?;
+        let nominal = trajectory
+            .points
+            .last()
+            .map_or(0.0, |p| p.time_from_start_s);
+        let edge = watch_execution(&mut tap.rx, robot, &trajectory.id, nominal).await?;
+        Ok(Dispatched {
+            completed: edge.completed,
+            aborted: edge.aborted,
+            accepted_ns: edge.accepted_ns,
+            done_ns: edge.done_ns,
+            joints: edge.joints.into_iter().map(|m| m.position).collect(),
+        })
+    }
+}
+
 /// Everything the comparison after an execution needs.
 struct Evaluation<'a> {
     robot: &'a str,

@@ -23,6 +23,7 @@ pub mod safety;
 pub mod services;
 pub mod shard;
 pub mod taps;
+pub mod wire;
 
 pub use config::TwinConfig;
 pub use node::{run, TwinCore, TwinError};

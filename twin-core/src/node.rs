@@ -470,8 +470,19 @@ async fn declare_services(
     tasks.push(
         serve_concurrently(
             session,
+            keys::TWIN_WIRE_ALL,
+            LongService::Wire(crate::wire::Wiring {
+                exec: executor.clone(),
+            }),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+        )
+        .await?,
+    );
+    tasks.push(
+        serve_concurrently(
+            session,
             keys::TWIN_EXECUTE_ALL,
-            executor,
+            LongService::Execute(executor),
             (Arc::clone(&counters), Arc::clone(&shard)),
         )
         .await?,
@@ -535,12 +546,34 @@ async fn serve(
     }))
 }
 
-/// Declares the execute queryable: every query runs in its own task (an execution lasts as
-/// long as the motion), so robots execute concurrently.
+/// A service whose answers take as long as a motion.
+#[derive(Debug)]
+enum LongService {
+    /// `twin/<robot>/execute`.
+    Execute(Executor),
+    /// `twin/<robot>/wire`.
+    Wire(crate::wire::Wiring),
+}
+
+impl LongService {
+    async fn answer(
+        &self,
+        key_expr: &zenoh::key_expr::KeyExpr<'_>,
+        payload: Option<&[u8]>,
+    ) -> ServiceReply {
+        match self {
+            Self::Execute(e) => e.answer(key_expr, payload).await,
+            Self::Wire(w) => w.answer(key_expr, payload).await,
+        }
+    }
+}
+
+/// Declares the execute or wire queryable: every query runs in its own task (an execution
+/// lasts as long as the motion), so robots execute concurrently.
 async fn serve_concurrently(
     session: &Session,
     key: &str,
-    executor: Executor,
+    executor: LongService,
     (counters, shard): Gate,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
     let queryable = session
@@ -578,7 +611,8 @@ async fn send(
         let result = match r {
             ServiceReply::Ok { key, payload } => {
                 let parts: Vec<&str> = key.split('/').collect();
-                if let ["twin", robot, "plan" | "rehearse" | "execute"] = parts.as_slice() {
+                if let ["twin", robot, "plan" | "rehearse" | "execute" | "wire"] = parts.as_slice()
+                {
                     if let Err(e) = session
                         .put(keys::twin_plans(robot), payload.clone())
                         .encoding(Encoding::APPLICATION_JSON)

@@ -10,6 +10,7 @@ mod kin;
 mod render;
 mod replay;
 mod teleop;
+mod wire;
 
 use std::time::Duration;
 
@@ -76,6 +77,9 @@ enum Command {
     /// Plan, rehearse, dispatch and wait for completion; report sync error, deviation and the
     /// latency decomposition. Exits non-zero on a failed rehearsal or an aborted motion.
     Execute(closed_loop::ExecuteArgs),
+    /// The harness wiring task: lay a blueprint's wire segments (planned, rehearsed against the
+    /// bench and its pillars, executed with adaptive clamping); prints a per-segment table.
+    Wire(wire::WireArgs),
     /// Inject a drive fault into an emulated jackal (the test bench): F0 clears it.
     Fault(control::FaultArgs),
     /// The twin's online fault diagnosis of a jackal (the deployed GA-BP model).
@@ -157,6 +161,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Plan(a) => kin::plan(&ctx, &a).await,
             Command::Rehearse(a) => closed_loop::rehearse(&ctx, &a).await,
             Command::Execute(a) => closed_loop::execute(&ctx, &a).await,
+            Command::Wire(a) => wire::wire(&ctx, &a).await,
             Command::Teleop(a) => teleop::run(&ctx, &a).await,
             Command::Fault(a) => control::fault(&ctx, &a).await,
             Command::Diagnosis(a) => analytics::diagnosis(&ctx, &a).await,

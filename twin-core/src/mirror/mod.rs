@@ -132,6 +132,13 @@ impl Mirror {
         }
     }
 
+    /// Sets (or clears) the robot's wiring task progress in its mirrored state.
+    pub fn set_task(&self, robot: &str, task: Option<protocol::messages::wiring::TaskProgress>) {
+        if let Some(e) = self.inner.lock().robots.get_mut(robot) {
+            e.state.task = task;
+        }
+    }
+
     /// Forgets every robot for which `keep` is false (a sharded instance lost it); returns how
     /// many were dropped.
     pub fn retain_robots(&self, keep: impl Fn(&str) -> bool) -> usize {
