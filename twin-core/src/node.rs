@@ -467,22 +467,10 @@ async fn declare_services(
         .await?,
     );
 
-    tasks.push(
-        serve_concurrently(
+    tasks.extend(
+        declare_long_services(
             session,
-            keys::TWIN_WIRE_ALL,
-            LongService::Wire(crate::wire::Wiring {
-                exec: executor.clone(),
-            }),
-            (Arc::clone(&counters), Arc::clone(&shard)),
-        )
-        .await?,
-    );
-    tasks.push(
-        serve_concurrently(
-            session,
-            keys::TWIN_EXECUTE_ALL,
-            LongService::Execute(executor),
+            executor,
             (Arc::clone(&counters), Arc::clone(&shard)),
         )
         .await?,
@@ -544,6 +532,32 @@ async fn serve(
             send(&session, &query, replies, &counters).await;
         }
     }))
+}
+
+/// Declares `execute` and `wire`, whose answers take as long as a motion.
+async fn declare_long_services(
+    session: &Session,
+    executor: Executor,
+    (counters, shard): Gate,
+) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
+    Ok(vec![
+        serve_concurrently(
+            session,
+            keys::TWIN_WIRE_ALL,
+            LongService::Wire(crate::wire::Wiring {
+                exec: executor.clone(),
+            }),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+        )
+        .await?,
+        serve_concurrently(
+            session,
+            keys::TWIN_EXECUTE_ALL,
+            LongService::Execute(executor),
+            (counters, shard),
+        )
+        .await?,
+    ])
 }
 
 /// A service whose answers take as long as a motion.

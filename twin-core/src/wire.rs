@@ -115,59 +115,86 @@ fn transfer(
     )
     .map_err(|e| e.to_string())?;
     let mut t = planned.trajectory;
-    t.id = id.to_owned();
+    id.clone_into(&mut t.id);
     Ok(t)
 }
 
-struct Progress {
-    blueprint: String,
-    segments: usize,
+/// Where a task is, for its progress documents.
+#[derive(Debug, Clone, Copy)]
+struct At<'a> {
+    state: &'a str,
+    index: usize,
+    phase: Option<Phase>,
+    wraps_done: usize,
+    fraction: f64,
+}
+
+/// One running task: its robot, blueprint and start.
+#[derive(Debug, Clone)]
+struct Task {
+    robot: String,
+    bp: Arc<blueprint::Blueprint>,
     started: Instant,
 }
 
-impl Progress {
-    fn doc(
-        &self,
-        state: Option<&TwinState>,
-        what: &str,
-        index: usize,
-        seg: &blueprint::Segment,
-        phase: Option<Phase>,
-        wraps_done: usize,
-        fraction: f64,
-        bp: &blueprint::Blueprint,
-    ) -> TaskProgress {
+impl Task {
+    fn doc(&self, mirrored: Option<&TwinState>, at: At<'_>) -> TaskProgress {
+        let seg = &self.bp.segments[at.index.min(self.bp.segments.len() - 1)];
+        let n = self.bp.segments.len();
         TaskProgress {
-            blueprint: self.blueprint.clone(),
-            state: what.to_owned(),
+            blueprint: self.bp.name.clone(),
+            state: at.state.to_owned(),
             segment: seg.id.clone(),
-            segment_index: index,
-            segments: self.segments,
-            phase: phase.map(|p| {
-                match p {
-                    Phase::Approach => "approach",
-                    Phase::Route => "route",
-                    Phase::Retreat => "retreat",
-                }
-                .to_owned()
-            }),
+            segment_index: at.index,
+            segments: n,
+            phase: at.phase.map(|p| phase_name(p).to_owned()),
             pillar: seg
                 .route
-                .get(wraps_done)
-                .filter(|_| phase == Some(Phase::Route))
-                .map(|(_, p)| bp.pillars[*p].id.clone()),
-            pillars_done: wraps_done,
+                .get(at.wraps_done)
+                .filter(|_| at.phase == Some(Phase::Route))
+                .map(|(_, p)| self.bp.pillars[*p].id.clone()),
+            pillars_done: at.wraps_done,
             pillars: seg.route.len(),
-            percent: 100.0 * (index as f64 + fraction.clamp(0.0, 1.0)) / self.segments as f64,
+            percent: 100.0 * (at.index as f64 + at.fraction.clamp(0.0, 1.0)) / n as f64,
             elapsed_s: self.started.elapsed().as_secs_f64(),
-            gripper_opening_pct: state
+            gripper_opening_pct: mirrored
                 .and_then(|s| s.gripper.as_ref())
                 .map(|g| g.opening_pct),
-            gripper_current_ma: state.and_then(|s| s.gripper.as_ref()).map(|g| g.current_ma),
-            rail: state.and_then(|s| s.rail),
+            gripper_current_ma: mirrored
+                .and_then(|s| s.gripper.as_ref())
+                .map(|g| g.current_ma),
+            rail: mirrored.and_then(|s| s.rail),
         }
     }
+
+    fn report(
+        &self,
+        rehearse_only: bool,
+        completed: bool,
+        segments: Vec<SegmentReport>,
+    ) -> ServiceReply {
+        let doc = WireReport {
+            robot: self.robot.clone(),
+            blueprint: self.bp.name.clone(),
+            rehearse_only,
+            segments,
+            completed,
+            duration_s: self.started.elapsed().as_secs_f64(),
+        };
+        encode_reply(&keys::twin_wire(&self.robot), &doc)
+    }
 }
+
+fn phase_name(p: Phase) -> &'static str {
+    match p {
+        Phase::Approach => "approach",
+        Phase::Route => "route",
+        Phase::Retreat => "retreat",
+    }
+}
+
+/// A segment ready to lay: its plan and its trajectories (the transfer first, `None`).
+type Ready = (SegmentPlan, Vec<(Option<Phase>, JointTrajectory)>);
 
 impl Wiring {
     /// Answers one `twin/<robot>/wire` query.
@@ -177,11 +204,12 @@ impl Wiring {
         }
     }
 
-    async fn publish(&self, robot: &str, p: TaskProgress) {
-        self.exec.mirror.set_task(robot, Some(p.clone()));
+    async fn publish(&self, task: &Task, at: At<'_>) {
+        let p = task.doc(self.exec.mirror.state(&task.robot).as_ref(), at);
+        self.exec.mirror.set_task(&task.robot, Some(p.clone()));
         if let Err(e) = put_matched(
             &self.exec.session,
-            &keys::twin_task(robot),
+            &keys::twin_task(&task.robot),
             &p,
             Traffic::Event,
             Duration::ZERO,
@@ -197,7 +225,7 @@ impl Wiring {
         key_expr: &KeyExpr<'_>,
         payload: Option<&[u8]>,
     ) -> Result<ServiceReply, ServiceReply> {
-        let t0 = Instant::now();
+        let started = Instant::now();
         let (robot, state) = arm_robot(&self.exec.mirror, key_expr, "wire")?;
         let robot = robot.to_owned();
         if state.kind != RobotKind::Wiring7 {
@@ -215,43 +243,100 @@ impl Wiring {
         )?;
         let bp = blueprint::parse(&req.blueprint_toml)
             .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
-        if !req.rehearse_only {
-            if state.replayed {
-                return Err(error_reply("replayed", format!("robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot")));
-            }
-            if !state.online {
-                return Err(error_reply(
-                    "offline",
-                    format!("robot `{robot}` is offline: nothing dispatched"),
-                ));
+        if !req.rehearse_only && state.replayed {
+            return Err(error_reply("replayed", format!("robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot")));
+        }
+        if !req.rehearse_only && !state.online {
+            return Err(error_reply(
+                "offline",
+                format!("robot `{robot}` is offline: nothing dispatched"),
+            ));
+        }
+        let task = Task {
+            robot,
+            bp: Arc::new(bp),
+            started,
+        };
+        let (ready, mut reports) = match self.prepare(&task, &state).await? {
+            Ok(r) => r,
+            Err(reports) => return Ok(task.report(req.rehearse_only, false, reports)),
+        };
+        let last = task.bp.segments.len() - 1;
+        let done = At {
+            state: "done",
+            index: last,
+            phase: None,
+            wraps_done: task.bp.segments[last].route.len(),
+            fraction: 1.0,
+        };
+        if req.rehearse_only {
+            self.publish(&task, done).await;
+            return Ok(task.report(true, true, reports));
+        }
+        let chain =
+            Chain::of(RobotKind::Wiring7).map_err(|e| error_reply("internal", e.to_string()))?;
+        for (i, r) in ready.iter().enumerate() {
+            match self
+                .lay(&task, i, r, &chain, req.margin_ma, &mut reports[i])
+                .await
+            {
+                Ok(()) => reports[i].completed = true,
+                Err(e) => {
+                    reports[i].aborted = Some(e);
+                    reports.truncate(i + 1);
+                    self.publish(
+                        &task,
+                        At {
+                            state: "failed",
+                            index: i,
+                            phase: None,
+                            wraps_done: 0,
+                            fraction: 0.0,
+                        },
+                    )
+                    .await;
+                    return Ok(task.report(false, false, reports));
+                }
             }
         }
-        let progress = Progress {
-            blueprint: bp.name.clone(),
-            segments: bp.segments.len(),
-            started: t0,
-        };
+        self.publish(&task, done).await;
+        Ok(task.report(false, true, reports))
+    }
+
+    /// Plans every segment and rehearses every phase (and the transfer to each segment's
+    /// start) against the blueprint's bench and pillars. `Ok(Err(reports))` when a rehearsal
+    /// fails: nothing is dispatched.
+    async fn prepare(
+        &self,
+        task: &Task,
+        state: &TwinState,
+    ) -> Result<Result<(Vec<Ready>, Vec<SegmentReport>), Vec<SegmentReport>>, ServiceReply> {
+        let bp = &task.bp;
         let world = CollisionWorld::new(RobotKind::Wiring7, &bp.scene())
             .map_err(|e| error_reply("internal", format!("collision world: {e}")))?;
-        let nonce = protocol::time::now_ns();
-        // 1-2: plan and rehearse every segment first.
-        let mut plans = Vec::new();
-        let mut reports = Vec::new();
-        let mut q = state.joints.position.clone();
         let options = RehearsalOptions {
-            control_rate_hz: control_rate(&state),
-            model: self.exec.models.get(&robot),
+            control_rate_hz: control_rate(state),
+            model: self.exec.models.get(&task.robot),
             ..RehearsalOptions::default()
         };
         let d = RobotKind::Wiring7.description();
+        let nonce = protocol::time::now_ns();
+        let (mut ready, mut reports) = (Vec::new(), Vec::new());
+        let mut q = state.joints.position.clone();
         for (i, seg) in bp.segments.iter().enumerate() {
             self.publish(
-                &robot,
-                progress.doc(Some(&state), "planning", i, seg, None, 0, 0.0, &bp),
+                task,
+                At {
+                    state: "planning",
+                    index: i,
+                    phase: None,
+                    wraps_done: 0,
+                    fraction: 0.0,
+                },
             )
             .await;
             let prefix = format!("wire-{}-{}-{nonce}", bp.name, seg.id);
-            let plan = tokio::task::block_in_place(|| plan_segment(&bp, seg, &q, &prefix))
+            let plan = tokio::task::block_in_place(|| plan_segment(bp, seg, &q, &prefix))
                 .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
             let mut report = planned_report(seg, &plan);
             let first = plan.phases[0].trajectory.points[0].positions.clone();
@@ -260,7 +345,7 @@ impl Wiring {
             })
             .map_err(|e| {
                 error_reply(
-                    "rehearsal_failed",
+                    "unreachable",
                     format!(
                         "segment {}: no collision-free move to its start: {e}",
                         seg.id
@@ -273,6 +358,17 @@ impl Wiring {
                     .iter()
                     .map(|p: &PhaseTrajectory| (Some(p.phase), p.trajectory.clone())),
             );
+            self.publish(
+                task,
+                At {
+                    state: "rehearsing",
+                    index: i,
+                    phase: None,
+                    wraps_done: 0,
+                    fraction: 0.0,
+                },
+            )
+            .await;
             let mut from = q.clone();
             let mut min_clearance: Option<f64> = None;
             for (_, t) in &trajectories {
@@ -282,137 +378,32 @@ impl Wiring {
                 }
                 if !r.report.passed {
                     report.rehearsal_violation = Some(r.report.violation.as_ref().map_or_else(
-                        || "failed".to_owned(),
+                        || format!("{}: failed", t.id),
                         |v| format!("{}: {}", t.id, v.message),
                     ));
                     reports.push(report);
-                    let doc = WireReport {
-                        robot: robot.clone(),
-                        blueprint: bp.name.clone(),
-                        rehearse_only: req.rehearse_only,
-                        segments: reports,
-                        completed: false,
-                        duration_s: t0.elapsed().as_secs_f64(),
-                    };
                     self.publish(
-                        &robot,
-                        progress.doc(Some(&state), "failed", i, seg, None, 0, 0.0, &bp),
+                        task,
+                        At {
+                            state: "failed",
+                            index: i,
+                            phase: None,
+                            wraps_done: 0,
+                            fraction: 0.0,
+                        },
                     )
                     .await;
-                    // Nothing dispatched: the report says which phase and why.
-                    return Ok(self.reply(&robot, doc));
+                    return Ok(Err(reports));
                 }
                 from = t.points.last().map_or(from, |p| p.positions.clone());
             }
             report.rehearsal_passed = true;
             report.min_clearance_mm = min_clearance.map(|c| c * 1000.0);
             q = from;
-            plans.push((plan, trajectories));
+            ready.push((plan, trajectories));
             reports.push(report);
         }
-        if req.rehearse_only {
-            let last = bp.segments.last().map(|s| {
-                progress.doc(
-                    Some(&state),
-                    "done",
-                    bp.segments.len() - 1,
-                    s,
-                    None,
-                    s.route.len(),
-                    1.0,
-                    &bp,
-                )
-            });
-            if let Some(p) = last {
-                self.publish(&robot, p).await;
-            }
-            return Ok(self.reply(
-                &robot,
-                WireReport {
-                    robot: robot.clone(),
-                    blueprint: bp.name.clone(),
-                    rehearse_only: true,
-                    completed: true,
-                    segments: reports,
-                    duration_s: t0.elapsed().as_secs_f64(),
-                },
-            ));
-        }
-        // 3: execute.
-        let chain =
-            Chain::of(RobotKind::Wiring7).map_err(|e| error_reply("internal", e.to_string()))?;
-        let mut completed = true;
-        for (i, ((plan, trajectories), seg)) in plans.iter().zip(&bp.segments).enumerate() {
-            let report = &mut reports[i];
-            match self
-                .lay(
-                    &robot,
-                    &bp,
-                    i,
-                    seg,
-                    plan,
-                    trajectories,
-                    &progress,
-                    &chain,
-                    req.margin_ma,
-                    report,
-                )
-                .await
-            {
-                Ok(()) => report.completed = true,
-                Err(e) => {
-                    report.aborted = Some(e);
-                    completed = false;
-                    let s = self.exec.mirror.state(&robot);
-                    self.publish(
-                        &robot,
-                        progress.doc(s.as_ref(), "failed", i, seg, None, 0, 0.0, &bp),
-                    )
-                    .await;
-                    break;
-                }
-            }
-        }
-        if completed {
-            if let Some(seg) = bp.segments.last() {
-                let s = self.exec.mirror.state(&robot);
-                self.publish(
-                    &robot,
-                    progress.doc(
-                        s.as_ref(),
-                        "done",
-                        bp.segments.len() - 1,
-                        seg,
-                        None,
-                        seg.route.len(),
-                        1.0,
-                        &bp,
-                    ),
-                )
-                .await;
-            }
-        }
-        reports.truncate(
-            reports
-                .iter()
-                .position(|r| !r.completed)
-                .map_or(reports.len(), |k| k + 1),
-        );
-        Ok(self.reply(
-            &robot,
-            WireReport {
-                robot: robot.clone(),
-                blueprint: bp.name.clone(),
-                rehearse_only: false,
-                completed,
-                segments: reports,
-                duration_s: t0.elapsed().as_secs_f64(),
-            },
-        ))
-    }
-
-    fn reply(&self, robot: &str, doc: WireReport) -> ServiceReply {
-        encode_reply(&keys::twin_wire(robot), &doc)
+        Ok(Ok((ready, reports)))
     }
 
     /// The gripper to `opening_pct` (with the cable's diameter when clamping), and wait until
@@ -471,30 +462,91 @@ impl Wiring {
         cable_mm: f64,
         margin_ma: Option<f64>,
     ) -> Result<ClampReply, String> {
-        let mut sel = format!("{}?cable_diameter_mm={cable_mm}", keys::twin_clamp(robot));
-        if let Some(m) = margin_ma {
-            sel.push_str(&format!(";margin_ma={m}"));
-        }
+        let sel = match margin_ma {
+            Some(m) => format!(
+                "{}?cable_diameter_mm={cable_mm};margin_ma={m}",
+                keys::twin_clamp(robot)
+            ),
+            None => format!("{}?cable_diameter_mm={cable_mm}", keys::twin_clamp(robot)),
+        };
         meshlink::query::get_one::<ClampReply>(&self.exec.session, &sel, Duration::from_secs(3))
             .await
             .map_err(|e| format!("adaptive clamping: {e}"))
     }
 
-    /// Lays one segment.
-    #[allow(clippy::too_many_arguments)]
+    /// Follows a phase while it runs: progress every [`PROGRESS_PERIOD`], and the gripper's
+    /// largest current while the cable is laid.
+    fn watch(
+        &self,
+        task: &Task,
+        index: usize,
+        plan: &SegmentPlan,
+        phase: Option<Phase>,
+        max_current: &Arc<Mutex<Option<f64>>>,
+    ) -> tokio::task::JoinHandle<()> {
+        let me = self.clone();
+        let task = task.clone();
+        let pt = phase
+            .and_then(|ph| plan.phases.iter().find(|p| p.phase == ph))
+            .cloned();
+        let wraps: Vec<usize> = plan.path.points.iter().map(|p| p.wraps_done).collect();
+        let max_current = Arc::clone(max_current);
+        tokio::spawn(async move {
+            let t0 = Instant::now();
+            loop {
+                let (wraps_done, k) = pt.as_ref().map_or((0, 0), |pt| {
+                    let el = pt.times_s[0] + t0.elapsed().as_secs_f64();
+                    let k = pt.first
+                        + pt.times_s
+                            .iter()
+                            .take_while(|t| **t <= el)
+                            .count()
+                            .saturating_sub(1);
+                    let k = k.min(wraps.len() - 1);
+                    (wraps[k], k)
+                });
+                if phase == Some(Phase::Route) {
+                    if let Some(c) = me
+                        .exec
+                        .mirror
+                        .state(&task.robot)
+                        .and_then(|s| s.gripper)
+                        .map(|g| g.current_ma)
+                    {
+                        let mut m = max_current.lock();
+                        *m = Some(m.map_or(c, |x| x.max(c)));
+                    }
+                }
+                let fraction = k as f64 / wraps.len().max(1) as f64;
+                me.publish(
+                    &task,
+                    At {
+                        state: "executing",
+                        index,
+                        phase,
+                        wraps_done,
+                        fraction,
+                    },
+                )
+                .await;
+                tokio::time::sleep(PROGRESS_PERIOD).await;
+            }
+        })
+    }
+
+    /// Lays segment `index`: gripper open, transfer and approach, clamp, lay, release,
+    /// retreat; fills the report's execution figures.
     async fn lay(
         &self,
-        robot: &str,
-        bp: &blueprint::Blueprint,
+        task: &Task,
         index: usize,
-        seg: &blueprint::Segment,
-        plan: &SegmentPlan,
-        trajectories: &[(Option<Phase>, JointTrajectory)],
-        progress: &Progress,
+        (plan, trajectories): &Ready,
         chain: &Chain,
         margin_ma: Option<f64>,
         report: &mut SegmentReport,
     ) -> Result<(), String> {
+        let seg = &task.bp.segments[index];
+        let robot = task.robot.as_str();
         let clamp = self.clamp(robot, seg.cable_diameter_mm, margin_ma).await?;
         report.opening_pct = Some(clamp.opening_pct);
         report.predicted_current_ma = Some(clamp.predicted_current_ma);
@@ -502,66 +554,14 @@ impl Wiring {
         let max_current = Arc::new(Mutex::new(None::<f64>));
         for (phase, t) in trajectories {
             match phase {
-                None => self.gripper(robot, OPEN_PCT, None).await?,
+                None | Some(Phase::Retreat) => self.gripper(robot, OPEN_PCT, None).await?,
                 Some(Phase::Route) => {
                     self.gripper(robot, clamp.opening_pct, Some(seg.cable_diameter_mm))
-                        .await?
+                        .await?;
                 }
-                Some(Phase::Retreat) => self.gripper(robot, OPEN_PCT, None).await?,
                 Some(Phase::Approach) => {}
             }
-            // Progress (and the gripper's largest current while laying) while it runs.
-            let pt = phase
-                .and_then(|ph| plan.phases.iter().find(|p| p.phase == ph))
-                .cloned();
-            let watcher = {
-                let me = self.clone();
-                let robot = robot.to_owned();
-                let seg = seg.clone();
-                let bp = bp.clone();
-                let p = Progress {
-                    blueprint: progress.blueprint.clone(),
-                    segments: progress.segments,
-                    started: progress.started,
-                };
-                let path_len = plan.path.points.len();
-                let points = plan.path.points.clone();
-                let max_current = Arc::clone(&max_current);
-                let phase = *phase;
-                tokio::spawn(async move {
-                    let t0 = Instant::now();
-                    loop {
-                        let s = me.exec.mirror.state(&robot);
-                        let (done, k) = pt.as_ref().map_or((0, 0), |pt| {
-                            let el = t0.elapsed().as_secs_f64() + pt.times_s[0];
-                            let k = pt.first
-                                + pt.times_s
-                                    .iter()
-                                    .take_while(|t| **t <= el)
-                                    .count()
-                                    .saturating_sub(1);
-                            (points[k.min(path_len - 1)].wraps_done, k)
-                        });
-                        if phase == Some(Phase::Route) {
-                            if let Some(c) = s
-                                .as_ref()
-                                .and_then(|s| s.gripper.as_ref())
-                                .map(|g| g.current_ma)
-                            {
-                                let mut m = max_current.lock();
-                                *m = Some(m.map_or(c, |x| x.max(c)));
-                            }
-                        }
-                        let frac = k as f64 / path_len.max(1) as f64;
-                        me.publish(
-                            &robot,
-                            p.doc(s.as_ref(), "executing", index, &seg, phase, done, frac, &bp),
-                        )
-                        .await;
-                        tokio::time::sleep(PROGRESS_PERIOD).await;
-                    }
-                })
-            };
+            let watcher = self.watch(task, index, plan, *phase, &max_current);
             let result = self.exec.dispatch(robot, t.clone()).await;
             watcher.abort();
             let run = result.map_err(|r| match r {

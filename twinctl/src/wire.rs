@@ -34,6 +34,73 @@ fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| "-".to_owned(), |x| format!("{x:.digits$}"))
 }
 
+/// The per-segment table.
+fn table(report: &WireReport) -> comfy_table::Table {
+    let mut t = render::table(&[
+        "segment",
+        "pillars",
+        "length m",
+        "interruptions",
+        "joint displacement rad / rail m",
+        "naive: fixed rail",
+        "naive: per point",
+        "planning ms",
+        "min clearance mm",
+        "opening %",
+        "max current mA",
+        "duration s",
+        "path deviation max / rms mm",
+        "completed",
+    ]);
+    for s in &report.segments {
+        let p = |i: usize| {
+            s.policies.get(i).map_or_else(
+                || "-".to_owned(),
+                |f| {
+                    format!(
+                        "{} int., {:.2} rad / {:.3} m",
+                        f.interruptions, f.arm_displacement_rad, f.rail_displacement_m
+                    )
+                },
+            )
+        };
+        let ours = &s.policies[0];
+        t.add_row(vec![
+            s.id.clone(),
+            s.pillars.to_string(),
+            format!("{:.3}", s.length_m),
+            format!(
+                "{} ({:.1} %)",
+                ours.interruptions,
+                100.0 * ours.interruption_rate
+            ),
+            format!(
+                "{:.2} / {:.3}",
+                ours.arm_displacement_rad, ours.rail_displacement_m
+            ),
+            p(1),
+            p(2),
+            format!("{:.0}", s.planning_ms),
+            opt(s.min_clearance_mm, 1),
+            opt(s.opening_pct, 1),
+            opt(s.max_current_ma, 1),
+            opt(s.duration_s, 1),
+            match (s.deviation_max_mm, s.deviation_rms_mm) {
+                (Some(m), Some(r)) => format!("{m:.2} / {r:.2}"),
+                _ => "-".into(),
+            },
+            if let Some(v) = &s.rehearsal_violation {
+                format!("rehearsal failed: {v}")
+            } else if report.rehearse_only {
+                "rehearsed".into()
+            } else {
+                s.aborted.clone().unwrap_or_else(|| s.completed.to_string())
+            },
+        ]);
+    }
+    t
+}
+
 pub async fn wire(ctx: &Ctx, args: &WireArgs) -> anyhow::Result<()> {
     let text = std::fs::read_to_string(&args.blueprint)
         .with_context(|| format!("reading the blueprint {}", args.blueprint.display()))?;
@@ -85,68 +152,7 @@ pub async fn wire(ctx: &Ctx, args: &WireArgs) -> anyhow::Result<()> {
     if ctx.json {
         println!("{}", String::from_utf8_lossy(&protocol::encode(&report)?));
     } else {
-        let mut t = render::table(&[
-            "segment",
-            "pillars",
-            "length m",
-            "interruptions",
-            "joint displacement rad / rail m",
-            "naive: fixed rail",
-            "naive: per point",
-            "planning ms",
-            "min clearance mm",
-            "opening %",
-            "max current mA",
-            "duration s",
-            "path deviation max / rms mm",
-            "completed",
-        ]);
-        for s in &report.segments {
-            let p = |i: usize| {
-                s.policies.get(i).map_or_else(
-                    || "-".to_owned(),
-                    |f| {
-                        format!(
-                            "{} int., {:.2} rad / {:.3} m",
-                            f.interruptions, f.arm_displacement_rad, f.rail_displacement_m
-                        )
-                    },
-                )
-            };
-            let ours = &s.policies[0];
-            t.add_row(vec![
-                s.id.clone(),
-                s.pillars.to_string(),
-                format!("{:.3}", s.length_m),
-                format!(
-                    "{} ({:.1} %)",
-                    ours.interruptions,
-                    100.0 * ours.interruption_rate
-                ),
-                format!(
-                    "{:.2} / {:.3}",
-                    ours.arm_displacement_rad, ours.rail_displacement_m
-                ),
-                p(1),
-                p(2),
-                format!("{:.0}", s.planning_ms),
-                opt(s.min_clearance_mm, 1),
-                opt(s.opening_pct, 1),
-                opt(s.max_current_ma, 1),
-                opt(s.duration_s, 1),
-                match (s.deviation_max_mm, s.deviation_rms_mm) {
-                    (Some(m), Some(r)) => format!("{m:.2} / {r:.2}"),
-                    _ => "-".into(),
-                },
-                if let Some(v) = &s.rehearsal_violation {
-                    format!("rehearsal failed: {v}")
-                } else if report.rehearse_only {
-                    "rehearsed".into()
-                } else {
-                    s.aborted.clone().unwrap_or_else(|| s.completed.to_string())
-                },
-            ]);
-        }
+        let t = table(&report);
         println!(
             "blueprint {} on {}: {} in {:.1} s",
             report.blueprint,
