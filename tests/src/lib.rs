@@ -394,3 +394,20 @@ where
         tokio::time::sleep(Duration::from_millis(10)).await;
     }
 }
+
+/// A copy of the committed registry (`data/models`) in a fresh directory.
+#[must_use]
+pub fn registry_copy(tag: &str) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models");
+    let dst = std::env::temp_dir().join(format!("twinmesh-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dst);
+    for name in ["drive-faults", "gripper-current"] {
+        std::fs::create_dir_all(dst.join(name)).unwrap();
+        std::fs::copy(
+            src.join(name).join("v1.json"),
+            dst.join(name).join("v1.json"),
+        )
+        .unwrap_or_else(|e| panic!("{name} v1 is committed in data/models: {e}"));
+    }
+    dst
+}

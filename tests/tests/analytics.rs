@@ -15,23 +15,7 @@ use protocol::messages::analytics::{ClampReply, ClampRequest, Diagnosis};
 use protocol::messages::command::{CommandHeader, CommandKind, DriveFault, TwistCommand};
 use protocol::messages::telemetry::Event;
 use protocol::messages::twin::TwinState;
-use twinmesh_tests::{session, wait_for, Mesh};
-
-/// A copy of the committed registry (`data/models`) in a fresh directory.
-fn registry_copy(tag: &str) -> PathBuf {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models");
-    let dst = std::env::temp_dir().join(format!("twinmesh-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dst);
-    for name in ["drive-faults", "gripper-current"] {
-        std::fs::create_dir_all(dst.join(name)).unwrap();
-        std::fs::copy(
-            src.join(name).join("v1.json"),
-            dst.join(name).join("v1.json"),
-        )
-        .unwrap_or_else(|e| panic!("{name} v1 is committed in data/models: {e}"));
-    }
-    dst
-}
+use twinmesh_tests::{registry_copy, session, wait_for, Mesh};
 
 async fn diagnosis(s: &zenoh::Session, robot: &str) -> Option<Diagnosis> {
     meshlink::query::get_one::<Diagnosis>(s, &keys::twin_diagnosis(robot), Duration::from_secs(1))

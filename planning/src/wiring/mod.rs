@@ -95,13 +95,13 @@ mod tests {
         // Row C (x = 0.65 m) is beyond the arm's reach with the gripper down.
         let text = include_str!("../../../deploy/blueprints/harness-a.toml")
             .replace(
-                "{ pillar = \"A8\", side = \"right\", wrap_deg = 190.0 }",
-                "{ pillar = \"C8\", side = \"right\", wrap_deg = 190.0 }",
+                "{ pillar = \"A8\", side = \"right\", wrap_deg = 195.0 }",
+                "{ pillar = \"C8\", side = \"right\", wrap_deg = 195.0 }",
             )
             .replace("position_m = [0.40, 1.30]", "position_m = [0.60, 1.30]")
             .replace(
-                "{ pillar = \"A7\", side = \"left\", wrap_deg = 185.0 }",
-                "{ pillar = \"C7\", side = \"left\", wrap_deg = 185.0 }",
+                "{ pillar = \"A7\", side = \"left\", wrap_deg = 190.0 }",
+                "{ pillar = \"C7\", side = \"left\", wrap_deg = 190.0 }",
             )
             .replace("position_m = [0.50, 1.50]", "position_m = [0.70, 1.50]");
         let bp = blueprint::parse(&text).unwrap();
