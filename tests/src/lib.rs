@@ -402,7 +402,8 @@ pub fn registry_copy(tag: &str) -> PathBuf {
     let dst = std::env::temp_dir().join(format!("twinmesh-{}-{tag}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dst);
     for name in ["drive-faults", "gripper-current"] {
-        std::fs::create_dir_all(dst.join(name)).unwrap();
+        std::fs::create_dir_all(dst.join(name))
+            .unwrap_or_else(|e| panic!("{}: {e}", dst.display()));
         std::fs::copy(
             src.join(name).join("v1.json"),
             dst.join(name).join("v1.json"),
