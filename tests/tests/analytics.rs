@@ -3,7 +3,6 @@
 //! The deployed models online: the committed GA-BP drive-fault classifier and PSO-BP gripper
 //! model served by a real `cloud-analytics registry`, run by twin-core on live telemetry.
 
-use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
