@@ -6,6 +6,7 @@ mod commands;
 mod shard;
 mod sink;
 mod telemetry;
+mod wiring;
 
 use meshlink::ZenohArgs;
 
@@ -24,6 +25,8 @@ pub enum BenchCommand {
     /// Device -> twin mirror latency of the Modbus TCP and OPC UA bridges (50 Hz polling of
     /// the emulated PLC) next to the emulator path.
     Bridge(bridge::BridgeArgs),
+    /// The harness wiring task's figures: the example blueprint laid through the twin.
+    Wiring(wiring::WiringArgs),
     /// The raw Zenoh subscriber of the latency baseline (started by `bench telemetry`).
     #[command(hide = true)]
     Sink(sink::SinkArgs),
@@ -35,6 +38,7 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
         BenchCommand::Commands(a) => commands::run(&a).await,
         BenchCommand::Shard(a) => shard::run(&a).await,
         BenchCommand::Bridge(a) => bridge::run(&a).await,
+        BenchCommand::Wiring(a) => wiring::run(&a).await,
         BenchCommand::Sink(a) => sink::run(&a, zenoh).await,
     }
 }
