@@ -467,10 +467,9 @@ async fn declare_services(
         .await?,
     );
 
-    tasks.push(
-        serve_concurrently(
+    tasks.extend(
+        declare_long_services(
             session,
-            keys::TWIN_EXECUTE_ALL,
             executor,
             (Arc::clone(&counters), Arc::clone(&shard)),
         )
@@ -535,12 +534,60 @@ async fn serve(
     }))
 }
 
-/// Declares the execute queryable: every query runs in its own task (an execution lasts as
-/// long as the motion), so robots execute concurrently.
+/// Declares `execute` and `wire`, whose answers take as long as a motion.
+async fn declare_long_services(
+    session: &Session,
+    executor: Executor,
+    (counters, shard): Gate,
+) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
+    Ok(vec![
+        serve_concurrently(
+            session,
+            keys::TWIN_WIRE_ALL,
+            LongService::Wire(crate::wire::Wiring {
+                exec: executor.clone(),
+            }),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+        )
+        .await?,
+        serve_concurrently(
+            session,
+            keys::TWIN_EXECUTE_ALL,
+            LongService::Execute(executor),
+            (counters, shard),
+        )
+        .await?,
+    ])
+}
+
+/// A service whose answers take as long as a motion.
+#[derive(Debug)]
+enum LongService {
+    /// `twin/<robot>/execute`.
+    Execute(Executor),
+    /// `twin/<robot>/wire`.
+    Wire(crate::wire::Wiring),
+}
+
+impl LongService {
+    async fn answer(
+        &self,
+        key_expr: &zenoh::key_expr::KeyExpr<'_>,
+        payload: Option<&[u8]>,
+    ) -> ServiceReply {
+        match self {
+            Self::Execute(e) => e.answer(key_expr, payload).await,
+            Self::Wire(w) => w.answer(key_expr, payload).await,
+        }
+    }
+}
+
+/// Declares the execute or wire queryable: every query runs in its own task (an execution
+/// lasts as long as the motion), so robots execute concurrently.
 async fn serve_concurrently(
     session: &Session,
     key: &str,
-    executor: Executor,
+    executor: LongService,
     (counters, shard): Gate,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
     let queryable = session
@@ -578,7 +625,8 @@ async fn send(
         let result = match r {
             ServiceReply::Ok { key, payload } => {
                 let parts: Vec<&str> = key.split('/').collect();
-                if let ["twin", robot, "plan" | "rehearse" | "execute"] = parts.as_slice() {
+                if let ["twin", robot, "plan" | "rehearse" | "execute" | "wire"] = parts.as_slice()
+                {
                     if let Err(e) = session
                         .put(keys::twin_plans(robot), payload.clone())
                         .encoding(Encoding::APPLICATION_JSON)

@@ -27,6 +27,8 @@ pub(crate) struct Entry {
     pub(crate) last_joints: Option<(u64, u64)>,
     /// The twist command stamp the robot last reported in effect.
     pub(crate) last_command_stamp: Option<u64>,
+    /// Stamp and velocity of the rail in the last joints sample.
+    pub(crate) last_rail: Option<(u64, f64)>,
 }
 
 #[derive(Debug)]
@@ -127,6 +129,13 @@ impl Mirror {
         }
         if let Some(e) = inner.robots.get_mut(robot) {
             e.state.online = online;
+        }
+    }
+
+    /// Sets (or clears) the robot's wiring task progress in its mirrored state.
+    pub fn set_task(&self, robot: &str, task: Option<protocol::messages::wiring::TaskProgress>) {
+        if let Some(e) = self.inner.lock().robots.get_mut(robot) {
+            e.state.task = task;
         }
     }
 
