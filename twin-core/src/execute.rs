@@ -136,25 +136,7 @@ impl Executor {
         let rate = control_rate(&state);
         let model_before = self.models.get(&robot);
 
-        // Watch before dispatching, so that no acknowledgement can be missed.
-        let mut tap = self.taps.watch(&robot, 65_536);
-        trajectory.header = CommandHeader::now(&self.issuer);
-        let t_dispatch = ns_of(&self.session.new_timestamp());
-        put_matched(
-            &self.session,
-            &keys::command(&robot, CommandKind::Trajectory),
-            &trajectory,
-            Traffic::Command,
-            Duration::from_secs(1),
-        )
-        .await
-        .map_err(|e| error_reply("offline", format!("robot `{robot}`: {e}")))?;
-        let nominal = trajectory
-            .points
-            .last()
-            .map_or(0.0, |p| p.time_from_start_s);
-        let edge = watch_execution(&mut tap.rx, &robot, &trajectory.id, nominal).await?;
-        drop(tap);
+        let (edge, t_dispatch) = self.send_and_watch(&robot, &mut trajectory).await?;
 
         let doc = self.evaluate(Evaluation {
             robot: &robot,
@@ -190,22 +172,21 @@ pub struct Dispatched {
 }
 
 impl Executor {
-    /// Dispatches `trajectory` to `robot` (already rehearsed by the caller) and follows it to
-    /// its end.
-    ///
-    /// # Errors
-    /// The robot is unreachable, refuses it, does not acknowledge it or does not finish it.
-    pub async fn dispatch(
+    /// Sends `trajectory` (stamped by this issuer) to `robot` and follows it to its end: the
+    /// edge's run and the dispatch time (twin clock, ns). The tap is opened before sending, so
+    /// that no acknowledgement can be missed.
+    async fn send_and_watch(
         &self,
         robot: &str,
-        mut trajectory: protocol::messages::command::JointTrajectory,
-    ) -> Result<Dispatched, ServiceReply> {
+        trajectory: &mut protocol::messages::command::JointTrajectory,
+    ) -> Result<(EdgeRun, u64), ServiceReply> {
         let mut tap = self.taps.watch(robot, 65_536);
         trajectory.header = CommandHeader::now(&self.issuer);
+        let t_dispatch = ns_of(&self.session.new_timestamp());
         put_matched(
             &self.session,
             &keys::command(robot, CommandKind::Trajectory),
-            &trajectory,
+            &*trajectory,
             Traffic::Command,
             Duration::from_secs(1),
         )
@@ -216,6 +197,20 @@ impl Executor {
             .last()
             .map_or(0.0, |p| p.time_from_start_s);
         let edge = watch_execution(&mut tap.rx, robot, &trajectory.id, nominal).await?;
+        Ok((edge, t_dispatch))
+    }
+
+    /// Dispatches `trajectory` to `robot` (already rehearsed by the caller) and follows it to
+    /// its end.
+    ///
+    /// # Errors
+    /// The robot is unreachable, refuses it, does not acknowledge it or does not finish it.
+    pub async fn dispatch(
+        &self,
+        robot: &str,
+        mut trajectory: protocol::messages::command::JointTrajectory,
+    ) -> Result<Dispatched, ServiceReply> {
+        let (edge, _) = self.send_and_watch(robot, &mut trajectory).await?;
         Ok(Dispatched {
             completed: edge.completed,
             aborted: edge.aborted,

@@ -129,6 +129,19 @@ struct At<'a> {
     fraction: f64,
 }
 
+impl<'a> At<'a> {
+    /// `state` at segment `index`, outside any phase.
+    fn segment(state: &'a str, index: usize) -> Self {
+        Self {
+            state,
+            index,
+            phase: None,
+            wraps_done: 0,
+            fraction: 0.0,
+        }
+    }
+}
+
 /// One running task: its robot, blueprint and start.
 #[derive(Debug, Clone)]
 struct Task {
@@ -284,17 +297,7 @@ impl Wiring {
                 Err(e) => {
                     reports[i].aborted = Some(e);
                     reports.truncate(i + 1);
-                    self.publish(
-                        &task,
-                        At {
-                            state: "failed",
-                            index: i,
-                            phase: None,
-                            wraps_done: 0,
-                            fraction: 0.0,
-                        },
-                    )
-                    .await;
+                    self.publish(&task, At::segment("failed", i)).await;
                     return Ok(task.report(false, false, reports));
                 }
             }
@@ -324,17 +327,7 @@ impl Wiring {
         let (mut ready, mut reports) = (Vec::new(), Vec::new());
         let mut q = state.joints.position.clone();
         for (i, seg) in bp.segments.iter().enumerate() {
-            self.publish(
-                task,
-                At {
-                    state: "planning",
-                    index: i,
-                    phase: None,
-                    wraps_done: 0,
-                    fraction: 0.0,
-                },
-            )
-            .await;
+            self.publish(task, At::segment("planning", i)).await;
             let prefix = format!("wire-{}-{}-{nonce}", bp.name, seg.id);
             let plan = tokio::task::block_in_place(|| plan_segment(bp, seg, &q, &prefix))
                 .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
@@ -358,17 +351,7 @@ impl Wiring {
                     .iter()
                     .map(|p: &PhaseTrajectory| (Some(p.phase), p.trajectory.clone())),
             );
-            self.publish(
-                task,
-                At {
-                    state: "rehearsing",
-                    index: i,
-                    phase: None,
-                    wraps_done: 0,
-                    fraction: 0.0,
-                },
-            )
-            .await;
+            self.publish(task, At::segment("rehearsing", i)).await;
             let mut from = q.clone();
             let mut min_clearance: Option<f64> = None;
             for (_, t) in &trajectories {
@@ -382,17 +365,7 @@ impl Wiring {
                         |v| format!("{}: {}", t.id, v.message),
                     ));
                     reports.push(report);
-                    self.publish(
-                        task,
-                        At {
-                            state: "failed",
-                            index: i,
-                            phase: None,
-                            wraps_done: 0,
-                            fraction: 0.0,
-                        },
-                    )
-                    .await;
+                    self.publish(task, At::segment("failed", i)).await;
                     return Ok(Err(reports));
                 }
                 from = t.points.last().map_or(from, |p| p.positions.clone());
