@@ -431,8 +431,10 @@ mod tests {
         let bank = RegisterBank::new(256);
         bank.set(0, &[1500]); // rail 1500 mm
         let server = tokio::spawn(bank.clone().serve(listener, std::future::pending()));
-        let m = parse(&format!(
-            r#"robot = "bridged-1"
+        // One mapping, its e-stop command register varied.
+        let mapping = |write_register: u16| {
+            format!(
+                r#"robot = "bridged-1"
 kind = "wiring7"
 source = "modbus"
 address = "{addr}"
@@ -447,33 +449,17 @@ register = 10
 type = "bool"
 [[write]]
 field = "cmd.estop"
-register = 10
+register = {write_register}
 type = "bool"
 "#
-        ));
+            )
+        };
         // The same register read and written: refused as an overlap.
-        assert!(m.unwrap_err().message.contains("register 10 is also used"));
-        let m = parse(&format!(
-            r#"robot = "bridged-1"
-kind = "wiring7"
-source = "modbus"
-address = "{addr}"
-poll_hz = 100
-[[read]]
-field = "joints.position.rail"
-register = 0
-unit = "mm"
-[[read]]
-field = "status.estop"
-register = 10
-type = "bool"
-[[write]]
-field = "cmd.estop"
-register = 20
-type = "bool"
-"#
-        ))
-        .unwrap();
+        assert!(parse(&mapping(10))
+            .unwrap_err()
+            .message
+            .contains("register 10 is also used"));
+        let m = parse(&mapping(20)).unwrap();
         let mut c = zenoh::Config::default();
         c.insert_json5("scouting/multicast/enabled", "false")
             .unwrap();
