@@ -5,6 +5,7 @@
 //! * [`publish`]: typed publishers that encode with [`protocol::encode`] and declare
 //!   `application/json`, at the priority and congestion control of their traffic class;
 //! * [`query`]: typed `get` helpers that decode replies and error replies;
+//! * [`recovery`]: telemetry subscribers that recover what a partition made them miss;
 //! * [`shutdown`]: the shutdown signal binaries pass into `run(config, shutdown)`.
 //!
 //! One Zenoh session per process: binaries open it once with [`open_session`] and hand it to
@@ -14,6 +15,7 @@ pub mod args;
 pub mod machine;
 pub mod publish;
 pub mod query;
+pub mod recovery;
 pub mod shutdown;
 
 pub use args::ZenohArgs;

@@ -201,39 +201,3 @@ pub async fn put_matched<T: Document>(
     }
     publisher.put(doc).await
 }
-
-/// A telemetry subscriber: plain, or (with `recover`) zenoh-ext's advanced subscriber that
-/// detects sequence gaps of cached publishers and fetches the missed samples from their
-/// caches (after a partition, the samples published during the cut arrive, in order).
-#[derive(Debug)]
-pub enum TelemetrySubscriber {
-    /// Plain.
-    Plain(zenoh::pubsub::Subscriber<()>),
-    /// Recovering.
-    Recovering(zenoh_ext::AdvancedSubscriber<()>),
-}
-
-/// Declares a subscriber on `key` calling `callback` for every sample (see
-/// [`TelemetrySubscriber`]).
-pub async fn subscribe_telemetry(
-    session: &Session,
-    key: &str,
-    recover: bool,
-    callback: impl Fn(zenoh::sample::Sample) + Send + Sync + 'static,
-) -> Result<TelemetrySubscriber, LinkError> {
-    use zenoh_ext::AdvancedSubscriberBuilderExt;
-    let op = || format!("declare subscriber {key}");
-    let builder = session
-        .declare_subscriber(key.to_owned())
-        .callback(callback);
-    Ok(if recover {
-        TelemetrySubscriber::Recovering(
-            builder
-                .recovery(zenoh_ext::RecoveryConfig::default().heartbeat())
-                .await
-                .map_err(|e| LinkError::zenoh(op(), &e))?,
-        )
-    } else {
-        TelemetrySubscriber::Plain(builder.await.map_err(|e| LinkError::zenoh(op(), &e))?)
-    })
-}

@@ -443,7 +443,7 @@ fn write_loop(rx: &Receiver<Sample>, mut sink: McapSink) {
 /// A running recorder: its subscribers and writer thread. Dropping it stops the recording
 /// and closes the file.
 pub struct Recorder {
-    subscribers: Vec<meshlink::publish::TelemetrySubscriber>,
+    subscribers: Vec<meshlink::recovery::TelemetrySubscriber>,
     _history: zenoh::query::Queryable<()>,
     history_task: tokio::task::JoinHandle<()>,
     sender: Option<SyncSender<Sample>>,
@@ -481,7 +481,7 @@ impl Recorder {
         for key in RECORDED {
             let tx = tx.clone();
             let st = Arc::clone(&stats);
-            let callback = move |s: zenoh::sample::Sample| {
+            let callback = move |s: zenoh::sample::Sample, _: meshlink::recovery::Arrival| {
                 st.received.fetch_add(1, Ordering::Relaxed);
                 let log_ns = protocol::time::now_ns();
                 let sample = Sample {
@@ -501,7 +501,7 @@ impl Recorder {
             // held back is recorded when the link returns.
             let recover = recover && key.starts_with("fleet/");
             subscribers.push(
-                meshlink::publish::subscribe_telemetry(session, key, recover, callback).await?,
+                meshlink::recovery::subscribe_telemetry(session, key, recover, callback).await?,
             );
         }
         let (qtx, mut qrx) = tokio::sync::mpsc::unbounded_channel::<zenoh::query::Query>();

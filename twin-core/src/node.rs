@@ -44,7 +44,7 @@ pub struct TwinCore {
         zenoh::liveliness::LivelinessToken,
         zenoh::pubsub::Subscriber<()>,
     )>,
-    _telemetry: meshlink::publish::TelemetrySubscriber,
+    _telemetry: meshlink::recovery::TelemetrySubscriber,
     _liveliness: zenoh::pubsub::Subscriber<()>,
     analytics: crate::analytics::Analytics,
     recorder: Option<recorder::Recorder>,
@@ -343,60 +343,68 @@ async fn declare_telemetry(
     t: Arc<Taps>,
     ch: Option<Arc<Changed>>,
     new_keys: tokio::sync::mpsc::UnboundedSender<String>,
-) -> Result<meshlink::publish::TelemetrySubscriber, TwinError> {
-    meshlink::publish::subscribe_telemetry(session, keys::TELEMETRY_ALL, recover, move |sample| {
-        if sample.kind() != SampleKind::Put {
-            return;
-        }
-        let key = sample.key_expr().as_str();
-        if shard.enabled() {
-            // Other members' robots are dropped by key, before any decoding (unless an
-            // execution of this instance still follows the robot).
-            let robot = key.strip_prefix("fleet/").and_then(|r| r.split('/').next());
-            if robot.is_some_and(|r| !shard.owns(r) && !t.watching(r)) {
-                // Dropped keys need a declared resource too, or Zenoh matches every one of
-                // their samples against every resource (see `declare_new_keys`).
-                if shard.note_dropped(key) {
-                    let _ = new_keys.send(key.to_owned());
-                }
+) -> Result<meshlink::recovery::TelemetrySubscriber, TwinError> {
+    use meshlink::recovery::Arrival;
+    meshlink::recovery::subscribe_telemetry(
+        session,
+        keys::TELEMETRY_ALL,
+        recover,
+        move |sample, arrival| {
+            // A late-recovered sample is older than the mirror's state (its gap is already
+            // counted lost); the recorder keeps it.
+            if sample.kind() != SampleKind::Put || arrival == Arrival::Late {
                 return;
             }
-        }
-        let bytes = sample.payload().to_bytes();
-        let received_ns = protocol::time::now_ns();
-        let replayed = sample
-            .attachment()
-            .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
-        let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
-        if let Ok(true) = accepted {
-            let _ = new_keys.send(key.to_owned());
-        }
-        if accepted.is_ok() && (t.any() || ch.is_some()) {
-            if let Some(ParsedKey::Telemetry {
-                robot,
-                stream: Some(stream),
-            }) = keys::parse(key)
-            {
-                if let Some(ch) = &ch {
-                    if matches!(stream, Stream::Joints | Stream::Gripper) {
-                        ch.mark(robot);
+            let key = sample.key_expr().as_str();
+            if shard.enabled() {
+                // Other members' robots are dropped by key, before any decoding (unless an
+                // execution of this instance still follows the robot).
+                let robot = key.strip_prefix("fleet/").and_then(|r| r.split('/').next());
+                if robot.is_some_and(|r| !shard.owns(r) && !t.watching(r)) {
+                    // Dropped keys need a declared resource too, or Zenoh matches every one of
+                    // their samples against every resource (see `declare_new_keys`).
+                    if shard.note_dropped(key) {
+                        let _ = new_keys.send(key.to_owned());
                     }
-                }
-                if !t.any() {
                     return;
                 }
-                t.offer(
-                    robot,
-                    &TapSample {
-                        stream,
-                        bytes: bytes.into_owned(),
-                        source_ns: sample.timestamp().map(|ts| ts.get_time().as_nanos()),
-                        received_ns,
-                    },
-                );
             }
-        }
-    })
+            let bytes = sample.payload().to_bytes();
+            let received_ns = protocol::time::now_ns();
+            let replayed = sample
+                .attachment()
+                .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
+            let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
+            if let Ok(true) = accepted {
+                let _ = new_keys.send(key.to_owned());
+            }
+            if accepted.is_ok() && (t.any() || ch.is_some()) {
+                if let Some(ParsedKey::Telemetry {
+                    robot,
+                    stream: Some(stream),
+                }) = keys::parse(key)
+                {
+                    if let Some(ch) = &ch {
+                        if matches!(stream, Stream::Joints | Stream::Gripper) {
+                            ch.mark(robot);
+                        }
+                    }
+                    if !t.any() {
+                        return;
+                    }
+                    t.offer(
+                        robot,
+                        &TapSample {
+                            stream,
+                            bytes: bytes.into_owned(),
+                            source_ns: sample.timestamp().map(|ts| ts.get_time().as_nanos()),
+                            received_ns,
+                        },
+                    );
+                }
+            }
+        },
+    )
     .await
     .map_err(TwinError::from)
 }
