@@ -5,7 +5,8 @@
 //! no request off the twin's host, the 3D canvas draws more than its background, the charts
 //! hold the recorder's history, values update,
 //! plan / rehearse / execute / adaptive clamping / teleoperation go through the twin's services and show their
-//! errors, the fleet view lists and filters 100+ robots, and pressing E-STOP halts the
+//! errors, the status shows a rehearsed wiring task and the rail's motion, the fleet view
+//! lists and filters 100+ robots, and pressing E-STOP halts the
 //! emulated robot (checked here, over Zenoh, on the twin's mirror).
 
 use std::path::Path;
@@ -49,6 +50,23 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         },
     )
     .await;
+
+    // A rehearsed wiring task (nothing moves): the page shows it in the arm's status.
+    let blueprint =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/blueprints/harness-a.toml");
+    let wire = mesh.tool(
+        "twinctl",
+        &[
+            "--json",
+            "wire",
+            "wiring7-1",
+            "--blueprint",
+            &blueprint.display().to_string(),
+            "--rehearse-only",
+        ],
+        Duration::from_secs(300),
+    );
+    assert!(wire.success, "{}{}", wire.stdout, wire.stderr);
 
     let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hmi-screenshot.png");
     let url = format!("http://{http}/");
@@ -108,6 +126,12 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         .unwrap()
         .contains("mA"));
     assert!(report["history_span_s"].as_f64().unwrap() > 5.0);
+    let task = report["wiring_task"].as_str().unwrap();
+    assert!(
+        task.contains("harness-a done") && task.contains("100 %"),
+        "{task}"
+    );
+    assert!(report["rail_status"].as_str().unwrap().contains("m/s"));
     assert!(shot.is_file(), "the screenshot {}", shot.display());
     println!("screenshot: {}", shot.display());
 

@@ -106,6 +106,13 @@ out.history_span_s = await step('the charts hold the recorder\'s history', () =>
   const d = window.twinmesh.charts.joints.data[0];
   return d.length > 1 && d[d.length - 1] - d[0] > 5 && d[d.length - 1] - d[0];
 }, null, { timeout: 15000 }).then(h => h.jsonValue()));
+// The wiring task the test rehearsed before opening the page, and the rail's motion.
+out.wiring_task = await step('the status shows the wiring task and the rail', async () => {
+  await page.waitForSelector('dd[data-k="wiring task"]', { timeout: 10000 });
+  await page.waitForSelector('dd[data-k="rail"]', { timeout: 10000 });
+  return page.textContent('dd[data-k="wiring task"]');
+});
+out.rail_status = await page.textContent('dd[data-k="rail"]');
 await step('plan a motion from the page', async () => {
   await page.fill('#goal', '1.0, 10, 30, -60, 0, 30, 0');
   await page.click('#plan');

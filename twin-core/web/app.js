@@ -287,6 +287,11 @@ function renderStatus(st, m) {
     rows.push(['gripper', `${fmt(g.opening_pct, 1)} % open, ${fmt(g.current_ma, 1)} mA${g.cable_diameter_mm ? `, cable ${g.cable_diameter_mm} mm` : ''}${g.gripping ? ', gripping' : ''}`]);
     if (m.prediction_ma != null) rows.push(['predicted', `${fmt(m.prediction_ma, 1)} mA (gripper-current v${m.model_version})`]);
   }
+  if (st.task) {
+    const k = st.task;
+    rows.push(['wiring task', `${k.blueprint} ${k.state}: segment ${k.segment} (${k.segment_index + 1}/${k.segments})${k.phase ? ', ' + k.phase : ''}${k.pillar ? ', pillar ' + k.pillar : ''} (${k.pillars_done}/${k.pillars} wrapped), ${fmt(k.percent, 0)} %, ${fmt(k.elapsed_s, 1)} s`, k.state === 'failed' ? 'bad' : '']);
+  }
+  if (st.rail) rows.push(['rail', `${fmt(st.rail.position_m, 3)} m, ${fmt(st.rail.velocity_m_s, 3)} m/s, ${fmt(st.rail.acceleration_m_s2, 2)} m/s²`]);
   if (st.pose) rows.push(['pose', `x ${fmt(st.pose.x, 2)} m, y ${fmt(st.pose.y, 2)} m, ${fmt(st.pose.heading / DEG, 1)}°`]);
   if (st.twist) rows.push(['twist', `${fmt(st.twist.linear, 2)} m/s, ${fmt(st.twist.angular, 2)} rad/s`]);
   if (st.command_latency && st.command_latency.count) rows.push(['command latency', `mean ${fmt(st.command_latency.mean_ms, 1)} ms, max ${fmt(st.command_latency.max_ms, 1)} ms`]);
