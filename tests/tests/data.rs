@@ -21,7 +21,8 @@ fn committed_urdf_files_are_what_the_generator_writes() {
 async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     let _g = twinmesh_tests::serial().await;
     // The damage runs would trip the twin's over-current interlock: the experiment runs with
-    // the interlocks off (with them on, it stops with a clear error, checked below).
+    // the interlocks off (with them on, it stops with a clear error, checked below; without
+    // them the twin refuses wiring tasks, also checked).
     let mut mesh = twinmesh_tests::Mesh::twin_with(&["--no-interlocks"]);
     mesh.agent("wiring7", "w-data", &[]);
     let s = twinmesh_tests::session(&mesh.endpoint()).await;
@@ -89,6 +90,15 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
     assert!((first[2] - 10.8).abs() < 1.0, "{text}");
     let _ = std::fs::remove_dir_all(&dir);
+    // A twin without interlocks refuses to dispatch a wiring task (it clamps cables).
+    let blueprint = twinmesh_tests::workspace_root().join("deploy/blueprints/harness-a.toml");
+    let out = mesh.twinctl(&["wire", "w-data", "--blueprint", blueprint.to_str().unwrap()]);
+    assert!(!out.success);
+    assert!(
+        out.stderr.contains("interlocks_off") && out.stderr.contains("--no-interlocks"),
+        "{}",
+        out.stderr
+    );
     drop(mesh);
 
     let mut mesh = twinmesh_tests::Mesh::twin();

@@ -479,6 +479,7 @@ async fn declare_services(
         declare_long_services(
             session,
             executor,
+            config.safety.enabled,
             (Arc::clone(&counters), Arc::clone(&shard)),
         )
         .await?,
@@ -546,6 +547,7 @@ async fn serve(
 async fn declare_long_services(
     session: &Session,
     executor: Executor,
+    interlocks: bool,
     (counters, shard): Gate,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     Ok(vec![
@@ -554,6 +556,7 @@ async fn declare_long_services(
             keys::TWIN_WIRE_ALL,
             LongService::Wire(crate::wire::Wiring {
                 exec: executor.clone(),
+                interlocks,
             }),
             (Arc::clone(&counters), Arc::clone(&shard)),
         )

@@ -56,6 +56,9 @@ const PROGRESS_PERIOD: Duration = Duration::from_millis(100);
 pub struct Wiring {
     /// Dispatch and the twin's mirror.
     pub exec: Executor,
+    /// Whether the twin's interlocks run: a task that clamps cables is only dispatched with
+    /// the over-current e-stop armed (`twin-core --no-interlocks` allows rehearsals only).
+    pub interlocks: bool,
 }
 
 fn figures(p: &JointPath) -> PolicyFigures {
@@ -258,6 +261,12 @@ impl Wiring {
             .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
         if !req.rehearse_only && state.replayed {
             return Err(error_reply("replayed", format!("robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot")));
+        }
+        if !req.rehearse_only && !self.interlocks {
+            return Err(error_reply(
+                "interlocks_off",
+                format!("twin-core runs with --no-interlocks: the wiring task clamps cables and is dispatched only with the over-current e-stop armed; nothing sent to `{robot}` (rehearse_only still works)"),
+            ));
         }
         if !req.rehearse_only && !state.online {
             return Err(error_reply(
