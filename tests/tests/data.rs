@@ -90,15 +90,7 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
     assert!((first[2] - 10.8).abs() < 1.0, "{text}");
     let _ = std::fs::remove_dir_all(&dir);
-    // A twin without interlocks refuses to dispatch a wiring task (it clamps cables).
-    let blueprint = twinmesh_tests::workspace_root().join("deploy/blueprints/harness-a.toml");
-    let out = mesh.twinctl(&["wire", "w-data", "--blueprint", blueprint.to_str().unwrap()]);
-    assert!(!out.success);
-    assert!(
-        out.stderr.contains("interlocks_off") && out.stderr.contains("--no-interlocks"),
-        "{}",
-        out.stderr
-    );
+    wiring_is_refused_without_interlocks(&mesh, "w-data");
     drop(mesh);
 
     let mut mesh = twinmesh_tests::Mesh::twin();
@@ -128,6 +120,23 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
         out.stderr
     );
     assert!(!dir.join("gripper.csv").exists(), "nothing saved");
+}
+
+/// A twin without interlocks refuses to dispatch a wiring task (it clamps cables).
+fn wiring_is_refused_without_interlocks(mesh: &twinmesh_tests::Mesh, robot: &str) {
+    let blueprint = twinmesh_tests::workspace_root().join("deploy/blueprints/harness-a.toml");
+    let out = mesh.twinctl(&[
+        "wire",
+        robot,
+        "--blueprint",
+        &blueprint.display().to_string(),
+    ]);
+    assert!(!out.success);
+    assert!(
+        out.stderr.contains("interlocks_off") && out.stderr.contains("--no-interlocks"),
+        "{}",
+        out.stderr
+    );
 }
 
 #[tokio::test(flavor = "multi_thread")]
