@@ -2,8 +2,13 @@
 
     python3 modbus_plc.py <port>
 
-Holding registers 0..255, all zero except registers 0-1: 1234.5 as a big-endian f32 (a rail
-position in mm). pymodbus 3.16's sequential data blocks start at address 1 for register 0.
+Each of the four tables has 256 entries, all zero except:
+- holding registers 0-1: 1234.5 as a big-endian f32 (ABCD; a rail position in mm);
+- input registers 0-1: 45.0 as a little-endian f32 (DCBA: low word first, bytes swapped in
+  each; a joint angle in degrees);
+- discrete input 3: on (manual mode).
+Coils and the other registers are left for the bridge to write.
+pymodbus 3.16's sequential data blocks start at address 1 for register 0.
 """
 import asyncio
 import struct
@@ -13,9 +18,21 @@ from pymodbus.datastore import ModbusDeviceContext, ModbusSequentialDataBlock, M
 from pymodbus.server import StartAsyncTcpServer
 
 port = int(sys.argv[1])
-hi, lo = struct.unpack(">HH", struct.pack(">f", 1234.5))
-values = [0] * 256
-values[0], values[1] = hi, lo
-block = ModbusSequentialDataBlock(1, values)
-ctx = ModbusServerContext(devices=ModbusDeviceContext(hr=block), single=True)
+holding = [0] * 256
+holding[0], holding[1] = struct.unpack(">HH", struct.pack(">f", 1234.5))
+inputs = [0] * 256
+# Little-endian bytes D C B A, read as two registers of two bytes each (Modbus sends a
+# register high byte first).
+inputs[0], inputs[1] = struct.unpack(">HH", struct.pack("<f", 45.0))
+discrete = [False] * 256
+discrete[3] = True
+ctx = ModbusServerContext(
+    devices=ModbusDeviceContext(
+        hr=ModbusSequentialDataBlock(1, holding),
+        ir=ModbusSequentialDataBlock(1, inputs),
+        di=ModbusSequentialDataBlock(1, discrete),
+        co=ModbusSequentialDataBlock(1, [False] * 256),
+    ),
+    single=True,
+)
 asyncio.run(StartAsyncTcpServer(context=ctx, address=("127.0.0.1", port)))

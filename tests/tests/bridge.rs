@@ -30,14 +30,15 @@ fn plc(port: u16) -> Proc {
     )
 }
 
-fn register(port: u16, reg: u16) -> u16 {
+/// A coil of the pymodbus PLC, read with pymodbus's own client (1 on, 0 off).
+fn coil(port: u16, address: u16) -> u16 {
     let out = std::process::Command::new("python3")
         .args([
             "-c",
             &format!(
                 "from pymodbus.client import ModbusTcpClient\n\
                  c = ModbusTcpClient('127.0.0.1', port={port}); c.connect()\n\
-                 print(c.read_holding_registers({reg}, count=1).registers[0]); c.close()"
+                 print(int(c.read_coils({address}, count=1).bits[0])); c.close()"
             ),
         ])
         .output()
@@ -72,10 +73,23 @@ register = 0
 type = "f32"
 unit = "mm"
 
+[[read]]
+field = "joints.position.joint1"
+register = 0
+table = "input"
+type = "f32"
+order = "dcba"
+unit = "deg"
+
+[[read]]
+field = "status.manual"
+register = 3
+table = "discrete"
+
 [[write]]
 field = "cmd.estop"
 register = 50
-type = "bool"
+table = "coil"
 "#
         ),
     )
@@ -97,14 +111,27 @@ type = "bool"
         twin_state(&s, "plc-1").await.filter(|st| st.online)
     })
     .await;
+    // A holding register (big-endian f32), an input register pair (little-endian f32) and a
+    // discrete input.
     assert!((st.joints.position[0] - 1.2345).abs() < 1e-6, "{st:?}");
+    assert!(
+        (st.joints.position[1] - std::f64::consts::FRAC_PI_4).abs() < 1e-6,
+        "{st:?}"
+    );
+    assert!(
+        st.status
+            .as_ref()
+            .is_some_and(|x| x.mode == protocol::messages::telemetry::ControllerMode::Manual),
+        "{st:?}"
+    );
 
-    // A twin command (twinctl's e-stop) arrives in the PLC's command register.
+    // A twin command (twinctl's e-stop) arrives in the PLC's command coil.
+    assert_eq!(coil(port, 50), 0);
     let _ = mesh.twinctl(&["estop", "plc-1"]);
     wait_for(
         Duration::from_secs(10),
-        "register 50 set by the e-stop",
-        || async { (register(port, 50) == 1).then_some(()) },
+        "coil 50 set by the e-stop",
+        || async { (coil(port, 50) == 1).then_some(()) },
     )
     .await;
 

@@ -13,9 +13,14 @@
 //! field = "joints.position.rail" # joints.position.<joint>, joints.velocity.<joint>,
 //!                                # gripper.opening_pct, gripper.current_ma, status.estop,
 //!                                # status.manual, status.moving (a move in progress)
-//! register = 0                   # a holding register (0-based), or node = "ns=2;s=Rail"
-//! type = "f32"                   # u16 | i16 | u32 | i32 | f32 | bool (default u16)
-//! order = "big"                  # word order of 32-bit values: big (high word first) | little
+//! register = 0                   # address in the table (0-based), or node = "ns=2;s=Rail"
+//! table = "holding"              # modbus: holding | input | coil | discrete (default holding;
+//!                                # input and discrete are read only, coils and discrete bool)
+//! type = "f32"                   # u16 | i16 | u32 | i32 | f32 | f64 | bool (default u16;
+//!                                # bool in coils and discrete inputs)
+//! order = "abcd"                 # bytes A B C D (A most significant) from the first register:
+//!                                # abcd (= big, default) | cdab (= little: words swapped) |
+//!                                # badc (bytes swapped) | dcba (little-endian)
 //! scale = 1.0                    # value = raw * scale + offset, in `unit` (defaults 1, 0)
 //! unit = "mm"                    # m | mm | rad | deg | ma | pct | none: converted to SI
 //!
@@ -50,7 +55,7 @@ pub struct MappingError {
 /// The device protocol.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Source {
-    /// Modbus TCP (holding registers).
+    /// Modbus TCP (holding and input registers, coils, discrete inputs).
     Modbus,
     /// OPC UA (node ids).
     Opcua,
@@ -59,8 +64,9 @@ pub enum Source {
 /// Where a value lives on the device.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Location {
-    /// A Modbus holding register (0-based); 32-bit types take it and the next one.
-    Register(u16),
+    /// A Modbus register or bit of a table (0-based address); 32-bit types take it and the
+    /// next one.
+    Register(Table, u16),
     /// An OPC UA node id (`ns=2;s=Robot.Rail`).
     Node(String),
 }
@@ -97,15 +103,78 @@ impl ValueType {
     }
 }
 
-/// Word order of 32-bit values over two registers.
+/// Byte order of a value over its registers, named by the bytes of a 32-bit value `A B C D`
+/// (`A` the most significant) as they appear from the first register on. 16-bit values
+/// only swap bytes (`badc`, `dcba`); 64-bit values extend the pattern to four registers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum WordOrder {
-    /// High word in the first register.
+pub enum ByteOrder {
+    /// Big-endian: high word first, high byte first (Modbus's own order).
     #[default]
-    Big,
-    /// Low word in the first register.
-    Little,
+    #[serde(rename = "abcd", alias = "big")]
+    Abcd,
+    /// Words swapped: low word first, each word big-endian.
+    #[serde(rename = "cdab", alias = "little")]
+    Cdab,
+    /// Bytes swapped in each word, high word first.
+    #[serde(rename = "badc")]
+    Badc,
+    /// Little-endian: low word first, low byte first.
+    #[serde(rename = "dcba")]
+    Dcba,
+}
+
+impl ByteOrder {
+    /// Whether the bytes of each register are swapped.
+    #[must_use]
+    pub fn swaps_bytes(self) -> bool {
+        matches!(self, Self::Badc | Self::Dcba)
+    }
+
+    /// Whether the low word comes first.
+    #[must_use]
+    pub fn swaps_words(self) -> bool {
+        matches!(self, Self::Cdab | Self::Dcba)
+    }
+}
+
+/// A Modbus data table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Table {
+    /// Holding registers (read and write, function codes 3, 6, 16).
+    #[default]
+    Holding,
+    /// Input registers (read only, function code 4).
+    Input,
+    /// Coils (one bit, read and write, function codes 1, 5).
+    Coil,
+    /// Discrete inputs (one bit, read only, function code 2).
+    Discrete,
+}
+
+impl Table {
+    /// Whether a client may write it.
+    #[must_use]
+    pub fn writable(self) -> bool {
+        matches!(self, Self::Holding | Self::Coil)
+    }
+
+    /// Whether it holds bits rather than 16-bit registers.
+    #[must_use]
+    pub fn bits(self) -> bool {
+        matches!(self, Self::Coil | Self::Discrete)
+    }
+}
+
+impl std::fmt::Display for Table {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Holding => "holding register",
+            Self::Input => "input register",
+            Self::Coil => "coil",
+            Self::Discrete => "discrete input",
+        })
+    }
 }
 
 /// The unit a scaled value is in; converted to the protocol's unit.
@@ -184,8 +253,8 @@ pub struct Point<F> {
     pub location: Location,
     /// Raw type.
     pub value_type: ValueType,
-    /// Word order (32-bit types).
-    pub order: WordOrder,
+    /// Byte order over the registers.
+    pub order: ByteOrder,
     /// `value = raw * scale + offset`, in `unit`.
     pub scale: f64,
     /// See `scale`.
@@ -238,7 +307,8 @@ struct RawPoint {
     node: Option<Spanned<String>>,
     #[serde(rename = "type")]
     value_type: Option<Spanned<ValueType>>,
-    order: Option<Spanned<WordOrder>>,
+    order: Option<Spanned<ByteOrder>>,
+    table: Option<Spanned<Table>>,
     scale: Option<Spanned<f64>>,
     offset: Option<Spanned<f64>>,
     unit: Option<Spanned<Unit>>,
@@ -484,9 +554,11 @@ fn point<F>(
     field: F,
     source: Source,
 ) -> Result<Point<F>, MappingError> {
+    let write = name.starts_with("write");
+    let table = table(cx, name, p, source, write)?;
     let location = match (source, &p.register, &p.node) {
         (Source::Modbus, Some(r), None) => match u16::try_from(*r.get_ref()) {
-            Ok(v) => Location::Register(v),
+            Ok(v) => Location::Register(table, v),
             Err(_) => {
                 return cx.err(
                     r.span(),
@@ -553,18 +625,58 @@ fn point<F>(
             cx.err(o.span(), &format!("{name}.offset"), "must be finite")
         }
     })?;
+    let value_type = match (&p.value_type, table.bits()) {
+        (None, false) => ValueType::U16,
+        (None, true) => ValueType::Bool,
+        (Some(t), true) if *t.get_ref() != ValueType::Bool => {
+            return cx.err(
+                t.span(),
+                &format!("{name}.type"),
+                format!("a {table} holds one bit: type = \"bool\""),
+            )
+        }
+        (Some(t), _) => *t.get_ref(),
+    };
     Ok(Point {
         field,
         location,
-        value_type: p
-            .value_type
-            .as_ref()
-            .map_or(ValueType::U16, |t| *t.get_ref()),
-        order: p.order.as_ref().map_or(WordOrder::Big, |o| *o.get_ref()),
+        value_type,
+        order: p.order.as_ref().map_or(ByteOrder::Abcd, |o| *o.get_ref()),
         scale,
         offset,
         unit: p.unit.as_ref().map_or(Unit::None, |u| *u.get_ref()),
     })
+}
+
+/// The point's Modbus table (holding registers unless it says): read-only tables refused for
+/// writes, tables refused for OPC UA.
+fn table(
+    cx: &Ctx<'_>,
+    name: &str,
+    p: &RawPoint,
+    source: Source,
+    write: bool,
+) -> Result<Table, MappingError> {
+    let Some(t) = &p.table else {
+        return Ok(Table::Holding);
+    };
+    let field = format!("{name}.table");
+    if source == Source::Opcua {
+        return cx.err(
+            t.span(),
+            &field,
+            "an OPC UA device has nodes, not Modbus tables: remove `table`",
+        );
+    }
+    let table = *t.get_ref();
+    if write && !table.writable() {
+        return cx.err(
+            t.span(),
+            &field,
+            format!("a {table} is read only: commands go to a holding register or a coil"),
+        );
+    }
+    Ok(table)
 }
 
 fn check_unique<F: Eq + std::hash::Hash + Copy>(
@@ -596,7 +708,7 @@ fn check_overlaps(
     raw_w: &[RawPoint],
     writes: &[Point<WriteField>],
 ) -> Result<(), MappingError> {
-    let mut taken: HashMap<u16, String> = HashMap::new();
+    let mut taken: HashMap<(Table, u16), String> = HashMap::new();
     let all = reads
         .iter()
         .zip(raw_r)
@@ -610,7 +722,7 @@ fn check_overlaps(
                 .map(|(i, (p, r))| (format!("write[{i}]"), &p.location, p.value_type, r)),
         );
     for (name, loc, t, raw) in all {
-        if let Location::Register(first) = loc {
+        if let Location::Register(table, first) = loc {
             for reg in u32::from(*first)..u32::from(*first) + u32::from(t.registers()) {
                 let Ok(reg) = u16::try_from(reg) else {
                     return cx.err(
@@ -619,13 +731,13 @@ fn check_overlaps(
                         "a 32-bit value does not fit after register 65535",
                     );
                 };
-                if let Some(other) = taken.insert(reg, name.clone()) {
+                if let Some(other) = taken.insert((*table, reg), name.clone()) {
                     return cx.err(
                         raw.register
                             .as_ref()
                             .map_or(raw.field.span(), Spanned::span),
                         &format!("{name}.register"),
-                        format!("register {reg} is also used by {other}"),
+                        format!("{table} {reg} is also used by {other}"),
                     );
                 }
             }
@@ -668,7 +780,7 @@ type = "bool"
         assert_eq!(m.source, Source::Modbus);
         assert_eq!((m.unit_id, m.poll_hz), (1, 50.0));
         assert_eq!(m.reads[0].field, ReadField::JointPosition(0));
-        assert_eq!(m.reads[0].location, Location::Register(0));
+        assert_eq!(m.reads[0].location, Location::Register(Table::Holding, 0));
         assert_eq!(m.reads[0].value_type, ValueType::F32);
         assert!((m.reads[0].unit.to_protocol() - 1e-3).abs() < 1e-15);
         assert_eq!(m.reads[1].value_type, ValueType::U16);
@@ -720,6 +832,46 @@ type = "bool"
 
         let e = error_of(&GOOD.replace("register = 0\n", "node = \"ns=2;s=Rail\"\n"));
         assert_eq!((e.line, e.field.as_str()), (8, "read[0].node"), "{e}");
+
+        let e = error_of(&GOOD.replace("type = \"f32\"", "type = \"f32\"\norder = \"dbca\""));
+        assert_eq!((e.line, e.field.as_str()), (10, "read[0].order"), "{e}");
+    }
+
+    #[test]
+    fn tables_and_byte_orders() {
+        let text = GOOD
+            .replace(
+                "type = \"f32\"",
+                "type = \"f32\"\ntable = \"input\"\norder = \"little\"",
+            )
+            .replace("register = 2\n", "register = 0\n")
+            .replace(
+                "register = 100\ntype = \"bool\"",
+                "register = 100\ntable = \"coil\"",
+            );
+        let m = parse(&text).unwrap();
+        // The same address in two tables is two places.
+        assert_eq!(m.reads[0].location, Location::Register(Table::Input, 0));
+        assert_eq!(m.reads[1].location, Location::Register(Table::Holding, 0));
+        assert_eq!(m.reads[0].order, ByteOrder::Cdab);
+        assert_eq!(m.writes[0].location, Location::Register(Table::Coil, 100));
+        assert_eq!(m.writes[0].value_type, ValueType::Bool);
+        assert_eq!(
+            parse(&text.replace("\"little\"", "\"badc\""))
+                .unwrap()
+                .reads[0]
+                .order,
+            ByteOrder::Badc
+        );
+
+        let e = error_of(&GOOD.replace("register = 100\n", "register = 100\ntable = \"input\"\n"));
+        assert_eq!((e.line, e.field.as_str()), (21, "write[0].table"), "{e}");
+        assert!(e.message.contains("input register is read only"), "{e}");
+        let e = error_of(&GOOD.replace("type = \"f32\"", "type = \"f32\"\ntable = \"discrete\""));
+        assert_eq!((e.line, e.field.as_str()), (9, "read[0].type"), "{e}");
+        assert!(e.message.contains("discrete input holds one bit"), "{e}");
+        let e = error_of(&GOOD.replace("type = \"f32\"", "type = \"f32\"\ntable = \"eeprom\""));
+        assert_eq!((e.line, e.field.as_str()), (10, "read[0].table"), "{e}");
     }
 
     #[test]
@@ -743,5 +895,7 @@ unit = "deg"
         assert_eq!(m.reads[0].field, ReadField::JointPosition(1));
         let e = error_of(&text.replace("node = \"ns=2;s=Robot.Joint1\"", "register = 3"));
         assert_eq!((e.line, e.field.as_str()), (8, "read[0].register"), "{e}");
+        let e = error_of(&text.replace("unit = \"deg\"", "unit = \"deg\"\ntable = \"input\""));
+        assert_eq!((e.line, e.field.as_str()), (11, "read[0].table"), "{e}");
     }
 }

@@ -1,6 +1,7 @@
-//! Modbus TCP (tokio-modbus): the client side of the bridge (reads of the mapped holding
-//! registers, in as few requests as the map allows, and writes of commands) and a register
-//! bank served over Modbus TCP (what the wiring robot's PLC emulation exposes).
+//! Modbus TCP (tokio-modbus): the client side of the bridge (reads of the mapped registers
+//! and bits of the four tables, in as few requests as the map allows, and writes of commands
+//! to holding registers and coils) and a register bank served over Modbus TCP (what the
+//! wiring robot's PLC emulation exposes).
 
 use std::collections::HashMap;
 use std::future::Future;
@@ -11,7 +12,7 @@ use parking_lot::Mutex;
 use tokio_modbus::client::{Context, Reader, Writer};
 use tokio_modbus::{ExceptionCode, Request, Response};
 
-use super::mapping::{Location, Mapping, Point, ReadField};
+use super::mapping::{Location, Mapping, Point, ReadField, Table};
 use super::values::{self, ValueError};
 
 /// A Modbus request that failed.
@@ -27,10 +28,12 @@ pub enum ModbusError {
         source: std::io::Error,
     },
     /// The device answered with an exception.
-    #[error("modbus {address}: registers {first}..{end}: the device answered {code:?}")]
+    #[error("modbus {address}: {table}s {first}..{end}: the device answered {code:?}")]
     Exception {
         /// The device.
         address: String,
+        /// The table asked.
+        table: Table,
         /// First register asked.
         first: u16,
         /// One past the last.
@@ -48,34 +51,60 @@ pub enum ModbusError {
 
 /// Largest number of registers one Modbus read may ask for.
 const MAX_READ: u32 = 125;
+/// Largest number of bits (coils, discrete inputs) one Modbus read may ask for.
+const MAX_READ_BITS: u32 = 2000;
 
-/// Groups of register ranges `(first, count)` covering every read point, each at most
-/// [`MAX_READ`] registers, points in one group when the gap to the previous one is small.
+/// Groups of ranges `(table, first, count)` covering every read point, each at most
+/// [`MAX_READ`] registers (or [`MAX_READ_BITS`] bits), points in one group when they are in
+/// the same table and the gap to the previous one is small.
 #[must_use]
-pub fn read_plan(points: &[Point<ReadField>]) -> Vec<(u16, u16)> {
-    let mut ranges: Vec<(u32, u32)> = points
+pub fn read_plan(points: &[Point<ReadField>]) -> Vec<(Table, u16, u16)> {
+    let mut ranges: Vec<(Table, u32, u32)> = points
         .iter()
         .filter_map(|p| match p.location {
-            Location::Register(r) => Some((
+            Location::Register(t, r) => Some((
+                t,
                 u32::from(r),
                 u32::from(r) + u32::from(p.value_type.registers()),
             )),
             Location::Node(_) => None,
         })
         .collect();
-    ranges.sort_unstable();
-    let mut out: Vec<(u32, u32)> = Vec::new();
-    for (start, end) in ranges {
+    ranges.sort_unstable_by_key(|&(t, s, e)| (t as u8, s, e));
+    let mut out: Vec<(Table, u32, u32)> = Vec::new();
+    for (table, start, end) in ranges {
+        let max = if table.bits() {
+            MAX_READ_BITS
+        } else {
+            MAX_READ
+        };
         match out.last_mut() {
-            Some(last) if start <= last.1 + 8 && end - last.0 <= MAX_READ => {
-                last.1 = last.1.max(end);
+            Some(last) if last.0 == table && start <= last.2 + 8 && end - last.1 <= max => {
+                last.2 = last.2.max(end);
             }
-            _ => out.push((start, end)),
+            _ => out.push((table, start, end)),
         }
     }
     out.into_iter()
-        .filter_map(|(s, e)| Some((u16::try_from(s).ok()?, u16::try_from(e - s).ok()?)))
+        .filter_map(|(t, s, e)| Some((t, u16::try_from(s).ok()?, u16::try_from(e - s).ok()?)))
         .collect()
+}
+
+/// One read request of a table: registers as they are, bits as 0 or 1.
+async fn read_range(
+    ctx: &mut Context,
+    table: Table,
+    first: u16,
+    count: u16,
+) -> Result<Result<Vec<u16>, ExceptionCode>, tokio_modbus::Error> {
+    let bits =
+        |r: Result<Vec<bool>, ExceptionCode>| r.map(|b| b.into_iter().map(u16::from).collect());
+    Ok(match table {
+        Table::Holding => ctx.read_holding_registers(first, count).await?,
+        Table::Input => ctx.read_input_registers(first, count).await?,
+        Table::Coil => bits(ctx.read_coils(first, count).await?),
+        Table::Discrete => bits(ctx.read_discrete_inputs(first, count).await?),
+    })
 }
 
 /// Reads every mapped telemetry point of `m` from the device behind `ctx`, in protocol units.
@@ -85,62 +114,64 @@ pub fn read_plan(points: &[Point<ReadField>]) -> Vec<(u16, u16)> {
 pub async fn read_all(
     ctx: &mut Context,
     m: &Mapping,
-    plan: &[(u16, u16)],
+    plan: &[(Table, u16, u16)],
 ) -> Result<HashMap<ReadField, f64>, ModbusError> {
-    let mut words: HashMap<u16, u16> = HashMap::new();
-    for &(first, count) in plan {
-        let got = ctx
-            .read_holding_registers(first, count)
+    let mut words: HashMap<(Table, u16), u16> = HashMap::new();
+    for &(table, first, count) in plan {
+        let got = read_range(ctx, table, first, count)
             .await
             .map_err(|e| io_error(&m.address, e))?
             .map_err(|code| ModbusError::Exception {
                 address: m.address.clone(),
+                table,
                 first,
                 end: u32::from(first) + u32::from(count),
                 code,
             })?;
-        for (i, w) in got.into_iter().enumerate() {
+        for (i, w) in got.into_iter().take(usize::from(count)).enumerate() {
             if let Ok(i) = u16::try_from(i) {
-                words.insert(first.saturating_add(i), w);
+                words.insert((table, first.saturating_add(i)), w);
             }
         }
     }
     let mut out = HashMap::new();
     for p in &m.reads {
-        let Location::Register(r) = p.location else {
+        let Location::Register(table, r) = p.location else {
             return Err(ModbusError::NotARegister);
         };
         let w: Vec<u16> = (0..p.value_type.registers())
-            .filter_map(|k| words.get(&r.saturating_add(k)).copied())
+            .filter_map(|k| words.get(&(table, r.saturating_add(k))).copied())
             .collect();
         out.insert(p.field, values::decode(p, &w)?);
     }
     Ok(out)
 }
 
-/// Writes `value` (protocol units) to the point's registers.
+/// Writes `value` (protocol units) to the point's holding registers or coil.
 ///
 /// # Errors
-/// A value that does not fit, or a failed request.
+/// A value that does not fit, a read-only table, or a failed request.
 pub async fn write_point<F>(
     ctx: &mut Context,
     address: &str,
     p: &Point<F>,
     value: f64,
 ) -> Result<(), ModbusError> {
-    let Location::Register(r) = p.location else {
+    let Location::Register(table, r) = p.location else {
         return Err(ModbusError::NotARegister);
     };
     let words = values::encode(p, value)?;
-    let result = if words.len() == 1 {
-        ctx.write_single_register(r, words[0]).await
-    } else {
-        ctx.write_multiple_registers(r, &words).await
+    let result = match table {
+        Table::Coil => ctx.write_single_coil(r, words[0] != 0).await,
+        Table::Holding if words.len() == 1 => ctx.write_single_register(r, words[0]).await,
+        Table::Holding => ctx.write_multiple_registers(r, &words).await,
+        Table::Input | Table::Discrete => Ok(Err(ExceptionCode::IllegalFunction)),
     };
     result
         .map_err(|e| io_error(address, e))?
         .map_err(|code| ModbusError::Exception {
             address: address.to_owned(),
+            table,
             first: r,
             end: u32::from(r) + words.len() as u32,
             code,
@@ -158,53 +189,96 @@ fn io_error(address: &str, e: tokio_modbus::Error) -> ModbusError {
     }
 }
 
-/// Holding registers shared by a Modbus TCP server and the code that owns them (the PLC
-/// emulation writes its state, reads its command registers).
+/// The four Modbus tables shared by a Modbus TCP server and the code that owns them (the PLC
+/// emulation writes its state, reads its command registers and coils). Bits are kept as
+/// 0 or 1. Clients may write holding registers and coils only.
 #[derive(Debug, Clone)]
-pub struct RegisterBank(Arc<Mutex<Vec<u16>>>);
+pub struct RegisterBank(Arc<Mutex<[Vec<u16>; 4]>>);
+
+fn slot(table: Table) -> usize {
+    match table {
+        Table::Holding => 0,
+        Table::Input => 1,
+        Table::Coil => 2,
+        Table::Discrete => 3,
+    }
+}
 
 impl RegisterBank {
-    /// `size` registers, all zero.
+    /// `size` registers (and bits) in each table, all zero.
     #[must_use]
     pub fn new(size: u16) -> Self {
-        Self(Arc::new(Mutex::new(vec![0; usize::from(size)])))
+        let t = || vec![0; usize::from(size)];
+        Self(Arc::new(Mutex::new([t(), t(), t(), t()])))
     }
 
-    /// Sets registers from `first`.
-    pub fn set(&self, first: u16, words: &[u16]) {
-        let mut regs = self.0.lock();
+    /// Sets values of `table` from `first` (bits: non-zero is 1).
+    pub fn set(&self, table: Table, first: u16, words: &[u16]) {
+        let mut tables = self.0.lock();
+        let regs = &mut tables[slot(table)];
         for (i, w) in words.iter().enumerate() {
             if let Some(r) = regs.get_mut(usize::from(first) + i) {
-                *r = *w;
+                *r = if table.bits() { u16::from(*w != 0) } else { *w };
             }
         }
     }
 
-    /// Reads `count` registers from `first`.
+    /// Reads `count` values of `table` from `first`.
     #[must_use]
-    pub fn get(&self, first: u16, count: u16) -> Option<Vec<u16>> {
-        let regs = self.0.lock();
+    pub fn get(&self, table: Table, first: u16, count: u16) -> Option<Vec<u16>> {
+        let tables = self.0.lock();
         let (a, b) = (usize::from(first), usize::from(first) + usize::from(count));
-        regs.get(a..b).map(<[u16]>::to_vec)
+        tables[slot(table)].get(a..b).map(<[u16]>::to_vec)
+    }
+
+    fn bits(&self, table: Table, first: u16, count: u16) -> Result<Vec<bool>, ExceptionCode> {
+        self.get(table, first, count)
+            .map(|w| w.into_iter().map(|b| b != 0).collect())
+            .ok_or(ExceptionCode::IllegalDataAddress)
+    }
+
+    fn write(&self, table: Table, first: u16, words: &[u16]) -> Result<u16, ExceptionCode> {
+        let n = u16::try_from(words.len()).map_err(|_| ExceptionCode::IllegalDataValue)?;
+        self.get(table, first, n)
+            .ok_or(ExceptionCode::IllegalDataAddress)?;
+        self.set(table, first, words);
+        Ok(n)
     }
 
     fn handle(&self, req: &Request<'_>) -> Result<Response, ExceptionCode> {
+        let regs = |t, first, count| {
+            self.get(t, first, count)
+                .ok_or(ExceptionCode::IllegalDataAddress)
+        };
         match req {
-            Request::ReadHoldingRegisters(first, count) => self
-                .get(*first, *count)
-                .map(Response::ReadHoldingRegisters)
-                .ok_or(ExceptionCode::IllegalDataAddress),
+            Request::ReadHoldingRegisters(first, count) => {
+                regs(Table::Holding, *first, *count).map(Response::ReadHoldingRegisters)
+            }
+            Request::ReadInputRegisters(first, count) => {
+                regs(Table::Input, *first, *count).map(Response::ReadInputRegisters)
+            }
+            Request::ReadCoils(first, count) => self
+                .bits(Table::Coil, *first, *count)
+                .map(Response::ReadCoils),
+            Request::ReadDiscreteInputs(first, count) => self
+                .bits(Table::Discrete, *first, *count)
+                .map(Response::ReadDiscreteInputs),
             Request::WriteSingleRegister(r, w) => {
-                self.get(*r, 1).ok_or(ExceptionCode::IllegalDataAddress)?;
-                self.set(*r, &[*w]);
+                self.write(Table::Holding, *r, &[*w])?;
                 Ok(Response::WriteSingleRegister(*r, *w))
             }
             Request::WriteMultipleRegisters(first, words) => {
-                let n = u16::try_from(words.len()).map_err(|_| ExceptionCode::IllegalDataValue)?;
-                self.get(*first, n)
-                    .ok_or(ExceptionCode::IllegalDataAddress)?;
-                self.set(*first, words);
+                let n = self.write(Table::Holding, *first, words)?;
                 Ok(Response::WriteMultipleRegisters(*first, n))
+            }
+            Request::WriteSingleCoil(r, b) => {
+                self.write(Table::Coil, *r, &[u16::from(*b)])?;
+                Ok(Response::WriteSingleCoil(*r, *b))
+            }
+            Request::WriteMultipleCoils(first, bits) => {
+                let words: Vec<u16> = bits.iter().map(|b| u16::from(*b)).collect();
+                let n = self.write(Table::Coil, *first, &words)?;
+                Ok(Response::WriteMultipleCoils(*first, n))
             }
             _ => Err(ExceptionCode::IllegalFunction),
         }
@@ -283,7 +357,20 @@ unit = "mm"
     #[test]
     fn reads_are_grouped_into_few_requests() {
         let m = parse(MAP).unwrap();
-        assert_eq!(read_plan(&m.reads), vec![(0, 5), (200, 1)]);
+        assert_eq!(
+            read_plan(&m.reads),
+            vec![(Table::Holding, 0, 5), (Table::Holding, 200, 1)]
+        );
+        // Tables are read separately; bits in their own requests.
+        let m = parse(&MAP.replace(
+            "register = 200\ntype = \"bool\"",
+            "register = 3\ntable = \"discrete\"",
+        ))
+        .unwrap();
+        assert_eq!(
+            read_plan(&m.reads),
+            vec![(Table::Holding, 0, 5), (Table::Discrete, 3, 1)]
+        );
     }
 
     #[tokio::test(flavor = "multi_thread")]
@@ -292,9 +379,13 @@ unit = "mm"
         let addr = listener.local_addr().unwrap();
         let bank = RegisterBank::new(256);
         let rail = (1234.5f32).to_bits();
-        bank.set(0, &[(rail >> 16) as u16, (rail & 0xffff) as u16]);
-        bank.set(4, &[425]);
-        bank.set(200, &[1]);
+        bank.set(
+            Table::Holding,
+            0,
+            &[(rail >> 16) as u16, (rail & 0xffff) as u16],
+        );
+        bank.set(Table::Holding, 4, &[425]);
+        bank.set(Table::Holding, 200, &[1]);
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let server = tokio::spawn(bank.clone().serve(listener, async {
             let _ = stopped.await;
@@ -312,7 +403,7 @@ unit = "mm"
             .unwrap();
         // -250 mm as a little-endian i32: low word first.
         assert_eq!(
-            bank.get(100, 2).unwrap(),
+            bank.get(Table::Holding, 100, 2).unwrap(),
             vec![(0xffff_ff06_u32 & 0xffff) as u16, 0xffff]
         );
         // A register outside the bank is the device's exception, named.
@@ -324,7 +415,50 @@ unit = "mm"
         let e = read_all(&mut ctx, &far, &read_plan(&far.reads))
             .await
             .unwrap_err();
-        assert!(e.to_string().contains("300..301"), "{e}");
+        assert!(e.to_string().contains("holding registers 300..301"), "{e}");
+
+        // Input registers, coils and discrete inputs; a command to a coil.
+        let tables = format!(
+            r#"robot = "w-1"
+kind = "wiring7"
+source = "modbus"
+address = "{addr}"
+[[read]]
+field = "joints.position.joint1"
+register = 0
+table = "input"
+type = "f32"
+order = "dcba"
+unit = "deg"
+[[read]]
+field = "status.manual"
+register = 7
+table = "discrete"
+[[read]]
+field = "status.moving"
+register = 2
+table = "coil"
+[[write]]
+field = "cmd.estop"
+register = 9
+table = "coil"
+"#
+        );
+        let t = parse(&tables).unwrap();
+        let ninety = 90.0f32.to_bits();
+        let (hi, lo) = ((ninety >> 16) as u16, (ninety & 0xffff) as u16);
+        bank.set(Table::Input, 0, &[lo.swap_bytes(), hi.swap_bytes()]);
+        bank.set(Table::Discrete, 7, &[1]);
+        bank.set(Table::Coil, 2, &[1]);
+        let v = read_all(&mut ctx, &t, &read_plan(&t.reads)).await.unwrap();
+        assert!((v[&ReadField::JointPosition(1)] - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
+        assert!((v[&ReadField::Manual] - 1.0).abs() < f64::EPSILON);
+        assert!((v[&ReadField::Moving] - 1.0).abs() < f64::EPSILON);
+        write_point(&mut ctx, &t.address, &t.writes[0], 1.0)
+            .await
+            .unwrap();
+        assert_eq!(bank.get(Table::Coil, 9, 1).unwrap(), vec![1]);
+        assert_eq!(bank.get(Table::Holding, 9, 1).unwrap(), vec![0]);
         let _ = stop.send(());
         server.await.unwrap().unwrap();
     }

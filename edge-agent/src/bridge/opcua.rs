@@ -40,7 +40,7 @@ pub enum OpcuaError {
 fn node_of<F>(p: &Point<F>) -> Option<NodeId> {
     match &p.location {
         Location::Node(n) => NodeId::from_str(n).ok(),
-        Location::Register(_) => None,
+        Location::Register(..) => None,
     }
 }
 
@@ -155,7 +155,7 @@ pub async fn read_all(
     for (p, dv) in m.reads.iter().zip(values) {
         let node = match &p.location {
             Location::Node(n) => n.clone(),
-            Location::Register(r) => r.to_string(),
+            Location::Register(t, r) => format!("{t} {r}"),
         };
         let bad = |message: String| OpcuaError::Node {
             endpoint: m.address.clone(),

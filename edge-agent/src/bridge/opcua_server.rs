@@ -46,7 +46,7 @@ impl std::fmt::Debug for NodeStore {
 fn node_id<F>(p: &Point<F>) -> Option<NodeId> {
     match &p.location {
         Location::Node(n) => NodeId::from_str(n).ok(),
-        Location::Register(_) => None,
+        Location::Register(..) => None,
     }
 }
 

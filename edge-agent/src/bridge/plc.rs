@@ -50,10 +50,10 @@ impl Store {
     fn get<F>(&self, p: &Point<F>) -> Option<f64> {
         match self {
             Self::Registers(bank) => {
-                let Location::Register(r) = p.location else {
+                let Location::Register(table, r) = p.location else {
                     return None;
                 };
-                values::decode(p, &bank.get(r, p.value_type.registers())?).ok()
+                values::decode(p, &bank.get(table, r, p.value_type.registers())?).ok()
             }
             Self::Nodes(nodes) => nodes.get(p),
         }
@@ -63,9 +63,10 @@ impl Store {
         match self {
             Self::Registers(bank) => {
                 for (p, v) in values {
-                    if let (Location::Register(r), Ok(words)) = (&p.location, values::encode(p, *v))
+                    if let (Location::Register(table, r), Ok(words)) =
+                        (&p.location, values::encode(p, *v))
                     {
-                        bank.set(*r, &words);
+                        bank.set(*table, *r, &words);
                     }
                 }
             }

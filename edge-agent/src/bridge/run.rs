@@ -136,7 +136,7 @@ async fn command_subscriber(
 enum Device {
     Modbus {
         ctx: tokio_modbus::client::Context,
-        plan: Vec<(u16, u16)>,
+        plan: Vec<(super::mapping::Table, u16, u16)>,
     },
     Opcua {
         session: std::sync::Arc<::opcua::client::Session>,
@@ -421,6 +421,7 @@ async fn apply(
 #[cfg(test)]
 mod tests {
     use super::super::mapping::parse;
+    use super::super::mapping::Table;
     use super::super::modbus::RegisterBank;
     use super::*;
 
@@ -429,7 +430,7 @@ mod tests {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
         let addr = listener.local_addr().unwrap();
         let bank = RegisterBank::new(256);
-        bank.set(0, &[1500]); // rail 1500 mm
+        bank.set(Table::Holding, 0, &[1500]); // rail 1500 mm
         let server = tokio::spawn(bank.clone().serve(listener, std::future::pending()));
         // One mapping, its e-stop command register varied.
         let mapping = |write_register: u16| {
@@ -492,7 +493,7 @@ type = "bool"
         };
         let key = keys::command("bridged-1", CommandKind::Estop);
         let deadline = tokio::time::Instant::now() + Duration::from_secs(10);
-        while bank.get(20, 1).unwrap()[0] != 1 {
+        while bank.get(Table::Holding, 20, 1).unwrap()[0] != 1 {
             session
                 .put(&key, protocol::encode(&estop).unwrap())
                 .await

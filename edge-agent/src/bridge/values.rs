@@ -1,8 +1,8 @@
-//! Raw device words to protocol values and back, by a mapping [`Point`]: the type, the word
-//! order of 32-bit values, `value = raw * scale + offset` in the point's unit, then the unit
+//! Raw device words to protocol values and back, by a mapping [`Point`]: the type, the byte
+//! order (`abcd`, `cdab`, `badc`, `dcba`), `value = raw * scale + offset` in the point's unit, then the unit
 //! converted to the protocol's (mm -> m, deg -> rad).
 
-use super::mapping::{Point, ValueType, WordOrder};
+use super::mapping::{ByteOrder, Point, ValueType};
 
 /// Why words could not become a value.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -25,20 +25,27 @@ pub enum ValueError {
     },
 }
 
-fn join(words: &[u16], order: WordOrder) -> u32 {
-    let (hi, lo) = match order {
-        WordOrder::Big => (words[0], words[1]),
-        WordOrder::Little => (words[1], words[0]),
+/// The point's registers in the device's order <-> big-endian words (high word first, high
+/// byte first in each): bytes swapped in each register (`badc`, `dcba`), then the words
+/// reversed (`cdab`, `dcba`). Its own inverse.
+fn reorder(words: &[u16], order: ByteOrder) -> Vec<u16> {
+    let mut w: Vec<u16> = if order.swaps_bytes() {
+        words.iter().map(|x| x.swap_bytes()).collect()
+    } else {
+        words.to_vec()
     };
-    (u32::from(hi) << 16) | u32::from(lo)
+    if order.swaps_words() {
+        w.reverse();
+    }
+    w
 }
 
-fn split(v: u32, order: WordOrder) -> Vec<u16> {
-    let (hi, lo) = ((v >> 16) as u16, (v & 0xffff) as u16);
-    match order {
-        WordOrder::Big => vec![hi, lo],
-        WordOrder::Little => vec![lo, hi],
-    }
+fn join32(w: &[u16]) -> u32 {
+    (u32::from(w[0]) << 16) | u32::from(w[1])
+}
+
+fn split32(v: u32) -> [u16; 2] {
+    [(v >> 16) as u16, (v & 0xffff) as u16]
 }
 
 /// The protocol value of `words` (the point's registers, first one first).
@@ -53,20 +60,16 @@ pub fn decode<F>(p: &Point<F>, words: &[u16]) -> Result<f64, ValueError> {
             needs,
         });
     }
+    let w = reorder(&words[..usize::from(needs)], p.order);
     let raw = match p.value_type {
-        ValueType::U16 => f64::from(words[0]),
-        ValueType::I16 => f64::from(words[0] as i16),
-        ValueType::Bool => f64::from(u8::from(words[0] != 0)),
-        ValueType::U32 => f64::from(join(words, p.order)),
-        ValueType::I32 => f64::from(join(words, p.order) as i32),
-        ValueType::F32 => f64::from(f32::from_bits(join(words, p.order))),
+        ValueType::U16 => f64::from(w[0]),
+        ValueType::I16 => f64::from(w[0] as i16),
+        ValueType::Bool => f64::from(u8::from(w[0] != 0)),
+        ValueType::U32 => f64::from(join32(&w)),
+        ValueType::I32 => f64::from(join32(&w) as i32),
+        ValueType::F32 => f64::from(f32::from_bits(join32(&w))),
         ValueType::F64 => {
-            let (a, b) = (join(&words[0..2], p.order), join(&words[2..4], p.order));
-            let bits = match p.order {
-                WordOrder::Big => (u64::from(a) << 32) | u64::from(b),
-                WordOrder::Little => (u64::from(b) << 32) | u64::from(a),
-            };
-            f64::from_bits(bits)
+            f64::from_bits((u64::from(join32(&w[0..2])) << 32) | u64::from(join32(&w[2..4])))
         }
     };
     Ok((raw * p.scale + p.offset) * p.unit.to_protocol())
@@ -91,34 +94,34 @@ pub fn encode<F>(p: &Point<F>, value: f64) -> Result<Vec<u16>, ValueError> {
             Err(out_of_range())
         }
     };
-    Ok(match p.value_type {
-        ValueType::Bool => vec![u16::from(raw != 0.0)],
+    let big: Vec<u16> = match p.value_type {
+        ValueType::Bool => return Ok(vec![u16::from(raw != 0.0)]),
         ValueType::U16 => vec![int(0.0, f64::from(u16::MAX))? as u16],
         ValueType::I16 => vec![int(f64::from(i16::MIN), f64::from(i16::MAX))? as i16 as u16],
-        ValueType::U32 => split(int(0.0, f64::from(u32::MAX))? as u32, p.order),
-        ValueType::I32 => split(
-            int(f64::from(i32::MIN), f64::from(i32::MAX))? as i32 as u32,
-            p.order,
-        ),
+        ValueType::U32 => split32(int(0.0, f64::from(u32::MAX))? as u32).to_vec(),
+        ValueType::I32 => {
+            split32(int(f64::from(i32::MIN), f64::from(i32::MAX))? as i32 as u32).to_vec()
+        }
         ValueType::F32 => {
             let f = raw as f32;
             if !f.is_finite() {
                 return Err(out_of_range());
             }
-            split(f.to_bits(), p.order)
+            split32(f.to_bits()).to_vec()
         }
         ValueType::F64 => {
             if !raw.is_finite() {
                 return Err(out_of_range());
             }
             let bits = raw.to_bits();
-            let (hi, lo) = ((bits >> 32) as u32, (bits & 0xffff_ffff) as u32);
-            match p.order {
-                WordOrder::Big => [split(hi, p.order), split(lo, p.order)].concat(),
-                WordOrder::Little => [split(lo, p.order), split(hi, p.order)].concat(),
-            }
+            [
+                split32((bits >> 32) as u32),
+                split32((bits & 0xffff_ffff) as u32),
+            ]
+            .concat()
         }
-    })
+    };
+    Ok(reorder(&big, p.order))
 }
 
 #[cfg(test)]
@@ -128,14 +131,14 @@ mod tests {
 
     fn point(
         value_type: ValueType,
-        order: WordOrder,
+        order: ByteOrder,
         scale: f64,
         offset: f64,
         unit: Unit,
     ) -> Point<()> {
         Point {
             field: (),
-            location: Location::Register(0),
+            location: Location::Register(super::super::mapping::Table::Holding, 0),
             value_type,
             order,
             scale,
@@ -147,26 +150,49 @@ mod tests {
     #[test]
     fn known_words_decode_to_si() {
         // 1234.5 mm as a big-endian f32: 0x449A 0x5000.
-        let p = point(ValueType::F32, WordOrder::Big, 1.0, 0.0, Unit::Mm);
+        let p = point(ValueType::F32, ByteOrder::Abcd, 1.0, 0.0, Unit::Mm);
         assert!((decode(&p, &[0x449a, 0x5000]).unwrap() - 1.2345).abs() < 1e-9);
-        let p = point(ValueType::F32, WordOrder::Little, 1.0, 0.0, Unit::Mm);
+        let p = point(ValueType::F32, ByteOrder::Cdab, 1.0, 0.0, Unit::Mm);
         assert!((decode(&p, &[0x5000, 0x449a]).unwrap() - 1.2345).abs() < 1e-9);
         // -90.0 degrees as i16 tenths.
-        let p = point(ValueType::I16, WordOrder::Big, 0.1, 0.0, Unit::Deg);
+        let p = point(ValueType::I16, ByteOrder::Abcd, 0.1, 0.0, Unit::Deg);
         let v = decode(&p, &[(-900i16) as u16]).unwrap();
         assert!((v + std::f64::consts::FRAC_PI_2).abs() < 1e-12, "{v}");
         // A current in tenths of mA with an offset.
-        let p = point(ValueType::U16, WordOrder::Big, 0.1, -5.0, Unit::Ma);
+        let p = point(ValueType::U16, ByteOrder::Abcd, 0.1, -5.0, Unit::Ma);
         assert!((decode(&p, &[455]).unwrap() - 40.5).abs() < 1e-12);
-        let p = point(ValueType::Bool, WordOrder::Big, 1.0, 0.0, Unit::None);
+        let p = point(ValueType::Bool, ByteOrder::Abcd, 1.0, 0.0, Unit::None);
         assert!((decode(&p, &[7]).unwrap() - 1.0).abs() < f64::EPSILON);
         assert_eq!(
             decode(
-                &point(ValueType::U32, WordOrder::Big, 1.0, 0.0, Unit::None),
+                &point(ValueType::U32, ByteOrder::Abcd, 1.0, 0.0, Unit::None),
                 &[1]
             ),
             Err(ValueError::Short { got: 1, needs: 2 })
         );
+    }
+
+    #[test]
+    fn the_four_byte_orders_read_the_same_value() {
+        // 1234.5 as an f32 is the bytes A B C D = 44 9A 50 00.
+        for (order, words) in [
+            (ByteOrder::Abcd, [0x449a, 0x5000]),
+            (ByteOrder::Cdab, [0x5000, 0x449a]),
+            (ByteOrder::Badc, [0x9a44, 0x0050]),
+            (ByteOrder::Dcba, [0x0050, 0x9a44]),
+        ] {
+            let p = point(ValueType::F32, order, 1.0, 0.0, Unit::None);
+            assert!(
+                (decode(&p, &words).unwrap() - 1234.5).abs() < 1e-9,
+                "{order:?}"
+            );
+            assert_eq!(encode(&p, 1234.5).unwrap(), words, "{order:?}");
+        }
+        // A 16-bit value: only the bytes of its register swap (-900 = 0xFC7C).
+        let p = point(ValueType::I16, ByteOrder::Badc, 1.0, 0.0, Unit::None);
+        assert!((decode(&p, &[0x7cfc]).unwrap() + 900.0).abs() < 1e-12);
+        let p = point(ValueType::I16, ByteOrder::Cdab, 1.0, 0.0, Unit::None);
+        assert!((decode(&p, &[0xfc7c]).unwrap() + 900.0).abs() < 1e-12);
     }
 
     #[test]
@@ -179,7 +205,12 @@ mod tests {
             (ValueType::I16, -0.5),
             (ValueType::U16, 0.2),
         ] {
-            for order in [WordOrder::Big, WordOrder::Little] {
+            for order in [
+                ByteOrder::Abcd,
+                ByteOrder::Cdab,
+                ByteOrder::Badc,
+                ByteOrder::Dcba,
+            ] {
                 let p = point(t, order, 0.001, 0.0, Unit::M);
                 let words = encode(&p, v).unwrap();
                 let back = decode(&p, &words).unwrap();
@@ -189,7 +220,7 @@ mod tests {
                 );
             }
         }
-        let p = point(ValueType::U16, WordOrder::Big, 1.0, 0.0, Unit::None);
+        let p = point(ValueType::U16, ByteOrder::Abcd, 1.0, 0.0, Unit::None);
         assert!(matches!(
             encode(&p, -1.0),
             Err(ValueError::OutOfRange { .. })
@@ -200,7 +231,7 @@ mod tests {
         ));
         assert_eq!(
             encode(
-                &point(ValueType::Bool, WordOrder::Big, 1.0, 0.0, Unit::None),
+                &point(ValueType::Bool, ByteOrder::Abcd, 1.0, 0.0, Unit::None),
                 1.0
             )
             .unwrap(),
