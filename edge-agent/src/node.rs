@@ -79,7 +79,7 @@ impl Inbox {
             if is_estop {
                 self.estop_overflow.store(true, Ordering::SeqCst);
             }
-            if n <= 10 || n % 1000 == 0 {
+            if n <= 10 || n.is_multiple_of(1000) {
                 tracing::warn!(
                     key,
                     refused = n,
@@ -464,7 +464,7 @@ pub async fn serve(
                 let steps = behind.min(MAX_CATCH_UP);
                 skipped += behind - steps;
                 steps_done += behind;
-                let status_due = loops % status_every == 0;
+                let status_due = loops.is_multiple_of(status_every);
                 for r in &mut robots {
                     if let Err(e) = r.tick(dt, steps, status_due).await {
                         tracing::warn!(robot = r.controller.robot(), "publishing telemetry: {e}");

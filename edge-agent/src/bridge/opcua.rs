@@ -95,17 +95,20 @@ pub async fn connect(
         endpoint: m.address.clone(),
         message,
     };
-    let mut client = ClientBuilder::new()
-        .application_name("twinmesh edge-agent")
-        .application_uri("urn:twinmesh:edge-agent")
-        // Security None still wants an application instance certificate: a self-signed one
-        // made once in a directory of ours (not the working directory).
-        .pki_dir(std::env::temp_dir().join("twinmesh-opcua-pki"))
-        .create_sample_keypair(true)
-        .trust_server_certs(true)
-        .session_retry_limit(0)
-        .client()
-        .map_err(|e| err(format!("client configuration: {e:?}")))?;
+    // Security None still wants an application instance certificate: a self-signed one made
+    // once in a directory of ours (not the working directory), under a lock.
+    let pki = std::env::temp_dir().join("twinmesh-opcua-pki");
+    let mut client = super::with_pki_lock(&pki, || {
+        ClientBuilder::new()
+            .application_name("twinmesh edge-agent")
+            .application_uri("urn:twinmesh:edge-agent")
+            .pki_dir(&pki)
+            .create_sample_keypair(true)
+            .trust_server_certs(true)
+            .session_retry_limit(0)
+            .client()
+    })
+    .map_err(|e| err(format!("client configuration: {e:?}")))?;
     let endpoint: opcua::types::EndpointDescription = (
         m.address.as_str(),
         "None",

@@ -119,25 +119,28 @@ pub fn serve(listener: tokio::net::TcpListener, map: &Mapping) -> Result<OpcuaPl
     let addr = listener
         .local_addr()
         .map_err(|e| ServerError::Server(e.to_string()))?;
-    let (server, handle) = ServerBuilder::new_anonymous("twinmesh emulated PLC")
-        .application_uri("urn:twinmesh:plc-server")
-        .product_uri("urn:twinmesh")
-        .host(addr.ip().to_string())
-        .port(addr.port())
-        // The endpoint is security None only, but the stack wants an application instance
-        // certificate: a self-signed one, made once in a directory of ours.
-        .create_sample_keypair(true)
-        .pki_dir(std::env::temp_dir().join("twinmesh-opcua-plc-pki"))
-        .trust_client_certs(true)
-        .with_node_manager(simple_node_manager(
-            NamespaceMetadata {
-                namespace_uri: NAMESPACE_URI.to_owned(),
-                ..Default::default()
-            },
-            "twinmesh-plc",
-        ))
-        .build()
-        .map_err(ServerError::Server)?;
+    // The endpoint is security None only, but the stack wants an application instance
+    // certificate: a self-signed one, made once in a directory of ours, under a lock.
+    let pki = std::env::temp_dir().join("twinmesh-opcua-plc-pki");
+    let (server, handle) = super::with_pki_lock(&pki, || {
+        ServerBuilder::new_anonymous("twinmesh emulated PLC")
+            .application_uri("urn:twinmesh:plc-server")
+            .product_uri("urn:twinmesh")
+            .host(addr.ip().to_string())
+            .port(addr.port())
+            .create_sample_keypair(true)
+            .pki_dir(&pki)
+            .trust_client_certs(true)
+            .with_node_manager(simple_node_manager(
+                NamespaceMetadata {
+                    namespace_uri: NAMESPACE_URI.to_owned(),
+                    ..Default::default()
+                },
+                "twinmesh-plc",
+            ))
+            .build()
+    })
+    .map_err(ServerError::Server)?;
     let manager = handle
         .node_managers()
         .get_of_type::<SimpleNodeManager>()

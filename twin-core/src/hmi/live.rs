@@ -161,7 +161,7 @@ async fn serve(mut socket: WebSocket, s: Arc<Shared>) {
                         break;
                     }
                 }
-                if fleet_due || frame % FLEET_EVERY == 0 {
+                if fleet_due || frame.is_multiple_of(FLEET_EVERY) {
                     fleet_due = false;
                     let mut all: Vec<Summary> =
                         s.mirror.states(|_| true).iter().map(|st| summary(&s, st, now)).collect();

@@ -65,7 +65,7 @@ fn infinity_script(t: f64, speed: f64, radius: f64, straight_s: f64) -> (f64, f6
         return (speed, 0.0, "straight");
     }
     let w = speed / radius;
-    if k % 2 == 0 {
+    if k.is_multiple_of(2) {
         (speed, w, "turning")
     } else {
         (speed, -w, "turning")
