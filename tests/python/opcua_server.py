@@ -4,7 +4,8 @@ tests).
     python3 opcua_server.py <port>
 
 Endpoint opc.tcp://127.0.0.1:<port>/twin, security None, anonymous. Namespace 2 holds
-`ns=2;s=Robot.Rail` (Double, 1.2345, m) and the writable command `ns=2;s=Cmd.EStop`
+`ns=2;s=Robot.Rail` (Double, 1.2345, m), `ns=2;s=Robot.Joint1` (Double, degrees: counts
+0, 1, ... 89 and again, one step every 50 ms) and the writable command `ns=2;s=Cmd.EStop`
 (Boolean). Prints `ready` when it serves and `estop=<value>` whenever the command changes.
 """
 import asyncio
@@ -24,12 +25,16 @@ async def main():
     objects = server.nodes.objects
     robot = await objects.add_object(ua.NodeId("Robot", idx), "Robot")
     await robot.add_variable(ua.NodeId("Robot.Rail", idx), "Rail", 1.2345, ua.VariantType.Double)
+    joint1 = await robot.add_variable(ua.NodeId("Robot.Joint1", idx), "Joint1", 0.0, ua.VariantType.Double)
     estop = await robot.add_variable(ua.NodeId("Cmd.EStop", idx), "EStop", False, ua.VariantType.Boolean)
     await estop.set_writable()
     async with server:
         print("ready", flush=True)
         last = None
+        k = 0
         while True:
+            k += 1
+            await joint1.write_value(float(k % 90))
             v = await estop.read_value()
             if v != last:
                 print(f"estop={v}", flush=True)

@@ -151,6 +151,18 @@ table = "coil"
 
 #[tokio::test(flavor = "multi_thread")]
 async fn an_asyncua_server_is_mirrored_and_commanded_through_the_bridge() {
+    asyncua_server_through_the_bridge("poll").await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn an_asyncua_server_is_mirrored_through_a_subscription() {
+    asyncua_server_through_the_bridge("subscribe").await;
+}
+
+/// An asyncua server mirrored through the OPC UA bridge in `mode` (poll or subscribe): its
+/// fixed and changing values reach the twin, twinctl's e-stop lands in its node, the robot
+/// goes offline when the server dies.
+async fn asyncua_server_through_the_bridge(mode: &str) {
     let _serial = twinmesh_tests::serial().await;
     let port = free_port();
     let server = Proc::start_program(
@@ -176,11 +188,17 @@ kind = "wiring7"
 source = "opcua"
 address = "opc.tcp://127.0.0.1:{port}/twin"
 poll_hz = 20
+mode = "{mode}"
 
 [[read]]
 field = "joints.position.rail"
 node = "ns=2;s=Robot.Rail"
 unit = "m"
+
+[[read]]
+field = "joints.position.joint1"
+node = "ns=2;s=Robot.Joint1"
+unit = "deg"
 
 [[write]]
 field = "cmd.estop"
@@ -191,7 +209,7 @@ type = "bool"
     )
     .unwrap();
     let mesh = Mesh::twin();
-    let _bridge = Proc::start(
+    let bridge = Proc::start(
         "edge-agent",
         &[
             "--source".into(),
@@ -208,6 +226,21 @@ type = "bool"
     })
     .await;
     assert!((st.joints.position[0] - 1.2345).abs() < 1e-9, "{st:?}");
+    // The counting node: whole degrees, and it moves on.
+    let first = st.joints.position[1].to_degrees();
+    assert!((first - first.round()).abs() < 1e-6, "{st:?}");
+    wait_for(Duration::from_secs(5), "ua-1's joint1 changes", || async {
+        twin_state(&s, "ua-1")
+            .await
+            .filter(|x| (x.joints.position[1].to_degrees() - first).abs() > 0.5)
+    })
+    .await;
+    assert_eq!(
+        bridge.log().contains("bridge: subscribed to 2 nodes"),
+        mode == "subscribe",
+        "{}",
+        bridge.log()
+    );
     let _ = mesh.twinctl(&["estop", "ua-1"]);
     wait_for(
         Duration::from_secs(10),

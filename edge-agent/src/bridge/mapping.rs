@@ -7,7 +7,10 @@
 //! source = "modbus"              # modbus | opcua
 //! address = "127.0.0.1:5020"     # host:port, or opc.tcp://host:port/path for opcua
 //! unit_id = 1                    # modbus only (default 1)
-//! poll_hz = 50                   # default 50
+//! poll_hz = 50                   # default 50: the poll rate, or a subscription's publishing
+//!                                # rate
+//! mode = "poll"                  # poll | subscribe (opcua: monitored items on a subscription,
+//!                                # the device sends changes; default poll)
 //!
 //! [[read]]
 //! field = "joints.position.rail" # joints.position.<joint>, joints.velocity.<joint>,
@@ -50,6 +53,16 @@ pub struct MappingError {
     pub field: String,
     /// What is wrong and what is accepted.
     pub message: String,
+}
+
+/// How the bridge learns the device's values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// It reads every point at `poll_hz`.
+    Poll,
+    /// OPC UA: the points are monitored items of a subscription published at `poll_hz`; the
+    /// device sends what changed, the bridge publishes at each notification.
+    Subscribe,
 }
 
 /// The device protocol.
@@ -276,8 +289,10 @@ pub struct Mapping {
     pub address: String,
     /// Modbus unit id.
     pub unit_id: u8,
-    /// Poll rate, Hz.
+    /// Poll rate (or a subscription's publishing rate), Hz.
     pub poll_hz: f64,
+    /// Polled, or subscribed to (OPC UA).
+    pub mode: Mode,
     /// Telemetry fields.
     pub reads: Vec<Point<ReadField>>,
     /// Command fields.
@@ -293,6 +308,7 @@ struct RawFile {
     address: Spanned<String>,
     unit_id: Option<Spanned<i64>>,
     poll_hz: Option<Spanned<f64>>,
+    mode: Option<Spanned<String>>,
     #[serde(default)]
     read: Vec<RawPoint>,
     #[serde(default)]
@@ -408,6 +424,7 @@ pub fn parse(text: &str) -> Result<Mapping, MappingError> {
     if source == Source::Modbus {
         check_overlaps(&cx, &raw.read, &reads, &raw.write, &writes)?;
     }
+    let mode = mode(&cx, &raw, source)?;
     Ok(Mapping {
         robot: raw.robot.into_inner(),
         kind,
@@ -415,6 +432,7 @@ pub fn parse(text: &str) -> Result<Mapping, MappingError> {
         address,
         unit_id,
         poll_hz,
+        mode,
         reads,
         writes,
     })
@@ -482,6 +500,26 @@ fn device(
         }
     };
     Ok((kind, source, address, unit_id, poll_hz))
+}
+
+fn mode(cx: &Ctx<'_>, raw: &RawFile, source: Source) -> Result<Mode, MappingError> {
+    let Some(m) = &raw.mode else {
+        return Ok(Mode::Poll);
+    };
+    match (m.get_ref().as_str(), source) {
+        ("poll", _) => Ok(Mode::Poll),
+        ("subscribe", Source::Opcua) => Ok(Mode::Subscribe),
+        ("subscribe", Source::Modbus) => cx.err(
+            m.span(),
+            "mode",
+            "Modbus TCP has no subscriptions: use mode = \"poll\"",
+        ),
+        (other, _) => cx.err(
+            m.span(),
+            "mode",
+            format!("`{other}`: use poll or subscribe"),
+        ),
+    }
 }
 
 fn joint_index(
@@ -778,7 +816,7 @@ type = "bool"
         let m = parse(GOOD).unwrap();
         assert_eq!(m.kind, RobotKind::Wiring7);
         assert_eq!(m.source, Source::Modbus);
-        assert_eq!((m.unit_id, m.poll_hz), (1, 50.0));
+        assert_eq!((m.unit_id, m.poll_hz, m.mode), (1, 50.0, Mode::Poll));
         assert_eq!(m.reads[0].field, ReadField::JointPosition(0));
         assert_eq!(m.reads[0].location, Location::Register(Table::Holding, 0));
         assert_eq!(m.reads[0].value_type, ValueType::F32);
@@ -895,6 +933,24 @@ unit = "deg"
         assert_eq!(m.reads[0].field, ReadField::JointPosition(1));
         let e = error_of(&text.replace("node = \"ns=2;s=Robot.Joint1\"", "register = 3"));
         assert_eq!((e.line, e.field.as_str()), (8, "read[0].register"), "{e}");
+        assert_eq!(
+            parse(&text.replace(
+                "source = \"opcua\"",
+                "source = \"opcua\"\nmode = \"subscribe\""
+            ))
+            .unwrap()
+            .mode,
+            Mode::Subscribe
+        );
+        let e =
+            error_of(&text.replace("source = \"opcua\"", "source = \"opcua\"\nmode = \"push\""));
+        assert_eq!((e.line, e.field.as_str()), (4, "mode"), "{e}");
+        let e = error_of(&GOOD.replace(
+            "source = \"modbus\"",
+            "source = \"modbus\"\nmode = \"subscribe\"",
+        ));
+        assert_eq!((e.line, e.field.as_str()), (4, "mode"), "{e}");
+        assert!(e.message.contains("no subscriptions"), "{e}");
         let e = error_of(&text.replace("unit = \"deg\"", "unit = \"deg\"\ntable = \"input\""));
         assert_eq!((e.line, e.field.as_str()), (11, "read[0].table"), "{e}");
     }

@@ -1,15 +1,16 @@
-//! OPC UA (async-opcua client): reads of the mapped nodes' values and writes of commands. The
-//! mapping's `type` is the node's data type for writes; reads accept any numeric or boolean
-//! value, then scale, offset and unit as for registers.
+//! OPC UA (async-opcua client): reads of the mapped nodes' values, or a subscription with a
+//! monitored item per node (`mode = "subscribe"`), and writes of commands. The mapping's
+//! `type` is the node's data type for writes; reads accept any numeric or boolean value, then
+//! scale, offset and unit as for registers.
 
 use std::collections::HashMap;
 use std::str::FromStr;
 use std::sync::Arc;
 
-use opcua::client::{ClientBuilder, IdentityToken, Session};
+use opcua::client::{ClientBuilder, DataChangeCallback, IdentityToken, MonitoredItem, Session};
 use opcua::types::{
-    AttributeId, DataValue, MessageSecurityMode, NodeId, NumericRange, ReadValueId,
-    TimestampsToReturn, UserTokenPolicy, Variant, WriteValue,
+    AttributeId, DataValue, MessageSecurityMode, MonitoredItemCreateRequest, NodeId, NumericRange,
+    ReadValueId, TimestampsToReturn, UserTokenPolicy, Variant, WriteValue,
 };
 
 use super::mapping::{Location, Mapping, Point, ReadField, Unit, ValueType};
@@ -156,29 +157,129 @@ pub async fn read_all(
         })?;
     let mut out = HashMap::new();
     for (p, dv) in m.reads.iter().zip(values) {
-        let node = match &p.location {
-            Location::Node(n) => n.clone(),
-            Location::Register(t, r) => format!("{t} {r}"),
-        };
-        let bad = |message: String| OpcuaError::Node {
+        let v = value_of(p, &dv).map_err(|message| OpcuaError::Node {
             endpoint: m.address.clone(),
-            node: node.clone(),
+            node: node_name(p),
             message,
-        };
-        if let Some(status) = dv.status {
-            if !status.is_good() {
-                return Err(bad(format!("status {status}")));
-            }
-        }
-        let raw = dv
-            .value
-            .as_ref()
-            .and_then(number)
-            .ok_or_else(|| bad(format!("value {:?} is not a number", dv.value)))?;
-        let unit: Unit = p.unit;
-        out.insert(p.field, (raw * p.scale + p.offset) * unit.to_protocol());
+        })?;
+        out.insert(p.field, v);
     }
     Ok(out)
+}
+
+fn node_name<F>(p: &Point<F>) -> String {
+    match &p.location {
+        Location::Node(n) => n.clone(),
+        Location::Register(t, r) => format!("{t} {r}"),
+    }
+}
+
+/// The protocol value of a node's data value: a good status and a number, scaled.
+fn value_of<F>(p: &Point<F>, dv: &DataValue) -> Result<f64, String> {
+    if let Some(status) = dv.status {
+        if !status.is_good() {
+            return Err(format!("status {status}"));
+        }
+    }
+    let raw = dv
+        .value
+        .as_ref()
+        .and_then(number)
+        .ok_or_else(|| format!("value {:?} is not a number", dv.value))?;
+    let unit: Unit = p.unit;
+    Ok((raw * p.scale + p.offset) * unit.to_protocol())
+}
+
+/// What a subscription delivered so far: the latest value of each point, and the first bad
+/// value (a node with a bad status or not a number), which ends the bridge's session.
+#[derive(Debug, Default)]
+pub struct Latest {
+    /// The newest value per field.
+    pub values: HashMap<ReadField, f64>,
+    /// Set by a bad notification.
+    pub error: Option<String>,
+}
+
+/// A subscription of the mapping's read nodes: `latest` is updated by every notification,
+/// then `changed` is notified (once per batch: waiters wake once for several items).
+#[derive(Debug, Clone)]
+pub struct Subscribed {
+    /// See [`Latest`].
+    pub latest: Arc<parking_lot::Mutex<Latest>>,
+    /// Woken after each notification.
+    pub changed: Arc<tokio::sync::Notify>,
+}
+
+/// Subscribes to every read node of `m`: one subscription published at `m.poll_hz`, one
+/// monitored item per point (sampled as fast as the server samples, queue of one).
+///
+/// # Errors
+/// The subscription or an item was refused.
+pub async fn subscribe(session: &Session, m: &Mapping) -> Result<Subscribed, OpcuaError> {
+    let service = |message: String| OpcuaError::Service {
+        endpoint: m.address.clone(),
+        message,
+    };
+    let sub = Subscribed {
+        latest: Arc::default(),
+        changed: Arc::new(tokio::sync::Notify::new()),
+    };
+    let (latest, changed, reads) = (
+        Arc::clone(&sub.latest),
+        Arc::clone(&sub.changed),
+        m.reads.clone(),
+    );
+    let callback = DataChangeCallback::new(move |dv: DataValue, item: &MonitoredItem| {
+        let Some(p) = usize::try_from(item.client_handle())
+            .ok()
+            .and_then(|h| h.checked_sub(1))
+            .and_then(|i| reads.get(i))
+        else {
+            return;
+        };
+        {
+            let mut l = latest.lock();
+            match value_of(p, &dv) {
+                Ok(v) => {
+                    l.values.insert(p.field, v);
+                }
+                Err(e) => {
+                    l.error.get_or_insert(format!("node {}: {e}", node_name(p)));
+                }
+            }
+        }
+        changed.notify_one();
+    });
+    let period = std::time::Duration::from_secs_f64(1.0 / m.poll_hz);
+    let id = session
+        .create_subscription(period, 60, 10, 0, 0, true, callback)
+        .await
+        .map_err(|e| service(format!("create subscription: {e}")))?;
+    let mut items = Vec::new();
+    for (i, p) in m.reads.iter().enumerate() {
+        let node =
+            node_of(p).ok_or_else(|| service(format!("{} is not a node id", node_name(p))))?;
+        let mut item = MonitoredItemCreateRequest::from(node);
+        item.requested_parameters.client_handle = u32::try_from(i + 1).unwrap_or(u32::MAX);
+        item.requested_parameters.sampling_interval = 0.0;
+        item.requested_parameters.queue_size = 1;
+        item.requested_parameters.discard_oldest = true;
+        items.push(item);
+    }
+    let created = session
+        .create_monitored_items(id, TimestampsToReturn::Neither, items)
+        .await
+        .map_err(|e| service(format!("create monitored items: {e}")))?;
+    for (p, c) in m.reads.iter().zip(&created) {
+        if !c.result.status_code.is_good() {
+            return Err(OpcuaError::Node {
+                endpoint: m.address.clone(),
+                node: node_name(p),
+                message: format!("monitored item refused: {}", c.result.status_code),
+            });
+        }
+    }
+    Ok(sub)
 }
 
 /// Writes `value` (protocol units) to the point's node.

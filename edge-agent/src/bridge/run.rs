@@ -18,8 +18,8 @@ use protocol::messages::telemetry::{
 use tokio::sync::mpsc;
 use zenoh::Session;
 
-use super::mapping::Source;
 use super::mapping::{Mapping, Point, ReadField, WriteField};
+use super::mapping::{Mode, Source};
 use super::sample::{self, Note, Seqs, Tracker};
 use super::{modbus, opcua};
 
@@ -141,6 +141,8 @@ enum Device {
     Opcua {
         session: std::sync::Arc<::opcua::client::Session>,
         event_loop: tokio::task::JoinHandle<::opcua::types::StatusCode>,
+        /// With `mode = "subscribe"`: the subscription's latest values.
+        subscribed: Option<opcua::Subscribed>,
     },
 }
 
@@ -175,13 +177,31 @@ impl Device {
                     }),
                     Err(_) => Err(format!("`{}` is not host:port", m.address)),
                 },
-                Source::Opcua => opcua::connect(m)
-                    .await
-                    .map(|(session, event_loop)| Self::Opcua {
-                        session,
-                        event_loop,
-                    })
-                    .map_err(|e| e.to_string()),
+                Source::Opcua => match opcua::connect(m).await {
+                    Ok((session, event_loop)) => {
+                        let subscribed = match m.mode {
+                            Mode::Poll => Ok(None),
+                            Mode::Subscribe => {
+                                opcua::subscribe(&session, m).await.map(|sub| {
+                                    tracing::info!(device = %m.address, "bridge: subscribed to {} nodes, published every {:.0} ms", m.reads.len(), 1000.0 / m.poll_hz);
+                                    Some(sub)
+                                })
+                            }
+                        };
+                        match subscribed {
+                            Ok(subscribed) => Ok(Self::Opcua {
+                                session,
+                                event_loop,
+                                subscribed,
+                            }),
+                            Err(e) => {
+                                event_loop.abort();
+                                Err(e.to_string())
+                            }
+                        }
+                    }
+                    Err(e) => Err(e.to_string()),
+                },
             };
             match attempt {
                 Ok(d) => return d,
@@ -192,6 +212,45 @@ impl Device {
             tokio::time::sleep(*backoff).await;
             *backoff = (*backoff * 2).min(MAX);
         }
+    }
+
+    /// The subscription's wake-up, when the device is subscribed to.
+    fn changed(&self) -> Option<std::sync::Arc<tokio::sync::Notify>> {
+        match self {
+            Self::Opcua {
+                subscribed: Some(s),
+                ..
+            } => Some(std::sync::Arc::clone(&s.changed)),
+            _ => None,
+        }
+    }
+
+    /// A subscribed device's values after a notification: `Ok(None)` until every point has
+    /// had its first value; the error of a bad value or a closed session.
+    fn latest(&self, m: &Mapping) -> Result<Option<HashMap<ReadField, f64>>, String> {
+        let Self::Opcua {
+            subscribed: Some(s),
+            event_loop,
+            ..
+        } = self
+        else {
+            return Ok(None);
+        };
+        if event_loop.is_finished() {
+            return Err(format!("opc ua {}: session closed", m.address));
+        }
+        let l = s.latest.lock();
+        if let Some(e) = &l.error {
+            return Err(format!("opc ua {}: {e}", m.address));
+        }
+        Ok((l.values.len() == m.reads.len()).then(|| l.values.clone()))
+    }
+
+    /// A subscribed device still answers: its session runs, no bad value came, and a read of
+    /// every point succeeds.
+    async fn check(&mut self, m: &Mapping) -> Result<(), String> {
+        self.latest(m)?;
+        self.read(m).await.map(|_| ())
     }
 
     async fn read(&mut self, m: &Mapping) -> Result<HashMap<ReadField, f64>, String> {
@@ -289,8 +348,12 @@ pub async fn run_device(
         let mut token = None;
         let mut interval = tokio::time::interval(period);
         interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+        // Subscribed: the device sends its changes; a read of every point each
+        // `HEALTH_PERIOD` checks that it still answers.
+        let changed = device.changed();
+        let mut health = tokio::time::interval(HEALTH_PERIOD);
         let failure: String = loop {
-            tokio::select! {
+            let values = tokio::select! {
                 biased;
                 () = &mut shutdown => return Ok(()),
                 Some(c) = estops.recv() => {
@@ -298,6 +361,7 @@ pub async fn run_device(
                         let note = Note { severity: Severity::Alarm, code: "command.rejected", message: format!("e-stop not written to the device: {e}"), subject: None };
                         out.event(&m, note, tick, protocol::time::now_ns()).await?;
                     }
+                    continue;
                 }
                 Some(c) = rx.recv() => {
                     let result = apply(&mut device, &m, &by_field, &c).await;
@@ -308,25 +372,31 @@ pub async fn run_device(
                         };
                         out.event(&m, note, tick, protocol::time::now_ns()).await?;
                     }
+                    continue;
                 }
-                _ = interval.tick() => {
-                    let values = match device.read(&m).await {
-                        Ok(v) => v,
-                        Err(e) => break e,
-                    };
-                    if token.is_none() {
-                        let alive = keys::alive(&id);
-                        token = Some(session.liveliness().declare_token(alive.clone()).await.map_err(|e| LinkError::zenoh(format!("declare liveliness token {alive}"), &e))?);
-                        backoff = FIRST;
-                        tracing::info!(device = %m.address, robot = %id, "bridge: device answering, robot online");
-                    }
-                    tick += 1;
-                    let stamp = protocol::time::now_ns();
-                    out.poll(&m, &values, tick, stamp).await?;
-                    for note in tracker.poll(&values, now_s()) {
-                        out.event(&m, note, tick, stamp).await?;
-                    }
-                }
+                _ = interval.tick(), if changed.is_none() => match device.read(&m).await {
+                    Ok(v) => v,
+                    Err(e) => break e,
+                },
+                () = notified(changed.as_deref()), if changed.is_some() => match device.latest(&m) {
+                    Ok(Some(v)) => v,
+                    Ok(None) => continue,
+                    Err(e) => break e,
+                },
+                _ = health.tick(), if changed.is_some() => match device.check(&m).await {
+                    Ok(()) => continue,
+                    Err(e) => break e,
+                },
+            };
+            if token.is_none() {
+                token = Some(online(session, &m).await?);
+                backoff = FIRST;
+            }
+            tick += 1;
+            let stamp = protocol::time::now_ns();
+            out.poll(&m, &values, tick, stamp).await?;
+            for note in tracker.poll(&values, now_s()) {
+                out.event(&m, note, tick, stamp).await?;
             }
         };
         if let Some(note) = tracker.lost() {
@@ -337,6 +407,32 @@ pub async fn run_device(
         tracing::warn!(robot = %id, "bridge: {failure}; robot offline, reconnecting in {backoff:?}");
         tokio::time::sleep(backoff).await;
         backoff = (backoff * 2).min(MAX);
+    }
+}
+
+/// The robot's liveliness token, declared when its device answers.
+async fn online(
+    session: &Session,
+    m: &Mapping,
+) -> Result<zenoh::liveliness::LivelinessToken, BridgeError> {
+    let alive = keys::alive(&m.robot);
+    let token = session
+        .liveliness()
+        .declare_token(alive.clone())
+        .await
+        .map_err(|e| LinkError::zenoh(format!("declare liveliness token {alive}"), &e))?;
+    tracing::info!(device = %m.address, robot = %m.robot, "bridge: device answering, robot online");
+    Ok(token)
+}
+
+/// How often a subscribed device is read to check that it still answers.
+const HEALTH_PERIOD: Duration = Duration::from_secs(1);
+
+/// Waits for the subscription's next notification (never, without one).
+async fn notified(changed: Option<&tokio::sync::Notify>) {
+    match changed {
+        Some(n) => n.notified().await,
+        None => std::future::pending().await,
     }
 }
 
