@@ -3,9 +3,10 @@
 //!
 //! One `edge-agent` emulates a wiring robot (`bench-cell`) and serves its PLC both as Modbus
 //! TCP registers and as an OPC UA address space (`--plc-listen`, the shipped mappings in
-//! `deploy/mappings/`); two more `edge-agent --source modbus|opcua` processes bridge that PLC
-//! as `bench-cell-mb` and `bench-cell-ua`, polling at the mappings' 50 Hz; one fresh
-//! `twin-core` mirrors all three. The bench drives the rail back and forth so that every tick
+//! `deploy/mappings/`); three more `edge-agent --source modbus|opcua` processes bridge that
+//! PLC as `bench-cell-mb` and `bench-cell-ua`, polling at the mappings' 50 Hz, and as
+//! `bench-cell-uas`, an OPC UA subscription published at 50 Hz (`mode = "subscribe"`); one
+//! fresh `twin-core` mirrors all four. The bench drives the rail back and forth so that every tick
 //! has its own rail position, and:
 //!
 //! - subscribes to the emulated robot's joints: each rail position with its emission stamp,
@@ -62,14 +63,17 @@ pub struct BridgeArgs {
 const EMU: &str = "bench-cell";
 const MB: &str = "bench-cell-mb";
 const UA: &str = "bench-cell-ua";
-const ROBOTS: [&str; 3] = [EMU, MB, UA];
+const UAS: &str = "bench-cell-uas";
+const ROBOTS: [&str; 4] = [EMU, MB, UA, UAS];
 
-/// A shipped mapping with another robot id and device address, written to `dir`.
+/// A shipped mapping with another robot id and device address (and `mode`, when given),
+/// written to `dir`.
 fn mapping_for(
     src: &std::path::Path,
     dir: &std::path::Path,
     robot: &str,
     address: &str,
+    mode: Option<&str>,
 ) -> anyhow::Result<PathBuf> {
     let text = std::fs::read_to_string(src).with_context(|| {
         format!(
@@ -83,7 +87,10 @@ fn mapping_for(
             if l.starts_with("robot = ") {
                 format!("robot = \"{robot}\"")
             } else if l.starts_with("address = ") {
-                format!("address = \"{address}\"")
+                match mode {
+                    Some(m) => format!("address = \"{address}\"\nmode = \"{m}\""),
+                    None => format!("address = \"{address}\""),
+                }
             } else {
                 l.to_owned()
             }
@@ -129,13 +136,10 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
     let (mb_port, ua_port) = (free_port()?, free_port()?);
     let mb_map = args.mappings.join("wiring7-plc.toml");
     let ua_map = args.mappings.join("wiring7-opcua.toml");
-    let mb_bridge = mapping_for(&mb_map, &tmp, MB, &format!("127.0.0.1:{mb_port}"))?;
-    let ua_bridge = mapping_for(
-        &ua_map,
-        &tmp,
-        UA,
-        &format!("opc.tcp://127.0.0.1:{ua_port}/"),
-    )?;
+    let mb_bridge = mapping_for(&mb_map, &tmp, MB, &format!("127.0.0.1:{mb_port}"), None)?;
+    let ua_address = format!("opc.tcp://127.0.0.1:{ua_port}/");
+    let ua_bridge = mapping_for(&ua_map, &tmp, UA, &ua_address, None)?;
+    let uas_bridge = mapping_for(&ua_map, &tmp, UAS, &ua_address, Some("subscribe"))?;
 
     let (twin, _emu, bridges) = start(
         args.device_rate_hz,
@@ -143,12 +147,12 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
         mb_port,
         ua_port,
         [&mb_map, &ua_map],
-        [&mb_bridge, &ua_bridge],
+        [&mb_bridge, &ua_bridge, &uas_bridge],
     )
     .await?;
     let s = twin.session.clone();
     eprintln!(
-        "all three mirrored; {} sweeps of {} s ...",
+        "all four mirrored; {} sweeps of {} s ...",
         args.sweeps, args.sweep_s
     );
 
@@ -180,13 +184,14 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
         md,
         "A wiring robot emulated by `edge-agent --plc-listen` (Modbus TCP and OPC UA, the shipped \
          mappings), bridged back by `edge-agent --source modbus` and `--source opcua` (50 Hz \
-         polling), all three mirrored by one twin-core, Zenoh peers on this machine. The emulated \
+         polling) and by `--source opcua` with `mode = \"subscribe\"` (a subscription published \
+         every 20 ms, items sampled as fast as the server samples), all four mirrored by one twin-core, Zenoh peers on this machine. The emulated \
          controller and its PLC cycle at {} Hz. {} rail \
          sweeps of {} s (0.5 m <-> 2.5 m). Device time = the emulated tick's stamp (the PLC's \
          registers and nodes are written in that tick); mirror time = the twin's `last_update_ns` \
          when the bench, polling the twin's state, first saw that rail position. Positions \
          that match no single tick (rail at rest, the sweeps' ends) are left out; the bench polls \
-         three robots in turn, so it sees only some of the mirrored positions. Change -> mirror: \
+         four robots in turn, so it sees only some of the mirrored positions. Change -> mirror: \
          for every device tick of a sweep, the time until the mirror holds that tick's value or a \
          later one (a bridge reads every 20 ms, so a change waits for the next poll: half a period \
          on average). Age of a mirrored value: mirror time minus the device time of the value \
@@ -200,15 +205,15 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
     super::write_results(&args.out, &md)
 }
 
-/// Starts a fresh twin, the emulated robot with both PLC servers and the two bridges, and
-/// waits until the twin mirrors all three online.
+/// Starts a fresh twin, the emulated robot with both PLC servers and the three bridges, and
+/// waits until the twin mirrors all four online.
 async fn start(
     device_rate_hz: f64,
     dir: &std::path::Path,
     mb_port: u16,
     ua_port: u16,
     plc_maps: [&std::path::Path; 2],
-    bridge_maps: [&std::path::Path; 2],
+    bridge_maps: [&std::path::Path; 3],
 ) -> anyhow::Result<(FreshTwin, Child, Vec<Child>)> {
     let twin = FreshTwin::start(dir).await?;
     let s = &twin.session;
@@ -232,7 +237,11 @@ async fn start(
     connect(&mut emu_args);
     let emu = spawn(&dir.join("edge-agent"), &emu_args)?;
     let mut bridges = Vec::new();
-    for (source, map) in [("modbus", bridge_maps[0]), ("opcua", bridge_maps[1])] {
+    for (source, map) in [
+        ("modbus", bridge_maps[0]),
+        ("opcua", bridge_maps[1]),
+        ("opcua", bridge_maps[2]),
+    ] {
         let mut a = vec![
             "--source".into(),
             source.into(),
@@ -340,6 +349,11 @@ fn table(seen: &BTreeMap<&str, Vec<Obs>>, series: &[(f64, u64)]) -> anyhow::Resu
             "OPC UA bridge: PLC nodes -> 50 Hz read -> twin mirror",
             1e-7,
         ),
+        (
+            UAS,
+            "OPC UA bridge: PLC nodes -> subscription published at 50 Hz -> twin mirror",
+            1e-7,
+        ),
     ] {
         let obs = seen.get(r).cloned().unwrap_or_default();
         // (device time, mirror time) of every matched observation, in device time order.
@@ -401,9 +415,10 @@ fn table(seen: &BTreeMap<&str, Vec<Obs>>, series: &[(f64, u64)]) -> anyhow::Resu
     let emu = p50s[EMU].max(1e-3);
     writeln!(
         table,
-        "\nRatio of medians to the emulator path: Modbus {:.1}x, OPC UA {:.1}x.",
+        "\nRatio of medians to the emulator path: Modbus {:.1}x, OPC UA read {:.1}x, OPC UA subscription {:.1}x.",
         p50s[MB] / emu,
-        p50s[UA] / emu
+        p50s[UA] / emu,
+        p50s[UAS] / emu
     )?;
     Ok(table)
 }
