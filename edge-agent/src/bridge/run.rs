@@ -247,10 +247,10 @@ impl Device {
     }
 
     /// A subscribed device still answers: its session runs, no bad value came, and a read of
-    /// every point succeeds.
-    async fn check(&mut self, m: &Mapping) -> Result<(), String> {
+    /// every point succeeds (its values).
+    async fn check(&mut self, m: &Mapping) -> Result<HashMap<ReadField, f64>, String> {
         self.latest(m)?;
-        self.read(m).await.map(|_| ())
+        self.read(m).await
     }
 
     async fn read(&mut self, m: &Mapping) -> Result<HashMap<ReadField, f64>, String> {
@@ -349,7 +349,7 @@ pub async fn run_device(
         let mut interval = tokio::time::interval(period);
         interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
         // Subscribed: the device sends its changes; a read of every point each
-        // `HEALTH_PERIOD` checks that it still answers.
+        // `HEALTH_PERIOD` checks that it still answers (and is published too).
         let changed = device.changed();
         let mut health = tokio::time::interval(HEALTH_PERIOD);
         let failure: String = loop {
@@ -383,8 +383,10 @@ pub async fn run_device(
                     Ok(None) => continue,
                     Err(e) => break e,
                 },
+                // Also published: a device at rest sends no notification, and the tracker's
+                // timeouts need a value now and then.
                 _ = health.tick(), if changed.is_some() => match device.check(&m).await {
-                    Ok(()) => continue,
+                    Ok(v) => v,
                     Err(e) => break e,
                 },
             };
