@@ -109,6 +109,9 @@ impl Drop for OpcuaPlc {
     }
 }
 
+/// The shortest publishing and sampling interval the emulated PLC's subscriptions accept, ms.
+pub const MIN_INTERVAL_MS: f64 = 10.0;
+
 /// Serves the points of `map` on `listener` (security None, anonymous): reads as read-only
 /// variables, writes as writable ones, initial values 0.
 ///
@@ -122,8 +125,15 @@ pub fn serve(listener: tokio::net::TcpListener, map: &Mapping) -> Result<OpcuaPl
     // The endpoint is security None only, but the stack wants an application instance
     // certificate: a self-signed one, made once in a directory of ours, under a lock.
     let pki = std::env::temp_dir().join("twinmesh-opcua-plc-pki");
+    // A PLC's cycle is a few ms: subscriptions publish and sample down to 10 ms (the stack's
+    // default floor is 100 ms, its subscription timer ticking every 100 ms).
+    let mut limits = opcua::server::Limits::default();
+    limits.subscriptions.min_publishing_interval_ms = MIN_INTERVAL_MS;
+    limits.subscriptions.min_sampling_interval_ms = MIN_INTERVAL_MS;
     let (server, handle) = super::with_pki_lock(&pki, || {
         ServerBuilder::new_anonymous("twinmesh emulated PLC")
+            .limits(limits)
+            .subscription_poll_interval_ms(MIN_INTERVAL_MS as u64)
             .application_uri("urn:twinmesh:plc-server")
             .product_uri("urn:twinmesh")
             .host(addr.ip().to_string())
