@@ -276,6 +276,21 @@ pub struct Point<F> {
     pub unit: Unit,
 }
 
+impl<F> Point<F> {
+    /// The protocol value of a raw device value: `raw * scale + offset` in the point's unit,
+    /// converted to the protocol's.
+    #[must_use]
+    pub fn to_protocol(&self, raw: f64) -> f64 {
+        (raw * self.scale + self.offset) * self.unit.to_protocol()
+    }
+
+    /// The raw device value of a protocol value (the inverse of [`Point::to_protocol`]).
+    #[must_use]
+    pub fn to_raw(&self, value: f64) -> f64 {
+        (value / self.unit.to_protocol() - self.offset) / self.scale
+    }
+}
+
 /// A checked mapping file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mapping {

@@ -13,7 +13,7 @@ use opcua::types::{
     ReadValueId, TimestampsToReturn, UserTokenPolicy, Variant, WriteValue,
 };
 
-use super::mapping::{Location, Mapping, Point, ReadField, Unit, ValueType};
+use super::mapping::{Location, Mapping, Point, ReadField, ValueType};
 
 /// An OPC UA request that failed.
 #[derive(Debug, thiserror::Error)]
@@ -65,7 +65,7 @@ pub fn number(v: &Variant) -> Option<f64> {
 /// The variant of the point's type holding the raw value of protocol value `value`.
 #[must_use]
 pub fn variant<F>(p: &Point<F>, value: f64) -> Option<Variant> {
-    let raw = (value / p.unit.to_protocol() - p.offset) / p.scale;
+    let raw = p.to_raw(value);
     let r = raw.round();
     Some(match p.value_type {
         ValueType::Bool => Variant::Boolean(raw != 0.0),
@@ -186,8 +186,7 @@ fn value_of<F>(p: &Point<F>, dv: &DataValue) -> Result<f64, String> {
         .as_ref()
         .and_then(number)
         .ok_or_else(|| format!("value {:?} is not a number", dv.value))?;
-    let unit: Unit = p.unit;
-    Ok((raw * p.scale + p.offset) * unit.to_protocol())
+    Ok(p.to_protocol(raw))
 }
 
 /// What a subscription delivered so far: the latest value of each point, and the first bad

@@ -66,7 +66,7 @@ impl NodeStore {
             0.0,
         );
         let raw = number(dv.value.as_ref()?)?;
-        Some((raw * p.scale + p.offset) * p.unit.to_protocol())
+        Some(p.to_protocol(raw))
     }
 
     /// Sets the points to the values (protocol units), notifying subscribed clients; values

@@ -72,7 +72,7 @@ pub fn decode<F>(p: &Point<F>, words: &[u16]) -> Result<f64, ValueError> {
             f64::from_bits((u64::from(join32(&w[0..2])) << 32) | u64::from(join32(&w[2..4])))
         }
     };
-    Ok((raw * p.scale + p.offset) * p.unit.to_protocol())
+    Ok(p.to_protocol(raw))
 }
 
 /// The words that hold the protocol value `value` at the point (the inverse of [`decode`],
@@ -81,7 +81,7 @@ pub fn decode<F>(p: &Point<F>, words: &[u16]) -> Result<f64, ValueError> {
 /// # Errors
 /// The scaled value does not fit the type.
 pub fn encode<F>(p: &Point<F>, value: f64) -> Result<Vec<u16>, ValueError> {
-    let raw = (value / p.unit.to_protocol() - p.offset) / p.scale;
+    let raw = p.to_raw(value);
     let out_of_range = || ValueError::OutOfRange {
         value: format!("{raw}"),
         ty: p.value_type,
