@@ -30,7 +30,8 @@ pub struct WireArgs {
     max_s: f64,
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
+/// An optional figure with `digits` decimals, `-` when absent.
+pub(crate) fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| "-".to_owned(), |x| format!("{x:.digits$}"))
 }
 

@@ -66,7 +66,7 @@ fn table(r: &WireReport) -> anyhow::Result<String> {
             )?;
         }
     }
-    let f = |v: Option<f64>, d: usize| v.map_or_else(|| "-".to_owned(), |x| format!("{x:.d$}"));
+    let f = crate::wire::opt;
     writeln!(table, "\n| segment | cable mm | length m | planning ms | min clearance mm | opening % | predicted mA | max measured mA | duration s | deviation max mm | deviation RMS mm | completed |")?;
     writeln!(
         table,
