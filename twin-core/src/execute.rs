@@ -76,6 +76,28 @@ struct EdgeRun {
     joints: Vec<Measured>,
 }
 
+/// Whether the twin may send a motion to `robot`: not a replay of a recording, and online.
+pub(crate) fn dispatchable(
+    robot: &str,
+    state: &protocol::messages::twin::TwinState,
+) -> Result<(), ServiceReply> {
+    if state.replayed {
+        return Err(error_reply(
+            "replayed",
+            format!(
+                "robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot"
+            ),
+        ));
+    }
+    if !state.online {
+        return Err(error_reply(
+            "offline",
+            format!("robot `{robot}` is offline: nothing dispatched"),
+        ));
+    }
+    Ok(())
+}
+
 impl Executor {
     /// Answers one `twin/<robot>/execute` query.
     pub async fn answer(&self, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> ServiceReply {
@@ -96,20 +118,7 @@ impl Executor {
             payload,
             "{\"goal\":{\"joints\":[..]},\"force\":false} or {\"trajectory\":{..}}",
         )?;
-        if state.replayed {
-            return Err(error_reply(
-                "replayed",
-                format!(
-                    "robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot"
-                ),
-            ));
-        }
-        if !state.online {
-            return Err(error_reply(
-                "offline",
-                format!("robot `{robot}` is offline: nothing dispatched"),
-            ));
-        }
+        dispatchable(&robot, &state)?;
         let (mut trajectory, plan) = trajectory_of(
             &robot,
             &state,

@@ -163,7 +163,7 @@ impl Task {
             segment: seg.id.clone(),
             segment_index: at.index,
             segments: n,
-            phase: at.phase.map(|p| phase_name(p).to_owned()),
+            phase: at.phase.map(|p| p.name().to_owned()),
             pillar: seg
                 .route
                 .get(at.wraps_done)
@@ -198,14 +198,6 @@ impl Task {
             duration_s: self.started.elapsed().as_secs_f64(),
         };
         encode_reply(&keys::twin_wire(&self.robot), &doc)
-    }
-}
-
-fn phase_name(p: Phase) -> &'static str {
-    match p {
-        Phase::Approach => "approach",
-        Phase::Route => "route",
-        Phase::Retreat => "retreat",
     }
 }
 
@@ -259,20 +251,14 @@ impl Wiring {
         )?;
         let bp = blueprint::parse(&req.blueprint_toml)
             .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
-        if !req.rehearse_only && state.replayed {
-            return Err(error_reply("replayed", format!("robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot")));
-        }
-        if !req.rehearse_only && !self.interlocks {
-            return Err(error_reply(
-                "interlocks_off",
-                format!("twin-core runs with --no-interlocks: the wiring task clamps cables and is dispatched only with the over-current e-stop armed; nothing sent to `{robot}` (rehearse_only still works)"),
-            ));
-        }
-        if !req.rehearse_only && !state.online {
-            return Err(error_reply(
-                "offline",
-                format!("robot `{robot}` is offline: nothing dispatched"),
-            ));
+        if !req.rehearse_only {
+            crate::execute::dispatchable(&robot, &state)?;
+            if !self.interlocks {
+                return Err(error_reply(
+                    "interlocks_off",
+                    format!("twin-core runs with --no-interlocks: the wiring task clamps cables and is dispatched only with the over-current e-stop armed; nothing sent to `{robot}` (rehearse_only still works)"),
+                ));
+            }
         }
         let task = Task {
             robot,

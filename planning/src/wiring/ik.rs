@@ -212,12 +212,7 @@ mod tests {
     fn the_coordinated_rail_follows_the_route_continuously() {
         let bp = parse(SMALL).unwrap();
         let p = segment_path(&bp, &bp.segments[0]).unwrap();
-        let home: Vec<f64> = protocol::RobotKind::Wiring7
-            .description()
-            .joints
-            .iter()
-            .map(|j| j.home)
-            .collect();
+        let home = protocol::RobotKind::Wiring7.description().home();
         let chain = Chain::of(protocol::RobotKind::Wiring7).unwrap();
         let ours = solve_path(&p, &home, Policy::Coordinated);
         assert!(ours.complete(), "{} interruptions", ours.interruptions);
@@ -256,12 +251,7 @@ mod example {
             .flat_map(|s| s.route.iter().map(|(_, p)| *p))
             .collect();
         assert!(wrapped.len() >= 12);
-        let mut q: Vec<f64> = protocol::RobotKind::Wiring7
-            .description()
-            .joints
-            .iter()
-            .map(|j| j.home)
-            .collect();
+        let mut q = protocol::RobotKind::Wiring7.description().home();
         let world =
             crate::collision::CollisionWorld::new(protocol::RobotKind::Wiring7, &bp.scene())
                 .unwrap();

@@ -105,12 +105,7 @@ mod tests {
             )
             .replace("position_m = [0.50, 1.50]", "position_m = [0.70, 1.50]");
         let bp = blueprint::parse(&text).unwrap();
-        let home: Vec<f64> = protocol::RobotKind::Wiring7
-            .description()
-            .joints
-            .iter()
-            .map(|j| j.home)
-            .collect();
+        let home = protocol::RobotKind::Wiring7.description().home();
         let e = plan_segment(&bp, &bp.segments[1], &home, "t").unwrap_err();
         assert!(e.place.starts_with("segment W2: "), "{e}");
         assert!(e.message.contains("out of the arm's reach"), "{e}");

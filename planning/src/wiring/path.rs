@@ -31,6 +31,18 @@ pub enum Phase {
     Retreat,
 }
 
+impl Phase {
+    /// Its name in trajectory ids and progress documents (as serialized).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Approach => "approach",
+            Self::Route => "route",
+            Self::Retreat => "retreat",
+        }
+    }
+}
+
 /// One point of a gripper path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathPoint {

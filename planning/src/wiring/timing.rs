@@ -90,16 +90,11 @@ pub fn phase_trajectories(
                 }
             })
             .collect();
-        let name = match phase {
-            Phase::Approach => "approach",
-            Phase::Route => "route",
-            Phase::Retreat => "retreat",
-        };
         out.push(PhaseTrajectory {
             phase,
             trajectory: JointTrajectory {
                 header: CommandHeader::now("twin-core"),
-                id: format!("{prefix}-{name}"),
+                id: format!("{prefix}-{}", phase.name()),
                 joint_names: names.clone(),
                 points,
             },
@@ -122,7 +117,7 @@ mod tests {
         let bp = parse(SMALL).unwrap();
         let d = protocol::RobotKind::Wiring7.description();
         let p = segment_path(&bp, &bp.segments[0]).unwrap();
-        let home: Vec<f64> = d.joints.iter().map(|j| j.home).collect();
+        let home = d.home();
         let jp = solve_path(&p, &home, Policy::Coordinated);
         let q: Vec<Vec<f64>> = jp.q.into_iter().map(Option::unwrap).collect();
         let phases = phase_trajectories("t-W1", &p, &q, bp.segments[0].speed_m_s, d);
