@@ -11,6 +11,7 @@ use cloud_analytics::diagnosis::{self, Settings};
 use cloud_analytics::nn::mlp::Batch;
 use cloud_analytics::nn::sgd::Sgd;
 use models::ModelDocument;
+use protocol::ModelName;
 
 fn secs<T>(f: impl FnOnce() -> T) -> (T, f64) {
     let t0 = Instant::now();
@@ -170,15 +171,15 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
     // Inference of the deployed documents (scaling included).
     for (name, inputs) in [
         (
-            "drive-faults",
+            ModelName::DriveFaults,
             set.features.iter().take(2000).cloned().collect::<Vec<_>>(),
         ),
         (
-            "gripper-current",
+            ModelName::GripperCurrent,
             g.iter().map(|r| vec![r[0], r[1]]).collect::<Vec<_>>(),
         ),
     ] {
-        let path = models_dir.join(name).join("v1.json");
+        let path = models_dir.join(name.as_str()).join("v1.json");
         let doc: ModelDocument = protocol::decode(
             &std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?,
         )?;
@@ -189,7 +190,7 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
             ),
             format!("{:.2} us/sample", inference_us(&doc, &inputs)?),
             String::new(),
-            if name == "drive-faults" {
+            if name == ModelName::DriveFaults {
                 "seed 001: 1.2 ms; goal < 10 us".into()
             } else {
                 "seed 000: 2.5 ms; goal < 10 us".into()

@@ -6,10 +6,8 @@ use std::path::PathBuf;
 
 use meshlink::{LinkError, ZenohArgs};
 use protocol::keys;
-use protocol::messages::telemetry::{
-    ControllerStatus, DriveState, Event, GripperState, JointState, Stream,
-};
-use protocol::DecodeError;
+use protocol::messages::telemetry::Stream;
+use protocol::Telemetry;
 
 /// What to collect.
 #[derive(Debug, Clone)]
@@ -55,16 +53,6 @@ pub enum CollectError {
     },
 }
 
-fn check(stream: Stream, bytes: &[u8]) -> Result<(), DecodeError> {
-    match stream {
-        Stream::Joints => protocol::decode::<JointState>(bytes).map(drop),
-        Stream::Gripper => protocol::decode::<GripperState>(bytes).map(drop),
-        Stream::Drive => protocol::decode::<DriveState>(bytes).map(drop),
-        Stream::Status => protocol::decode::<ControllerStatus>(bytes).map(drop),
-        Stream::Events => protocol::decode::<Event>(bytes).map(drop),
-    }
-}
-
 /// Collects until `count` documents are written or `shutdown` resolves.
 pub async fn run(
     config: CollectConfig,
@@ -97,8 +85,8 @@ pub async fn run(
             sample = sub.recv_async() => {
                 let Ok(sample) = sample else { break };
                 let bytes = sample.payload().to_bytes();
-                match check(config.stream, &bytes) {
-                    Ok(()) => {
+                match Telemetry::decode(config.stream, &bytes) {
+                    Ok(_) => {
                         out.write_all(&bytes).map_err(io)?;
                         out.write_all(b"\n").map_err(io)?;
                         summary.written += 1;

@@ -44,8 +44,8 @@ pub async fn train(
     generations: Option<usize>,
     publish: bool,
 ) -> anyhow::Result<()> {
-    let doc = match name {
-        models::document::DRIVE_FAULTS => {
+    let doc = match protocol::ModelName::parse(name) {
+        protocol::ModelName::DriveFaults => {
             let set = cloud_analytics::dataset::load_drive(dir)?;
             let mut settings = cloud_analytics::diagnosis::Settings {
                 seeds: vec![seed],
@@ -67,7 +67,7 @@ pub async fn train(
             bar.finish_and_clear();
             doc
         }
-        models::document::GRIPPER_CURRENT => {
+        protocol::ModelName::GripperCurrent => {
             let (meta, rows) = cloud_analytics::dataset::load_gripper_rows(dir)?;
             let bar = indicatif::ProgressBar::new(200).with_style(
                 indicatif::ProgressStyle::with_template("{prefix:>10} [{bar:40}] {pos}/{len}")?,
@@ -79,7 +79,14 @@ pub async fn train(
             bar.finish_and_clear();
             doc
         }
-        other => anyhow::bail!("unknown model `{other}`; known: drive-faults, gripper-current"),
+        protocol::ModelName::Other(other) => anyhow::bail!(
+            "unknown model `{other}`; known: {}",
+            protocol::ModelName::KNOWN
+                .iter()
+                .map(protocol::ModelName::as_str)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     };
     doc.check()?;
     std::fs::write(out, protocol::encode(&doc)?)

@@ -18,9 +18,10 @@ use std::sync::Arc;
 use meshlink::{LinkError, ZenohArgs};
 use models::ModelDocument;
 use parking_lot::Mutex;
-use protocol::keys;
+use protocol::keys::{self, ParsedKey};
 use protocol::messages::analytics::{ModelAnnouncement, PublishReply};
 use protocol::messages::twin::ErrorReply;
+use protocol::ErrorCode;
 use zenoh::bytes::Encoding;
 use zenoh::key_expr::KeyExpr;
 use zenoh::query::Query;
@@ -202,12 +203,9 @@ async fn announce(session: &Session, a: &ModelAnnouncement) {
     }
 }
 
-async fn reply_error(q: &Query, code: &str, message: String) {
-    tracing::warn!(selector = %q.selector(), code, "{message}");
-    let doc = ErrorReply {
-        code: code.into(),
-        message,
-    };
+async fn reply_error(q: &Query, code: ErrorCode, message: String) {
+    tracing::warn!(selector = %q.selector(), code = %code, "{message}");
+    let doc = ErrorReply { code, message };
     if let Ok(bytes) = protocol::encode(&doc) {
         if let Err(e) = q
             .reply_err(bytes)
@@ -221,9 +219,10 @@ async fn reply_error(q: &Query, code: &str, message: String) {
 
 async fn handle(session: &Session, store: &Mutex<Store>, dir: &Path, q: Query) {
     let key = q.key_expr().as_str().to_owned();
-    let parts: Vec<&str> = key.split('/').collect();
-    if parts.len() == 4 && parts[3] == "publish" && !parts[2].contains('*') {
-        return publish(session, store, dir, parts[2], q).await;
+    if let Some(ParsedKey::ModelPublish { name }) = keys::parse(&key) {
+        if !name.contains('*') {
+            return publish(session, store, dir, name, q).await;
+        }
     }
     // Answer every (model, version) the query's key expression covers.
     let mut replies: Vec<(String, Arc<Vec<u8>>)> = Vec::new();
@@ -262,7 +261,7 @@ async fn handle(session: &Session, store: &Mutex<Store>, dir: &Path, q: Query) {
         };
         return reply_error(
             &q,
-            "unknown_model",
+            ErrorCode::UnknownModel,
             format!("no model matches `{key}`; the registry has: {known}"),
         )
         .await;
@@ -282,7 +281,7 @@ async fn publish(session: &Session, store: &Mutex<Store>, dir: &Path, name: &str
     let Some(payload) = q.payload().map(|p| p.to_bytes().to_vec()) else {
         return reply_error(
             &q,
-            "bad_request",
+            ErrorCode::BadRequest,
             format!(
                 "a publish on `{}` needs the model document as the query payload",
                 q.key_expr()
@@ -293,13 +292,18 @@ async fn publish(session: &Session, store: &Mutex<Store>, dir: &Path, name: &str
     let mut doc: ModelDocument = match protocol::decode(&payload) {
         Ok(d) => d,
         Err(e) => {
-            return reply_error(&q, "bad_model", format!("not a valid model document: {e}")).await
+            return reply_error(
+                &q,
+                ErrorCode::BadModel,
+                format!("not a valid model document: {e}"),
+            )
+            .await
         }
     };
     if doc.name != name {
         return reply_error(
             &q,
-            "bad_model",
+            ErrorCode::BadModel,
             format!(
                 "the document is model `{}`, published on `{name}`",
                 doc.name
@@ -318,7 +322,7 @@ async fn publish(session: &Session, store: &Mutex<Store>, dir: &Path, name: &str
     doc.model_version = version;
     let bytes = match protocol::encode(&doc) {
         Ok(b) => b,
-        Err(e) => return reply_error(&q, "internal", e.to_string()).await,
+        Err(e) => return reply_error(&q, ErrorCode::Internal, e.to_string()).await,
     };
     let folder = dir.join(name);
     let path = folder.join(format!("v{version}.json"));
@@ -327,7 +331,7 @@ async fn publish(session: &Session, store: &Mutex<Store>, dir: &Path, name: &str
         .and_then(|()| std::fs::write(&tmp, &bytes))
         .and_then(|()| std::fs::rename(&tmp, &path));
     if let Err(e) = written {
-        return reply_error(&q, "storage", format!("{}: {e}", path.display())).await;
+        return reply_error(&q, ErrorCode::Storage, format!("{}: {e}", path.display())).await;
     }
     let a = announcement(&doc, protocol::time::now_ns());
     {

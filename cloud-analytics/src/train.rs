@@ -7,8 +7,8 @@
 
 use std::collections::BTreeMap;
 
-use models::document::{DRIVE_FAULTS, GRIPPER_CURRENT};
 use models::{ModelDocument, Scaler, Task};
+use protocol::ModelName;
 use rand::SeedableRng;
 
 use crate::dataset::DriveSet;
@@ -47,7 +47,7 @@ pub fn drive_faults(
         ("hidden".to_owned(), t.net.n_hidden as f64),
     ]);
     ModelDocument {
-        name: DRIVE_FAULTS.into(),
+        name: ModelName::DriveFaults.to_string(),
         model_version: 0,
         algorithm: "ga-bp".into(),
         trained_ns: protocol::time::now_ns(),
@@ -110,7 +110,7 @@ pub fn gripper_current(
     let (m, sd, so, sc) = fit(&all, &mut rng, &mut progress);
     let span = |s: &MinMax| (s.max - s.min).max(1e-12);
     ModelDocument {
-        name: GRIPPER_CURRENT.into(),
+        name: ModelName::GripperCurrent.to_string(),
         model_version: 0,
         algorithm: "pso-bp".into(),
         trained_ns: protocol::time::now_ns(),

@@ -11,6 +11,7 @@ use protocol::messages::telemetry::{
 };
 use protocol::robots::RobotDescription;
 use protocol::RobotKind;
+use protocol::{Command, CommandError, EventCode};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 
@@ -32,29 +33,9 @@ pub const GOAL_TOLERANCE: f64 = 1.0e-3;
 /// Time after a trajectory's end within which it must settle, s.
 pub const SETTLE_TIMEOUT_S: f64 = 5.0;
 
-/// A command as the controller receives it.
-#[derive(Debug, Clone)]
-pub enum Incoming {
-    /// A trajectory.
-    Trajectory(JointTrajectory),
-    /// A twist.
-    Twist(TwistCommand),
-    /// A gripper command.
-    Gripper(GripperCommand),
-    /// An e-stop engage or release.
-    EStop(EStop),
-    /// A mode switch.
-    Mode(ModeCommand),
-    /// A fault injection (test bench).
-    Fault(FaultCommand),
-    /// A command that could not be decoded; the controller reports it as an event.
-    Malformed {
-        /// The command key chunk.
-        command: String,
-        /// Why.
-        reason: String,
-    },
-}
+/// A command as the controller receives it: decoded by the catalogue, or why it could not be
+/// (reported as a `command.rejected` event).
+pub type Incoming = Result<Command, CommandError>;
 
 /// An event to publish.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,7 +43,7 @@ pub struct PendingEvent {
     /// Severity.
     pub severity: Severity,
     /// Code.
-    pub code: &'static str,
+    pub code: EventCode,
     /// Text.
     pub message: String,
     /// Tick.
@@ -226,7 +207,7 @@ impl Controller {
     fn event(
         &mut self,
         severity: Severity,
-        code: &'static str,
+        code: EventCode,
         message: String,
         subject: Option<String>,
     ) {
@@ -242,7 +223,7 @@ impl Controller {
     fn reject(&mut self, what: &str, reason: &str, subject: Option<String>) {
         self.event(
             Severity::Warning,
-            "command.rejected",
+            EventCode::CommandRejected,
             format!("{what} rejected: {reason}"),
             subject,
         );
@@ -251,8 +232,8 @@ impl Controller {
     fn finish(&mut self, phase: TrajectoryPhase, reason: Option<String>) {
         if let Some(a) = self.active.take() {
             let code = match phase {
-                TrajectoryPhase::Completed => "trajectory.completed",
-                _ => "trajectory.aborted",
+                TrajectoryPhase::Completed => EventCode::TrajectoryCompleted,
+                _ => EventCode::TrajectoryAborted,
             };
             let message = match &reason {
                 Some(r) => format!("trajectory {} aborted: {r}", a.id),
@@ -283,15 +264,18 @@ impl Controller {
     /// Applies a command; everything it refuses becomes an event.
     pub fn handle(&mut self, cmd: Incoming) {
         match cmd {
-            Incoming::EStop(e) => self.handle_estop(&e),
-            Incoming::Trajectory(t) => self.handle_trajectory(&t),
-            Incoming::Twist(t) => self.handle_twist(&t),
-            Incoming::Gripper(g) => self.handle_gripper(&g),
-            Incoming::Mode(m) => self.handle_mode(&m),
-            Incoming::Fault(f) => self.handle_fault(&f),
-            Incoming::Malformed { command, reason } => {
-                self.reject(&format!("`{command}` command"), &reason, None);
-            }
+            Ok(Command::Estop(e)) => self.handle_estop(&e),
+            Ok(Command::Trajectory(t)) => self.handle_trajectory(&t),
+            Ok(Command::Twist(t)) => self.handle_twist(&t),
+            Ok(Command::Gripper(g)) => self.handle_gripper(&g),
+            Ok(Command::Mode(m)) => self.handle_mode(&m),
+            Ok(Command::Fault(f)) => self.handle_fault(&f),
+            Err(e) => self.event(
+                Severity::Warning,
+                EventCode::CommandRejected,
+                e.rejection(),
+                None,
+            ),
         }
     }
 
@@ -314,7 +298,7 @@ impl Controller {
             if !was {
                 self.event(
                     Severity::Alarm,
-                    "estop.engaged",
+                    EventCode::EstopEngaged,
                     format!("e-stop engaged by {}: {}", e.header.issuer, e.reason),
                     None,
                 );
@@ -325,7 +309,7 @@ impl Controller {
             self.hold = self.servo.positions();
             self.event(
                 Severity::Info,
-                "estop.released",
+                EventCode::EstopReleased,
                 format!("e-stop released by {}", e.header.issuer),
                 None,
             );
@@ -352,7 +336,7 @@ impl Controller {
         if self.seen_ids.contains(&t.id) {
             self.event(
                 Severity::Info,
-                "trajectory.duplicate",
+                EventCode::TrajectoryDuplicate,
                 format!(
                     "trajectory {} was already received; not executed again",
                     t.id
@@ -399,7 +383,7 @@ impl Controller {
                 }
                 self.event(
                     Severity::Info,
-                    "trajectory.accepted",
+                    EventCode::TrajectoryAccepted,
                     format!(
                         "trajectory {} accepted: {} points, {:.3} s",
                         t.id,
@@ -462,7 +446,7 @@ impl Controller {
         self.status_changed = true;
         self.event(
             Severity::Info,
-            "fault.injected",
+            EventCode::FaultInjected,
             format!(
                 "drive fault {code} injected at severity {:.2}{} by {}",
                 f.severity,
@@ -500,7 +484,7 @@ impl Controller {
         self.mode = m.mode;
         self.event(
             Severity::Info,
-            "mode.changed",
+            EventCode::ModeChanged,
             format!("mode switched to {} by {}", m.mode, m.header.issuer),
             None,
         );
@@ -560,12 +544,13 @@ impl Controller {
                 .as_ref()
                 .map_or(f64::INFINITY, |s| s.damage_current_ma);
             let over = r.current_ma > damage;
-            let has = self.faults.iter().any(|f| f == "gripper.overcurrent");
+            let code = EventCode::GripperOvercurrent;
+            let has = self.faults.iter().any(|f| code == f.as_str());
             if over && !has {
-                self.faults.push("gripper.overcurrent".into());
+                self.faults.push(code.to_string());
                 self.event(
                     Severity::Alarm,
-                    "gripper.overcurrent",
+                    EventCode::GripperOvercurrent,
                     format!(
                         "gripper current {:.1} mA above the damage level {damage:.0} mA",
                         r.current_ma
@@ -574,7 +559,7 @@ impl Controller {
                 );
                 self.status_changed = true;
             } else if !over && has {
-                self.faults.retain(|f| f != "gripper.overcurrent");
+                self.faults.retain(|f| code != f.as_str());
                 self.status_changed = true;
             }
             Some(r)
@@ -595,8 +580,8 @@ mod tests {
     use super::*;
     use protocol::messages::command::{CommandHeader, TrajectoryPoint};
 
-    fn goal(id: &str, positions: Vec<f64>, t: f64, kind: RobotKind) -> Incoming {
-        Incoming::Trajectory(JointTrajectory {
+    fn goal(id: &str, positions: Vec<f64>, t: f64, kind: RobotKind) -> Command {
+        Command::Trajectory(JointTrajectory {
             header: CommandHeader::now("test"),
             id: id.into(),
             joint_names: kind.description().joint_names(),
@@ -612,7 +597,7 @@ mod tests {
     fn executes_a_goal_once_and_reports_completion() {
         let mut c = Controller::new("c1", RobotKind::Jetcobot, EmulatorParams::default(), 7);
         let target = vec![0.3, 0.2, -0.4, 0.1, 0.5, -0.6];
-        c.handle(goal("g1", target.clone(), 1.0, RobotKind::Jetcobot));
+        c.handle(Ok(goal("g1", target.clone(), 1.0, RobotKind::Jetcobot)));
         for _ in 0..200 {
             c.step(0.01);
         }
@@ -622,9 +607,9 @@ mod tests {
             assert!((q - g).abs() < GOAL_TOLERANCE);
         }
         c.take_events();
-        c.handle(goal("g1", vec![0.0; 6], 1.0, RobotKind::Jetcobot));
+        c.handle(Ok(goal("g1", vec![0.0; 6], 1.0, RobotKind::Jetcobot)));
         let ev = c.take_events();
-        assert_eq!(ev[0].code, "trajectory.duplicate");
+        assert_eq!(ev[0].code, EventCode::TrajectoryDuplicate);
         c.step(0.01);
         assert_eq!(c.trajectory().unwrap().phase, TrajectoryPhase::Completed);
     }
@@ -634,38 +619,41 @@ mod tests {
         let mut c = Controller::new("w1", RobotKind::Wiring7, EmulatorParams::default(), 7);
         let mut target = RobotKind::Wiring7.description().home();
         target[0] = 3.0;
-        c.handle(goal("g", target, 4.0, RobotKind::Wiring7));
+        c.handle(Ok(goal("g", target, 4.0, RobotKind::Wiring7)));
         for _ in 0..100 {
             c.step(0.01);
         }
         let before = c.positions();
         assert!(c.servo.velocities()[0] > 0.1);
-        c.handle(Incoming::EStop(EStop {
+        c.handle(Ok(Command::Estop(EStop {
             header: CommandHeader::now("test"),
             engage: true,
             reason: "test".into(),
-        }));
+        })));
         let out = c.step(0.01);
         assert!(out.joints.velocity.iter().all(|v| v.abs() < 1e-3));
         assert_eq!(c.positions(), before);
         assert_eq!(c.trajectory().unwrap().phase, TrajectoryPhase::Aborted);
-        c.handle(goal(
+        c.handle(Ok(goal(
             "g2",
             RobotKind::Wiring7.description().home(),
             1.0,
             RobotKind::Wiring7,
-        ));
-        assert!(c.take_events().iter().any(|e| e.code == "command.rejected"));
+        )));
+        assert!(c
+            .take_events()
+            .iter()
+            .any(|e| e.code == EventCode::CommandRejected));
     }
 
     #[test]
     fn refuses_what_the_robot_cannot_do() {
         let mut c = Controller::new("j1", RobotKind::Jackal, EmulatorParams::default(), 7);
-        c.handle(Incoming::Gripper(GripperCommand {
+        c.handle(Ok(Command::Gripper(GripperCommand {
             header: CommandHeader::now("t"),
             opening_pct: 10.0,
             cable_diameter_mm: None,
-        }));
+        })));
         let ev = c.take_events();
         assert!(ev[0].message.contains("no gripper"), "{:?}", ev[0]);
     }

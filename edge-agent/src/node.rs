@@ -6,16 +6,13 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
-use meshlink::{LinkError, Traffic, TypedPublisher};
+use meshlink::{LinkError, TypedPublisher};
 use protocol::keys;
-use protocol::messages::command::{
-    CommandHeader, CommandKind, EStop, FaultCommand, GripperCommand, JointTrajectory, ModeCommand,
-    TwistCommand,
-};
+use protocol::messages::command::{CommandHeader, EStop};
 use protocol::messages::telemetry::{
     ControllerStatus, DriveState, Event, GripperState, Header, JointState, Stream,
 };
-use protocol::{DecodeError, RobotKind};
+use protocol::{Command, PerStream, RobotKind};
 use tokio::sync::mpsc;
 use zenoh::sample::{Sample, SampleKind};
 use zenoh::Session;
@@ -59,18 +56,8 @@ impl Inbox {
             return;
         }
         let key = sample.key_expr().as_str();
-        let chunk = key.rsplit('/').next().unwrap_or_default();
-        let bytes = sample.payload().to_bytes();
-        let incoming = match CommandKind::parse(chunk) {
-            Some(kind) => decode_command(kind, &bytes),
-            None => Incoming::Malformed {
-                command: chunk.to_owned(),
-                reason: format!(
-                    "unknown command `{chunk}`; known: trajectory, twist, gripper, estop, mode, fault"
-                ),
-            },
-        };
-        let is_estop = matches!(incoming, Incoming::EStop(ref e) if e.engage);
+        let incoming = Command::decode_sample(key, &sample.payload().to_bytes());
+        let is_estop = incoming.as_ref().is_ok_and(Command::is_estop_engage);
         let queued = self.tx.try_send(incoming);
         self.pending.store(true, Ordering::SeqCst);
         self.wake.notify_one();
@@ -93,39 +80,6 @@ impl Inbox {
             }
         }
     }
-}
-
-fn decode_command(kind: CommandKind, bytes: &[u8]) -> Incoming {
-    fn malformed(kind: CommandKind, e: &DecodeError) -> Incoming {
-        Incoming::Malformed {
-            command: kind.to_string(),
-            reason: e.to_string(),
-        }
-    }
-    match kind {
-        CommandKind::Trajectory => protocol::decode::<JointTrajectory>(bytes)
-            .map_or_else(|e| malformed(kind, &e), Incoming::Trajectory),
-        CommandKind::Twist => protocol::decode::<TwistCommand>(bytes)
-            .map_or_else(|e| malformed(kind, &e), Incoming::Twist),
-        CommandKind::Gripper => protocol::decode::<GripperCommand>(bytes)
-            .map_or_else(|e| malformed(kind, &e), Incoming::Gripper),
-        CommandKind::Estop => {
-            protocol::decode::<EStop>(bytes).map_or_else(|e| malformed(kind, &e), Incoming::EStop)
-        }
-        CommandKind::Mode => protocol::decode::<ModeCommand>(bytes)
-            .map_or_else(|e| malformed(kind, &e), Incoming::Mode),
-        CommandKind::Fault => protocol::decode::<FaultCommand>(bytes)
-            .map_or_else(|e| malformed(kind, &e), Incoming::Fault),
-    }
-}
-
-#[derive(Debug, Default)]
-struct Seqs {
-    joints: u64,
-    gripper: u64,
-    drive: u64,
-    status: u64,
-    events: u64,
 }
 
 /// The header of the next document of a stream whose counter is `seq`, stamped now.
@@ -153,7 +107,7 @@ struct RobotNode {
     drive: Option<TypedPublisher<DriveState>>,
     status: TypedPublisher<ControllerStatus>,
     events: TypedPublisher<Event>,
-    seqs: Seqs,
+    seqs: PerStream<u64>,
     plcs: Vec<crate::bridge::plc::Plc>,
     _subscriber: zenoh::pubsub::Subscriber<()>,
     _token: zenoh::liveliness::LivelinessToken,
@@ -184,55 +138,28 @@ impl RobotNode {
             .callback(move |sample| cb_inbox.receive(&sample))
             .await
             .map_err(|e| LinkError::zenoh(format!("declare subscriber {commands}"), &e))?;
-        let joints = TypedPublisher::declare_cached(
-            session,
-            keys::telemetry(id, Stream::Joints),
-            Traffic::Telemetry,
-            config.cache_samples(config.rate_hz),
-        )
-        .await?;
+        let joints =
+            TypedPublisher::telemetry(session, id, config.cache_samples(config.rate_hz)).await?;
         let gripper = match description.gripper {
             Some(_) => Some(
-                TypedPublisher::declare_cached(
-                    session,
-                    keys::telemetry(id, Stream::Gripper),
-                    Traffic::Telemetry,
-                    config.cache_samples(config.rate_hz),
-                )
-                .await?,
+                TypedPublisher::telemetry(session, id, config.cache_samples(config.rate_hz))
+                    .await?,
             ),
             None => None,
         };
         let drive = match description.mobile_base {
             Some(_) => Some(
-                TypedPublisher::declare_cached(
-                    session,
-                    keys::telemetry(id, Stream::Drive),
-                    Traffic::Telemetry,
-                    config.cache_samples(config.rate_hz),
-                )
-                .await?,
+                TypedPublisher::telemetry(session, id, config.cache_samples(config.rate_hz))
+                    .await?,
             ),
             None => None,
         };
-        // Status changes and events must not be lost: they go with congestion control Block.
+        // Status changes and events must not be lost: their class blocks under congestion.
         // Every status and event of the window (a status per change and `status_rate_hz`; events
         // are rare: the same depth as the status).
         let status_cache = config.cache_samples(config.status_rate_hz.max(10.0) * 2.0);
-        let status = TypedPublisher::declare_cached(
-            session,
-            keys::telemetry(id, Stream::Status),
-            Traffic::Event,
-            status_cache,
-        )
-        .await?;
-        let events = TypedPublisher::declare_cached(
-            session,
-            keys::telemetry(id, Stream::Events),
-            Traffic::Event,
-            status_cache,
-        )
-        .await?;
+        let status = TypedPublisher::telemetry(session, id, status_cache).await?;
+        let events = TypedPublisher::telemetry(session, id, status_cache).await?;
         let alive = keys::alive(id);
         let token = session
             .liveliness()
@@ -250,7 +177,7 @@ impl RobotNode {
             drive,
             status,
             events,
-            seqs: Seqs::default(),
+            seqs: PerStream::default(),
             plcs: Vec::new(),
             _subscriber: subscriber,
             _token: token,
@@ -276,7 +203,7 @@ impl RobotNode {
             drive,
         } = out;
         let doc = JointState {
-            header: next_header(&self.controller, self.kind, &mut self.seqs.joints),
+            header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Joints]),
             names: self.names.clone(),
             position: joints.position,
             velocity: joints.velocity,
@@ -299,7 +226,7 @@ impl RobotNode {
         self.joints.put(&doc).await?;
         if let (Some(p), Some(r)) = (&self.gripper, gripper) {
             let doc = GripperState {
-                header: next_header(&self.controller, self.kind, &mut self.seqs.gripper),
+                header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Gripper]),
                 opening_pct: r.opening_pct,
                 current_ma: r.current_ma,
                 gripping: r.gripping,
@@ -310,7 +237,7 @@ impl RobotNode {
         }
         if let (Some(p), Some(r)) = (&self.drive, drive) {
             let doc = DriveState {
-                header: next_header(&self.controller, self.kind, &mut self.seqs.drive),
+                header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Drive]),
                 motors: r.motors,
                 pose: r.pose,
                 twist: r.twist,
@@ -326,11 +253,11 @@ impl RobotNode {
     fn handle_commands(&mut self) {
         self.inbox.pending.store(false, Ordering::SeqCst);
         if self.inbox.estop_overflow.swap(false, Ordering::SeqCst) {
-            self.controller.handle(Incoming::EStop(EStop {
+            self.controller.handle(Ok(Command::Estop(EStop {
                 header: CommandHeader::now("edge-agent"),
                 engage: true,
                 reason: "an e-stop arrived while the command queue was full".into(),
-            }));
+            })));
         }
         while let Ok(cmd) = self.rx.try_recv() {
             self.controller.handle(cmd);
@@ -351,9 +278,9 @@ impl RobotNode {
     async fn publish_events(&mut self, dt: f64, status_due: bool) -> Result<(), LinkError> {
         for e in self.controller.take_events() {
             let doc = Event {
-                header: next_header(&self.controller, self.kind, &mut self.seqs.events),
+                header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Events]),
                 severity: e.severity,
-                code: e.code.to_owned(),
+                code: e.code,
                 message: e.message,
                 tick: e.tick,
                 subject: e.subject,
@@ -364,7 +291,7 @@ impl RobotNode {
         if self.controller.take_status_changed() || status_due {
             let (estop, reason) = self.controller.estop();
             let doc = ControllerStatus {
-                header: next_header(&self.controller, self.kind, &mut self.seqs.status),
+                header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Status]),
                 mode: self.controller.mode(),
                 estop,
                 estop_reason: reason.map(str::to_owned),

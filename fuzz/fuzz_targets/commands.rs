@@ -1,15 +1,16 @@
-//! What an edge agent decodes from the mesh: every command.
+//! What an edge agent (emulated or bridged) decodes from the mesh: every command kind, through
+//! the catalogue.
 #![no_main]
-mod common;
-use protocol::messages::command::{
-    EStop, FaultCommand, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
-};
+use protocol::messages::command::CommandKind;
+use protocol::Command;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    common::round_trip::<JointTrajectory>(data);
-    common::round_trip::<TwistCommand>(data);
-    common::round_trip::<GripperCommand>(data);
-    common::round_trip::<EStop>(data);
-    common::round_trip::<ModeCommand>(data);
-    common::round_trip::<FaultCommand>(data);
+    for kind in CommandKind::ALL {
+        if let Ok(doc) = Command::decode(kind, data) {
+            assert_eq!(doc.kind(), kind);
+            let bytes = doc.encode().expect("a decoded command encodes");
+            let again = Command::decode(kind, &bytes).expect("an encoded command decodes");
+            assert_eq!(doc, again);
+        }
+    }
 });

@@ -2,31 +2,37 @@
 
 use std::marker::PhantomData;
 
-use protocol::Document;
+use protocol::catalogue::{CommandDocument, TelemetryDocument};
+use protocol::{keys, Command, Document};
 use zenoh::bytes::Encoding;
 use zenoh::qos::{CongestionControl, Priority};
 use zenoh::Session;
 
 use crate::LinkError;
 
-/// The traffic classes of Twinmesh and their Zenoh `QoS`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Traffic {
-    /// Telemetry: `Priority::Data`, congestion control `Drop` (a newer sample supersedes a
-    /// dropped one; never stall the control loop).
-    Telemetry,
-    /// Events and alarms: `Priority::Data`, congestion control `Block` (none may be lost).
-    Event,
-    /// Commands: `Priority::InteractiveHigh`, `Block`, express (ahead of all monitoring data).
-    Command,
-    /// Safety commands (e-stop): `Priority::RealTime`, `Block`, express: ahead of everything.
-    Safety,
+/// The traffic classes of Twinmesh ([`protocol::TrafficClass`]); [`Qos`] gives their Zenoh
+/// `QoS`.
+pub use protocol::TrafficClass as Traffic;
+
+/// The Zenoh `QoS` of a traffic class:
+///
+/// | class | priority | congestion control | express |
+/// |---|---|---|---|
+/// | telemetry | `Data` | `Drop` (a newer sample supersedes a dropped one; never stall the control loop) | no |
+/// | events and alarms | `Data` | `Block` (none may be lost) | no |
+/// | commands | `InteractiveHigh` | `Block` | yes (ahead of all monitoring data) |
+/// | safety (e-stop) | `RealTime` | `Block` | yes (ahead of everything) |
+pub trait Qos {
+    /// Zenoh priority of the class.
+    fn priority(self) -> Priority;
+    /// Zenoh congestion control of the class.
+    fn congestion_control(self) -> CongestionControl;
+    /// Whether messages of the class skip batching.
+    fn express(self) -> bool;
 }
 
-impl Traffic {
-    /// Zenoh priority of the class.
-    #[must_use]
-    pub fn priority(self) -> Priority {
+impl Qos for Traffic {
+    fn priority(self) -> Priority {
         match self {
             Traffic::Telemetry | Traffic::Event => Priority::Data,
             Traffic::Command => Priority::InteractiveHigh,
@@ -34,18 +40,14 @@ impl Traffic {
         }
     }
 
-    /// Zenoh congestion control of the class.
-    #[must_use]
-    pub fn congestion_control(self) -> CongestionControl {
+    fn congestion_control(self) -> CongestionControl {
         match self {
             Traffic::Telemetry => CongestionControl::Drop,
             Traffic::Event | Traffic::Command | Traffic::Safety => CongestionControl::Block,
         }
     }
 
-    /// Whether messages of the class skip batching.
-    #[must_use]
-    pub fn express(self) -> bool {
+    fn express(self) -> bool {
         matches!(self, Traffic::Command | Traffic::Safety)
     }
 }
@@ -78,6 +80,72 @@ impl std::fmt::Debug for Inner {
 /// (only when it changed), so a subscriber also recovers the last samples before a silence.
 pub const HEARTBEAT: std::time::Duration = std::time::Duration::from_millis(500);
 
+impl Inner {
+    async fn declare(
+        session: &Session,
+        key: String,
+        traffic: Traffic,
+        cache_samples: usize,
+    ) -> Result<Self, LinkError> {
+        use zenoh_ext::AdvancedPublisherBuilderExt;
+        let op = format!("declare publisher {key}");
+        let builder = session
+            .declare_publisher(key)
+            .encoding(Encoding::APPLICATION_JSON)
+            .priority(traffic.priority())
+            .congestion_control(traffic.congestion_control())
+            .express(traffic.express());
+        Ok(if cache_samples == 0 {
+            Inner::Plain(builder.await.map_err(|e| LinkError::zenoh(op, &e))?)
+        } else {
+            Inner::Cached(
+                builder
+                    .cache(zenoh_ext::CacheConfig::default().max_samples(cache_samples))
+                    .sample_miss_detection(
+                        zenoh_ext::MissDetectionConfig::default().sporadic_heartbeat(HEARTBEAT),
+                    )
+                    .await
+                    .map_err(|e| LinkError::zenoh(op, &e))?,
+            )
+        })
+    }
+
+    async fn put(&self, bytes: Vec<u8>) -> Result<(), LinkError> {
+        match self {
+            Inner::Plain(p) => p.put(bytes).await,
+            Inner::Cached(p) => p.put(bytes).await,
+        }
+        .map_err(|e| LinkError::zenoh(format!("put {}", self.key()), &e))
+    }
+
+    async fn matching(&self) -> bool {
+        match self {
+            Inner::Plain(p) => p.matching_status().await.is_ok_and(|m| m.matching()),
+            Inner::Cached(p) => p.matching_status().await.is_ok_and(|m| m.matching()),
+        }
+    }
+
+    async fn wait_matched(&self, timeout: std::time::Duration, poll: std::time::Duration) -> bool {
+        let deadline = tokio::time::Instant::now() + timeout;
+        loop {
+            if self.matching().await {
+                return true;
+            }
+            if tokio::time::Instant::now() >= deadline {
+                return false;
+            }
+            tokio::time::sleep(poll).await;
+        }
+    }
+
+    fn key(&self) -> &str {
+        match self {
+            Inner::Plain(p) => p.key_expr().as_str(),
+            Inner::Cached(p) => p.key_expr().as_str(),
+        }
+    }
+}
+
 impl<T: Document> TypedPublisher<T> {
     /// Declares the publisher on `key` with the `QoS` of `traffic`.
     pub async fn declare(
@@ -97,29 +165,8 @@ impl<T: Document> TypedPublisher<T> {
         traffic: Traffic,
         cache_samples: usize,
     ) -> Result<Self, LinkError> {
-        use zenoh_ext::AdvancedPublisherBuilderExt;
-        let op = format!("declare publisher {key}");
-        let builder = session
-            .declare_publisher(key)
-            .encoding(Encoding::APPLICATION_JSON)
-            .priority(traffic.priority())
-            .congestion_control(traffic.congestion_control())
-            .express(traffic.express());
-        let inner = if cache_samples == 0 {
-            Inner::Plain(builder.await.map_err(|e| LinkError::zenoh(op, &e))?)
-        } else {
-            Inner::Cached(
-                builder
-                    .cache(zenoh_ext::CacheConfig::default().max_samples(cache_samples))
-                    .sample_miss_detection(
-                        zenoh_ext::MissDetectionConfig::default().sporadic_heartbeat(HEARTBEAT),
-                    )
-                    .await
-                    .map_err(|e| LinkError::zenoh(op, &e))?,
-            )
-        };
         Ok(Self {
-            inner,
+            inner: Inner::declare(session, key, traffic, cache_samples).await?,
             _doc: PhantomData,
         })
     }
@@ -132,72 +179,71 @@ impl<T: Document> TypedPublisher<T> {
 
     /// Publishes bytes already produced by [`protocol::encode`] for this document type.
     pub async fn put_encoded(&self, bytes: Vec<u8>) -> Result<(), LinkError> {
-        match &self.inner {
-            Inner::Plain(p) => p.put(bytes).await,
-            Inner::Cached(p) => p.put(bytes).await,
-        }
-        .map_err(|e| LinkError::zenoh(format!("put {}", self.key()), &e))
-    }
-
-    async fn matching(&self) -> bool {
-        match &self.inner {
-            Inner::Plain(p) => p.matching_status().await.is_ok_and(|m| m.matching()),
-            Inner::Cached(p) => p.matching_status().await.is_ok_and(|m| m.matching()),
-        }
+        self.inner.put(bytes).await
     }
 
     /// Waits until a subscriber of this key is reachable, up to `timeout`; returns whether
     /// one is.
     pub async fn wait_matched(&self, timeout: std::time::Duration) -> bool {
-        let deadline = tokio::time::Instant::now() + timeout;
-        loop {
-            if self.matching().await {
-                return true;
-            }
-            if tokio::time::Instant::now() >= deadline {
-                return false;
-            }
-            tokio::time::sleep(std::time::Duration::from_millis(5)).await;
-        }
+        self.inner
+            .wait_matched(timeout, std::time::Duration::from_millis(5))
+            .await
     }
 
     /// The key this publisher writes.
     #[must_use]
     pub fn key(&self) -> &str {
-        match &self.inner {
-            Inner::Plain(p) => p.key_expr().as_str(),
-            Inner::Cached(p) => p.key_expr().as_str(),
-        }
+        self.inner.key()
     }
 }
 
-/// Publishes one document on `key` once a subscriber for it is reachable, waiting up to
-/// `timeout` for one to appear (peers learn about each other by gossip a few milliseconds
-/// after a session opens; a command sent before that would reach nobody).
+/// Sends a command to `robot` once its command subscriber is reachable, waiting up to
+/// `timeout` for it (peers learn about each other by gossip a few milliseconds after a session
+/// opens; a command sent before that would reach nobody). The key, the encoding and the
+/// traffic class come from the command ([`Command::key`], [`Command::traffic`]): an e-stop
+/// always goes at `RealTime`, whoever sends it.
 ///
 /// # Errors
 /// [`LinkError::Unmatched`] when no subscriber appeared in time: the robot is offline or
 /// unreachable, and the command was not sent.
-pub async fn put_matched<T: Document>(
+pub async fn send_command(
     session: &Session,
-    key: &str,
-    doc: &T,
-    traffic: Traffic,
+    robot: &str,
+    command: &Command,
     timeout: std::time::Duration,
 ) -> Result<(), LinkError> {
-    let publisher = TypedPublisher::<T>::declare(session, key.to_owned(), traffic).await?;
-    let deadline = tokio::time::Instant::now() + timeout;
-    loop {
-        if publisher.matching().await {
-            break;
-        }
-        if tokio::time::Instant::now() >= deadline {
-            return Err(LinkError::Unmatched {
-                key: key.to_owned(),
-                timeout_ms: timeout.as_millis(),
-            });
-        }
-        tokio::time::sleep(std::time::Duration::from_millis(2)).await;
+    let key = command.key(robot);
+    let bytes = command.encode()?;
+    let publisher = Inner::declare(session, key.clone(), command.traffic(), 0).await?;
+    if !publisher
+        .wait_matched(timeout, std::time::Duration::from_millis(2))
+        .await
+    {
+        return Err(LinkError::Unmatched {
+            key,
+            timeout_ms: timeout.as_millis(),
+        });
     }
-    publisher.put(doc).await
+    publisher.put(bytes).await
+}
+
+impl<T: TelemetryDocument> TypedPublisher<T> {
+    /// A publisher of `robot`'s `T` telemetry, on its stream's key with the stream's traffic
+    /// class; with `cache_samples > 0` cached for recovery ([`TypedPublisher::declare_cached`]).
+    pub async fn telemetry(
+        session: &Session,
+        robot: &str,
+        cache_samples: usize,
+    ) -> Result<Self, LinkError> {
+        let key = keys::telemetry(robot, T::STREAM);
+        Self::declare_cached(session, key, T::STREAM.traffic(), cache_samples).await
+    }
+}
+
+impl<T: CommandDocument> TypedPublisher<T> {
+    /// A publisher of `T` commands to `robot` (repeated twists, gripper steps), on the
+    /// command's key with its traffic class.
+    pub async fn command(session: &Session, robot: &str) -> Result<Self, LinkError> {
+        Self::declare(session, keys::command(robot, T::KIND), T::KIND.traffic()).await
+    }
 }

@@ -8,11 +8,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::mlp::{Mlp, Output};
 
-/// The drive-fault classifier's registry name.
-pub const DRIVE_FAULTS: &str = "drive-faults";
-/// The gripper-current regressor's registry name.
-pub const GRIPPER_CURRENT: &str = "gripper-current";
-
 /// Why a model document cannot be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
@@ -277,7 +272,7 @@ mod tests {
     fn regressor() -> ModelDocument {
         let n = Mlp::param_count(2, 3, 1);
         ModelDocument {
-            name: GRIPPER_CURRENT.into(),
+            name: protocol::ModelName::GripperCurrent.to_string(),
             model_version: 1,
             algorithm: "pso-bp".into(),
             trained_ns: 0,

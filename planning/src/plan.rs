@@ -43,17 +43,18 @@ pub enum PipelineError {
 impl PipelineError {
     /// A stable code for error replies.
     #[must_use]
-    pub fn code(&self) -> &'static str {
+    pub fn code(&self) -> protocol::ErrorCode {
+        use protocol::ErrorCode;
         match self {
-            PipelineError::Plan(PlanError::StartInCollision(_)) => "start_in_collision",
+            PipelineError::Plan(PlanError::StartInCollision(_)) => ErrorCode::StartInCollision,
             PipelineError::Plan(PlanError::GoalInCollision(_))
-            | PipelineError::GoalPoseInCollision(_) => "goal_in_collision",
-            PipelineError::Plan(PlanError::Timeout { .. }) => "timeout",
+            | PipelineError::GoalPoseInCollision(_) => ErrorCode::GoalInCollision,
+            PipelineError::Plan(PlanError::Timeout { .. }) => ErrorCode::Timeout,
             PipelineError::Plan(PlanError::OutOfLimits { .. } | PlanError::Dimension { .. }) => {
-                "bad_request"
+                ErrorCode::BadRequest
             }
-            PipelineError::Unreachable(_) => "unreachable",
-            PipelineError::NotAnArm(_) => "no_arm",
+            PipelineError::Unreachable(_) => ErrorCode::Unreachable,
+            PipelineError::NotAnArm(_) => ErrorCode::NoArm,
         }
     }
 }
@@ -207,6 +208,6 @@ mod tests {
             &RrtOptions::default(),
         )
         .unwrap_err();
-        assert_eq!(err.code(), "unreachable");
+        assert_eq!(err.code(), protocol::ErrorCode::Unreachable);
     }
 }

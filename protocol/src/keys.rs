@@ -280,36 +280,29 @@ pub fn twin_member(instance: &str) -> String {
 /// `twin/@core/*/member`: every sharded twin-core instance's token.
 pub const TWIN_MEMBER_ALL: &str = "twin/@core/*/member";
 
-/// The instance of a `twin/@core/<instance>/member` key.
-#[must_use]
-pub fn parse_member(key: &str) -> Option<&str> {
-    key.strip_prefix("twin/@core/")?
-        .strip_suffix("/member")
-        .filter(|i| !i.is_empty() && !i.contains('/'))
-}
-
 /// `bench/raw/joints`: the raw Zenoh baseline of the telemetry benchmark.
 pub const BENCH_RAW: &str = "bench/raw/joints";
 
 /// `bench/sink/stats`: the baseline subscriber's latency summary.
 pub const BENCH_SINK_STATS: &str = "bench/sink/stats";
 
-/// A Twinmesh key taken apart.
+/// A Twinmesh key taken apart. Parsing a key expression (a query's) gives the wildcard chunk
+/// where the robot would be (`*`); [`ParsedKey::robot`] gives a concrete robot only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ParsedKey<'a> {
-    /// `fleet/<robot>/telemetry/<stream>`; `stream` is `None` for an unknown stream name.
+    /// `fleet/<robot>/telemetry/<stream>`; `Err` holds a stream name this build does not know.
     Telemetry {
         /// Robot id.
         robot: &'a str,
-        /// Stream, if known.
-        stream: Option<Stream>,
+        /// Stream, or the unknown chunk.
+        stream: Result<Stream, &'a str>,
     },
-    /// `fleet/<robot>/cmd/<command>`; `command` is `None` for an unknown command name.
+    /// `fleet/<robot>/cmd/<command>`; `Err` holds a command name this build does not know.
     Command {
         /// Robot id.
         robot: &'a str,
-        /// Command, if known.
-        command: Option<CommandKind>,
+        /// Command, or the unknown chunk.
+        command: Result<CommandKind, &'a str>,
     },
     /// `fleet/<robot>/alive`
     Alive {
@@ -321,16 +314,74 @@ pub enum ParsedKey<'a> {
         /// Robot id.
         robot: &'a str,
     },
-    /// `twin/<robot>/<service>` for any other service (`fk`, `ik`, ...).
+    /// `twin/<robot>/<service>` for any other service (`fk`, `ik`, `plan`, `plans`, `wire`,
+    /// `task`, `alarms`, `diagnosis`, `clamp`, ...).
     TwinService {
         /// Robot id.
         robot: &'a str,
         /// Service name.
         service: &'a str,
     },
+    /// `twin/<robot>/history/<stream>`; `Err` holds a stream name this build does not know.
+    History {
+        /// Robot id.
+        robot: &'a str,
+        /// Stream, or the unknown chunk.
+        stream: Result<Stream, &'a str>,
+    },
+    /// `analytics/models/<name>/latest` (`version: None`) or `analytics/models/<name>/v<N>`.
+    Model {
+        /// Model name.
+        name: &'a str,
+        /// Version, `None` for the latest.
+        version: Option<u32>,
+    },
+    /// `analytics/models/<name>/publish`
+    ModelPublish {
+        /// Model name.
+        name: &'a str,
+    },
+    /// `analytics/models/<name>/announce`
+    ModelAnnounce {
+        /// Model name.
+        name: &'a str,
+    },
+    /// `twin/@core/<instance>/stats`
+    Stats {
+        /// Instance id.
+        instance: &'a str,
+    },
+    /// `twin/@core/<instance>/member`
+    Member {
+        /// Instance id.
+        instance: &'a str,
+    },
 }
 
-/// Takes a concrete key apart; `None` if it is not a Twinmesh key of a known layout.
+impl<'a> ParsedKey<'a> {
+    /// The robot the key is about, when it names one robot (not a wildcard).
+    #[must_use]
+    pub fn robot(&self) -> Option<&'a str> {
+        let (ParsedKey::Telemetry { robot, .. }
+        | ParsedKey::Command { robot, .. }
+        | ParsedKey::Alive { robot }
+        | ParsedKey::TwinState { robot }
+        | ParsedKey::TwinService { robot, .. }
+        | ParsedKey::History { robot, .. }) = *self
+        else {
+            return None;
+        };
+        validate_robot_id(robot).is_ok().then_some(robot)
+    }
+}
+
+/// True when a key chunk is a Zenoh wildcard (`*`, `**`, `$*`) or contains one.
+fn is_wild(chunk: &str) -> bool {
+    chunk.contains('*')
+}
+
+/// Takes a key (or a query's key expression) apart; `None` if it is not a Twinmesh key of a
+/// known layout.
 ///
 /// # Example
 /// ```
@@ -338,28 +389,60 @@ pub enum ParsedKey<'a> {
 /// use protocol::messages::telemetry::Stream;
 /// assert_eq!(
 ///     parse("fleet/jackal-1/telemetry/drive"),
-///     Some(ParsedKey::Telemetry { robot: "jackal-1", stream: Some(Stream::Drive) })
+///     Some(ParsedKey::Telemetry { robot: "jackal-1", stream: Ok(Stream::Drive) })
 /// );
+/// assert_eq!(parse("analytics/models/drive-faults/v3"),
+///     Some(ParsedKey::Model { name: "drive-faults", version: Some(3) }));
 /// ```
 #[must_use]
 pub fn parse(key: &str) -> Option<ParsedKey<'_>> {
-    let parts: Vec<&str> = key.split('/').collect();
-    match parts.as_slice() {
-        ["fleet", robot, "telemetry", stream] => Some(ParsedKey::Telemetry {
-            robot,
-            stream: Stream::parse(stream),
-        }),
-        ["fleet", robot, "cmd", command] => Some(ParsedKey::Command {
-            robot,
-            command: CommandKind::parse(command),
-        }),
-        ["fleet", robot, "alive"] => Some(ParsedKey::Alive { robot }),
-        ["twin", robot, "state"] => Some(ParsedKey::TwinState { robot }),
-        ["twin", robot, service] if !robot.starts_with('@') => {
-            Some(ParsedKey::TwinService { robot, service })
-        }
-        _ => None,
+    let mut parts = key.split('/');
+    let chunks: [Option<&str>; 5] = std::array::from_fn(|_| parts.next());
+    if parts.next().is_some() || chunks.iter().any(|c| c.is_some_and(str::is_empty)) {
+        return None;
     }
+    Some(match chunks {
+        [Some("fleet"), Some(robot), Some("telemetry"), Some(stream), None] => {
+            ParsedKey::Telemetry {
+                robot,
+                stream: Stream::parse(stream).ok_or(stream),
+            }
+        }
+        [Some("fleet"), Some(robot), Some("cmd"), Some(command), None] => ParsedKey::Command {
+            robot,
+            command: CommandKind::parse(command).ok_or(command),
+        },
+        [Some("fleet"), Some(robot), Some("alive"), None, None] => ParsedKey::Alive { robot },
+        [Some("twin"), Some("@core"), Some(instance), Some("stats"), None] => {
+            ParsedKey::Stats { instance }
+        }
+        [Some("twin"), Some("@core"), Some(instance), Some("member"), None] => {
+            ParsedKey::Member { instance }
+        }
+        [Some("twin"), Some(robot), _, _, _] if robot.starts_with('@') => return None,
+        [Some("twin"), Some(robot), Some("state"), None, None] => ParsedKey::TwinState { robot },
+        [Some("twin"), Some(robot), Some("history"), Some(stream), None] => ParsedKey::History {
+            robot,
+            stream: Stream::parse(stream).ok_or(stream),
+        },
+        [Some("twin"), Some(robot), Some(service), None, None] => {
+            ParsedKey::TwinService { robot, service }
+        }
+        [Some("analytics"), Some("models"), Some(name), Some(last), None] => match last {
+            "publish" => ParsedKey::ModelPublish { name },
+            "announce" => ParsedKey::ModelAnnounce { name },
+            "latest" => ParsedKey::Model {
+                name,
+                version: None,
+            },
+            v if !is_wild(v) => ParsedKey::Model {
+                name,
+                version: Some(v.strip_prefix('v')?.parse().ok()?),
+            },
+            _ => return None,
+        },
+        _ => return None,
+    })
 }
 
 #[cfg(test)]
@@ -374,7 +457,7 @@ mod tests {
                 parse(&k),
                 Some(ParsedKey::Telemetry {
                     robot: "wiring-1",
-                    stream: Some(s)
+                    stream: Ok(s)
                 })
             );
         }
@@ -384,7 +467,7 @@ mod tests {
                 parse(&k),
                 Some(ParsedKey::Command {
                     robot: "jetcobot-1",
-                    command: Some(c)
+                    command: Ok(c)
                 })
             );
         }
@@ -398,9 +481,64 @@ mod tests {
             parse("fleet/r/telemetry/bogus"),
             Some(ParsedKey::Telemetry {
                 robot: "r",
-                stream: None
+                stream: Err("bogus")
             })
         );
+        for s in Stream::ALL {
+            assert_eq!(
+                parse(&twin_history("r", s)),
+                Some(ParsedKey::History {
+                    robot: "r",
+                    stream: Ok(s)
+                })
+            );
+        }
+        assert_eq!(
+            parse(&model("drive-faults", Some(7))),
+            Some(ParsedKey::Model {
+                name: "drive-faults",
+                version: Some(7)
+            })
+        );
+        assert_eq!(
+            parse(&model("drive-faults", None)),
+            Some(ParsedKey::Model {
+                name: "drive-faults",
+                version: None
+            })
+        );
+        assert_eq!(
+            parse(&model_publish("m")),
+            Some(ParsedKey::ModelPublish { name: "m" })
+        );
+        assert_eq!(
+            parse(&model_announce("m")),
+            Some(ParsedKey::ModelAnnounce { name: "m" })
+        );
+        assert_eq!(parse("analytics/models/m/vx"), None);
+        assert_eq!(
+            parse(&twin_stats("a")),
+            Some(ParsedKey::Stats { instance: "a" })
+        );
+        assert_eq!(
+            parse(&twin_member("a")),
+            Some(ParsedKey::Member { instance: "a" })
+        );
+        assert_eq!(parse("twin/@core/a/other"), None);
+        assert_eq!(
+            parse(&twin_clamp("r")),
+            Some(ParsedKey::TwinService {
+                robot: "r",
+                service: "clamp"
+            })
+        );
+        assert_eq!(parse("fleet//alive"), None);
+        assert_eq!(parse("fleet/r/alive/x"), None);
+        // A query's key expression: the robot chunk is the wildcard, robot() gives none.
+        let q = parse(TWIN_STATE_ALL);
+        assert_eq!(q, Some(ParsedKey::TwinState { robot: "*" }));
+        assert_eq!(q.and_then(|k| k.robot()), None);
+        assert_eq!(parse(&twin_fk("r")).and_then(|k| k.robot()), Some("r"));
     }
 
     #[test]

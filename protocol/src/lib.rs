@@ -4,6 +4,9 @@
 //!
 //! * [`keys`]: every Zenoh key expression, built by one function each;
 //! * [`messages`]: the typed documents that travel on those keys;
+//! * [`catalogue`]: each telemetry stream and command kind tied to its document type and
+//!   traffic class ([`Telemetry`], [`Command`]): the one receiving table;
+//! * [`codes`]: the event codes, error codes and model names, serialised as their strings;
 //! * [`codec`]: the one entry point that turns documents into bytes and back, checking the
 //!   schema name and version of every document it decodes;
 //! * [`robots`]: the robot descriptions (joints, limits, D-H tables, base dimensions) of the
@@ -13,7 +16,9 @@
 //! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the robot
 //! descriptions are embedded at compile time).
 
+pub mod catalogue;
 pub mod codec;
+pub mod codes;
 pub mod keys;
 pub mod messages;
 pub mod robots;
@@ -21,5 +26,7 @@ pub mod schemas;
 pub mod shard;
 pub mod time;
 
+pub use catalogue::{Command, CommandError, PerStream, Telemetry, TrafficClass};
 pub use codec::{decode, encode, DecodeError, Document, JSON_ENCODING};
+pub use codes::{ErrorCode, EventCode, ModelName};
 pub use robots::{RobotDescription, RobotKind};

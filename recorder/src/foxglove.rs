@@ -234,7 +234,7 @@ impl Deriver {
     pub fn derive(&mut self, key: &str, payload: &[u8], log_ns: u64) -> Vec<Derived> {
         let Some(protocol::keys::ParsedKey::Telemetry {
             robot,
-            stream: Some(stream),
+            stream: Ok(stream),
         }) = protocol::keys::parse(key)
         else {
             return Vec::new();

@@ -32,6 +32,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use meshlink::LinkError;
+use protocol::ErrorCode;
 use zenoh::bytes::Encoding;
 use zenoh::Session;
 
@@ -530,11 +531,8 @@ impl Recorder {
     }
 }
 
-async fn reply_error(q: &zenoh::query::Query, code: &str, message: String) {
-    let doc = protocol::messages::twin::ErrorReply {
-        code: code.into(),
-        message,
-    };
+async fn reply_error(q: &zenoh::query::Query, code: ErrorCode, message: String) {
+    let doc = protocol::messages::twin::ErrorReply { code, message };
     if let Ok(bytes) = protocol::encode(&doc) {
         let _ = q
             .reply_err(bytes)
@@ -547,15 +545,16 @@ async fn reply_error(q: &zenoh::query::Query, code: &str, message: String) {
 /// `log_time` (the time the range selects on).
 async fn answer(history: &history::Shared, q: zenoh::query::Query, id: zenoh::time::TimestampId) {
     let key = q.key_expr().as_str().to_owned();
-    let parts: Vec<&str> = key.split('/').collect();
-    let (robot, stream) = match parts.as_slice() {
-        ["twin", robot, "history", stream] if !robot.contains('*') && !stream.contains('*') => {
-            (*robot, *stream)
+    let (robot, stream) = match protocol::keys::parse(&key) {
+        Some(protocol::keys::ParsedKey::History { robot, stream })
+            if !robot.contains('*') && stream.map_or_else(|c| !c.contains('*'), |_| true) =>
+        {
+            (robot, stream)
         }
         _ => {
             return reply_error(
                 &q,
-                "bad_request",
+                ErrorCode::BadRequest,
                 format!(
                     "ask `twin/<robot>/history/<stream>` for one robot and stream, not `{key}`"
                 ),
@@ -563,20 +562,23 @@ async fn answer(history: &history::Shared, q: zenoh::query::Query, id: zenoh::ti
             .await
         }
     };
-    let Some(stream) = protocol::messages::telemetry::Stream::ALL
-        .into_iter()
-        .find(|s| s.as_str() == stream)
-    else {
-        return reply_error(
-            &q,
-            "bad_request",
-            format!("unknown stream `{stream}`; known: joints, gripper, drive, status, events"),
-        )
-        .await;
+    let stream = match stream {
+        Ok(s) => s,
+        Err(chunk) => {
+            return reply_error(
+                &q,
+                ErrorCode::BadRequest,
+                format!(
+                    "unknown stream `{chunk}`; known: {}",
+                    protocol::messages::telemetry::Stream::known()
+                ),
+            )
+            .await
+        }
     };
     let (from, to) = match history::range_of(q.parameters()) {
         Ok(r) => r,
-        Err(e) => return reply_error(&q, "bad_parameters", e).await,
+        Err(e) => return reply_error(&q, ErrorCode::BadParameters, e).await,
     };
     let topic = protocol::keys::telemetry(robot, stream);
     let (files, recent, until) = history.lock().plan(&topic, from, to);
@@ -607,8 +609,8 @@ async fn answer(history: &history::Shared, q: zenoh::query::Query, id: zenoh::ti
                 }
             }
         }
-        Ok(Err(e)) => reply_error(&q, "storage", e).await,
-        Err(e) => reply_error(&q, "internal", e.to_string()).await,
+        Ok(Err(e)) => reply_error(&q, ErrorCode::Storage, e).await,
+        Err(e) => reply_error(&q, ErrorCode::Internal, e.to_string()).await,
     }
 }
 

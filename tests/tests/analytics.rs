@@ -6,12 +6,12 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use meshlink::publish::{Traffic, TypedPublisher};
+use meshlink::publish::TypedPublisher;
 use models::ModelDocument;
 use parking_lot::Mutex;
 use protocol::keys;
 use protocol::messages::analytics::{ClampReply, ClampRequest, Diagnosis};
-use protocol::messages::command::{CommandHeader, CommandKind, DriveFault, TwistCommand};
+use protocol::messages::command::{CommandHeader, DriveFault, TwistCommand};
 use protocol::messages::telemetry::Event;
 use protocol::messages::twin::TwinState;
 use twinmesh_tests::{registry_copy, session, wait_for, Mesh};
@@ -56,13 +56,9 @@ async fn an_injected_f3_is_diagnosed_within_seconds_and_a_new_model_version_is_p
     })
     .await;
     // Keep the jackal driving straight at 0.5 m/s (the diagnosis is of a moving drive).
-    let twist = TypedPublisher::<TwistCommand>::declare(
-        &s,
-        keys::command("jd", CommandKind::Twist),
-        Traffic::Command,
-    )
-    .await
-    .unwrap();
+    let twist = TypedPublisher::<TwistCommand>::command(&s, "jd")
+        .await
+        .unwrap();
     let driver = tokio::spawn(async move {
         loop {
             let _ = twist

@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use meshlink::publish::{Traffic, TypedPublisher};
+use meshlink::publish::TypedPublisher;
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, TwistCommand};
+use protocol::messages::command::{CommandHeader, TwistCommand};
 use protocol::messages::twin::TwinState;
 use twinmesh_tests::{session, wait_for, Mesh};
 
@@ -62,13 +62,9 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     mirrored(&s, "rj").await;
     mirrored(&s, "rw").await;
     // Commands published by this test: the recording must hold each of them.
-    let twist = TypedPublisher::<TwistCommand>::declare(
-        &s,
-        keys::command("rj", CommandKind::Twist),
-        Traffic::Command,
-    )
-    .await
-    .unwrap();
+    let twist = TypedPublisher::<TwistCommand>::command(&s, "rj")
+        .await
+        .unwrap();
     for _ in 0..20 {
         twist
             .put(&TwistCommand {

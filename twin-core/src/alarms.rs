@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use protocol::keys;
 use protocol::messages::telemetry::{Event, Header, Severity};
-use protocol::RobotKind;
+use protocol::{EventCode, RobotKind};
 use zenoh::Session;
 
 /// An alarm publisher: one sequence number per robot.
@@ -33,7 +33,7 @@ impl Alarms {
         kind: RobotKind,
         tick: u64,
         severity: Severity,
-        code: &str,
+        code: EventCode,
         message: String,
     ) {
         let seq = self.seq.entry(robot.to_owned()).or_insert(0);
@@ -46,7 +46,7 @@ impl Alarms {
                 stamp_ns: protocol::time::now_ns(),
             },
             severity,
-            code: code.to_owned(),
+            code,
             message,
             tick,
             subject: None,

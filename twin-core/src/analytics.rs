@@ -21,13 +21,13 @@
 //!   than the tolerance (4 x the model's RMSE, at least [`MISMATCH_MIN_MA`]) raise
 //!   `gripper.current_mismatch`.
 
+use protocol::ErrorCode;
 use std::collections::{HashMap, VecDeque};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
 use meshlink::LinkError;
-use models::document::{DRIVE_FAULTS, GRIPPER_CURRENT};
 use models::features::{drive_window_features, DRIVE_WINDOW_SAMPLES};
 use models::ModelDocument;
 use parking_lot::RwLock;
@@ -36,6 +36,7 @@ use protocol::messages::analytics::{ClampReply, ClampRequest, Diagnosis, ModelAn
 use protocol::messages::command::DriveFault;
 use protocol::messages::telemetry::{DriveState, GripperState, Severity, Stream};
 use protocol::RobotKind;
+use protocol::{EventCode, ModelName};
 use zenoh::bytes::Encoding;
 use zenoh::query::Query;
 use zenoh::Session;
@@ -69,10 +70,10 @@ pub struct Deployed {
 
 impl Deployed {
     fn slot(&self, name: &str) -> Option<(&RwLock<Option<Arc<ModelDocument>>>, &AtomicBool)> {
-        match name {
-            DRIVE_FAULTS => Some((&self.drive, &self.has_drive)),
-            GRIPPER_CURRENT => Some((&self.gripper, &self.has_gripper)),
-            _ => None,
+        match ModelName::parse(name) {
+            ModelName::DriveFaults => Some((&self.drive, &self.has_drive)),
+            ModelName::GripperCurrent => Some((&self.gripper, &self.has_gripper)),
+            ModelName::Other(_) => None,
         }
     }
 
@@ -89,11 +90,11 @@ impl Deployed {
             .slot(&doc.name)
             .ok_or_else(|| format!("the twin runs no model named `{}`", doc.name))?;
         doc.check().map_err(|e| e.to_string())?;
-        match (doc.name.as_str(), &doc.task) {
-            (DRIVE_FAULTS, models::Task::Classification { classes })
+        match (ModelName::parse(&doc.name), &doc.task) {
+            (ModelName::DriveFaults, models::Task::Classification { classes })
                 if classes.len() == DriveFault::ALL.len()
                     && doc.network.n_in == models::features::drive_feature_names().len() => {}
-            (GRIPPER_CURRENT, models::Task::Regression { outputs, .. })
+            (ModelName::GripperCurrent, models::Task::Regression { outputs, .. })
                 if outputs.len() == 1 && doc.network.n_in == 2 => {}
             _ => {
                 return Err(format!(
@@ -304,9 +305,9 @@ async fn fetch(session: &Session, deployed: &Deployed, name: &str, version: Opti
 /// Asks for the latest version of every model the twin does not have yet, every 5 s.
 async fn fetch_missing(session: Session, deployed: Arc<Deployed>) {
     loop {
-        for name in [DRIVE_FAULTS, GRIPPER_CURRENT] {
-            if deployed.version(name).is_none() {
-                fetch(&session, &deployed, name, None).await;
+        for name in [ModelName::DriveFaults, ModelName::GripperCurrent] {
+            if deployed.version(name.as_str()).is_none() {
+                fetch(&session, &deployed, name.as_str(), None).await;
             }
         }
         tokio::time::sleep(Duration::from_secs(5)).await;
@@ -396,7 +397,7 @@ async fn work(
                     } else {
                         format!("no diagnosis yet for `{key}`: the twin needs {DRIVE_WINDOW_SAMPLES} drive samples of a jackal")
                     };
-                    reply(&q, services::error_reply("no_diagnosis", why)).await;
+                    reply(&q, services::error_reply(ErrorCode::NoDiagnosis, why)).await;
                 }
             }
             Input::ClampQuery(q) => {
@@ -524,7 +525,7 @@ async fn diagnose(
                     RobotKind::Jackal,
                     tick,
                     Severity::Info,
-                    "diagnosis.cleared",
+                    EventCode::DiagnosisCleared,
                     format!(
                         "drive diagnosed normal again (p {p:.2}, {} v{})",
                         model.name, model.model_version
@@ -539,7 +540,7 @@ async fn diagnose(
                     RobotKind::Jackal,
                     tick,
                     Severity::Alarm,
-                    "diagnosis.fault",
+                    EventCode::DiagnosisFault,
                     format!(
                         "drive fault {f:?} ({}) diagnosed in {} of the last {} windows (p {p:.2}, {} v{})",
                         fault_name(f),
@@ -594,7 +595,7 @@ async fn check_gripper(
                 g.header.kind,
                 g.header.tick,
                 Severity::Alarm,
-                "gripper.current_mismatch",
+                EventCode::GripperCurrentMismatch,
                 format!(
                     "gripper current {:.1} mA on a {d:.2} mm cable at {:.0} % opening, predicted {predicted:.1} mA ({} v{}): off by more than {tolerance:.1} mA for {MISMATCH_SAMPLES} samples (wrong cable, worn jaws or a sensor fault)",
                     g.current_ma, opening, model.name, model.model_version
@@ -609,13 +610,9 @@ async fn check_gripper(
 #[allow(clippy::single_match_else)]
 fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceReply {
     let key = q.key_expr().as_str();
-    let Some(robot) = key
-        .strip_prefix("twin/")
-        .and_then(|k| k.strip_suffix("/clamp"))
-        .filter(|r| !r.contains('*'))
-    else {
+    let Some(robot) = keys::parse(key).and_then(|k| k.robot()) else {
         return services::error_reply(
-            "bad_request",
+            ErrorCode::BadRequest,
             format!("ask `twin/<robot>/clamp` for one robot, not `{key}`"),
         );
     };
@@ -624,14 +621,14 @@ fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceRe
     };
     let Some(gripper) = kind.description().gripper.clone() else {
         return services::error_reply(
-            "no_gripper",
+            ErrorCode::NoGripper,
             format!("robot `{robot}` ({kind}) has no gripper"),
         );
     };
     let request = match q.payload() {
         Some(p) => match protocol::decode::<ClampRequest>(&p.to_bytes()) {
             Ok(r) => r,
-            Err(e) => return services::error_reply("bad_request", e.to_string()),
+            Err(e) => return services::error_reply(ErrorCode::BadRequest, e.to_string()),
         },
         None => {
             let params = match services::parse_parameters(
@@ -639,7 +636,7 @@ fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceRe
                 &["cable_diameter_mm", "margin_ma"],
             ) {
                 Ok(p) => p,
-                Err(e) => return services::error_reply("bad_parameters", e),
+                Err(e) => return services::error_reply(ErrorCode::BadParameters, e),
             };
             let mut r = ClampRequest {
                 cable_diameter_mm: f64::NAN,
@@ -648,7 +645,7 @@ fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceRe
             for (k, v) in params {
                 let Ok(x) = v.parse::<f64>() else {
                     return services::error_reply(
-                        "bad_parameters",
+                        ErrorCode::BadParameters,
                         format!("{k}={v} is not a number"),
                     );
                 };
@@ -661,11 +658,11 @@ fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceRe
         }
     };
     if let Err(e) = protocol::Document::validate(&request) {
-        return services::error_reply("bad_request", e);
+        return services::error_reply(ErrorCode::BadRequest, e);
     }
     let Some(model) = model else {
         return services::error_reply(
-            "no_model",
+            ErrorCode::NoModel,
             "no gripper-current model is deployed (start `cloud-analytics registry` with one)"
                 .into(),
         );
@@ -690,7 +687,7 @@ fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceRe
             },
         ),
         None => services::error_reply(
-            "no_safe_opening",
+            ErrorCode::NoSafeOpening,
             format!(
                 "no opening from 10 to 100 % keeps the predicted current for a {d} mm cable at or below {limit:.1} mA ({} mA damage level - {margin} mA margin)",
                 gripper.damage_current_ma

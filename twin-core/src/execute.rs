@@ -16,13 +16,14 @@
 //! has executed this trajectory id before: nothing moves), `rejected` (the controller refused
 //! it), `not_acknowledged`, `timeout`.
 
+use protocol::{ErrorCode, EventCode};
 use std::sync::Arc;
 use std::time::Duration;
 
-use meshlink::publish::{put_matched, Traffic};
+use meshlink::publish::send_command;
 use planning::calibrate::{compare, fit_servo_model, max_error};
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind};
+use protocol::messages::command::CommandHeader;
 use protocol::messages::telemetry::{Event, JointState, Stream};
 use protocol::messages::twin::{ExecuteReply, ExecuteRequest, LatencyBreakdown};
 use protocol::robots::JointType;
@@ -83,7 +84,7 @@ pub(crate) fn dispatchable(
 ) -> Result<(), ServiceReply> {
     if state.replayed {
         return Err(error_reply(
-            "replayed",
+            ErrorCode::Replayed,
             format!(
                 "robot `{robot}` is a replay of a recording: nothing is sent to a replayed robot"
             ),
@@ -91,7 +92,7 @@ pub(crate) fn dispatchable(
     }
     if !state.online {
         return Err(error_reply(
-            "offline",
+            ErrorCode::Offline,
             format!("robot `{robot}` is offline: nothing dispatched"),
         ));
     }
@@ -137,7 +138,7 @@ impl Executor {
                 .as_ref()
                 .map_or_else(|| "failed".to_owned(), |v| v.message.clone());
             return Err(error_reply(
-                "rehearsal_failed",
+                ErrorCode::RehearsalFailed,
                 format!("robot `{robot}`: rehearsal failed, nothing dispatched: {why}"),
             ));
         }
@@ -192,15 +193,14 @@ impl Executor {
         let mut tap = self.taps.watch(robot, 65_536);
         trajectory.header = CommandHeader::now(&self.issuer);
         let t_dispatch = ns_of(&self.session.new_timestamp());
-        put_matched(
+        send_command(
             &self.session,
-            &keys::command(robot, CommandKind::Trajectory),
-            &*trajectory,
-            Traffic::Command,
+            robot,
+            &trajectory.clone().into(),
             Duration::from_secs(1),
         )
         .await
-        .map_err(|e| error_reply("offline", format!("robot `{robot}`: {e}")))?;
+        .map_err(|e| error_reply(ErrorCode::Offline, format!("robot `{robot}`: {e}")))?;
         let nominal = trajectory
             .points
             .last()
@@ -387,11 +387,14 @@ async fn watch_execution(
         let sample = match tokio::time::timeout_at(deadline, rx.recv()).await {
             Ok(Some(s)) => s,
             Ok(None) => {
-                return Err(error_reply("internal", "telemetry tap closed".into()));
+                return Err(error_reply(
+                    ErrorCode::Internal,
+                    "telemetry tap closed".into(),
+                ));
             }
             Err(_) if run.is_none() => {
                 return Err(error_reply(
-                    "not_acknowledged",
+                    ErrorCode::NotAcknowledged,
                     format!(
                         "robot `{robot}` did not acknowledge trajectory {id} within {} ms",
                         ACK_TIMEOUT.as_millis()
@@ -400,7 +403,7 @@ async fn watch_execution(
             }
             Err(_) => {
                 return Err(error_reply(
-                    "timeout",
+                    ErrorCode::Timeout,
                     format!(
                         "robot `{robot}` did not finish trajectory {id} within its {nominal_s:.1} s plus {} s",
                         COMPLETION_MARGIN.as_secs()
@@ -444,8 +447,8 @@ fn on_event(
     sample: &TapSample,
 ) -> Result<Option<EdgeRun>, ServiceReply> {
     let about = e.subject.as_deref() == Some(id);
-    match (e.code.as_str(), about) {
-        ("trajectory.accepted", true) => {
+    match (&e.code, about) {
+        (EventCode::TrajectoryAccepted, true) => {
             *run = Some(EdgeRun {
                 accepted_tick: e.tick,
                 accepted_ns: source_ns,
@@ -457,32 +460,33 @@ fn on_event(
             });
             joints.clear();
         }
-        ("trajectory.duplicate", true) => {
+        (EventCode::TrajectoryDuplicate, true) => {
             return Err(error_reply(
-                "duplicate",
+                ErrorCode::Duplicate,
                 format!("robot `{robot}` has already executed trajectory {id}; it was not executed again"),
             ));
         }
-        ("command.rejected", true) => {
+        (EventCode::CommandRejected, true) => {
             return Err(error_reply(
-                "rejected",
+                ErrorCode::Rejected,
                 format!("robot `{robot}` refused trajectory {id}: {}", e.message),
             ));
         }
-        ("trajectory.completed" | "trajectory.aborted", true) | ("estop.engaged", _) => {
+        (EventCode::TrajectoryCompleted | EventCode::TrajectoryAborted, true)
+        | (EventCode::EstopEngaged, _) => {
             if let Some(mut r) = run.take() {
                 r.done_ns = source_ns;
                 r.done_received_ns = sample.received_ns;
-                r.completed = e.code == "trajectory.completed";
+                r.completed = e.code == EventCode::TrajectoryCompleted;
                 if !r.completed {
                     r.aborted = Some(e.message.clone());
                 }
                 r.joints = std::mem::take(joints);
                 return Ok(Some(r));
             }
-            if e.code == "estop.engaged" {
+            if e.code == EventCode::EstopEngaged {
                 return Err(error_reply(
-                    "rejected",
+                    ErrorCode::Rejected,
                     format!("robot `{robot}` is e-stopped: {}", e.message),
                 ));
             }

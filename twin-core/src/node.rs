@@ -277,7 +277,7 @@ async fn join_shard(
     let changed = Arc::new(tokio::sync::Notify::new());
     let (s, c) = (Arc::clone(shard), Arc::clone(&changed));
     let subscriber = liveliness_subscriber(session, keys::TWIN_MEMBER_ALL, move |key, alive| {
-        if let Some(member) = keys::parse_member(key) {
+        if let Some(ParsedKey::Member { instance: member }) = keys::parse(key) {
             if s.set_member(member, alive) {
                 c.notify_one();
             }
@@ -292,7 +292,9 @@ async fn join_shard(
         .map_err(|e| LinkError::zenoh(format!("get {}", keys::TWIN_MEMBER_ALL), &e))?;
     while let Ok(reply) = replies.recv_async().await {
         if let Ok(sample) = reply.result() {
-            if let Some(member) = keys::parse_member(sample.key_expr().as_str()) {
+            if let Some(ParsedKey::Member { instance: member }) =
+                keys::parse(sample.key_expr().as_str())
+            {
                 shard.set_member(member, true);
             }
         }
@@ -359,7 +361,7 @@ async fn declare_telemetry(
             if shard.enabled() {
                 // Other members' robots are dropped by key, before any decoding (unless an
                 // execution of this instance still follows the robot).
-                let robot = key.strip_prefix("fleet/").and_then(|r| r.split('/').next());
+                let robot = keys::parse(key).and_then(|k| k.robot());
                 if robot.is_some_and(|r| !shard.owns(r) && !t.watching(r)) {
                     // Dropped keys need a declared resource too, or Zenoh matches every one of
                     // their samples against every resource (see `declare_new_keys`).
@@ -381,7 +383,7 @@ async fn declare_telemetry(
             if accepted.is_ok() && (t.any() || ch.is_some()) {
                 if let Some(ParsedKey::Telemetry {
                     robot,
-                    stream: Some(stream),
+                    stream: Ok(stream),
                 }) = keys::parse(key)
                 {
                     if let Some(ch) = &ch {

@@ -17,12 +17,12 @@ use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 use std::time::Duration;
 
-use meshlink::publish::{put_matched, Traffic};
+use meshlink::publish::send_command;
 use parking_lot::Mutex;
-use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, EStop};
+use protocol::messages::command::{CommandHeader, EStop};
 use protocol::messages::telemetry::Severity;
 use protocol::messages::twin::TwinState;
+use protocol::{Command, EventCode};
 use tokio::sync::Notify;
 use zenoh::Session;
 
@@ -56,8 +56,8 @@ impl Default for SafetyConfig {
 /// Why an interlock tripped.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trip {
-    /// `gripper.overcurrent` or `proximity`.
-    pub code: &'static str,
+    /// `interlock.gripper.overcurrent` or `interlock.proximity`.
+    pub code: EventCode,
     /// Human-readable text.
     pub message: String,
 }
@@ -73,7 +73,7 @@ pub fn assess(state: &TwinState, config: &SafetyConfig) -> Option<Trip> {
         let limit = config.current_limit_ma.unwrap_or(spec.damage_current_ma);
         if g.current_ma > limit {
             return Some(Trip {
-                code: "gripper.overcurrent",
+                code: EventCode::InterlockGripperOvercurrent,
                 message: format!(
                     "gripper current {:.1} mA above the limit {limit:.1} mA: e-stop to protect the cable",
                     g.current_ma
@@ -87,7 +87,7 @@ pub fn assess(state: &TwinState, config: &SafetyConfig) -> Option<Trip> {
     let world = &worlds(state.kind).ok()?.exact;
     let c = world.clearance_within(&state.joints.position, config.collision_radius_m)?;
     Some(Trip {
-        code: "proximity",
+        code: EventCode::InterlockProximity,
         message: format!(
             "link `{}` is {:.1} mm from `{}`, inside the collision radius {:.1} mm: e-stop",
             c.link,
@@ -152,17 +152,16 @@ pub async fn monitor(
             let Some(trip) = tokio::task::block_in_place(|| assess(&state, &config)) else {
                 continue;
             };
-            tracing::warn!(robot, code = trip.code, "{}", trip.message);
+            tracing::warn!(robot, code = %trip.code, "{}", trip.message);
             let estop = EStop {
                 header: CommandHeader::now(&issuer),
                 engage: true,
                 reason: format!("{}: {}", trip.code, trip.message),
             };
-            if let Err(e) = put_matched(
+            if let Err(e) = send_command(
                 &session,
-                &keys::command(&robot, CommandKind::Estop),
-                &estop,
-                Traffic::Safety,
+                &robot,
+                &Command::Estop(estop),
                 Duration::from_millis(500),
             )
             .await
@@ -175,7 +174,7 @@ pub async fn monitor(
                     state.kind,
                     state.status.as_ref().map_or(0, |s| s.tick),
                     Severity::Alarm,
-                    &format!("interlock.{}", trip.code),
+                    trip.code,
                     trip.message,
                 )
                 .await;

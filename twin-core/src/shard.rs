@@ -89,10 +89,9 @@ impl Shard {
         if !self.enabled {
             return true;
         }
-        match key_expr.split('/').nth(1) {
-            Some(robot) if keys::validate_robot_id(robot).is_ok() => self.owns(robot),
-            _ => true,
-        }
+        keys::parse(key_expr)
+            .and_then(|k| k.robot())
+            .is_none_or(|robot| self.owns(robot))
     }
 
     /// Counts a telemetry sample dropped because another member owns the robot; true the

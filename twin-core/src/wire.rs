@@ -18,11 +18,12 @@
 //!
 //! While it runs the task's progress goes to `twin/<robot>/task` and into the twin's state.
 
+use protocol::ErrorCode;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use kinematics::Chain;
-use meshlink::publish::{put_matched, Traffic};
+use meshlink::publish::{send_command, Traffic, TypedPublisher};
 use parking_lot::Mutex;
 use planning::collision::CollisionWorld;
 use planning::rehearse::{rehearse, RehearsalOptions};
@@ -31,7 +32,7 @@ use planning::wiring::timing::PhaseTrajectory;
 use planning::wiring::{blueprint, ik::JointPath, plan_segment, SegmentPlan};
 use protocol::keys;
 use protocol::messages::analytics::ClampReply;
-use protocol::messages::command::{CommandHeader, CommandKind, GripperCommand, JointTrajectory};
+use protocol::messages::command::{CommandHeader, GripperCommand, JointTrajectory};
 use protocol::messages::twin::TwinState;
 use protocol::messages::wiring::{
     PolicyFigures, SegmentReport, TaskProgress, WireReport, WireRequest,
@@ -215,15 +216,16 @@ impl Wiring {
     async fn publish(&self, task: &Task, at: At<'_>) {
         let p = task.doc(self.exec.mirror.state(&task.robot).as_ref(), at);
         self.exec.mirror.set_task(&task.robot, Some(p.clone()));
-        if let Err(e) = put_matched(
+        let publisher = TypedPublisher::declare(
             &self.exec.session,
-            &keys::twin_task(&task.robot),
-            &p,
+            keys::twin_task(&task.robot),
             Traffic::Event,
-            Duration::ZERO,
         )
-        .await
-        {
+        .await;
+        if let Err(e) = match publisher {
+            Ok(publisher) => publisher.put(&p).await,
+            Err(e) => Err(e),
+        } {
             tracing::debug!("task progress: {e}");
         }
     }
@@ -238,7 +240,7 @@ impl Wiring {
         let robot = robot.to_owned();
         if state.kind != RobotKind::Wiring7 {
             return Err(error_reply(
-                "not_a_wiring_robot",
+                ErrorCode::NotAWiringRobot,
                 format!(
                     "robot `{robot}` is a {}; the wiring task needs a wiring7",
                     state.kind
@@ -250,12 +252,12 @@ impl Wiring {
             "{\"blueprint_toml\":\"...\",\"rehearse_only\":false}",
         )?;
         let bp = blueprint::parse(&req.blueprint_toml)
-            .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
+            .map_err(|e| error_reply(ErrorCode::BadBlueprint, e.to_string()))?;
         if !req.rehearse_only {
             crate::execute::dispatchable(&robot, &state)?;
             if !self.interlocks {
                 return Err(error_reply(
-                    "interlocks_off",
+                    ErrorCode::InterlocksOff,
                     format!("twin-core runs with --no-interlocks: the wiring task clamps cables and is dispatched only with the over-current e-stop armed; nothing sent to `{robot}` (rehearse_only still works)"),
                 ));
             }
@@ -281,8 +283,8 @@ impl Wiring {
             self.publish(&task, done).await;
             return Ok(task.report(true, true, reports));
         }
-        let chain =
-            Chain::of(RobotKind::Wiring7).map_err(|e| error_reply("internal", e.to_string()))?;
+        let chain = Chain::of(RobotKind::Wiring7)
+            .map_err(|e| error_reply(ErrorCode::Internal, e.to_string()))?;
         for (i, r) in ready.iter().enumerate() {
             match self
                 .lay(&task, i, r, &chain, req.margin_ma, &mut reports[i])
@@ -311,7 +313,7 @@ impl Wiring {
     ) -> Result<Result<(Vec<Ready>, Vec<SegmentReport>), Vec<SegmentReport>>, ServiceReply> {
         let bp = &task.bp;
         let world = CollisionWorld::new(RobotKind::Wiring7, &bp.scene())
-            .map_err(|e| error_reply("internal", format!("collision world: {e}")))?;
+            .map_err(|e| error_reply(ErrorCode::Internal, format!("collision world: {e}")))?;
         let options = RehearsalOptions {
             control_rate_hz: control_rate(state),
             model: self.exec.models.get(&task.robot),
@@ -325,7 +327,7 @@ impl Wiring {
             self.publish(task, At::segment("planning", i)).await;
             let prefix = format!("wire-{}-{}-{nonce}", bp.name, seg.id);
             let plan = tokio::task::block_in_place(|| plan_segment(bp, seg, &q, &prefix))
-                .map_err(|e| error_reply("bad_blueprint", e.to_string()))?;
+                .map_err(|e| error_reply(ErrorCode::BadBlueprint, e.to_string()))?;
             let mut report = planned_report(seg, &plan);
             let first = plan.phases[0].trajectory.points[0].positions.clone();
             let to_start = tokio::task::block_in_place(|| {
@@ -333,7 +335,7 @@ impl Wiring {
             })
             .map_err(|e| {
                 error_reply(
-                    "unreachable",
+                    ErrorCode::Unreachable,
                     format!(
                         "segment {}: no collision-free move to its start: {e}",
                         seg.id
@@ -387,11 +389,10 @@ impl Wiring {
             opening_pct,
             cable_diameter_mm: cable_mm,
         };
-        put_matched(
+        send_command(
             &self.exec.session,
-            &keys::command(robot, CommandKind::Gripper),
-            &cmd,
-            Traffic::Command,
+            robot,
+            &cmd.into(),
             Duration::from_secs(1),
         )
         .await

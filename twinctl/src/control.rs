@@ -6,16 +6,15 @@
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
-use meshlink::publish::put_matched;
-use meshlink::Traffic;
+use meshlink::publish::send_command;
 use protocol::keys;
 use protocol::messages::command::{
-    CommandHeader, CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand,
-    TrajectoryPoint, TwistCommand,
+    CommandHeader, EStop, GripperCommand, JointTrajectory, ModeCommand, TrajectoryPoint,
+    TwistCommand,
 };
 use protocol::messages::telemetry::{ControllerMode, ControllerStatus, Event, Stream};
 use protocol::robots::JointType;
-use protocol::Document;
+use protocol::{Command, Document, EventCode};
 use zenoh::handlers::FifoChannelHandler;
 use zenoh::pubsub::Subscriber;
 use zenoh::sample::Sample;
@@ -88,14 +87,7 @@ pub async fn estop(ctx: &Ctx, args: &EstopArgs) -> anyhow::Result<()> {
     };
     // An e-stop goes straight to the robot at the highest priority, whether or not the twin
     // knows the robot.
-    put_matched(
-        &ctx.session,
-        &keys::command(&args.robot, CommandKind::Estop),
-        &doc,
-        Traffic::Safety,
-        ctx.timeout,
-    )
-    .await?;
+    send_command(&ctx.session, &args.robot, &doc.clone().into(), ctx.timeout).await?;
     let sent = Instant::now();
     let deadline = sent + ctx.timeout;
     while let Some(s) = status.next(deadline).await {
@@ -185,14 +177,7 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         }],
     };
     let events = Watch::<Event>::new(ctx, &args.robot, Stream::Events).await?;
-    put_matched(
-        &ctx.session,
-        &keys::command(&args.robot, CommandKind::Trajectory),
-        &traj,
-        Traffic::Command,
-        ctx.timeout,
-    )
-    .await?;
+    send_command(&ctx.session, &args.robot, &traj.clone().into(), ctx.timeout).await?;
     let deadline = Instant::now() + ctx.timeout + Duration::from_secs_f64(duration_s + 10.0);
     let accept_deadline = Instant::now() + ctx.timeout;
     let mut accepted = false;
@@ -215,20 +200,20 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         if e.subject.as_deref() != Some(id.as_str()) {
             continue;
         }
-        match e.code.as_str() {
-            "trajectory.accepted" => {
+        match e.code {
+            EventCode::TrajectoryAccepted => {
                 accepted = true;
                 if !args.wait {
                     report(ctx, &id, "accepted", &e.message);
                     return Ok(());
                 }
             }
-            "trajectory.completed" => break,
-            "trajectory.duplicate" => {
+            EventCode::TrajectoryCompleted => break,
+            EventCode::TrajectoryDuplicate => {
                 report(ctx, &id, "duplicate", &e.message);
                 return Ok(());
             }
-            "trajectory.aborted" | "command.rejected" => bail!("{}", e.message),
+            EventCode::TrajectoryAborted | EventCode::CommandRejected => bail!("{}", e.message),
             _ => {}
         }
     }
@@ -319,31 +304,25 @@ fn report(ctx: &Ctx, id: &str, result: &str, message: &str) {
 }
 
 /// Sends a command and reports a refusal the controller raises within `wait`.
-async fn send_checked<T: Document>(
+async fn send_checked(
     ctx: &Ctx,
     robot: &str,
-    kind: CommandKind,
-    doc: &T,
-    accepted_code: Option<&str>,
+    command: Command,
+    accepted_code: Option<EventCode>,
 ) -> anyhow::Result<()> {
     keys::validate_robot_id(robot)?;
     let _ = one_state(ctx, robot).await?;
     let events = Watch::<Event>::new(ctx, robot, Stream::Events).await?;
-    put_matched(
-        &ctx.session,
-        &keys::command(robot, kind),
-        doc,
-        Traffic::Command,
-        ctx.timeout,
-    )
-    .await
-    .context("sending the command")?;
+    let kind = command.kind();
+    send_command(&ctx.session, robot, &command, ctx.timeout)
+        .await
+        .context("sending the command")?;
     let deadline = Instant::now() + Duration::from_millis(300).min(ctx.timeout);
     while let Some(e) = events.next(deadline).await {
-        if e.code == "command.rejected" {
+        if e.code == EventCode::CommandRejected {
             bail!("{}", e.message);
         }
-        if accepted_code == Some(e.code.as_str()) {
+        if accepted_code.as_ref() == Some(&e.code) {
             report(ctx, "", "ok", &e.message);
             return Ok(());
         }
@@ -376,7 +355,7 @@ pub async fn twist(ctx: &Ctx, args: &TwistArgs) -> anyhow::Result<()> {
         timeout_s: args.duration_s,
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
-    send_checked(ctx, &args.robot, CommandKind::Twist, &doc, None).await
+    send_checked(ctx, &args.robot, doc.into(), None).await
 }
 
 /// `twinctl gripper`
@@ -399,7 +378,7 @@ pub async fn gripper(ctx: &Ctx, args: &GripperArgs) -> anyhow::Result<()> {
         cable_diameter_mm: args.cable_mm,
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
-    send_checked(ctx, &args.robot, CommandKind::Gripper, &doc, None).await
+    send_checked(ctx, &args.robot, doc.into(), None).await
 }
 
 /// `twinctl mode`
@@ -435,14 +414,7 @@ pub async fn mode(ctx: &Ctx, args: &ModeArgs) -> anyhow::Result<()> {
         header: CommandHeader::now(ISSUER),
         mode: args.mode,
     };
-    send_checked(
-        ctx,
-        &args.robot,
-        CommandKind::Mode,
-        &doc,
-        Some("mode.changed"),
-    )
-    .await
+    send_checked(ctx, &args.robot, doc.into(), Some(EventCode::ModeChanged)).await
 }
 
 /// `twinctl fault`
@@ -485,7 +457,7 @@ pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
         }),
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
-    send_checked(ctx, &args.robot, CommandKind::Fault, &doc, None).await
+    send_checked(ctx, &args.robot, doc.into(), None).await
 }
 
 /// A stream of twist commands for a control loop (teleoperation, the experiments' trackers):
@@ -506,17 +478,15 @@ impl TwistStream {
         issuer: &'static str,
         timeout_s: f64,
     ) -> anyhow::Result<Self> {
-        let key = keys::command(robot, CommandKind::Twist);
         let stop = TwistCommand {
             header: CommandHeader::now(issuer),
             linear: 0.0,
             angular: 0.0,
             timeout_s,
         };
-        put_matched(&ctx.session, &key, &stop, Traffic::Command, ctx.timeout).await?;
+        send_command(&ctx.session, robot, &stop.into(), ctx.timeout).await?;
         Ok(Self {
-            publisher: meshlink::TypedPublisher::declare(&ctx.session, key, Traffic::Command)
-                .await?,
+            publisher: meshlink::TypedPublisher::command(&ctx.session, robot).await?,
             issuer,
             timeout_s,
         })

@@ -13,10 +13,10 @@
 use std::collections::HashMap;
 use std::time::Duration;
 
-use meshlink::{LinkError, Traffic, TypedPublisher};
+use meshlink::{LinkError, TypedPublisher};
 use protocol::keys;
 use protocol::messages::command::{
-    BenchCondition, CommandHeader, CommandKind, DriveFault, FaultCommand, TwistCommand,
+    BenchCondition, CommandHeader, DriveFault, FaultCommand, TwistCommand,
 };
 use protocol::messages::telemetry::{DriveState, Stream};
 use rand::{Rng, SeedableRng};
@@ -165,21 +165,11 @@ pub async fn collect(
     for r in robots {
         faults.insert(
             r.clone(),
-            TypedPublisher::<FaultCommand>::declare(
-                session,
-                keys::command(r, CommandKind::Fault),
-                Traffic::Command,
-            )
-            .await?,
+            TypedPublisher::<FaultCommand>::command(session, r).await?,
         );
         twists.insert(
             r.clone(),
-            TypedPublisher::<TwistCommand>::declare(
-                session,
-                keys::command(r, CommandKind::Twist),
-                Traffic::Command,
-            )
-            .await?,
+            TypedPublisher::<TwistCommand>::command(session, r).await?,
         );
     }
     tokio::time::sleep(Duration::from_millis(500)).await;

@@ -10,10 +10,10 @@
 
 use std::time::Duration;
 
-use meshlink::publish::put_matched;
-use meshlink::{LinkError, Traffic, TypedPublisher};
+use meshlink::publish::send_command;
+use meshlink::{LinkError, TypedPublisher};
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, GripperCommand};
+use protocol::messages::command::{CommandHeader, GripperCommand};
 use protocol::messages::telemetry::{ControllerStatus, GripperState, Stream};
 use serde::{Deserialize, Serialize};
 use tokio::sync::mpsc;
@@ -131,16 +131,14 @@ pub async fn collect(
         })
         .await
         .map_err(|e| LinkError::zenoh(format!("declare subscriber {status_key}"), &e))?;
-    let cmd_key = keys::command(robot, CommandKind::Gripper);
-    put_matched(
+    send_command(
         session,
-        &cmd_key,
-        &command(100.0, None),
-        Traffic::Command,
+        robot,
+        &command(100.0, None).into(),
         Duration::from_secs(5),
     )
     .await?;
-    let publisher = TypedPublisher::declare(session, cmd_key, Traffic::Command).await?;
+    let publisher = TypedPublisher::<GripperCommand>::command(session, robot).await?;
     let mut runs = Vec::new();
     for &d in &plan.diameters_mm {
         for &o in &plan.openings_pct {

@@ -11,6 +11,7 @@ use protocol::messages::command::{
     CommandHeader, EStop, GripperCommand, JointTrajectory, ModeCommand, TrajectoryPoint,
 };
 use protocol::messages::telemetry::ControllerMode;
+use protocol::Command;
 
 use super::mapping::{Location, Mapping, Point, ReadField, Source, WriteField};
 use super::modbus::RegisterBank;
@@ -143,28 +144,28 @@ impl Plc {
         };
         let header = || CommandHeader::now("plc");
         if let Some(v) = changed(WriteField::Estop) {
-            out.push(Incoming::EStop(EStop {
+            out.push(Ok(Command::Estop(EStop {
                 header: header(),
                 engage: v != 0.0,
                 reason: "PLC e-stop register".into(),
-            }));
+            })));
         }
         if let Some(v) = changed(WriteField::Manual) {
-            out.push(Incoming::Mode(ModeCommand {
+            out.push(Ok(Command::Mode(ModeCommand {
                 header: header(),
                 mode: if v == 0.0 {
                     ControllerMode::Auto
                 } else {
                     ControllerMode::Manual
                 },
-            }));
+            })));
         }
         if let Some(v) = changed(WriteField::GripperOpening) {
-            out.push(Incoming::Gripper(GripperCommand {
+            out.push(Ok(Command::Gripper(GripperCommand {
                 header: header(),
                 opening_pct: v,
                 cable_diameter_mm: None,
-            }));
+            })));
         }
         if now.get(&WriteField::Move).is_some_and(|v| *v != 0.0) {
             let goal: Vec<f64> = (0..names.len())
@@ -180,7 +181,7 @@ impl Plc {
                 .map(|(g, q)| (g - q).abs())
                 .fold(0.0, f64::max);
             self.moves += 1;
-            out.push(Incoming::Trajectory(JointTrajectory {
+            out.push(Ok(Command::Trajectory(JointTrajectory {
                 header: header(),
                 id: format!("plc-move-{}", self.moves),
                 joint_names: names.to_vec(),
@@ -189,7 +190,7 @@ impl Plc {
                     positions: goal,
                     velocities: vec![0.0; names.len()],
                 }],
-            }));
+            })));
             if let Some(p) = self.map.writes.iter().find(|p| p.field == WriteField::Move) {
                 self.store.set_all(&[(p, 0.0)]);
             }
@@ -300,13 +301,13 @@ mod tests {
         let cmds = plc.commands(position, &names);
         assert!(
             cmds.iter()
-                .any(|c| matches!(c, Incoming::EStop(e) if e.engage)),
+                .any(|c| matches!(c, Ok(Command::Estop(e)) if e.engage)),
             "{cmds:?}"
         );
         let goal = cmds
             .iter()
             .find_map(|c| match c {
-                Incoming::Trajectory(t) => Some(t.points[0].positions.clone()),
+                Ok(Command::Trajectory(t)) => Some(t.points[0].positions.clone()),
                 _ => None,
             })
             .expect("a move");
@@ -318,7 +319,7 @@ mod tests {
         assert!(plc
             .commands(position, &names)
             .iter()
-            .all(|c| !matches!(c, Incoming::Trajectory(_))));
+            .all(|c| !matches!(c, Ok(Command::Trajectory(_)))));
     }
 
     fn publish(plc: &Plc, position: &[f64], velocity: &[f64]) {

@@ -7,14 +7,13 @@ use std::collections::HashMap;
 use std::future::Future;
 use std::time::Duration;
 
-use meshlink::{LinkError, Traffic, TypedPublisher};
-use protocol::keys::{self, ParsedKey};
-use protocol::messages::command::{
-    CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand,
-};
+use meshlink::{LinkError, TypedPublisher};
+use protocol::keys;
+use protocol::messages::command::CommandKind;
 use protocol::messages::telemetry::{
-    ControllerMode, ControllerStatus, Event, GripperState, JointState, Severity, Stream,
+    ControllerMode, ControllerStatus, Event, GripperState, JointState, Severity,
 };
+use protocol::{Command, EventCode};
 use tokio::sync::mpsc;
 use zenoh::Session;
 
@@ -49,39 +48,29 @@ struct DeviceCommand {
     estop: bool,
 }
 
-/// Turns a command document on `key` into the writes of the mapped command fields; `None` for
-/// a command the mapping cannot carry (logged).
-fn command_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<DeviceCommand> {
-    let Some(ParsedKey::Command {
-        command: Some(kind),
-        ..
-    }) = keys::parse(key)
-    else {
-        return None;
-    };
+/// What the command subscriber queues for the loop: a command's writes, or the text of the
+/// `command.rejected` event for one that does not decode or that the mapping cannot carry
+/// (the same report an emulated controller gives).
+type Inbound = Result<DeviceCommand, String>;
+
+/// Turns a command document on `key` into the writes of the mapped command fields.
+fn command_of(m: &Mapping, key: &str, bytes: &[u8]) -> Inbound {
+    let command = Command::decode_sample(key, bytes).map_err(|e| e.rejection())?;
     let names = m.kind.description().joint_names();
     let mut trajectory = None;
-    let out = match kind {
-        CommandKind::Estop => {
-            let c: EStop = protocol::decode(bytes).ok()?;
-            vec![(WriteField::Estop, f64::from(u8::from(c.engage)))]
-        }
-        CommandKind::Mode => {
-            let c: ModeCommand = protocol::decode(bytes).ok()?;
-            vec![(
-                WriteField::Manual,
-                f64::from(u8::from(c.mode == ControllerMode::Manual)),
-            )]
-        }
-        CommandKind::Gripper => {
-            let c: GripperCommand = protocol::decode(bytes).ok()?;
-            vec![(WriteField::GripperOpening, c.opening_pct)]
-        }
-        CommandKind::Trajectory => {
+    let out = match &command {
+        Command::Estop(c) => vec![(WriteField::Estop, f64::from(u8::from(c.engage)))],
+        Command::Mode(c) => vec![(
+            WriteField::Manual,
+            f64::from(u8::from(c.mode == ControllerMode::Manual)),
+        )],
+        Command::Gripper(c) => vec![(WriteField::GripperOpening, c.opening_pct)],
+        Command::Trajectory(c) => {
             // A device takes a goal, not a timed path: the last point, then the start.
-            let c: JointTrajectory = protocol::decode(bytes).ok()?;
             trajectory = Some(c.id.clone());
-            let last = c.points.last()?;
+            let Some(last) = c.points.last() else {
+                return Err(format!("trajectory {} rejected: it has no points", c.id));
+            };
             let mut w: Writes = c
                 .joint_names
                 .iter()
@@ -96,12 +85,19 @@ fn command_of(m: &Mapping, key: &str, bytes: &[u8]) -> Option<DeviceCommand> {
             w.push((WriteField::Move, 1.0));
             w
         }
-        _ => return None,
+        Command::Twist(_) | Command::Fault(_) => {
+            return Err(format!(
+                "`{}` command rejected: a bridged {} device takes no {} commands",
+                command.kind(),
+                m.kind,
+                command.kind()
+            ))
+        }
     };
-    Some(DeviceCommand {
+    Ok(DeviceCommand {
         writes: out,
         trajectory,
-        estop: kind == CommandKind::Estop,
+        estop: command.kind() == CommandKind::Estop,
     })
 }
 
@@ -111,7 +107,7 @@ async fn command_subscriber(
     session: &Session,
     m: &Mapping,
     estops: mpsc::Sender<DeviceCommand>,
-    tx: mpsc::Sender<DeviceCommand>,
+    tx: mpsc::Sender<Inbound>,
 ) -> Result<zenoh::pubsub::Subscriber<()>, BridgeError> {
     let cm = m.clone();
     let commands = keys::commands_of(&m.robot);
@@ -119,13 +115,13 @@ async fn command_subscriber(
         .declare_subscriber(commands.clone())
         .callback(move |s| {
             let bytes = s.payload().to_bytes();
-            if let Some(c) = command_of(&cm, s.key_expr().as_str(), &bytes) {
-                let queue = if c.estop { &estops } else { &tx };
-                if queue.try_send(c).is_err() {
-                    tracing::warn!(key = %s.key_expr(), "bridge: command queue full, command dropped");
-                }
-            } else {
-                tracing::warn!(key = %s.key_expr(), "bridge: command not carried by the mapping or not decodable");
+            let inbound = command_of(&cm, s.key_expr().as_str(), &bytes);
+            let queued = match inbound {
+                Ok(c) if c.estop => estops.try_send(c).is_ok(),
+                other => tx.try_send(other).is_ok(),
+            };
+            if !queued {
+                tracing::warn!(key = %s.key_expr(), "bridge: command queue full, command dropped");
             }
         })
         .await
@@ -310,7 +306,7 @@ pub async fn run_device(
     let id = m.robot.clone();
     let mut out = Outputs::declare(session, &m).await?;
     let (etx, mut estops) = mpsc::channel::<DeviceCommand>(16);
-    let (tx, mut rx) = mpsc::channel::<DeviceCommand>(64);
+    let (tx, mut rx) = mpsc::channel::<Inbound>(64);
     let _subscriber = command_subscriber(session, &m, etx, tx).await?;
     let by_field: HashMap<WriteField, Point<WriteField>> =
         m.writes.iter().map(|p| (p.field, p.clone())).collect();
@@ -330,12 +326,8 @@ pub async fn run_device(
                 () = &mut shutdown => return Ok(()),
                 Some(c) = estops.recv() => held_estop = Some(c),
                 Some(c) = rx.recv() => {
-                    // Nothing but an e-stop waits for a device that does not answer.
-                    if let Some(tid) = c.trajectory {
-                        let note = Note { severity: Severity::Warning, code: "command.rejected", message: format!("trajectory {tid} rejected: the device at {} does not answer", m.address), subject: Some(tid) };
+                    if let Some(note) = refused_offline(&m, c) {
                         out.event(&m, note, tick, protocol::time::now_ns()).await?;
-                    } else {
-                        tracing::warn!(device = %m.address, "bridge: command dropped, the device does not answer");
                     }
                 }
                 d = Device::connect(&m, &mut backoff) => break d,
@@ -358,18 +350,13 @@ pub async fn run_device(
                 () = &mut shutdown => return Ok(()),
                 Some(c) = estops.recv() => {
                     if let Err(e) = apply(&mut device, &m, &by_field, &c).await {
-                        let note = Note { severity: Severity::Alarm, code: "command.rejected", message: format!("e-stop not written to the device: {e}"), subject: None };
+                        let note = Note { severity: Severity::Alarm, code: EventCode::CommandRejected, message: format!("e-stop not written to the device: {e}"), subject: None };
                         out.event(&m, note, tick, protocol::time::now_ns()).await?;
                     }
                     continue;
                 }
                 Some(c) = rx.recv() => {
-                    let result = apply(&mut device, &m, &by_field, &c).await;
-                    if let Some(tid) = &c.trajectory {
-                        let note = match result {
-                            Ok(()) => tracker.accepted(&m, tid, now_s()),
-                            Err(e) => Note { severity: Severity::Warning, code: "command.rejected", message: format!("trajectory {tid} rejected: {e}"), subject: Some(tid.clone()) },
-                        };
+                    if let Some(note) = write(&mut device, &m, &by_field, &mut tracker, now_s(), c).await {
                         out.event(&m, note, tick, protocol::time::now_ns()).await?;
                     }
                     continue;
@@ -412,6 +399,60 @@ pub async fn run_device(
     }
 }
 
+/// Writes a command to an answering device; the event it makes, if any (a trajectory accepted
+/// or refused, a command that did not decode).
+async fn write(
+    device: &mut Device,
+    m: &Mapping,
+    by_field: &HashMap<WriteField, Point<WriteField>>,
+    tracker: &mut Tracker,
+    now_s: f64,
+    c: Inbound,
+) -> Option<Note> {
+    let c = match c {
+        Ok(c) => c,
+        Err(why) => return Some(rejected(why, None)),
+    };
+    let result = apply(device, m, by_field, &c).await;
+    let tid = c.trajectory?;
+    Some(match result {
+        Ok(()) => tracker.accepted(m, &tid, now_s),
+        Err(e) => rejected(format!("trajectory {tid} rejected: {e}"), Some(tid)),
+    })
+}
+
+/// What a command gets while the device does not answer: nothing but an e-stop waits for it;
+/// a trajectory is refused with an event, other commands are dropped (logged).
+fn refused_offline(m: &Mapping, c: Inbound) -> Option<Note> {
+    match c {
+        Ok(DeviceCommand {
+            trajectory: Some(tid),
+            ..
+        }) => Some(rejected(
+            format!(
+                "trajectory {tid} rejected: the device at {} does not answer",
+                m.address
+            ),
+            Some(tid),
+        )),
+        Ok(_) => {
+            tracing::warn!(device = %m.address, "bridge: command dropped, the device does not answer");
+            None
+        }
+        Err(why) => Some(rejected(why, None)),
+    }
+}
+
+/// The `command.rejected` warning of a command the bridge did not write.
+fn rejected(message: String, subject: Option<String>) -> Note {
+    Note {
+        severity: Severity::Warning,
+        code: EventCode::CommandRejected,
+        message,
+        subject,
+    }
+}
+
 /// The robot's liveliness token, declared when its device answers.
 async fn online(
     session: &Session,
@@ -449,14 +490,12 @@ struct Outputs {
 
 impl Outputs {
     async fn declare(session: &Session, m: &Mapping) -> Result<Self, BridgeError> {
-        let key = |s: Stream| keys::telemetry(&m.robot, s);
+        let robot = &m.robot;
         Ok(Self {
-            joints: TypedPublisher::declare(session, key(Stream::Joints), Traffic::Telemetry)
-                .await?,
-            gripper: TypedPublisher::declare(session, key(Stream::Gripper), Traffic::Telemetry)
-                .await?,
-            status: TypedPublisher::declare(session, key(Stream::Status), Traffic::Event).await?,
-            events: TypedPublisher::declare(session, key(Stream::Events), Traffic::Event).await?,
+            joints: TypedPublisher::telemetry(session, robot, 0).await?,
+            gripper: TypedPublisher::telemetry(session, robot, 0).await?,
+            status: TypedPublisher::telemetry(session, robot, 0).await?,
+            events: TypedPublisher::telemetry(session, robot, 0).await?,
             seqs: Seqs::default(),
         })
     }
@@ -522,6 +561,59 @@ mod tests {
     use super::super::mapping::Table;
     use super::super::modbus::RegisterBank;
     use super::*;
+    use protocol::messages::command::EStop;
+    use protocol::messages::telemetry::Stream;
+
+    const MAPPING: &str = r#"robot = "bridged-1"
+kind = "wiring7"
+source = "modbus"
+address = "127.0.0.1:1502"
+poll_hz = 50
+[[read]]
+field = "status.estop"
+register = 10
+type = "bool"
+[[write]]
+field = "cmd.estop"
+register = 20
+type = "bool"
+"#;
+
+    #[test]
+    fn a_bad_command_is_reported_as_an_emulated_controller_reports_it() {
+        let m = parse(MAPPING).unwrap();
+        let mut controller = crate::controller::Controller::new(
+            "bridged-1",
+            protocol::RobotKind::Wiring7,
+            crate::controller::EmulatorParams::default(),
+            1,
+        );
+        for (key, bytes) in [
+            ("fleet/bridged-1/cmd/estop", &b"not json"[..]),
+            (
+                "fleet/bridged-1/cmd/estop",
+                br#"{"schema":"twinmesh.mode","version":1}"#,
+            ),
+            ("fleet/bridged-1/cmd/jump", b"{}"),
+        ] {
+            let bridged = command_of(&m, key, bytes).unwrap_err();
+            controller.handle(Command::decode_sample(key, bytes));
+            let events = controller.take_events();
+            assert_eq!(events.len(), 1, "{key}");
+            assert_eq!(events[0].code, EventCode::CommandRejected);
+            assert_eq!(events[0].message, bridged, "{key}");
+        }
+        // What the mapping cannot carry is refused with a reason, not dropped.
+        let twist = protocol::encode(&protocol::messages::command::TwistCommand {
+            header: protocol::messages::command::CommandHeader::now("t"),
+            linear: 0.1,
+            angular: 0.0,
+            timeout_s: 1.0,
+        })
+        .unwrap();
+        let why = command_of(&m, "fleet/bridged-1/cmd/twist", &twist).unwrap_err();
+        assert!(why.contains("takes no twist commands"), "{why}");
+    }
 
     #[tokio::test(flavor = "multi_thread")]
     async fn the_bridge_publishes_the_device_and_writes_commands_to_it() {

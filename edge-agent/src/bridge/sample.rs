@@ -5,23 +5,14 @@
 use std::collections::HashMap;
 
 use protocol::messages::telemetry::{
-    ControllerMode, ControllerStatus, Event, GripperState, Header, JointState, Severity,
+    ControllerMode, ControllerStatus, Event, GripperState, Header, JointState, Severity, Stream,
 };
+use protocol::{EventCode, PerStream};
 
 use super::mapping::{Mapping, ReadField};
 
 /// Sequence numbers per stream of one bridged robot.
-#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
-pub struct Seqs {
-    /// Joints stream.
-    pub joints: u64,
-    /// Gripper stream.
-    pub gripper: u64,
-    /// Status stream.
-    pub status: u64,
-    /// Events stream.
-    pub events: u64,
-}
+pub type Seqs = PerStream<u64>;
 
 /// The documents of one poll (a stream is absent when the mapping maps none of its fields).
 #[derive(Debug, Clone, PartialEq)]
@@ -58,19 +49,19 @@ pub fn documents<S: std::hash::BuildHasher>(
             let n = names.len();
             let get = |f: ReadField| values.get(&f).copied().unwrap_or(0.0);
             let doc = JointState {
-                header: header(seqs.joints),
+                header: header(seqs[Stream::Joints]),
                 names: names.clone(),
                 position: (0..n).map(|i| get(ReadField::JointPosition(i))).collect(),
                 velocity: (0..n).map(|i| get(ReadField::JointVelocity(i))).collect(),
                 effort: vec![0.0; n],
             };
-            seqs.joints += 1;
+            seqs[Stream::Joints] += 1;
             doc
         });
     let gripper =
         has(|f| matches!(f, ReadField::GripperOpening | ReadField::GripperCurrent)).then(|| {
             let doc = GripperState {
-                header: header(seqs.gripper),
+                header: header(seqs[Stream::Gripper]),
                 opening_pct: values
                     .get(&ReadField::GripperOpening)
                     .copied()
@@ -83,7 +74,7 @@ pub fn documents<S: std::hash::BuildHasher>(
                 cable_diameter_mm: None,
                 commanded_pct: None,
             };
-            seqs.gripper += 1;
+            seqs[Stream::Gripper] += 1;
             doc
         });
     let status = has(|f| matches!(f, ReadField::Estop | ReadField::Manual)).then(|| {
@@ -96,7 +87,7 @@ pub fn documents<S: std::hash::BuildHasher>(
             .map(|(_, n)| format!("bridge: {n} position not mapped"))
             .collect();
         let doc = ControllerStatus {
-            header: header(seqs.status),
+            header: header(seqs[Stream::Status]),
             mode: if manual {
                 ControllerMode::Manual
             } else {
@@ -109,7 +100,7 @@ pub fn documents<S: std::hash::BuildHasher>(
             trajectory: None,
             faults: unmapped,
         };
-        seqs.status += 1;
+        seqs[Stream::Status] += 1;
         doc
     });
     PollDocuments {
@@ -125,7 +116,7 @@ pub struct Note {
     /// Severity.
     pub severity: Severity,
     /// Event code (the emulated controller's codes: `trajectory.accepted`, `estop.engaged`...).
-    pub code: &'static str,
+    pub code: EventCode,
     /// Text.
     pub message: String,
     /// The trajectory id it is about.
@@ -139,17 +130,17 @@ pub fn event(m: &Mapping, note: Note, tick: u64, stamp_ns: u64, seqs: &mut Seqs)
         header: Header {
             robot: m.robot.clone(),
             kind: m.kind,
-            seq: seqs.events,
+            seq: seqs[Stream::Events],
             tick,
             stamp_ns,
         },
         severity: note.severity,
-        code: note.code.to_owned(),
+        code: note.code,
         message: note.message,
         tick,
         subject: note.subject,
     };
-    seqs.events += 1;
+    seqs[Stream::Events] += 1;
     doc
 }
 
@@ -194,7 +185,7 @@ impl Tracker {
         }
         Note {
             severity: Severity::Info,
-            code: "trajectory.accepted",
+            code: EventCode::TrajectoryAccepted,
             message: format!(
                 "trajectory {id} accepted: its goal written to {}{}{superseded}",
                 m.address,
@@ -224,9 +215,9 @@ impl Tracker {
                         Severity::Info
                     },
                     code: if estop {
-                        "estop.engaged"
+                        EventCode::EstopEngaged
                     } else {
-                        "estop.released"
+                        EventCode::EstopReleased
                     },
                     message: if estop {
                         "e-stop engaged: device e-stop point set".into()
@@ -241,7 +232,7 @@ impl Tracker {
                 if let Some(p) = self.pending.take() {
                     out.push(Note {
                         severity: Severity::Warning,
-                        code: "trajectory.aborted",
+                        code: EventCode::TrajectoryAborted,
                         message: format!("trajectory {} aborted: e-stop engaged", p.id),
                         subject: Some(p.id),
                     });
@@ -255,7 +246,7 @@ impl Tracker {
             } else if p.seen_moving {
                 out.push(Note {
                     severity: Severity::Info,
-                    code: "trajectory.completed",
+                    code: EventCode::TrajectoryCompleted,
                     message: format!(
                         "trajectory {} completed in {:.3} s (device)",
                         p.id,
@@ -267,7 +258,7 @@ impl Tracker {
             } else if now_s - p.since_s > START_TIMEOUT_S {
                 out.push(Note {
                     severity: Severity::Warning,
-                    code: "trajectory.aborted",
+                    code: EventCode::TrajectoryAborted,
                     message: format!(
                         "trajectory {} aborted: the device did not report it moving within {START_TIMEOUT_S} s",
                         p.id
@@ -285,7 +276,7 @@ impl Tracker {
         self.estop = None;
         self.pending.take().map(|p| Note {
             severity: Severity::Warning,
-            code: "trajectory.aborted",
+            code: EventCode::TrajectoryAborted,
             message: format!("trajectory {} aborted: the device stopped answering", p.id),
             subject: Some(p.id),
         })
@@ -337,15 +328,7 @@ register = 2
         protocol::decode::<GripperState>(&protocol::encode(&g).unwrap()).unwrap();
         protocol::decode::<ControllerStatus>(&protocol::encode(&s).unwrap()).unwrap();
         let _ = documents(&m, &values, 8, 2_000, &mut seqs);
-        assert_eq!(
-            seqs,
-            Seqs {
-                joints: 2,
-                gripper: 2,
-                status: 2,
-                events: 0
-            }
-        );
+        assert_eq!(seqs, PerStream([2, 2, 0, 2, 0]));
     }
 }
 
@@ -376,8 +359,8 @@ type = "bool"
         HashMap::from([(ReadField::Estop, estop), (ReadField::Moving, moving)])
     }
 
-    fn codes(n: &[Note]) -> Vec<&'static str> {
-        n.iter().map(|n| n.code).collect()
+    fn codes(n: &[Note]) -> Vec<&str> {
+        n.iter().map(|n| n.code.as_str()).collect()
     }
 
     #[test]
@@ -388,7 +371,7 @@ type = "bool"
             t.poll(&poll(0.0, 0.0), 0.0).is_empty(),
             "released at start: no event"
         );
-        assert_eq!(t.accepted(&m, "a", 1.0).code, "trajectory.accepted");
+        assert_eq!(t.accepted(&m, "a", 1.0).code, EventCode::TrajectoryAccepted);
         // Not started yet: the device has not taken the move.
         assert!(t.poll(&poll(0.0, 0.0), 1.02).is_empty());
         assert!(t.poll(&poll(0.0, 1.0), 1.04).is_empty());
@@ -414,7 +397,7 @@ type = "bool"
         assert!(t.poll(&poll(0.0, 0.0), 5.9).is_empty());
         assert_eq!(codes(&t.poll(&poll(0.0, 0.0), 6.1)), ["trajectory.aborted"]);
         let _ = t.accepted(&m, "c", 7.0);
-        assert_eq!(t.lost().map(|n| n.code), Some("trajectory.aborted"));
+        assert_eq!(t.lost().map(|n| n.code), Some(EventCode::TrajectoryAborted));
     }
 
     #[test]

@@ -23,7 +23,7 @@ pub enum Stream {
 
 impl Stream {
     /// Every stream, in key order.
-    pub const ALL: [Stream; 5] = [
+    pub const ALL: [Stream; Stream::COUNT] = [
         Stream::Joints,
         Stream::Gripper,
         Stream::Drive,
@@ -318,8 +318,9 @@ pub struct Event {
     pub header: Header,
     /// Severity.
     pub severity: Severity,
-    /// Stable dotted code, e.g. `estop.engaged`, `command.rejected`, `trajectory.completed`.
-    pub code: String,
+    /// Stable dotted code, e.g. `estop.engaged`, `command.rejected`, `trajectory.completed`
+    /// (a string on the wire).
+    pub code: crate::codes::EventCode,
     /// Human-readable text.
     pub message: String,
     /// Control tick at which the event happened (commands are handled between ticks: an

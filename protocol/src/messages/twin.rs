@@ -231,8 +231,8 @@ impl Document for TwinStats {
 /// The payload of every error reply (`reply_err`) of a Twinmesh service.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ErrorReply {
-    /// Stable code, e.g. `unknown_robot`, `bad_parameters`.
-    pub code: String,
+    /// Stable code, e.g. `unknown_robot`, `bad_parameters` (a string on the wire).
+    pub code: crate::codes::ErrorCode,
     /// What was wrong, with the value, and what to do.
     pub message: String,
 }

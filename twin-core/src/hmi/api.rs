@@ -1,6 +1,7 @@
 //! The page's HTTP routes: the embedded files, the kinds' models, and the JSON API of the
 //! controls (each one the twin service or robot command `twinctl` uses).
 
+use protocol::{Command, ErrorCode};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -10,12 +11,12 @@ use axum::http::{header, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
-use meshlink::publish::{put_matched, Traffic};
+use meshlink::publish::send_command;
 use meshlink::query::QueryError;
 use protocol::keys;
 use protocol::messages::analytics::{ClampReply, ClampRequest};
 use protocol::messages::command::{
-    CommandHeader, CommandKind, EStop, GripperCommand, ModeCommand, TwistCommand,
+    CommandHeader, EStop, GripperCommand, ModeCommand, TwistCommand,
 };
 use protocol::messages::telemetry::{ControllerMode, Stream};
 use protocol::messages::twin::{
@@ -37,15 +38,15 @@ pub const TWIST_HOLD_S: f64 = 0.4;
 #[derive(Debug)]
 pub struct ApiError {
     status: StatusCode,
-    code: String,
+    code: ErrorCode,
     message: String,
 }
 
 impl ApiError {
-    fn new(status: StatusCode, code: &str, message: impl Into<String>) -> Self {
+    fn new(status: StatusCode, code: ErrorCode, message: impl Into<String>) -> Self {
         Self {
             status,
-            code: code.to_owned(),
+            code,
             message: message.into(),
         }
     }
@@ -65,21 +66,25 @@ impl From<QueryError> for ApiError {
     fn from(e: QueryError) -> Self {
         match e {
             QueryError::Service(r) => {
-                let status = match r.code.as_str() {
-                    "unknown_robot" => StatusCode::NOT_FOUND,
-                    "offline" | "replayed" | "duplicate" | "rejected" | "not_acknowledged" => {
-                        StatusCode::CONFLICT
-                    }
-                    "timeout" => StatusCode::GATEWAY_TIMEOUT,
-                    "internal" => StatusCode::INTERNAL_SERVER_ERROR,
+                let status = match r.code {
+                    ErrorCode::UnknownRobot => StatusCode::NOT_FOUND,
+                    ErrorCode::Offline
+                    | ErrorCode::Replayed
+                    | ErrorCode::Duplicate
+                    | ErrorCode::Rejected
+                    | ErrorCode::NotAcknowledged => StatusCode::CONFLICT,
+                    ErrorCode::Timeout => StatusCode::GATEWAY_TIMEOUT,
+                    ErrorCode::Internal => StatusCode::INTERNAL_SERVER_ERROR,
                     _ => StatusCode::UNPROCESSABLE_ENTITY,
                 };
-                Self::new(status, &r.code, r.message)
+                Self::new(status, r.code, r.message)
             }
-            QueryError::NoReply { .. } => {
-                Self::new(StatusCode::GATEWAY_TIMEOUT, "no_reply", e.to_string())
-            }
-            other => Self::new(StatusCode::BAD_GATEWAY, "link", other.to_string()),
+            QueryError::NoReply { .. } => Self::new(
+                StatusCode::GATEWAY_TIMEOUT,
+                ErrorCode::NoReply,
+                e.to_string(),
+            ),
+            other => Self::new(StatusCode::BAD_GATEWAY, ErrorCode::Link, other.to_string()),
         }
     }
 }
@@ -140,7 +145,7 @@ async fn asset(uri: axum::http::Uri) -> Response {
             .into_response(),
         None => ApiError::new(
             StatusCode::NOT_FOUND,
-            "not_found",
+            ErrorCode::NotFound,
             format!("no page file at {path}"),
         )
         .into_response(),
@@ -232,12 +237,17 @@ async fn robots(State(s): State<Arc<Shared>>) -> Json<Vec<Summary>> {
 }
 
 fn mirrored(s: &Shared, robot: &str) -> ApiResult<TwinState> {
-    keys::validate_robot_id(robot)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_robot_id", e.to_string()))?;
+    keys::validate_robot_id(robot).map_err(|e| {
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorCode::BadRobotId,
+            e.to_string(),
+        )
+    })?;
     s.mirror.state(robot).ok_or_else(|| {
         ApiError::new(
             StatusCode::NOT_FOUND,
-            "unknown_robot",
+            ErrorCode::UnknownRobot,
             format!("the twin mirrors no robot `{robot}`"),
         )
     })
@@ -266,14 +276,14 @@ async fn history(
     let stream = Stream::parse(&stream).ok_or_else(|| {
         ApiError::new(
             StatusCode::BAD_REQUEST,
-            "bad_stream",
+            ErrorCode::BadStream,
             format!("no telemetry stream `{stream}` (joints, gripper, drive, status, events)"),
         )
     })?;
     if !s.recording {
         return Err(ApiError::new(
             StatusCode::SERVICE_UNAVAILABLE,
-            "not_recording",
+            ErrorCode::NotRecording,
             "history needs the recorder: start twin-core with --record <dir>",
         ));
     }
@@ -281,7 +291,7 @@ async fn history(
     if !(since.is_finite() && since > 0.0 && since <= 3600.0) {
         return Err(ApiError::new(
             StatusCode::BAD_REQUEST,
-            "bad_parameters",
+            ErrorCode::BadParameters,
             format!("since_s {since} must be in (0, 3600]"),
         ));
     }
@@ -302,7 +312,7 @@ async fn history(
             let _ = tx.send(reply);
         })
         .await
-        .map_err(|e| ApiError::new(StatusCode::BAD_GATEWAY, "link", e.to_string()))?;
+        .map_err(|e| ApiError::new(StatusCode::BAD_GATEWAY, ErrorCode::Link, e.to_string()))?;
     let mut body = Vec::with_capacity(64 * 1024);
     body.push(b'[');
     let mut n = 0usize;
@@ -317,7 +327,11 @@ async fn history(
             }
             Err(e) => {
                 let text = e.payload().try_to_string().unwrap_or_default().into_owned();
-                return Err(ApiError::new(StatusCode::BAD_GATEWAY, "history", text));
+                return Err(ApiError::new(
+                    StatusCode::BAD_GATEWAY,
+                    ErrorCode::History,
+                    text,
+                ));
             }
         }
     }
@@ -327,10 +341,15 @@ async fn history(
 
 /// A request document from the page's JSON (the schema and version are added here).
 fn request<T: Document + for<'de> Deserialize<'de>>(body: &Bytes) -> ApiResult<T> {
-    let doc: T = serde_json::from_slice(body)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e.to_string()))?;
+    let doc: T = serde_json::from_slice(body).map_err(|e| {
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorCode::BadRequest,
+            e.to_string(),
+        )
+    })?;
     doc.validate()
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e))?;
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::BadRequest, e))?;
     Ok(doc)
 }
 
@@ -340,14 +359,14 @@ fn commandable(s: &Shared, robot: &str) -> ApiResult<TwinState> {
     if st.replayed {
         return Err(ApiError::new(
             StatusCode::CONFLICT,
-            "replayed",
+            ErrorCode::Replayed,
             format!("`{robot}` is a replay of a recording: nothing is sent to it"),
         ));
     }
     if !st.online {
         return Err(ApiError::new(
             StatusCode::CONFLICT,
-            "offline",
+            ErrorCode::Offline,
             format!("`{robot}` is offline (no liveliness token): the command was not sent"),
         ));
     }
@@ -396,22 +415,16 @@ async fn execute(
     ))
 }
 
-async fn send<T: Document>(
-    s: &Shared,
-    robot: &str,
-    kind: CommandKind,
-    doc: &T,
-    traffic: Traffic,
-) -> ApiResult<()> {
-    put_matched(
-        &s.session,
-        &keys::command(robot, kind),
-        doc,
-        traffic,
-        COMMAND_TIMEOUT,
-    )
-    .await
-    .map_err(|e| ApiError::new(StatusCode::GATEWAY_TIMEOUT, "not_sent", e.to_string()))
+async fn send(s: &Shared, robot: &str, command: Command) -> ApiResult<()> {
+    send_command(&s.session, robot, &command, COMMAND_TIMEOUT)
+        .await
+        .map_err(|e| {
+            ApiError::new(
+                StatusCode::GATEWAY_TIMEOUT,
+                ErrorCode::NotSent,
+                e.to_string(),
+            )
+        })
 }
 
 #[derive(Deserialize)]
@@ -439,12 +452,17 @@ async fn estop(
 ) -> ApiResult<Json<Sent>> {
     // An e-stop goes to the robot whatever the twin knows of it (as `twinctl estop`); only a
     // replayed robot is refused.
-    keys::validate_robot_id(&robot)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_robot_id", e.to_string()))?;
+    keys::validate_robot_id(&robot).map_err(|e| {
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorCode::BadRobotId,
+            e.to_string(),
+        )
+    })?;
     if s.mirror.state(&robot).is_some_and(|st| st.replayed) {
         return Err(ApiError::new(
             StatusCode::CONFLICT,
-            "replayed",
+            ErrorCode::Replayed,
             format!("`{robot}` is a replay of a recording: nothing is sent to it"),
         ));
     }
@@ -454,8 +472,13 @@ async fn estop(
             reason: None,
         }
     } else {
-        serde_json::from_slice(&body)
-            .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e.to_string()))?
+        serde_json::from_slice(&body).map_err(|e| {
+            ApiError::new(
+                StatusCode::BAD_REQUEST,
+                ErrorCode::BadRequest,
+                e.to_string(),
+            )
+        })?
     };
     let doc = EStop {
         header: CommandHeader::now(&s.issuer),
@@ -464,7 +487,7 @@ async fn estop(
             .reason
             .unwrap_or_else(|| "operator e-stop (web HMI)".into()),
     };
-    send(&s, &robot, CommandKind::Estop, &doc, Traffic::Safety).await?;
+    send(&s, &robot, doc.clone().into()).await?;
     Ok(Json(Sent {
         robot,
         sent: if doc.engage {
@@ -496,10 +519,7 @@ async fn estop_all(State(s): State<Arc<Shared>>) -> Json<EstopAll> {
                 engage: true,
                 reason: "operator e-stop all (web HMI)".into(),
             };
-            (
-                robot.clone(),
-                send(s, robot, CommandKind::Estop, &doc, Traffic::Safety).await,
-            )
+            (robot.clone(), send(s, robot, doc.clone().into()).await)
         }
     });
     let mut out = EstopAll {
@@ -531,7 +551,7 @@ async fn mode(
     let b: ModeBody = serde_json::from_slice(&body).map_err(|e| {
         ApiError::new(
             StatusCode::BAD_REQUEST,
-            "bad_request",
+            ErrorCode::BadRequest,
             format!("{e} (expected {{\"mode\": \"auto\"|\"manual\"}})"),
         )
     })?;
@@ -539,7 +559,7 @@ async fn mode(
         header: CommandHeader::now(&s.issuer),
         mode: b.mode,
     };
-    send(&s, &robot, CommandKind::Mode, &doc, Traffic::Command).await?;
+    send(&s, &robot, doc.into()).await?;
     Ok(Json(Sent {
         robot,
         sent: "mode",
@@ -561,19 +581,24 @@ async fn twist(
     if !st.kind.description().is_mobile() {
         return Err(ApiError::new(
             StatusCode::UNPROCESSABLE_ENTITY,
-            "not_mobile",
+            ErrorCode::NotMobile,
             format!(
                 "`{robot}` is a {} arm: teleoperation drives mobile robots",
                 st.kind
             ),
         ));
     }
-    let b: TwistBody = serde_json::from_slice(&body)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e.to_string()))?;
+    let b: TwistBody = serde_json::from_slice(&body).map_err(|e| {
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorCode::BadRequest,
+            e.to_string(),
+        )
+    })?;
     if !(b.linear.is_finite() && b.angular.is_finite()) {
         return Err(ApiError::new(
             StatusCode::BAD_REQUEST,
-            "bad_request",
+            ErrorCode::BadRequest,
             "linear and angular must be finite numbers",
         ));
     }
@@ -583,7 +608,7 @@ async fn twist(
         angular: b.angular,
         timeout_s: TWIST_HOLD_S,
     };
-    send(&s, &robot, CommandKind::Twist, &doc, Traffic::Command).await?;
+    send(&s, &robot, doc.into()).await?;
     Ok(Json(Sent {
         robot,
         sent: "twist",
@@ -606,20 +631,25 @@ async fn gripper(
     if st.gripper.is_none() {
         return Err(ApiError::new(
             StatusCode::UNPROCESSABLE_ENTITY,
-            "no_gripper",
+            ErrorCode::NoGripper,
             format!("`{robot}` ({}) has no gripper", st.kind),
         ));
     }
-    let b: GripperBody = serde_json::from_slice(&body)
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e.to_string()))?;
+    let b: GripperBody = serde_json::from_slice(&body).map_err(|e| {
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorCode::BadRequest,
+            e.to_string(),
+        )
+    })?;
     let doc = GripperCommand {
         header: CommandHeader::now(&s.issuer),
         opening_pct: b.opening_pct,
         cable_diameter_mm: b.cable_diameter_mm,
     };
     doc.validate()
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "bad_request", e))?;
-    send(&s, &robot, CommandKind::Gripper, &doc, Traffic::Command).await?;
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::BadRequest, e))?;
+    send(&s, &robot, doc.into()).await?;
     Ok(Json(Sent {
         robot,
         sent: "gripper",
@@ -650,7 +680,7 @@ async fn model(
     let k: RobotKind = kind.parse().map_err(|_| {
         ApiError::new(
             StatusCode::NOT_FOUND,
-            "unknown_kind",
+            ErrorCode::UnknownKind,
             format!("no robot kind `{kind}` (wiring7, jackal, jetcobot)"),
         )
     })?;
@@ -658,7 +688,7 @@ async fn model(
         .model(k)
         .cloned()
         .map(Json)
-        .ok_or_else(|| ApiError::new(StatusCode::NOT_FOUND, "unknown_kind", kind))
+        .ok_or_else(|| ApiError::new(StatusCode::NOT_FOUND, ErrorCode::UnknownKind, kind))
 }
 
 async fn mesh(Path(path): Path<String>) -> Response {
@@ -666,7 +696,7 @@ async fn mesh(Path(path): Path<String>) -> Response {
         Some(stl) => ([(header::CONTENT_TYPE, "model/stl")], stl).into_response(),
         None => ApiError::new(
             StatusCode::NOT_FOUND,
-            "not_found",
+            ErrorCode::NotFound,
             format!("no mesh {path}"),
         )
         .into_response(),

@@ -45,7 +45,7 @@ pub struct AlarmEntry {
     /// Severity.
     pub severity: Severity,
     /// Stable code.
-    pub code: String,
+    pub code: protocol::EventCode,
     /// Text.
     pub message: String,
     /// Emission stamp, ns.

@@ -1,45 +1,13 @@
 //! Checking and applying one telemetry sample.
 
 use protocol::keys::{self, ParsedKey};
-use protocol::messages::telemetry::{
-    ControllerStatus, DriveState, Event, GripperState, Header, JointState, Stream,
-};
+use protocol::messages::telemetry::{Header, Stream};
 use protocol::messages::twin::{
     MirroredGripper, MirroredJoints, MirroredStatus, StreamCounters, TwinState,
 };
+use protocol::{PerStream, Telemetry};
 
-use super::{stream_index, Entry, Mirror, Rejection};
-
-/// A decoded telemetry document.
-enum Doc {
-    Joints(JointState),
-    Gripper(GripperState),
-    Drive(DriveState),
-    Status(ControllerStatus),
-    Event(Event),
-}
-
-impl Doc {
-    fn header(&self) -> &Header {
-        match self {
-            Doc::Joints(d) => &d.header,
-            Doc::Gripper(d) => &d.header,
-            Doc::Drive(d) => &d.header,
-            Doc::Status(d) => &d.header,
-            Doc::Event(d) => &d.header,
-        }
-    }
-}
-
-fn decode(stream: Stream, bytes: &[u8]) -> Result<Doc, Rejection> {
-    Ok(match stream {
-        Stream::Joints => Doc::Joints(protocol::decode(bytes)?),
-        Stream::Gripper => Doc::Gripper(protocol::decode(bytes)?),
-        Stream::Drive => Doc::Drive(protocol::decode(bytes)?),
-        Stream::Status => Doc::Status(protocol::decode(bytes)?),
-        Stream::Events => Doc::Event(protocol::decode(bytes)?),
-    })
-}
+use super::{Entry, Mirror, Rejection};
 
 pub(super) fn ingest(
     mirror: &Mirror,
@@ -51,7 +19,7 @@ pub(super) fn ingest(
     let Some(ParsedKey::Telemetry { robot, stream }) = keys::parse(key) else {
         return Err(Rejection::BadKey(key.to_owned()));
     };
-    let result = check_and_apply(mirror, robot, stream, key, bytes, now_ns);
+    let result = check_and_apply(mirror, robot, stream, bytes, now_ns);
     if result.is_ok() {
         if let Some(e) = mirror.lock().robots.get_mut(robot) {
             e.state.replayed = replayed;
@@ -68,16 +36,12 @@ pub(super) fn ingest(
 fn check_and_apply(
     mirror: &Mirror,
     robot: &str,
-    stream: Option<Stream>,
-    key: &str,
+    stream: Result<Stream, &str>,
     bytes: &[u8],
     now_ns: u64,
 ) -> Result<bool, Rejection> {
-    let Some(stream) = stream else {
-        let chunk = key.rsplit('/').next().unwrap_or_default();
-        return Err(Rejection::UnknownStream(chunk.to_owned()));
-    };
-    let doc = decode(stream, bytes)?;
+    let stream = stream.map_err(|chunk| Rejection::UnknownStream(chunk.to_owned()))?;
+    let doc = Telemetry::decode(stream, bytes)?;
     let header = doc.header().clone();
     if header.robot != robot {
         return Err(Rejection::RobotMismatch {
@@ -86,7 +50,7 @@ fn check_and_apply(
         });
     }
     let description = header.kind.description();
-    if let Doc::Joints(j) = &doc {
+    if let Telemetry::Joints(j) = &doc {
         if j.names.len() != description.joints.len()
             || j.names
                 .iter()
@@ -134,7 +98,7 @@ fn check_and_apply(
                     rail: None,
                     task: None,
                 },
-                last_seq: [None; 5],
+                last_seq: PerStream::default(),
                 last_joints: None,
                 last_rail: None,
                 last_command_stamp: None,
@@ -147,16 +111,15 @@ fn check_and_apply(
             });
         }
         // Loss accounting from seq gaps; a seq that goes backwards is an agent restart.
-        let idx = stream_index(stream);
-        let first = entry.last_seq[idx].is_none();
-        if let Some(last) = entry.last_seq[idx] {
+        let first = entry.last_seq[stream].is_none();
+        if let Some(last) = entry.last_seq[stream] {
             if header.seq > last + 1 {
                 let gap = header.seq - last - 1;
                 entry.state.counters.lost += gap;
                 inner.lost += gap;
             }
         }
-        entry.last_seq[idx] = Some(header.seq);
+        entry.last_seq[stream] = Some(header.seq);
         entry.state.counters.received += 1;
         inner.received += 1;
         apply_doc(entry, doc, &header, now_ns);
@@ -208,16 +171,16 @@ fn rail_index(kind: protocol::RobotKind) -> Option<usize> {
 }
 
 /// Copies a checked document into the mirrored state.
-fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
+fn apply_doc(e: &mut Entry, doc: Telemetry, header: &Header, now_ns: u64) {
     let mobile = e.state.kind.description().is_mobile();
-    if let (true, Doc::Joints(j)) = (mobile, &doc) {
+    if let (true, Telemetry::Joints(j)) = (mobile, &doc) {
         dead_reckon(e, &j.velocity, header.tick, header.stamp_ns);
     }
     let s = &mut e.state;
     s.last_stamp_ns = s.last_stamp_ns.max(header.stamp_ns);
     s.last_update_ns = now_ns;
     match doc {
-        Doc::Joints(j) => {
+        Telemetry::Joints(j) => {
             if let Some(i) = rail_index(s.kind) {
                 let (p, v) = (j.position[i], j.velocity[i]);
                 let raw = match e.last_rail {
@@ -240,7 +203,7 @@ fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
             s.joints.velocity = j.velocity;
             s.joints.effort = j.effort;
         }
-        Doc::Gripper(g) => {
+        Telemetry::Gripper(g) => {
             s.gripper = Some(MirroredGripper {
                 opening_pct: g.opening_pct,
                 current_ma: g.current_ma,
@@ -249,7 +212,7 @@ fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
                 commanded_pct: g.commanded_pct,
             });
         }
-        Doc::Drive(d) => {
+        Telemetry::Drive(d) => {
             if s.twin_pose.is_none() {
                 s.twin_pose = Some(d.pose);
             }
@@ -266,7 +229,7 @@ fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
             s.twist = Some(d.twist);
             s.motors = Some(d.motors);
         }
-        Doc::Status(st) => {
+        Telemetry::Status(st) => {
             s.status = Some(MirroredStatus {
                 mode: st.mode,
                 estop: st.estop,
@@ -277,7 +240,7 @@ fn apply_doc(e: &mut Entry, doc: Doc, header: &Header, now_ns: u64) {
                 faults: st.faults,
             });
         }
-        Doc::Event(e) => {
+        Telemetry::Events(e) => {
             tracing::debug!(robot = %e.header.robot, code = %e.code, "{}", e.message);
         }
     }

@@ -11,7 +11,6 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 
 use hdrhistogram::Histogram;
 use parking_lot::Mutex;
-use protocol::messages::telemetry::Stream;
 use protocol::messages::twin::{LatencySummary, TwinState};
 use protocol::RobotKind;
 
@@ -21,8 +20,8 @@ pub use rejections::{Rejection, Rejections};
 #[derive(Debug, Clone)]
 pub(crate) struct Entry {
     pub(crate) state: TwinState,
-    /// Last `seq` seen per stream, indexed like [`Stream::ALL`].
-    pub(crate) last_seq: [Option<u64>; 5],
+    /// Last `seq` seen per stream.
+    pub(crate) last_seq: protocol::PerStream<Option<u64>>,
     /// Tick and stamp of the last joints sample (the twin's dead reckoning of mobile robots).
     pub(crate) last_joints: Option<(u64, u64)>,
     /// The twist command stamp the robot last reported in effect.
@@ -234,9 +233,4 @@ impl Mirror {
     pub(crate) fn lock(&self) -> parking_lot::MutexGuard<'_, Inner> {
         self.inner.lock()
     }
-}
-
-/// Index of a stream in per-stream arrays.
-pub(crate) fn stream_index(s: Stream) -> usize {
-    Stream::ALL.iter().position(|x| *x == s).unwrap_or(0)
 }

@@ -12,7 +12,7 @@ pub enum Rejection {
     #[error("key `{0}` is not a telemetry key fleet/<robot>/telemetry/<stream>")]
     BadKey(String),
     /// The stream is not one of Twinmesh's.
-    #[error("unknown telemetry stream `{0}`; known: joints, gripper, drive, status, events")]
+    #[error("unknown telemetry stream `{0}`; known: {known}", known = protocol::messages::telemetry::Stream::known())]
     UnknownStream(String),
     /// The document did not decode.
     #[error(transparent)]

@@ -8,6 +8,7 @@ use kinematics::ik::{jetcobot, wiring7, IkError};
 use kinematics::{Chain, Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
 use protocol::keys::{self, ParsedKey};
 use protocol::messages::twin::{FkReply, FkRequest, IkReply, IkRequest, PoseDoc};
+use protocol::ErrorCode;
 use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
@@ -60,7 +61,7 @@ fn robot_of<'a>(key_expr: &'a KeyExpr<'_>, service: &str) -> Result<&'a str, Ser
             Ok(robot)
         }
         _ => Err(error_reply(
-            "bad_request",
+            ErrorCode::BadRequest,
             format!(
                 "`{service}` answers for one robot: query twin/<robot>/{service}, not {key_expr}"
             ),
@@ -74,7 +75,7 @@ fn arm_of(mirror: &Mirror, robot: &str) -> Result<(RobotKind, Chain), ServiceRep
     };
     Chain::of(kind)
         .map(|c| (kind, c))
-        .map_err(|e| error_reply("no_arm", format!("robot `{robot}`: {e}")))
+        .map_err(|e| error_reply(ErrorCode::NoArm, format!("robot `{robot}`: {e}")))
 }
 
 /// Answers `twin/<robot>/fk`.
@@ -95,7 +96,7 @@ pub fn fk(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
                 .state(robot)
                 .map(|s| s.joints.position)
                 .unwrap_or_default(),
-            Err(e) => return error_reply("bad_request", e.to_string()),
+            Err(e) => return error_reply(ErrorCode::BadRequest, e.to_string()),
         },
         None => mirror
             .state(robot)
@@ -104,7 +105,7 @@ pub fn fk(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
     };
     let frames = match chain.frames(&joints) {
         Ok(f) => f,
-        Err(e) => return error_reply("bad_request", e.to_string()),
+        Err(e) => return error_reply(ErrorCode::BadRequest, e.to_string()),
     };
     let doc = FkReply {
         robot: robot.to_owned(),
@@ -129,17 +130,17 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
     };
     let Some(bytes) = payload.filter(|p| !p.is_empty()) else {
         return error_reply(
-            "bad_request",
+            ErrorCode::BadRequest,
             "ik needs a twinmesh.ik_request payload: {\"pose\":{\"position_m\":[..],\"rotation\":[[..],[..],[..]]},\"near\":null}".into(),
         );
     };
     let request = match protocol::decode::<IkRequest>(bytes) {
         Ok(r) => r,
-        Err(e) => return error_reply("bad_request", e.to_string()),
+        Err(e) => return error_reply(ErrorCode::BadRequest, e.to_string()),
     };
     let target = match pose_of(&request.pose) {
         Ok(t) => t,
-        Err(e) => return error_reply("bad_request", e),
+        Err(e) => return error_reply(ErrorCode::BadRequest, e),
     };
     let near = request.near.as_deref();
     let result = match kind {
@@ -147,7 +148,7 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
         RobotKind::Jetcobot => jetcobot::solve(&target, near),
         RobotKind::Jackal => {
             return error_reply(
-                "no_arm",
+                ErrorCode::NoArm,
                 format!("robot `{robot}` is a jackal: it has no arm"),
             )
         }
@@ -164,10 +165,10 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
         ),
         Err(e) => {
             let code = match e {
-                IkError::Unreachable(_) => "unreachable",
-                IkError::Singular(_) => "singular",
-                IkError::OutOfLimits { .. } => "out_of_limits",
-                IkError::Chain(_) | IkError::NearLength { .. } => "bad_request",
+                IkError::Unreachable(_) => ErrorCode::Unreachable,
+                IkError::Singular(_) => ErrorCode::Singular,
+                IkError::OutOfLimits { .. } => ErrorCode::OutOfLimits,
+                IkError::Chain(_) | IkError::NearLength { .. } => ErrorCode::BadRequest,
             };
             error_reply(code, format!("robot `{robot}`: {e}"))
         }

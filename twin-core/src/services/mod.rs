@@ -1,6 +1,8 @@
 //! The twin's Zenoh services. Each service is a pure function from a request (key expression,
 //! parameters) and the mirror to replies; [`crate::node`] wires them to queryables.
 
+use protocol::ErrorCode;
+
 pub mod kinematics;
 pub mod plan;
 pub mod rehearse;
@@ -23,11 +25,8 @@ pub enum ServiceReply {
 
 /// Builds an encoded error reply.
 #[must_use]
-pub fn error_reply(code: &str, message: String) -> ServiceReply {
-    let doc = protocol::messages::twin::ErrorReply {
-        code: code.to_owned(),
-        message,
-    };
+pub fn error_reply(code: ErrorCode, message: String) -> ServiceReply {
+    let doc = protocol::messages::twin::ErrorReply { code, message };
     ServiceReply::Err(protocol::encode(&doc).unwrap_or_else(|_| b"{}".to_vec()))
 }
 
@@ -39,7 +38,7 @@ pub fn encode_reply<T: protocol::Document>(key: &str, doc: &T) -> ServiceReply {
             key: key.to_owned(),
             payload,
         },
-        Err(e) => error_reply("internal", e.to_string()),
+        Err(e) => error_reply(ErrorCode::Internal, e.to_string()),
     }
 }
 
@@ -53,7 +52,7 @@ pub fn unknown_robot(mirror: &crate::mirror::Mirror, robot: &str) -> ServiceRepl
         known.join(", ")
     };
     error_reply(
-        "unknown_robot",
+        ErrorCode::UnknownRobot,
         format!("robot `{robot}` is unknown; known: {known}"),
     )
 }

@@ -4,6 +4,7 @@
 //! joints. Errors are replies with the codes `goal_in_collision`, `start_in_collision`,
 //! `unreachable`, `timeout`, `bad_request`, `no_arm`, `unknown_robot`.
 
+use protocol::ErrorCode;
 use std::sync::OnceLock;
 use std::time::Duration;
 
@@ -67,7 +68,7 @@ pub(crate) fn arm_robot<'a>(
         }
         _ => {
             return Err(error_reply(
-                "bad_request",
+                ErrorCode::BadRequest,
                 format!(
                 "`{service}` answers for one robot: query twin/<robot>/{service}, not {key_expr}"
             ),
@@ -80,7 +81,7 @@ pub(crate) fn arm_robot<'a>(
     let kind = state.kind;
     if kind.description().is_mobile() {
         return Err(error_reply(
-            "no_arm",
+            ErrorCode::NoArm,
             format!("robot `{robot}` is a {kind}: it has no arm to plan for"),
         ));
     }
@@ -94,11 +95,11 @@ pub(crate) fn request<T: protocol::Document>(
 ) -> Result<T, ServiceReply> {
     let Some(bytes) = payload.filter(|p| !p.is_empty()) else {
         return Err(error_reply(
-            "bad_request",
+            ErrorCode::BadRequest,
             format!("needs a {} payload: {example}", T::SCHEMA),
         ));
     };
-    protocol::decode::<T>(bytes).map_err(|e| error_reply("bad_request", e.to_string()))
+    protocol::decode::<T>(bytes).map_err(|e| error_reply(ErrorCode::BadRequest, e.to_string()))
 }
 
 /// Plans for `robot` (mirrored as `state`) to `goal` from `start` (default: the mirrored
@@ -113,17 +114,24 @@ pub(crate) fn plan_to(
     let kind = state.kind;
     let goal = match (&goal.joints, &goal.pose) {
         (Some(q), _) => Goal::Joints(q.clone()),
-        (None, Some(p)) => Goal::Pose(pose_of(p).map_err(|e| error_reply("bad_request", e))?),
+        (None, Some(p)) => {
+            Goal::Pose(pose_of(p).map_err(|e| error_reply(ErrorCode::BadRequest, e))?)
+        }
         (None, None) => {
             return Err(error_reply(
-                "bad_request",
+                ErrorCode::BadRequest,
                 "goal needs joints or pose".into(),
             ))
         }
     };
     let start = start.unwrap_or_else(|| state.joints.position.clone());
     let world = &worlds(kind)
-        .map_err(|e| error_reply("internal", format!("collision world of {kind}: {e}")))?
+        .map_err(|e| {
+            error_reply(
+                ErrorCode::Internal,
+                format!("collision world of {kind}: {e}"),
+            )
+        })?
         .planning;
     let mut o = RrtOptions::default();
     if let Some(seed) = options.seed {
@@ -132,7 +140,7 @@ pub(crate) fn plan_to(
     if let Some(ms) = options.time_budget_ms {
         if !(ms.is_finite() && ms > 0.0) {
             return Err(error_reply(
-                "bad_request",
+                ErrorCode::BadRequest,
                 format!("options.time_budget_ms {ms} must be positive"),
             ));
         }

@@ -3,6 +3,7 @@
 //! model the twin has estimated for it; the reply says pass or fail with the first violation.
 //! Errors: the plan service's codes, and `bad_request`.
 
+use protocol::ErrorCode;
 use std::collections::HashMap;
 
 use kinematics::servo::ServoModel;
@@ -66,7 +67,7 @@ pub(crate) fn trajectory_of(
         (Some(g), _) => plan_to(robot, state, g, None, options).map(|(t, s)| (t, Some(s))),
         (None, Some(t)) => Ok((t.clone(), None)),
         (None, None) => Err(error_reply(
-            "bad_request",
+            ErrorCode::BadRequest,
             "give a goal or a trajectory".into(),
         )),
     }
@@ -80,7 +81,12 @@ pub(crate) fn rehearse_on(
 ) -> Result<Rehearsed, ServiceReply> {
     let kind = state.kind;
     let world = &worlds(kind)
-        .map_err(|e| error_reply("internal", format!("collision world of {kind}: {e}")))?
+        .map_err(|e| {
+            error_reply(
+                ErrorCode::Internal,
+                format!("collision world of {kind}: {e}"),
+            )
+        })?
         .exact;
     let options = RehearsalOptions {
         control_rate_hz: control_rate(state),

@@ -5,6 +5,7 @@
 //! `online=<true|false>` filter a wildcard query.
 
 use protocol::keys;
+use protocol::ErrorCode;
 use protocol::RobotKind;
 use zenoh::key_expr::KeyExpr;
 
@@ -22,7 +23,7 @@ pub fn answer(
 ) -> Vec<ServiceReply> {
     let params = match parse_parameters(parameters, &["kind", "online"]) {
         Ok(p) => p,
-        Err(e) => return vec![error_reply("bad_parameters", e)],
+        Err(e) => return vec![error_reply(ErrorCode::BadParameters, e)],
     };
     let mut kind: Option<RobotKind> = None;
     let mut online: Option<bool> = None;
@@ -30,14 +31,14 @@ pub fn answer(
         match k {
             "kind" => match v.parse::<RobotKind>() {
                 Ok(x) => kind = Some(x),
-                Err(e) => return vec![error_reply("bad_parameters", format!("kind: {e}"))],
+                Err(e) => return vec![error_reply(ErrorCode::BadParameters, format!("kind: {e}"))],
             },
             _ => match v {
                 "true" => online = Some(true),
                 "false" => online = Some(false),
                 _ => {
                     return vec![error_reply(
-                        "bad_parameters",
+                        ErrorCode::BadParameters,
                         format!("online=`{v}` must be true or false"),
                     )]
                 }
@@ -51,8 +52,8 @@ pub fn answer(
             && KeyExpr::new(keys::twin_state(&s.robot)).is_ok_and(|k| key_expr.intersects(&k))
     });
     if states.is_empty() && !is_wild(key_expr.as_str()) {
-        let robot = key_expr.as_str().split('/').nth(1).unwrap_or_default();
-        return vec![unknown_robot(mirror, robot)];
+        let robot = keys::parse(key_expr.as_str()).and_then(|k| k.robot());
+        return vec![unknown_robot(mirror, robot.unwrap_or_default())];
     }
     states
         .into_iter()

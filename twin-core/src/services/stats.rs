@@ -5,6 +5,7 @@
 
 use protocol::keys;
 use protocol::messages::twin::{ShardStats, TwinStats};
+use protocol::ErrorCode;
 
 use super::{encode_reply, error_reply, parse_parameters, ServiceReply};
 use crate::mirror::Mirror;
@@ -34,12 +35,12 @@ pub fn answer(
             Some((_, "true" | "")) => true,
             Some((_, v)) => {
                 return error_reply(
-                    "bad_parameters",
+                    ErrorCode::BadParameters,
                     format!("reset=`{v}` must be true or false"),
                 )
             }
         },
-        Err(e) => return error_reply("bad_parameters", e),
+        Err(e) => return error_reply(ErrorCode::BadParameters, e),
     };
     let s = mirror.summary();
     let shard_stats = shard.enabled().then(|| ShardStats {

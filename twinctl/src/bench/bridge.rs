@@ -30,9 +30,8 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context};
 use std::sync::Mutex;
 
-use meshlink::Traffic;
 use protocol::keys;
-use protocol::messages::command::{CommandHeader, CommandKind, JointTrajectory, TrajectoryPoint};
+use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoint};
 use protocol::messages::telemetry::{JointState, Stream};
 use protocol::RobotKind;
 
@@ -291,14 +290,7 @@ async fn sweeps(
                 velocities: vec![],
             }],
         };
-        meshlink::publish::put_matched(
-            s,
-            &keys::command(EMU, CommandKind::Trajectory),
-            &traj,
-            Traffic::Command,
-            Duration::from_secs(5),
-        )
-        .await?;
+        meshlink::publish::send_command(s, EMU, &traj.into(), Duration::from_secs(5)).await?;
         let end = Instant::now() + Duration::from_secs_f64(args.sweep_s + 1.0);
         while Instant::now() < end {
             for r in ROBOTS {

@@ -21,11 +21,9 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
-use meshlink::{machine, Traffic, TypedPublisher};
+use meshlink::{machine, TypedPublisher};
 use protocol::keys;
-use protocol::messages::command::{
-    CommandHeader, CommandKind, EStop, JointTrajectory, TrajectoryPoint,
-};
+use protocol::messages::command::{CommandHeader, EStop, JointTrajectory, TrajectoryPoint};
 use protocol::messages::telemetry::{Event, Stream};
 use protocol::RobotKind;
 use tokio::sync::mpsc;
@@ -92,18 +90,8 @@ async fn measure(
     samples: usize,
     label: &str,
 ) -> anyhow::Result<(Series, Series)> {
-    let estop = TypedPublisher::<EStop>::declare(
-        session,
-        keys::command(TARGET, CommandKind::Estop),
-        Traffic::Safety,
-    )
-    .await?;
-    let traj = TypedPublisher::<JointTrajectory>::declare(
-        session,
-        keys::command(TARGET, CommandKind::Trajectory),
-        Traffic::Command,
-    )
-    .await?;
+    let estop = TypedPublisher::<EStop>::command(session, TARGET).await?;
+    let traj = TypedPublisher::<JointTrajectory>::command(session, TARGET).await?;
     let d = RobotKind::Jetcobot.description();
     let (mut e, mut t) = (Series::default(), Series::default());
     for i in 0..samples {

@@ -16,6 +16,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
+use meshlink::publish::Qos as _;
 use meshlink::query::get_one;
 use meshlink::{Traffic, TypedPublisher, ZenohArgs};
 use protocol::keys;
