@@ -233,6 +233,9 @@ pub fn twin_clamp(robot: &str) -> String {
     format!("twin/{robot}/clamp")
 }
 
+/// `twin/*/clamp`: the clamping service of every robot.
+pub const TWIN_CLAMP_ALL: &str = "twin/*/clamp";
+
 /// `analytics/models/<name>/<version>`: a model in the registry; `<version>` is `latest` or
 /// `v<N>` (a get answers with the model document).
 #[must_use]

@@ -45,6 +45,40 @@ pub const QUEUE: usize = 200_000;
 /// The key expressions recorded.
 pub const RECORDED: [&str; 3] = ["fleet/**", "twin/**", "analytics/**"];
 
+/// The key expressions recorded from the recorder's own subscribers when the telemetry comes
+/// through the [`Feed`] ([`RecordConfig::telemetry_feed`]).
+pub const RECORDED_BESIDE_FEED: [&str; 3] = ["fleet/*/cmd/*", "twin/**", "analytics/**"];
+
+/// A handle that hands samples to a running recorder without blocking (twin-core's intake
+/// feeds it the checked telemetry).
+#[derive(Debug, Clone)]
+pub struct Feed {
+    tx: SyncSender<Sample>,
+    stats: Arc<RecorderStats>,
+}
+
+impl Feed {
+    /// Queues one sample received on `key` now (published at `publish_ns`, the Zenoh
+    /// timestamp, when known); false when the writer's queue is full (dropped and counted).
+    #[must_use]
+    pub fn offer(&self, key: &str, payload: Vec<u8>, publish_ns: Option<u64>) -> bool {
+        self.stats.received.fetch_add(1, Ordering::Relaxed);
+        let log_ns = protocol::time::now_ns();
+        let sample = Sample {
+            key: key.to_owned(),
+            payload,
+            log_ns,
+            publish_ns: publish_ns.unwrap_or(log_ns),
+        };
+        if self.tx.try_send(sample).is_ok() {
+            true
+        } else {
+            self.stats.dropped.fetch_add(1, Ordering::Relaxed);
+            false
+        }
+    }
+}
+
 /// Chunk compression.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Compression {
@@ -77,6 +111,10 @@ pub struct RecordConfig {
     /// Subscribe to the robots' keys with recovery from the edge agents' caches
     /// (`twin-core --recover`).
     pub recover: bool,
+    /// The robots' telemetry comes through [`Recorder::feed`] (twin-core's intake, which has
+    /// checked it) instead of the recorder's own subscriber; the recorder still subscribes to
+    /// the commands, `twin/**` and `analytics/**`.
+    pub telemetry_feed: bool,
 }
 
 impl RecordConfig {
@@ -93,6 +131,7 @@ impl RecordConfig {
             compression: Compression::Zstd,
             history_window: Duration::from_secs(120),
             recover: false,
+            telemetry_feed: false,
         }
     }
 }
@@ -465,13 +504,28 @@ fn ntp64_to_ns(t: &zenoh::time::Timestamp) -> u64 {
 }
 
 impl Recorder {
-    /// Subscribes to [`RECORDED`] on `session` and starts writing into `config.dir`.
+    /// The handle that feeds this recorder samples from elsewhere ([`RecordConfig::telemetry_feed`]).
+    #[must_use]
+    pub fn feed(&self) -> Option<Feed> {
+        self.sender.as_ref().map(|tx| Feed {
+            tx: tx.clone(),
+            stats: Arc::clone(&self.stats),
+        })
+    }
+
+    /// Subscribes to [`RECORDED`] on `session` (or [`RECORDED_BESIDE_FEED`]) and starts
+    /// writing into `config.dir`.
     pub async fn start(session: &Session, config: RecordConfig) -> Result<Self, RecordError> {
         let stats = Arc::new(RecorderStats::default());
         let history: history::Shared = Arc::new(parking_lot::Mutex::new(history::History::new(
             config.history_window.max(config.max_file_age * 2),
         )));
         let recover = config.recover;
+        let recorded = if config.telemetry_feed {
+            RECORDED_BESIDE_FEED
+        } else {
+            RECORDED
+        };
         let sink = McapSink::new(config, Arc::clone(&stats))?.with_history(Arc::clone(&history));
         let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(QUEUE);
         let thread = std::thread::Builder::new()
@@ -479,7 +533,7 @@ impl Recorder {
             .spawn(move || write_loop(&rx, sink))
             .map_err(|e| file_err(Path::new("recorder thread"), e))?;
         let mut subscribers = Vec::new();
-        for key in RECORDED {
+        for key in recorded {
             let tx = tx.clone();
             let st = Arc::clone(&stats);
             let callback = move |s: zenoh::sample::Sample, _: meshlink::recovery::Arrival| {

@@ -31,17 +31,18 @@ use meshlink::LinkError;
 use models::features::{drive_window_features, DRIVE_WINDOW_SAMPLES};
 use models::ModelDocument;
 use parking_lot::RwLock;
-use protocol::keys::{self, ParsedKey};
+use protocol::keys;
 use protocol::messages::analytics::{ClampReply, ClampRequest, Diagnosis, ModelAnnouncement};
 use protocol::messages::command::DriveFault;
 use protocol::messages::telemetry::{DriveState, GripperState, Severity, Stream};
-use protocol::RobotKind;
 use protocol::{EventCode, ModelName};
+use protocol::{RobotKind, Telemetry};
 use zenoh::bytes::Encoding;
 use zenoh::query::Query;
 use zenoh::Session;
 
 use crate::alarms::Alarms;
+use crate::intake::{Arrived, Intake, Queue};
 use crate::mirror::Mirror;
 use crate::services::{self, ServiceReply};
 use crate::shard::Shard;
@@ -127,7 +128,9 @@ impl Deployed {
         self.drive.read().clone()
     }
 
-    fn gripper(&self) -> Option<Arc<ModelDocument>> {
+    /// The gripper-current model in use.
+    #[must_use]
+    pub fn gripper(&self) -> Option<Arc<ModelDocument>> {
         self.gripper.read().clone()
     }
 
@@ -144,13 +147,16 @@ impl Deployed {
     }
 }
 
-/// The running analytics: subscribers, queryables and tasks. Dropping it stops them.
+/// The running analytics: its subscriber, tasks and the latest diagnosis per robot. Dropping
+/// it stops them.
 #[derive(Debug)]
 pub struct Analytics {
     /// The models in use.
     pub deployed: Arc<Deployed>,
-    _subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
-    _queryables: Vec<zenoh::query::Queryable<()>>,
+    /// The latest diagnosis document of every diagnosed robot (what `twin/<robot>/diagnosis`
+    /// answers).
+    pub latest: Arc<Latest>,
+    _announcements: zenoh::pubsub::Subscriber<()>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -162,131 +168,95 @@ impl Drop for Analytics {
     }
 }
 
+/// What the analytics worker takes: a sample from the intake, or a model announcement.
 enum Input {
-    Drive(String, DriveState),
-    Gripper(String, GripperState),
+    Sample(Arc<Arrived>),
     Announcement(ModelAnnouncement),
-    DiagnosisQuery(Query),
-    ClampQuery(Query),
 }
 
-/// Starts the analytics on `session`.
-pub async fn start(
-    session: &Session,
-    mirror: Arc<Mirror>,
-    shard: Arc<Shard>,
-) -> Result<Analytics, LinkError> {
+/// The latest encoded [`Diagnosis`] per robot.
+pub type Latest = parking_lot::Mutex<HashMap<String, Vec<u8>>>;
+
+/// Samples the analytics' intake queue holds before the intake counts drops (a few seconds
+/// of a large fleet's drive stream; the worker keeps up with far more).
+pub const QUEUE: usize = 16_384;
+
+/// Starts the analytics on `session`: its consumer joins `intake` (drive and gripper samples
+/// of owned robots, while a model for them is loaded).
+pub async fn start(session: &Session, intake: &mut Intake) -> Result<Analytics, LinkError> {
     let deployed = Arc::new(Deployed::default());
-    let (tx, rx) = tokio::sync::mpsc::unbounded_channel::<Input>();
-    let mut subs = Vec::new();
-    subs.push(
-        model_input(
-            session,
-            Stream::Drive,
-            (&deployed, |d| &d.has_drive),
-            &shard,
-            &tx,
-            Input::Drive,
+    let latest = Arc::new(Latest::default());
+    let (d, sh) = (Arc::clone(&deployed), Arc::clone(intake.shard()));
+    let (feed, samples) = Queue::new("analytics", &[Stream::Drive, Stream::Gripper], QUEUE);
+    intake.add(feed.gated(move |s| {
+        let loaded = match s.stream() {
+            Stream::Drive => &d.has_drive,
+            _ => &d.has_gripper,
+        };
+        loaded.load(Ordering::Acquire) && sh.owns(&s.robot)
+    }));
+    let (tx, announced) = tokio::sync::mpsc::unbounded_channel::<ModelAnnouncement>();
+    let announcements = session
+        .declare_subscriber(keys::MODEL_ANNOUNCE_ALL)
+        .callback(
+            move |s| match protocol::decode::<ModelAnnouncement>(&s.payload().to_bytes()) {
+                Ok(a) => {
+                    let _ = tx.send(a);
+                }
+                Err(e) => tracing::warn!(key = %s.key_expr(), "bad model announcement: {e}"),
+            },
         )
-        .await?,
-    );
-    subs.push(
-        model_input(
-            session,
-            Stream::Gripper,
-            (&deployed, |d| &d.has_gripper),
-            &shard,
-            &tx,
-            Input::Gripper,
-        )
-        .await?,
-    );
-    let t = tx.clone();
-    subs.push(
-        session
-            .declare_subscriber(keys::MODEL_ANNOUNCE_ALL)
-            .callback(move |s| {
-                match protocol::decode::<ModelAnnouncement>(&s.payload().to_bytes()) {
-                    Ok(a) => {
-                        let _ = t.send(Input::Announcement(a));
-                    }
-                    Err(e) => tracing::warn!(key = %s.key_expr(), "bad model announcement: {e}"),
-                }
-            })
-            .await
-            .map_err(|e| LinkError::zenoh("declare announcement subscriber", &e))?,
-    );
-    let mut queryables = Vec::new();
-    let (t, sh) = (tx.clone(), Arc::clone(&shard));
-    queryables.push(
-        session
-            .declare_queryable(keys::TWIN_DIAGNOSIS_ALL)
-            .callback(move |q| {
-                if sh.answers(q.key_expr().as_str()) {
-                    let _ = t.send(Input::DiagnosisQuery(q));
-                }
-            })
-            .await
-            .map_err(|e| LinkError::zenoh("declare diagnosis queryable", &e))?,
-    );
-    let (t, sh) = (tx.clone(), Arc::clone(&shard));
-    queryables.push(
-        session
-            .declare_queryable(keys::twin_clamp("*"))
-            .callback(move |q| {
-                if sh.answers(q.key_expr().as_str()) {
-                    let _ = t.send(Input::ClampQuery(q));
-                }
-            })
-            .await
-            .map_err(|e| LinkError::zenoh("declare clamp queryable", &e))?,
-    );
+        .await
+        .map_err(|e| LinkError::zenoh("declare announcement subscriber", &e))?;
     let loader = tokio::spawn(fetch_missing(session.clone(), Arc::clone(&deployed)));
     let worker = tokio::spawn(work(
         session.clone(),
-        mirror,
-        shard,
+        Arc::clone(&latest),
         Arc::clone(&deployed),
-        rx,
+        samples,
+        announced,
     ));
     Ok(Analytics {
         deployed,
-        _subscribers: subs,
-        _queryables: queryables,
+        latest,
+        _announcements: announcements,
         tasks: vec![loader, worker],
     })
 }
 
-/// A subscriber on `stream` of every robot this instance owns that hands decoded documents to
-/// the worker while a model for them is loaded (`has_model`), and drops them otherwise.
-async fn model_input<T: protocol::Document + Send + 'static>(
-    session: &Session,
-    stream: Stream,
-    (deployed, has_model): (&Arc<Deployed>, fn(&Deployed) -> &AtomicBool),
-    shard: &Arc<Shard>,
-    tx: &tokio::sync::mpsc::UnboundedSender<Input>,
-    wrap: fn(String, T) -> Input,
-) -> Result<zenoh::pubsub::Subscriber<()>, LinkError> {
-    let (d, sh, t) = (Arc::clone(deployed), Arc::clone(shard), tx.clone());
-    session
-        .declare_subscriber(keys::telemetry("*", stream))
-        .callback(move |s| {
-            if !has_model(&d).load(Ordering::Acquire) {
-                return;
-            }
-            let Some(ParsedKey::Telemetry { robot, .. }) = keys::parse(s.key_expr().as_str())
-            else {
-                return;
-            };
-            if !sh.owns(robot) {
-                return;
-            }
-            if let Ok(doc) = protocol::decode::<T>(&s.payload().to_bytes()) {
-                let _ = t.send(wrap(robot.to_owned(), doc));
-            }
+/// `twin/<robot>/diagnosis`: the latest diagnosis of every owned robot the key expression
+/// covers; for one robot with none yet, why.
+#[must_use]
+pub fn diagnosis(
+    key_expr: &zenoh::key_expr::KeyExpr<'_>,
+    latest: &Latest,
+    deployed: &Deployed,
+    shard: &Shard,
+) -> Vec<ServiceReply> {
+    let replies: Vec<ServiceReply> = latest
+        .lock()
+        .iter()
+        .filter(|(r, _)| shard.owns(r))
+        .filter_map(|(robot, bytes)| {
+            let k = keys::twin_diagnosis(robot);
+            zenoh::key_expr::KeyExpr::new(k.as_str())
+                .is_ok_and(|ke| ke.intersects(key_expr))
+                .then(|| ServiceReply::Ok {
+                    key: k,
+                    payload: bytes.clone(),
+                })
         })
-        .await
-        .map_err(|e| LinkError::zenoh(format!("declare {} subscriber", stream.as_str()), &e))
+        .collect();
+    if replies.is_empty() && !key_expr.as_str().contains('*') {
+        let why = if deployed.drive().is_none() {
+            "no drive-faults model is deployed (start `cloud-analytics registry` with one)"
+                .to_owned()
+        } else {
+            format!("no diagnosis yet for `{key_expr}`: the twin needs {DRIVE_WINDOW_SAMPLES} drive samples of a jackal")
+        };
+        return vec![services::error_reply(ErrorCode::NoDiagnosis, why)];
+    }
+    replies
 }
 
 /// Fetches `name` (latest, or a version) from the registry and installs it.
@@ -333,15 +303,20 @@ struct GripperWatch {
 
 async fn work(
     session: Session,
-    mirror: Arc<Mirror>,
-    shard: Arc<Shard>,
+    latest: Arc<Latest>,
     deployed: Arc<Deployed>,
-    mut rx: tokio::sync::mpsc::UnboundedReceiver<Input>,
+    mut samples: tokio::sync::mpsc::Receiver<Arc<Arrived>>,
+    mut announced: tokio::sync::mpsc::UnboundedReceiver<ModelAnnouncement>,
 ) {
     let mut alarms = Alarms::new(session.clone());
     let mut drives: HashMap<String, DriveWindow> = HashMap::new();
     let mut grippers: HashMap<String, GripperWatch> = HashMap::new();
-    while let Some(input) = rx.recv().await {
+    loop {
+        let input = tokio::select! {
+            Some(a) = announced.recv() => Input::Announcement(a),
+            Some(s) = samples.recv() => Input::Sample(s),
+            else => return,
+        };
         match input {
             Input::Announcement(a) => {
                 if deployed
@@ -351,78 +326,38 @@ async fn work(
                     fetch(&session, &deployed, &a.name, Some(a.model_version)).await;
                 }
             }
-            Input::Drive(robot, d) => {
-                let Some(model) = deployed.drive() else {
-                    continue;
-                };
-                let w = drives.entry(robot.clone()).or_default();
-                let tick = d.header.tick;
-                w.samples.push_back(d);
-                while w.samples.len() > DRIVE_WINDOW_SAMPLES {
-                    w.samples.pop_front();
-                }
-                w.since_last += 1;
-                if w.samples.len() < DRIVE_WINDOW_SAMPLES || w.since_last < HOP_SAMPLES {
-                    continue;
-                }
-                w.since_last = 0;
-                diagnose(&session, &mut alarms, &robot, tick, w, &model).await;
-            }
-            Input::Gripper(robot, g) => {
-                let Some(model) = deployed.gripper() else {
-                    continue;
-                };
-                let watch = grippers.entry(robot.clone()).or_default();
-                check_gripper(&mut alarms, &robot, &g, watch, &model).await;
-            }
-            Input::DiagnosisQuery(q) => {
-                let key = q.key_expr().clone();
-                let mut any = false;
-                // A robot that passed to another shard member is that member's to answer.
-                for (robot, w) in drives.iter().filter(|(r, _)| shard.owns(r)) {
-                    let k = keys::twin_diagnosis(robot);
-                    let Some(bytes) = &w.latest else { continue };
-                    if zenoh::key_expr::KeyExpr::new(k.as_str()).is_ok_and(|ke| ke.intersects(&key))
-                    {
-                        any = true;
-                        let _ = q
-                            .reply(k, bytes.as_slice())
-                            .encoding(Encoding::APPLICATION_JSON)
-                            .await;
+            Input::Sample(s) => match &s.doc {
+                Telemetry::Drive(d) => {
+                    let Some(model) = deployed.drive() else {
+                        continue;
+                    };
+                    let robot = &s.robot;
+                    let w = drives.entry(robot.clone()).or_default();
+                    let tick = d.header.tick;
+                    w.samples.push_back(d.clone());
+                    while w.samples.len() > DRIVE_WINDOW_SAMPLES {
+                        w.samples.pop_front();
+                    }
+                    w.since_last += 1;
+                    if w.samples.len() < DRIVE_WINDOW_SAMPLES || w.since_last < HOP_SAMPLES {
+                        continue;
+                    }
+                    w.since_last = 0;
+                    diagnose(&session, &mut alarms, robot, tick, w, &model).await;
+                    if let Some(bytes) = &w.latest {
+                        latest.lock().insert(robot.clone(), bytes.clone());
                     }
                 }
-                if !any && !key.as_str().contains('*') {
-                    let why = if deployed.drive().is_none() {
-                        "no drive-faults model is deployed (start `cloud-analytics registry` with one)".to_owned()
-                    } else {
-                        format!("no diagnosis yet for `{key}`: the twin needs {DRIVE_WINDOW_SAMPLES} drive samples of a jackal")
+                Telemetry::Gripper(g) => {
+                    let Some(model) = deployed.gripper() else {
+                        continue;
                     };
-                    reply(&q, services::error_reply(ErrorCode::NoDiagnosis, why)).await;
+                    let watch = grippers.entry(s.robot.clone()).or_default();
+                    check_gripper(&mut alarms, &s.robot, g, watch, &model).await;
                 }
-            }
-            Input::ClampQuery(q) => {
-                let r = clamp(&q, &mirror, deployed.gripper().as_deref());
-                reply(&q, r).await;
-            }
+                _ => {}
+            },
         }
-    }
-}
-
-async fn reply(q: &Query, r: ServiceReply) {
-    let result = match r {
-        ServiceReply::Ok { key, payload } => {
-            q.reply(key, payload)
-                .encoding(Encoding::APPLICATION_JSON)
-                .await
-        }
-        ServiceReply::Err(payload) => {
-            q.reply_err(payload)
-                .encoding(Encoding::APPLICATION_JSON)
-                .await
-        }
-    };
-    if let Err(e) = result {
-        tracing::warn!(selector = %q.selector(), "reply failed: {e}");
     }
 }
 
@@ -608,7 +543,7 @@ async fn check_gripper(
 /// The clamping service: the tightest opening (0.5 % steps) whose predicted current stays at
 /// or below the damage current minus the margin.
 #[allow(clippy::single_match_else)]
-fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceReply {
+pub fn clamp(q: &Query, mirror: &Mirror, model: Option<&ModelDocument>) -> ServiceReply {
     let key = q.key_expr().as_str();
     let Some(robot) = keys::parse(key).and_then(|k| k.robot()) else {
         return services::error_reply(

@@ -17,6 +17,7 @@ pub mod analytics;
 pub mod config;
 pub mod execute;
 pub mod hmi;
+pub mod intake;
 pub mod mirror;
 pub mod node;
 pub mod safety;

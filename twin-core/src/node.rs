@@ -14,13 +14,14 @@ use zenoh::Session;
 
 use crate::config::TwinConfig;
 use crate::execute::Executor;
+use crate::intake::Intake;
 use crate::mirror::Mirror;
 use crate::safety::Changed;
 use crate::services::rehearse::ServoModels;
 use crate::services::{self, stats::QueryCounters, ServiceReply};
 use crate::shard::Shard;
-use crate::taps::{TapSample, Taps};
-use protocol::messages::telemetry::Stream;
+use crate::taps::Taps;
+use protocol::messages::telemetry::{Severity, Stream};
 
 /// Errors of a twin-core process.
 #[derive(Debug, thiserror::Error)]
@@ -77,44 +78,15 @@ impl TwinCore {
             (Arc::new(Shard::whole(&config.instance)), None)
         };
 
-        let changed = Arc::new(Changed::default());
-        let interlocks = config.safety.enabled;
-        let (new_keys, new_keys_rx) = tokio::sync::mpsc::unbounded_channel::<String>();
-        let telemetry = declare_telemetry(
-            session,
-            config.recover,
-            Arc::clone(&shard),
-            Arc::clone(&mirror),
-            Arc::clone(&taps),
-            interlocks.then(|| Arc::clone(&changed)),
-            new_keys,
-        )
-        .await?;
-
+        let Consumers {
+            intake,
+            analytics,
+            recorder,
+            hmi_events,
+        } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
+        let intake = Arc::new(intake);
+        let telemetry = declare_telemetry(session, config.recover, Arc::clone(&intake)).await?;
         let liveliness = follow_robots(session, Arc::clone(&mirror)).await?;
-
-        if interlocks {
-            tasks.push(tokio::spawn(crate::safety::monitor(
-                session.clone(),
-                Arc::clone(&mirror),
-                changed,
-                config.safety,
-                format!("twin-core/{}/safety", config.instance),
-            )));
-        }
-
-        tasks.push(tokio::spawn(declare_new_keys(session.clone(), new_keys_rx)));
-
-        let analytics =
-            crate::analytics::start(session, Arc::clone(&mirror), Arc::clone(&shard)).await?;
-        let recorder = match &config.record {
-            Some(r) => Some(
-                recorder::Recorder::start(session, r.clone())
-                    .await
-                    .map_err(|e| TwinError::Config(format!("--record: {e}")))?,
-            ),
-            None => None,
-        };
 
         let executor = Executor {
             session: session.clone(),
@@ -123,20 +95,30 @@ impl TwinCore {
             models: Arc::clone(&models),
             issuer: format!("twin-core/{}", config.instance),
         };
-        tasks.extend(declare_services(session, executor, Arc::clone(&shard), config).await?);
-        let hmi = match config.http {
-            Some(addr) => Some(
+        tasks.extend(
+            declare_services(
+                session,
+                executor,
+                Arc::clone(&shard),
+                (&analytics, &intake),
+                config,
+            )
+            .await?,
+        );
+        let hmi = match (config.http, hmi_events) {
+            (Some(addr), Some(events)) => Some(
                 crate::hmi::start(
                     session,
                     Arc::clone(&mirror),
                     Arc::clone(&analytics.deployed),
+                    events,
                     addr,
                     &config.instance,
                     config.record.is_some(),
                 )
                 .await?,
             ),
-            None => None,
+            _ => None,
         };
 
         tracing::info!(instance = %config.instance, "twin-core serving {} and {}", keys::TWIN_STATE_ALL, keys::twin_stats(&config.instance));
@@ -334,17 +316,103 @@ impl Drop for TwinCore {
     }
 }
 
-/// The telemetry subscriber: every sample goes into the mirror; accepted ones are offered to
-/// the taps and mark the robot for the interlocks (`changed`, when they are on). New keys go
-/// to `new_keys` to be declared.
+/// The intake with its consumers, and the parts that own them.
+struct Consumers {
+    intake: Intake,
+    analytics: crate::analytics::Analytics,
+    recorder: Option<recorder::Recorder>,
+    hmi_events: Option<tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>>,
+}
+
+/// The one telemetry intake: after the mirror, every consumer of checked samples (taps,
+/// interlocks when on, analytics, the HMI's events when serving it, the recorder when
+/// recording).
+///
+/// Starts the tasks behind them: the interlocks' monitor, and the declaration of every new
+/// telemetry key.
+async fn consumers(
+    session: &Session,
+    config: &TwinConfig,
+    (mirror, shard, taps): (&Arc<Mirror>, &Arc<Shard>, &Arc<Taps>),
+    tasks: &mut Vec<tokio::task::JoinHandle<()>>,
+) -> Result<Consumers, TwinError> {
+    let (new_keys, new_keys_rx) = tokio::sync::mpsc::unbounded_channel::<String>();
+    tasks.push(tokio::spawn(declare_new_keys(session.clone(), new_keys_rx)));
+    let mut intake = Intake::new(
+        Arc::clone(mirror),
+        Arc::clone(shard),
+        Arc::clone(taps),
+        new_keys,
+    );
+    intake.add(crate::taps::TapFeed(Arc::clone(taps)));
+    if config.safety.enabled {
+        let changed = Arc::new(Changed::default());
+        intake.add(crate::safety::InterlockFeed(Arc::clone(&changed)));
+        tasks.push(tokio::spawn(crate::safety::monitor(
+            session.clone(),
+            Arc::clone(mirror),
+            changed,
+            config.safety,
+            format!("twin-core/{}/safety", config.instance),
+        )));
+    }
+    let analytics = crate::analytics::start(session, &mut intake).await?;
+    let hmi_events = config.http.map(|_| {
+        let (feed, rx) = crate::intake::Queue::new("hmi", &[Stream::Events], HMI_QUEUE);
+        intake.add(feed.gated(
+            |s| matches!(&s.doc, protocol::Telemetry::Events(e) if e.severity != Severity::Info),
+        ));
+        rx
+    });
+    let recorder = match &config.record {
+        Some(r) => {
+            let mut r = r.clone();
+            r.telemetry_feed = true;
+            let recorder = recorder::Recorder::start(session, r)
+                .await
+                .map_err(|e| TwinError::Config(format!("--record: {e}")))?;
+            if let Some(feed) = recorder.feed() {
+                intake.add(RecorderFeed(feed));
+            }
+            Some(recorder)
+        }
+        None => None,
+    };
+    Ok(Consumers {
+        intake,
+        analytics,
+        recorder,
+        hmi_events,
+    })
+}
+
+/// Samples the web HMI's event queue holds (controller warnings and alarms).
+const HMI_QUEUE: usize = 1024;
+
+/// The recorder as a consumer of the intake: every checked sample, late ones included (a
+/// recording keeps what a partition held back).
+#[derive(Debug)]
+struct RecorderFeed(recorder::Feed);
+
+impl crate::intake::Consumer for RecorderFeed {
+    fn name(&self) -> &'static str {
+        "recorder"
+    }
+
+    fn wants(&self, _: &crate::intake::Arrived) -> bool {
+        true
+    }
+
+    fn offer(&self, s: &Arc<crate::intake::Arrived>) -> bool {
+        self.0.offer(&s.key, s.bytes.clone(), s.source_ns)
+    }
+}
+
+/// The one telemetry subscriber: every sample goes to the intake.
 async fn declare_telemetry(
     session: &Session,
     recover: bool,
-    shard: Arc<Shard>,
-    m: Arc<Mirror>,
-    t: Arc<Taps>,
-    ch: Option<Arc<Changed>>,
-    new_keys: tokio::sync::mpsc::UnboundedSender<String>,
+    intake: Arc<Intake>,
 ) -> Result<meshlink::recovery::TelemetrySubscriber, TwinError> {
     use meshlink::recovery::Arrival;
     meshlink::recovery::subscribe_telemetry(
@@ -352,59 +420,19 @@ async fn declare_telemetry(
         keys::TELEMETRY_ALL,
         recover,
         move |sample, arrival| {
-            // A late-recovered sample is older than the mirror's state (its gap is already
-            // counted lost); the recorder keeps it.
-            if sample.kind() != SampleKind::Put || arrival == Arrival::Late {
+            if sample.kind() != SampleKind::Put {
                 return;
             }
-            let key = sample.key_expr().as_str();
-            if shard.enabled() {
-                // Other members' robots are dropped by key, before any decoding (unless an
-                // execution of this instance still follows the robot).
-                let robot = keys::parse(key).and_then(|k| k.robot());
-                if robot.is_some_and(|r| !shard.owns(r) && !t.watching(r)) {
-                    // Dropped keys need a declared resource too, or Zenoh matches every one of
-                    // their samples against every resource (see `declare_new_keys`).
-                    if shard.note_dropped(key) {
-                        let _ = new_keys.send(key.to_owned());
-                    }
-                    return;
-                }
-            }
-            let bytes = sample.payload().to_bytes();
-            let received_ns = protocol::time::now_ns();
             let replayed = sample
                 .attachment()
                 .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
-            let accepted = m.ingest_marked(key, &bytes, received_ns, replayed);
-            if let Ok(true) = accepted {
-                let _ = new_keys.send(key.to_owned());
-            }
-            if accepted.is_ok() && (t.any() || ch.is_some()) {
-                if let Some(ParsedKey::Telemetry {
-                    robot,
-                    stream: Ok(stream),
-                }) = keys::parse(key)
-                {
-                    if let Some(ch) = &ch {
-                        if matches!(stream, Stream::Joints | Stream::Gripper) {
-                            ch.mark(robot);
-                        }
-                    }
-                    if !t.any() {
-                        return;
-                    }
-                    t.offer(
-                        robot,
-                        &TapSample {
-                            stream,
-                            bytes: bytes.into_owned(),
-                            source_ns: sample.timestamp().map(|ts| ts.get_time().as_nanos()),
-                            received_ns,
-                        },
-                    );
-                }
-            }
+            intake.receive(
+                sample.key_expr().as_str(),
+                &sample.payload().to_bytes(),
+                sample.timestamp().map(|ts| ts.get_time().as_nanos()),
+                replayed,
+                arrival == Arrival::Late,
+            );
         },
     )
     .await
@@ -419,6 +447,7 @@ async fn declare_services(
     session: &Session,
     executor: Executor,
     shard: Arc<Shard>,
+    (analytics, intake): (&crate::analytics::Analytics, &Arc<Intake>),
     config: &TwinConfig,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     let (mirror, models) = (&Arc::clone(&executor.mirror), &Arc::clone(&executor.models));
@@ -428,7 +457,7 @@ async fn declare_services(
     tasks.push(
         serve(
             session,
-            keys::TWIN_STATE_ALL.to_owned(),
+            Service::answers(keys::TWIN_STATE_ALL),
             (Arc::clone(&counters), Arc::clone(&shard)),
             move |q| {
                 services::state::answer(&m, q.key_expr(), q.parameters().as_str(), |r| sh.owns(r))
@@ -437,17 +466,26 @@ async fn declare_services(
         .await?,
     );
     // The request/reply services: the request is the query payload.
-    let requests: [(&str, RequestService); 3] = [
-        (keys::TWIN_FK_ALL, services::kinematics::fk),
-        (keys::TWIN_IK_ALL, services::kinematics::ik),
-        (keys::TWIN_PLAN_ALL, services::plan::answer),
+    let requests: [(Service, RequestService); 3] = [
+        (
+            Service::answers(keys::TWIN_FK_ALL),
+            services::kinematics::fk,
+        ),
+        (
+            Service::answers(keys::TWIN_IK_ALL),
+            services::kinematics::ik,
+        ),
+        (
+            Service::recorded(keys::TWIN_PLAN_ALL),
+            services::plan::answer,
+        ),
     ];
-    for (key, answer) in requests {
+    for (service, answer) in requests {
         let m = Arc::clone(mirror);
         tasks.push(
             serve(
                 session,
-                key.to_owned(),
+                service,
                 (Arc::clone(&counters), Arc::clone(&shard)),
                 move |q| {
                     let payload = q.payload().map(|p| p.to_bytes().into_owned());
@@ -462,7 +500,7 @@ async fn declare_services(
     tasks.push(
         serve(
             session,
-            keys::TWIN_REHEARSE_ALL.to_owned(),
+            Service::recorded(keys::TWIN_REHEARSE_ALL),
             (Arc::clone(&counters), Arc::clone(&shard)),
             move |q| {
                 let payload = q.payload().map(|p| p.to_bytes().into_owned());
@@ -487,17 +525,72 @@ async fn declare_services(
         .await?,
     );
 
-    let stats_key = keys::twin_stats(&config.instance);
-    let (m, c, sh, instance) = (
-        Arc::clone(mirror),
-        Arc::clone(&counters),
+    tasks.extend(
+        declare_model_and_stats_services(
+            session,
+            (mirror, &shard, &counters),
+            (analytics, intake),
+            &config.instance,
+        )
+        .await?,
+    );
+    Ok(tasks)
+}
+
+/// Declares the deployed models' services (`diagnosis`, `clamp`) and this instance's stats.
+async fn declare_model_and_stats_services(
+    session: &Session,
+    (mirror, shard, counters): (&Arc<Mirror>, &Arc<Shard>, &Arc<(AtomicU64, AtomicU64)>),
+    (analytics, intake): (&crate::analytics::Analytics, &Arc<Intake>),
+    instance: &str,
+) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
+    let mut tasks = Vec::new();
+    let shard = Arc::clone(shard);
+    let counters = Arc::clone(counters);
+    // The deployed models' services.
+    let (latest, deployed, sh) = (
+        Arc::clone(&analytics.latest),
+        Arc::clone(&analytics.deployed),
         Arc::clone(&shard),
-        config.instance.clone(),
     );
     tasks.push(
         serve(
             session,
-            stats_key,
+            Service::answers(keys::TWIN_DIAGNOSIS_ALL),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+            move |q| crate::analytics::diagnosis(q.key_expr(), &latest, &deployed, &sh),
+        )
+        .await?,
+    );
+    let (m, deployed) = (Arc::clone(mirror), Arc::clone(&analytics.deployed));
+    tasks.push(
+        serve(
+            session,
+            Service::answers(keys::TWIN_CLAMP_ALL),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+            move |q| {
+                vec![crate::analytics::clamp(
+                    q,
+                    &m,
+                    deployed.gripper().as_deref(),
+                )]
+            },
+        )
+        .await?,
+    );
+
+    let stats_key = keys::twin_stats(instance);
+    let (m, c, sh, instance, intake) = (
+        Arc::clone(mirror),
+        Arc::clone(&counters),
+        Arc::clone(&shard),
+        instance.to_owned(),
+        Arc::clone(intake),
+    );
+    tasks.push(
+        serve(
+            session,
+            Service::answers(stats_key),
             (Arc::clone(&counters), shard),
             move |q| {
                 let counts = QueryCounters {
@@ -507,6 +600,7 @@ async fn declare_services(
                 vec![services::stats::answer(
                     &m,
                     &sh,
+                    &intake,
                     &instance,
                     q.parameters().as_str(),
                     counts,
@@ -521,14 +615,46 @@ async fn declare_services(
 /// The query counters (queries, errors) and the shard that decides which queries to answer.
 type Gate = (Arc<(AtomicU64, AtomicU64)>, Arc<Shard>);
 
-/// Declares a queryable on `key` and answers its queries from a task with `answer`; a query
-/// naming a robot another shard member owns is let go without a reply (its owner answers).
+/// A twin service: its queryable's key expression, and whether its successful answers are
+/// also published on `twin/<robot>/plans` (so that a recording holds every plan, rehearsal,
+/// execution and wiring report).
+#[derive(Debug, Clone)]
+struct Service {
+    key: String,
+    published_on_plans: bool,
+}
+
+impl Service {
+    /// A service whose answers go to the asker only.
+    fn answers(key: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            published_on_plans: false,
+        }
+    }
+
+    /// A service whose successful answers are also published on `twin/<robot>/plans`.
+    fn recorded(key: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            published_on_plans: true,
+        }
+    }
+}
+
+/// Declares the queryable of `service` and answers its queries from a task with `answer`; a
+/// query naming a robot another shard member owns is let go without a reply (its owner
+/// answers).
 async fn serve(
     session: &Session,
-    key: String,
+    service: Service,
     (counters, shard): Gate,
     answer: impl Fn(&Query) -> Vec<ServiceReply> + Send + 'static,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
+    let Service {
+        key,
+        published_on_plans,
+    } = service;
     let queryable = session
         .declare_queryable(key.clone())
         .await
@@ -540,7 +666,7 @@ async fn serve(
                 continue;
             }
             let replies = answer(&query);
-            send(&session, &query, replies, &counters).await;
+            send(&session, published_on_plans, &query, replies, &counters).await;
         }
     }))
 }
@@ -555,7 +681,7 @@ async fn declare_long_services(
     Ok(vec![
         serve_concurrently(
             session,
-            keys::TWIN_WIRE_ALL,
+            Service::recorded(keys::TWIN_WIRE_ALL),
             LongService::Wire(crate::wire::Wiring {
                 exec: executor.clone(),
                 interlocks,
@@ -565,7 +691,7 @@ async fn declare_long_services(
         .await?,
         serve_concurrently(
             session,
-            keys::TWIN_EXECUTE_ALL,
+            Service::recorded(keys::TWIN_EXECUTE_ALL),
             LongService::Execute(executor),
             (counters, shard),
         )
@@ -599,12 +725,16 @@ impl LongService {
 /// lasts as long as the motion), so robots execute concurrently.
 async fn serve_concurrently(
     session: &Session,
-    key: &str,
+    service: Service,
     executor: LongService,
     (counters, shard): Gate,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
+    let Service {
+        key,
+        published_on_plans,
+    } = service;
     let queryable = session
-        .declare_queryable(key)
+        .declare_queryable(key.clone())
         .await
         .map_err(|e| LinkError::zenoh(format!("declare queryable {key}"), &e))?;
     let executor = Arc::new(executor);
@@ -619,16 +749,17 @@ async fn serve_concurrently(
             tokio::spawn(async move {
                 let payload = query.payload().map(|p| p.to_bytes().into_owned());
                 let reply = executor.answer(query.key_expr(), payload.as_deref()).await;
-                send(&session, &query, vec![reply], &counters).await;
+                send(&session, published_on_plans, &query, vec![reply], &counters).await;
             });
         }
     }))
 }
 
-/// Sends a service's replies. The successful answers of `plan`, `rehearse` and `execute` are
-/// also published on `twin/<robot>/plans`, so that a recording holds every plan.
+/// Sends a service's replies; the successful ones of a [`Service::recorded`] service are also
+/// published on `twin/<robot>/plans`.
 async fn send(
     session: &Session,
+    published_on_plans: bool,
     query: &Query,
     replies: Vec<ServiceReply>,
     counters: &(AtomicU64, AtomicU64),
@@ -637,9 +768,8 @@ async fn send(
     for r in replies {
         let result = match r {
             ServiceReply::Ok { key, payload } => {
-                let parts: Vec<&str> = key.split('/').collect();
-                if let ["twin", robot, "plan" | "rehearse" | "execute" | "wire"] = parts.as_slice()
-                {
+                let robot = keys::parse(&key).and_then(|k| k.robot());
+                if let (true, Some(robot)) = (published_on_plans, robot) {
                     if let Err(e) = session
                         .put(keys::twin_plans(robot), payload.clone())
                         .encoding(Encoding::APPLICATION_JSON)

@@ -122,6 +122,31 @@ impl Changed {
     }
 }
 
+/// The interlocks as a consumer of the twin's intake: a live joints or gripper sample marks
+/// its robot for the next round (coalescing: it never drops).
+#[derive(Debug)]
+pub struct InterlockFeed(pub Arc<Changed>);
+
+impl crate::intake::Consumer for InterlockFeed {
+    fn name(&self) -> &'static str {
+        "interlocks"
+    }
+
+    fn wants(&self, s: &crate::intake::Arrived) -> bool {
+        !s.late
+            && matches!(
+                s.stream(),
+                protocol::messages::telemetry::Stream::Joints
+                    | protocol::messages::telemetry::Stream::Gripper
+            )
+    }
+
+    fn offer(&self, s: &Arc<crate::intake::Arrived>) -> bool {
+        self.0.mark(&s.robot);
+        true
+    }
+}
+
 /// Runs the interlocks until the task is aborted.
 pub async fn monitor(
     session: Session,

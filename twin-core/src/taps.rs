@@ -10,6 +10,8 @@ use parking_lot::Mutex;
 use protocol::messages::telemetry::Stream;
 use tokio::sync::mpsc;
 
+use crate::intake::{Arrived, Consumer};
+
 /// One telemetry sample as a tap sees it.
 #[derive(Debug, Clone)]
 pub struct TapSample {
@@ -89,22 +91,51 @@ impl Taps {
         self.any() && self.inner.lock().contains_key(robot)
     }
 
-    /// Offers a sample to `robot`'s taps; never blocks.
-    pub fn offer(&self, robot: &str, sample: &TapSample) {
+    /// Offers a sample to `robot`'s taps; never blocks. False when a tap's queue was full.
+    pub fn offer(&self, robot: &str, sample: &TapSample) -> bool {
         let inner = self.inner.lock();
+        let mut all = true;
         if let Some(v) = inner.get(robot) {
             for (_, tx) in v {
                 if tx.try_send(sample.clone()).is_err() {
                     self.dropped.fetch_add(1, Ordering::Relaxed);
+                    all = false;
                 }
             }
         }
+        all
     }
 
     /// Samples lost because a tap's queue was full.
     #[must_use]
     pub fn dropped(&self) -> u64 {
         self.dropped.load(Ordering::Relaxed)
+    }
+}
+
+/// The taps as a consumer of the twin's intake: the live samples of tapped robots.
+#[derive(Debug)]
+pub struct TapFeed(pub Arc<Taps>);
+
+impl Consumer for TapFeed {
+    fn name(&self) -> &'static str {
+        "taps"
+    }
+
+    fn wants(&self, s: &Arrived) -> bool {
+        !s.late && self.0.any() && self.0.watching(&s.robot)
+    }
+
+    fn offer(&self, s: &Arc<Arrived>) -> bool {
+        self.0.offer(
+            &s.robot,
+            &TapSample {
+                stream: s.stream(),
+                bytes: s.bytes.clone(),
+                source_ns: s.source_ns,
+                received_ns: s.received_ns,
+            },
+        )
     }
 }
 

@@ -210,6 +210,22 @@ pub struct TwinStats {
     /// for an instance that owns the whole fleet.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shard: Option<ShardStats>,
+    /// The consumers of the twin's one telemetry intake (interlocks, analytics, HMI,
+    /// recorder, taps): samples handed over and samples lost because a consumer's queue was
+    /// full (since start, or the last reset).
+    #[serde(default)]
+    pub intake: Vec<ConsumerStats>,
+}
+
+/// One consumer of the twin's telemetry intake.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct ConsumerStats {
+    /// `taps`, `interlocks`, `analytics`, `hmi`, `recorder`.
+    pub name: String,
+    /// Samples handed over.
+    pub delivered: u64,
+    /// Samples it wanted but could not take (its queue was full).
+    pub dropped: u64,
 }
 
 /// A sharded twin-core instance's view of the shard.

@@ -20,9 +20,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
 use parking_lot::Mutex;
-use protocol::keys::{self, ParsedKey};
+use protocol::keys;
 use protocol::messages::analytics::Diagnosis;
-use protocol::messages::telemetry::{Event, Severity, Stream};
+use protocol::messages::telemetry::{Event, Severity};
 use serde::Serialize;
 use zenoh::Session;
 
@@ -91,12 +91,14 @@ pub struct Hmi {
     /// The address it listens on.
     pub addr: SocketAddr,
     task: tokio::task::JoinHandle<()>,
+    events_task: tokio::task::JoinHandle<()>,
     _subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
 }
 
 impl Drop for Hmi {
     fn drop(&mut self) {
         self.task.abort();
+        self.events_task.abort();
     }
 }
 
@@ -105,6 +107,7 @@ pub async fn start(
     session: &Session,
     mirror: Arc<Mirror>,
     deployed: Arc<Deployed>,
+    mut events: tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>,
     addr: SocketAddr,
     instance: &str,
     recording: bool,
@@ -123,31 +126,33 @@ pub async fn start(
     });
 
     let mut subscribers = Vec::new();
-    // The twin's alarms (interlocks, models) and the controllers' warnings and alarms.
-    for (key, source) in [
-        (keys::TWIN_ALARMS_ALL.to_owned(), "twin"),
-        (keys::telemetry("*", Stream::Events), "robot"),
-    ] {
-        let s = Arc::clone(&shared);
-        let sub = session
-            .declare_subscriber(key.clone())
+    // The twin's alarms (interlocks, models).
+    let s = Arc::clone(&shared);
+    subscribers.push(
+        session
+            .declare_subscriber(keys::TWIN_ALARMS_ALL)
             .callback(move |sample| {
-                let Ok(e) = protocol::decode::<Event>(&sample.payload().to_bytes()) else {
-                    return;
-                };
-                if source == "robot" && e.severity == Severity::Info {
-                    return;
+                if let Ok(e) = protocol::decode::<Event>(&sample.payload().to_bytes()) {
+                    s.push_alarm(&e.header.robot.clone(), "twin", e);
                 }
-                let robot = match keys::parse(sample.key_expr().as_str()) {
-                    Some(ParsedKey::Telemetry { robot, .. }) => robot.to_owned(),
-                    _ => e.header.robot.clone(),
-                };
-                s.push_alarm(&robot, source, e);
             })
             .await
-            .map_err(|e| meshlink::LinkError::zenoh(format!("declare subscriber {key}"), &e))?;
-        subscribers.push(sub);
-    }
+            .map_err(|e| {
+                meshlink::LinkError::zenoh(
+                    format!("declare subscriber {}", keys::TWIN_ALARMS_ALL),
+                    &e,
+                )
+            })?,
+    );
+    // The controllers' warnings and alarms, from the twin's intake.
+    let s = Arc::clone(&shared);
+    let events_task = tokio::spawn(async move {
+        while let Some(sample) = events.recv().await {
+            if let protocol::Telemetry::Events(e) = &sample.doc {
+                s.push_alarm(&sample.robot, "robot", e.clone());
+            }
+        }
+    });
     let s = Arc::clone(&shared);
     subscribers.push(
         session
@@ -182,6 +187,7 @@ pub async fn start(
     Ok(Hmi {
         addr,
         task,
+        events_task,
         _subscribers: subscribers,
     })
 }

@@ -1,7 +1,7 @@
 //! Checking and applying one telemetry sample.
 
 use protocol::keys::{self, ParsedKey};
-use protocol::messages::telemetry::{Header, Stream};
+use protocol::messages::telemetry::Header;
 use protocol::messages::twin::{
     MirroredGripper, MirroredJoints, MirroredStatus, StreamCounters, TwinState,
 };
@@ -9,48 +9,23 @@ use protocol::{PerStream, Telemetry};
 
 use super::{Entry, Mirror, Rejection};
 
-pub(super) fn ingest(
-    mirror: &Mirror,
-    key: &str,
-    bytes: &[u8],
-    now_ns: u64,
-    replayed: bool,
-) -> Result<bool, Rejection> {
+/// The checks that need no mirror state: key layout, stream, codec, the header's robot, the
+/// joint names of the robot's kind.
+pub(super) fn check<'k>(key: &'k str, bytes: &[u8]) -> Result<(&'k str, Telemetry), Rejection> {
     let Some(ParsedKey::Telemetry { robot, stream }) = keys::parse(key) else {
         return Err(Rejection::BadKey(key.to_owned()));
     };
-    let result = check_and_apply(mirror, robot, stream, bytes, now_ns);
-    if result.is_ok() {
-        if let Some(e) = mirror.lock().robots.get_mut(robot) {
-            e.state.replayed = replayed;
-        }
-    }
-    if result.is_err() {
-        if let Some(e) = mirror.lock().robots.get_mut(robot) {
-            e.state.counters.rejected += 1;
-        }
-    }
-    result
-}
-
-fn check_and_apply(
-    mirror: &Mirror,
-    robot: &str,
-    stream: Result<Stream, &str>,
-    bytes: &[u8],
-    now_ns: u64,
-) -> Result<bool, Rejection> {
     let stream = stream.map_err(|chunk| Rejection::UnknownStream(chunk.to_owned()))?;
     let doc = Telemetry::decode(stream, bytes)?;
-    let header = doc.header().clone();
+    let header = doc.header();
     if header.robot != robot {
         return Err(Rejection::RobotMismatch {
             key: robot.to_owned(),
-            header: header.robot,
+            header: header.robot.clone(),
         });
     }
-    let description = header.kind.description();
     if let Telemetry::Joints(j) = &doc {
+        let description = header.kind.description();
         if j.names.len() != description.joints.len()
             || j.names
                 .iter()
@@ -65,6 +40,20 @@ fn check_and_apply(
             });
         }
     }
+    Ok((robot, doc))
+}
+
+/// Applies a checked document of `robot`; true when it is the first on its stream.
+pub(super) fn apply(
+    mirror: &Mirror,
+    robot: &str,
+    doc: &Telemetry,
+    now_ns: u64,
+    replayed: bool,
+) -> Result<bool, Rejection> {
+    let header = doc.header();
+    let stream = doc.stream();
+    let description = header.kind.description();
     let (first, latency_ns) = {
         let mut guard = mirror.lock();
         let inner = &mut *guard;
@@ -104,6 +93,7 @@ fn check_and_apply(
                 last_command_stamp: None,
             });
         if entry.state.kind != header.kind {
+            entry.state.counters.rejected += 1;
             return Err(Rejection::KindMismatch {
                 robot: robot.to_owned(),
                 known: entry.state.kind.to_string(),
@@ -122,7 +112,8 @@ fn check_and_apply(
         entry.last_seq[stream] = Some(header.seq);
         entry.state.counters.received += 1;
         inner.received += 1;
-        apply_doc(entry, doc, &header, now_ns);
+        apply_doc(entry, doc, header, now_ns);
+        entry.state.replayed = replayed;
         // Latency runs from emission to the moment the mirror holds the new state.
         let latency_ns = protocol::time::now_ns().saturating_sub(header.stamp_ns);
         entry.state.latency_ms = latency_ns as f64 / 1.0e6;
@@ -171,9 +162,9 @@ fn rail_index(kind: protocol::RobotKind) -> Option<usize> {
 }
 
 /// Copies a checked document into the mirrored state.
-fn apply_doc(e: &mut Entry, doc: Telemetry, header: &Header, now_ns: u64) {
+fn apply_doc(e: &mut Entry, doc: &Telemetry, header: &Header, now_ns: u64) {
     let mobile = e.state.kind.description().is_mobile();
-    if let (true, Telemetry::Joints(j)) = (mobile, &doc) {
+    if let (true, Telemetry::Joints(j)) = (mobile, doc) {
         dead_reckon(e, &j.velocity, header.tick, header.stamp_ns);
     }
     let s = &mut e.state;
@@ -199,9 +190,9 @@ fn apply_doc(e: &mut Entry, doc: Telemetry, header: &Header, now_ns: u64) {
                     acceleration_m_s2: a,
                 });
             }
-            s.joints.position = j.position;
-            s.joints.velocity = j.velocity;
-            s.joints.effort = j.effort;
+            s.joints.position.clone_from(&j.position);
+            s.joints.velocity.clone_from(&j.velocity);
+            s.joints.effort.clone_from(&j.effort);
         }
         Telemetry::Gripper(g) => {
             s.gripper = Some(MirroredGripper {
@@ -227,17 +218,17 @@ fn apply_doc(e: &mut Entry, doc: Telemetry, header: &Header, now_ns: u64) {
             }
             s.pose = Some(d.pose);
             s.twist = Some(d.twist);
-            s.motors = Some(d.motors);
+            s.motors = Some(d.motors.clone());
         }
         Telemetry::Status(st) => {
             s.status = Some(MirroredStatus {
                 mode: st.mode,
                 estop: st.estop,
-                estop_reason: st.estop_reason,
+                estop_reason: st.estop_reason.clone(),
                 tick: st.tick,
                 control_rate_hz: st.control_rate_hz,
-                trajectory: st.trajectory,
-                faults: st.faults,
+                trajectory: st.trajectory.clone(),
+                faults: st.faults.clone(),
             });
         }
         Telemetry::Events(e) => {

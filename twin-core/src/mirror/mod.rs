@@ -1,8 +1,9 @@
 //! The mirror: the latest state of every robot, fed by telemetry and liveliness.
 //!
-//! [`Mirror::ingest`] takes one telemetry sample (key and bytes), checks it and applies it; a
-//! sample that fails any check is counted by reason in [`Rejections`] and logged (rate
-//! limited), never applied. The mirror does no I/O itself: the node feeds it.
+//! [`Mirror::check`] checks one telemetry sample (key and bytes) and gives the typed document;
+//! [`Mirror::apply`] applies a checked one ([`Mirror::ingest`] does both). A sample that fails
+//! any check is counted by reason in [`Rejections`] and logged (rate limited), never applied.
+//! The mirror does no I/O itself: the twin's intake feeds it.
 
 mod apply;
 mod rejections;
@@ -90,8 +91,8 @@ impl Mirror {
         }
     }
 
-    /// Applies one telemetry sample received on `key` at `now_ns`; returns true when this is
-    /// the first document mirrored on `key`.
+    /// Checks and applies one telemetry sample received on `key` at `now_ns`; returns true
+    /// when this is the first document mirrored on `key`.
     ///
     /// # Errors
     /// The rejection, already counted and logged.
@@ -111,11 +112,47 @@ impl Mirror {
         now_ns: u64,
         replayed: bool,
     ) -> Result<bool, Rejection> {
-        let result = apply::ingest(self, key, bytes, now_ns, replayed);
-        if let Err(r) = &result {
+        let (robot, doc) = self.check(key, bytes)?;
+        self.apply(robot, &doc, now_ns, replayed)
+    }
+
+    /// The checks of a telemetry sample that need no mirror state (key layout, stream, codec,
+    /// the header's robot, the joint names of its kind): the robot and the typed document.
+    ///
+    /// # Errors
+    /// The rejection, already counted (by reason, and on the robot when it is mirrored) and
+    /// logged.
+    pub fn check<'k>(
+        &self,
+        key: &'k str,
+        bytes: &[u8],
+    ) -> Result<(&'k str, protocol::Telemetry), Rejection> {
+        apply::check(key, bytes).inspect_err(|r| {
             self.rejections.record(key, r);
-        }
-        result
+            if let Some(robot) = protocol::keys::parse(key).and_then(|k| k.robot()) {
+                if let Some(e) = self.inner.lock().robots.get_mut(robot) {
+                    e.state.counters.rejected += 1;
+                }
+            }
+        })
+    }
+
+    /// Applies a checked document of `robot` received at `now_ns` (`replayed`: it carried the
+    /// replay attachment); true when it is the first document on its stream.
+    ///
+    /// # Errors
+    /// [`Rejection::KindMismatch`] when the robot is mirrored as another kind (counted and
+    /// logged).
+    pub fn apply(
+        &self,
+        robot: &str,
+        doc: &protocol::Telemetry,
+        now_ns: u64,
+        replayed: bool,
+    ) -> Result<bool, Rejection> {
+        apply::apply(self, robot, doc, now_ns, replayed).inspect_err(|r| {
+            self.rejections.record(&doc.key(), r);
+        })
     }
 
     /// Marks a robot online or offline (its liveliness token appeared or vanished).

@@ -8,6 +8,7 @@ use protocol::messages::twin::{ShardStats, TwinStats};
 use protocol::ErrorCode;
 
 use super::{encode_reply, error_reply, parse_parameters, ServiceReply};
+use crate::intake::Intake;
 use crate::mirror::Mirror;
 use crate::shard::Shard;
 
@@ -25,6 +26,7 @@ pub struct QueryCounters {
 pub fn answer(
     mirror: &Mirror,
     shard: &Shard,
+    intake: &Intake,
     instance: &str,
     parameters: &str,
     q: QueryCounters,
@@ -48,9 +50,11 @@ pub fn answer(
         dropped_not_owned: shard.dropped(),
         member_changes: shard.changes(),
     });
+    let consumers = intake.stats();
     if reset {
         mirror.reset_counters();
         shard.reset_counters();
+        intake.reset_counters();
     }
     let doc = TwinStats {
         instance: instance.to_owned(),
@@ -63,6 +67,7 @@ pub fn answer(
         query_errors: q.errors,
         latency: s.latency,
         shard: shard_stats,
+        intake: consumers,
     };
     encode_reply(&keys::twin_stats(instance), &doc)
 }
