@@ -395,6 +395,22 @@ where
     }
 }
 
+/// The next sample of `sub`, or a failure naming `what` after `timeout` (a test never hangs
+/// on a subscriber).
+pub async fn next_sample(
+    sub: &zenoh::pubsub::Subscriber<zenoh::handlers::FifoChannelHandler<zenoh::sample::Sample>>,
+    timeout: Duration,
+    what: &str,
+) -> zenoh::sample::Sample {
+    match tokio::time::timeout(timeout, sub.recv_async()).await {
+        Ok(Ok(s)) => s,
+        Ok(Err(e)) => panic!("the subscriber waiting for {what} closed: {e}"),
+        Err(tokio::time::error::Elapsed { .. }) => {
+            panic!("timed out after {timeout:?} waiting for {what}")
+        }
+    }
+}
+
 /// A copy of the committed registry (`data/models`) in a fresh directory.
 #[must_use]
 pub fn registry_copy(tag: &str) -> PathBuf {

@@ -11,7 +11,7 @@ use protocol::keys;
 use protocol::messages::telemetry::{Event, JointState, Stream};
 use protocol::messages::twin::{TwinState, TwinStats};
 use protocol::RobotKind;
-use twinmesh_tests::{run, serial, session, wait_for, Mesh};
+use twinmesh_tests::{next_sample, run, serial, session, wait_for, Mesh};
 use zenoh::sample::Sample;
 
 const T: Duration = Duration::from_secs(2);
@@ -194,7 +194,7 @@ fn decode<T: protocol::Document>(sample: &Sample) -> T {
 }
 
 #[tokio::test(flavor = "multi_thread")]
-async fn estop_halts_a_moving_robot_within_two_control_periods() {
+async fn estop_halts_a_moving_robot_at_its_next_physics_step_and_it_stays_there() {
     let _g = serial().await;
     let mut mesh = Mesh::twin();
     mesh.agent("wiring7", "wiring7-1", &[]);
@@ -219,13 +219,21 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
     // Wait until the rail really moves.
     let mut last: Option<JointState> = None;
     while last.as_ref().is_none_or(|j| j.velocity[0] < 0.3) {
-        let j: JointState = decode(&joints.recv_async().await.unwrap());
+        let j: JointState = decode(
+            &next_sample(
+                &joints,
+                Duration::from_secs(20),
+                "the rail to move at 0.3 m/s",
+            )
+            .await,
+        );
         last = Some(j);
     }
     let out = mesh.twinctl(&["estop", "wiring7-1", "--reason=test"]);
     assert!(out.success, "{}", out.stderr);
     let engaged: Event = loop {
-        let e: Event = decode(&events.recv_async().await.unwrap());
+        let e: Event =
+            decode(&next_sample(&events, Duration::from_secs(10), "the estop.engaged event").await);
         if e.code == "estop.engaged" {
             break e;
         }
@@ -234,7 +242,14 @@ async fn estop_halts_a_moving_robot_within_two_control_periods() {
     // Collect joint samples around the e-stop, starting with the last one seen moving.
     let mut samples: Vec<JointState> = last.into_iter().collect();
     while samples.last().is_none_or(|j| j.header.tick < k + 10) {
-        samples.push(decode(&joints.recv_async().await.unwrap()));
+        samples.push(decode(
+            &next_sample(
+                &joints,
+                Duration::from_secs(10),
+                "joint samples 10 ticks past the e-stop",
+            )
+            .await,
+        ));
     }
     let before = samples
         .iter()
@@ -357,13 +372,15 @@ async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_goo
         .declare_subscriber(keys::telemetry("jetcobot-1", Stream::Joints))
         .await
         .unwrap();
-    let good = joints
-        .recv_async()
-        .await
-        .unwrap()
-        .payload()
-        .to_bytes()
-        .to_vec();
+    let good = next_sample(
+        &joints,
+        Duration::from_secs(10),
+        "a joints sample of jetcobot-1",
+    )
+    .await
+    .payload()
+    .to_bytes()
+    .to_vec();
     let good_text = String::from_utf8(good).unwrap();
     let key = keys::telemetry("jetcobot-1", Stream::Joints);
     let bad: Vec<(&str, String, &str)> = vec![

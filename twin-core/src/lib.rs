@@ -24,6 +24,8 @@ pub mod safety;
 pub mod services;
 pub mod shard;
 pub mod taps;
+#[cfg(test)]
+mod testing;
 pub mod wire;
 
 pub use config::TwinConfig;

@@ -7,6 +7,8 @@
 
 mod apply;
 mod rejections;
+#[cfg(test)]
+mod tests;
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 

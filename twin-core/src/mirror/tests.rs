@@ -1,0 +1,193 @@
+//! The mirror's ingest below the process level: order, duplicates, gaps, wrong schemas,
+//! replays, online state.
+
+use protocol::messages::telemetry::{
+    ControllerMode, ControllerStatus, DriveState, Header, JointState, MotorState, Pose2D, Stream,
+    Twist,
+};
+use protocol::RobotKind;
+
+use super::Mirror;
+use crate::testing::{header, joints};
+
+fn now() -> u64 {
+    protocol::time::now_ns()
+}
+
+#[test]
+fn samples_in_order_are_applied_and_counted() {
+    let m = Mirror::new();
+    for seq in 0..10 {
+        let (k, b) = joints("c-1", seq, seq as f64 * 0.1);
+        let first = m.ingest(&k, &b, now()).unwrap_or(false);
+        assert_eq!(first, seq == 0, "only the first sample on a key is first");
+    }
+    let s = m.state("c-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert!((s.joints.position[0] - 0.9).abs() < 1e-12);
+    assert_eq!(
+        (s.counters.received, s.counters.lost, s.counters.rejected),
+        (10, 0, 0)
+    );
+    let sum = m.summary();
+    assert_eq!((sum.robots, sum.received, sum.lost), (1, 10, 0));
+    assert_eq!(sum.latency.count, 10);
+}
+
+#[test]
+fn a_gap_in_seq_is_counted_lost_and_a_restart_is_not() {
+    let m = Mirror::new();
+    for seq in [0, 1, 5, 6] {
+        let (k, b) = joints("c-1", seq, 0.0);
+        assert!(m.ingest(&k, &b, now()).is_ok());
+    }
+    assert_eq!(m.state("c-1").map(|s| s.counters.lost), Some(3));
+    // The agent restarted: seq starts again at 0; nothing more is lost.
+    let (k, b) = joints("c-1", 0, 0.0);
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    let (k, b) = joints("c-1", 1, 0.0);
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    assert_eq!(m.summary().lost, 3);
+}
+
+#[test]
+fn a_duplicate_is_applied_without_counting_a_loss() {
+    let m = Mirror::new();
+    let (k, b) = joints("c-1", 4, 0.2);
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    let s = m.state("c-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert_eq!((s.counters.received, s.counters.lost), (2, 0));
+}
+
+#[test]
+fn wrong_schema_version_kind_and_joints_are_rejected_by_reason() {
+    let m = Mirror::new();
+    let (k, good) = joints("c-1", 0, 0.0);
+    assert!(m.ingest(&k, &good, now()).is_ok());
+    let text = String::from_utf8(good).unwrap_or_default();
+    let cases = [
+        (
+            text.replace("twinmesh.joint_state", "twinmesh.gripper_state"),
+            "wrong_schema",
+        ),
+        (
+            text.replace("\"version\":1", "\"version\":9"),
+            "unsupported_version",
+        ),
+        (text.replace("\"joint1\"", "\"jointX\""), "joint_mismatch"),
+        ("{}".to_owned(), "missing_schema"),
+    ];
+    for (doc, reason) in &cases {
+        let r = m.ingest(&k, doc.as_bytes(), now());
+        assert_eq!(r.err().map(|e| e.reason()), Some(*reason), "{doc}");
+    }
+    // The same robot id as another kind.
+    let status = ControllerStatus {
+        header: header("c-1", RobotKind::Jackal, 1),
+        mode: ControllerMode::Auto,
+        estop: false,
+        estop_reason: None,
+        tick: 1,
+        control_rate_hz: 50.0,
+        trajectory: None,
+        faults: vec![],
+    };
+    let bytes = protocol::encode(&status).unwrap_or_default();
+    let r = m.ingest(
+        &protocol::keys::telemetry("c-1", Stream::Status),
+        &bytes,
+        now(),
+    );
+    assert_eq!(r.err().map(|e| e.reason()), Some("kind_mismatch"));
+    let s = m.state("c-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert_eq!(s.counters.rejected, cases.len() as u64 + 1);
+    assert_eq!(s.counters.received, 1, "nothing bad was applied");
+    let rejected = m.summary().rejected;
+    for (_, reason) in &cases {
+        assert_eq!(rejected.get(*reason), Some(&1), "{reason}");
+    }
+}
+
+#[test]
+fn the_state_says_whether_it_is_a_replay_and_whether_the_robot_is_online() {
+    let m = Mirror::new();
+    m.set_online("c-1", true);
+    let (k, b) = joints("c-1", 0, 0.0);
+    assert!(m.ingest_marked(&k, &b, now(), true).is_ok());
+    let s = m.state("c-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert!(
+        s.replayed && s.online,
+        "online before the first sample counts"
+    );
+    let (k, b) = joints("c-1", 1, 0.0);
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    assert!(m.state("c-1").is_some_and(|s| !s.replayed));
+    m.set_online("c-1", false);
+    assert!(m.state("c-1").is_some_and(|s| !s.online));
+    assert_eq!(m.summary().online, 0);
+}
+
+#[test]
+fn a_mobile_robot_is_dead_reckoned_from_its_wheels() {
+    let m = Mirror::new();
+    let d = RobotKind::Jackal.description();
+    let drive = DriveState {
+        header: header("j-1", RobotKind::Jackal, 0),
+        motors: ["front_left", "rear_left", "front_right", "rear_right"]
+            .map(|n| MotorState {
+                name: n.into(),
+                current_a: 0.0,
+                voltage_v: 0.0,
+                wheel_speed_rad_s: 0.0,
+                encoder_count: 0,
+            })
+            .to_vec(),
+        pose: Pose2D::default(),
+        twist: Twist::default(),
+        command_stamp_ns: None,
+    };
+    let key = protocol::keys::telemetry("j-1", Stream::Drive);
+    assert!(m
+        .ingest(&key, &protocol::encode(&drive).unwrap_or_default(), now())
+        .is_ok());
+    // Both sides at the same wheel speed for 1 s: straight ahead along x.
+    let w = 4.0;
+    let t0 = protocol::time::now_ns();
+    for (i, stamp) in [t0, t0 + 500_000_000, t0 + 1_000_000_000]
+        .into_iter()
+        .enumerate()
+    {
+        let j = JointState {
+            header: Header {
+                stamp_ns: stamp,
+                ..header("j-1", RobotKind::Jackal, i as u64)
+            },
+            names: d.joint_names(),
+            position: vec![0.0; 4],
+            velocity: vec![w; 4],
+            effort: vec![0.0; 4],
+        };
+        let key = protocol::keys::telemetry("j-1", Stream::Joints);
+        assert!(m
+            .ingest(&key, &protocol::encode(&j).unwrap_or_default(), now())
+            .is_ok());
+    }
+    let pose = m
+        .state("j-1")
+        .and_then(|s| s.twin_pose)
+        .unwrap_or_else(|| unreachable!("reckoned"));
+    let r = d.mobile_base.as_ref().map_or(0.0, |b| b.wheel_radius_m);
+    assert!((pose.x - w * r).abs() < 1e-6, "{pose:?} vs {}", w * r);
+    assert!(pose.y.abs() < 1e-9 && pose.heading.abs() < 1e-9, "{pose:?}");
+}
+
+#[test]
+fn robots_another_member_took_are_forgotten() {
+    let m = Mirror::new();
+    for r in ["a-1", "a-2", "b-1"] {
+        let (k, b) = joints(r, 0, 0.0);
+        assert!(m.ingest(&k, &b, now()).is_ok());
+    }
+    assert_eq!(m.retain_robots(|r| r.starts_with("a-")), 1);
+    assert_eq!(m.robot_ids(), ["a-1", "a-2"]);
+}
