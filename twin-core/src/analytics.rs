@@ -181,6 +181,9 @@ pub type Latest = parking_lot::Mutex<HashMap<String, Vec<u8>>>;
 /// of a large fleet's drive stream; the worker keeps up with far more).
 pub const QUEUE: usize = 16_384;
 
+/// Model announcements queued for the worker (a registry announces one per published version).
+const ANNOUNCEMENTS: usize = 64;
+
 /// Starts the analytics on `session`: its consumer joins `intake` (drive and gripper samples
 /// of owned robots, while a model for them is loaded).
 pub async fn start(session: &Session, intake: &mut Intake) -> Result<Analytics, LinkError> {
@@ -195,13 +198,17 @@ pub async fn start(session: &Session, intake: &mut Intake) -> Result<Analytics, 
         };
         loaded.load(Ordering::Acquire) && sh.owns(&s.robot)
     }));
-    let (tx, announced) = tokio::sync::mpsc::unbounded_channel::<ModelAnnouncement>();
+    let (tx, announced) = tokio::sync::mpsc::channel::<ModelAnnouncement>(ANNOUNCEMENTS);
+    let dropped = std::sync::atomic::AtomicU64::new(0);
     let announcements = session
         .declare_subscriber(keys::MODEL_ANNOUNCE_ALL)
         .callback(
             move |s| match protocol::decode::<ModelAnnouncement>(&s.payload().to_bytes()) {
                 Ok(a) => {
-                    let _ = tx.send(a);
+                    if tx.try_send(a).is_err() {
+                        let n = dropped.fetch_add(1, Ordering::Relaxed) + 1;
+                        tracing::warn!(key = %s.key_expr(), dropped = n, "model announcement queue full: announcement dropped");
+                    }
                 }
                 Err(e) => tracing::warn!(key = %s.key_expr(), "bad model announcement: {e}"),
             },
@@ -306,7 +313,7 @@ async fn work(
     latest: Arc<Latest>,
     deployed: Arc<Deployed>,
     mut samples: tokio::sync::mpsc::Receiver<Arc<Arrived>>,
-    mut announced: tokio::sync::mpsc::UnboundedReceiver<ModelAnnouncement>,
+    mut announced: tokio::sync::mpsc::Receiver<ModelAnnouncement>,
 ) {
     let mut alarms = Alarms::new(session.clone());
     let mut drives: HashMap<String, DriveWindow> = HashMap::new();

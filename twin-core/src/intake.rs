@@ -159,8 +159,14 @@ pub struct Intake {
     shard: Arc<Shard>,
     taps: Arc<Taps>,
     consumers: Vec<Slot>,
-    new_keys: mpsc::UnboundedSender<String>,
+    new_keys: mpsc::Sender<String>,
+    keys_dropped: AtomicU64,
 }
+
+/// Keys waiting to be declared before the intake counts drops: each telemetry key is sent once,
+/// so a fleet of up to this many keys (13,000 robots x 5 streams) fits even if the declaring
+/// task has not run yet.
+pub const NEW_KEYS_QUEUE: usize = 65_536;
 
 impl Intake {
     /// An intake feeding `mirror`; the keys it sees for the first time (mirrored, or dropped
@@ -171,7 +177,7 @@ impl Intake {
         mirror: Arc<Mirror>,
         shard: Arc<Shard>,
         taps: Arc<Taps>,
-        new_keys: mpsc::UnboundedSender<String>,
+        new_keys: mpsc::Sender<String>,
     ) -> Self {
         Self {
             mirror,
@@ -179,6 +185,21 @@ impl Intake {
             taps,
             consumers: Vec::new(),
             new_keys,
+            keys_dropped: AtomicU64::new(0),
+        }
+    }
+
+    /// Queues a key seen for the first time to be declared; counts it when the queue is full.
+    fn declare(&self, key: &str) {
+        if self.new_keys.try_send(key.to_owned()).is_err() {
+            let n = self.keys_dropped.fetch_add(1, Ordering::Relaxed) + 1;
+            if n <= 10 || n.is_multiple_of(1000) {
+                tracing::warn!(
+                    key,
+                    dropped = n,
+                    "intake: key declaration queue full, `{key}` stays undeclared"
+                );
+            }
         }
     }
 
@@ -218,7 +239,7 @@ impl Intake {
                 // Dropped keys need a declared resource too, or Zenoh matches every one of
                 // their samples against every resource.
                 if self.shard.note_dropped(key) {
-                    let _ = self.new_keys.send(key.to_owned());
+                    self.declare(key);
                 }
                 return Outcome::NotOwned;
             }
@@ -229,9 +250,7 @@ impl Intake {
         };
         if !late {
             match self.mirror.apply(robot, &doc, received_ns, replayed) {
-                Ok(true) => {
-                    let _ = self.new_keys.send(key.to_owned());
-                }
+                Ok(true) => self.declare(key),
                 Ok(false) => {}
                 Err(_) => return Outcome::Rejected,
             }
@@ -282,7 +301,8 @@ impl Intake {
         Outcome::Accepted
     }
 
-    /// Delivered and dropped samples per consumer.
+    /// Delivered and dropped samples per consumer; `keys_undeclared` counts the keys the
+    /// declaration queue could not take.
     #[must_use]
     pub fn stats(&self) -> Vec<ConsumerStats> {
         self.consumers
@@ -293,6 +313,12 @@ impl Intake {
                 dropped: s.dropped.load(Ordering::Relaxed),
             })
             .collect()
+    }
+
+    /// New keys the declaration queue could not take (they stay undeclared).
+    #[must_use]
+    pub fn keys_undeclared(&self) -> u64 {
+        self.keys_dropped.load(Ordering::Relaxed)
     }
 
     /// Resets the per-consumer counters (benchmarks, with `reset=true` on the stats).
@@ -333,14 +359,14 @@ mod tests {
     struct Fixture {
         mirror: Arc<Mirror>,
         shard: Arc<Shard>,
-        keys: mpsc::UnboundedReceiver<String>,
+        keys: mpsc::Receiver<String>,
         intake: Intake,
     }
 
     fn fixture(shard: Shard) -> Fixture {
         let mirror = Arc::new(Mirror::new());
         let shard = Arc::new(shard);
-        let (tx, keys) = mpsc::unbounded_channel();
+        let (tx, keys) = mpsc::channel(16);
         let intake = Intake::new(
             Arc::clone(&mirror),
             Arc::clone(&shard),

@@ -218,10 +218,7 @@ async fn follow_robots(
 /// Declaring each telemetry key once, when the mirror first sees it (or a sharded instance
 /// first drops it: another member owns the robot), keeps routing O(1) per
 /// sample for any fleet size.
-async fn declare_new_keys(
-    session: Session,
-    mut new_keys: tokio::sync::mpsc::UnboundedReceiver<String>,
-) {
+async fn declare_new_keys(session: Session, mut new_keys: tokio::sync::mpsc::Receiver<String>) {
     let mut declared = Vec::new();
     while let Some(key) = new_keys.recv().await {
         match session.declare_keyexpr(key.clone()).await {
@@ -336,7 +333,7 @@ async fn consumers(
     (mirror, shard, taps): (&Arc<Mirror>, &Arc<Shard>, &Arc<Taps>),
     tasks: &mut Vec<tokio::task::JoinHandle<()>>,
 ) -> Result<Consumers, TwinError> {
-    let (new_keys, new_keys_rx) = tokio::sync::mpsc::unbounded_channel::<String>();
+    let (new_keys, new_keys_rx) = tokio::sync::mpsc::channel(crate::intake::NEW_KEYS_QUEUE);
     tasks.push(tokio::spawn(declare_new_keys(session.clone(), new_keys_rx)));
     let mut intake = Intake::new(
         Arc::clone(mirror),

@@ -215,6 +215,10 @@ pub struct TwinStats {
     /// full (since start, or the last reset).
     #[serde(default)]
     pub intake: Vec<ConsumerStats>,
+    /// New telemetry keys the intake could not queue for declaration (they stay undeclared:
+    /// their samples are routed at O(fleet) cost).
+    #[serde(default)]
+    pub keys_undeclared: u64,
 }
 
 /// One consumer of the twin's telemetry intake.

@@ -68,6 +68,7 @@ pub fn answer(
         latency: s.latency,
         shard: shard_stats,
         intake: consumers,
+        keys_undeclared: intake.keys_undeclared(),
     };
     encode_reply(&keys::twin_stats(instance), &doc)
 }
