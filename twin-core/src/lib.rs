@@ -22,6 +22,7 @@ pub mod mirror;
 pub mod node;
 pub mod safety;
 pub mod services;
+mod serving;
 pub mod shard;
 pub mod taps;
 #[cfg(test)]
