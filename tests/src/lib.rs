@@ -376,6 +376,41 @@ pub async fn twin_state(
     .ok()
 }
 
+/// Every mirrored robot's state (`twin/*/state`), by robot id (empty on a failed get).
+pub async fn states(
+    s: &zenoh::Session,
+) -> std::collections::BTreeMap<String, protocol::messages::twin::TwinState> {
+    meshlink::query::get::<protocol::messages::twin::TwinState>(
+        s,
+        protocol::keys::TWIN_STATE_ALL,
+        Duration::from_secs(2),
+    )
+    .await
+    .unwrap_or_default()
+    .into_iter()
+    .filter_map(|r| match r {
+        meshlink::query::Reply::Doc { doc, .. } => Some((doc.robot.clone(), doc)),
+        _ => None,
+    })
+    .collect()
+}
+
+/// Waits until every one of `robots` is mirrored, online and has a status; their states.
+pub async fn wait_mirrored(
+    s: &zenoh::Session,
+    robots: &[&str],
+    timeout: Duration,
+) -> std::collections::BTreeMap<String, protocol::messages::twin::TwinState> {
+    wait_for(timeout, "every robot mirrored and online", || async {
+        let st = states(s).await;
+        robots
+            .iter()
+            .all(|r| st.get(*r).is_some_and(|x| x.online && x.status.is_some()))
+            .then_some(st)
+    })
+    .await
+}
+
 /// Polls `f` every 10 ms until it returns `Some`, or fails after `timeout` with `what`.
 pub async fn wait_for<T, F, Fut>(timeout: Duration, what: &str, mut f: F) -> T
 where
