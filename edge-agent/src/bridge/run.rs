@@ -564,24 +564,34 @@ mod tests {
     use protocol::messages::command::EStop;
     use protocol::messages::telemetry::Stream;
 
-    const MAPPING: &str = r#"robot = "bridged-1"
+    /// The test device's mapping at `addr`: the rail and the e-stop read, the e-stop command
+    /// written to `write_register`.
+    fn mapping(addr: &str, write_register: u16) -> String {
+        format!(
+            r#"robot = "bridged-1"
 kind = "wiring7"
 source = "modbus"
-address = "127.0.0.1:1502"
-poll_hz = 50
+address = "{addr}"
+poll_hz = 100
+[[read]]
+field = "joints.position.rail"
+register = 0
+unit = "mm"
 [[read]]
 field = "status.estop"
 register = 10
 type = "bool"
 [[write]]
 field = "cmd.estop"
-register = 20
+register = {write_register}
 type = "bool"
-"#;
+"#
+        )
+    }
 
     #[test]
     fn a_bad_command_is_reported_as_an_emulated_controller_reports_it() {
-        let m = parse(MAPPING).unwrap();
+        let m = parse(&mapping("127.0.0.1:1502", 20)).unwrap();
         let mut controller = crate::controller::Controller::new(
             "bridged-1",
             protocol::RobotKind::Wiring7,
@@ -622,35 +632,12 @@ type = "bool"
         let bank = RegisterBank::new(256);
         bank.set(Table::Holding, 0, &[1500]); // rail 1500 mm
         let server = tokio::spawn(bank.clone().serve(listener, std::future::pending()));
-        // One mapping, its e-stop command register varied.
-        let mapping = |write_register: u16| {
-            format!(
-                r#"robot = "bridged-1"
-kind = "wiring7"
-source = "modbus"
-address = "{addr}"
-poll_hz = 100
-[[read]]
-field = "joints.position.rail"
-register = 0
-unit = "mm"
-[[read]]
-field = "status.estop"
-register = 10
-type = "bool"
-[[write]]
-field = "cmd.estop"
-register = {write_register}
-type = "bool"
-"#
-            )
-        };
         // The same register read and written: refused as an overlap.
-        assert!(parse(&mapping(10))
+        assert!(parse(&mapping(&addr.to_string(), 10))
             .unwrap_err()
             .message
             .contains("register 10 is also used"));
-        let m = parse(&mapping(20)).unwrap();
+        let m = parse(&mapping(&addr.to_string(), 20)).unwrap();
         let mut c = zenoh::Config::default();
         c.insert_json5("scouting/multicast/enabled", "false")
             .unwrap();
