@@ -24,9 +24,10 @@ use meshlink::publish::send_command;
 use planning::calibrate::{compare, fit_servo_model, max_error};
 use protocol::keys;
 use protocol::messages::command::CommandHeader;
-use protocol::messages::telemetry::{Event, JointState, Stream};
+use protocol::messages::telemetry::Event;
 use protocol::messages::twin::{ExecuteReply, ExecuteRequest, LatencyBreakdown};
 use protocol::robots::JointType;
+use protocol::Telemetry;
 use zenoh::key_expr::KeyExpr;
 use zenoh::Session;
 
@@ -412,21 +413,14 @@ async fn watch_execution(
             }
         };
         let source_ns = sample.source_ns.unwrap_or(sample.received_ns);
-        match sample.stream {
-            Stream::Joints => {
-                if let Ok(j) = protocol::decode::<JointState>(&sample.bytes) {
-                    joints.push(Measured {
-                        tick: j.header.tick,
-                        position: j.position,
-                    });
-                }
-            }
-            Stream::Events => {
-                let Ok(e) = protocol::decode::<Event>(&sample.bytes) else {
-                    continue;
-                };
+        match &sample.doc {
+            Telemetry::Joints(j) => joints.push(Measured {
+                tick: j.header.tick,
+                position: j.position.clone(),
+            }),
+            Telemetry::Events(e) => {
                 if let Some(end) =
-                    on_event(&e, robot, id, &mut run, &mut joints, source_ns, &sample)?
+                    on_event(e, robot, id, &mut run, &mut joints, source_ns, &sample)?
                 {
                     return Ok(end);
                 }

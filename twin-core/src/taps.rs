@@ -7,23 +7,14 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Arc;
 
 use parking_lot::Mutex;
-use protocol::messages::telemetry::Stream;
+
 use tokio::sync::mpsc;
 
 use crate::intake::{Arrived, Consumer};
 
-/// One telemetry sample as a tap sees it.
-#[derive(Debug, Clone)]
-pub struct TapSample {
-    /// The stream.
-    pub stream: Stream,
-    /// The payload (already accepted by the mirror).
-    pub bytes: Vec<u8>,
-    /// The Zenoh timestamp of the publication (the edge's clock), ns since the Unix epoch.
-    pub source_ns: Option<u64>,
-    /// When twin-core received it, ns since the Unix epoch.
-    pub received_ns: u64,
-}
+/// One telemetry sample as a tap sees it: the intake's checked, decoded sample (shared, not
+/// decoded again).
+pub type TapSample = Arc<Arrived>;
 
 type Senders = Vec<(u64, mpsc::Sender<TapSample>)>;
 
@@ -97,7 +88,7 @@ impl Taps {
         let mut all = true;
         if let Some(v) = inner.get(robot) {
             for (_, tx) in v {
-                if tx.try_send(sample.clone()).is_err() {
+                if tx.try_send(Arc::clone(sample)).is_err() {
                     self.dropped.fetch_add(1, Ordering::Relaxed);
                     all = false;
                 }
@@ -127,33 +118,31 @@ impl Consumer for TapFeed {
     }
 
     fn offer(&self, s: &Arc<Arrived>) -> bool {
-        self.0.offer(
-            &s.robot,
-            &TapSample {
-                stream: s.stream(),
-                bytes: s.bytes.clone(),
-                source_ns: s.source_ns,
-                received_ns: s.received_ns,
-            },
-        )
+        self.0.offer(&s.robot, s)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use protocol::messages::telemetry::Stream;
 
     #[test]
     fn offers_reach_only_open_taps_of_the_robot() {
         let taps = Arc::new(Taps::default());
         assert!(!taps.any());
         let mut a = taps.watch("r1", 2);
-        let s = TapSample {
-            stream: Stream::Joints,
-            bytes: vec![1],
+        let (key, bytes) = crate::testing::joints("r1", 0, 0.0);
+        let s: TapSample = Arc::new(Arrived {
+            key,
+            robot: "r1".into(),
+            doc: protocol::Telemetry::decode(Stream::Joints, &bytes).unwrap(),
+            bytes,
             source_ns: None,
             received_ns: 0,
-        };
+            replayed: false,
+            late: false,
+        });
         taps.offer("r2", &s);
         taps.offer("r1", &s);
         assert!(a.rx.try_recv().is_ok());
