@@ -492,9 +492,8 @@ async fn dataset(cmd: DatasetCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
 }
 
 fn parse_stream(s: &str) -> Result<Stream, String> {
-    Stream::parse(s).ok_or_else(|| {
-        format!("unknown stream `{s}`; known: joints, gripper, drive, status, events")
-    })
+    s.parse()
+        .map_err(|e: protocol::catalogue::UnknownStream| e.to_string())
 }
 
 fn main() -> anyhow::Result<()> {

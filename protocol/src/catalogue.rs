@@ -220,6 +220,19 @@ impl Stream {
     }
 }
 
+/// A stream name this build does not know.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown stream `{0}`; known: {known}", known = Stream::known())]
+pub struct UnknownStream(pub String);
+
+impl std::str::FromStr for Stream {
+    type Err = UnknownStream;
+
+    fn from_str(s: &str) -> Result<Self, UnknownStream> {
+        Stream::parse(s).ok_or_else(|| UnknownStream(s.to_owned()))
+    }
+}
+
 /// A command of any kind.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Command {

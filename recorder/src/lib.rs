@@ -622,10 +622,7 @@ async fn answer(history: &history::Shared, q: zenoh::query::Query, id: zenoh::ti
             return reply_error(
                 &q,
                 ErrorCode::BadRequest,
-                format!(
-                    "unknown stream `{chunk}`; known: {}",
-                    protocol::messages::telemetry::Stream::known()
-                ),
+                protocol::catalogue::UnknownStream(chunk.to_owned()).to_string(),
             )
             .await
         }

@@ -204,15 +204,7 @@ fn time_offset(s: &str) -> anyhow::Result<String> {
 }
 
 pub async fn history(ctx: &Ctx, args: &HistoryArgs) -> anyhow::Result<()> {
-    let stream = protocol::messages::telemetry::Stream::ALL
-        .into_iter()
-        .find(|s| s.as_str() == args.stream)
-        .ok_or_else(|| {
-            anyhow::anyhow!(
-                "unknown stream `{}`; known: joints, gripper, drive, status, events",
-                args.stream
-            )
-        })?;
+    let stream: protocol::messages::telemetry::Stream = args.stream.parse()?;
     let until = args.until.as_deref().map(time_offset).transpose()?;
     let selector = format!(
         "{}?_time=[{}..{}]",

@@ -273,13 +273,11 @@ async fn history(
     Query(p): Query<HistoryParams>,
 ) -> ApiResult<Response> {
     mirrored(&s, &robot)?;
-    let stream = Stream::parse(&stream).ok_or_else(|| {
-        ApiError::new(
-            StatusCode::BAD_REQUEST,
-            ErrorCode::BadStream,
-            format!("no telemetry stream `{stream}` (joints, gripper, drive, status, events)"),
-        )
-    })?;
+    let stream: Stream = stream
+        .parse()
+        .map_err(|e: protocol::catalogue::UnknownStream| {
+            ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::BadStream, e.to_string())
+        })?;
     if !s.recording {
         return Err(ApiError::new(
             StatusCode::SERVICE_UNAVAILABLE,
