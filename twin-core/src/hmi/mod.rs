@@ -67,12 +67,14 @@ pub struct Shared {
 }
 
 impl Shared {
-    fn push_alarm(&self, robot: &str, source: &'static str, e: Event) {
+    /// Adds an event to the alarm list (the robot is the event header's: the intake checked
+    /// that it is the key's).
+    fn push_alarm(&self, source: &'static str, e: Event) {
         let n = self.alarm_count.fetch_add(1, Ordering::Relaxed) + 1;
         let mut list = self.alarms.lock();
         list.push_back(AlarmEntry {
             n,
-            robot: robot.to_owned(),
+            robot: e.header.robot,
             source,
             severity: e.severity,
             code: e.code,
@@ -133,7 +135,7 @@ pub async fn start(
             .declare_subscriber(keys::TWIN_ALARMS_ALL)
             .callback(move |sample| {
                 if let Ok(e) = protocol::decode::<Event>(&sample.payload().to_bytes()) {
-                    s.push_alarm(&e.header.robot.clone(), "twin", e);
+                    s.push_alarm("twin", e);
                 }
             })
             .await
@@ -149,7 +151,7 @@ pub async fn start(
     let events_task = tokio::spawn(async move {
         while let Some(sample) = events.recv().await {
             if let protocol::Telemetry::Events(e) = &sample.doc {
-                s.push_alarm(&sample.robot, "robot", e.clone());
+                s.push_alarm("robot", e.clone());
             }
         }
     });
