@@ -196,7 +196,7 @@ pub async fn start(session: &Session, intake: &mut Intake) -> Result<Analytics, 
             Stream::Drive => &d.has_drive,
             _ => &d.has_gripper,
         };
-        loaded.load(Ordering::Acquire) && sh.owns(&s.robot)
+        loaded.load(Ordering::Acquire) && sh.owns(s.robot)
     }));
     let (tx, announced) = tokio::sync::mpsc::channel::<ModelAnnouncement>(ANNOUNCEMENTS);
     let dropped = std::sync::atomic::AtomicU64::new(0);

@@ -52,6 +52,26 @@ impl Arrived {
     }
 }
 
+/// A checked sample before it is shared: what a consumer decides on, borrowed (nothing is
+/// allocated for a sample no consumer takes whole).
+#[derive(Debug, Clone, Copy)]
+pub struct Probe<'a> {
+    /// The robot (the key's, equal to the header's).
+    pub robot: &'a str,
+    /// The typed document.
+    pub doc: &'a Telemetry,
+    /// Recovered late (see [`Arrived::late`]).
+    pub late: bool,
+}
+
+impl Probe<'_> {
+    /// The stream of the sample.
+    #[must_use]
+    pub fn stream(&self) -> Stream {
+        self.doc.stream()
+    }
+}
+
 /// Something that takes the intake's samples.
 pub trait Consumer: Send + Sync + std::fmt::Debug {
     /// The consumer's name in the stats (`taps`, `interlocks`, `analytics`, `hmi`, `recorder`).
@@ -59,17 +79,23 @@ pub trait Consumer: Send + Sync + std::fmt::Debug {
 
     /// Whether it takes this sample at all (a cheap filter: stream, a model loaded, ...).
     /// By default every live sample (not the late ones).
-    fn wants(&self, sample: &Arrived) -> bool {
+    fn wants(&self, sample: &Probe<'_>) -> bool {
         !sample.late
     }
 
-    /// Takes the sample without blocking; false when it could not (its queue is full): the
-    /// sample is lost for this consumer and counted.
+    /// Takes the sample from its probe alone, for a consumer that needs nothing more (a
+    /// mark): `Some(taken)`; `None` (the default) when it needs the shared sample.
+    fn offer_probe(&self, _: &Probe<'_>) -> Option<bool> {
+        None
+    }
+
+    /// Takes the shared sample without blocking; false when it could not (its queue is
+    /// full): the sample is lost for this consumer and counted.
     fn offer(&self, sample: &Arc<Arrived>) -> bool;
 }
 
 /// A cheap filter of a [`Queue`]'s samples.
-type Gate = Box<dyn Fn(&Arrived) -> bool + Send + Sync>;
+type Gate = Box<dyn Fn(&Probe<'_>) -> bool + Send + Sync>;
 
 /// A consumer that is a bounded queue of the samples of some streams, optionally gated.
 pub struct Queue {
@@ -114,7 +140,7 @@ impl Queue {
 
     /// Only samples for which `gate` holds (checked in the callback: keep it cheap).
     #[must_use]
-    pub fn gated(mut self, gate: impl Fn(&Arrived) -> bool + Send + Sync + 'static) -> Self {
+    pub fn gated(mut self, gate: impl Fn(&Probe<'_>) -> bool + Send + Sync + 'static) -> Self {
         self.gate = Some(Box::new(gate));
         self
     }
@@ -125,7 +151,7 @@ impl Consumer for Queue {
         self.name
     }
 
-    fn wants(&self, s: &Arrived) -> bool {
+    fn wants(&self, s: &Probe<'_>) -> bool {
         !s.late && self.streams[s.stream()] && self.gate.as_ref().is_none_or(|g| g(s))
     }
 
@@ -139,6 +165,25 @@ struct Slot {
     consumer: Box<dyn Consumer>,
     delivered: AtomicU64,
     dropped: AtomicU64,
+}
+
+impl Slot {
+    /// Counts one sample handed over (`taken`) or lost for this consumer.
+    fn count(&self, taken: bool, key: &str) {
+        if taken {
+            self.delivered.fetch_add(1, Ordering::Relaxed);
+            return;
+        }
+        let n = self.dropped.fetch_add(1, Ordering::Relaxed) + 1;
+        if n <= 10 || n.is_multiple_of(1000) {
+            tracing::warn!(
+                consumer = self.consumer.name(),
+                dropped = n,
+                key,
+                "intake: the consumer's queue is full, sample dropped for it"
+            );
+        }
+    }
 }
 
 /// What became of one sample.
@@ -255,47 +300,39 @@ impl Intake {
                 Err(_) => return Outcome::Rejected,
             }
         }
-        let probe = Arrived {
+        let probe = Probe {
+            robot,
+            doc: &doc,
+            late,
+        };
+        // The consumers that want it (at most 64: a bit each); those that take it from the
+        // probe alone are served at once, the others share one sample, built only for them.
+        let mut whole: u64 = 0;
+        for (i, slot) in self.consumers.iter().enumerate() {
+            if !slot.consumer.wants(&probe) {
+                continue;
+            }
+            match slot.consumer.offer_probe(&probe) {
+                Some(taken) => slot.count(taken, key),
+                None => whole |= 1 << i,
+            }
+        }
+        if whole == 0 {
+            return Outcome::Accepted;
+        }
+        let sample = Arc::new(Arrived {
             key: key.to_owned(),
             robot: robot.to_owned(),
             doc,
-            bytes: Vec::new(),
+            bytes: bytes.to_vec(),
             source_ns,
             received_ns,
             replayed,
             late,
-        };
-        // The consumers that want it (at most 64: a bit each); the payload is copied only
-        // when someone does.
-        let wanted: u64 = self
-            .consumers
-            .iter()
-            .enumerate()
-            .filter(|(_, slot)| slot.consumer.wants(&probe))
-            .fold(0, |m, (i, _)| m | (1 << i));
-        if wanted == 0 {
-            return Outcome::Accepted;
-        }
-        let sample = Arc::new(Arrived {
-            bytes: bytes.to_vec(),
-            ..probe
         });
         for (i, slot) in self.consumers.iter().enumerate() {
-            if wanted & (1 << i) == 0 {
-                continue;
-            }
-            if slot.consumer.offer(&sample) {
-                slot.delivered.fetch_add(1, Ordering::Relaxed);
-            } else {
-                let n = slot.dropped.fetch_add(1, Ordering::Relaxed) + 1;
-                if n <= 10 || n.is_multiple_of(1000) {
-                    tracing::warn!(
-                        consumer = slot.consumer.name(),
-                        dropped = n,
-                        key,
-                        "intake: the consumer's queue is full, sample dropped for it"
-                    );
-                }
+            if whole & (1 << i) != 0 {
+                slot.count(slot.consumer.offer(&sample), key);
             }
         }
         Outcome::Accepted
@@ -389,7 +426,7 @@ mod tests {
         fn name(&self) -> &'static str {
             "keep"
         }
-        fn wants(&self, _: &Arrived) -> bool {
+        fn wants(&self, _: &Probe<'_>) -> bool {
             true
         }
         fn offer(&self, s: &Arc<Arrived>) -> bool {

@@ -354,7 +354,7 @@ async fn consumers(
     let hmi_events = config.http.map(|_| {
         let (feed, rx) = crate::intake::Queue::new("hmi", &[Stream::Events], HMI_QUEUE);
         intake.add(feed.gated(
-            |s| matches!(&s.doc, protocol::Telemetry::Events(e) if e.severity != Severity::Info),
+            |s| matches!(s.doc, protocol::Telemetry::Events(e) if e.severity != Severity::Info),
         ));
         rx
     });
@@ -393,7 +393,7 @@ impl crate::intake::Consumer for RecorderFeed {
         "recorder"
     }
 
-    fn wants(&self, _: &crate::intake::Arrived) -> bool {
+    fn wants(&self, _: &crate::intake::Probe<'_>) -> bool {
         true
     }
 

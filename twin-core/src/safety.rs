@@ -132,13 +132,18 @@ impl crate::intake::Consumer for InterlockFeed {
         "interlocks"
     }
 
-    fn wants(&self, s: &crate::intake::Arrived) -> bool {
+    fn wants(&self, s: &crate::intake::Probe<'_>) -> bool {
         !s.late
             && matches!(
                 s.stream(),
                 protocol::messages::telemetry::Stream::Joints
                     | protocol::messages::telemetry::Stream::Gripper
             )
+    }
+
+    fn offer_probe(&self, s: &crate::intake::Probe<'_>) -> Option<bool> {
+        self.0.mark(s.robot);
+        Some(true)
     }
 
     fn offer(&self, s: &Arc<crate::intake::Arrived>) -> bool {

@@ -10,7 +10,7 @@ use parking_lot::Mutex;
 
 use tokio::sync::mpsc;
 
-use crate::intake::{Arrived, Consumer};
+use crate::intake::{Arrived, Consumer, Probe};
 
 /// One telemetry sample as a tap sees it: the intake's checked, decoded sample (shared, not
 /// decoded again).
@@ -113,8 +113,8 @@ impl Consumer for TapFeed {
         "taps"
     }
 
-    fn wants(&self, s: &Arrived) -> bool {
-        !s.late && self.0.any() && self.0.watching(&s.robot)
+    fn wants(&self, s: &Probe<'_>) -> bool {
+        !s.late && self.0.any() && self.0.watching(s.robot)
     }
 
     fn offer(&self, s: &Arc<Arrived>) -> bool {

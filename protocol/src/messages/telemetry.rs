@@ -152,7 +152,7 @@ impl Document for GripperState {
 }
 
 /// One drive motor of a wheeled robot.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct MotorState {
     /// Motor name, e.g. `front_left`.
     pub name: String,
@@ -164,6 +164,24 @@ pub struct MotorState {
     pub wheel_speed_rad_s: f64,
     /// Incremental encoder count on the motor shaft.
     pub encoder_count: i64,
+}
+
+impl Clone for MotorState {
+    fn clone(&self) -> Self {
+        Self {
+            name: self.name.clone(),
+            ..*self
+        }
+    }
+
+    /// Reuses the name's allocation (the twin's mirror copies every drive sample's motors).
+    fn clone_from(&mut self, source: &Self) {
+        self.name.clone_from(&source.name);
+        self.current_a = source.current_a;
+        self.voltage_v = source.voltage_v;
+        self.wheel_speed_rad_s = source.wheel_speed_rad_s;
+        self.encoder_count = source.encoder_count;
+    }
 }
 
 /// A planar pose: position in metres, heading in radians (counter-clockwise from +x).

@@ -218,7 +218,11 @@ fn apply_doc(e: &mut Entry, doc: &Telemetry, header: &Header, now_ns: u64) {
             }
             s.pose = Some(d.pose);
             s.twist = Some(d.twist);
-            s.motors = Some(d.motors.clone());
+            // In place: a mirror of a large fleet copies every drive sample's motors.
+            match &mut s.motors {
+                Some(m) => m.clone_from(&d.motors),
+                None => s.motors = Some(d.motors.clone()),
+            }
         }
         Telemetry::Status(st) => {
             s.status = Some(MirroredStatus {
