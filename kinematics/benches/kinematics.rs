@@ -65,6 +65,9 @@ struct Row {
     note: String,
 }
 
+// One pass over the cases, each timed by criterion and again for the side-by-side table;
+// the cases read top to bottom, and splitting them would only thread `c`, `rng` and `rows`
+// through helpers.
 #[allow(clippy::too_many_lines)]
 fn main() {
     let mut c = Criterion::default().configure_from_args();

@@ -11,7 +11,9 @@
 //!   schema name and version of every document it decodes;
 //! * [`robots`]: the robot descriptions (joints, limits, D-H tables, base dimensions) of the
 //!   three robot kinds, loaded from the JSON files under `protocol/robots/`;
-//! * [`shard`]: which twin-core instance of a sharded twin owns a robot.
+//! * [`shard`]: which twin-core instance of a sharded twin owns a robot;
+//! * [`toml_text`]: the line and field of a place in a TOML file, for the configuration
+//!   parsers' errors.
 //!
 //! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the robot
 //! descriptions are embedded at compile time).
@@ -25,6 +27,7 @@ pub mod robots;
 pub mod schemas;
 pub mod shard;
 pub mod time;
+pub mod toml_text;
 
 pub use catalogue::{Command, CommandError, PerStream, Telemetry, TrafficClass};
 pub use codec::{decode, encode, DecodeError, Document, JSON_ENCODING};

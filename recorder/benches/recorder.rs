@@ -73,6 +73,8 @@ fn drive(robot: &str, seq: u64) -> Vec<u8> {
     .unwrap_or_default()
 }
 
+// One pass: write, then each reader on the same file, timed side by side and printed as one
+// table; the steps share the file and the rows, read top to bottom.
 #[allow(clippy::too_many_lines)]
 fn main() {
     let dir = std::env::temp_dir().join(format!("twinmesh-recbench-{}", std::process::id()));

@@ -1,4 +1,5 @@
 //! (Integration tests unwrap freely: a panic is the failure report.)
+// Each test is one scenario over real processes, read top to bottom: long by design.
 #![allow(clippy::unwrap_used, clippy::too_many_lines)]
 //! The recorder role of twin-core (`--record <dir>`), checked with the Python `mcap` library.
 

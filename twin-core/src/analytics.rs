@@ -379,7 +379,53 @@ fn fault_name(f: DriveFault) -> &'static str {
     }
 }
 
-#[allow(clippy::too_many_lines)]
+impl DriveWindow {
+    /// The window's mean wheel surface speed, m/s.
+    fn surface_speed_m_s(&self) -> f64 {
+        let radius = RobotKind::Jackal
+            .description()
+            .mobile_base
+            .as_ref()
+            .map_or(0.098, |b| b.wheel_radius_m);
+        let motors = self
+            .samples
+            .iter()
+            .map(|s| s.motors.len())
+            .sum::<usize>()
+            .max(1);
+        radius
+            * self
+                .samples
+                .iter()
+                .flat_map(|s| s.motors.iter().map(|m| m.wheel_speed_rad_s.abs()))
+                .sum::<f64>()
+            / motors as f64
+    }
+
+    /// Counts one window's class among the last [`VOTE_WINDOWS`]; the reported fault becomes
+    /// their strict majority (a tie keeps what is reported). Returns the votes per class.
+    fn vote(&mut self, class: usize) -> [usize; 6] {
+        self.windows += 1;
+        self.votes.push_back(class.min(5));
+        while self.votes.len() > VOTE_WINDOWS {
+            self.votes.pop_front();
+        }
+        let mut counts = [0usize; 6];
+        for v in &self.votes {
+            counts[*v] += 1;
+        }
+        let top = (0..6)
+            .max_by_key(|c| (counts[*c], *c == self.reported))
+            .unwrap_or(0);
+        if counts[top] * 2 > self.votes.len() {
+            self.reported = top;
+        }
+        counts
+    }
+}
+
+/// Diagnoses a full window of a moving robot: classifies it, votes, publishes the diagnosis
+/// and raises an alarm when the reported fault changes.
 async fn diagnose(
     session: &Session,
     alarms: &mut Alarms,
@@ -388,24 +434,7 @@ async fn diagnose(
     w: &mut DriveWindow,
     model: &ModelDocument,
 ) {
-    let radius = RobotKind::Jackal
-        .description()
-        .mobile_base
-        .as_ref()
-        .map_or(0.098, |b| b.wheel_radius_m);
-    let motors = w
-        .samples
-        .iter()
-        .map(|s| s.motors.len())
-        .sum::<usize>()
-        .max(1);
-    let surface = radius
-        * w.samples
-            .iter()
-            .flat_map(|s| s.motors.iter().map(|m| m.wheel_speed_rad_s.abs()))
-            .sum::<f64>()
-        / motors as f64;
-    if surface < MOVING_M_S {
+    if w.surface_speed_m_s() < MOVING_M_S {
         return;
     }
     let x = drive_window_features(&w.samples.iter());
@@ -416,23 +445,8 @@ async fn diagnose(
             return;
         }
     };
-    w.windows += 1;
-    w.votes.push_back(class);
-    while w.votes.len() > VOTE_WINDOWS {
-        w.votes.pop_front();
-    }
-    let mut counts = [0usize; 6];
-    for v in &w.votes {
-        counts[(*v).min(5)] += 1;
-    }
-    // The majority of the recent windows; a tie keeps what is reported.
-    let top = (0..6)
-        .max_by_key(|c| (counts[*c], *c == w.reported))
-        .unwrap_or(0);
     let previous = w.reported;
-    if counts[top] * 2 > w.votes.len() {
-        w.reported = top;
-    }
+    let counts = w.vote(class);
     let doc = Diagnosis {
         robot: robot.to_owned(),
         stamp_ns: protocol::time::now_ns(),
@@ -457,43 +471,45 @@ async fn diagnose(
         Err(e) => tracing::warn!(robot, "encoding the diagnosis: {e}"),
     }
     if w.reported != previous {
-        let f = DriveFault::ALL[w.reported];
-        let p = doc.probabilities[w.reported];
-        if f == DriveFault::F0 {
-            tracing::info!(robot, "drive fault cleared");
-            alarms
-                .raise(
-                    robot,
-                    RobotKind::Jackal,
-                    tick,
-                    Severity::Info,
-                    EventCode::DiagnosisCleared,
-                    format!(
-                        "drive diagnosed normal again (p {p:.2}, {} v{})",
-                        model.name, model.model_version
-                    ),
-                )
-                .await;
-        } else {
-            tracing::warn!(robot, fault = ?f, "drive fault diagnosed");
-            alarms
-                .raise(
-                    robot,
-                    RobotKind::Jackal,
-                    tick,
-                    Severity::Alarm,
-                    EventCode::DiagnosisFault,
-                    format!(
-                        "drive fault {f:?} ({}) diagnosed in {} of the last {} windows (p {p:.2}, {} v{})",
-                        fault_name(f),
-                        counts[w.reported],
-                        w.votes.len(),
-                        model.name,
-                        model.model_version
-                    ),
-                )
-                .await;
-        }
+        let (severity, code, text) = diagnosis_change(&doc, counts, w.votes.len(), model);
+        alarms
+            .raise(robot, RobotKind::Jackal, tick, severity, code, text)
+            .await;
+    }
+}
+
+/// The alarm for a change of the reported fault: cleared (back to F0) or a fault.
+fn diagnosis_change(
+    doc: &Diagnosis,
+    counts: [usize; 6],
+    votes: usize,
+    model: &ModelDocument,
+) -> (Severity, EventCode, String) {
+    let f = doc.fault;
+    let p = doc.probabilities[f as usize];
+    if f == DriveFault::F0 {
+        tracing::info!(robot = doc.robot, "drive fault cleared");
+        (
+            Severity::Info,
+            EventCode::DiagnosisCleared,
+            format!(
+                "drive diagnosed normal again (p {p:.2}, {} v{})",
+                model.name, model.model_version
+            ),
+        )
+    } else {
+        tracing::warn!(robot = doc.robot, fault = ?f, "drive fault diagnosed");
+        (
+            Severity::Alarm,
+            EventCode::DiagnosisFault,
+            format!(
+                "drive fault {f:?} ({}) diagnosed in {} of the last {votes} windows (p {p:.2}, {} v{})",
+                fault_name(f),
+                counts[f as usize],
+                model.name,
+                model.model_version
+            ),
+        )
     }
 }
 

@@ -326,3 +326,43 @@ async fn apply(
     .await?;
     twist(t, c, phase).await
 }
+
+/// The robots of a fleet started with `edge-agent --count N --robot <prefix>`: `<prefix>-1` ..
+/// `<prefix>-N`, or `<prefix>` alone for one robot.
+///
+/// # Errors
+/// When an id is not a valid robot id.
+pub fn fleet(prefix: &str, count: usize) -> Result<Vec<String>, keys::RobotIdError> {
+    let robots: Vec<String> = if count <= 1 {
+        vec![prefix.to_owned()]
+    } else {
+        (1..=count).map(|i| format!("{prefix}-{i}")).collect()
+    };
+    for r in &robots {
+        keys::validate_robot_id(r)?;
+    }
+    Ok(robots)
+}
+
+/// Saves the windows as the `drive-faults` data set in `dir`.
+///
+/// # Errors
+/// When the files cannot be written.
+pub fn save(
+    dir: &std::path::Path,
+    prefix: &str,
+    robots: usize,
+    plan: &DrivePlan,
+    rows: &[Vec<String>],
+) -> Result<super::Meta, super::DatasetError> {
+    let cols = columns();
+    let cols: Vec<&str> = cols.iter().map(String::as_str).collect();
+    super::save(
+        dir,
+        "drive-faults",
+        &format!("{robots} jackals ({prefix}) through the mesh"),
+        serde_json::json!({"plan": plan, "robots": robots}),
+        &cols,
+        rows,
+    )
+}

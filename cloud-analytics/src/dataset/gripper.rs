@@ -184,3 +184,35 @@ pub async fn collect(
     publisher.put(&command(100.0, None)).await?;
     Ok(runs)
 }
+
+/// Saves the runs as the `gripper` data set in `dir` (the damage runs kept, flagged).
+///
+/// # Errors
+/// When the files cannot be written.
+pub fn save(
+    dir: &std::path::Path,
+    robot: &str,
+    plan: &GripperPlan,
+    damage_ma: f64,
+    runs: &[GripperRun],
+) -> Result<super::Meta, super::DatasetError> {
+    let rows: Vec<Vec<String>> = runs
+        .iter()
+        .map(|r| {
+            vec![
+                format!("{}", r.diameter_mm),
+                format!("{}", r.opening_pct),
+                format!("{:.4}", r.current_ma),
+                r.damaged.to_string(),
+            ]
+        })
+        .collect();
+    super::save(
+        dir,
+        "gripper",
+        &format!("robot {robot} through the mesh"),
+        serde_json::json!({"plan": plan, "damage_current_ma": damage_ma}),
+        &["diameter_mm", "opening_pct", "current_ma", "damaged"],
+        &rows,
+    )
+}

@@ -292,7 +292,6 @@ type Evaluated = (Classification, Vec<f64>, Vec<f64>, f64);
 type SeedRuns = (Vec<(&'static str, ModelRun)>, Option<TrainedNet>);
 
 /// Runs one seed of every model; `progress(model, stage, done, total)`.
-#[allow(clippy::too_many_lines)]
 pub fn run_seed(
     set: &DriveSet,
     settings: &Settings,

@@ -186,10 +186,8 @@ impl GaBpReport {
 
     /// The markdown tables, each next to the seed's figures.
     #[must_use]
-    #[allow(clippy::too_many_lines)]
     pub fn to_markdown(&self) -> String {
         use std::fmt::Write as _;
-        let pct = |m: MeanStd| format!("{:.1} +- {:.1}", 100.0 * m.mean, 100.0 * m.std);
         let mut md = String::new();
         let n = self.seeds.len();
         let _ = writeln!(
@@ -197,6 +195,18 @@ impl GaBpReport {
             "{} windows; per seed {} train / {} validation / {} test (stratified); {n} seeds; mean +- std over the seeds.\n",
             self.rows, self.split.0, self.split.1, self.split.2
         );
+        self.table_3(&mut md);
+        self.noise_table(&mut md);
+        self.table_4(&mut md);
+        self.confusion(&mut md);
+        self.sweep_table(&mut md);
+        md
+    }
+
+    /// Table 3: the test metrics per model, and the GA's hidden nodes.
+    fn table_3(&self, md: &mut String) {
+        use std::fmt::Write as _;
+        let pct = |m: MeanStd| format!("{:.1} +- {:.1}", 100.0 * m.mean, 100.0 * m.std);
         let _ = writeln!(md, "## Table 3: diagnosis on the test windows (%)\n");
         let _ = writeln!(
             md,
@@ -230,6 +240,12 @@ impl GaBpReport {
                 .map(|m| m.1.hidden.clone())
                 .unwrap_or_default()
         );
+    }
+
+    /// Accuracy under Gaussian noise per SNR.
+    fn noise_table(&self, md: &mut String) {
+        use std::fmt::Write as _;
+        let pct = |m: MeanStd| format!("{:.1} +- {:.1}", 100.0 * m.mean, 100.0 * m.std);
         let _ = writeln!(
             md,
             "## Noise robustness: test accuracy with Gaussian noise (%)\n"
@@ -249,6 +265,11 @@ impl GaBpReport {
             let cells: Vec<String> = m.noise_accuracy.iter().map(|a| pct(*a)).collect();
             let _ = writeln!(md, "| {} | {} | {seed} |", display(name), cells.join(" | "));
         }
+    }
+
+    /// Table 4: accuracy per operating condition.
+    fn table_4(&self, md: &mut String) {
+        use std::fmt::Write as _;
         let _ = writeln!(md, "\n## Table 4: accuracy per operating condition (%)\n");
         let mut head = String::from("| model |");
         let mut rule = String::from("|---|");
@@ -270,6 +291,11 @@ impl GaBpReport {
             .map(|a| a.map_or("-".into(), |a| format!("{a}")))
             .collect();
         let _ = writeln!(md, "| GA-BP (seed 001) | {} |", seed4.join(" | "));
+    }
+
+    /// The confusion matrices of the first seed.
+    fn confusion(&self, md: &mut String) {
+        use std::fmt::Write as _;
         let _ = writeln!(
             md,
             "\n## Confusion matrices (first seed; rows: truth F0..F5, columns: predicted)\n"
@@ -282,6 +308,11 @@ impl GaBpReport {
             }
             let _ = writeln!(md, "```");
         }
+    }
+
+    /// The hidden-node sweep, when it ran.
+    fn sweep_table(&self, md: &mut String) {
+        use std::fmt::Write as _;
         if !self.hidden_sweep.is_empty() {
             let _ = writeln!(md, "\n## Hidden-node sweep (BP network, first seed)\n");
             let _ = writeln!(md, "| hidden | test accuracy % |\n|---:|---:|");
@@ -289,7 +320,6 @@ impl GaBpReport {
                 let _ = writeln!(md, "| {h} | {:.1} |", 100.0 * a);
             }
         }
-        md
     }
 
     /// Writes the PNG plots into `dir`: the GA fitness curve, the hidden-node sweep and the

@@ -396,25 +396,14 @@ fn segment(
     })
 }
 
-/// `segment W1 (line 23)` for a line inside a segment's table, `line 7` elsewhere.
+/// `segment W1 (line 23)` for a line inside a segment's table (`segment[2] (line 23)` above
+/// its id), `line 7` elsewhere.
 fn place_of_line(text: &str, line: usize) -> String {
-    let mut segment: Option<String> = None;
-    for (i, l) in text.lines().enumerate().take(line) {
-        let t = l.trim();
-        if t.starts_with('[') {
-            segment = (t == "[[segment]]").then(|| "segment[?]".to_owned());
-        } else if let (Some(_), Some(v)) = (&segment, t.strip_prefix("id")) {
-            if let Some(id) = v.trim_start().strip_prefix('=') {
-                segment = Some(format!("segment {}", id.trim().trim_matches('"')));
-            }
-        }
-        if i + 1 == line {
-            break;
-        }
-    }
-    match segment {
-        Some(s) => format!("{s} (line {line})"),
-        None => format!("line {line}"),
+    let p = protocol::toml_text::place(text, line);
+    match (p.table, p.id) {
+        (Some(("segment", _)), Some(id)) => format!("segment {id} (line {line})"),
+        (Some(("segment", n)), None) => format!("segment[{n}] (line {line})"),
+        _ => format!("line {line}"),
     }
 }
 
@@ -445,9 +434,9 @@ fn finite(place: &str, v: &[f64]) -> Result<(), BlueprintError> {
 /// The first problem, with the segment (or table) and the field.
 pub fn parse(text: &str) -> Result<Blueprint, BlueprintError> {
     let raw: RawFile = toml::from_str(text).map_err(|e| {
-        let line = e.span().map_or(1, |s| {
-            text[..s.start.min(text.len())].matches('\n').count() + 1
-        });
+        let line = e
+            .span()
+            .map_or(1, |s| protocol::toml_text::line_of(text, s.start));
         BlueprintError::new(place_of_line(text, line), e.message().to_owned())
     })?;
     let bench = raw.bench;

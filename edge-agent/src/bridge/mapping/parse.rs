@@ -2,6 +2,7 @@
 
 use std::collections::HashMap;
 
+use protocol::toml_text::{field_in_message, line_of};
 use protocol::RobotKind;
 use serde::Deserialize;
 use toml::Spanned;
@@ -42,11 +43,6 @@ struct RawPoint {
     unit: Option<Spanned<Unit>>,
 }
 
-/// Byte offset to 1-based line.
-fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
-}
-
 struct Ctx<'a> {
     text: &'a str,
 }
@@ -66,33 +62,6 @@ impl Ctx<'_> {
     }
 }
 
-/// The key written on `line` (1-based) of `text`, with its table: `read[2].type`, `poll_hz`;
-/// `(file)` when the line holds no key.
-fn key_at(text: &str, line: usize) -> String {
-    let mut table: Option<(&str, usize)> = None;
-    let mut counts: HashMap<&str, usize> = HashMap::new();
-    for (i, l) in text.lines().enumerate() {
-        let t = l.trim();
-        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.strip_suffix("]]")) {
-            let name = name.trim();
-            let n = counts.entry(name).or_default();
-            table = Some((name, *n));
-            *n += 1;
-        }
-        if i + 1 == line {
-            let Some((key, _)) = t.split_once('=') else {
-                return "(file)".to_owned();
-            };
-            let key = key.trim();
-            return match table {
-                Some((name, n)) => format!("{name}[{n}].{key}"),
-                None => key.to_owned(),
-            };
-        }
-    }
-    "(file)".to_owned()
-}
-
 /// Parses and checks a mapping file.
 ///
 /// # Errors
@@ -101,15 +70,10 @@ pub fn parse(text: &str) -> Result<Mapping, MappingError> {
     let raw: RawFile = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_of(text, s.start));
         let message = e.message().to_owned();
-        let field = message
-            .strip_prefix("unknown field `")
-            .and_then(|m| m.split('`').next())
-            .or_else(|| {
-                message
-                    .strip_prefix("missing field `")
-                    .and_then(|m| m.split('`').next())
-            })
-            .map_or_else(|| key_at(text, line), ToOwned::to_owned);
+        let field = field_in_message(&message).map_or_else(
+            || protocol::toml_text::place(text, line).field(),
+            ToOwned::to_owned,
+        );
         MappingError {
             line,
             field,

@@ -33,17 +33,69 @@ fn inference_us(doc: &ModelDocument, rows: &[Vec<f64>]) -> anyhow::Result<f64> {
     Ok(t0.elapsed().as_secs_f64() * 1e6 / (reps * rows.len()).max(1) as f64)
 }
 
-#[allow(clippy::too_many_lines)]
+/// One row of our table: what, time, result, reference.
+type Row = (String, String, String, String);
+/// One row of the peers' table: peer, training time, result.
+type PeerRow = (String, String, String);
+
+/// Runs the benchmark on the data sets in `dir` and the deployed models in `models_dir`, with
+/// the Python peers when `peers`; prints the table and writes it to `out`.
 pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Result<()> {
     let set = cloud_analytics::dataset::load_drive(dir)?;
+    let bar = indicatif::ProgressBar::new_spinner();
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    let mut rows = drive_rows(&set, &bar);
+    let g: Vec<[f64; 3]> = cloud_analytics::dataset::load_gripper_rows(dir)?
+        .1
+        .iter()
+        .map(|r| [r.0, r.1, r.2])
+        .collect();
+    rows.extend(gripper_rows(&g));
+    rows.extend(inference_rows(&set, &g, models_dir)?);
+    let (peer_rows, versions) = if peers {
+        bar.set_message("Python peers (scikit-learn, pygad, pyswarms) on the same exported data");
+        python_peers(dir)?
+    } else {
+        (Vec::new(), String::new())
+    };
+    bar.finish_and_clear();
+    let mut md = String::from("# cloud-analytics bench\n\n");
+    for l in meshlink::machine::describe() {
+        let _ = writeln!(md, "{l}");
+    }
+    let _ = writeln!(
+        md,
+        "\nData: {} drive-fault windows (sha256 {}), {} gripper runs. Release build; one run, the peers in the same run on the same exported CSVs.\n",
+        set.features.len(),
+        set.meta.sha256,
+        g.len()
+    );
+    let _ = writeln!(
+        md,
+        "## Ours\n\n| what | time | result | reference |\n|---|---:|---|---|"
+    );
+    for (a, b, c, d) in &rows {
+        let _ = writeln!(md, "| {a} | {b} | {c} | {d} |");
+    }
+    if peers {
+        let _ = writeln!(md, "\n## Python peers (same run, same data; {versions})\n\n| peer | training | result |\n|---|---:|---|");
+        for (a, b, c) in &peer_rows {
+            let _ = writeln!(md, "| {a} | {b} | {c} |");
+        }
+    }
+    println!("{md}");
+    std::fs::write(out, &md).with_context(|| format!("writing {}", out.display()))?;
+    Ok(())
+}
+
+/// Seed 001's classifiers on the drive-fault windows: GA-BP, the GA alone, PSO-BP, BPNN.
+fn drive_rows(set: &cloud_analytics::dataset::DriveSet, bar: &indicatif::ProgressBar) -> Vec<Row> {
     let settings = Settings {
         seeds: vec![1],
         ..Settings::default()
     };
-    let prep = diagnosis::prepare(&set, 1);
-    let bar = indicatif::ProgressBar::new_spinner();
-    bar.enable_steady_tick(std::time::Duration::from_millis(200));
-    let mut rows: Vec<(String, String, String, String)> = Vec::new();
+    let prep = diagnosis::prepare(set, 1);
+    let mut rows: Vec<Row> = Vec::new();
     let acc = |net: &models::mlp::Mlp| {
         let nf = prep.n_features;
         let n = prep.test.class.len();
@@ -108,18 +160,12 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
         String::new(),
     ));
 
-    // Seed 000's PSO-BP on the gripper data.
-    let tmp = std::env::temp_dir().join(format!("twinmesh-bench-{}", std::process::id()));
-    std::fs::create_dir_all(&tmp)?;
-    let gripper_csv = tmp.join("gripper.csv");
-    let drive_csv = tmp.join("drive-faults.csv");
-    cloud_analytics::dataset::export_gripper(dir, &gripper_csv)?;
-    cloud_analytics::dataset::export_drive_faults(dir, &drive_csv)?;
-    let g: Vec<[f64; 3]> = cloud_analytics::dataset::load_gripper_rows(dir)?
-        .1
-        .iter()
-        .map(|r| [r.0, r.1, r.2])
-        .collect();
+    rows
+}
+
+/// Seed 000's PSO-BP regressor on the gripper runs, and the PSO alone.
+fn gripper_rows(g: &[[f64; 3]]) -> Vec<Row> {
+    let mut rows: Vec<Row> = Vec::new();
     let mm = |k: usize| {
         let (lo, hi) = g
             .iter()
@@ -168,7 +214,16 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
         String::new(),
         String::new(),
     ));
-    // Inference of the deployed documents (scaling included).
+    rows
+}
+
+/// Inference of the deployed documents (scaling included).
+fn inference_rows(
+    set: &cloud_analytics::dataset::DriveSet,
+    g: &[[f64; 3]],
+    models_dir: &Path,
+) -> anyhow::Result<Vec<Row>> {
+    let mut rows: Vec<Row> = Vec::new();
     for (name, inputs) in [
         (
             ModelName::DriveFaults,
@@ -197,78 +252,63 @@ pub fn run(dir: &Path, models_dir: &Path, peers: bool, out: &Path) -> anyhow::Re
             },
         ));
     }
-    let mut peer_rows: Vec<(String, String, String)> = Vec::new();
-    let mut versions = String::new();
-    if peers {
-        bar.set_message("Python peers (scikit-learn, pygad, pyswarms) on the same exported data");
-        let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("bench/peers.py");
-        let out = std::process::Command::new("python3")
-            .arg(&script)
-            .arg("--drive")
-            .arg(&drive_csv)
-            .arg("--gripper")
-            .arg(&gripper_csv)
-            .output()
-            .context("running python3 (pip install -r cloud-analytics/bench/requirements.txt)")?;
-        if !out.status.success() {
-            anyhow::bail!(
-                "{} failed: {}",
-                script.display(),
-                String::from_utf8_lossy(&out.stderr)
-            );
-        }
-        let doc: serde_json::Value = serde_json::from_slice(&out.stdout)?;
-        versions = doc["versions"].to_string();
-        if let Some(p) = doc["peers"].as_object() {
-            for (name, v) in p {
-                let t = v["train_s"].as_f64().unwrap_or(f64::NAN);
-                let mut extra = Vec::new();
-                if let Some(a) = v["accuracy"].as_f64() {
-                    extra.push(format!("accuracy {:.1} %", 100.0 * a));
-                }
-                if let Some(u) = v["infer_us"].as_f64() {
-                    extra.push(format!("{u:.1} us/sample"));
-                }
-                if let Some(r) = v["rows"].as_u64() {
-                    extra.push(format!("{r} training rows"));
-                }
-                if let Some(f) = v["best_fitness"].as_f64() {
-                    extra.push(format!("best fitness {f:.2}"));
-                }
-                if let Some(m) = v["best_mse"].as_f64() {
-                    extra.push(format!("best MSE {m:.5}"));
-                }
-                peer_rows.push((name.clone(), format!("{t:.2} s"), extra.join(", ")));
-            }
-        }
-    }
-    bar.finish_and_clear();
+    Ok(rows)
+}
+
+/// The Python peers on the same data sets, exported to CSV: their rows and versions.
+fn python_peers(dir: &Path) -> anyhow::Result<(Vec<PeerRow>, String)> {
+    let tmp = std::env::temp_dir().join(format!("twinmesh-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp)?;
+    let gripper_csv = tmp.join("gripper.csv");
+    let drive_csv = tmp.join("drive-faults.csv");
+    cloud_analytics::dataset::export_gripper(dir, &gripper_csv)?;
+    cloud_analytics::dataset::export_drive_faults(dir, &drive_csv)?;
+    let result = peers_on(&drive_csv, &gripper_csv);
     let _ = std::fs::remove_dir_all(&tmp);
-    let mut md = String::from("# cloud-analytics bench\n\n");
-    for l in meshlink::machine::describe() {
-        let _ = writeln!(md, "{l}");
+    result
+}
+
+fn peers_on(drive_csv: &Path, gripper_csv: &Path) -> anyhow::Result<(Vec<PeerRow>, String)> {
+    let mut peer_rows: Vec<PeerRow> = Vec::new();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("bench/peers.py");
+    let out = std::process::Command::new("python3")
+        .arg(&script)
+        .arg("--drive")
+        .arg(drive_csv)
+        .arg("--gripper")
+        .arg(gripper_csv)
+        .output()
+        .context("running python3 (pip install -r cloud-analytics/bench/requirements.txt)")?;
+    if !out.status.success() {
+        anyhow::bail!(
+            "{} failed: {}",
+            script.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
-    let _ = writeln!(
-        md,
-        "\nData: {} drive-fault windows (sha256 {}), {} gripper runs. Release build; one run, the peers in the same run on the same exported CSVs.\n",
-        set.features.len(),
-        set.meta.sha256,
-        g.len()
-    );
-    let _ = writeln!(
-        md,
-        "## Ours\n\n| what | time | result | reference |\n|---|---:|---|---|"
-    );
-    for (a, b, c, d) in &rows {
-        let _ = writeln!(md, "| {a} | {b} | {c} | {d} |");
-    }
-    if peers {
-        let _ = writeln!(md, "\n## Python peers (same run, same data; {versions})\n\n| peer | training | result |\n|---|---:|---|");
-        for (a, b, c) in &peer_rows {
-            let _ = writeln!(md, "| {a} | {b} | {c} |");
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+    let versions = doc["versions"].to_string();
+    if let Some(p) = doc["peers"].as_object() {
+        for (name, v) in p {
+            let t = v["train_s"].as_f64().unwrap_or(f64::NAN);
+            let mut extra = Vec::new();
+            if let Some(a) = v["accuracy"].as_f64() {
+                extra.push(format!("accuracy {:.1} %", 100.0 * a));
+            }
+            if let Some(u) = v["infer_us"].as_f64() {
+                extra.push(format!("{u:.1} us/sample"));
+            }
+            if let Some(r) = v["rows"].as_u64() {
+                extra.push(format!("{r} training rows"));
+            }
+            if let Some(f) = v["best_fitness"].as_f64() {
+                extra.push(format!("best fitness {f:.2}"));
+            }
+            if let Some(m) = v["best_mse"].as_f64() {
+                extra.push(format!("best MSE {m:.5}"));
+            }
+            peer_rows.push((name.clone(), format!("{t:.2} s"), extra.join(", ")));
         }
     }
-    println!("{md}");
-    std::fs::write(out, &md).with_context(|| format!("writing {}", out.display()))?;
-    Ok(())
+    Ok((peer_rows, versions))
 }

@@ -312,3 +312,6 @@ pub fn drive_baseline(windows: &[Window], seed: u64) -> BaselineReport {
         train_ms,
     }
 }
+
+mod report;
+pub use report::write_report;
