@@ -17,7 +17,7 @@ struct Cli {
     /// over Modbus TCP or OPC UA (with --mapping).
     #[arg(long, value_enum, default_value_t = Source::Emulator)]
     source: Source,
-    /// Robot kind: wiring7, jackal or jetcobot (the emulator; a bridge takes it from its
+    /// Robot kind: wiring7, jackal, jetcobot or ur5 (the emulator; a bridge takes it from its
     /// mapping file).
     #[arg(long, required_unless_present = "mapping")]
     kind: Option<RobotKind>,

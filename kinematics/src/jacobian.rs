@@ -59,7 +59,7 @@ mod tests {
     /// The Jacobian agrees with finite differences of the FK.
     #[test]
     fn matches_finite_differences() {
-        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot, RobotKind::Ur5] {
             let arm = Chain::of(kind).unwrap();
             let q: Vec<f64> = (0..arm.dof()).map(|i| 0.3 + 0.17 * i as f64).collect();
             let j = jacobian(&arm, &q).unwrap();

@@ -275,7 +275,7 @@ mod tests {
     /// 0.001 degrees over 10,000 random configurations.
     #[test]
     fn urdf_fk_equals_dh_fk_on_10000_random_configurations() {
-        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot, RobotKind::Ur5] {
             let urdf = UrdfChain::arm(kind).unwrap();
             let dh = Chain::of(kind).unwrap();
             let d = kind.description();
@@ -301,7 +301,7 @@ mod tests {
 
     #[test]
     fn tree_poses_agree_with_the_chain() {
-        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot, RobotKind::Ur5] {
             let tree = UrdfTree::of(kind).unwrap();
             let chain = UrdfChain::arm(kind).unwrap();
             let q: Vec<f64> = (0..kind.description().joints.len())

@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use kinematics::ik::{jetcobot, wiring7, IkError};
+use kinematics::ik::{self, IkError};
 use nalgebra::Isometry3;
 use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoint};
 use protocol::messages::twin::PlanStats;
@@ -79,10 +79,9 @@ fn goal_joints(
     match goal {
         Goal::Joints(q) => Ok(q.clone()),
         Goal::Pose(pose) => {
-            let sol = match kind {
-                RobotKind::Jetcobot => jetcobot::solve(pose, Some(start))?,
-                RobotKind::Wiring7 => wiring7::solve(pose, Some(start))?,
-                RobotKind::Jackal => return Err(PipelineError::NotAnArm(kind)),
+            let sol = match ik::solve(kind, pose, Some(start)) {
+                Err(IkError::NotAnArm(kind)) => return Err(PipelineError::NotAnArm(kind)),
+                r => r?,
             };
             let dist = |q: &[f64]| {
                 q.iter()

@@ -14,13 +14,14 @@ use serde::{Deserialize, Serialize};
 
 /// The cell scene of a robot kind (`deploy/scenes/`, embedded at compile time): the wiring
 /// bench with its grid of guiding pillars, the `JetCobot` cell with its fixed obstacle, the
-/// jackal's 10 x 10 m floor with two cylinders.
+/// jackal's 10 x 10 m floor with two cylinders, the UR5 cell with a fixture and a guard.
 #[must_use]
 pub fn default_scene(kind: protocol::RobotKind) -> &'static str {
     match kind {
         protocol::RobotKind::Wiring7 => include_str!("../../deploy/scenes/wiring-bench.json"),
         protocol::RobotKind::Jetcobot => include_str!("../../deploy/scenes/jetcobot-cell.json"),
         protocol::RobotKind::Jackal => include_str!("../../deploy/scenes/jackal-floor.json"),
+        protocol::RobotKind::Ur5 => include_str!("../../deploy/scenes/ur5-cell.json"),
     }
 }
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Writes the URDF description of each robot kind from its JSON description (the one place the
 robot data lives): `python3 protocol/robots/gen_urdf.py` regenerates wiring7.urdf,
-jetcobot.urdf and jackal.urdf next to this script; `--check` only tells whether they are
+jetcobot.urdf, ur5.urdf and jackal.urdf next to this script; `--check` only tells whether they are
 current (the test suite runs it).
 
 Arms: the D-H chain becomes a chain of revolute joints about their local z axes.
-  * Standard D-H (wiring7): frame_i = frame_{i-1} Rz(theta_i + off_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
+  * Standard D-H (wiring7, ur5): frame_i = frame_{i-1} Rz(theta_i + off_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
     URDF joint i sits at D-H frame i-1 (its origin carries Rz(off_i)); the fixed part
     Tz(d_i) Tx(a_i) Rx(alpha_i) goes into the origin of joint i+1 (or of the flange joint).
   * Modified D-H (jetcobot): frame_i = frame_{i-1} Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i + off_i) Tz(d_i);
@@ -60,8 +60,14 @@ def fmt(v):
     return " ".join(f"{x:.17g}" if abs(x) > 1e-15 else "0" for x in v)
 
 
-def cylinder_between(v, radius):
-    """A collision cylinder from the link origin to point v (link frame)."""
+def cylinder_between(v, radius, start=None):
+    """A collision cylinder from the link origin (or from point `start`) to point v (link
+    frame)."""
+    if start is not None:
+        v0 = start
+        v = [v[i] - v0[i] for i in range(3)]
+    else:
+        v0 = [0.0, 0.0, 0.0]
     length = math.sqrt(sum(x * x for x in v))
     if length < 1e-9:
         return None
@@ -81,7 +87,7 @@ def cylinder_between(v, radius):
             [k[0] * k[1] * vv, cc + k[1] * k[1] * vv, -k[0] * ss],
             [-k[1] * ss, k[0] * ss, cc],
         ]
-    mid = [x / 2 for x in v]
+    mid = [v0[i] + v[i] / 2 for i in range(3)]
     return (
         f'    <collision><origin xyz="{fmt(mid)}" rpy="{fmt(rpy(r))}"/>'
         f'<geometry><cylinder radius="{radius}" length="{length:.17g}"/></geometry></collision>'
@@ -219,7 +225,10 @@ def limits(j):
     )
 
 
-def arm(desc, radius, base_box, gripper_box, meshes=None):
+def arm(desc, radius, base_box, gripper_box, meshes=None, column_on_base=False):
+    """With `column_on_base` the first link's column (a standard chain's link 1 runs up from
+    the base frame) starts so that its rounded end (the planner makes cylinders capsules)
+    sits at mid-height of the base box instead of reaching below the base into the table."""
     meshes = meshes or {}
     dh = desc["dh"]
     rows = dh["rows"]
@@ -298,7 +307,9 @@ def arm(desc, radius, base_box, gripper_box, meshes=None):
         if link in meshes:
             out.extend(mesh_collisions(meshes[link]))
         else:
-            cyl = cylinder_between(seg, radius)
+            lift = base_box[2] / 2 + radius
+            start = [0.0, 0.0, lift] if (column_on_base and i == 0 and seg[2] > lift) else None
+            cyl = cylinder_between(seg, radius, start)
             if cyl:
                 out.append(cyl)
         out.append("  </link>")
@@ -372,6 +383,7 @@ def main():
     for kind, make in [
         ("wiring7", lambda d: arm(d, 0.045, [0.3, 0.3, 0.1], None, wiring7_meshes(d))),
         ("jetcobot", lambda d: arm(d, 0.025, [0.1, 0.1, 0.08], [0.03, 0.06, 0.05])),
+        ("ur5", lambda d: arm(d, 0.045, [0.15, 0.15, 0.08], None, column_on_base=True)),
         ("jackal", jackal),
     ]:
         with open(os.path.join(HERE, f"{kind}.json")) as f:

@@ -1,4 +1,4 @@
-//! Robot descriptions of the three robot kinds, as data.
+//! Robot descriptions of the four robot kinds, as data.
 //!
 //! The descriptions live in `protocol/robots/<kind>.json` (in the units of the seed documents,
 //! named in each field) and are embedded at compile time; [`RobotKind::description`] returns
@@ -30,11 +30,18 @@ pub enum RobotKind {
     Jackal,
     /// Seed 002: `JetCobot` (myCobot 280 class) 6-axis cobot.
     Jetcobot,
+    /// Universal Robots UR5: 6-axis industrial arm, the published standard D-H.
+    Ur5,
 }
 
 impl RobotKind {
     /// Every kind.
-    pub const ALL: [RobotKind; 3] = [RobotKind::Wiring7, RobotKind::Jackal, RobotKind::Jetcobot];
+    pub const ALL: [RobotKind; 4] = [
+        RobotKind::Wiring7,
+        RobotKind::Jackal,
+        RobotKind::Jetcobot,
+        RobotKind::Ur5,
+    ];
 
     /// The contract name of the kind.
     #[must_use]
@@ -43,6 +50,7 @@ impl RobotKind {
             RobotKind::Wiring7 => "wiring7",
             RobotKind::Jackal => "jackal",
             RobotKind::Jetcobot => "jetcobot",
+            RobotKind::Ur5 => "ur5",
         }
     }
 
@@ -54,6 +62,7 @@ impl RobotKind {
             RobotKind::Wiring7 => include_str!("../robots/wiring7.urdf"),
             RobotKind::Jackal => include_str!("../robots/jackal.urdf"),
             RobotKind::Jetcobot => include_str!("../robots/jetcobot.urdf"),
+            RobotKind::Ur5 => include_str!("../robots/ur5.urdf"),
         }
     }
 
@@ -63,7 +72,7 @@ impl RobotKind {
     pub fn meshes(self) -> &'static [(&'static str, &'static str)] {
         match self {
             RobotKind::Wiring7 => WIRING7_MESHES,
-            RobotKind::Jackal | RobotKind::Jetcobot => &[],
+            RobotKind::Jackal | RobotKind::Jetcobot | RobotKind::Ur5 => &[],
         }
     }
 
@@ -84,6 +93,7 @@ impl RobotKind {
             RobotKind::Wiring7 => &WIRING7,
             RobotKind::Jackal => &JACKAL,
             RobotKind::Jetcobot => &JETCOBOT,
+            RobotKind::Ur5 => &UR5,
         }
     }
 }
@@ -192,8 +202,16 @@ impl std::fmt::Display for RobotKind {
 
 /// An unknown robot kind name.
 #[derive(Debug, Clone, thiserror::Error)]
-#[error("unknown robot kind `{0}`; known kinds: wiring7, jackal, jetcobot")]
+#[error("unknown robot kind `{0}`; known kinds: {known}", known = RobotKind::names())]
 pub struct UnknownKind(pub String);
+
+impl RobotKind {
+    /// The kinds' names, comma-separated (for error messages and help).
+    #[must_use]
+    pub fn names() -> String {
+        RobotKind::ALL.map(RobotKind::as_str).join(", ")
+    }
+}
 
 impl std::str::FromStr for RobotKind {
     type Err = UnknownKind;
@@ -550,6 +568,8 @@ static JACKAL: LazyLock<RobotDescription> =
     LazyLock::new(|| load(RobotKind::Jackal, include_str!("../robots/jackal.json")));
 static JETCOBOT: LazyLock<RobotDescription> =
     LazyLock::new(|| load(RobotKind::Jetcobot, include_str!("../robots/jetcobot.json")));
+static UR5: LazyLock<RobotDescription> =
+    LazyLock::new(|| load(RobotKind::Ur5, include_str!("../robots/ur5.json")));
 
 #[cfg(test)]
 mod tests {
@@ -617,12 +637,27 @@ mod tests {
         let c = RobotKind::Jetcobot.description();
         assert_eq!(c.joints.len(), 6);
         assert!((c.dh.as_ref().unwrap().rows[0].d - 0.13156).abs() < 1e-12);
+        let u = RobotKind::Ur5.description();
+        let dh = u.dh.as_ref().unwrap();
+        assert_eq!(dh.convention, DhConvention::Standard);
+        let a: Vec<f64> = dh.rows.iter().map(|r| r.a).collect();
+        let d: Vec<f64> = dh.rows.iter().map(|r| r.d).collect();
+        for (x, y) in a.iter().zip([0.0, -0.425, -0.39225, 0.0, 0.0, 0.0]) {
+            assert!((x - y).abs() < 1e-12, "{a:?}");
+        }
+        for (x, y) in d.iter().zip([0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]) {
+            assert!((x - y).abs() < 1e-12, "{d:?}");
+        }
     }
 
     #[test]
     fn kinds_parse() {
         assert_eq!("jackal".parse::<RobotKind>().unwrap(), RobotKind::Jackal);
-        let err = "ur5".parse::<RobotKind>().unwrap_err();
-        assert!(err.to_string().contains("known kinds"));
+        assert_eq!("ur5".parse::<RobotKind>().unwrap(), RobotKind::Ur5);
+        let err = "ur10".parse::<RobotKind>().unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "unknown robot kind `ur10`; known kinds: wiring7, jackal, jetcobot, ur5"
+        );
     }
 }

@@ -30,7 +30,7 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     let record = std::env::temp_dir().join(format!("twinmesh-hmi-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&record);
     let mut mesh = Mesh::twin_with(&["--http", &http, "--record", record.to_str().unwrap()]);
-    for kind in ["wiring7", "jackal", "jetcobot"] {
+    for kind in ["wiring7", "jackal", "jetcobot", "ur5"] {
         mesh.agent(kind, &format!("{kind}-1"), &[]);
     }
     mesh.agent("jackal", "fleet", &["--count", &FLEET.to_string()]);
@@ -46,7 +46,7 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
                 meshlink::query::get::<TwinState>(&s, keys::TWIN_STATE_ALL, Duration::from_secs(2))
                     .await
                     .ok()?;
-            (replies.len() >= FLEET + 3).then_some(())
+            (replies.len() >= FLEET + 4).then_some(())
         },
     )
     .await;
@@ -76,8 +76,9 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
             url.as_str(),
             "wiring7-1",
             "jackal-1",
-            &(FLEET + 3).to_string(),
+            &(FLEET + 4).to_string(),
             &shot.to_string_lossy(),
+            "ur5-1",
         ])
         .kill_on_drop(true)
         .output();
@@ -101,7 +102,13 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         report["foreign_requests"]
     );
     assert_eq!(report["console_errors"], serde_json::json!([]));
-    assert!(report["fleet_rows"].as_u64().unwrap() >= (FLEET + 3) as u64);
+    assert!(report["fleet_rows"].as_u64().unwrap() >= (FLEET + 4) as u64);
+    // The UR5 (the fourth kind) is drawn from its URDF with every link and planned for.
+    let ur5 = &report["second_arm"];
+    assert_eq!(ur5["kind"], "ur5", "{ur5}");
+    assert_eq!(ur5["drawn_links"], ur5["model_links"], "{ur5}");
+    assert!(ur5["model_links"].as_u64().unwrap() >= 7, "{ur5}");
+    assert!(ur5["plan"].as_str().unwrap().starts_with("plan: "), "{ur5}");
     assert_eq!(report["filtered_rows"], 1);
     assert!(
         report["canvas"]["non_background_fraction"]

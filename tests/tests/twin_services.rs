@@ -233,3 +233,70 @@ async fn seed_002_experiment_runs_twelve_sequential_trials_through_the_plan_serv
     assert!(doc["summary"]["planning_time_ms"]["mean"].as_f64().unwrap() > 0.0);
     assert_eq!(doc["seed"]["waypoints"]["mean"], 38.5);
 }
+
+/// The fourth robot kind end to end: a UR5 (Universal Robots' standard D-H) is emulated by an
+/// edge agent, mirrored by the twin, solved in closed form, planned for in its cell and moved.
+#[tokio::test(flavor = "multi_thread")]
+async fn a_ur5_is_emulated_mirrored_solved_planned_and_executed() {
+    let _g = serial().await;
+    let mut mesh = Mesh::twin();
+    mesh.agent("ur5", "ur5-1", &["--seed", "4"]);
+    let s = session(&mesh.endpoint()).await;
+    let st = wait_mirrored(&s, &["ur5-1"], Duration::from_secs(30)).await;
+    let ur5 = &st["ur5-1"];
+    assert_eq!(ur5.kind, protocol::RobotKind::Ur5);
+    assert_eq!(ur5.joints.names.len(), 6, "{:?}", ur5.joints);
+    assert_eq!(ur5.joints.names[0], "shoulder_pan");
+    let ctl = |args: &[&str]| mesh.twinctl(&[&["--json"], args].concat());
+
+    // FK at zero is Universal Robots' published pose: (a2 + a3, -(d4 + d6), d1 - d5).
+    let zero = parse_json(&ctl(&["fk", "ur5-1", "--joints=0,0,0,0,0,0"]));
+    let p: Vec<f64> = zero["position_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    for (a, b) in p.iter().zip([-0.81725, -0.19145, -0.005491]) {
+        assert!((a - b).abs() < 1e-9, "{zero}");
+    }
+    // IK through the twin gives the generating configuration back (with --near).
+    let q = "0.4,-1.1,1.2,-1.6,-1.2,0.3";
+    let pose = parse_json(&ctl(&["fk", "ur5-1", &format!("--joints={q}")]));
+    let sol = parse_json(&ctl(&[
+        "ik",
+        "ur5-1",
+        &format!("--position={}", csv(&pose["position_m"])),
+        &format!("--rotation={}", csv(&pose["rotation"])),
+        &format!("--near={q}"),
+    ]));
+    assert!(sol["candidates"].as_array().unwrap().len() >= 2, "{sol}");
+    for (a, b) in sol["joints"].as_array().unwrap().iter().zip(q.split(',')) {
+        assert!(
+            (a.as_f64().unwrap() - b.parse::<f64>().unwrap()).abs() < 1e-9,
+            "{sol}"
+        );
+    }
+
+    // A plan in the UR5 cell (a table, a fixture, a guard), then the motion itself.
+    let goal = "0.6,-1.3,1.0,-1.3,-1.5,0.2";
+    let plan = parse_json(&ctl(&[
+        "plan",
+        "ur5-1",
+        &format!("--goal-joints={goal}"),
+        "--seed=3",
+    ]));
+    assert_eq!(plan["schema"], "twinmesh.plan_reply");
+    assert!(plan["stats"]["waypoints"].as_u64().unwrap() >= 2, "{plan}");
+    let out = ctl(&["execute", "ur5-1", "--goal-joints", goal, "--seed", "3"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let r: protocol::messages::twin::ExecuteReply =
+        protocol::decode(out.stdout.trim().as_bytes()).unwrap();
+    assert!(r.completed && r.rehearsal.passed, "{r:?}");
+    assert!(r.final_error_rad < 0.01, "{r:?}");
+    let want: Vec<f64> = goal.split(',').map(|v| v.parse().unwrap()).collect();
+    let now = twinmesh_tests::twin_state(&s, "ur5-1").await.unwrap();
+    for (a, b) in now.joints.position.iter().zip(&want) {
+        assert!((a - b).abs() < 0.01, "{:?}", now.joints.position);
+    }
+}

@@ -1,10 +1,11 @@
 // Drives twin-core's web page in the machine's headless Chromium (playwright-core, no
 // downloaded browser): node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>
+// [<second arm>] (a robot of another arm kind: its view, its 3D model and a plan).
 // Prints one JSON document with what it saw; exits non-zero, naming the step, when a step fails.
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
-const [url, arm, jackal, fleetSize, shot] = process.argv.slice(2);
+const [url, arm, jackal, fleetSize, shot, secondArm] = process.argv.slice(2);
 if (!url || !arm || !jackal || !fleetSize || !shot) {
   console.error('usage: node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>');
   process.exit(2);
@@ -166,6 +167,29 @@ await step('the e-stop alarm is listed', () => page.waitForFunction(
   () => /estop/i.test(document.querySelector('#alarms').textContent), null, { timeout: 5000 }));
 out.execute_result = await step('the execute reports the abort', () => page.waitForFunction(
   () => /not completed|failed/.test(document.querySelector('#result').textContent), null, { timeout: 15000 }).then(() => page.textContent('#result')));
+
+// Another arm kind: its own view, its URDF model drawn link by link, a plan from the page.
+if (secondArm) {
+  await step('open the second arm from the fleet table', async () => {
+    await page.click('button[data-view="fleet"]');
+    await page.fill('#filter', secondArm);
+    await page.waitForSelector(`#fleet-table tbody tr[data-robot="${secondArm}"]`, { timeout: 5000 });
+    await page.click(`#fleet-table tbody tr[data-robot="${secondArm}"]`);
+    await page.waitForFunction((a) => window.twinmesh.view === 'robot' && window.twinmesh.detail && window.twinmesh.detail.robot === a, secondArm, { timeout: 10000 });
+    await page.waitForFunction((a) => window.twinmesh.view3d.robots.has(a), secondArm, { timeout: 10000 });
+  });
+  out.second_arm = await page.evaluate(async (a) => {
+    const d = window.twinmesh.detail;
+    const model = await window.twinmesh.view3d.model(d.kind);
+    return { robot: a, kind: d.kind, joints: d.joints.position.length, model_links: model.links.length, drawn_links: window.twinmesh.view3d.robots.get(a).links.length };
+  }, secondArm);
+  await step('plan for the second arm from the page', async () => {
+    await page.fill('#goal', '30, -80, 20, -90, 10, 0');
+    await page.click('#plan');
+    await page.waitForFunction(() => /^plan: \d+ waypoints/.test(document.querySelector('#result').textContent), null, { timeout: 15000 });
+  });
+  out.second_arm.plan = await page.textContent('#result');
+}
 
 // Teleoperation of the jackal: hold the forward button.
 await step('select the jackal', async () => {

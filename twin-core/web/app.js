@@ -21,6 +21,7 @@ const ui = {
 window.twinmesh = ui; // for the browser test and the curious operator
 
 const view3d = new View3D($('#canvas-wrap'));
+ui.view3d = view3d; // the browser test reads which robots it draws
 
 // ---------- helpers ----------
 const fmt = (v, d = 3) => (v == null || !isFinite(v) ? '–' : Number(v).toFixed(d));

@@ -1,12 +1,14 @@
-//! Closed-form inverse kinematics of the two arms.
+//! Closed-form inverse kinematics of the three arms; [`solve`] picks the solver of a kind.
 //!
-//! Both arms have three parallel axes after a vertical joint 1, with a lateral offset `d4`
+//! The arms have three parallel axes after a vertical joint 1, with a lateral offset `d4`
 //! along those axes, so joint 1 has two closed-form branches (the seeds' "simple formulas",
 //! which ignore `d4`, do not hold). [`wiring7`] adds a spherical wrist (ZYZ) and the rail;
-//! [`jetcobot`] is UR-like (wrist offsets `d5`, `d6`). Each returns every valid candidate and
-//! the chosen one.
+//! [`jetcobot`] and [`ur5`] have the Universal Robots structure (wrist offsets `d5`, `d6`,
+//! solved by `ur`). Each returns every valid candidate and the chosen one.
 
 pub mod jetcobot;
+mod ur;
+pub mod ur5;
 pub mod wiring7;
 
 use nalgebra::{Isometry3, Vector3};
@@ -32,6 +34,9 @@ pub enum IkError {
     /// The chain could not be evaluated.
     #[error(transparent)]
     Chain(#[from] ChainError),
+    /// The robot has no arm.
+    #[error("a {0} has no arm")]
+    NotAnArm(protocol::RobotKind),
     /// `near` has the wrong number of joints.
     #[error("the previous configuration has {found} joints, the arm {expected}")]
     NearLength {
@@ -40,6 +45,25 @@ pub enum IkError {
         /// Found.
         found: usize,
     },
+}
+
+/// The closed-form IK of an arm kind: every solution for the flange pose `target` (world
+/// frame) within the joint limits, and the one nearest to `near`.
+///
+/// # Errors
+/// [`IkError::NotAnArm`] for a mobile robot; otherwise the solver's error.
+pub fn solve(
+    kind: protocol::RobotKind,
+    target: &Isometry3<f64>,
+    near: Option<&[f64]>,
+) -> Result<IkSolution, IkError> {
+    use protocol::RobotKind;
+    match kind {
+        RobotKind::Wiring7 => wiring7::solve(target, near),
+        RobotKind::Jetcobot => jetcobot::solve(target, near),
+        RobotKind::Ur5 => ur5::solve(target, near),
+        RobotKind::Jackal => Err(IkError::NotAnArm(kind)),
+    }
 }
 
 /// An IK answer: the chosen configuration and every valid candidate (the chosen one included).

@@ -453,7 +453,7 @@ mod tests {
 
     #[test]
     fn home_is_free_and_folding_the_arm_collides() {
-        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot, RobotKind::Ur5] {
             let w = CollisionWorld::new(kind, &[]).unwrap();
             assert!(w.shapes.len() >= 5, "{kind}: {} shapes", w.shapes.len());
             let home = kind.description().home();
@@ -461,7 +461,7 @@ mod tests {
         }
         // Some random configurations of each arm collide with themselves, none with a scene
         // that is empty.
-        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot, RobotKind::Ur5] {
             let w = CollisionWorld::new(kind, &[]).unwrap();
             let mut rng = rand::rngs::StdRng::seed_from_u64(5);
             let mut hits = 0;
@@ -486,7 +486,7 @@ mod tests {
 
     #[test]
     fn homes_are_free_in_their_cells() {
-        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot] {
+        for kind in [RobotKind::Wiring7, RobotKind::Jetcobot, RobotKind::Ur5] {
             let w = CollisionWorld::in_default_cell(kind).unwrap();
             let home = kind.description().home();
             assert_eq!(w.check(&home), None, "{kind}");

@@ -679,7 +679,7 @@ async fn model(
         ApiError::new(
             StatusCode::NOT_FOUND,
             ErrorCode::UnknownKind,
-            format!("no robot kind `{kind}` (wiring7, jackal, jetcobot)"),
+            format!("no robot kind `{kind}` ({})", RobotKind::names()),
         )
     })?;
     s.models

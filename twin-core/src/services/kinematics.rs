@@ -4,7 +4,7 @@
 //! uses the mirrored joints. Poses are the flange (the last D-H frame) in the world frame,
 //! with the arm's base at the world origin (for wiring7, the rail's zero).
 
-use kinematics::ik::{jetcobot, wiring7, IkError};
+use kinematics::ik::{self, IkError};
 use kinematics::{Chain, Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
 use protocol::keys::{self, ParsedKey};
 use protocol::messages::twin::{FkReply, FkRequest, IkReply, IkRequest, PoseDoc};
@@ -143,17 +143,7 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
         Err(e) => return error_reply(ErrorCode::BadRequest, e),
     };
     let near = request.near.as_deref();
-    let result = match kind {
-        RobotKind::Wiring7 => wiring7::solve(&target, near),
-        RobotKind::Jetcobot => jetcobot::solve(&target, near),
-        RobotKind::Jackal => {
-            return error_reply(
-                ErrorCode::NoArm,
-                format!("robot `{robot}` is a jackal: it has no arm"),
-            )
-        }
-    };
-    match result {
+    match ik::solve(kind, &target, near) {
         Ok(sol) => encode_reply(
             &keys::twin_ik(robot),
             &IkReply {
@@ -168,6 +158,7 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
                 IkError::Unreachable(_) => ErrorCode::Unreachable,
                 IkError::Singular(_) => ErrorCode::Singular,
                 IkError::OutOfLimits { .. } => ErrorCode::OutOfLimits,
+                IkError::NotAnArm(_) => ErrorCode::NoArm,
                 IkError::Chain(_) | IkError::NearLength { .. } => ErrorCode::BadRequest,
             };
             error_reply(code, format!("robot `{robot}`: {e}"))

@@ -38,8 +38,8 @@ pub struct Worlds {
 
 /// The worlds of a kind, built once.
 pub fn worlds(kind: RobotKind) -> Result<&'static Worlds, String> {
-    static WORLDS: [OnceLock<Result<Worlds, String>>; 3] =
-        [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    static WORLDS: [OnceLock<Result<Worlds, String>>; RobotKind::ALL.len()] =
+        [const { OnceLock::new() }; RobotKind::ALL.len()];
     let i = RobotKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     WORLDS[i]
         .get_or_init(|| {

@@ -1,7 +1,7 @@
 //! `twin/<robot>/state`: the mirrored state of one robot, or of every robot matching a
 //! wildcard (one reply per robot).
 //!
-//! Parameters (optional, `;`-separated): `kind=<wiring7|jackal|jetcobot>` and
+//! Parameters (optional, `;`-separated): `kind=<wiring7|jackal|jetcobot|ur5>` and
 //! `online=<true|false>` filter a wildcard query.
 
 use protocol::keys;
