@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Twinmesh demo: builds everything, then starts on this machine, in Zenoh peer mode with
 # no router, a twin-core (recording the mesh to demo-logs/recording and serving the web HMI on
-# http://127.0.0.1:8080/), one emulated robot of each kind (wiring7-1, jackal-1, jetcobot-1)
+# http://127.0.0.1:8080/), one emulated robot of each kind (wiring7-1, jackal-1, jetcobot-1,
+# ur5-1)
 # and the model registry serving the committed GA-BP and PSO-BP models (data/models, copied to
 # demo-logs/models so that publishing in the demo leaves the repository alone). Ctrl-C stops
 # everything. Logs go to demo-logs/.
@@ -39,7 +40,7 @@ trap cleanup EXIT INT TERM
 
 "$BIN/twin-core" --listen "$EP" --http "127.0.0.1:${HTTP_PORT}" --record "$LOGS/recording" >"$LOGS/twin-core.log" 2>&1 &
 pids+=($!)
-for kind in wiring7 jackal jetcobot; do
+for kind in wiring7 jackal jetcobot ur5; do
     "$BIN/edge-agent" --kind "$kind" --robot "${kind}-1" --connect "$EP" >"$LOGS/${kind}-1.log" 2>&1 &
     pids+=($!)
 done
@@ -51,12 +52,12 @@ pids+=($!)
 CTL=("$BIN/twinctl" --connect "$EP")
 for _ in $(seq 1 100); do
     n=$("${CTL[@]}" --json robots 2>/dev/null | grep -c '"online":true,.*"status":{"mode"' || true)
-    [ "$n" -ge 3 ] && break
+    [ "$n" -ge 4 ] && break
     sleep 0.1
 done
 
 echo
-echo "==> Twinmesh is running: twin-core on ${EP}, three emulated robots, the model registry, peer mode, no router"
+echo "==> Twinmesh is running: twin-core on ${EP}, four emulated robots, the model registry, peer mode, no router"
 echo "==> Web HMI: http://127.0.0.1:${HTTP_PORT}/   (3D twin, charts, alarms, controls; recording to ${LOGS}/recording)"
 "${CTL[@]}" robots
 cat <<TXT
@@ -67,6 +68,7 @@ Try, in another terminal (twinctl connects to ${EP}; pass --connect to change th
   $BIN/twinctl state wiring7-1                 # the full mirrored state of one robot
   $BIN/twinctl watch jetcobot-1                # follow it live (Ctrl-C to stop)
   $BIN/twinctl execute jetcobot-1 --goal-joints 0.5,-0.3,0.4,0.2,0.1,0.3   # plan, rehearse, run
+  $BIN/twinctl execute ur5-1 --goal-joints 0.6,-1.3,1.0,-1.3,-1.5,0.2   # the UR5 in its cell
   $BIN/twinctl rehearse wiring7-1 --goal-joints 2.0,0.2,0.8,-1.2,0,0.6,0  # simulation mode only
   $BIN/twinctl experiment jetcobot-12 --execute   # seed 002's 12 trials on the robot
   $BIN/twinctl experiment jackal-a-b              # seed 001: the twin drives A(1,1) -> B(8,8)

@@ -288,7 +288,7 @@ impl Mesh {
         self.procs.push(Proc::start("edge-agent", &args));
     }
 
-    /// A twin and one robot of each kind: `wiring7-1`, `jackal-1`, `jetcobot-1`.
+    /// A twin and one robot of each seed's kind: `wiring7-1`, `jackal-1`, `jetcobot-1`.
     #[must_use]
     pub fn demo() -> Self {
         let mut m = Self::twin();
