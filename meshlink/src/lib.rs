@@ -58,12 +58,31 @@ impl LinkError {
     }
 }
 
-/// Opens the process's one Zenoh session from the common flags.
+/// Opens the process's one Zenoh session from the common flags, and logs the endpoints it
+/// listens on (`listening on tcp/127.0.0.1:40123`): with port 0 in `--listen` that line is
+/// where a supervisor (the integration tests' harness) learns the port the listener got.
 pub async fn open_session(args: &ZenohArgs) -> Result<zenoh::Session, LinkError> {
     let config = args.to_config()?;
-    zenoh::open(config)
+    let session = zenoh::open(config)
         .await
-        .map_err(|e| LinkError::zenoh("open session", &e))
+        .map_err(|e| LinkError::zenoh("open session", &e))?;
+    let endpoints = listening(&session).await;
+    if !endpoints.is_empty() {
+        tracing::info!("listening on {}", endpoints.join(" "));
+    }
+    Ok(session)
+}
+
+/// The endpoints `session` listens on, as bound (a port-0 listener shows its port); a
+/// listener on an unspecified address (`0.0.0.0`) shows each non-loopback interface.
+pub async fn listening(session: &zenoh::Session) -> Vec<String> {
+    session
+        .info()
+        .locators()
+        .await
+        .iter()
+        .map(ToString::to_string)
+        .collect()
 }
 
 /// The multi-thread tokio runtime every Twinmesh binary runs on (Zenoh needs one).

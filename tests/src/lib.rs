@@ -15,7 +15,10 @@ pub async fn serial() -> tokio::sync::MutexGuard<'static, ()> {
     LOCK.lock().await
 }
 
-/// A free TCP port on 127.0.0.1.
+/// A TCP port on 127.0.0.1 that was free a moment ago (bound and released: another process
+/// may take it before the caller binds it). The harness's own processes listen on port 0 and
+/// report the port they got ([`Proc::listening_port`]); this is left for the third-party
+/// servers (zenohd routers, Python devices) and the PLC ports that cannot report theirs.
 #[must_use]
 pub fn free_port() -> u16 {
     TcpListener::bind("127.0.0.1:0")
@@ -108,11 +111,12 @@ impl Proc {
     /// Starts the program at `path` with `args` (named `name` in logs).
     #[must_use]
     pub fn start_program(name: &str, path: &Path, args: &[String]) -> Self {
+        static STARTED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let n = STARTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let log = std::env::temp_dir().join(format!(
-            "twinmesh-test-{}-{}-{}.log",
+            "twinmesh-test-{}-{}-{n}.log",
             name,
             std::process::id(),
-            free_port()
         ));
         let file = std::fs::File::create(&log).unwrap_or_else(|e| panic!("{}: {e}", log.display()));
         let err = file.try_clone().unwrap_or_else(|e| panic!("{e}"));
@@ -127,6 +131,41 @@ impl Proc {
             name: name.to_owned(),
             child,
             log,
+        }
+    }
+
+    /// The port of the process's Zenoh listener on 127.0.0.1, from its log line `listening on
+    /// tcp/127.0.0.1:<port>` (started with `--listen tcp/127.0.0.1:0`: the listener chose it,
+    /// no other process can hold it); fails after `timeout` naming the process.
+    #[must_use]
+    pub fn listening_port(&mut self, timeout: Duration) -> u16 {
+        self.logged_port("listening on tcp/127.0.0.1:", timeout)
+    }
+
+    /// The port after the first `marker` in the log (e.g. `web HMI at http://127.0.0.1:`),
+    /// waiting up to `timeout` for it.
+    #[must_use]
+    pub fn logged_port(&mut self, marker: &str, timeout: Duration) -> u16 {
+        let t0 = std::time::Instant::now();
+        loop {
+            let log = self.log();
+            if let Some(port) = log.split(marker).nth(1).and_then(|rest| {
+                let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
+                digits.parse().ok()
+            }) {
+                return port;
+            }
+            assert!(
+                self.is_running(),
+                "{} exited before logging `{marker}`:\n{log}",
+                self.name
+            );
+            assert!(
+                t0.elapsed() < timeout,
+                "{} logged no `{marker}` within {timeout:?}:\n{log}",
+                self.name
+            );
+            std::thread::sleep(Duration::from_millis(20));
         }
     }
 
@@ -262,10 +301,10 @@ impl Mesh {
     /// Starts twin-core listening on a free port, with extra flags.
     #[must_use]
     pub fn twin_with(extra: &[&str]) -> Self {
-        let port = free_port();
-        let mut args = vec!["--listen".into(), endpoint(port)];
+        let mut args = vec!["--listen".into(), endpoint(0)];
         args.extend(extra.iter().map(|s| (*s).to_owned()));
-        let twin = Proc::start("twin-core", &args);
+        let mut twin = Proc::start("twin-core", &args);
+        let port = twin.listening_port(Duration::from_secs(30));
         Self {
             port,
             procs: vec![twin],
@@ -282,7 +321,7 @@ impl Mesh {
             "--connect".into(),
             endpoint(self.port),
             "--listen".into(),
-            endpoint(free_port()),
+            endpoint(0),
         ];
         args.extend(extra.iter().map(|s| (*s).to_owned()));
         self.procs.push(Proc::start("edge-agent", &args));
@@ -328,7 +367,7 @@ impl Mesh {
                 "--connect".into(),
                 self.endpoint(),
                 "--listen".into(),
-                endpoint(free_port()),
+                endpoint(0),
                 "registry".into(),
                 "--dir".into(),
                 dir.to_string_lossy().into_owned(),
@@ -354,7 +393,7 @@ pub async fn session(endpoint: &str) -> zenoh::Session {
     set(
         &mut c,
         "listen/endpoints",
-        &format!("[\"{}\"]", self::endpoint(free_port())),
+        &format!("[\"{}\"]", self::endpoint(0)),
     );
     zenoh::open(c)
         .await

@@ -14,7 +14,7 @@ use std::time::Duration;
 
 use protocol::keys;
 use protocol::messages::twin::TwinState;
-use twinmesh_tests::{free_port, session, twin_state, wait_for, Mesh};
+use twinmesh_tests::{session, twin_state, wait_for, Mesh};
 
 const FLEET: usize = 100;
 
@@ -26,10 +26,15 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
         web.join("node_modules/playwright-core").is_dir(),
         "tests/web needs its npm packages: npm ci --prefix tests/web (.ci/run does it)"
     );
-    let http = format!("127.0.0.1:{}", free_port());
+    let http_any = "127.0.0.1:0";
     let record = std::env::temp_dir().join(format!("twinmesh-hmi-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&record);
-    let mut mesh = Mesh::twin_with(&["--http", &http, "--record", record.to_str().unwrap()]);
+    let mut mesh = Mesh::twin_with(&["--http", http_any, "--record", record.to_str().unwrap()]);
+    // The page's port, as its listener got it.
+    let http = format!(
+        "127.0.0.1:{}",
+        mesh.procs[0].logged_port("web HMI at http://127.0.0.1:", Duration::from_secs(30))
+    );
     for kind in ["wiring7", "jackal", "jetcobot", "ur5"] {
         mesh.agent(kind, &format!("{kind}-1"), &[]);
     }

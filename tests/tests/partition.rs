@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 use protocol::keys;
 use protocol::messages::telemetry::{JointState, Stream};
-use twinmesh_tests::{endpoint, free_port, session, twin_state, wait_for, Mesh, Proc};
+use twinmesh_tests::{endpoint, session, twin_state, wait_for, Mesh, Proc};
 
 /// A TCP forwarder from `port` to `upstream` that can be cut: cutting closes every open
 /// connection and refuses new ones until it is restored.
@@ -24,10 +24,10 @@ struct Forwarder {
 
 impl Forwarder {
     async fn start(upstream: u16) -> Self {
-        let port = free_port();
-        let listener = tokio::net::TcpListener::bind(("127.0.0.1", port))
+        let listener = tokio::net::TcpListener::bind(("127.0.0.1", 0))
             .await
             .unwrap();
+        let port = listener.local_addr().unwrap().port();
         let cut = Arc::new(AtomicBool::new(false));
         let (epoch, _) = tokio::sync::watch::channel(0u64);
         let (c, e) = (Arc::clone(&cut), epoch.clone());

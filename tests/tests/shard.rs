@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 
 use protocol::keys;
 use protocol::messages::twin::{ErrorReply, FkReply, FkRequest, TwinState, TwinStats};
-use twinmesh_tests::{endpoint, free_port, session, Mesh, Proc};
+use twinmesh_tests::{endpoint, session, Mesh, Proc};
 use zenoh::query::ConsolidationMode;
 
 const ROBOTS_PER_HOST: usize = 12;
@@ -131,8 +131,7 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
             a_endpoint.clone(),
         ]
     };
-    let b_port = free_port();
-    let mut twin_b = Proc::start("twin-core", &b_args(b_port));
+    let mut twin_b = Proc::start("twin-core", &b_args(0));
     // Two edge hosts: one agent process each, one Zenoh session for its robots.
     let count = ROBOTS_PER_HOST.to_string();
     mesh.agent("jetcobot", "a", &["--count", &count, "--rate-hz", "50"]);
@@ -192,7 +191,7 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
     assert!(a.shard.as_ref().unwrap().member_changes >= 2);
 
     // twin-b comes back: the fleet is shared again, every robot once.
-    let _twin_b = Proc::start("twin-core", &b_args(free_port()));
+    let _twin_b = Proc::start("twin-core", &b_args(0));
     let t = wait_until_shared(&s, &["twin-a", "twin-b"], "the fleet shared again").await;
     println!("twin-b restarted: fleet shared again after {t:?}");
 }

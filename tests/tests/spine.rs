@@ -285,7 +285,7 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
     }
     for bad in [
         "twin/*/state?colour=red",
-        "twin/*/state?kind=ur5",
+        "twin/*/state?kind=ur10",
         "twin/*/state?online=maybe",
     ] {
         match query::get_one::<TwinState>(&s, bad, T).await {
@@ -527,7 +527,7 @@ fn bad_flags_get_clear_errors() {
     let cases: Vec<(&str, Vec<&str>, &str)> = vec![
         (
             "edge-agent",
-            vec!["--kind", "ur5", "--robot", "x"],
+            vec!["--kind", "ur10", "--robot", "x"],
             "known kinds: wiring7, jackal, jetcobot, ur5",
         ),
         (

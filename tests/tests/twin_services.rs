@@ -257,7 +257,7 @@ async fn a_ur5_is_emulated_mirrored_solved_planned_and_executed() {
         .iter()
         .map(|v| v.as_f64().unwrap())
         .collect();
-    for (a, b) in p.iter().zip([-0.81725, -0.19145, -0.005491]) {
+    for (a, b) in p.iter().zip([-0.81725, -0.19145, -0.005_491]) {
         assert!((a - b).abs() < 1e-9, "{zero}");
     }
     // IK through the twin gives the generating configuration back (with --near).

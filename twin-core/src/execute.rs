@@ -299,13 +299,15 @@ impl Executor {
         let goal = kinematics::trajectory::TimedTrajectory::accept(trajectory, description, start)
             .map(|t| t.goal().to_vec())
             .unwrap_or_default();
-        let final_error_rad = edge.joints.last().map_or(f64::NAN, |m| {
-            m.position
-                .iter()
-                .zip(&goal)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max)
-        });
+        // With no joint telemetry during the motion (an e-stop right after the acceptance) the
+        // robot is taken to be where it started: the reply stays a valid document (JSON has
+        // no NaN).
+        let last = edge.joints.last().map_or(start, |m| m.position.as_slice());
+        let final_error_rad = last
+            .iter()
+            .zip(&goal)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         tracing::info!(
             robot,
             id = %trajectory.id,
@@ -366,6 +368,10 @@ fn sync_errors(
             .then(|| max_error(motion, start, measured, 0.0, prismatic)),
     )
 }
+
+#[cfg(test)]
+#[path = "execute_tests.rs"]
+mod tests;
 
 /// Follows the robot's telemetry from dispatch to the end of the trajectory `id`.
 async fn watch_execution(

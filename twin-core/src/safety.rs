@@ -212,3 +212,145 @@ pub async fn monitor(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use protocol::RobotKind;
+
+    use super::*;
+    use crate::intake::{Consumer, Probe};
+    use crate::testing::{arm_joints, gripper, status};
+
+    fn mirrored(samples: &[(String, Vec<u8>)]) -> TwinState {
+        let m = Mirror::new();
+        for (k, b) in samples {
+            assert!(m.ingest(k, b, protocol::time::now_ns()).is_ok(), "{k}");
+        }
+        let robot = samples[0].0.split('/').nth(1).unwrap_or_default();
+        m.state(robot).unwrap_or_else(|| unreachable!("mirrored"))
+    }
+
+    fn home(kind: RobotKind) -> Vec<f64> {
+        kind.description().home()
+    }
+
+    #[test]
+    fn gripper_current_above_the_damage_level_trips_and_at_it_does_not() {
+        let k = RobotKind::Wiring7;
+        let cfg = SafetyConfig::default();
+        let at = mirrored(&[arm_joints("w", k, 0, &home(k)), gripper("w", k, 1, 55.0)]);
+        assert_eq!(assess(&at, &cfg), None);
+        let over = mirrored(&[arm_joints("w", k, 0, &home(k)), gripper("w", k, 1, 55.5)]);
+        let trip = assess(&over, &cfg).unwrap_or_else(|| unreachable!("tripped"));
+        assert_eq!(trip.code, EventCode::InterlockGripperOvercurrent);
+        assert!(
+            trip.message.contains("55.5 mA above the limit 55.0 mA"),
+            "{}",
+            trip.message
+        );
+        // A configured limit replaces the description's damage level.
+        let strict = SafetyConfig {
+            current_limit_ma: Some(40.0),
+            ..cfg
+        };
+        assert!(assess(&at, &strict).is_some());
+    }
+
+    #[test]
+    fn a_link_inside_the_collision_radius_trips_proximity_and_home_does_not() {
+        let k = RobotKind::Jetcobot;
+        let cfg = SafetyConfig::default();
+        assert_eq!(
+            assess(&mirrored(&[arm_joints("c", k, 0, &home(k))]), &cfg),
+            None
+        );
+        // Search a configuration touching the cell (the table or the obstacle) with a seeded
+        // scan of joint 2: the arm bends down until a link reaches the table.
+        let world = &worlds(k).unwrap_or_else(|e| unreachable!("{e}")).exact;
+        let touching = (0..=270)
+            .map(|i| {
+                let mut q = home(k);
+                // 0, -1, 1, -2, 2 ... degrees, within joint 2's +-135.
+                let deg = f64::from((i + 1) / 2) * if i % 2 == 0 { 1.0 } else { -1.0 };
+                q[1] = deg.to_radians();
+                q
+            })
+            .find(|q| world.clearance_within(q, cfg.collision_radius_m).is_some())
+            .unwrap_or_else(|| unreachable!("bending joint 2 reaches the table"));
+        let trip = assess(&mirrored(&[arm_joints("c", k, 0, &touching)]), &cfg)
+            .unwrap_or_else(|| unreachable!("tripped"));
+        assert_eq!(trip.code, EventCode::InterlockProximity);
+        assert!(
+            trip.message.contains("inside the collision radius 5.0 mm"),
+            "{}",
+            trip.message
+        );
+    }
+
+    #[test]
+    fn an_engaged_estop_or_a_mobile_robot_is_not_tripped() {
+        let k = RobotKind::Wiring7;
+        let cfg = SafetyConfig::default();
+        let stopped = mirrored(&[
+            arm_joints("w", k, 0, &home(k)),
+            gripper("w", k, 1, 90.0),
+            status("w", k, 2, true),
+        ]);
+        assert_eq!(assess(&stopped, &cfg), None);
+        let released = mirrored(&[
+            arm_joints("w", k, 0, &home(k)),
+            gripper("w", k, 1, 90.0),
+            status("w", k, 2, false),
+        ]);
+        assert!(assess(&released, &cfg).is_some(), "re-armed after release");
+        let jackal = mirrored(&[status("j", RobotKind::Jackal, 0, false)]);
+        assert_eq!(assess(&jackal, &cfg), None);
+    }
+
+    #[test]
+    fn the_feed_marks_live_joints_and_gripper_samples_once_per_robot() {
+        let changed = Arc::new(Changed::default());
+        let feed = InterlockFeed(Arc::clone(&changed));
+        let k = RobotKind::Wiring7;
+        let check = |(key, bytes): (String, Vec<u8>), late: bool| {
+            let doc = protocol::Telemetry::decode(
+                protocol::keys::parse(&key)
+                    .and_then(|p| match p {
+                        protocol::keys::ParsedKey::Telemetry { stream, .. } => stream.ok(),
+                        _ => None,
+                    })
+                    .unwrap_or_else(|| unreachable!("a telemetry key")),
+                &bytes,
+            )
+            .unwrap_or_else(|e| unreachable!("{e}"));
+            let robot = doc.header().robot.clone();
+            let probe = Probe {
+                robot: &robot,
+                doc: &doc,
+                late,
+            };
+            if feed.wants(&probe) {
+                assert_eq!(feed.offer_probe(&probe), Some(true));
+                true
+            } else {
+                false
+            }
+        };
+        assert!(check(arm_joints("w", k, 0, &home(k)), false));
+        assert!(check(arm_joints("w", k, 1, &home(k)), false));
+        assert!(check(gripper("w", k, 2, 10.0), false));
+        assert!(check(gripper("v", k, 0, 10.0), false));
+        assert!(
+            !check(status("w", k, 3, false), false),
+            "status is not watched"
+        );
+        assert!(
+            !check(arm_joints("w", k, 4, &home(k)), true),
+            "a late sample is history"
+        );
+        let mut marked: Vec<String> = changed.take().into_iter().collect();
+        marked.sort();
+        assert_eq!(marked, ["v", "w"]);
+        assert!(changed.take().is_empty(), "a round takes the marks");
+    }
+}

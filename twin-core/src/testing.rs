@@ -31,3 +31,53 @@ pub fn joints(robot: &str, seq: u64, q0: f64) -> (String, Vec<u8>) {
         protocol::encode(&doc).unwrap_or_default(),
     )
 }
+
+/// A joints sample of any arm kind at `position`: its key and bytes.
+pub fn arm_joints(robot: &str, kind: RobotKind, seq: u64, position: &[f64]) -> (String, Vec<u8>) {
+    let d = kind.description();
+    let doc = JointState {
+        header: header(robot, kind, seq),
+        names: d.joint_names(),
+        position: position.to_vec(),
+        velocity: vec![0.0; position.len()],
+        effort: vec![0.0; position.len()],
+    };
+    (
+        protocol::keys::telemetry(robot, Stream::Joints),
+        protocol::encode(&doc).unwrap_or_default(),
+    )
+}
+
+/// A gripper sample drawing `current_ma` while gripping a 2 mm cable: its key and bytes.
+pub fn gripper(robot: &str, kind: RobotKind, seq: u64, current_ma: f64) -> (String, Vec<u8>) {
+    let doc = protocol::messages::telemetry::GripperState {
+        header: header(robot, kind, seq),
+        opening_pct: 40.0,
+        current_ma,
+        gripping: true,
+        cable_diameter_mm: Some(2.0),
+        commanded_pct: Some(40.0),
+    };
+    (
+        protocol::keys::telemetry(robot, Stream::Gripper),
+        protocol::encode(&doc).unwrap_or_default(),
+    )
+}
+
+/// A status sample, e-stopped or not: its key and bytes.
+pub fn status(robot: &str, kind: RobotKind, seq: u64, estop: bool) -> (String, Vec<u8>) {
+    let doc = protocol::messages::telemetry::ControllerStatus {
+        header: header(robot, kind, seq),
+        mode: protocol::messages::telemetry::ControllerMode::Auto,
+        estop,
+        estop_reason: estop.then(|| "test".to_owned()),
+        tick: seq,
+        control_rate_hz: 50.0,
+        trajectory: None,
+        faults: vec![],
+    };
+    (
+        protocol::keys::telemetry(robot, Stream::Status),
+        protocol::encode(&doc).unwrap_or_default(),
+    )
+}

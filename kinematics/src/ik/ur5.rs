@@ -37,7 +37,7 @@ mod tests {
         let chain = Chain::of(RobotKind::Ur5).unwrap();
         let t = chain.fk(&[0.0; 6]).unwrap();
         let p = t.translation.vector;
-        let want = [-0.425 - 0.39225, -(0.10915 + 0.0823), 0.089159 - 0.09465];
+        let want = [-0.425 - 0.39225, -(0.10915 + 0.0823), 0.089_159 - 0.09465];
         for (a, b) in p.iter().zip(want) {
             assert!((a - b).abs() < 1e-12, "{p:?}");
         }

@@ -13,6 +13,8 @@ mod api;
 pub mod assets;
 pub mod geometry;
 mod live;
+#[cfg(test)]
+mod tests;
 
 use std::collections::{HashMap, VecDeque};
 use std::net::SocketAddr;
