@@ -72,7 +72,11 @@ async fn the_nodes_run_in_process_on_port_zero_and_stop_on_shutdown() {
     )
     .await;
     assert_eq!(state.kind, RobotKind::Ur5);
-    assert_eq!(state.joints.position, RobotKind::Ur5.description().home());
+    // At home, within the emulator's position noise.
+    let home = RobotKind::Ur5.description().home();
+    for (a, b) in state.joints.position.iter().zip(&home) {
+        assert!((a - b).abs() < 1e-3, "{:?}", state.joints.position);
+    }
 
     // A clean stop: each `run` returns Ok once its shutdown resolves.
     stop_agent.send(()).unwrap();
