@@ -15,6 +15,8 @@
 //!                                     mode: the trajectory stepped on the virtual robot)
 //! twin/<robot>/execute                queryable: ExecuteRequest -> ExecuteReply (plan,
 //!                                     rehearse, dispatch, wait for completion, compare)
+//! twin/<robot>/drive                  queryable: DriveRequest -> DriveReply (a mobile robot
+//!                                     driven to a floor goal on the twin's plan)
 //! twin/<robot>/alarms                 the twin's alarm Events (interlocks: over-current,
 //!                                     proximity), published
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
@@ -169,6 +171,15 @@ pub fn twin_execute(robot: &str) -> String {
 
 /// `twin/*/execute`: the execution service of every robot.
 pub const TWIN_EXECUTE_ALL: &str = "twin/*/execute";
+
+/// `twin/<robot>/drive`
+#[must_use]
+pub fn twin_drive(robot: &str) -> String {
+    format!("twin/{robot}/drive")
+}
+
+/// `twin/*/drive`: the drive service of every mobile robot.
+pub const TWIN_DRIVE_ALL: &str = "twin/*/drive";
 
 /// `twin/<robot>/plans`: every plan, rehearsal and execution reply the twin gave about a
 /// robot (so that recordings hold them).

@@ -68,6 +68,8 @@ pub fn all() -> Vec<(&'static str, u32, Value)> {
         twin::RehearseReply,
         twin::ExecuteRequest,
         twin::ExecuteReply,
+        twin::DriveRequest,
+        twin::DriveReply,
         analytics::ModelAnnouncement,
         analytics::PublishReply,
         analytics::Diagnosis,

@@ -319,7 +319,23 @@ async fn teleop_from_a_script_drives_the_jackal_and_reports_the_twins_latency() 
 #[tokio::test(flavor = "multi_thread")]
 async fn the_jackal_experiments_run_through_the_mesh() {
     let _g = serial().await;
-    let (mesh, _s, _) = one_robot("jackal", "jk-1", &[]).await;
+    let (mesh, s, _) = one_robot("jackal", "jk-1", &[]).await;
+    // The twin's drive service (jackal-a-b's planner and tracker) refuses a goal off its floor.
+    let refused = query::call::<_, protocol::messages::twin::DriveReply>(
+        &s,
+        &keys::twin_drive("jk-1"),
+        &protocol::messages::twin::DriveRequest {
+            goal_m: [50.0, 50.0],
+            speed_m_s: None,
+            timeout_s: Some(5.0),
+        },
+        Duration::from_secs(10),
+    )
+    .await;
+    match refused {
+        Err(query::QueryError::Service(e)) => assert_eq!(e.code, "unreachable", "{}", e.message),
+        other => panic!("a goal off the floor: {other:?}"),
+    }
     let out = mesh.twinctl(&["--json", "experiment", "jackal-a-b", "--duration-s", "60"]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();

@@ -609,10 +609,18 @@ async fn cloud_analytics_collects_a_stream_from_the_mesh() {
         .map(|l| protocol::decode(l.as_bytes()).unwrap())
         .collect();
     assert_eq!(docs.len(), 25);
+    // In order and without duplicates. Telemetry travels with congestion control `Drop`, so
+    // on a loaded machine a sample may be dropped: gaps are printed, not failed.
+    let seqs: Vec<u64> = docs.iter().map(|d| d.header.seq).collect();
     assert!(
-        docs.windows(2)
-            .all(|w| w[1].header.seq == w[0].header.seq + 1),
-        "consecutive, none lost"
+        seqs.windows(2).all(|w| w[1] > w[0]),
+        "in order, no duplicates: {seqs:?}"
+    );
+    let gaps = seqs.windows(2).filter(|w| w[1] != w[0] + 1).count();
+    println!(
+        "collected seq {}..{}: {gaps} gaps",
+        seqs[0],
+        seqs[seqs.len() - 1]
     );
     let _ = std::fs::remove_file(out_file);
 }

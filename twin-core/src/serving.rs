@@ -1,5 +1,5 @@
 //! twin-core's queryables: every service is declared through [`serve`] (or
-//! [`serve_concurrently`] for `execute` and `wire`, whose answers last as long as a motion),
+//! [`serve_concurrently`] for `execute`, `wire` and `drive`, whose answers last as long as a motion),
 //! answered from a task, never from Zenoh's callback threads. A query naming a robot another
 //! shard member owns is let go without a reply (its owner answers).
 
@@ -252,7 +252,7 @@ async fn serve(
     }))
 }
 
-/// Declares `execute` and `wire`, whose answers take as long as a motion.
+/// Declares `execute`, `wire` and `drive`, whose answers take as long as a motion.
 async fn declare_long_services(
     session: &Session,
     executor: Executor,
@@ -266,6 +266,17 @@ async fn declare_long_services(
             LongService::Wire(crate::wire::Wiring {
                 exec: executor.clone(),
                 interlocks,
+            }),
+            (Arc::clone(&counters), Arc::clone(&shard)),
+        )
+        .await?,
+        serve_concurrently(
+            session,
+            Service::recorded(keys::TWIN_DRIVE_ALL),
+            LongService::Drive(crate::services::drive::Driver {
+                session: session.clone(),
+                mirror: Arc::clone(&executor.mirror),
+                issuer: executor.issuer.clone(),
             }),
             (Arc::clone(&counters), Arc::clone(&shard)),
         )
@@ -287,6 +298,8 @@ enum LongService {
     Execute(Executor),
     /// `twin/<robot>/wire`.
     Wire(crate::wire::Wiring),
+    /// `twin/<robot>/drive`.
+    Drive(crate::services::drive::Driver),
 }
 
 impl LongService {
@@ -298,12 +311,13 @@ impl LongService {
         match self {
             Self::Execute(e) => e.answer(key_expr, payload).await,
             Self::Wire(w) => w.answer(key_expr, payload).await,
+            Self::Drive(d) => d.answer(key_expr, payload).await,
         }
     }
 }
 
-/// Declares the execute or wire queryable: every query runs in its own task (an execution
-/// lasts as long as the motion), so robots execute concurrently.
+/// Declares a long service (execute, wire, drive): every query runs in its own task (it
+/// lasts as long as the motion), so robots move concurrently.
 async fn serve_concurrently(
     session: &Session,
     service: Service,

@@ -604,6 +604,73 @@ pub struct Deviation {
     pub samples: usize,
 }
 
+/// Request of `twin/<robot>/drive`: drive a mobile robot to a point of its floor, on a path
+/// the twin plans around the floor's obstacles and tracks (pure pursuit on the mirrored pose,
+/// twist commands at 20 Hz): seed 001's "virtual controls real".
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct DriveRequest {
+    /// The goal on the floor, m.
+    pub goal_m: [f64; 2],
+    /// Cruise speed, m/s (default 0.5).
+    #[serde(default)]
+    pub speed_m_s: Option<f64>,
+    /// Give up after this long, s (default 120).
+    #[serde(default)]
+    pub timeout_s: Option<f64>,
+}
+
+impl Document for DriveRequest {
+    const SCHEMA: &'static str = "twinmesh.drive_request";
+    const VERSION: u32 = 1;
+
+    fn validate(&self) -> Result<(), String> {
+        if !self.goal_m.iter().all(|v| v.is_finite()) {
+            return Err("goal_m must be finite".into());
+        }
+        if let Some(v) = self.speed_m_s {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("speed_m_s {v} must be positive"));
+            }
+        }
+        if let Some(t) = self.timeout_s {
+            if !(t.is_finite() && t > 0.0 && t <= 3600.0) {
+                return Err(format!("timeout_s {t} must be in (0, 3600]"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Answer of `twin/<robot>/drive`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct DriveReply {
+    /// Robot id.
+    pub robot: String,
+    /// The robot reached the goal within the timeout.
+    pub completed: bool,
+    /// The planned path's waypoints, m.
+    pub path_m: Vec<[f64; 2]>,
+    /// Time from the first command to the end, s.
+    pub duration_s: f64,
+    /// Distance of the last mirrored pose to the goal, m.
+    pub final_distance_m: f64,
+    /// Mean distance of the mirrored pose to the planned path, m.
+    pub mean_lateral_deviation_m: f64,
+    /// Largest distance of the mirrored pose to the planned path, m.
+    pub max_lateral_deviation_m: f64,
+    /// Smallest distance of the robot's centre to an obstacle, m.
+    pub min_clearance_m: f64,
+    /// The robot's body radius, m.
+    pub robot_radius_m: f64,
+    /// Distance travelled over the duration, m/s.
+    pub mean_speed_m_s: f64,
+}
+
+impl Document for DriveReply {
+    const SCHEMA: &'static str = "twinmesh.drive_reply";
+    const VERSION: u32 = 1;
+}
+
 /// Answer of `twin/<robot>/execute`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ExecuteReply {

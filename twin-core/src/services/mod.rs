@@ -3,6 +3,7 @@
 
 use protocol::ErrorCode;
 
+pub mod drive;
 pub mod kinematics;
 pub mod plan;
 pub mod rehearse;

@@ -6,22 +6,20 @@
 //!   the robot's tracked pose (the emulator's ground truth, which slips). Position and heading
 //!   errors over time, in the straight and the turning segments, histograms as PNG (seed 001
 //!   Figures 7 and 8).
-//! * `jackal-a-b`: virtual controls real (seed 001 Table 5): the floor planner's path from
-//!   A(1,1) to B(8,8) around the two cylinders, tracked by pure pursuit on the mirrored pose,
-//!   sent as twist commands; lateral deviation, completion, clearance, mean speed; and the
-//!   command-to-mirror latency the twin measured meanwhile.
+//! * `jackal-a-b`: virtual controls real (seed 001 Table 5): the twin's drive service plans
+//!   the floor path from A(1,1) to B(8,8) around the two cylinders and tracks it by pure
+//!   pursuit on the mirrored pose with twist commands; lateral deviation, completion,
+//!   clearance, mean speed; and the command-to-mirror latency the twin measured meanwhile.
 
 use std::path::Path;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
-use kinematics::diff_drive::{wrap_angle, DiffDrive};
+use kinematics::diff_drive::wrap_angle;
 use meshlink::query::get_one;
-use planning::mobile::{closest_on_segment, plan_floor, Floor, PurePursuit};
 use protocol::keys;
 use protocol::messages::telemetry::Pose2D;
-use protocol::messages::twin::TwinState;
-use protocol::RobotKind;
+use protocol::messages::twin::{DriveReply, DriveRequest, TwinState};
 use serde_json::json;
 
 use crate::control::TwistStream;
@@ -333,66 +331,39 @@ fn print_table_5(s: &serde_json::Value) {
     println!("{t}");
 }
 
-/// `twinctl experiment jackal-a-b`.
+/// `twinctl experiment jackal-a-b`: the twin's drive service (`twin/<robot>/drive`) plans
+/// the path from the robot to B(8,8) and tracks it; this reports its answer next to seed 001's
+/// Table 5, with the command-to-mirror latency the twin measured meanwhile.
 pub async fn a_to_b(ctx: &Ctx, robot: &str, timeout_s: f64) -> anyhow::Result<()> {
-    let scene = planning::scene::default_placed(RobotKind::Jackal)?;
-    let floor = Floor::from_scene(&scene);
-    let radius = RobotKind::Jackal
-        .description()
-        .mobile_base
-        .as_ref()
-        .map_or(0.34, |b| b.body_radius_m);
     let first = state(ctx, robot).await?;
-    let Some(p0) = first.pose else {
+    if first.pose.is_none() {
         bail!("`{robot}` has no mirrored pose yet (is it a jackal, and online?)");
-    };
-    let goal = (8.0, 8.0);
-    let path = plan_floor(&floor, (p0.x, p0.y), goal, radius + 0.05, 0.05)?;
-    let tracker = PurePursuit {
-        lookahead_m: 0.5,
-        speed_m_s: 0.5,
-        goal_tolerance_m: 0.05,
-        drive: DiffDrive::jackal(),
-    };
-    let latency_before = first.command_latency.map_or(0, |l| l.count);
-    let publisher = TwistStream::open(ctx, robot, "twinctl-experiment", 0.3).await?;
-    let start = Instant::now();
-    let mut next = tokio::time::Instant::now();
-    let (mut deviations, mut clearance, mut travelled) = (Vec::new(), f64::INFINITY, 0.0);
-    let mut last = p0;
-    let mut completed = false;
-    let mut final_pose = p0;
-    while start.elapsed().as_secs_f64() < timeout_s {
-        let st = state(ctx, robot).await?;
-        let Some(pose) = st.pose else { continue };
-        travelled += (pose.x - last.x).hypot(pose.y - last.y);
-        last = pose;
-        final_pose = pose;
-        let dev = path
-            .windows(2)
-            .map(|w| closest_on_segment((pose.x, pose.y), w[0], w[1]).1)
-            .fold(f64::INFINITY, f64::min);
-        deviations.push(dev);
-        clearance = clearance.min(floor.clearance(pose.x, pose.y));
-        let Some(t) = tracker.command(&path, pose) else {
-            completed = true;
-            break;
-        };
-        publisher.send(t.linear, t.angular).await?;
-        next += PERIOD;
-        tokio::time::sleep_until(next).await;
     }
-    publisher.send(0.0, 0.0).await?;
-    let elapsed = start.elapsed().as_secs_f64();
+    let latency_before = first.command_latency.map_or(0, |l| l.count);
+    let request = DriveRequest {
+        goal_m: [8.0, 8.0],
+        speed_m_s: Some(0.5),
+        timeout_s: Some(timeout_s),
+    };
+    let reply: DriveReply = meshlink::query::call(
+        &ctx.session,
+        &keys::twin_drive(robot),
+        &request,
+        Duration::from_secs_f64(timeout_s + 10.0),
+    )
+    .await
+    .with_context(|| format!("driving `{robot}` to B through the twin"))?;
     let after = state(ctx, robot).await?;
     let lat = after.command_latency.unwrap_or_default();
     let summary = json!({
-        "experiment": "jackal-a-b", "robot": robot, "completed": completed,
-        "waypoints": path.len(), "duration_s": elapsed,
-        "final_distance_to_b_m": (final_pose.x - goal.0).hypot(final_pose.y - goal.1),
-        "mean_lateral_deviation_m": mean(&deviations), "max_lateral_deviation_m": max(&deviations),
-        "min_clearance_m": clearance, "robot_radius_m": radius,
-        "obstacles_avoided": clearance > radius, "mean_speed_m_s": travelled / elapsed,
+        "experiment": "jackal-a-b", "robot": robot, "completed": reply.completed,
+        "waypoints": reply.path_m.len(), "duration_s": reply.duration_s,
+        "final_distance_to_b_m": reply.final_distance_m,
+        "mean_lateral_deviation_m": reply.mean_lateral_deviation_m,
+        "max_lateral_deviation_m": reply.max_lateral_deviation_m,
+        "min_clearance_m": reply.min_clearance_m, "robot_radius_m": reply.robot_radius_m,
+        "obstacles_avoided": reply.min_clearance_m > reply.robot_radius_m,
+        "mean_speed_m_s": reply.mean_speed_m_s,
         "command_to_mirror_latency_ms": {"count": lat.count.saturating_sub(latency_before),
             "mean": lat.mean_ms, "min": lat.min_ms, "max": lat.max_ms, "std": lat.std_ms},
     });
@@ -403,7 +374,7 @@ pub async fn a_to_b(ctx: &Ctx, robot: &str, timeout_s: f64) -> anyhow::Result<()
     } else {
         print_table_5(&summary);
     }
-    if !completed {
+    if !reply.completed {
         bail!("the jackal did not reach B within {timeout_s:.0} s");
     }
     Ok(())

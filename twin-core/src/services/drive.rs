@@ -1,0 +1,232 @@
+//! `twin/<robot>/drive`: seed 001's "virtual controls real" as a twin service. The twin plans
+//! the mobile robot's path on its floor (`planning::mobile::plan_floor`, around the floor's
+//! obstacles inflated by the body radius), then tracks it by pure pursuit on the mirrored pose,
+//! sending a twist command every 50 ms (each holds 0.3 s: if the twin stops, the robot stops),
+//! and answers with the path, completion, the lateral deviation from the path, the clearance
+//! and the mean speed.
+//!
+//! Errors: `bad_request`, `unknown_robot`, `not_mobile`, `offline`, `replayed`,
+//! `unreachable` (the start or goal is blocked, or no path), `link` (a command could not be
+//! sent).
+
+use std::time::{Duration, Instant};
+
+use kinematics::diff_drive::DiffDrive;
+use meshlink::publish::send_command;
+use planning::mobile::{closest_on_segment, plan_floor, Floor, PurePursuit};
+use protocol::keys::{self, ParsedKey};
+use protocol::messages::command::{CommandHeader, TwistCommand};
+use protocol::messages::twin::{DriveReply, DriveRequest};
+use protocol::{Command, ErrorCode, RobotKind};
+use zenoh::key_expr::KeyExpr;
+use zenoh::Session;
+
+use super::{encode_reply, error_reply, unknown_robot, ServiceReply};
+use crate::mirror::Mirror;
+use crate::services::plan::request;
+
+/// The tracking loop's period.
+const PERIOD: Duration = Duration::from_millis(50);
+/// How long each twist holds on the robot.
+const HOLD_S: f64 = 0.3;
+/// The planner's grid, m.
+const CELL_M: f64 = 0.05;
+/// Margin added to the body radius when inflating the obstacles, m.
+const MARGIN_M: f64 = 0.05;
+
+/// A planned drive.
+struct Route<'a> {
+    robot: &'a str,
+    floor: Floor,
+    radius: f64,
+    goal: (f64, f64),
+    path: Vec<(f64, f64)>,
+    tracker: PurePursuit,
+    start: protocol::messages::telemetry::Pose2D,
+    timeout_s: f64,
+}
+
+/// The drive service: the twin's session and mirror, the issuer of its commands.
+#[derive(Debug, Clone)]
+pub struct Driver {
+    /// The twin's session (commands).
+    pub session: Session,
+    /// The mirror (the tracked pose).
+    pub mirror: std::sync::Arc<Mirror>,
+    /// Issuer in the command headers.
+    pub issuer: String,
+}
+
+impl Driver {
+    /// Answers one `twin/<robot>/drive` query (as long as the drive takes).
+    pub async fn answer(&self, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> ServiceReply {
+        match self.run(key_expr, payload).await {
+            Ok(r) | Err(r) => r,
+        }
+    }
+
+    async fn run(
+        &self,
+        key_expr: &KeyExpr<'_>,
+        payload: Option<&[u8]>,
+    ) -> Result<ServiceReply, ServiceReply> {
+        let route = self.prepare(key_expr, payload)?;
+        let robot = route.robot;
+        let doc = self.track(route).await?;
+        Ok(encode_reply(&keys::twin_drive(robot), &doc))
+    }
+
+    /// Checks the request and the robot, plans the path.
+    fn prepare<'k>(
+        &self,
+        key_expr: &'k KeyExpr<'_>,
+        payload: Option<&[u8]>,
+    ) -> Result<Route<'k>, ServiceReply> {
+        let robot = match keys::parse(key_expr.as_str()) {
+            Some(ParsedKey::TwinService { robot, .. }) if !robot.contains('*') => robot,
+            _ => {
+                return Err(error_reply(
+                    ErrorCode::BadRequest,
+                    format!(
+                        "`drive` answers for one robot: query twin/<robot>/drive, not {key_expr}"
+                    ),
+                ))
+            }
+        };
+        let req: DriveRequest = request(payload, "{\"goal_m\":[8,8]}")?;
+        let state = self
+            .mirror
+            .state(robot)
+            .ok_or_else(|| unknown_robot(&self.mirror, robot))?;
+        let Some(base) = state.kind.description().mobile_base.as_ref() else {
+            return Err(error_reply(
+                ErrorCode::NotMobile,
+                format!(
+                    "robot `{robot}` is a {}: it has no mobile base to drive",
+                    state.kind
+                ),
+            ));
+        };
+        crate::execute::dispatchable(robot, &state)?;
+        let Some(p0) = state.pose else {
+            return Err(error_reply(
+                ErrorCode::Offline,
+                format!("robot `{robot}` has no mirrored pose yet"),
+            ));
+        };
+        let scene = planning::scene::default_placed(RobotKind::Jackal)
+            .map_err(|e| error_reply(ErrorCode::Internal, e.to_string()))?;
+        let floor = Floor::from_scene(&scene);
+        let radius = base.body_radius_m;
+        let goal = (req.goal_m[0], req.goal_m[1]);
+        let path = plan_floor(&floor, (p0.x, p0.y), goal, radius + MARGIN_M, CELL_M)
+            .map_err(|e| error_reply(ErrorCode::Unreachable, format!("robot `{robot}`: {e}")))?;
+        let tracker = PurePursuit {
+            lookahead_m: 0.5,
+            speed_m_s: req.speed_m_s.unwrap_or(0.5),
+            goal_tolerance_m: 0.05,
+            drive: DiffDrive::jackal(),
+        };
+        Ok(Route {
+            robot,
+            floor,
+            radius,
+            goal,
+            path,
+            tracker,
+            start: p0,
+            timeout_s: req.timeout_s.unwrap_or(120.0),
+        })
+    }
+
+    /// Tracks the route until the goal or the timeout: the reply.
+    async fn track(&self, route: Route<'_>) -> Result<DriveReply, ServiceReply> {
+        let Route {
+            robot,
+            floor,
+            radius,
+            goal,
+            path,
+            tracker,
+            start: p0,
+            timeout_s,
+        } = route;
+        // The first (stopping) twist checks that the robot's controller listens; the loop's
+        // twists go through one declared publisher.
+        send_command(
+            &self.session,
+            robot,
+            &Command::Twist(self.twist(0.0, 0.0)),
+            Duration::from_secs(1),
+        )
+        .await
+        .map_err(|e| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}")))?;
+        let publisher = meshlink::TypedPublisher::<TwistCommand>::command(&self.session, robot)
+            .await
+            .map_err(|e| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}")))?;
+        let send = |linear: f64, angular: f64| {
+            let doc = self.twist(linear, angular);
+            let publisher = &publisher;
+            async move {
+                publisher
+                    .put(&doc)
+                    .await
+                    .map_err(|e| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}")))
+            }
+        };
+        let start = Instant::now();
+        let mut next = tokio::time::Instant::now();
+        let (mut deviations, mut clearance, mut travelled) = (Vec::new(), f64::INFINITY, 0.0);
+        let (mut last, mut completed) = (p0, false);
+        while start.elapsed().as_secs_f64() < timeout_s {
+            let Some(pose) = self.mirror.state(robot).and_then(|s| s.pose) else {
+                break;
+            };
+            travelled += (pose.x - last.x).hypot(pose.y - last.y);
+            last = pose;
+            let dev = path
+                .windows(2)
+                .map(|w| closest_on_segment((pose.x, pose.y), w[0], w[1]).1)
+                .fold(f64::INFINITY, f64::min);
+            deviations.push(dev);
+            clearance = clearance.min(floor.clearance(pose.x, pose.y));
+            let Some(t) = tracker.command(&path, pose) else {
+                completed = true;
+                break;
+            };
+            send(t.linear, t.angular).await?;
+            next += PERIOD;
+            tokio::time::sleep_until(next).await;
+        }
+        send(0.0, 0.0).await?;
+        let elapsed = start.elapsed().as_secs_f64().max(1e-9);
+        let mean = deviations.iter().sum::<f64>() / deviations.len().max(1) as f64;
+        let max = deviations.iter().copied().fold(0.0, f64::max);
+        let doc = DriveReply {
+            robot: robot.to_owned(),
+            completed,
+            path_m: path.iter().map(|p| [p.0, p.1]).collect(),
+            duration_s: elapsed,
+            final_distance_m: (last.x - goal.0).hypot(last.y - goal.1),
+            mean_lateral_deviation_m: mean,
+            max_lateral_deviation_m: max,
+            min_clearance_m: if clearance.is_finite() {
+                clearance
+            } else {
+                0.0
+            },
+            robot_radius_m: radius,
+            mean_speed_m_s: travelled / elapsed,
+        };
+        Ok(doc)
+    }
+
+    fn twist(&self, linear: f64, angular: f64) -> TwistCommand {
+        TwistCommand {
+            header: CommandHeader::now(&self.issuer),
+            linear,
+            angular,
+            timeout_s: HOLD_S,
+        }
+    }
+}
