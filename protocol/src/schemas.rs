@@ -97,7 +97,7 @@ mod tests {
     #[test]
     fn every_document_has_a_schema_with_its_envelope() {
         let all = all();
-        assert_eq!(all.len(), 33);
+        assert_eq!(all.len(), 35);
         let mut names: Vec<&str> = all.iter().map(|a| a.0).collect();
         names.sort_unstable();
         names.dedup();
