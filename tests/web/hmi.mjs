@@ -152,8 +152,11 @@ await step('execute from the page', async () => {
   await page.waitForFunction(() => /executing|accepted/.test((document.querySelector('dd[data-k="motion"]') || {}).textContent || ''), null, { timeout: 15000 });
 });
 const jointsA = await page.textContent('dd[data-k="joints"]');
-await page.waitForTimeout(300);
-const jointsB = await page.textContent('dd[data-k="joints"]');
+// The motion starts at the controller's next tick and eases in: wait (up to 5 s) for the
+// shown joints to change rather than sampling them once.
+const jointsB = await page.waitForFunction(
+  (before) => { const t = (document.querySelector('dd[data-k="joints"]') || {}).textContent; return t && t !== before ? t : false; },
+  jointsA, { timeout: 5000 }).then(h => h.jsonValue()).catch(() => jointsA);
 const tickAfter = await page.textContent('dd[data-k="tick"]');
 out.values = { joints_before: jointsA, joints_after: jointsB, tick_before: tickBefore, tick_after: tickAfter };
 if (jointsA === jointsB || tickBefore === tickAfter) fail('values update over time', JSON.stringify(out.values));
