@@ -17,8 +17,8 @@ pub async fn serial() -> tokio::sync::MutexGuard<'static, ()> {
 
 /// A TCP port on 127.0.0.1 that was free a moment ago (bound and released: another process
 /// may take it before the caller binds it). The harness's own processes listen on port 0 and
-/// report the port they got ([`Proc::listening_port`]); this is left for the third-party
-/// servers (zenohd routers, Python devices) and the PLC ports that cannot report theirs.
+/// report the port they got ([`Proc::listening_port`], and zenohd likewise); this is left for
+/// the Python device servers and the emulated PLC's ports, which do not report theirs.
 #[must_use]
 pub fn free_port() -> u16 {
     TcpListener::bind("127.0.0.1:0")
@@ -122,7 +122,12 @@ impl Proc {
         let err = file.try_clone().unwrap_or_else(|e| panic!("{e}"));
         let child = Command::new(path)
             .args(args)
-            .env("RUST_LOG", "info,zenoh=warn")
+            // Zenoh's own line `Zenoh can be reached at: <locator>` stays in (zenohd's bound
+            // ports are read from it).
+            .env(
+                "RUST_LOG",
+                "info,zenoh=warn,zenoh::net::runtime::orchestrator=info",
+            )
             .stdout(Stdio::from(file))
             .stderr(Stdio::from(err))
             .spawn()

@@ -305,7 +305,6 @@ fn shipped_mapping(dir: &std::path::Path, file: &str, robot: &str, address: &str
 #[tokio::test(flavor = "multi_thread")]
 async fn the_emulated_plc_serves_modbus_and_opcua_clients_and_bridges_back_into_the_twin() {
     let _serial = twinmesh_tests::serial().await;
-    let (mb, ua) = (free_port(), free_port());
     let mut mesh = Mesh::twin();
     let maps = workspace_root().join("deploy/mappings");
     mesh.agent(
@@ -313,17 +312,25 @@ async fn the_emulated_plc_serves_modbus_and_opcua_clients_and_bridges_back_into_
         "cell-1",
         &[
             "--plc-listen",
-            &format!("127.0.0.1:{mb}"),
+            "127.0.0.1:0",
             "--plc-mapping",
             &maps.join("wiring7-plc.toml").display().to_string(),
             "--plc-listen",
-            &format!("127.0.0.1:{ua}"),
+            "127.0.0.1:0",
             "--plc-mapping",
             &maps.join("wiring7-opcua.toml").display().to_string(),
         ],
     );
-    wait_listening(mb, Duration::from_secs(20));
-    wait_listening(ua, Duration::from_secs(20));
+    // The agent logs the ports its PLC listeners got.
+    let agent = mesh.procs.last_mut().unwrap();
+    let mb = agent.logged_port(
+        "PLC serving Modbus TCP on 127.0.0.1:",
+        Duration::from_secs(20),
+    );
+    let ua = agent.logged_port(
+        "PLC serving OPC UA on opc.tcp://127.0.0.1:",
+        Duration::from_secs(20),
+    );
     let s = session(&mesh.endpoint()).await;
     let cell = wait_for(Duration::from_secs(20), "cell-1 mirrored", || async {
         twin_state(&s, "cell-1").await.filter(|st| st.online)

@@ -14,7 +14,7 @@ use std::time::Duration;
 
 use protocol::keys;
 use protocol::messages::twin::{TwinState, TwinStats};
-use twinmesh_tests::{free_port, wait_for, wait_listening, workspace_root, zenohd, Proc};
+use twinmesh_tests::{wait_for, workspace_root, zenohd, Proc};
 
 fn run(program: &str, args: &[&str]) -> String {
     let out = Command::new(program)
@@ -112,27 +112,28 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
     let c = certs.display().to_string();
     let certs_sh = workspace_root().join("deploy/certs.sh");
     run(certs_sh.to_str().unwrap(), &[&c]);
-    let (pc, pe) = (free_port(), free_port());
-    let _cloud = router(
+    // Each router listens on a port its listener chooses and logs it.
+    const REACHED: &str = "Zenoh can be reached at: tls/127.0.0.1:";
+    let mut cloud = router(
         "zenohd-cloud",
         "router-cloud.json5",
         &["cloud", "--sites", "a,b"],
         &certs,
-        &[format!("--cfg=listen/endpoints:[\"tls/127.0.0.1:{pc}\"]")],
+        &["--cfg=listen/endpoints:[\"tls/127.0.0.1:0\"]".to_owned()],
     );
-    wait_listening(pc, Duration::from_secs(30));
-    let _edge = router(
+    let pc = cloud.logged_port(REACHED, Duration::from_secs(30));
+    let mut edge = router(
         "zenohd-edge-a",
         "router-edge.json5",
         &["edge", "--site", "a"],
         &certs,
         &[
-            format!("--cfg=listen/endpoints:[\"tls/127.0.0.1:{pe}\"]"),
+            "--cfg=listen/endpoints:[\"tls/127.0.0.1:0\"]".to_owned(),
             format!("--cfg=connect/endpoints:[\"tls/127.0.0.1:{pc}\"]"),
         ],
     );
-    // Clients give up if their router is not there yet.
-    wait_listening(pe, Duration::from_secs(30));
+    // Clients give up if their router is not there yet: the logged port is a bound listener.
+    let pe = edge.logged_port(REACHED, Duration::from_secs(30));
     let twin_conf = client(&certs, "twin-core", pc);
     let operator = client(&certs, "operator", pc);
     let edge_a = client(&certs, "edge-a", pe);

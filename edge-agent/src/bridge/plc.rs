@@ -239,11 +239,14 @@ pub async fn serve(
     map: &Mapping,
 ) -> Result<(Plc, PlcServer), PlcError> {
     let listener = tokio::net::TcpListener::bind(addr).await?;
+    // The bound address (port 0 in `addr`: the port the listener got), logged for whoever
+    // started the agent.
+    let addr = listener.local_addr()?;
     match map.source {
         Source::Modbus => {
             let bank = RegisterBank::new(u16::MAX);
             let plc = Plc::new(Store::Registers(bank.clone()), map.clone());
-            tracing::info!(%addr, "PLC serving Modbus TCP");
+            tracing::info!("PLC serving Modbus TCP on {addr}");
             let task = tokio::spawn(async move {
                 if let Err(e) = bank.serve(listener, std::future::pending()).await {
                     tracing::warn!("PLC Modbus server: {e}");
