@@ -113,7 +113,7 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
     let certs_sh = workspace_root().join("deploy/certs.sh");
     run(certs_sh.to_str().unwrap(), &[&c]);
     // Each router listens on a port its listener chooses and logs it.
-    const REACHED: &str = "Zenoh can be reached at: tls/127.0.0.1:";
+    let reached = "Zenoh can be reached at: tls/127.0.0.1:";
     let mut cloud = router(
         "zenohd-cloud",
         "router-cloud.json5",
@@ -121,7 +121,7 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
         &certs,
         &["--cfg=listen/endpoints:[\"tls/127.0.0.1:0\"]".to_owned()],
     );
-    let pc = cloud.logged_port(REACHED, Duration::from_secs(30));
+    let pc = cloud.logged_port(reached, Duration::from_secs(30));
     let mut edge = router(
         "zenohd-edge-a",
         "router-edge.json5",
@@ -133,7 +133,7 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
         ],
     );
     // Clients give up if their router is not there yet: the logged port is a bound listener.
-    let pe = edge.logged_port(REACHED, Duration::from_secs(30));
+    let pe = edge.logged_port(reached, Duration::from_secs(30));
     let twin_conf = client(&certs, "twin-core", pc);
     let operator = client(&certs, "operator", pc);
     let edge_a = client(&certs, "edge-a", pe);
