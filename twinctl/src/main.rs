@@ -1,10 +1,8 @@
 //! `twinctl`: the Twinmesh operator CLI over Zenoh.
 
 mod analytics;
-mod bench;
 mod closed_loop;
 mod control;
-mod experiment;
 mod inspect;
 mod kin;
 mod render;
@@ -90,22 +88,14 @@ enum Command {
     /// command-to-mirror latency the twin measured.
     Teleop(teleop::TeleopArgs),
     /// Run a seed experiment through the twin (`jetcobot-12`: seed 002's 12 planning trials).
-    Experiment(experiment::ExperimentArgs),
+    Experiment(twinlab::experiment::ExperimentArgs),
     /// Benchmarks that print a table and write a results file.
     #[command(subcommand)]
-    Bench(bench::BenchCommand),
+    Bench(twinlab::bench::BenchCommand),
 }
 
-/// What every subcommand gets.
-#[derive(Debug)]
-pub struct Ctx {
-    /// The process's Zenoh session.
-    pub session: zenoh::Session,
-    /// JSON output.
-    pub json: bool,
-    /// Reply timeout.
-    pub timeout: Duration,
-}
+/// What every subcommand gets (shared with the experiments and benchmarks).
+pub use twinlab::Ctx;
 
 fn main() -> std::process::ExitCode {
     meshlink::init_tracing_with("warn,zenoh=error");
@@ -124,7 +114,7 @@ fn real_main() -> anyhow::Result<()> {
     runtime.block_on(async move {
         // Benchmarks start their own processes and sessions.
         if let Command::Bench(b) = cli.command {
-            return bench::run(b, &cli.zenoh).await;
+            return twinlab::bench::run(b, &cli.zenoh).await;
         }
         if cli.zenoh.is_unconfigured() {
             cli.zenoh.connect = vec!["tcp/127.0.0.1:7447".into()];
@@ -166,7 +156,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Fault(a) => control::fault(&ctx, &a).await,
             Command::Diagnosis(a) => analytics::diagnosis(&ctx, &a).await,
             Command::Clamp(a) => analytics::clamp(&ctx, &a).await,
-            Command::Experiment(a) => experiment::run(&ctx, &a).await,
+            Command::Experiment(a) => twinlab::experiment::run(&ctx, &a).await,
             Command::Bench(_) => unreachable!("handled above"),
         };
         let _ = ctx.session.close().await;

@@ -2,8 +2,6 @@
 
 use std::fmt::Write as _;
 
-use comfy_table::presets::UTF8_BORDERS_ONLY;
-use comfy_table::{Cell, Table};
 use protocol::messages::twin::TwinState;
 use protocol::robots::JointType;
 
@@ -19,13 +17,7 @@ pub const ROBOT_COLUMNS: [&str; 8] = [
     "trajectory",
 ];
 
-/// A table with the house style.
-pub fn table(header: &[&str]) -> Table {
-    let mut t = Table::new();
-    t.load_preset(UTF8_BORDERS_ONLY);
-    t.set_header(header.iter().map(Cell::new));
-    t
-}
+pub use twinlab::table;
 
 /// Age of the newest telemetry, ms.
 pub fn age_ms(s: &TwinState) -> f64 {

@@ -17,8 +17,8 @@ use protocol::keys;
 use protocol::messages::twin::TwinState;
 use serde_json::json;
 
-use crate::control::TwistStream;
 use crate::{render, Ctx};
+use twinlab::TwistStream;
 
 /// `twinctl teleop`
 #[derive(Debug, clap::Args)]

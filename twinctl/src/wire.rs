@@ -30,10 +30,7 @@ pub struct WireArgs {
     max_s: f64,
 }
 
-/// An optional figure with `digits` decimals, `-` when absent.
-pub(crate) fn opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or_else(|| "-".to_owned(), |x| format!("{x:.digits$}"))
-}
+use twinlab::opt;
 
 /// The per-segment table.
 fn table(report: &WireReport) -> comfy_table::Table {

@@ -22,8 +22,8 @@ use protocol::messages::telemetry::Pose2D;
 use protocol::messages::twin::{DriveReply, DriveRequest, TwinState};
 use serde_json::json;
 
-use crate::control::TwistStream;
-use crate::{render, Ctx};
+use crate::TwistStream;
+use crate::{table, Ctx};
 
 /// The control period of the experiments' command loops.
 const PERIOD: Duration = Duration::from_millis(50);
@@ -131,7 +131,7 @@ struct Errors<'a> {
 }
 
 fn print_infinity(e: &Errors<'_>, straight_s: f64) {
-    let mut t = render::table(&["seed 001, Figures 7-8", "seed", "twinmesh"]);
+    let mut t = table(&["seed 001, Figures 7-8", "seed", "twinmesh"]);
     t.add_row(vec![
         "max position error".into(),
         "12.0 cm".into(),
@@ -287,7 +287,7 @@ fn print_table_5(s: &serde_json::Value) {
             .as_f64()
             .unwrap_or(f64::NAN)
     };
-    let mut t = render::table(&["seed 001, Table 5", "seed", "twinmesh"]);
+    let mut t = table(&["seed 001, Table 5", "seed", "twinmesh"]);
     t.add_row(vec![
         "virtual controls real: average deviation".into(),
         "0.15 m".into(),

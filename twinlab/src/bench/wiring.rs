@@ -66,7 +66,7 @@ fn table(r: &WireReport) -> anyhow::Result<String> {
             )?;
         }
     }
-    let f = crate::wire::opt;
+    let f = crate::opt;
     writeln!(table, "\n| segment | cable mm | length m | planning ms | min clearance mm | opening % | predicted mA | max measured mA | duration s | deviation max mm | deviation RMS mm | completed |")?;
     writeln!(
         table,

@@ -11,7 +11,7 @@ use protocol::messages::twin::{ExecuteReply, ExecuteRequest, PlanGoal, PlanOptio
 use serde_json::json;
 
 use super::{mean_std, pearson, Experiment};
-use crate::{render, Ctx};
+use crate::{table, Ctx};
 
 async fn execute(ctx: &Ctx, robot: &str, goal: &[f64], seed: u64) -> anyhow::Result<ExecuteReply> {
     let request = ExecuteRequest {
@@ -150,7 +150,7 @@ fn print_tables(
     sf: &super::SeedFigures,
 ) {
     let ok = summary["succeeded"].as_u64().unwrap_or(0);
-    let mut t = render::table(&[
+    let mut t = table(&[
         "trial",
         "ok",
         "plan ms",
@@ -198,7 +198,7 @@ fn print_summary(
         let s = summary[k]["std"].as_f64().unwrap_or(f64::NAN);
         (m, s)
     };
-    let mut s = render::table(&["Table 3 column", "seed 002", "twinmesh (mean +- std)"]);
+    let mut s = table(&["Table 3 column", "seed 002", "twinmesh (mean +- std)"]);
     let row =
         |s: &mut comfy_table::Table, name: &str, seed: String, (m, sd): (f64, f64), d: usize| {
             s.add_row(vec![name.to_owned(), seed, format!("{m:.d$} +- {sd:.d$}")]);

@@ -16,7 +16,7 @@ use protocol::keys;
 use protocol::messages::twin::{PlanGoal, PlanOptionsDoc, PlanReply, PlanRequest, TwinState};
 use serde::Deserialize;
 
-use crate::render;
+use crate::table;
 use crate::Ctx;
 
 /// `twinctl experiment`
@@ -136,7 +136,7 @@ fn print_text(trials: &[serde_json::Value], sf: &SeedFigures, summary: &serde_js
     let (dm, dsd) = (f(&["duration_s", "mean"]), f(&["duration_s", "std"]));
     let r = f(&["pearson_waypoints_duration"]);
     let ok = summary["succeeded"].as_u64().unwrap_or(0);
-    let mut t = render::table(&["trial", "ok", "planning ms", "waypoints", "duration s"]);
+    let mut t = table(&["trial", "ok", "planning ms", "waypoints", "duration s"]);
     for tr in trials {
         t.add_row(vec![
             tr["name"].as_str().unwrap_or("?").to_owned(),
@@ -155,7 +155,7 @@ fn print_text(trials: &[serde_json::Value], sf: &SeedFigures, summary: &serde_js
         ]);
     }
     println!("{t}");
-    let mut s = render::table(&["Table 3 column", "seed 002", "twinmesh"]);
+    let mut s = table(&["Table 3 column", "seed 002", "twinmesh"]);
     s.add_row(vec![
         "planning time, ms (mean +- std)".into(),
         format!(
