@@ -73,6 +73,12 @@ async fn the_example_blueprint_is_laid_end_to_end_and_a_bad_one_is_refused() {
             "w1",
             "--blueprint",
             &example.display().to_string(),
+            // Each grip's contact differs from the model's by a seeded draw (8 % spread of
+            // the contact current, about 3 mA per sigma on the thickest cable): the default
+            // 5 mA margin below the damage level let one grip in about five trip the
+            // over-current interlock. 10 mA covers three sigma.
+            "--margin-ma",
+            "10",
         ],
         Duration::from_secs(600),
     );

@@ -45,6 +45,10 @@ use crate::services::plan::{arm_robot, request};
 use crate::services::rehearse::control_rate;
 use crate::services::{encode_reply, error_reply, ServiceReply};
 
+#[cfg(test)]
+#[path = "wire_tests.rs"]
+mod tests;
+
 /// Opening of the gripper while it is not holding a cable, %.
 const OPEN_PCT: f64 = 100.0;
 /// How long the gripper may take to reach a commanded opening, s.
