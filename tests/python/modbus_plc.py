@@ -1,6 +1,6 @@
 """A pymodbus TCP server playing a PLC (third-party peer of the Modbus bridge tests).
 
-    python3 modbus_plc.py <port>
+    python3 modbus_plc.py <port>      (0: any free port; prints `port=<n>` once it serves)
 
 Each of the four tables has 256 entries, all zero except:
 - holding registers 0-1: 1234.5 as a big-endian f32 (ABCD; a rail position in mm);
@@ -15,7 +15,7 @@ import struct
 import sys
 
 from pymodbus.datastore import ModbusDeviceContext, ModbusSequentialDataBlock, ModbusServerContext
-from pymodbus.server import StartAsyncTcpServer
+from pymodbus.server import ModbusTcpServer
 
 port = int(sys.argv[1])
 holding = [0] * 256
@@ -35,4 +35,16 @@ ctx = ModbusServerContext(
     ),
     single=True,
 )
-asyncio.run(StartAsyncTcpServer(context=ctx, address=("127.0.0.1", port)))
+
+
+async def main():
+    server = ModbusTcpServer(context=ctx, address=("127.0.0.1", port))
+    serving = asyncio.create_task(server.serve_forever())
+    # The listener's own port (pymodbus binds before serve_forever's first await returns).
+    while server.transport is None:
+        await asyncio.sleep(0.01)
+    print(f"port={server.transport.sockets[0].getsockname()[1]}", flush=True)
+    await serving
+
+
+asyncio.run(main())

@@ -1,12 +1,12 @@
 """An asyncua OPC UA server playing the cell's OPC UA side (third-party peer of the bridge
 tests).
 
-    python3 opcua_server.py <port>
+    python3 opcua_server.py <port>    (0: any free port)
 
 Endpoint opc.tcp://127.0.0.1:<port>/twin, security None, anonymous. Namespace 2 holds
 `ns=2;s=Robot.Rail` (Double, 1.2345, m), `ns=2;s=Robot.Joint1` (Double, degrees: counts
 0, 1, ... 89 and again, one step every 50 ms) and the writable command `ns=2;s=Cmd.EStop`
-(Boolean). Prints `ready` when it serves and `estop=<value>` whenever the command changes.
+(Boolean). Prints `port=<n>` and `ready` when it serves and `estop=<value>` whenever the command changes.
 """
 import asyncio
 import sys
@@ -29,6 +29,12 @@ async def main():
     estop = await robot.add_variable(ua.NodeId("Cmd.EStop", idx), "EStop", False, ua.VariantType.Boolean)
     await estop.set_writable()
     async with server:
+        # With port 0 the listener chose the port: the endpoint descriptions (written before
+        # the bind) get it too, so clients that follow GetEndpoints connect to it.
+        bound = server.bserver._server.sockets[0].getsockname()[1]
+        for ep in await server.iserver.get_endpoints():
+            ep.EndpointUrl = f"opc.tcp://127.0.0.1:{bound}/twin"
+        print(f"port={bound}", flush=True)
         print("ready", flush=True)
         last = None
         k = 0

@@ -1,7 +1,6 @@
 //! Harness for Twinmesh's integration tests: start the real binaries on 127.0.0.1 with free
 //! ports and multicast scouting off, talk to them over real Zenoh links, and clean up.
 
-use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -13,17 +12,6 @@ use anyhow::{bail, Context};
 pub async fn serial() -> tokio::sync::MutexGuard<'static, ()> {
     static LOCK: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
     LOCK.lock().await
-}
-
-/// A TCP port on 127.0.0.1 that was free a moment ago (bound and released: another process
-/// may take it before the caller binds it). The harness's own processes listen on port 0 and
-/// report the port they got ([`Proc::listening_port`], and zenohd likewise); this is left for
-/// the Python device servers and the emulated PLC's ports, which do not report theirs.
-#[must_use]
-pub fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0")
-        .and_then(|l| l.local_addr())
-        .map_or_else(|e| panic!("no free port on 127.0.0.1: {e}"), |a| a.port())
 }
 
 /// `tcp/127.0.0.1:<port>`

@@ -12,9 +12,7 @@
 
 use std::time::Duration;
 
-use twinmesh_tests::{
-    free_port, session, twin_state, wait_for, wait_listening, workspace_root, Mesh, Proc,
-};
+use twinmesh_tests::{session, twin_state, wait_for, workspace_root, Mesh, Proc};
 
 fn plc(port: u16) -> Proc {
     Proc::start_program(
@@ -52,9 +50,9 @@ fn coil(port: u16, address: u16) -> u16 {
 #[tokio::test(flavor = "multi_thread")]
 async fn a_pymodbus_plc_is_mirrored_and_commanded_through_the_bridge() {
     let _serial = twinmesh_tests::serial().await;
-    let port = free_port();
-    let mut device = plc(port);
-    wait_listening(port, Duration::from_secs(20));
+    // The device listens on a port of its choosing and prints it.
+    let mut device = plc(0);
+    let port = device.logged_port("port=", Duration::from_secs(20));
     let dir = std::env::temp_dir().join(format!("twinmesh-bridge-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mapping = dir.join("plc.toml");
@@ -141,6 +139,7 @@ table = "coil"
         twin_state(&s, "plc-1").await.filter(|st| !st.online)
     })
     .await;
+    // It comes back at its address.
     let _device = plc(port);
     wait_for(Duration::from_secs(20), "plc-1 online again", || async {
         twin_state(&s, "plc-1").await.filter(|st| st.online)
@@ -164,8 +163,7 @@ async fn an_asyncua_server_is_mirrored_through_a_subscription() {
 /// goes offline when the server dies.
 async fn asyncua_server_through_the_bridge(mode: &str) {
     let _serial = twinmesh_tests::serial().await;
-    let port = free_port();
-    let server = Proc::start_program(
+    let mut server = Proc::start_program(
         "opcua_server.py",
         std::path::Path::new("python3"),
         &[
@@ -173,10 +171,10 @@ async fn asyncua_server_through_the_bridge(mode: &str) {
                 .join("tests/python/opcua_server.py")
                 .display()
                 .to_string(),
-            port.to_string(),
+            "0".to_owned(),
         ],
     );
-    wait_listening(port, Duration::from_secs(30));
+    let port = server.logged_port("port=", Duration::from_secs(30));
     let dir = std::env::temp_dir().join(format!("twinmesh-bridge-ua-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mapping = dir.join("ua.toml");
