@@ -152,11 +152,9 @@ await step('execute from the page', async () => {
   await page.waitForFunction(() => /executing|accepted/.test((document.querySelector('dd[data-k="motion"]') || {}).textContent || ''), null, { timeout: 15000 });
 });
 const jointsA = await page.textContent('dd[data-k="joints"]');
-// The motion starts at the controller's next tick and eases in: wait (up to 5 s) for the
-// shown joints to change rather than sampling them once.
-const jointsB = await page.waitForFunction(
-  (before) => { const t = (document.querySelector('dd[data-k="joints"]') || {}).textContent; return t && t !== before ? t : false; },
-  jointsA, { timeout: 5000 }).then(h => h.jsonValue()).catch(() => jointsA);
+// Sampled while the motion runs (waiting longer lets it finish before the e-stop below).
+await page.waitForTimeout(300);
+const jointsB = await page.textContent('dd[data-k="joints"]');
 const tickAfter = await page.textContent('dd[data-k="tick"]');
 out.values = { joints_before: jointsA, joints_after: jointsB, tick_before: tickBefore, tick_after: tickAfter };
 if (jointsA === jointsB || tickBefore === tickAfter) fail('values update over time', JSON.stringify(out.values));
@@ -168,8 +166,10 @@ await step('the page shows the e-stop engaged', () => page.waitForFunction(
 out.estop_status = await page.textContent('dd[data-k="e-stop"]');
 await step('the e-stop alarm is listed', () => page.waitForFunction(
   () => /estop/i.test(document.querySelector('#alarms').textContent), null, { timeout: 5000 }));
+// The reply comes after the twin re-estimates the servo model from the measured motion (a
+// debug build on two shared cores took over 15 s once): wait up to 60 s.
 out.execute_result = await step('the execute reports the abort', () => page.waitForFunction(
-  () => /not completed|failed/.test(document.querySelector('#result').textContent), null, { timeout: 15000 }).then(() => page.textContent('#result')));
+  () => /not completed|failed/.test(document.querySelector('#result').textContent), null, { timeout: 60000 }).then(() => page.textContent('#result')));
 
 // Another arm kind: its own view, its URDF model drawn link by link, a plan from the page.
 if (secondArm) {
