@@ -278,6 +278,14 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
     .await;
     let out = twinctl(&operator, &["estop", "a-1", "--release"]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
+    // The controller reports the release before the next motion is sent (a trajectory that
+    // reaches it while it is still e-stopped is refused).
+    wait_for(Duration::from_secs(5), "a-1 released", || async {
+        state(&s, "a-1")
+            .await
+            .filter(|st| st.status.as_ref().is_some_and(|x| !x.estop))
+    })
+    .await;
     let out = twinctl(
         &operator,
         &[
