@@ -2,6 +2,7 @@
 //! own, and the test as the robot: it catches the trajectory on `fleet/<robot>/cmd/trajectory`
 //! and answers through the twin's intake (events and joints), as a controller would.
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -15,7 +16,6 @@ use super::Executor;
 use crate::intake::Intake;
 use crate::mirror::Mirror;
 use crate::services::rehearse::ServoModels;
-use crate::services::ServiceReply;
 use crate::shard::Shard;
 use crate::taps::{TapFeed, Taps};
 use crate::testing::{arm_joints, header, status};
@@ -38,6 +38,8 @@ enum Robot {
 
 struct Fake {
     executor: Executor,
+    /// Trajectories the fake robot's queue could not take.
+    overflow: Arc<AtomicU64>,
     _robot: zenoh::pubsub::Subscriber<()>,
     _keys: tokio::sync::mpsc::Receiver<String>,
 }
@@ -58,9 +60,7 @@ fn event(seq: u64, tick: u64, code: protocol::EventCode, subject: &str) -> (Stri
 }
 
 async fn fake(robot: Robot) -> Fake {
-    let session = meshlink::open_session(&meshlink::ZenohArgs::default())
-        .await
-        .unwrap_or_else(|e| unreachable!("{e}"));
+    let session = crate::testing::lone_session().await;
     let mirror = Arc::new(Mirror::new());
     let taps = Arc::new(Taps::default());
     let (new_keys, keys) = tokio::sync::mpsc::channel(1024);
@@ -80,7 +80,11 @@ async fn fake(robot: Robot) -> Fake {
         intake.receive(&k, &b, None, false, false);
     }
     mirror.set_online(ROBOT, true);
-    let (tx, rx) = tokio::sync::mpsc::unbounded_channel::<JointTrajectory>();
+    // Bounded, overflow counted (and checked after every execution): the fake robot's
+    // subscriber never blocks a Zenoh thread.
+    let (tx, rx) = tokio::sync::mpsc::channel::<JointTrajectory>(16);
+    let overflow = Arc::new(AtomicU64::new(0));
+    let full = Arc::clone(&overflow);
     let sub = session
         .declare_subscriber(protocol::keys::command(
             ROBOT,
@@ -88,7 +92,9 @@ async fn fake(robot: Robot) -> Fake {
         ))
         .callback(move |s| {
             if let Ok(t) = protocol::decode::<JointTrajectory>(&s.payload().to_bytes()) {
-                let _ = tx.send(t);
+                if tx.try_send(t).is_err() {
+                    full.fetch_add(1, Ordering::Relaxed);
+                }
             }
         })
         .await
@@ -102,6 +108,7 @@ async fn fake(robot: Robot) -> Fake {
             models: Arc::new(ServoModels::default()),
             issuer: "twin-core/test".into(),
         },
+        overflow,
         _robot: sub,
         _keys: keys,
     }
@@ -111,7 +118,7 @@ async fn fake(robot: Robot) -> Fake {
 async fn play(
     robot: Robot,
     feed: Arc<Intake>,
-    mut rx: tokio::sync::mpsc::UnboundedReceiver<JointTrajectory>,
+    mut rx: tokio::sync::mpsc::Receiver<JointTrajectory>,
 ) {
     let put = |(k, b): (String, Vec<u8>)| {
         feed.receive(&k, &b, Some(protocol::time::now_ns()), false, false);
@@ -185,13 +192,13 @@ fn request(goal: &[f64]) -> Vec<u8> {
 
 async fn execute(f: &Fake, payload: Option<&[u8]>) -> Result<ExecuteReply, ErrorReply> {
     let key = KeyExpr::new("twin/c-1/execute").unwrap_or_else(|e| unreachable!("{e}"));
-    match f.executor.answer(&key, payload).await {
-        ServiceReply::Ok { payload, .. } => Ok(protocol::decode(&payload)
-            .unwrap_or_else(|e| unreachable!("{e}: {}", String::from_utf8_lossy(&payload)))),
-        ServiceReply::Err(bytes) => {
-            Err(protocol::decode(&bytes).unwrap_or_else(|e| unreachable!("{e}")))
-        }
-    }
+    let reply = f.executor.answer(&key, payload).await;
+    assert_eq!(
+        f.overflow.load(Ordering::Relaxed),
+        0,
+        "trajectories overflowed the fake robot's queue"
+    );
+    crate::testing::decoded(reply)
 }
 
 const GOAL: [f64; 6] = [0.5, -0.3, 0.4, 0.2, 0.1, 0.3];

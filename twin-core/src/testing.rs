@@ -81,3 +81,24 @@ pub fn status(robot: &str, kind: RobotKind, seq: u64, estop: bool) -> (String, V
         protocol::encode(&doc).unwrap_or_default(),
     )
 }
+
+/// A service's reply decoded: its document, or the error reply.
+pub fn decoded<T: protocol::Document>(
+    reply: crate::services::ServiceReply,
+) -> Result<T, protocol::messages::twin::ErrorReply> {
+    match reply {
+        crate::services::ServiceReply::Ok { payload, .. } => Ok(protocol::decode(&payload)
+            .unwrap_or_else(|e| unreachable!("{e}: {}", String::from_utf8_lossy(&payload)))),
+        crate::services::ServiceReply::Err(bytes) => {
+            Err(protocol::decode(&bytes).unwrap_or_else(|e| unreachable!("{e}")))
+        }
+    }
+}
+
+/// A Zenoh session of the test's own: a peer on an ephemeral 127.0.0.1 port, no scouting,
+/// connected to nothing (the fake mesh).
+pub async fn lone_session() -> zenoh::Session {
+    meshlink::open_session(&meshlink::ZenohArgs::default())
+        .await
+        .unwrap_or_else(|e| unreachable!("{e}"))
+}

@@ -13,16 +13,13 @@ use super::Wiring;
 use crate::execute::Executor;
 use crate::mirror::Mirror;
 use crate::services::rehearse::ServoModels;
-use crate::services::ServiceReply;
 use crate::taps::Taps;
 use crate::testing::{arm_joints, gripper, status};
 
 const BLUEPRINT: &str = include_str!("../../deploy/blueprints/harness-a.toml");
 
 async fn wiring(interlocks: bool) -> Wiring {
-    let session = meshlink::open_session(&meshlink::ZenohArgs::default())
-        .await
-        .unwrap_or_else(|e| unreachable!("{e}"));
+    let session = crate::testing::lone_session().await;
     let mirror = Arc::new(Mirror::new());
     let now = protocol::time::now_ns();
     for (robot, kind) in [("w-1", RobotKind::Wiring7), ("c-1", RobotKind::Jetcobot)] {
@@ -62,13 +59,7 @@ fn request(blueprint: &str, rehearse_only: bool) -> Vec<u8> {
 
 async fn wire(w: &Wiring, robot: &str, payload: &[u8]) -> Result<WireReport, ErrorReply> {
     let key = KeyExpr::new(format!("twin/{robot}/wire")).unwrap_or_else(|e| unreachable!("{e}"));
-    match w.answer(&key, Some(payload)).await {
-        ServiceReply::Ok { payload, .. } => Ok(protocol::decode(&payload)
-            .unwrap_or_else(|e| unreachable!("{e}: {}", String::from_utf8_lossy(&payload)))),
-        ServiceReply::Err(bytes) => {
-            Err(protocol::decode(&bytes).unwrap_or_else(|e| unreachable!("{e}")))
-        }
-    }
+    crate::testing::decoded(w.answer(&key, Some(payload)).await)
 }
 
 #[tokio::test(flavor = "multi_thread")]

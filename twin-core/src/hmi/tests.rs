@@ -2,7 +2,7 @@
 //! `oneshot`), on a mirror fed directly and a Zenoh session of its own (no peer: the test
 //! itself is the rest of the mesh).
 
-use std::sync::atomic::AtomicU64;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
 use axum::body::Body;
@@ -18,9 +18,7 @@ use crate::mirror::Mirror;
 use crate::testing::{arm_joints, status};
 
 async fn shared() -> Arc<Shared> {
-    let session = meshlink::open_session(&meshlink::ZenohArgs::default())
-        .await
-        .unwrap_or_else(|e| unreachable!("{e}"));
+    let session = crate::testing::lone_session().await;
     let mirror = Arc::new(Mirror::new());
     let now = protocol::time::now_ns();
     for (robot, kind) in [("c-1", RobotKind::Jetcobot), ("u-1", RobotKind::Ur5)] {
@@ -181,7 +179,10 @@ async fn bad_requests_get_their_status_and_code() {
 #[tokio::test(flavor = "multi_thread")]
 async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
     let s = shared().await;
-    let (tx, mut rx) = tokio::sync::mpsc::unbounded_channel::<(String, EStop)>();
+    // Bounded, overflow counted: the robot's subscriber never blocks a Zenoh thread.
+    let (tx, mut rx) = tokio::sync::mpsc::channel::<(String, EStop)>(16);
+    let overflow = Arc::new(AtomicU64::new(0));
+    let full = Arc::clone(&overflow);
     let _robot = s
         .session
         .declare_subscriber(protocol::keys::command(
@@ -190,7 +191,9 @@ async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
         ))
         .callback(move |sample| {
             if let Ok(e) = protocol::decode::<EStop>(&sample.payload().to_bytes()) {
-                let _ = tx.send((sample.key_expr().to_string(), e));
+                if tx.try_send((sample.key_expr().to_string(), e)).is_err() {
+                    full.fetch_add(1, Ordering::Relaxed);
+                }
             }
         })
         .await
@@ -211,4 +214,9 @@ async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
     assert!(e.engage);
     assert!(e.reason.contains("test"), "{}", e.reason);
     assert_eq!(e.header.issuer, "twin-core/test/hmi");
+    assert_eq!(
+        overflow.load(Ordering::Relaxed),
+        0,
+        "e-stops overflowed the queue"
+    );
 }
