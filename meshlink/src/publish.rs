@@ -247,3 +247,61 @@ impl<T: CommandDocument> TypedPublisher<T> {
         Self::declare(session, keys::command(robot, T::KIND), T::KIND.traffic()).await
     }
 }
+
+/// A stream of twist commands for a control loop (teleoperation, the experiments' trackers, the
+/// twin's drive service): opening it sends a stop and waits until the robot's command
+/// subscriber is reachable (so nothing goes into the void); every command then holds for
+/// `hold_s`, so a loop that dies stops the robot.
+#[derive(Debug)]
+pub struct TwistStream {
+    publisher: TypedPublisher<protocol::messages::command::TwistCommand>,
+    issuer: String,
+    hold_s: f64,
+}
+
+impl TwistStream {
+    /// Opens the stream to `robot`, waiting up to `timeout` for its controller.
+    ///
+    /// # Errors
+    /// The robot's command subscriber is not reachable, or Zenoh failed.
+    pub async fn open(
+        session: &Session,
+        robot: &str,
+        issuer: impl Into<String>,
+        hold_s: f64,
+        timeout: std::time::Duration,
+    ) -> Result<Self, LinkError> {
+        let issuer = issuer.into();
+        let stop = Self::twist(&issuer, 0.0, 0.0, hold_s);
+        send_command(session, robot, &Command::Twist(stop), timeout).await?;
+        Ok(Self {
+            publisher: TypedPublisher::command(session, robot).await?,
+            issuer,
+            hold_s,
+        })
+    }
+
+    fn twist(
+        issuer: &str,
+        linear: f64,
+        angular: f64,
+        hold_s: f64,
+    ) -> protocol::messages::command::TwistCommand {
+        protocol::messages::command::TwistCommand {
+            header: protocol::messages::command::CommandHeader::now(issuer),
+            linear,
+            angular,
+            timeout_s: hold_s,
+        }
+    }
+
+    /// Sends one twist.
+    ///
+    /// # Errors
+    /// Zenoh failed.
+    pub async fn send(&self, linear: f64, angular: f64) -> Result<(), LinkError> {
+        self.publisher
+            .put(&Self::twist(&self.issuer, linear, angular, self.hold_s))
+            .await
+    }
+}

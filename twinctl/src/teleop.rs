@@ -12,13 +12,13 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::{bail, Context};
+use meshlink::publish::TwistStream;
 use meshlink::query::get_one;
 use protocol::keys;
 use protocol::messages::twin::TwinState;
 use serde_json::json;
 
 use crate::{render, Ctx};
-use twinlab::TwistStream;
 
 /// `twinctl teleop`
 #[derive(Debug, clap::Args)]
@@ -187,7 +187,8 @@ async fn drive(
     first: TwinState,
 ) -> anyhow::Result<(Vec<f64>, u64)> {
     let hold = 3.0 * period.as_secs_f64();
-    let publisher = TwistStream::open(ctx, robot, "twinctl-teleop", hold).await?;
+    let publisher =
+        TwistStream::open(&ctx.session, robot, "twinctl-teleop", hold, ctx.timeout).await?;
     let mut seen = first.command_latency.map_or(0, |l| l.count);
     let mut latencies = Vec::new();
     let mut sent = 0u64;

@@ -11,9 +11,6 @@
 
 pub mod bench;
 pub mod experiment;
-mod twist;
-
-pub use twist::TwistStream;
 
 use std::time::Duration;
 

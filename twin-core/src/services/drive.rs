@@ -12,12 +12,11 @@
 use std::time::{Duration, Instant};
 
 use kinematics::diff_drive::DiffDrive;
-use meshlink::publish::send_command;
+use meshlink::publish::TwistStream;
 use planning::mobile::{closest_on_segment, plan_floor, Floor, PurePursuit};
 use protocol::keys::{self, ParsedKey};
-use protocol::messages::command::{CommandHeader, TwistCommand};
 use protocol::messages::twin::{DriveReply, DriveRequest};
-use protocol::{Command, ErrorCode, RobotKind};
+use protocol::{ErrorCode, RobotKind};
 use zenoh::key_expr::KeyExpr;
 use zenoh::Session;
 
@@ -151,29 +150,19 @@ impl Driver {
             start: p0,
             timeout_s,
         } = route;
-        // The first (stopping) twist checks that the robot's controller listens; the loop's
-        // twists go through one declared publisher.
-        send_command(
+        // Opening the stream checks that the robot's controller listens (its first twist
+        // stops the robot); each twist holds `HOLD_S`.
+        let link =
+            |e: meshlink::LinkError| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}"));
+        let twists = TwistStream::open(
             &self.session,
             robot,
-            &Command::Twist(self.twist(0.0, 0.0)),
+            &self.issuer,
+            HOLD_S,
             Duration::from_secs(1),
         )
         .await
-        .map_err(|e| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}")))?;
-        let publisher = meshlink::TypedPublisher::<TwistCommand>::command(&self.session, robot)
-            .await
-            .map_err(|e| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}")))?;
-        let send = |linear: f64, angular: f64| {
-            let doc = self.twist(linear, angular);
-            let publisher = &publisher;
-            async move {
-                publisher
-                    .put(&doc)
-                    .await
-                    .map_err(|e| error_reply(ErrorCode::Link, format!("robot `{robot}`: {e}")))
-            }
-        };
+        .map_err(link)?;
         let start = Instant::now();
         let mut next = tokio::time::Instant::now();
         let (mut deviations, mut clearance, mut travelled) = (Vec::new(), f64::INFINITY, 0.0);
@@ -194,11 +183,11 @@ impl Driver {
                 completed = true;
                 break;
             };
-            send(t.linear, t.angular).await?;
+            twists.send(t.linear, t.angular).await.map_err(link)?;
             next += PERIOD;
             tokio::time::sleep_until(next).await;
         }
-        send(0.0, 0.0).await?;
+        twists.send(0.0, 0.0).await.map_err(link)?;
         let elapsed = start.elapsed().as_secs_f64().max(1e-9);
         let mean = deviations.iter().sum::<f64>() / deviations.len().max(1) as f64;
         let max = deviations.iter().copied().fold(0.0, f64::max);
@@ -219,14 +208,5 @@ impl Driver {
             mean_speed_m_s: travelled / elapsed,
         };
         Ok(doc)
-    }
-
-    fn twist(&self, linear: f64, angular: f64) -> TwistCommand {
-        TwistCommand {
-            header: CommandHeader::now(&self.issuer),
-            linear,
-            angular,
-            timeout_s: HOLD_S,
-        }
     }
 }

@@ -16,13 +16,13 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 use kinematics::diff_drive::wrap_angle;
+use meshlink::publish::TwistStream;
 use meshlink::query::get_one;
 use protocol::keys;
 use protocol::messages::telemetry::Pose2D;
 use protocol::messages::twin::{DriveReply, DriveRequest, TwinState};
 use serde_json::json;
 
-use crate::TwistStream;
 use crate::{table, Ctx};
 
 /// The control period of the experiments' command loops.
@@ -185,7 +185,8 @@ pub async fn infinity(
     let (Some(real0), Some(twin0)) = (first.pose, first.twin_pose) else {
         bail!("`{robot}` has no mirrored pose yet (is it a jackal, and online?)");
     };
-    let publisher = TwistStream::open(ctx, robot, "twinctl-experiment", 0.3).await?;
+    let publisher =
+        TwistStream::open(&ctx.session, robot, "twinctl-experiment", 0.3, ctx.timeout).await?;
     let start = Instant::now();
     let mut next = tokio::time::Instant::now();
     // (t, position error m, heading error rad, segment, settled in the segment)
