@@ -28,40 +28,11 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::{Rng, SeedableRng};
 
     #[test]
     fn round_trips_random_reachable_poses() {
-        let chain = Chain::of(RobotKind::Jetcobot).unwrap();
-        let d = RobotKind::Jetcobot.description();
-        let mut rng = rand::rngs::StdRng::seed_from_u64(2);
-        let mut max_err: f64 = 0.0;
-        let mut counts = [0usize; 9];
-        for _ in 0..10_000 {
-            let q: Vec<f64> = d
-                .joints
-                .iter()
-                .map(|j| rng.random_range(j.lower..j.upper))
-                .collect();
-            let pose = chain.fk(&q).unwrap();
-            let sol = match solve(&pose, Some(&q)) {
-                Ok(s) => s,
-                Err(e) => panic!("{q:?}: {e}"),
-            };
-            counts[sol.candidates.len().min(8)] += 1;
-            for c in &sol.candidates {
-                let t = chain.fk(c).unwrap();
-                max_err = max_err.max((t.translation.vector - pose.translation.vector).norm());
-            }
-            // The generating configuration is among the candidates.
-            assert!(
-                sol.candidates
-                    .iter()
-                    .any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
-                "{q:?} not found among {:?}",
-                sol.candidates
-            );
-        }
+        let (max_err, _, counts) =
+            super::super::ur::round_trip(RobotKind::Jetcobot, solve, 2, 10_000);
         assert!(max_err < 1e-9, "max FK(IK) error {max_err} m");
         assert!(counts[8] > 0, "some poses have all 8 solutions: {counts:?}");
     }

@@ -188,3 +188,49 @@ fn finish(
         candidates,
     })
 }
+
+/// A closed-form solver of one arm kind.
+#[cfg(test)]
+pub(crate) type Solver = fn(&Isometry3<f64>, Option<&[f64]>) -> Result<IkSolution, IkError>;
+
+/// The round trip both UR-structured arms are tested with: `n` seeded random configurations
+/// within the limits, FK, then `solve` with the configuration as `near`. Asserts that the
+/// generating configuration is among the candidates; returns the largest FK(IK) position
+/// error (m), the largest rotation error (rad), and how many poses had 0..=8 candidates.
+#[cfg(test)]
+pub(crate) fn round_trip(
+    kind: RobotKind,
+    solve: Solver,
+    seed: u64,
+    n: usize,
+) -> (f64, f64, [usize; 9]) {
+    use rand::{Rng, SeedableRng};
+    let chain = Chain::of(kind).unwrap_or_else(|e| panic!("{e}"));
+    let d = kind.description();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let (mut position, mut rotation) = (0.0_f64, 0.0_f64);
+    let mut counts = [0usize; 9];
+    for _ in 0..n {
+        let q: Vec<f64> = d
+            .joints
+            .iter()
+            .map(|j| rng.random_range(j.lower..j.upper))
+            .collect();
+        let pose = chain.fk(&q).unwrap_or_else(|e| panic!("{e}"));
+        let sol = solve(&pose, Some(&q)).unwrap_or_else(|e| panic!("{kind} {q:?}: {e}"));
+        counts[sol.candidates.len().min(8)] += 1;
+        for c in &sol.candidates {
+            let t = chain.fk(c).unwrap_or_else(|e| panic!("{e}"));
+            position = position.max((t.translation.vector - pose.translation.vector).norm());
+            rotation = rotation.max(t.rotation.angle_to(&pose.rotation));
+        }
+        assert!(
+            sol.candidates
+                .iter()
+                .any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
+            "{kind} {q:?} not found among {:?}",
+            sol.candidates
+        );
+    }
+    (position, rotation, counts)
+}

@@ -28,7 +28,6 @@ pub fn solve(target: &Isometry3<f64>, near: Option<&[f64]>) -> Result<IkSolution
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::{Rng, SeedableRng};
 
     #[test]
     fn the_zero_configuration_is_universal_robots_published_pose() {
@@ -50,37 +49,11 @@ mod tests {
 
     #[test]
     fn round_trips_random_reachable_poses() {
-        let chain = Chain::of(RobotKind::Ur5).unwrap();
-        let d = RobotKind::Ur5.description();
-        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
-        let mut max_err: f64 = 0.0;
-        let mut eight = 0;
-        for _ in 0..5_000 {
-            let q: Vec<f64> = d
-                .joints
-                .iter()
-                .map(|j| rng.random_range(j.lower..j.upper))
-                .collect();
-            let pose = chain.fk(&q).unwrap();
-            let sol = solve(&pose, Some(&q)).unwrap_or_else(|e| panic!("{q:?}: {e}"));
-            if sol.candidates.len() >= 8 {
-                eight += 1;
-            }
-            for c in &sol.candidates {
-                let t = chain.fk(c).unwrap();
-                max_err = max_err.max((t.translation.vector - pose.translation.vector).norm());
-                max_err = max_err.max(t.rotation.angle_to(&pose.rotation));
-            }
-            assert!(
-                sol.candidates
-                    .iter()
-                    .any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)),
-                "{q:?} not found among {:?}",
-                sol.candidates
-            );
-        }
+        let (position, rotation, counts) =
+            super::super::ur::round_trip(RobotKind::Ur5, solve, 5, 5_000);
+        let max_err = position.max(rotation);
         assert!(max_err < 1e-9, "max FK(IK) error {max_err}");
-        assert!(eight > 0, "some poses have all 8 solutions");
+        assert!(counts[8] > 0, "some poses have all 8 solutions");
     }
 
     #[test]
