@@ -23,8 +23,36 @@ pub fn run(
     }
 }
 
-fn report_dir(path: &Path) -> &Path {
-    path.parent().unwrap_or(Path::new("."))
+/// Where an experiment's results go: the markdown report (with its plots next to it) when
+/// asked, and the JSON or the markdown on stdout.
+struct Output<'a> {
+    report: Option<&'a Path>,
+    title: &'a str,
+    json: bool,
+}
+
+impl Output<'_> {
+    /// Writes the report (`body`, with the plots `plots` draws into the report's folder) and
+    /// prints `to_json()` or `md`.
+    fn deliver(
+        &self,
+        body: &str,
+        md: &str,
+        plots: impl FnOnce(&Path) -> Result<Vec<std::path::PathBuf>, plots::PlotError>,
+        to_json: impl FnOnce() -> serde_json::Value,
+    ) -> anyhow::Result<()> {
+        if let Some(path) = self.report {
+            let pngs = plots(path.parent().unwrap_or(Path::new(".")))?;
+            write_report(path, self.title, body, &pngs)
+                .with_context(|| format!("writing {}", path.display()))?;
+        }
+        if self.json {
+            println!("{}", to_json());
+        } else {
+            println!("{md}");
+        }
+        Ok(())
+    }
 }
 
 /// Seed 000's Table 2 on the gripper data set.
@@ -43,17 +71,12 @@ fn run_pso_bp(dir: &Path, seeds: &[u64], json: bool, report: Option<&Path>) -> a
     let r = pso_bp(&rows, seeds, |_, _| bar.inc(1));
     bar.finish_and_clear();
     let md = r.to_markdown();
-    if let Some(path) = report {
-        let pngs = r.plots(report_dir(path))?;
-        write_report(path, "cloud-analytics experiment pso-bp", &md, &pngs)
-            .with_context(|| format!("writing {}", path.display()))?;
-    }
-    if json {
-        println!("{}", r.to_json());
-    } else {
-        println!("{md}");
-    }
-    Ok(())
+    let out = Output {
+        report,
+        title: "cloud-analytics experiment pso-bp",
+        json,
+    };
+    out.deliver(&md, &md, |dir| r.plots(dir), || r.to_json())
 }
 
 /// Seed 001's diagnosis experiment; with `--report <file.md>` the PNG plots go next to it.
@@ -91,23 +114,13 @@ fn run_ga_bp(
         started.elapsed().as_secs_f64()
     );
     let md = r.to_markdown();
-    if let Some(path) = report {
-        let pngs = r.plots(report_dir(path))?;
-        let body = format!("Data set sha256 {}.\n\n{md}", set.meta.sha256);
-        write_report(
-            path,
-            "cloud-analytics experiment ga-bp (seed 001)",
-            &body,
-            &pngs,
-        )
-        .with_context(|| format!("writing {}", path.display()))?;
-    }
-    if json {
-        println!("{}", r.to_json());
-    } else {
-        println!("{md}");
-    }
-    Ok(())
+    let body = format!("Data set sha256 {}.\n\n{md}", set.meta.sha256);
+    let out = Output {
+        report,
+        title: "cloud-analytics experiment ga-bp (seed 001)",
+        json,
+    };
+    out.deliver(&body, &md, |dir| r.plots(dir), || r.to_json())
 }
 
 /// The logistic-regression baseline on the drive-fault windows.
