@@ -23,6 +23,12 @@ use crate::controller::{Controller, Incoming, TickOutput};
 /// Physics steps a robot may take in one loop iteration to catch up with wall time.
 pub const MAX_CATCH_UP: u64 = 10;
 
+/// Robots declared before a pause at start (see [`DECLARE_PAUSE`]).
+pub const DECLARE_BATCH: usize = 50;
+
+/// The pause between two batches of robot declarations at start.
+pub const DECLARE_PAUSE: Duration = Duration::from_millis(10);
+
 /// Commands a robot can have queued between two ticks before new ones are refused.
 pub const INBOX_CAPACITY: usize = 1024;
 
@@ -329,9 +335,22 @@ pub async fn serve(
     config.validate().map_err(AgentError::Config)?;
     let mut robots = Vec::with_capacity(config.count);
     let wake = Arc::new(tokio::sync::Notify::new());
+    // Each robot declares its publishers, command subscriber and liveliness token (5-6
+    // declarations, more with caches); a fleet's thousands at once filled the links' queues
+    // ("Unable to push non droppable network message"): they go in paced batches.
+    let declaring = std::time::Instant::now();
     for (i, id) in config.robot_ids().iter().enumerate() {
         robots.push(RobotNode::declare(session, id, config, i as u64, &wake).await?);
+        if (i + 1) % DECLARE_BATCH == 0 {
+            tokio::time::sleep(DECLARE_PAUSE).await;
+        }
     }
+    tracing::info!(
+        robots = robots.len(),
+        "declared {} robots in {} ms",
+        robots.len(),
+        declaring.elapsed().as_millis()
+    );
     let mut plc_servers = Vec::new();
     if let Some(robot) = robots.first_mut() {
         for (addr, map) in &config.plc {

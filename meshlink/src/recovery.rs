@@ -70,17 +70,47 @@ struct Gap {
     last: u32,
 }
 
+/// What a [`TelemetrySubscriber`] recovers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Recovery {
+    /// Nothing: a plain subscriber.
+    Off,
+    /// The gaps of cached publishers (zenoh-ext's recovery, with late retries).
+    Gaps,
+    /// The gaps, and at declaration the samples of the last `max_age_s` seconds from every
+    /// cached publisher (a robot handed over to this subscriber: what was published between
+    /// its previous subscriber's last sample and this one), handed over as [`Arrival::Late`]:
+    /// older than the live samples already delivered. (Not zenoh-ext's own history: in
+    /// zenoh-ext 1.10.2 a heartbeat arriving while its history query runs makes it deliver
+    /// the first live sample before the history, and then drop the history as duplicates.)
+    GapsAndHistory {
+        /// How far back, s.
+        max_age_s: f64,
+    },
+}
+
+impl From<bool> for Recovery {
+    fn from(recover: bool) -> Self {
+        if recover {
+            Self::Gaps
+        } else {
+            Self::Off
+        }
+    }
+}
+
 /// Declares a subscriber on `key` calling `callback` for every sample (see
 /// [`TelemetrySubscriber`]).
 pub async fn subscribe_telemetry(
     session: &Session,
     key: &str,
-    recover: bool,
+    recovery: impl Into<Recovery>,
     callback: impl Fn(Sample, Arrival) + Send + Sync + 'static,
 ) -> Result<TelemetrySubscriber, LinkError> {
     use zenoh_ext::AdvancedSubscriberBuilderExt;
     let op = || format!("declare subscriber {key}");
-    if !recover {
+    let recovery = recovery.into();
+    if recovery == Recovery::Off {
         let subscriber = session
             .declare_subscriber(key.to_owned())
             .callback(move |s| callback(s, Arrival::InOrder))
@@ -89,15 +119,20 @@ pub async fn subscribe_telemetry(
         return Ok(TelemetrySubscriber::Plain(subscriber));
     }
     let callback = Arc::new(callback);
-    // The last sequence number delivered per publisher: a miss report follows it directly.
-    let last_sn: Arc<Mutex<HashMap<EntityGlobalId, u32>>> = Arc::default();
-    let (live_cb, live_sn) = (Arc::clone(&callback), Arc::clone(&last_sn));
+    // The first and the last sequence number delivered per publisher: a miss report follows
+    // the last directly; history is what came before the first.
+    let seen: Arc<Mutex<HashMap<EntityGlobalId, (u32, u32)>>> = Arc::default();
+    let (live_cb, live_seen, last_sn) =
+        (Arc::clone(&callback), Arc::clone(&seen), Arc::clone(&seen));
     let subscriber = session
         .declare_subscriber(key.to_owned())
         .callback(move |s: Sample| {
             if let Some(info) = s.source_info() {
-                if let Ok(mut map) = live_sn.lock() {
-                    map.insert(*info.source_id(), info.source_sn());
+                if let Ok(mut map) = live_seen.lock() {
+                    let sn = info.source_sn();
+                    map.entry(*info.source_id())
+                        .and_modify(|e| e.1 = sn)
+                        .or_insert((sn, sn));
                 }
             }
             live_cb(s, Arrival::InOrder);
@@ -113,7 +148,7 @@ pub async fn subscribe_telemetry(
             let last = last_sn
                 .lock()
                 .ok()
-                .and_then(|m| m.get(&miss.source()).copied());
+                .and_then(|m| m.get(&miss.source()).map(|e| e.1));
             if let (Some(last), true) = (last, miss.nb() > 0) {
                 let _ = tx.send(Gap {
                     source: miss.source(),
@@ -125,16 +160,74 @@ pub async fn subscribe_telemetry(
         .background()
         .await
         .map_err(|e| LinkError::zenoh(format!("declare miss listener {key}"), &e))?;
-    let retries = AbortOnDrop(tokio::spawn(serve_gaps(
-        session.clone(),
-        key.to_owned(),
-        rx,
-        move |s| callback(s, Arrival::Late),
-    )));
+    let late = move |s| callback(s, Arrival::Late);
+    let (session, key) = (session.clone(), key.to_owned());
+    let retries = AbortOnDrop(tokio::spawn(async move {
+        if let Recovery::GapsAndHistory { max_age_s } = recovery {
+            fetch_history(&session, &key, max_age_s, &seen, &late).await;
+        }
+        serve_gaps(session, key, rx, late).await;
+    }));
     Ok(TelemetrySubscriber::Recovering {
         subscriber,
         retries,
     })
+}
+
+/// Asks every cached publisher of `key` for its samples of the last `max_age_s` seconds and
+/// delivers those older than the first live sample of their publisher, in order (once the
+/// first live samples are in, up to 1 s, so the cut between history and live is known).
+async fn fetch_history(
+    session: &Session,
+    key: &str,
+    max_age_s: f64,
+    seen: &Mutex<HashMap<EntityGlobalId, (u32, u32)>>,
+    deliver: &impl Fn(Sample),
+) {
+    let selector = format!("{key}/@adv/**?_time=[now(-{max_age_s}s)..]");
+    let replies = match session
+        .get(&selector)
+        .consolidation(zenoh::query::ConsolidationMode::None)
+        .accept_replies(zenoh::query::ReplyKeyExpr::Any)
+        .timeout(Duration::from_secs(5))
+        .await
+    {
+        Ok(r) => r,
+        Err(e) => {
+            tracing::warn!("{key}: history query: {e}");
+            return;
+        }
+    };
+    let mut history = Vec::new();
+    while let Ok(reply) = replies.recv_async().await {
+        if let Ok(sample) = reply.into_result() {
+            if let Some(info) = sample.source_info() {
+                history.push((*info.source_id(), info.source_sn(), sample));
+            }
+        }
+    }
+    let deadline = tokio::time::Instant::now() + Duration::from_secs(1);
+    let sources: std::collections::HashSet<EntityGlobalId> = history.iter().map(|h| h.0).collect();
+    while tokio::time::Instant::now() < deadline
+        && !seen
+            .lock()
+            .is_ok_and(|m| sources.iter().all(|s| m.contains_key(s)))
+    {
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    let first: HashMap<EntityGlobalId, u32> = seen
+        .lock()
+        .map(|m| m.iter().map(|(k, v)| (*k, v.0)).collect())
+        .unwrap_or_default();
+    history.sort_by_key(|h| h.1);
+    let mut delivered = 0usize;
+    for (source, sn, sample) in history {
+        if first.get(&source).is_none_or(|f| sn < *f) {
+            deliver(sample);
+            delivered += 1;
+        }
+    }
+    tracing::debug!("{key}: {delivered} samples of the last {max_age_s} s from the caches");
 }
 
 /// Asks the caches again for every reported gap, each in its own task.

@@ -3,8 +3,10 @@
 //! The sharded twin: two twin-core instances (`--shard`) share a fleet of two edge-agent
 //! processes ("two edge hosts") on loopback. Every robot is owned by exactly one instance,
 //! `twin/*/state` answers once per robot, a query naming one robot gets one reply (also the
-//! error for an unknown robot), and when an instance is killed the survivor takes its robots
-//! over; when it comes back the fleet is shared again.
+//! error for an unknown robot), each instance receives the telemetry of its own robots only
+//! (counted at its subscriber), and when an instance is killed the survivor takes its robots
+//! over with no gap in their mirrored sequence (the agents' caches fill the hand-over); when
+//! it comes back the fleet is shared again.
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -118,13 +120,14 @@ async fn shared(s: &zenoh::Session, members: &[&str]) -> Result<(), String> {
 #[tokio::test(flavor = "multi_thread")]
 async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
     let _serial = twinmesh_tests::serial().await;
-    let mut mesh = Mesh::twin_with(&["--shard", "--instance", "twin-a"]);
+    let mut mesh = Mesh::twin_with(&["--shard", "--instance", "twin-a", "--recover"]);
     let a_endpoint = mesh.endpoint();
     let b_args = |port: u16| {
         vec![
             "--shard".to_owned(),
             "--instance".into(),
             "twin-b".into(),
+            "--recover".into(),
             "--listen".into(),
             endpoint(port),
             "--connect".into(),
@@ -134,8 +137,17 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
     let mut twin_b = Proc::start("twin-core", &b_args(0));
     // Two edge hosts: one agent process each, one Zenoh session for its robots.
     let count = ROBOTS_PER_HOST.to_string();
-    mesh.agent("jetcobot", "a", &["--count", &count, "--rate-hz", "50"]);
-    mesh.agent("jackal", "b", &["--count", &count, "--rate-hz", "50"]);
+    let cache = ["--cache-s", "5"];
+    mesh.agent(
+        "jetcobot",
+        "a",
+        &["--count", &count, "--rate-hz", "50", cache[0], cache[1]],
+    );
+    mesh.agent(
+        "jackal",
+        "b",
+        &["--count", &count, "--rate-hz", "50", cache[0], cache[1]],
+    );
     let s = session(&mesh.endpoint()).await;
 
     let t = wait_until_shared(
@@ -145,18 +157,24 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
     )
     .await;
     println!("fleet shared by twin-a and twin-b after {t:?}");
+    // Each instance receives its own robots' telemetry only: over a second after a reset,
+    // not one sample of the other's robots reached its subscribers.
+    let _ =
+        all_replies::<TwinStats>(&s, &format!("{}?reset=true", keys::TWIN_STATS_ALL), None).await;
+    tokio::time::sleep(Duration::from_secs(1)).await;
     let sh = shares(&s).await;
     for (name, st) in &sh {
-        assert!(st.robots > 0, "{name} owns no robot: {st:?}");
+        let shard = st.shard.as_ref().unwrap();
         println!(
-            "{name}: {} robots, {} samples mirrored, {} dropped (other member's)",
-            st.robots,
-            st.received,
-            st.shard.as_ref().unwrap().dropped_not_owned
+            "{name}: {} robots, {} subscribed, {} samples mirrored in 1 s, {} of the other's received",
+            st.robots, shard.subscribed_robots, st.received, shard.dropped_not_owned
         );
-        assert!(
-            st.shard.as_ref().unwrap().dropped_not_owned > 0,
-            "{name} got no other member's telemetry to drop"
+        assert!(st.robots > 0, "{name} owns no robot: {st:?}");
+        assert!(st.received > 0, "{name} mirrored nothing: {st:?}");
+        assert_eq!(shard.subscribed_robots, st.robots, "{name}: {shard:?}");
+        assert_eq!(
+            shard.dropped_not_owned, 0,
+            "{name} received samples of robots it does not own"
         );
     }
 
@@ -179,8 +197,16 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
         assert_eq!((replies.len(), errors.len()), (1, 0), "{robot}: {errors:?}");
     }
 
-    // Kill twin-b: twin-a takes every robot over.
+    // Kill twin-b: twin-a takes every robot over, from where twin-b was (the agents' caches
+    // give what was published between twin-b's last sample and twin-a's subscription).
     let b_robots = sh["twin-b"].robots;
+    let (states, _) = all_replies::<TwinState>(&s, keys::TWIN_STATE_ALL, None).await;
+    let owner_b: BTreeMap<String, u64> = states
+        .iter()
+        .filter(|(_, st)| protocol::shard::owner(&st.robot, ["twin-a", "twin-b"]) == Some("twin-b"))
+        .map(|(_, st)| (st.robot.clone(), st.counters.joints_seq.unwrap().last))
+        .collect();
+    assert_eq!(owner_b.len() as u64, b_robots);
     twin_b.kill_now();
     let t = wait_until_shared(&s, &["twin-a"], "twin-a owning the whole fleet").await;
     println!(
@@ -189,6 +215,21 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
     );
     let a = &shares(&s).await["twin-a"];
     assert!(a.shard.as_ref().unwrap().member_changes >= 2);
+    for (robot, b_last) in &owner_b {
+        let (st, _) = all_replies::<TwinState>(&s, &keys::twin_state(robot), None).await;
+        let st = &st[0].1;
+        let seqs = st.counters.joints_seq.unwrap();
+        println!(
+            "{robot}: twin-b mirrored joints up to seq {b_last}; twin-a from {} (now {}), {} lost",
+            seqs.first, seqs.last, st.counters.lost
+        );
+        assert!(
+            seqs.first <= b_last + 1,
+            "{robot}: a gap at the hand-over: twin-b's last joints seq {b_last}, twin-a's first {}",
+            seqs.first
+        );
+        assert_eq!(st.counters.lost, 0, "{robot}: {:?}", st.counters);
+    }
 
     // twin-b comes back: the fleet is shared again, every robot once.
     let _twin_b = Proc::start("twin-core", &b_args(0));

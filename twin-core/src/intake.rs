@@ -293,7 +293,9 @@ impl Intake {
         let Ok((robot, doc)) = self.mirror.check(key, bytes) else {
             return Outcome::Rejected;
         };
-        if !late {
+        if late {
+            self.mirror.note_late(robot, &doc);
+        } else {
             match self.mirror.apply(robot, &doc, received_ns, replayed) {
                 Ok(true) => self.declare(key),
                 Ok(false) => {}

@@ -20,6 +20,7 @@ pub mod hmi;
 pub mod intake;
 pub mod mirror;
 pub mod node;
+pub mod owned;
 pub mod safety;
 pub mod services;
 mod serving;

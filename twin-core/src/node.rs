@@ -1,6 +1,7 @@
 //! twin-core's Zenoh side: the intake and its consumers, the telemetry and liveliness
-//! subscribers that feed the mirror, the sharded twin's membership; the queryables are
-//! declared by `serving`.
+//! subscribers that feed the mirror (one on the whole fleet, or with `--shard` one per owned
+//! robot, see `owned`), the sharded twin's membership; the queryables are declared by
+//! `serving`.
 
 use std::future::Future;
 use std::sync::Arc;
@@ -42,7 +43,9 @@ pub struct TwinCore {
         zenoh::liveliness::LivelinessToken,
         zenoh::pubsub::Subscriber<()>,
     )>,
-    _telemetry: meshlink::recovery::TelemetrySubscriber,
+    /// The one subscriber on the whole fleet's telemetry (`None` for a shard member: its
+    /// per-robot subscribers live in the task that follows ownership).
+    _telemetry: Option<meshlink::recovery::TelemetrySubscriber>,
     _liveliness: zenoh::pubsub::Subscriber<()>,
     analytics: crate::analytics::Analytics,
     recorder: Option<recorder::Recorder>,
@@ -59,17 +62,12 @@ impl TwinCore {
         let models = Arc::new(ServoModels::default());
 
         let mut tasks = Vec::new();
-        let (shard, membership) = if config.shard {
+        let owned = config
+            .shard
+            .then(|| Arc::new(crate::owned::Owned::default()));
+        let (shard, membership) = if let Some(owned) = &owned {
             let shard = Arc::new(Shard::member(&config.instance));
-            let (membership, task) = join_shard(
-                session,
-                &shard,
-                &config.instance,
-                Arc::clone(&mirror),
-                Arc::clone(&taps),
-            )
-            .await?;
-            tasks.push(task);
+            let membership = join_shard(session, &shard, &config.instance, owned).await?;
             (shard, Some(membership))
         } else {
             (Arc::new(Shard::whole(&config.instance)), None)
@@ -82,8 +80,27 @@ impl TwinCore {
             hmi_events,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
-        let telemetry = declare_telemetry(session, config.recover, Arc::clone(&intake)).await?;
-        let liveliness = follow_robots(session, Arc::clone(&mirror)).await?;
+        let liveliness = follow_robots(session, Arc::clone(&mirror), owned.clone()).await?;
+        let telemetry = match owned {
+            None => Some(declare_telemetry(session, config.recover, Arc::clone(&intake)).await?),
+            Some(owned) => {
+                // The robots alive now, before the first pass: it subscribes to them without
+                // history (nothing was handed over yet).
+                for robot in alive_robots(session).await {
+                    owned.robot_seen(&robot);
+                }
+                tasks.push(tokio::spawn(crate::owned::follow(crate::owned::Follow {
+                    session: session.clone(),
+                    recover: config.recover,
+                    intake: Arc::clone(&intake),
+                    shard: Arc::clone(&shard),
+                    taps: Arc::clone(&taps),
+                    mirror: Arc::clone(&mirror),
+                    owned,
+                })));
+                None
+            }
+        };
 
         let executor = Executor {
             session: session.clone(),
@@ -195,18 +212,48 @@ async fn liveliness_subscriber(
         .map_err(|e| LinkError::zenoh(format!("declare liveliness subscriber {key}"), &e))?)
 }
 
-/// Follows the robots' liveliness tokens: the mirror's online flags.
+/// Follows the robots' liveliness tokens: the mirror's online flags, and for a shard member
+/// the robots there are to own.
 async fn follow_robots(
     session: &Session,
     m: Arc<Mirror>,
+    owned: Option<Arc<crate::owned::Owned>>,
 ) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
     liveliness_subscriber(session, keys::ALIVE_ALL, move |key, online| {
         if let Some(ParsedKey::Alive { robot }) = keys::parse(key) {
-            tracing::info!(robot, online, "liveliness");
+            tracing::debug!(robot, online, "liveliness");
             m.set_online(robot, online);
+            if let (Some(o), true) = (&owned, online) {
+                o.robot_seen(robot);
+            }
         }
     })
     .await
+}
+
+/// The robots whose liveliness tokens are alive now (a liveliness query, up to 2 s).
+async fn alive_robots(session: &Session) -> Vec<String> {
+    let mut robots = Vec::new();
+    let replies = match session
+        .liveliness()
+        .get(keys::ALIVE_ALL)
+        .timeout(std::time::Duration::from_secs(2))
+        .await
+    {
+        Ok(r) => r,
+        Err(e) => {
+            tracing::warn!("get {}: {e}", keys::ALIVE_ALL);
+            return robots;
+        }
+    };
+    while let Ok(reply) = replies.recv_async().await {
+        if let Ok(sample) = reply.result() {
+            if let Some(ParsedKey::Alive { robot }) = keys::parse(sample.key_expr().as_str()) {
+                robots.push(robot.to_owned());
+            }
+        }
+    }
+    robots
 }
 
 /// Zenoh caches the route of a key only once a resource exists for it in the routing tables;
@@ -225,22 +272,18 @@ async fn declare_new_keys(session: Session, mut new_keys: tokio::sync::mpsc::Rec
     }
 }
 
-/// Joins the sharded twin: declares this instance's member token, follows every member's
-/// (the current ones are in hand before this returns, so the instance does not start out
-/// claiming the whole fleet), and on every change forgets the robots it no longer owns.
+/// Joins the sharded twin: declares this instance's member token and follows every
+/// member's (the current ones are in hand before this returns, so the instance does not start
+/// out claiming the whole fleet); every change wakes the task that follows ownership.
 async fn join_shard(
     session: &Session,
     shard: &Arc<Shard>,
     instance: &str,
-    mirror: Arc<Mirror>,
-    taps: Arc<Taps>,
+    owned: &Arc<crate::owned::Owned>,
 ) -> Result<
     (
-        (
-            zenoh::liveliness::LivelinessToken,
-            zenoh::pubsub::Subscriber<()>,
-        ),
-        tokio::task::JoinHandle<()>,
+        zenoh::liveliness::LivelinessToken,
+        zenoh::pubsub::Subscriber<()>,
     ),
     TwinError,
 > {
@@ -250,12 +293,12 @@ async fn join_shard(
         .declare_token(own.as_str())
         .await
         .map_err(|e| LinkError::zenoh(format!("declare liveliness token {own}"), &e))?;
-    let changed = Arc::new(tokio::sync::Notify::new());
-    let (s, c) = (Arc::clone(shard), Arc::clone(&changed));
+    let (s, o) = (Arc::clone(shard), Arc::clone(owned));
     let subscriber = liveliness_subscriber(session, keys::TWIN_MEMBER_ALL, move |key, alive| {
         if let Some(ParsedKey::Member { instance: member }) = keys::parse(key) {
             if s.set_member(member, alive) {
-                c.notify_one();
+                tracing::info!(member, alive, members = ?s.members(), "shard members changed");
+                o.members_changed();
             }
         }
     })
@@ -276,30 +319,7 @@ async fn join_shard(
         }
     }
     tracing::info!(members = ?shard.members(), "joined the sharded twin as {instance}");
-    let s = Arc::clone(shard);
-    let task = tokio::spawn(async move {
-        // A sample being ingested while the members change may re-add a robot just handed
-        // over; a sweep shortly after each change and one every second remove it again.
-        let keep = |r: &str| s.owns(r) || taps.watching(r);
-        loop {
-            let change = tokio::select! {
-                () = changed.notified() => true,
-                () = tokio::time::sleep(std::time::Duration::from_secs(1)) => false,
-            };
-            let mut dropped = mirror.retain_robots(keep);
-            if change {
-                tokio::time::sleep(std::time::Duration::from_millis(50)).await;
-                dropped += mirror.retain_robots(keep);
-                tracing::info!(
-                    members = ?s.members(),
-                    robots = mirror.robot_ids().len(),
-                    handed_over = dropped,
-                    "shard members changed"
-                );
-            }
-        }
-    });
-    Ok(((token, subscriber), task))
+    Ok((token, subscriber))
 }
 
 impl Drop for TwinCore {
@@ -402,35 +422,42 @@ impl crate::intake::Consumer for RecorderFeed {
     }
 }
 
-/// The one telemetry subscriber: every sample goes to the intake.
+/// The one telemetry subscriber of an instance that owns the whole fleet: every sample goes
+/// to the intake.
 async fn declare_telemetry(
     session: &Session,
     recover: bool,
     intake: Arc<Intake>,
 ) -> Result<meshlink::recovery::TelemetrySubscriber, TwinError> {
-    use meshlink::recovery::Arrival;
     meshlink::recovery::subscribe_telemetry(
         session,
         keys::TELEMETRY_ALL,
         recover,
-        move |sample, arrival| {
-            if sample.kind() != SampleKind::Put {
-                return;
-            }
-            let replayed = sample
-                .attachment()
-                .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
-            intake.receive(
-                sample.key_expr().as_str(),
-                &sample.payload().to_bytes(),
-                sample.timestamp().map(|ts| ts.get_time().as_nanos()),
-                replayed,
-                arrival == Arrival::Late,
-            );
-        },
+        into_intake(intake),
     )
     .await
     .map_err(TwinError::from)
+}
+
+/// The callback of a telemetry subscriber: every put goes to the intake.
+pub(crate) fn into_intake(
+    intake: Arc<Intake>,
+) -> impl Fn(zenoh::sample::Sample, meshlink::recovery::Arrival) + Send + Sync + 'static {
+    move |sample, arrival| {
+        if sample.kind() != SampleKind::Put {
+            return;
+        }
+        let replayed = sample
+            .attachment()
+            .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
+        intake.receive(
+            sample.key_expr().as_str(),
+            &sample.payload().to_bytes(),
+            sample.timestamp().map(|ts| ts.get_time().as_nanos()),
+            replayed,
+            arrival == meshlink::recovery::Arrival::Late,
+        );
+    }
 }
 
 /// Runs a twin-core process until `shutdown` resolves.

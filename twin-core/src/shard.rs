@@ -5,7 +5,9 @@
 //! hashing), which every instance computes alike from the same member set. An instance
 //! mirrors, watches (interlocks, diagnosis) and answers for its own robots only:
 //!
-//! * telemetry of other members' robots is dropped in the Zenoh callback, by key, before it is
+//! * each instance subscribes to the telemetry of its own robots only ([`crate::owned`]), so
+//!   the routers forward it only its share; a sample of another member's robot that still
+//!   reaches it (around a hand-over) is dropped in the Zenoh callback, by key, before it is
 //!   decoded (counted as `dropped_not_owned`), except while an execution of this instance
 //!   still follows the robot (a member joined during the motion: the motion is seen through);
 //! * a query naming one robot (`twin/<robot>/...`) is answered only by that robot's owner, so
@@ -15,8 +17,9 @@
 //!   so every robot answers once.
 //!
 //! When a member's token vanishes (it stopped or died; with a killed process, when its
-//! session's lease runs out), its robots pass to the remaining members, which mirror them
-//! from their next telemetry sample; robots that leave a member are dropped from its mirror.
+//! session's lease runs out), its robots pass to the remaining members, which subscribe to
+//! them (with the agents' cached history, under `--recover`) and mirror them from there;
+//! robots that leave a member lose its subscriber and are dropped from its mirror.
 //! While the members' views differ (the moment a token comes or goes), a query may see no
 //! answer or two for a robot that changes owner.
 //!
@@ -37,6 +40,7 @@ pub struct Shard {
     dropped: AtomicU64,
     dropped_keys: RwLock<HashSet<String>>,
     changes: AtomicU64,
+    subscribed: AtomicU64,
 }
 
 impl Shard {
@@ -60,6 +64,7 @@ impl Shard {
             dropped: AtomicU64::new(0),
             dropped_keys: RwLock::new(HashSet::new()),
             changes: AtomicU64::new(0),
+            subscribed: AtomicU64::new(0),
         }
     }
 
@@ -138,6 +143,17 @@ impl Shard {
     #[must_use]
     pub fn changes(&self) -> u64 {
         self.changes.load(Ordering::Relaxed)
+    }
+
+    /// Robots this instance holds a telemetry subscriber for.
+    #[must_use]
+    pub fn subscribed(&self) -> u64 {
+        self.subscribed.load(Ordering::Relaxed)
+    }
+
+    /// Sets the number of robots with a telemetry subscriber.
+    pub fn set_subscribed(&self, robots: usize) {
+        self.subscribed.store(robots as u64, Ordering::Relaxed);
     }
 
     /// Resets the dropped counter (with the mirror's counters).

@@ -110,6 +110,20 @@ pub struct StreamCounters {
     pub lost: u64,
     /// Documents rejected (malformed, wrong version, wrong robot, ...).
     pub rejected: u64,
+    /// The `seq` of the oldest and of the newest joints document this twin instance received
+    /// for the robot (with the sharded twin: since the robot came to this instance; the
+    /// oldest includes the history recovered from the agents' caches at a hand-over).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joints_seq: Option<SeqRange>,
+}
+
+/// A range of sequence numbers, both ends included.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct SeqRange {
+    /// The first.
+    pub first: u64,
+    /// The newest.
+    pub last: u64,
 }
 
 /// The twin's mirror of one robot, the answer of `twin/<robot>/state`.
@@ -237,10 +251,15 @@ pub struct ConsumerStats {
 pub struct ShardStats {
     /// The members this instance sees (itself included), sorted.
     pub members: Vec<String>,
-    /// Telemetry samples dropped because another member owns the robot (since the last reset).
+    /// Telemetry samples of robots another member owns that reached this instance and were
+    /// dropped by key (since the last reset): each instance subscribes to its own robots
+    /// only, so this is zero outside the moment of a hand-over.
     pub dropped_not_owned: u64,
     /// How often the member set changed since start.
     pub member_changes: u64,
+    /// Robots this instance holds a telemetry subscriber for (`fleet/<robot>/telemetry/*`).
+    #[serde(default)]
+    pub subscribed_robots: u64,
 }
 
 impl Document for TwinStats {

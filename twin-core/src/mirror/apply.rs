@@ -1,9 +1,9 @@
 //! Checking and applying one telemetry sample.
 
 use protocol::keys::{self, ParsedKey};
-use protocol::messages::telemetry::Header;
+use protocol::messages::telemetry::{Header, Stream};
 use protocol::messages::twin::{
-    MirroredGripper, MirroredJoints, MirroredStatus, StreamCounters, TwinState,
+    MirroredGripper, MirroredJoints, MirroredStatus, SeqRange, StreamCounters, TwinState,
 };
 use protocol::{PerStream, Telemetry};
 
@@ -110,6 +110,13 @@ pub(super) fn apply(
             }
         }
         entry.last_seq[stream] = Some(header.seq);
+        if stream == Stream::Joints {
+            let c = &mut entry.state.counters;
+            c.joints_seq = Some(SeqRange {
+                first: c.joints_seq.map_or(header.seq, |r| r.first),
+                last: header.seq,
+            });
+        }
         entry.state.counters.received += 1;
         inner.received += 1;
         apply_doc(entry, doc, header, now_ns);

@@ -157,6 +157,21 @@ impl Mirror {
         })
     }
 
+    /// Takes note of a checked sample recovered late (older than the mirrored state, which
+    /// it does not change): a joints sample older than the first one mirrored extends the
+    /// robot's `joints_seq` back (a hand-over's history from the agents' caches).
+    pub fn note_late(&self, robot: &str, doc: &protocol::Telemetry) {
+        if doc.stream() != protocol::messages::telemetry::Stream::Joints {
+            return;
+        }
+        let seq = doc.header().seq;
+        if let Some(e) = self.inner.lock().robots.get_mut(robot) {
+            if let Some(r) = e.state.counters.joints_seq.as_mut() {
+                r.first = r.first.min(seq);
+            }
+        }
+    }
+
     /// Marks a robot online or offline (its liveliness token appeared or vanished).
     pub fn set_online(&self, robot: &str, online: bool) {
         let mut inner = self.inner.lock();

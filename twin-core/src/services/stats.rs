@@ -49,6 +49,7 @@ pub fn answer(
         members: shard.members(),
         dropped_not_owned: shard.dropped(),
         member_changes: shard.changes(),
+        subscribed_robots: shard.subscribed(),
     });
     let consumers = intake.stats();
     if reset {

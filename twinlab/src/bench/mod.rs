@@ -3,6 +3,7 @@
 
 mod bridge;
 mod commands;
+mod raw;
 mod shard;
 mod sink;
 mod telemetry;
@@ -27,6 +28,12 @@ pub enum BenchCommand {
     Bridge(bridge::BridgeArgs),
     /// The harness wiring task's figures: the example blueprint laid through the twin.
     Wiring(wiring::WiringArgs),
+    /// The raw Zenoh baseline of a fleet, publishing side: one site's keys at the fleet's
+    /// rates and payload sizes, no Twinmesh code (`deploy/local-hosts.sh scale`).
+    RawPub(raw::RawPubArgs),
+    /// The raw Zenoh baseline of a fleet, subscribing side: rate, loss and latency of what
+    /// arrives, one JSON line (`deploy/local-hosts.sh scale`).
+    RawSub(raw::RawSubArgs),
     /// The raw Zenoh subscriber of the latency baseline (started by `bench telemetry`).
     #[command(hide = true)]
     Sink(sink::SinkArgs),
@@ -39,6 +46,8 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
         BenchCommand::Shard(a) => shard::run(&a).await,
         BenchCommand::Bridge(a) => bridge::run(&a).await,
         BenchCommand::Wiring(a) => wiring::run(&a).await,
+        BenchCommand::RawPub(a) => raw::publish(&a, zenoh).await,
+        BenchCommand::RawSub(a) => raw::subscribe(&a, zenoh).await,
         BenchCommand::Sink(a) => sink::run(&a, zenoh).await,
     }
 }
