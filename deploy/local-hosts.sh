@@ -10,9 +10,14 @@
 #   deploy/local-hosts.sh test     up (if needed), run the scenarios, print the results table,
 #                                  down; exits non-zero when a scenario fails (KEEP=1: stay up)
 #   deploy/local-hosts.sh status   the twin's robot table, from the cloud namespace
-#   deploy/local-hosts.sh scale    the sharded twin: 2 x SCALE_ROBOTS (1000) jackals at 50 Hz on
-#                                  the two edges, SCALE_INSTANCES (2) twin-core --shard in the
-#                                  cloud: per-instance throughput, take-over time
+#   deploy/local-hosts.sh scale    the fleet through the routers (deploy/scale.py): first the raw
+#                                  Zenoh baseline (plain publishers and a subscriber, the same
+#                                  keys, sizes and rates), then 2 x SCALE_ROBOTS (1000) jackals at
+#                                  50 Hz on the two edges and SCALE_INSTANCES (2) twin-core
+#                                  --shard in the cloud: per-instance rate, loss, latency next to
+#                                  the raw figures, CPU per process, take-over time
+#                                  (PERF=1: a perf profile of every process too)
+#   deploy/local-hosts.sh net      only the namespaces, their links and the three routers
 #   deploy/local-hosts.sh down     stop everything and delete the namespaces
 #   (ACL=0: routers without access control, still TLS: see what the security scenario's rules stop)
 #
@@ -160,56 +165,12 @@ scale() {
     local per_edge="${SCALE_ROBOTS:-1000}" instances="${SCALE_INSTANCES:-2}" secs="${SCALE_SECS:-10}"
     if ip netns list | grep -q '^tm-cloud'; then die "already up (deploy/local-hosts.sh down first)"; fi
     net_up
-    for i in $(seq 1 "$instances"); do
-        start cloud "twin-shard-$i" "$BIN/twin-core" --zenoh-config "$(client twin-core)" --shard --instance "shard-$i"
-    done
-    start edge-a scale-a "$BIN/edge-agent" --zenoh-config "$(client edge-a)" --kind jackal --robot a --count "$per_edge"
-    start edge-b scale-b "$BIN/edge-agent" --zenoh-config "$(client edge-b)" --kind jackal --robot b --count "$per_edge"
-    local rc=0
-    in_ns cloud python3 - "$(client operator)" "$instances" $((2 * per_edge)) "$secs" "$STATE/pids/twin-shard-$instances" <<'PY' || rc=$?
-import json, os, signal, sys, time
-import zenoh
-conf, instances, fleet, secs, victim = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
-
-def stats(s, reset=False):
-    sel = "twin/@core/*/stats" + ("?reset=true" if reset else "")
-    out = {}
-    for r in s.get(sel, timeout=5):
-        if r.ok is not None:
-            d = json.loads(r.ok.payload.to_string())
-            out[d["instance"]] = d
-    return out
-
-def wait_all(s, members, timeout):
-    t0 = time.time()
-    while time.time() - t0 < timeout:
-        st = stats(s)
-        if len(st) == members and sum(d["robots"] for d in st.values()) == fleet and all(len(d["shard"]["members"]) == members for d in st.values()):
-            return time.time() - t0
-        time.sleep(0.1)
-    raise SystemExit(f"after {timeout} s: {len(st)} instances, {sum(d['robots'] for d in st.values())} of {fleet} robots mirrored")
-
-with zenoh.open(zenoh.Config.from_file(conf)) as s:
-    wait_all(s, instances, 180)
-    time.sleep(2)
-    stats(s, reset=True)
-    t0 = time.time()
-    time.sleep(secs)
-    st = stats(s)
-    dt = time.time() - t0
-    print(f"| instance | robots owned | mirrored msg/s | lost % | dropped by key msg/s | p50 ms | p99 ms |")
-    print(f"|---|---:|---:|---:|---:|---:|---:|")
-    for name, d in sorted(st.items()):
-        lost = 100 * d["lost"] / max(1, d["received"] + d["lost"])
-        print(f"| {name} | {d['robots']} | {d['received'] / dt:.0f} | {lost:.2f} | {d['shard']['dropped_not_owned'] / dt:.0f} | {d['latency']['p50_ms']:.1f} | {d['latency']['p99_ms']:.1f} |")
-    total = sum(d["received"] for d in st.values()) / dt
-    lost = sum(d["lost"] for d in st.values())
-    print(f"| all | {fleet} | {total:.0f} | {100 * lost / max(1, lost + sum(d['received'] for d in st.values())):.2f} | | | |")
-    if instances > 1:
-        os.kill(int(open(victim).read()), signal.SIGKILL)
-        t = wait_all(s, instances - 1, 60)
-        print(f"\nshard-{instances} killed: the others mirror all {fleet} robots after {t:.2f} s")
-PY
+    local routers="zenohd-cloud=$(cat "$STATE/pids/zenohd-cloud"),zenohd-edge-a=$(cat "$STATE/pids/zenohd-edge-a"),zenohd-edge-b=$(cat "$STATE/pids/zenohd-edge-b")"
+    local rc=0 perf=()
+    [ "${PERF:-0}" = 1 ] && perf=(--perf)
+    in_ns cloud python3 deploy/scale.py --bin "$BIN" --state "$STATE" --clients "$STATE/clients" \
+        --router-pids "$routers" --robots "$per_edge" --instances "$instances" --secs "$secs" \
+        "${perf[@]}" || rc=$?
     [ "${KEEP:-0}" = 1 ] || down >/dev/null
     return "$rc"
 }
@@ -377,5 +338,6 @@ case "${1:-}" in
     status) ctl robots ;;
     test) run_tests ;;
     scale) scale ;;
+    net) net_up ;;
     *) echo "usage: $0 up|down|status|test|scale" >&2; exit 2 ;;
 esac

@@ -1,9 +1,14 @@
 //! The sharded twin's telemetry subscriptions: one per robot the instance owns.
 //!
 //! A `--shard` instance does not subscribe to the whole fleet's telemetry
-//! (`fleet/*/telemetry/*`): it declares one subscriber per robot it owns,
-//! `fleet/<robot>/telemetry/*`, so the routers forward each instance only its share of the
-//! fleet. The robots are known from their liveliness tokens (`fleet/<robot>/alive`, declared
+//! (`fleet/*/telemetry/*`): it declares a subscriber on every telemetry key of every robot it
+//! owns, `fleet/<robot>/telemetry/<stream>` (exact keys, one per stream), so the routers
+//! forward each instance only its share of the fleet. Exact keys, not
+//! `fleet/<robot>/telemetry/*`: a router declares a subscription's key to the routers it
+//! propagates it to, and forwards data on a key declared that way by its id; the receiving
+//! router then finds the sample's resource and its cached route. On any other key it matches
+//! every sample against every resource of its tables, O(fleet) per sample
+//! (bench-results/fleet-scale.md: 10x the rate through two routers). The robots are known from their liveliness tokens (`fleet/<robot>/alive`, declared
 //! by every agent and bridge), their owners from the member set ([`crate::shard`]). On every
 //! change (a robot's token appears, a member comes or goes) and once a second, the
 //! subscriptions are brought in line with ownership:
@@ -29,6 +34,7 @@ use std::time::Duration;
 use meshlink::recovery::{Recovery, TelemetrySubscriber};
 use parking_lot::Mutex;
 use protocol::keys;
+use protocol::messages::telemetry::Stream;
 use tokio::sync::Notify;
 use zenoh::Session;
 
@@ -37,7 +43,7 @@ use crate::mirror::Mirror;
 use crate::shard::Shard;
 use crate::taps::Taps;
 
-/// Subscribers declared before a pause.
+/// Subscribers declared before a pause (whole robots: a multiple of the streams).
 pub const DECLARE_BATCH: usize = 100;
 
 /// The pause between two batches of declarations.
@@ -92,7 +98,7 @@ pub struct Follow {
 /// Keeps one telemetry subscriber per owned robot, for ever (the task is aborted when the
 /// twin stops).
 pub async fn follow(f: Follow) {
-    let mut subscribers: HashMap<String, TelemetrySubscriber> = HashMap::new();
+    let mut subscribers: HashMap<String, Vec<TelemetrySubscriber>> = HashMap::new();
     // The robots known at the previous pass: one of them acquired now was handed over.
     let mut previous: BTreeSet<String> = BTreeSet::new();
     // Joining members that are there already: the first pass takes robots over from them.
@@ -108,7 +114,7 @@ pub async fn follow(f: Follow) {
             .filter(|r| keep(r) && !subscribers.contains_key(*r))
             .collect();
         let mut acquired = 0;
-        for batch in wanted.chunks(DECLARE_BATCH) {
+        for batch in wanted.chunks(DECLARE_BATCH / Stream::COUNT) {
             for robot in batch {
                 let handed_over = first_from_others || previous.contains(*robot);
                 let recovery = match (f.recover, handed_over) {
@@ -126,7 +132,7 @@ pub async fn follow(f: Follow) {
                     Err(e) => tracing::warn!(robot = %robot, "telemetry subscription: {e}"),
                 }
             }
-            if batch.len() == DECLARE_BATCH {
+            if batch.len() == DECLARE_BATCH / Stream::COUNT {
                 tokio::time::sleep(DECLARE_PAUSE).await;
             }
         }
@@ -156,18 +162,24 @@ pub async fn follow(f: Follow) {
     }
 }
 
-/// One robot's telemetry subscriber, feeding the intake.
+/// One robot's telemetry subscribers, one per stream, feeding the intake.
 async fn subscribe(
     session: &Session,
     robot: &str,
     recovery: Recovery,
     intake: Arc<Intake>,
-) -> Result<TelemetrySubscriber, meshlink::LinkError> {
-    meshlink::recovery::subscribe_telemetry(
-        session,
-        &keys::telemetry_of(robot),
-        recovery,
-        crate::node::into_intake(intake),
-    )
-    .await
+) -> Result<Vec<TelemetrySubscriber>, meshlink::LinkError> {
+    let mut subscribers = Vec::with_capacity(Stream::COUNT);
+    for stream in Stream::ALL {
+        subscribers.push(
+            meshlink::recovery::subscribe_telemetry(
+                session,
+                &keys::telemetry(robot, stream),
+                recovery,
+                crate::node::into_intake(Arc::clone(&intake)),
+            )
+            .await?,
+        );
+    }
+    Ok(subscribers)
 }

@@ -5,7 +5,7 @@
 //! hashing), which every instance computes alike from the same member set. An instance
 //! mirrors, watches (interlocks, diagnosis) and answers for its own robots only:
 //!
-//! * each instance subscribes to the telemetry of its own robots only ([`crate::owned`]), so
+//! * each instance subscribes to the telemetry keys of its own robots only ([`crate::owned`]), so
 //!   the routers forward it only its share; a sample of another member's robot that still
 //!   reaches it (around a hand-over) is dropped in the Zenoh callback, by key, before it is
 //!   decoded (counted as `dropped_not_owned`), except while an execution of this instance

@@ -257,7 +257,7 @@ pub struct ShardStats {
     pub dropped_not_owned: u64,
     /// How often the member set changed since start.
     pub member_changes: u64,
-    /// Robots this instance holds a telemetry subscriber for (`fleet/<robot>/telemetry/*`).
+    /// Robots this instance holds telemetry subscribers for (`fleet/<robot>/telemetry/<stream>`).
     #[serde(default)]
     pub subscribed_robots: u64,
 }

@@ -34,7 +34,7 @@ pub struct RawPubArgs {
     status_rate_hz: f64,
     /// Payload sizes, bytes, of a joints, a drive and a status sample (the default: a 50 Hz
     /// jackal agent's JSON documents, measured in bench-results/fleet-scale.md).
-    #[arg(long, value_delimiter = ',', default_value = "740,1010,560")]
+    #[arg(long, value_delimiter = ',', default_value = "460,770,255")]
     sizes: Vec<usize>,
     /// Robots declared before a pause of 10 ms (the agent's pacing).
     #[arg(long, default_value_t = 50)]
@@ -56,6 +56,21 @@ pub struct RawSubArgs {
     /// Give up waiting for the keys after this long, s.
     #[arg(long, default_value_t = 180.0)]
     timeout_s: f64,
+    /// Instead of one subscriber on `--key`, one per robot (`fleet/<site>-<n>/telemetry/*`) of
+    /// these sites, `--per-robot-count` each: the sharded twin's subscriptions.
+    #[arg(long, value_delimiter = ',')]
+    per_robot_sites: Vec<String>,
+    /// Robots per site with `--per-robot-sites`.
+    #[arg(long, default_value_t = 1000)]
+    per_robot_count: usize,
+    /// With `--per-robot-sites`: one subscriber per exact key
+    /// (`fleet/<site>-<n>/telemetry/<stream>`) instead of one per robot.
+    #[arg(long)]
+    exact_keys: bool,
+    /// Declare each key expression (`declare_keyexpr`) when its first sample arrives, as
+    /// twin-core does: the routers then hold a routing resource for it.
+    #[arg(long)]
+    declare_keys: bool,
 }
 
 /// The streams of a jackal that publish, with the agent's congestion control (telemetry
@@ -147,6 +162,7 @@ struct RawResult {
 #[derive(Default)]
 struct Counts {
     last: HashMap<String, u64>,
+    fresh: Vec<String>,
     received: u64,
     lost: u64,
     bytes: u64,
@@ -159,10 +175,8 @@ pub async fn subscribe(args: &RawSubArgs, zenoh: &ZenohArgs) -> anyhow::Result<(
         Histogram::<u64>::new_with_bounds(1, 120_000_000, 3)
             .map_err(|e| anyhow::anyhow!("histogram: {e}"))?,
     ));
-    let (c, h) = (Arc::clone(&counts), Arc::clone(&hist));
-    let _sub = session
-        .declare_subscriber(args.key.clone())
-        .callback(move |sample| {
+    let callback = move |c: Arc<Mutex<Counts>>, h: Arc<Mutex<Histogram<u64>>>| {
+        move |sample: zenoh::sample::Sample| {
             let now = protocol::time::now_ns();
             let payload = sample.payload().to_bytes();
             let (Ok(seq), Ok(stamp)) = (
@@ -182,6 +196,7 @@ pub async fn subscribe(args: &RawSubArgs, zenoh: &ZenohArgs) -> anyhow::Result<(
                 }
                 None => {
                     c.last.insert(key.to_owned(), seq);
+                    c.fresh.push(key.to_owned());
                     0
                 }
             };
@@ -191,11 +206,52 @@ pub async fn subscribe(args: &RawSubArgs, zenoh: &ZenohArgs) -> anyhow::Result<(
             drop(c);
             h.lock()
                 .saturating_record((now.saturating_sub(stamp) / 1000).max(1));
-        })
-        .await
-        .map_err(|e| anyhow::anyhow!("subscribing to {}: {e}", args.key))?;
+        }
+    };
+    let mut keys = Vec::new();
+    for site in &args.per_robot_sites {
+        for i in 1..=args.per_robot_count {
+            if args.exact_keys {
+                keys.extend(
+                    STREAMS
+                        .iter()
+                        .map(|(s, _)| format!("fleet/{site}-{i}/telemetry/{s}")),
+                );
+            } else {
+                keys.push(format!("fleet/{site}-{i}/telemetry/*"));
+            }
+        }
+    }
+    if keys.is_empty() {
+        keys.push(args.key.clone());
+    }
+    let mut subs = Vec::with_capacity(keys.len());
+    for (i, key) in keys.iter().enumerate() {
+        subs.push(
+            session
+                .declare_subscriber(key.clone())
+                .callback(callback(Arc::clone(&counts), Arc::clone(&hist)))
+                .await
+                .map_err(|e| anyhow::anyhow!("subscribing to {key}: {e}"))?,
+        );
+        if (i + 1) % 100 == 0 {
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+    }
     let start = Instant::now();
+    let mut declared = Vec::new();
     while counts.lock().last.len() < args.keys {
+        if args.declare_keys {
+            let fresh = std::mem::take(&mut counts.lock().fresh);
+            for k in fresh {
+                declared.push(
+                    session
+                        .declare_keyexpr(k.clone())
+                        .await
+                        .map_err(|e| anyhow::anyhow!("declare {k}: {e}"))?,
+                );
+            }
+        }
         anyhow::ensure!(
             start.elapsed().as_secs_f64() < args.timeout_s,
             "after {} s: {} of {} keys seen",
@@ -205,12 +261,20 @@ pub async fn subscribe(args: &RawSubArgs, zenoh: &ZenohArgs) -> anyhow::Result<(
         );
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
+    if args.declare_keys {
+        println!("declared {} key expressions", declared.len());
+    }
     tokio::time::sleep(Duration::from_secs(2)).await;
     {
         let mut c = counts.lock();
         (c.received, c.lost, c.bytes) = (0, 0, 0);
         hist.lock().reset();
     }
+    println!(
+        "measuring {} keys for {} s",
+        counts.lock().last.len(),
+        args.secs
+    );
     let t0 = Instant::now();
     tokio::time::sleep(Duration::from_secs_f64(args.secs)).await;
     let secs = t0.elapsed().as_secs_f64();

@@ -5,8 +5,8 @@
 //! own Zenoh session, `--robot a` and `--robot b`) with `--fleet / 2` jackals each at
 //! `--rate-hz`. Once every robot is mirrored (by exactly one instance) plus 2 s, every
 //! instance's counters are reset, and after `--secs` each instance reports what it mirrored,
-//! what it lost (seq gaps of its own robots) and what it dropped by key (other members'
-//! robots). Then the last instance is killed and the time until the first one mirrors the
+//! what it lost (seq gaps of its own robots) and what reached it of other members' robots
+//! (each instance subscribes to its own robots only: zero outside a hand-over). Then the last instance is killed and the time until the first one mirrors the
 //! whole fleet again is the take-over time.
 
 use std::collections::BTreeMap;
@@ -182,7 +182,7 @@ pub async fn run(args: &ShardArgs) -> anyhow::Result<()> {
     let machine = machine::describe();
     println!("machine:\n{}", machine.join("\n"));
     let mut table = String::new();
-    writeln!(table, "| instances | instance | robots owned | mirrored msg/s | lost | lost % | dropped by key (others') msg/s | latency p50 ms | p99 ms |")?;
+    writeln!(table, "| instances | instance | robots owned | mirrored msg/s | lost | lost % | others' samples received msg/s | latency p50 ms | p99 ms |")?;
     writeln!(table, "|---:|---|---:|---:|---:|---:|---:|---:|---:|")?;
     let mut totals = String::new();
     writeln!(
@@ -234,9 +234,9 @@ pub async fn run(args: &ShardArgs) -> anyhow::Result<()> {
          processes (`--robot a`, `--robot b`, one Zenoh session each), mirrored by 1 or more \
          `twin-core --shard` instances, everything as Zenoh peers on this machine. Each row is \
          one instance over {} s after a counter reset; lost = seq gaps of the instance's own \
-         robots; dropped by key = samples of other members' robots the instance received and \
-         dropped before decoding (each instance still receives the whole fleet's telemetry: \
-         Zenoh routes by key, and ownership is a hash of the robot id).\n",
+         robots; others' samples received = samples of other members' robots that reached the \
+         instance (each instance subscribes to its own robots' keys only, `fleet/<robot>/telemetry/<stream>`, \
+         so Zenoh forwards it only its share: zero outside a hand-over).\n",
         args.fleet, args.rate_hz, args.secs
     )?;
     writeln!(md, "{table}\n{totals}")?;
