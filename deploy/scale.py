@@ -150,7 +150,8 @@ def raw_phase(a, procs, sub_args):
                      "--site", s, "--count", str(per_edge), "--rate-hz", str(a.rate_hz)])
     sub = procs.start("cloud", "raw-sub",
                       [ctl, "--zenoh-config", f"{a.clients}/twin-core.json5", "bench", "raw-sub",
-                       "--keys", str(3 * fleet), "--secs", str(a.secs), *sub_args],
+                       "--keys", str(3 * fleet), "--secs", str(a.secs), "--timeout-s", "90",
+                       *sub_args],
                       stdout=subprocess.PIPE)
     pids = {n: procs.pid(n) for n in ("raw-pub-a", "raw-pub-b", "raw-sub")}
     pids.update(a.routers)
@@ -158,7 +159,12 @@ def raw_phase(a, procs, sub_args):
     while line.startswith("declared"):
         line = sub.stdout.readline()
     if not line.startswith("measuring"):
-        raise SystemExit(f"raw-sub: {line.strip() or 'no output'} (logs: {a.state}/logs)")
+        err = open(f"{a.state}/logs/raw-sub.log", errors="replace").read().strip().splitlines()
+        for n in ("raw-sub", "raw-pub-a", "raw-pub-b"):
+            procs.stop(n)
+        return ({"failed": (err or ["no output"])[-1], "keys": 0, "msg_per_s": 0.0,
+                 "lost_pct": 100.0, "p50_ms": 0.0, "p99_ms": 0.0, "bytes_per_msg": 0.0},
+                {}, [None, None], "")
     split = cpu_window(pids, a.secs)
     raw = json.loads(sub.stdout.readline())
     starts = [log_line(f"{a.state}/logs/raw-pub-{s}.log", "declared", 5) for s in ("a", "b")]
@@ -270,12 +276,17 @@ def main():
         print("| raw-sub | keys | msg/s | lost % | p50 ms | p99 ms |")
         print("|---|---:|---:|---:|---:|---:|")
         for label, r, _, _, _ in results:
+            if "failed" in r:
+                print(f"| {label} | did not hold: `{r['failed']}` | | | | |")
+                continue
             print(f"| {label} | {r['keys']} | {r['msg_per_s']:.0f} "
                   f"| {r['lost_pct']:.2f} | {r['p50_ms']:.1f} | {r['p99_ms']:.1f} |")
         print()
         for e, l in zip("ab", results[0][3]):
             print(f"- raw-pub-{e}: `{(l or 'no declaration line').strip()}`")
         for label, _, split, _, prof in results:
+            if not split:
+                continue
             print(f"\nCPU over the window (raw, {label}):\n")
             print(cpu_table(split))
             if prof:
