@@ -188,17 +188,14 @@ pub async fn subscribe(args: &RawSubArgs, zenoh: &ZenohArgs) -> anyhow::Result<(
             let (seq, stamp) = (u64::from_le_bytes(seq), u64::from_le_bytes(stamp));
             let mut c = c.lock();
             let key = sample.key_expr().as_str();
-            let gap = match c.last.get_mut(key) {
-                Some(last) => {
-                    let gap = seq.saturating_sub(*last + 1);
-                    *last = seq;
-                    gap
-                }
-                None => {
-                    c.last.insert(key.to_owned(), seq);
-                    c.fresh.push(key.to_owned());
-                    0
-                }
+            let gap = if let Some(last) = c.last.get_mut(key) {
+                let gap = seq.saturating_sub(*last + 1);
+                *last = seq;
+                gap
+            } else {
+                c.last.insert(key.to_owned(), seq);
+                c.fresh.push(key.to_owned());
+                0
             };
             c.received += 1;
             c.lost += gap;
