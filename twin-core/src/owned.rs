@@ -20,8 +20,12 @@
 //!   subscription;
 //! * a robot handed over to another member loses its subscriber (unless an execution of this
 //!   instance still follows it: the motion is seen through), and the mirror forgets it;
-//! * declarations go out in batches of [`DECLARE_BATCH`] with a pause between them: a burst of
-//!   thousands of declarations blocked a session's links.
+//! * the declarations of one pass go out at once (yielding to the runtime every
+//!   [`DECLARE_BATCH`]), not paced: every subscriber declared invalidates the cached routes of
+//!   every publisher that can reach it, and the agents then recompute each key's route on its
+//!   next sample, so a paced stream of declarations made a 1000-robot agent recompute all its
+//!   routes at every step (a hand-over of 500 robots took 18 s in peer mode; at once, the
+//!   invalidations land between far fewer samples).
 //!
 //! A sample of a robot this instance does not own can still reach it for a moment around a
 //! hand-over (the subscriber is undeclared after the member set changed); the intake drops
@@ -43,11 +47,8 @@ use crate::mirror::Mirror;
 use crate::shard::Shard;
 use crate::taps::Taps;
 
-/// Subscribers declared before a pause (whole robots: a multiple of the streams).
+/// Subscribers declared between two yields to the runtime.
 pub const DECLARE_BATCH: usize = 100;
-
-/// The pause between two batches of declarations.
-pub const DECLARE_PAUSE: Duration = Duration::from_millis(10);
 
 /// How far back a subscriber of a robot acquired after the first pass asks the agents'
 /// caches, s: longer than a hand-over takes (the member's token going, then this
@@ -132,9 +133,7 @@ pub async fn follow(f: Follow) {
                     Err(e) => tracing::warn!(robot = %robot, "telemetry subscription: {e}"),
                 }
             }
-            if batch.len() == DECLARE_BATCH / Stream::COUNT {
-                tokio::time::sleep(DECLARE_PAUSE).await;
-            }
+            tokio::task::yield_now().await;
         }
         f.shard.set_subscribed(subscribers.len());
         // A sample taken in while the members changed may have re-added a robot just handed
