@@ -264,7 +264,9 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
     assert_ne!(seq_before, seq_after, "a-1 is no longer mirrored");
 
     // The operator's e-stop and the twin's own command (execute) do reach the robot.
-    let out = twinctl(&operator, &["estop", "a-1"]);
+    // Through two TLS routers on a machine the whole test suite shares, the controller's
+    // confirmation once took longer than twinctl's default 2 s: it is given 10 s.
+    let out = twinctl(&operator, &["estop", "a-1", "--timeout-ms", "10000"]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     wait_for(
         Duration::from_secs(5),
@@ -276,7 +278,10 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
         },
     )
     .await;
-    let out = twinctl(&operator, &["estop", "a-1", "--release"]);
+    let out = twinctl(
+        &operator,
+        &["estop", "a-1", "--release", "--timeout-ms", "10000"],
+    );
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     // The controller reports the release before the next motion is sent (a trajectory that
     // reaches it while it is still e-stopped is refused).
