@@ -86,8 +86,16 @@ impl TwinCore {
             Some(owned) => {
                 // The robots alive now, before the first pass: it subscribes to them without
                 // history (nothing was handed over yet).
-                for robot in alive_robots(session).await {
-                    owned.robot_seen(&robot);
+                let alive = alive_tokens(session, keys::ALIVE_ALL)
+                    .await
+                    .unwrap_or_else(|e| {
+                        tracing::warn!("{e}");
+                        Vec::new()
+                    });
+                for key in alive {
+                    if let Some(ParsedKey::Alive { robot }) = keys::parse(&key) {
+                        owned.robot_seen(robot);
+                    }
                 }
                 tasks.push(tokio::spawn(crate::owned::follow(crate::owned::Follow {
                     session: session.clone(),
@@ -231,29 +239,21 @@ async fn follow_robots(
     .await
 }
 
-/// The robots whose liveliness tokens are alive now (a liveliness query, up to 2 s).
-async fn alive_robots(session: &Session) -> Vec<String> {
-    let mut robots = Vec::new();
-    let replies = match session
+/// The keys of the liveliness tokens on `key` alive now (a liveliness query, up to 2 s).
+async fn alive_tokens(session: &Session, key: &str) -> Result<Vec<String>, TwinError> {
+    let replies = session
         .liveliness()
-        .get(keys::ALIVE_ALL)
+        .get(key)
         .timeout(std::time::Duration::from_secs(2))
         .await
-    {
-        Ok(r) => r,
-        Err(e) => {
-            tracing::warn!("get {}: {e}", keys::ALIVE_ALL);
-            return robots;
-        }
-    };
+        .map_err(|e| LinkError::zenoh(format!("get {key}"), &e))?;
+    let mut tokens = Vec::new();
     while let Ok(reply) = replies.recv_async().await {
         if let Ok(sample) = reply.result() {
-            if let Some(ParsedKey::Alive { robot }) = keys::parse(sample.key_expr().as_str()) {
-                robots.push(robot.to_owned());
-            }
+            tokens.push(sample.key_expr().as_str().to_owned());
         }
     }
-    robots
+    Ok(tokens)
 }
 
 /// Zenoh caches the route of a key only once a resource exists for it in the routing tables;
@@ -303,19 +303,9 @@ async fn join_shard(
         }
     })
     .await?;
-    let replies = session
-        .liveliness()
-        .get(keys::TWIN_MEMBER_ALL)
-        .timeout(std::time::Duration::from_secs(2))
-        .await
-        .map_err(|e| LinkError::zenoh(format!("get {}", keys::TWIN_MEMBER_ALL), &e))?;
-    while let Ok(reply) = replies.recv_async().await {
-        if let Ok(sample) = reply.result() {
-            if let Some(ParsedKey::Member { instance: member }) =
-                keys::parse(sample.key_expr().as_str())
-            {
-                shard.set_member(member, true);
-            }
+    for key in alive_tokens(session, keys::TWIN_MEMBER_ALL).await? {
+        if let Some(ParsedKey::Member { instance: member }) = keys::parse(&key) {
+            shard.set_member(member, true);
         }
     }
     tracing::info!(members = ?shard.members(), "joined the sharded twin as {instance}");

@@ -88,6 +88,19 @@ pub(super) fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Ch
     Ok(Child(child))
 }
 
+/// A twin-core process (instance `bench-twin`) listening on `endpoint`.
+fn spawn_twin(dir: &std::path::Path, endpoint: &str) -> anyhow::Result<Child> {
+    spawn(
+        &dir.join("twin-core"),
+        &[
+            "--instance".into(),
+            "bench-twin".into(),
+            "--listen".into(),
+            endpoint.to_owned(),
+        ],
+    )
+}
+
 /// A twin-core process of its own, and a session connected to it.
 pub(super) struct FreshTwin {
     pub(super) session: zenoh::Session,
@@ -98,15 +111,7 @@ pub(super) struct FreshTwin {
 impl FreshTwin {
     pub(super) async fn start(dir: &std::path::Path) -> anyhow::Result<Self> {
         let endpoint = format!("tcp/127.0.0.1:{}", free_port()?);
-        let child = spawn(
-            &dir.join("twin-core"),
-            &[
-                "--instance".into(),
-                "bench-twin".into(),
-                "--listen".into(),
-                endpoint.clone(),
-            ],
-        )?;
+        let child = spawn_twin(dir, &endpoint)?;
         let session = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
         let deadline = Instant::now() + Duration::from_secs(20);
         while twin_stats(&session, false).await.is_err() {
@@ -310,15 +315,7 @@ async fn latency_phase(
     let (twin_port, sink_port) = (free_port()?, free_port()?);
     let twin_ep = format!("tcp/127.0.0.1:{twin_port}");
     let sink_ep = format!("tcp/127.0.0.1:{sink_port}");
-    let _twin = spawn(
-        &dir.join("twin-core"),
-        &[
-            "--instance".into(),
-            "bench-twin".into(),
-            "--listen".into(),
-            twin_ep.clone(),
-        ],
-    )?;
+    let _twin = spawn_twin(dir, &twin_ep)?;
     let _sink = spawn(
         exe,
         &[
