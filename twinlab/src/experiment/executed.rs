@@ -169,11 +169,7 @@ fn print_tables(
         };
         t.add_row(vec![
             tr["name"].as_str().unwrap_or("?").to_owned(),
-            if tr["success"] == true {
-                "yes".into()
-            } else {
-                "NO".into()
-            },
+            super::trial_ok(tr).to_owned(),
             f("planning_time_ms", 3),
             tr["waypoints"].to_string(),
             f("edge_execution_s", 2),

@@ -140,11 +140,7 @@ fn print_text(trials: &[serde_json::Value], sf: &SeedFigures, summary: &serde_js
     for tr in trials {
         t.add_row(vec![
             tr["name"].as_str().unwrap_or("?").to_owned(),
-            if tr["success"] == true {
-                "yes".into()
-            } else {
-                "NO".into()
-            },
+            trial_ok(tr).to_owned(),
             tr["planning_time_ms"]
                 .as_f64()
                 .map_or("-".into(), |v| format!("{v:.3}")),
@@ -274,4 +270,13 @@ pub async fn run(ctx: &Ctx, args: &ExperimentArgs) -> anyhow::Result<()> {
     print_text(&trials, sf, &summary);
     println!("With --execute every trial is also rehearsed and run on the robot (sync error, latency decomposition, T_tot).");
     Ok(())
+}
+
+/// The "ok" cell of a trial row of seed 002's tables: `yes`, or `NO` for a failed trial.
+fn trial_ok(trial: &serde_json::Value) -> &'static str {
+    if trial["success"] == true {
+        "yes"
+    } else {
+        "NO"
+    }
 }
