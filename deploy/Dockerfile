@@ -1,15 +1,19 @@
 # One image with every Twinmesh binary and zenohd 1.10.2; the compose file picks the role.
 # Build from the repository root: docker build -f deploy/Dockerfile -t twinmesh .
 FROM rust:1.95-bookworm AS build
-RUN apt-get update && apt-get install -y --no-install-recommends nodejs npm && rm -rf /var/lib/apt/lists/*
+RUN apt-get update && apt-get install -y --no-install-recommends nodejs npm libclang-dev && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
+# zenohd and, for the cloud router's storage of the twin's learned state, its storage manager
+# and filesystem backend (deploy/zenoh-plugins.sh builds them for this zenohd).
 RUN cargo build --release --workspace --bins \
  && cargo install zenohd --version 1.10.2 --locked --root /out \
+ && ZENOH_PLUGINS_DIR=/out/lib deploy/zenoh-plugins.sh \
  && cp target/release/edge-agent target/release/twin-core target/release/cloud-analytics target/release/twinctl /out/bin/
 
 FROM debian:bookworm-slim
 COPY --from=build /out/bin/ /usr/local/bin/
+COPY --from=build /out/lib/ /usr/local/lib/
 COPY deploy/zenoh/ /etc/twinmesh/
 COPY data/models/ /var/lib/twinmesh/models/
 WORKDIR /var/lib/twinmesh

@@ -6,6 +6,8 @@ services:
   router-cloud:
     image: twinmesh
     command: ["zenohd", "-c", "/etc/twinmesh/router-cloud.json5"]
+    # The storage of the twin's learned state (servo models, task progress).
+    environment: [ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage]
     networks: [cloud, wan]
   twin-core:
     image: twinmesh

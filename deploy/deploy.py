@@ -18,7 +18,10 @@ Binaries come from target/release (cargo build --release --workspace --bins) and
 `cargo install zenohd --version <zenohd_version> --locked` on this machine (its path: ZENOHD,
 else `which zenohd`). Each host gets /usr/local/bin/{zenohd,edge-agent,twin-core,
 cloud-analytics,twinctl,twinmesh-router}, /etc/twinmesh/{router.json5,router.args,client*.json5,
-*.env} and the units of deploy/systemd, run as the user `twinmesh`.
+*.env} and the units of deploy/systemd, run as the user `twinmesh`. The host of the cloud
+router also gets zenohd's storage manager and filesystem backend in /usr/local/lib (from
+deploy/zenoh-plugins.sh, which puts them in ~/.zenoh/lib; ZENOH_PLUGINS_DIR overrides): the
+storage of the twin's learned state, on disk in /var/lib/twinmesh/storage.
 """
 import json
 import re
@@ -31,6 +34,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BINARIES = ["edge-agent", "twin-core", "cloud-analytics", "twinctl"]
+# zenohd's storage manager and filesystem backend for the cloud router (deploy/zenoh-plugins.sh).
+PLUGIN_LIBS = ["libzenoh_plugin_storage_manager.so", "libzenoh_backend_fs.so"]
 ROLES = {"twin-core", "registry", "edge-agent"}
 
 
@@ -155,7 +160,12 @@ def secure_files(topo, h, certs):
     return files, keys
 
 
-def plan_install(topo, zenohd, certs=None):
+def plugins_dir():
+    return os.environ.get("ZENOH_PLUGINS_DIR") or os.path.expanduser("~/.zenoh/lib")
+
+
+def plan_install(topo, zenohd, certs=None, plugins=None):
+    plugins = plugins or plugins_dir()
     cmds = []
     for h in topo["hosts"]:
         ssh, dest = ["ssh", h["ssh"]], h["ssh"]
@@ -177,6 +187,12 @@ def plan_install(topo, zenohd, certs=None):
                 files["registry.env"] = f"CLIENT_CONFIG={client_flag('analytics')}\n"
         cmds.append(ssh + ["id twinmesh >/dev/null 2>&1 || useradd --system --no-create-home twinmesh; mkdir -p /etc/twinmesh /var/lib/twinmesh && chown twinmesh /var/lib/twinmesh"])
         cmds.append(["scp", zenohd, os.path.join(HERE, "systemd", "twinmesh-router")] + [os.path.join(ROOT, "target/release", b) for b in BINARIES] + [f"{dest}:/usr/local/bin/"])
+        if h["router"]["config"] == "router-cloud.json5":
+            # The cloud router's storage of the twin's learned state: zenohd's storage manager
+            # and filesystem backend (in /usr/local/lib, one of zenohd's plugin directories),
+            # its files in /var/lib/twinmesh/storage.
+            cmds.append(["scp"] + [os.path.join(plugins, lib) for lib in PLUGIN_LIBS] + [f"{dest}:/usr/local/lib/"])
+            files["router.env"] += "ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage\n"
         if keys:
             cmds.append(ssh + ["mkdir -p /etc/twinmesh/certs && chown twinmesh /etc/twinmesh/certs && chmod 700 /etc/twinmesh/certs"])
             cmds.append(["scp"] + keys + [f"{dest}:/etc/twinmesh/certs/"])
@@ -222,6 +238,10 @@ def main():
         return 1
     if action == "install" and not os.path.isfile(zenohd):
         print(f"error: zenohd not found: cargo install zenohd --version {topo.get('zenohd_version', '1.10.2')} --locked (or set ZENOHD)", file=sys.stderr)
+        return 1
+    missing = [lib for lib in PLUGIN_LIBS if not os.path.isfile(os.path.join(plugins_dir(), lib))]
+    if action == "install" and missing:
+        print(f"error: {plugins_dir()} lacks {', '.join(missing)}: deploy/zenoh-plugins.sh (or set ZENOH_PLUGINS_DIR)", file=sys.stderr)
         return 1
     for c in cmds:
         print("+", " ".join(shlex.quote(x) for x in c), flush=True)

@@ -21,7 +21,8 @@
 #   deploy/local-hosts.sh down     stop everything and delete the namespaces
 #   (ACL=0: routers without access control, still TLS: see what the security scenario's rules stop)
 #
-# Needs root (ip netns), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked) and the
+# Needs root (ip netns), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked), its
+# storage plugins (deploy/zenoh-plugins.sh; ZENOH_PLUGINS_DIR overrides ~/.zenoh/lib) and the
 # release binaries (cargo build --release --workspace --bins; TWINMESH_BIN overrides).
 # Addresses exist only inside the namespaces; nothing listens on the machine's own interfaces.
 set -euo pipefail
@@ -29,6 +30,7 @@ cd "$(dirname "$0")/.."
 
 BIN="${TWINMESH_BIN:-target/release}"
 ZENOHD="${ZENOHD:-$(command -v zenohd || echo "$HOME/.cargo/bin/zenohd")}"
+PLUGINS="${ZENOH_PLUGINS_DIR:-$HOME/.zenoh/lib}"
 STATE="${TWINMESH_HOSTS_DIR:-/tmp/twinmesh-hosts}"
 CERTS="$STATE/certs"
 EDGE_A_JACKALS=5
@@ -108,6 +110,8 @@ PY
 net_up() {
     [ "$(id -u)" = 0 ] || die "network namespaces need root"
     [ -x "$ZENOHD" ] || die "zenohd not found: cargo install zenohd --version 1.10.2 --locked (or set ZENOHD)"
+    [ -f "$PLUGINS/libzenoh_plugin_storage_manager.so" ] && [ -f "$PLUGINS/libzenoh_backend_fs.so" ] \
+        || die "zenohd's storage plugins not in $PLUGINS: deploy/zenoh-plugins.sh (or set ZENOH_PLUGINS_DIR)"
     for b in edge-agent twin-core twinctl cloud-analytics; do
         [ -x "$BIN/$b" ] || die "$BIN/$b missing: cargo build --release --workspace --bins (or set TWINMESH_BIN)"
     done
@@ -134,7 +138,10 @@ net_up() {
     mapfile -t cloud_opts < <(router_opts cloud --sites a,b)
     mapfile -t edge_a_opts < <(router_opts edge --site a)
     mapfile -t edge_b_opts < <(router_opts edge --site b)
-    start cloud zenohd-cloud "$ZENOHD" -c deploy/zenoh/router-cloud.json5 \
+    # The cloud router keeps the twin's learned state (its storage plugins: deploy/zenoh-plugins.sh)
+    # under $STATE/storage.
+    start cloud zenohd-cloud env ZENOH_BACKEND_FS_ROOT="$STATE/storage" "$ZENOHD" -c deploy/zenoh/router-cloud.json5 \
+        --cfg="plugins_loading/search_dirs:[\"$PLUGINS\"]" \
         --cfg='listen/endpoints:["tls/10.77.1.1:7447","tls/10.77.2.1:7447","tls/127.0.0.1:7447"]' "${cloud_opts[@]}"
     start edge-a zenohd-edge-a "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
         --cfg='listen/endpoints:["tls/127.0.0.1:7447"]' -e tls/10.77.1.1:7447 "${edge_a_opts[@]}"

@@ -40,9 +40,10 @@ ALL = ["put", "delete", "declare_subscriber", "query", "declare_queryable", "rep
        "liveliness_token", "declare_liveliness_subscriber", "liveliness_query"]
 READ = ["declare_subscriber", "query", "declare_liveliness_subscriber", "liveliness_query"]
 MAX_DOCUMENT_BYTES = 4 << 20
-# `**` never matches a verbatim chunk (`@...`): the advanced publishers' `<key>/@adv/...` and
-# the twin's `twin/@core/...` are named explicitly.
-EVERY_KEY = ["**", "**/@adv/**", "twin/@core/**"]
+# `**` never matches a verbatim chunk (`@...`): the advanced publishers' `<key>/@adv/...`,
+# the twin's `twin/@core/...` and its learned state `twin/@learned/...` (kept by the cloud
+# router's storage) are named explicitly.
+EVERY_KEY = ["**", "**/@adv/**", "twin/@core/**", "twin/@learned/**"]
 COMMANDERS = ["twin-core", "operator"]
 
 

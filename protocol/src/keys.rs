@@ -23,6 +23,10 @@
 //! twin/@core/<instance>/member        liveliness token of a sharded twin-core instance
 //!                                     (`--shard`): the members share the fleet by
 //!                                     [`crate::shard::owner`]
+//! twin/@learned/<robot>/<what>        what the twin learned about a robot, put by its owner
+//!                                     and kept by a Zenoh storage (`servo-model`:
+//!                                     LearnedServoModel, `task`: TaskProgress); the robot's
+//!                                     next owner reads it back
 //! bench/raw/joints                    raw Zenoh baseline of `twinctl bench telemetry`
 //! bench/sink/stats                    queryable: LatencySummary of that baseline
 //! ```
@@ -294,6 +298,51 @@ pub fn twin_member(instance: &str) -> String {
 /// `twin/@core/*/member`: every sharded twin-core instance's token.
 pub const TWIN_MEMBER_ALL: &str = "twin/@core/*/member";
 
+/// What the twin learns about a robot and keeps in the storage under
+/// `twin/@learned/<robot>/<what>`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Learned {
+    /// `servo-model`: the servo model estimated from the robot's last execution.
+    ServoModel,
+    /// `task`: the last progress of the robot's wiring task.
+    Task,
+}
+
+impl Learned {
+    /// Every kind of learned state.
+    pub const ALL: [Learned; 2] = [Learned::ServoModel, Learned::Task];
+
+    /// The key chunk.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Learned::ServoModel => "servo-model",
+            Learned::Task => "task",
+        }
+    }
+
+    /// The kind named by a key chunk.
+    #[must_use]
+    pub fn parse(chunk: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|l| l.as_str() == chunk)
+    }
+}
+
+/// `twin/@learned/<robot>/<what>`: one piece of learned state of a robot.
+#[must_use]
+pub fn twin_learned(robot: &str, what: Learned) -> String {
+    format!("twin/@learned/{robot}/{}", what.as_str())
+}
+
+/// `twin/@learned/<robot>/*`: everything learned about one robot (what its new owner gets).
+#[must_use]
+pub fn twin_learned_robot(robot: &str) -> String {
+    format!("twin/@learned/{robot}/*")
+}
+
+/// `twin/@learned/**`: the learned state of the whole fleet (the storage's key expression).
+pub const TWIN_LEARNED_ALL: &str = "twin/@learned/**";
+
 /// `bench/raw/joints`: the raw Zenoh baseline of the telemetry benchmark.
 pub const BENCH_RAW: &str = "bench/raw/joints";
 
@@ -370,6 +419,13 @@ pub enum ParsedKey<'a> {
         /// Instance id.
         instance: &'a str,
     },
+    /// `twin/@learned/<robot>/<what>`; `Err` holds a kind this build does not know.
+    Learned {
+        /// Robot id.
+        robot: &'a str,
+        /// What was learned, or the unknown chunk.
+        what: Result<Learned, &'a str>,
+    },
 }
 
 impl<'a> ParsedKey<'a> {
@@ -381,7 +437,8 @@ impl<'a> ParsedKey<'a> {
         | ParsedKey::Alive { robot }
         | ParsedKey::TwinState { robot }
         | ParsedKey::TwinService { robot, .. }
-        | ParsedKey::History { robot, .. }) = *self
+        | ParsedKey::History { robot, .. }
+        | ParsedKey::Learned { robot, .. }) = *self
         else {
             return None;
         };
@@ -433,6 +490,10 @@ pub fn parse(key: &str) -> Option<ParsedKey<'_>> {
         [Some("twin"), Some("@core"), Some(instance), Some("member"), None] => {
             ParsedKey::Member { instance }
         }
+        [Some("twin"), Some("@learned"), Some(robot), Some(what), None] => ParsedKey::Learned {
+            robot,
+            what: Learned::parse(what).ok_or(what),
+        },
         [Some("twin"), Some(robot), _, _, _] if robot.starts_with('@') => return None,
         [Some("twin"), Some(robot), Some("state"), None, None] => ParsedKey::TwinState { robot },
         [Some("twin"), Some(robot), Some("history"), Some(stream), None] => ParsedKey::History {
@@ -553,6 +614,32 @@ mod tests {
         assert_eq!(q, Some(ParsedKey::TwinState { robot: "*" }));
         assert_eq!(q.and_then(|k| k.robot()), None);
         assert_eq!(parse(&twin_fk("r")).and_then(|k| k.robot()), Some("r"));
+    }
+
+    #[test]
+    fn learned_state_keys() {
+        for what in Learned::ALL {
+            let k = twin_learned("jc-1", what);
+            assert_eq!(
+                parse(&k),
+                Some(ParsedKey::Learned {
+                    robot: "jc-1",
+                    what: Ok(what)
+                })
+            );
+            assert_eq!(parse(&k).and_then(|k| k.robot()), Some("jc-1"));
+        }
+        assert_eq!(
+            parse("twin/@learned/r/bogus"),
+            Some(ParsedKey::Learned {
+                robot: "r",
+                what: Err("bogus")
+            })
+        );
+        assert_eq!(
+            parse(&twin_learned_robot("r")).and_then(|k| k.robot()),
+            Some("r")
+        );
     }
 
     #[test]

@@ -68,6 +68,7 @@ pub fn all() -> Vec<(&'static str, u32, Value)> {
         twin::RehearseReply,
         twin::ExecuteRequest,
         twin::ExecuteReply,
+        twin::LearnedServoModel,
         twin::DriveRequest,
         twin::DriveReply,
         analytics::ModelAnnouncement,
@@ -97,7 +98,7 @@ mod tests {
     #[test]
     fn every_document_has_a_schema_with_its_envelope() {
         let all = all();
-        assert_eq!(all.len(), 35);
+        assert_eq!(all.len(), 36);
         let mut names: Vec<&str> = all.iter().map(|a| a.0).collect();
         names.sort_unstable();
         names.dedup();

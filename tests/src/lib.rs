@@ -68,6 +68,52 @@ pub fn zenohd() -> PathBuf {
     })
 }
 
+/// zenohd's storage manager and filesystem backend (built for our zenohd by
+/// `deploy/zenoh-plugins.sh`, which `.ci/run` runs): `$ZENOH_PLUGINS_DIR`, else `~/.zenoh/lib`.
+#[must_use]
+pub fn zenoh_plugins_dir() -> PathBuf {
+    let dir = std::env::var_os("ZENOH_PLUGINS_DIR").map_or_else(
+        || {
+            std::env::var_os("HOME").map_or_else(
+                || panic!("HOME is not set"),
+                |h| PathBuf::from(h).join(".zenoh/lib"),
+            )
+        },
+        PathBuf::from,
+    );
+    for lib in [
+        "libzenoh_plugin_storage_manager.so",
+        "libzenoh_backend_fs.so",
+    ] {
+        assert!(
+            dir.join(lib).is_file(),
+            "{} not found: build zenohd's storage plugins with deploy/zenoh-plugins.sh (or set ZENOH_PLUGINS_DIR)",
+            dir.join(lib).display()
+        );
+    }
+    dir
+}
+
+/// zenohd as the cloud router of `deploy/zenoh/router-cloud.json5` (with its storage of the
+/// twin's learned state), the plugins from [`zenoh_plugins_dir`], the storage's files under
+/// `storage`, and `args` (endpoints, TLS and access control).
+#[must_use]
+pub fn cloud_router(name: &str, storage: &Path, args: &[String]) -> Proc {
+    let mut a = vec![
+        "-c".to_owned(),
+        workspace_root()
+            .join("deploy/zenoh/router-cloud.json5")
+            .display()
+            .to_string(),
+        format!(
+            "--cfg=plugins_loading/search_dirs:[{:?}]",
+            zenoh_plugins_dir().display().to_string()
+        ),
+    ];
+    a.extend(args.iter().cloned());
+    Proc::start_program_env(name, &zenohd(), &a, &[("ZENOH_BACKEND_FS_ROOT", storage)])
+}
+
 /// Waits until something listens on `127.0.0.1:port` (a Zenoh client exits when its router
 /// is not there yet, so tests start clients only once the router listens).
 pub fn wait_listening(port: u16, timeout: Duration) {
@@ -99,6 +145,17 @@ impl Proc {
     /// Starts the program at `path` with `args` (named `name` in logs).
     #[must_use]
     pub fn start_program(name: &str, path: &Path, args: &[String]) -> Self {
+        Self::start_program_env(name, path, args, &[])
+    }
+
+    /// [`Proc::start_program`] with extra environment variables.
+    #[must_use]
+    pub fn start_program_env(
+        name: &str,
+        path: &Path,
+        args: &[String],
+        env: &[(&str, &Path)],
+    ) -> Self {
         static STARTED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
         let n = STARTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let log = std::env::temp_dir().join(format!(
@@ -116,6 +173,7 @@ impl Proc {
                 "RUST_LOG",
                 "info,zenoh=warn,zenoh::net::runtime::orchestrator=info",
             )
+            .envs(env.iter().map(|(k, v)| (*k, *v)))
             .stdout(Stdio::from(file))
             .stderr(Stdio::from(err))
             .spawn()

@@ -14,7 +14,7 @@ use std::time::Duration;
 
 use protocol::keys;
 use protocol::messages::twin::{TwinState, TwinStats};
-use twinmesh_tests::{wait_for, workspace_root, zenohd, Proc};
+use twinmesh_tests::{cloud_router, wait_for, workspace_root, zenohd, Proc};
 
 fn run(program: &str, args: &[&str]) -> String {
     let out = Command::new(program)
@@ -40,9 +40,14 @@ fn router(name: &str, config: &str, role: &[&str], certs: &Path, endpoints: &[St
     args.extend(endpoints.iter().cloned());
     let mut secure = vec!["deploy/secure.py", "router"];
     secure.extend(role);
+    let certs_dir = certs;
     let certs = certs.display().to_string();
     secure.extend(["--certs", &certs]);
     args.extend(run("python3", &secure).lines().map(str::to_owned));
+    if config == "router-cloud.json5" {
+        // The cloud router as deployed: with its storage of the twin's learned state.
+        return cloud_router(name, &certs_dir.join("storage"), &args[2..]);
+    }
     Proc::start_program(name, &zenohd(), &args)
 }
 

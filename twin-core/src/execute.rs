@@ -53,6 +53,8 @@ pub struct Executor {
     pub taps: Arc<Taps>,
     /// Servo models per robot.
     pub models: Arc<ServoModels>,
+    /// Where the re-estimated servo models are kept for the robot's next owner.
+    pub learned: Arc<crate::learned::Learned>,
     /// Issuer name in command headers.
     pub issuer: String,
 }
@@ -163,6 +165,9 @@ impl Executor {
             t_dispatch,
             edge,
         });
+        self.learned
+            .keep_model(&robot, doc.model_after, &doc.trajectory_id)
+            .await;
         Ok(encode_reply(&keys::twin_execute(&robot), &doc))
     }
 }

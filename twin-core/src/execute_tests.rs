@@ -15,7 +15,6 @@ use zenoh::key_expr::KeyExpr;
 use super::Executor;
 use crate::intake::Intake;
 use crate::mirror::Mirror;
-use crate::services::rehearse::ServoModels;
 use crate::shard::Shard;
 use crate::taps::{TapFeed, Taps};
 use crate::testing::{arm_joints, header, status};
@@ -101,13 +100,7 @@ async fn fake(robot: Robot) -> Fake {
         .unwrap_or_else(|e| unreachable!("{e}"));
     tokio::spawn(play(robot, Arc::clone(&intake), rx));
     Fake {
-        executor: Executor {
-            session,
-            mirror,
-            taps,
-            models: Arc::new(ServoModels::default()),
-            issuer: "twin-core/test".into(),
-        },
+        executor: crate::testing::executor(session, mirror, taps),
         overflow,
         _robot: sub,
         _keys: keys,

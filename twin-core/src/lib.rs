@@ -8,6 +8,8 @@
 //! * [`execute`]: the virtual-physical loop of one motion (plan, rehearse, dispatch, watch,
 //!   compare, re-estimate the servo model);
 //! * [`safety`]: the interlocks (gripper over-current, proximity) that e-stop a robot;
+//! * [`learned`]: learned per-robot state (servo models, task progress) kept in a Zenoh
+//!   storage for the robot's next owner;
 //! * [`shard`]: the sharded twin (`--shard`): which robots this instance owns;
 //! * [`hmi`]: the web page (`--http`): 3D view, charts, alarms and controls;
 //! * [`node`]: the Zenoh wiring; [`run`] is what the `twin-core` binary calls.
@@ -18,6 +20,7 @@ pub mod config;
 pub mod execute;
 pub mod hmi;
 pub mod intake;
+pub mod learned;
 pub mod mirror;
 pub mod node;
 pub mod owned;

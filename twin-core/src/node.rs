@@ -62,6 +62,13 @@ impl TwinCore {
         let models = Arc::new(ServoModels::default());
 
         let mut tasks = Vec::new();
+        let (learned, restorer) = crate::learned::Learned::start(
+            session,
+            &config.instance,
+            Arc::clone(&models),
+            Arc::clone(&mirror),
+        );
+        tasks.push(restorer);
         let owned = config
             .shard
             .then(|| Arc::new(crate::owned::Owned::default()));
@@ -80,41 +87,28 @@ impl TwinCore {
             hmi_events,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
-        let liveliness = follow_robots(session, Arc::clone(&mirror), owned.clone()).await?;
-        let telemetry = match owned {
-            None => Some(declare_telemetry(session, config.recover, Arc::clone(&intake)).await?),
-            Some(owned) => {
-                // The robots alive now, before the first pass: it subscribes to them without
-                // history (nothing was handed over yet).
-                let alive = alive_tokens(session, keys::ALIVE_ALL)
-                    .await
-                    .unwrap_or_else(|e| {
-                        tracing::warn!("{e}");
-                        Vec::new()
-                    });
-                for key in alive {
-                    if let Some(ParsedKey::Alive { robot }) = keys::parse(&key) {
-                        owned.robot_seen(robot);
-                    }
-                }
-                tasks.push(tokio::spawn(crate::owned::follow(crate::owned::Follow {
-                    session: session.clone(),
-                    recover: config.recover,
-                    intake: Arc::clone(&intake),
-                    shard: Arc::clone(&shard),
-                    taps: Arc::clone(&taps),
-                    mirror: Arc::clone(&mirror),
-                    owned,
-                })));
-                None
-            }
-        };
+        let liveliness = follow_robots(
+            session,
+            Arc::clone(&mirror),
+            owned.clone(),
+            Arc::clone(&learned),
+        )
+        .await?;
+        let telemetry = telemetry_subscriptions(
+            session,
+            config,
+            owned,
+            (&intake, &shard, &taps, &mirror, &learned),
+            &mut tasks,
+        )
+        .await?;
 
         let executor = Executor {
             session: session.clone(),
             mirror: Arc::clone(&mirror),
             taps,
             models: Arc::clone(&models),
+            learned,
             issuer: format!("twin-core/{}", config.instance),
         };
         tasks.extend(
@@ -202,6 +196,55 @@ impl TwinCore {
     }
 }
 
+/// What the task that follows ownership shares with the rest of the twin.
+type FollowParts<'a> = (
+    &'a Arc<Intake>,
+    &'a Arc<Shard>,
+    &'a Arc<Taps>,
+    &'a Arc<Mirror>,
+    &'a Arc<crate::learned::Learned>,
+);
+
+/// The telemetry subscriptions: one on the whole fleet for an instance that owns it all
+/// (returned), or for a shard member the task that follows ownership (pushed to `tasks`).
+async fn telemetry_subscriptions(
+    session: &Session,
+    config: &TwinConfig,
+    owned: Option<Arc<crate::owned::Owned>>,
+    (intake, shard, taps, mirror, learned): FollowParts<'_>,
+    tasks: &mut Vec<tokio::task::JoinHandle<()>>,
+) -> Result<Option<meshlink::recovery::TelemetrySubscriber>, TwinError> {
+    Ok(match owned {
+        None => Some(declare_telemetry(session, config.recover, Arc::clone(intake)).await?),
+        Some(owned) => {
+            // The robots alive now, before the first pass: it subscribes to them without
+            // history (nothing was handed over yet).
+            let alive = alive_tokens(session, keys::ALIVE_ALL)
+                .await
+                .unwrap_or_else(|e| {
+                    tracing::warn!("{e}");
+                    Vec::new()
+                });
+            for key in alive {
+                if let Some(ParsedKey::Alive { robot }) = keys::parse(&key) {
+                    owned.robot_seen(robot);
+                }
+            }
+            tasks.push(tokio::spawn(crate::owned::follow(crate::owned::Follow {
+                session: session.clone(),
+                recover: config.recover,
+                intake: Arc::clone(intake),
+                shard: Arc::clone(shard),
+                taps: Arc::clone(taps),
+                mirror: Arc::clone(mirror),
+                owned,
+                learned: Arc::clone(learned),
+            })));
+            None
+        }
+    })
+}
+
 /// A liveliness subscriber on `key` with history (the tokens alive now come first), calling
 /// `callback` with each token's key and whether it appeared (`true`) or went away.
 async fn liveliness_subscriber(
@@ -221,18 +264,23 @@ async fn liveliness_subscriber(
 }
 
 /// Follows the robots' liveliness tokens: the mirror's online flags, and for a shard member
-/// the robots there are to own.
+/// the robots there are to own. An instance that owns the whole fleet takes each robot on
+/// (restores its learned state) when it first sees it; a shard member does when it acquires
+/// it (`owned`).
 async fn follow_robots(
     session: &Session,
     m: Arc<Mirror>,
     owned: Option<Arc<crate::owned::Owned>>,
+    learned: Arc<crate::learned::Learned>,
 ) -> Result<zenoh::pubsub::Subscriber<()>, TwinError> {
     liveliness_subscriber(session, keys::ALIVE_ALL, move |key, online| {
         if let Some(ParsedKey::Alive { robot }) = keys::parse(key) {
             tracing::debug!(robot, online, "liveliness");
             m.set_online(robot, online);
-            if let (Some(o), true) = (&owned, online) {
-                o.robot_seen(robot);
+            match (&owned, online) {
+                (Some(o), true) => o.robot_seen(robot),
+                (None, true) => learned.taken_on(robot),
+                (_, false) => {}
             }
         }
     })

@@ -18,6 +18,7 @@
 //!   the members already there when this instance joined) is subscribed with history ([`HANDOVER_HISTORY_S`]): with `--recover`, the agents' caches (`--cache-s`)
 //!   give the samples published between the previous owner's last sample and this
 //!   subscription;
+//! * a robot acquired has its learned state restored from the storage ([`crate::learned`]);
 //! * a robot handed over to another member loses its subscriber (unless an execution of this
 //!   instance still follows it: the motion is seen through), and the mirror forgets it;
 //! * the declarations of one pass go out at once (yielding to the runtime every
@@ -94,6 +95,8 @@ pub struct Follow {
     pub mirror: Arc<Mirror>,
     /// The known robots and the wake-up.
     pub owned: Arc<Owned>,
+    /// The learned state: restored for a robot acquired, forgotten for one released.
+    pub learned: Arc<crate::learned::Learned>,
 }
 
 /// Keeps one telemetry subscriber per owned robot, for ever (the task is aborted when the
@@ -108,7 +111,13 @@ pub async fn follow(f: Follow) {
         let keep = |r: &str| f.shard.owns(r) || f.taps.watching(r);
         let known: Vec<String> = f.owned.known.lock().iter().cloned().collect();
         let before = subscribers.len();
-        subscribers.retain(|robot, _| keep(robot));
+        subscribers.retain(|robot, _| {
+            let kept = keep(robot);
+            if !kept {
+                f.learned.released(robot);
+            }
+            kept
+        });
         let released = before - subscribers.len();
         let wanted: Vec<&String> = known
             .iter()
@@ -128,6 +137,7 @@ pub async fn follow(f: Follow) {
                 match subscribe(&f.session, robot, recovery, Arc::clone(&f.intake)).await {
                     Ok(s) => {
                         subscribers.insert((*robot).clone(), s);
+                        f.learned.taken_on(robot);
                         acquired += 1;
                     }
                     Err(e) => tracing::warn!(robot = %robot, "telemetry subscription: {e}"),

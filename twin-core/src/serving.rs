@@ -32,6 +32,7 @@ pub(crate) async fn declare_services(
     config: &TwinConfig,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     let (mirror, models) = (&Arc::clone(&executor.mirror), &Arc::clone(&executor.models));
+    let learned = Arc::clone(&executor.learned);
     let counters = Arc::new((AtomicU64::new(0), AtomicU64::new(0)));
     let mut tasks = Vec::new();
     let (m, sh) = (Arc::clone(mirror), Arc::clone(&shard));
@@ -110,7 +111,7 @@ pub(crate) async fn declare_services(
         declare_model_and_stats_services(
             session,
             (mirror, &shard, &counters),
-            (analytics, intake),
+            (analytics, intake, learned),
             &config.instance,
         )
         .await?,
@@ -122,7 +123,11 @@ pub(crate) async fn declare_services(
 async fn declare_model_and_stats_services(
     session: &Session,
     (mirror, shard, counters): (&Arc<Mirror>, &Arc<Shard>, &Arc<(AtomicU64, AtomicU64)>),
-    (analytics, intake): (&crate::analytics::Analytics, &Arc<Intake>),
+    (analytics, intake, learned): (
+        &crate::analytics::Analytics,
+        &Arc<Intake>,
+        Arc<crate::learned::Learned>,
+    ),
     instance: &str,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     let mut tasks = Vec::new();
@@ -161,12 +166,13 @@ async fn declare_model_and_stats_services(
     );
 
     let stats_key = keys::twin_stats(instance);
-    let (m, c, sh, instance, intake) = (
+    let (m, c, sh, instance, intake, learned) = (
         Arc::clone(mirror),
         Arc::clone(&counters),
         Arc::clone(&shard),
         instance.to_owned(),
         Arc::clone(intake),
+        learned,
     );
     tasks.push(
         serve(
@@ -182,6 +188,7 @@ async fn declare_model_and_stats_services(
                     &m,
                     &sh,
                     &intake,
+                    &learned,
                     &instance,
                     q.parameters().as_str(),
                     counts,

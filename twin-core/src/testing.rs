@@ -3,6 +3,30 @@
 use protocol::messages::telemetry::{Header, JointState, Stream};
 use protocol::RobotKind;
 
+/// An executor on `session` with nominal servo models (its learned state has no storage to
+/// go to: the puts find no subscriber).
+pub fn executor(
+    session: zenoh::Session,
+    mirror: std::sync::Arc<crate::mirror::Mirror>,
+    taps: std::sync::Arc<crate::taps::Taps>,
+) -> crate::execute::Executor {
+    let models = std::sync::Arc::new(crate::services::rehearse::ServoModels::default());
+    let (learned, _restorer) = crate::learned::Learned::start(
+        &session,
+        "test",
+        std::sync::Arc::clone(&models),
+        std::sync::Arc::clone(&mirror),
+    );
+    crate::execute::Executor {
+        session,
+        mirror,
+        taps,
+        models,
+        learned,
+        issuer: "twin-core/test".into(),
+    }
+}
+
 /// A header of `robot` stamped now, tick = seq.
 pub fn header(robot: &str, kind: RobotKind, seq: u64) -> Header {
     Header {

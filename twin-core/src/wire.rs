@@ -220,6 +220,7 @@ impl Wiring {
     async fn publish(&self, task: &Task, at: At<'_>) {
         let p = task.doc(self.exec.mirror.state(&task.robot).as_ref(), at);
         self.exec.mirror.set_task(&task.robot, Some(p.clone()));
+        self.exec.learned.keep_task(&task.robot, &p).await;
         let publisher = TypedPublisher::declare(
             &self.exec.session,
             keys::twin_task(&task.robot),

@@ -10,9 +10,7 @@ use protocol::{ErrorCode, RobotKind};
 use zenoh::key_expr::KeyExpr;
 
 use super::Wiring;
-use crate::execute::Executor;
 use crate::mirror::Mirror;
-use crate::services::rehearse::ServoModels;
 use crate::taps::Taps;
 use crate::testing::{arm_joints, gripper, status};
 
@@ -37,13 +35,7 @@ async fn wiring(interlocks: bool) -> Wiring {
         mirror.set_online(robot, true);
     }
     Wiring {
-        exec: Executor {
-            session,
-            mirror,
-            taps: Arc::new(Taps::default()),
-            models: Arc::new(ServoModels::default()),
-            issuer: "twin-core/test".into(),
-        },
+        exec: crate::testing::executor(session, mirror, Arc::new(Taps::default())),
         interlocks,
     }
 }

@@ -233,6 +233,27 @@ pub struct TwinStats {
     /// their samples are routed at O(fleet) cost).
     #[serde(default)]
     pub keys_undeclared: u64,
+    /// The learned per-robot state kept in the Zenoh storage (`twin/@learned/**`), since
+    /// start.
+    #[serde(default)]
+    pub learned: LearnedCounts,
+}
+
+/// Counters of the learned per-robot state (`twin/@learned/<robot>/<what>`).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct LearnedCounts {
+    /// Documents put for the storage (servo models, task progresses).
+    pub kept: u64,
+    /// Puts that failed.
+    pub keep_failed: u64,
+    /// Robots whose learned state was asked for on taking them on.
+    pub asked: u64,
+    /// Servo models taken back.
+    pub models_restored: u64,
+    /// Wiring task progresses taken back.
+    pub tasks_restored: u64,
+    /// Stored documents refused (undecodable, or a model out of range).
+    pub refused: u64,
 }
 
 /// One consumer of the twin's telemetry intake.
@@ -733,5 +754,27 @@ pub struct ExecuteReply {
 
 impl Document for ExecuteReply {
     const SCHEMA: &'static str = "twinmesh.execute_reply";
+    const VERSION: u32 = 1;
+}
+
+/// `twin/@learned/<robot>/servo-model`: the servo model the owner of a robot estimated from
+/// its last execution, put for the Zenoh storage to keep; the robot's next owner (a take-over,
+/// a restart) reads it back and rehearses with it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct LearnedServoModel {
+    /// Robot id.
+    pub robot: String,
+    /// The estimated model.
+    pub model: ServoModel,
+    /// The execution it was estimated from.
+    pub trajectory_id: String,
+    /// When it was estimated, ns since the Unix epoch.
+    pub estimated_ns: u64,
+    /// The twin-core instance that estimated it.
+    pub instance: String,
+}
+
+impl Document for LearnedServoModel {
+    const SCHEMA: &'static str = "twinmesh.learned_servo_model";
     const VERSION: u32 = 1;
 }

@@ -58,6 +58,7 @@ pub(super) fn apply(
         let mut guard = mirror.lock();
         let inner = &mut *guard;
         let online = &inner.online;
+        let restored_tasks = &mut inner.restored_tasks;
         let entry = inner
             .robots
             .entry(robot.to_owned())
@@ -85,7 +86,7 @@ pub(super) fn apply(
                     counters: StreamCounters::default(),
                     replayed: false,
                     rail: None,
-                    task: None,
+                    task: restored_tasks.remove(robot),
                 },
                 last_seq: PerStream::default(),
                 last_joints: None,

@@ -39,6 +39,9 @@ pub(crate) struct Inner {
     pub(crate) online: HashSet<String>,
     pub(crate) received: u64,
     pub(crate) lost: u64,
+    /// Wiring task progresses taken back from the storage for robots not mirrored yet: a
+    /// robot's entry starts with its own.
+    pub(crate) restored_tasks: HashMap<String, protocol::messages::wiring::TaskProgress>,
 }
 
 /// The mirror of every robot.
@@ -82,6 +85,7 @@ impl Mirror {
                 online: HashSet::new(),
                 received: 0,
                 lost: 0,
+                restored_tasks: HashMap::new(),
             }),
             rejections: Rejections::default(),
             latency_us: Mutex::new(
@@ -192,12 +196,35 @@ impl Mirror {
         }
     }
 
+    /// Takes back the last wiring task progress of `robot` from the storage, unless the
+    /// mirror shows a task of the robot already; true when taken. A robot not mirrored yet
+    /// starts with it.
+    pub fn restore_task(
+        &self,
+        robot: &str,
+        task: protocol::messages::wiring::TaskProgress,
+    ) -> bool {
+        let mut inner = self.inner.lock();
+        match inner.robots.get_mut(robot) {
+            Some(e) if e.state.task.is_some() => false,
+            Some(e) => {
+                e.state.task = Some(task);
+                true
+            }
+            None => {
+                inner.restored_tasks.insert(robot.to_owned(), task);
+                true
+            }
+        }
+    }
+
     /// Forgets every robot for which `keep` is false (a sharded instance lost it); returns how
     /// many were dropped.
     pub fn retain_robots(&self, keep: impl Fn(&str) -> bool) -> usize {
         let mut inner = self.inner.lock();
         let before = inner.robots.len();
         inner.robots.retain(|robot, _| keep(robot));
+        inner.restored_tasks.retain(|robot, _| keep(robot));
         before - inner.robots.len()
     }
 

@@ -42,6 +42,22 @@ impl ServoModels {
     pub fn set(&self, robot: &str, model: ServoModel) {
         self.models.lock().insert(robot.to_owned(), model);
     }
+
+    /// Takes back a model of `robot` learned elsewhere (the storage's), unless this twin has
+    /// estimated one itself since; true when taken.
+    pub fn restore(&self, robot: &str, model: ServoModel) -> bool {
+        let mut models = self.models.lock();
+        if models.contains_key(robot) {
+            return false;
+        }
+        models.insert(robot.to_owned(), model);
+        true
+    }
+
+    /// Forgets the model of `robot` (handed over to another instance).
+    pub fn forget(&self, robot: &str) {
+        self.models.lock().remove(robot);
+    }
 }
 
 /// The control rate of a mirrored robot.

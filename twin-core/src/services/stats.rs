@@ -27,6 +27,7 @@ pub fn answer(
     mirror: &Mirror,
     shard: &Shard,
     intake: &Intake,
+    learned: &crate::learned::Learned,
     instance: &str,
     parameters: &str,
     q: QueryCounters,
@@ -70,6 +71,7 @@ pub fn answer(
         shard: shard_stats,
         intake: consumers,
         keys_undeclared: intake.keys_undeclared(),
+        learned: learned.stats.counts(),
     };
     encode_reply(&keys::twin_stats(instance), &doc)
 }

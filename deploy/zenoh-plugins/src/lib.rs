@@ -1,0 +1,1 @@
+//! Empty: this package only builds zenohd plugins (see Cargo.toml).
