@@ -1,7 +1,7 @@
 # One image with every Twinmesh binary and zenohd 1.10.2; the compose file picks the role.
 # Build from the repository root: docker build -f deploy/Dockerfile -t twinmesh .
 FROM rust:1.95-bookworm AS build
-RUN apt-get update && apt-get install -y --no-install-recommends nodejs npm libclang-dev && rm -rf /var/lib/apt/lists/*
+RUN apt-get update && apt-get install -y --no-install-recommends libclang-dev && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
 # zenohd and, for the cloud router's storage of the twin's learned state, its storage manager

@@ -36,7 +36,7 @@ pub fn bin(name: &str) -> PathBuf {
     let p = bin_dir().join(name);
     assert!(
         p.exists(),
-        "{} not found; build the binaries first: cargo build --workspace --bins && cargo test --workspace",
+        "{} not found; build the binaries first (./test.sh does: cargo build --workspace --bins)",
         p.display()
     );
     p
@@ -51,7 +51,7 @@ pub struct Proc {
 }
 
 /// The `zenohd` router (Zenoh's own, `cargo install zenohd --version 1.10.2 --locked`, which
-/// `.ci/run` does): `$ZENOHD`, else `zenohd` on the `PATH`, else `~/.cargo/bin/zenohd`.
+/// `./test.sh` does): `$ZENOHD`, else `zenohd` on the `PATH`, else `~/.cargo/bin/zenohd`.
 #[must_use]
 pub fn zenohd() -> PathBuf {
     if let Some(p) = std::env::var_os("ZENOHD") {
@@ -69,7 +69,7 @@ pub fn zenohd() -> PathBuf {
 }
 
 /// zenohd's storage manager and filesystem backend (built for our zenohd by
-/// `deploy/zenoh-plugins.sh`, which `.ci/run` runs): `$ZENOH_PLUGINS_DIR`, else `~/.zenoh/lib`.
+/// `deploy/zenoh-plugins.sh`, which `./test.sh` runs): `$ZENOH_PLUGINS_DIR`, else `~/.zenoh/lib`.
 #[must_use]
 pub fn zenoh_plugins_dir() -> PathBuf {
     let dir = std::env::var_os("ZENOH_PLUGINS_DIR").map_or_else(

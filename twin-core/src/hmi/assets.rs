@@ -1,12 +1,14 @@
-//! The page's files, embedded at compile time: ours from `twin-core/web/`, the npm packages'
-//! from the copy `build.rs` installed (`OUT_DIR/web/node_modules`).
+//! The page's files, embedded at compile time: ours from `twin-core/web/`, the front-end
+//! packages' (three.js, uPlot) from their copies vendored in `twin-core/web/vendor/` (pinned by
+//! `web/package-lock.json`, refreshed and checked against the npm registry by
+//! `web/vendor.sh`): the build needs neither Node.js nor the network.
 
 /// One embedded file: URL path, content type, bytes.
 pub type Asset = (&'static str, &'static str, &'static [u8]);
 
 macro_rules! npm {
     ($path:literal) => {
-        include_bytes!(concat!(env!("OUT_DIR"), "/web/node_modules/", $path))
+        include_bytes!(concat!("../../web/vendor/", $path))
     };
 }
 
@@ -63,4 +65,37 @@ pub const ASSETS: &[Asset] = &[
 #[must_use]
 pub fn find(path: &str) -> Option<&'static Asset> {
     ASSETS.iter().find(|(p, _, _)| *p == path)
+}
+
+#[cfg(test)]
+mod tests {
+    use sha2::{Digest, Sha256};
+
+    /// The vendored files are npm's, byte for byte: `web/vendor/SHA256SUMS` (written by
+    /// `web/vendor.sh` from the registry's packages) holds for every one of them.
+    #[test]
+    fn the_vendored_packages_match_their_checksums() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("web/vendor");
+        let sums = std::fs::read_to_string(dir.join("SHA256SUMS")).unwrap_or_default();
+        let mut checked = 0;
+        for line in sums.lines() {
+            let (hash, file) = line.split_once("  ").unwrap_or((line, ""));
+            let bytes = std::fs::read(dir.join(file)).unwrap_or_default();
+            let got: String = Sha256::digest(&bytes)
+                .iter()
+                .map(|b| format!("{b:02x}"))
+                .collect();
+            assert_eq!(
+                got, hash,
+                "web/vendor/{file} differs from the vendored package"
+            );
+            checked += 1;
+        }
+        // Every embedded vendor file and both licences.
+        let embedded = super::ASSETS
+            .iter()
+            .filter(|a| a.0.starts_with("/vendor/"))
+            .count();
+        assert_eq!(checked, embedded + 2, "{sums}");
+    }
 }

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Every test of Twinmesh on a fresh Debian machine with Rust: installs or checks what the
+# tests need, then builds the binaries and runs `cargo test --workspace`. `.ci/run` calls
+# exactly this after `cargo fmt --check` and clippy. Arguments replace `--workspace` as
+# `cargo test`'s (e.g. `./test.sh -p twinmesh-tests --test shard`).
+#
+# What it sets up (each step is skipped when already in place):
+# - Debian packages: fonts-dejavu-core (the experiments' PNG plots), chromium (the browser
+#   test), nodejs and npm (the browser test's playwright-core), openssl (deploy/certs.sh), g++
+#   and libclang-dev (RocksDB, in zenohd's filesystem storage backend). Installed with apt-get
+#   as root, or through sudo.
+# - zenohd 1.10.2 (Zenoh's router, pinned to our Zenoh version): `cargo install --locked`
+#   (about 8 minutes), unless $ZENOHD or the zenohd on the PATH or in ~/.cargo/bin is 1.10.2.
+# - zenohd's storage manager and filesystem backend, built for that zenohd
+#   (deploy/zenoh-plugins.sh, about 15 minutes once), in ~/.zenoh/lib or $ZENOH_PLUGINS_DIR.
+# - A Python virtual environment with the tests' third-party clients (eclipse-zenoh, mcap,
+#   pymodbus, asyncua) and the benchmarks' peers (scikit-learn, pygad, pyswarms), in
+#   $TWINMESH_VENV (default .venv-tests); its python3 comes first on the PATH of the tests.
+# - The browser test's npm packages (tests/web, `npm ci` from its lock file).
+set -euo pipefail
+cd "$(dirname "$0")"
+
+say() { printf '== %s\n' "$*"; }
+
+# --- Debian packages -------------------------------------------------------------------------
+packages=(fonts-dejavu-core chromium openssl g++ libclang-dev)
+# A Node.js with npm that is not Debian's (nvm, NodeSource) will do for the browser test.
+command -v npm >/dev/null || packages+=(nodejs npm)
+need=()
+for pkg in "${packages[@]}"; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
+done
+if [ "${#need[@]}" -gt 0 ]; then
+    say "installing Debian packages: ${need[*]}"
+    sudo=()
+    [ "$(id -u)" = 0 ] || sudo=(sudo)
+    "${sudo[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq "${need[@]}"
+fi
+
+# --- zenohd and its storage plugins ----------------------------------------------------------
+ZENOHD_BIN="${ZENOHD:-$(command -v zenohd || echo "$HOME/.cargo/bin/zenohd")}"
+if ! "$ZENOHD_BIN" --version 2>/dev/null | grep -q 'v1\.10\.2'; then
+    say "installing zenohd 1.10.2 (cargo install, about 8 minutes)"
+    cargo install zenohd --version 1.10.2 --locked
+    ZENOHD_BIN="$HOME/.cargo/bin/zenohd"
+fi
+export ZENOHD="$ZENOHD_BIN"
+say "zenohd: $("$ZENOHD" --version 2>/dev/null | tail -1)"
+deploy/zenoh-plugins.sh
+
+# --- Python ----------------------------------------------------------------------------------
+VENV="${TWINMESH_VENV:-$PWD/.venv-tests}"
+if [ ! -x "$VENV/bin/python3" ]; then
+    say "creating the Python virtual environment $VENV"
+    python3 -m venv "$VENV"
+fi
+"$VENV/bin/python3" -m pip install --quiet --disable-pip-version-check \
+    -r tests/python/requirements.txt -r cloud-analytics/bench/requirements.txt
+export PATH="$VENV/bin:$PATH"
+
+# --- npm -------------------------------------------------------------------------------------
+npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
+
+# --- build and test --------------------------------------------------------------------------
+say "building the binaries the integration tests start"
+cargo build --workspace --bins
+if [ "$#" -gt 0 ]; then
+    say "running cargo test $*"
+    cargo test "$@"
+else
+    say "running every test"
+    cargo test --workspace
+fi
