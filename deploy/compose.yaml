@@ -5,7 +5,8 @@
 services:
   router-cloud:
     image: twinmesh
-    command: ["zenohd", "-c", "/etc/twinmesh/router-cloud.json5"]
+    # The routers' configurations listen on loopback unless told: here, the containers' networks.
+    command: ["zenohd", "-c", "/etc/twinmesh/router-cloud.json5", "-l", "tcp/0.0.0.0:7447"]
     # The storage of the twin's learned state (servo models, task progress).
     environment: [ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage]
     networks: [cloud, wan]
@@ -24,7 +25,7 @@ services:
     depends_on: [router-cloud]
   router-edge:
     image: twinmesh
-    command: ["zenohd", "-c", "/etc/twinmesh/router-edge.json5", "-e", "tcp/router-cloud:7447"]
+    command: ["zenohd", "-c", "/etc/twinmesh/router-edge.json5", "-l", "tcp/0.0.0.0:7447", "-e", "tcp/router-cloud:7447"]
     networks: [edge, wan]
     depends_on: [router-cloud]
   agents:
