@@ -6,7 +6,8 @@
 #
 # What it sets up (each step is skipped when already in place):
 # - Debian packages: fonts-dejavu-core (the experiments' PNG plots), chromium (the browser
-#   test), nodejs and npm (the browser test's playwright-core), openssl (deploy/certs.sh), g++
+#   test), nodejs and npm (the browser test's playwright-core), openssl (deploy/certs.sh),
+#   systemd (systemd-analyze verifies the units), g++
 #   and libclang-dev (RocksDB, in zenohd's filesystem storage backend). Installed with apt-get
 #   as root, or through sudo.
 # - zenohd 1.10.2 (Zenoh's router, pinned to our Zenoh version): `cargo install --locked`
@@ -23,7 +24,7 @@ cd "$(dirname "$0")"
 say() { printf '== %s\n' "$*"; }
 
 # --- Debian packages -------------------------------------------------------------------------
-packages=(fonts-dejavu-core chromium openssl g++ libclang-dev)
+packages=(fonts-dejavu-core chromium openssl g++ libclang-dev systemd)
 # A Node.js with npm that is not Debian's (nvm, NodeSource) will do for the browser test.
 command -v npm >/dev/null || packages+=(nodejs npm)
 need=()

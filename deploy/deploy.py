@@ -196,6 +196,9 @@ def plan_install(topo, zenohd, certs=None, plugins=None):
         if keys:
             cmds.append(ssh + ["mkdir -p /etc/twinmesh/certs && chown twinmesh /etc/twinmesh/certs && chmod 700 /etc/twinmesh/certs"])
             cmds.append(["scp"] + keys + [f"{dest}:/etc/twinmesh/certs/"])
+            # The services run as `twinmesh`: their keys are its own and nobody else's (the
+            # directory is 0700), the certificates readable.
+            cmds.append(ssh + ["chown twinmesh /etc/twinmesh/certs/* && chmod 600 /etc/twinmesh/certs/*.key && chmod 644 /etc/twinmesh/certs/*.pem"])
         cmds.append(["scp", os.path.join(HERE, "zenoh", h["router"]["config"]), f"{dest}:/etc/twinmesh/router.json5"])
         cmds.append(["scp", os.path.join(HERE, "zenoh", "client.json5"), f"{dest}:/etc/twinmesh/client.json5"])
         cmds.append(["scp"] + [os.path.join(HERE, "systemd", u) for u in sorted(os.listdir(os.path.join(HERE, "systemd"))) if u.endswith(".service")] + [f"{dest}:/etc/systemd/system/"])

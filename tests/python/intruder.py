@@ -8,6 +8,8 @@ actions:
   spoof <robot>        put 50 JointState documents for <robot> (jetcobot joints, seq from 10**9)
   garbage <robot>      put malformed payloads on fleet/<robot>/telemetry/joints
   oversized <robot>    put one 6 MiB payload on fleet/<robot>/telemetry/joints
+  poison <robot>       put a servo model with a 10 s lag on twin/@learned/<robot>/servo-model
+                       (what the robot's next twin owner would rehearse with)
 Prints `opened` once the session is open and `done` at the end; a session the router refuses
 prints `open failed: ...` and exits 3.
 """
@@ -61,6 +63,12 @@ def main():
             doc["names"] = ["x" * (6 << 20)]
             s.put(f"fleet/{robot}/telemetry/joints", json.dumps(doc), encoding=json_enc)
             time.sleep(0.5)
+        elif action == "poison":
+            doc = {"schema": "twinmesh.learned_servo_model", "version": 1, "robot": robot,
+                   "model": {"lag_s": 10.0, "feedforward": 0.0, "dead_time_s": 0.9},
+                   "trajectory_id": "intruder", "estimated_ns": time.time_ns(),
+                   "instance": "intruder"}
+            s.put(f"twin/@learned/{robot}/servo-model", json.dumps(doc), encoding=json_enc)
         else:
             print(f"unknown action {action}", flush=True)
             sys.exit(2)

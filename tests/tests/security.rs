@@ -6,7 +6,7 @@
 //! the operator's tools (`operator`) on the cloud router, the agent of robot `a-1` (identity
 //! `edge-a`) on the edge router. Intruders are the Python eclipse-zenoh client: a `guest`
 //! (authenticated, read-only), the edge's own identity misbehaving, and a session with no
-//! certificate.
+//! certificate. The cloud router runs as deployed, with its storage of the twin's learned state.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -188,6 +188,45 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
             "{who}'s e-stop reached the robot: {st:?}"
         );
     }
+    // Neither can they write what the twin learned about a robot: the cloud router's storage
+    // keeps nothing of theirs (the twin has executed nothing on a-1, so it holds nothing).
+    for (who, conf) in [("guest", &guest), ("edge-a", &edge_a)] {
+        let (code, out) = intruder(conf, "poison", "a-1");
+        assert_eq!(code, 0, "{who}: {out}");
+    }
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let stored = s
+        .get(keys::twin_learned("a-1", keys::Learned::ServoModel))
+        .timeout(Duration::from_secs(2))
+        .await
+        .unwrap();
+    let mut poisoned = Vec::new();
+    while let Ok(r) = stored.recv_async().await {
+        if let Ok(sample) = r.result() {
+            poisoned.push(sample.payload().try_to_string().unwrap().into_owned());
+        }
+    }
+    assert!(
+        poisoned.is_empty(),
+        "an intruder's servo model was stored: {poisoned:?}"
+    );
+    // While a commander's is (the storage works through these routers: the check above can
+    // fail).
+    let key = keys::twin_learned("a-99", keys::Learned::ServoModel);
+    s.put(&key, "{\"schema\":\"twinmesh.learned_servo_model\"}")
+        .await
+        .unwrap();
+    wait_for(
+        Duration::from_secs(5),
+        "the operator's put stored",
+        || async {
+            let replies = s.get(&key).await.ok()?;
+            let r = replies.recv_async().await.ok()?;
+            r.result().is_ok().then_some(())
+        },
+    )
+    .await;
+
     // A session without a certificate is not let in at all.
     let no_cert = certs.join("nocert.client.json5");
     let mut conf: serde_json::Value =
