@@ -15,7 +15,9 @@
 //! * Fsync policy: every [`RecordConfig::sync_interval`] (1 s by default) the open chunk is
 //!   closed, written and `fdatasync`ed. A recorder killed with SIGKILL leaves a file without a
 //!   summary whose every chunk up to the last sync is complete: a streaming reader (the Python
-//!   `mcap` reader) reads every message up to there, at most one interval is lost.
+//!   `mcap` reader) reads every message up to there, at most one interval is lost. At start
+//!   the recorder finishes such files in its directory ([`repair`]: every complete record
+//!   kept, summary and footer added) and indexes every file there for history.
 //! * History: [`history`] answers `twin/<robot>/history/<stream>?_time=[..]` from the closed
 //!   files' chunk indexes and an in-memory window of the recent telemetry (twice the file age,
 //!   so it always covers the file being written).
@@ -38,6 +40,7 @@ use zenoh::Session;
 
 pub mod foxglove;
 pub mod history;
+pub mod repair;
 
 /// Samples queued between the Zenoh callbacks and the writer thread.
 pub const QUEUE: usize = 200_000;
@@ -172,6 +175,8 @@ pub struct RecorderStats {
     pub files: AtomicU64,
     /// Write errors (the recorder keeps going with a new file).
     pub errors: AtomicU64,
+    /// Files an earlier run left unfinished, finished at start ([`repair`]).
+    pub repaired: AtomicU64,
 }
 
 /// One recorded sample.
@@ -267,12 +272,19 @@ impl McapSink {
         let start = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.as_secs());
-        self.seq += 1;
-        let path = self
-            .config
-            .dir
-            .join(format!("twinmesh-{start}-{:04}.mcap", self.seq));
-        let file = Arc::new(File::create(&path).map_err(|e| file_err(&path, e))?);
+        // A new name: a restart within the same second must not overwrite an earlier run's.
+        let (path, file) = loop {
+            self.seq += 1;
+            let path = self
+                .config
+                .dir
+                .join(format!("twinmesh-{start}-{:04}.mcap", self.seq));
+            match File::options().write(true).create_new(true).open(&path) {
+                Ok(f) => break (path, Arc::new(f)),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {}
+                Err(e) => return Err(file_err(&path, e)),
+            }
+        };
         let compression = match self.config.compression {
             Compression::None => None,
             Compression::Zstd => Some(mcap::Compression::Zstd),
@@ -526,6 +538,32 @@ impl Recorder {
         } else {
             RECORDED
         };
+        // Files a killed recorder left here: finished (repaired in place) and indexed, so the
+        // history answers for the time before the crash too.
+        if config.dir.is_dir() {
+            let (found, errors) = repair::finish_dir(&config.dir);
+            for e in errors {
+                tracing::warn!("recording left by an earlier run not usable: {e}");
+            }
+            let mut h = history.lock();
+            for f in found {
+                if let Some(r) = &f.repaired {
+                    stats.repaired.fetch_add(1, Ordering::Relaxed);
+                    tracing::info!(
+                        file = %f.path.display(),
+                        messages = r.messages,
+                        cut = r.cut.as_deref().unwrap_or("none"),
+                        "finished a recording an earlier run left unfinished"
+                    );
+                }
+                if let Some(span_ns) = f.span_ns {
+                    h.closed(history::ClosedFile {
+                        path: f.path,
+                        span_ns,
+                    });
+                }
+            }
+        }
         let sink = McapSink::new(config, Arc::clone(&stats))?.with_history(Arc::clone(&history));
         let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(QUEUE);
         let thread = std::thread::Builder::new()

@@ -191,7 +191,7 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
 }
 
 #[tokio::test(flavor = "multi_thread")]
-async fn a_recorder_killed_with_sigkill_leaves_a_readable_file() {
+async fn a_recorder_killed_with_sigkill_leaves_a_file_the_next_start_finishes_and_indexes() {
     let _g = twinmesh_tests::serial().await;
     let dir = std::env::temp_dir().join(format!("twinmesh-{}-record-kill", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -216,6 +216,51 @@ async fn a_recorder_killed_with_sigkill_leaves_a_readable_file() {
         seq[1].as_u64().unwrap() - seq[0].as_u64().unwrap() + 1,
         "{r}"
     );
+    let killed = files[0].clone();
+    let kill_ns = protocol::time::now_ns();
+
+    // The recorder starts again on the same directory: it finishes the file the killed one
+    // left (every message the stream reader read is kept) and indexes it for history.
+    let mut again =
+        Mesh::twin_with(&["--record", dir.to_str().unwrap(), "--record-sync-ms", "500"]);
+    again.agent("jackal", "rk2", &[]);
+    let s = session(&again.endpoint()).await;
+    mirrored(&s, "rk2").await;
+    // The Python `mcap` library's seeking reader (make_reader) now reads the killed file.
+    let seeking = python_count(std::slice::from_ref(&killed), false);
+    assert_eq!(seeking["summary"], serde_json::json!([true]), "{seeking}");
+    assert_eq!(seeking["topics"][topic].as_u64(), Some(count), "{seeking}");
+    assert_eq!(seeking["seq"][topic], r["seq"][topic], "{seeking}");
+    // History answers for the time before the kill, from that file.
+    let until: zenoh::query::TimeRange = zenoh::query::TimeRange::<std::time::SystemTime> {
+        start: zenoh::query::TimeBound::Unbounded,
+        end: zenoh::query::TimeBound::Inclusive(
+            std::time::UNIX_EPOCH + Duration::from_nanos(kill_ns),
+        ),
+    }
+    .into();
+    let before = history(
+        &s,
+        &format!(
+            "{}?_time={until}",
+            keys::twin_history("rk", protocol::messages::telemetry::Stream::Drive)
+        ),
+    )
+    .await;
+    assert_eq!(before.len() as u64, count, "history of rk before the kill");
+    assert_eq!(
+        (before[0].1, before[before.len() - 1].1),
+        (seq[0].as_u64().unwrap(), seq[1].as_u64().unwrap())
+    );
+    // twinctl repairs by hand what twin-core repairs at start: on a finished file, nothing.
+    let out = again.twinctl(&["--json", "recording", "repair", killed.to_str().unwrap()]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    assert!(
+        out.stdout.contains("\"was\":\"complete\""),
+        "{}",
+        out.stdout
+    );
+    drop(again);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -5,6 +5,7 @@ mod closed_loop;
 mod control;
 mod inspect;
 mod kin;
+mod recording;
 mod render;
 mod replay;
 mod teleop;
@@ -89,6 +90,9 @@ enum Command {
     Teleop(teleop::TeleopArgs),
     /// Run a seed experiment through the twin (`jetcobot-12`: seed 002's 12 planning trials).
     Experiment(twinlab::experiment::ExperimentArgs),
+    /// Recording files on this machine: repair what a killed recorder left.
+    #[command(subcommand)]
+    Recording(recording::RecordingCommand),
     /// Benchmarks that print a table and write a results file.
     #[command(subcommand)]
     Bench(twinlab::bench::BenchCommand),
@@ -115,6 +119,10 @@ fn real_main() -> anyhow::Result<()> {
         // Benchmarks start their own processes and sessions.
         if let Command::Bench(b) = cli.command {
             return twinlab::bench::run(b, &cli.zenoh).await;
+        }
+        // Local files only: no session.
+        if let Command::Recording(r) = &cli.command {
+            return recording::run(r, cli.json);
         }
         if cli.zenoh.is_unconfigured() {
             cli.zenoh.connect = vec!["tcp/127.0.0.1:7447".into()];
@@ -157,7 +165,7 @@ fn real_main() -> anyhow::Result<()> {
             Command::Diagnosis(a) => analytics::diagnosis(&ctx, &a).await,
             Command::Clamp(a) => analytics::clamp(&ctx, &a).await,
             Command::Experiment(a) => twinlab::experiment::run(&ctx, &a).await,
-            Command::Bench(_) => unreachable!("handled above"),
+            Command::Bench(_) | Command::Recording(_) => unreachable!("handled above"),
         };
         let _ = ctx.session.close().await;
         result
