@@ -13,7 +13,7 @@
 # - zenohd 1.10.2 (Zenoh's router, pinned to our Zenoh version): `cargo install --locked`
 #   (about 8 minutes), unless $ZENOHD or the zenohd on the PATH or in ~/.cargo/bin is 1.10.2.
 # - zenohd's storage manager and filesystem backend, built for that zenohd
-#   (deploy/zenoh-plugins.sh, about 15 minutes once), in ~/.zenoh/lib or $ZENOH_PLUGINS_DIR.
+#   (deploy/zenoh-plugins.sh, about 10 minutes once), in ~/.zenoh/lib or $ZENOH_PLUGINS_DIR.
 # - A Python virtual environment with the tests' third-party clients (eclipse-zenoh, mcap,
 #   pymodbus, asyncua) and the benchmarks' peers (scikit-learn, pygad, pyswarms), in
 #   $TWINMESH_VENV (default .venv-tests); its python3 comes first on the PATH of the tests.

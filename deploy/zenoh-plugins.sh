@@ -4,7 +4,7 @@
 # 1.10.2 --locked`) and copies the two libraries to ~/.zenoh/lib (or $ZENOH_PLUGINS_DIR),
 # where zenohd finds them. Skips the build when the libraries there were built by this rustc
 # from this lock file. Needs a C++ compiler and libclang (Debian: g++ libclang-dev): the
-# backend embeds RocksDB. About 15 minutes on 2 cores.
+# backend embeds RocksDB. About 10 minutes on 2 idle cores (20 CPU-minutes: unoptimised).
 set -euo pipefail
 cd "$(dirname "$0")/zenoh-plugins"
 DEST="${ZENOH_PLUGINS_DIR:-$HOME/.zenoh/lib}"
