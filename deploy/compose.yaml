@@ -14,6 +14,9 @@ services:
     image: twinmesh
     command: ["twin-core", "--zenoh-mode", "client", "--connect", "tcp/router-cloud:7447",
               "--recover", "--record", "/var/lib/twinmesh/recording", "--http", "0.0.0.0:8080"]
+    # The HMI leaves loopback here, so it needs its operator's token (16 characters or more):
+    # export TWINMESH_HTTP_TOKEN=... before `docker compose up`.
+    environment: [TWINMESH_HTTP_TOKEN]
     ports: ["127.0.0.1:8080:8080"]
     networks: [cloud]
     depends_on: [router-cloud]

@@ -209,6 +209,10 @@ string_codes! {
         History = "history",
         /// The registry's storage failed.
         Storage = "storage",
+        /// The web HMI's API without a valid operator token or session.
+        Unauthorized = "unauthorized",
+        /// Too many failed logins from one address: wait and retry.
+        TooManyAttempts = "too_many_attempts",
         /// Something failed inside the service.
         Internal = "internal",
     }

@@ -7,7 +7,9 @@
 //! plan / rehearse / execute / adaptive clamping / teleoperation go through the twin's services and show their
 //! errors, the status shows a rehearsed wiring task and the rail's motion, the fleet view
 //! lists and filters 100+ robots, and pressing E-STOP halts the
-//! emulated robot (checked here, over Zenoh, on the twin's mirror).
+//! emulated robot (checked here, over Zenoh, on the twin's mirror). The twin runs with an
+//! operator (`--http-users`): without the token the API refuses every control (checked with
+//! plain HTTP requests), and the browser logs in on the page's form first.
 
 use std::path::Path;
 use std::time::Duration;
@@ -29,7 +31,17 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     let http_any = "127.0.0.1:0";
     let record = std::env::temp_dir().join(format!("twinmesh-hmi-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&record);
-    let mut mesh = Mesh::twin_with(&["--http", http_any, "--record", record.to_str().unwrap()]);
+    // The page's operator (`--http-users`): nothing but the page's files without the token.
+    let users = std::env::temp_dir().join(format!("twinmesh-hmi-users-{}", std::process::id()));
+    std::fs::write(&users, format!("# operators\nalice {TOKEN}\n")).unwrap();
+    let mut mesh = Mesh::twin_with(&[
+        "--http",
+        http_any,
+        "--http-users",
+        users.to_str().unwrap(),
+        "--record",
+        record.to_str().unwrap(),
+    ]);
     // The page's port, as its listener got it.
     let http = format!(
         "127.0.0.1:{}",
@@ -73,6 +85,51 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     );
     assert!(wire.success, "{}{}", wire.stdout, wire.stderr);
 
+    // Without the token no request can e-stop, execute or teleoperate (the robots stay as
+    // they are); with it as a bearer header the API answers.
+    for (path, body) in [
+        ("/api/robots/wiring7-1/estop", "{}"),
+        ("/api/estop-all", ""),
+        (
+            "/api/robots/jetcobot-1/execute",
+            r#"{"goal":{"joints":[0.3,0.2,-0.3,0.1,0.2,0.1]}}"#,
+        ),
+        (
+            "/api/robots/jackal-1/twist",
+            r#"{"linear":0.5,"angular":0}"#,
+        ),
+    ] {
+        let (status, reply) = request(&http, "POST", path, "", body);
+        assert_eq!(status, 401, "{path}: {reply}");
+        assert!(reply.contains("\"unauthorized\""), "{reply}");
+    }
+    let (status, _) = request(&http, "GET", "/api/robots", "", "");
+    assert_eq!(status, 401);
+    let (status, reply) = request(
+        &http,
+        "GET",
+        "/api/info",
+        &format!("Authorization: Bearer {TOKEN}\r\n"),
+        "",
+    );
+    assert_eq!(status, 200, "{reply}");
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    for robot in ["wiring7-1", "jetcobot-1", "jackal-1"] {
+        let st = twin_state(&s, robot).await.unwrap();
+        assert!(
+            !st.status
+                .as_ref()
+                .is_some_and(|x| x.estop || x.trajectory.is_some()),
+            "{robot} was commanded without a token: {:?}",
+            st.status
+        );
+        assert!(
+            st.twist.is_none_or(|t| t.linear.abs() < 0.05),
+            "{robot} drives: {:?}",
+            st.twist
+        );
+    }
+
     let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hmi-screenshot.png");
     let url = format!("http://{http}/");
     let node = tokio::process::Command::new("node")
@@ -84,6 +141,7 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
             &(FLEET + 4).to_string(),
             &shot.to_string_lossy(),
             "ur5-1",
+            TOKEN,
         ])
         .kill_on_drop(true)
         .output();
@@ -170,4 +228,29 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     assert!(b.joints.velocity.iter().all(|v| v.abs() < 1e-3));
     drop(mesh);
     let _ = std::fs::remove_dir_all(&record);
+    let _ = std::fs::remove_file(&users);
+}
+
+/// The operator's token in this test.
+const TOKEN: &str = "hmi-test-token-0123456789";
+
+/// One HTTP/1.1 request to `addr` (a plain socket: no client library needed): the status and
+/// the whole response.
+fn request(addr: &str, method: &str, path: &str, headers: &str, body: &str) -> (u16, String) {
+    use std::io::{Read, Write};
+    let mut c = std::net::TcpStream::connect(addr).unwrap();
+    write!(
+        c,
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n{headers}\r\n{body}",
+        body.len()
+    )
+    .unwrap();
+    let mut reply = String::new();
+    c.read_to_string(&mut reply).unwrap();
+    let status = reply
+        .split_whitespace()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    (status, reply)
 }

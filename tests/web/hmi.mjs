@@ -1,11 +1,12 @@
 // Drives twin-core's web page in the machine's headless Chromium (playwright-core, no
 // downloaded browser): node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>
-// [<second arm>] (a robot of another arm kind: its view, its 3D model and a plan).
+// [<second arm>] [<operator token>] (a robot of another arm kind: its view, its 3D model and a
+// plan; the token logs in on the page's login form first).
 // Prints one JSON document with what it saw; exits non-zero, naming the step, when a step fails.
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
-const [url, arm, jackal, fleetSize, shot, secondArm] = process.argv.slice(2);
+const [url, arm, jackal, fleetSize, shot, secondArm, token] = process.argv.slice(2);
 if (!url || !arm || !jackal || !fleetSize || !shot) {
   console.error('usage: node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>');
   process.exit(2);
@@ -14,6 +15,8 @@ const out = { console_errors: [], expected_http_errors: [], steps: [] };
 let current = 'start';
 // Steps that provoke an error answer of the twin: the browser logs the 4xx response.
 const PROVOKING = new Set(['a goal outside the limits shows the twin\'s error']);
+// Before the login the API answers 401 (the page then shows its login form).
+if (token) { PROVOKING.add('load the page'); PROVOKING.add('log in with the operator token'); }
 let browser;
 
 function fail(step, detail) {
@@ -53,6 +56,18 @@ page.on('pageerror', (e) => out.console_errors.push(`page error: ${e.message}`))
 page.on('requestfailed', (r) => out.console_errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));
 
 await step('load the page', () => page.goto(url, { waitUntil: 'load' }));
+if (token) {
+  await step('log in with the operator token', async () => {
+    await page.waitForSelector('#login:not([hidden])', { timeout: 10000 });
+    await page.fill('#login-token', 'not-the-token-0000');
+    await page.click('#login-button');
+    await page.waitForFunction(() => /unauthorized/.test(document.querySelector('#login-error').textContent), null, { timeout: 5000 });
+    out.login_refused = await page.textContent('#login-error');
+    await page.fill('#login-token', token);
+    await Promise.all([page.waitForNavigation({ waitUntil: 'load' }), page.click('#login-button')]);
+    await page.waitForFunction(() => document.querySelector('#login').hidden, null, { timeout: 10000 });
+  });
+}
 await step('the fleet arrives over the WebSocket', () => page.waitForFunction(
   (n) => window.twinmesh && window.twinmesh.fleet.total >= n, Number(fleetSize), { timeout: 20000 }));
 await step('the 3D view poses robots', () => page.waitForFunction(

@@ -15,6 +15,9 @@ pub struct TwinConfig {
     pub record: Option<recorder::RecordConfig>,
     /// The web HMI's address (`--http`; port 0: any free port).
     pub http: Option<std::net::SocketAddr>,
+    /// The web HMI's operators (`--http-users`, `TWINMESH_HTTP_TOKEN`); without them the HMI
+    /// is open and may listen on loopback only.
+    pub http_users: Option<crate::hmi::auth::Users>,
     /// Subscribe to telemetry with recovery from the agents' caches (`--recover`): after a
     /// partition the mirror and the recorder get what was published during the cut.
     pub recover: bool,
@@ -32,6 +35,7 @@ impl TwinConfig {
             safety: crate::safety::SafetyConfig::default(),
             record: None,
             http: None,
+            http_users: None,
             recover: false,
             shard: false,
         }
@@ -54,6 +58,16 @@ impl TwinConfig {
                     "--record-sync-ms, --record-max-file-s must be positive and --record-max-file-mib at least 1"
                         .into(),
                 );
+            }
+        }
+        if let (Some(addr), None) = (self.http, &self.http_users) {
+            if !addr.ip().is_loopback() {
+                return Err(format!(
+                    "--http {addr} is not a loopback address: the web HMI commands robots, so \
+                     give its operators (--http-users <file> of `<user> <token>` lines, or \
+                     {}=<token>), or listen on 127.0.0.1",
+                    crate::hmi::auth::TOKEN_ENV
+                ));
             }
         }
         protocol::keys::validate_robot_id(&self.instance).map_err(|e| {

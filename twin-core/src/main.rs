@@ -43,6 +43,12 @@ struct Cli {
     /// `127.0.0.1:8080` (port 0: any free port; the address is logged).
     #[arg(long)]
     http: Option<std::net::SocketAddr>,
+    /// The web HMI's operators: a file of `<user> <token>` lines (tokens of 16 characters or
+    /// more; `#` comments). Or one token in the environment, `TWINMESH_HTTP_TOKEN` (user
+    /// `operator`). With operators the API asks for a token (bearer header) or a login
+    /// session; without them `--http` must be a loopback address.
+    #[arg(long)]
+    http_users: Option<std::path::PathBuf>,
     /// Recover telemetry missed during a partition from the edge agents' caches (agents run
     /// with `--cache-s`): the mirror and the recording get every sample, in order.
     #[arg(long)]
@@ -59,6 +65,18 @@ struct Cli {
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
     let cli = Cli::parse();
+    let http_users = match (
+        &cli.http_users,
+        std::env::var(twin_core::hmi::auth::TOKEN_ENV),
+    ) {
+        (Some(file), _) => {
+            Some(twin_core::hmi::auth::Users::from_file(file).map_err(anyhow::Error::msg)?)
+        }
+        (None, Ok(token)) => {
+            Some(twin_core::hmi::auth::Users::single(&token).map_err(anyhow::Error::msg)?)
+        }
+        (None, Err(_)) => None,
+    };
     let config = TwinConfig {
         instance: cli.instance,
         zenoh: cli.zenoh,
@@ -77,6 +95,7 @@ fn main() -> anyhow::Result<()> {
             r
         }),
         http: cli.http,
+        http_users,
         recover: cli.recover,
         shard: cli.shard,
     };

@@ -128,7 +128,10 @@ impl TwinCore {
                     Arc::clone(&mirror),
                     Arc::clone(&analytics.deployed),
                     events,
-                    addr,
+                    crate::hmi::HmiConfig {
+                        addr,
+                        users: config.http_users.clone(),
+                    },
                     &config.instance,
                     config.record.is_some(),
                 )

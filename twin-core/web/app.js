@@ -39,10 +39,28 @@ async function api(method, path, body) {
   if (!r.ok) {
     const e = new Error(doc && doc.message ? `${doc.code}: ${doc.message}` : `HTTP ${r.status}`);
     e.doc = doc;
+    e.status = r.status;
+    if (r.status === 401 && path !== '/api/login') showLogin();
     throw e;
   }
   return doc;
 }
+
+// ---------- login (when twin-core runs with operators: --http-users, TWINMESH_HTTP_TOKEN) ----------
+function showLogin(message = '') {
+  $('#login').hidden = false;
+  $('#login-error').textContent = message;
+  $('#login-token').focus();
+}
+$('#login-form').addEventListener('submit', async (e) => {
+  e.preventDefault();
+  try {
+    await api('POST', '/api/login', { token: $('#login-token').value });
+    location.reload(); // the session cookie is set: start again with it
+  } catch (err) {
+    $('#login-error').textContent = err.message;
+  }
+});
 
 function show(text, error = false) {
   const el = $('#result');
@@ -453,6 +471,10 @@ view3d.element.addEventListener('keyup', (e) => { if (keys.delete(e.key)) keyDri
 view3d.element.addEventListener('blur', () => { if (keys.size) { keys.clear(); stopDrive(); } });
 
 // ---------- start ----------
-api('GET', '/api/info').then(info => { ui.info = info; }).catch(e => console.warn(`info: ${e.message}`));
 setView('overview');
-connect();
+// The live stream starts once the API answers (not before a login it needs).
+api('GET', '/api/info').then(info => { ui.info = info; connect(); }).catch(e => {
+  if (e.status === 401) return;
+  console.warn(`info: ${e.message}`);
+  connect();
+});

@@ -92,7 +92,7 @@ impl From<QueryError> for ApiError {
 type ApiResult<T> = Result<T, ApiError>;
 
 pub fn router(shared: Arc<Shared>) -> Router {
-    Router::new()
+    let protected = Router::new()
         .route("/api/info", get(info))
         .route("/api/robots", get(robots))
         .route("/api/robots/{robot}/state", get(state))
@@ -110,8 +110,162 @@ pub fn router(shared: Arc<Shared>) -> Router {
         .route("/api/kinds/{kind}/model", get(model))
         .route("/meshes/{*path}", get(mesh))
         .route("/ws", get(super::live::upgrade))
+        .route_layer(axum::middleware::from_fn_with_state(
+            Arc::clone(&shared),
+            gate,
+        ));
+    Router::new()
+        .merge(protected)
+        .route("/api/login", post(login))
+        .route("/api/logout", post(logout))
         .fallback(get(asset))
         .with_state(shared)
+}
+
+/// The operator a request was admitted for (`local` on an open HMI).
+#[derive(Debug, Clone)]
+pub struct Operator(pub String);
+
+impl Operator {
+    /// The issuer of the commands this operator sends: `twin-core/<instance>/hmi/<user>`.
+    fn issuer(&self, s: &Shared) -> String {
+        format!("{}/{}", s.issuer, self.0)
+    }
+}
+
+/// The client's address (the loopback address when the server did not record one: tests).
+fn client_ip(req: &axum::extract::Request) -> std::net::IpAddr {
+    req.extensions()
+        .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>()
+        .map_or(std::net::IpAddr::V4(std::net::Ipv4Addr::LOCALHOST), |c| {
+            c.0.ip()
+        })
+}
+
+fn refused(r: &super::auth::Refusal) -> Response {
+    match r {
+        super::auth::Refusal::Unauthorized => ApiError::new(
+            StatusCode::UNAUTHORIZED,
+            ErrorCode::Unauthorized,
+            "log in (POST /api/login {\"token\": ..}) or send `Authorization: Bearer <token>`",
+        )
+        .into_response(),
+        super::auth::Refusal::TooMany(wait) => {
+            let secs = wait.as_secs().max(1);
+            let mut r = ApiError::new(
+                StatusCode::TOO_MANY_REQUESTS,
+                ErrorCode::TooManyAttempts,
+                format!("too many failed attempts from this address: retry in {secs} s"),
+            )
+            .into_response();
+            if let Ok(v) = header::HeaderValue::from_str(&secs.to_string()) {
+                r.headers_mut().insert(header::RETRY_AFTER, v);
+            }
+            r
+        }
+    }
+}
+
+/// Admits a request to the API, the WebSocket and the meshes with an operator's bearer token
+/// or session cookie (when operators are configured), and logs every control with its
+/// operator.
+async fn gate(
+    State(s): State<Arc<Shared>>,
+    mut req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let headers = req.headers();
+    let bearer = headers
+        .get(header::AUTHORIZATION)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.strip_prefix("Bearer "));
+    let session = headers
+        .get(header::COOKIE)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|c| super::auth::cookie(c, super::auth::COOKIE));
+    match s.gate.admit(client_ip(&req), bearer, session) {
+        Ok(user) => {
+            if req.method() == axum::http::Method::POST {
+                tracing::info!(operator = %user, path = %req.uri().path(), "web HMI control");
+            }
+            req.extensions_mut().insert(Operator(user));
+            next.run(req).await
+        }
+        Err(r) => refused(&r),
+    }
+}
+
+#[derive(Deserialize)]
+struct LoginBody {
+    token: String,
+}
+
+/// `POST /api/login {"token": ..}`: a session cookie for the operator of the token.
+async fn login(State(s): State<Arc<Shared>>, req: axum::extract::Request) -> Response {
+    let ip = client_ip(&req);
+    let body = match axum::body::to_bytes(req.into_body(), 64 * 1024).await {
+        Ok(b) => b,
+        Err(e) => {
+            return ApiError::new(
+                StatusCode::BAD_REQUEST,
+                ErrorCode::BadRequest,
+                e.to_string(),
+            )
+            .into_response()
+        }
+    };
+    let Ok(b) = serde_json::from_slice::<LoginBody>(&body) else {
+        return ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorCode::BadRequest,
+            "expected {\"token\": \"...\"}",
+        )
+        .into_response();
+    };
+    if !s.gate.enabled() {
+        return Json(serde_json::json!({"user": "local", "auth": false})).into_response();
+    }
+    match s.gate.login(ip, &b.token) {
+        Ok((id, user)) => {
+            tracing::info!(operator = %user, "web HMI login");
+            let cookie = format!(
+                "{}={id}; HttpOnly; SameSite=Strict; Path=/; Max-Age={}",
+                super::auth::COOKIE,
+                super::auth::SESSION_IDLE.as_secs()
+            );
+            (
+                [(header::SET_COOKIE, cookie)],
+                Json(serde_json::json!({"user": user, "auth": true})),
+            )
+                .into_response()
+        }
+        Err(super::auth::Refusal::Unauthorized) => {
+            tracing::warn!(from = %ip, "web HMI: failed login");
+            ApiError::new(
+                StatusCode::UNAUTHORIZED,
+                ErrorCode::Unauthorized,
+                "that token is not one of this twin's operators",
+            )
+            .into_response()
+        }
+        Err(r) => refused(&r),
+    }
+}
+
+/// `POST /api/logout`: ends the session of the cookie.
+async fn logout(State(s): State<Arc<Shared>>, headers: axum::http::HeaderMap) -> Response {
+    if let Some(id) = headers
+        .get(header::COOKIE)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|c| super::auth::cookie(c, super::auth::COOKIE))
+    {
+        s.gate.logout(id);
+    }
+    let expired = format!(
+        "{}=; HttpOnly; SameSite=Strict; Path=/; Max-Age=0",
+        super::auth::COOKIE
+    );
+    ([(header::SET_COOKIE, expired)], StatusCode::NO_CONTENT).into_response()
 }
 
 async fn asset(uri: axum::http::Uri) -> Response {
@@ -445,6 +599,7 @@ struct Sent {
 
 async fn estop(
     State(s): State<Arc<Shared>>,
+    axum::Extension(op): axum::Extension<Operator>,
     Path(robot): Path<String>,
     body: Bytes,
 ) -> ApiResult<Json<Sent>> {
@@ -479,7 +634,7 @@ async fn estop(
         })?
     };
     let doc = EStop {
-        header: CommandHeader::now(&s.issuer),
+        header: CommandHeader::now(&op.issuer(&s)),
         engage: b.engage,
         reason: b
             .reason
@@ -502,7 +657,11 @@ struct EstopAll {
     failed: Vec<serde_json::Value>,
 }
 
-async fn estop_all(State(s): State<Arc<Shared>>) -> Json<EstopAll> {
+async fn estop_all(
+    State(s): State<Arc<Shared>>,
+    axum::Extension(op): axum::Extension<Operator>,
+) -> Json<EstopAll> {
+    let issuer = op.issuer(&s);
     let robots: Vec<String> = s
         .mirror
         .states(|st| st.online && !st.replayed)
@@ -510,10 +669,10 @@ async fn estop_all(State(s): State<Arc<Shared>>) -> Json<EstopAll> {
         .map(|st| st.robot)
         .collect();
     let publishers = robots.iter().map(|robot| {
-        let s = &s;
+        let (s, issuer) = (&s, &issuer);
         async move {
             let doc = EStop {
-                header: CommandHeader::now(&s.issuer),
+                header: CommandHeader::now(issuer),
                 engage: true,
                 reason: "operator e-stop all (web HMI)".into(),
             };
@@ -542,6 +701,7 @@ struct ModeBody {
 
 async fn mode(
     State(s): State<Arc<Shared>>,
+    axum::Extension(op): axum::Extension<Operator>,
     Path(robot): Path<String>,
     body: Bytes,
 ) -> ApiResult<Json<Sent>> {
@@ -554,7 +714,7 @@ async fn mode(
         )
     })?;
     let doc = ModeCommand {
-        header: CommandHeader::now(&s.issuer),
+        header: CommandHeader::now(&op.issuer(&s)),
         mode: b.mode,
     };
     send(&s, &robot, doc.into()).await?;
@@ -572,6 +732,7 @@ struct TwistBody {
 
 async fn twist(
     State(s): State<Arc<Shared>>,
+    axum::Extension(op): axum::Extension<Operator>,
     Path(robot): Path<String>,
     body: Bytes,
 ) -> ApiResult<Json<Sent>> {
@@ -601,7 +762,7 @@ async fn twist(
         ));
     }
     let doc = TwistCommand {
-        header: CommandHeader::now(&s.issuer),
+        header: CommandHeader::now(&op.issuer(&s)),
         linear: b.linear,
         angular: b.angular,
         timeout_s: TWIST_HOLD_S,
@@ -622,6 +783,7 @@ struct GripperBody {
 
 async fn gripper(
     State(s): State<Arc<Shared>>,
+    axum::Extension(op): axum::Extension<Operator>,
     Path(robot): Path<String>,
     body: Bytes,
 ) -> ApiResult<Json<Sent>> {
@@ -641,7 +803,7 @@ async fn gripper(
         )
     })?;
     let doc = GripperCommand {
-        header: CommandHeader::now(&s.issuer),
+        header: CommandHeader::now(&op.issuer(&s)),
         opening_pct: b.opening_pct,
         cable_diameter_mm: b.cable_diameter_mm,
     };

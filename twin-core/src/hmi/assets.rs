@@ -81,10 +81,7 @@ mod tests {
         for line in sums.lines() {
             let (hash, file) = line.split_once("  ").unwrap_or((line, ""));
             let bytes = std::fs::read(dir.join(file)).unwrap_or_default();
-            let got: String = Sha256::digest(&bytes)
-                .iter()
-                .map(|b| format!("{b:02x}"))
-                .collect();
+            let got = super::super::auth::hex(&Sha256::digest(&bytes));
             assert_eq!(
                 got, hash,
                 "web/vendor/{file} differs from the vendored package"

@@ -7,10 +7,13 @@
 //! rehearse and execute are Zenoh queries on `twin/<robot>/{plan,rehearse,execute}`; e-stop,
 //! mode and twist are commands on `fleet/<robot>/cmd/...` with the same traffic classes
 //! (e-stop at `RealTime` priority, express). Their errors go back to the page as
-//! `{"code": .., "message": ..}` with an HTTP status.
+//! `{"code": .., "message": ..}` with an HTTP status. With operators configured
+//! (`--http-users`, `TWINMESH_HTTP_TOKEN`) every route but the page's files asks for one
+//! ([`auth`]).
 
 mod api;
 pub mod assets;
+pub mod auth;
 pub mod geometry;
 mod live;
 #[cfg(test)]
@@ -63,6 +66,7 @@ pub struct Shared {
     models: geometry::Models,
     issuer: String,
     recording: bool,
+    gate: auth::Gate,
     alarms: Mutex<VecDeque<AlarmEntry>>,
     alarm_count: AtomicU64,
     diagnosis: Mutex<HashMap<String, Diagnosis>>,
@@ -106,16 +110,26 @@ impl Drop for Hmi {
     }
 }
 
-/// Starts the page on `addr` (port 0: any free port).
+/// Where and for whom the page is served.
+#[derive(Debug, Clone)]
+pub struct HmiConfig {
+    /// The address (port 0: any free port).
+    pub addr: SocketAddr,
+    /// The operators (`None`: open, loopback only).
+    pub users: Option<auth::Users>,
+}
+
+/// Starts the page on `http.addr`.
 pub async fn start(
     session: &Session,
     mirror: Arc<Mirror>,
     deployed: Arc<Deployed>,
     mut events: tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>,
-    addr: SocketAddr,
+    http: HmiConfig,
     instance: &str,
     recording: bool,
 ) -> Result<Hmi, TwinError> {
+    let addr = http.addr;
     let models = geometry::Models::new().map_err(TwinError::Config)?;
     let shared = Arc::new(Shared {
         session: session.clone(),
@@ -124,6 +138,7 @@ pub async fn start(
         models,
         issuer: format!("twin-core/{instance}/hmi"),
         recording,
+        gate: auth::Gate::new(http.users),
         alarms: Mutex::new(VecDeque::new()),
         alarm_count: AtomicU64::new(0),
         diagnosis: Mutex::new(HashMap::new()),
@@ -183,6 +198,7 @@ pub async fn start(
         .map_err(|e| TwinError::Config(format!("--http {addr}: {e}")))?;
     let app = api::router(shared);
     let task = tokio::spawn(async move {
+        let app = app.into_make_service_with_connect_info::<SocketAddr>();
         if let Err(e) = axum::serve(listener, app).await {
             tracing::error!("web HMI server failed: {e}");
         }

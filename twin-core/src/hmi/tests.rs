@@ -18,6 +18,10 @@ use crate::mirror::Mirror;
 use crate::testing::{arm_joints, status};
 
 async fn shared() -> Arc<Shared> {
+    shared_with(None).await
+}
+
+async fn shared_with(users: Option<super::auth::Users>) -> Arc<Shared> {
     let session = crate::testing::lone_session().await;
     let mirror = Arc::new(Mirror::new());
     let now = protocol::time::now_ns();
@@ -37,6 +41,7 @@ async fn shared() -> Arc<Shared> {
         models: geometry::Models::new().unwrap_or_else(|e| unreachable!("{e}")),
         issuer: "twin-core/test/hmi".into(),
         recording: false,
+        gate: super::auth::Gate::new(users),
         alarms: Mutex::default(),
         alarm_count: AtomicU64::new(0),
         diagnosis: Mutex::default(),
@@ -50,10 +55,26 @@ async fn call(
     path: &str,
     body: &str,
 ) -> (StatusCode, serde_json::Value) {
-    let req = Request::builder()
+    let (status, _, doc) = call_with(s, method, path, body, &[]).await;
+    (status, doc)
+}
+
+/// Calls the API with extra headers: status, the `Set-Cookie` header and the JSON body.
+async fn call_with(
+    s: &Arc<Shared>,
+    method: &str,
+    path: &str,
+    body: &str,
+    headers: &[(&str, &str)],
+) -> (StatusCode, Option<String>, serde_json::Value) {
+    let mut req = Request::builder()
         .method(method)
         .uri(path)
-        .header("content-type", "application/json")
+        .header("content-type", "application/json");
+    for (k, v) in headers {
+        req = req.header(*k, *v);
+    }
+    let req = req
         .body(Body::from(body.to_owned()))
         .unwrap_or_else(|e| unreachable!("{e}"));
     let resp = api::router(Arc::clone(s))
@@ -61,11 +82,16 @@ async fn call(
         .await
         .unwrap_or_else(|e| unreachable!("{e}"));
     let status = resp.status();
+    let cookie = resp
+        .headers()
+        .get("set-cookie")
+        .and_then(|v| v.to_str().ok())
+        .map(str::to_owned);
     let bytes = axum::body::to_bytes(resp.into_body(), 16 << 20)
         .await
         .unwrap_or_else(|e| unreachable!("{e}"));
     let doc = serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null);
-    (status, doc)
+    (status, cookie, doc)
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -213,10 +239,125 @@ async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
     assert_eq!(key, "fleet/c-1/cmd/estop");
     assert!(e.engage);
     assert!(e.reason.contains("test"), "{}", e.reason);
-    assert_eq!(e.header.issuer, "twin-core/test/hmi");
+    assert_eq!(e.header.issuer, "twin-core/test/hmi/local");
     assert_eq!(
         overflow.load(Ordering::Relaxed),
         0,
         "e-stops overflowed the queue"
     );
+}
+
+#[tokio::test(flavor = "multi_thread")]
+#[allow(clippy::too_many_lines)]
+async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_operator() {
+    let users = super::auth::Users::parse("alice 0123456789abcdef\nbob fedcba9876543210\n")
+        .unwrap_or_else(|e| unreachable!("{e}"));
+    let s = shared_with(Some(users)).await;
+    let (tx, mut rx) = tokio::sync::mpsc::channel::<EStop>(16);
+    let _robot = s
+        .session
+        .declare_subscriber(protocol::keys::command(
+            "c-1",
+            protocol::messages::command::CommandKind::Estop,
+        ))
+        .callback(move |sample| {
+            if let Ok(e) = protocol::decode::<EStop>(&sample.payload().to_bytes()) {
+                let _ = tx.try_send(e);
+            }
+        })
+        .await
+        .unwrap_or_else(|e| unreachable!("{e}"));
+    // No token, or a wrong one: e-stop, execute, teleoperation and the data are refused.
+    for (method, path, body) in [
+        ("POST", "/api/robots/c-1/estop", "{}"),
+        (
+            "POST",
+            "/api/robots/c-1/execute",
+            r#"{"goal":{"joints":[0,0,0,0,0,0]}}"#,
+        ),
+        (
+            "POST",
+            "/api/robots/c-1/twist",
+            r#"{"linear":0.5,"angular":0}"#,
+        ),
+        ("POST", "/api/estop-all", ""),
+        ("GET", "/api/robots", ""),
+        ("GET", "/ws", ""),
+    ] {
+        let (st, doc) = call(&s, method, path, body).await;
+        assert_eq!(st, StatusCode::UNAUTHORIZED, "{method} {path}: {doc}");
+        assert_eq!(doc["code"], "unauthorized", "{doc}");
+    }
+    let (st, _, _) = call_with(
+        &s,
+        "POST",
+        "/api/robots/c-1/estop",
+        "{}",
+        &[("authorization", "Bearer not-a-token-of-anyone")],
+    )
+    .await;
+    assert_eq!(st, StatusCode::UNAUTHORIZED);
+    assert!(rx.try_recv().is_err(), "a refused e-stop reached the robot");
+    // The page itself is served to anyone (it holds no data).
+    let (st, _) = call(&s, "GET", "/", "").await;
+    assert_eq!(st, StatusCode::OK);
+
+    // Bob's bearer token: the e-stop goes out, naming him.
+    let (st, _, doc) = call_with(
+        &s,
+        "POST",
+        "/api/robots/c-1/estop",
+        r#"{"engage":true,"reason":"test"}"#,
+        &[("authorization", "Bearer fedcba9876543210")],
+    )
+    .await;
+    assert_eq!(st, StatusCode::OK, "{doc}");
+    let e = tokio::time::timeout(std::time::Duration::from_secs(5), rx.recv())
+        .await
+        .unwrap_or_else(|_| unreachable!("no e-stop within 5 s"))
+        .unwrap_or_else(|| unreachable!("closed"));
+    assert_eq!(e.header.issuer, "twin-core/test/hmi/bob");
+    // Alice logs in: her session cookie opens the API, and closes it at logout.
+    let (st, cookie, doc) = call_with(
+        &s,
+        "POST",
+        "/api/login",
+        r#"{"token":"0123456789abcdef"}"#,
+        &[],
+    )
+    .await;
+    assert_eq!((st, doc["user"].as_str()), (StatusCode::OK, Some("alice")));
+    let cookie = cookie.unwrap_or_default();
+    assert!(
+        cookie.contains("HttpOnly") && cookie.contains("SameSite=Strict"),
+        "{cookie}"
+    );
+    let session = cookie.split(';').next().unwrap_or_default().to_owned();
+    let (st, _, _) = call_with(&s, "GET", "/api/robots", "", &[("cookie", &session)]).await;
+    assert_eq!(st, StatusCode::OK);
+    let (st, _, _) = call_with(&s, "POST", "/api/logout", "", &[("cookie", &session)]).await;
+    assert_eq!(st, StatusCode::NO_CONTENT);
+    let (st, _, _) = call_with(&s, "GET", "/api/robots", "", &[("cookie", &session)]).await;
+    assert_eq!(st, StatusCode::UNAUTHORIZED);
+    // Failed attempts are limited per address: after five, even the right token waits.
+    for _ in 0..5 {
+        let _ = call_with(
+            &s,
+            "POST",
+            "/api/login",
+            r#"{"token":"wrong-token-0000"}"#,
+            &[],
+        )
+        .await;
+    }
+    let (st, _, doc) = call_with(
+        &s,
+        "POST",
+        "/api/login",
+        r#"{"token":"0123456789abcdef"}"#,
+        &[],
+    )
+    .await;
+    assert_eq!(st, StatusCode::TOO_MANY_REQUESTS, "{doc}");
+    assert_eq!(doc["code"], "too_many_attempts");
 }
