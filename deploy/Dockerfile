@@ -12,8 +12,17 @@ RUN cargo build --release --workspace --bins \
  && cp target/release/edge-agent target/release/twin-core target/release/cloud-analytics target/release/twinctl /out/bin/
 
 FROM debian:bookworm-slim
+# The font the experiments' PNG plots are drawn with.
+RUN apt-get update && apt-get install -y --no-install-recommends fonts-dejavu-core && rm -rf /var/lib/apt/lists/*
 COPY --from=build /out/bin/ /usr/local/bin/
 COPY --from=build /out/lib/ /usr/local/lib/
 COPY deploy/zenoh/ /etc/twinmesh/
 COPY data/models/ /var/lib/twinmesh/models/
+# Every role runs as `twinmesh`, not root; what it keeps lives in volumes: the models, the
+# recordings, the router's storage of the twin's learned state, and the certificates.
+RUN useradd --system --home-dir /var/lib/twinmesh twinmesh \
+ && mkdir -p /var/lib/twinmesh/recording /var/lib/twinmesh/storage /etc/twinmesh/certs \
+ && chown -R twinmesh /var/lib/twinmesh
+USER twinmesh
+VOLUME ["/var/lib/twinmesh/models", "/var/lib/twinmesh/recording", "/var/lib/twinmesh/storage", "/etc/twinmesh/certs"]
 WORKDIR /var/lib/twinmesh

@@ -9,6 +9,7 @@ services:
     command: ["zenohd", "-c", "/etc/twinmesh/router-cloud.json5", "-l", "tcp/0.0.0.0:7447"]
     # The storage of the twin's learned state (servo models, task progress).
     environment: [ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage]
+    volumes: [storage:/var/lib/twinmesh/storage]
     networks: [cloud, wan]
   twin-core:
     image: twinmesh
@@ -17,6 +18,7 @@ services:
     # The HMI leaves loopback here, so it needs its operator's token (16 characters or more):
     # export TWINMESH_HTTP_TOKEN=... before `docker compose up`.
     environment: [TWINMESH_HTTP_TOKEN]
+    volumes: [recording:/var/lib/twinmesh/recording]
     ports: ["127.0.0.1:8080:8080"]
     networks: [cloud]
     depends_on: [router-cloud]
@@ -24,6 +26,7 @@ services:
     image: twinmesh
     command: ["cloud-analytics", "--zenoh-mode", "client", "--connect", "tcp/router-cloud:7447",
               "registry", "--dir", "/var/lib/twinmesh/models"]
+    volumes: [models:/var/lib/twinmesh/models]
     networks: [cloud]
     depends_on: [router-cloud]
   router-edge:
@@ -37,6 +40,12 @@ services:
               "--kind", "jackal", "--robot", "a", "--count", "5", "--cache-s", "15"]
     networks: [edge]
     depends_on: [router-edge]
+# What outlives the containers: the registry's models (seeded from the image), the
+# recordings, the learned-state storage.
+volumes:
+  models: {}
+  recording: {}
+  storage: {}
 networks:
   cloud: {}
   edge: {}
