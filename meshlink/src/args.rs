@@ -19,14 +19,47 @@ pub struct ZenohArgs {
     #[arg(long = "listen", value_name = "ENDPOINT", global = true)]
     pub listen: Vec<String>,
     /// A Zenoh configuration file (JSON5); the flags above are applied on top of it.
-    #[arg(long = "zenoh-config", value_name = "FILE", global = true)]
+    #[arg(
+        long = "zenoh-config",
+        value_name = "FILE",
+        global = true,
+        env = "ZENOH_CONFIG"
+    )]
     pub zenoh_config: Option<PathBuf>,
     /// Zenoh mode: `peer` (default, no router needed) or `client` (through a router).
     #[arg(long = "zenoh-mode", value_name = "MODE", global = true)]
-    pub mode: Option<String>,
+    pub mode: Option<ZenohMode>,
     /// Turn on multicast scouting (off by default).
     #[arg(long = "multicast-scouting", global = true)]
     pub multicast_scouting: bool,
+    /// One Zenoh configuration value, as zenohd takes it: `KEY:VALUE` with the key's path and
+    /// a JSON5 value, e.g. `--cfg 'transport/link/tx/lease:2000'` (repeatable; applied last,
+    /// over the file and the flags above).
+    #[arg(long = "cfg", value_name = "KEY:VALUE", global = true)]
+    pub cfg: Vec<String>,
+}
+
+/// A Zenoh session's mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ZenohMode {
+    /// A peer: talks to the peers it finds or is given; no router needed.
+    Peer,
+    /// A client of one router (or peer) that routes for it.
+    Client,
+    /// A router.
+    Router,
+}
+
+impl ZenohMode {
+    /// Zenoh's name of the mode.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ZenohMode::Peer => "peer",
+            ZenohMode::Client => "client",
+            ZenohMode::Router => "router",
+        }
+    }
 }
 
 impl ZenohArgs {
@@ -51,7 +84,10 @@ impl ZenohArgs {
     /// True when no endpoint and no configuration file were given.
     #[must_use]
     pub fn is_unconfigured(&self) -> bool {
-        self.connect.is_empty() && self.listen.is_empty() && self.zenoh_config.is_none()
+        self.connect.is_empty()
+            && self.listen.is_empty()
+            && self.zenoh_config.is_none()
+            && self.cfg.is_empty()
     }
 
     /// Builds the Zenoh configuration.
@@ -80,13 +116,8 @@ impl ZenohArgs {
                 .insert_json5(key, &value)
                 .map_err(|e| LinkError::Config(format!("{key} = {value}: {e}")))
         };
-        if let Some(mode) = &self.mode {
-            if !matches!(mode.as_str(), "peer" | "client" | "router") {
-                return Err(LinkError::Config(format!(
-                    "--zenoh-mode `{mode}` is not one of peer, client, router"
-                )));
-            }
-            set("mode", format!("{mode:?}"))?;
+        if let Some(mode) = self.mode {
+            set("mode", format!("{:?}", mode.as_str()))?;
         }
         if self.multicast_scouting {
             set("scouting/multicast/enabled", "true".into())?;
@@ -114,6 +145,16 @@ impl ZenohArgs {
             "timestamping/enabled",
             r"{ router: true, peer: true, client: true }".into(),
         )?;
+        for kv in &self.cfg {
+            let Some((key, value)) = kv.split_once(':') else {
+                return Err(LinkError::Config(format!(
+                    "--cfg `{kv}`: expected KEY:VALUE, e.g. transport/link/tx/lease:2000"
+                )));
+            };
+            config
+                .insert_json5(key, value)
+                .map_err(|e| LinkError::Config(format!("--cfg `{kv}`: {e}")))?;
+        }
         Ok(config)
     }
 }
@@ -138,6 +179,19 @@ mod tests {
         assert!(text.contains("127.0.0.1:7447"), "{text}");
     }
 
+    #[derive(Debug, clap::Parser)]
+    struct Cli {
+        #[command(flatten)]
+        zenoh: ZenohArgs,
+    }
+
+    fn parse(args: &[&str]) -> Result<ZenohArgs, String> {
+        use clap::Parser;
+        Cli::try_parse_from(std::iter::once("t").chain(args.iter().copied()))
+            .map(|c| c.zenoh)
+            .map_err(|e| e.to_string())
+    }
+
     #[test]
     fn rejects_bad_endpoint_and_bad_mode() {
         let args = ZenohArgs {
@@ -145,12 +199,43 @@ mod tests {
             ..ZenohArgs::default()
         };
         assert!(args.to_config().is_err());
-        let args = ZenohArgs {
-            mode: Some("star".into()),
-            ..ZenohArgs::default()
-        };
-        let err = args.to_config().unwrap_err().to_string();
-        assert!(err.contains("star"), "{err}");
+        // The modes are listed by clap.
+        let err = parse(&["--zenoh-mode", "star"]).unwrap_err();
+        assert!(
+            err.contains("star") && err.contains("peer, client, router"),
+            "{err}"
+        );
+        assert_eq!(
+            parse(&["--zenoh-mode", "client"]).unwrap().mode,
+            Some(ZenohMode::Client)
+        );
+    }
+
+    #[test]
+    fn cfg_values_apply_last_and_bad_ones_are_named() {
+        let args = parse(&[
+            "--connect",
+            "tcp/127.0.0.1:7447",
+            "--cfg",
+            "transport/link/tx/lease:2345",
+            "--cfg",
+            "connect/endpoints:[\"tcp/127.0.0.1:9999\"]",
+        ])
+        .unwrap();
+        let text = format!("{}", args.to_config().unwrap());
+        assert!(
+            text.contains("2345") && text.contains("127.0.0.1:9999"),
+            "{text}"
+        );
+        assert!(!text.contains("127.0.0.1:7447"), "{text}");
+        for bad in ["no-colon", "transport/link/tx/lease:\"x\"", "no/such/key:1"] {
+            let err = parse(&["--cfg", bad])
+                .unwrap()
+                .to_config()
+                .unwrap_err()
+                .to_string();
+            assert!(err.contains(bad), "{bad}: {err}");
+        }
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub mod query;
 pub mod recovery;
 pub mod shutdown;
 
-pub use args::ZenohArgs;
+pub use args::{ZenohArgs, ZenohMode};
 pub use publish::{Traffic, TypedPublisher};
 
 /// Errors of the Zenoh plumbing.

@@ -277,6 +277,8 @@ impl Drop for Proc {
 pub struct Output {
     /// Exit success.
     pub success: bool,
+    /// The exit code (`None`: killed by a signal).
+    pub code: Option<i32>,
     /// Stdout.
     pub stdout: String,
     /// Stderr.
@@ -328,6 +330,7 @@ pub fn run(name: &str, args: &[String], timeout: Duration) -> anyhow::Result<Out
     };
     Ok(Output {
         success: status.success(),
+        code: status.code(),
         stdout,
         stderr,
     })

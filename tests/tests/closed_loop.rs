@@ -162,6 +162,8 @@ async fn the_rehearsal_refuses_a_colliding_trajectory_and_nothing_moves() {
 
     let out = mesh.twinctl(&["--json", "rehearse", "jc-1", "--trajectory", file]);
     assert!(!out.success);
+    // Refused by the twin: twinctl's exit code 4.
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
     let r: RehearseReply = protocol::decode(out.stdout.trim().as_bytes()).unwrap();
     let v = r.rehearsal.violation.expect("a violation");
     assert!(
@@ -171,6 +173,7 @@ async fn the_rehearsal_refuses_a_colliding_trajectory_and_nothing_moves() {
 
     let out = mesh.twinctl(&["execute", "jc-1", "--trajectory", file]);
     assert!(!out.success);
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
     assert!(out.stderr.contains("rehearsal failed"), "{}", out.stderr);
     assert!(out.stderr.contains("obstacle"), "{}", out.stderr);
     tokio::time::sleep(Duration::from_millis(300)).await;
@@ -234,6 +237,7 @@ async fn a_duplicate_trajectory_id_is_never_executed_twice() {
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     let out = mesh.twinctl(&["execute", "jc-1", "--trajectory", file]);
     assert!(!out.success);
+    assert_eq!(out.code, Some(4), "{}", out.stderr);
     assert!(out.stderr.contains("already executed"), "{}", out.stderr);
     tokio::time::sleep(Duration::from_millis(300)).await;
     let st = state(&s, "jc-1").await.unwrap();

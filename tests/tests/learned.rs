@@ -59,6 +59,18 @@ fn twin(port: u16, extra: &[&str]) -> Proc {
     Proc::start("twin-core", &args)
 }
 
+/// The jetcobot `jc` and the wiring robot `w` (their agents on the router at `port`), and the
+/// test's session there.
+async fn robots(port: u16, jc: &str, w: &str) -> (Mesh, zenoh::Session) {
+    let mut mesh = Mesh {
+        port,
+        procs: Vec::new(),
+    };
+    mesh.agent("jetcobot", jc, &["--seed", "3"]);
+    mesh.agent("wiring7", w, &[]);
+    (mesh, session(&endpoint(port)).await)
+}
+
 fn shard_member(port: u16, instance: &str) -> Proc {
     twin(port, &["--shard", "--instance", instance, "--recover"])
 }
@@ -146,13 +158,7 @@ async fn the_learned_servo_model_and_task_survive_a_take_over_and_a_restart() {
     let (mut zenohd, port) = router(&dir);
     let mut twin_a = shard_member(port, "twin-a");
     let mut twin_b = shard_member(port, "twin-b");
-    let mut mesh = Mesh {
-        port,
-        procs: Vec::new(),
-    };
-    mesh.agent("jetcobot", &jc, &["--seed", "3"]);
-    mesh.agent("wiring7", &w, &[]);
-    let s = session(&endpoint(port)).await;
+    let (mut mesh, s) = robots(port, &jc, &w).await;
     let a = taken_on(&s, "twin-a", &[&jc, &w], (0, 0)).await;
     assert_eq!(a.robots, 2, "twin-a owns both robots: {a:?}");
     assert_eq!(a.learned.models_restored, 0, "a fresh storage: {a:?}");
@@ -229,13 +235,7 @@ async fn the_learned_servo_model_and_task_survive_a_take_over_and_a_restart() {
     drop(s);
     let (_zenohd, port) = router(&dir);
     let _twin_c = twin(port, &["--instance", "twin-c"]);
-    let mut mesh = Mesh {
-        port,
-        procs: Vec::new(),
-    };
-    mesh.agent("jetcobot", &jc, &["--seed", "3"]);
-    mesh.agent("wiring7", &w, &[]);
-    let s = session(&endpoint(port)).await;
+    let (mesh, s) = robots(port, &jc, &w).await;
     let c = taken_on(&s, "twin-c", &[&jc, &w], (1, 1)).await;
     println!("twin-c after the restart: {:?}", c.learned);
     assert_eq!(rehearsed_model(&mesh, &jc, GOAL_1), r2.model_after);

@@ -562,6 +562,16 @@ fn bad_flags_get_clear_errors() {
             vec!["--connect", "tcp/127.0.0.1:1", "estop", "nobody"],
             "is a twin-core or router listening on tcp/127.0.0.1:1?",
         ),
+        (
+            "twinctl",
+            vec!["--zenoh-mode", "star", "robots"],
+            "[possible values: peer, client, router]",
+        ),
+        (
+            "twinctl",
+            vec!["--cfg", "transport/link/tx/lease", "robots"],
+            "--cfg `transport/link/tx/lease`: expected KEY:VALUE",
+        ),
     ];
     for (bin, args, expected) in cases {
         let args: Vec<String> = args.into_iter().map(str::to_owned).collect();
@@ -573,6 +583,23 @@ fn bad_flags_get_clear_errors() {
             out.stderr
         );
     }
+    // twinctl's exit codes tell a script what happened (twinctl --help lists them): 2 for a
+    // usage error (clap's, or a bad Zenoh configuration), 3 for an unreachable mesh.
+    for (args, code) in [
+        (vec!["--zenoh-mode", "star", "robots"], 2),
+        (vec!["--cfg", "no-colon", "robots"], 2),
+        (vec!["--connect", "tcp/127.0.0.1:1", "estop", "nobody"], 3),
+    ] {
+        let args: Vec<String> = args.into_iter().map(str::to_owned).collect();
+        let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
+        assert_eq!(out.code, Some(code), "twinctl {args:?}: {}", out.stderr);
+    }
+    let help = run("twinctl", &["--help".to_owned()], Duration::from_secs(30)).unwrap();
+    assert!(
+        help.stdout.contains("Exit codes: 0 done"),
+        "{}",
+        help.stdout
+    );
 }
 
 #[tokio::test(flavor = "multi_thread")]

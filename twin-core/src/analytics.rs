@@ -19,7 +19,7 @@
 //! * Current mismatch: while a wiring gripper holds a cable of known diameter, the measured
 //!   current is compared with the prediction; [`MISMATCH_SAMPLES`] samples in a row further
 //!   than the tolerance (4 x the model's RMSE, at least [`MISMATCH_MIN_MA`]) raise
-//!   `gripper.current_mismatch`.
+//!   `gripper.current_mismatch`, once per mismatch and model version.
 
 use protocol::ErrorCode;
 use std::collections::{HashMap, VecDeque};
@@ -305,7 +305,9 @@ struct DriveWindow {
 #[derive(Debug, Default)]
 struct GripperWatch {
     mismatched: usize,
-    alarmed: bool,
+    /// The model version the current mismatch was raised under (a newly deployed model that
+    /// still mismatches raises it again, naming itself).
+    alarmed: Option<u32>,
 }
 
 async fn work(
@@ -529,7 +531,7 @@ async fn check_gripper(
 ) {
     let (true, Some(d)) = (g.gripping, g.cable_diameter_mm) else {
         watch.mismatched = 0;
-        watch.alarmed = false;
+        watch.alarmed = None;
         return;
     };
     let opening = g.commanded_pct.unwrap_or(g.opening_pct);
@@ -540,12 +542,12 @@ async fn check_gripper(
     let tolerance = (4.0 * rmse).max(MISMATCH_MIN_MA);
     if (g.current_ma - predicted).abs() <= tolerance {
         watch.mismatched = 0;
-        watch.alarmed = false;
+        watch.alarmed = None;
         return;
     }
     watch.mismatched += 1;
-    if watch.mismatched >= MISMATCH_SAMPLES && !watch.alarmed {
-        watch.alarmed = true;
+    if watch.mismatched >= MISMATCH_SAMPLES && watch.alarmed != Some(model.model_version) {
+        watch.alarmed = Some(model.model_version);
         tracing::warn!(robot, "gripper current mismatch");
         alarms
             .raise(

@@ -109,13 +109,14 @@ pub async fn rehearse(ctx: &Ctx, args: &MotionArgs) -> anyhow::Result<()> {
         );
     }
     if !reply.rehearsal.passed {
-        bail!(
+        return Err(crate::exit::Refused(format!(
             "rehearsal failed: {}",
             reply
                 .rehearsal
                 .violation
                 .map_or_else(|| "no reason given".to_owned(), |v| v.message)
-        );
+        ))
+        .into());
     }
     Ok(())
 }
@@ -182,11 +183,12 @@ pub async fn execute(ctx: &Ctx, args: &ExecuteArgs) -> anyhow::Result<()> {
         println!("{t}");
     }
     if !reply.completed {
-        bail!(
+        return Err(crate::exit::Refused(format!(
             "trajectory {} did not complete: {}",
             reply.trajectory_id,
             reply.aborted.as_deref().unwrap_or("no reason given")
-        );
+        ))
+        .into());
     }
     Ok(())
 }

@@ -189,13 +189,17 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         };
         let Some(e) = events.next(limit).await else {
             if accepted {
-                bail!("trajectory {id} was accepted but did not finish in time");
+                return Err(crate::exit::TimedOut(format!(
+                    "trajectory {id} was accepted but did not finish in time"
+                ))
+                .into());
             }
-            bail!(
+            return Err(crate::exit::TimedOut(format!(
                 "`{}` did not acknowledge trajectory {id} within {} ms; is it online?",
                 args.robot,
                 ctx.timeout.as_millis()
-            );
+            ))
+            .into());
         };
         if e.subject.as_deref() != Some(id.as_str()) {
             continue;
@@ -213,7 +217,9 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
                 report(ctx, &id, "duplicate", &e.message);
                 return Ok(());
             }
-            EventCode::TrajectoryAborted | EventCode::CommandRejected => bail!("{}", e.message),
+            EventCode::TrajectoryAborted | EventCode::CommandRejected => {
+                return Err(crate::exit::Refused(e.message).into())
+            }
             _ => {}
         }
     }
@@ -320,7 +326,7 @@ async fn send_checked(
     let deadline = Instant::now() + Duration::from_millis(300).min(ctx.timeout);
     while let Some(e) = events.next(deadline).await {
         if e.code == EventCode::CommandRejected {
-            bail!("{}", e.message);
+            return Err(crate::exit::Refused(e.message).into());
         }
         if accepted_code.as_ref() == Some(&e.code) {
             report(ctx, "", "ok", &e.message);

@@ -3,6 +3,7 @@
 mod analytics;
 mod closed_loop;
 mod control;
+mod exit;
 mod inspect;
 mod kin;
 mod recording;
@@ -23,7 +24,7 @@ use meshlink::ZenohArgs;
 /// where the README's demo twin-core listens. Without --zenoh-mode or a configuration file it
 /// joins as a Zenoh client of that node.
 #[derive(Debug, Parser)]
-#[command(name = "twinctl", version, about)]
+#[command(name = "twinctl", version, about, after_help = exit::HELP)]
 struct Cli {
     /// Print JSON instead of tables (one document per line).
     #[arg(long, global = true)]
@@ -107,7 +108,7 @@ fn main() -> std::process::ExitCode {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            std::process::ExitCode::FAILURE
+            std::process::ExitCode::from(exit::code(&e))
         }
     }
 }
@@ -130,7 +131,7 @@ fn real_main() -> anyhow::Result<()> {
         // A short-lived tool joins as a Zenoh client of the peer it connects to (which routes
         // for it), not as a peer of the whole mesh.
         if cli.zenoh.mode.is_none() && cli.zenoh.zenoh_config.is_none() {
-            cli.zenoh.mode = Some("client".into());
+            cli.zenoh.mode = Some(meshlink::ZenohMode::Client);
         }
         let session = meshlink::open_session(&cli.zenoh).await.with_context(|| {
             format!(

@@ -202,17 +202,23 @@ async fn bad_requests_get_their_status_and_code() {
     );
 }
 
-#[tokio::test(flavor = "multi_thread")]
-async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
-    let s = shared().await;
-    // Bounded, overflow counted: the robot's subscriber never blocks a Zenoh thread.
-    let (tx, mut rx) = tokio::sync::mpsc::channel::<(String, EStop)>(16);
+/// The e-stops that reach `robot`'s command key (key, document), in a bounded queue whose
+/// overflow is counted: the robot's subscriber never blocks a Zenoh thread.
+async fn estops_of(
+    s: &Arc<Shared>,
+    robot: &str,
+) -> (
+    tokio::sync::mpsc::Receiver<(String, EStop)>,
+    Arc<AtomicU64>,
+    zenoh::pubsub::Subscriber<()>,
+) {
+    let (tx, rx) = tokio::sync::mpsc::channel::<(String, EStop)>(16);
     let overflow = Arc::new(AtomicU64::new(0));
     let full = Arc::clone(&overflow);
-    let _robot = s
+    let subscriber = s
         .session
         .declare_subscriber(protocol::keys::command(
-            "c-1",
+            robot,
             protocol::messages::command::CommandKind::Estop,
         ))
         .callback(move |sample| {
@@ -224,6 +230,13 @@ async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
         })
         .await
         .unwrap_or_else(|e| unreachable!("{e}"));
+    (rx, overflow, subscriber)
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
+    let s = shared().await;
+    let (mut rx, overflow, _robot) = estops_of(&s, "c-1").await;
     let (st, doc) = call(
         &s,
         "POST",
@@ -253,20 +266,7 @@ async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_op
     let users = super::auth::Users::parse("alice 0123456789abcdef\nbob fedcba9876543210\n")
         .unwrap_or_else(|e| unreachable!("{e}"));
     let s = shared_with(Some(users)).await;
-    let (tx, mut rx) = tokio::sync::mpsc::channel::<EStop>(16);
-    let _robot = s
-        .session
-        .declare_subscriber(protocol::keys::command(
-            "c-1",
-            protocol::messages::command::CommandKind::Estop,
-        ))
-        .callback(move |sample| {
-            if let Ok(e) = protocol::decode::<EStop>(&sample.payload().to_bytes()) {
-                let _ = tx.try_send(e);
-            }
-        })
-        .await
-        .unwrap_or_else(|e| unreachable!("{e}"));
+    let (mut rx, _, _robot) = estops_of(&s, "c-1").await;
     // No token, or a wrong one: e-stop, execute, teleoperation and the data are refused.
     for (method, path, body) in [
         ("POST", "/api/robots/c-1/estop", "{}"),
@@ -312,7 +312,7 @@ async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_op
     )
     .await;
     assert_eq!(st, StatusCode::OK, "{doc}");
-    let e = tokio::time::timeout(std::time::Duration::from_secs(5), rx.recv())
+    let (_, e) = tokio::time::timeout(std::time::Duration::from_secs(5), rx.recv())
         .await
         .unwrap_or_else(|_| unreachable!("no e-stop within 5 s"))
         .unwrap_or_else(|| unreachable!("closed"));
