@@ -403,6 +403,27 @@ impl Mesh {
         self.tool("twinctl", args, Duration::from_secs(120))
     }
 
+    /// `twinctl execute <robot> --goal-joints <goal>` (planner seed 5): its reply, which must
+    /// be a completed motion after a passed rehearsal.
+    #[must_use]
+    pub fn execute(&self, robot: &str, goal: &str) -> protocol::messages::twin::ExecuteReply {
+        let out = self.twinctl(&[
+            "--json",
+            "execute",
+            robot,
+            "--goal-joints",
+            goal,
+            "--seed",
+            "5",
+        ]);
+        assert!(out.success, "{}{}", out.stdout, out.stderr);
+        let r: protocol::messages::twin::ExecuteReply =
+            protocol::decode(out.stdout.trim().as_bytes())
+                .unwrap_or_else(|e| panic!("{e}: {}", out.stdout));
+        assert!(r.completed && r.rehearsal.passed && !r.forced, "{r:?}");
+        r
+    }
+
     /// Runs binary `name` connected to the twin with `args` to completion (killed after
     /// `timeout`).
     #[must_use]

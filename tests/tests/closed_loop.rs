@@ -106,18 +106,7 @@ async fn an_executed_plan_reaches_its_goal_the_mirror_agrees_and_the_twin_learns
     let (mesh, s, _) = one_robot("jetcobot", "jc-1", &["--seed", "3"]).await;
     let mut replies = Vec::new();
     for goal in ["0.5,-0.3,0.4,0.2,0.1,0.3", "-0.4,0.2,0.5,-0.2,0.3,-0.3"] {
-        let out = mesh.twinctl(&[
-            "--json",
-            "execute",
-            "jc-1",
-            "--goal-joints",
-            goal,
-            "--seed",
-            "5",
-        ]);
-        assert!(out.success, "{}{}", out.stdout, out.stderr);
-        let r: ExecuteReply = protocol::decode(out.stdout.trim().as_bytes()).unwrap();
-        assert!(r.completed && r.rehearsal.passed && !r.forced, "{r:?}");
+        let r = mesh.execute("jc-1", goal);
         let want: Vec<f64> = goal.split(',').map(|v| v.parse().unwrap()).collect();
         assert!(r.final_error_rad < 0.01, "{r:?}");
         let st = state(&s, "jc-1").await.unwrap();

@@ -16,9 +16,7 @@ use std::time::Duration;
 
 use meshlink::query::get_one;
 use protocol::keys::{self, Learned};
-use protocol::messages::twin::{
-    ExecuteReply, LearnedServoModel, RehearseReply, TwinState, TwinStats,
-};
+use protocol::messages::twin::{LearnedServoModel, RehearseReply, TwinState, TwinStats};
 use protocol::messages::wiring::TaskProgress;
 use protocol::robots::ServoModel;
 use twinmesh_tests::{cloud_router, endpoint, session, wait_for, workspace_root, Mesh, Proc};
@@ -114,22 +112,6 @@ async fn taken_on(
     .await
 }
 
-fn execute(mesh: &Mesh, robot: &str, goal: &str) -> ExecuteReply {
-    let out = mesh.twinctl(&[
-        "--json",
-        "execute",
-        robot,
-        "--goal-joints",
-        goal,
-        "--seed",
-        "5",
-    ]);
-    assert!(out.success, "{}{}", out.stdout, out.stderr);
-    let r: ExecuteReply = protocol::decode(out.stdout.trim().as_bytes()).unwrap();
-    assert!(r.completed && r.rehearsal.passed && !r.forced, "{r:?}");
-    r
-}
-
 fn rehearsed_model(mesh: &Mesh, robot: &str, goal: &str) -> ServoModel {
     let out = mesh.twinctl(&["--json", "rehearse", robot, "--goal-joints", goal]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
@@ -164,7 +146,7 @@ async fn the_learned_servo_model_and_task_survive_a_take_over_and_a_restart() {
     assert_eq!(a.learned.models_restored, 0, "a fresh storage: {a:?}");
 
     // twin-a learns: an execution re-estimates the servo model, a wiring task is rehearsed.
-    let r1 = execute(&mesh, &jc, GOAL_1);
+    let r1 = mesh.execute(&jc, GOAL_1);
     assert_eq!(r1.rehearsal.model, ServoModel::NOMINAL, "{r1:?}");
     assert_ne!(r1.model_after, ServoModel::NOMINAL, "{r1:?}");
     let blueprint = workspace_root().join("deploy/blueprints/harness-a.toml");
@@ -214,7 +196,7 @@ async fn the_learned_servo_model_and_task_survive_a_take_over_and_a_restart() {
         (task.blueprint.as_str(), task.state.as_str()),
         ("harness-a", "done")
     );
-    let r2 = execute(&mesh, &jc, GOAL_2);
+    let r2 = mesh.execute(&jc, GOAL_2);
     assert_eq!(r2.rehearsal.model, r1.model_after);
     println!(
         "sync error: {:.3} deg with the nominal model (twin-a), {:.3} deg with the restored one (twin-b)",

@@ -202,6 +202,12 @@ async fn bad_requests_get_their_status_and_code() {
     );
 }
 
+/// `POST /api/login` with `token`: status, `Set-Cookie` and body.
+async fn login(s: &Arc<Shared>, token: &str) -> (StatusCode, Option<String>, serde_json::Value) {
+    let body = serde_json::json!({ "token": token }).to_string();
+    call_with(s, "POST", "/api/login", &body, &[]).await
+}
+
 /// The e-stops that reach `robot`'s command key (key, document), in a bounded queue whose
 /// overflow is counted: the robot's subscriber never blocks a Zenoh thread.
 async fn estops_of(
@@ -318,14 +324,7 @@ async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_op
         .unwrap_or_else(|| unreachable!("closed"));
     assert_eq!(e.header.issuer, "twin-core/test/hmi/bob");
     // Alice logs in: her session cookie opens the API, and closes it at logout.
-    let (st, cookie, doc) = call_with(
-        &s,
-        "POST",
-        "/api/login",
-        r#"{"token":"0123456789abcdef"}"#,
-        &[],
-    )
-    .await;
+    let (st, cookie, doc) = login(&s, "0123456789abcdef").await;
     assert_eq!((st, doc["user"].as_str()), (StatusCode::OK, Some("alice")));
     let cookie = cookie.unwrap_or_default();
     assert!(
@@ -341,23 +340,9 @@ async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_op
     assert_eq!(st, StatusCode::UNAUTHORIZED);
     // Failed attempts are limited per address: after five, even the right token waits.
     for _ in 0..5 {
-        let _ = call_with(
-            &s,
-            "POST",
-            "/api/login",
-            r#"{"token":"wrong-token-0000"}"#,
-            &[],
-        )
-        .await;
+        let _ = login(&s, "wrong-token-0000").await;
     }
-    let (st, _, doc) = call_with(
-        &s,
-        "POST",
-        "/api/login",
-        r#"{"token":"0123456789abcdef"}"#,
-        &[],
-    )
-    .await;
+    let (st, _, doc) = login(&s, "0123456789abcdef").await;
     assert_eq!(st, StatusCode::TOO_MANY_REQUESTS, "{doc}");
     assert_eq!(doc["code"], "too_many_attempts");
 }
