@@ -1,5 +1,5 @@
-//! (Integration tests unwrap freely: a panic is the failure report.)
-#![allow(clippy::unwrap_used)]
+//! (Integration tests unwrap freely: a panic is the failure report; each test is one scenario.)
+#![allow(clippy::unwrap_used, clippy::too_many_lines)]
 //! The twin's kinematics and planning services through `twinctl` (`fk`, `ik`, `plan`,
 //! `experiment jetcobot-12`): real `twin-core`, `edge-agent` and `twinctl` processes on
 //! 127.0.0.1 with free ports and multicast scouting off.
@@ -72,6 +72,29 @@ async fn twinctl_fk_and_ik_round_trip_through_the_twin_services() {
         let near = format!("--near={q}");
         let sol = parse_json(&ctl(&["ik", robot, &position, &rotation, &near]));
         let joints = sol["joints"].as_array().unwrap();
+        // The same orientation as a quaternion and as roll-pitch-yaw: the same solution.
+        let rows: Vec<f64> = pose["rotation"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|r| r.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()))
+            .collect();
+        let r =
+            nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_row_slice(&rows));
+        let quat = nalgebra::UnitQuaternion::from_rotation_matrix(&r);
+        let (roll, pitch, yaw) = r.euler_angles();
+        for orientation in [
+            format!("--quaternion={},{},{},{}", quat.w, quat.i, quat.j, quat.k),
+            format!("--rpy={roll},{pitch},{yaw}"),
+        ] {
+            let other = parse_json(&ctl(&["ik", robot, &position, &orientation, &near]));
+            for (a, b) in other["joints"].as_array().unwrap().iter().zip(joints) {
+                assert!(
+                    (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-6,
+                    "{robot} {orientation}: {other} vs {sol}"
+                );
+            }
+        }
         assert!(!sol["candidates"].as_array().unwrap().is_empty());
         // FK of the chosen solution gives the pose back.
         let joints_csv = format!("--joints={}", csv(&sol["joints"]));

@@ -100,9 +100,22 @@ pub struct IkArgs {
         long,
         value_delimiter = ',',
         allow_hyphen_values = true,
-        required = true
+        required_unless_present_any = ["quaternion", "rpy"],
+        conflicts_with_all = ["quaternion", "rpy"]
     )]
-    rotation: Vec<f64>,
+    rotation: Option<Vec<f64>>,
+    /// Flange orientation as a unit quaternion w,x,y,z (normalised here).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        conflicts_with = "rpy"
+    )]
+    quaternion: Option<Vec<f64>>,
+    /// Flange orientation as roll,pitch,yaw in rad about the fixed world x, y, z axes (REP-103:
+    /// R = Rz(yaw) Ry(pitch) Rx(roll)).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    rpy: Option<Vec<f64>>,
     /// The previous configuration, for the continuity choice.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     near: Option<Vec<f64>>,
@@ -116,17 +129,22 @@ pub async fn ik(ctx: &Ctx, args: &IkArgs) -> anyhow::Result<()> {
             args.position.len()
         );
     };
-    if args.rotation.len() != 9 {
-        bail!(
+    let rotation = match (&args.rotation, &args.quaternion, &args.rpy) {
+        (Some(m), _, _) if m.len() == 9 => orientation(m)?,
+        (Some(m), _, _) => bail!(
             "--rotation needs 9 values (the matrix row by row), got {}",
-            args.rotation.len()
-        );
-    }
-    let r = &args.rotation;
+            m.len()
+        ),
+        (None, Some(q), _) if q.len() == 4 => orientation(q)?,
+        (None, Some(q), _) => bail!("--quaternion needs 4 values (w,x,y,z), got {}", q.len()),
+        (None, None, Some(e)) if e.len() == 3 => orientation(e)?,
+        (None, None, Some(e)) => bail!("--rpy needs 3 values (roll,pitch,yaw), got {}", e.len()),
+        (None, None, None) => bail!("give --rotation, --quaternion or --rpy"),
+    };
     let request = IkRequest {
         pose: PoseDoc {
             position_m: [x, y, z],
-            rotation: [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]],
+            rotation,
         },
         near: args.near.clone(),
     };
@@ -158,6 +176,34 @@ pub async fn ik(ctx: &Ctx, args: &IkArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// A rotation matrix (rows) from an orientation on the command line: 9 values (the matrix
+/// row by row, as given: the twin checks it), 4 (a quaternion w,x,y,z, normalised) or 3 (roll,
+/// pitch, yaw in rad about the fixed x, y, z axes: R = Rz(yaw) Ry(pitch) Rx(roll), REP-103).
+pub fn orientation(v: &[f64]) -> anyhow::Result<[[f64; 3]; 3]> {
+    use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion};
+    if v.iter().any(|x| !x.is_finite()) {
+        bail!("the orientation has a value that is not a finite number: {v:?}");
+    }
+    let m: Matrix3<f64> = match v.len() {
+        // As given: the twin checks that it is a rotation.
+        9 => Matrix3::from_row_slice(v),
+        4 => {
+            let q = Quaternion::new(v[0], v[1], v[2], v[3]);
+            if q.norm() < 1e-9 {
+                bail!("the quaternion {v:?} has no length");
+            }
+            *UnitQuaternion::from_quaternion(q)
+                .to_rotation_matrix()
+                .matrix()
+        }
+        3 => *Rotation3::from_euler_angles(v[0], v[1], v[2]).matrix(),
+        n => bail!(
+            "an orientation is 9 (matrix), 4 (quaternion) or 3 (roll,pitch,yaw) values, got {n}"
+        ),
+    };
+    Ok(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])))
+}
+
 /// A goal on the command line: joints or a flange pose, and planner options.
 #[derive(Debug, clap::Args)]
 pub struct GoalArgs {
@@ -169,7 +215,9 @@ pub struct GoalArgs {
         conflicts_with = "goal_pose"
     )]
     pub goal_joints: Option<Vec<f64>>,
-    /// Goal flange pose: x,y,z then the rotation matrix row by row (12 values).
+    /// Goal flange pose: x,y,z (m) then the orientation: the rotation matrix row by row (12
+    /// values in all), a unit quaternion w,x,y,z (7) or roll,pitch,yaw in rad about the fixed
+    /// x, y, z axes (6).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub goal_pose: Option<Vec<f64>>,
     /// RNG seed of the planner.
@@ -184,12 +232,12 @@ impl GoalArgs {
     /// The goal, if one was given.
     pub fn goal(&self) -> anyhow::Result<Option<protocol::messages::twin::PlanGoal>> {
         let pose = match &self.goal_pose {
-            Some(v) if v.len() == 12 => Some(PoseDoc {
+            Some(v) if matches!(v.len(), 6 | 7 | 12) => Some(PoseDoc {
                 position_m: [v[0], v[1], v[2]],
-                rotation: [[v[3], v[4], v[5]], [v[6], v[7], v[8]], [v[9], v[10], v[11]]],
+                rotation: orientation(&v[3..])?,
             }),
             Some(v) => bail!(
-                "--goal-pose needs 12 values (x,y,z and the rotation row by row), got {}",
+                "--goal-pose needs x,y,z and an orientation: 12 values (the rotation row by row), 7 (a quaternion w,x,y,z) or 6 (roll,pitch,yaw); got {}",
                 v.len()
             ),
             None => None,
@@ -276,4 +324,46 @@ pub async fn plan(ctx: &Ctx, args: &PlanArgs) -> anyhow::Result<()> {
     ]);
     println!("{t}");
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::orientation;
+
+    fn close(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> bool {
+        a.iter()
+            .flatten()
+            .zip(b.iter().flatten())
+            .all(|(x, y)| (x - y).abs() < 1e-9)
+    }
+
+    #[test]
+    fn the_three_orientation_forms_agree() {
+        let yaw90 = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let rows = |m: [[f64; 3]; 3]| m.iter().flatten().copied().collect::<Vec<_>>();
+        for given in [
+            rows(yaw90),
+            vec![h, 0.0, 0.0, h],
+            vec![2.0 * h, 0.0, 0.0, 2.0 * h],
+            vec![0.0, 0.0, std::f64::consts::FRAC_PI_2],
+        ] {
+            let got = orientation(&given).unwrap_or_else(|e| panic!("{given:?}: {e}"));
+            assert!(close(got, yaw90), "{given:?}: {got:?}");
+        }
+        // Roll then pitch about the fixed axes: Ry(pi/2) Rx(pi/2).
+        let got = orientation(&[
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+        ])
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            close(got, [[0.0, 1.0, 0.0], [0.0, 0.0, -1.0], [-1.0, 0.0, 0.0]]),
+            "{got:?}"
+        );
+        for bad in [vec![0.0; 4], vec![1.0; 5], vec![f64::NAN, 0.0, 0.0]] {
+            assert!(orientation(&bad).is_err(), "{bad:?}");
+        }
+    }
 }
