@@ -17,9 +17,12 @@ struct Cli {
     /// over Modbus TCP or OPC UA (with --mapping).
     #[arg(long, value_enum, default_value_t = Source::Emulator)]
     source: Source,
-    /// Robot kind: wiring7, jackal, jetcobot or ur5 (the emulator; a bridge takes it from its
-    /// mapping file).
-    #[arg(long, required_unless_present = "mapping")]
+    /// Robot kind (the emulator; a bridge takes it from its mapping file).
+    #[arg(
+        long,
+        required_unless_present = "mapping",
+        value_parser = meshlink::args::choices(RobotKind::ALL.map(RobotKind::as_str), |s| s.parse::<RobotKind>().map_err(|e| e.to_string()))
+    )]
     kind: Option<RobotKind>,
     /// Robot id; with --count N > 1 the robots are <robot>-1 .. <robot>-N.
     #[arg(long, required_unless_present = "mapping")]

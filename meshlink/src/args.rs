@@ -39,6 +39,18 @@ pub struct ZenohArgs {
     pub cfg: Vec<String>,
 }
 
+/// A clap value parser for a type of ours with a fixed set of names (robot kinds, streams,
+/// modes, faults): clap lists `names` in `--help` and in its error for any other value, and
+/// `parse` turns the one given into the value.
+pub fn choices<T: Clone + Send + Sync + 'static>(
+    names: impl IntoIterator<Item = &'static str>,
+    parse: fn(&str) -> Result<T, String>,
+) -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(names.into_iter().collect::<Vec<_>>())
+        .try_map(move |s| parse(&s))
+}
+
 /// A Zenoh session's mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum ZenohMode {

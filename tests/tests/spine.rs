@@ -528,7 +528,7 @@ fn bad_flags_get_clear_errors() {
         (
             "edge-agent",
             vec!["--kind", "ur10", "--robot", "x"],
-            "known kinds: wiring7, jackal, jetcobot, ur5",
+            "[possible values: wiring7, jackal, jetcobot, ur5]",
         ),
         (
             "edge-agent",

@@ -392,8 +392,8 @@ pub async fn gripper(ctx: &Ctx, args: &GripperArgs) -> anyhow::Result<()> {
 pub struct ModeArgs {
     /// Robot id.
     robot: String,
-    /// `auto` or `manual`.
-    #[arg(value_parser = parse_mode)]
+    /// The controller mode.
+    #[arg(value_parser = meshlink::args::choices(["auto", "manual"], parse_mode))]
     mode: ControllerMode,
 }
 
@@ -430,7 +430,7 @@ pub struct FaultArgs {
     robot: String,
     /// Fault: F0 (clear), F1 bearing wear, F2 broken gear tooth, F3 open motor phase, F4 tyre
     /// pressure loss, F5 encoder signal loss.
-    #[arg(value_parser = parse_fault)]
+    #[arg(value_parser = meshlink::args::choices(["F0", "F1", "F2", "F3", "F4", "F5"], parse_fault))]
     fault: protocol::messages::command::DriveFault,
     /// Severity, 0..=1 (0.1 incipient, 1 fully developed).
     #[arg(long, default_value_t = 1.0)]

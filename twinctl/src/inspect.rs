@@ -16,7 +16,10 @@ use crate::Ctx;
 #[derive(Debug, clap::Args)]
 pub struct RobotsArgs {
     /// Only robots of this kind.
-    #[arg(long)]
+    #[arg(long, value_parser = meshlink::args::choices(
+        protocol::RobotKind::ALL.map(protocol::RobotKind::as_str),
+        |s| s.parse::<protocol::RobotKind>().map_err(|e| e.to_string()),
+    ))]
     kind: Option<protocol::RobotKind>,
     /// Only robots that are online.
     #[arg(long)]
@@ -179,8 +182,12 @@ pub async fn watch(ctx: &Ctx, args: &WatchArgs) -> anyhow::Result<()> {
 pub struct HistoryArgs {
     /// Robot id.
     robot: String,
-    /// Stream: joints, gripper, drive, status or events.
-    stream: String,
+    /// Stream.
+    #[arg(value_parser = meshlink::args::choices(
+        protocol::messages::telemetry::Stream::ALL.map(protocol::messages::telemetry::Stream::as_str),
+        |s| protocol::messages::telemetry::Stream::parse(s).ok_or_else(|| format!("unknown stream `{s}`")),
+    ))]
+    stream: protocol::messages::telemetry::Stream,
     /// How far back: a number and a unit (`ms`, `s`, `m`, `h`, `d`), e.g. `10m`.
     #[arg(long, default_value = "1m")]
     since: String,
@@ -204,7 +211,7 @@ fn time_offset(s: &str) -> anyhow::Result<String> {
 }
 
 pub async fn history(ctx: &Ctx, args: &HistoryArgs) -> anyhow::Result<()> {
-    let stream: protocol::messages::telemetry::Stream = args.stream.parse()?;
+    let stream = args.stream;
     let until = args.until.as_deref().map(time_offset).transpose()?;
     let selector = format!(
         "{}?_time=[{}..{}]",
