@@ -254,3 +254,112 @@ fn request(addr: &str, method: &str, path: &str, headers: &str, body: &str) -> (
         .unwrap_or(0);
     (status, reply)
 }
+
+/// The HMI over TLS with the deploy certificates (`deploy/certs.sh`): Python's own TLS client
+/// (the standard library's `ssl`, verifying against the deploy CA) gets the API with the token
+/// and a `Secure` session cookie, not without; plain HTTP gets no page; a key that is not a
+/// key stops twin-core with an error naming the file.
+#[tokio::test(flavor = "multi_thread")]
+async fn the_hmi_serves_tls_with_the_deploy_certificates() {
+    let _serial = twinmesh_tests::serial().await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-hmi-tls-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let certs_sh = twinmesh_tests::workspace_root().join("deploy/certs.sh");
+    let made = std::process::Command::new(&certs_sh)
+        .arg(&dir)
+        .arg("twin-core")
+        .output()
+        .unwrap();
+    assert!(
+        made.status.success(),
+        "{}",
+        String::from_utf8_lossy(&made.stderr)
+    );
+    let users = dir.join("users");
+    std::fs::write(&users, format!("alice {TOKEN}\n")).unwrap();
+    let (cert, key) = (dir.join("twin-core.pem"), dir.join("twin-core.key"));
+    let path = |p: &Path| p.to_str().unwrap().to_owned();
+    let mut mesh = Mesh::twin_with(&[
+        "--http",
+        "127.0.0.1:0",
+        "--http-users",
+        &path(&users),
+        "--http-tls-cert",
+        &path(&cert),
+        "--http-tls-key",
+        &path(&key),
+    ]);
+    let port = mesh.procs[0].logged_port("web HMI at https://127.0.0.1:", Duration::from_secs(30));
+    let client = r#"
+import http.client, json, ssl, sys
+port, ca, token = int(sys.argv[1]), sys.argv[2], sys.argv[3]
+ctx = ssl.create_default_context(cafile=ca)
+def call(method, path, headers=None, body=None):
+    c = http.client.HTTPSConnection("127.0.0.1", port, context=ctx, timeout=10)
+    c.request(method, path, body=body, headers=headers or {})
+    r = c.getresponse()
+    return r.status, r.getheader("Set-Cookie") or "", r.read().decode()
+out = {
+    "tls": ssl.OPENSSL_VERSION,
+    "info": call("GET", "/api/info", {"Authorization": "Bearer " + token})[0],
+    "no_token": call("POST", "/api/robots/x/estop", body="{}")[0],
+    "login": call("POST", "/api/login", {"Content-Type": "application/json"},
+                  json.dumps({"token": token})),
+}
+print(json.dumps(out))
+"#;
+    let out = std::process::Command::new("python3")
+        .args([
+            "-c",
+            client,
+            &port.to_string(),
+            &path(&dir.join("ca.pem")),
+            TOKEN,
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
+    println!("{r}");
+    assert_eq!(r["info"], 200, "{r}");
+    assert_eq!(r["no_token"], 401, "{r}");
+    assert_eq!(r["login"][0], 200, "{r}");
+    let cookie = r["login"][1].as_str().unwrap();
+    assert!(
+        cookie.contains("; Secure") && cookie.contains("HttpOnly"),
+        "{cookie}"
+    );
+    // Plain HTTP on the TLS port: no HTTP answer.
+    let (status, _) = request(&format!("127.0.0.1:{port}"), "GET", "/api/info", "", "");
+    assert_eq!(status, 0);
+    drop(mesh);
+
+    // A key file that holds no key: twin-core stops, naming it.
+    let out = twinmesh_tests::run(
+        "twin-core",
+        &[
+            "--listen".into(),
+            twinmesh_tests::endpoint(0),
+            "--http".into(),
+            "127.0.0.1:0".into(),
+            "--http-tls-cert".into(),
+            path(&cert),
+            "--http-tls-key".into(),
+            path(&cert),
+        ],
+        Duration::from_secs(30),
+    )
+    .unwrap();
+    assert!(!out.success);
+    assert!(
+        out.stderr.contains("--http-tls-key") && out.stderr.contains("twin-core.pem"),
+        "{}",
+        out.stderr
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

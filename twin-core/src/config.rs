@@ -18,6 +18,8 @@ pub struct TwinConfig {
     /// The web HMI's operators (`--http-users`, `TWINMESH_HTTP_TOKEN`); without them the HMI
     /// is open and may listen on loopback only.
     pub http_users: Option<crate::hmi::auth::Users>,
+    /// The web HMI over TLS (`--http-tls-cert`, `--http-tls-key`).
+    pub http_tls: Option<crate::hmi::tls::TlsFiles>,
     /// Subscribe to telemetry with recovery from the agents' caches (`--recover`): after a
     /// partition the mirror and the recorder get what was published during the cut.
     pub recover: bool,
@@ -36,6 +38,7 @@ impl TwinConfig {
             record: None,
             http: None,
             http_users: None,
+            http_tls: None,
             recover: false,
             shard: false,
         }

@@ -49,6 +49,13 @@ struct Cli {
     /// session; without them `--http` must be a loopback address.
     #[arg(long)]
     http_users: Option<std::path::PathBuf>,
+    /// Serve the web HMI over TLS with this certificate chain (PEM; e.g. deploy/certs.sh's
+    /// `<identity>.pem`); needs `--http-tls-key`.
+    #[arg(long, requires = "http_tls_key")]
+    http_tls_cert: Option<std::path::PathBuf>,
+    /// The private key of `--http-tls-cert` (PEM).
+    #[arg(long, requires = "http_tls_cert")]
+    http_tls_key: Option<std::path::PathBuf>,
     /// Recover telemetry missed during a partition from the edge agents' caches (agents run
     /// with `--cache-s`): the mirror and the recording get every sample, in order.
     #[arg(long)]
@@ -96,6 +103,10 @@ fn main() -> anyhow::Result<()> {
         }),
         http: cli.http,
         http_users,
+        http_tls: cli
+            .http_tls_cert
+            .zip(cli.http_tls_key)
+            .map(|(cert, key)| twin_core::hmi::tls::TlsFiles { cert, key }),
         recover: cli.recover,
         shard: cli.shard,
     };

@@ -131,6 +131,7 @@ impl TwinCore {
                     crate::hmi::HmiConfig {
                         addr,
                         users: config.http_users.clone(),
+                        tls: config.http_tls.clone(),
                     },
                     &config.instance,
                     config.record.is_some(),

@@ -229,9 +229,10 @@ async fn login(State(s): State<Arc<Shared>>, req: axum::extract::Request) -> Res
         Ok((id, user)) => {
             tracing::info!(operator = %user, "web HMI login");
             let cookie = format!(
-                "{}={id}; HttpOnly; SameSite=Strict; Path=/; Max-Age={}",
+                "{}={id}; HttpOnly; SameSite=Strict; Path=/; Max-Age={}{}",
                 super::auth::COOKIE,
-                super::auth::SESSION_IDLE.as_secs()
+                super::auth::SESSION_IDLE.as_secs(),
+                if s.secure { "; Secure" } else { "" }
             );
             (
                 [(header::SET_COOKIE, cookie)],

@@ -18,6 +18,7 @@ pub mod geometry;
 mod live;
 #[cfg(test)]
 mod tests;
+pub mod tls;
 
 use std::collections::{HashMap, VecDeque};
 use std::net::SocketAddr;
@@ -67,6 +68,8 @@ pub struct Shared {
     issuer: String,
     recording: bool,
     gate: auth::Gate,
+    /// Served over TLS (the session cookie is then `Secure`).
+    secure: bool,
     alarms: Mutex<VecDeque<AlarmEntry>>,
     alarm_count: AtomicU64,
     diagnosis: Mutex<HashMap<String, Diagnosis>>,
@@ -117,6 +120,8 @@ pub struct HmiConfig {
     pub addr: SocketAddr,
     /// The operators (`None`: open, loopback only).
     pub users: Option<auth::Users>,
+    /// TLS (`--http-tls-cert`, `--http-tls-key`); `None`: plain HTTP.
+    pub tls: Option<tls::TlsFiles>,
 }
 
 /// Starts the page on `http.addr`.
@@ -130,6 +135,14 @@ pub async fn start(
     recording: bool,
 ) -> Result<Hmi, TwinError> {
     let addr = http.addr;
+    // The TLS files are checked before anything listens.
+    let tls = http
+        .tls
+        .as_ref()
+        .map(tls::server_config)
+        .transpose()
+        .map_err(TwinError::Config)?;
+    let secure = tls.is_some();
     let models = geometry::Models::new().map_err(TwinError::Config)?;
     let shared = Arc::new(Shared {
         session: session.clone(),
@@ -139,6 +152,7 @@ pub async fn start(
         issuer: format!("twin-core/{instance}/hmi"),
         recording,
         gate: auth::Gate::new(http.users),
+        secure,
         alarms: Mutex::new(VecDeque::new()),
         alarm_count: AtomicU64::new(0),
         diagnosis: Mutex::new(HashMap::new()),
@@ -196,14 +210,28 @@ pub async fn start(
     let addr = listener
         .local_addr()
         .map_err(|e| TwinError::Config(format!("--http {addr}: {e}")))?;
-    let app = api::router(shared);
-    let task = tokio::spawn(async move {
-        let app = app.into_make_service_with_connect_info::<SocketAddr>();
-        if let Err(e) = axum::serve(listener, app).await {
-            tracing::error!("web HMI server failed: {e}");
+    let app = api::router(shared).into_make_service_with_connect_info::<SocketAddr>();
+    let task = match tls {
+        None => tokio::spawn(async move {
+            if let Err(e) = axum::serve(listener, app).await {
+                tracing::error!("web HMI server failed: {e}");
+            }
+        }),
+        Some(config) => {
+            use axum::serve::ListenerExt;
+            // `tap_io` gives the connections their peer address (the gate's failure limits).
+            let listener = tls::TlsListener::new(listener, config)
+                .map_err(|e| TwinError::Config(format!("--http {addr}: {e}")))?
+                .tap_io(|_| {});
+            tokio::spawn(async move {
+                if let Err(e) = axum::serve(listener, app).await {
+                    tracing::error!("web HMI server failed: {e}");
+                }
+            })
         }
-    });
-    tracing::info!("web HMI at http://{addr}/");
+    };
+    let scheme = if secure { "https" } else { "http" };
+    tracing::info!("web HMI at {scheme}://{addr}/");
     Ok(Hmi {
         addr,
         task,

@@ -42,6 +42,7 @@ async fn shared_with(users: Option<super::auth::Users>) -> Arc<Shared> {
         issuer: "twin-core/test/hmi".into(),
         recording: false,
         gate: super::auth::Gate::new(users),
+        secure: false,
         alarms: Mutex::default(),
         alarm_count: AtomicU64::new(0),
         diagnosis: Mutex::default(),
