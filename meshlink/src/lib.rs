@@ -43,6 +43,14 @@ pub enum LinkError {
         /// How long we waited.
         timeout_ms: u128,
     },
+    /// Nobody serves a key a query had to reach.
+    #[error("nobody serves `{key}` (waited {timeout_ms} ms): is twin-core (or the service) running and reachable? nothing was asked")]
+    NoQueryable {
+        /// The key.
+        key: String,
+        /// How long we waited.
+        timeout_ms: u128,
+    },
     /// A document could not be encoded.
     #[error(transparent)]
     Encode(#[from] protocol::codec::EncodeError),

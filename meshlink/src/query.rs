@@ -167,7 +167,7 @@ fn first_doc<T>(
 /// after a session opens; a get sent before that reaches nobody), up to `timeout`.
 ///
 /// # Errors
-/// [`LinkError::Unmatched`] when none appeared in time.
+/// [`LinkError::NoQueryable`] when none appeared in time.
 pub async fn wait_matched(
     session: &Session,
     key: &str,
@@ -188,7 +188,7 @@ pub async fn wait_matched(
             return Ok(());
         }
         if tokio::time::Instant::now() >= deadline {
-            return Err(LinkError::Unmatched {
+            return Err(LinkError::NoQueryable {
                 key: key.to_owned(),
                 timeout_ms: timeout.as_millis(),
             });

@@ -583,6 +583,10 @@ fn bad_flags_get_clear_errors() {
             out.stderr
         );
     }
+}
+
+#[test]
+fn twinctls_exit_codes_tell_a_script_what_happened() {
     // twinctl's exit codes tell a script what happened (twinctl --help lists them): 2 for a
     // usage error (clap's, or a bad Zenoh configuration), 3 for an unreachable mesh.
     for (args, code) in [
@@ -594,6 +598,39 @@ fn bad_flags_get_clear_errors() {
         let out = run("twinctl", &args, Duration::from_secs(30)).unwrap();
         assert_eq!(out.code, Some(code), "twinctl {args:?}: {}", out.stderr);
     }
+    // A mesh without a twin (only an agent): the service is nobody's, nothing is asked (3).
+    let mut agent = twinmesh_tests::Proc::start(
+        "edge-agent",
+        &[
+            "--kind".into(),
+            "jetcobot".into(),
+            "--robot".into(),
+            "lonely".into(),
+            "--listen".into(),
+            twinmesh_tests::endpoint(0),
+        ],
+    );
+    let port = agent.listening_port(Duration::from_secs(30));
+    let out = run(
+        "twinctl",
+        &[
+            "--connect".into(),
+            twinmesh_tests::endpoint(port),
+            "execute".into(),
+            "lonely".into(),
+            "--goal-joints".into(),
+            "0,0,0,0,0,0".into(),
+        ],
+        Duration::from_secs(30),
+    )
+    .unwrap();
+    assert_eq!(out.code, Some(3), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("nobody serves `twin/lonely/execute`"),
+        "{}",
+        out.stderr
+    );
+    drop(agent);
     let help = run("twinctl", &["--help".to_owned()], Duration::from_secs(30)).unwrap();
     assert!(
         help.stdout.contains("Exit codes: 0 done"),

@@ -4,7 +4,6 @@
 use std::time::Duration;
 
 use anyhow::{bail, Context};
-use meshlink::query::call;
 use protocol::keys;
 use protocol::messages::command::JointTrajectory;
 use protocol::messages::twin::{
@@ -91,8 +90,8 @@ pub async fn rehearse(ctx: &Ctx, args: &MotionArgs) -> anyhow::Result<()> {
         trajectory,
         options: args.goal.options(),
     };
-    let reply: RehearseReply = call(
-        &ctx.session,
+    let reply: RehearseReply = crate::service(
+        ctx,
         &keys::twin_rehearse(&args.robot),
         &request,
         ctx.timeout + args.goal.budget(),
@@ -138,8 +137,8 @@ pub async fn execute(ctx: &Ctx, args: &ExecuteArgs) -> anyhow::Result<()> {
         + args.motion.goal.budget()
         + Duration::from_secs_f64(nominal.max(0.0))
         + Duration::from_secs(15);
-    let reply: ExecuteReply = call(
-        &ctx.session,
+    let reply: ExecuteReply = crate::service(
+        ctx,
         &keys::twin_execute(&args.motion.robot),
         &request,
         timeout,

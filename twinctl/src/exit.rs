@@ -68,7 +68,9 @@ pub fn code(e: &anyhow::Error) -> u8 {
 fn link(l: &LinkError) -> u8 {
     match l {
         LinkError::Config(_) => USAGE,
-        LinkError::Zenoh { .. } | LinkError::Unmatched { .. } => UNREACHABLE,
+        LinkError::Zenoh { .. } | LinkError::Unmatched { .. } | LinkError::NoQueryable { .. } => {
+            UNREACHABLE
+        }
         LinkError::Encode(_) => 1,
     }
 }

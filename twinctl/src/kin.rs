@@ -1,7 +1,6 @@
 //! `fk` and `ik`: the twin's kinematics services.
 
 use anyhow::{bail, Context};
-use meshlink::query::call;
 use protocol::keys;
 use protocol::messages::twin::{FkReply, FkRequest, IkReply, IkRequest, PoseDoc};
 
@@ -24,8 +23,8 @@ pub struct FkArgs {
 
 pub async fn fk(ctx: &Ctx, args: &FkArgs) -> anyhow::Result<()> {
     keys::validate_robot_id(&args.robot)?;
-    let reply: FkReply = call(
-        &ctx.session,
+    let reply: FkReply = crate::service(
+        ctx,
         &keys::twin_fk(&args.robot),
         &FkRequest {
             joints: args.joints.clone(),
@@ -148,14 +147,9 @@ pub async fn ik(ctx: &Ctx, args: &IkArgs) -> anyhow::Result<()> {
         },
         near: args.near.clone(),
     };
-    let reply: IkReply = call(
-        &ctx.session,
-        &keys::twin_ik(&args.robot),
-        &request,
-        ctx.timeout,
-    )
-    .await
-    .with_context(|| format!("inverse kinematics of `{}`", args.robot))?;
+    let reply: IkReply = crate::service(ctx, &keys::twin_ik(&args.robot), &request, ctx.timeout)
+        .await
+        .with_context(|| format!("inverse kinematics of `{}`", args.robot))?;
     if ctx.json {
         println!(
             "{}",
@@ -291,14 +285,9 @@ pub async fn plan(ctx: &Ctx, args: &PlanArgs) -> anyhow::Result<()> {
         options: args.goal.options(),
     };
     let timeout = ctx.timeout + args.goal.budget();
-    let reply: PlanReply = call(
-        &ctx.session,
-        &keys::twin_plan(&args.robot),
-        &request,
-        timeout,
-    )
-    .await
-    .with_context(|| format!("planning for `{}`", args.robot))?;
+    let reply: PlanReply = crate::service(ctx, &keys::twin_plan(&args.robot), &request, timeout)
+        .await
+        .with_context(|| format!("planning for `{}`", args.robot))?;
     if ctx.json {
         println!("{}", String::from_utf8_lossy(&protocol::encode(&reply)?));
         return Ok(());

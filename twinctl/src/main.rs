@@ -102,6 +102,20 @@ enum Command {
 /// What every subcommand gets (shared with the experiments and benchmarks).
 pub use twinlab::Ctx;
 
+/// Calls the twin's service on `key` with `request` and waits `timeout` for the answer. A
+/// session just opened may not have learned the twin's queryables yet (a get sent then
+/// reaches nobody and ends at once with no reply): the call waits, up to `--timeout-ms`, until
+/// the service is reachable.
+pub async fn service<Req: protocol::Document, Rep: protocol::Document>(
+    ctx: &Ctx,
+    key: &str,
+    request: &Req,
+    timeout: Duration,
+) -> anyhow::Result<Rep> {
+    meshlink::query::wait_matched(&ctx.session, key, ctx.timeout).await?;
+    Ok(meshlink::query::call(&ctx.session, key, request, timeout).await?)
+}
+
 fn main() -> std::process::ExitCode {
     meshlink::init_tracing_with("warn,zenoh=error");
     match real_main() {

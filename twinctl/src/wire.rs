@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::{bail, Context};
-use meshlink::query::call;
 use protocol::keys;
 use protocol::messages::wiring::{TaskProgress, WireReport, WireRequest};
 
@@ -135,8 +134,8 @@ pub async fn wire(ctx: &Ctx, args: &WireArgs) -> anyhow::Result<()> {
             .map_err(|e| anyhow::anyhow!("subscribing to the task's progress: {e}"))?;
         Some(sub)
     };
-    let report: Result<WireReport, _> = call(
-        &ctx.session,
+    let report: Result<WireReport, _> = crate::service(
+        ctx,
         &keys::twin_wire(&args.robot),
         &request,
         ctx.timeout + Duration::from_secs_f64(args.max_s),
