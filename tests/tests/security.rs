@@ -97,10 +97,12 @@ async fn state(s: &zenoh::Session, robot: &str) -> Option<TwinState> {
         .ok()
 }
 
-async fn stats(s: &zenoh::Session) -> TwinStats {
+/// The twin's stats; `None` when no answer came within 2 s (the routers may be busy taking an
+/// oversized payload apart: the callers poll).
+async fn stats(s: &zenoh::Session) -> Option<TwinStats> {
     meshlink::query::get_one(s, &keys::twin_stats("twin-core"), Duration::from_secs(2))
         .await
-        .unwrap()
+        .ok()
 }
 
 fn twinctl(config: &Path, args: &[&str]) -> twinmesh_tests::Output {
@@ -268,16 +270,20 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
 
     // Malformed payloads on a robot's own key are rejected by the twin and counted; an
     // oversized one is dropped by the routers' size limit; a-1 keeps being mirrored.
-    let before = stats(&s).await;
+    let before = wait_for(Duration::from_secs(10), "the twin's stats", || stats(&s)).await;
     let (code, out) = intruder(&edge_a, "garbage", "a-1");
     assert_eq!(code, 0, "{out}");
     let (code, out) = intruder(&edge_a, "oversized", "a-1");
     assert_eq!(code, 0, "{out}");
-    let after = wait_for(Duration::from_secs(5), "the rejections counted", || async {
-        let st = stats(&s).await;
-        let n: u64 = st.rejected.values().sum();
-        (n >= before.rejected.values().sum::<u64>() + 4).then_some(st)
-    })
+    let after = wait_for(
+        Duration::from_secs(15),
+        "the rejections counted",
+        || async {
+            let st = stats(&s).await?;
+            let n: u64 = st.rejected.values().sum();
+            (n >= before.rejected.values().sum::<u64>() + 4).then_some(st)
+        },
+    )
     .await;
     println!("rejected by reason: {:?}", after.rejected);
     assert!(after.rejected.get("not_json").copied().unwrap_or(0) >= 2);
