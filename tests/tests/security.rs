@@ -315,11 +315,14 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
 
     // The operator's e-stop and the twin's own command (execute) do reach the robot.
     // Through two TLS routers on a machine the whole test suite shares, the controller's
-    // confirmation once took longer than twinctl's default 2 s: it is given 10 s.
-    let out = twinctl(&operator, &["estop", "a-1", "--timeout-ms", "10000"]);
+    // confirmation took longer than twinctl's default 2 s, and once (under the full suite,
+    // right after the routers took the oversized payload apart) longer than 10 s: it is given
+    // 30 s. What this test checks is who may command, not how fast (the e-stop's latency is
+    // benchmarked: bench-results/multi-host.md).
+    let out = twinctl(&operator, &["estop", "a-1", "--timeout-ms", "30000"]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     wait_for(
-        Duration::from_secs(5),
+        Duration::from_secs(15),
         "a-1 e-stopped by the operator",
         || async {
             state(&s, "a-1")
@@ -330,7 +333,7 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
     .await;
     let out = twinctl(
         &operator,
-        &["estop", "a-1", "--release", "--timeout-ms", "10000"],
+        &["estop", "a-1", "--release", "--timeout-ms", "30000"],
     );
     assert!(out.success, "{}{}", out.stdout, out.stderr);
     // The controller reports the release before the next motion is sent (a trajectory that
