@@ -239,14 +239,18 @@ const TOKEN: &str = "hmi-test-token-0123456789";
 fn request(addr: &str, method: &str, path: &str, headers: &str, body: &str) -> (u16, String) {
     use std::io::{Read, Write};
     let mut c = std::net::TcpStream::connect(addr).unwrap();
-    write!(
+    let mut reply = String::new();
+    // A server that drops the connection (a TLS port spoken to in plain HTTP) is no answer:
+    // status 0 and the error.
+    if let Err(e) = write!(
         c,
         "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n{headers}\r\n{body}",
         body.len()
     )
-    .unwrap();
-    let mut reply = String::new();
-    c.read_to_string(&mut reply).unwrap();
+    .and_then(|()| c.read_to_string(&mut reply).map(drop))
+    {
+        return (0, e.to_string());
+    }
     let status = reply
         .split_whitespace()
         .nth(1)
