@@ -25,6 +25,7 @@ use protocol::messages::twin::{
 use protocol::{Document, RobotKind};
 use serde::{Deserialize, Serialize};
 
+use super::session::Operator;
 use super::Shared;
 
 /// How long a command waits for the robot's subscriber, and a query for its answer.
@@ -43,7 +44,7 @@ pub struct ApiError {
 }
 
 impl ApiError {
-    fn new(status: StatusCode, code: ErrorCode, message: impl Into<String>) -> Self {
+    pub(super) fn new(status: StatusCode, code: ErrorCode, message: impl Into<String>) -> Self {
         Self {
             status,
             code,
@@ -112,161 +113,14 @@ pub fn router(shared: Arc<Shared>) -> Router {
         .route("/ws", get(super::live::upgrade))
         .route_layer(axum::middleware::from_fn_with_state(
             Arc::clone(&shared),
-            gate,
+            super::session::gate,
         ));
     Router::new()
         .merge(protected)
-        .route("/api/login", post(login))
-        .route("/api/logout", post(logout))
+        .route("/api/login", post(super::session::login))
+        .route("/api/logout", post(super::session::logout))
         .fallback(get(asset))
         .with_state(shared)
-}
-
-/// The operator a request was admitted for (`local` on an open HMI).
-#[derive(Debug, Clone)]
-pub struct Operator(pub String);
-
-impl Operator {
-    /// The issuer of the commands this operator sends: `twin-core/<instance>/hmi/<user>`.
-    fn issuer(&self, s: &Shared) -> String {
-        format!("{}/{}", s.issuer, self.0)
-    }
-}
-
-/// The client's address (the loopback address when the server did not record one: tests).
-fn client_ip(req: &axum::extract::Request) -> std::net::IpAddr {
-    req.extensions()
-        .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>()
-        .map_or(std::net::IpAddr::V4(std::net::Ipv4Addr::LOCALHOST), |c| {
-            c.0.ip()
-        })
-}
-
-fn refused(r: &super::auth::Refusal) -> Response {
-    match r {
-        super::auth::Refusal::Unauthorized => ApiError::new(
-            StatusCode::UNAUTHORIZED,
-            ErrorCode::Unauthorized,
-            "log in (POST /api/login {\"token\": ..}) or send `Authorization: Bearer <token>`",
-        )
-        .into_response(),
-        super::auth::Refusal::TooMany(wait) => {
-            let secs = wait.as_secs().max(1);
-            let mut r = ApiError::new(
-                StatusCode::TOO_MANY_REQUESTS,
-                ErrorCode::TooManyAttempts,
-                format!("too many failed attempts from this address: retry in {secs} s"),
-            )
-            .into_response();
-            if let Ok(v) = header::HeaderValue::from_str(&secs.to_string()) {
-                r.headers_mut().insert(header::RETRY_AFTER, v);
-            }
-            r
-        }
-    }
-}
-
-/// Admits a request to the API, the WebSocket and the meshes with an operator's bearer token
-/// or session cookie (when operators are configured), and logs every control with its
-/// operator.
-async fn gate(
-    State(s): State<Arc<Shared>>,
-    mut req: axum::extract::Request,
-    next: axum::middleware::Next,
-) -> Response {
-    let headers = req.headers();
-    let bearer = headers
-        .get(header::AUTHORIZATION)
-        .and_then(|v| v.to_str().ok())
-        .and_then(|v| v.strip_prefix("Bearer "));
-    let session = headers
-        .get(header::COOKIE)
-        .and_then(|v| v.to_str().ok())
-        .and_then(|c| super::auth::cookie(c, super::auth::COOKIE));
-    match s.gate.admit(client_ip(&req), bearer, session) {
-        Ok(user) => {
-            if req.method() == axum::http::Method::POST {
-                tracing::info!(operator = %user, path = %req.uri().path(), "web HMI control");
-            }
-            req.extensions_mut().insert(Operator(user));
-            next.run(req).await
-        }
-        Err(r) => refused(&r),
-    }
-}
-
-#[derive(Deserialize)]
-struct LoginBody {
-    token: String,
-}
-
-/// `POST /api/login {"token": ..}`: a session cookie for the operator of the token.
-async fn login(State(s): State<Arc<Shared>>, req: axum::extract::Request) -> Response {
-    let ip = client_ip(&req);
-    let body = match axum::body::to_bytes(req.into_body(), 64 * 1024).await {
-        Ok(b) => b,
-        Err(e) => {
-            return ApiError::new(
-                StatusCode::BAD_REQUEST,
-                ErrorCode::BadRequest,
-                e.to_string(),
-            )
-            .into_response()
-        }
-    };
-    let Ok(b) = serde_json::from_slice::<LoginBody>(&body) else {
-        return ApiError::new(
-            StatusCode::BAD_REQUEST,
-            ErrorCode::BadRequest,
-            "expected {\"token\": \"...\"}",
-        )
-        .into_response();
-    };
-    if !s.gate.enabled() {
-        return Json(serde_json::json!({"user": "local", "auth": false})).into_response();
-    }
-    match s.gate.login(ip, &b.token) {
-        Ok((id, user)) => {
-            tracing::info!(operator = %user, "web HMI login");
-            let cookie = format!(
-                "{}={id}; HttpOnly; SameSite=Strict; Path=/; Max-Age={}{}",
-                super::auth::COOKIE,
-                super::auth::SESSION_IDLE.as_secs(),
-                if s.secure { "; Secure" } else { "" }
-            );
-            (
-                [(header::SET_COOKIE, cookie)],
-                Json(serde_json::json!({"user": user, "auth": true})),
-            )
-                .into_response()
-        }
-        Err(super::auth::Refusal::Unauthorized) => {
-            tracing::warn!(from = %ip, "web HMI: failed login");
-            ApiError::new(
-                StatusCode::UNAUTHORIZED,
-                ErrorCode::Unauthorized,
-                "that token is not one of this twin's operators",
-            )
-            .into_response()
-        }
-        Err(r) => refused(&r),
-    }
-}
-
-/// `POST /api/logout`: ends the session of the cookie.
-async fn logout(State(s): State<Arc<Shared>>, headers: axum::http::HeaderMap) -> Response {
-    if let Some(id) = headers
-        .get(header::COOKIE)
-        .and_then(|v| v.to_str().ok())
-        .and_then(|c| super::auth::cookie(c, super::auth::COOKIE))
-    {
-        s.gate.logout(id);
-    }
-    let expired = format!(
-        "{}=; HttpOnly; SameSite=Strict; Path=/; Max-Age=0",
-        super::auth::COOKIE
-    );
-    ([(header::SET_COOKIE, expired)], StatusCode::NO_CONTENT).into_response()
 }
 
 async fn asset(uri: axum::http::Uri) -> Response {

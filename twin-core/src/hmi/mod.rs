@@ -16,6 +16,7 @@ pub mod assets;
 pub mod auth;
 pub mod geometry;
 mod live;
+mod session;
 #[cfg(test)]
 mod tests;
 pub mod tls;
