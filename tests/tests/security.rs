@@ -32,22 +32,25 @@ fn run(program: &str, args: &[&str]) -> String {
 }
 
 fn router(name: &str, config: &str, role: &[&str], certs: &Path, endpoints: &[String]) -> Proc {
-    let root = workspace_root();
-    let mut args = vec![
-        "-c".to_owned(),
-        root.join("deploy/zenoh").join(config).display().to_string(),
-    ];
-    args.extend(endpoints.iter().cloned());
     let mut secure = vec!["deploy/secure.py", "router"];
     secure.extend(role);
-    let certs_dir = certs;
-    let certs = certs.display().to_string();
-    secure.extend(["--certs", &certs]);
-    args.extend(run("python3", &secure).lines().map(str::to_owned));
+    let certs_arg = certs.display().to_string();
+    secure.extend(["--certs", &certs_arg]);
+    let mut options = endpoints.to_vec();
+    options.extend(run("python3", &secure).lines().map(str::to_owned));
     if config == "router-cloud.json5" {
         // The cloud router as deployed: with its storage of the twin's learned state.
-        return cloud_router(name, &certs_dir.join("storage"), &args[2..]);
+        return cloud_router(name, &certs.join("storage"), &options);
     }
+    let mut args = vec![
+        "-c".to_owned(),
+        workspace_root()
+            .join("deploy/zenoh")
+            .join(config)
+            .display()
+            .to_string(),
+    ];
+    args.extend(options);
     Proc::start_program(name, &zenohd(), &args)
 }
 
