@@ -356,11 +356,15 @@ async fn only_the_twin_commands_and_each_edge_publishes_only_its_robots() {
             "0.3,0.2,-0.3,0.1,0.2,0.1",
         ],
     );
-    assert!(
-        out.success,
-        "execute through the twin failed: {}{}",
-        out.stdout, out.stderr
-    );
+    if !out.success {
+        let st = stats(&s).await;
+        panic!(
+            "execute through the twin failed: {}{}\nthe twin's queries answered / refused: {:?}",
+            out.stdout,
+            out.stderr,
+            st.map(|st| (st.queries, st.query_errors))
+        );
+    }
     let _ = s.close().await;
     let _ = std::fs::remove_dir_all(&certs);
 }

@@ -350,7 +350,15 @@ async fn serve_concurrently(
             let session = session.clone();
             tokio::spawn(async move {
                 let payload = query.payload().map(|p| p.to_bytes().into_owned());
+                tracing::info!(selector = %query.selector(), "motion requested");
                 let reply = executor.answer(query.key_expr(), payload.as_deref()).await;
+                if let ServiceReply::Err(e) = &reply {
+                    tracing::info!(
+                        selector = %query.selector(),
+                        "motion refused: {}",
+                        String::from_utf8_lossy(e)
+                    );
+                }
                 send(&session, published_on_plans, &query, vec![reply], &counters).await;
             });
         }
