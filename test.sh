@@ -7,7 +7,9 @@
 # What it sets up (each step is skipped when already in place):
 # - Debian packages: fonts-dejavu-core (the experiments' PNG plots), chromium (the browser
 #   test), nodejs and npm (the browser test's playwright-core), openssl (deploy/certs.sh),
-#   systemd (systemd-analyze verifies the units), g++
+#   systemd (systemd-analyze verifies the units), systemd-container, openssh-server and
+#   iproute2 (deploy/local-hosts.sh deploy: three systemd hosts in network namespaces that
+#   deploy/deploy.py installs over ssh), g++
 #   and libclang-dev (RocksDB, in zenohd's filesystem storage backend). Installed with apt-get
 #   as root, or through sudo.
 # - zenohd 1.10.2 (Zenoh's router, pinned to our Zenoh version): `cargo install --locked`
@@ -24,7 +26,8 @@ cd "$(dirname "$0")"
 say() { printf '== %s\n' "$*"; }
 
 # --- Debian packages -------------------------------------------------------------------------
-packages=(fonts-dejavu-core chromium openssl g++ libclang-dev systemd)
+packages=(fonts-dejavu-core chromium openssl g++ libclang-dev systemd systemd-container
+    openssh-server openssh-client iproute2)
 # A Node.js with npm that is not Debian's (nvm, NodeSource) will do for the browser test.
 command -v npm >/dev/null || packages+=(nodejs npm)
 need=()

@@ -17,10 +17,13 @@ RUN apt-get update && apt-get install -y --no-install-recommends fonts-dejavu-co
 COPY --from=build /out/bin/ /usr/local/bin/
 COPY --from=build /out/lib/ /usr/local/lib/
 COPY deploy/zenoh/ /etc/twinmesh/
+# The routers' start script: zenohd with the arguments of a file, one per line (compose.yaml).
+COPY deploy/systemd/twinmesh-router /usr/local/bin/
 COPY data/models/ /var/lib/twinmesh/models/
 # Every role runs as `twinmesh`, not root; what it keeps lives in volumes: the models, the
 # recordings, the router's storage of the twin's learned state, and the certificates.
-RUN useradd --system --home-dir /var/lib/twinmesh twinmesh \
+# uid 10001: deploy/secure.py compose gives each service's keys to it.
+RUN useradd --system --uid 10001 --user-group --home-dir /var/lib/twinmesh twinmesh \
  && mkdir -p /var/lib/twinmesh/recording /var/lib/twinmesh/storage /etc/twinmesh/certs \
  && chown -R twinmesh /var/lib/twinmesh
 USER twinmesh

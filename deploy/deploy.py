@@ -14,7 +14,8 @@ site. Each host gets only its own keys, the CA, its router's TLS/ACL/size-limit 
 (/etc/twinmesh/router.args, one argument per line) and a client config per identity it runs
 (/etc/twinmesh/client-<identity>.json5). An edge host names its `site` (robot ids `<site>-*`).
 
-Binaries come from target/release (cargo build --release --workspace --bins) and zenohd from
+Binaries come from target/release (cargo build --release --workspace --bins; TWINMESH_BIN
+overrides the directory) and zenohd from
 `cargo install zenohd --version <zenohd_version> --locked` on this machine (its path: ZENOHD,
 else `which zenohd`). Each host gets /usr/local/bin/{zenohd,edge-agent,twin-core,
 cloud-analytics,twinctl,twinmesh-router}, /etc/twinmesh/{router.json5,router.args,client*.json5,
@@ -22,6 +23,10 @@ cloud-analytics,twinctl,twinmesh-router}, /etc/twinmesh/{router.json5,router.arg
 router also gets zenohd's storage manager and filesystem backend in /usr/local/lib (from
 deploy/zenoh-plugins.sh, which puts them in ~/.zenoh/lib; ZENOH_PLUGINS_DIR overrides): the
 storage of the twin's learned state, on disk in /var/lib/twinmesh/storage.
+
+ssh and scp run with the user's own ssh configuration; TWINMESH_SSH_CONFIG names another
+(`-F <file>`: keys, users, host-key policy). deploy/local-hosts.sh deploy runs this script
+against three systemd hosts in network namespaces with such a file.
 """
 import json
 import re
@@ -34,6 +39,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BINARIES = ["edge-agent", "twin-core", "cloud-analytics", "twinctl"]
+BIN = os.environ.get("TWINMESH_BIN") or os.path.join(ROOT, "target/release")
 # zenohd's storage manager and filesystem backend for the cloud router (deploy/zenoh-plugins.sh).
 PLUGIN_LIBS = ["libzenoh_plugin_storage_manager.so", "libzenoh_backend_fs.so"]
 ROLES = {"twin-core", "registry", "edge-agent"}
@@ -164,11 +170,17 @@ def plugins_dir():
     return os.environ.get("ZENOH_PLUGINS_DIR") or os.path.expanduser("~/.zenoh/lib")
 
 
+def ssh_opts():
+    """`-F <file>` when TWINMESH_SSH_CONFIG names an ssh configuration."""
+    cfg = os.environ.get("TWINMESH_SSH_CONFIG")
+    return ["-F", cfg] if cfg else []
+
+
 def plan_install(topo, zenohd, certs=None, plugins=None):
     plugins = plugins or plugins_dir()
     cmds = []
     for h in topo["hosts"]:
-        ssh, dest = ["ssh", h["ssh"]], h["ssh"]
+        ssh, dest = ["ssh"] + ssh_opts() + [h["ssh"]], h["ssh"]
         files = {"router.env": "ROUTER_CONFIG=/etc/twinmesh/router.json5\n"}
         keys = []
         if topo.get("secure"):
@@ -186,33 +198,35 @@ def plan_install(topo, zenohd, certs=None, plugins=None):
             else:
                 files["registry.env"] = f"CLIENT_CONFIG={client_flag('analytics')}\n"
         cmds.append(ssh + ["id twinmesh >/dev/null 2>&1 || useradd --system --no-create-home twinmesh; mkdir -p /etc/twinmesh /var/lib/twinmesh && chown twinmesh /var/lib/twinmesh"])
-        cmds.append(["scp", zenohd, os.path.join(HERE, "systemd", "twinmesh-router")] + [os.path.join(ROOT, "target/release", b) for b in BINARIES] + [f"{dest}:/usr/local/bin/"])
+        cmds.append(["scp"] + ssh_opts() + [zenohd, os.path.join(HERE, "systemd", "twinmesh-router")] + [os.path.join(BIN, b) for b in BINARIES] + [f"{dest}:/usr/local/bin/"])
         if h["router"]["config"] == "router-cloud.json5":
             # The cloud router's storage of the twin's learned state: zenohd's storage manager
             # and filesystem backend (in /usr/local/lib, one of zenohd's plugin directories),
             # its files in /var/lib/twinmesh/storage.
-            cmds.append(["scp"] + [os.path.join(plugins, lib) for lib in PLUGIN_LIBS] + [f"{dest}:/usr/local/lib/"])
+            cmds.append(["scp"] + ssh_opts() + [os.path.join(plugins, lib) for lib in PLUGIN_LIBS] + [f"{dest}:/usr/local/lib/"])
             files["router.env"] += "ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage\n"
         if keys:
             cmds.append(ssh + ["mkdir -p /etc/twinmesh/certs && chown twinmesh /etc/twinmesh/certs && chmod 700 /etc/twinmesh/certs"])
-            cmds.append(["scp"] + keys + [f"{dest}:/etc/twinmesh/certs/"])
+            cmds.append(["scp"] + ssh_opts() + keys + [f"{dest}:/etc/twinmesh/certs/"])
             # The services run as `twinmesh`: their keys are its own and nobody else's (the
             # directory is 0700), the certificates readable.
             cmds.append(ssh + ["chown twinmesh /etc/twinmesh/certs/* && chmod 600 /etc/twinmesh/certs/*.key && chmod 644 /etc/twinmesh/certs/*.pem"])
-        cmds.append(["scp", os.path.join(HERE, "zenoh", h["router"]["config"]), f"{dest}:/etc/twinmesh/router.json5"])
-        cmds.append(["scp", os.path.join(HERE, "zenoh", "client.json5"), f"{dest}:/etc/twinmesh/client.json5"])
-        cmds.append(["scp"] + [os.path.join(HERE, "systemd", u) for u in sorted(os.listdir(os.path.join(HERE, "systemd"))) if u.endswith(".service")] + [f"{dest}:/etc/systemd/system/"])
+        cmds.append(["scp"] + ssh_opts() + [os.path.join(HERE, "zenoh", h["router"]["config"]), f"{dest}:/etc/twinmesh/router.json5"])
+        cmds.append(["scp"] + ssh_opts() + [os.path.join(HERE, "zenoh", "client.json5"), f"{dest}:/etc/twinmesh/client.json5"])
+        cmds.append(["scp"] + ssh_opts() + [os.path.join(HERE, "systemd", u) for u in sorted(os.listdir(os.path.join(HERE, "systemd"))) if u.endswith(".service")] + [f"{dest}:/etc/systemd/system/"])
         for name, text in files.items():
             cmds.append(ssh + [f"cat > /etc/twinmesh/{name} <<'EOF'\n{text}EOF"])
         if any(r["role"] == "registry" for r in h["roles"]):
-            cmds.append(["scp", "-r", os.path.join(ROOT, "data/models"), f"{dest}:/var/lib/twinmesh/"])
+            cmds.append(["scp"] + ssh_opts() + ["-r", os.path.join(ROOT, "data/models"), f"{dest}:/var/lib/twinmesh/"])
+            # The registry deploys new models into it: the service's own.
+            cmds.append(ssh + ["chown -R twinmesh /var/lib/twinmesh/models"])
         cmds.append(ssh + ["systemctl daemon-reload && systemctl enable --now " + " ".join(units(h))])
     return cmds
 
 
 def plan_unit(topo, action):
     verb = {"start": "start", "stop": "stop", "restart": "restart", "status": "status --no-pager"}[action]
-    return [["ssh", h["ssh"], f"systemctl {verb} " + " ".join(units(h))] for h in topo["hosts"]]
+    return [["ssh"] + ssh_opts() + [h["ssh"], f"systemctl {verb} " + " ".join(units(h))] for h in topo["hosts"]]
 
 
 def main():
@@ -235,9 +249,9 @@ def main():
         for c in cmds:
             print(" ".join(shlex.quote(x) for x in c))
         return 0
-    missing = [b for b in BINARIES if not os.path.isfile(os.path.join(ROOT, "target/release", b))]
+    missing = [b for b in BINARIES if not os.path.isfile(os.path.join(BIN, b))]
     if action == "install" and missing:
-        print(f"error: target/release lacks {', '.join(missing)}: cargo build --release --workspace --bins", file=sys.stderr)
+        print(f"error: {BIN} lacks {', '.join(missing)}: cargo build --release --workspace --bins", file=sys.stderr)
         return 1
     if action == "install" and not os.path.isfile(zenohd):
         print(f"error: zenohd not found: cargo install zenohd --version {topo.get('zenohd_version', '1.10.2')} --locked (or set ZENOHD)", file=sys.stderr)

@@ -18,10 +18,16 @@
 #                                  the raw figures, CPU per process, take-over time
 #                                  (PERF=1: a perf profile of every process too)
 #   deploy/local-hosts.sh net      only the namespaces, their links and the three routers
-#   deploy/local-hosts.sh down     stop everything and delete the namespaces
+#   deploy/local-hosts.sh deploy   the namespaces as three systemd hosts (systemd-nspawn
+#                                  containers on copy-on-write overlays of this machine's root,
+#                                  each with an sshd), then deploy/deploy.py install, start and
+#                                  status of deploy/topology.local-hosts.json over ssh, secure;
+#                                  `test` then runs its scenarios against the installed units
+#   deploy/local-hosts.sh down     stop everything and delete the namespaces (and the hosts)
 #   (ACL=0: routers without access control, still TLS: see what the security scenario's rules stop)
 #
-# Needs root (ip netns), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked), its
+# Needs root (ip netns; for `deploy` also systemd-nspawn and sshd: Debian's systemd-container
+# and openssh-server), zenohd 1.10 (cargo install zenohd --version 1.10.2 --locked), its
 # storage plugins (deploy/zenoh-plugins.sh; ZENOH_PLUGINS_DIR overrides ~/.zenoh/lib) and the
 # release binaries (cargo build --release --workspace --bins; TWINMESH_BIN overrides).
 # Addresses exist only inside the namespaces; nothing listens on the machine's own interfaces.
@@ -32,7 +38,9 @@ BIN="${TWINMESH_BIN:-target/release}"
 ZENOHD="${ZENOHD:-$(command -v zenohd || echo "$HOME/.cargo/bin/zenohd")}"
 PLUGINS="${ZENOH_PLUGINS_DIR:-$HOME/.zenoh/lib}"
 STATE="${TWINMESH_HOSTS_DIR:-/tmp/twinmesh-hosts}"
-CERTS="$STATE/certs"
+CERTS="$STATE/topology.certs"
+HOSTS="/run/twinmesh-hosts"
+INSTALLED="$STATE/installed"
 EDGE_A_JACKALS=5
 
 die() { echo "error: $*" >&2; exit 1; }
@@ -106,8 +114,7 @@ json.dump(c, open(sys.argv[2], "w"))
 PY
 }
 
-# The namespaces, their links, the certificates and the three routers.
-net_up() {
+check_tools() {
     [ "$(id -u)" = 0 ] || die "network namespaces need root"
     [ -x "$ZENOHD" ] || die "zenohd not found: cargo install zenohd --version 1.10.2 --locked (or set ZENOHD)"
     [ -f "$PLUGINS/libzenoh_plugin_storage_manager.so" ] && [ -f "$PLUGINS/libzenoh_backend_fs.so" ] \
@@ -116,10 +123,11 @@ net_up() {
         [ -x "$BIN/$b" ] || die "$BIN/$b missing: cargo build --release --workspace --bins (or set TWINMESH_BIN)"
     done
     if ip netns list | grep -q '^tm-cloud'; then die "already up (deploy/local-hosts.sh down first)"; fi
+}
+
+# The three namespaces and their veth links.
+net_links() {
     rm -rf "$STATE" && mkdir -p "$STATE/logs" "$STATE/pids"
-    deploy/certs.sh "$CERTS" router-cloud=10.77.1.1,10.77.2.1 router-edge-a=10.77.1.2 \
-        router-edge-b=10.77.2.2 twin-core operator analytics edge-a edge-b guest >"$STATE/logs/certs.log"
-    make_clients
     for h in edge-a edge-b cloud; do
         ip netns add "tm-$h"
         ip -n "tm-$h" link set lo up
@@ -134,6 +142,15 @@ net_up() {
         ip -n "tm-edge-$s" link set "tm-$s-c" up
         ip -n tm-cloud link set "tm-c-$s" up
     done
+}
+
+# The namespaces, their links, the certificates and the three routers.
+net_up() {
+    check_tools
+    net_links
+    deploy/certs.sh "$CERTS" router-cloud=10.77.1.1,10.77.2.1 router-edge-a=10.77.1.2 \
+        router-edge-b=10.77.2.2 twin-core operator analytics edge-a edge-b guest >"$STATE/logs/certs.log"
+    make_clients
     local cloud_opts edge_a_opts edge_b_opts
     mapfile -t cloud_opts < <(router_opts cloud --sites a,b)
     mapfile -t edge_a_opts < <(router_opts edge --site a)
@@ -148,6 +165,133 @@ net_up() {
     start edge-b zenohd-edge-b "$ZENOHD" -c deploy/zenoh/router-edge.json5 \
         --cfg='listen/endpoints:["tls/127.0.0.1:7447"]' -e tls/10.77.2.1:7447 "${edge_b_opts[@]}"
     sleep 1
+}
+
+# --- deploy: three systemd hosts, installed by deploy/deploy.py over ssh ----------------------
+SSH_CONFIG="$STATE/ssh/config"
+host_ip() { case "$1" in cloud) echo 10.77.1.1 ;; edge-a) echo 10.77.1.2 ;; edge-b) echo 10.77.2.2 ;; esac; }
+# on <host> <command>: runs a shell command on a deployed host, over ssh from the cloud namespace.
+on() { local h="$1"; shift; in_ns cloud ssh -F "$SSH_CONFIG" "root@$(host_ip "$h")" "$@"; }
+
+# boot_host <host>: this machine's root file system, copy-on-write (an overlay whose writes go
+# to a tmpfs), booted by systemd-nspawn as a container with systemd as its init, in the host's
+# network namespace: its own /etc, /usr/local, /var and units, and an sshd that takes
+# $STATE/ssh's key. The rest of what this machine would start is masked.
+boot_host() {
+    local h="$1" dir="$HOSTS/$1"
+    mkdir -p "$dir/layer" "$dir/root"
+    mountpoint -q "$dir/layer" || mount -t tmpfs -o mode=755 "tm-$h" "$dir/layer"
+    mkdir -p "$dir/layer/upper" "$dir/layer/work"
+    mount -t overlay "tm-$h" -o "lowerdir=/,upperdir=$dir/layer/upper,workdir=$dir/layer/work" "$dir/root"
+    local r="$dir/root"
+    systemd-id128 new >"$r/etc/machine-id"
+    echo "$h" >"$r/etc/hostname"
+    rm -rf "$r/etc/twinmesh" "$r/var/lib/twinmesh"
+    mkdir -p "$r/root/.ssh" && chmod 700 "$r/root/.ssh"
+    cp "$STATE/ssh/id_ed25519.pub" "$r/root/.ssh/authorized_keys"
+    # The host boots into its own target: the basic system (journald among it) and the sshd.
+    cat >"$r/etc/systemd/system/twinmesh-host.target" <<'UNIT'
+[Unit]
+Description=A deploy/local-hosts.sh host: the basic system and sshd
+Requires=basic.target ssh.service
+After=basic.target ssh.service
+AllowIsolate=yes
+UNIT
+    ln -sf /etc/systemd/system/twinmesh-host.target "$r/etc/systemd/system/default.target"
+    local u
+    for u in avahi-daemon.service avahi-daemon.socket console-getty.service getty@tty1.service \
+        apt-daily.timer apt-daily-upgrade.timer man-db.timer e2scrub_all.timer dpkg-db-backup.timer; do
+        ln -sf /dev/null "$r/etc/systemd/system/$u"
+    done
+    systemd-nspawn --quiet -D "$r" -M "tm-$h" --network-namespace-path="/run/netns/tm-$h" \
+        --register=no --keep-unit --link-journal=no --boot >"$STATE/logs/host-$h.log" 2>&1 </dev/null &
+    echo $! >"$STATE/pids/host-$h"
+}
+
+deploy_hosts() {
+    check_tools
+    command -v systemd-nspawn >/dev/null || die "systemd-nspawn not found: apt-get install systemd-container"
+    [ -x /usr/sbin/sshd ] || die "sshd not found: apt-get install openssh-server"
+    [ -f /etc/ssh/ssh_host_ed25519_key ] || ssh-keygen -A >/dev/null
+    net_links
+    mkdir -p "$STATE/ssh"
+    ssh-keygen -q -t ed25519 -N '' -f "$STATE/ssh/id_ed25519"
+    cat >"$SSH_CONFIG" <<CONF
+# deploy/local-hosts.sh's hosts: root with this key; their host keys are this machine's own.
+Host 10.77.*
+    User root
+    IdentityFile $STATE/ssh/id_ed25519
+    IdentitiesOnly yes
+    StrictHostKeyChecking no
+    UserKnownHostsFile /dev/null
+    LogLevel ERROR
+    ConnectTimeout 5
+CONF
+    local h
+    for h in cloud edge-a edge-b; do boot_host "$h"; done
+    for h in cloud edge-a edge-b; do
+        local deadline=$(( $(date +%s) + 60 ))
+        until on "$h" true 2>/dev/null; do
+            [ "$(date +%s)" -lt "$deadline" ] || die "host $h: no sshd within 60 s (logs: $STATE/logs/host-$h.log)"
+            sleep 0.5
+        done
+    done
+    echo "hosts up: cloud 10.77.1.1, edge-a 10.77.1.2, edge-b 10.77.2.2 (systemd-nspawn, sshd)"
+    cp deploy/topology.local-hosts.json "$STATE/topology.json"
+    local a
+    for a in install start status; do
+        echo "== deploy/deploy.py $a"
+        in_ns cloud env TWINMESH_SSH_CONFIG="$SSH_CONFIG" TWINMESH_BIN="$BIN" ZENOHD="$ZENOHD" \
+            ZENOH_PLUGINS_DIR="$PLUGINS" python3 deploy/deploy.py "$STATE/topology.json" "$a" \
+            >"$STATE/logs/deploy-$a.log" 2>&1 || die "deploy/deploy.py $a failed: $STATE/logs/deploy-$a.log"
+    done
+    # `status` prints each unit's state: all 8 units of the topology must be running.
+    local running
+    running=$(grep -c 'Active: active (running)' "$STATE/logs/deploy-status.log" || true)
+    [ "$running" = 8 ] || die "deploy/deploy.py status: $running of 8 units running ($STATE/logs/deploy-status.log)"
+    echo "installed: 8 units running: 3 routers, twin-core, registry, 3 agents ($STATE/logs/deploy-status.log)"
+    # What the install must leave: every key the service user's own (0600 in a 0700
+    # directory), every service running as that user, not root.
+    for h in cloud edge-a edge-b; do
+        local bad
+        bad=$(on "$h" 'stat -c "%U %a %n" /etc/twinmesh/certs /etc/twinmesh/certs/*.key | grep -Ev "^twinmesh (700|600) "
+            ps -eo user:20,comm | grep -E " (zenohd|twin-core|edge-agent|cloud-analytics)$" | grep -v "^twinmesh "' || true)
+        [ -z "$bad" ] || die "host $h: keys or services not the service user's own: $bad"
+        echo "host $h: keys 0600 of twinmesh in a 0700 directory, services run as twinmesh; $(on "$h" systemd-analyze security twinmesh-router | tail -1 | sed 's/^→ //')"
+    done
+    # The scenarios' own identities next to the installed ones (the same CA).
+    deploy/certs.sh "$CERTS" guest >"$STATE/logs/certs.log"
+    make_clients
+    touch "$INSTALLED"
+    wait_online $((EDGE_A_JACKALS + 2)) 60 || die "the installed twin does not see every robot online (journalctl on the hosts)"
+    echo "deployed: the twin sees $((EDGE_A_JACKALS + 2)) robots online"
+}
+
+# What the twin-core of either mesh logged since it was (re)started at epoch second $1, in
+# $STATE/logs/twin-core.log (the local mesh's log file is rewritten at every start).
+twin_log() {
+    if [ -f "$INSTALLED" ]; then
+        on cloud journalctl -u twinmesh-twin-core --since "@$1" --no-pager -o cat >"$STATE/logs/twin-core.log" 2>&1 || true
+    fi
+}
+recording_dir() {
+    if [ -f "$INSTALLED" ]; then echo "$HOSTS/cloud/root/var/lib/twinmesh/recording"; else echo "$STATE/recording"; fi
+}
+# kill_twin sends twin-core SIGKILL; restart_twin has it running again (the installed unit is
+# restarted by systemd itself: Restart=always).
+kill_twin() {
+    if [ -f "$INSTALLED" ]; then on cloud systemctl kill --signal=KILL twinmesh-twin-core; else stop twin-core KILL; fi
+}
+restart_twin() {
+    if [ -f "$INSTALLED" ]; then
+        local deadline=$(( $(date +%s) + 10 ))
+        until on cloud systemctl is-active --quiet twinmesh-twin-core; do
+            [ "$(date +%s)" -lt "$deadline" ] || { echo "systemd did not restart twin-core" >&2; return 1; }
+            sleep 0.2
+        done
+    else
+        start_twin
+    fi
 }
 
 up() {
@@ -190,7 +334,10 @@ down() {
     for h in edge-a edge-b cloud; do
         ip netns pids "tm-$h" 2>/dev/null | xargs -r kill -9 2>/dev/null || true
         ip netns del "tm-$h" 2>/dev/null || true
+        if mountpoint -q "$HOSTS/$h/root" 2>/dev/null; then umount -l "$HOSTS/$h/root" || true; fi
+        if mountpoint -q "$HOSTS/$h/layer" 2>/dev/null; then umount -l "$HOSTS/$h/layer" || true; fi
     done
+    rm -rf "$HOSTS" "$INSTALLED"
     echo "down"
 }
 
@@ -210,7 +357,7 @@ print(len(seqs), seqs[-1] - seqs[0] + 1 - len(seqs), seqs[0], seqs[-1])'
 # its complete chunks are read). Samples recovered after a partition are logged when they
 # arrive, so a window that holds a partition shows it as a gap.
 recording_scan() {
-    python3 - "$1" "$2" "${3:-}" "$STATE"/recording/*.mcap <<'PY'
+    python3 - "$1" "$2" "${3:-}" "$(recording_dir)"/*.mcap <<'PY'
 import sys
 from mcap.reader import NonSeekingReader
 topic, since, text, times, hits = sys.argv[1], int(sys.argv[2]) * 10**6, sys.argv[3].encode(), [], 0
@@ -277,9 +424,9 @@ scenario_restart() {
     done
     sleep 1.5   # past one recorder sync (1 s): the robot's acceptance is on disk before the kill
     t_kill=$(now_ms)
-    stop twin-core KILL
+    kill_twin
     sleep 1
-    start_twin
+    restart_twin
     t_up=$(now_ms)
     if wait_online $((EDGE_A_JACKALS + 2)) 20; then rebuild_ms=$(( $(now_ms) - t_up )); fi
     outage_ms=$(( $(now_ms) - t_kill ))
@@ -289,7 +436,11 @@ scenario_restart() {
     # from 3 s before the kill.
     read -r _ _ _ accepted < <(recording_scan fleet/a-wiring/telemetry/events "$t0" trajectory.accepted)
     read -r gap_ms n_msgs n_files _ < <(recording_scan fleet/a-1/telemetry/drive $((t_kill - 3000)))
-    grep -q 'Error' "$STATE/logs/twin-core.log" && report restart "restarted twin-core failed (logs/twin-core.log)" yes FAIL
+    twin_log "$((t_up / 1000 - 1))"
+    if grep -q 'Error' "$STATE/logs/twin-core.log"; then
+        grep 'Error' "$STATE/logs/twin-core.log" | head -5 >&2
+        report restart "restarted twin-core failed (logs/twin-core.log)" yes FAIL
+    fi
     report restart "mirror complete after the restart, ms" "$rebuild_ms" "$([ "$rebuild_ms" -ge 0 ] && echo ok || echo FAIL)"
     report restart "trajectory accepted by the robot (times)" "$accepted" "$([ "$accepted" = 1 ] && echo ok || echo FAIL)"
     report restart "outage (kill to mirror complete), ms" "$outage_ms" info
@@ -346,5 +497,6 @@ case "${1:-}" in
     test) run_tests ;;
     scale) scale ;;
     net) net_up ;;
-    *) echo "usage: $0 up|down|status|test|scale" >&2; exit 2 ;;
+    deploy) deploy_hosts ;;
+    *) echo "usage: $0 up|down|status|test|scale|net|deploy" >&2; exit 2 ;;
 esac

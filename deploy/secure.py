@@ -24,6 +24,10 @@ any data message larger than 4 MiB (Zenoh's low-pass filter), as the codec does.
   secure.py client --certs DIR --identity NAME --connect tls/HOST:PORT [--out FILE]
                                                       a complete client config for a binary
                                                       (--zenoh-config FILE)
+  secure.py compose [--out deploy/compose.secure]     what deploy/compose.yaml mounts: the
+                                                      certificates (deploy/certs.sh), and per
+                                                      service a directory with its own keys and
+                                                      its router.args or client.json5
 
 Each prints JSON (valid JSON5) on stdout. A router is started as
     mapfile -t opts < <(deploy/secure.py router edge --site a --certs /etc/twinmesh/certs)
@@ -176,6 +180,73 @@ def client(certs, identity, connect):
     }
 
 
+# deploy/compose.yaml's services: (service, identity, what it is). Routers: (role, site,
+# arguments); clients: the router service they connect to. Service names are the routers'
+# DNS names on the compose networks, which their certificates carry (deploy/certs.sh makes
+# DNS name = identity).
+COMPOSE_UID = 10001  # the image's `twinmesh` user (deploy/Dockerfile)
+COMPOSE_SITE = "a"
+COMPOSE_ROUTERS = [
+    ("router-cloud", "router-cloud", "cloud", None, ["-l", "tls/0.0.0.0:7447"]),
+    ("router-edge-a", "router-edge-a", "edge", "a", ["-l", "tls/0.0.0.0:7447", "-e", "tls/router-cloud:7447"]),
+]
+COMPOSE_CLIENTS = [
+    ("twin-core", "twin-core", "router-cloud"),
+    ("registry", "analytics", "router-cloud"),
+    ("twinctl", "operator", "router-cloud"),
+    ("agents", "edge-a", "router-edge-a"),
+]
+IN_CONTAINER = "/etc/twinmesh/certs"
+
+
+def compose(out):
+    """Writes deploy/compose.yaml's mounts into `out`: `out/ca/` (the CA and every identity,
+    from deploy/certs.sh; reused when present) and `out/<service>/` with the CA, the service's
+    own key and certificate, and its router.args (one zenohd argument per line, for
+    twinmesh-router) or client.json5, naming the paths the container sees
+    (/etc/twinmesh/certs). Keys are 0600 in 0700 directories; as root they are given to the
+    image's user (uid 10001), otherwise the command that does it is printed."""
+    import shutil
+    import subprocess
+    here = os.path.dirname(os.path.abspath(__file__))
+    ca = os.path.join(out, "ca")
+    idents = [r[1] for r in COMPOSE_ROUTERS] + [c[1] for c in COMPOSE_CLIENTS]
+    missing = [i for i in idents if not os.path.isfile(os.path.join(ca, f"{i}.pem"))]
+    if missing:
+        subprocess.run([os.path.join(here, "certs.sh"), ca] + missing, check=True, stdout=subprocess.DEVNULL)
+    sites = [COMPOSE_SITE]
+
+    def service_dir(name, ident):
+        d = os.path.join(out, name)
+        os.makedirs(d, exist_ok=True)
+        os.chmod(d, 0o700)
+        for f in ("ca.pem", f"{ident}.pem", f"{ident}.key"):
+            shutil.copy(os.path.join(ca, f), os.path.join(d, f))
+        os.chmod(os.path.join(d, f"{ident}.key"), 0o600)
+        return d, os.path.abspath(d)
+
+    for name, ident, role, site, args in COMPOSE_ROUTERS:
+        d, local = service_dir(name, ident)
+        opts = router_options(role, d, sites=sites if role == "cloud" else None, site=site)
+        with open(os.path.join(d, "router.args"), "w") as f:
+            f.write("\n".join(args + [o.replace(local, IN_CONTAINER) for o in opts]) + "\n")
+    for name, ident, router in COMPOSE_CLIENTS:
+        d, local = service_dir(name, ident)
+        conf = client(d, ident, f"tls/{router}:7447")
+        with open(os.path.join(d, "client.json5"), "w") as f:
+            f.write(json.dumps(conf, indent=2).replace(local, IN_CONTAINER) + "\n")
+    names = [r[0] for r in COMPOSE_ROUTERS] + [c[0] for c in COMPOSE_CLIENTS]
+    if os.geteuid() == 0:
+        for name in names:
+            for root, dirs, files in os.walk(os.path.join(out, name)):
+                for x in [root] + [os.path.join(root, f) for f in files]:
+                    os.chown(x, COMPOSE_UID, COMPOSE_UID)
+        print(f"{out}: {len(names)} services' keys, owned by uid {COMPOSE_UID} (the image's twinmesh)")
+    else:
+        print(f"{out}: {len(names)} services' keys; the containers run as uid {COMPOSE_UID}: "
+              f"sudo chown -R {COMPOSE_UID}:{COMPOSE_UID} " + " ".join(os.path.join(out, n) for n in names))
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -197,7 +268,12 @@ def main(argv):
     c.add_argument("--identity", required=True)
     c.add_argument("--connect", required=True)
     c.add_argument("--out")
+    m = sub.add_parser("compose")
+    m.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "compose.secure"))
     args = p.parse_args(argv)
+    if args.cmd == "compose":
+        compose(args.out)
+        return 0
     sites = [site_name(s) for s in args.sites.split(",") if s] if hasattr(args, "sites") else None
     site = site_name(args.site) if getattr(args, "site", "") else None
     if args.cmd == "tls":
