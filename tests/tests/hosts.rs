@@ -9,6 +9,7 @@
 //! intruders, a partition, a twin killed by SIGKILL and restarted by systemd) against what it
 //! installed. Needs root (namespaces, containers); every address is inside the namespaces.
 
+use std::fmt::Write as _;
 use std::process::Command;
 
 use twinmesh_tests::workspace_root;
@@ -48,7 +49,7 @@ fn logs(state: &std::path::Path) -> String {
     ] {
         let text = std::fs::read_to_string(state.join("logs").join(name)).unwrap_or_default();
         let tail: Vec<&str> = text.lines().rev().take(40).collect();
-        out.push_str(&format!("---- {name} (last lines) ----\n"));
+        let _ = writeln!(out, "---- {name} (last lines) ----");
         for l in tail.into_iter().rev() {
             out.push_str(l);
             out.push('\n');
