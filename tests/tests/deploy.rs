@@ -2,7 +2,10 @@
 #![allow(clippy::unwrap_used)]
 //! The deployment files: the systemd units pass `systemd-analyze verify` (in a root of their
 //! own, with stand-ins for the binaries), and `deploy.py plan` on the example topology gives
-//! every service its keys and the cloud router its storage.
+//! every service its keys and the cloud router its storage. The compose file's secured mesh
+//! runs from what `deploy/secure.py compose` makes, without a container engine (none runs on
+//! the machines these tests run on): `tests/python/compose_run.py` in a network and mount
+//! namespace of its own.
 
 use std::path::Path;
 use std::process::Command;
@@ -153,6 +156,74 @@ fn the_secure_install_gives_each_service_its_keys_and_the_cloud_router_its_stora
     assert!(
         plan.contains("ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage"),
         "{plan}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_compose_files_secured_mesh_runs_from_what_secure_py_makes() {
+    let dir = std::env::temp_dir().join(format!("twinmesh-compose-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let secure = dir.join("secure");
+    let out = Command::new("python3")
+        .arg(workspace_root().join("deploy/secure.py"))
+        .args(["compose", "--out"])
+        .arg(&secure)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Each service's directory holds the CA and its own identity only.
+    for (service, identity) in [
+        ("router-cloud", "router-cloud"),
+        ("router-edge-a", "router-edge-a"),
+        ("twin-core", "twin-core"),
+        ("registry", "analytics"),
+        ("agents", "edge-a"),
+        ("twinctl", "operator"),
+    ] {
+        let mut files: Vec<String> = std::fs::read_dir(secure.join(service))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .filter(|f| Path::new(f).extension().is_some_and(|x| x == "key"))
+            .collect();
+        files.sort();
+        assert_eq!(files, [format!("{identity}.key")], "{service}");
+    }
+    let zenohd = twinmesh_tests::zenohd().display().to_string();
+    let out = Command::new("unshare")
+        .args(["--net", "--mount", "python3"])
+        .arg(workspace_root().join("tests/python/compose_run.py"))
+        .arg("--compose")
+        .arg(workspace_root().join("deploy/compose.yaml"))
+        .arg("--secure")
+        .arg(&secure)
+        .arg("--bin")
+        .arg(workspace_root().join("target/debug"))
+        .args(["--zenohd", &zenohd, "--plugins"])
+        .arg(twinmesh_tests::zenoh_plugins_dir())
+        .arg("--state")
+        .arg(dir.join("state"))
+        .env("TWINMESH_HTTP_TOKEN", "compose-test-token-0123456789")
+        .output()
+        .unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    println!("{text}");
+    assert!(
+        out.status.success() && text.contains("compose mesh: ok"),
+        "the compose mesh did not work (logs in {}):\n{text}",
+        dir.join("state/logs").display()
+    );
+    assert!(
+        text.contains("robots online through the compose mesh: 5"),
+        "{text}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
