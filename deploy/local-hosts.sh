@@ -352,7 +352,8 @@ print(len(seqs), seqs[-1] - seqs[0] + 1 - len(seqs), seqs[0], seqs[-1])'
 }
 
 # recording_scan <topic> <since epoch ms> [text]: "<largest gap ms> <messages> <files> <with text>"
-# for the recorded messages of a topic logged since then, over every file of the recording,
+# for the recorded messages of a topic logged since then, over every file of the recording
+# (<with text>: how many distinct messages contain the text),
 # read with the Python mcap library as a stream (the killed recorder's file has no summary;
 # its complete chunks are read). Samples recovered after a partition are logged when they
 # arrive, so a window that holds a partition shows it as a gap.
@@ -360,18 +361,21 @@ recording_scan() {
     python3 - "$1" "$2" "${3:-}" "$(recording_dir)"/*.mcap <<'PY'
 import sys
 from mcap.reader import NonSeekingReader
-topic, since, text, times, hits = sys.argv[1], int(sys.argv[2]) * 10**6, sys.argv[3].encode(), [], 0
+topic, since, text, times, hits = sys.argv[1], int(sys.argv[2]) * 10**6, sys.argv[3].encode(), [], set()
 for path in sys.argv[4:]:
     with open(path, "rb") as f:
         try:
             for _, channel, message in NonSeekingReader(f).iter_messages(log_time_order=False):
                 if channel.topic == topic and message.log_time >= since:
                     times.append(message.log_time)
-                    hits += bool(text) and text in message.data
+                    if text and text in message.data:
+                        # One robot message, however many recordings hold it: a restarted
+                        # twin's recorder gets the agent's cached events again (--recover).
+                        hits.add(message.data)
         except Exception:
             pass  # the end of a file cut by SIGKILL
 times.sort()
-print(round(max((b - a for a, b in zip(times, times[1:])), default=0) / 1e6), len(times), len(sys.argv) - 4, hits)
+print(round(max((b - a for a, b in zip(times, times[1:])), default=0) / 1e6), len(times), len(sys.argv) - 4, len(hits))
 PY
 }
 
