@@ -50,6 +50,16 @@ pub struct Proc {
     log: PathBuf,
 }
 
+/// A finished command's stdout then stderr, as a failure report shows them.
+#[must_use]
+pub fn combined(out: &std::process::Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
+}
+
 /// The `zenohd` router (Zenoh's own, `cargo install zenohd --version 1.10.2 --locked`, which
 /// `./test.sh` does): `$ZENOHD`, else `zenohd` on the `PATH`, else `~/.cargo/bin/zenohd`.
 #[must_use]

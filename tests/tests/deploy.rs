@@ -80,11 +80,7 @@ fn the_systemd_units_verify() {
         .args(&names)
         .output()
         .unwrap_or_else(|e| panic!("systemd-analyze (Debian's systemd): {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let text = twinmesh_tests::combined(&out);
     assert!(out.status.success() && text.trim().is_empty(), "{text}");
     // Every unit is hardened the same way.
     for name in &names {
@@ -210,11 +206,7 @@ fn the_compose_files_secured_mesh_runs_from_what_secure_py_makes() {
         .env("TWINMESH_HTTP_TOKEN", "compose-test-token-0123456789")
         .output()
         .unwrap();
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let text = twinmesh_tests::combined(&out);
     println!("{text}");
     assert!(
         out.status.success() && text.contains("compose mesh: ok"),

@@ -22,11 +22,7 @@ fn local_hosts(action: &str, state: &std::path::Path) -> (bool, String) {
         .env("TWINMESH_HOSTS_DIR", state)
         .output()
         .unwrap_or_else(|e| panic!("deploy/local-hosts.sh {action}: {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let text = twinmesh_tests::combined(&out);
     (out.status.success(), text)
 }
 

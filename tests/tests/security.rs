@@ -86,11 +86,7 @@ fn intruder(config: &Path, action: &str, robot: &str) -> (i32, String) {
         .args([action, robot])
         .output()
         .unwrap();
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let text = twinmesh_tests::combined(&out);
     (out.status.code().unwrap_or(-1), text)
 }
 
