@@ -180,7 +180,7 @@ def plan_install(topo, zenohd, certs=None, plugins=None):
     plugins = plugins or plugins_dir()
     cmds = []
     for h in topo["hosts"]:
-        ssh, dest = ["ssh"] + ssh_opts() + [h["ssh"]], h["ssh"]
+        ssh, scp, dest = ["ssh"] + ssh_opts() + [h["ssh"]], ["scp"] + ssh_opts(), h["ssh"]
         files = {"router.env": "ROUTER_CONFIG=/etc/twinmesh/router.json5\n"}
         keys = []
         if topo.get("secure"):
@@ -198,26 +198,26 @@ def plan_install(topo, zenohd, certs=None, plugins=None):
             else:
                 files["registry.env"] = f"CLIENT_CONFIG={client_flag('analytics')}\n"
         cmds.append(ssh + ["id twinmesh >/dev/null 2>&1 || useradd --system --no-create-home twinmesh; mkdir -p /etc/twinmesh /var/lib/twinmesh && chown twinmesh /var/lib/twinmesh"])
-        cmds.append(["scp"] + ssh_opts() + [zenohd, os.path.join(HERE, "systemd", "twinmesh-router")] + [os.path.join(BIN, b) for b in BINARIES] + [f"{dest}:/usr/local/bin/"])
+        cmds.append(scp + [zenohd, os.path.join(HERE, "systemd", "twinmesh-router")] + [os.path.join(BIN, b) for b in BINARIES] + [f"{dest}:/usr/local/bin/"])
         if h["router"]["config"] == "router-cloud.json5":
             # The cloud router's storage of the twin's learned state: zenohd's storage manager
             # and filesystem backend (in /usr/local/lib, one of zenohd's plugin directories),
             # its files in /var/lib/twinmesh/storage.
-            cmds.append(["scp"] + ssh_opts() + [os.path.join(plugins, lib) for lib in PLUGIN_LIBS] + [f"{dest}:/usr/local/lib/"])
+            cmds.append(scp + [os.path.join(plugins, lib) for lib in PLUGIN_LIBS] + [f"{dest}:/usr/local/lib/"])
             files["router.env"] += "ZENOH_BACKEND_FS_ROOT=/var/lib/twinmesh/storage\n"
         if keys:
             cmds.append(ssh + ["mkdir -p /etc/twinmesh/certs && chown twinmesh /etc/twinmesh/certs && chmod 700 /etc/twinmesh/certs"])
-            cmds.append(["scp"] + ssh_opts() + keys + [f"{dest}:/etc/twinmesh/certs/"])
+            cmds.append(scp + keys + [f"{dest}:/etc/twinmesh/certs/"])
             # The services run as `twinmesh`: their keys are its own and nobody else's (the
             # directory is 0700), the certificates readable.
             cmds.append(ssh + ["chown twinmesh /etc/twinmesh/certs/* && chmod 600 /etc/twinmesh/certs/*.key && chmod 644 /etc/twinmesh/certs/*.pem"])
-        cmds.append(["scp"] + ssh_opts() + [os.path.join(HERE, "zenoh", h["router"]["config"]), f"{dest}:/etc/twinmesh/router.json5"])
-        cmds.append(["scp"] + ssh_opts() + [os.path.join(HERE, "zenoh", "client.json5"), f"{dest}:/etc/twinmesh/client.json5"])
-        cmds.append(["scp"] + ssh_opts() + [os.path.join(HERE, "systemd", u) for u in sorted(os.listdir(os.path.join(HERE, "systemd"))) if u.endswith(".service")] + [f"{dest}:/etc/systemd/system/"])
+        cmds.append(scp + [os.path.join(HERE, "zenoh", h["router"]["config"]), f"{dest}:/etc/twinmesh/router.json5"])
+        cmds.append(scp + [os.path.join(HERE, "zenoh", "client.json5"), f"{dest}:/etc/twinmesh/client.json5"])
+        cmds.append(scp + [os.path.join(HERE, "systemd", u) for u in sorted(os.listdir(os.path.join(HERE, "systemd"))) if u.endswith(".service")] + [f"{dest}:/etc/systemd/system/"])
         for name, text in files.items():
             cmds.append(ssh + [f"cat > /etc/twinmesh/{name} <<'EOF'\n{text}EOF"])
         if any(r["role"] == "registry" for r in h["roles"]):
-            cmds.append(["scp"] + ssh_opts() + ["-r", os.path.join(ROOT, "data/models"), f"{dest}:/var/lib/twinmesh/"])
+            cmds.append(scp + ["-r", os.path.join(ROOT, "data/models"), f"{dest}:/var/lib/twinmesh/"])
             # The registry deploys new models into it: the service's own.
             cmds.append(ssh + ["chown -R twinmesh /var/lib/twinmesh/models"])
         cmds.append(ssh + ["systemctl daemon-reload && systemctl enable --now " + " ".join(units(h))])

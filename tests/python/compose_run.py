@@ -97,13 +97,12 @@ class Service:
         run = os.path.join(self.state, "run", self.name)
         os.makedirs(run, exist_ok=True)
         # The files the process reads, with the paths it would see rewritten.
-        for key in ("ROUTER_ARGS",):
-            if key in env:
-                with open(env[key]) as f:
-                    text = self.rewrite(f.read())
-                env[key] = os.path.join(run, os.path.basename(env[key]))
-                with open(env[key], "w") as f:
-                    f.write(text)
+        if "ROUTER_ARGS" in env:
+            with open(env["ROUTER_ARGS"]) as f:
+                text = self.rewrite(f.read())
+            env["ROUTER_ARGS"] = os.path.join(run, "router.args")
+            with open(env["ROUTER_ARGS"], "w") as f:
+                f.write(text)
         if "ROUTER_CONFIG" in env:
             env["ROUTER_CONFIG"] = self.path(env["ROUTER_CONFIG"])
         out = []
@@ -116,15 +115,14 @@ class Service:
                 with open(p, "w") as f:
                     f.write(text)
             out.append(self.rewrite(p))
-        exe = out[0]
-        if exe == "twinmesh-router":
+        if out[0] == "twinmesh-router":
             out[0] = os.path.join(ROOT, "deploy/systemd/twinmesh-router")
             env["ZENOHD"] = self.args.zenohd
             # The image's zenohd finds the storage plugins in /usr/local/lib.
             with open(env["ROUTER_ARGS"], "a") as f:
                 f.write(f'--cfg=plugins_loading/search_dirs:["{self.args.plugins}"]\n')
         else:
-            out[0] = os.path.join(self.args.bin, exe)
+            out[0] = os.path.join(self.args.bin, out[0])
         env["RUST_LOG"] = "info,zenoh=warn"
         return out, env
 
