@@ -240,6 +240,14 @@ async fn estops_of(
     (rx, overflow, subscriber)
 }
 
+/// The next e-stop of [`estops_of`]'s queue, within 5 s.
+async fn next_estop(rx: &mut tokio::sync::mpsc::Receiver<(String, EStop)>) -> (String, EStop) {
+    tokio::time::timeout(std::time::Duration::from_secs(5), rx.recv())
+        .await
+        .unwrap_or_else(|_| unreachable!("no e-stop within 5 s"))
+        .unwrap_or_else(|| unreachable!("closed"))
+}
+
 #[tokio::test(flavor = "multi_thread")]
 async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
     let s = shared().await;
@@ -252,10 +260,7 @@ async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
     )
     .await;
     assert_eq!(st, StatusCode::OK, "{doc}");
-    let (key, e) = tokio::time::timeout(std::time::Duration::from_secs(5), rx.recv())
-        .await
-        .unwrap_or_else(|_| unreachable!("no e-stop within 5 s"))
-        .unwrap_or_else(|| unreachable!("closed"));
+    let (key, e) = next_estop(&mut rx).await;
     assert_eq!(key, "fleet/c-1/cmd/estop");
     assert!(e.engage);
     assert!(e.reason.contains("test"), "{}", e.reason);
@@ -319,10 +324,7 @@ async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_op
     )
     .await;
     assert_eq!(st, StatusCode::OK, "{doc}");
-    let (_, e) = tokio::time::timeout(std::time::Duration::from_secs(5), rx.recv())
-        .await
-        .unwrap_or_else(|_| unreachable!("no e-stop within 5 s"))
-        .unwrap_or_else(|| unreachable!("closed"));
+    let (_, e) = next_estop(&mut rx).await;
     assert_eq!(e.header.issuer, "twin-core/test/hmi/bob");
     // Alice logs in: her session cookie opens the API, and closes it at logout.
     let (st, cookie, doc) = login(&s, "0123456789abcdef").await;
