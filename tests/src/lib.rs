@@ -50,6 +50,16 @@ pub struct Proc {
     log: PathBuf,
 }
 
+/// Runs `cmd` to its end; fails the test, naming the command and showing its output, unless
+/// it started and exited successfully.
+pub fn run_ok(cmd: &mut Command) -> std::process::Output {
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("{cmd:?} did not start: {e}"));
+    assert!(out.status.success(), "{cmd:?} failed:\n{}", combined(&out));
+    out
+}
+
 /// A finished command's stdout then stderr, as a failure report shows them.
 #[must_use]
 pub fn combined(out: &std::process::Output) -> String {

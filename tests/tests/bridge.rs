@@ -266,15 +266,7 @@ fn plc_client(proto: &str, port: u16, args: &[&str]) -> serde_json::Value {
         port.to_string(),
     ];
     a.extend(args.iter().map(|s| (*s).to_owned()));
-    let out = std::process::Command::new("python3")
-        .args(&a)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "plc_client.py {a:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = twinmesh_tests::run_ok(std::process::Command::new("python3").args(&a));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 

@@ -111,18 +111,13 @@ fn the_secure_install_gives_each_service_its_keys_and_the_cloud_router_its_stora
         &topology,
     )
     .unwrap();
-    let out = Command::new("python3")
-        .arg(workspace_root().join("deploy/deploy.py"))
-        .arg(&topology)
-        .arg("plan")
-        .output()
-        .unwrap();
-    let plan = String::from_utf8_lossy(&out.stdout).into_owned();
-    assert!(
-        out.status.success(),
-        "{plan}{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = twinmesh_tests::run_ok(
+        Command::new("python3")
+            .arg(workspace_root().join("deploy/deploy.py"))
+            .arg(&topology)
+            .arg("plan"),
     );
+    let plan = String::from_utf8_lossy(&out.stdout).into_owned();
     let hosts = plan
         .lines()
         .filter(|l| l.contains("useradd --system"))
@@ -161,16 +156,11 @@ fn the_compose_files_secured_mesh_runs_from_what_secure_py_makes() {
     let dir = std::env::temp_dir().join(format!("twinmesh-compose-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let secure = dir.join("secure");
-    let out = Command::new("python3")
-        .arg(workspace_root().join("deploy/secure.py"))
-        .args(["compose", "--out"])
-        .arg(&secure)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    twinmesh_tests::run_ok(
+        Command::new("python3")
+            .arg(workspace_root().join("deploy/secure.py"))
+            .args(["compose", "--out"])
+            .arg(&secure),
     );
     // Each service's directory holds the CA and its own identity only.
     for (service, identity) in [

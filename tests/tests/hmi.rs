@@ -269,15 +269,10 @@ async fn the_hmi_serves_tls_with_the_deploy_certificates() {
     let dir = std::env::temp_dir().join(format!("twinmesh-hmi-tls-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let certs_sh = twinmesh_tests::workspace_root().join("deploy/certs.sh");
-    let made = std::process::Command::new(&certs_sh)
-        .arg(&dir)
-        .arg("twin-core")
-        .output()
-        .unwrap();
-    assert!(
-        made.status.success(),
-        "{}",
-        String::from_utf8_lossy(&made.stderr)
+    twinmesh_tests::run_ok(
+        std::process::Command::new(&certs_sh)
+            .arg(&dir)
+            .arg("twin-core"),
     );
     let users = dir.join("users");
     std::fs::write(&users, format!("alice {TOKEN}\n")).unwrap();
@@ -312,22 +307,14 @@ out = {
 }
 print(json.dumps(out))
 "#;
-    let out = std::process::Command::new("python3")
-        .args([
-            "-c",
-            client,
-            &port.to_string(),
-            &path(&dir.join("ca.pem")),
-            TOKEN,
-        ])
-        .output()
-        .unwrap();
+    let out = twinmesh_tests::run_ok(std::process::Command::new("python3").args([
+        "-c",
+        client,
+        &port.to_string(),
+        &path(&dir.join("ca.pem")),
+        TOKEN,
+    ]));
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let r: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
     println!("{r}");
     assert_eq!(r["info"], 200, "{r}");

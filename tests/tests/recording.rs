@@ -30,15 +30,7 @@ fn python_count(files: &[PathBuf], stream: bool) -> serde_json::Value {
     if stream {
         cmd.arg("--stream");
     }
-    let out = cmd
-        .args(files)
-        .output()
-        .expect("python3 (.ci/run installs mcap)");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = twinmesh_tests::run_ok(cmd.args(files));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 

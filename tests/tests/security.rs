@@ -17,16 +17,10 @@ use protocol::messages::twin::{TwinState, TwinStats};
 use twinmesh_tests::{cloud_router, wait_for, workspace_root, zenohd, Proc};
 
 fn run(program: &str, args: &[&str]) -> String {
-    let out = Command::new(program)
-        .args(args)
-        .current_dir(workspace_root())
-        .output()
-        .unwrap_or_else(|e| panic!("{program}: {e}"));
-    assert!(
-        out.status.success(),
-        "{program} {args:?} failed: {}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
+    let out = twinmesh_tests::run_ok(
+        Command::new(program)
+            .args(args)
+            .current_dir(workspace_root()),
     );
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
