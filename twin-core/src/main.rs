@@ -76,12 +76,8 @@ fn main() -> anyhow::Result<()> {
         &cli.http_users,
         std::env::var(twin_core::hmi::auth::TOKEN_ENV),
     ) {
-        (Some(file), _) => {
-            Some(twin_core::hmi::auth::Users::from_file(file).map_err(anyhow::Error::msg)?)
-        }
-        (None, Ok(token)) => {
-            Some(twin_core::hmi::auth::Users::single(&token).map_err(anyhow::Error::msg)?)
-        }
+        (Some(file), _) => Some(twin_core::hmi::auth::Users::from_file(file)?),
+        (None, Ok(token)) => Some(twin_core::hmi::auth::Users::single(&token)?),
         (None, Err(_)) => None,
     };
     let config = TwinConfig {

@@ -37,6 +37,70 @@ pub const COOKIE: &str = "twinmesh_session";
 /// How long a session lasts without being used.
 pub const SESSION_IDLE: Duration = Duration::from_secs(12 * 3600);
 
+/// Why the operators could not be taken from a users file or the token variable.
+#[derive(Debug, thiserror::Error)]
+pub enum UsersError {
+    /// [`TOKEN_ENV`]'s token is too short.
+    #[error(
+        "{}: the token must have at least {} characters",
+        TOKEN_ENV,
+        MIN_TOKEN_LEN
+    )]
+    ShortEnvToken,
+    /// The users file cannot be read.
+    #[error("--http-users {}: {error}", path.display())]
+    Unreadable {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why.
+        error: std::io::Error,
+    },
+    /// A line of the users file is wrong.
+    #[error("--http-users {}: {error}", path.display())]
+    File {
+        /// The file.
+        path: std::path::PathBuf,
+        /// What is wrong in it.
+        error: Box<UsersError>,
+    },
+    /// A line is not `<user> <token>`.
+    #[error("line {line}: expected `<user> <token>`")]
+    NotUserAndToken {
+        /// Line number, from 1.
+        line: usize,
+    },
+    /// A user name with other characters.
+    #[error("line {line}: user `{user}`: use ASCII letters, digits, `-` and `_`")]
+    BadName {
+        /// Line number, from 1.
+        line: usize,
+        /// The name.
+        user: String,
+    },
+    /// A token shorter than [`MIN_TOKEN_LEN`].
+    #[error(
+        "line {line}: the token of `{user}` must have at least {} characters",
+        MIN_TOKEN_LEN
+    )]
+    ShortToken {
+        /// Line number, from 1.
+        line: usize,
+        /// Whose.
+        user: String,
+    },
+    /// A user named twice.
+    #[error("line {line}: user `{user}` given twice")]
+    Twice {
+        /// Line number, from 1.
+        line: usize,
+        /// The name.
+        user: String,
+    },
+    /// No user at all.
+    #[error("no `<user> <token>` line")]
+    Empty,
+}
+
 /// The operators and their tokens (digests).
 #[derive(Clone)]
 pub struct Users {
@@ -59,12 +123,10 @@ impl Users {
     ///
     /// # Errors
     /// The token is shorter than [`MIN_TOKEN_LEN`].
-    pub fn single(token: &str) -> Result<Self, String> {
+    pub fn single(token: &str) -> Result<Self, UsersError> {
         let token = token.trim();
         if token.len() < MIN_TOKEN_LEN {
-            return Err(format!(
-                "{TOKEN_ENV}: the token must have at least {MIN_TOKEN_LEN} characters"
-            ));
+            return Err(UsersError::ShortEnvToken);
         }
         Ok(Self {
             users: vec![("operator".into(), digest(token.as_bytes()))],
@@ -75,10 +137,15 @@ impl Users {
     ///
     /// # Errors
     /// The file cannot be read, or a line (named by number) is not a valid user and token.
-    pub fn from_file(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("--http-users {}: {e}", path.display()))?;
-        Self::parse(&text).map_err(|e| format!("--http-users {}: {e}", path.display()))
+    pub fn from_file(path: &Path) -> Result<Self, UsersError> {
+        let text = std::fs::read_to_string(path).map_err(|error| UsersError::Unreadable {
+            path: path.to_owned(),
+            error,
+        })?;
+        Self::parse(&text).map_err(|e| UsersError::File {
+            path: path.to_owned(),
+            error: Box::new(e),
+        })
     }
 
     /// The operators of a users file's text.
@@ -86,7 +153,7 @@ impl Users {
     /// # Errors
     /// A line (named by number) is not `<user> <token>`, a user is named twice, or there is
     /// no user.
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, UsersError> {
         let mut users = Vec::new();
         for (n, line) in text.lines().enumerate() {
             let line = line.trim();
@@ -95,30 +162,33 @@ impl Users {
             }
             let mut parts = line.split_whitespace();
             let (Some(user), Some(token), None) = (parts.next(), parts.next(), parts.next()) else {
-                return Err(format!("line {}: expected `<user> <token>`", n + 1));
+                return Err(UsersError::NotUserAndToken { line: n + 1 });
             };
             if !user
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
             {
-                return Err(format!(
-                    "line {}: user `{user}`: use ASCII letters, digits, `-` and `_`",
-                    n + 1
-                ));
+                return Err(UsersError::BadName {
+                    line: n + 1,
+                    user: user.to_owned(),
+                });
             }
             if token.len() < MIN_TOKEN_LEN {
-                return Err(format!(
-                    "line {}: the token of `{user}` must have at least {MIN_TOKEN_LEN} characters",
-                    n + 1
-                ));
+                return Err(UsersError::ShortToken {
+                    line: n + 1,
+                    user: user.to_owned(),
+                });
             }
             if users.iter().any(|(u, _)| u == user) {
-                return Err(format!("line {}: user `{user}` given twice", n + 1));
+                return Err(UsersError::Twice {
+                    line: n + 1,
+                    user: user.to_owned(),
+                });
             }
             users.push((user.to_owned(), digest(token.as_bytes())));
         }
         if users.is_empty() {
-            return Err("no `<user> <token>` line".into());
+            return Err(UsersError::Empty);
         }
         Ok(Self { users })
     }
@@ -307,7 +377,10 @@ mod tests {
             ),
             ("# nobody\n", "no `<user> <token>` line"),
         ] {
-            let e = Users::parse(text).err().unwrap_or_default();
+            let e = Users::parse(text)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default();
             assert!(e.starts_with(why), "{text:?}: {e}");
         }
         assert!(Users::single("short").is_err());
