@@ -201,7 +201,12 @@ impl RobotNode {
         self.handle_commands();
         let mut out = self.controller.step(dt);
         for _ in 1..steps {
+            // A localisation fix of a step caught up on is published with the last one.
+            let fix = out.drive.as_ref().and_then(|d| d.fix);
             out = self.controller.step(dt);
+            if let Some(d) = &mut out.drive {
+                d.fix = d.fix.or(fix);
+            }
         }
         let TickOutput {
             joints,
@@ -248,6 +253,7 @@ impl RobotNode {
                 pose: r.pose,
                 twist: r.twist,
                 command_stamp_ns: r.command_stamp_ns,
+                fix: r.fix,
             };
             p.put(&doc).await?;
         }

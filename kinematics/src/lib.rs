@@ -7,6 +7,8 @@
 //! * [`ik`]: the closed-form inverse kinematics of both arms (all branches), the wiring robot's
 //!   rail optimisation, the choice among candidates;
 //! * [`diff_drive`]: seed 001 eq. 6, forward and inverse, odometry;
+//! * [`localisation`]: the twin's pose estimate of a mobile base, odometry re-anchored by the
+//!   robot's absolute fixes (an extended Kalman filter);
 //! * [`optimize`]: golden-section search;
 //! * [`servo`]: the joint servo model the edge emulates and the twin rehearses with;
 //! * [`spline`]: the cubic Hermite segment of every timed trajectory;
@@ -18,6 +20,7 @@ pub mod chain;
 pub mod diff_drive;
 pub mod ik;
 pub mod jacobian;
+pub mod localisation;
 pub mod optimize;
 pub mod servo;
 pub mod spline;

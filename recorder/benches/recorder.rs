@@ -69,6 +69,7 @@ fn drive(robot: &str, seq: u64) -> Vec<u8> {
             angular: 0.0,
         },
         command_stamp_ns: None,
+        fix: None,
     })
     .unwrap_or_default()
 }

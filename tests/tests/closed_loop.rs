@@ -336,6 +336,10 @@ async fn the_jackal_experiments_run_through_the_mesh() {
     assert_eq!(sm["completed"], true, "{sm}");
     assert_eq!(sm["obstacles_avoided"], true, "{sm}");
     assert!(sm["final_distance_to_b_m"].as_f64().unwrap() < 0.1, "{sm}");
+    // It steered on the twin's own estimate (odometry re-anchored by the robot's fixes), which
+    // stayed near the robot's reference pose it is measured on.
+    let estimate_error = sm["max_localisation_error_m"].as_f64().unwrap();
+    assert!(estimate_error > 0.0 && estimate_error < 0.3, "{sm}");
     let dir = std::env::temp_dir().join(format!("twinmesh-{}-exp", std::process::id()));
     let out = mesh.twinctl(&[
         "--json",
@@ -350,6 +354,10 @@ async fn the_jackal_experiments_run_through_the_mesh() {
     let v: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
     let sm = &v["summary"];
     assert!(sm["samples"].as_u64().unwrap() > 100, "{sm}");
+    assert_eq!(
+        sm["localised"], true,
+        "the twin fuses the jackal's fixes: {sm}"
+    );
     // The twin's eq. 6 pose slips away from the robot's in the turn, not on the straight run.
     let straight = sm["initial_straight"]["heading_mae_deg"].as_f64().unwrap();
     let turning = sm["turning"]["heading_mae_deg"].as_f64().unwrap();

@@ -4,7 +4,9 @@
 //! turn at the speeds of the commanded twist, within the wheel speed limit; the base itself
 //! moves with tyre slip (longitudinal, and a yaw skid that grows with lateral acceleration), so
 //! its pose (the tracked ground truth in the drive telemetry) drifts from what eq. 6 says,
-//! most in fast turns, as seed 001 observed.
+//! most in fast turns, as seed 001 observed. The robot localises itself at `fix_rate_hz` (an
+//! AMCL-like fix of the true pose with Gaussian noise, `DriveState::fix`), which the twin fuses
+//! with its dead reckoning.
 //!
 //! Injected faults (seed 001 Table 1; `severity` 0..=1 scales every effect, 0.1 is incipient):
 //! * F1, early bearing wear of the front-left motor: extra friction current and a current
@@ -36,7 +38,7 @@
 //! `tau_motor = F r / (G eta)`, and the terminal voltage `K_e omega_motor + I R`.
 
 use protocol::messages::command::DriveFault;
-use protocol::messages::telemetry::{MotorState, Pose2D, Twist};
+use protocol::messages::telemetry::{MotorState, Pose2D, PoseFix, Twist};
 use protocol::robots::MobileBaseSpec;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
@@ -75,6 +77,12 @@ pub struct DriveParams {
     /// Skid in turns: the base yaws this fraction less than the wheels' kinematic yaw rate per
     /// m/s² of lateral acceleration (`|v omega|`), at most half.
     pub slip_yaw_per_m_s2: f64,
+    /// Localisation fixes per second (0: none).
+    pub fix_rate_hz: f64,
+    /// A fix's position noise (standard deviation per axis), m.
+    pub fix_sigma_xy_m: f64,
+    /// A fix's heading noise (standard deviation), rad.
+    pub fix_sigma_heading_rad: f64,
 }
 
 impl Default for DriveParams {
@@ -94,6 +102,10 @@ impl Default for DriveParams {
             voltage_noise_v: 0.05,
             slip_longitudinal: 0.002,
             slip_yaw_per_m_s2: 0.03,
+            // An AMCL-like localisation on a mapped floor: 5 Hz, 2 cm, 0.6 degrees.
+            fix_rate_hz: 5.0,
+            fix_sigma_xy_m: 0.02,
+            fix_sigma_heading_rad: 0.01,
         }
     }
 }
@@ -119,6 +131,8 @@ pub struct DriveEmulator {
     /// Ticks of encoder signal loss left (F5).
     dropout: u32,
     frozen_count: i64,
+    /// Clock time of the next localisation fix, s.
+    next_fix_s: f64,
 }
 
 /// One drive reading.
@@ -134,6 +148,8 @@ pub struct DriveReading {
     pub wheel_speeds: [f64; 4],
     /// Emission stamp of the twist command in effect.
     pub command_stamp_ns: Option<u64>,
+    /// The localisation fix taken in this step, if one was.
+    pub fix: Option<PoseFix>,
 }
 
 impl DriveEmulator {
@@ -160,6 +176,7 @@ impl DriveEmulator {
             slope_rad: 0.0,
             dropout: 0,
             frozen_count: 0,
+            next_fix_s: 0.0,
         }
     }
 
@@ -231,7 +248,7 @@ impl DriveEmulator {
         } else {
             self.command
         };
-        let p = &self.params;
+        let p = self.params;
         let max_dv = self.base.max_acceleration_m_s2 * dt;
         let max_dw = p.max_yaw_acceleration * dt;
         let dv = (target.linear - self.twist.linear).clamp(-max_dv, max_dv);
@@ -241,28 +258,7 @@ impl DriveEmulator {
         let w_mid = self.twist.angular + dw / 2.0;
         self.twist.linear += dv;
         self.twist.angular += dw;
-        // The wheels roll at the kinematic speeds of the twist (seed 001 eq. 6); the base moves
-        // with the tyres' slip: a little less forward, and less yaw the harder it turns.
-        let yaw_slip = (p.slip_yaw_per_m_s2 * (v_mid * w_mid).abs()).min(0.5);
-        // F4: the soft left tyres roll on a smaller radius, so the left side covers less
-        // ground than its wheel speed says and the base yaws towards it.
-        let (v_eff, w_eff) = if self.fault == DriveFault::F4 {
-            let eps = F4_RADIUS_LOSS * self.severity;
-            let half = self.base.track_m / 2.0;
-            let (vl, vr) = (v_mid - w_mid * half, v_mid + w_mid * half);
-            let vl = vl * (1.0 - eps);
-            (f64::midpoint(vl, vr), (vr - vl) / self.base.track_m)
-        } else {
-            (v_mid, w_mid)
-        };
-        self.pose = kinematics::diff_drive::integrate(
-            self.pose,
-            Twist {
-                linear: v_eff * (1.0 - p.slip_longitudinal),
-                angular: w_eff * (1.0 - yaw_slip),
-            },
-            dt,
-        );
+        self.move_base(v_mid, w_mid, dt);
         // F5: intermittent encoder signal loss on the rear-left motor.
         if self.fault == DriveFault::F5
             && self.dropout == 0
@@ -333,11 +329,60 @@ impl DriveEmulator {
             twist: self.twist,
             wheel_speeds,
             command_stamp_ns: self.command_stamp_ns,
+            fix: self.fix(rng),
         }
     }
 }
 
 impl DriveEmulator {
+    /// Moves the base by the twist the wheels roll at, with the tyres' slip (and F4's soft
+    /// tyres) over `dt`.
+    fn move_base(&mut self, v_mid: f64, w_mid: f64, dt: f64) {
+        // The wheels roll at the kinematic speeds of the twist (seed 001 eq. 6); the base moves
+        // with the tyres' slip: a little less forward, and less yaw the harder it turns.
+        let yaw_slip = (self.params.slip_yaw_per_m_s2 * (v_mid * w_mid).abs()).min(0.5);
+        // F4: the soft left tyres roll on a smaller radius, so the left side covers less
+        // ground than its wheel speed says and the base yaws towards it.
+        let (v_eff, w_eff) = if self.fault == DriveFault::F4 {
+            let eps = F4_RADIUS_LOSS * self.severity;
+            let half = self.base.track_m / 2.0;
+            let (vl, vr) = (v_mid - w_mid * half, v_mid + w_mid * half);
+            let vl = vl * (1.0 - eps);
+            (f64::midpoint(vl, vr), (vr - vl) / self.base.track_m)
+        } else {
+            (v_mid, w_mid)
+        };
+        self.pose = kinematics::diff_drive::integrate(
+            self.pose,
+            Twist {
+                linear: v_eff * (1.0 - self.params.slip_longitudinal),
+                angular: w_eff * (1.0 - yaw_slip),
+            },
+            dt,
+        );
+    }
+
+    /// A localisation fix of the true pose when one is due: Gaussian noise of the stated
+    /// standard deviations, at `fix_rate_hz`.
+    fn fix(&mut self, rng: &mut impl Rng) -> Option<PoseFix> {
+        let p = &self.params;
+        if p.fix_rate_hz <= 0.0 || self.clock_s < self.next_fix_s {
+            return None;
+        }
+        self.next_fix_s = self.clock_s + 1.0 / p.fix_rate_hz;
+        let xy = Normal::new(0.0, p.fix_sigma_xy_m).ok()?;
+        let h = Normal::new(0.0, p.fix_sigma_heading_rad).ok()?;
+        Some(PoseFix {
+            pose: Pose2D {
+                x: self.pose.x + xy.sample(rng),
+                y: self.pose.y + xy.sample(rng),
+                heading: kinematics::diff_drive::wrap_angle(self.pose.heading + h.sample(rng)),
+            },
+            sigma_xy_m: p.fix_sigma_xy_m,
+            sigma_heading_rad: p.fix_sigma_heading_rad,
+        })
+    }
+
     /// The extra current of motor `i` under the injected fault, A (see the module doc).
     fn fault_current(&self, i: usize, current: f64, angle: f64, omega_motor: f64) -> f64 {
         let s = self.severity;

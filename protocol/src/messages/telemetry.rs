@@ -195,6 +195,18 @@ pub struct Pose2D {
     pub heading: f64,
 }
 
+/// An absolute pose measurement from the robot's own localisation (an AMCL-like or
+/// motion-capture fix, a few per second), with the standard deviations it states.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct PoseFix {
+    /// The measured pose.
+    pub pose: Pose2D,
+    /// Position standard deviation, m (each axis).
+    pub sigma_xy_m: f64,
+    /// Heading standard deviation, rad.
+    pub sigma_heading_rad: f64,
+}
+
 /// A planar body twist: forward speed m/s, yaw rate rad/s.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Twist {
@@ -211,10 +223,16 @@ pub struct DriveState {
     pub header: Header,
     /// Four motors: `front_left`, `rear_left`, `front_right`, `rear_right`.
     pub motors: Vec<MotorState>,
-    /// Odometry pose of the base in the world frame.
+    /// The reference pose of the base in the world frame: on the emulator its ground truth
+    /// (what a motion-capture system would track), by which the twin's estimate is evaluated;
+    /// the twin steers on its own estimate (`TwinState::twin_pose`), never on this.
     pub pose: Pose2D,
     /// Measured body twist.
     pub twist: Twist,
+    /// A localisation fix taken at this tick (only in the sample of the tick it was taken);
+    /// the twin re-anchors its estimate with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fix: Option<PoseFix>,
     /// Emission stamp (`header.stamp_ns`) of the twist command in effect, echoed so that
     /// receivers can measure command-to-telemetry latency.
     #[serde(default)]
@@ -231,6 +249,21 @@ impl Document for DriveState {
                 &format!("motor {}", m.name),
                 &[m.current_a, m.voltage_v, m.wheel_speed_rad_s],
             )?;
+        }
+        if let Some(f) = &self.fix {
+            check_finite(
+                "fix",
+                &[
+                    f.pose.x,
+                    f.pose.y,
+                    f.pose.heading,
+                    f.sigma_xy_m,
+                    f.sigma_heading_rad,
+                ],
+            )?;
+            if f.sigma_xy_m <= 0.0 || f.sigma_heading_rad <= 0.0 {
+                return Err("fix: its standard deviations must be positive".into());
+            }
         }
         check_finite(
             "pose/twist",

@@ -126,6 +126,19 @@ pub struct SeqRange {
     pub last: u64,
 }
 
+/// The twin's localisation of a mobile robot (`TwinState::localisation`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct Localisation {
+    /// Localisation fixes fused so far.
+    pub fixes: u64,
+    /// Standard deviation of the estimate's position (larger axis), m.
+    pub sigma_xy_m: f64,
+    /// Standard deviation of the estimate's heading, rad.
+    pub sigma_heading_rad: f64,
+    /// Distance between the last fix and the estimate before it, m.
+    pub last_innovation_m: f64,
+}
+
 /// The twin's mirror of one robot, the answer of `twin/<robot>/state`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TwinState {
@@ -143,15 +156,21 @@ pub struct TwinState {
     pub joints: MirroredJoints,
     /// Gripper, for robots with one.
     pub gripper: Option<MirroredGripper>,
-    /// Base pose, for mobile robots.
+    /// Base pose, for mobile robots: the robot's reference pose (`DriveState::pose`; on the
+    /// emulator its ground truth), for evaluating the twin's estimate `twin_pose`.
     pub pose: Option<Pose2D>,
     /// Base twist, for mobile robots.
     pub twist: Option<Twist>,
-    /// Mobile robots: the twin's own pose of the robot, seed 001 eq. 6 (no slip) integrated
-    /// from the mirrored wheel speeds, started at the first reported pose. Its distance to
-    /// `pose` (the robot's tracked pose) is the twin's synchronisation error.
+    /// Mobile robots: the twin's own pose estimate of the robot, seed 001 eq. 6 (no slip)
+    /// integrated from the mirrored wheel speeds and re-anchored by the robot's localisation
+    /// fixes (`kinematics::localisation`), started at the first fix (or the first reported
+    /// pose of a robot that sends none). Its distance to `pose` is the twin's synchronisation
+    /// error; the twin's services steer on it.
     #[serde(default)]
     pub twin_pose: Option<Pose2D>,
+    /// Mobile robots: how sure the twin is of `twin_pose`, and the fixes it took.
+    #[serde(default)]
+    pub localisation: Option<Localisation>,
     /// Mobile robots: latency from a twist command's emission to the mirror holding the first
     /// drive telemetry that reports it in effect.
     #[serde(default)]
@@ -692,11 +711,11 @@ pub struct DriveReply {
     pub path_m: Vec<[f64; 2]>,
     /// Time from the first command to the end, s.
     pub duration_s: f64,
-    /// Distance of the last mirrored pose to the goal, m.
+    /// Distance of the robot's last reference pose (`TwinState::pose`) to the goal, m.
     pub final_distance_m: f64,
-    /// Mean distance of the mirrored pose to the planned path, m.
+    /// Mean distance of the robot's reference pose to the planned path, m.
     pub mean_lateral_deviation_m: f64,
-    /// Largest distance of the mirrored pose to the planned path, m.
+    /// Largest distance of the robot's reference pose to the planned path, m.
     pub max_lateral_deviation_m: f64,
     /// Smallest distance of the robot's centre to an obstacle, m.
     pub min_clearance_m: f64,
@@ -704,6 +723,10 @@ pub struct DriveReply {
     pub robot_radius_m: f64,
     /// Distance travelled over the duration, m/s.
     pub mean_speed_m_s: f64,
+    /// Largest distance between the twin's estimate it steered on (`TwinState::twin_pose`)
+    /// and the robot's reference pose, m.
+    #[serde(default)]
+    pub max_localisation_error_m: f64,
 }
 
 impl Document for DriveReply {

@@ -79,6 +79,7 @@ pub(super) fn apply(
                     pose: None,
                     twist: None,
                     twin_pose: None,
+                    localisation: None,
                     command_latency: None,
                     motors: None,
                     status: None,
@@ -92,6 +93,8 @@ pub(super) fn apply(
                 last_joints: None,
                 last_rail: None,
                 last_command_stamp: None,
+                pose_filter: None,
+                last_fix_seq: None,
             });
         if entry.state.kind != header.kind {
             entry.state.counters.rejected += 1;
@@ -133,9 +136,9 @@ pub(super) fn apply(
 
 /// The twin's dead reckoning of a mobile robot: seed 001 eq. 6 from the wheel speeds of a
 /// joints sample, over the time since the previous one (by control ticks when the control
-/// rate is known, else by the edge's stamps).
+/// rate is known, else by the edge's stamps), the prediction of its pose filter.
 fn dead_reckon(e: &mut Entry, velocity: &[f64], tick: u64, stamp_ns: u64) {
-    let Some(pose) = e.state.twin_pose else {
+    let Some(filter) = e.pose_filter.as_mut() else {
         e.last_joints = Some((tick, stamp_ns));
         return;
     };
@@ -155,7 +158,49 @@ fn dead_reckon(e: &mut Entry, velocity: &[f64], tick: u64, stamp_ns: u64) {
     let left = 0.5 * (velocity[0] + velocity[1]);
     let right = 0.5 * (velocity[2] + velocity[3]);
     let twist = kinematics::diff_drive::DiffDrive::jackal().forward(left, right);
-    e.state.twin_pose = Some(kinematics::diff_drive::integrate(pose, twist, dt));
+    filter.predict(twist, dt);
+    e.state.twin_pose = Some(filter.pose());
+}
+
+/// Uncertainty of a pose estimate started at the first reported pose of a robot that sends
+/// no localisation fixes: position m, heading rad.
+const UNFIXED_START_SIGMA: (f64, f64) = (0.05, 0.05);
+
+/// The twin's localisation of a mobile robot from one drive sample: the filter starts at the
+/// first fix (or at the first reported pose of a robot that sends none) and takes every fix
+/// once (a sample delivered twice, by recovery, is not fused twice).
+fn localise(e: &mut Entry, d: &protocol::messages::telemetry::DriveState) {
+    use kinematics::localisation::{Fix, OdometryNoise, PoseFilter};
+    let seq = d.header.seq;
+    let fresh = e.last_fix_seq.is_none_or(|last| seq > last);
+    let fix = d.fix.filter(|_| fresh).map(|f| Fix {
+        pose: f.pose,
+        sigma_xy_m: f.sigma_xy_m,
+        sigma_heading_rad: f.sigma_heading_rad,
+    });
+    if fix.is_some() {
+        e.last_fix_seq = Some(seq);
+    }
+    let loc = e.state.localisation.get_or_insert_with(Default::default);
+    match (e.pose_filter.as_mut(), fix) {
+        (None, Some(fix)) => {
+            e.pose_filter = Some(PoseFilter::at(fix, OdometryNoise::default()));
+            loc.fixes += 1;
+        }
+        (None, None) => {
+            let (sxy, sh) = UNFIXED_START_SIGMA;
+            e.pose_filter = Some(PoseFilter::new(d.pose, sxy, sh, OdometryNoise::default()));
+        }
+        (Some(filter), Some(fix)) => {
+            loc.last_innovation_m = filter.correct(fix);
+            loc.fixes += 1;
+        }
+        (Some(_), None) => {}
+    }
+    if let Some(filter) = &e.pose_filter {
+        e.state.twin_pose = Some(filter.pose());
+        (loc.sigma_xy_m, loc.sigma_heading_rad) = filter.sigma();
+    }
 }
 
 /// Weight of the newest sample in the rail's smoothed acceleration (an exponential average of
@@ -212,9 +257,8 @@ fn apply_doc(e: &mut Entry, doc: &Telemetry, header: &Header, now_ns: u64) {
             });
         }
         Telemetry::Drive(d) => {
-            if s.twin_pose.is_none() {
-                s.twin_pose = Some(d.pose);
-            }
+            localise(e, d);
+            let s = &mut e.state;
             if let Some(c) = d.command_stamp_ns {
                 if e.last_command_stamp != Some(c) {
                     e.last_command_stamp = Some(c);

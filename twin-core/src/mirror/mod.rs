@@ -31,6 +31,10 @@ pub(crate) struct Entry {
     pub(crate) last_command_stamp: Option<u64>,
     /// Stamp and velocity of the rail in the last joints sample.
     pub(crate) last_rail: Option<(u64, f64)>,
+    /// The twin's pose estimate of a mobile robot (odometry and the robot's fixes).
+    pub(crate) pose_filter: Option<kinematics::localisation::PoseFilter>,
+    /// The drive `seq` of the last fix fused.
+    pub(crate) last_fix_seq: Option<u64>,
 }
 
 #[derive(Debug)]

@@ -145,6 +145,7 @@ fn a_mobile_robot_is_dead_reckoned_from_its_wheels() {
         pose: Pose2D::default(),
         twist: Twist::default(),
         command_stamp_ns: None,
+        fix: None,
     };
     let key = protocol::keys::telemetry("j-1", Stream::Drive);
     assert!(m
@@ -179,6 +180,64 @@ fn a_mobile_robot_is_dead_reckoned_from_its_wheels() {
     let r = d.mobile_base.as_ref().map_or(0.0, |b| b.wheel_radius_m);
     assert!((pose.x - w * r).abs() < 1e-6, "{pose:?} vs {}", w * r);
     assert!(pose.y.abs() < 1e-9 && pose.heading.abs() < 1e-9, "{pose:?}");
+}
+
+#[test]
+fn the_robots_localisation_fixes_re_anchor_the_twins_pose() {
+    let m = Mirror::new();
+    let drive = |seq, fix: Option<Pose2D>| DriveState {
+        header: header("j-2", RobotKind::Jackal, seq),
+        motors: Vec::new(),
+        pose: Pose2D::default(),
+        twist: Twist::default(),
+        command_stamp_ns: None,
+        fix: fix.map(|pose| protocol::messages::telemetry::PoseFix {
+            pose,
+            sigma_xy_m: 0.02,
+            sigma_heading_rad: 0.01,
+        }),
+    };
+    let key = protocol::keys::telemetry("j-2", Stream::Drive);
+    let ingest = |d: &DriveState| {
+        assert!(m
+            .ingest(&key, &protocol::encode(d).unwrap_or_default(), now())
+            .is_ok());
+    };
+    // The estimate starts at the first fix, not at the reported (reference) pose.
+    let start = Pose2D {
+        x: 1.0,
+        y: 2.0,
+        heading: 0.5,
+    };
+    ingest(&drive(0, Some(start)));
+    let st = m.state("j-2").unwrap_or_else(|| unreachable!("mirrored"));
+    assert_eq!(st.twin_pose, Some(start));
+    // Fixes 10 cm away pull it there, each by its weight against the estimate's own
+    // uncertainty, and the estimate grows surer.
+    let moved = Pose2D { x: 1.1, ..start };
+    let mut last = 1.0;
+    for seq in 1..=20 {
+        ingest(&drive(seq, Some(moved)));
+        let st = m.state("j-2").unwrap_or_else(|| unreachable!("mirrored"));
+        let p = st.twin_pose.unwrap_or_default();
+        let gap = (p.x - moved.x).abs();
+        assert!(gap < last, "seq {seq}: {p:?}");
+        last = gap;
+    }
+    let st = m.state("j-2").unwrap_or_else(|| unreachable!("mirrored"));
+    let loc = st.localisation.unwrap_or_default();
+    assert_eq!(loc.fixes, 21);
+    assert!(last < 0.01, "{last}");
+    assert!(loc.sigma_xy_m < 0.02, "{loc:?}");
+    // A sample without a fix leaves the estimate where it is, and so does a fix delivered
+    // twice.
+    ingest(&drive(21, None));
+    let again = m.state("j-2").and_then(|s| s.twin_pose);
+    assert_eq!(again, st.twin_pose);
+    ingest(&drive(20, Some(start)));
+    let again = m.state("j-2").unwrap_or_else(|| unreachable!("mirrored"));
+    assert_eq!(again.twin_pose, st.twin_pose);
+    assert_eq!(again.localisation.map(|l| l.fixes), Some(21));
 }
 
 #[test]

@@ -1,9 +1,11 @@
 //! `twin/<robot>/drive`: seed 001's "virtual controls real" as a twin service. The twin plans
 //! the mobile robot's path on its floor (`planning::mobile::plan_floor`, around the floor's
-//! obstacles inflated by the body radius), then tracks it by pure pursuit on the mirrored pose,
-//! sending a twist command every 50 ms (each holds 0.3 s: if the twin stops, the robot stops),
-//! and answers with the path, completion, the lateral deviation from the path, the clearance
-//! and the mean speed.
+//! obstacles inflated by the body radius), then tracks it by pure pursuit on the twin's own
+//! pose estimate (`TwinState::twin_pose`: odometry re-anchored by the robot's localisation
+//! fixes), sending a twist command every 50 ms (each holds 0.3 s: if the twin stops, the robot
+//! stops), and answers with the path, completion, and, measured on the robot's reference pose
+//! (`TwinState::pose`, the emulator's ground truth), the lateral deviation from the path, the
+//! clearance, the mean speed and the estimate's largest error.
 //!
 //! Errors: `bad_request`, `unknown_robot`, `not_mobile`, `offline`, `replayed`,
 //! `unreachable` (the start or goal is blocked, or no path), `link` (a command could not be
@@ -107,7 +109,7 @@ impl Driver {
             ));
         };
         crate::execute::dispatchable(robot, &state)?;
-        let Some(p0) = state.pose else {
+        let (Some(p0), Some(_)) = (state.twin_pose, state.pose) else {
             return Err(error_reply(
                 ErrorCode::Offline,
                 format!("robot `{robot}` has no mirrored pose yet"),
@@ -166,20 +168,27 @@ impl Driver {
         let start = Instant::now();
         let mut next = tokio::time::Instant::now();
         let (mut deviations, mut clearance, mut travelled) = (Vec::new(), f64::INFINITY, 0.0);
-        let (mut last, mut completed) = (p0, false);
+        let (mut last, mut completed, mut localisation_error) = (None, false, 0.0_f64);
         while start.elapsed().as_secs_f64() < timeout_s {
-            let Some(pose) = self.mirror.state(robot).and_then(|s| s.pose) else {
+            // Steered on what the twin knows; measured on the robot's reference pose.
+            let Some((pose, estimate)) = self
+                .mirror
+                .state(robot)
+                .and_then(|s| s.pose.zip(s.twin_pose))
+            else {
                 break;
             };
-            travelled += (pose.x - last.x).hypot(pose.y - last.y);
-            last = pose;
+            localisation_error =
+                localisation_error.max((pose.x - estimate.x).hypot(pose.y - estimate.y));
+            let prev = last.replace(pose).unwrap_or(pose);
+            travelled += (pose.x - prev.x).hypot(pose.y - prev.y);
             let dev = path
                 .windows(2)
                 .map(|w| closest_on_segment((pose.x, pose.y), w[0], w[1]).1)
                 .fold(f64::INFINITY, f64::min);
             deviations.push(dev);
             clearance = clearance.min(floor.clearance(pose.x, pose.y));
-            let Some(t) = tracker.command(&path, pose) else {
+            let Some(t) = tracker.command(&path, estimate) else {
                 completed = true;
                 break;
             };
@@ -196,7 +205,10 @@ impl Driver {
             completed,
             path_m: path.iter().map(|p| [p.0, p.1]).collect(),
             duration_s: elapsed,
-            final_distance_m: (last.x - goal.0).hypot(last.y - goal.1),
+            final_distance_m: {
+                let end = last.unwrap_or(p0);
+                (end.x - goal.0).hypot(end.y - goal.1)
+            },
             mean_lateral_deviation_m: mean,
             max_lateral_deviation_m: max,
             min_clearance_m: if clearance.is_finite() {
@@ -206,6 +218,7 @@ impl Driver {
             },
             robot_radius_m: radius,
             mean_speed_m_s: travelled / elapsed,
+            max_localisation_error_m: localisation_error,
         };
         Ok(doc)
     }

@@ -34,9 +34,13 @@ async fn state(ctx: &Ctx, robot: &str) -> anyhow::Result<TwinState> {
         .with_context(|| format!("state of `{robot}`"))
 }
 
-/// `twin` moved into the frame where `twin0` coincides with `real0`: the twin's dead reckoning
-/// restarted at the robot's pose when the experiment starts.
-fn aligned(twin: Pose2D, twin0: Pose2D, real0: Pose2D) -> Pose2D {
+/// `twin` moved into the frame where `twin0` coincides with `real0` (`frame`): the twin's
+/// dead reckoning restarted at the robot's pose when the experiment starts. `None` for a twin
+/// that fuses the robot's localisation fixes: its estimate is in the world frame already.
+fn aligned(twin: Pose2D, frame: Option<(Pose2D, Pose2D)>) -> Pose2D {
+    let Some((twin0, real0)) = frame else {
+        return twin;
+    };
     let (dx, dy) = (twin.x - twin0.x, twin.y - twin0.y);
     let (s, c) = (-twin0.heading).sin_cos();
     let (rx, ry) = (c * dx - s * dy, s * dx + c * dy);
@@ -185,6 +189,7 @@ pub async fn infinity(
     let (Some(real0), Some(twin0)) = (first.pose, first.twin_pose) else {
         bail!("`{robot}` has no mirrored pose yet (is it a jackal, and online?)");
     };
+    let frame = (first.localisation.is_none_or(|l| l.fixes == 0)).then_some((twin0, real0));
     let publisher =
         TwistStream::open(&ctx.session, robot, "twinctl-experiment", 0.3, ctx.timeout).await?;
     let start = Instant::now();
@@ -209,7 +214,7 @@ pub async fn infinity(
         publisher.send(v, w).await?;
         let st = state(ctx, robot).await?;
         if let (Some(real), Some(tw)) = (st.pose, st.twin_pose) {
-            let twin = aligned(tw, twin0, real0);
+            let twin = aligned(tw, frame);
             let e = (real.x - twin.x).hypot(real.y - twin.y);
             let h = wrap_angle(real.heading - twin.heading).abs();
             // A segment's first second is a transition (the base accelerates into the turn).
@@ -247,7 +252,7 @@ pub async fn infinity(
     };
     let summary = json!({
         "experiment": "jackal-infinity", "robot": robot, "duration_s": duration_s,
-        "speed_m_s": speed, "loop_radius_m": radius, "samples": rows.len(),
+        "speed_m_s": speed, "loop_radius_m": radius, "samples": rows.len(), "localised": frame.is_none(),
         "all": stats(&all_e, &all_h),
         "initial_straight": stats(&init_e, &init_h),
         "straight": stats(&se, &sh),
@@ -319,6 +324,11 @@ fn print_table_5(s: &serde_json::Value) {
         format!("{:.2} m/s", f("mean_speed_m_s")),
     ]);
     t.add_row(vec![
+        "steered on the twin's estimate: its max error".into(),
+        "-".into(),
+        format!("{:.3} m", f("max_localisation_error_m")),
+    ]);
+    t.add_row(vec![
         "command -> mirror latency (mean / min / max / std)".into(),
         "162 ms (manual -> virtual)".into(),
         format!(
@@ -365,6 +375,7 @@ pub async fn a_to_b(ctx: &Ctx, robot: &str, timeout_s: f64) -> anyhow::Result<()
         "min_clearance_m": reply.min_clearance_m, "robot_radius_m": reply.robot_radius_m,
         "obstacles_avoided": reply.min_clearance_m > reply.robot_radius_m,
         "mean_speed_m_s": reply.mean_speed_m_s,
+        "max_localisation_error_m": reply.max_localisation_error_m,
         "command_to_mirror_latency_ms": {"count": lat.count.saturating_sub(latency_before),
             "mean": lat.mean_ms, "min": lat.min_ms, "max": lat.max_ms, "std": lat.std_ms},
     });
