@@ -104,14 +104,6 @@ impl AgentConfig {
         for id in self.robot_ids() {
             protocol::keys::validate_robot_id(&id).map_err(|e| e.to_string())?;
         }
-        let s = &self.params.servo;
-        s.model.validate()?;
-        if [s.position_noise, s.velocity_noise]
-            .iter()
-            .any(|v| v.is_nan() || *v < 0.0)
-        {
-            return Err("servo noise must not be negative".into());
-        }
-        Ok(())
+        self.params.servo.validate()
     }
 }

@@ -5,7 +5,6 @@ use clap::Parser;
 use edge_agent::controller::EmulatorParams;
 use edge_agent::emulator::{DriveParams, GripperParams, ServoParams};
 use edge_agent::AgentConfig;
-use kinematics::servo::ServoModel;
 use meshlink::ZenohArgs;
 use protocol::RobotKind;
 
@@ -44,16 +43,20 @@ struct Cli {
     /// Seed of the emulators' noise.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Servo position-loop time constant, s.
-    #[arg(long, default_value_t = ServoParams::default().model.lag_s)]
-    servo_lag_s: f64,
+    /// The emulated servos' position-loop bandwidth, Hz (their physics: inertia, friction with
+    /// stiction, backlash, a torque limit; the twin estimates a first-order model of it).
+    #[arg(long, default_value_t = ServoParams::default().bandwidth_hz)]
+    servo_bandwidth_hz: f64,
     /// Fraction of the reference velocity the servos feed forward, 0..=1 (less: the joints
     /// trail a moving reference).
-    #[arg(long, default_value_t = ServoParams::default().model.feedforward)]
+    #[arg(long, default_value_t = ServoParams::default().feedforward)]
     servo_feedforward: f64,
     /// Servo actuation dead time, s.
-    #[arg(long, default_value_t = ServoParams::default().model.dead_time_s)]
+    #[arg(long, default_value_t = ServoParams::default().dead_time_s)]
     servo_dead_time_s: f64,
+    /// Backlash of the revolute joints' gears, rad.
+    #[arg(long, default_value_t = ServoParams::default().backlash_rad)]
+    servo_backlash_rad: f64,
     /// Standard deviation of measured joint positions, rad (m for the rail).
     #[arg(long, default_value_t = ServoParams::default().position_noise)]
     position_noise: f64,
@@ -138,11 +141,10 @@ fn main() -> anyhow::Result<()> {
     };
     let params = EmulatorParams {
         servo: ServoParams {
-            model: ServoModel {
-                lag_s: cli.servo_lag_s,
-                feedforward: cli.servo_feedforward,
-                dead_time_s: cli.servo_dead_time_s,
-            },
+            bandwidth_hz: cli.servo_bandwidth_hz,
+            feedforward: cli.servo_feedforward,
+            dead_time_s: cli.servo_dead_time_s,
+            backlash_rad: cli.servo_backlash_rad,
             position_noise: cli.position_noise,
             ..ServoParams::default()
         },
