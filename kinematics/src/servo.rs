@@ -1,7 +1,8 @@
-//! The joint servo model: how a joint follows a timed reference. One definition for both
-//! sides of the twin: the edge agent's emulator runs it with the robot's true (hidden)
-//! parameters plus measurement noise, twin-core's rehearsal runs it with the parameters it
-//! has estimated from past executions (seed 000's "reality optimising virtuality").
+//! The joint servo model: how a joint follows a timed reference, as the twin models it.
+//! twin-core's rehearsal runs it with the parameters it has estimated from past executions
+//! (seed 000's "reality optimising virtuality"). The edge agent's emulator does not run it:
+//! its joints have physics of their own (inertia, friction with stiction, backlash, a torque
+//! limit, `edge-agent`'s `emulator::servo`), which this first-order model only approximates.
 //!
 //! Each joint is commanded the velocity `ff * v_ref + (r - q) / lag`, where `r` and `v_ref`
 //! are the reference sampled `dead_time_s` late, clamped so that it never closes in on the
