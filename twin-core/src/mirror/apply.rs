@@ -59,6 +59,7 @@ pub(super) fn apply(
         let inner = &mut *guard;
         let online = &inner.online;
         let restored_tasks = &mut inner.restored_tasks;
+        let late_joints_first = &mut inner.late_joints_first;
         let entry = inner
             .robots
             .entry(robot.to_owned())
@@ -116,8 +117,16 @@ pub(super) fn apply(
         entry.last_seq[stream] = Some(header.seq);
         if stream == Stream::Joints {
             let c = &mut entry.state.counters;
+            let first = c.joints_seq.map_or_else(
+                || {
+                    late_joints_first
+                        .remove(robot)
+                        .map_or(header.seq, |late| late.min(header.seq))
+                },
+                |r| r.first,
+            );
             c.joints_seq = Some(SeqRange {
-                first: c.joints_seq.map_or(header.seq, |r| r.first),
+                first,
                 last: header.seq,
             });
         }

@@ -46,6 +46,10 @@ pub(crate) struct Inner {
     /// Wiring task progresses taken back from the storage for robots not mirrored yet: a
     /// robot's entry starts with its own.
     pub(crate) restored_tasks: HashMap<String, protocol::messages::wiring::TaskProgress>,
+    /// The oldest joints `seq` recovered late for robots with no live joints sample yet (a
+    /// take-over's history can come before the first live sample): the robot's mirrored range
+    /// starts there.
+    pub(crate) late_joints_first: HashMap<String, u64>,
 }
 
 /// The mirror of every robot.
@@ -90,6 +94,7 @@ impl Mirror {
                 received: 0,
                 lost: 0,
                 restored_tasks: HashMap::new(),
+                late_joints_first: HashMap::new(),
             }),
             rejections: Rejections::default(),
             latency_us: Mutex::new(
@@ -173,11 +178,20 @@ impl Mirror {
             return;
         }
         let seq = doc.header().seq;
-        if let Some(e) = self.inner.lock().robots.get_mut(robot) {
-            if let Some(r) = e.state.counters.joints_seq.as_mut() {
-                r.first = r.first.min(seq);
-            }
+        let mut inner = self.inner.lock();
+        if let Some(r) = inner
+            .robots
+            .get_mut(robot)
+            .and_then(|e| e.state.counters.joints_seq.as_mut())
+        {
+            r.first = r.first.min(seq);
+            return;
         }
+        inner
+            .late_joints_first
+            .entry(robot.to_owned())
+            .and_modify(|f| *f = (*f).min(seq))
+            .or_insert(seq);
     }
 
     /// Marks a robot online or offline (its liveliness token appeared or vanished).
@@ -229,6 +243,7 @@ impl Mirror {
         let before = inner.robots.len();
         inner.robots.retain(|robot, _| keep(robot));
         inner.restored_tasks.retain(|robot, _| keep(robot));
+        inner.late_joints_first.retain(|robot, _| keep(robot));
         before - inner.robots.len()
     }
 

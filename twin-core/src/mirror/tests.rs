@@ -250,3 +250,36 @@ fn robots_another_member_took_are_forgotten() {
     assert_eq!(m.retain_robots(|r| r.starts_with("a-")), 1);
     assert_eq!(m.robot_ids(), ["a-1", "a-2"]);
 }
+
+#[test]
+fn history_recovered_before_the_first_live_sample_starts_the_mirrored_range() {
+    // A take-over: the caches' history of a robot can arrive before its first live sample.
+    let m = Mirror::new();
+    for seq in [59, 60, 61] {
+        let (_, b) = joints("h-1", seq, 0.0);
+        let doc =
+            protocol::Telemetry::decode(Stream::Joints, &b).unwrap_or_else(|e| unreachable!("{e}"));
+        m.note_late("h-1", &doc);
+    }
+    let (k, b) = joints("h-1", 63, 0.0);
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    let seqs = m
+        .state("h-1")
+        .and_then(|s| s.counters.joints_seq)
+        .unwrap_or_else(|| unreachable!("mirrored"));
+    assert_eq!((seqs.first, seqs.last), (59, 63));
+    // A robot given away forgets what was recovered for it.
+    let (_, b) = joints("h-2", 5, 0.0);
+    let doc =
+        protocol::Telemetry::decode(Stream::Joints, &b).unwrap_or_else(|e| unreachable!("{e}"));
+    m.note_late("h-2", &doc);
+    m.retain_robots(|r| r != "h-2");
+    let (k, b) = joints("h-2", 9, 0.0);
+    assert!(m.ingest(&k, &b, now()).is_ok());
+    assert_eq!(
+        m.state("h-2")
+            .and_then(|s| s.counters.joints_seq)
+            .map(|r| r.first),
+        Some(9)
+    );
+}
