@@ -9,7 +9,7 @@
 //! A fix's noise is the one the robot states with it.
 
 use nalgebra::{Matrix3, Vector3};
-use protocol::messages::telemetry::{Pose2D, Twist};
+use protocol::messages::telemetry::{Pose2D, PoseFix, Twist};
 
 use crate::diff_drive::{integrate, wrap_angle};
 
@@ -34,17 +34,6 @@ impl Default for OdometryNoise {
             k_vw: 0.02,
         }
     }
-}
-
-/// An absolute pose measurement with its standard deviations.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Fix {
-    /// The measured pose.
-    pub pose: Pose2D,
-    /// Position standard deviation, m (each axis).
-    pub sigma_xy_m: f64,
-    /// Heading standard deviation, rad.
-    pub sigma_heading_rad: f64,
 }
 
 /// The filter: the estimate and its covariance.
@@ -77,7 +66,7 @@ impl PoseFilter {
 
     /// Starts at a fix, with its uncertainty.
     #[must_use]
-    pub fn at(fix: Fix, noise: OdometryNoise) -> Self {
+    pub fn at(fix: PoseFix, noise: OdometryNoise) -> Self {
         Self::new(fix.pose, fix.sigma_xy_m, fix.sigma_heading_rad, noise)
     }
 
@@ -117,7 +106,7 @@ impl PoseFilter {
     }
 
     /// Corrects the estimate with an absolute fix; returns the innovation's position norm, m.
-    pub fn correct(&mut self, fix: Fix) -> f64 {
+    pub fn correct(&mut self, fix: PoseFix) -> f64 {
         let r = Matrix3::from_diagonal(&Vector3::new(
             fix.sigma_xy_m.powi(2),
             fix.sigma_xy_m.powi(2),
@@ -186,7 +175,7 @@ mod tests {
                 };
                 // A fix now and then is lost.
                 if rng.random::<f64>() > 0.1 {
-                    filter.correct(Fix {
+                    filter.correct(PoseFix {
                         pose,
                         sigma_xy_m: 0.02,
                         sigma_heading_rad: 0.01,
@@ -220,7 +209,7 @@ mod tests {
             0.1,
             OdometryNoise::default(),
         );
-        f.correct(Fix {
+        f.correct(PoseFix {
             pose: Pose2D {
                 x: 0.0,
                 y: 0.0,

@@ -179,14 +179,10 @@ const UNFIXED_START_SIGMA: (f64, f64) = (0.05, 0.05);
 /// first fix (or at the first reported pose of a robot that sends none) and takes every fix
 /// once (a sample delivered twice, by recovery, is not fused twice).
 fn localise(e: &mut Entry, d: &protocol::messages::telemetry::DriveState) {
-    use kinematics::localisation::{Fix, OdometryNoise, PoseFilter};
+    use kinematics::localisation::{OdometryNoise, PoseFilter};
     let seq = d.header.seq;
     let fresh = e.last_fix_seq.is_none_or(|last| seq > last);
-    let fix = d.fix.filter(|_| fresh).map(|f| Fix {
-        pose: f.pose,
-        sigma_xy_m: f.sigma_xy_m,
-        sigma_heading_rad: f.sigma_heading_rad,
-    });
+    let fix = d.fix.filter(|_| fresh);
     if fix.is_some() {
         e.last_fix_seq = Some(seq);
     }
