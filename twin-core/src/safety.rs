@@ -226,7 +226,9 @@ mod tests {
         for (k, b) in samples {
             assert!(m.ingest(k, b, protocol::time::now_ns()).is_ok(), "{k}");
         }
-        let robot = samples[0].0.split('/').nth(1).unwrap_or_default();
+        let robot = protocol::keys::parse(&samples[0].0)
+            .and_then(|k| k.robot())
+            .unwrap_or_default();
         m.state(robot).unwrap_or_else(|| unreachable!("mirrored"))
     }
 

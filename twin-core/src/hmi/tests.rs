@@ -273,6 +273,8 @@ async fn an_estop_from_the_page_reaches_the_robot_on_its_key() {
 }
 
 #[tokio::test(flavor = "multi_thread")]
+// One operator session told in order (refused, logged in, commanding, logged out, locked
+// out): each step depends on the state the previous one left.
 #[allow(clippy::too_many_lines)]
 async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_operator() {
     let users = super::auth::Users::parse("alice 0123456789abcdef\nbob fedcba9876543210\n")

@@ -35,7 +35,7 @@ use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoin
 use protocol::messages::telemetry::{JointState, Stream};
 use protocol::RobotKind;
 
-use super::telemetry::{free_port, spawn, Child, FreshTwin};
+use super::telemetry::{spawn, spawn_on_port0, Child, FreshTwin};
 
 /// `twinctl bench bridge`
 #[derive(Debug, clap::Args)]
@@ -132,23 +132,9 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
     println!("machine:\n{}", machine.join("\n"));
     let tmp = std::env::temp_dir().join(format!("twinmesh-bench-bridge-{}", std::process::id()));
     std::fs::create_dir_all(&tmp)?;
-    let (mb_port, ua_port) = (free_port()?, free_port()?);
     let mb_map = args.mappings.join("wiring7-plc.toml");
     let ua_map = args.mappings.join("wiring7-opcua.toml");
-    let mb_bridge = mapping_for(&mb_map, &tmp, MB, &format!("127.0.0.1:{mb_port}"), None)?;
-    let ua_address = format!("opc.tcp://127.0.0.1:{ua_port}/");
-    let ua_bridge = mapping_for(&ua_map, &tmp, UA, &ua_address, None)?;
-    let uas_bridge = mapping_for(&ua_map, &tmp, UAS, &ua_address, Some("subscribe"))?;
-
-    let (twin, _emu, bridges) = start(
-        args.device_rate_hz,
-        dir,
-        mb_port,
-        ua_port,
-        [&mb_map, &ua_map],
-        [&mb_bridge, &ua_bridge, &uas_bridge],
-    )
-    .await?;
+    let (twin, _emu, bridges) = start(args.device_rate_hz, dir, &tmp, [&mb_map, &ua_map]).await?;
     let s = twin.session.clone();
     eprintln!(
         "all four mirrored; {} sweeps of {} s ...",
@@ -204,15 +190,14 @@ pub async fn run(args: &BridgeArgs) -> anyhow::Result<()> {
     super::write_results(&args.out, &md)
 }
 
-/// Starts a fresh twin, the emulated robot with both PLC servers and the three bridges, and
-/// waits until the twin mirrors all four online.
+/// Starts a fresh twin, the emulated robot with both PLC servers (on the ports their
+/// listeners get), the three bridges to them (their mappings written to `tmp`), and waits
+/// until the twin mirrors all four online.
 async fn start(
     device_rate_hz: f64,
     dir: &std::path::Path,
-    mb_port: u16,
-    ua_port: u16,
+    tmp: &std::path::Path,
     plc_maps: [&std::path::Path; 2],
-    bridge_maps: [&std::path::Path; 3],
 ) -> anyhow::Result<(FreshTwin, Child, Vec<Child>)> {
     let twin = FreshTwin::start(dir).await?;
     let s = &twin.session;
@@ -225,22 +210,38 @@ async fn start(
         "--rate-hz".into(),
         device_rate_hz.to_string(),
         "--plc-listen".into(),
-        format!("127.0.0.1:{mb_port}"),
+        "127.0.0.1:0".into(),
         "--plc-mapping".into(),
         plc_maps[0].display().to_string(),
         "--plc-listen".into(),
-        format!("127.0.0.1:{ua_port}"),
+        "127.0.0.1:0".into(),
         "--plc-mapping".into(),
         plc_maps[1].display().to_string(),
     ];
     connect(&mut emu_args);
-    let emu = spawn(&dir.join("edge-agent"), &emu_args)?;
+    let (emu, ports) = spawn_on_port0(
+        &dir.join("edge-agent"),
+        &emu_args,
+        &[
+            "PLC serving Modbus TCP on 127.0.0.1:",
+            "PLC serving OPC UA on opc.tcp://127.0.0.1:",
+        ],
+        Duration::from_secs(20),
+    )?;
+    let mb_address = format!("127.0.0.1:{}", ports[0]);
+    let ua_address = format!("opc.tcp://127.0.0.1:{}/", ports[1]);
     let mut bridges = Vec::new();
-    for (source, map) in [
-        ("modbus", bridge_maps[0]),
-        ("opcua", bridge_maps[1]),
-        ("opcua", bridge_maps[2]),
+    for (source, robot, address, mode) in [
+        ("modbus", MB, &mb_address, None),
+        ("opcua", UA, &ua_address, None),
+        ("opcua", UAS, &ua_address, Some("subscribe")),
     ] {
+        let src = if source == "modbus" {
+            plc_maps[0]
+        } else {
+            plc_maps[1]
+        };
+        let map = mapping_for(src, tmp, robot, address, mode)?;
         let mut a = vec![
             "--source".into(),
             source.into(),

@@ -20,7 +20,7 @@ use meshlink::{machine, ZenohArgs};
 use protocol::keys;
 use protocol::messages::twin::TwinStats;
 
-use super::telemetry::{free_port, spawn, Child};
+use super::telemetry::{spawn, spawn_on_port0, Child, LISTENING};
 
 /// `twinctl bench shard`
 #[derive(Debug, clap::Args)]
@@ -106,19 +106,26 @@ async fn one_run(
     args: &ShardArgs,
     k: usize,
 ) -> anyhow::Result<(Vec<Row>, f64, Option<Duration>)> {
-    let first = format!("tcp/127.0.0.1:{}", free_port()?);
-    let mut twins: Vec<Child> = Vec::new();
-    for i in 1..=k {
-        let mut a = vec![
+    let shard = |i: usize| {
+        vec![
             "--shard".to_owned(),
             "--instance".into(),
             format!("shard-{i}"),
-        ];
-        if i == 1 {
-            a.extend(["--listen".into(), first.clone()]);
-        } else {
-            a.extend(["--connect".into(), first.clone()]);
-        }
+        ]
+    };
+    let mut a = shard(1);
+    a.extend(["--listen".into(), "tcp/127.0.0.1:0".into()]);
+    let (twin, port) = spawn_on_port0(
+        &dir.join("twin-core"),
+        &a,
+        &[LISTENING],
+        Duration::from_secs(20),
+    )?;
+    let first = format!("tcp/127.0.0.1:{}", port[0]);
+    let mut twins: Vec<Child> = vec![twin];
+    for i in 2..=k {
+        let mut a = shard(i);
+        a.extend(["--connect".into(), first.clone()]);
         twins.push(spawn(&dir.join("twin-core"), &a)?);
     }
     let session = meshlink::open_session(&ZenohArgs::connect_to(&first)).await?;

@@ -66,10 +66,86 @@ impl Drop for Child {
     }
 }
 
-pub(super) fn free_port() -> anyhow::Result<u16> {
-    Ok(std::net::TcpListener::bind("127.0.0.1:0")?
-        .local_addr()?
-        .port())
+/// The marker of the Zenoh listener's log line (`meshlink::open_session`).
+pub(super) const LISTENING: &str = "listening on tcp/127.0.0.1:";
+
+/// Spawns `exe` with its listeners on port 0 (the listeners choose their ports, so no other
+/// process can take them between a probe and the bind) and reads the port after each of
+/// `markers` from its log; fails after `timeout`, or when it exits first, naming the marker.
+/// Its stderr is drained for as long as it runs.
+pub(super) fn spawn_on_port0(
+    exe: &std::path::Path,
+    args: &[String],
+    markers: &[&str],
+    timeout: Duration,
+) -> anyhow::Result<(Child, Vec<u16>)> {
+    use std::io::BufRead as _;
+    if !exe.exists() {
+        bail!(
+            "{} not found; build every binary first: cargo build --release --workspace",
+            exe.display()
+        );
+    }
+    let mut child = std::process::Command::new(exe)
+        .args(args)
+        .env(
+            "RUST_LOG",
+            "warn,meshlink=info,edge_agent::bridge::plc=info",
+        )
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .with_context(|| format!("starting {}", exe.display()))?;
+    let stderr = child.stderr.take().context("no stderr")?;
+    let child = Child(child);
+    let (tx, rx) = std::sync::mpsc::channel::<String>();
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stderr)
+            .lines()
+            .map_while(Result::ok)
+        {
+            // After the ports are read nobody listens: the rest is drained.
+            let _ = tx.send(line);
+        }
+    });
+    let name = exe.file_name().unwrap_or_default().to_string_lossy();
+    let deadline = Instant::now() + timeout;
+    let mut ports: Vec<Option<u16>> = vec![None; markers.len()];
+    while ports.iter().any(Option::is_none) {
+        let left = deadline.saturating_duration_since(Instant::now());
+        let line = match rx.recv_timeout(left) {
+            Ok(line) => line,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                bail!(
+                    "{name} logged no `{}` within {timeout:?}",
+                    missing(markers, &ports)
+                )
+            }
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                bail!(
+                    "{name} exited before logging `{}`",
+                    missing(markers, &ports)
+                )
+            }
+        };
+        for (m, port) in markers.iter().zip(ports.iter_mut()) {
+            if port.is_none() {
+                *port = line.split(m).nth(1).and_then(|rest| {
+                    let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
+                    digits.parse().ok()
+                });
+            }
+        }
+    }
+    Ok((child, ports.into_iter().flatten().collect()))
+}
+
+fn missing<'a>(markers: &[&'a str], ports: &[Option<u16>]) -> &'a str {
+    markers
+        .iter()
+        .zip(ports)
+        .find(|(_, p)| p.is_none())
+        .map_or("", |(m, _)| m)
 }
 
 pub(super) fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
@@ -88,17 +164,20 @@ pub(super) fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Ch
     Ok(Child(child))
 }
 
-/// A twin-core process (instance `bench-twin`) listening on `endpoint`.
-fn spawn_twin(dir: &std::path::Path, endpoint: &str) -> anyhow::Result<Child> {
-    spawn(
+/// A twin-core process (instance `bench-twin`) and the endpoint its listener got.
+fn spawn_twin(dir: &std::path::Path) -> anyhow::Result<(Child, String)> {
+    let (child, ports) = spawn_on_port0(
         &dir.join("twin-core"),
         &[
             "--instance".into(),
             "bench-twin".into(),
             "--listen".into(),
-            endpoint.to_owned(),
+            "tcp/127.0.0.1:0".into(),
         ],
-    )
+        &[LISTENING],
+        Duration::from_secs(20),
+    )?;
+    Ok((child, format!("tcp/127.0.0.1:{}", ports[0])))
 }
 
 /// A twin-core process of its own, and a session connected to it.
@@ -110,8 +189,7 @@ pub(super) struct FreshTwin {
 
 impl FreshTwin {
     pub(super) async fn start(dir: &std::path::Path) -> anyhow::Result<Self> {
-        let endpoint = format!("tcp/127.0.0.1:{}", free_port()?);
-        let child = spawn_twin(dir, &endpoint)?;
+        let (child, endpoint) = spawn_twin(dir)?;
         let session = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
         let deadline = Instant::now() + Duration::from_secs(20);
         while twin_stats(&session, false).await.is_err() {
@@ -312,20 +390,19 @@ async fn latency_phase(
     dir: &std::path::Path,
     args: &TelemetryArgs,
 ) -> anyhow::Result<String> {
-    let (twin_port, sink_port) = (free_port()?, free_port()?);
-    let twin_ep = format!("tcp/127.0.0.1:{twin_port}");
-    let sink_ep = format!("tcp/127.0.0.1:{sink_port}");
-    let _twin = spawn_twin(dir, &twin_ep)?;
-    let _sink = spawn(
+    let (_twin, twin_ep) = spawn_twin(dir)?;
+    let (_sink, sink_port) = spawn_on_port0(
         exe,
         &[
             "--listen".into(),
-            sink_ep.clone(),
+            "tcp/127.0.0.1:0".into(),
             "bench".into(),
             "sink".into(),
         ],
+        &[LISTENING],
+        Duration::from_secs(20),
     )?;
-    tokio::time::sleep(Duration::from_millis(500)).await;
+    let sink_ep = format!("tcp/127.0.0.1:{}", sink_port[0]);
     let session = meshlink::open_session(&ZenohArgs {
         connect: vec![twin_ep, sink_ep],
         ..ZenohArgs::default()
