@@ -25,6 +25,7 @@ use meshlink::{machine, TypedPublisher};
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, EStop, JointTrajectory, TrajectoryPoint};
 use protocol::messages::telemetry::{Event, Stream};
+use protocol::codes::EventCode;
 use protocol::RobotKind;
 use tokio::sync::mpsc;
 
@@ -68,7 +69,7 @@ fn quantile(v: &mut [f64], p: f64) -> f64 {
 /// Waits for the target's event `code` (about `subject`, if given).
 async fn wait_event(
     rx: &mut mpsc::UnboundedReceiver<(Event, u64, u64)>,
-    code: &str,
+    code: EventCode,
     subject: Option<&str>,
 ) -> anyhow::Result<(u64, u64)> {
     let deadline = tokio::time::Instant::now() + Duration::from_secs(5);
@@ -104,7 +105,7 @@ async fn measure(
                 reason: "bench".into(),
             })
             .await?;
-        let (src, rcv) = wait_event(rx, "estop.engaged", None).await?;
+        let (src, rcv) = wait_event(rx, EventCode::EstopEngaged, None).await?;
         e.one_way.push(src.saturating_sub(t0) as f64 * 1e-6);
         e.round_trip.push(rcv.saturating_sub(t0) as f64 * 1e-6);
         estop
@@ -114,7 +115,7 @@ async fn measure(
                 reason: "bench".into(),
             })
             .await?;
-        wait_event(rx, "estop.released", None).await?;
+        wait_event(rx, EventCode::EstopReleased, None).await?;
         // A short trajectory to home.
         let id = format!("bench-{label}-{i}");
         let t0 = now_hlc_ns(session);
@@ -129,10 +130,10 @@ async fn measure(
             }],
         })
         .await?;
-        let (src, rcv) = wait_event(rx, "trajectory.accepted", Some(&id)).await?;
+        let (src, rcv) = wait_event(rx, EventCode::TrajectoryAccepted, Some(&id)).await?;
         t.one_way.push(src.saturating_sub(t0) as f64 * 1e-6);
         t.round_trip.push(rcv.saturating_sub(t0) as f64 * 1e-6);
-        wait_event(rx, "trajectory.completed", Some(&id)).await?;
+        wait_event(rx, EventCode::TrajectoryCompleted, Some(&id)).await?;
         if (i + 1) % 50 == 0 {
             eprintln!("{label}: {}/{samples}", i + 1);
         }
