@@ -103,6 +103,21 @@ impl Controller {
     pub fn new(robot: &str, kind: RobotKind, params: EmulatorParams, seed: u64) -> Self {
         let description = kind.description();
         let home = description.home();
+        let mut rng = StdRng::seed_from_u64(seed);
+        let drive = description.mobile_base.clone().map(|b| {
+            let mut d = DriveEmulator::new(
+                b,
+                params.drive,
+                Pose2D {
+                    x: 1.0,
+                    y: 1.0,
+                    heading: 0.0,
+                },
+            );
+            // This robot's own tolerances, from its seed.
+            d.vary_unit(&mut rng);
+            d
+        });
         Self {
             robot: robot.to_owned(),
             description,
@@ -115,23 +130,13 @@ impl Controller {
                 .gripper
                 .clone()
                 .map(|g| GripperEmulator::new(g, params.gripper)),
-            drive: description.mobile_base.clone().map(|b| {
-                DriveEmulator::new(
-                    b,
-                    params.drive,
-                    Pose2D {
-                        x: 1.0,
-                        y: 1.0,
-                        heading: 0.0,
-                    },
-                )
-            }),
+            drive,
             active: None,
             last: None,
             seen_ids: HashSet::new(),
             seen_order: VecDeque::new(),
             tick: 0,
-            rng: StdRng::seed_from_u64(seed),
+            rng,
             faults: Vec::new(),
             events: Vec::new(),
             status_changed: true,
@@ -430,12 +435,24 @@ impl Controller {
                 None,
             );
         };
-        d.set_fault(f.fault, f.severity);
-        let condition = f.condition.map(|c| {
+        if let Some(c) = f.condition {
             d.set_condition(c.payload_kg, c.slope_deg);
+        }
+        match f.episode {
+            Some(e) => d.start_episode(f.fault, f.severity, e),
+            None => d.set_fault(f.fault, f.severity),
+        }
+        let motor = d.fault_motor();
+        let condition = f.condition.map(|c| {
             format!(
                 ", payload {:.1} kg, slope {:.1} degrees",
                 c.payload_kg, c.slope_deg
+            )
+        });
+        let episode = f.episode.map(|e| {
+            format!(
+                ", bench episode {} (onset {:.2} s, duty {:.2}, {:.2} m/s +- {:.2}, {:.2} rad/s)",
+                e.id, e.onset_s, e.duty, e.speed_m_s, e.sweep_m_s, e.angular_rad_s
             )
         });
         let code = format!("{:?}", f.fault);
@@ -448,9 +465,10 @@ impl Controller {
             Severity::Info,
             EventCode::FaultInjected,
             format!(
-                "drive fault {code} injected at severity {:.2}{} by {}",
+                "drive fault {code} injected at severity {:.2} on motor {motor}{}{} by {}",
                 f.severity,
                 condition.unwrap_or_default(),
+                episode.unwrap_or_default(),
                 f.header.issuer
             ),
             None,

@@ -19,6 +19,7 @@ use zenoh::Session;
 
 use crate::config::AgentConfig;
 use crate::controller::{Controller, Incoming, TickOutput};
+use crate::emulator::drive::DriveReading;
 
 /// Physics steps a robot may take in one loop iteration to catch up with wall time.
 pub const MAX_CATCH_UP: u64 = 10;
@@ -201,8 +202,13 @@ impl RobotNode {
         self.handle_commands();
         let mut out = self.controller.step(dt);
         for _ in 1..steps {
-            // A localisation fix of a step caught up on is published with the last one.
-            let fix = out.drive.as_ref().and_then(|d| d.fix);
+            // A localisation fix of a step caught up on is published with the last one; a
+            // bench episode's sample is published for every step (a data set is made of them).
+            let caught_up = out.drive.take();
+            let fix = caught_up.as_ref().and_then(|d| d.fix);
+            if let Some(r) = caught_up.filter(|r| r.bench.is_some()) {
+                self.publish_drive(DriveReading { fix: None, ..r }).await?;
+            }
             out = self.controller.step(dt);
             if let Some(d) = &mut out.drive {
                 d.fix = d.fix.or(fix);
@@ -246,18 +252,26 @@ impl RobotNode {
             };
             p.put(&doc).await?;
         }
-        if let (Some(p), Some(r)) = (&self.drive, drive) {
-            let doc = DriveState {
-                header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Drive]),
-                motors: r.motors,
-                pose: r.pose,
-                twist: r.twist,
-                command_stamp_ns: r.command_stamp_ns,
-                fix: r.fix,
-            };
-            p.put(&doc).await?;
+        if let Some(r) = drive {
+            self.publish_drive(r).await?;
         }
         self.publish_events(dt, status_due).await
+    }
+
+    async fn publish_drive(&mut self, r: DriveReading) -> Result<(), LinkError> {
+        let Some(p) = &self.drive else {
+            return Ok(());
+        };
+        let doc = DriveState {
+            header: next_header(&self.controller, self.kind, &mut self.seqs[Stream::Drive]),
+            motors: r.motors,
+            pose: r.pose,
+            twist: r.twist,
+            command_stamp_ns: r.command_stamp_ns,
+            fix: r.fix,
+            bench: r.bench,
+        };
+        p.put(&doc).await
     }
 
     /// Hands every queued command to the controller (commands are handled as they arrive,

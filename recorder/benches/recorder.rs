@@ -70,6 +70,7 @@ fn drive(robot: &str, seq: u64) -> Vec<u8> {
         },
         command_stamp_ns: None,
         fix: None,
+        bench: None,
     })
     .unwrap_or_default()
 }

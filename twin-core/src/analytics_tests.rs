@@ -103,6 +103,7 @@ fn a_window_at_rest_is_not_moving_and_a_driving_one_is() {
                 twist: protocol::messages::telemetry::Twist::default(),
                 command_stamp_ns: None,
                 fix: None,
+                bench: None,
             });
         }
         w

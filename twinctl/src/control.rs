@@ -461,6 +461,7 @@ pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
                 slope_deg: args.slope_deg.unwrap_or(0.0),
             }
         }),
+        episode: None,
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
     send_checked(ctx, &args.robot, doc.into(), None).await

@@ -8,22 +8,37 @@
 //! AMCL-like fix of the true pose with Gaussian noise, `DriveState::fix`), which the twin fuses
 //! with its dead reckoning.
 //!
-//! Injected faults (seed 001 Table 1; `severity` 0..=1 scales every effect, 0.1 is incipient):
-//! * F1, early bearing wear of the front-left motor: extra friction current and a current
-//!   ripple at the bearing's outer-race defect frequency `BPFO = n/2 (1 - d/D) f_r` (8 balls,
-//!   `d/D = 0.25`: 3.0 times the motor shaft frequency).
-//! * F2, a partly broken tooth of the front-right reducer's 20-tooth pinion: a current impulse
-//!   once per pinion revolution, which puts sidebands `f_mesh +- f_r` around the gear-mesh
-//!   frequency.
-//! * F3, one phase of the rear-right motor driver open: two phases carry the torque, the
+//! Injected faults (seed 001 Table 1; `severity` 0..=1 scales every effect, 0.1 is incipient).
+//! Each hits one motor: on the test bench the episode names it (`BenchEpisode::motor`), else
+//! the motor of Table 1's description below. On the bench a fault also starts at the episode's
+//! onset, and the intermittent ones (F3, F5) come and go in bursts (`BenchEpisode::duty`).
+//! * F1, early bearing wear (front-left): extra friction current and a current ripple at the
+//!   bearing's outer-race defect frequency `BPFO = n/2 (1 - d/D) f_r` (8 balls, `d/D = 0.25`:
+//!   3.0 times the motor shaft frequency).
+//! * F2, a partly broken tooth of the reducer's 20-tooth pinion (front-right): a current
+//!   impulse once per pinion revolution, which puts sidebands `f_mesh +- f_r` around the
+//!   gear-mesh frequency.
+//! * F3, one phase of the motor driver open (rear-right): two phases carry the torque, the
 //!   current rises by up to half, with a ripple at twice the electrical frequency (4 pole
-//!   pairs).
-//! * F4, pressure loss of the left tyres: their rolling radius shrinks by up to 4 % (the base
-//!   covers less ground on the left and yaws towards it) and their rolling resistance grows by
-//!   up to 80 % (more current on the left motors).
-//! * F5, intermittent signal loss of the rear-left encoder: bursts of 2-6 control ticks (each
-//!   tick starts one with probability `0.2 severity`) in which its count freezes and its speed
-//!   reads zero.
+//!   pairs); a loose connection, so it is intermittent.
+//! * F4, pressure loss of one tyre (front-left): its rolling radius shrinks by up to 4 % (its
+//!   side covers less ground, the base yaws towards it) and its rolling resistance grows by up
+//!   to 80 % (more current on its motor).
+//! * F5, intermittent signal loss of one encoder (rear-left): in bursts, a share of its edges
+//!   (20 % incipient, all at full severity) is lost, so its count falls behind and the speed
+//!   read from it is low.
+//!
+//! Sensors, as a motor controller's: the current through a 12-bit converter over +-10 A
+//! (4.9 mA steps) with noise, the PWM ripple aliased by the 50 Hz sampling, an offset and a gain
+//! error; the terminal voltage through a 12-bit converter over +-50 V with noise and an offset;
+//! the wheel speed from the encoder count's change over the tick (quantised to one count).
+//!
+//! Run-to-run variation: every robot is a unit of its own (motor constants, winding resistance,
+//! no-load current and gearbox efficiency within their tolerances, drawn from the agent's seed),
+//! and every bench episode draws the floor's rolling resistance, the motors' temperature
+//! (winding resistance, magnet strength, grease friction), the battery voltage (PWM ripple), an
+//! extra payload, the sensors' offsets and gains and the robot's heading. These move every signal
+//! more than an incipient fault does.
 //!
 //! Bench conditions (`FaultCommand::condition`): a payload adds to the mass in every force
 //! below; on a slope rising along the world x axis the robot climbs the grade
@@ -37,10 +52,11 @@
 //! the two sides); the motor current is `tau_motor / K_t + I_0` with
 //! `tau_motor = F r / (G eta)`, and the terminal voltage `K_e omega_motor + I R`.
 
-use protocol::messages::command::DriveFault;
-use protocol::messages::telemetry::{MotorState, Pose2D, PoseFix, Twist};
+use protocol::messages::command::{BenchEpisode, DriveFault};
+use protocol::messages::telemetry::{BenchTick, MotorState, Pose2D, PoseFix, Twist};
 use protocol::robots::MobileBaseSpec;
-use rand::Rng;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
 use rand_distr::{Distribution, Normal};
 
 const GRAVITY: f64 = 9.81;
@@ -50,28 +66,37 @@ const GRAVITY: f64 = 9.81;
 pub struct DriveParams {
     /// Payload carried, kg.
     pub payload_kg: f64,
-    /// Rolling-resistance coefficient.
+    /// Rolling-resistance coefficient (nominal; a bench episode draws the floor's).
     pub rolling_resistance: f64,
     /// Skid-steer turning-resistance coefficient.
     pub turn_resistance: f64,
-    /// Gearbox efficiency.
+    /// Gearbox efficiency (nominal).
     pub gear_efficiency: f64,
-    /// Motor torque constant, N·m/A (= back-EMF constant, V·s/rad).
+    /// Motor torque constant, N·m/A (= back-EMF constant, V·s/rad), nominal at 25 °C.
     pub k_t: f64,
-    /// Winding resistance, ohm.
+    /// Winding resistance, ohm, nominal at 25 °C.
     pub winding_ohm: f64,
-    /// No-load current, A.
+    /// No-load current, A, nominal at 25 °C.
     pub no_load_a: f64,
-    /// Supply voltage, V.
+    /// Supply voltage, V (nominal; a bench episode draws the battery's).
     pub supply_v: f64,
     /// Encoder counts per motor revolution (after quadrature).
     pub encoder_cpr: f64,
     /// Yaw acceleration limit, rad/s².
     pub max_yaw_acceleration: f64,
-    /// Standard deviation of the current reading, A.
+    /// Standard deviation of the current reading's noise, A.
     pub current_noise_a: f64,
-    /// Standard deviation of the voltage reading, V.
+    /// The current converter's step, A (12 bits over +-10 A).
+    pub current_lsb_a: f64,
+    /// Amplitude of the PWM ripple in the current reading at the nominal supply, A.
+    pub pwm_ripple_a: f64,
+    /// Standard deviation of the voltage reading's noise, V.
     pub voltage_noise_v: f64,
+    /// The voltage converter's step, V (12 bits over +-50 V).
+    pub voltage_lsb_v: f64,
+    /// Draw the robot's unit tolerances and each episode's variation (false: the nominal
+    /// robot, no sensor offsets; for tests of the physics alone).
+    pub variation: bool,
     /// Longitudinal tyre slip: the base moves this fraction less than its wheels roll.
     pub slip_longitudinal: f64,
     /// Skid in turns: the base yaws this fraction less than the wheels' kinematic yaw rate per
@@ -99,7 +124,11 @@ impl Default for DriveParams {
             encoder_cpr: 4096.0,
             max_yaw_acceleration: 6.0,
             current_noise_a: 0.02,
+            current_lsb_a: 20.0 / 4096.0,
+            pwm_ripple_a: 0.03,
             voltage_noise_v: 0.05,
+            voltage_lsb_v: 100.0 / 4096.0,
+            variation: true,
             slip_longitudinal: 0.002,
             slip_yaw_per_m_s2: 0.03,
             // An AMCL-like localisation on a mapped floor: 5 Hz, 2 cm, 0.6 degrees.
@@ -110,12 +139,136 @@ impl Default for DriveParams {
     }
 }
 
+/// One motor of this robot unit: its constants relative to the nominal ones.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct MotorUnit {
+    k_t: f64,
+    winding: f64,
+    no_load: f64,
+    efficiency: f64,
+}
+
+impl MotorUnit {
+    const NOMINAL: Self = Self {
+        k_t: 1.0,
+        winding: 1.0,
+        no_load: 1.0,
+        efficiency: 1.0,
+    };
+}
+
+/// What a bench episode (or, outside the bench, the robot's start) draws: the floor, the
+/// motors' temperature, the battery, an extra payload and the sensors' offsets and gains.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Environment {
+    rolling_resistance: f64,
+    temperature_c: f64,
+    supply_v: f64,
+    extra_payload_kg: f64,
+    current_offset_a: [f64; 4],
+    current_gain: [f64; 4],
+    voltage_offset_v: [f64; 4],
+    /// Aliased PWM ripple: frequency (fraction of the sampling rate) and phase per motor.
+    ripple: [(f64, f64); 4],
+}
+
+impl Environment {
+    fn nominal(p: &DriveParams) -> Self {
+        Self {
+            rolling_resistance: p.rolling_resistance,
+            temperature_c: 25.0,
+            supply_v: p.supply_v,
+            extra_payload_kg: 0.0,
+            current_offset_a: [0.0; 4],
+            current_gain: [1.0; 4],
+            voltage_offset_v: [0.0; 4],
+            ripple: [(0.23, 0.0), (0.31, 1.0), (0.37, 2.0), (0.41, 3.0)],
+        }
+    }
+
+    fn draw(p: &DriveParams, rng: &mut impl Rng) -> Self {
+        let mut e = Self::nominal(p);
+        if !p.variation {
+            return e;
+        }
+        let normal = |rng: &mut dyn rand::RngCore, sd: f64| {
+            Normal::new(0.0, sd).map_or(0.0, |n| n.sample(rng))
+        };
+        e.rolling_resistance = rng.random_range(0.015..0.05);
+        e.temperature_c = rng.random_range(5.0..45.0);
+        e.supply_v = rng.random_range(21.5..26.5);
+        e.extra_payload_kg = rng.random_range(0.0..3.0);
+        for m in 0..4 {
+            e.current_offset_a[m] = normal(rng, 0.03);
+            e.current_gain[m] = 1.0 + normal(rng, 0.02);
+            e.voltage_offset_v[m] = normal(rng, 0.08);
+            e.ripple[m] = (
+                rng.random_range(0.05..0.5),
+                rng.random_range(0.0..std::f64::consts::TAU),
+            );
+        }
+        e
+    }
+}
+
+/// The fault's presence over time: its onset and, for the intermittent ones, bursts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Presence {
+    onset_s: f64,
+    duty: f64,
+    on: bool,
+}
+
+impl Presence {
+    /// Mean length of a burst, s.
+    const BURST_S: f64 = 0.25;
+
+    fn always() -> Self {
+        Self {
+            onset_s: 0.0,
+            duty: 1.0,
+            on: true,
+        }
+    }
+
+    /// Advances by `dt` at episode time `t`; whether the fault is present now.
+    fn step(&mut self, t: f64, dt: f64, rng: &mut impl Rng) -> bool {
+        if t < self.onset_s {
+            return false;
+        }
+        if self.duty >= 1.0 {
+            return true;
+        }
+        // A two-state Markov chain whose stationary share of "on" is the duty.
+        let off_rate = dt / Self::BURST_S;
+        let on_rate = off_rate * self.duty / (1.0 - self.duty);
+        let flip = if self.on { off_rate } else { on_rate };
+        if rng.random::<f64>() < flip.min(1.0) {
+            self.on = !self.on;
+        }
+        self.on
+    }
+}
+
+/// A running bench episode.
+#[derive(Debug, Clone)]
+struct Episode {
+    spec: BenchEpisode,
+    rng: StdRng,
+    clock_s: f64,
+    ticks: u64,
+    /// The episode drives `spec`'s motion until a twist command takes over.
+    driving: bool,
+}
+
 /// The emulated drive.
 #[derive(Debug, Clone)]
 pub struct DriveEmulator {
     base: MobileBaseSpec,
     drive: kinematics::diff_drive::DiffDrive,
     params: DriveParams,
+    unit: [MotorUnit; 4],
+    env: Environment,
     command: Twist,
     command_expires_s: f64,
     clock_s: f64,
@@ -123,16 +276,20 @@ pub struct DriveEmulator {
     accel: (f64, f64),
     pose: Pose2D,
     motor_angle: [f64; 4],
+    /// Encoder counts as read (F5 loses some).
+    counts: [i64; 4],
+    /// F5's lost edges, fractional part carried.
+    lost: f64,
     command_stamp_ns: Option<u64>,
     fault: DriveFault,
     severity: f64,
+    fault_motor: usize,
+    presence: Presence,
     /// Ground slope (rad), rising along the world x axis.
     slope_rad: f64,
-    /// Ticks of encoder signal loss left (F5).
-    dropout: u32,
-    frozen_count: i64,
     /// Clock time of the next localisation fix, s.
     next_fix_s: f64,
+    episode: Option<Episode>,
 }
 
 /// One drive reading.
@@ -150,10 +307,23 @@ pub struct DriveReading {
     pub command_stamp_ns: Option<u64>,
     /// The localisation fix taken in this step, if one was.
     pub fix: Option<PoseFix>,
+    /// The bench episode and its tick, while one runs.
+    pub bench: Option<BenchTick>,
+}
+
+/// The motor a fault hits outside the bench (seed 001 Table 1's description).
+#[must_use]
+pub fn table1_motor(fault: DriveFault) -> usize {
+    match fault {
+        DriveFault::F0 | DriveFault::F1 | DriveFault::F4 => 0,
+        DriveFault::F2 => 2,
+        DriveFault::F3 => 3,
+        DriveFault::F5 => 1,
+    }
 }
 
 impl DriveEmulator {
-    /// A base at rest at `pose`.
+    /// A nominal base at rest at `pose` (see [`DriveEmulator::vary_unit`]).
     #[must_use]
     pub fn new(base: MobileBaseSpec, params: DriveParams, pose: Pose2D) -> Self {
         Self {
@@ -163,6 +333,8 @@ impl DriveEmulator {
             ),
             base,
             params,
+            unit: [MotorUnit::NOMINAL; 4],
+            env: Environment::nominal(&params),
             command: Twist::default(),
             command_expires_s: 0.0,
             clock_s: 0.0,
@@ -170,17 +342,40 @@ impl DriveEmulator {
             accel: (0.0, 0.0),
             pose,
             motor_angle: [0.0; 4],
+            counts: [0; 4],
+            lost: 0.0,
             command_stamp_ns: None,
             fault: DriveFault::F0,
             severity: 0.0,
+            fault_motor: 0,
+            presence: Presence::always(),
             slope_rad: 0.0,
-            dropout: 0,
-            frozen_count: 0,
             next_fix_s: 0.0,
+            episode: None,
         }
     }
 
-    /// Injects a drive fault (`F0` clears it) at `severity` in `0..=1`.
+    /// Makes this robot a unit of its own: its motors' constants within their tolerances (torque
+    /// constant +-3 %, winding +-5 %, no-load current +-15 %, gearbox efficiency +-2 %) and
+    /// a first environment, drawn from `rng` (nothing when `variation` is off).
+    pub fn vary_unit(&mut self, rng: &mut impl Rng) {
+        if !self.params.variation {
+            return;
+        }
+        for u in &mut self.unit {
+            let mut n = |sd: f64| 1.0 + Normal::new(0.0, sd).map_or(0.0, |d| d.sample(rng));
+            *u = MotorUnit {
+                k_t: n(0.015),
+                winding: n(0.025),
+                no_load: n(0.075),
+                efficiency: n(0.01),
+            };
+        }
+        self.env = Environment::draw(&self.params, rng);
+    }
+
+    /// Injects a drive fault (`F0` clears it) at `severity` in `0..=1`, on its Table 1 motor,
+    /// present at once (F5 in bursts a third of the time). Ends a bench episode.
     pub fn set_fault(&mut self, fault: DriveFault, severity: f64) {
         self.fault = fault;
         self.severity = if fault == DriveFault::F0 {
@@ -188,7 +383,54 @@ impl DriveEmulator {
         } else {
             severity.clamp(0.0, 1.0)
         };
-        self.dropout = 0;
+        self.fault_motor = table1_motor(fault);
+        self.presence = Presence {
+            duty: if fault == DriveFault::F5 { 0.3 } else { 1.0 },
+            ..Presence::always()
+        };
+        self.episode = None;
+    }
+
+    /// Starts a bench episode: the fault on the episode's motor from its onset, the physics
+    /// restarted from the episode's seed (environment, heading, motor angles, noise), the base
+    /// already at the episode's initial speed and driving its motion by itself.
+    pub fn start_episode(&mut self, fault: DriveFault, severity: f64, spec: BenchEpisode) {
+        self.set_fault(fault, severity);
+        let mut rng = StdRng::seed_from_u64(spec.seed);
+        self.env = Environment::draw(&self.params, &mut rng);
+        self.fault_motor = usize::from(spec.motor.min(3));
+        self.presence = Presence {
+            onset_s: spec.onset_s,
+            duty: spec.duty,
+            on: rng.random::<f64>() < spec.duty,
+        };
+        self.pose = Pose2D {
+            x: 0.0,
+            y: 0.0,
+            heading: rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+        };
+        for a in &mut self.motor_angle {
+            *a = rng.random_range(0.0..std::f64::consts::TAU);
+        }
+        self.counts = self.true_counts();
+        self.lost = 0.0;
+        // The episode's clock: the PWM ripple's phase, the fixes and the fault's onset.
+        self.clock_s = 0.0;
+        self.next_fix_s = 0.0;
+        self.twist = self.limited(Twist {
+            linear: spec.speed_m_s,
+            angular: spec.angular_rad_s,
+        });
+        self.accel = (0.0, 0.0);
+        self.command = self.twist;
+        self.command_expires_s = f64::INFINITY;
+        self.episode = Some(Episode {
+            spec,
+            rng,
+            clock_s: 0.0,
+            ticks: 0,
+            driving: true,
+        });
     }
 
     /// Sets the bench condition: the payload carried (kg) and the ground slope (degrees).
@@ -209,26 +451,47 @@ impl DriveEmulator {
         (self.fault, self.severity)
     }
 
+    /// The motor the fault hits.
+    #[must_use]
+    pub fn fault_motor(&self) -> usize {
+        self.fault_motor
+    }
+
     /// Remembers the emission stamp of the twist command in effect (echoed in readings, so the
     /// twin can measure command-to-mirror latency).
     pub fn set_command_stamp(&mut self, stamp_ns: u64) {
         self.command_stamp_ns = Some(stamp_ns);
     }
 
-    /// Commands a twist, held for `timeout_s` unless a newer one arrives.
+    /// Commands a twist, held for `timeout_s` unless a newer one arrives; a bench episode's
+    /// own motion stops (its fault and stamps go on).
     pub fn command(&mut self, linear: f64, angular: f64, timeout_s: f64) {
+        if let Some(e) = &mut self.episode {
+            e.driving = false;
+        }
+        self.set_twist(linear, angular, self.clock_s + timeout_s);
+    }
+
+    fn set_twist(&mut self, linear: f64, angular: f64, expires_s: f64) {
         let wanted = Twist {
             linear: linear.clamp(-self.base.max_speed_m_s, self.base.max_speed_m_s),
             angular: angular.clamp(-self.base.max_yaw_rate_rad_s, self.base.max_yaw_rate_rad_s),
         };
-        // Within the wheel speed limit, keeping the commanded curvature.
-        let (l, r, _) = self.drive.inverse_limited(wanted);
-        self.command = self.drive.forward(l, r);
-        self.command_expires_s = self.clock_s + timeout_s;
+        self.command = self.limited(wanted);
+        self.command_expires_s = expires_s;
     }
 
-    /// Stops the base at once (e-stop: motors short-braked).
+    /// `twist` within the wheel speed limit, keeping its curvature.
+    fn limited(&self, twist: Twist) -> Twist {
+        let (l, r, _) = self.drive.inverse_limited(twist);
+        self.drive.forward(l, r)
+    }
+
+    /// Stops the base at once (e-stop: motors short-braked); a bench episode's motion ends.
     pub fn halt(&mut self) {
+        if let Some(e) = &mut self.episode {
+            e.driving = false;
+        }
         self.command = Twist::default();
         self.twist = Twist::default();
         self.accel = (0.0, 0.0);
@@ -240,8 +503,36 @@ impl DriveEmulator {
         self.drive.inverse(twist)
     }
 
-    /// Advances by `dt` and returns a reading.
+    fn true_counts(&self) -> [i64; 4] {
+        self.motor_angle
+            .map(|a| (a / std::f64::consts::TAU * self.params.encoder_cpr).floor() as i64)
+    }
+
+    /// Advances by `dt` and returns a reading. A bench episode draws from its own seed;
+    /// otherwise `rng` is used.
     pub fn step(&mut self, dt: f64, rng: &mut impl Rng) -> DriveReading {
+        let Some(mut e) = self.episode.take() else {
+            let t = self.clock_s;
+            return self.physics(dt, t, rng);
+        };
+        if e.driving {
+            let s = e.spec;
+            let v = s.speed_m_s
+                + s.sweep_m_s * (std::f64::consts::TAU * e.clock_s / s.sweep_period_s).sin();
+            self.set_twist(v, s.angular_rad_s, f64::INFINITY);
+        }
+        let mut r = self.physics(dt, e.clock_s, &mut e.rng);
+        r.bench = Some(BenchTick {
+            episode: e.spec.id,
+            tick: e.ticks,
+        });
+        e.clock_s += dt;
+        e.ticks += 1;
+        self.episode = Some(e);
+        r
+    }
+
+    fn physics(&mut self, dt: f64, fault_clock_s: f64, rng: &mut impl Rng) -> DriveReading {
         self.clock_s += dt;
         let target = if self.clock_s > self.command_expires_s {
             Twist::default()
@@ -249,6 +540,7 @@ impl DriveEmulator {
             self.command
         };
         let p = self.params;
+        let env = self.env;
         let max_dv = self.base.max_acceleration_m_s2 * dt;
         let max_dw = p.max_yaw_acceleration * dt;
         let dv = (target.linear - self.twist.linear).clamp(-max_dv, max_dv);
@@ -258,18 +550,13 @@ impl DriveEmulator {
         let w_mid = self.twist.angular + dw / 2.0;
         self.twist.linear += dv;
         self.twist.angular += dw;
-        self.move_base(v_mid, w_mid, dt);
-        // F5: intermittent encoder signal loss on the rear-left motor.
-        if self.fault == DriveFault::F5
-            && self.dropout == 0
-            && rng.random::<f64>() < 0.2 * self.severity
-        {
-            self.dropout = rng.random_range(2..=6);
-        }
+        let present = self.fault != DriveFault::F0 && self.presence.step(fault_clock_s, dt, rng);
+        let s = if present { self.severity } else { 0.0 };
+        self.move_base(v_mid, w_mid, dt, s);
 
         let (wl, wr) = self.wheel_speeds(self.twist);
         let wheel_speeds = [wl, wl, wr, wr];
-        let mass = self.base.mass_kg + p.payload_kg;
+        let mass = self.base.mass_kg + p.payload_kg + env.extra_payload_kg;
         let r = self.base.wheel_radius_m;
         let g = self.base.gear_ratio;
         // Per-wheel longitudinal force: acceleration and rolling resistance shared by four
@@ -280,49 +567,59 @@ impl DriveEmulator {
             / 4.0
             * (self.twist.angular / 0.2).tanh();
         let yaw_moment = inertia_yaw * self.accel.1 + scrub_moment;
-        let side_force = yaw_moment / self.base.track_m / 2.0; // per wheel, + on the right
-                                                               // The grade climbed along the heading on the slope, and its force per wheel.
+        // Per wheel, + on the right.
+        let side_force = yaw_moment / self.base.track_m / 2.0;
+        // The grade climbed along the heading on the slope, and its force per wheel.
         let grade = (self.slope_rad.tan() * self.pose.heading.cos()).atan();
         let grade_force = mass * GRAVITY * grade.sin() / 4.0;
+        // Temperature: copper +0.39 %/K, magnets -0.12 %/K, grease friction -1 %/K.
+        let dtemp = env.temperature_c - 25.0;
         let noise_i = Normal::new(0.0, p.current_noise_a.max(0.0)).ok();
         let noise_v = Normal::new(0.0, p.voltage_noise_v.max(0.0)).ok();
+        let ripple_gain = env.supply_v / p.supply_v;
+        let before = self.true_counts();
         let mut motors = Vec::with_capacity(4);
         for (i, name) in self.base.motors.iter().enumerate().take(4) {
+            let u = self.unit[i];
+            let k_t = p.k_t * u.k_t * (1.0 - 0.0012 * dtemp);
+            let winding = p.winding_ohm * u.winding * (1.0 + 0.0039 * dtemp);
+            let no_load = p.no_load_a * u.no_load * (1.0 - 0.01 * dtemp).max(0.5);
+            let efficiency = (p.gear_efficiency * u.efficiency).min(0.98);
             let w = wheel_speeds[i];
             let mut rolling =
-                p.rolling_resistance * mass * GRAVITY * grade.cos() / 4.0 * (w / 0.5).tanh();
-            if self.fault == DriveFault::F4 && i < 2 {
-                rolling *= 1.0 + F4_ROLLING_GAIN * self.severity;
+                env.rolling_resistance * mass * GRAVITY * grade.cos() / 4.0 * (w / 0.5).tanh();
+            if self.fault == DriveFault::F4 && i == self.fault_motor {
+                rolling *= 1.0 + F4_ROLLING_GAIN * s;
             }
             let side = if i < 2 { -side_force } else { side_force };
             let force = mass * self.accel.0 / 4.0 + rolling + side + grade_force;
-            let torque_motor = force * r / (g * p.gear_efficiency);
+            let torque_motor = force * r / (g * efficiency);
             let omega_motor = w * g;
-            let mut current = torque_motor / p.k_t + p.no_load_a * (omega_motor / 10.0).tanh();
-            current += self.fault_current(i, current, self.motor_angle[i], omega_motor);
-            let voltage =
-                (p.k_t * omega_motor + current * p.winding_ohm).clamp(-p.supply_v, p.supply_v);
-            self.motor_angle[i] += omega_motor * dt;
-            let mut counts =
-                (self.motor_angle[i] / std::f64::consts::TAU * p.encoder_cpr).round() as i64;
-            let mut speed_reading = w;
-            if i == 1 && self.fault == DriveFault::F5 {
-                if self.dropout > 0 {
-                    counts = self.frozen_count;
-                    speed_reading = 0.0;
-                } else {
-                    self.frozen_count = counts;
-                }
+            let mut current = torque_motor / k_t + no_load * (omega_motor / 10.0).tanh();
+            if i == self.fault_motor {
+                current += fault_current(self.fault, s, current, self.motor_angle[i], omega_motor);
             }
+            let voltage =
+                (k_t * omega_motor + current * winding).clamp(-env.supply_v, env.supply_v);
+            self.motor_angle[i] += omega_motor * dt;
+            let (f, phase) = env.ripple[i];
+            let ripple = p.pwm_ripple_a
+                * ripple_gain
+                * (std::f64::consts::TAU * f * self.clock_s / dt + phase).sin();
+            let current_read = (current + ripple + noise_i.map_or(0.0, |n| n.sample(rng)))
+                * env.current_gain[i]
+                + env.current_offset_a[i];
+            let voltage_read =
+                voltage + env.voltage_offset_v[i] + noise_v.map_or(0.0, |n| n.sample(rng));
             motors.push(MotorState {
                 name: name.clone(),
-                current_a: current + noise_i.map_or(0.0, |n| n.sample(rng)),
-                voltage_v: voltage + noise_v.map_or(0.0, |n| n.sample(rng)),
-                wheel_speed_rad_s: speed_reading,
-                encoder_count: counts,
+                current_a: quantise(current_read, p.current_lsb_a, 10.0),
+                voltage_v: quantise(voltage_read, p.voltage_lsb_v, 50.0),
+                wheel_speed_rad_s: 0.0,
+                encoder_count: 0,
             });
         }
-        self.dropout = self.dropout.saturating_sub(1);
+        self.read_encoders(&before, &mut motors, s, dt);
         DriveReading {
             motors,
             pose: self.pose,
@@ -330,24 +627,58 @@ impl DriveEmulator {
             wheel_speeds,
             command_stamp_ns: self.command_stamp_ns,
             fix: self.fix(rng),
+            bench: None,
+        }
+    }
+
+    /// Encoders: each counts its motor's edges since `before`; F5 (at present severity `s`)
+    /// loses a share of one encoder's edges. The speed read is the count's change over `dt`.
+    fn read_encoders(&mut self, before: &[i64; 4], motors: &mut [MotorState], s: f64, dt: f64) {
+        let p = self.params;
+        let after = self.true_counts();
+        let to_wheel = std::f64::consts::TAU / (p.encoder_cpr * self.base.gear_ratio * dt);
+        for (i, m) in motors.iter_mut().enumerate() {
+            let mut delta = after[i] - before[i];
+            if self.fault == DriveFault::F5 && i == self.fault_motor && s > 0.0 {
+                let share = 0.2 + 0.8 * s;
+                self.lost += delta as f64 * share;
+                let whole = self.lost.trunc();
+                self.lost -= whole;
+                delta -= whole as i64;
+            }
+            self.counts[i] += delta;
+            m.encoder_count = self.counts[i];
+            m.wheel_speed_rad_s = delta as f64 * to_wheel;
         }
     }
 }
 
+/// A reading through a converter of step `lsb` saturating at `+-full`.
+fn quantise(x: f64, lsb: f64, full: f64) -> f64 {
+    if lsb <= 0.0 {
+        return x.clamp(-full, full);
+    }
+    ((x.clamp(-full, full) / lsb).round() * lsb).clamp(-full, full)
+}
+
 impl DriveEmulator {
     /// Moves the base by the twist the wheels roll at, with the tyres' slip (and F4's soft
-    /// tyres) over `dt`.
-    fn move_base(&mut self, v_mid: f64, w_mid: f64, dt: f64) {
+    /// tyre, at present severity `s`) over `dt`.
+    fn move_base(&mut self, v_mid: f64, w_mid: f64, dt: f64, s: f64) {
         // The wheels roll at the kinematic speeds of the twist (seed 001 eq. 6); the base moves
         // with the tyres' slip: a little less forward, and less yaw the harder it turns.
         let yaw_slip = (self.params.slip_yaw_per_m_s2 * (v_mid * w_mid).abs()).min(0.5);
-        // F4: the soft left tyres roll on a smaller radius, so the left side covers less
+        // F4: the soft tyre rolls on a smaller radius, so its side (two wheels) covers less
         // ground than its wheel speed says and the base yaws towards it.
-        let (v_eff, w_eff) = if self.fault == DriveFault::F4 {
-            let eps = F4_RADIUS_LOSS * self.severity;
+        let (v_eff, w_eff) = if self.fault == DriveFault::F4 && s > 0.0 {
+            let eps = F4_RADIUS_LOSS * s / 2.0;
             let half = self.base.track_m / 2.0;
-            let (vl, vr) = (v_mid - w_mid * half, v_mid + w_mid * half);
-            let vl = vl * (1.0 - eps);
+            let (mut vl, mut vr) = (v_mid - w_mid * half, v_mid + w_mid * half);
+            if self.fault_motor < 2 {
+                vl *= 1.0 - eps;
+            } else {
+                vr *= 1.0 - eps;
+            }
             (f64::midpoint(vl, vr), (vr - vl) / self.base.track_m)
         } else {
             (v_mid, w_mid)
@@ -382,38 +713,33 @@ impl DriveEmulator {
             sigma_heading_rad: p.fix_sigma_heading_rad,
         })
     }
+}
 
-    /// The extra current of motor `i` under the injected fault, A (see the module doc).
-    fn fault_current(&self, i: usize, current: f64, angle: f64, omega_motor: f64) -> f64 {
-        let s = self.severity;
-        if s <= 0.0 {
-            return 0.0;
+/// The extra current of the faulty motor at present severity `s`, A (see the module doc).
+fn fault_current(fault: DriveFault, s: f64, current: f64, angle: f64, omega_motor: f64) -> f64 {
+    if s <= 0.0 {
+        return 0.0;
+    }
+    match fault {
+        // F1, bearing: friction and the outer-race defect frequency
+        // BPFO = n/2 (1 - d/D) f_r = 3.0 f_r (8 balls, d/D = 0.25) in the current.
+        DriveFault::F1 => {
+            s * (F1_FRICTION_A * omega_motor.signum() + F1_RIPPLE_A * (BPFO_ORDER * angle).sin())
         }
-        match (self.fault, i) {
-            // F1, front-left bearing: friction and the outer-race defect frequency
-            // BPFO = n/2 (1 - d/D) f_r = 3.0 f_r (8 balls, d/D = 0.25) in the current.
-            (DriveFault::F1, 0) => {
-                s * (F1_FRICTION_A * omega_motor.signum()
-                    + F1_RIPPLE_A * (BPFO_ORDER * angle).sin())
-            }
-            // F2, front-right reducer: the broken tooth of the 20-tooth pinion hits once per
-            // pinion revolution (sidebands f_mesh +- f_r around the gear-mesh frequency).
-            (DriveFault::F2, 2) => {
-                let phase = (angle / std::f64::consts::TAU).rem_euclid(1.0);
-                s * F2_IMPULSE_A
-                    * (-((phase - 0.5) / 0.04).powi(2) / 2.0).exp()
-                    * omega_motor.signum()
-            }
-            // F3, rear-right driver with one phase open: two phases carry the torque (the
-            // current rises by half) with a ripple at twice the electrical frequency (4 pole
-            // pairs: 8 f_r).
-            (DriveFault::F3, 3) => {
-                s * current.abs().max(0.2)
-                    * (0.5 + 0.4 * (2.0 * POLE_PAIRS * angle).sin().abs())
-                    * current.signum()
-            }
-            _ => 0.0,
+        // F2, reducer: the broken tooth of the 20-tooth pinion hits once per pinion
+        // revolution (sidebands f_mesh +- f_r around the gear-mesh frequency).
+        DriveFault::F2 => {
+            let phase = (angle / std::f64::consts::TAU).rem_euclid(1.0);
+            s * F2_IMPULSE_A * (-((phase - 0.5) / 0.04).powi(2) / 2.0).exp() * omega_motor.signum()
         }
+        // F3, driver with one phase open: two phases carry the torque (the current rises by
+        // half) with a ripple at twice the electrical frequency (4 pole pairs: 8 f_r).
+        DriveFault::F3 => {
+            s * current.abs().max(0.2)
+                * (0.5 + 0.4 * (2.0 * POLE_PAIRS * angle).sin().abs())
+                * current.signum()
+        }
+        DriveFault::F0 | DriveFault::F4 | DriveFault::F5 => 0.0,
     }
 }
 
@@ -569,6 +895,127 @@ mod tests {
         assert!(up > 2.0 * flat, "{up} vs {flat}");
         assert!(down < 0.0, "downhill the motors brake: {down}");
         assert!((across - flat).abs() < 0.1 * flat, "{across} vs {flat}");
+    }
+
+    fn episode(id: u64, motor: u8, onset_s: f64, duty: f64) -> BenchEpisode {
+        BenchEpisode {
+            id,
+            seed: 40 + id,
+            motor,
+            onset_s,
+            duty,
+            speed_m_s: 0.6,
+            sweep_m_s: 0.2,
+            sweep_period_s: 3.0,
+            angular_rad_s: 0.0,
+        }
+    }
+
+    fn bench_run(
+        fault: DriveFault,
+        severity: f64,
+        e: BenchEpisode,
+        ticks: usize,
+    ) -> Vec<DriveReading> {
+        let mut d = drive();
+        let mut unit = rand::rngs::StdRng::seed_from_u64(9);
+        d.vary_unit(&mut unit);
+        // Whatever ran before, and whatever the caller's rng: the episode restarts the physics.
+        let mut rng = rand::rngs::StdRng::seed_from_u64(e.id * 7 + 1);
+        d.command(0.3, 0.5, 10.0);
+        for _ in 0..e.id * 13 {
+            d.step(0.02, &mut rng);
+        }
+        d.start_episode(fault, severity, e);
+        (0..ticks).map(|_| d.step(0.02, &mut rng)).collect()
+    }
+
+    #[test]
+    fn an_episode_gives_the_same_samples_whatever_ran_before() {
+        let e = episode(3, 2, 0.4, 0.6);
+        let a = bench_run(DriveFault::F3, 0.7, e, 200);
+        // The same episode after another history (bench_run's history depends on the id).
+        let mut d = drive();
+        let mut unit = rand::rngs::StdRng::seed_from_u64(9);
+        d.vary_unit(&mut unit);
+        let mut rng = rand::rngs::StdRng::seed_from_u64(1234);
+        for _ in 0..77 {
+            d.step(0.02, &mut rng);
+        }
+        d.start_episode(DriveFault::F3, 0.7, e);
+        let b: Vec<DriveReading> = (0..200).map(|_| d.step(0.02, &mut rng)).collect();
+        let first = a.iter().zip(&b).position(|(x, y)| x != y);
+        assert!(first.is_none(), "the runs differ from tick {first:?}");
+        assert_eq!(
+            a[0].bench,
+            Some(BenchTick {
+                episode: 3,
+                tick: 0
+            })
+        );
+        assert_eq!(a[199].bench.map(|t| t.tick), Some(199));
+        // Another seed, other samples.
+        let c = bench_run(DriveFault::F3, 0.7, BenchEpisode { seed: 1, ..e }, 200);
+        assert_ne!(a[50].motors, c[50].motors);
+    }
+
+    #[test]
+    fn a_fault_hits_the_episodes_motor_from_its_onset() {
+        let mean = |r: &[DriveReading], m: usize, from: usize, to: usize| {
+            r[from..to]
+                .iter()
+                .map(|x| x.motors[m].current_a)
+                .sum::<f64>()
+                / (to - from) as f64
+        };
+        for motor in 0..4u8 {
+            let e = episode(1, motor, 2.0, 1.0);
+            let healthy = bench_run(DriveFault::F0, 0.0, e, 250);
+            let faulty = bench_run(DriveFault::F3, 1.0, e, 250);
+            for m in 0..4 {
+                let before = mean(&faulty, m, 20, 95) - mean(&healthy, m, 20, 95);
+                let after = mean(&faulty, m, 110, 250) - mean(&healthy, m, 110, 250);
+                assert!(before.abs() < 1e-9, "motor {m} before the onset: {before}");
+                if m == usize::from(motor) {
+                    assert!(after > 0.1, "motor {m}: {after}");
+                } else {
+                    assert!(
+                        after.abs() < 1e-9,
+                        "motor {m} is not the faulty one: {after}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn readings_are_quantised_and_the_speed_comes_from_counts() {
+        let r = bench_run(DriveFault::F0, 0.0, episode(2, 0, 0.0, 1.0), 100);
+        let p = DriveParams::default();
+        let base = RobotKind::Jackal.description().mobile_base.clone().unwrap();
+        for x in &r[1..] {
+            for m in &x.motors {
+                let steps = m.current_a / p.current_lsb_a;
+                assert!((steps - steps.round()).abs() < 1e-6, "{}", m.current_a);
+                let steps = m.voltage_v / p.voltage_lsb_v;
+                assert!((steps - steps.round()).abs() < 1e-6, "{}", m.voltage_v);
+                let counts = m.wheel_speed_rad_s * p.encoder_cpr * base.gear_ratio * 0.02
+                    / std::f64::consts::TAU;
+                assert!((counts - counts.round()).abs() < 1e-6, "{counts}");
+            }
+        }
+        // F5 at full severity, always present: that encoder reads nothing, the others do.
+        let r = bench_run(DriveFault::F5, 1.0, episode(2, 3, 0.0, 1.0), 100);
+        assert!(r[10..].iter().all(|x| x.motors[3].wheel_speed_rad_s == 0.0));
+        assert!(r[10..].iter().all(|x| x.motors[2].wheel_speed_rad_s > 1.0));
+        // Incipient: a fifth of its edges lost, so it reads about 80 %.
+        let r = bench_run(DriveFault::F5, 0.0001, episode(2, 3, 0.0, 1.0), 100);
+        let ratio: f64 = r[10..]
+            .iter()
+            .map(|x| x.motors[3].wheel_speed_rad_s / x.motors[2].wheel_speed_rad_s)
+            .sum::<f64>()
+            / 90.0;
+        assert!((ratio - 0.8).abs() < 0.02, "{ratio}");
     }
 
     #[test]

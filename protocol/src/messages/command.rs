@@ -309,6 +309,83 @@ pub struct FaultCommand {
     /// The test bench's operating condition from now on (payload, slope); absent: unchanged.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub condition: Option<BenchCondition>,
+    /// A test-bench episode: the fault's motor, onset and intermittency, the motion the robot
+    /// drives by itself, and the seed of everything random in it, so that the same episode
+    /// gives the same samples; absent: the fault hits its Table 1 motor at once and the robot
+    /// keeps following twist commands.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub episode: Option<BenchEpisode>,
+}
+
+/// One test-bench episode of an emulated drive (seed 001's data collection). The emulator
+/// restarts its physics from the episode's seed when it receives one (the robot's run-to-run
+/// variation, its heading, sensor biases and noise are drawn from it), drives `motion` by
+/// itself and stamps every drive sample with the episode and its tick (`DriveState::bench`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct BenchEpisode {
+    /// The episode's number, echoed in `DriveState::bench`.
+    pub id: u64,
+    /// Seed of everything random in the episode.
+    pub seed: u64,
+    /// The motor the fault hits: 0 `front_left`, 1 `rear_left`, 2 `front_right`,
+    /// 3 `rear_right`.
+    pub motor: u8,
+    /// The fault starts this long after the episode, s (0..=60).
+    pub onset_s: f64,
+    /// Intermittent faults (F3's loose phase, F5's encoder signal): the fraction of the time
+    /// the fault is present, in bursts (0 < duty <= 1); the others are present throughout.
+    pub duty: f64,
+    /// Forward speed, m/s (-2..=2).
+    pub speed_m_s: f64,
+    /// Amplitude of a sinusoidal speed sweep around `speed_m_s`, m/s (0: constant).
+    pub sweep_m_s: f64,
+    /// Period of the sweep, s (> 0).
+    pub sweep_period_s: f64,
+    /// Yaw rate, rad/s (-2..=2).
+    pub angular_rad_s: f64,
+}
+
+impl BenchEpisode {
+    /// Why the episode is out of range, if it is.
+    ///
+    /// # Errors
+    /// The first field out of its range, named.
+    pub fn check(&self) -> Result<(), String> {
+        let finite = [
+            self.onset_s,
+            self.duty,
+            self.speed_m_s,
+            self.sweep_m_s,
+            self.sweep_period_s,
+            self.angular_rad_s,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if !finite {
+            return Err("episode: every number must be finite".into());
+        }
+        if self.motor > 3 {
+            return Err(format!("episode motor {} must be 0..=3", self.motor));
+        }
+        if !(0.0..=60.0).contains(&self.onset_s) {
+            return Err(format!(
+                "episode onset_s {} must be within 0..=60",
+                self.onset_s
+            ));
+        }
+        if !(self.duty > 0.0 && self.duty <= 1.0) {
+            return Err(format!("episode duty {} must be within (0, 1]", self.duty));
+        }
+        if self.speed_m_s.abs() > 2.0 || self.angular_rad_s.abs() > 2.0 {
+            return Err("episode speed_m_s and angular_rad_s must be within -2..=2".into());
+        }
+        if !(0.0..=2.0).contains(&self.sweep_m_s) || self.sweep_period_s <= 0.0 {
+            return Err(
+                "episode sweep_m_s must be within 0..=2 and sweep_period_s positive".into(),
+            );
+        }
+        Ok(())
+    }
 }
 
 /// The operating condition of an emulated drive on the test bench (seed 001's extra
@@ -337,6 +414,9 @@ impl Document for FaultCommand {
             if !(-20.0..=20.0).contains(&c.slope_deg) {
                 return Err(format!("slope_deg {} must be within -20..=20", c.slope_deg));
             }
+        }
+        if let Some(e) = &self.episode {
+            e.check()?;
         }
         Ok(())
     }

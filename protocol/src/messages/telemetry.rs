@@ -237,6 +237,20 @@ pub struct DriveState {
     /// receivers can measure command-to-telemetry latency.
     #[serde(default)]
     pub command_stamp_ns: Option<u64>,
+    /// On the test bench: the episode this sample belongs to and its tick in it (emulated
+    /// robots running a `FaultCommand::episode`); a data-set collector assigns windows by
+    /// these, not by arrival.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bench: Option<BenchTick>,
+}
+
+/// Where a drive sample sits in a test-bench episode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct BenchTick {
+    /// The episode (`BenchEpisode::id`).
+    pub episode: u64,
+    /// Control ticks since the episode started (0: its first sample).
+    pub tick: u64,
 }
 
 impl Document for DriveState {

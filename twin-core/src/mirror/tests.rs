@@ -146,6 +146,7 @@ fn a_mobile_robot_is_dead_reckoned_from_its_wheels() {
         twist: Twist::default(),
         command_stamp_ns: None,
         fix: None,
+        bench: None,
     };
     let key = protocol::keys::telemetry("j-1", Stream::Drive);
     assert!(m
@@ -196,6 +197,7 @@ fn the_robots_localisation_fixes_re_anchor_the_twins_pose() {
             sigma_xy_m: 0.02,
             sigma_heading_rad: 0.01,
         }),
+        bench: None,
     };
     let key = protocol::keys::telemetry("j-2", Stream::Drive);
     let ingest = |d: &DriveState| {

@@ -22,10 +22,10 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 use meshlink::{machine, TypedPublisher};
+use protocol::codes::EventCode;
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, EStop, JointTrajectory, TrajectoryPoint};
 use protocol::messages::telemetry::{Event, Stream};
-use protocol::codes::EventCode;
 use protocol::RobotKind;
 use tokio::sync::mpsc;
 
