@@ -23,30 +23,61 @@ pub fn drive_feature_names() -> Vec<String> {
     c
 }
 
+/// Signals per motor in a raw drive window: current (A), voltage (V), wheel speed (rad/s).
+pub const DRIVE_SIGNALS: usize = 3;
+
+/// Motors in a raw drive window.
+pub const DRIVE_MOTORS: usize = 4;
+
+/// The raw window of drive telemetry as the data sets keep it: `f32` values, motor by motor
+/// (`front_left`, `rear_left`, `front_right`, `rear_right`), per motor its current, voltage
+/// and wheel speed series (`DRIVE_MOTORS x DRIVE_SIGNALS x samples`; a missing motor reads
+/// zero).
+#[must_use]
+pub fn drive_raw_window<'a, I>(window: &I) -> Vec<f32>
+where
+    I: Iterator<Item = &'a DriveState> + Clone,
+{
+    let mut out = Vec::new();
+    for m in 0..DRIVE_MOTORS {
+        let signals: [fn(&MotorState) -> f64; DRIVE_SIGNALS] =
+            [|s| s.current_a, |s| s.voltage_v, |s| s.wheel_speed_rad_s];
+        for f in signals {
+            out.extend(
+                window
+                    .clone()
+                    .map(|s| s.motors.get(m).map_or(0.0, f) as f32),
+            );
+        }
+    }
+    out
+}
+
+/// The features of a raw drive window ([`drive_raw_window`]'s layout, `samples` per series):
+/// [`window_features`] of every motor's current, voltage and wheel speed.
+#[must_use]
+pub fn drive_raw_features(raw: &[f32], samples: usize) -> Vec<f64> {
+    let mut out = Vec::with_capacity(DRIVE_MOTORS * DRIVE_SIGNALS * 15);
+    for series in raw
+        .chunks(samples.max(1))
+        .take(DRIVE_MOTORS * DRIVE_SIGNALS)
+    {
+        let x: Vec<f64> = series.iter().map(|v| f64::from(*v)).collect();
+        out.extend(window_features(&x));
+    }
+    out
+}
+
 /// The features of a window of drive telemetry: [`window_features`] of every motor's current,
-/// voltage and wheel speed (a missing motor reads zero).
+/// voltage and wheel speed (a missing motor reads zero), computed from the window as the data
+/// sets keep it ([`drive_raw_window`]), so the twin and the data sets compute the same.
 #[must_use]
 pub fn drive_window_features<'a, I>(window: &I) -> Vec<f64>
 where
     I: Iterator<Item = &'a DriveState> + Clone,
 {
-    let mut out = Vec::with_capacity(4 * 3 * 15);
-    for m in 0..4 {
-        let series = |f: fn(&MotorState) -> f64| -> Vec<f64> {
-            window
-                .clone()
-                .map(|s| s.motors.get(m).map_or(0.0, f))
-                .collect()
-        };
-        for x in [
-            series(|s| s.current_a),
-            series(|s| s.voltage_v),
-            series(|s| s.wheel_speed_rad_s),
-        ] {
-            out.extend(window_features(&x));
-        }
-    }
-    out
+    let samples = window.clone().count();
+    drive_raw_features(&drive_raw_window(window), samples)
 }
 
 /// Frequency bands of the spectrum features, as fractions of the Nyquist frequency.

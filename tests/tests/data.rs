@@ -134,36 +134,64 @@ fn wiring_is_refused_without_interlocks(mesh: &twinmesh_tests::Mesh, robot: &str
 }
 
 #[tokio::test(flavor = "multi_thread")]
-async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_run_time() {
+async fn drive_fault_windows_are_collected_from_a_fleet_as_bench_episodes_and_reproduce_byte_for_byte(
+) {
     let _g = twinmesh_tests::serial().await;
     let mut mesh = twinmesh_tests::Mesh::twin();
     mesh.agent("jackal", "flt", &["--count", "6"]);
     tokio::time::sleep(std::time::Duration::from_secs(2)).await;
-    let dir = std::env::temp_dir().join(format!("twinmesh-{}-faults", std::process::id()));
-    let out = mesh.tool(
-        "cloud-analytics",
-        &[
-            "dataset",
-            "collect",
-            "drive-faults",
-            "--robot",
-            "flt",
-            "--count",
-            "6",
-            "--windows-per-class",
-            "3",
-            "--dir",
-            dir.to_str().unwrap(),
-        ],
-        std::time::Duration::from_secs(90),
+    let base = std::env::temp_dir().join(format!("twinmesh-{}-faults", std::process::id()));
+    let collect = |dir: &std::path::Path| {
+        let out = mesh.tool(
+            "cloud-analytics",
+            &[
+                "dataset",
+                "collect",
+                "drive-faults",
+                "--robot",
+                "flt",
+                "--count",
+                "6",
+                "--windows-per-class",
+                "4",
+                "--windows-per-episode",
+                "2",
+                "--dir",
+                dir.to_str().unwrap(),
+            ],
+            std::time::Duration::from_secs(90),
+        );
+        assert!(out.success, "{}{}", out.stdout, out.stderr);
+        assert!(
+            out.stdout
+                .contains("drive-faults: 24 windows of 12 episodes"),
+            "{}",
+            out.stdout
+        );
+    };
+    let (first, second) = (base.join("a"), base.join("b"));
+    collect(&first);
+    // The same schedule again on the same fleet, which has driven on meanwhile: every
+    // episode restarts from its seed, so the files are the same, byte for byte.
+    collect(&second);
+    for file in ["drive-faults.csv", "drive-faults.raw"] {
+        let (a, b) = (
+            std::fs::read(first.join(file)).unwrap(),
+            std::fs::read(second.join(file)).unwrap(),
+        );
+        assert!(
+            !a.is_empty() && a == b,
+            "{file} differs between two collections"
+        );
+    }
+    // 24 windows x 4 motors x 3 signals x 64 samples of f32.
+    assert_eq!(
+        std::fs::metadata(first.join("drive-faults.raw"))
+            .unwrap()
+            .len(),
+        24 * 4 * 3 * 64 * 4
     );
-    assert!(out.success, "{}{}", out.stdout, out.stderr);
-    assert!(
-        out.stdout.contains("drive-faults: 18 windows"),
-        "{}",
-        out.stdout
-    );
-    let csv = dir.join("export.csv");
+    let csv = base.join("export.csv");
     let out = mesh.tool(
         "cloud-analytics",
         &[
@@ -171,7 +199,7 @@ async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_
             "export",
             "drive-faults",
             "--dir",
-            dir.to_str().unwrap(),
+            first.to_str().unwrap(),
             "--out",
             csv.to_str().unwrap(),
         ],
@@ -182,7 +210,7 @@ async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
     assert_eq!(header.last(), Some(&"label"));
     assert!(
-        !header.contains(&"severity") && header.len() == 181,
+        !header.contains(&"severity") && !header.contains(&"motor") && header.len() == 181,
         "{}",
         header.len()
     );
@@ -191,7 +219,7 @@ async fn drive_fault_windows_are_collected_from_a_fleet_with_faults_injected_at_
             .lines()
             .filter(|l| l.ends_with(&format!(",{class}")))
             .count();
-        assert_eq!(n, 3, "{class}");
+        assert_eq!(n, 4, "{class}");
     }
-    let _ = std::fs::remove_dir_all(dir);
+    let _ = std::fs::remove_dir_all(base);
 }

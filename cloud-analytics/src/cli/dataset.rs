@@ -23,6 +23,13 @@ pub enum DatasetCommand {
         /// `drive-faults`: windows per class.
         #[arg(long, default_value_t = 2000)]
         windows_per_class: usize,
+        /// `drive-faults`: consecutive windows per bench episode.
+        #[arg(long, default_value_t = 4)]
+        windows_per_episode: usize,
+        /// `drive-faults`: seed of the schedule (with the fleet's `--seed`, the same seed gives
+        /// the same files, byte for byte).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
         /// Directory of the data sets.
         #[arg(long, default_value = "data")]
         dir: PathBuf,
@@ -61,8 +68,18 @@ pub async fn run(cmd: DatasetCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
             samples,
             count,
             windows_per_class,
+            windows_per_episode,
+            seed,
         } => match name.as_str() {
-            "drive-faults" => collect_drive(zenoh, &robot, count, windows_per_class, &dir).await,
+            "drive-faults" => {
+                let plan = drive::DrivePlan {
+                    windows_per_class,
+                    windows_per_episode: windows_per_episode.max(1),
+                    seed,
+                    ..drive::DrivePlan::default()
+                };
+                collect_drive(zenoh, &robot, count, &plan, &dir).await
+            }
             "gripper" => {
                 let mut plan = gripper::GripperPlan {
                     samples: samples.max(1),
@@ -126,29 +143,29 @@ async fn collect_drive(
     zenoh: &ZenohArgs,
     prefix: &str,
     count: usize,
-    windows_per_class: usize,
+    plan: &drive::DrivePlan,
     dir: &Path,
 ) -> anyhow::Result<()> {
     let robots = drive::fleet(prefix, count)?;
-    let plan = drive::DrivePlan {
-        windows_per_class,
-        ..drive::DrivePlan::default()
-    };
     let session = meshlink::open_session(zenoh).await?;
-    let bar = indicatif::ProgressBar::new((windows_per_class * 6) as u64).with_style(
+    let total = plan.episodes_per_class() * plan.windows_per_episode * 6;
+    let bar = indicatif::ProgressBar::new(total as u64).with_style(
         indicatif::ProgressStyle::with_template(
             "{msg} [{bar:40}] {pos}/{len} windows, {eta} left",
         )?,
     );
     bar.set_message(format!("drive faults on {} jackals", robots.len()));
-    let rows = drive::collect(&session, &robots, &plan, |n| bar.set_position(n as u64)).await?;
+    let got = drive::collect(&session, &robots, plan, |n| bar.set_position(n as u64)).await?;
     bar.finish();
-    let meta = drive::save(dir, prefix, robots.len(), &plan, &rows)?;
+    let meta = drive::save(dir, prefix, robots.len(), plan, &got)?;
     println!(
-        "drive-faults: {} windows, saved to {} (sha256 {})",
-        rows.len(),
+        "drive-faults: {} windows of {} episodes ({} run again for a lost sample), saved to {} (csv sha256 {}, raw sha256 {})",
+        got.rows.len(),
+        got.rows.len() / plan.windows_per_episode.max(1),
+        got.reruns,
         dir.display(),
-        meta.sha256
+        meta.sha256,
+        meta.raw_sha256.as_deref().unwrap_or("-")
     );
     let _ = session.close().await;
     Ok(())

@@ -1,30 +1,37 @@
 //! Seed 001's drive-fault data set, collected through the mesh from a fleet of jackal edge
-//! agents: each robot in turn gets a random condition (a fault class F0-F5 injected at a random
-//! severity from incipient 0.1 to 1, and an operating condition, [`Operating`]), drives it for
-//! one window, and the window of drive telemetry (every motor's current, voltage and speed)
-//! becomes one feature vector ([`crate::features`]) labelled with the fault. The fault and the
-//! bench condition (payload, slope) are runtime commands of the agent (`fleet/<robot>/cmd/fault`).
+//! agents as test-bench episodes.
 //!
-//! The classes overlap because the severity goes down to incipient, the speed (0.2-1.0 m/s,
-//! forward and backward, sweeping or turning), the payload (0-15 kg) and the grade (up to 10
-//! degrees up or down) change what every signal looks like more than an incipient fault does,
-//! and the measurement noise is the emulator's.
+//! The whole collection is drawn from the plan's seed before it starts ([`schedule`]): every
+//! episode's fault class (the classes filled evenly), severity (incipient 0.1 to 1), the motor
+//! it hits, its onset and (F3, F5) intermittency, the operating condition ([`Operating`],
+//! spread evenly over each class) and its motion, and the seed the emulator draws the robot's
+//! run-to-run variation and its noise from. Episode `k` runs on robot `k mod N`, each robot
+//! working through its own episodes in order. The emulator restarts its physics from the
+//! episode (`FaultCommand::episode`) and stamps every drive sample with the episode and its
+//! tick (`DriveState::bench`), so a window is the ticks `settle + w * window ..` of its episode,
+//! whatever arrives when; an episode with a missing sample is run again, and gives the same
+//! samples. The same plan and fleet give the same files, byte for byte.
+//!
+//! Each window is kept raw (every motor's current, voltage and speed, `f32`, in
+//! `drive-faults.raw`, layout in the metadata) next to its feature vector
+//! ([`models::features::drive_raw_features`] of that raw window) in the CSV.
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::time::Duration;
 
 use meshlink::{LinkError, TypedPublisher};
 use protocol::keys;
 use protocol::messages::command::{
-    BenchCondition, CommandHeader, DriveFault, FaultCommand, TwistCommand,
+    BenchCondition, BenchEpisode, CommandHeader, DriveFault, FaultCommand,
 };
 use protocol::messages::telemetry::{DriveState, Stream};
+use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 use tokio::sync::mpsc;
 use zenoh::Session;
 
-use models::features::{drive_feature_names, drive_window_features};
+use models::features::{drive_feature_names, drive_raw_features, drive_raw_window};
 
 /// The collection's design.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -33,9 +40,11 @@ pub struct DrivePlan {
     pub windows_per_class: usize,
     /// Drive samples per window.
     pub window_samples: usize,
-    /// Samples dropped after a condition changes (the transient).
+    /// Samples dropped at an episode's start (the transient).
     pub settle_samples: usize,
-    /// Seed of the conditions.
+    /// Consecutive windows per episode.
+    pub windows_per_episode: usize,
+    /// Seed of the schedule.
     pub seed: u64,
 }
 
@@ -45,13 +54,29 @@ impl Default for DrivePlan {
             windows_per_class: 2000,
             window_samples: 64,
             settle_samples: 16,
+            windows_per_episode: 4,
             seed: 1,
         }
     }
 }
 
+impl DrivePlan {
+    /// Episodes per class.
+    #[must_use]
+    pub fn episodes_per_class(&self) -> usize {
+        self.windows_per_class
+            .div_ceil(self.windows_per_episode.max(1))
+    }
+
+    /// Ticks an episode runs until its last window is complete.
+    #[must_use]
+    pub fn episode_ticks(&self) -> usize {
+        self.settle_samples + self.windows_per_episode * self.window_samples
+    }
+}
+
 /// The operating conditions of seed 001's Table 4, plus a mixed one, each drawn for a sixth
-/// of the windows.
+/// of every class's episodes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Operating {
@@ -101,23 +126,105 @@ impl Operating {
     }
 }
 
-/// One robot's current condition.
-#[derive(Debug, Clone, Copy)]
-struct Condition {
-    fault: DriveFault,
-    severity: f64,
-    operating: Operating,
-    speed: f64,
-    sweep: bool,
-    turn: f64,
-    payload_kg: f64,
-    slope_deg: f64,
+/// One planned episode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Planned {
+    /// The fault class.
+    pub fault: DriveFault,
+    /// Its severity (0 for F0).
+    pub severity: f64,
+    /// The operating condition.
+    pub operating: Operating,
+    /// Payload, kg.
+    pub payload_kg: f64,
+    /// Slope, degrees.
+    pub slope_deg: f64,
+    /// The episode as the emulator gets it.
+    pub episode: BenchEpisode,
+}
+
+/// The whole collection, drawn from the plan's seed: every class's episodes (conditions
+/// spread evenly over each class), shuffled.
+#[must_use]
+pub fn schedule(plan: &DrivePlan) -> Vec<Planned> {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(plan.seed);
+    let per_class = plan.episodes_per_class();
+    let mut slots: Vec<(DriveFault, Operating)> = Vec::with_capacity(per_class * 6);
+    for fault in DriveFault::ALL {
+        for i in 0..per_class {
+            slots.push((fault, Operating::ALL[i % Operating::ALL.len()]));
+        }
+    }
+    slots.shuffle(&mut rng);
+    let window_s = plan.window_samples as f64 * 0.02;
+    let settle_s = plan.settle_samples as f64 * 0.02;
+    slots
+        .into_iter()
+        .enumerate()
+        .map(|(id, (fault, operating))| {
+            let mut speed: f64 = rng.random_range(0.2..1.0);
+            let (mut sweep, mut angular, mut payload, mut slope) = (0.0, 0.0, 0.0, 0.0);
+            match operating {
+                Operating::Constant => speed = 0.5,
+                Operating::Variable => {
+                    speed = 0.6;
+                    sweep = 0.4;
+                }
+                Operating::Load15 => payload = 15.0,
+                Operating::Slope5 => slope = 5.0,
+                Operating::Slope10 => slope = 10.0,
+                Operating::Mixed => {
+                    if rng.random_bool(0.25) {
+                        speed = -speed;
+                    }
+                    if rng.random_bool(0.35) {
+                        angular = rng.random_range(-0.8..0.8);
+                    }
+                    payload = rng.random_range(0.0..10.0);
+                }
+            }
+            let intermittent = matches!(fault, DriveFault::F3 | DriveFault::F5);
+            Planned {
+                fault,
+                severity: if fault == DriveFault::F0 {
+                    0.0
+                } else {
+                    rng.random_range(0.1..1.0)
+                },
+                operating,
+                payload_kg: payload,
+                slope_deg: slope,
+                episode: BenchEpisode {
+                    id: id as u64,
+                    seed: rng.random(),
+                    motor: rng.random_range(0..4),
+                    // At the latest half-way through the first window.
+                    onset_s: rng.random_range(0.0..settle_s + window_s / 2.0),
+                    duty: if intermittent {
+                        rng.random_range(0.3..1.0)
+                    } else {
+                        1.0
+                    },
+                    speed_m_s: speed,
+                    sweep_m_s: sweep,
+                    sweep_period_s: rng.random_range(2.0..4.0),
+                    angular_rad_s: angular,
+                },
+            }
+        })
+        .collect()
 }
 
 /// The columns that describe a window's condition (not features: a classifier must not see
 /// them).
-pub const CONDITION_COLUMNS: [&str; 5] = [
+pub const CONDITION_COLUMNS: [&str; 11] = [
+    "episode",
+    "window",
+    "robot",
     "severity",
+    "motor",
+    "onset_s",
+    "duty",
     "speed_m_s",
     "payload_kg",
     "slope_deg",
@@ -125,8 +232,7 @@ pub const CONDITION_COLUMNS: [&str; 5] = [
 ];
 
 /// The column names of the data set: features of every motor's current, voltage and speed,
-/// then the condition columns `severity`, `speed_m_s`, `payload_kg`, `slope_deg`, `condition`
-/// and the `label`.
+/// then the [`CONDITION_COLUMNS`] and the `label`.
 #[must_use]
 pub fn columns() -> Vec<String> {
     let mut c = drive_feature_names();
@@ -135,196 +241,240 @@ pub fn columns() -> Vec<String> {
     c
 }
 
-/// Collects from the robots `robots`; `progress(windows so far)` after every window.
+/// Collected windows: the CSV rows and the raw windows, in the same order (episode, window).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Collected {
+    /// CSV rows ([`columns`]).
+    pub rows: Vec<Vec<String>>,
+    /// Raw windows ([`models::features::drive_raw_window`]'s layout), concatenated.
+    pub raw: Vec<f32>,
+    /// Episodes run again for a missing sample.
+    pub reruns: usize,
+}
+
+/// One robot's progress through its episodes.
+struct Runner {
+    queue: Vec<usize>,
+    at: usize,
+    samples: Vec<DriveState>,
+    tries: usize,
+}
+
+/// How often an episode may be run again before the collection gives up.
+const MAX_RERUNS: usize = 5;
+
+/// Why a collection stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum CollectError {
+    /// The mesh.
+    #[error(transparent)]
+    Link(#[from] LinkError),
+    /// No bench samples came for a while.
+    #[error("no bench drive samples from the fleet for {seconds} s (are the jackal agents running with these ids?)")]
+    Silent {
+        /// How long, s.
+        seconds: u64,
+    },
+    /// An episode lost samples every time it ran.
+    #[error("episode {episode} on {robot} lost samples in each of its {runs} runs (the mesh drops drive samples: fewer robots per agent, or a less loaded machine)")]
+    Lost {
+        /// The episode.
+        episode: u64,
+        /// The robot.
+        robot: String,
+        /// Runs.
+        runs: usize,
+    },
+}
+
+/// Collects the plan on the robots `robots`; `progress(windows so far)` after every episode.
 pub async fn collect(
     session: &Session,
     robots: &[String],
     plan: &DrivePlan,
     mut progress: impl FnMut(usize),
-) -> Result<Vec<Vec<String>>, LinkError> {
-    let (tx, mut rx) = mpsc::unbounded_channel::<(String, DriveState)>();
-    let mut subs = Vec::new();
+) -> Result<Collected, CollectError> {
+    let planned = schedule(plan);
+    let (subs, mut rx) = subscribe(session, robots).await?;
+    let mut faults = Vec::new();
     for r in robots {
+        faults.push(TypedPublisher::<FaultCommand>::command(session, r).await?);
+    }
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let n = robots.len().max(1);
+    let mut runners: Vec<Runner> = (0..robots.len())
+        .map(|i| Runner {
+            queue: (i..planned.len()).step_by(n).collect(),
+            at: 0,
+            samples: Vec::new(),
+            tries: 0,
+        })
+        .collect();
+    for (i, r) in runners.iter().enumerate() {
+        if let Some(k) = r.queue.first() {
+            start(&faults[i], &planned[*k]).await?;
+        }
+    }
+    let ticks = plan.episode_ticks();
+    let mut done: BTreeMap<usize, (Vec<Vec<String>>, Vec<f32>)> = BTreeMap::new();
+    let mut reruns = 0;
+    let mut windows = 0;
+    let timeout = Duration::from_secs(10);
+    while done.len() < planned.len() {
+        let Ok(Some((i, d))) = tokio::time::timeout(timeout, rx.recv()).await else {
+            return Err(CollectError::Silent {
+                seconds: timeout.as_secs(),
+            });
+        };
+        let r = &mut runners[i];
+        let Some(&k) = r.queue.get(r.at) else {
+            continue;
+        };
+        let Some(b) = d.bench.filter(|b| b.episode == planned[k].episode.id) else {
+            continue;
+        };
+        if b.tick as usize != r.samples.len() {
+            // A sample of this episode was lost (or a rerun's first samples crossed an old
+            // one): run it again from its start.
+            if b.tick as usize > r.samples.len() {
+                r.tries += 1;
+                reruns += 1;
+                if r.tries > MAX_RERUNS {
+                    return Err(CollectError::Lost {
+                        episode: planned[k].episode.id,
+                        robot: robots[i].clone(),
+                        runs: r.tries,
+                    });
+                }
+                r.samples.clear();
+                start(&faults[i], &planned[k]).await?;
+            }
+            continue;
+        }
+        r.samples.push(d);
+        if r.samples.len() < ticks {
+            continue;
+        }
+        let out = windows_of(plan, &planned[k], &robots[i], &r.samples);
+        windows += out.0.len();
+        done.insert(k, out);
+        r.samples.clear();
+        r.tries = 0;
+        r.at += 1;
+        progress(windows);
+        if let Some(&next) = r.queue.get(r.at) {
+            start(&faults[i], &planned[next]).await?;
+        } else {
+            clear(&faults[i]).await?;
+        }
+    }
+    drop(subs);
+    let mut c = Collected {
+        reruns,
+        ..Collected::default()
+    };
+    for (_, (rows, raw)) in done {
+        c.rows.extend(rows);
+        c.raw.extend(raw);
+    }
+    Ok(c)
+}
+
+/// Every robot's bench drive samples, tagged with the robot's index.
+async fn subscribe(
+    session: &Session,
+    robots: &[String],
+) -> Result<
+    (
+        Vec<zenoh::pubsub::Subscriber<()>>,
+        mpsc::UnboundedReceiver<(usize, DriveState)>,
+    ),
+    LinkError,
+> {
+    let (tx, rx) = mpsc::unbounded_channel::<(usize, DriveState)>();
+    let mut subs = Vec::new();
+    for (i, r) in robots.iter().enumerate() {
         let tx = tx.clone();
-        let robot = r.clone();
         let key = keys::telemetry(r, Stream::Drive);
         subs.push(
             session
                 .declare_subscriber(&key)
                 .callback(move |s| {
                     if let Ok(d) = protocol::decode::<DriveState>(&s.payload().to_bytes()) {
-                        let _ = tx.send((robot.clone(), d));
+                        if d.bench.is_some() {
+                            let _ = tx.send((i, d));
+                        }
                     }
                 })
                 .await
                 .map_err(|e| LinkError::zenoh(format!("declare subscriber {key}"), &e))?,
         );
     }
-    let mut faults = HashMap::new();
-    let mut twists = HashMap::new();
-    for r in robots {
-        faults.insert(
-            r.clone(),
-            TypedPublisher::<FaultCommand>::command(session, r).await?,
-        );
-        twists.insert(
-            r.clone(),
-            TypedPublisher::<TwistCommand>::command(session, r).await?,
-        );
-    }
-    tokio::time::sleep(Duration::from_millis(500)).await;
-    let mut rng = rand::rngs::StdRng::seed_from_u64(plan.seed);
-    let mut per_class = [0usize; 6];
-    let mut state: HashMap<String, (Condition, Vec<DriveState>, usize, f64)> = HashMap::new();
-    let mut rows = Vec::new();
-    let draw = |rng: &mut rand::rngs::StdRng, per_class: &[usize; 6]| -> Condition {
-        // The class with the fewest windows so far, ties at random: the classes fill evenly.
-        let least = *per_class.iter().min().unwrap_or(&0);
-        let open: Vec<usize> = (0..6).filter(|c| per_class[*c] == least).collect();
-        let fault = DriveFault::ALL[open[rng.random_range(0..open.len())]];
-        let operating = Operating::ALL[rng.random_range(0..Operating::ALL.len())];
-        let mut c = Condition {
-            fault,
-            severity: if fault == DriveFault::F0 {
-                0.0
-            } else {
-                rng.random_range(0.1..1.0)
-            },
-            operating,
-            speed: rng.random_range(0.2..1.0),
-            sweep: false,
-            turn: 0.0,
-            payload_kg: 0.0,
-            slope_deg: 0.0,
-        };
-        match operating {
-            Operating::Constant => c.speed = 0.5,
-            Operating::Variable => c.sweep = true,
-            Operating::Load15 => c.payload_kg = 15.0,
-            Operating::Slope5 => c.slope_deg = 5.0,
-            Operating::Slope10 => c.slope_deg = 10.0,
-            Operating::Mixed => {
-                if rng.random_bool(0.25) {
-                    c.speed = -c.speed;
-                }
-                if rng.random_bool(0.35) {
-                    c.turn = rng.random_range(-0.8..0.8);
-                }
-                c.payload_kg = rng.random_range(0.0..10.0);
-            }
-        }
-        c
-    };
-    for r in robots {
-        let c = draw(&mut rng, &per_class);
-        apply(&faults[r], &twists[r], &c, 0.0).await?;
-        state.insert(r.clone(), (c, Vec::new(), 0, 0.0));
-    }
-    let target = plan.windows_per_class * 6;
-    let mut last_twist = tokio::time::Instant::now();
-    while rows.len() < target {
-        let Ok(Some((robot, d))) = tokio::time::timeout(Duration::from_secs(5), rx.recv()).await
-        else {
-            return Err(LinkError::Unmatched {
-                key: "fleet/*/telemetry/drive".into(),
-                timeout_ms: 5000,
-            });
-        };
-        let Some((cond, buf, seen, phase)) = state.get_mut(&robot) else {
-            continue;
-        };
-        *seen += 1;
-        *phase += 0.02;
-        if *seen <= plan.settle_samples {
-            continue;
-        }
-        buf.push(d);
-        if buf.len() < plan.window_samples {
-            continue;
-        }
-        let class = cond.fault.index();
-        if per_class[class] < plan.windows_per_class {
-            let mut row: Vec<String> = drive_window_features(&buf.iter())
-                .iter()
-                .map(|v| format!("{v:.6}"))
-                .collect();
-            row.push(format!("{:.3}", cond.severity));
-            row.push(format!("{:.3}", cond.speed));
-            row.push(format!("{:.1}", cond.payload_kg));
-            row.push(format!("{:.1}", cond.slope_deg));
-            row.push(cond.operating.name().to_owned());
-            row.push(format!("{:?}", cond.fault));
-            rows.push(row);
-            per_class[class] += 1;
-            progress(rows.len());
-        }
-        let c = draw(&mut rng, &per_class);
-        apply(&faults[&robot], &twists[&robot], &c, 0.0).await?;
-        *cond = c;
-        buf.clear();
-        *seen = 0;
-        // Sweeping robots get their speed refreshed.
-        if last_twist.elapsed() > Duration::from_millis(100) {
-            last_twist = tokio::time::Instant::now();
-            for r in robots {
-                let (c, _, _, ph) = &state[r];
-                twist(&twists[r], c, *ph).await?;
-            }
-        }
-    }
-    for r in robots {
-        let clear = Condition {
-            fault: DriveFault::F0,
-            severity: 0.0,
-            operating: Operating::Constant,
-            speed: 0.0,
-            sweep: false,
-            turn: 0.0,
-            payload_kg: 0.0,
-            slope_deg: 0.0,
-        };
-        apply(&faults[r], &twists[r], &clear, 0.0).await?;
-    }
-    drop(subs);
-    Ok(rows)
+    Ok((subs, rx))
 }
 
-async fn twist(
-    p: &TypedPublisher<TwistCommand>,
-    c: &Condition,
-    phase: f64,
-) -> Result<(), LinkError> {
-    let v = if c.sweep {
-        0.6 + 0.4 * (phase * 1.3).sin()
-    } else {
-        c.speed
-    };
-    p.put(&TwistCommand {
+/// The windows of one finished episode: rows and raw values.
+fn windows_of(
+    plan: &DrivePlan,
+    p: &Planned,
+    robot: &str,
+    samples: &[DriveState],
+) -> (Vec<Vec<String>>, Vec<f32>) {
+    let mut rows = Vec::new();
+    let mut raw = Vec::new();
+    for w in 0..plan.windows_per_episode {
+        let from = plan.settle_samples + w * plan.window_samples;
+        let window = &samples[from..from + plan.window_samples];
+        let values = drive_raw_window(&window.iter());
+        let mut row: Vec<String> = drive_raw_features(&values, plan.window_samples)
+            .iter()
+            .map(|v| format!("{v:.6}"))
+            .collect();
+        let e = &p.episode;
+        row.extend([
+            e.id.to_string(),
+            w.to_string(),
+            robot.to_owned(),
+            format!("{:.3}", p.severity),
+            e.motor.to_string(),
+            format!("{:.3}", e.onset_s),
+            format!("{:.3}", e.duty),
+            format!("{:.3}", e.speed_m_s),
+            format!("{:.1}", p.payload_kg),
+            format!("{:.1}", p.slope_deg),
+            p.operating.name().to_owned(),
+            format!("{:?}", p.fault),
+        ]);
+        rows.push(row);
+        raw.extend(values);
+    }
+    (rows, raw)
+}
+
+async fn start(f: &TypedPublisher<FaultCommand>, p: &Planned) -> Result<(), LinkError> {
+    f.put(&FaultCommand {
         header: CommandHeader::now("cloud-analytics"),
-        linear: v,
-        angular: c.turn,
-        timeout_s: 2.0,
+        fault: p.fault,
+        severity: p.severity,
+        condition: Some(BenchCondition {
+            payload_kg: p.payload_kg,
+            slope_deg: p.slope_deg,
+        }),
+        episode: Some(p.episode),
     })
     .await
 }
 
-async fn apply(
-    f: &TypedPublisher<FaultCommand>,
-    t: &TypedPublisher<TwistCommand>,
-    c: &Condition,
-    phase: f64,
-) -> Result<(), LinkError> {
+/// Clears the fault and the bench condition; the robot stops (no twist is held).
+async fn clear(f: &TypedPublisher<FaultCommand>) -> Result<(), LinkError> {
     f.put(&FaultCommand {
         header: CommandHeader::now("cloud-analytics"),
-        fault: c.fault,
-        severity: c.severity,
-        condition: Some(BenchCondition {
-            payload_kg: c.payload_kg,
-            slope_deg: c.slope_deg,
-        }),
+        fault: DriveFault::F0,
+        severity: 0.0,
+        condition: Some(BenchCondition::default()),
+        episode: None,
     })
-    .await?;
-    twist(t, c, phase).await
+    .await
 }
 
 /// The robots of a fleet started with `edge-agent --count N --robot <prefix>`: `<prefix>-1` ..
@@ -344,7 +494,19 @@ pub fn fleet(prefix: &str, count: usize) -> Result<Vec<String>, keys::RobotIdErr
     Ok(robots)
 }
 
-/// Saves the windows as the `drive-faults` data set in `dir`.
+/// The layout of the raw windows, recorded in the metadata.
+#[must_use]
+pub fn raw_layout(plan: &DrivePlan) -> serde_json::Value {
+    serde_json::json!({
+        "file": "drive-faults.raw",
+        "dtype": "f32 little-endian",
+        "shape": ["rows", models::features::DRIVE_MOTORS, models::features::DRIVE_SIGNALS, plan.window_samples],
+        "motors": ["front_left", "rear_left", "front_right", "rear_right"],
+        "signals": ["current_a", "voltage_v", "wheel_speed_rad_s"],
+    })
+}
+
+/// Saves the windows as the `drive-faults` data set in `dir` (CSV, raw windows, metadata).
 ///
 /// # Errors
 /// When the files cannot be written.
@@ -353,16 +515,18 @@ pub fn save(
     prefix: &str,
     robots: usize,
     plan: &DrivePlan,
-    rows: &[Vec<String>],
+    collected: &Collected,
 ) -> Result<super::Meta, super::DatasetError> {
     let cols = columns();
     let cols: Vec<&str> = cols.iter().map(String::as_str).collect();
-    super::save(
+    let bytes: Vec<u8> = collected.raw.iter().flat_map(|v| v.to_le_bytes()).collect();
+    super::save_with_raw(
         dir,
         "drive-faults",
         &format!("{robots} jackals ({prefix}) through the mesh"),
-        serde_json::json!({"plan": plan, "robots": robots}),
+        serde_json::json!({"plan": plan, "robots": robots, "raw": raw_layout(plan)}),
         &cols,
-        rows,
+        &collected.rows,
+        Some(&bytes),
     )
 }

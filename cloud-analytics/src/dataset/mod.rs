@@ -52,6 +52,9 @@ pub struct Meta {
     pub rows: usize,
     /// SHA-256 of the CSV file, hex.
     pub sha256: String,
+    /// SHA-256 of the raw windows (`<name>.raw`), hex, for data sets that keep them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub raw_sha256: Option<String>,
 }
 
 fn file_err(path: &Path, e: impl std::fmt::Display) -> DatasetError {
@@ -59,6 +62,12 @@ fn file_err(path: &Path, e: impl std::fmt::Display) -> DatasetError {
         path: path.to_owned(),
         message: e.to_string(),
     }
+}
+
+/// The raw windows' path of data set `name` in `dir`.
+#[must_use]
+pub fn raw_path(dir: &Path, name: &str) -> PathBuf {
+    dir.join(format!("{name}.raw"))
 }
 
 /// The CSV and metadata paths of data set `name` in `dir`.
@@ -103,7 +112,28 @@ pub fn save(
     columns: &[&str],
     rows: &[Vec<String>],
 ) -> Result<Meta, DatasetError> {
+    save_with_raw(dir, name, source, parameters, columns, rows, None)
+}
+
+/// Saves a data set with its raw windows (`<dir>/<name>.raw`) when given.
+pub fn save_with_raw(
+    dir: &Path,
+    name: &str,
+    source: &str,
+    parameters: serde_json::Value,
+    columns: &[&str],
+    rows: &[Vec<String>],
+    raw: Option<&[u8]>,
+) -> Result<Meta, DatasetError> {
     std::fs::create_dir_all(dir).map_err(|e| file_err(dir, e))?;
+    let raw_sha256 = match raw {
+        Some(bytes) => {
+            let path = raw_path(dir, name);
+            std::fs::write(&path, bytes).map_err(|e| file_err(&path, e))?;
+            Some(sha256_hex(bytes))
+        }
+        None => None,
+    };
     let (csv_path, meta_path) = paths(dir, name);
     let columns: Vec<String> = columns.iter().map(|c| (*c).to_owned()).collect();
     let bytes = csv_bytes(&csv_path, &columns, rows)?;
@@ -116,6 +146,7 @@ pub fn save(
         columns,
         rows: rows.len(),
         sha256: sha256_hex(&bytes),
+        raw_sha256,
     };
     let text = serde_json::to_string_pretty(&meta).map_err(|e| file_err(&meta_path, e))?;
     std::fs::write(&meta_path, text).map_err(|e| file_err(&meta_path, e))?;
@@ -244,20 +275,84 @@ pub struct DriveSet {
     pub severity: Vec<f64>,
     /// Operating condition per window.
     pub operating: Vec<drive::Operating>,
+    /// The episode of every window (windows of one episode are never split apart).
+    pub episode: Vec<u64>,
+    /// The raw windows, concatenated ([`models::features::drive_raw_window`]'s layout), when
+    /// the data set keeps them.
+    pub raw: Option<Vec<f32>>,
+    /// Samples per raw series.
+    pub window_samples: usize,
 }
 
-/// Loads the drive-fault data set (hash checked) with typed columns; a bad cell is an error
+impl DriveSet {
+    /// The raw window of row `i`, if the data set keeps them.
+    #[must_use]
+    pub fn raw_window(&self, i: usize) -> Option<&[f32]> {
+        let n =
+            models::features::DRIVE_MOTORS * models::features::DRIVE_SIGNALS * self.window_samples;
+        self.raw.as_ref().and_then(|r| r.get(i * n..(i + 1) * n))
+    }
+}
+
+fn load_raw(
+    dir: &Path,
+    meta: &Meta,
+    rows: usize,
+    samples: usize,
+) -> Result<Option<Vec<f32>>, DatasetError> {
+    let Some(recorded) = &meta.raw_sha256 else {
+        return Ok(None);
+    };
+    let path = raw_path(dir, &meta.name);
+    let bytes = std::fs::read(&path).map_err(|e| file_err(&path, e))?;
+    let found = sha256_hex(&bytes);
+    if &found != recorded {
+        return Err(DatasetError::Tampered {
+            path,
+            recorded: recorded.clone(),
+            found,
+        });
+    }
+    let per_row = models::features::DRIVE_MOTORS * models::features::DRIVE_SIGNALS * samples;
+    if bytes.len() != rows * per_row * 4 {
+        return Err(file_err(
+            &path,
+            format!(
+                "{} bytes, not {rows} windows of {per_row} f32 values",
+                bytes.len()
+            ),
+        ));
+    }
+    Ok(Some(
+        bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect(),
+    ))
+}
+
+/// Loads the drive-fault data set (hashes checked) with typed columns; a bad cell is an error
 /// naming its row and column.
 pub fn load_drive(dir: &Path) -> Result<DriveSet, DatasetError> {
     let (meta, rows) = load(dir, "drive-faults")?;
     let csv_path = paths(dir, "drive-faults").0;
     let col = |name: &str| {
-        meta.columns
-            .iter()
-            .position(|c| c == name)
-            .ok_or_else(|| file_err(&csv_path, format!("no column `{name}`")))
+        meta.columns.iter().position(|c| c == name).ok_or_else(|| {
+            file_err(
+                &csv_path,
+                format!("no column `{name}` (a data set of an older collector: collect it again)"),
+            )
+        })
     };
-    let (label, sev, cond) = (col("label")?, col("severity")?, col("condition")?);
+    let (label, sev, cond, episode) = (
+        col("label")?,
+        col("severity")?,
+        col("condition")?,
+        col("episode")?,
+    );
+    let window_samples = meta.parameters["plan"]["window_samples"]
+        .as_u64()
+        .map_or(models::features::DRIVE_WINDOW_SAMPLES, |v| v as usize);
     let features_at: Vec<usize> = (0..meta.columns.len())
         .filter(|i| *i != label && !drive::CONDITION_COLUMNS.contains(&meta.columns[*i].as_str()))
         .collect();
@@ -270,6 +365,9 @@ pub fn load_drive(dir: &Path) -> Result<DriveSet, DatasetError> {
         class: Vec::with_capacity(rows.len()),
         severity: Vec::with_capacity(rows.len()),
         operating: Vec::with_capacity(rows.len()),
+        episode: Vec::with_capacity(rows.len()),
+        raw: load_raw(dir, &meta, rows.len(), window_samples)?,
+        window_samples,
         meta: meta.clone(),
     };
     for (n, r) in rows.iter().enumerate() {
@@ -291,6 +389,8 @@ pub fn load_drive(dir: &Path) -> Result<DriveSet, DatasetError> {
         set.class.push(class);
         set.severity
             .push(r[sev].parse::<f64>().map_err(|e| bad(sev, &e))?);
+        set.episode
+            .push(r[episode].parse::<u64>().map_err(|e| bad(episode, &e))?);
         set.operating.push(
             drive::Operating::parse(&r[cond])
                 .ok_or_else(|| bad(cond, &format!("unknown condition `{}`", r[cond])))?,

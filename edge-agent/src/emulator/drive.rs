@@ -388,7 +388,11 @@ impl DriveEmulator {
             duty: if fault == DriveFault::F5 { 0.3 } else { 1.0 },
             ..Presence::always()
         };
-        self.episode = None;
+        // An episode driving by itself stops with it.
+        if self.episode.take().is_some_and(|e| e.driving) {
+            self.command = Twist::default();
+            self.command_expires_s = 0.0;
+        }
     }
 
     /// Starts a bench episode: the fault on the episode's motor from its onset, the physics
