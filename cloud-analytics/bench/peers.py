@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The Python peers of `cloud-analytics bench`, on the same exported data and settings.
 
-Drive faults (the `dataset export drive-faults` CSV): the same stratified 70/15/15 split
-idea (its own seeded draw), z-score limited to 3 sigma; scikit-learn SVC (RBF, C 10,
+Drive faults (the bench's CSV: features, `split` and `label`): the bench's own split (by
+episode; without a `split` column a stratified 70/15/15 draw of its own), z-score limited
+to 3 sigma; scikit-learn SVC (RBF, C 10,
 gamma 'scale') on the whole training set and on a 1200-row subsample, RandomForestClassifier
 (100 trees, depth <= 10), MLPClassifier (6 logistic hidden nodes, SGD lr 0.05, batch 32,
 early stopping); pygad with GA-BP's GA (population 50, 300 generations, crossover 0.9,
@@ -47,11 +48,16 @@ def drive(path, seed, out):
     import pygad
 
     data = np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="utf-8")
-    names = [n for n in data.dtype.names if n != "label"]
+    names = [n for n in data.dtype.names if n not in ("label", "split")]
     x = np.column_stack([data[n].astype(float) for n in names])
     y = np.array([int(str(v)[1:]) for v in data["label"]])
     rng = np.random.default_rng(seed)
-    train, val, test = stratified(y, [0.70, 0.15, 0.15], rng)
+    if "split" in data.dtype.names:
+        # The bench's own split (by episode), so both sides use the same windows.
+        part = np.array([str(v) for v in data["split"]])
+        train, val, test = (np.flatnonzero(part == p) for p in ("train", "val", "test"))
+    else:
+        train, val, test = stratified(y, [0.70, 0.15, 0.15], rng)
     mean, sd = x[train].mean(0), x[train].std(0) + 1e-12
     z = np.clip((x - mean) / sd, -3, 3)
     xt, yt, xs, ys = z[train], y[train], z[test], y[test]

@@ -152,6 +152,8 @@ fn drive_rows(set: &cloud_analytics::dataset::DriveSet, bar: &indicatif::Progres
         format!("accuracy {:.1} %", 100.0 * acc(&pso.net)),
         String::new(),
     ));
+    bar.set_message("SVM (ours, SMO), C 10, gamma scale, on the whole training set");
+    rows.push(svm_row(&prep));
     let (bp, bp_s) = secs(|| diagnosis::train_bpnn(&prep, 6, &settings.sgd, 1, |_, _, _| {}));
     rows.push((
         "BPNN classifier (6 hidden, GD lr 0.05)".into(),
@@ -161,6 +163,47 @@ fn drive_rows(set: &cloud_analytics::dataset::DriveSet, bar: &indicatif::Progres
     ));
 
     rows
+}
+
+/// Our SVM with scikit-learn's defaults (C 10 as the peers, gamma `scale`) on the whole training
+/// set: the side-by-side row for scikit-learn's `SVC`.
+fn svm_row(prep: &diagnosis::Prepared) -> Row {
+    let (svm_row, svm_s) = secs(|| {
+        use cloud_analytics::nn::svm::{Distances, Svm, SvmParams};
+        let threads = cloud_analytics::nn::cores();
+        let x = &prep.train.x;
+        let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
+        let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len().max(1) as f64;
+        let gamma = 1.0 / (prep.n_features as f64 * var);
+        let d = Distances::of(x, prep.n_features, threads);
+        let p = SvmParams {
+            c: 10.0,
+            gamma,
+            eps: 1e-3,
+        };
+        let m = Svm::train(x, &prep.train.class, 6, &d, p, threads);
+        let pred = m.predict(&prep.test.x, threads);
+        let acc = pred
+            .iter()
+            .zip(&prep.test.class)
+            .filter(|(a, b)| a == b)
+            .count() as f64
+            / pred.len().max(1) as f64;
+        (acc, m.support_vectors())
+    });
+    (
+        format!(
+            "SVM (ours, SMO; C 10, gamma scale) on {} training windows",
+            prep.train.class.len()
+        ),
+        format!("{svm_s:.2} s"),
+        format!(
+            "accuracy {:.1} %, {} support vectors",
+            100.0 * svm_row.0,
+            svm_row.1
+        ),
+        "scikit-learn SVC below".into(),
+    )
 }
 
 /// Seed 000's PSO-BP regressor on the gripper runs, and the PSO alone.
@@ -262,10 +305,38 @@ fn python_peers(dir: &Path) -> anyhow::Result<(Vec<PeerRow>, String)> {
     let gripper_csv = tmp.join("gripper.csv");
     let drive_csv = tmp.join("drive-faults.csv");
     cloud_analytics::dataset::export_gripper(dir, &gripper_csv)?;
-    cloud_analytics::dataset::export_drive_faults(dir, &drive_csv)?;
+    export_with_split(dir, &drive_csv)?;
     let result = peers_on(&drive_csv, &gripper_csv);
     let _ = std::fs::remove_dir_all(&tmp);
     result
+}
+
+/// The drive-fault windows for the peers: the features, our split of seed 1 (`split`: train,
+/// val or test, by episode) and the `label`, so both sides train and test on the same windows.
+fn export_with_split(dir: &Path, out: &Path) -> anyhow::Result<()> {
+    let set = cloud_analytics::dataset::load_drive(dir)?;
+    let [train, val, test] = {
+        let all: Vec<usize> = (0..set.features.len()).collect();
+        diagnosis::episode_split(&set, &all, 1)
+    };
+    let mut part = vec![""; set.features.len()];
+    for (name, rows) in [("train", &train), ("val", &val), ("test", &test)] {
+        for &i in rows {
+            part[i] = name;
+        }
+    }
+    let mut w = csv::Writer::from_path(out)?;
+    let mut head = set.feature_names.clone();
+    head.extend(["split".to_owned(), "label".to_owned()]);
+    w.write_record(&head)?;
+    for (i, f) in set.features.iter().enumerate() {
+        let mut r: Vec<String> = f.iter().map(|v| format!("{v}")).collect();
+        r.push(part[i].to_owned());
+        r.push(format!("F{}", set.class[i]));
+        w.write_record(&r)?;
+    }
+    w.flush()?;
+    Ok(())
 }
 
 fn peers_on(drive_csv: &Path, gripper_csv: &Path) -> anyhow::Result<(Vec<PeerRow>, String)> {

@@ -2,9 +2,7 @@
 
 use std::time::Instant;
 
-use rand::SeedableRng;
-
-use super::{Evaluated, ModelRun, Predict, Prepared, Settings};
+use super::{Evaluated, ModelRun, Predict, Prepared, Settings, CLASSES};
 
 pub(super) type Matrix = smartcore::linalg::basic::matrix::DenseMatrix<f64>;
 
@@ -14,111 +12,188 @@ pub(super) fn matrix(x: &[f64], n: usize, nf: usize) -> Matrix {
         .unwrap_or_else(|_| unreachable!("{n} x {nf} rows from a buffer of {} values", x.len()))
 }
 
-pub(super) fn labels(p: &[f64]) -> Vec<usize> {
-    p.iter()
-        .map(|v| v.round().clamp(0.0, 5.0) as usize)
-        .collect()
-}
-
 pub(super) type Eval<'a> = dyn Fn(&Predict<'_>) -> Result<Evaluated, String> + 'a;
 
-/// SVM on a stratified subsample; C by validation accuracy.
+/// The chosen hyperparameters of a baseline and its grid's cost.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Tuned {
+    /// The grid point chosen, e.g. `C 10, gamma 1 x scale (0.0056)`.
+    pub chosen: String,
+    /// Its validation accuracy.
+    pub val_accuracy: f64,
+    /// Grid points fitted.
+    pub fits: usize,
+    /// The whole search, ms.
+    pub search_ms: f64,
+}
+
+/// Validation accuracy of predictions `p`.
+fn accuracy(p: &[usize], truth: &[usize]) -> f64 {
+    p.iter().zip(truth).filter(|(a, b)| a == b).count() as f64 / truth.len().max(1) as f64
+}
+
+/// The RBF SVM on the whole training set, C and gamma chosen by validation accuracy.
 pub(super) fn svm_run(
     prep: &Prepared,
     settings: &Settings,
-    seed: u64,
     eval: &Eval<'_>,
     progress: &mut dyn FnMut(&str, &str, usize, usize),
-) -> Result<ModelRun, String> {
+) -> Result<(ModelRun, Tuned), String> {
+    use crate::nn::svm::{Distances, Svm, SvmParams};
     let nf = prep.n_features;
-    progress("svm", "fit", 0, 1);
-    let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ 0x5f);
-    let sub = prep.train.subset(settings.svm_rows, nf, &mut rng);
-    let xs = matrix(&sub.x, sub.len(), nf);
-    let ys: Vec<i32> = sub.class.iter().map(|c| *c as i32).collect();
-    let val = prep.val.subset(settings.svm_rows / 2, nf, &mut rng);
-    let xv = matrix(&val.x, val.len(), nf);
+    let threads = crate::nn::cores();
     let t0 = Instant::now();
-    let mut best: Option<(f64, f64, f64)> = None;
-    for c in [1.0, 10.0, 100.0] {
-        // gamma = 1 / (features x variance), scikit-learn's `scale` (the features are z-scored).
-        {
-            let g = 1.0 / nf as f64;
-            let params = smartcore::svm::svc::SVCParameters::default()
-                .with_c(c)
-                .with_kernel(smartcore::svm::Kernels::rbf().with_gamma(g))
-                .with_seed(Some(seed));
-            let m = smartcore::svm::svc::MultiClassSVC::fit(&xs, &ys, &params)
-                .map_err(|e| format!("SVM (C {c}, gamma {g}): {e}"))?;
-            let p = labels(&m.predict(&xv).map_err(|e| format!("SVM predict: {e}"))?);
-            let acc = p.iter().zip(&val.class).filter(|(a, b)| a == b).count() as f64
-                / val.len().max(1) as f64;
-            if best.as_ref().is_none_or(|b| acc > b.0) {
-                best = Some((acc, c, g));
-            }
+    let n = prep.train.len();
+    // scikit-learn's `scale`: 1 / (n_features var(x)) over all training values.
+    let mean = prep.train.x.iter().sum::<f64>() / prep.train.x.len().max(1) as f64;
+    let var = prep.train.x.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
+        / prep.train.x.len().max(1) as f64;
+    let scale = 1.0 / (nf as f64 * var.max(1e-12));
+    let d = Distances::of(&prep.train.x, nf, threads);
+    let grid: Vec<(f64, f64)> = settings
+        .svm_c
+        .iter()
+        .flat_map(|c| settings.svm_gamma.iter().map(move |g| (*c, *g)))
+        .collect();
+    let mut best: Option<(f64, f64, f64, Svm, f64)> = None;
+    for (k, (c, g)) in grid.iter().enumerate() {
+        progress("svm", "grid", k, grid.len());
+        let p = SvmParams {
+            c: *c,
+            gamma: g * scale,
+            eps: 1e-3,
+        };
+        let t = Instant::now();
+        let m = Svm::train(&prep.train.x, &prep.train.class, CLASSES, &d, p, threads);
+        let fit_ms = t.elapsed().as_secs_f64() * 1e3;
+        let acc = accuracy(&m.predict(&prep.val.x, threads), &prep.val.class);
+        tracing::debug!(
+            c,
+            gamma = g,
+            acc,
+            fit_ms,
+            sv = m.support_vectors(),
+            "SVM grid point"
+        );
+        if best.as_ref().is_none_or(|b| acc > b.0) {
+            best = Some((acc, *c, *g, m, fit_ms));
         }
     }
-    let (_, c, g) = best.unwrap_or((0.0, 10.0, 1.0 / nf as f64));
-    let params = smartcore::svm::svc::SVCParameters::default()
-        .with_c(c)
-        .with_kernel(smartcore::svm::Kernels::rbf().with_gamma(g))
-        .with_seed(Some(seed));
-    let svm = smartcore::svm::svc::MultiClassSVC::fit(&xs, &ys, &params)
-        .map_err(|e| format!("SVM: {e}"))?;
-    let svm_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let svm_predict = |x: &[f64], n: usize| {
-        svm.predict(&matrix(x, n, nf))
-            .map(|p| labels(&p))
-            .map_err(|e| format!("SVM predict: {e}"))
+    progress("svm", "grid", grid.len(), grid.len());
+    let search_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let Some((val_accuracy, c, g, svm, fit_ms)) = best else {
+        return Err("the SVM grid is empty".into());
     };
-    let (test, noise, cond, inf) = eval(&svm_predict)?;
-    progress("svm", "fit", 1, 1);
-    Ok(ModelRun {
-        test,
-        noise_accuracy: noise,
-        condition_accuracy: cond,
-        train_ms: svm_ms,
-        inference_us: inf,
-        hidden: None,
-    })
+    let _ = n;
+    let predict = |x: &[f64], _n: usize| Ok(svm.predict(x, threads));
+    let (test, noise, cond, inf) = eval(&predict)?;
+    Ok((
+        ModelRun {
+            test,
+            noise_accuracy: noise,
+            condition_accuracy: cond,
+            train_ms: fit_ms,
+            inference_us: inf,
+            hidden: None,
+            tuned: None,
+        },
+        Tuned {
+            chosen: format!(
+                "C {c}, gamma {g} x scale ({:.5}), {} support vectors",
+                g * scale,
+                svm.support_vectors()
+            ),
+            val_accuracy,
+            fits: grid.len(),
+            search_ms,
+        },
+    ))
 }
 
-/// The random forest.
+/// The random forest, its trees chosen by validation accuracy (depth at most 10).
 pub(super) fn rf_run(
     prep: &Prepared,
     settings: &Settings,
     seed: u64,
     eval: &Eval<'_>,
     progress: &mut dyn FnMut(&str, &str, usize, usize),
-) -> Result<ModelRun, String> {
+) -> Result<(ModelRun, Tuned), String> {
+    use smartcore::ensemble::random_forest_classifier::{
+        RandomForestClassifier, RandomForestClassifierParameters,
+    };
     let nf = prep.n_features;
-    progress("random_forest", "fit", 0, 1);
+    progress("random_forest", "grid", 0, settings.trees.len());
     let t0 = Instant::now();
     let xt = matrix(&prep.train.x, prep.train.len(), nf);
     let yt: Vec<i32> = prep.train.class.iter().map(|c| *c as i32).collect();
-    let rf = smartcore::ensemble::random_forest_classifier::RandomForestClassifier::fit(
-        &xt,
-        &yt,
-        smartcore::ensemble::random_forest_classifier::RandomForestClassifierParameters::default()
-            .with_n_trees(settings.trees)
-            .with_max_depth(10)
-            .with_seed(seed),
-    )
-    .map_err(|e| format!("random forest: {e}"))?;
-    let rf_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let xv = matrix(&prep.val.x, prep.val.len(), nf);
+    let to_classes =
+        |p: Vec<i32>| -> Vec<usize> { p.iter().map(|v| (*v).clamp(0, 5) as usize).collect() };
+    // The grid's forests on the cores, the largest first so that the threads share the work.
+    let mut order: Vec<u16> = settings.trees.clone();
+    order.sort_unstable_by(|a, b| b.cmp(a));
+    let fitted = crate::nn::par_map(&order, crate::nn::cores(), |&trees| {
+        let t = Instant::now();
+        let rf = RandomForestClassifier::fit(
+            &xt,
+            &yt,
+            RandomForestClassifierParameters::default()
+                .with_n_trees(trees)
+                .with_max_depth(10)
+                .with_seed(seed),
+        )
+        .map_err(|e| format!("random forest ({trees} trees): {e}"))?;
+        let acc = accuracy(
+            &to_classes(
+                rf.predict(&xv)
+                    .map_err(|e| format!("random forest predict: {e}"))?,
+            ),
+            &prep.val.class,
+        );
+        Ok::<_, String>((trees, rf, acc, t.elapsed().as_secs_f64() * 1e3))
+    });
+    progress(
+        "random_forest",
+        "grid",
+        settings.trees.len(),
+        settings.trees.len(),
+    );
+    let search_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let mut best: Option<(u16, _, f64, f64)> = None;
+    for f in fitted {
+        let f = f?;
+        // Ties go to fewer trees.
+        if best
+            .as_ref()
+            .is_none_or(|b| f.2.total_cmp(&b.2).then(b.0.cmp(&f.0)).is_gt())
+        {
+            best = Some(f);
+        }
+    }
+    let Some((trees, rf, val_accuracy, rf_ms)) = best else {
+        return Err("the random forest's grid is empty".into());
+    };
     let rf_predict = |x: &[f64], n: usize| {
         rf.predict(&matrix(x, n, nf))
-            .map(|p: Vec<i32>| p.iter().map(|v| (*v).clamp(0, 5) as usize).collect())
+            .map(to_classes)
             .map_err(|e| format!("random forest predict: {e}"))
     };
     let (test, noise, cond, inf) = eval(&rf_predict)?;
-    progress("random_forest", "fit", 1, 1);
-    Ok(ModelRun {
-        test,
-        noise_accuracy: noise,
-        condition_accuracy: cond,
-        train_ms: rf_ms,
-        inference_us: inf,
-        hidden: None,
-    })
+    Ok((
+        ModelRun {
+            test,
+            noise_accuracy: noise,
+            condition_accuracy: cond,
+            train_ms: rf_ms,
+            inference_us: inf,
+            hidden: None,
+            tuned: None,
+        },
+        Tuned {
+            chosen: format!("{trees} trees"),
+            val_accuracy,
+            fits: settings.trees.len(),
+            search_ms,
+        },
+    ))
 }

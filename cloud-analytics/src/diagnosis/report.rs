@@ -33,6 +33,8 @@ pub struct ModelSummary {
     pub confusion: Vec<Vec<usize>>,
     /// Hidden nodes per seed (networks).
     pub hidden: Vec<usize>,
+    /// What a baseline's grid search chose, per seed.
+    pub tuned: Vec<super::Tuned>,
 }
 
 /// The whole experiment.
@@ -53,6 +55,13 @@ pub struct GaBpReport {
     /// The hidden-node sweep 4-15 (first seed): (hidden nodes, test accuracy of the BP
     /// network trained with that many).
     pub hidden_sweep: Vec<(usize, f64)>,
+    /// Table 4 by seed 001's protocol: the networks trained on the constant condition only,
+    /// their accuracy per condition ([`Operating::ALL`] order) over the seeds.
+    pub table_4: Vec<(String, Vec<MeanStd>)>,
+    /// Table 4's train / validation / test windows (the last seed).
+    pub table_4_split: (usize, usize, usize),
+    /// The best single-feature rule per class (first seed's split).
+    pub rules: Vec<super::rules::Rule>,
     /// The GA-BP network of the first seed, to deploy.
     #[serde(skip)]
     pub ga_bp_net: Option<(Mlp, Scaler, Classification)>,
@@ -77,6 +86,7 @@ pub(super) fn summarize(runs: &[ModelRun]) -> ModelSummary {
             .map(|r| r.test.confusion.clone())
             .unwrap_or_default(),
         hidden: runs.iter().filter_map(|r| r.hidden).collect(),
+        tuned: runs.iter().filter_map(|r| r.tuned.clone()).collect(),
     }
 }
 
@@ -154,6 +164,9 @@ impl GaBpReport {
             if !m.hidden.is_empty() {
                 o.insert("hidden".into(), serde_json::json!(m.hidden));
             }
+            if !m.tuned.is_empty() {
+                o.insert("tuned".into(), serde_json::json!(m.tuned));
+            }
             models.insert(name.clone(), o.into());
         }
         let seed3: serde_json::Map<String, serde_json::Value> = MODELS
@@ -175,6 +188,9 @@ impl GaBpReport {
             "models": models,
             "hidden_sweep": self.hidden_sweep.iter().map(|(h, a)| serde_json::json!({"hidden": h, "accuracy": a})).collect::<Vec<_>>(),
             "ga_fitness_curve": self.ga_fitness_curve,
+            "table_4": self.table_4.iter().map(|(n, a)| ((*n).clone(), Operating::ALL.iter().zip(a).map(|(c, a)| (c.name().to_owned(), serde_json::json!({"accuracy": a.mean, "accuracy_std": a.std}))).collect::<serde_json::Map<_, _>>().into())).collect::<serde_json::Map<String, serde_json::Value>>(),
+            "table_4_split": {"train": self.table_4_split.0, "validation": self.table_4_split.1, "test": self.table_4_split.2},
+            "single_feature_rules": self.rules,
             "seed_001": {
                 "table_3": seed3,
                 "noise_5db": SEED_NOISE_5DB.iter().map(|(n, a)| ((*n).to_owned(), serde_json::json!(a / 100.0))).collect::<serde_json::Map<_, _>>(),
@@ -192,15 +208,73 @@ impl GaBpReport {
         let n = self.seeds.len();
         let _ = writeln!(
             md,
-            "{} windows; per seed {} train / {} validation / {} test (stratified); {n} seeds; mean +- std over the seeds.\n",
+            "{} windows; per seed {} train / {} validation / {} test, split by episode (each class's bench episodes 70 / 15 / 15: no episode has windows on both sides); {n} seeds; mean +- std over the seeds.\n",
             self.rows, self.split.0, self.split.1, self.split.2
         );
         self.table_3(&mut md);
+        self.tuned(&mut md);
         self.noise_table(&mut md);
         self.table_4(&mut md);
+        self.rules_table(&mut md);
         self.confusion(&mut md);
         self.sweep_table(&mut md);
         md
+    }
+
+    /// What the baselines' grid searches chose.
+    fn tuned(&self, md: &mut String) {
+        use std::fmt::Write as _;
+        for (name, m) in &self.models {
+            if m.tuned.is_empty() {
+                continue;
+            }
+            let _ = writeln!(
+                md,
+                "{} grid search ({} points per seed, by validation accuracy):",
+                display(name),
+                m.tuned[0].fits
+            );
+            for t in &m.tuned {
+                let _ = writeln!(
+                    md,
+                    "- {} (validation {:.1} %, search {:.0} s)",
+                    t.chosen,
+                    100.0 * t.val_accuracy,
+                    t.search_ms / 1e3
+                );
+            }
+            let _ = writeln!(md);
+        }
+    }
+
+    /// The best single-feature rule per class.
+    fn rules_table(&self, md: &mut String) {
+        use std::fmt::Write as _;
+        if self.rules.is_empty() {
+            return;
+        }
+        let _ = writeln!(
+            md,
+            "\n## The best single-feature rule per class (first seed)\n\nOver every feature and both directions, the threshold with the highest F1 of one class against the rest on the training windows; its figures on the test windows.\n"
+        );
+        let _ = writeln!(
+            md,
+            "| class | rule | train F1 | test precision | test recall | test F1 |\n|---|---|---:|---:|---:|---:|"
+        );
+        for r in &self.rules {
+            let _ = writeln!(
+                md,
+                "| F{} | `{}` {} {:.4} | {:.2} | {:.2} | {:.2} | {:.2} |",
+                r.class,
+                r.feature,
+                if r.above { ">" } else { "<" },
+                r.threshold,
+                r.train_f1,
+                r.test_precision,
+                r.test_recall,
+                r.test_f1
+            );
+        }
     }
 
     /// Table 3: the test metrics per model, and the GA's hidden nodes.
@@ -248,7 +322,7 @@ impl GaBpReport {
         let pct = |m: MeanStd| format!("{:.1} +- {:.1}", 100.0 * m.mean, 100.0 * m.std);
         let _ = writeln!(
             md,
-            "## Noise robustness: test accuracy with Gaussian noise (%)\n"
+            "## Noise robustness: test accuracy with Gaussian white noise on the raw signals (%)\n\nEvery test window's current, voltage and speed series of every motor gets noise of the series' power over 10^(SNR/10); the features are computed again from the noisy window.\n"
         );
         let mut head = String::from("| model |");
         let mut rule = String::from("|---|");
@@ -270,13 +344,34 @@ impl GaBpReport {
     /// Table 4: accuracy per operating condition.
     fn table_4(&self, md: &mut String) {
         use std::fmt::Write as _;
-        let _ = writeln!(md, "\n## Table 4: accuracy per operating condition (%)\n");
         let mut head = String::from("| model |");
         let mut rule = String::from("|---|");
         for c in Operating::ALL {
             let _ = write!(head, " {} |", c.name());
             rule.push_str("---:|");
         }
+        let seed4: Vec<String> = SEED_TABLE_4
+            .iter()
+            .map(|a| a.map_or("-".into(), |a| format!("{a}")))
+            .collect();
+        let _ = writeln!(
+            md,
+            "\n## Table 4: trained on the constant condition only, tested on each condition (%)\n\nSeed 001's protocol: the networks are trained on the constant-speed nominal condition (0.5 m/s, no payload, flat; its episodes split 70 / 15 / 15: {} train / {} validation windows), then tested on that condition's test episodes and on every window of the conditions they never saw ({} test windows in all); mean over the seeds.\n",
+            self.table_4_split.0, self.table_4_split.1, self.table_4_split.2
+        );
+        let _ = writeln!(md, "{head}\n{rule}");
+        for (name, accs) in &self.table_4 {
+            let cells: Vec<String> = accs
+                .iter()
+                .map(|a| format!("{:.1} +- {:.1}", 100.0 * a.mean, 100.0 * a.std))
+                .collect();
+            let _ = writeln!(md, "| {} | {} |", display(name), cells.join(" | "));
+        }
+        let _ = writeln!(md, "| GA-BP (seed 001) | {} |", seed4.join(" | "));
+        let _ = writeln!(
+            md,
+            "\n### The Table 3 models (trained on every condition) per condition of their test windows (%)\n"
+        );
         let _ = writeln!(md, "{head}\n{rule}");
         for (name, m) in &self.models {
             let cells: Vec<String> = m
@@ -286,11 +381,6 @@ impl GaBpReport {
                 .collect();
             let _ = writeln!(md, "| {} | {} |", display(name), cells.join(" | "));
         }
-        let seed4: Vec<String> = SEED_TABLE_4
-            .iter()
-            .map(|a| a.map_or("-".into(), |a| format!("{a}")))
-            .collect();
-        let _ = writeln!(md, "| GA-BP (seed 001) | {} |", seed4.join(" | "));
     }
 
     /// The confusion matrices of the first seed.

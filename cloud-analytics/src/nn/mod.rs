@@ -1,7 +1,8 @@
 //! The seeds' models, written here (fast, seeded, no framework): the BP network
 //! ([`mlp`]), particle swarm optimisation of its initial weights ([`pso`]), the genetic
 //! algorithm of GA-BP ([`ga`]), mini-batch gradient descent with early stopping ([`sgd`]),
-//! metrics, scaling and splits ([`metrics`]). The network itself is `models::mlp`, shared with
+//! metrics, scaling and splits ([`metrics`]), the RBF support vector machine of the baselines
+//! ([`svm`]). The network itself is `models::mlp`, shared with
 //! the twin that runs the trained models.
 
 // Numeric kernels index several parallel arrays by the same counter; iterator chains would
@@ -14,6 +15,8 @@ pub mod metrics;
 #[allow(clippy::needless_range_loop)]
 pub mod pso;
 pub mod sgd;
+#[allow(clippy::needless_range_loop)]
+pub mod svm;
 
 /// `f` of every item, on `threads` scoped threads (in order; one thread: in place).
 pub fn par_map<T: Sync, R: Send>(
