@@ -1,16 +1,19 @@
 //! Servo-electric gripper emulation: the motor current as the jaws close on a cable.
 //!
-//! The jaw gap is `opening_pct / 100 * stroke_mm`. With nothing between the jaws, or a cable
-//! thinner than the gap, the motor only holds the jaws open against their return spring:
-//! `I = idle_ma + spring_ma_per_pct * opening`. When the commanded gap is smaller than the
-//! cable, the jaws stop on the cable and the position loop pushes with a force that grows with
-//! the interference `delta = d - gap` like a Hertzian line contact, `k * delta^1.5`, so the
-//! current is `I = idle + spring * opening + contact_ma * delta^1.5`, up to the motor's stall
-//! current. With the seed 000 defaults, 12 of the 110 full-factorial runs (11 diameters x 10
-//! openings) exceed the 55 mA damage level before noise. The controller reports the current
-//! through a sliding-average filter, as seed 000 processes it. Each grip draws its contact
-//! coefficient's factor from `N(1, contact_spread)` (cables and jaws differ from run to run),
-//! so repeated runs scatter as a real experiment's do.
+//! The jaws carry V-grooved compliant pads (a wiring gripper's cable jaws): two facing grooves
+//! of half-angle `groove_half_angle_deg` leave an aperture whose inscribed circle has the
+//! diameter `D = gap sin(half angle)`, the gap being `opening_pct / 100 * stroke_mm`. A cable of
+//! diameter `d > D` is squeezed by `delta = d - D`, shared by two springs in series: the cable's
+//! insulation, stiffening like a Hertzian contact (`F = k_c sqrt(d / 2 mm) delta_c^1.5`, thicker
+//! cables stiffer), and the pads (`F = k_p delta_p`). The motor holds the jaws against their
+//! return spring and pushes that force through the screw: `I = idle + spring * opening +
+//! F / force_per_ma`, up to its stall current, where the jaws stop short. So the current
+//! depends on the diameter, the opening, the cable's stiffness and the pads' compliance over the
+//! whole grid: with seed 000's grid (0.5-3.5 mm x 10-100 %) the jaws touch the cable in 86 of
+//! 110 runs. Each grip draws the cable's stiffness factor from `N(1, contact_spread)`
+//! (insulation batches, temperature) and the pads' from `N(1, contact_spread / 2)` (wear), and
+//! the raw current has noise; the controller reports it through a sliding-average filter, as
+//! seed 000 processes it.
 
 use std::collections::VecDeque;
 
@@ -25,16 +28,22 @@ pub struct GripperParams {
     pub idle_ma: f64,
     /// Extra holding current per percent of opening (return spring), mA/%.
     pub spring_ma_per_pct: f64,
-    /// Contact coefficient, mA per mm^1.5 of interference.
-    pub contact_ma: f64,
+    /// Half-angle of the jaws' V-grooves, degrees.
+    pub groove_half_angle_deg: f64,
+    /// The insulation's contact stiffness for a 2 mm cable, N/mm^1.5.
+    pub cable_stiffness: f64,
+    /// The pads' stiffness, N/mm.
+    pub pad_stiffness_n_mm: f64,
+    /// Jaw force per mA of motor current (screw and motor constant), N/mA.
+    pub force_per_ma: f64,
     /// Jaw speed, % per second.
     pub speed_pct_s: f64,
     /// Standard deviation of the raw current reading, mA.
     pub current_noise_ma: f64,
     /// Length of the sliding-average filter, samples.
     pub filter_len: usize,
-    /// Run-to-run spread of the contact (cable stiffness, insulation, jaw wear): each grip
-    /// draws the contact coefficient's factor from `N(1, spread)`.
+    /// Run-to-run spread of the cable's stiffness (its standard deviation as a fraction); the
+    /// pads' spread is half of it.
     pub contact_spread: f64,
 }
 
@@ -43,7 +52,10 @@ impl Default for GripperParams {
         Self {
             idle_ma: 10.0,
             spring_ma_per_pct: 0.08,
-            contact_ma: 18.0,
+            groove_half_angle_deg: 30.0,
+            cable_stiffness: 20.0,
+            pad_stiffness_n_mm: 15.0,
+            force_per_ma: 0.5,
             speed_pct_s: 200.0,
             current_noise_ma: 0.3,
             filter_len: 8,
@@ -76,7 +88,8 @@ pub struct GripperEmulator {
     opening_pct: f64,
     cable_mm: Option<f64>,
     window: VecDeque<f64>,
-    contact_factor: f64,
+    /// This grip's stiffness factors: cable, pads.
+    factors: (f64, f64),
     draw_contact: bool,
 }
 
@@ -91,7 +104,7 @@ impl GripperEmulator {
             opening_pct: 100.0,
             cable_mm: None,
             window: VecDeque::new(),
-            contact_factor: 1.0,
+            factors: (1.0, 1.0),
             draw_contact: false,
         }
     }
@@ -104,14 +117,51 @@ impl GripperEmulator {
         self.draw_contact = cable_mm.is_some();
     }
 
-    /// The steady current for a commanded opening on a cable (no noise, no filter), mA.
+    /// The diameter of the largest cable the jaws at `opening_pct` hold without squeezing, mm.
+    #[must_use]
+    pub fn aperture_mm(&self, opening_pct: f64) -> f64 {
+        opening_pct / 100.0
+            * self.spec.stroke_mm
+            * self.params.groove_half_angle_deg.to_radians().sin()
+    }
+
+    /// The jaw force squeezing a cable of `d` mm by `delta` mm through the insulation and the
+    /// pads in series (stiffness factors `factors`), N.
+    fn force_n(&self, d: f64, delta: f64, factors: (f64, f64)) -> f64 {
+        if delta <= 0.0 {
+            return 0.0;
+        }
+        let p = &self.params;
+        let k_c = p.cable_stiffness * (d / 2.0).sqrt() * factors.0;
+        let k_p = p.pad_stiffness_n_mm * factors.1;
+        // delta_c(F) + delta_p(F) = delta, monotone in F: bisection.
+        let squeeze = |f: f64| (f / k_c).powf(2.0 / 3.0) + f / k_p;
+        let (mut lo, mut hi) = (0.0, k_p * delta);
+        for _ in 0..60 {
+            let mid = f64::midpoint(lo, hi);
+            if squeeze(mid) < delta {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        f64::midpoint(lo, hi)
+    }
+
+    fn current_with(&self, opening_pct: f64, cable_mm: Option<f64>, factors: (f64, f64)) -> f64 {
+        let p = &self.params;
+        let force = cable_mm.map_or(0.0, |d| {
+            self.force_n(d, d - self.aperture_mm(opening_pct), factors)
+        });
+        (p.idle_ma + p.spring_ma_per_pct * opening_pct + force / p.force_per_ma)
+            .min(self.spec.max_current_ma)
+    }
+
+    /// The steady current for a commanded opening on a cable of nominal stiffness (no noise,
+    /// no filter), mA.
     #[must_use]
     pub fn steady_current_ma(&self, opening_pct: f64, cable_mm: Option<f64>) -> f64 {
-        let p = &self.params;
-        let gap = opening_pct / 100.0 * self.spec.stroke_mm;
-        let delta = cable_mm.map_or(0.0, |d| (d - gap).max(0.0));
-        (p.idle_ma + p.spring_ma_per_pct * opening_pct + p.contact_ma * delta.powf(1.5))
-            .min(self.spec.max_current_ma)
+        self.current_with(opening_pct, cable_mm, (1.0, 1.0))
     }
 
     /// Stops the jaws where they are (e-stop).
@@ -121,26 +171,29 @@ impl GripperEmulator {
 
     /// Advances by `dt` and returns a reading.
     pub fn step(&mut self, dt: f64, rng: &mut impl Rng) -> GripperReading {
-        let max_step = self.params.speed_pct_s * dt;
-        self.opening_pct += (self.target_pct - self.opening_pct).clamp(-max_step, max_step);
-        // The jaws cannot close further than the cable lets them.
-        let cable_pct = self
-            .cable_mm
-            .map(|d| (d / self.spec.stroke_mm * 100.0).min(100.0));
-        let measured_opening = match cable_pct {
-            Some(c) => self.opening_pct.max(c.min(100.0)),
-            None => self.opening_pct,
-        };
-        let gripping = cable_pct.is_some_and(|c| self.opening_pct < c);
         if self.draw_contact {
             self.draw_contact = false;
-            self.contact_factor = Normal::new(1.0, self.params.contact_spread.max(0.0))
-                .map_or(1.0, |n| n.sample(rng))
-                .max(0.5);
+            let spread = self.params.contact_spread.max(0.0);
+            let mut draw = |sd: f64| {
+                Normal::new(1.0, sd)
+                    .map_or(1.0, |n| n.sample(&mut *rng))
+                    .max(0.5)
+            };
+            self.factors = (draw(spread), draw(spread / 2.0));
         }
-        let idle = self.steady_current_ma(self.opening_pct, None);
-        let contact = self.steady_current_ma(self.opening_pct, self.cable_mm) - idle;
-        let raw = (idle + self.contact_factor * contact).min(self.spec.max_current_ma)
+        let max_step = self.params.speed_pct_s * dt;
+        let next =
+            self.opening_pct + (self.target_pct - self.opening_pct).clamp(-max_step, max_step);
+        // Closing further than the motor's stall force allows: the jaws stop short.
+        let stalled = next < self.opening_pct
+            && self.current_with(next, self.cable_mm, self.factors) >= self.spec.max_current_ma;
+        if !stalled {
+            self.opening_pct = next;
+        }
+        let gripping = self
+            .cable_mm
+            .is_some_and(|d| d > self.aperture_mm(self.opening_pct));
+        let raw = self.current_with(self.opening_pct, self.cable_mm, self.factors)
             + Normal::new(0.0, self.params.current_noise_ma.max(0.0))
                 .map_or(0.0, |n| n.sample(rng));
         self.window.push_back(raw);
@@ -149,7 +202,7 @@ impl GripperEmulator {
         }
         let filtered = self.window.iter().sum::<f64>() / self.window.len() as f64;
         GripperReading {
-            opening_pct: measured_opening.clamp(0.0, 100.0),
+            opening_pct: self.opening_pct.clamp(0.0, 100.0),
             current_ma: filtered.max(0.0),
             gripping,
             cable_diameter_mm: self.cable_mm,
@@ -170,21 +223,42 @@ mod tests {
     }
 
     #[test]
-    fn current_rises_with_interference_and_reaches_the_damage_level() {
+    fn current_depends_on_diameter_and_opening_over_most_of_the_grid() {
         let g = gripper();
-        let open = g.steady_current_ma(100.0, Some(3.5));
+        let open = g.steady_current_ma(100.0, Some(0.5));
         let tight = g.steady_current_ma(10.0, Some(3.5));
         assert!(tight > 55.0, "{tight}");
         assert!(open < 20.0, "{open}");
-        let mut over = 0;
+        let (mut touching, mut over) = (0, 0);
         for i in 0..11 {
+            let d = 0.5 + 0.3 * f64::from(i);
+            let mut last = f64::INFINITY;
             for o in 1..=10 {
-                if g.steady_current_ma(f64::from(o) * 10.0, Some(0.5 + 0.3 * f64::from(i))) > 55.0 {
+                let o = f64::from(o) * 10.0;
+                let c = g.steady_current_ma(o, Some(d));
+                if d > g.aperture_mm(o) {
+                    touching += 1;
+                    // Opening the jaws eases the squeeze (until the return spring dominates).
+                    assert!(c <= last + 0.8 + 1e-9, "{d} mm at {o} %: {c} after {last}");
+                }
+                if c > 55.0 {
                     over += 1;
                 }
+                last = c;
             }
         }
-        assert_eq!(over, 12, "seed 000 removes 12 of 110 runs as cable damage");
+        assert_eq!(
+            touching, 86,
+            "the jaws touch the cable in most of seed 000's grid"
+        );
+        assert!(
+            (8..=25).contains(&over),
+            "{over} runs above the damage level"
+        );
+        // Thicker cables draw more at the same opening.
+        for o in [30.0, 60.0, 100.0] {
+            assert!(g.steady_current_ma(o, Some(3.5)) > g.steady_current_ma(o, Some(2.0)) + 5.0);
+        }
     }
 
     #[test]
@@ -221,8 +295,8 @@ mod tests {
         }
         assert!(r.gripping);
         assert!(
-            (r.opening_pct - 50.0).abs() < 1e-9,
-            "jaws rest on the 2 mm cable"
+            (r.opening_pct - 20.0).abs() < 1e-9,
+            "the jaws reach the commanded gap, squeezing the compliant cable and pads"
         );
         // The nominal steady current, within this grip's contact spread (8 %, 3 sigma).
         let expected = g.steady_current_ma(20.0, Some(2.0));
