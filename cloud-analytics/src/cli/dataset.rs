@@ -43,6 +43,21 @@ pub enum DatasetCommand {
         #[arg(long, default_value_t = 10)]
         samples: usize,
     },
+    /// A subset of the drive-fault data set small enough to commit: the first episodes of
+    /// every class, rows and raw windows unchanged.
+    Subset {
+        /// Data set: `drive-faults`.
+        name: String,
+        /// Directory of the full data set.
+        #[arg(long, default_value = "data")]
+        dir: PathBuf,
+        /// Episodes per class to keep.
+        #[arg(long, default_value_t = 50)]
+        episodes_per_class: usize,
+        /// Directory to write the subset to.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Export a saved data set for training: features plus a `label` column.
     Export {
         /// Data set: `gripper` (`diameter_mm`, `opening_pct`, `label` = current in mA; damage runs
@@ -95,6 +110,25 @@ pub async fn run(cmd: DatasetCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
             }
             _ => anyhow::bail!("unknown data set `{name}`; known: gripper, drive-faults"),
         },
+        DatasetCommand::Subset {
+            name,
+            dir,
+            episodes_per_class,
+            out,
+        } => {
+            if name != "drive-faults" {
+                anyhow::bail!("a subset is made of `drive-faults` only, not `{name}`");
+            }
+            let meta = dataset::subset_drive(&dir, &out, episodes_per_class)?;
+            println!(
+                "drive-faults subset: {} windows in {} (csv sha256 {}, raw sha256 {})",
+                meta.rows,
+                out.display(),
+                meta.sha256,
+                meta.raw_sha256.as_deref().unwrap_or("-")
+            );
+            Ok(())
+        }
         DatasetCommand::Export { name, dir, out } => {
             let n = match name.as_str() {
                 "gripper" => dataset::export_gripper(&dir, &out)?,

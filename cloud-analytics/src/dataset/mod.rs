@@ -260,6 +260,54 @@ pub fn export_drive_faults(dir: &Path, out: &Path) -> Result<usize, DatasetError
     Ok(kept.len())
 }
 
+/// Writes the drive-fault data set's first `episodes_per_class` episodes of every class (by
+/// episode number) from `dir` to `out`, CSV rows and raw windows unchanged: a subset small
+/// enough to commit, from which the experiments run without a fleet. Its metadata names the
+/// full set's hashes.
+pub fn subset_drive(dir: &Path, out: &Path, episodes_per_class: usize) -> Result<Meta, DatasetError> {
+    let (meta, rows) = load(dir, "drive-faults")?;
+    let set = load_drive(dir)?;
+    let raw = set.raw.as_ref().ok_or_else(|| {
+        file_err(&raw_path(dir, "drive-faults"), "the data set keeps no raw windows")
+    })?;
+    let per_row = models::features::DRIVE_MOTORS * models::features::DRIVE_SIGNALS * set.window_samples;
+    let mut taken: std::collections::BTreeMap<u64, usize> = std::collections::BTreeMap::new();
+    let mut per_class = [0usize; 6];
+    let mut keep = Vec::new();
+    for (i, &e) in set.episode.iter().enumerate() {
+        let c = set.class[i];
+        if !taken.contains_key(&e) && per_class[c] < episodes_per_class {
+            taken.insert(e, c);
+            per_class[c] += 1;
+        }
+        if taken.contains_key(&e) {
+            keep.push(i);
+        }
+    }
+    let kept_rows: Vec<Vec<String>> = keep.iter().map(|i| rows[*i].clone()).collect();
+    let bytes: Vec<u8> = keep
+        .iter()
+        .flat_map(|i| raw[i * per_row..(i + 1) * per_row].iter().flat_map(|v| v.to_le_bytes()))
+        .collect();
+    let mut parameters = meta.parameters.clone();
+    parameters["subset"] = serde_json::json!({
+        "episodes_per_class": episodes_per_class,
+        "of_csv_sha256": meta.sha256,
+        "of_raw_sha256": meta.raw_sha256,
+        "of_rows": meta.rows,
+    });
+    let cols: Vec<&str> = meta.columns.iter().map(String::as_str).collect();
+    save_with_raw(
+        out,
+        "drive-faults",
+        &format!("{} (the first {episodes_per_class} episodes of each class)", meta.source),
+        parameters,
+        &cols,
+        &kept_rows,
+        Some(&bytes),
+    )
+}
+
 /// The drive-fault data set, typed: one entry per window.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DriveSet {

@@ -22,8 +22,9 @@
 //!   current rises by up to half, with a ripple at twice the electrical frequency (4 pole
 //!   pairs); a loose connection, so it is intermittent.
 //! * F4, pressure loss of one tyre (front-left): its rolling radius shrinks by up to 4 % (its
-//!   side covers less ground, the base yaws towards it) and its rolling resistance grows by up
-//!   to 80 % (more current on its motor).
+//!   side covers less ground, the base yaws towards it), its rolling resistance grows by up to
+//!   80 %, and, turning as fast as its sidemate on a smaller radius, it is dragged by the
+//!   chassis: its motor brakes and its sidemate's pushes harder (skid-steer wind-up).
 //! * F5, intermittent signal loss of one encoder (rear-left): in bursts, a share of its edges
 //!   (20 % incipient, all at full severity) is lost, so its count falls behind and the speed
 //!   read from it is low.
@@ -582,6 +583,7 @@ impl DriveEmulator {
         let noise_v = Normal::new(0.0, p.voltage_noise_v.max(0.0)).ok();
         let ripple_gain = env.supply_v / p.supply_v;
         let before = self.true_counts();
+        let windup = self.windup(s, mass, grade, wheel_speeds);
         let mut motors = Vec::with_capacity(4);
         for (i, name) in self.base.motors.iter().enumerate().take(4) {
             let u = self.unit[i];
@@ -596,7 +598,7 @@ impl DriveEmulator {
                 rolling *= 1.0 + F4_ROLLING_GAIN * s;
             }
             let side = if i < 2 { -side_force } else { side_force };
-            let force = mass * self.accel.0 / 4.0 + rolling + side + grade_force;
+            let force = mass * self.accel.0 / 4.0 + rolling + side + grade_force + windup[i];
             let torque_motor = force * r / (g * efficiency);
             let omega_motor = w * g;
             let mut current = torque_motor / k_t + no_load * (omega_motor / 10.0).tanh();
@@ -633,6 +635,25 @@ impl DriveEmulator {
             fix: self.fix(rng),
             bench: None,
         }
+    }
+
+    /// F4's wind-up, per wheel, N: the soft tyre rolls on a smaller radius than its sidemate at
+    /// the same wheel speed, so the chassis drags it (its longitudinal slip, shared by the two
+    /// tyres of that side, times the tyres' slip stiffness `7 x` their normal load): the soft
+    /// wheel's motor brakes, its sidemate's pushes harder.
+    fn windup(&self, s: f64, mass: f64, grade: f64, wheel_speeds: [f64; 4]) -> [f64; 4] {
+        let mut w = [0.0; 4];
+        if self.fault != DriveFault::F4 || s <= 0.0 {
+            return w;
+        }
+        let slip = F4_RADIUS_LOSS * s / 2.0;
+        let stiffness = F4_SLIP_STIFFNESS * mass * GRAVITY * grade.cos() / 4.0;
+        let soft = self.fault_motor;
+        let mate = soft ^ 1;
+        let force = stiffness * slip * (wheel_speeds[soft] / 0.5).tanh();
+        w[soft] = -force;
+        w[mate] = force;
+        w
     }
 
     /// Encoders: each counts its motor's edges since `before`; F5 (at present severity `s`)
@@ -759,8 +780,10 @@ const F2_IMPULSE_A: f64 = 0.5;
 const POLE_PAIRS: f64 = 4.0;
 /// F4: the left tyres' rolling-radius loss at full severity.
 const F4_RADIUS_LOSS: f64 = 0.04;
-/// F4: the left tyres' extra rolling resistance at full severity (fraction).
+/// F4: the soft tyre's extra rolling resistance at full severity (fraction).
 const F4_ROLLING_GAIN: f64 = 0.8;
+/// F4: the tyres' longitudinal slip stiffness per newton of normal load (per unit slip).
+const F4_SLIP_STIFFNESS: f64 = 7.0;
 
 pub use kinematics::diff_drive::wrap_angle;
 
@@ -807,7 +830,17 @@ mod tests {
         assert!(rms_current(&f3, 3) > 1.3 * rms_current(&normal, 3));
         let (f4, p4) = run_with(DriveFault::F4, 1.0);
         assert!(p4.heading > p0.heading + 0.005, "{p4:?} vs {p0:?}");
-        assert!(rms_current(&f4, 0) > rms_current(&normal, 0));
+        // Wind-up: the soft front-left tyre's motor brakes, its sidemate pushes harder.
+        assert!(
+            rms_current(&f4, 1) > rms_current(&normal, 1) + 0.2,
+            "{} vs {}",
+            rms_current(&f4, 1),
+            rms_current(&normal, 1)
+        );
+        let mean = |r: &[DriveReading], m: usize| {
+            r[500..].iter().map(|x| x.motors[m].current_a).sum::<f64>() / 500.0
+        };
+        assert!(mean(&f4, 0) < mean(&normal, 0) - 0.2);
         let (f5, _) = run_with(DriveFault::F5, 1.0);
         let zeros = |r: &[DriveReading]| {
             r.iter()
