@@ -80,9 +80,10 @@ async fn the_gripper_data_set_is_collected_through_the_mesh_and_exported() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "diameter_mm,opening_pct,label");
     assert_eq!(lines.len(), 4, "{text}");
-    // Thin cable, nearly closed jaws: the idle current; thick cable squeezed: left out.
+    // Thin cable, nearly closed jaws: squeezed a little (13 mA nominal: the idle 10.8 plus the
+    // 0.3 mm squeeze through insulation and pads); thick cable squeezed hard: left out.
     let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
-    assert!((first[2] - 10.8).abs() < 1.0, "{text}");
+    assert!((first[2] - 13.0).abs() < 1.5, "{text}");
     let _ = std::fs::remove_dir_all(&dir);
     wiring_is_refused_without_interlocks(&mesh, "w-data");
     drop(mesh);
@@ -222,4 +223,56 @@ async fn drive_fault_windows_are_collected_from_a_fleet_as_bench_episodes_and_re
         assert_eq!(n, 4, "{class}");
     }
     let _ = std::fs::remove_dir_all(base);
+}
+
+#[test]
+fn the_seed_001_experiment_runs_on_the_committed_drive_subset_without_a_fleet() {
+    // The committed subset (its hashes checked on load), BPNN and the tuned SVM on one seed.
+    let dir = twinmesh_tests::workspace_root().join("data/drive-faults-subset");
+    let out = twinmesh_tests::run(
+        "cloud-analytics",
+        &[
+            "experiment".into(),
+            "ga-bp".into(),
+            "--dir".into(),
+            dir.display().to_string(),
+            "--seeds".into(),
+            "1".into(),
+            "--models".into(),
+            "bpnn,svm".into(),
+            "--json".into(),
+        ],
+        std::time::Duration::from_secs(600),
+    )
+    .unwrap();
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let doc: serde_json::Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    for m in ["bpnn", "svm"] {
+        let acc = doc["models"][m]["accuracy"].as_f64().unwrap();
+        // Six classes: better than chance, and not given away.
+        assert!(acc > 0.3 && acc < 0.99, "{m}: {acc}");
+        assert_eq!(
+            doc["models"][m]["noise_accuracy"].as_array().unwrap().len(),
+            4
+        );
+    }
+    assert!(doc["models"]["svm"]["tuned"][0]["chosen"]
+        .as_str()
+        .unwrap()
+        .starts_with("C "));
+    // Table 4: trained on the constant condition, tested on all six.
+    assert_eq!(doc["table_4"]["bpnn"].as_object().unwrap().len(), 6);
+    // No class is found by one threshold on one feature.
+    let rules = doc["single_feature_rules"].as_array().unwrap();
+    assert_eq!(rules.len(), 6);
+    for r in rules {
+        assert!(r["test_f1"].as_f64().unwrap() < 0.9, "{r}");
+    }
+    // Train, validation and test windows add up to the subset, split by episode.
+    let split = &doc["split"];
+    let n: u64 = ["train", "validation", "test"]
+        .iter()
+        .map(|k| split[k].as_u64().unwrap())
+        .sum();
+    assert_eq!(n, doc["rows"].as_u64().unwrap());
 }

@@ -264,13 +264,21 @@ pub fn export_drive_faults(dir: &Path, out: &Path) -> Result<usize, DatasetError
 /// episode number) from `dir` to `out`, CSV rows and raw windows unchanged: a subset small
 /// enough to commit, from which the experiments run without a fleet. Its metadata names the
 /// full set's hashes.
-pub fn subset_drive(dir: &Path, out: &Path, episodes_per_class: usize) -> Result<Meta, DatasetError> {
+pub fn subset_drive(
+    dir: &Path,
+    out: &Path,
+    episodes_per_class: usize,
+) -> Result<Meta, DatasetError> {
     let (meta, rows) = load(dir, "drive-faults")?;
     let set = load_drive(dir)?;
     let raw = set.raw.as_ref().ok_or_else(|| {
-        file_err(&raw_path(dir, "drive-faults"), "the data set keeps no raw windows")
+        file_err(
+            &raw_path(dir, "drive-faults"),
+            "the data set keeps no raw windows",
+        )
     })?;
-    let per_row = models::features::DRIVE_MOTORS * models::features::DRIVE_SIGNALS * set.window_samples;
+    let per_row =
+        models::features::DRIVE_MOTORS * models::features::DRIVE_SIGNALS * set.window_samples;
     let mut taken: std::collections::BTreeMap<u64, usize> = std::collections::BTreeMap::new();
     let mut per_class = [0usize; 6];
     let mut keep = Vec::new();
@@ -287,7 +295,11 @@ pub fn subset_drive(dir: &Path, out: &Path, episodes_per_class: usize) -> Result
     let kept_rows: Vec<Vec<String>> = keep.iter().map(|i| rows[*i].clone()).collect();
     let bytes: Vec<u8> = keep
         .iter()
-        .flat_map(|i| raw[i * per_row..(i + 1) * per_row].iter().flat_map(|v| v.to_le_bytes()))
+        .flat_map(|i| {
+            raw[i * per_row..(i + 1) * per_row]
+                .iter()
+                .flat_map(|v| v.to_le_bytes())
+        })
         .collect();
     let mut parameters = meta.parameters.clone();
     parameters["subset"] = serde_json::json!({
@@ -300,7 +312,10 @@ pub fn subset_drive(dir: &Path, out: &Path, episodes_per_class: usize) -> Result
     save_with_raw(
         out,
         "drive-faults",
-        &format!("{} (the first {episodes_per_class} episodes of each class)", meta.source),
+        &format!(
+            "{} (the first {episodes_per_class} episodes of each class)",
+            meta.source
+        ),
         parameters,
         &cols,
         &kept_rows,
