@@ -126,10 +126,7 @@ fn run_ga_bp(
 /// The logistic-regression baseline on the drive-fault windows.
 fn run_drive_baseline(dir: &Path, seed: u64, json: bool) -> anyhow::Result<()> {
     let set = cloud_analytics::dataset::load_drive(dir)?;
-    let windows: Vec<_> = (0..set.features.len())
-        .map(|i| (set.features[i].clone(), set.class[i], set.severity[i]))
-        .collect();
-    let r = drive_baseline(&windows, seed);
+    let r = drive_baseline(&set, seed);
     if json {
         println!("{}", r.to_json());
     } else {

@@ -249,13 +249,23 @@ pub struct BaselineReport {
 /// One drive-fault window: features, class, severity.
 pub type Window = (Vec<f64>, usize, f64);
 
-/// Trains and tests the baseline on `windows` (a stratified 85/15 split, seeded).
+/// Trains and tests the baseline on the drive-fault set: split by episode as the diagnosis
+/// experiment's seed `seed` (its training and validation windows train, its test windows test).
 #[must_use]
-pub fn drive_baseline(windows: &[Window], seed: u64) -> BaselineReport {
+pub fn drive_baseline(set: &crate::dataset::DriveSet, seed: u64) -> BaselineReport {
+    let all: Vec<usize> = (0..set.features.len()).collect();
+    let [mut train, val, test] = crate::diagnosis::episode_split(set, &all, seed);
+    train.extend(val);
+    train.sort_unstable();
+    let windows: Vec<Window> = (0..set.features.len())
+        .map(|i| (set.features[i].clone(), set.class[i], set.severity[i]))
+        .collect();
+    baseline_on(&windows, &train, &test)
+}
+
+fn baseline_on(windows: &[Window], train: &[usize], test: &[usize]) -> BaselineReport {
     use crate::nn::logistic::{classification, Logistic};
-    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let strata: Vec<i64> = windows.iter().map(|w| w.1 as i64).collect();
-    let (train, test) = stratified_split(&strata, 0.15, &mut rng);
+    let (train, test) = (train.to_vec(), test.to_vec());
     let nf = windows.first().map_or(0, |w| w.0.len());
     // z-score on the training rows.
     let mut mean = vec![0.0; nf];
