@@ -154,6 +154,8 @@ fn drive_rows(set: &cloud_analytics::dataset::DriveSet, bar: &indicatif::Progres
     ));
     bar.set_message("SVM (ours, SMO), C 10, gamma scale, on the whole training set");
     rows.push(svm_row(&prep));
+    bar.set_message("random forest (ours), 100 trees, depth 10");
+    rows.push(forest_row(&prep));
     let (bp, bp_s) = secs(|| diagnosis::train_bpnn(&prep, 6, &settings.sgd, 1, |_, _, _| {}));
     rows.push((
         "BPNN classifier (6 hidden, GD lr 0.05)".into(),
@@ -163,6 +165,41 @@ fn drive_rows(set: &cloud_analytics::dataset::DriveSet, bar: &indicatif::Progres
     ));
 
     rows
+}
+
+/// Our random forest as the peers' (100 trees, depth at most 10) on the whole training set.
+fn forest_row(prep: &diagnosis::Prepared) -> Row {
+    use cloud_analytics::nn::forest::{Forest, ForestParams};
+    let p = ForestParams {
+        trees: 100,
+        max_depth: 10,
+        seed: 1,
+    };
+    let (rf, s) = secs(|| {
+        Forest::train(
+            &prep.train.x,
+            &prep.train.class,
+            6,
+            p,
+            cloud_analytics::nn::cores(),
+        )
+    });
+    let pred = rf.predict(&prep.test.x);
+    let acc = pred
+        .iter()
+        .zip(&prep.test.class)
+        .filter(|(a, b)| a == b)
+        .count() as f64
+        / pred.len().max(1) as f64;
+    (
+        format!(
+            "random forest (ours; 100 trees, depth 10) on {} training windows",
+            prep.train.class.len()
+        ),
+        format!("{s:.2} s"),
+        format!("accuracy {:.1} %", 100.0 * acc),
+        "scikit-learn RandomForestClassifier below".into(),
+    )
 }
 
 /// Our SVM with scikit-learn's defaults (C 10 as the peers, gamma `scale`) on the whole training

@@ -1,16 +1,9 @@
-//! The non-network baselines: smartcore's RBF SVM and random forest.
+//! The non-network baselines: the RBF SVM and the random forest (both written here,
+//! [`crate::nn::svm`], [`crate::nn::forest`]), each tuned over seed 001's grid.
 
 use std::time::Instant;
 
 use super::{Evaluated, ModelRun, Predict, Prepared, Settings, CLASSES};
-
-pub(super) type Matrix = smartcore::linalg::basic::matrix::DenseMatrix<f64>;
-
-pub(super) fn matrix(x: &[f64], n: usize, nf: usize) -> Matrix {
-    // Row-major values of an n x nf matrix.
-    Matrix::new(n, nf, x.to_vec(), false)
-        .unwrap_or_else(|_| unreachable!("{n} x {nf} rows from a buffer of {} values", x.len()))
-}
 
 pub(super) type Eval<'a> = dyn Fn(&Predict<'_>) -> Result<Evaluated, String> + 'a;
 
@@ -118,40 +111,26 @@ pub(super) fn rf_run(
     eval: &Eval<'_>,
     progress: &mut dyn FnMut(&str, &str, usize, usize),
 ) -> Result<(ModelRun, Tuned), String> {
-    use smartcore::ensemble::random_forest_classifier::{
-        RandomForestClassifier, RandomForestClassifierParameters,
-    };
-    let nf = prep.n_features;
-    progress("random_forest", "grid", 0, settings.trees.len());
+    use crate::nn::forest::{Forest, ForestParams};
+    let threads = crate::nn::cores();
     let t0 = Instant::now();
-    let xt = matrix(&prep.train.x, prep.train.len(), nf);
-    let yt: Vec<i32> = prep.train.class.iter().map(|c| *c as i32).collect();
-    let xv = matrix(&prep.val.x, prep.val.len(), nf);
-    let to_classes =
-        |p: Vec<i32>| -> Vec<usize> { p.iter().map(|v| (*v).clamp(0, 5) as usize).collect() };
-    // The grid's forests on the cores, the largest first so that the threads share the work.
-    let mut order: Vec<u16> = settings.trees.clone();
-    order.sort_unstable_by(|a, b| b.cmp(a));
-    let fitted = crate::nn::par_map(&order, crate::nn::cores(), |&trees| {
+    let mut best: Option<(usize, Forest, f64, f64)> = None;
+    for (k, &trees) in settings.trees.iter().enumerate() {
+        progress("random_forest", "grid", k, settings.trees.len());
         let t = Instant::now();
-        let rf = RandomForestClassifier::fit(
-            &xt,
-            &yt,
-            RandomForestClassifierParameters::default()
-                .with_n_trees(trees)
-                .with_max_depth(10)
-                .with_seed(seed),
-        )
-        .map_err(|e| format!("random forest ({trees} trees): {e}"))?;
-        let acc = accuracy(
-            &to_classes(
-                rf.predict(&xv)
-                    .map_err(|e| format!("random forest predict: {e}"))?,
-            ),
-            &prep.val.class,
-        );
-        Ok::<_, String>((trees, rf, acc, t.elapsed().as_secs_f64() * 1e3))
-    });
+        let p = ForestParams {
+            trees: usize::from(trees),
+            max_depth: 10,
+            seed,
+        };
+        let rf = Forest::train(&prep.train.x, &prep.train.class, CLASSES, p, threads);
+        let fit_ms = t.elapsed().as_secs_f64() * 1e3;
+        let acc = accuracy(&rf.predict(&prep.val.x), &prep.val.class);
+        // Ties go to fewer trees.
+        if best.as_ref().is_none_or(|b| acc > b.2) {
+            best = Some((usize::from(trees), rf, acc, fit_ms));
+        }
+    }
     progress(
         "random_forest",
         "grid",
@@ -159,25 +138,10 @@ pub(super) fn rf_run(
         settings.trees.len(),
     );
     let search_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let mut best: Option<(u16, _, f64, f64)> = None;
-    for f in fitted {
-        let f = f?;
-        // Ties go to fewer trees.
-        if best
-            .as_ref()
-            .is_none_or(|b| f.2.total_cmp(&b.2).then(b.0.cmp(&f.0)).is_gt())
-        {
-            best = Some(f);
-        }
-    }
     let Some((trees, rf, val_accuracy, rf_ms)) = best else {
         return Err("the random forest's grid is empty".into());
     };
-    let rf_predict = |x: &[f64], n: usize| {
-        rf.predict(&matrix(x, n, nf))
-            .map(to_classes)
-            .map_err(|e| format!("random forest predict: {e}"))
-    };
+    let rf_predict = |x: &[f64], _n: usize| Ok(rf.predict(x));
     let (test, noise, cond, inf) = eval(&rf_predict)?;
     Ok((
         ModelRun {

@@ -19,7 +19,7 @@
 //!   [`Settings::svm_gamma`]) by validation accuracy; gamma in units of scikit-learn's `scale`,
 //!   `1 / (n_features var(x))`: with 180 z-scored features the squared distance between two
 //!   windows is about 360, so a literal gamma of 0.1 makes every kernel value below e^-36;
-//! * **RF**: smartcore's random forest, depth at most 10, the trees searched over
+//! * **RF**: our random forest ([`crate::nn::forest`]), depth at most 10, the trees searched over
 //!   [`Settings::trees`] (seed 001: 50-500) by validation accuracy.
 //!
 //! Noise robustness: Gaussian white noise added to the raw signals of every test window at

@@ -2,11 +2,12 @@
 //! ([`mlp`]), particle swarm optimisation of its initial weights ([`pso`]), the genetic
 //! algorithm of GA-BP ([`ga`]), mini-batch gradient descent with early stopping ([`sgd`]),
 //! metrics, scaling and splits ([`metrics`]), the RBF support vector machine of the baselines
-//! ([`svm`]). The network itself is `models::mlp`, shared with
+//! ([`svm`]) and the random forest ([`forest`]). The network itself is `models::mlp`, shared with
 //! the twin that runs the trained models.
 
 // Numeric kernels index several parallel arrays by the same counter; iterator chains would
 // hide that.
+pub mod forest;
 pub mod ga;
 pub use models::mlp;
 #[allow(clippy::needless_range_loop)]
