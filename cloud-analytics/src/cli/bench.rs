@@ -184,13 +184,7 @@ fn forest_row(prep: &diagnosis::Prepared) -> Row {
             cloud_analytics::nn::cores(),
         )
     });
-    let pred = rf.predict(&prep.test.x);
-    let acc = pred
-        .iter()
-        .zip(&prep.test.class)
-        .filter(|(a, b)| a == b)
-        .count() as f64
-        / pred.len().max(1) as f64;
+    let acc = cloud_analytics::nn::metrics::accuracy(&rf.predict(&prep.test.x), &prep.test.class);
     (
         format!(
             "random forest (ours; 100 trees, depth 10) on {} training windows",
@@ -220,12 +214,7 @@ fn svm_row(prep: &diagnosis::Prepared) -> Row {
         };
         let m = Svm::train(x, &prep.train.class, 6, &d, p, threads);
         let pred = m.predict(&prep.test.x, threads);
-        let acc = pred
-            .iter()
-            .zip(&prep.test.class)
-            .filter(|(a, b)| a == b)
-            .count() as f64
-            / pred.len().max(1) as f64;
+        let acc = cloud_analytics::nn::metrics::accuracy(&pred, &prep.test.class);
         (acc, m.support_vectors())
     });
     (

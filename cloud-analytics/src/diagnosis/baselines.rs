@@ -3,6 +3,8 @@
 
 use std::time::Instant;
 
+use crate::nn::metrics::accuracy;
+
 use super::{Evaluated, ModelRun, Predict, Prepared, Settings, CLASSES};
 
 pub(super) type Eval<'a> = dyn Fn(&Predict<'_>) -> Result<Evaluated, String> + 'a;
@@ -18,11 +20,6 @@ pub struct Tuned {
     pub fits: usize,
     /// The whole search, ms.
     pub search_ms: f64,
-}
-
-/// Validation accuracy of predictions `p`.
-fn accuracy(p: &[usize], truth: &[usize]) -> f64 {
-    p.iter().zip(truth).filter(|(a, b)| a == b).count() as f64 / truth.len().max(1) as f64
 }
 
 /// The RBF SVM on the whole training set, C and gamma chosen by validation accuracy.

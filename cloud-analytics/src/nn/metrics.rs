@@ -88,6 +88,12 @@ impl MinMax {
     }
 }
 
+/// The share of `pred` equal to `truth` (0 for none).
+#[must_use]
+pub fn accuracy(pred: &[usize], truth: &[usize]) -> f64 {
+    pred.iter().zip(truth).filter(|(a, b)| a == b).count() as f64 / truth.len().max(1) as f64
+}
+
 /// A stratified split: within each stratum (rows with the same key), `test_fraction` of the
 /// rows (rounded, seeded shuffle) go to the test set. Returns (train, test) row indices.
 pub fn stratified_split(
