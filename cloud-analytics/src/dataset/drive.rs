@@ -258,7 +258,13 @@ struct Runner {
     at: usize,
     samples: Vec<DriveState>,
     tries: usize,
+    /// Since when a rerun was asked for and its first sample (tick 0) not seen: samples of
+    /// the run before it, still arriving, are skipped meanwhile.
+    rerun_since: Option<std::time::Instant>,
 }
+
+/// How long a rerun's first sample may take before it is asked for again.
+const RERUN_WAIT: Duration = Duration::from_secs(3);
 
 /// How often an episode may be run again before the collection gives up.
 const MAX_RERUNS: usize = 5;
@@ -276,7 +282,7 @@ pub enum CollectError {
         seconds: u64,
     },
     /// An episode lost samples every time it ran.
-    #[error("episode {episode} on {robot} lost samples in each of its {runs} runs (the mesh drops drive samples: fewer robots per agent, or a less loaded machine)")]
+    #[error("episode {episode} on {robot} lost samples in each of its {runs} runs: the mesh drops its drive samples (fewer robots per agent, or a less loaded machine), or two agents publish as {robot}")]
     Lost {
         /// The episode.
         episode: u64,
@@ -308,6 +314,7 @@ pub async fn collect(
             at: 0,
             samples: Vec::new(),
             tries: 0,
+            rerun_since: None,
         })
         .collect();
     for (i, r) in runners.iter().enumerate() {
@@ -333,20 +340,22 @@ pub async fn collect(
         let Some(b) = d.bench.filter(|b| b.episode == planned[k].episode.id) else {
             continue;
         };
-        if b.tick as usize != r.samples.len() {
-            // A sample of this episode was lost (or a rerun's first samples crossed an old
-            // one): run it again from its start.
-            if b.tick as usize > r.samples.len() {
-                r.tries += 1;
-                reruns += 1;
-                if r.tries > MAX_RERUNS {
-                    return Err(CollectError::Lost {
-                        episode: planned[k].episode.id,
-                        robot: robots[i].clone(),
-                        runs: r.tries,
-                    });
+        if let Some(since) = r.rerun_since {
+            // The run before the rerun may still be arriving: wait for the rerun's start.
+            if b.tick != 0 {
+                if since.elapsed() > RERUN_WAIT {
+                    rerun(r, &planned[k], &robots[i], &mut reruns)?;
+                    start(&faults[i], &planned[k]).await?;
                 }
-                r.samples.clear();
+                continue;
+            }
+            r.rerun_since = None;
+        }
+        if b.tick as usize != r.samples.len() {
+            // A sample of this episode was lost: run it again from its start (it gives the
+            // same samples).
+            if b.tick as usize > r.samples.len() {
+                rerun(r, &planned[k], &robots[i], &mut reruns)?;
                 start(&faults[i], &planned[k]).await?;
             }
             continue;
@@ -380,6 +389,10 @@ pub async fn collect(
     Ok(c)
 }
 
+/// Samples queued between the subscribers and the collection: a bounded queue; a sample that
+/// finds it full is dropped, and its episode runs again (the same samples).
+const QUEUE: usize = 65_536;
+
 /// Every robot's bench drive samples, tagged with the robot's index.
 async fn subscribe(
     session: &Session,
@@ -387,11 +400,11 @@ async fn subscribe(
 ) -> Result<
     (
         Vec<zenoh::pubsub::Subscriber<()>>,
-        mpsc::UnboundedReceiver<(usize, DriveState)>,
+        mpsc::Receiver<(usize, DriveState)>,
     ),
     LinkError,
 > {
-    let (tx, rx) = mpsc::unbounded_channel::<(usize, DriveState)>();
+    let (tx, rx) = mpsc::channel::<(usize, DriveState)>(QUEUE);
     let mut subs = Vec::new();
     for (i, r) in robots.iter().enumerate() {
         let tx = tx.clone();
@@ -402,7 +415,7 @@ async fn subscribe(
                 .callback(move |s| {
                     if let Ok(d) = protocol::decode::<DriveState>(&s.payload().to_bytes()) {
                         if d.bench.is_some() {
-                            let _ = tx.send((i, d));
+                            let _ = tx.try_send((i, d));
                         }
                     }
                 })
@@ -411,6 +424,22 @@ async fn subscribe(
         );
     }
     Ok((subs, rx))
+}
+
+/// Books a rerun of episode `p` on `robot`: its samples so far dropped, the wait for its start.
+fn rerun(r: &mut Runner, p: &Planned, robot: &str, reruns: &mut usize) -> Result<(), CollectError> {
+    r.tries += 1;
+    *reruns += 1;
+    if r.tries > MAX_RERUNS {
+        return Err(CollectError::Lost {
+            episode: p.episode.id,
+            robot: robot.to_owned(),
+            runs: r.tries,
+        });
+    }
+    r.samples.clear();
+    r.rerun_since = Some(std::time::Instant::now());
+    Ok(())
 }
 
 /// The windows of one finished episode: rows and raw values.
