@@ -3,8 +3,9 @@
 //! * [`names`]: how a robot id becomes a ROS 2 namespace (`jetcobot-1` -> `/jetcobot_1`), and
 //!   the refusal of two ids that map to one namespace;
 //! * [`msgs`]: the ROS 2 messages the gateway speaks, as serde structs in their CDR field
-//!   order (checked against rclpy on Fast DDS with `ros2-client` 0.12: `sensor_msgs/JointState`
-//!   and `std_msgs/String` arrive).
+//!   order. A scratch check outside the tree (`ros2-client` 0.12 publishing these structs,
+//!   rclpy on Fast DDS subscribing, in one network namespace) received `sensor_msgs/JointState`
+//!   and `std_msgs/String`; the gateway's own interop test is still to come.
 
 pub mod msgs;
 pub mod names;
