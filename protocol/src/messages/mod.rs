@@ -3,6 +3,8 @@
 //! * [`telemetry`]: robot -> mesh, on `fleet/<robot>/telemetry/<stream>`;
 //! * [`command`]: twin or operator -> robot, on `fleet/<robot>/cmd/<command>`;
 //! * [`twin`]: what twin-core answers on `twin/<robot>/...` and `twin/@core/...`;
+//! * [`motion`]: the motion services' requests and replies (fk, ik, plan, rehearse, execute,
+//!   drive), re-exported by [`twin`];
 //! * [`analytics`]: the model registry's announcements and the twin's model-based results;
 //! * [`wiring`]: the harness wiring task (`twin/<robot>/wire`, `twin/<robot>/task`).
 //!
@@ -11,6 +13,7 @@
 
 pub mod analytics;
 pub mod command;
+pub mod motion;
 pub mod telemetry;
 pub mod twin;
 pub mod wiring;
