@@ -203,9 +203,7 @@ fn svm_row(prep: &diagnosis::Prepared) -> Row {
         use cloud_analytics::nn::svm::{Distances, Svm, SvmParams};
         let threads = cloud_analytics::nn::cores();
         let x = &prep.train.x;
-        let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
-        let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len().max(1) as f64;
-        let gamma = 1.0 / (prep.n_features as f64 * var);
+        let gamma = cloud_analytics::nn::svm::scale_gamma(x, prep.n_features);
         let d = Distances::of(x, prep.n_features, threads);
         let p = SvmParams {
             c: 10.0,

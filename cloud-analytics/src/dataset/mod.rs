@@ -269,8 +269,8 @@ pub fn subset_drive(
     out: &Path,
     episodes_per_class: usize,
 ) -> Result<Meta, DatasetError> {
-    let (meta, rows) = load(dir, "drive-faults")?;
-    let set = load_drive(dir)?;
+    let (set, rows) = load_drive_with_rows(dir)?;
+    let meta = &set.meta;
     let raw = set.raw.as_ref().ok_or_else(|| {
         file_err(
             &raw_path(dir, "drive-faults"),
@@ -397,6 +397,11 @@ fn load_raw(
 /// Loads the drive-fault data set (hashes checked) with typed columns; a bad cell is an error
 /// naming its row and column.
 pub fn load_drive(dir: &Path) -> Result<DriveSet, DatasetError> {
+    load_drive_with_rows(dir).map(|(set, _)| set)
+}
+
+/// [`load_drive`], and the CSV rows as strings.
+fn load_drive_with_rows(dir: &Path) -> Result<(DriveSet, Vec<Vec<String>>), DatasetError> {
     let (meta, rows) = load(dir, "drive-faults")?;
     let csv_path = paths(dir, "drive-faults").0;
     let col = |name: &str| {
@@ -459,7 +464,7 @@ pub fn load_drive(dir: &Path) -> Result<DriveSet, DatasetError> {
                 .ok_or_else(|| bad(cond, &format!("unknown condition `{}`", r[cond])))?,
         );
     }
-    Ok(set)
+    Ok((set, rows))
 }
 
 #[cfg(test)]

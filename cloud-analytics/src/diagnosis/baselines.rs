@@ -33,12 +33,7 @@ pub(super) fn svm_run(
     let nf = prep.n_features;
     let threads = crate::nn::cores();
     let t0 = Instant::now();
-    let n = prep.train.len();
-    // scikit-learn's `scale`: 1 / (n_features var(x)) over all training values.
-    let mean = prep.train.x.iter().sum::<f64>() / prep.train.x.len().max(1) as f64;
-    let var = prep.train.x.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
-        / prep.train.x.len().max(1) as f64;
-    let scale = 1.0 / (nf as f64 * var.max(1e-12));
+    let scale = crate::nn::svm::scale_gamma(&prep.train.x, nf);
     let d = Distances::of(&prep.train.x, nf, threads);
     let grid: Vec<(f64, f64)> = settings
         .svm_c
@@ -74,7 +69,6 @@ pub(super) fn svm_run(
     let Some((val_accuracy, c, g, svm, fit_ms)) = best else {
         return Err("the SVM grid is empty".into());
     };
-    let _ = n;
     let predict = |x: &[f64], _n: usize| Ok(svm.predict(x, threads));
     let (test, noise, cond, inf) = eval(&predict)?;
     Ok((

@@ -283,18 +283,7 @@ fn evaluate(
     let pred = predict(&prep.test.x, n)?;
     let inference_us = t0.elapsed().as_secs_f64() * 1e6 / n.max(1) as f64;
     let test = classification(&prep.test.class, &pred, CLASSES);
-    let condition_accuracy = Operating::ALL
-        .iter()
-        .map(|o| {
-            let rows: Vec<usize> = (0..n)
-                .filter(|r| set.operating[prep.test_index[*r]] == *o)
-                .collect();
-            rows.iter()
-                .filter(|r| pred[**r] == prep.test.class[**r])
-                .count() as f64
-                / rows.len().max(1) as f64
-        })
-        .collect();
+    let condition_accuracy = accuracy_per_condition(prep, set, &pred);
     let noise_accuracy = snr_db
         .iter()
         .map(|snr| {
@@ -308,6 +297,23 @@ fn evaluate(
         })
         .collect::<Result<Vec<f64>, String>>()?;
     Ok((test, noise_accuracy, condition_accuracy, inference_us))
+}
+
+/// The accuracy of `pred` (one class per test row of `prep`) on each operating condition's
+/// test rows, in [`Operating::ALL`] order.
+fn accuracy_per_condition(prep: &Prepared, set: &DriveSet, pred: &[usize]) -> Vec<f64> {
+    Operating::ALL
+        .iter()
+        .map(|o| {
+            let rows: Vec<usize> = (0..pred.len())
+                .filter(|r| set.operating[prep.test_index[*r]] == *o)
+                .collect();
+            rows.iter()
+                .filter(|r| pred[**r] == prep.test.class[**r])
+                .count() as f64
+                / rows.len().max(1) as f64
+        })
+        .collect()
 }
 
 /// The scaled test rows with Gaussian white noise added to the raw signals at `snr_db`, as
@@ -434,18 +440,7 @@ pub fn condition_runs(
     let sizes = (train.len(), val.len(), test.len());
     let per_condition = |net: &models::mlp::Mlp| -> Result<Vec<f64>, String> {
         let pred = net_predict(net)(&prep.test.x, prep.test.len())?;
-        Ok(Operating::ALL
-            .iter()
-            .map(|o| {
-                let rows: Vec<usize> = (0..pred.len())
-                    .filter(|r| set.operating[prep.test_index[*r]] == *o)
-                    .collect();
-                rows.iter()
-                    .filter(|r| pred[**r] == prep.test.class[**r])
-                    .count() as f64
-                    / rows.len().max(1) as f64
-            })
-            .collect())
+        Ok(accuracy_per_condition(&prep, set, &pred))
     };
     let wanted = |m: &str| settings.models.iter().any(|x| x == m);
     let mut out = Vec::new();

@@ -129,11 +129,10 @@ fn grow(
                 }
             }
         }
-        let Some((gain, feature, threshold)) = best.filter(|b| b.0 > 0.0) else {
+        let Some((_, feature, threshold)) = best.filter(|b| b.0 > 0.0) else {
             nodes[id] = leaf(&counts);
             continue;
         };
-        let _ = gain;
         let (l, r): (Vec<usize>, Vec<usize>) = rows
             .into_iter()
             .partition(|row| x[row * nf + feature] <= threshold);

@@ -76,6 +76,16 @@ impl Distances {
     }
 }
 
+/// scikit-learn's `gamma = "scale"` for the rows `x` of `nf` features: `1 / (nf var(x))`,
+/// the variance over every value.
+#[must_use]
+pub fn scale_gamma(x: &[f64], nf: usize) -> f64 {
+    let n = x.len().max(1) as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
+    1.0 / (nf as f64 * var.max(1e-12))
+}
+
 /// One binary C-SVC of the one-vs-one set: class `a` (+1) against class `b` (-1).
 #[derive(Debug, Clone)]
 struct Binary {
