@@ -66,6 +66,17 @@ impl Drop for Child {
     }
 }
 
+/// Fails when the workspace binary `exe` was not built.
+fn built(exe: &std::path::Path) -> anyhow::Result<()> {
+    if !exe.exists() {
+        bail!(
+            "{} not found; build every binary first: cargo build --release --workspace",
+            exe.display()
+        );
+    }
+    Ok(())
+}
+
 /// The marker of the Zenoh listener's log line (`meshlink::open_session`).
 pub(super) const LISTENING: &str = "listening on tcp/127.0.0.1:";
 
@@ -80,12 +91,7 @@ pub(super) fn spawn_on_port0(
     timeout: Duration,
 ) -> anyhow::Result<(Child, Vec<u16>)> {
     use std::io::BufRead as _;
-    if !exe.exists() {
-        bail!(
-            "{} not found; build every binary first: cargo build --release --workspace",
-            exe.display()
-        );
-    }
+    built(exe)?;
     let mut child = std::process::Command::new(exe)
         .args(args)
         .env(
@@ -149,12 +155,7 @@ fn missing<'a>(markers: &[&'a str], ports: &[Option<u16>]) -> &'a str {
 }
 
 pub(super) fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
-    if !exe.exists() {
-        bail!(
-            "{} not found; build every binary first: cargo build --release --workspace",
-            exe.display()
-        );
-    }
+    built(exe)?;
     let child = std::process::Command::new(exe)
         .args(args)
         .env("RUST_LOG", "warn")
