@@ -103,7 +103,9 @@ pub fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
 /// Installs the `tracing` subscriber of a binary: human-readable logs on stderr, filtered by
 /// `RUST_LOG` (default `info`, with Zenoh's own logs at `warn`).
 pub fn init_tracing() {
-    init_tracing_with("info,zenoh=warn,zenoh_transport=warn");
+    // RustDDS warns of every reader it has no locator for yet during discovery, and
+    // ros2-client of every topic it creates: the gateway says what matters itself.
+    init_tracing_with("info,zenoh=warn,zenoh_transport=warn,rustdds=error,ros2_client=error");
 }
 
 /// Installs the `tracing` subscriber with `default` as the filter when `RUST_LOG` is unset.

@@ -25,6 +25,18 @@ pub struct TwinConfig {
     pub recover: bool,
     /// Join the sharded twin (`--shard`): share the fleet with the other members.
     pub shard: bool,
+    /// The ROS 2 gateway role (`--ros2`).
+    pub ros2: Option<Ros2Config>,
+}
+
+/// The ROS 2 gateway role: where DDS runs and whether ROS 2 may command.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Ros2Config {
+    /// Domain (`--ros2-domain`) and interfaces (`--ros2-networks`).
+    pub dds: ros2_gateway::DdsConfig,
+    /// Take `cmd_vel`, `joint_trajectory` and the e-stop service from ROS 2
+    /// (`--ros2-commands`).
+    pub commands: bool,
 }
 
 impl TwinConfig {
@@ -41,6 +53,7 @@ impl TwinConfig {
             http_tls: None,
             recover: false,
             shard: false,
+            ros2: None,
         }
     }
 
@@ -70,6 +83,15 @@ impl TwinConfig {
                      give its operators (--http-users <file> of `<user> <token>` lines, or \
                      {}=<token>), or listen on 127.0.0.1",
                     crate::hmi::auth::TOKEN_ENV
+                ));
+            }
+        }
+        if let Some(r) = &self.ros2 {
+            if r.dds.domain > ros2_gateway::dds::MAX_DOMAIN {
+                return Err(format!(
+                    "--ros2-domain {} is out of range 0-{}",
+                    r.dds.domain,
+                    ros2_gateway::dds::MAX_DOMAIN
                 ));
             }
         }

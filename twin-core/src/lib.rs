@@ -24,6 +24,7 @@ pub mod learned;
 pub mod mirror;
 pub mod node;
 pub mod owned;
+pub mod ros2;
 pub mod safety;
 pub mod services;
 mod serving;

@@ -65,6 +65,22 @@ struct Cli {
     /// the members' liveliness tokens), and a dead member's robots pass to the others.
     #[arg(long)]
     shard: bool,
+    /// Show every mirrored robot in ROS 2 (DDS, no ROS installation needed): under
+    /// `/<robot id with - as _>` its `joint_states`, `robot_description`, a mobile robot's
+    /// `odom`, and `/tf`, `/tf_static`, `/diagnostics`.
+    #[arg(long)]
+    ros2: bool,
+    /// The ROS 2 domain (`ROS_DOMAIN_ID`, 0-232).
+    #[arg(long, default_value_t = 0, env = "ROS_DOMAIN_ID")]
+    ros2_domain: u16,
+    /// The local addresses whose interfaces DDS discovery and data use, comma separated
+    /// (default: every interface); `127.0.0.1` keeps ROS 2 traffic on this machine.
+    #[arg(long, value_delimiter = ',', requires = "ros2")]
+    ros2_networks: Vec<std::net::IpAddr>,
+    /// Take commands from ROS 2: `/<ns>/cmd_vel` (mobile robots), `/<ns>/joint_trajectory`
+    /// (arms; rehearsed, refused when the rehearsal fails) and the `/<ns>/estop` service.
+    #[arg(long, requires = "ros2")]
+    ros2_commands: bool,
     #[command(flatten)]
     zenoh: ZenohArgs,
 }
@@ -105,6 +121,13 @@ fn main() -> anyhow::Result<()> {
             .map(|(cert, key)| twin_core::hmi::tls::TlsFiles { cert, key }),
         recover: cli.recover,
         shard: cli.shard,
+        ros2: cli.ros2.then(|| twin_core::config::Ros2Config {
+            dds: ros2_gateway::DdsConfig {
+                domain: cli.ros2_domain,
+                networks: cli.ros2_networks,
+            },
+            commands: cli.ros2_commands,
+        }),
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

@@ -50,6 +50,7 @@ pub struct TwinCore {
     analytics: crate::analytics::Analytics,
     recorder: Option<recorder::Recorder>,
     hmi: Option<crate::hmi::Hmi>,
+    ros2: Option<Arc<ros2_gateway::Gateway>>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -85,6 +86,7 @@ impl TwinCore {
             analytics,
             recorder,
             hmi_events,
+            ros2,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
         let liveliness = follow_robots(
@@ -153,8 +155,15 @@ impl TwinCore {
             analytics,
             recorder,
             hmi,
+            ros2,
             tasks,
         })
+    }
+
+    /// The ROS 2 gateway's counters, when it runs (`--ros2`).
+    #[must_use]
+    pub fn ros2_stats(&self) -> Option<&Arc<ros2_gateway::GatewayStats>> {
+        self.ros2.as_ref().map(|g| g.stats())
     }
 
     /// The recorder's counters, when recording.
@@ -378,11 +387,12 @@ struct Consumers {
     analytics: crate::analytics::Analytics,
     recorder: Option<recorder::Recorder>,
     hmi_events: Option<tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>>,
+    ros2: Option<Arc<ros2_gateway::Gateway>>,
 }
 
 /// The one telemetry intake: after the mirror, every consumer of checked samples (taps,
 /// interlocks when on, analytics, the HMI's events when serving it, the recorder when
-/// recording).
+/// recording, the ROS 2 gateway with `--ros2`).
 ///
 /// Starts the tasks behind them: the interlocks' monitor, and the declaration of every new
 /// telemetry key.
@@ -434,11 +444,20 @@ async fn consumers(
         }
         None => None,
     };
+    let ros2 = match &config.ros2 {
+        Some(r) => {
+            let gateway = crate::ros2::start(session, r, &config.instance, mirror).await?;
+            intake.add(crate::ros2::Ros2Feed(Arc::clone(&gateway)));
+            Some(gateway)
+        }
+        None => None,
+    };
     Ok(Consumers {
         intake,
         analytics,
         recorder,
         hmi_events,
+        ros2,
     })
 }
 

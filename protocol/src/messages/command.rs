@@ -157,6 +157,10 @@ impl Document for JointTrajectory {
     }
 }
 
+/// How long an operator's twist (the web HMI's teleoperation, a ROS 2 `cmd_vel` through the
+/// gateway) holds unless the next one arrives, s: a dead man's handle.
+pub const TELEOP_TWIST_HOLD_S: f64 = 0.4;
+
 /// A velocity command for a mobile base (teleoperation, path tracking).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TwistCommand {

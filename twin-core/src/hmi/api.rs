@@ -33,7 +33,7 @@ const COMMAND_TIMEOUT: Duration = Duration::from_secs(2);
 const PLAN_TIMEOUT: Duration = Duration::from_secs(10);
 const EXECUTE_TIMEOUT: Duration = Duration::from_secs(120);
 /// A teleoperation twist holds this long unless the next one arrives (dead man).
-pub const TWIST_HOLD_S: f64 = 0.4;
+pub const TWIST_HOLD_S: f64 = protocol::messages::command::TELEOP_TWIST_HOLD_S;
 
 /// An error for the page: HTTP status and the twin's `{code, message}`.
 #[derive(Debug)]

@@ -1,0 +1,67 @@
+//! The ROS 2 gateway role (`--ros2`, the `ros2-gateway` crate) as a consumer of the twin's
+//! intake: each mirrored joints or drive sample tells the gateway to publish that robot's
+//! state (read from the mirror, so ROS 2 sees what the twin holds), each controller event
+//! goes to `/diagnostics`. The gateway's commands go through the twin's own services and
+//! gates over the process's one Zenoh session.
+
+use std::sync::Arc;
+
+use protocol::messages::telemetry::Stream;
+use protocol::Telemetry;
+use ros2_gateway::{Gateway, GatewayConfig, Update};
+use zenoh::Session;
+
+use crate::config::Ros2Config;
+use crate::intake::{Arrived, Consumer, Probe};
+use crate::mirror::Mirror;
+use crate::node::TwinError;
+
+/// Starts the gateway on `session`, reading `mirror`.
+pub async fn start(
+    session: &Session,
+    config: &Ros2Config,
+    instance: &str,
+    mirror: &Arc<Mirror>,
+) -> Result<Arc<Gateway>, TwinError> {
+    let m = Arc::clone(mirror);
+    let gateway = Gateway::start(
+        session,
+        GatewayConfig {
+            dds: config.dds.clone(),
+            commands: config.commands,
+            issuer: format!("ros2-gateway/{instance}"),
+        },
+        Arc::new(move |robot: &str| m.state(robot)),
+    )
+    .await
+    .map_err(|e| TwinError::Config(format!("--ros2: {e}")))?;
+    Ok(Arc::new(gateway))
+}
+
+/// The gateway as a consumer of the intake.
+#[derive(Debug)]
+pub struct Ros2Feed(pub Arc<Gateway>);
+
+impl Consumer for Ros2Feed {
+    fn name(&self) -> &'static str {
+        "ros2"
+    }
+
+    fn wants(&self, s: &Probe<'_>) -> bool {
+        !s.late && matches!(s.stream(), Stream::Joints | Stream::Drive | Stream::Events)
+    }
+
+    fn offer_probe(&self, s: &Probe<'_>) -> Option<bool> {
+        match s.doc {
+            Telemetry::Events(_) => None,
+            _ => Some(self.0.offer(Update::Mirrored(s.robot.to_owned()))),
+        }
+    }
+
+    fn offer(&self, s: &Arc<Arrived>) -> bool {
+        match &s.doc {
+            Telemetry::Events(e) => self.0.offer(Update::Event(e.clone())),
+            _ => self.0.offer(Update::Mirrored(s.robot.clone())),
+        }
+    }
+}
