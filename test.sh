@@ -19,6 +19,10 @@
 # - A Python virtual environment with the tests' third-party clients (eclipse-zenoh, mcap,
 #   pymodbus, asyncua) and the benchmarks' peers (scikit-learn, pygad, pyswarms), in
 #   $TWINMESH_VENV (default .venv-tests); its python3 comes first on the PATH of the tests.
+# - A second one with ROS 2's rclpy, Fast DDS and the message packages, from PyPI's ROS 2
+#   wheels (tests/python/ros2-requirements.txt), in $TWINMESH_ROS2_VENV (default
+#   .venv-ros2): the ROS 2 gateway tests' real ROS 2 nodes. They run in network namespaces
+#   the tests create (unshare --net, util-linux), so DDS discovery stays on the machine.
 # - The browser test's npm packages (tests/web, `npm ci` from its lock file).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -62,6 +66,14 @@ fi
 "$VENV/bin/python3" -m pip install --quiet --disable-pip-version-check \
     -r tests/python/requirements.txt -r cloud-analytics/bench/requirements.txt
 export PATH="$VENV/bin:$PATH"
+ROS2_VENV="${TWINMESH_ROS2_VENV:-$PWD/.venv-ros2}"
+if [ ! -x "$ROS2_VENV/bin/python3" ]; then
+    say "creating the ROS 2 virtual environment $ROS2_VENV"
+    python3 -m venv "$ROS2_VENV"
+fi
+"$ROS2_VENV/bin/python3" -m pip install --quiet --disable-pip-version-check \
+    -r tests/python/ros2-requirements.txt
+export TWINMESH_ROS2_VENV="$ROS2_VENV"
 
 # --- npm -------------------------------------------------------------------------------------
 npm ci --prefix tests/web --no-audit --no-fund --loglevel=error

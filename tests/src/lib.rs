@@ -7,6 +7,8 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 
+pub mod ros2;
+
 /// Serialises the process-heavy tests of one test binary: the machine has two cores, and
 /// several meshes at once would only measure the scheduler.
 pub async fn serial() -> tokio::sync::MutexGuard<'static, ()> {
@@ -191,7 +193,7 @@ impl Proc {
             // ports are read from it).
             .env(
                 "RUST_LOG",
-                "info,zenoh=warn,zenoh::net::runtime::orchestrator=info",
+                "info,zenoh=warn,zenoh::net::runtime::orchestrator=info,rustdds=error,ros2_client=error",
             )
             .envs(env.iter().map(|(k, v)| (*k, *v)))
             .stdout(Stdio::from(file))

@@ -1,0 +1,193 @@
+//! ROS 2 in and out, against real ROS 2 nodes (rclpy on Fast DDS from PyPI's ROS 2 wheels,
+//! `tests/python/ros2_node.py`). Every test runs in a network namespace of its own
+//! (`twinmesh_tests::ros2::in_own_netns`): DDS discovery's multicast stays in it.
+
+use std::time::Duration;
+
+use protocol::RobotKind;
+use twinmesh_tests::{ros2, session, twin_state, wait_for, wait_mirrored, Mesh};
+
+fn runtime() -> tokio::runtime::Runtime {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .unwrap_or_else(|e| panic!("tokio runtime: {e}"))
+}
+
+const LONG: Duration = Duration::from_secs(60);
+
+/// (a) An rclpy subscriber sees the twin: each robot's `joint_states` carry the mirrored
+/// values (the one with the twin's newest stamp has its positions exactly), `robot_description`
+/// is the URDF (latched: the subscriber joins after it was published), the jackal's `odom` is
+/// the twin's estimate in `jackal_1/odom`, and a controller event reaches `/diagnostics`.
+#[test]
+fn an_rclpy_subscriber_sees_the_mirrored_robots() {
+    if !ros2::in_own_netns("an_rclpy_subscriber_sees_the_mirrored_robots") {
+        return;
+    }
+    runtime().block_on(async {
+        let mut mesh = Mesh::twin_with(&["--ros2", "--ros2-networks", "127.0.0.1"]);
+        mesh.agent("jetcobot", "jetcobot-1", &[]);
+        mesh.agent("jackal", "jackal-1", &[]);
+        let s = session(&mesh.endpoint()).await;
+        wait_mirrored(&s, &["jetcobot-1", "jackal-1"], LONG).await;
+        let watch = ros2::node(
+            "rclpy-watch",
+            &["watch", "--arm", "jetcobot_1", "--mobile", "jackal_1"],
+        );
+
+        // The arm moves; then its joint_states carry what the twin holds.
+        let out = mesh.twinctl(&["move", "jetcobot-1", "--joints=0.4,-0.3,0.2,0,0.1,0"]);
+        assert!(out.success, "{}", out.stderr);
+        let (st, js) = wait_for(LONG, "the twin's newest joints in ROS 2", || async {
+            let st = twin_state(&s, "jetcobot-1").await?;
+            let js = ros2::lines(&watch, "/jetcobot_1/joint_states");
+            let hit = js
+                .into_iter()
+                .find(|m| m["stamp_ns"].as_u64() == Some(st.last_stamp_ns))?;
+            Some((st, hit))
+        })
+        .await;
+        let names: Vec<String> = serde_json::from_value(js["name"].clone()).unwrap();
+        let position: Vec<f64> = serde_json::from_value(js["position"].clone()).unwrap();
+        assert_eq!(names, RobotKind::Jetcobot.description().joint_names());
+        assert_eq!(position, st.joints.position, "the mirrored values, exactly");
+        assert!((position[0] - 0.4).abs() < 0.01, "{position:?}");
+
+        // The URDF, from the latched topic.
+        let desc = wait_for(LONG, "robot_description", || async {
+            ros2::lines(&watch, "/jetcobot_1/robot_description")
+                .into_iter()
+                .next()
+        })
+        .await;
+        assert_eq!(desc["data"].as_str(), Some(RobotKind::Jetcobot.urdf()));
+        let desc = ros2::lines(&watch, "/jackal_1/robot_description");
+        assert!(desc
+            .first()
+            .is_some_and(|d| d["data"].as_str() == Some(RobotKind::Jackal.urdf())));
+
+        // The jackal drives; its odometry is the twin's estimate, by REP-105 frames.
+        let out = mesh.twinctl(&["twist", "jackal-1", "--linear=0.4", "--duration-s=1.5"]);
+        assert!(out.success, "{}", out.stderr);
+        let (st, odom) = wait_for(LONG, "the twin's pose estimate as odom", || async {
+            let st = twin_state(&s, "jackal-1").await?;
+            let hit = ros2::lines(&watch, "/jackal_1/odom")
+                .into_iter()
+                .find(|m| m["stamp_ns"].as_u64() == Some(st.last_stamp_ns))?;
+            Some((st, hit))
+        })
+        .await;
+        assert_eq!(odom["frame_id"], "jackal_1/odom");
+        assert_eq!(odom["child_frame_id"], "jackal_1/base_link");
+        let est = st.twin_pose.expect("the twin estimates the jackal's pose");
+        assert!((odom["x"].as_f64().unwrap() - est.x).abs() < 1e-9, "{odom} vs {est:?}");
+        assert!((odom["yaw"].as_f64().unwrap() - est.heading).abs() < 1e-6);
+        assert!(est.x.hypot(est.y) > 0.2, "the jackal moved: {est:?}");
+
+        // A controller event reaches /diagnostics.
+        let out = mesh.twinctl(&["estop", "jetcobot-1", "--reason=ros2 test"]);
+        assert!(out.success, "{}", out.stderr);
+        let diag = wait_for(LONG, "the e-stop event on /diagnostics", || async {
+            ros2::lines(&watch, "/diagnostics").into_iter().find(|d| {
+                d["status"][0]["hardware_id"] == "jetcobot-1"
+                    && d["status"][0]["values"]["code"] == "estop.engaged"
+            })
+        })
+        .await;
+        let st0 = &diag["status"][0];
+        assert_eq!(st0["name"], "twinmesh/jetcobot-1");
+        assert_eq!(st0["values"]["source"], "controller");
+        assert!(st0["level"].as_u64().unwrap() >= 1, "{st0}");
+    });
+}
+
+/// (c) ROS 2 commands go through the twin's gates: an rclpy `cmd_vel` moves an emulated
+/// jackal (a bad one is refused and counted, and the rest still drive it), a
+/// `joint_trajectory` through the table is refused by the rehearsal with the reason on
+/// `/diagnostics` (the arm stays), and the `estop` service engages the e-stop.
+#[test]
+fn rclpy_commands_go_through_the_twins_gates() {
+    if !ros2::in_own_netns("rclpy_commands_go_through_the_twins_gates") {
+        return;
+    }
+    runtime().block_on(async {
+        let mut mesh = Mesh::twin_with(&["--ros2", "--ros2-commands"]);
+        mesh.agent("jetcobot", "jetcobot-1", &[]);
+        mesh.agent("jackal", "jackal-1", &[]);
+        let s = session(&mesh.endpoint()).await;
+        let before = wait_mirrored(&s, &["jetcobot-1", "jackal-1"], LONG).await;
+        let watch = ros2::node("rclpy-watch", &["watch", "--arm", "jetcobot_1"]);
+        wait_for(LONG, "the watcher up", || async {
+            (!ros2::lines(&watch, "ready").is_empty()).then_some(())
+        })
+        .await;
+
+        // cmd_vel from rclpy drives the jackal.
+        let p0 = before["jackal-1"].twin_pose.unwrap_or_default();
+        let mut drive = ros2::node(
+            "rclpy-drive",
+            &["drive", "--ns", "jackal_1", "--linear", "0.4", "--seconds", "2", "--bad-first"],
+        );
+        let moved = wait_for(LONG, "the jackal driven by cmd_vel", || async {
+            let st = twin_state(&s, "jackal-1").await?;
+            let p = st.twin_pose?;
+            ((p.x - p0.x).hypot(p.y - p0.y) > 0.3).then_some(p)
+        })
+        .await;
+        assert!(drive.terminate(LONG) || !drive.is_running());
+        // The bad one (linear.y set) was refused, on /diagnostics.
+        let refused = wait_for(LONG, "the bad cmd_vel refused", || async {
+            ros2::lines(&watch, "/diagnostics").into_iter().find(|d| {
+                d["status"][0]["hardware_id"] == "jackal-1"
+                    && d["status"][0]["message"]
+                        .as_str()
+                        .is_some_and(|m| m.contains("cmd_vel refused") && m.contains("linear.y"))
+            })
+        })
+        .await;
+        assert_eq!(refused["status"][0]["values"]["source"], "ros2-gateway");
+        // Without new twists the hold time stops it.
+        tokio::time::sleep(Duration::from_secs(1)).await;
+        let a = twin_state(&s, "jackal-1").await.unwrap().twist.unwrap();
+        assert!(a.linear.abs() < 0.05, "stopped after the hold time: {a:?} (moved to {moved:?})");
+
+        // A trajectory through the table: refused by the rehearsal, nothing moves.
+        let q0 = twin_state(&s, "jetcobot-1").await.unwrap().joints.position;
+        let mut traj = ros2::node(
+            "rclpy-trajectory",
+            &["trajectory", "--ns", "jetcobot_1", "--to", "0,2.3,0,0,0,0"],
+        );
+        let diag = wait_for(LONG, "the trajectory refused on /diagnostics", || async {
+            ros2::lines(&watch, "/diagnostics").into_iter().find(|d| {
+                d["status"][0]["hardware_id"] == "jetcobot-1"
+                    && d["status"][0]["message"]
+                        .as_str()
+                        .is_some_and(|m| m.contains("joint_trajectory refused"))
+            })
+        })
+        .await;
+        let msg = diag["status"][0]["message"].as_str().unwrap();
+        assert!(msg.contains("rehearsal failed"), "{msg}");
+        assert!(traj.terminate(LONG) || !traj.is_running());
+        let q1 = twin_state(&s, "jetcobot-1").await.unwrap().joints.position;
+        let moved = q0.iter().zip(&q1).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(moved < 0.01, "the arm stayed: {q0:?} -> {q1:?}");
+        let log = mesh.procs[0].log();
+        assert!(log.contains("joint_trajectory refused"), "logged by twin-core");
+
+        // The e-stop service.
+        let mut estop = ros2::node("rclpy-estop", &["estop", "--ns", "jetcobot_1"]);
+        let r = wait_for(LONG, "the e-stop service's response", || async {
+            ros2::lines(&estop, "estop").into_iter().next()
+        })
+        .await;
+        assert_eq!(r["success"], true, "{r}");
+        wait_for(LONG, "the e-stop engaged", || async {
+            let st = twin_state(&s, "jetcobot-1").await?;
+            st.status.filter(|x| x.estop).map(|_| ())
+        })
+        .await;
+        let _ = estop.terminate(LONG);
+    });
+}
