@@ -12,8 +12,8 @@ use protocol::RobotKind;
 #[derive(Debug, Parser)]
 #[command(name = "edge-agent", version, about)]
 struct Cli {
-    /// Where the robot's state comes from: the built-in emulator, or a real device bridged
-    /// over Modbus TCP or OPC UA (with --mapping).
+    /// Where the robot's state comes from: the built-in emulator, a real device bridged
+    /// over Modbus TCP or OPC UA, or a ROS 2 robot's topics (each with --mapping).
     #[arg(long, value_enum, default_value_t = Source::Emulator)]
     source: Source,
     /// Robot kind (the emulator; a bridge takes it from its mapping file).
@@ -28,7 +28,9 @@ struct Cli {
     robot: Option<String>,
     /// The device's mapping file with --source modbus|opcua (TOML; see
     /// edge-agent/src/bridge/mapping.rs and deploy/mappings/): the robot, its kind, the
-    /// device's address and where each telemetry field and command lives on it.
+    /// device's address and where each telemetry field and command lives on it. With
+    /// --source ros2: the robot, its kind, its ROS 2 domain and topics
+    /// (edge-agent/src/bridge/ros2/mapping.rs, deploy/mappings/rosbot-ros2.toml).
     #[arg(long, conflicts_with_all = ["kind", "robot", "count"])]
     mapping: Option<std::path::PathBuf>,
     /// Number of robots in this process (one Zenoh session for all).
@@ -90,6 +92,9 @@ enum Source {
     Modbus,
     /// An OPC UA server, by --mapping.
     Opcua,
+    /// A ROS 2 robot's topics (DDS), by --mapping (edge-agent/src/bridge/ros2/mapping.rs,
+    /// deploy/mappings/rosbot-ros2.toml).
+    Ros2,
 }
 
 fn read_mapping(path: &std::path::Path) -> anyhow::Result<edge_agent::bridge::mapping::Mapping> {
@@ -102,6 +107,20 @@ fn read_mapping(path: &std::path::Path) -> anyhow::Result<edge_agent::bridge::ma
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
     let cli = Cli::parse();
+    if let (Some(path), Source::Ros2) = (&cli.mapping, cli.source) {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("reading the mapping file {}", path.display()))?;
+        let mapping = edge_agent::bridge::ros2::parse(&text)
+            .with_context(|| format!("mapping file {}", path.display()))?;
+        let runtime = meshlink::runtime().context("starting the tokio runtime")?;
+        return runtime
+            .block_on(edge_agent::bridge::ros2::run(
+                mapping,
+                &cli.zenoh,
+                meshlink::shutdown::signal(),
+            ))
+            .context("edge-agent (ROS 2 bridge) failed");
+    }
     if let Some(path) = &cli.mapping {
         let mapping = read_mapping(path)?;
         let wanted = match cli.source {
@@ -110,6 +129,7 @@ fn main() -> anyhow::Result<()> {
             ),
             Source::Modbus => edge_agent::bridge::mapping::Source::Modbus,
             Source::Opcua => edge_agent::bridge::mapping::Source::Opcua,
+            Source::Ros2 => unreachable!("a ROS 2 mapping is parsed above"),
         };
         if mapping.source != wanted {
             anyhow::bail!(

@@ -1,4 +1,5 @@
-//! Bridges to real devices (`edge-agent --source modbus|opcua`) and the wiring robot's
+//! Bridges to real devices (`edge-agent --source modbus|opcua`), to ROS 2 robots
+//! (`edge-agent --source ros2`, [`ros2`]) and the wiring robot's
 //! emulated PLC: the mapping file that says where each telemetry field and command lives on
 //! the device, the protocol clients and servers, and the device loop.
 
@@ -7,6 +8,7 @@ pub mod modbus;
 pub mod opcua;
 pub mod opcua_server;
 pub mod plc;
+pub mod ros2;
 pub mod run;
 pub mod sample;
 pub mod values;

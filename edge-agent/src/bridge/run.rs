@@ -28,6 +28,9 @@ pub enum BridgeError {
     /// Zenoh failed.
     #[error(transparent)]
     Link(#[from] LinkError),
+    /// ROS 2 (DDS) could not start.
+    #[error("{0}")]
+    Ros2(String),
 }
 
 /// Backoff between connection attempts: from `FIRST` doubling up to `MAX`.
