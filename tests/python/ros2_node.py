@@ -155,11 +155,13 @@ def robot(node, args):
         say({"topic": f"/{args.ns}/cmd_vel", "linear": m.linear.x, "angular": m.angular.z})
 
     node.create_subscription(Twist, f"/{args.ns}/cmd_vel", on_cmd, 10)
-    dt = 1.0 / args.rate
+    period = 1.0 / args.rate
     end = time.monotonic() + args.seconds
     say({"topic": "ready"})
+    last = time.monotonic()
     while time.monotonic() < end:
         now = time.monotonic()
+        dt, last = now - last, now
         v, w = (state["v"], state["w"]) if now < state["until"] else (0.0, 0.0)
         state["th"] += w * dt
         state["x"] += v * math.cos(state["th"]) * dt
@@ -186,7 +188,7 @@ def robot(node, args):
         o.twist.twist.linear.x = v
         o.twist.twist.angular.z = w
         odom.publish(o)
-        spin_for(node, max(0.0, dt - (time.monotonic() - now)))
+        spin_for(node, max(0.0, period - (time.monotonic() - now)))
 
 
 def main():

@@ -191,3 +191,75 @@ fn rclpy_commands_go_through_the_twins_gates() {
         let _ = estop.terminate(LONG);
     });
 }
+
+/// (b) An rclpy node that plays a ROS 2 mobile robot (publishes `joint_states` and `odom`,
+/// obeys `cmd_vel`) joins the mesh through `edge-agent --source ros2`: the twin mirrors it,
+/// `twinctl twist` reaches its `cmd_vel` and moves it, and when its topics fall silent the
+/// robot goes offline.
+#[test]
+fn a_ros2_robot_joins_the_mesh_through_the_edge_agent() {
+    if !ros2::in_own_netns("a_ros2_robot_joins_the_mesh_through_the_edge_agent") {
+        return;
+    }
+    runtime().block_on(async {
+        let mut mesh = Mesh::twin();
+        let mapping = twinmesh_tests::workspace_root().join("deploy/mappings/rosbot-ros2.toml");
+        let args: Vec<String> = [
+            "--source",
+            "ros2",
+            "--mapping",
+            &mapping.display().to_string(),
+            "--connect",
+            &mesh.endpoint(),
+            "--listen",
+            &twinmesh_tests::endpoint(0),
+        ]
+        .iter()
+        .map(|s| (*s).to_owned())
+        .collect();
+        mesh.procs.push(twinmesh_tests::Proc::start("edge-agent", &args));
+        let s = session(&mesh.endpoint()).await;
+        // Offline until the robot's topics are alive.
+        tokio::time::sleep(Duration::from_secs(2)).await;
+        assert!(
+            twin_state(&s, "rosbot-1").await.is_none_or(|st| !st.online),
+            "online before its topics"
+        );
+        let mut robot = ros2::node("rclpy-robot", &["robot", "--ns", "rosbot_1"]);
+        let st = wait_mirrored(&s, &["rosbot-1"], LONG).await;
+        let st = &st["rosbot-1"];
+        assert_eq!(st.kind, RobotKind::Jackal);
+        assert_eq!(st.joints.names, RobotKind::Jackal.description().joint_names());
+
+        let out = mesh.twinctl(&["twist", "rosbot-1", "--linear=0.3", "--duration-s=1.5"]);
+        assert!(out.success, "{}", out.stderr);
+        let cmd = wait_for(LONG, "the twist on the robot's cmd_vel", || async {
+            ros2::lines(&robot, "/rosbot_1/cmd_vel")
+                .into_iter()
+                .find(|c| c["linear"].as_f64().is_some_and(|v| (v - 0.3).abs() < 1e-9))
+        })
+        .await;
+        assert_eq!(cmd["angular"], 0.0);
+        let pose = wait_for(LONG, "the bridged robot moved", || async {
+            let st = twin_state(&s, "rosbot-1").await?;
+            st.pose.filter(|p| p.x > 0.2)
+        })
+        .await;
+        // The hold time ran out: the bridge sent a zero twist.
+        wait_for(LONG, "the zero twist after the hold time", || async {
+            ros2::lines(&robot, "/rosbot_1/cmd_vel")
+                .last()
+                .filter(|c| c["linear"] == 0.0)
+                .map(|_| ())
+        })
+        .await;
+        assert!(pose.y.abs() < 0.05, "straight ahead: {pose:?}");
+
+        // Its topics fall silent: offline.
+        robot.kill_now();
+        wait_for(LONG, "the silent robot offline", || async {
+            twin_state(&s, "rosbot-1").await.filter(|st| !st.online).map(|_| ())
+        })
+        .await;
+    });
+}

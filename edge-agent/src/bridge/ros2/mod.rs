@@ -2,8 +2,8 @@
 //! `joint_states` (and a mobile robot's `odom`) become the telemetry an emulated robot of its
 //! kind publishes, on the same keys; its liveliness token is held only while those topics
 //! are alive (each heard within the mapping's `stale_s`); the twin's commands go out to its
-//! topics: twists to `cmd_vel` (a twist's hold time is kept: when it runs out the bridge
-//! sends a zero twist), trajectories to `joint_trajectory`. An e-stop is latched by the bridge:
+//! topics: twists to `cmd_vel` (sent again every 100 ms while the twist holds, as ROS 2
+//! bases expect a stream; when its hold time runs out the bridge sends a zero twist), trajectories to `joint_trajectory`. An e-stop is latched by the bridge:
 //! it sends a zero twist and refuses motion until released (a ROS 2 robot has no standard
 //! e-stop topic; the robot's own e-stop stays its own). A bridged robot reports no motor
 //! currents or voltages (ROS 2 has no standard message for them: they are 0) and no trajectory
@@ -33,6 +33,10 @@ use super::run::BridgeError;
 
 /// How often the bridge publishes the robot's status and checks its topics.
 const STATUS_PERIOD: Duration = Duration::from_millis(100);
+/// A bridged robot's control tick is a millisecond of its `joint_states` stamps (the
+/// bridge's clock for unstamped ones) since the first: the twin integrates wheel speeds
+/// over ticks at this rate.
+const TICK_HZ: f64 = 1000.0;
 
 /// Runs the bridge of `m` until `shutdown` resolves.
 ///
@@ -71,7 +75,11 @@ struct Robot {
     estop: Option<String>,
     mode: ControllerMode,
     tick: u64,
-    twist_until: Option<Instant>,
+    /// The first `joint_states` stamp, ns (ticks count from it).
+    first_stamp_ns: Option<u64>,
+    /// The twist in effect and until when: ROS 2 bases expect `cmd_vel` as a stream (their
+    /// own timeouts are a fraction of a second), so it is sent again every status period.
+    twist: Option<(msgs::Twist, Instant)>,
     malformed: u64,
     missing_joints_said: bool,
 }
@@ -174,7 +182,8 @@ pub async fn run_on(
         estop: None,
         mode: ControllerMode::Auto,
         tick: 0,
-        twist_until: None,
+        first_stamp_ns: None,
+        twist: None,
         malformed: 0,
         missing_joints_said: false,
         m,
@@ -206,11 +215,19 @@ pub async fn run_on(
             },
             _ = ticker.tick() => {
                 let now = Instant::now();
-                if robot.twist_until.is_some_and(|t| now >= t) {
-                    robot.twist_until = None;
-                    if let Some(p) = &cmd_vel {
-                        let _ = p.publish(zero);
+                match robot.twist {
+                    Some((_, until)) if now >= until => {
+                        robot.twist = None;
+                        if let Some(p) = &cmd_vel {
+                            let _ = p.publish(zero);
+                        }
                     }
+                    Some((t, _)) => {
+                        if let Some(p) = &cmd_vel {
+                            let _ = p.publish(t);
+                        }
+                    }
+                    None => {}
                 }
                 let is_alive = robot.alive(now);
                 if is_alive && alive.is_none() {
@@ -313,7 +330,12 @@ async fn joint_states(
         return Ok(());
     }
     robot.joints_heard = Some(Instant::now());
-    robot.tick += 1;
+    let stamp = u64::try_from(js.header.stamp.sec).unwrap_or(0) * 1_000_000_000
+        + u64::from(js.header.stamp.nanosec);
+    let stamp = if stamp == 0 { protocol::time::now_ns() } else { stamp };
+    let first = *robot.first_stamp_ns.get_or_insert(stamp);
+    // Ticks never go back (a stamp older than the first, a clock step).
+    robot.tick = robot.tick.max(stamp.saturating_sub(first) / 1_000_000);
     if !robot.wheels.is_empty() {
         robot.wheels = position.iter().copied().zip(velocity.iter().copied()).collect();
     }
@@ -385,7 +407,7 @@ async fn status(robot: &mut Robot, out: &mut Out) -> Result<(), BridgeError> {
         estop: robot.estop.is_some(),
         estop_reason: robot.estop.clone(),
         tick: robot.tick,
-        control_rate_hz: 1.0 / STATUS_PERIOD.as_secs_f64(),
+        control_rate_hz: TICK_HZ,
         trajectory: None,
         faults: Vec::new(),
     };
@@ -404,7 +426,7 @@ async fn command(
         Err(why) => reject(why),
         Ok(Command::Estop(e)) if e.engage => {
             robot.estop = Some(e.reason.clone());
-            robot.twist_until = None;
+            robot.twist = None;
             if let Some(p) = cmd_vel {
                 let _ = p.publish(msgs::Twist::default());
             }
@@ -427,8 +449,8 @@ async fn command(
                     angular: msgs::Vector3 { z: t.angular, ..msgs::Vector3::default() },
                 };
                 let _ = p.publish(msg);
-                robot.twist_until =
-                    Some(Instant::now() + Duration::from_secs_f64(t.timeout_s.clamp(0.0, 60.0)));
+                let hold = Duration::from_secs_f64(t.timeout_s.clamp(0.0, 60.0));
+                robot.twist = Some((msg, Instant::now() + hold));
                 return Ok(());
             }
         },
