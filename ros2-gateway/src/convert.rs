@@ -281,7 +281,11 @@ pub fn trajectory(
                 p.velocities.len()
             ));
         }
-        if p.positions.iter().chain(&p.velocities).any(|v| !v.is_finite()) {
+        if p.positions
+            .iter()
+            .chain(&p.velocities)
+            .any(|v| !v.is_finite())
+        {
             return Err(format!("point {k} has a value that is not a finite number"));
         }
         points.push(TrajectoryPoint {
@@ -380,7 +384,10 @@ mod tests {
     fn frames_are_prefixed_by_namespace() {
         assert_eq!(frame("/jackal_1", "odom"), "jackal_1/odom");
         let s = static_transform("/jackal_1", RobotKind::Jackal, 0);
-        assert_eq!((s.header.frame_id.as_str(), s.child_frame_id.as_str()), ("world", "jackal_1/odom"));
+        assert_eq!(
+            (s.header.frame_id.as_str(), s.child_frame_id.as_str()),
+            ("world", "jackal_1/odom")
+        );
         let s = static_transform("/jetcobot_1", RobotKind::Jetcobot, 0);
         assert_eq!(s.child_frame_id, "jetcobot_1/base_link");
     }

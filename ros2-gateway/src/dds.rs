@@ -84,9 +84,9 @@ impl RosNode {
         if !config.networks.is_empty() {
             builder = builder.with_only_networks(config.networks.iter().copied());
         }
-        let participant = builder
-            .build()
-            .map_err(|e| DdsError::create(format!("a participant on domain {}", config.domain), e))?;
+        let participant = builder.build().map_err(|e| {
+            DdsError::create(format!("a participant on domain {}", config.domain), e)
+        })?;
         let context = Context::from_domain_participant(participant)
             .map_err(|e| DdsError::create("the ROS 2 context", e))?;
         let node_name = NodeName::new("/", name)

@@ -312,9 +312,9 @@ impl Run {
 
     fn make(&mut self, ns: &str, state: &TwinState) -> Result<Robot, DdsError> {
         let kind = state.kind;
-        let description = self
-            .node
-            .publisher::<StdString>(ns, "robot_description", &dds::latched_qos())?;
+        let description =
+            self.node
+                .publisher::<StdString>(ns, "robot_description", &dds::latched_qos())?;
         let sent = description.publish(StdString {
             data: kind.urdf().to_owned(),
         });
@@ -371,9 +371,11 @@ impl Run {
                 .subscription::<Twist>(ns, "cmd_vel", &dds::state_qos())?;
             tasks.push(tokio::spawn(cmd_vel(Arc::clone(&ctx), sub)));
         } else {
-            let sub = self
-                .node
-                .subscription::<JointTrajectory>(ns, "joint_trajectory", &dds::state_qos())?;
+            let sub = self.node.subscription::<JointTrajectory>(
+                ns,
+                "joint_trajectory",
+                &dds::state_qos(),
+            )?;
             tasks.push(tokio::spawn(joint_trajectory(Arc::clone(&ctx), sub)));
         }
         let server = self.node.trigger_server(ns, "estop")?;
@@ -390,11 +392,7 @@ impl Run {
     }
 }
 
-fn publish_status(
-    p: &Publisher<DiagnosticArray>,
-    stats: &GatewayStats,
-    status: DiagnosticStatus,
-) {
+fn publish_status(p: &Publisher<DiagnosticArray>, stats: &GatewayStats, status: DiagnosticStatus) {
     let r = p.publish(DiagnosticArray {
         header: Header {
             stamp: Time::from_ns(protocol::time::now_ns()),
@@ -428,7 +426,11 @@ impl CommandCtx {
     fn refuse(&self, what: &str, why: &str) {
         self.stats.refused.fetch_add(1, Ordering::Relaxed);
         tracing::warn!(robot = %self.robot, "ROS 2 {what} refused: {why}");
-        self.report(DiagnosticStatus::WARN, format!("{what} refused: {why}"), what);
+        self.report(
+            DiagnosticStatus::WARN,
+            format!("{what} refused: {why}"),
+            what,
+        );
     }
 
     fn malformed(&self, what: &str, why: &str) {
@@ -591,7 +593,10 @@ async fn execute(ctx: Arc<CommandCtx>, doc: protocol::messages::command::JointTr
             ),
         ),
         Err(QueryError::Service(e)) if e.code == ErrorCode::RehearsalFailed => {
-            ctx.refuse("joint_trajectory", &format!("trajectory {id}: {}", e.message));
+            ctx.refuse(
+                "joint_trajectory",
+                &format!("trajectory {id}: {}", e.message),
+            );
         }
         Err(e) => ctx.refuse("joint_trajectory", &format!("trajectory {id}: {e}")),
     }

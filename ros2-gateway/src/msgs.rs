@@ -540,7 +540,10 @@ mod tests {
     #[test]
     fn covariance_is_a_fixed_array_of_36() {
         let c = Covariance::diagonal([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-        assert_eq!((c.0[0].to_bits(), c.0[35].to_bits()), (1f64.to_bits(), 6f64.to_bits()));
+        assert_eq!(
+            (c.0[0].to_bits(), c.0[35].to_bits()),
+            (1f64.to_bits(), 6f64.to_bits())
+        );
         let b = cdr_encoding::to_vec::<_, byteorder::LittleEndian>(&c).unwrap();
         assert_eq!(b.len(), 36 * 8, "no length prefix");
         let (back, _) =
@@ -552,7 +555,11 @@ mod tests {
     fn schemas_name_every_dependency_once() {
         let s = schema_text::<Odometry>();
         assert!(s.starts_with("std_msgs/Header header\n"));
-        for dep in ["std_msgs/Header", "geometry_msgs/Pose", "geometry_msgs/Vector3"] {
+        for dep in [
+            "std_msgs/Header",
+            "geometry_msgs/Pose",
+            "geometry_msgs/Vector3",
+        ] {
             assert_eq!(s.matches(&format!("MSG: {dep}\n")).count(), 1, "{dep}");
         }
         assert_eq!(Odometry::type_name(), "nav_msgs/msg/Odometry");

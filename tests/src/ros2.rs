@@ -25,7 +25,11 @@ pub fn in_own_netns(test: &str) -> bool {
             .args(["link", "set", "lo", "up", "multicast", "on"])
             .output()
             .unwrap_or_else(|e| panic!("ip (iproute2) did not start: {e}"));
-        assert!(out.status.success(), "ip link set lo up: {}", combined(&out));
+        assert!(
+            out.status.success(),
+            "ip link set lo up: {}",
+            combined(&out)
+        );
         return true;
     }
     let exe = std::env::current_exe().unwrap_or_else(|e| panic!("current_exe: {e}"));

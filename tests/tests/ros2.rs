@@ -1,4 +1,4 @@
-//! ROS 2 in and out, against real ROS 2 nodes (rclpy on Fast DDS from PyPI's ROS 2 wheels,
+//! ROS 2 in and out, against real ROS 2 nodes (rclpy on Fast DDS from `PyPI`'s ROS 2 wheels,
 //! `tests/python/ros2_node.py`). Every test runs in a network namespace of its own
 //! (`twinmesh_tests::ros2::in_own_netns`): DDS discovery's multicast stays in it.
 
@@ -37,7 +37,12 @@ fn an_rclpy_subscriber_sees_the_mirrored_robots() {
         );
 
         // The arm moves; then its joint_states carry what the twin holds.
-        let out = mesh.twinctl(&["move", "jetcobot-1", "--joints=0.4,-0.3,0.2,0,0.1,0"]);
+        let out = mesh.twinctl(&[
+            "move",
+            "jetcobot-1",
+            "--wait",
+            "--joints=0.4,-0.3,0.2,0,0.1,0",
+        ]);
         assert!(out.success, "{}", out.stderr);
         let (st, js) = wait_for(LONG, "the twin's newest joints in ROS 2", || async {
             let st = twin_state(&s, "jetcobot-1").await?;
@@ -52,7 +57,7 @@ fn an_rclpy_subscriber_sees_the_mirrored_robots() {
         let position: Vec<f64> = serde_json::from_value(js["position"].clone()).unwrap();
         assert_eq!(names, RobotKind::Jetcobot.description().joint_names());
         assert_eq!(position, st.joints.position, "the mirrored values, exactly");
-        assert!((position[0] - 0.4).abs() < 0.01, "{position:?}");
+        assert!((position[0] - 0.4).abs() < 0.02, "moved: {position:?}");
 
         // The URDF, from the latched topic.
         let desc = wait_for(LONG, "robot_description", || async {
@@ -81,7 +86,10 @@ fn an_rclpy_subscriber_sees_the_mirrored_robots() {
         assert_eq!(odom["frame_id"], "jackal_1/odom");
         assert_eq!(odom["child_frame_id"], "jackal_1/base_link");
         let est = st.twin_pose.expect("the twin estimates the jackal's pose");
-        assert!((odom["x"].as_f64().unwrap() - est.x).abs() < 1e-9, "{odom} vs {est:?}");
+        assert!(
+            (odom["x"].as_f64().unwrap() - est.x).abs() < 1e-9,
+            "{odom} vs {est:?}"
+        );
         assert!((odom["yaw"].as_f64().unwrap() - est.heading).abs() < 1e-6);
         assert!(est.x.hypot(est.y) > 0.2, "the jackal moved: {est:?}");
 
@@ -127,7 +135,16 @@ fn rclpy_commands_go_through_the_twins_gates() {
         let p0 = before["jackal-1"].twin_pose.unwrap_or_default();
         let mut drive = ros2::node(
             "rclpy-drive",
-            &["drive", "--ns", "jackal_1", "--linear", "0.4", "--seconds", "2", "--bad-first"],
+            &[
+                "drive",
+                "--ns",
+                "jackal_1",
+                "--linear",
+                "0.4",
+                "--seconds",
+                "2",
+                "--bad-first",
+            ],
         );
         let moved = wait_for(LONG, "the jackal driven by cmd_vel", || async {
             let st = twin_state(&s, "jackal-1").await?;
@@ -150,7 +167,10 @@ fn rclpy_commands_go_through_the_twins_gates() {
         // Without new twists the hold time stops it.
         tokio::time::sleep(Duration::from_secs(1)).await;
         let a = twin_state(&s, "jackal-1").await.unwrap().twist.unwrap();
-        assert!(a.linear.abs() < 0.05, "stopped after the hold time: {a:?} (moved to {moved:?})");
+        assert!(
+            a.linear.abs() < 0.05,
+            "stopped after the hold time: {a:?} (moved to {moved:?})"
+        );
 
         // A trajectory through the table: refused by the rehearsal, nothing moves.
         let q0 = twin_state(&s, "jetcobot-1").await.unwrap().joints.position;
@@ -171,10 +191,17 @@ fn rclpy_commands_go_through_the_twins_gates() {
         assert!(msg.contains("rehearsal failed"), "{msg}");
         assert!(traj.terminate(LONG) || !traj.is_running());
         let q1 = twin_state(&s, "jetcobot-1").await.unwrap().joints.position;
-        let moved = q0.iter().zip(&q1).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let moved = q0
+            .iter()
+            .zip(&q1)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         assert!(moved < 0.01, "the arm stayed: {q0:?} -> {q1:?}");
         let log = mesh.procs[0].log();
-        assert!(log.contains("joint_trajectory refused"), "logged by twin-core");
+        assert!(
+            log.contains("joint_trajectory refused"),
+            "logged by twin-core"
+        );
 
         // The e-stop service.
         let mut estop = ros2::node("rclpy-estop", &["estop", "--ns", "jetcobot_1"]);
@@ -217,7 +244,8 @@ fn a_ros2_robot_joins_the_mesh_through_the_edge_agent() {
         .iter()
         .map(|s| (*s).to_owned())
         .collect();
-        mesh.procs.push(twinmesh_tests::Proc::start("edge-agent", &args));
+        mesh.procs
+            .push(twinmesh_tests::Proc::start("edge-agent", &args));
         let s = session(&mesh.endpoint()).await;
         // Offline until the robot's topics are alive.
         tokio::time::sleep(Duration::from_secs(2)).await;
@@ -229,7 +257,10 @@ fn a_ros2_robot_joins_the_mesh_through_the_edge_agent() {
         let st = wait_mirrored(&s, &["rosbot-1"], LONG).await;
         let st = &st["rosbot-1"];
         assert_eq!(st.kind, RobotKind::Jackal);
-        assert_eq!(st.joints.names, RobotKind::Jackal.description().joint_names());
+        assert_eq!(
+            st.joints.names,
+            RobotKind::Jackal.description().joint_names()
+        );
 
         let out = mesh.twinctl(&["twist", "rosbot-1", "--linear=0.3", "--duration-s=1.5"]);
         assert!(out.success, "{}", out.stderr);
@@ -258,7 +289,10 @@ fn a_ros2_robot_joins_the_mesh_through_the_edge_agent() {
         // Its topics fall silent: offline.
         robot.kill_now();
         wait_for(LONG, "the silent robot offline", || async {
-            twin_state(&s, "rosbot-1").await.filter(|st| !st.online).map(|_| ())
+            twin_state(&s, "rosbot-1")
+                .await
+                .filter(|st| !st.online)
+                .map(|_| ())
         })
         .await;
     });

@@ -65,6 +65,15 @@ struct Cli {
     /// the members' liveliness tokens), and a dead member's robots pass to the others.
     #[arg(long)]
     shard: bool,
+    #[command(flatten)]
+    ros2: Ros2Args,
+    #[command(flatten)]
+    zenoh: ZenohArgs,
+}
+
+/// The ROS 2 gateway role's flags.
+#[derive(Debug, clap::Args)]
+struct Ros2Args {
     /// Show every mirrored robot in ROS 2 (DDS, no ROS installation needed): under
     /// `/<robot id with - as _>` its `joint_states`, `robot_description`, a mobile robot's
     /// `odom`, and `/tf`, `/tf_static`, `/diagnostics`.
@@ -81,8 +90,6 @@ struct Cli {
     /// (arms; rehearsed, refused when the rehearsal fails) and the `/<ns>/estop` service.
     #[arg(long, requires = "ros2")]
     ros2_commands: bool,
-    #[command(flatten)]
-    zenoh: ZenohArgs,
 }
 
 fn main() -> anyhow::Result<()> {
@@ -121,12 +128,12 @@ fn main() -> anyhow::Result<()> {
             .map(|(cert, key)| twin_core::hmi::tls::TlsFiles { cert, key }),
         recover: cli.recover,
         shard: cli.shard,
-        ros2: cli.ros2.then(|| twin_core::config::Ros2Config {
+        ros2: cli.ros2.ros2.then_some(twin_core::config::Ros2Config {
             dds: ros2_gateway::DdsConfig {
-                domain: cli.ros2_domain,
-                networks: cli.ros2_networks,
+                domain: cli.ros2.ros2_domain,
+                networks: cli.ros2.ros2_networks,
             },
-            commands: cli.ros2_commands,
+            commands: cli.ros2.ros2_commands,
         }),
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;

@@ -94,7 +94,9 @@ fn err<T>(
 /// What is wrong with it.
 pub fn topic_name(name: &str) -> Result<(String, String), String> {
     let Some(rest) = name.strip_prefix('/') else {
-        return Err(format!("`{name}` is not an absolute ROS 2 name (start it with /)"));
+        return Err(format!(
+            "`{name}` is not an absolute ROS 2 name (start it with /)"
+        ));
     };
     let tokens: Vec<&str> = rest.split('/').collect();
     for t in &tokens {
@@ -150,6 +152,19 @@ pub fn parse(text: &str) -> Result<Ros2Mapping, MappingError> {
             ),
         );
     }
+    let (dds, stale_s) = dds_part(text, &raw)?;
+    let topics = topics_part(text, &raw, kind)?;
+    Ok(Ros2Mapping {
+        robot: raw.robot.into_inner(),
+        kind,
+        dds,
+        stale_s,
+        topics,
+    })
+}
+
+/// The file's DDS part: domain, interfaces, staleness.
+fn dds_part(text: &str, raw: &RawFile) -> Result<(ros2_gateway::DdsConfig, f64), MappingError> {
     let domain = match &raw.domain {
         None => 0,
         Some(d) => match u16::try_from(*d.get_ref()) {
@@ -187,10 +202,24 @@ pub fn parse(text: &str) -> Result<Ros2Mapping, MappingError> {
     let stale_s = match &raw.stale_s {
         None => 1.0,
         Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => *s.get_ref(),
-        Some(s) => return err(text, s.span(), "stale_s", "must be a positive number of seconds"),
+        Some(s) => {
+            return err(
+                text,
+                s.span(),
+                "stale_s",
+                "must be a positive number of seconds",
+            )
+        }
     };
+    Ok((ros2_gateway::DdsConfig { domain, networks }, stale_s))
+}
+
+/// The file's topics, checked against what a robot of `kind` has.
+fn topics_part(text: &str, raw: &RawFile, kind: RobotKind) -> Result<Topics, MappingError> {
     let t = raw.topics.get_ref();
-    let name = |field: &str, v: &Option<Spanned<String>>| -> Result<Option<(String, String)>, MappingError> {
+    let name = |field: &str,
+                v: &Option<Spanned<String>>|
+     -> Result<Option<(String, String)>, MappingError> {
         match v {
             None => Ok(None),
             Some(s) => match topic_name(s.get_ref()) {
@@ -238,21 +267,25 @@ pub fn parse(text: &str) -> Result<Ros2Mapping, MappingError> {
             _ => Ok(()),
         }
     };
-    want("odom", topics.odom.is_some(), mobile, "odometry (nav_msgs/Odometry)")?;
-    want("cmd_vel", topics.cmd_vel.is_some(), mobile, "cmd_vel (geometry_msgs/Twist)")?;
+    want(
+        "odom",
+        topics.odom.is_some(),
+        mobile,
+        "odometry (nav_msgs/Odometry)",
+    )?;
+    want(
+        "cmd_vel",
+        topics.cmd_vel.is_some(),
+        mobile,
+        "cmd_vel (geometry_msgs/Twist)",
+    )?;
     want(
         "joint_trajectory",
         topics.joint_trajectory.is_some(),
         !mobile,
         "joint_trajectory (trajectory_msgs/JointTrajectory)",
     )?;
-    Ok(Ros2Mapping {
-        robot: raw.robot.into_inner(),
-        kind,
-        dds: ros2_gateway::DdsConfig { domain, networks },
-        stale_s,
-        topics,
-    })
+    Ok(topics)
 }
 
 #[cfg(test)]
@@ -286,17 +319,37 @@ cmd_vel = "/rosbot_1/cmd_vel"
         let cases = [
             (JACKAL.replace("\"jackal\"", "\"rover\""), 2, "kind"),
             (JACKAL.replace("\"ros2\"", "\"dds\""), 3, "source"),
-            (JACKAL.replace("/rosbot_1/odom", "rosbot_1/odom"), 8, "topics.odom"),
-            (JACKAL.replace("/rosbot_1/cmd_vel", "/rosbot_1/2cmd"), 9, "topics.cmd_vel"),
+            (
+                JACKAL.replace("/rosbot_1/odom", "rosbot_1/odom"),
+                8,
+                "topics.odom",
+            ),
+            (
+                JACKAL.replace("/rosbot_1/cmd_vel", "/rosbot_1/2cmd"),
+                9,
+                "topics.cmd_vel",
+            ),
             (JACKAL.replace("127.0.0.1", "localhost"), 4, "networks[0]"),
-            (JACKAL.replace("cmd_vel = \"/rosbot_1/cmd_vel\"\n", ""), 6, "topics.cmd_vel"),
+            (
+                JACKAL.replace("cmd_vel = \"/rosbot_1/cmd_vel\"\n", ""),
+                6,
+                "topics.cmd_vel",
+            ),
             (
                 JACKAL.replace("cmd_vel =", "joint_trajectory = \"/a/b\"\ncmd_vel ="),
                 6,
                 "topics.joint_trajectory",
             ),
-            (JACKAL.replace("networks", "stale_s = -1\nnetworks"), 4, "stale_s"),
-            (JACKAL.replace("networks", "colour = 1\nnetworks"), 4, "colour"),
+            (
+                JACKAL.replace("networks", "stale_s = -1\nnetworks"),
+                4,
+                "stale_s",
+            ),
+            (
+                JACKAL.replace("networks", "colour = 1\nnetworks"),
+                4,
+                "colour",
+            ),
         ];
         for (text, line, field) in cases {
             let e = parse(&text).unwrap_err();

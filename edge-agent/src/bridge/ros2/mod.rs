@@ -105,15 +105,16 @@ impl Robot {
     }
 }
 
-/// Runs the bridge of `m` on `session` until `shutdown` resolves.
-///
-/// # Errors
-/// DDS could not start, or Zenoh declarations failed.
-pub async fn run_on(
-    session: &Session,
-    m: Ros2Mapping,
-    shutdown: impl Future<Output = ()>,
-) -> Result<(), BridgeError> {
+/// The robot's ROS 2 side: the node and its subscriptions and publishers.
+struct Endpoints {
+    _node: RosNode,
+    js_sub: ros2_client::Subscription<msgs::JointState>,
+    odom_sub: Option<ros2_client::Subscription<msgs::Odometry>>,
+    cmd_vel: Option<ros2_client::Publisher<msgs::Twist>>,
+    trajectory: Option<ros2_client::Publisher<msgs::JointTrajectory>>,
+}
+
+fn endpoints(m: &Ros2Mapping) -> Result<Endpoints, BridgeError> {
     let token = ros2_gateway::names::namespace(&m.robot).unwrap_or_else(|_| "robot".into());
     let mut node = RosNode::start(&m.dds, &format!("twinmesh_edge_{token}"))
         .map_err(|e| BridgeError::Ros2(e.to_string()))?;
@@ -143,7 +144,17 @@ pub async fn run_on(
         ),
         None => None,
     };
-    let mut out = Out {
+    Ok(Endpoints {
+        _node: node,
+        js_sub,
+        odom_sub,
+        cmd_vel,
+        trajectory,
+    })
+}
+
+async fn publishers(session: &Session, m: &Ros2Mapping) -> Result<Out, BridgeError> {
+    Ok(Out {
         joints: TypedPublisher::telemetry(session, &m.robot, 0).await?,
         drive: if m.kind.description().is_mobile() {
             Some(TypedPublisher::telemetry(session, &m.robot, 0).await?)
@@ -153,7 +164,26 @@ pub async fn run_on(
         status: TypedPublisher::telemetry(session, &m.robot, 0).await?,
         events: TypedPublisher::telemetry(session, &m.robot, 0).await?,
         seqs: PerStream::default(),
-    };
+    })
+}
+
+/// Runs the bridge of `m` on `session` until `shutdown` resolves.
+///
+/// # Errors
+/// DDS could not start, or Zenoh declarations failed.
+pub async fn run_on(
+    session: &Session,
+    m: Ros2Mapping,
+    shutdown: impl Future<Output = ()>,
+) -> Result<(), BridgeError> {
+    let Endpoints {
+        _node,
+        js_sub,
+        odom_sub,
+        cmd_vel,
+        trajectory,
+    } = endpoints(&m)?;
+    let mut out = publishers(session, &m).await?;
     let (tx, mut commands) = mpsc::channel::<Result<Command, String>>(256);
     let commands_key = keys::commands_of(&m.robot);
     let _subscriber = session
@@ -213,36 +243,7 @@ pub async fn run_on(
                 let Some(c) = c else { break };
                 command(&mut robot, &mut out, c, cmd_vel.as_ref(), trajectory.as_ref()).await?;
             },
-            _ = ticker.tick() => {
-                let now = Instant::now();
-                match robot.twist {
-                    Some((_, until)) if now >= until => {
-                        robot.twist = None;
-                        if let Some(p) = &cmd_vel {
-                            let _ = p.publish(zero);
-                        }
-                    }
-                    Some((t, _)) => {
-                        if let Some(p) = &cmd_vel {
-                            let _ = p.publish(t);
-                        }
-                    }
-                    None => {}
-                }
-                let is_alive = robot.alive(now);
-                if is_alive && alive.is_none() {
-                    let key = keys::alive(&robot.m.robot);
-                    alive = Some(session.liveliness().declare_token(key.clone()).await
-                        .map_err(|e| LinkError::zenoh(format!("declare liveliness token {key}"), &e))?);
-                    tracing::info!(robot = %robot.m.robot, "ros2 bridge: topics alive, robot online");
-                } else if !is_alive && alive.is_some() {
-                    alive = None;
-                    tracing::warn!(robot = %robot.m.robot, stale_s = robot.m.stale_s, "ros2 bridge: topics silent, robot offline");
-                }
-                if is_alive {
-                    status(&mut robot, &mut out).await?;
-                }
-            }
+            _ = ticker.tick() => on_tick(session, &mut robot, &mut out, &mut alive, cmd_vel.as_ref()).await?,
         }
     }
     if let Some(p) = &cmd_vel {
@@ -252,8 +253,57 @@ pub async fn run_on(
     Ok(())
 }
 
+/// Every status period: the twist stream (or the zero twist when its hold ran out), the
+/// robot's liveliness by its topics, its status while alive.
+async fn on_tick(
+    session: &Session,
+    robot: &mut Robot,
+    out: &mut Out,
+    alive: &mut Option<zenoh::liveliness::LivelinessToken>,
+    cmd_vel: Option<&ros2_client::Publisher<msgs::Twist>>,
+) -> Result<(), BridgeError> {
+    let now = Instant::now();
+    match robot.twist {
+        Some((_, until)) if now >= until => {
+            robot.twist = None;
+            if let Some(p) = cmd_vel {
+                let _ = p.publish(msgs::Twist::default());
+            }
+        }
+        Some((t, _)) => {
+            if let Some(p) = cmd_vel {
+                let _ = p.publish(t);
+            }
+        }
+        None => {}
+    }
+    let is_alive = robot.alive(now);
+    if is_alive && alive.is_none() {
+        let key = keys::alive(&robot.m.robot);
+        *alive = Some(
+            session
+                .liveliness()
+                .declare_token(key.clone())
+                .await
+                .map_err(|e| LinkError::zenoh(format!("declare liveliness token {key}"), &e))?,
+        );
+        tracing::info!(robot = %robot.m.robot, "ros2 bridge: topics alive, robot online");
+    } else if !is_alive && alive.is_some() {
+        *alive = None;
+        tracing::warn!(robot = %robot.m.robot, stale_s = robot.m.stale_s, "ros2 bridge: topics silent, robot offline");
+    }
+    if is_alive {
+        status(robot, out).await?;
+    }
+    Ok(())
+}
+
 async fn next_odom(
-    s: &mut Option<impl futures::Stream<Item = ros2_client::ReadResult<(msgs::Odometry, ros2_client::MessageInfo)>> + Unpin>,
+    s: &mut Option<
+        impl futures::Stream<
+                Item = ros2_client::ReadResult<(msgs::Odometry, ros2_client::MessageInfo)>,
+            > + Unpin,
+    >,
 ) -> Option<ros2_client::ReadResult<(msgs::Odometry, ros2_client::MessageInfo)>> {
     match s {
         Some(s) => s.next().await,
@@ -332,12 +382,20 @@ async fn joint_states(
     robot.joints_heard = Some(Instant::now());
     let stamp = u64::try_from(js.header.stamp.sec).unwrap_or(0) * 1_000_000_000
         + u64::from(js.header.stamp.nanosec);
-    let stamp = if stamp == 0 { protocol::time::now_ns() } else { stamp };
+    let stamp = if stamp == 0 {
+        protocol::time::now_ns()
+    } else {
+        stamp
+    };
     let first = *robot.first_stamp_ns.get_or_insert(stamp);
     // Ticks never go back (a stamp older than the first, a clock step).
     robot.tick = robot.tick.max(stamp.saturating_sub(first) / 1_000_000);
     if !robot.wheels.is_empty() {
-        robot.wheels = position.iter().copied().zip(velocity.iter().copied()).collect();
+        robot.wheels = position
+            .iter()
+            .copied()
+            .zip(velocity.iter().copied())
+            .collect();
     }
     let doc = JointState {
         header: robot.header(out, Stream::Joints),
@@ -430,23 +488,44 @@ async fn command(
             if let Some(p) = cmd_vel {
                 let _ = p.publish(msgs::Twist::default());
             }
-            (Severity::Alarm, EventCode::EstopEngaged, format!("e-stop engaged: {}", e.reason), None)
+            (
+                Severity::Alarm,
+                EventCode::EstopEngaged,
+                format!("e-stop engaged: {}", e.reason),
+                None,
+            )
         }
         Ok(Command::Estop(_)) => {
             robot.estop = None;
-            (Severity::Info, EventCode::EstopReleased, "e-stop released".into(), None)
+            (
+                Severity::Info,
+                EventCode::EstopReleased,
+                "e-stop released".into(),
+                None,
+            )
         }
         Ok(Command::Mode(m)) => {
             robot.mode = m.mode;
-            (Severity::Info, EventCode::ModeChanged, format!("mode {:?}", m.mode), None)
+            (
+                Severity::Info,
+                EventCode::ModeChanged,
+                format!("mode {:?}", m.mode),
+                None,
+            )
         }
         Ok(Command::Twist(t)) => match (cmd_vel, &robot.estop) {
             (None, _) => reject(format!("a bridged {} takes no twist", robot.m.kind)),
             (_, Some(r)) => reject(format!("twist rejected: the e-stop is engaged ({r})")),
             (Some(p), None) => {
                 let msg = msgs::Twist {
-                    linear: msgs::Vector3 { x: t.linear, ..msgs::Vector3::default() },
-                    angular: msgs::Vector3 { z: t.angular, ..msgs::Vector3::default() },
+                    linear: msgs::Vector3 {
+                        x: t.linear,
+                        ..msgs::Vector3::default()
+                    },
+                    angular: msgs::Vector3 {
+                        z: t.angular,
+                        ..msgs::Vector3::default()
+                    },
                 };
                 let _ = p.publish(msg);
                 let hold = Duration::from_secs_f64(t.timeout_s.clamp(0.0, 60.0));
@@ -456,7 +535,10 @@ async fn command(
         },
         Ok(Command::Trajectory(j)) => match (trajectory, &robot.estop) {
             (None, _) => reject(format!("a bridged {} takes no trajectory", robot.m.kind)),
-            (_, Some(r)) => reject(format!("trajectory {} rejected: the e-stop is engaged ({r})", j.id)),
+            (_, Some(r)) => reject(format!(
+                "trajectory {} rejected: the e-stop is engaged ({r})",
+                j.id
+            )),
             (Some(p), None) => {
                 let msg = msgs::JointTrajectory {
                     header: msgs::Header::default(),
@@ -476,7 +558,10 @@ async fn command(
                 (
                     Severity::Info,
                     EventCode::TrajectoryAccepted,
-                    format!("trajectory {} sent to ROS 2 (no completion is reported)", j.id),
+                    format!(
+                        "trajectory {} sent to ROS 2 (no completion is reported)",
+                        j.id
+                    ),
                     Some(j.id.clone()),
                 )
             }
