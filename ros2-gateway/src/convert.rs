@@ -92,6 +92,27 @@ pub fn odometry(ns: &str, state: &TwinState) -> Option<Odometry> {
     })
 }
 
+/// What a robot's mirrored state is in ROS 2 at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// `/<ns>/joint_states`.
+    pub joint_state: JointState,
+    /// `/<ns>/odom` and its `/tf` transform (mobile robots with a pose).
+    pub odom: Option<(Odometry, TransformStamped)>,
+}
+
+/// The ROS 2 messages of `state` for the robot in namespace `ns`.
+#[must_use]
+pub fn snapshot(ns: &str, state: &TwinState) -> Snapshot {
+    Snapshot {
+        joint_state: joint_state(state),
+        odom: odometry(ns, state).map(|o| {
+            let tf = odom_transform(&o);
+            (o, tf)
+        }),
+    }
+}
+
 /// The odometry's pose as the dynamic `odom` -> `base_link` transform.
 #[must_use]
 pub fn odom_transform(odom: &Odometry) -> TransformStamped {

@@ -95,6 +95,29 @@ pub enum GatewayError {
     /// Zenoh failed.
     #[error(transparent)]
     Link(#[from] meshlink::LinkError),
+    /// The rosbag2 recording could not start.
+    #[error("{0}")]
+    Bag(String),
+}
+
+/// Something the twin's updates go to without blocking: the gateway, a rosbag2 recording.
+pub trait UpdateSink: Send + Sync + std::fmt::Debug {
+    /// Offers an update; false (and counted) when its queue is full.
+    fn offer(&self, update: Update) -> bool;
+    /// Its counters.
+    fn stats(&self) -> &Arc<GatewayStats>;
+    /// Stops it, finishing what it writes (nothing by default).
+    fn close(&self) {}
+}
+
+impl UpdateSink for Gateway {
+    fn offer(&self, update: Update) -> bool {
+        Gateway::offer(self, update)
+    }
+
+    fn stats(&self) -> &Arc<GatewayStats> {
+        Gateway::stats(self)
+    }
 }
 
 /// A running gateway; dropping it stops it.
@@ -287,13 +310,18 @@ impl Run {
         let Some(r) = self.robots.get(robot) else {
             return;
         };
-        let mut sent = vec![r.joint_states.publish(convert::joint_state(&state)).is_ok()];
-        if let (Some(p), Some(o)) = (&r.odom, convert::odometry(&r.ns, &state)) {
-            let tf = TfMessage {
-                transforms: vec![convert::odom_transform(&o)],
-            };
+        let snap = convert::snapshot(&r.ns, &state);
+        let mut sent = vec![r.joint_states.publish(snap.joint_state).is_ok()];
+        if let (Some(p), Some((o, tf))) = (&r.odom, snap.odom) {
             sent.push(p.publish(o).is_ok());
-            sent.push(self.fleet.tf.publish(tf).is_ok());
+            sent.push(
+                self.fleet
+                    .tf
+                    .publish(TfMessage {
+                        transforms: vec![tf],
+                    })
+                    .is_ok(),
+            );
         }
         for ok in sent {
             self.count(ok);

@@ -297,3 +297,94 @@ fn a_ros2_robot_joins_the_mesh_through_the_edge_agent() {
         .await;
     });
 }
+
+/// Point 7: `--record-profile ros2` writes a rosbag2 bag (MCAP, `ros2` profile, `cdr`
+/// messages with `ros2msg` schemas) of the gateway's topics, rotated into several files, and
+/// two third-party readers decode it alike: `rosbags` (the bag directory, `metadata.yaml`)
+/// and `mcap-ros2-support` (each file by its schemas). No DDS participant is started.
+#[tokio::test(flavor = "multi_thread")]
+async fn a_ros2_profile_recording_is_a_rosbag2_bag_that_ros2_readers_decode() {
+    let dir = std::env::temp_dir().join(format!("twinmesh-rosbag2-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let d = dir.display().to_string();
+    let mut mesh = Mesh::twin_with(&[
+        "--record",
+        &d,
+        "--record-profile",
+        "ros2",
+        "--record-max-file-s",
+        "2",
+    ]);
+    mesh.agent("jetcobot", "jetcobot-1", &[]);
+    mesh.agent("jackal", "jackal-1", &[]);
+    let s = session(&mesh.endpoint()).await;
+    wait_mirrored(&s, &["jetcobot-1", "jackal-1"], LONG).await;
+    let out = mesh.twinctl(&["move", "jetcobot-1", "--wait", "--joints=0.3,0,0,0,0,0"]);
+    assert!(out.success, "{}", out.stderr);
+    let out = mesh.twinctl(&["twist", "jackal-1", "--linear=0.4", "--duration-s=1"]);
+    assert!(out.success, "{}", out.stderr);
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let out = mesh.twinctl(&["estop", "jetcobot-1", "--reason=bag test"]);
+    assert!(out.success, "{}", out.stderr);
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let last = twin_state(&s, "jetcobot-1").await.unwrap();
+    assert!(mesh.procs[0].terminate(LONG), "twin-core stops on SIGTERM");
+
+    let script = twinmesh_tests::workspace_root().join("tests/python/read_rosbag2.py");
+    let mut cmd = std::process::Command::new("python3");
+    let out = twinmesh_tests::run_ok(cmd.arg(script).arg(&dir));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["files"].as_u64().unwrap() >= 2, "rotated: {}", v["files"]);
+    let types = &v["types"];
+    for (topic, ty) in [
+        ("/jetcobot_1/joint_states", "sensor_msgs/msg/JointState"),
+        ("/jetcobot_1/robot_description", "std_msgs/msg/String"),
+        ("/jackal_1/joint_states", "sensor_msgs/msg/JointState"),
+        ("/jackal_1/odom", "nav_msgs/msg/Odometry"),
+        ("/tf", "tf2_msgs/msg/TFMessage"),
+        ("/tf_static", "tf2_msgs/msg/TFMessage"),
+        ("/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"),
+    ] {
+        assert_eq!(types[topic], ty, "{topic}: {types}");
+    }
+    // Both readers decode every message alike.
+    for (topic, t) in v["rosbags"].as_object().unwrap() {
+        assert_eq!(
+            t, &v["mcap_ros2"][topic],
+            "{topic}: rosbags vs mcap-ros2-support"
+        );
+    }
+    let r = &v["rosbags"];
+    assert!(r["/jetcobot_1/joint_states"]["count"].as_u64().unwrap() > 50);
+    let js = &r["/jetcobot_1/joint_states"]["last"];
+    let q: Vec<f64> = serde_json::from_value(js["position"].clone()).unwrap();
+    assert!((q[0] - 0.3).abs() < 0.02, "the arm's last position: {q:?}");
+    assert!(
+        (q[0] - last.joints.position[0]).abs() < 0.01,
+        "{q:?} vs {:?}",
+        last.joints.position
+    );
+    assert_eq!(
+        r["/jetcobot_1/robot_description"]["last"]["data"].as_str(),
+        Some(RobotKind::Jetcobot.urdf())
+    );
+    let odom = &r["/jackal_1/odom"]["last"];
+    assert_eq!(odom["frame_id"], "jackal_1/odom");
+    assert!(
+        odom["x"].as_f64().unwrap() > 0.2,
+        "the jackal drove: {odom}"
+    );
+    assert_eq!(
+        r["/tf"]["last"]["transforms"][0],
+        serde_json::json!(["jackal_1/odom", "jackal_1/base_link"])
+    );
+    let statics = r["/tf_static"]["last"]["transforms"].to_string();
+    assert!(
+        statics.contains(r#"["world","jetcobot_1/base_link"]"#)
+            && statics.contains(r#"["world","jackal_1/odom"]"#),
+        "{statics}"
+    );
+    let codes = r["/diagnostics"]["codes"].to_string();
+    assert!(codes.contains("estop.engaged"), "{codes}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -13,6 +13,8 @@ pub struct TwinConfig {
     pub safety: crate::safety::SafetyConfig,
     /// The recorder role (`--record <dir>`).
     pub record: Option<recorder::RecordConfig>,
+    /// What the recording is (`--record-profile`).
+    pub record_profile: RecordProfile,
     /// The web HMI's address (`--http`; port 0: any free port).
     pub http: Option<std::net::SocketAddr>,
     /// The web HMI's operators (`--http-users`, `TWINMESH_HTTP_TOKEN`); without them the HMI
@@ -27,6 +29,18 @@ pub struct TwinConfig {
     pub shard: bool,
     /// The ROS 2 gateway role (`--ros2`).
     pub ros2: Option<Ros2Config>,
+}
+
+/// What `--record` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum RecordProfile {
+    /// Twinmesh's own: every key's documents as JSON with their schemas, the Foxglove
+    /// channels derived from them; the twin's history queries read it.
+    #[default]
+    Twinmesh,
+    /// A rosbag2 bag (MCAP storage, the `ros2` profile): the ROS 2 gateway's topics as CDR
+    /// with their `ros2msg` schemas, for `ros2 bag`, `rosbags`, Foxglove's ROS 2 support.
+    Ros2,
 }
 
 /// The ROS 2 gateway role: where DDS runs and whether ROS 2 may command.
@@ -48,6 +62,7 @@ impl TwinConfig {
             zenoh,
             safety: crate::safety::SafetyConfig::default(),
             record: None,
+            record_profile: RecordProfile::Twinmesh,
             http: None,
             http_users: None,
             http_tls: None,

@@ -39,6 +39,11 @@ struct Cli {
     /// about 10 MB per 50 Hz stream per 10 minutes). Older ranges are read from the files.
     #[arg(long, default_value_t = 120)]
     record_window_s: u64,
+    /// What --record writes: twinmesh (every key's documents, the Foxglove channels; the
+    /// twin's history queries read it) or ros2 (a rosbag2 bag of the ROS 2 gateway's topics,
+    /// for `ros2 bag` and other ROS 2 tools; no history queries).
+    #[arg(long, value_enum, default_value_t = twin_core::config::RecordProfile::Twinmesh, requires = "record")]
+    record_profile: twin_core::config::RecordProfile,
     /// Serve the web HMI (3D view, charts, alarms, controls) on this address, e.g.
     /// `127.0.0.1:8080` (port 0: any free port; the address is logged).
     #[arg(long)]
@@ -120,6 +125,7 @@ fn main() -> anyhow::Result<()> {
             r.recover = cli.recover;
             r
         }),
+        record_profile: cli.record_profile,
         http: cli.http,
         http_users,
         http_tls: cli

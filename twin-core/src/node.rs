@@ -51,6 +51,8 @@ pub struct TwinCore {
     recorder: Option<recorder::Recorder>,
     hmi: Option<crate::hmi::Hmi>,
     ros2: Option<Arc<ros2_gateway::Gateway>>,
+    /// The rosbag2 recording (`--record-profile ros2`), closed when the twin stops.
+    bag: Option<Arc<dyn ros2_gateway::UpdateSink>>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -87,6 +89,7 @@ impl TwinCore {
             recorder,
             hmi_events,
             ros2,
+            bag,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
         let liveliness = follow_robots(
@@ -123,25 +126,7 @@ impl TwinCore {
             )
             .await?,
         );
-        let hmi = match (config.http, hmi_events) {
-            (Some(addr), Some(events)) => Some(
-                crate::hmi::start(
-                    session,
-                    Arc::clone(&mirror),
-                    Arc::clone(&analytics.deployed),
-                    events,
-                    crate::hmi::HmiConfig {
-                        addr,
-                        users: config.http_users.clone(),
-                        tls: config.http_tls.clone(),
-                    },
-                    &config.instance,
-                    config.record.is_some(),
-                )
-                .await?,
-            ),
-            _ => None,
-        };
+        let hmi = start_hmi(session, config, &mirror, &analytics, hmi_events).await?;
 
         tracing::info!(instance = %config.instance, "twin-core serving {} and {}", keys::TWIN_STATE_ALL, keys::twin_stats(&config.instance));
         Ok(Self {
@@ -156,6 +141,7 @@ impl TwinCore {
             recorder,
             hmi,
             ros2,
+            bag,
             tasks,
         })
     }
@@ -207,6 +193,37 @@ impl TwinCore {
     pub fn shard(&self) -> &Arc<Shard> {
         &self.shard
     }
+}
+
+/// The web HMI, when serving it (`--http`).
+async fn start_hmi(
+    session: &Session,
+    config: &TwinConfig,
+    mirror: &Arc<Mirror>,
+    analytics: &crate::analytics::Analytics,
+    hmi_events: Option<tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>>,
+) -> Result<Option<crate::hmi::Hmi>, TwinError> {
+    Ok(match (config.http, hmi_events) {
+        (Some(addr), Some(events)) => Some(
+            crate::hmi::start(
+                session,
+                Arc::clone(mirror),
+                Arc::clone(&analytics.deployed),
+                events,
+                crate::hmi::HmiConfig {
+                    addr,
+                    users: config.http_users.clone(),
+                    tls: config.http_tls.clone(),
+                },
+                &config.instance,
+                // History (the HMI's charts of the past) comes from the twinmesh recording.
+                config.record.is_some()
+                    && config.record_profile == crate::config::RecordProfile::Twinmesh,
+            )
+            .await?,
+        ),
+        _ => None,
+    })
 }
 
 /// What the task that follows ownership shares with the rest of the twin.
@@ -378,6 +395,9 @@ impl Drop for TwinCore {
         for t in &self.tasks {
             t.abort();
         }
+        if let Some(b) = &self.bag {
+            b.close();
+        }
     }
 }
 
@@ -388,6 +408,7 @@ struct Consumers {
     recorder: Option<recorder::Recorder>,
     hmi_events: Option<tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>>,
     ros2: Option<Arc<ros2_gateway::Gateway>>,
+    bag: Option<Arc<dyn ros2_gateway::UpdateSink>>,
 }
 
 /// The one telemetry intake: after the mirror, every consumer of checked samples (taps,
@@ -430,7 +451,14 @@ async fn consumers(
         ));
         rx
     });
+    let mut bag = None;
     let recorder = match &config.record {
+        Some(r) if config.record_profile == crate::config::RecordProfile::Ros2 => {
+            let sink = crate::ros2::start_bag(session, r, mirror).await?;
+            intake.add(crate::ros2::Ros2Feed("rosbag2", Arc::clone(&sink)));
+            bag = Some(sink);
+            None
+        }
         Some(r) => {
             let mut r = r.clone();
             r.telemetry_feed = true;
@@ -447,7 +475,7 @@ async fn consumers(
     let ros2 = match &config.ros2 {
         Some(r) => {
             let gateway = crate::ros2::start(session, r, &config.instance, mirror).await?;
-            intake.add(crate::ros2::Ros2Feed(Arc::clone(&gateway)));
+            intake.add(crate::ros2::Ros2Feed("ros2", Arc::clone(&gateway) as _));
             Some(gateway)
         }
         None => None,
@@ -458,6 +486,7 @@ async fn consumers(
         recorder,
         hmi_events,
         ros2,
+        bag,
     })
 }
 

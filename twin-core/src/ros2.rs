@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use protocol::messages::telemetry::Stream;
 use protocol::Telemetry;
-use ros2_gateway::{Gateway, GatewayConfig, Update};
+use ros2_gateway::{BagConfig, BagRecorder, Gateway, GatewayConfig, Update, UpdateSink};
 use zenoh::Session;
 
 use crate::config::Ros2Config;
@@ -38,13 +38,37 @@ pub async fn start(
     Ok(Arc::new(gateway))
 }
 
-/// The gateway as a consumer of the intake.
+/// Starts the rosbag2 recording (`--record <dir> --record-profile ros2`) of what the gateway
+/// would publish.
+pub async fn start_bag(
+    session: &Session,
+    record: &recorder::RecordConfig,
+    mirror: &Arc<Mirror>,
+) -> Result<Arc<dyn UpdateSink>, TwinError> {
+    let m = Arc::clone(mirror);
+    let bag = BagRecorder::start(
+        session,
+        BagConfig {
+            dir: record.dir.clone(),
+            max_file_age: record.max_file_age,
+            max_file_bytes: record.max_file_bytes,
+            sync_interval: record.sync_interval,
+        },
+        Arc::new(move |robot: &str| m.state(robot)),
+    )
+    .await
+    .map_err(|e| TwinError::Config(format!("--record-profile ros2: {e}")))?;
+    Ok(Arc::new(bag))
+}
+
+/// The gateway (or a rosbag2 recording) as a consumer of the intake, by its name in the
+/// twin's stats.
 #[derive(Debug)]
-pub struct Ros2Feed(pub Arc<Gateway>);
+pub struct Ros2Feed(pub &'static str, pub Arc<dyn UpdateSink>);
 
 impl Consumer for Ros2Feed {
     fn name(&self) -> &'static str {
-        "ros2"
+        self.0
     }
 
     fn wants(&self, s: &Probe<'_>) -> bool {
@@ -54,14 +78,14 @@ impl Consumer for Ros2Feed {
     fn offer_probe(&self, s: &Probe<'_>) -> Option<bool> {
         match s.doc {
             Telemetry::Events(_) => None,
-            _ => Some(self.0.offer(Update::Mirrored(s.robot.to_owned()))),
+            _ => Some(self.1.offer(Update::Mirrored(s.robot.to_owned()))),
         }
     }
 
     fn offer(&self, s: &Arc<Arrived>) -> bool {
         match &s.doc {
-            Telemetry::Events(e) => self.0.offer(Update::Event(e.clone())),
-            _ => self.0.offer(Update::Mirrored(s.robot.clone())),
+            Telemetry::Events(e) => self.1.offer(Update::Event(e.clone())),
+            _ => self.1.offer(Update::Mirrored(s.robot.clone())),
         }
     }
 }
