@@ -86,6 +86,24 @@ pub struct GatewayStats {
     pub name_collisions: AtomicU64,
 }
 
+impl GatewayStats {
+    /// The counters as the twin's stats report them, under `name`.
+    #[must_use]
+    pub fn snapshot(&self, name: &str) -> protocol::messages::twin::Ros2Stats {
+        let g = |c: &AtomicU64| c.load(Ordering::Relaxed);
+        protocol::messages::twin::Ros2Stats {
+            name: name.to_owned(),
+            published: g(&self.published),
+            publish_failed: g(&self.publish_failed),
+            dropped: g(&self.dropped),
+            malformed: g(&self.malformed),
+            refused: g(&self.refused),
+            commands: g(&self.commands),
+            name_collisions: g(&self.name_collisions),
+        }
+    }
+}
+
 /// Gateway errors.
 #[derive(Debug, thiserror::Error)]
 pub enum GatewayError {

@@ -123,6 +123,10 @@ impl TwinCore {
                 Arc::clone(&shard),
                 (&analytics, &intake),
                 config,
+                ros2.iter()
+                    .map(|g| ("ros2", Arc::clone(g.stats())))
+                    .chain(bag.iter().map(|b| ("rosbag2", Arc::clone(b.stats()))))
+                    .collect(),
             )
             .await?,
         );

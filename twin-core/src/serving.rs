@@ -30,6 +30,7 @@ pub(crate) async fn declare_services(
     shard: Arc<Shard>,
     (analytics, intake): (&crate::analytics::Analytics, &Arc<Intake>),
     config: &TwinConfig,
+    ros2: Vec<(&'static str, Arc<ros2_gateway::GatewayStats>)>,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     let (mirror, models) = (&Arc::clone(&executor.mirror), &Arc::clone(&executor.models));
     let learned = Arc::clone(&executor.learned);
@@ -113,6 +114,7 @@ pub(crate) async fn declare_services(
             (mirror, &shard, &counters),
             (analytics, intake, learned),
             &config.instance,
+            ros2,
         )
         .await?,
     );
@@ -129,6 +131,7 @@ async fn declare_model_and_stats_services(
         Arc<crate::learned::Learned>,
     ),
     instance: &str,
+    ros2: Vec<(&'static str, Arc<ros2_gateway::GatewayStats>)>,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
     let mut tasks = Vec::new();
     let shard = Arc::clone(shard);
@@ -189,6 +192,7 @@ async fn declare_model_and_stats_services(
                     &sh,
                     &intake,
                     &learned,
+                    &ros2,
                     &instance,
                     q.parameters().as_str(),
                     counts,

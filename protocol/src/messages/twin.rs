@@ -255,6 +255,10 @@ pub struct TwinStats {
     /// their samples are routed at O(fleet) cost).
     #[serde(default)]
     pub keys_undeclared: u64,
+    /// The ROS 2 side (`--ros2`: `ros2`; `--record-profile ros2`: `rosbag2`), since start:
+    /// empty without one.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ros2: Vec<Ros2Stats>,
     /// The learned per-robot state kept in the Zenoh storage (`twin/@learned/**`), since
     /// start.
     #[serde(default)]
@@ -276,6 +280,27 @@ pub struct LearnedCounts {
     pub tasks_restored: u64,
     /// Stored documents refused (undecodable, or a model out of range).
     pub refused: u64,
+}
+
+/// The counters of the ROS 2 gateway or of a rosbag2 recording.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct Ros2Stats {
+    /// `ros2` (the gateway) or `rosbag2` (the recording).
+    pub name: String,
+    /// Messages published to ROS 2 (written to the bag).
+    pub published: u64,
+    /// Publications DDS refused (a full send buffer), or bag writes that failed.
+    pub publish_failed: u64,
+    /// Updates lost because its queue was full.
+    pub dropped: u64,
+    /// ROS 2 messages that could not be decoded.
+    pub malformed: u64,
+    /// ROS 2 commands refused (bad values, offline, a failed rehearsal, ...).
+    pub refused: u64,
+    /// Commands passed to the twin or the robots.
+    pub commands: u64,
+    /// Robots not shown because their namespace was taken by another id.
+    pub name_collisions: u64,
 }
 
 /// One consumer of the twin's telemetry intake.

@@ -28,6 +28,7 @@ pub fn answer(
     shard: &Shard,
     intake: &Intake,
     learned: &crate::learned::Learned,
+    ros2: &[(&'static str, std::sync::Arc<ros2_gateway::GatewayStats>)],
     instance: &str,
     parameters: &str,
     q: QueryCounters,
@@ -71,6 +72,7 @@ pub fn answer(
         shard: shard_stats,
         intake: consumers,
         keys_undeclared: intake.keys_undeclared(),
+        ros2: ros2.iter().map(|(n, s)| s.snapshot(n)).collect(),
         learned: learned.stats.counts(),
     };
     encode_reply(&keys::twin_stats(instance), &doc)
