@@ -4,6 +4,7 @@
 mod bridge;
 mod commands;
 mod raw;
+mod ros2;
 mod shard;
 mod sink;
 mod telemetry;
@@ -26,6 +27,10 @@ pub enum BenchCommand {
     /// Device -> twin mirror latency of the Modbus TCP and OPC UA bridges (50 Hz polling of
     /// the emulated PLC) next to the emulator path.
     Bridge(bridge::BridgeArgs),
+    /// Mirror -> ROS 2 subscriber (rclpy) latency through the gateway next to edge -> Zenoh
+    /// subscriber in the same run, and the gateway's throughput for a fleet (100 robots at
+    /// 50 Hz); in a network namespace of its own.
+    Ros2(ros2::Ros2Args),
     /// The harness wiring task's figures: the example blueprint laid through the twin.
     Wiring(wiring::WiringArgs),
     /// The raw Zenoh baseline of a fleet, publishing side: one site's keys at the fleet's
@@ -45,6 +50,7 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
         BenchCommand::Commands(a) => commands::run(&a).await,
         BenchCommand::Shard(a) => shard::run(&a).await,
         BenchCommand::Bridge(a) => bridge::run(&a).await,
+        BenchCommand::Ros2(a) => ros2::run(&a).await,
         BenchCommand::Wiring(a) => wiring::run(&a).await,
         BenchCommand::RawPub(a) => raw::publish(&a, zenoh).await,
         BenchCommand::RawSub(a) => raw::subscribe(&a, zenoh).await,
