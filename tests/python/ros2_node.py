@@ -6,6 +6,7 @@
     ros2_node.py trajectory --ns jetcobot_1 --to 0,2.3,0,0,0,0 --seconds 3
     ros2_node.py estop --ns jetcobot_1                      # std_srvs/Trigger
     ros2_node.py robot --ns rosbot_1 --seconds 60           # a ROS 2 mobile robot
+    ros2_node.py arm --ns rosarm_1 --seconds 60             # a ROS 2 arm (JetCobot joints)
 """
 
 import argparse
@@ -191,6 +192,50 @@ def robot(node, args):
         spin_for(node, max(0.0, period - (time.monotonic() - now)))
 
 
+def arm(node, args):
+    """A ROS 2 arm with the JetCobot's six joints: publishes joint_states at --rate and
+    follows each joint_trajectory it gets, linearly between its points."""
+    names = [f"joint{i + 1}" for i in range(6)]
+    q = [0.0] * 6
+    plan = {"t0": 0.0, "points": []}
+    js = node.create_publisher(JointState, f"/{args.ns}/joint_states", 10)
+
+    def on_trajectory(m):
+        order = [list(m.joint_names).index(n) for n in names]
+        pts = [(p.time_from_start.sec + p.time_from_start.nanosec * 1e-9,
+                [p.positions[k] for k in order]) for p in m.points]
+        plan["t0"], plan["start"], plan["points"] = time.monotonic(), list(q), pts
+        say({"topic": f"/{args.ns}/joint_trajectory", "points": len(pts),
+             "goal": pts[-1][1] if pts else None})
+
+    node.create_subscription(JointTrajectory, f"/{args.ns}/joint_trajectory", on_trajectory, 10)
+    period = 1.0 / args.rate
+    end = time.monotonic() + args.seconds
+    say({"topic": "ready"})
+    while time.monotonic() < end:
+        now = time.monotonic()
+        if plan["points"]:
+            t = now - plan["t0"]
+            prev_t, prev_q = 0.0, plan["start"]
+            for pt, pq in plan["points"]:
+                if t <= pt:
+                    f = (t - prev_t) / (pt - prev_t) if pt > prev_t else 1.0
+                    q = [a + (b - a) * f for a, b in zip(prev_q, pq)]
+                    break
+                prev_t, prev_q = pt, pq
+            else:
+                q = list(plan["points"][-1][1])
+                plan["points"] = []
+        j = JointState()
+        j.header.stamp = node.get_clock().now().to_msg()
+        j.name = names
+        j.position = q
+        j.velocity = [0.0] * 6
+        j.effort = [0.0] * 6
+        js.publish(j)
+        spin_for(node, max(0.0, period - (time.monotonic() - now)))
+
+
 def main():
     p = argparse.ArgumentParser()
     sub = p.add_subparsers(dest="mode", required=True)
@@ -216,12 +261,16 @@ def main():
     r.add_argument("--ns", required=True)
     r.add_argument("--seconds", type=float, default=120.0)
     r.add_argument("--rate", type=float, default=50.0)
+    a = sub.add_parser("arm")
+    a.add_argument("--ns", required=True)
+    a.add_argument("--seconds", type=float, default=120.0)
+    a.add_argument("--rate", type=float, default=50.0)
     args = p.parse_args()
     rclpy.init()
     node = Node(f"twinmesh_test_{args.mode}")
     try:
         {"watch": watch, "drive": drive, "trajectory": trajectory, "estop": estop,
-         "robot": robot}[args.mode](node, args)
+         "robot": robot, "arm": arm}[args.mode](node, args)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass  # stopped by the test (SIGINT or SIGTERM): rclpy shut itself down
     finally:

@@ -388,3 +388,49 @@ async fn a_ros2_profile_recording_is_a_rosbag2_bag_that_ros2_readers_decode() {
     assert!(codes.contains("estop.engaged"), "{codes}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A ROS 2 arm (rclpy, the JetCobot's joints, following `joint_trajectory`) bridged by
+/// `edge-agent --source ros2`: the twin plans, rehearses and executes a motion on it, and the
+/// bridge reports completion from the arm's `joint_states`.
+#[test]
+fn a_ros2_arm_executes_the_twins_plan_through_the_edge_agent() {
+    if !ros2::in_own_netns("a_ros2_arm_executes_the_twins_plan_through_the_edge_agent") {
+        return;
+    }
+    runtime().block_on(async {
+        let mut mesh = Mesh::twin();
+        let mapping = twinmesh_tests::workspace_root().join("deploy/mappings/rosarm-ros2.toml");
+        let args: Vec<String> = [
+            "--source",
+            "ros2",
+            "--mapping",
+            &mapping.display().to_string(),
+            "--connect",
+            &mesh.endpoint(),
+            "--listen",
+            &twinmesh_tests::endpoint(0),
+        ]
+        .iter()
+        .map(|s| (*s).to_owned())
+        .collect();
+        mesh.procs.push(twinmesh_tests::Proc::start("edge-agent", &args));
+        let arm = ros2::node("rclpy-arm", &["arm", "--ns", "rosarm_1"]);
+        let s = session(&mesh.endpoint()).await;
+        let st = wait_mirrored(&s, &["rosarm-1"], LONG).await;
+        assert_eq!(st["rosarm-1"].kind, RobotKind::Jetcobot);
+        let out = mesh.twinctl(&[
+            "--json",
+            "execute",
+            "rosarm-1",
+            "--goal-joints=0.5,-0.4,0.3,0,0.2,0",
+        ]);
+        assert!(out.success, "{}\n{}", out.stdout, out.stderr);
+        let reply: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+        assert_eq!(reply["completed"], true, "{reply}");
+        assert_eq!(reply["rehearsal"]["passed"], true, "{reply}");
+        let got = ros2::lines(&arm, "/rosarm_1/joint_trajectory");
+        assert_eq!(got.len(), 1, "one trajectory reached the arm: {got:?}");
+        let q = twin_state(&s, "rosarm-1").await.unwrap().joints.position;
+        assert!((q[0] - 0.5).abs() < 0.02 && (q[1] + 0.4).abs() < 0.02, "{q:?}");
+    });
+}

@@ -6,8 +6,11 @@
 //! bases expect a stream; when its hold time runs out the bridge sends a zero twist), trajectories to `joint_trajectory`. An e-stop is latched by the bridge:
 //! it sends a zero twist and refuses motion until released (a ROS 2 robot has no standard
 //! e-stop topic; the robot's own e-stop stays its own). A bridged robot reports no motor
-//! currents or voltages (ROS 2 has no standard message for them: they are 0) and no trajectory
-//! completion (a topic has no result; `FollowJointTrajectory`'s action is not bridged).
+//! currents or voltages (ROS 2 has no standard message for them: they are 0). A topic reports
+//! no result (`FollowJointTrajectory`'s action is not bridged), so the bridge judges a
+//! trajectory by the robot's `joint_states`: `trajectory.completed` once every joint is
+//! within [`GOAL_TOLERANCE_RAD`] of the last point, `trajectory.aborted` when that has not
+//! happened [`GOAL_GRACE`] after the trajectory's duration.
 
 pub mod mapping;
 
@@ -37,6 +40,11 @@ const STATUS_PERIOD: Duration = Duration::from_millis(100);
 /// bridge's clock for unstamped ones) since the first: the twin integrates wheel speeds
 /// over ticks at this rate.
 const TICK_HZ: f64 = 1000.0;
+/// A bridged trajectory is complete when every joint is this close to its last point, rad
+/// (m for a prismatic joint).
+pub const GOAL_TOLERANCE_RAD: f64 = 0.01;
+/// How long after its duration a bridged trajectory may take to reach its goal.
+pub const GOAL_GRACE: Duration = Duration::from_secs(5);
 
 /// Runs the bridge of `m` until `shutdown` resolves.
 ///
@@ -82,6 +90,9 @@ struct Robot {
     twist: Option<(msgs::Twist, Instant)>,
     malformed: u64,
     missing_joints_said: bool,
+    /// The trajectory sent and not yet judged: id, goal (the description's joint order),
+    /// deadline.
+    active: Option<(String, Vec<f64>, Instant)>,
 }
 
 impl Robot {
@@ -216,6 +227,7 @@ pub async fn run_on(
         twist: None,
         malformed: 0,
         missing_joints_said: false,
+        active: None,
         m,
     };
     tracing::info!(robot = %robot.m.robot, kind = %robot.m.kind, domain = robot.m.dds.domain, "ros2 bridge: waiting for the robot's topics");
@@ -276,6 +288,17 @@ async fn on_tick(
             }
         }
         None => {}
+    }
+    if robot.active.as_ref().is_some_and(|(_, _, deadline)| now >= *deadline) {
+        if let Some((id, _, _)) = robot.active.take() {
+            let message = format!(
+                "trajectory {id} aborted: the robot's joint_states did not reach its goal within \
+                 {} s of its end",
+                GOAL_GRACE.as_secs()
+            );
+            event(robot, out, Severity::Warning, EventCode::TrajectoryAborted, message, Some(id))
+                .await?;
+        }
     }
     let is_alive = robot.alive(now);
     if is_alive && alive.is_none() {
@@ -397,6 +420,11 @@ async fn joint_states(
             .zip(velocity.iter().copied())
             .collect();
     }
+    let reached = robot.active.as_ref().is_some_and(|(_, goal, _)| {
+        goal.iter()
+            .zip(&position)
+            .all(|(g, q)| (g - q).abs() <= GOAL_TOLERANCE_RAD)
+    });
     let doc = JointState {
         header: robot.header(out, Stream::Joints),
         names: robot.names.clone(),
@@ -404,7 +432,14 @@ async fn joint_states(
         velocity,
         effort,
     };
-    Ok(out.joints.put(&doc).await?)
+    out.joints.put(&doc).await?;
+    if reached {
+        if let Some((id, _, _)) = robot.active.take() {
+            let message = format!("trajectory {id} completed: the robot's joint_states reached its goal");
+            event(robot, out, Severity::Info, EventCode::TrajectoryCompleted, message, Some(id)).await?;
+        }
+    }
+    Ok(())
 }
 
 async fn odom(robot: &mut Robot, out: &mut Out, o: &msgs::Odometry) -> Result<(), BridgeError> {
@@ -485,6 +520,8 @@ async fn command(
         Ok(Command::Estop(e)) if e.engage => {
             robot.estop = Some(e.reason.clone());
             robot.twist = None;
+            // The e-stop event ends a running execution on the twin's side.
+            robot.active = None;
             if let Some(p) = cmd_vel {
                 let _ = p.publish(msgs::Twist::default());
             }
