@@ -389,7 +389,7 @@ async fn a_ros2_profile_recording_is_a_rosbag2_bag_that_ros2_readers_decode() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A ROS 2 arm (rclpy, the JetCobot's joints, following `joint_trajectory`) bridged by
+/// A ROS 2 arm (rclpy, the `JetCobot`'s joints, following `joint_trajectory`) bridged by
 /// `edge-agent --source ros2`: the twin plans, rehearses and executes a motion on it, and the
 /// bridge reports completion from the arm's `joint_states`.
 #[test]
@@ -413,7 +413,8 @@ fn a_ros2_arm_executes_the_twins_plan_through_the_edge_agent() {
         .iter()
         .map(|s| (*s).to_owned())
         .collect();
-        mesh.procs.push(twinmesh_tests::Proc::start("edge-agent", &args));
+        mesh.procs
+            .push(twinmesh_tests::Proc::start("edge-agent", &args));
         let arm = ros2::node("rclpy-arm", &["arm", "--ns", "rosarm_1"]);
         let s = session(&mesh.endpoint()).await;
         let st = wait_mirrored(&s, &["rosarm-1"], LONG).await;
@@ -431,6 +432,9 @@ fn a_ros2_arm_executes_the_twins_plan_through_the_edge_agent() {
         let got = ros2::lines(&arm, "/rosarm_1/joint_trajectory");
         assert_eq!(got.len(), 1, "one trajectory reached the arm: {got:?}");
         let q = twin_state(&s, "rosarm-1").await.unwrap().joints.position;
-        assert!((q[0] - 0.5).abs() < 0.02 && (q[1] + 0.4).abs() < 0.02, "{q:?}");
+        assert!(
+            (q[0] - 0.5).abs() < 0.02 && (q[1] + 0.4).abs() < 0.02,
+            "{q:?}"
+        );
     });
 }

@@ -190,9 +190,7 @@ async fn declare_model_and_stats_services(
                 vec![services::stats::answer(
                     &m,
                     &sh,
-                    &intake,
-                    &learned,
-                    &ros2,
+                    (&intake, &learned, &ros2),
                     &instance,
                     q.parameters().as_str(),
                     counts,

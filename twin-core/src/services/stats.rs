@@ -26,9 +26,11 @@ pub struct QueryCounters {
 pub fn answer(
     mirror: &Mirror,
     shard: &Shard,
-    intake: &Intake,
-    learned: &crate::learned::Learned,
-    ros2: &[(&'static str, std::sync::Arc<ros2_gateway::GatewayStats>)],
+    (intake, learned, ros2): (
+        &Intake,
+        &crate::learned::Learned,
+        &[(&'static str, std::sync::Arc<ros2_gateway::GatewayStats>)],
+    ),
     instance: &str,
     parameters: &str,
     q: QueryCounters,

@@ -24,7 +24,7 @@ use super::telemetry::{spawn_on_port0, twin_stats, LISTENING};
 /// `twinctl bench ros2`
 #[derive(Debug, clap::Args)]
 pub struct Ros2Args {
-    /// Robots in the fleet (JetCobot arms, one edge-agent process).
+    /// Robots in the fleet (`JetCobot` arms, one edge-agent process).
     #[arg(long, default_value_t = 100)]
     robots: usize,
     /// Telemetry rate of each robot, Hz.
@@ -52,7 +52,10 @@ fn in_own_netns() -> anyhow::Result<bool> {
             .output()
             .context("ip (iproute2)")?;
         if !out.status.success() {
-            bail!("ip link set lo up: {}", String::from_utf8_lossy(&out.stderr));
+            bail!(
+                "ip link set lo up: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
         }
         return Ok(true);
     }
@@ -101,26 +104,12 @@ fn gateway(s: &TwinStats) -> (u64, u64, u64) {
     })
 }
 
-pub async fn run(args: &Ros2Args) -> anyhow::Result<()> {
-    if !in_own_netns()? {
-        return Ok(());
-    }
-    let exe = std::env::current_exe()?;
-    let dir = exe.parent().context("twinctl has no directory")?;
-    let python = args.venv.join("bin/python3");
-    if !python.exists() {
-        bail!(
-            "{} not found: the ROS 2 virtual environment (./test.sh makes it; or --venv)",
-            python.display()
-        );
-    }
-    let probe = PathBuf::from("twinlab/bench/ros2_probe.py");
-    if !probe.exists() {
-        bail!("{} not found: run from the workspace root", probe.display());
-    }
-    let machine = meshlink::machine::describe();
-    println!("machine:\n{}", machine.join("\n"));
-    let (_twin, ports) = spawn_on_port0(
+/// twin-core with the gateway and the fleet, mirrored and online; the endpoint and a session.
+async fn start_mesh(
+    args: &Ros2Args,
+    dir: &std::path::Path,
+) -> anyhow::Result<(Vec<super::telemetry::Child>, String, zenoh::Session)> {
+    let (twin, ports) = spawn_on_port0(
         &dir.join("twin-core"),
         &[
             "--instance",
@@ -137,7 +126,7 @@ pub async fn run(args: &Ros2Args) -> anyhow::Result<()> {
     )?;
     let endpoint = format!("tcp/127.0.0.1:{}", ports[0]);
     let session = meshlink::open_session(&meshlink::ZenohArgs::connect_to(&endpoint)).await?;
-    let (_agents, _) = spawn_on_port0(
+    let (agents, _) = spawn_on_port0(
         &dir.join("edge-agent"),
         &[
             "--kind".to_owned(),
@@ -167,39 +156,24 @@ pub async fn run(args: &Ros2Args) -> anyhow::Result<()> {
         }
         tokio::time::sleep(Duration::from_millis(200)).await;
     }
-    eprintln!(
-        "{} robots at {} Hz mirrored and shown in ROS 2; probing for {} s ...",
-        args.robots, args.rate_hz, args.seconds
-    );
-    // Discovery of 100 topics and the probe's warm-up, then the measured window.
-    let before = twin_stats(&session, true).await?;
-    let t0 = Instant::now();
-    let out = tokio::process::Command::new(&python)
-        .arg(&probe)
-        .args(["--prefix", "bench_arm", "--robots", &args.robots.to_string()])
-        .args(["--endpoint", &endpoint, "--seconds", &args.seconds.to_string()])
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-        .output()
-        .await
-        .context("starting the probe")?;
-    let elapsed = t0.elapsed().as_secs_f64();
-    let after = twin_stats(&session, false).await?;
-    if !out.status.success() {
-        bail!("the probe failed: {}", String::from_utf8_lossy(&out.stderr));
-    }
-    let p: Probe = serde_json::from_slice(&out.stdout).with_context(|| {
-        format!(
-            "the probe's output: {}",
-            String::from_utf8_lossy(&out.stdout)
-        )
-    })?;
-    let (pub0, _, _) = gateway(&before);
-    let (pub1, failed, dropped) = gateway(&after);
+    Ok((vec![twin, agents], endpoint, session))
+}
+
+/// The results file.
+fn report(
+    args: &Ros2Args,
+    machine: &[String],
+    p: &Probe,
+    (before, after): (&TwinStats, &TwinStats),
+    elapsed: f64,
+) -> String {
+    let (pub0, _, _) = gateway(before);
+    let (pub1, failed, dropped) = gateway(after);
     let offered = args.robots as f64 * args.rate_hz;
     let published_rate = (pub1.saturating_sub(pub0)) as f64 / elapsed;
     let mirror = &after.latency;
 
-    let mut md = super::results_head("ROS 2 gateway next to raw Zenoh", &machine);
+    let mut md = super::results_head("ROS 2 gateway next to raw Zenoh", machine);
     let _ = writeln!(
         md,
         "{} JetCobot arms at {} Hz (one `edge-agent --count`), one `twin-core --ros2`, one probe process (rclpy on Fast DDS and eclipse-zenoh, `twinlab/bench/ros2_probe.py`), all on this machine's 2 cores, in a network namespace of the bench's own. {:.1} s measured after 3 s of warm-up. Latency: receipt minus the telemetry's emission stamp, one clock.\n",
@@ -223,7 +197,11 @@ pub async fn run(args: &Ros2Args) -> anyhow::Result<()> {
         mirror.p99_ms,
         mirror.max_ms
     );
-    row(&mut md, "edge -> mirror -> gateway -> rclpy subscriber", &p.ros2);
+    row(
+        &mut md,
+        "edge -> mirror -> gateway -> rclpy subscriber",
+        &p.ros2,
+    );
     let _ = writeln!(
         md,
         "\nGateway throughput: {published_rate:.0} messages/s published (offered: {offered:.0} joint states/s, plus nothing else for arms), {failed} publications refused by DDS, {dropped} updates dropped (queue full); rclpy received {:.0}/s of them ({:.1} %).\n",
@@ -231,6 +209,66 @@ pub async fn run(args: &Ros2Args) -> anyhow::Result<()> {
         100.0 * p.ros2.rate_per_s / offered
     );
     md.push_str("What limits it: the gateway, the twin, the emulated fleet and the probe share two cores; the probe is one Python process that deserializes every ROS 2 and Zenoh message under one interpreter lock, so its own queueing is in both latency columns. The ROS 2 path adds the twin's intake, a mirror read, CDR encoding and a reliable DDS write over loopback UDP to the Zenoh path.\n");
+    md
+}
+
+pub async fn run(args: &Ros2Args) -> anyhow::Result<()> {
+    if !in_own_netns()? {
+        return Ok(());
+    }
+    let exe = std::env::current_exe()?;
+    let dir = exe.parent().context("twinctl has no directory")?;
+    let python = args.venv.join("bin/python3");
+    if !python.exists() {
+        bail!(
+            "{} not found: the ROS 2 virtual environment (./test.sh makes it; or --venv)",
+            python.display()
+        );
+    }
+    let probe = PathBuf::from("twinlab/bench/ros2_probe.py");
+    if !probe.exists() {
+        bail!("{} not found: run from the workspace root", probe.display());
+    }
+    let machine = meshlink::machine::describe();
+    println!("machine:\n{}", machine.join("\n"));
+    let (_children, endpoint, session) = start_mesh(args, dir).await?;
+    eprintln!(
+        "{} robots at {} Hz mirrored and shown in ROS 2; probing for {} s ...",
+        args.robots, args.rate_hz, args.seconds
+    );
+    // Discovery of 100 topics and the probe's warm-up, then the measured window.
+    let before = twin_stats(&session, true).await?;
+    let t0 = Instant::now();
+    let out = tokio::process::Command::new(&python)
+        .arg(&probe)
+        .args([
+            "--prefix",
+            "bench_arm",
+            "--robots",
+            &args.robots.to_string(),
+        ])
+        .args([
+            "--endpoint",
+            &endpoint,
+            "--seconds",
+            &args.seconds.to_string(),
+        ])
+        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+        .output()
+        .await
+        .context("starting the probe")?;
+    let elapsed = t0.elapsed().as_secs_f64();
+    let after = twin_stats(&session, false).await?;
+    if !out.status.success() {
+        bail!("the probe failed: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    let p: Probe = serde_json::from_slice(&out.stdout).with_context(|| {
+        format!(
+            "the probe's output: {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })?;
+    let md = report(args, &machine, &p, (&before, &after), elapsed);
     println!("{md}");
     super::write_results(&args.out, &md)?;
     let _ = session.close().await;

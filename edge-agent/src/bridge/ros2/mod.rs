@@ -289,15 +289,26 @@ async fn on_tick(
         }
         None => {}
     }
-    if robot.active.as_ref().is_some_and(|(_, _, deadline)| now >= *deadline) {
+    if robot
+        .active
+        .as_ref()
+        .is_some_and(|(_, _, deadline)| now >= *deadline)
+    {
         if let Some((id, _, _)) = robot.active.take() {
             let message = format!(
                 "trajectory {id} aborted: the robot's joint_states did not reach its goal within \
                  {} s of its end",
                 GOAL_GRACE.as_secs()
             );
-            event(robot, out, Severity::Warning, EventCode::TrajectoryAborted, message, Some(id))
-                .await?;
+            event(
+                robot,
+                out,
+                Severity::Warning,
+                EventCode::TrajectoryAborted,
+                message,
+                Some(id),
+            )
+            .await?;
         }
     }
     let is_alive = robot.alive(now);
@@ -435,8 +446,18 @@ async fn joint_states(
     out.joints.put(&doc).await?;
     if reached {
         if let Some((id, _, _)) = robot.active.take() {
-            let message = format!("trajectory {id} completed: the robot's joint_states reached its goal");
-            event(robot, out, Severity::Info, EventCode::TrajectoryCompleted, message, Some(id)).await?;
+            tracing::info!(robot = %robot.m.robot, trajectory = %id, "ros2 bridge: trajectory completed");
+            let message =
+                format!("trajectory {id} completed: the robot's joint_states reached its goal");
+            event(
+                robot,
+                out,
+                Severity::Info,
+                EventCode::TrajectoryCompleted,
+                message,
+                Some(id),
+            )
+            .await?;
         }
     }
     Ok(())
@@ -576,32 +597,7 @@ async fn command(
                 "trajectory {} rejected: the e-stop is engaged ({r})",
                 j.id
             )),
-            (Some(p), None) => {
-                let msg = msgs::JointTrajectory {
-                    header: msgs::Header::default(),
-                    joint_names: j.joint_names.clone(),
-                    points: j
-                        .points
-                        .iter()
-                        .map(|pt| msgs::JointTrajectoryPoint {
-                            positions: pt.positions.clone(),
-                            velocities: pt.velocities.clone(),
-                            time_from_start: duration(pt.time_from_start_s),
-                            ..msgs::JointTrajectoryPoint::default()
-                        })
-                        .collect(),
-                };
-                let _ = p.publish(msg);
-                (
-                    Severity::Info,
-                    EventCode::TrajectoryAccepted,
-                    format!(
-                        "trajectory {} sent to ROS 2 (no completion is reported)",
-                        j.id
-                    ),
-                    Some(j.id.clone()),
-                )
-            }
+            (Some(p), None) => send_trajectory(robot, p, &j),
         },
         Ok(other) => reject(format!(
             "`{}` command rejected: a bridged ROS 2 {} takes no {} commands",
@@ -612,6 +608,52 @@ async fn command(
     };
     event(robot, out, severity, code, message, subject).await?;
     status(robot, out).await
+}
+
+/// Sends `j` to the robot's `joint_trajectory` and starts judging it.
+fn send_trajectory(
+    robot: &mut Robot,
+    p: &ros2_client::Publisher<msgs::JointTrajectory>,
+    j: &protocol::messages::command::JointTrajectory,
+) -> (Severity, EventCode, String, Option<String>) {
+    let msg = msgs::JointTrajectory {
+        header: msgs::Header::default(),
+        joint_names: j.joint_names.clone(),
+        points: j
+            .points
+            .iter()
+            .map(|pt| msgs::JointTrajectoryPoint {
+                positions: pt.positions.clone(),
+                velocities: pt.velocities.clone(),
+                time_from_start: duration(pt.time_from_start_s),
+                ..msgs::JointTrajectoryPoint::default()
+            })
+            .collect(),
+    };
+    let _ = p.publish(msg);
+    let goal: Vec<f64> = robot
+        .names
+        .iter()
+        .map(|n| {
+            j.joint_names
+                .iter()
+                .position(|x| x == n)
+                .and_then(|k| j.points.last().and_then(|pt| pt.positions.get(k)))
+                .copied()
+                .unwrap_or(f64::NAN)
+        })
+        .collect();
+    let duration_s = j.points.last().map_or(0.0, |pt| pt.time_from_start_s);
+    let deadline =
+        Instant::now() + Duration::from_secs_f64(duration_s.clamp(0.0, 3600.0)) + GOAL_GRACE;
+    robot.active = Some((j.id.clone(), goal, deadline));
+    tracing::info!(robot = %robot.m.robot, trajectory = %j.id, "ros2 bridge: trajectory sent");
+    (
+        Severity::Info,
+        EventCode::TrajectoryAccepted,
+        format!("trajectory {} sent to ROS 2", j.id),
+        Some(j.id.clone()),
+    )
 }
 
 fn duration(s: f64) -> msgs::Time {
