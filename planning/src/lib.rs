@@ -10,6 +10,7 @@
 //! * [`rehearse`]: simulation mode, a trajectory stepped on the virtual robot.
 //! * [`calibrate`]: rehearsed vs measured motion, and the servo model re-estimated from it.
 //! * [`mobile`]: the jackal's floor planner and path tracker.
+//! * [`spheres`]: each link as conservative spheres, for the planner's fast path (being built).
 
 pub mod calibrate;
 pub mod collision;
@@ -19,4 +20,5 @@ pub mod post;
 pub mod rehearse;
 pub mod rrt;
 pub mod scene;
+pub mod spheres;
 pub mod wiring;

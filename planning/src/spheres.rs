@@ -1,0 +1,257 @@
+//! Each link of a robot as spheres, for the planner's fast collision path (issue 23, being
+//! built: nothing plans with it yet).
+//!
+//! The spheres are conservative: their union covers the link's collision shape (every point
+//! of the shape is inside some sphere), so a configuration the spheres find free is free
+//! for the exact shapes too; what the spheres add beyond the shape is the approximation
+//! error, measured per link ([`LinkSpheres::overshoot_m`]) and bounded by construction:
+//!
+//! * a ball is itself;
+//! * a capsule (URDF cylinders are modelled as capsules by [`crate::collision`]) of radius
+//!   `r` along a segment is covered by balls centred on the segment, both ends included, at
+//!   most `s` apart, of radius `sqrt(r² + (s/2)²)`: a point of the capsule's side is within
+//!   `r` of the segment, perpendicular to it, and that foot is within `s/2` of a centre along
+//!   it; a point of an end cap is within `r` of the end's centre;
+//! * a box or a convex mesh is cut into a grid of cells no larger than `cell`; each cell
+//!   that meets the shape gets the ball that circumscribes the cell (centre at the cell's
+//!   centre, radius half its diagonal), which covers the cell and so the shape's part in it.
+//!
+//! The overshoot of the whole union is estimated by sampling points on each sphere and
+//! taking the largest distance from the shape (an estimate from below of the true bound,
+//! stated as measured).
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use parry3d_f64::shape::{Shape, TypedShape};
+
+use crate::collision::{CollisionWorld, LinkShape};
+
+/// A sphere in a link's frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sphere {
+    /// Centre in the link frame, m.
+    pub centre: Point3<f64>,
+    /// Radius, m.
+    pub radius: f64,
+}
+
+/// How finely shapes are cut.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphereParams {
+    /// Largest spacing of a capsule's centres, m.
+    pub spacing_m: f64,
+    /// Largest edge of a box's or mesh's grid cell, m.
+    pub cell_m: f64,
+}
+
+impl Default for SphereParams {
+    /// 2 cm spacing, 3 cm cells: at most 1 cm of overshoot along a 2.5 cm capsule, 2.6 cm
+    /// at a box's corner.
+    fn default() -> Self {
+        Self {
+            spacing_m: 0.02,
+            cell_m: 0.03,
+        }
+    }
+}
+
+/// The spheres of one link.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkSpheres {
+    /// Index of the link in the URDF tree.
+    pub link: usize,
+    /// The spheres, in the link frame.
+    pub spheres: Vec<Sphere>,
+    /// The largest distance from the link's shapes of any point of the spheres found by
+    /// sampling, m.
+    pub overshoot_m: f64,
+}
+
+/// Spheres covering `s` (in the link frame), or `None` for a shape kind not handled.
+fn cover(s: &LinkShape, p: SphereParams) -> Option<Vec<Sphere>> {
+    let at = |v: Point3<f64>| s.local * v;
+    match s.shape.as_typed_shape() {
+        TypedShape::Ball(b) => Some(vec![Sphere {
+            centre: at(Point3::origin()),
+            radius: b.radius,
+        }]),
+        TypedShape::Capsule(c) => {
+            let (a, b) = (c.segment.a, c.segment.b);
+            let len = (b - a).norm();
+            let n = (len / p.spacing_m).ceil().max(1.0) as usize;
+            let step = len / n as f64;
+            let radius = (c.radius * c.radius + step * step / 4.0).sqrt();
+            Some(
+                (0..=n)
+                    .map(|i| Sphere {
+                        centre: at(a + (b - a) * (i as f64 / n as f64)),
+                        radius,
+                    })
+                    .collect(),
+            )
+        }
+        TypedShape::Cuboid(_) | TypedShape::ConvexPolyhedron(_) => {
+            Some(grid(s.shape.as_ref(), &s.local, p.cell_m))
+        }
+        _ => None,
+    }
+}
+
+/// Circumscribed balls of the grid cells that meet `shape` (posed by `local`).
+fn grid(shape: &dyn Shape, local: &Isometry3<f64>, cell: f64) -> Vec<Sphere> {
+    let aabb = shape.compute_local_aabb();
+    let extent = aabb.maxs - aabb.mins;
+    let counts = extent.map(|e| (e / cell).ceil().max(1.0) as usize);
+    let size = Vector3::new(
+        extent.x / counts.x as f64,
+        extent.y / counts.y as f64,
+        extent.z / counts.z as f64,
+    );
+    let radius = size.norm() / 2.0;
+    let mut out = Vec::new();
+    for i in 0..counts.x {
+        for j in 0..counts.y {
+            for k in 0..counts.z {
+                let lo =
+                    aabb.mins + Vector3::new(i as f64, j as f64, k as f64).component_mul(&size);
+                let cell_shape = parry3d_f64::shape::Cuboid::new(size / 2.0);
+                let cell_pose = Isometry3::translation(
+                    lo.x + size.x / 2.0,
+                    lo.y + size.y / 2.0,
+                    lo.z + size.z / 2.0,
+                );
+                let meets = parry3d_f64::query::intersection_test(
+                    &cell_pose,
+                    &cell_shape,
+                    &Isometry3::identity(),
+                    shape,
+                )
+                .unwrap_or(true);
+                if meets {
+                    out.push(Sphere {
+                        centre: local * Point3::from(cell_pose.translation.vector),
+                        radius,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The largest distance from the link's shapes of sampled points on its spheres.
+fn overshoot(shapes: &[&LinkShape], spheres: &[Sphere]) -> f64 {
+    // 26 directions: the faces, edges and corners of a cube.
+    let mut dirs = Vec::with_capacity(26);
+    for x in -1i32..=1 {
+        for y in -1i32..=1 {
+            for z in -1i32..=1 {
+                if (x, y, z) != (0, 0, 0) {
+                    dirs.push(Vector3::new(f64::from(x), f64::from(y), f64::from(z)).normalize());
+                }
+            }
+        }
+    }
+    let mut worst = 0.0f64;
+    for s in spheres {
+        for d in &dirs {
+            let p = s.centre + d * s.radius;
+            let dist = shapes
+                .iter()
+                .map(|l| l.shape.distance_to_point(&l.local, &p, true))
+                .fold(f64::INFINITY, f64::min);
+            worst = worst.max(dist);
+        }
+    }
+    worst
+}
+
+/// The spheres of every link of `world` that has shapes.
+///
+/// # Errors
+/// A link shape of a kind with no covering (a triangle mesh that is not convex, ...), named.
+pub fn link_spheres(world: &CollisionWorld, p: SphereParams) -> Result<Vec<LinkSpheres>, String> {
+    let mut out: Vec<LinkSpheres> = Vec::new();
+    for link in 0..world.tree.links.len() {
+        let shapes: Vec<&LinkShape> = world.shapes.iter().filter(|s| s.link == link).collect();
+        if shapes.is_empty() {
+            continue;
+        }
+        let mut spheres = Vec::new();
+        for s in &shapes {
+            spheres.extend(cover(s, p).ok_or_else(|| {
+                format!(
+                    "link `{}`: a shape with no sphere covering",
+                    world.tree.links[link]
+                )
+            })?);
+        }
+        let overshoot_m = overshoot(&shapes, &spheres);
+        out.push(LinkSpheres {
+            link,
+            spheres,
+            overshoot_m,
+        });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use protocol::RobotKind;
+    use rand::{Rng, SeedableRng};
+
+    /// Points sampled inside each link's shapes are all inside its spheres: the covering is
+    /// conservative, for every arm kind.
+    #[test]
+    fn the_spheres_cover_every_link_of_every_arm() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(23);
+        for kind in [RobotKind::Jetcobot, RobotKind::Wiring7, RobotKind::Ur5] {
+            let world = CollisionWorld::in_default_cell(kind).unwrap();
+            let links = link_spheres(&world, SphereParams::default()).unwrap();
+            assert!(!links.is_empty(), "{kind}");
+            let mut checked = 0;
+            for l in &links {
+                for s in world.shapes.iter().filter(|s| s.link == l.link) {
+                    let aabb = s.shape.compute_local_aabb();
+                    for _ in 0..400 {
+                        let local = Point3::new(
+                            rng.random_range(aabb.mins.x..=aabb.maxs.x),
+                            rng.random_range(aabb.mins.y..=aabb.maxs.y),
+                            rng.random_range(aabb.mins.z..=aabb.maxs.z),
+                        );
+                        if !s.shape.contains_local_point(&local) {
+                            continue;
+                        }
+                        let p = s.local * local;
+                        checked += 1;
+                        assert!(
+                            l.spheres
+                                .iter()
+                                .any(|sp| (p - sp.centre).norm() <= sp.radius + 1e-12),
+                            "{kind} link {}: {p} is in the shape and in no sphere",
+                            world.tree.links[l.link]
+                        );
+                    }
+                }
+                assert!(l.overshoot_m < 0.05, "{kind}: overshoot {}", l.overshoot_m);
+            }
+            assert!(checked > 1000, "{kind}: {checked} points checked");
+        }
+    }
+
+    #[test]
+    fn a_capsules_spheres_overshoot_by_the_bound_at_most() {
+        let shape = LinkShape {
+            link: 0,
+            local: Isometry3::identity(),
+            shape: parry3d_f64::shape::SharedShape::capsule_z(0.1, 0.025),
+        };
+        let p = SphereParams::default();
+        let spheres = cover(&shape, p).unwrap();
+        assert_eq!(spheres.len(), 11, "0.2 m at 2 cm: 10 steps, 11 centres");
+        let bound = (0.025f64.powi(2) + 0.01f64.powi(2)).sqrt() - 0.025;
+        let o = overshoot(&[&shape], &spheres);
+        assert!(o <= bound + 1e-9, "{o} > {bound}");
+    }
+}
