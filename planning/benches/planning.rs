@@ -113,6 +113,59 @@ fn run_problem(
     s[2].ok += usize::from(valid);
 }
 
+/// One collision check per configuration, three ways, on the same seeded configurations.
+fn checks(md: &mut String) {
+    use planning::spheres::{SphereParams, SphereWorld};
+    const N: usize = 20_000;
+    let _ = writeln!(
+        md,
+        "\n## One configuration's collision check\n\n{N} seeded random configurations per arm (about half of them colliding), ns per check.\n\n| arm | check | median ns | mean ns | same answer as exact |\n|---|---|---:|---:|---:|"
+    );
+    for kind in [RobotKind::Jetcobot, RobotKind::Wiring7, RobotKind::Ur5] {
+        let w = world(kind);
+        let spheres = SphereWorld::new(w.clone(), SphereParams::default())
+            .unwrap_or_else(|e| panic!("{kind}: {e}"));
+        let lim = limits(kind);
+        let mut rng = StdRng::seed_from_u64(5);
+        let qs: Vec<Vec<f64>> = (0..N)
+            .map(|_| {
+                lim.iter()
+                    .map(|&(lo, hi)| rng.random_range(lo..hi))
+                    .collect()
+            })
+            .collect();
+        let exact: Vec<bool> = qs.iter().map(|q| w.check(q).is_some()).collect();
+        let mut time = |name: &str, f: &dyn Fn(&[f64]) -> bool| {
+            let mut ns = Vec::with_capacity(N);
+            let mut same = 0;
+            for (q, e) in qs.iter().zip(&exact) {
+                let t = Instant::now();
+                let hit = std::hint::black_box(f(q));
+                ns.push(t.elapsed().as_nanos() as f64);
+                same += usize::from(hit == *e);
+            }
+            let mean = ns.iter().sum::<f64>() / N as f64;
+            ns.sort_by(f64::total_cmp);
+            let _ = writeln!(
+                md,
+                "| {kind} | {name} | {:.0} | {mean:.0} | {same}/{N} |",
+                ns[N / 2]
+            );
+        };
+        time(
+            "exact: `CollisionWorld::check` (AABB broad phase, parry)",
+            &|q| w.check(q).is_some(),
+        );
+        time(
+            "spheres only: `SphereWorld::collides` (conservative)",
+            &|q| spheres.collides(q),
+        );
+        time("spheres broad phase + parry: `SphereWorld::check`", &|q| {
+            spheres.check(q).is_some()
+        });
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let pairs = args
@@ -205,6 +258,7 @@ fn main() {
          planners; ours checks every edge at 0.02, the rrt crate only its nodes (its paths are \
          re-checked here at 0.02 and count as failures when they cross an obstacle)."
     );
+    checks(&mut md);
     println!("\n{md}");
     if args.iter().any(|a| a == "--bench") {
         let out =

@@ -61,6 +61,8 @@ pub struct LinkSpheres {
     pub link: usize,
     /// The spheres, in the link frame.
     pub spheres: Vec<Sphere>,
+    /// One sphere around all of them (the check's first test), in the link frame.
+    pub bound: Sphere,
     /// The largest distance from the link's shapes of any point of the spheres found by
     /// sampling, m.
     pub overshoot_m: f64,
@@ -186,9 +188,21 @@ pub fn link_spheres(world: &CollisionWorld, p: SphereParams) -> Result<Vec<LinkS
             })?);
         }
         let overshoot_m = overshoot(&shapes, &spheres);
+        let centre = Point3::from(
+            spheres
+                .iter()
+                .map(|s| s.centre.coords)
+                .sum::<Vector3<f64>>()
+                / spheres.len() as f64,
+        );
+        let radius = spheres
+            .iter()
+            .map(|s| (s.centre - centre).norm() + s.radius)
+            .fold(0.0, f64::max);
         out.push(LinkSpheres {
             link,
             spheres,
+            bound: Sphere { centre, radius },
             overshoot_m,
         });
     }
@@ -377,11 +391,25 @@ impl SphereWorld {
             .collect();
         let margin = self.world.margin_m;
         let name = |link: usize| self.world.tree.links[link].clone();
-        for (l, spheres) in self.links.iter().zip(&placed) {
+        let bounds: Vec<Sphere> = self
+            .links
+            .iter()
+            .map(|l| Sphere {
+                centre: poses[l.link] * l.bound.centre,
+                radius: l.bound.radius,
+            })
+            .collect();
+        let reaches = |s: &Sphere, shape: &Option<Obstacle>, inv: &Isometry3<f64>| {
+            shape.is_none_or(|o| o.distance(&(inv * s.centre)) <= s.radius + margin)
+        };
+        for ((l, spheres), bound) in self.links.iter().zip(&placed).zip(&bounds) {
             if !self.world.moves[l.link] {
                 continue;
             }
             for (k, (inv, shape)) in self.obstacles.iter().enumerate() {
+                if !reaches(bound, shape, inv) {
+                    continue;
+                }
                 for s in spheres {
                     let local = inv * s.centre;
                     let d = match shape {
@@ -398,12 +426,22 @@ impl SphereWorld {
             }
         }
         for &(i, j) in &self.pairs {
-            let hit = placed[i].iter().any(|a| {
-                placed[j].iter().any(|b| {
-                    let r = a.radius + b.radius;
-                    (a.centre - b.centre).norm_squared() <= r * r
-                })
-            });
+            let (bi, bj) = (&bounds[i], &bounds[j]);
+            let r = bi.radius + bj.radius;
+            if (bi.centre - bj.centre).norm_squared() > r * r {
+                continue;
+            }
+            let touches = |a: &Sphere, b: &Sphere| {
+                let r = a.radius + b.radius;
+                (a.centre - b.centre).norm_squared() <= r * r
+            };
+            // Only the spheres that reach the other link's bound can touch its spheres.
+            let near_j: Vec<&Sphere> = placed[j].iter().filter(|b| touches(b, bi)).collect();
+            let hit = !near_j.is_empty()
+                && placed[i]
+                    .iter()
+                    .filter(|a| touches(a, bj))
+                    .any(|a| near_j.iter().any(|b| touches(a, b)));
             let (li, lj) = (self.links[i].link, self.links[j].link);
             if hit && confirm(li, Hit::Link(lj)) {
                 return Some((name(li), name(lj)));
