@@ -16,6 +16,29 @@ fn runtime() -> tokio::runtime::Runtime {
 
 const LONG: Duration = Duration::from_secs(60);
 
+/// `edge-agent --source ros2` with the shipped mapping `deploy/mappings/<file>`, connected
+/// to the mesh's twin.
+fn bridge(mesh: &mut Mesh, file: &str) {
+    let mapping = twinmesh_tests::workspace_root()
+        .join("deploy/mappings")
+        .join(file);
+    let args: Vec<String> = [
+        "--source",
+        "ros2",
+        "--mapping",
+        &mapping.display().to_string(),
+        "--connect",
+        &mesh.endpoint(),
+        "--listen",
+        &twinmesh_tests::endpoint(0),
+    ]
+    .iter()
+    .map(|s| (*s).to_owned())
+    .collect();
+    mesh.procs
+        .push(twinmesh_tests::Proc::start("edge-agent", &args));
+}
+
 /// (a) An rclpy subscriber sees the twin: each robot's `joint_states` carry the mirrored
 /// values (the one with the twin's newest stamp has its positions exactly), `robot_description`
 /// is the URDF (latched: the subscriber joins after it was published), the jackal's `odom` is
@@ -230,22 +253,7 @@ fn a_ros2_robot_joins_the_mesh_through_the_edge_agent() {
     }
     runtime().block_on(async {
         let mut mesh = Mesh::twin();
-        let mapping = twinmesh_tests::workspace_root().join("deploy/mappings/rosbot-ros2.toml");
-        let args: Vec<String> = [
-            "--source",
-            "ros2",
-            "--mapping",
-            &mapping.display().to_string(),
-            "--connect",
-            &mesh.endpoint(),
-            "--listen",
-            &twinmesh_tests::endpoint(0),
-        ]
-        .iter()
-        .map(|s| (*s).to_owned())
-        .collect();
-        mesh.procs
-            .push(twinmesh_tests::Proc::start("edge-agent", &args));
+        bridge(&mut mesh, "rosbot-ros2.toml");
         let s = session(&mesh.endpoint()).await;
         // Offline until the robot's topics are alive.
         tokio::time::sleep(Duration::from_secs(2)).await;
@@ -399,22 +407,7 @@ fn a_ros2_arm_executes_the_twins_plan_through_the_edge_agent() {
     }
     runtime().block_on(async {
         let mut mesh = Mesh::twin();
-        let mapping = twinmesh_tests::workspace_root().join("deploy/mappings/rosarm-ros2.toml");
-        let args: Vec<String> = [
-            "--source",
-            "ros2",
-            "--mapping",
-            &mapping.display().to_string(),
-            "--connect",
-            &mesh.endpoint(),
-            "--listen",
-            &twinmesh_tests::endpoint(0),
-        ]
-        .iter()
-        .map(|s| (*s).to_owned())
-        .collect();
-        mesh.procs
-            .push(twinmesh_tests::Proc::start("edge-agent", &args));
+        bridge(&mut mesh, "rosarm-ros2.toml");
         let arm = ros2::node("rclpy-arm", &["arm", "--ns", "rosarm_1"]);
         let s = session(&mesh.endpoint()).await;
         let st = wait_mirrored(&s, &["rosarm-1"], LONG).await;

@@ -311,7 +311,7 @@ pub struct Mapping {
     pub writes: Vec<Point<WriteField>>,
 }
 
-mod parse;
+pub(crate) mod parse;
 #[cfg(test)]
 mod tests;
 

@@ -62,24 +62,28 @@ impl Ctx<'_> {
     }
 }
 
+/// A TOML error of a mapping file `text` (the Modbus/OPC UA mappings', the ROS 2 ones') as
+/// a [`MappingError`]: its line, and the field it names or the one on that line.
+pub(crate) fn toml_error(text: &str, e: &toml::de::Error) -> MappingError {
+    let line = e.span().map_or(1, |s| line_of(text, s.start));
+    let message = e.message().to_owned();
+    let field = field_in_message(&message).map_or_else(
+        || protocol::toml_text::place(text, line).field(),
+        ToOwned::to_owned,
+    );
+    MappingError {
+        line,
+        field,
+        message,
+    }
+}
+
 /// Parses and checks a mapping file.
 ///
 /// # Errors
 /// The first problem, with its line and field.
 pub fn parse(text: &str) -> Result<Mapping, MappingError> {
-    let raw: RawFile = toml::from_str(text).map_err(|e| {
-        let line = e.span().map_or(1, |s| line_of(text, s.start));
-        let message = e.message().to_owned();
-        let field = field_in_message(&message).map_or_else(
-            || protocol::toml_text::place(text, line).field(),
-            ToOwned::to_owned,
-        );
-        MappingError {
-            line,
-            field,
-            message,
-        }
-    })?;
+    let raw: RawFile = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
     let cx = Ctx { text };
     let (kind, source, address, unit_id, poll_hz) = device(&cx, &raw)?;
     let joints = kind.description().joint_names();

@@ -18,7 +18,7 @@
 
 use std::net::IpAddr;
 
-use protocol::toml_text::{field_in_message, line_of};
+use protocol::toml_text::line_of;
 use protocol::RobotKind;
 use serde::Deserialize;
 use toml::Spanned;
@@ -120,19 +120,8 @@ pub fn topic_name(name: &str) -> Result<(String, String), String> {
 /// # Errors
 /// The first problem, with its line and field.
 pub fn parse(text: &str) -> Result<Ros2Mapping, MappingError> {
-    let raw: RawFile = toml::from_str(text).map_err(|e| {
-        let line = e.span().map_or(1, |s| line_of(text, s.start));
-        let message = e.message().to_owned();
-        let field = field_in_message(&message).map_or_else(
-            || protocol::toml_text::place(text, line).field(),
-            ToOwned::to_owned,
-        );
-        MappingError {
-            line,
-            field,
-            message,
-        }
-    })?;
+    let raw: RawFile =
+        toml::from_str(text).map_err(|e| crate::bridge::mapping::parse::toml_error(text, &e))?;
     if let Err(e) = protocol::keys::validate_robot_id(raw.robot.get_ref()) {
         return err(text, raw.robot.span(), "robot", e.to_string());
     }
