@@ -22,8 +22,7 @@ use zenoh::Session;
 use crate::convert::{self, Source};
 use crate::gateway::{GatewayStats, MirrorView, Update, UpdateSink, QUEUE};
 use crate::msgs::{
-    DiagnosticArray, DiagnosticStatus, Header, JointState, Odometry, RosType, StdString, TfMessage,
-    Time, TransformStamped,
+    DiagnosticStatus, JointState, Odometry, RosType, StdString, TfMessage, TransformStamped,
 };
 use crate::names::Namespaces;
 
@@ -65,7 +64,7 @@ pub struct BagConfig {
 struct FileInfo {
     path: String,
     starting_time: Nanos,
-    duration: Duration_,
+    duration: Span,
     message_count: u64,
 }
 
@@ -74,9 +73,9 @@ struct Nanos {
     nanoseconds_since_epoch: u64,
 }
 
+/// rosbag2's duration field.
 #[derive(Debug, Clone, Copy, Serialize)]
-#[allow(non_camel_case_types)]
-struct Duration_ {
+struct Span {
     nanoseconds: u64,
 }
 
@@ -171,7 +170,7 @@ impl BagWriter {
             starting_time: Nanos {
                 nanoseconds_since_epoch: 0,
             },
-            duration: Duration_ { nanoseconds: 0 },
+            duration: Span { nanoseconds: 0 },
             message_count: 0,
         });
         self.writer = Some(writer);
@@ -487,7 +486,7 @@ impl Recording {
         match r {
             Ok(()) => {}
             Err(e) => {
-                self.stats.publish_failed.fetch_add(1, Ordering::Relaxed);
+                self.stats.sent(false);
                 tracing::error!("{e}");
             }
         }
@@ -500,7 +499,7 @@ impl Recording {
         ns: u64,
     ) -> Result<(), BagError> {
         self.writer.write(topic, msg, ns)?;
-        self.stats.published.fetch_add(1, Ordering::Relaxed);
+        self.stats.sent(true);
         Ok(())
     }
 
@@ -517,14 +516,7 @@ impl Recording {
     }
 
     fn diagnostic(&mut self, status: DiagnosticStatus, now: u64) -> Result<(), BagError> {
-        let msg = DiagnosticArray {
-            header: Header {
-                stamp: Time::from_ns(now),
-                frame_id: String::new(),
-            },
-            status: vec![status],
-        };
-        self.put("/diagnostics", &msg, now)
+        self.put("/diagnostics", &convert::diagnostics(status, now), now)
     }
 
     fn mirrored(&mut self, robot: &str, now: u64) -> Result<(), BagError> {

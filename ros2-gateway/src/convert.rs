@@ -13,9 +13,9 @@ use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
 
 use crate::msgs::{
-    Covariance, DiagnosticStatus, Header, JointState, JointTrajectory, KeyValue, Odometry, Pose,
-    PoseWithCovariance, Quaternion, Time, Transform, TransformStamped, Twist, TwistWithCovariance,
-    Vector3,
+    Covariance, DiagnosticArray, DiagnosticStatus, Header, JointState, JointTrajectory, KeyValue,
+    Odometry, Pose, PoseWithCovariance, Quaternion, Time, Transform, TransformStamped, Twist,
+    TwistWithCovariance, Vector3,
 };
 
 /// The tf frame of `link` of the robot in namespace `ns` (`/jetcobot_1`, `base_link` ->
@@ -189,6 +189,18 @@ pub fn status(
         message,
         hardware_id: robot.into(),
         values: all,
+    }
+}
+
+/// One status as the `/diagnostics` message, stamped `now_ns`.
+#[must_use]
+pub fn diagnostics(status: DiagnosticStatus, now_ns: u64) -> DiagnosticArray {
+    DiagnosticArray {
+        header: Header {
+            stamp: Time::from_ns(now_ns),
+            frame_id: String::new(),
+        },
+        status: vec![status],
     }
 }
 

@@ -34,8 +34,8 @@ use zenoh::Session;
 use crate::convert::{self, Source};
 use crate::dds::{self, DdsConfig, DdsError, RosNode};
 use crate::msgs::{
-    DiagnosticArray, DiagnosticStatus, Header, JointState, JointTrajectory, KeyValue, Odometry,
-    StdString, TfMessage, Time, TransformStamped, TriggerResponse, Twist,
+    DiagnosticArray, DiagnosticStatus, JointState, JointTrajectory, KeyValue, Odometry, StdString,
+    TfMessage, TransformStamped, TriggerResponse, Twist,
 };
 use crate::names::Namespaces;
 
@@ -87,6 +87,16 @@ pub struct GatewayStats {
 }
 
 impl GatewayStats {
+    /// Counts one publication (or bag write): published when `ok`, failed otherwise.
+    pub fn sent(&self, ok: bool) {
+        let c = if ok {
+            &self.published
+        } else {
+            &self.publish_failed
+        };
+        c.fetch_add(1, Ordering::Relaxed);
+    }
+
     /// The counters as the twin's stats report them, under `name`.
     #[must_use]
     pub fn snapshot(&self, name: &str) -> protocol::messages::twin::Ros2Stats {
@@ -285,15 +295,6 @@ impl Run {
         }
     }
 
-    fn count(&self, ok: bool) {
-        let c = if ok {
-            &self.stats.published
-        } else {
-            &self.stats.publish_failed
-        };
-        c.fetch_add(1, Ordering::Relaxed);
-    }
-
     fn mirrored(&mut self, robot: &str) {
         let Some(state) = (self.view)(robot) else {
             return;
@@ -342,7 +343,7 @@ impl Run {
             );
         }
         for ok in sent {
-            self.count(ok);
+            self.stats.sent(ok);
         }
     }
 
@@ -364,7 +365,7 @@ impl Run {
         let sent = description.publish(StdString {
             data: kind.urdf().to_owned(),
         });
-        self.count(sent.is_ok());
+        self.stats.sent(sent.is_ok());
         let joint_states = self.node.publisher(ns, "joint_states", &dds::state_qos())?;
         let odom = if kind.description().is_mobile() {
             Some(self.node.publisher(ns, "odom", &dds::state_qos())?)
@@ -377,7 +378,7 @@ impl Run {
         let sent = self.fleet.tf_static.publish(TfMessage {
             transforms: self.fleet.statics.clone(),
         });
-        self.count(sent.is_ok());
+        self.stats.sent(sent.is_ok());
         let commands = if self.config.commands {
             self.command_endpoints(ns, &state.robot, kind)?
         } else {
@@ -439,19 +440,8 @@ impl Run {
 }
 
 fn publish_status(p: &Publisher<DiagnosticArray>, stats: &GatewayStats, status: DiagnosticStatus) {
-    let r = p.publish(DiagnosticArray {
-        header: Header {
-            stamp: Time::from_ns(protocol::time::now_ns()),
-            frame_id: String::new(),
-        },
-        status: vec![status],
-    });
-    let c = if r.is_ok() {
-        &stats.published
-    } else {
-        &stats.publish_failed
-    };
-    c.fetch_add(1, Ordering::Relaxed);
+    let r = p.publish(convert::diagnostics(status, protocol::time::now_ns()));
+    stats.sent(r.is_ok());
 }
 
 /// What a command endpoint of one robot needs.

@@ -16,6 +16,12 @@ use crate::intake::{Arrived, Consumer, Probe};
 use crate::mirror::Mirror;
 use crate::node::TwinError;
 
+/// The mirror as the gateway and the rosbag2 recording read it.
+fn view(mirror: &Arc<Mirror>) -> ros2_gateway::MirrorView {
+    let m = Arc::clone(mirror);
+    Arc::new(move |robot: &str| m.state(robot))
+}
+
 /// Starts the gateway on `session`, reading `mirror`.
 pub async fn start(
     session: &Session,
@@ -23,7 +29,6 @@ pub async fn start(
     instance: &str,
     mirror: &Arc<Mirror>,
 ) -> Result<Arc<Gateway>, TwinError> {
-    let m = Arc::clone(mirror);
     let gateway = Gateway::start(
         session,
         GatewayConfig {
@@ -31,7 +36,7 @@ pub async fn start(
             commands: config.commands,
             issuer: format!("ros2-gateway/{instance}"),
         },
-        Arc::new(move |robot: &str| m.state(robot)),
+        view(mirror),
     )
     .await
     .map_err(|e| TwinError::Config(format!("--ros2: {e}")))?;
@@ -45,7 +50,6 @@ pub async fn start_bag(
     record: &recorder::RecordConfig,
     mirror: &Arc<Mirror>,
 ) -> Result<Arc<dyn UpdateSink>, TwinError> {
-    let m = Arc::clone(mirror);
     let bag = BagRecorder::start(
         session,
         BagConfig {
@@ -54,7 +58,7 @@ pub async fn start_bag(
             max_file_bytes: record.max_file_bytes,
             sync_interval: record.sync_interval,
         },
-        Arc::new(move |robot: &str| m.state(robot)),
+        view(mirror),
     )
     .await
     .map_err(|e| TwinError::Config(format!("--record-profile ros2: {e}")))?;
