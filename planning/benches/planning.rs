@@ -15,6 +15,7 @@ use std::time::{Duration, Instant};
 use planning::collision::CollisionWorld;
 use planning::plan::{plan, Goal};
 use planning::rrt::{edge_free, rrt_connect, RrtOptions};
+use planning::spheres::{SphereParams, SphereWorld};
 use protocol::RobotKind;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -58,18 +59,25 @@ fn world(kind: RobotKind) -> CollisionWorld {
     CollisionWorld::in_default_cell(kind).unwrap_or_else(|e| panic!("{e}"))
 }
 
+fn spheres(w: &CollisionWorld) -> SphereWorld {
+    SphereWorld::new(w.clone(), SphereParams::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
 fn limits(kind: RobotKind) -> Vec<(f64, f64)> {
     kind.description().limits()
 }
 
-/// Runs the three planners on one problem and records them.
+const PLANNERS: usize = 5;
+
+/// Runs every planner on one problem and records them.
 fn run_problem(
     w: &CollisionWorld,
+    fast: &SphereWorld,
     kind: RobotKind,
     start: &[f64],
     goal: &[f64],
     seed: u64,
-    s: &mut [Stats; 3],
+    s: &mut [Stats; PLANNERS],
 ) {
     let lim = limits(kind);
     let o = RrtOptions {
@@ -77,18 +85,24 @@ fn run_problem(
         time_budget: Duration::from_secs(5),
         ..RrtOptions::default()
     };
-    // Ours, search only.
+    let mut record = |i: usize, t: Instant, ok: bool| {
+        s[i].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        s[i].n += 1;
+        s[i].ok += usize::from(ok);
+    };
+    let goal_j = Goal::Joints(goal.to_vec());
     let t = Instant::now();
     let r = rrt_connect(w, &lim, start, goal, &o);
-    s[0].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    s[0].n += 1;
-    s[0].ok += usize::from(r.is_ok());
-    // Ours, with shortcutting, smoothing and timing.
+    record(0, t, r.is_ok());
     let t = Instant::now();
-    let r = plan(w, kind, start, &Goal::Joints(goal.to_vec()), &o);
-    s[1].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    s[1].n += 1;
-    s[1].ok += usize::from(r.is_ok());
+    let r = plan(w, kind, start, &goal_j, &o);
+    record(1, t, r.is_ok());
+    let t = Instant::now();
+    let r = rrt_connect(fast, &lim, start, goal, &o);
+    record(2, t, r.is_ok());
+    let t = Instant::now();
+    let r = plan(fast, kind, start, &goal_j, &o);
+    record(3, t, r.is_ok());
     // The rrt crate, with the same collision function and step.
     let rng = RefCell::new(StdRng::seed_from_u64(seed));
     let t = Instant::now();
@@ -104,18 +118,16 @@ fn run_problem(
         o.max_step,
         o.max_iterations,
     );
-    s[2].times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    s[2].n += 1;
+    let elapsed = t;
     let valid = r.is_ok_and(|p| {
         p.windows(2)
             .all(|e| edge_free(w, &e[0], &e[1], o.edge_resolution))
     });
-    s[2].ok += usize::from(valid);
+    record(4, elapsed, valid);
 }
 
 /// One collision check per configuration, three ways, on the same seeded configurations.
 fn checks(md: &mut String) {
-    use planning::spheres::{SphereParams, SphereWorld};
     const N: usize = 20_000;
     let _ = writeln!(
         md,
@@ -123,8 +135,7 @@ fn checks(md: &mut String) {
     );
     for kind in [RobotKind::Jetcobot, RobotKind::Wiring7, RobotKind::Ur5] {
         let w = world(kind);
-        let spheres = SphereWorld::new(w.clone(), SphereParams::default())
-            .unwrap_or_else(|e| panic!("{kind}: {e}"));
+        let spheres = spheres(&w);
         let lim = limits(kind);
         let mut rng = StdRng::seed_from_u64(5);
         let qs: Vec<Vec<f64>> = (0..N)
@@ -157,12 +168,20 @@ fn checks(md: &mut String) {
             &|q| w.check(q).is_some(),
         );
         time(
-            "spheres only: `SphereWorld::collides` (conservative)",
+            "sphere lanes only: `SphereWorld::collides_conservative`",
+            &|q| spheres.collides_conservative(q),
+        );
+        let before = spheres.stats();
+        time(
+            "sphere lanes, parry for the undecided: `SphereWorld::collides`",
             &|q| spheres.collides(q),
         );
-        time("spheres broad phase + parry: `SphereWorld::check`", &|q| {
-            spheres.check(q).is_some()
-        });
+        let after = spheres.stats();
+        let _ = writeln!(
+            md,
+            "| {kind} | (undecided by the spheres: {} of {N}) | | | |",
+            after.exact - before.exact
+        );
     }
 }
 
@@ -187,9 +206,11 @@ fn main() {
     );
     let _ = writeln!(md, "|---|---|---:|---:|---:|---:|");
     let names = [
-        "ours: RRTConnect",
-        "ours: RRTConnect + post-processing",
-        "rrt crate: dual_rrt_connect",
+        "ours: RRTConnect, exact parry check",
+        "ours: RRTConnect + post-processing, exact parry check",
+        "ours: RRTConnect, sphere lanes",
+        "ours: RRTConnect + post-processing + exact re-check, sphere lanes",
+        "rrt crate: dual_rrt_connect, exact parry check",
     ];
 
     // The seed 002 scenario: 12 sequential trials, 20 seeds each.
@@ -197,7 +218,8 @@ fn main() {
         serde_json::from_str(include_str!("../../deploy/experiments/jetcobot-12.json"))
             .unwrap_or_default();
     let w = world(RobotKind::Jetcobot);
-    let mut s = [Stats::new(), Stats::new(), Stats::new()];
+    let fast = spheres(&w);
+    let mut s: [Stats; PLANNERS] = std::array::from_fn(|_| Stats::new());
     let to_vec = |v: &serde_json::Value| -> Vec<f64> {
         v.as_array()
             .map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect())
@@ -207,7 +229,7 @@ fn main() {
         let mut start = to_vec(&exp["start"]);
         for t in exp["trials"].as_array().into_iter().flatten() {
             let goal = to_vec(&t["goal_joints"]);
-            run_problem(&w, RobotKind::Jetcobot, &start, &goal, seed, &mut s);
+            run_problem(&w, &fast, RobotKind::Jetcobot, &start, &goal, seed, &mut s);
             start = goal;
         }
     }
@@ -220,11 +242,12 @@ fn main() {
     }
 
     // Random collision-free pairs per arm.
-    for kind in [RobotKind::Jetcobot, RobotKind::Wiring7] {
+    for kind in [RobotKind::Jetcobot, RobotKind::Wiring7, RobotKind::Ur5] {
         let w = world(kind);
+        let fast = spheres(&w);
         let lim = limits(kind);
         let mut rng = StdRng::seed_from_u64(77);
-        let mut s = [Stats::new(), Stats::new(), Stats::new()];
+        let mut s: [Stats; PLANNERS] = std::array::from_fn(|_| Stats::new());
         let mut done = 0;
         while done < pairs {
             let a: Vec<f64> = lim
@@ -238,7 +261,7 @@ fn main() {
             if w.check(&a).is_some() || w.check(&b).is_some() {
                 continue;
             }
-            run_problem(&w, kind, &a, &b, done as u64 + 1, &mut s);
+            run_problem(&w, &fast, kind, &a, &b, done as u64 + 1, &mut s);
             done += 1;
             if done % 100 == 0 {
                 eprintln!("{kind}: {done}/{pairs} pairs");

@@ -5,14 +5,16 @@
 //! * [`collision`]: a robot's links as parry shapes from its URDF collision geometry, posed by
 //!   forward kinematics along the URDF tree, an allowed-collision matrix, scene objects, yes/no
 //!   checks and distance queries.
+//! * [`checker`]: what the planner asks of a collision model, answered by both worlds.
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
 //! * [`rrt`], [`post`], [`plan`]: `RRTConnect`, post-processing, the pipeline.
 //! * [`rehearse`]: simulation mode, a trajectory stepped on the virtual robot.
 //! * [`calibrate`]: rehearsed vs measured motion, and the servo model re-estimated from it.
 //! * [`mobile`]: the jackal's floor planner and path tracker.
-//! * [`spheres`]: each link as conservative spheres, for the planner's fast path (being built).
+//! * [`spheres`]: each link as spheres, and the planner's fast collision check on them.
 
 pub mod calibrate;
+pub mod checker;
 pub mod collision;
 pub mod mobile;
 pub mod plan;

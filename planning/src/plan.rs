@@ -9,8 +9,9 @@ use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoin
 use protocol::messages::twin::PlanStats;
 use protocol::RobotKind;
 
-use crate::collision::CollisionWorld;
-use crate::post::{shortcut, time_parameterize};
+use crate::checker::Checker;
+use crate::collision::Collision;
+use crate::post::{first_collision, shortcut, time_parameterize};
 use crate::rrt::{rrt_connect, PlanError, RrtOptions};
 
 /// A goal.
@@ -38,6 +39,19 @@ pub enum PipelineError {
     /// The robot has no arm.
     #[error("a {0} has no arm to plan for")]
     NotAnArm(RobotKind),
+    /// The exact re-check found the timed trajectory in collision (a fault of the fast
+    /// collision path: never answered).
+    #[error(
+        "the planned trajectory failed the exact collision re-check at segment {segment}: {} with {}",
+        .collision.link,
+        .collision.other
+    )]
+    RecheckFailed {
+        /// Segment of the timed trajectory.
+        segment: usize,
+        /// What it collides with.
+        collision: Collision,
+    },
 }
 
 impl PipelineError {
@@ -55,6 +69,7 @@ impl PipelineError {
             }
             PipelineError::Unreachable(_) => ErrorCode::Unreachable,
             PipelineError::NotAnArm(_) => ErrorCode::NoArm,
+            PipelineError::RecheckFailed { .. } => ErrorCode::Internal,
         }
     }
 }
@@ -70,8 +85,8 @@ pub struct Planned {
     pub goal: Vec<f64>,
 }
 
-fn goal_joints(
-    world: &CollisionWorld,
+fn goal_joints<C: Checker + ?Sized>(
+    world: &C,
     kind: RobotKind,
     start: &[f64],
     goal: &Goal,
@@ -92,7 +107,7 @@ fn goal_joints(
             let mut free: Vec<&Vec<f64>> = sol
                 .candidates
                 .iter()
-                .filter(|q| world.check(q).is_none())
+                .filter(|q| !world.collides(q))
                 .collect();
             free.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
             free.first()
@@ -102,9 +117,11 @@ fn goal_joints(
     }
 }
 
-/// Plans from `start` to `goal` for `kind` in `world`.
-pub fn plan(
-    world: &CollisionWorld,
+/// Plans from `start` to `goal` for `kind` on the collision model `world` (the exact world
+/// or its sphere lanes); the timed trajectory is re-checked on the exact world before it is
+/// returned.
+pub fn plan<C: Checker + ?Sized>(
+    world: &C,
     kind: RobotKind,
     start: &[f64],
     goal: &Goal,
@@ -123,6 +140,11 @@ pub fn plan(
     let short = shortcut(world, &raw.waypoints, o.edge_resolution, 50, o.seed);
     let timed = time_parameterize(world, &short, &vmax, &amax, o.edge_resolution);
     let post_time_ms = t1.elapsed().as_secs_f64() * 1e3;
+    let t2 = Instant::now();
+    if let Some((segment, collision)) = first_collision(world.exact(), &timed, o.edge_resolution) {
+        return Err(PipelineError::RecheckFailed { segment, collision });
+    }
+    let check_time_ms = t2.elapsed().as_secs_f64() * 1e3;
     let path_length = short
         .windows(2)
         .map(|w| {
@@ -154,6 +176,7 @@ pub fn plan(
         stats: PlanStats {
             planning_time_ms,
             post_time_ms,
+            check_time_ms,
             waypoints_raw: raw.waypoints.len(),
             waypoints: short.len(),
             path_length,
@@ -166,6 +189,7 @@ pub fn plan(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::collision::CollisionWorld;
     use kinematics::Chain;
 
     #[test]

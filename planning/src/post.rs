@@ -15,14 +15,15 @@ use rand::{Rng, SeedableRng};
 
 use kinematics::spline::hermite;
 
-use crate::collision::CollisionWorld;
-use crate::rrt::{bisection_order, edge_free};
+use crate::checker::Checker;
+use crate::collision::{Collision, CollisionWorld};
+use crate::rrt::bisection_order;
 
 /// Removes waypoints: random shortcuts (`attempts`, seeded) and then a greedy pass, every
 /// new edge checked at `resolution`.
 #[must_use]
-pub fn shortcut(
-    world: &CollisionWorld,
+pub fn shortcut<C: Checker + ?Sized>(
+    world: &C,
     path: &[Vec<f64>],
     resolution: f64,
     attempts: usize,
@@ -36,7 +37,7 @@ pub fn shortcut(
         }
         let i = rng.random_range(0..p.len() - 2);
         let j = rng.random_range(i + 2..p.len());
-        if edge_free(world, &p[i], &p[j], resolution) {
+        if world.motion_free(&p[i], &p[j], resolution, false) {
             p.drain(i + 1..j);
         }
     }
@@ -45,7 +46,7 @@ pub fn shortcut(
     let mut i = 0;
     while i < p.len() - 1 {
         let mut j = p.len() - 1;
-        while j > i + 1 && !edge_free(world, &p[i], &p[j], resolution) {
+        while j > i + 1 && !world.motion_free(&p[i], &p[j], resolution, false) {
             j -= 1;
         }
         out.push(p[j].clone());
@@ -86,8 +87,8 @@ fn peaks(p0: f64, p1: f64, v0: f64, v1: f64, t: f64) -> (f64, f64) {
 
 /// Times a path within the limits: returns the spline's points.
 #[must_use]
-pub fn time_parameterize(
-    world: &CollisionWorld,
+pub fn time_parameterize<C: Checker + ?Sized>(
+    world: &C,
     path: &[Vec<f64>],
     max_velocity: &[f64],
     max_acceleration: &[f64],
@@ -211,8 +212,8 @@ fn segment_duration(
 }
 
 /// Samples a Hermite segment at `resolution` and checks every sample.
-fn spline_free(
-    world: &CollisionWorld,
+fn spline_free<C: Checker + ?Sized>(
+    world: &C,
     p0: &[f64],
     p1: &[f64],
     v0: &[f64],
@@ -232,14 +233,56 @@ fn spline_free(
         for j in 0..q.len() {
             q[j] = hermite(p0[j], p1[j], v0[j], v1[j], t, s).0;
         }
-        world.check(&q).is_none()
+        !world.collides(&q)
     })
+}
+
+/// The exact re-check of a timed trajectory before it is answered: every segment of the
+/// spline sampled as [`time_parameterize`] samples it (a segment at rest at both ends is the
+/// straight edge, sampled at `resolution`), every sample checked by parry. Returns the first
+/// segment that collides and what with.
+#[must_use]
+pub fn first_collision(
+    world: &CollisionWorld,
+    timed: &[TimedPoint],
+    resolution: f64,
+) -> Option<(usize, Collision)> {
+    for (k, w) in timed.windows(2).enumerate() {
+        let (a, b) = (&w[0], &w[1]);
+        let span = a
+            .positions
+            .iter()
+            .zip(&b.positions)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        let steps = ((span / resolution).ceil() as usize).max(2) * 2;
+        let t = b.time_s - a.time_s;
+        let mut q = vec![0.0; a.positions.len()];
+        for i in 1..=steps {
+            let s = i as f64 / steps as f64;
+            for (j, v) in q.iter_mut().enumerate() {
+                *v = hermite(
+                    a.positions[j],
+                    b.positions[j],
+                    a.velocities[j],
+                    b.velocities[j],
+                    t,
+                    s,
+                )
+                .0;
+            }
+            if let Some(c) = world.check(&q) {
+                return Some((k, c));
+            }
+        }
+    }
+    None
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rrt::{rrt_connect, RrtOptions};
+    use crate::rrt::{edge_free, rrt_connect, RrtOptions};
     use protocol::RobotKind;
 
     #[test]

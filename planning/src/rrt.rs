@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
+use crate::checker::Checker;
 use crate::collision::{Collision, CollisionWorld};
 
 /// Planner options.
@@ -187,10 +188,15 @@ enum Extend {
     Reached(usize),
 }
 
-fn extend(world: &CollisionWorld, tree: &mut Tree, target: &[f64], o: &RrtOptions) -> Extend {
+fn extend<C: Checker + ?Sized>(
+    world: &C,
+    tree: &mut Tree,
+    target: &[f64],
+    o: &RrtOptions,
+) -> Extend {
     let near = tree.nearest(target);
     let (q, reached) = steer(&tree.q[near], target, o.max_step);
-    if world.check(&q).is_some() || !edge_free(world, &tree.q[near], &q, o.edge_resolution) {
+    if !world.motion_free(&tree.q[near], &q, o.edge_resolution, true) {
         return Extend::Trapped;
     }
     tree.q.push(q);
@@ -225,9 +231,10 @@ fn check_input(which: &'static str, q: &[f64], limits: &[(f64, f64)]) -> Result<
     Ok(())
 }
 
-/// Plans a collision-free joint-space path from `start` to `goal` within `limits`.
-pub fn rrt_connect(
-    world: &CollisionWorld,
+/// Plans a collision-free joint-space path from `start` to `goal` within `limits`, on any
+/// collision model (the exact world, or its sphere lanes: the same answers).
+pub fn rrt_connect<C: Checker + ?Sized>(
+    world: &C,
     limits: &[(f64, f64)],
     start: &[f64],
     goal: &[f64],
@@ -242,7 +249,7 @@ pub fn rrt_connect(
         return Err(PlanError::GoalInCollision(c));
     }
     let t0 = Instant::now();
-    if edge_free(world, start, goal, o.edge_resolution) {
+    if world.motion_free(start, goal, o.edge_resolution, false) {
         return Ok(RrtPath {
             waypoints: vec![start.to_vec(), goal.to_vec()],
             iterations: 0,

@@ -143,6 +143,10 @@ pub struct PlanStats {
     pub planning_time_ms: f64,
     /// Time of shortcutting, smoothing and timing, ms.
     pub post_time_ms: f64,
+    /// Time of the exact (parry) re-check of the timed trajectory before the answer, ms
+    /// (0 from a twin older than the check).
+    #[serde(default)]
+    pub check_time_ms: f64,
     /// Waypoints of the raw path.
     pub waypoints_raw: usize,
     /// Waypoints after post-processing.

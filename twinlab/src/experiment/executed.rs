@@ -283,6 +283,7 @@ fn missing_plan() -> protocol::messages::twin::PlanStats {
     protocol::messages::twin::PlanStats {
         planning_time_ms: f64::NAN,
         post_time_ms: f64::NAN,
+        check_time_ms: f64::NAN,
         waypoints_raw: 0,
         waypoints: 0,
         path_length: f64::NAN,
