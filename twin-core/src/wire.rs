@@ -27,6 +27,7 @@ use meshlink::publish::{send_command, Traffic, TypedPublisher};
 use parking_lot::Mutex;
 use planning::collision::CollisionWorld;
 use planning::rehearse::{rehearse, RehearsalOptions};
+use planning::spheres::{SphereParams, SphereWorld};
 use planning::wiring::path::{deviation_mm, tcp_of, Phase};
 use planning::wiring::timing::PhaseTrajectory;
 use planning::wiring::{blueprint, ik::JointPath, plan_segment, SegmentPlan};
@@ -109,7 +110,7 @@ fn planned_report(seg: &blueprint::Segment, plan: &SegmentPlan) -> SegmentReport
 /// The transfer from `from` to `to`: `RRTConnect` in the blueprint's world (a direct move
 /// when it is free), shortcut and timed within the joints' limits.
 fn transfer(
-    world: &CollisionWorld,
+    world: &SphereWorld,
     id: &str,
     from: &[f64],
     to: &[f64],
@@ -319,6 +320,8 @@ impl Wiring {
         let bp = &task.bp;
         let world = CollisionWorld::new(RobotKind::Wiring7, &bp.scene())
             .map_err(|e| error_reply(ErrorCode::Internal, format!("collision world: {e}")))?;
+        let fast = SphereWorld::new(world.clone(), SphereParams::default())
+            .map_err(|e| error_reply(ErrorCode::Internal, format!("sphere model: {e}")))?;
         let options = RehearsalOptions {
             control_rate_hz: control_rate(state),
             model: self.exec.models.get(&task.robot),
@@ -336,7 +339,7 @@ impl Wiring {
             let mut report = planned_report(seg, &plan);
             let first = plan.phases[0].trajectory.points[0].positions.clone();
             let to_start = tokio::task::block_in_place(|| {
-                transfer(&world, &format!("{prefix}-transfer"), &q, &first)
+                transfer(&fast, &format!("{prefix}-transfer"), &q, &first)
             })
             .map_err(|e| {
                 error_reply(

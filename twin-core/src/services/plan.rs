@@ -11,6 +11,7 @@ use std::time::Duration;
 use planning::collision::CollisionWorld;
 use planning::plan::{plan, Goal};
 use planning::rrt::RrtOptions;
+use planning::spheres::{SphereParams, SphereWorld};
 use protocol::keys::{self, ParsedKey};
 use protocol::messages::command::JointTrajectory;
 use protocol::messages::twin::{
@@ -32,6 +33,9 @@ pub const PLAN_MARGIN_M: f64 = 0.01;
 pub struct Worlds {
     /// With the planner's safety margin.
     pub planning: CollisionWorld,
+    /// The same, as the sphere lanes the planner runs on (the same answers, most of them
+    /// without parry).
+    pub fast: SphereWorld,
     /// Contact only (rehearsal and the safety monitor measure distances themselves).
     pub exact: CollisionWorld,
 }
@@ -44,8 +48,12 @@ pub fn worlds(kind: RobotKind) -> Result<&'static Worlds, String> {
     WORLDS[i]
         .get_or_init(|| {
             let exact = CollisionWorld::in_default_cell(kind).map_err(|e| e.to_string())?;
+            let planning = exact.clone().with_margin(PLAN_MARGIN_M);
+            let fast = SphereWorld::new(planning.clone(), SphereParams::default())
+                .map_err(|e| format!("sphere model: {e}"))?;
             Ok(Worlds {
-                planning: exact.clone().with_margin(PLAN_MARGIN_M),
+                planning,
+                fast,
                 exact,
             })
         })
@@ -132,7 +140,7 @@ pub(crate) fn plan_to(
                 format!("collision world of {kind}: {e}"),
             )
         })?
-        .planning;
+        .fast;
     let mut o = RrtOptions::default();
     if let Some(seed) = options.seed {
         o.seed = seed;
