@@ -10,6 +10,7 @@
 //! * [`rrt`], [`post`], [`plan`]: `RRTConnect`, post-processing, the pipeline.
 //! * [`rehearse`]: simulation mode, a trajectory stepped on the virtual robot.
 //! * [`calibrate`]: rehearsed vs measured motion, and the servo model re-estimated from it.
+//! * [`peers`]: a planning problem as the peer planners (OMPL, roboplan) read it.
 //! * [`mobile`]: the jackal's floor planner and path tracker.
 //! * [`spheres`]: each link as spheres, and the planner's fast collision check on them.
 
@@ -17,6 +18,7 @@ pub mod calibrate;
 pub mod checker;
 pub mod collision;
 pub mod mobile;
+pub mod peers;
 pub mod plan;
 pub mod post;
 pub mod rehearse;

@@ -109,6 +109,8 @@ struct Verdict {
 
 #[derive(Default)]
 struct Scratch {
+    /// The world the buffers are sized for ([`SphereWorld::id`]; 0: none).
+    owner: u64,
     poses: Vec<Pose8>,
     spheres: Placed,
 }
@@ -154,7 +156,12 @@ pub struct SphereWorld {
     fixed_collide: bool,
     batches: AtomicU64,
     exact_calls: AtomicU64,
+    /// Unique per instance: the thread's scratch buffers are sized for one world at a time.
+    id: u64,
 }
+
+/// Ids of the sphere worlds.
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
 
 impl Clone for SphereWorld {
     fn clone(&self) -> Self {
@@ -173,6 +180,7 @@ impl Clone for SphereWorld {
             fixed_collide: self.fixed_collide,
             batches: AtomicU64::new(0),
             exact_calls: AtomicU64::new(0),
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
         }
     }
 }
@@ -447,6 +455,7 @@ impl SphereWorld {
             fixed_collide,
             batches: AtomicU64::new(0),
             exact_calls: AtomicU64::new(0),
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
         })
     }
 
@@ -483,7 +492,8 @@ impl SphereWorld {
         self.batches.fetch_add(1, Ordering::Relaxed);
         let nl = self.fk.links();
         let nb = self.bodies.len();
-        if sc.poses.len() != nl {
+        if sc.owner != self.id {
+            sc.owner = self.id;
             let zero = P3::splat(&Point3::origin());
             sc.poses = vec![Pose8::constant(&Isometry3::identity()); nl];
             sc.spheres = Placed {
@@ -866,6 +876,32 @@ mod tests {
                     "{kind} margin {margin}: {free} free, {hit} hit, {exact_hits} colliding"
                 );
             }
+        }
+    }
+
+    /// Worlds of different robots used in turn on one thread (the twin serves every kind)
+    /// each answer exactly: the thread's buffers follow the world.
+    #[test]
+    fn worlds_used_in_turn_on_one_thread_stay_exact() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(31);
+        let kinds = [RobotKind::Jetcobot, RobotKind::Ur5, RobotKind::Wiring7];
+        let worlds: Vec<(CollisionWorld, SphereWorld)> = kinds
+            .iter()
+            .map(|&k| {
+                let w = CollisionWorld::in_default_cell(k).unwrap();
+                let f = SphereWorld::new(w.clone(), SphereParams::default()).unwrap();
+                (w, f)
+            })
+            .collect();
+        for i in 0..300 {
+            let k = i % kinds.len();
+            let q = random(kinds[k], &mut rng);
+            assert_eq!(
+                worlds[k].1.collides(&q),
+                worlds[k].0.check(&q).is_some(),
+                "{}: {q:?}",
+                kinds[k]
+            );
         }
     }
 

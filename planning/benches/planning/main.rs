@@ -8,6 +8,8 @@
 //! adds, not the edges between them; its paths are therefore re-checked with our edge check
 //! at the same resolution, and a path that crosses an obstacle counts as a failure.
 
+mod side_by_side;
+
 use std::cell::RefCell;
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
@@ -185,26 +187,14 @@ fn checks(md: &mut String) {
     }
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let pairs = args
-        .iter()
-        .position(|a| a == "--pairs")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1000usize);
-    let mut md = String::new();
-    let _ = writeln!(md, "# cargo bench -p planning\n");
+/// Ours on the exact world and on the sphere lanes, and the `rrt` crate, on the seed 002
+/// trials and random free pairs.
+fn ours_and_rrt(md: &mut String, pairs: usize) {
     let _ = writeln!(
-        md,
-        "Machine:\n\n{}\n",
-        meshlink::machine::describe().join("\n")
-    );
-    let _ = writeln!(
-        md,
+        *md,
         "| problem set | planner | median ms | p95 ms | max ms | success |"
     );
-    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|");
+    let _ = writeln!(*md, "|---|---|---:|---:|---:|---:|");
     let names = [
         "ours: RRTConnect, exact parry check",
         "ours: RRTConnect + post-processing, exact parry check",
@@ -215,7 +205,7 @@ fn main() {
 
     // The seed 002 scenario: 12 sequential trials, 20 seeds each.
     let exp: serde_json::Value =
-        serde_json::from_str(include_str!("../../deploy/experiments/jetcobot-12.json"))
+        serde_json::from_str(include_str!("../../../deploy/experiments/jetcobot-12.json"))
             .unwrap_or_default();
     let w = world(RobotKind::Jetcobot);
     let fast = spheres(&w);
@@ -276,12 +266,33 @@ fn main() {
         }
     }
     let _ = writeln!(
-        md,
+        *md,
         "\nSame collision function (`CollisionWorld::check`), step 0.5 and 20,000 iterations for both \
          planners; ours checks every edge at 0.02, the rrt crate only its nodes (its paths are \
          re-checked here at 0.02 and count as failures when they cross an obstacle)."
     );
-    checks(&mut md);
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let pairs = args
+        .iter()
+        .position(|a| a == "--pairs")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1000usize);
+    let mut md = String::new();
+    let _ = writeln!(md, "# cargo bench -p planning\n");
+    let _ = writeln!(
+        md,
+        "Machine:\n\n{}\n",
+        meshlink::machine::describe().join("\n")
+    );
+    if !args.iter().any(|a| a == "--peers-only") {
+        ours_and_rrt(&mut md, pairs);
+        checks(&mut md);
+    }
+    side_by_side::run(&mut md, pairs);
     println!("\n{md}");
     if args.iter().any(|a| a == "--bench") {
         let out =
