@@ -7,6 +7,7 @@
 //!   checks and distance queries.
 //! * [`checker`]: what the planner asks of a collision model, answered by both worlds.
 //! * [`scene`]: the scene document of a cell (boxes, cylinders, spheres, grids of pillars).
+//! * [`jerk`]: jerk-limited time parameterisation (Ruckig's profiles) of planned paths.
 //! * [`rrt`], [`post`], [`plan`]: `RRTConnect`, post-processing, the pipeline.
 //! * [`rehearse`]: simulation mode, a trajectory stepped on the virtual robot.
 //! * [`calibrate`]: rehearsed vs measured motion, and the servo model re-estimated from it.
@@ -17,6 +18,7 @@
 pub mod calibrate;
 pub mod checker;
 pub mod collision;
+pub mod jerk;
 pub mod mobile;
 pub mod peers;
 pub mod plan;

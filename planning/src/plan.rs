@@ -11,7 +11,8 @@ use protocol::RobotKind;
 
 use crate::checker::Checker;
 use crate::collision::Collision;
-use crate::post::{first_collision, shortcut, time_parameterize};
+use crate::jerk::{time_parameterize_jerk, JerkError, Limits};
+use crate::post::{first_collision, shortcut};
 use crate::rrt::{rrt_connect, PlanError, RrtOptions};
 
 /// A goal.
@@ -39,6 +40,9 @@ pub enum PipelineError {
     /// The robot has no arm.
     #[error("a {0} has no arm to plan for")]
     NotAnArm(RobotKind),
+    /// The path could not be timed within the limits.
+    #[error("timing: {0}")]
+    Timing(#[from] JerkError),
     /// The exact re-check found the timed trajectory in collision (a fault of the fast
     /// collision path: never answered).
     #[error(
@@ -69,7 +73,7 @@ impl PipelineError {
             }
             PipelineError::Unreachable(_) => ErrorCode::Unreachable,
             PipelineError::NotAnArm(_) => ErrorCode::NoArm,
-            PipelineError::RecheckFailed { .. } => ErrorCode::Internal,
+            PipelineError::RecheckFailed { .. } | PipelineError::Timing(_) => ErrorCode::Internal,
         }
     }
 }
@@ -131,14 +135,14 @@ pub fn plan<C: Checker + ?Sized>(
     if d.is_mobile() {
         return Err(PipelineError::NotAnArm(kind));
     }
-    let (limits, vmax, amax) = (d.limits(), d.max_velocities(), d.max_accelerations());
+    let limits = d.limits();
     let t0 = Instant::now();
     let goal_q = goal_joints(world, kind, start, goal)?;
     let raw = rrt_connect(world, &limits, start, &goal_q, o)?;
     let planning_time_ms = t0.elapsed().as_secs_f64() * 1e3;
     let t1 = Instant::now();
     let short = shortcut(world, &raw.waypoints, o.edge_resolution, 50, o.seed);
-    let timed = time_parameterize(world, &short, &vmax, &amax, o.edge_resolution);
+    let timed = time_parameterize_jerk(world, &short, &Limits::of(d), o.edge_resolution)?;
     let post_time_ms = t1.elapsed().as_secs_f64() * 1e3;
     let t2 = Instant::now();
     if let Some((segment, collision)) = first_collision(world.exact(), &timed, o.edge_resolution) {

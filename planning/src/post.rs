@@ -85,18 +85,18 @@ fn peaks(p0: f64, p1: f64, v0: f64, v1: f64, t: f64) -> (f64, f64) {
     (vmax, acc(0.0).abs().max(acc(1.0).abs()))
 }
 
-/// Times a path within the limits: returns the spline's points.
+/// Velocities through the waypoints of a path: at each interior waypoint the mean of the
+/// neighbouring segments' slopes (by a provisional time per segment within the limits),
+/// clamped to the velocity limit, zero where the path turns back in a joint and at both
+/// ends. Returns the provisional segment times and the velocities.
 #[must_use]
-pub fn time_parameterize<C: Checker + ?Sized>(
-    world: &C,
+pub fn waypoint_velocities(
     path: &[Vec<f64>],
     max_velocity: &[f64],
     max_acceleration: &[f64],
-    resolution: f64,
-) -> Vec<TimedPoint> {
+) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = path.len();
-    let dof = path[0].len();
-    // Interior velocities: mean of the neighbouring slopes, by a provisional time per segment.
+    let dof = path.first().map_or(0, Vec::len);
     let seg_time = |a: &[f64], b: &[f64]| -> f64 {
         a.iter()
             .zip(b)
@@ -121,6 +121,21 @@ pub fn time_parameterize<C: Checker + ?Sized>(
             };
         }
     }
+    (provisional, vel)
+}
+
+/// Times a path within the limits: returns the spline's points.
+#[must_use]
+pub fn time_parameterize<C: Checker + ?Sized>(
+    world: &C,
+    path: &[Vec<f64>],
+    max_velocity: &[f64],
+    max_acceleration: &[f64],
+    resolution: f64,
+) -> Vec<TimedPoint> {
+    let n = path.len();
+    let dof = path[0].len();
+    let (provisional, mut vel) = waypoint_velocities(path, max_velocity, max_acceleration);
     // Durations for these velocities; then every segment's spline is checked with its final
     // duration, and where one leaves the free corridor its end velocities become zero (a
     // segment with zero end velocities is the straight, already checked edge); repeat.
@@ -237,10 +252,10 @@ fn spline_free<C: Checker + ?Sized>(
     })
 }
 
-/// The exact re-check of a timed trajectory before it is answered: every segment of the
-/// spline sampled as [`time_parameterize`] samples it (a segment at rest at both ends is the
-/// straight edge, sampled at `resolution`), every sample checked by parry. Returns the first
-/// segment that collides and what with.
+/// The exact re-check of a timed trajectory before it is answered: the cubic Hermite between
+/// every two points (what the edge agent executes) sampled no further apart than
+/// `resolution` in any joint between the points, every sample checked by parry. Returns the
+/// first segment that collides and what with.
 #[must_use]
 pub fn first_collision(
     world: &CollisionWorld,
@@ -255,7 +270,7 @@ pub fn first_collision(
             .zip(&b.positions)
             .map(|(x, y)| (x - y).abs())
             .fold(0.0, f64::max);
-        let steps = ((span / resolution).ceil() as usize).max(2) * 2;
+        let steps = ((span / resolution).ceil() as usize).max(1);
         let t = b.time_s - a.time_s;
         let mut q = vec![0.0; a.positions.len()];
         for i in 1..=steps {

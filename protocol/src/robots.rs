@@ -237,6 +237,10 @@ pub enum JointType {
 }
 
 /// One joint, in SI units (rad or m; per second; per second squared).
+/// The jerk limit of every joint is its acceleration limit times this, 1/s: full acceleration
+/// is reached in a tenth of a second.
+pub const JERK_PER_ACCELERATION_PER_S: f64 = 10.0;
+
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct JointSpec {
     /// Joint name.
@@ -408,6 +412,16 @@ impl RobotDescription {
     #[must_use]
     pub fn max_accelerations(&self) -> Vec<f64> {
         self.joints.iter().map(|j| j.max_acceleration).collect()
+    }
+
+    /// Jerk limits in wire order: [`JERK_PER_ACCELERATION_PER_S`] times each acceleration
+    /// limit (the seeds and the manufacturers' sheets give none).
+    #[must_use]
+    pub fn max_jerks(&self) -> Vec<f64> {
+        self.joints
+            .iter()
+            .map(|j| j.max_acceleration * JERK_PER_ACCELERATION_PER_S)
+            .collect()
     }
 
     /// True for robots that move on wheels.

@@ -133,7 +133,8 @@ pub struct MoveArgs {
     /// Read revolute joint values in degrees.
     #[arg(long)]
     degrees: bool,
-    /// Duration of the move, s (default: from the joints' velocity limits, at half speed).
+    /// Duration of the move, s (default: the jerk-limited straight move at half the velocity
+    /// limits).
     #[arg(long)]
     duration_s: Option<f64>,
     /// Trajectory id (default: generated).
@@ -143,6 +144,9 @@ pub struct MoveArgs {
     #[arg(long)]
     wait: bool,
 }
+
+/// The shortest `twinctl move`, s (a move to where the robot is holds it this long).
+const MIN_MOVE_S: f64 = 0.2;
 
 pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
     let state = one_state(ctx, &args.robot).await?;
@@ -155,26 +159,38 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         );
     }
     let goal = goal_from_args(args, &state)?;
-    let duration_s = match args.duration_s {
-        Some(d) if d > 0.0 && d.is_finite() => d,
+    let minimum_duration_s = match args.duration_s {
+        Some(d) if d > 0.0 && d.is_finite() => Some(d),
         Some(d) => bail!("--duration-s {d} must be positive"),
-        None => description
-            .joints
-            .iter()
-            .zip(goal.iter().zip(&state.joints.position))
-            .map(|(j, (g, q))| (g - q).abs() / (0.5 * j.max_velocity))
-            .fold(0.2, f64::max),
+        None => None,
     };
+    // A straight, jerk-limited move from the mirrored joints, at half the velocity limits
+    // unless a duration is asked for.
+    let mut limits = planning::jerk::Limits::of(description);
+    if minimum_duration_s.is_none() {
+        limits.velocity.iter_mut().for_each(|v| *v *= 0.5);
+    }
+    let timed = planning::jerk::straight_move(
+        &state.joints.position,
+        &goal,
+        &limits,
+        Some(minimum_duration_s.unwrap_or(MIN_MOVE_S)),
+    )?;
+    let duration_s = timed.last().map_or(0.0, |p| p.time_s);
     let id = args.id.clone().unwrap_or_else(new_id);
     let traj = JointTrajectory {
         header: CommandHeader::now(ISSUER),
         id: id.clone(),
         joint_names: description.joint_names(),
-        points: vec![TrajectoryPoint {
-            time_from_start_s: duration_s,
-            positions: goal.clone(),
-            velocities: vec![],
-        }],
+        points: timed
+            .iter()
+            .skip(1)
+            .map(|p| TrajectoryPoint {
+                time_from_start_s: p.time_s,
+                positions: p.positions.clone(),
+                velocities: p.velocities.clone(),
+            })
+            .collect(),
     };
     let events = Watch::<Event>::new(ctx, &args.robot, Stream::Events).await?;
     send_command(&ctx.session, &args.robot, &traj.clone().into(), ctx.timeout).await?;
