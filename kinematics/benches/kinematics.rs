@@ -180,7 +180,7 @@ fn main() {
                 case: "wiring7: hierarchical IK (rail optimised)".into(),
                 ours_ns: hier,
                 k_ns: None,
-                note: "scan at 20 mm + golden section to 0.01 mm, all branches at each step".into(),
+                note: "scan at 50 mm, Brent's search from every local minimum to 0.01 mm, all branches at each step (before: scan at 20 mm, golden section from the best: 2.26 ms on 2026-12-12)".into(),
             });
             // The rail optimiser against a brute-force scan of the whole travel at 1 mm.
             let targets = 20;

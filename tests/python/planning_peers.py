@@ -147,6 +147,7 @@ def ompl_plans(p, world):
         if ok:
             sol = ss.getSolutionPath()
             raw = [[sol.getState(i)[j] for j in range(n)] for i in range(sol.getStateCount())]
+        if ok and k < p.get("simplify_first", len(p["problems"])):
             t = time.perf_counter()
             ss.simplifySolution()
             simplify_ms = (time.perf_counter() - t) * 1e3

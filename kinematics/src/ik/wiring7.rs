@@ -7,8 +7,8 @@
 //!    position with the lowest cost and `J_a` its translational Jacobian: the joint motion the
 //!    arm would need to cover the target's offset from the carriage, plus the distance from
 //!    mid-range. A
-//!    coarse scan brackets the minimum; golden-section search refines it ([`RAIL_SCAN_STEP_M`],
-//!    [`RAIL_TOLERANCE_M`]). [`brute_force_rail`] scans at 1 mm for comparison.
+//!    coarse scan brackets the local minima; Brent's search refines each ([`RAIL_SCAN_STEP_M`],
+//!    [`RAIL_TOLERANCE_M`]). `||J_a^+ b||^2` is `b^T (J_a J_a^T)^-1 b` by a 3 x 3 Cholesky. [`brute_force_rail`] scans at 1 mm for comparison.
 //! 2. **Wrist centre.** The wrist axes meet at the origin of frame 4; frame 5's z axis is the
 //!    flange's `-y`, so `p_w = p + d6 y_E` (the seed's `p - d6 R z` is for a flange whose z is
 //!    the last axis; seed 000's table ends with `alpha6 = -pi/2`).
@@ -21,7 +21,7 @@
 //! 5. **Choice.** Among the (up to 8, more with the +-360 degree joints) candidates within the
 //!    limits: `argmin kappa(J(q)) + gamma ||q - q_prev||`, `gamma = 0.5`.
 
-use nalgebra::{DMatrix, Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use protocol::RobotKind;
 
 use super::{choose, planar_2r, shoulder_branches, wrap, IkError, IkSolution};
@@ -33,7 +33,7 @@ pub const LAMBDA: f64 = 0.1;
 /// Weight of the continuity term of the choice (seed 000).
 pub const GAMMA: f64 = 0.5;
 /// Step of the rail scan that brackets the minimum, m.
-pub const RAIL_SCAN_STEP_M: f64 = 0.02;
+pub const RAIL_SCAN_STEP_M: f64 = 0.05;
 /// Width of the bracket at which the golden-section search stops, m.
 pub const RAIL_TOLERANCE_M: f64 = 1e-5;
 
@@ -159,7 +159,6 @@ fn rail_cost(
 ) -> Option<(f64, Vec<f64>)> {
     let candidates = solve_at(a, target, rail, near).ok()?;
     let dy = target.translation.vector.dot(&a.axis) - rail;
-    let offset = DMatrix::from_column_slice(3, 1, (a.axis * dy).as_slice());
     let mut best: Option<(f64, Vec<f64>)> = None;
     // Candidates 360 degrees apart share their Jacobian: one pseudo-inverse per arm posture.
     let mut postures: Vec<(Vec<f64>, f64)> = Vec::new();
@@ -174,11 +173,18 @@ fn rail_cost(
             let Ok(j) = jacobian::jacobian(&a.chain, &q) else {
                 continue;
             };
-            let ja: DMatrix<f64> = j.view((0, 1), (3, 6)).into_owned();
-            let Ok(pinv) = ja.pseudo_inverse(1e-12) else {
-                continue;
+            let ja = j.fixed_view::<3, 6>(0, 1);
+            // ||J+ b||^2 = b^T (J J^T)^-1 b for a full-rank J (3 x 3 Cholesky, no SVD);
+            // the pseudo-inverse only where J J^T is singular.
+            let b = a.axis * dy;
+            let r = if let Some(ch) = (ja * ja.transpose()).cholesky() {
+                b.dot(&ch.solve(&b))
+            } else {
+                let Ok(pinv) = ja.into_owned().pseudo_inverse(1e-12) else {
+                    continue;
+                };
+                (pinv * b).norm_squared()
             };
-            let r = (&pinv * &offset).norm_squared();
             postures.push((key, r));
             r
         };
@@ -195,9 +201,23 @@ fn rail_cost(
     best
 }
 
-/// Rail position minimising the seed's cost by a scan at [`RAIL_SCAN_STEP_M`] and a
-/// golden-section refinement; returns (rail, cost).
+/// Rail position minimising the seed's cost: a scan at [`RAIL_SCAN_STEP_M`] (finer where
+/// that finds no solution) over the rail positions that can reach the target, then Brent's search from every local minimum of the
+/// scan (the cost has one per arm posture family); returns (rail, cost).
 fn optimise_rail(a: &Arm, target: &Isometry3<f64>, near: Option<&[f64]>) -> Option<(f64, f64)> {
+    // A target reachable from a short stretch of rail only can fall between the coarse
+    // samples: then finer scans.
+    [1.0, 0.2, 0.04]
+        .iter()
+        .find_map(|f| optimise_rail_at(a, target, near, RAIL_SCAN_STEP_M * f))
+}
+
+fn optimise_rail_at(
+    a: &Arm,
+    target: &Isometry3<f64>,
+    near: Option<&[f64]>,
+    scan_step: f64,
+) -> Option<(f64, f64)> {
     let reach = a.a2.abs() + a.a3.abs() + a.d4.abs() + a.d6.abs();
     let py = target.translation.vector.dot(&a.axis);
     let lo = (py - reach).max(a.rail.0);
@@ -205,24 +225,33 @@ fn optimise_rail(a: &Arm, target: &Isometry3<f64>, near: Option<&[f64]>) -> Opti
     if lo > hi {
         return None;
     }
-    let steps = ((hi - lo) / RAIL_SCAN_STEP_M).ceil().max(1.0) as usize;
+    let steps = ((hi - lo) / scan_step).ceil().max(1.0) as usize;
+    let step = (hi - lo) / steps as f64;
+    let scan: Vec<(f64, f64)> = (0..=steps)
+        .map(|k| {
+            let x = lo + step * k as f64;
+            (
+                x,
+                rail_cost(a, target, x, near).map_or(f64::INFINITY, |(c, _)| c),
+            )
+        })
+        .collect();
+    let f = |x: f64| rail_cost(a, target, x, near).map_or(f64::INFINITY, |(c, _)| c);
     let mut best: Option<(f64, f64)> = None;
-    for k in 0..=steps {
-        let x = lo + (hi - lo) * k as f64 / steps as f64;
-        if let Some((c, _)) = rail_cost(a, target, x, near) {
-            if best.is_none_or(|(_, bc)| c < bc) {
-                best = Some((x, c));
-            }
+    for (k, &(x0, c0)) in scan.iter().enumerate() {
+        let left = k.checked_sub(1).map_or(f64::INFINITY, |i| scan[i].1);
+        let right = scan.get(k + 1).map_or(f64::INFINITY, |s| s.1);
+        if !c0.is_finite() || c0 > left || c0 > right {
+            continue;
+        }
+        let (l, h) = ((x0 - step).max(lo), (x0 + step).min(hi));
+        let (xr, cr) = crate::optimize::brent(f, l, h, RAIL_TOLERANCE_M);
+        let (x, c) = if cr <= c0 { (xr, cr) } else { (x0, c0) };
+        if best.is_none_or(|(_, bc)| c < bc) {
+            best = Some((x, c));
         }
     }
-    let (x0, c0) = best?;
-    let (l, h) = (
-        (x0 - RAIL_SCAN_STEP_M).max(lo),
-        (x0 + RAIL_SCAN_STEP_M).min(hi),
-    );
-    let f = |x: f64| rail_cost(a, target, x, near).map_or(f64::INFINITY, |(c, _)| c);
-    let (xr, cr) = crate::optimize::golden_section(f, l, h, RAIL_TOLERANCE_M);
-    Some(if cr <= c0 { (xr, cr) } else { (x0, c0) })
+    best
 }
 
 /// The rail position and cost found by scanning the whole travel at 1 mm (for comparison with

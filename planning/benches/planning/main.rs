@@ -1,7 +1,8 @@
-//! Planning benchmark: our `RRTConnect` (alone and with post-processing) next to the `rrt`
-//! crate's `dual_rrt_connect` on the same problems with the same collision function, in the
-//! same run: the seed 002 scenario (12 sequential trials, 20 seeds each) and random
-//! collision-free start/goal pairs per arm in its cell.
+//! Planning benchmark, one run: our `RRTConnect` (alone and with post-processing, on the exact
+//! world and on the sphere lanes) next to the `rrt` crate's `dual_rrt_connect` on the seed 002
+//! scenario (12 sequential trials, 20 seeds each) and random free pairs per arm; one
+//! configuration's check three ways; the wiring task's IK per segment; and ours next to OMPL
+//! and roboplan (`side_by_side.rs`) on the same shapes, cells and problems.
 //!
 //! `cargo bench -p planning [-- --pairs N]` prints a table and writes
 //! `bench-results/planning.md` with the machine. The `rrt` crate checks only the nodes it
@@ -267,10 +268,72 @@ fn ours_and_rrt(md: &mut String, pairs: usize) {
     }
     let _ = writeln!(
         *md,
-        "\nSame collision function (`CollisionWorld::check`), step 0.5 and 20,000 iterations for both \
-         planners; ours checks every edge at 0.02, the rrt crate only its nodes (its paths are \
-         re-checked here at 0.02 and count as failures when they cross an obstacle)."
+        "\nStep 0.5 and 20,000 iterations for every planner. Ours runs on the exact world \
+         (`CollisionWorld::check`) and on its sphere lanes (`SphereWorld`: the same answers, most \
+         without parry), checking every edge at 0.02; the post-processed rows include the \
+         jerk-limited timing and the exact re-check of the timed trajectory. The rrt crate uses \
+         the exact check on its nodes only (its paths are re-checked here at 0.02 and count as \
+         failures when they cross an obstacle)."
     );
+}
+
+/// The wiring task's IK per segment of the example blueprint: the coordinated rail by the
+/// warm-started search (the default) and by the window scan it replaced, and the seed's
+/// per-point rail optimum, in one run.
+fn wiring_ik(md: &mut String) {
+    use planning::wiring::ik::{solve_path_with, Policy, Search};
+    let bp = planning::wiring::blueprint::parse(include_str!(
+        "../../../deploy/blueprints/harness-a.toml"
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    let _ = writeln!(
+        md,
+        "\n## The wiring task's IK per segment\n\nThe example blueprint's segments, solved from the end of the previous one; median of 5 runs per row.\n\n| segment | points | rail search | IK ms per segment | interruptions | arm joint displacement rad | rail displacement m |\n|---|---:|---|---:|---:|---:|---:|"
+    );
+    let mut q = RobotKind::Wiring7.description().home();
+    for seg in &bp.segments {
+        let path = planning::wiring::path::segment_path(&bp, seg).unwrap_or_else(|e| panic!("{e}"));
+        let mut last = None;
+        for (name, policy, search) in [
+            (
+                "coordinated, warm-started (ours)",
+                Policy::Coordinated,
+                Search::Warm,
+            ),
+            (
+                "coordinated, window scan (before)",
+                Policy::Coordinated,
+                Search::Scan,
+            ),
+            (
+                "the seed's optimum per point",
+                Policy::PerPoint,
+                Search::Warm,
+            ),
+        ] {
+            let mut runs: Vec<_> = (0..5)
+                .map(|_| solve_path_with(&path, &q, policy, search))
+                .collect();
+            runs.sort_by(|a, b| a.solve_ms.total_cmp(&b.solve_ms));
+            let r = &runs[2];
+            let _ = writeln!(
+                md,
+                "| {} | {} | {name} | {:.1} | {} | {:.3} | {:.4} |",
+                seg.id,
+                path.points.len(),
+                r.solve_ms,
+                r.interruptions,
+                r.arm_displacement_rad,
+                r.rail_displacement_m
+            );
+            if policy == Policy::Coordinated && search == Search::Warm {
+                last = r.q.last().cloned().flatten();
+            }
+        }
+        if let Some(l) = last {
+            q = l;
+        }
+    }
 }
 
 fn main() {
@@ -291,6 +354,7 @@ fn main() {
     if !args.iter().any(|a| a == "--peers-only") {
         ours_and_rrt(&mut md, pairs);
         checks(&mut md);
+        wiring_ik(&mut md);
     }
     side_by_side::run(&mut md, pairs);
     println!("\n{md}");

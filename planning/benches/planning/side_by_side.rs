@@ -24,6 +24,9 @@ use serde_json::Value;
 
 use planning::peers::SAMPLE_RESOLUTION;
 
+/// OMPL simplifies the paths of the first this many problems of a set only.
+const SIMPLIFY_FIRST: usize = 100;
+
 fn length(path: &[Vec<f64>]) -> f64 {
     path.windows(2)
         .map(|w| {
@@ -345,14 +348,10 @@ pub fn run(md: &mut String, pairs: usize) {
             SphereWorld::new(w.clone(), SphereParams::default()).unwrap_or_else(|e| panic!("{e}"));
         let mut cols: Vec<Column> = (0..5).map(|_| Column::default()).collect();
         let dense = ours(&set, &fast, &mut cols);
-        let answer = run_peers(&planning::peers::problem(
-            set.kind,
-            &set.scene,
-            &w,
-            &set.problems,
-            &dense,
-            &pkg,
-        ));
+        let mut doc =
+            planning::peers::problem(set.kind, &set.scene, &w, &set.problems, &dense, &pkg);
+        doc["simplify_first"] = SIMPLIFY_FIRST.into();
+        let answer = run_peers(&doc);
         for (k, o) in answer["ours_under_coal"]
             .as_array()
             .into_iter()
@@ -404,7 +403,7 @@ pub fn run(md: &mut String, pairs: usize) {
             "ours: RRTConnect, sphere lanes",
             "ours: + shortcut, smoothing, timing, exact re-check",
             "OMPL 2.0: RRTConnect, coal",
-            "OMPL 2.0: RRTConnect + simplifySolution, coal",
+            "OMPL 2.0: RRTConnect + simplifySolution (first 100 problems), coal",
             "roboplan 0.7: RRT (connect), coal",
         ];
         for (c, name) in cols.iter_mut().zip(names) {

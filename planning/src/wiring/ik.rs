@@ -147,22 +147,98 @@ fn coordinated(chain: &Chain, target: &nalgebra::Isometry3<f64>, prev: &[f64]) -
     at_rail(chain, target, if c < bc { x } else { bx }, prev)
 }
 
+/// The candidate at `rail` nearest to `reference` in joint space (the same branch as
+/// `reference` when the rail moves a little: no Jacobian, no conditioning).
+fn tracked(target: &nalgebra::Isometry3<f64>, rail: f64, reference: &[f64]) -> Option<Vec<f64>> {
+    let c = wiring7::solve_at_rail(target, rail, Some(reference)).ok()?;
+    c.into_iter()
+        .min_by(|a, b| distance(a, reference).total_cmp(&distance(b, reference)))
+}
+
+/// The warm-started coordinated step: the rail predicted from the previous step's motion, the
+/// previous configuration's branch there, then Brent's search of the rail in a
+/// bracket around the prediction (widened while the minimum sits at its edge) on that branch
+/// only, and the seed's choice again at the rail found. `None` when the branch changes on the
+/// way or the search leaves the window: the caller falls back to [`coordinated`].
+fn coordinated_warm(
+    chain: &Chain,
+    target: &nalgebra::Isometry3<f64>,
+    prev: &[f64],
+    rail_step: f64,
+) -> Option<Vec<f64>> {
+    let (lo, hi) = (
+        (prev[0] - RAIL_WINDOW_M).max(0.0),
+        (prev[0] + RAIL_WINDOW_M).min(4.4),
+    );
+    let predicted = (prev[0] + rail_step).clamp(lo, hi);
+    // The branch of the previous configuration (continuity), found without conditioning.
+    let reference = tracked(target, predicted, prev)?;
+    let cost =
+        |x: f64| tracked(target, x, &reference).map_or(f64::INFINITY, |q| distance(&q, prev));
+    let mut half = WARM_BRACKET_M;
+    let rail = loop {
+        let (l, h) = ((predicted - half).max(lo), (predicted + half).min(hi));
+        let (x, _) = kinematics::optimize::brent(cost, l, h, 1e-5);
+        let at_edge = (x - l < 2e-5 && l > lo) || (h - x < 2e-5 && h < hi);
+        if !at_edge {
+            break x;
+        }
+        if half >= RAIL_WINDOW_M {
+            return None;
+        }
+        half *= 4.0;
+    };
+    let q = at_rail(chain, target, rail, prev)?;
+    // The seed's choice at the rail found must be the branch searched on.
+    (distance(&q, &reference) < JUMP_RAD).then_some(q)
+}
+
+/// Half-width of the warm-started rail bracket around the predicted rail, m.
+pub const WARM_BRACKET_M: f64 = 0.002;
+
+/// How the coordinated policy searches the rail at each point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Search {
+    /// Warm-started on the previous step's rail motion, on one branch (the default).
+    Warm,
+    /// A scan of the whole window, the seed's choice at every rail evaluated (the reference
+    /// the warm search is measured against).
+    Scan,
+}
+
 /// Solves every point of `path` from configuration `start` with `policy`.
 #[must_use]
 pub fn solve_path(path: &SegmentPath, start: &[f64], policy: Policy) -> JointPath {
+    solve_path_with(path, start, policy, Search::Warm)
+}
+
+/// [`solve_path`] with the coordinated policy's rail search chosen.
+#[must_use]
+pub fn solve_path_with(
+    path: &SegmentPath,
+    start: &[f64],
+    policy: Policy,
+    search: Search,
+) -> JointPath {
     let t0 = Instant::now();
     let chain = Chain::of(protocol::RobotKind::Wiring7).ok();
     let mut prev = start.to_vec();
     let mut fixed_rail = None;
     let mut q = Vec::with_capacity(path.points.len());
     let (mut interruptions, mut arm, mut rail) = (0, 0.0, 0.0);
+    let mut rail_step = 0.0;
     for (k, p) in path.points.iter().enumerate() {
         let sol = match (policy, k, &chain) {
             (_, _, None) => None,
             (_, 0, _) | (Policy::PerPoint, _, _) => wiring7::solve(&p.flange, Some(&prev))
                 .ok()
                 .map(|s| s.joints),
-            (Policy::Coordinated, _, Some(c)) => coordinated(c, &p.flange, &prev).or_else(|| {
+            (Policy::Coordinated, _, Some(c)) => match search {
+                Search::Warm => coordinated_warm(c, &p.flange, &prev, rail_step),
+                Search::Scan => None,
+            }
+            .or_else(|| coordinated(c, &p.flange, &prev))
+            .or_else(|| {
                 wiring7::solve(&p.flange, Some(&prev))
                     .ok()
                     .map(|s| s.joints)
@@ -181,6 +257,7 @@ pub fn solve_path(path: &SegmentPath, start: &[f64], policy: Policy) -> JointPat
                     interruptions += 1;
                 }
                 rail += (s[0] - prev[0]).abs();
+                rail_step = if k > 0 { s[0] - prev[0] } else { 0.0 };
                 arm += s[1..]
                     .iter()
                     .zip(&prev[1..])
@@ -258,6 +335,28 @@ mod example {
         for s in &bp.segments {
             let p = segment_path(&bp, s).unwrap();
             let ours = solve_path(&p, &q, Policy::Coordinated);
+            let scan = solve_path_with(&p, &q, Policy::Coordinated, Search::Scan);
+            eprintln!(
+                "{}: warm search {:.0} ms, scan {:.0} ms ({:.1}x); arm {:.3} vs {:.3} rad, rail {:.4} vs {:.4} m",
+                s.id,
+                ours.solve_ms,
+                scan.solve_ms,
+                scan.solve_ms / ours.solve_ms,
+                ours.arm_displacement_rad,
+                scan.arm_displacement_rad,
+                ours.rail_displacement_m,
+                scan.rail_displacement_m
+            );
+            // The warm search finds what the scan finds, to a hair.
+            assert!(scan.complete());
+            assert!(
+                (ours.arm_displacement_rad - scan.arm_displacement_rad).abs()
+                    < 0.02 * scan.arm_displacement_rad,
+                "{}: arm motion {} vs {}",
+                s.id,
+                ours.arm_displacement_rad,
+                scan.arm_displacement_rad
+            );
             let fixed = solve_path(&p, &q, Policy::FixedRail);
             eprintln!(
                 "{}: {} points, ours {} interruptions {:.2} rad {:.3} m {:.0} ms; fixed {} interruptions {:.2} rad",
