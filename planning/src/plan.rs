@@ -121,6 +121,9 @@ fn goal_joints<C: Checker + ?Sized>(
     }
 }
 
+/// The final check samples the timed trajectory this many times finer than the edges.
+pub const RECHECK_FINER: f64 = 4.0;
+
 /// Plans from `start` to `goal` for `kind` on the collision model `world` (the exact world
 /// or its sphere lanes); the timed trajectory is re-checked on the exact world before it is
 /// returned.
@@ -136,19 +139,39 @@ pub fn plan<C: Checker + ?Sized>(
         return Err(PipelineError::NotAnArm(kind));
     }
     let limits = d.limits();
-    let t0 = Instant::now();
     let goal_q = goal_joints(world, kind, start, goal)?;
-    let raw = rrt_connect(world, &limits, start, &goal_q, o)?;
-    let planning_time_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let t1 = Instant::now();
-    let short = shortcut(world, &raw.waypoints, o.edge_resolution, 50, o.seed);
-    let timed = time_parameterize_jerk(world, &short, &Limits::of(d), o.edge_resolution)?;
-    let post_time_ms = t1.elapsed().as_secs_f64() * 1e3;
-    let t2 = Instant::now();
-    if let Some((segment, collision)) = first_collision(world.exact(), &timed, o.edge_resolution) {
-        return Err(PipelineError::RecheckFailed { segment, collision });
-    }
-    let check_time_ms = t2.elapsed().as_secs_f64() * 1e3;
+    let (mut planning_time_ms, mut post_time_ms, mut check_time_ms) = (0.0, 0.0, 0.0);
+    // A path checked every `edge_resolution` can still graze an obstacle between two
+    // samples: the timed trajectory is checked on parry at that resolution and on the
+    // collision model four times finer; if it fails, the whole pipeline runs again at the
+    // finer resolution once.
+    let mut attempt = o.clone();
+    let (raw, short, timed) = loop {
+        let t0 = Instant::now();
+        let raw = rrt_connect(world, &limits, start, &goal_q, &attempt)?;
+        planning_time_ms += t0.elapsed().as_secs_f64() * 1e3;
+        let t1 = Instant::now();
+        let short = shortcut(
+            world,
+            &raw.waypoints,
+            attempt.edge_resolution,
+            50,
+            attempt.seed,
+        );
+        let timed = time_parameterize_jerk(world, &short, &Limits::of(d), attempt.edge_resolution)?;
+        post_time_ms += t1.elapsed().as_secs_f64() * 1e3;
+        let t2 = Instant::now();
+        let hit = first_collision(world.exact(), &timed, attempt.edge_resolution)
+            .or_else(|| first_collision(world, &timed, attempt.edge_resolution / RECHECK_FINER));
+        check_time_ms += t2.elapsed().as_secs_f64() * 1e3;
+        match hit {
+            None => break (raw, short, timed),
+            Some((segment, collision)) if attempt.edge_resolution < o.edge_resolution => {
+                return Err(PipelineError::RecheckFailed { segment, collision });
+            }
+            Some(_) => attempt.edge_resolution = o.edge_resolution / RECHECK_FINER,
+        }
+    };
     let path_length = short
         .windows(2)
         .map(|w| {

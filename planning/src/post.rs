@@ -16,7 +16,7 @@ use rand::{Rng, SeedableRng};
 use kinematics::spline::hermite;
 
 use crate::checker::Checker;
-use crate::collision::{Collision, CollisionWorld};
+use crate::collision::Collision;
 use crate::rrt::bisection_order;
 
 /// Removes waypoints: random shortcuts (`attempts`, seeded) and then a greedy pass, every
@@ -257,8 +257,8 @@ fn spline_free<C: Checker + ?Sized>(
 /// `resolution` in any joint between the points, every sample checked by parry. Returns the
 /// first segment that collides and what with.
 #[must_use]
-pub fn first_collision(
-    world: &CollisionWorld,
+pub fn first_collision<C: Checker + ?Sized>(
+    world: &C,
     timed: &[TimedPoint],
     resolution: f64,
 ) -> Option<(usize, Collision)> {
@@ -297,6 +297,7 @@ pub fn first_collision(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::collision::CollisionWorld;
     use crate::rrt::{edge_free, rrt_connect, RrtOptions};
     use protocol::RobotKind;
 

@@ -379,6 +379,11 @@ pub fn run(md: &mut String, pairs: usize) {
                 (2usize, 0.0, &r.raw),
                 (3, r.simplify_ms.unwrap_or(0.0), &r.path),
             ] {
+                // OMPL simplifies the paths of the first problems only (its Python checks make
+                // that seconds per wiring path).
+                if ci == 3 && r.ok && r.simplify_ms.is_none() {
+                    continue;
+                }
                 let c = &mut cols[ci];
                 c.n += 1;
                 c.times_ms.push(r.time_ms + extra);
