@@ -154,3 +154,23 @@ pub fn problem(
         "time_budget_s": 5.0,
     })
 }
+
+/// A planned trajectory (from `start` at rest) sampled by [`spline_samples`].
+#[must_use]
+pub fn trajectory_samples(
+    start: &[f64],
+    t: &protocol::messages::command::JointTrajectory,
+) -> Vec<Vec<f64>> {
+    let points: Vec<(Vec<f64>, Vec<f64>, f64)> = t
+        .points
+        .iter()
+        .map(|x| {
+            (
+                x.positions.clone(),
+                x.velocities.clone(),
+                x.time_from_start_s,
+            )
+        })
+        .collect();
+    spline_samples(start, &points)
+}

@@ -121,6 +121,20 @@ fn goal_joints<C: Checker + ?Sized>(
     }
 }
 
+/// The joint-space length of a path (sum of its segments' Euclidean lengths).
+#[must_use]
+pub fn path_length(path: &[Vec<f64>]) -> f64 {
+    path.windows(2)
+        .map(|w| {
+            w[0].iter()
+                .zip(&w[1])
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .sum()
+}
+
 /// The final check samples the timed trajectory this many times finer than the edges.
 pub const RECHECK_FINER: f64 = 4.0;
 
@@ -172,16 +186,7 @@ pub fn plan<C: Checker + ?Sized>(
             Some(_) => attempt.edge_resolution = o.edge_resolution / RECHECK_FINER,
         }
     };
-    let path_length = short
-        .windows(2)
-        .map(|w| {
-            w[0].iter()
-                .zip(&w[1])
-                .map(|(a, b)| (a - b) * (a - b))
-                .sum::<f64>()
-                .sqrt()
-        })
-        .sum();
+    let path_length = path_length(&short);
     let duration_s = timed.last().map_or(0.0, |p| p.time_s);
     // The first point is the start itself (time 0): the trajectory begins where the robot is.
     let points = timed

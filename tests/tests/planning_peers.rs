@@ -52,19 +52,7 @@ fn planned_trajectories_are_collision_free_under_coal() {
                 };
                 let p = plan(&fast, kind, a, &Goal::Joints(b.clone()), &o)
                     .unwrap_or_else(|e| panic!("{kind}: problem {i}: {e}"));
-                let points: Vec<(Vec<f64>, Vec<f64>, f64)> = p
-                    .trajectory
-                    .points
-                    .iter()
-                    .map(|x| {
-                        (
-                            x.positions.clone(),
-                            x.velocities.clone(),
-                            x.time_from_start_s,
-                        )
-                    })
-                    .collect();
-                planning::peers::spline_samples(a, &points)
+                planning::peers::trajectory_samples(a, &p.trajectory)
             })
             .collect();
         let doc = planning::peers::problem(kind, &scene, &world, &problems, &samples, &pkg);

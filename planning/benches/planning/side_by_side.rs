@@ -27,18 +27,6 @@ use planning::peers::SAMPLE_RESOLUTION;
 /// OMPL simplifies the paths of the first this many problems of a set only.
 const SIMPLIFY_FIRST: usize = 100;
 
-fn length(path: &[Vec<f64>]) -> f64 {
-    path.windows(2)
-        .map(|w| {
-            w[0].iter()
-                .zip(&w[1])
-                .map(|(a, b)| (a - b) * (a - b))
-                .sum::<f64>()
-                .sqrt()
-        })
-        .sum()
-}
-
 /// One set of problems in one cell.
 struct Set {
     name: String,
@@ -266,7 +254,7 @@ fn ours(set: &Set, fast: &SphereWorld, cols: &mut [Column]) -> Vec<Vec<Vec<f64>>
         c.n += 1;
         if let Ok(p) = &r {
             c.solved += 1;
-            c.lengths.push(length(&p.waypoints));
+            c.lengths.push(planning::plan::path_length(&p.waypoints));
         }
         let t = Instant::now();
         let r = plan(fast, set.kind, a, &Goal::Joints(b.clone()), &o);
@@ -276,20 +264,8 @@ fn ours(set: &Set, fast: &SphereWorld, cols: &mut [Column]) -> Vec<Vec<Vec<f64>>
         match r {
             Ok(p) => {
                 c.solved += 1;
-                let pts: Vec<(Vec<f64>, Vec<f64>, f64)> = p
-                    .trajectory
-                    .points
-                    .iter()
-                    .map(|x| {
-                        (
-                            x.positions.clone(),
-                            x.velocities.clone(),
-                            x.time_from_start_s,
-                        )
-                    })
-                    .collect();
                 c.lengths.push(p.stats.path_length);
-                dense.push(planning::peers::spline_samples(a, &pts));
+                dense.push(planning::peers::trajectory_samples(a, &p.trajectory));
             }
             Err(_) => dense.push(Vec::new()),
         }
@@ -389,7 +365,7 @@ pub fn run(md: &mut String, pairs: usize) {
                 c.times_ms.push(r.time_ms + extra);
                 if r.ok {
                     c.solved += 1;
-                    c.lengths.push(length(p));
+                    c.lengths.push(planning::plan::path_length(p));
                     c.bad += usize::from(ours_collide(p));
                 }
             }
@@ -400,7 +376,7 @@ pub fn run(md: &mut String, pairs: usize) {
             c.times_ms.push(r.time_ms);
             if r.ok {
                 c.solved += 1;
-                c.lengths.push(length(&r.path));
+                c.lengths.push(planning::plan::path_length(&r.path));
                 c.bad += usize::from(ours_collide(&r.path));
             }
         }
