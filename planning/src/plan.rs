@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use kinematics::ik::{self, IkError};
 use nalgebra::Isometry3;
-use protocol::messages::command::{CommandHeader, JointTrajectory, TrajectoryPoint};
+use protocol::messages::command::{CommandHeader, JointTrajectory};
 use protocol::messages::twin::PlanStats;
 use protocol::RobotKind;
 
@@ -188,16 +188,7 @@ pub fn plan<C: Checker + ?Sized>(
     };
     let path_length = path_length(&short);
     let duration_s = timed.last().map_or(0.0, |p| p.time_s);
-    // The first point is the start itself (time 0): the trajectory begins where the robot is.
-    let points = timed
-        .iter()
-        .skip(1)
-        .map(|p| TrajectoryPoint {
-            time_from_start_s: p.time_s,
-            positions: p.positions.clone(),
-            velocities: p.velocities.clone(),
-        })
-        .collect();
+    let points = crate::post::trajectory_points(&timed);
     Ok(Planned {
         trajectory: JointTrajectory {
             header: CommandHeader::now("twin-core"),

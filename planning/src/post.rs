@@ -85,6 +85,23 @@ fn peaks(p0: f64, p1: f64, v0: f64, v1: f64, t: f64) -> (f64, f64) {
     (vmax, acc(0.0).abs().max(acc(1.0).abs()))
 }
 
+/// The protocol's trajectory points of a timed path, its first point (the start, at time 0)
+/// left out: a trajectory begins where the robot is.
+#[must_use]
+pub fn trajectory_points(
+    timed: &[TimedPoint],
+) -> Vec<protocol::messages::command::TrajectoryPoint> {
+    timed
+        .iter()
+        .skip(1)
+        .map(|p| protocol::messages::command::TrajectoryPoint {
+            time_from_start_s: p.time_s,
+            positions: p.positions.clone(),
+            velocities: p.velocities.clone(),
+        })
+        .collect()
+}
+
 /// Velocities through the waypoints of a path: at each interior waypoint the mean of the
 /// neighbouring segments' slopes (by a provisional time per segment within the limits),
 /// clamped to the velocity limit, zero where the path turns back in a joint and at both

@@ -129,16 +129,22 @@ impl Tree {
     }
 }
 
-/// True if the straight edge from `a` to `b` is collision-free (both ends excluded: they are
-/// checked when added).
+/// Steps of the straight edge from `a` to `b`: no joint moves more than `resolution` per step.
 #[must_use]
-pub fn edge_free(world: &CollisionWorld, a: &[f64], b: &[f64], resolution: f64) -> bool {
+pub fn edge_steps(a: &[f64], b: &[f64], resolution: f64) -> usize {
     let span = a
         .iter()
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max);
-    let steps = (span / resolution).ceil() as usize;
+    (span / resolution).ceil() as usize
+}
+
+/// True if the straight edge from `a` to `b` is collision-free (both ends excluded: they are
+/// checked when added).
+#[must_use]
+pub fn edge_free(world: &CollisionWorld, a: &[f64], b: &[f64], resolution: f64) -> bool {
+    let steps = edge_steps(a, b, resolution);
     let mut q = vec![0.0; a.len()];
     bisection_order(steps).all(|k| {
         let s = k as f64 / steps as f64;

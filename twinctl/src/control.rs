@@ -9,8 +9,7 @@ use anyhow::{bail, Context};
 use meshlink::publish::send_command;
 use protocol::keys;
 use protocol::messages::command::{
-    CommandHeader, EStop, GripperCommand, JointTrajectory, ModeCommand, TrajectoryPoint,
-    TwistCommand,
+    CommandHeader, EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
 };
 use protocol::messages::telemetry::{ControllerMode, ControllerStatus, Event, Stream};
 use protocol::robots::JointType;
@@ -182,15 +181,7 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         header: CommandHeader::now(ISSUER),
         id: id.clone(),
         joint_names: description.joint_names(),
-        points: timed
-            .iter()
-            .skip(1)
-            .map(|p| TrajectoryPoint {
-                time_from_start_s: p.time_s,
-                positions: p.positions.clone(),
-                velocities: p.velocities.clone(),
-            })
-            .collect(),
+        points: planning::post::trajectory_points(&timed),
     };
     let events = Watch::<Event>::new(ctx, &args.robot, Stream::Events).await?;
     send_command(&ctx.session, &args.robot, &traj.clone().into(), ctx.timeout).await?;

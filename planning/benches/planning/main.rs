@@ -39,13 +39,7 @@ impl Stats {
     }
     fn row(&mut self) -> String {
         self.times_ms.sort_by(f64::total_cmp);
-        let q = |p: f64| {
-            if self.times_ms.is_empty() {
-                f64::NAN
-            } else {
-                self.times_ms[((self.times_ms.len() - 1) as f64 * p).round() as usize]
-            }
-        };
+        let q = |p: f64| quantile(&self.times_ms, p);
         format!(
             "{:.3} | {:.3} | {:.3} | {}/{} ({:.1} %)",
             q(0.5),
@@ -55,6 +49,15 @@ impl Stats {
             self.n,
             100.0 * self.ok as f64 / self.n.max(1) as f64
         )
+    }
+}
+
+/// The `p` quantile of sorted values (NaN for none).
+fn quantile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        f64::NAN
+    } else {
+        sorted[((sorted.len() - 1) as f64 * p).round() as usize]
     }
 }
 

@@ -48,13 +48,7 @@ struct Column {
 impl Column {
     fn row(&mut self, set: &str, planner: &str) -> String {
         self.times_ms.sort_by(f64::total_cmp);
-        let q = |p: f64| {
-            if self.times_ms.is_empty() {
-                f64::NAN
-            } else {
-                self.times_ms[((self.times_ms.len() - 1) as f64 * p).round() as usize]
-            }
-        };
+        let q = |p: f64| super::quantile(&self.times_ms, p);
         let mean_len = if self.lengths.is_empty() {
             "-".to_owned()
         } else {

@@ -759,12 +759,7 @@ impl SphereWorld {
     /// [`crate::rrt::edge_free`], taken eight at a time spread over the whole edge.
     #[must_use]
     pub fn motion_free(&self, a: &[f64], b: &[f64], resolution: f64, with_end: bool) -> bool {
-        let span = a
-            .iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max);
-        let steps = (span / resolution).ceil() as usize;
+        let steps = crate::rrt::edge_steps(a, b, resolution);
         // Sample k of 0..n is at k+1 steps (the last one is `b` when `with_end`).
         let n = steps.saturating_sub(1) + usize::from(with_end);
         if n == 0 {
