@@ -31,6 +31,7 @@
 //! stated as measured).
 
 mod lanes;
+mod model;
 mod world;
 
 pub use world::{EdgeStats, SphereWorld};
