@@ -12,6 +12,7 @@ use rand::{Rng, SeedableRng};
 use serde_json::{json, Value};
 
 use crate::collision::CollisionWorld;
+use crate::post::{segment_samples, TimedPoint};
 use crate::rrt::RrtOptions;
 use crate::scene::{Placed, ShapeDoc};
 
@@ -69,31 +70,17 @@ pub fn shapes_json(w: &CollisionWorld) -> Vec<Value> {
         .collect()
 }
 
-/// Samples of a timed trajectory (start at rest, then the points) along its splines.
+/// Samples of a timed trajectory along its splines, every [`SAMPLE_RESOLUTION`] at most and
+/// at least two per segment, its first point first.
 #[must_use]
-pub fn spline_samples(start: &[f64], points: &[(Vec<f64>, Vec<f64>, f64)]) -> Vec<Vec<f64>> {
-    let mut out = vec![start.to_vec()];
-    let mut prev = (start.to_vec(), vec![0.0; start.len()], 0.0);
-    for p in points {
-        let span = prev
-            .0
-            .iter()
-            .zip(&p.0)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
-        let steps = ((span / SAMPLE_RESOLUTION).ceil() as usize).max(2);
-        let h = p.2 - prev.2;
-        for i in 1..=steps {
-            let s = i as f64 / steps as f64;
-            out.push(
-                (0..start.len())
-                    .map(|j| {
-                        kinematics::spline::hermite(prev.0[j], p.0[j], prev.1[j], p.1[j], h, s).0
-                    })
-                    .collect(),
-            );
-        }
-        prev = p.clone();
+pub fn spline_samples(timed: &[TimedPoint]) -> Vec<Vec<f64>> {
+    let mut out: Vec<Vec<f64>> = timed
+        .first()
+        .map(|p| p.positions.clone())
+        .into_iter()
+        .collect();
+    for w in timed.windows(2) {
+        out.extend(segment_samples(&w[0], &w[1], SAMPLE_RESOLUTION, 2));
     }
     out
 }
@@ -161,16 +148,17 @@ pub fn trajectory_samples(
     start: &[f64],
     t: &protocol::messages::command::JointTrajectory,
 ) -> Vec<Vec<f64>> {
-    let points: Vec<(Vec<f64>, Vec<f64>, f64)> = t
-        .points
-        .iter()
-        .map(|x| {
-            (
-                x.positions.clone(),
-                x.velocities.clone(),
-                x.time_from_start_s,
-            )
-        })
+    let rest = TimedPoint {
+        time_s: 0.0,
+        positions: start.to_vec(),
+        velocities: vec![0.0; start.len()],
+    };
+    let timed: Vec<TimedPoint> = std::iter::once(rest)
+        .chain(t.points.iter().map(|x| TimedPoint {
+            time_s: x.time_from_start_s,
+            positions: x.positions.clone(),
+            velocities: x.velocities.clone(),
+        }))
         .collect();
-    spline_samples(start, &points)
+    spline_samples(&timed)
 }

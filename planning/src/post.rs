@@ -269,31 +269,42 @@ fn spline_free<C: Checker + ?Sized>(
     })
 }
 
-/// The exact re-check of a timed trajectory before it is answered: the cubic Hermite between
-/// every two points (what the edge agent executes) sampled no further apart than
-/// `resolution` in any joint between the points, every sample checked by parry. Returns the
-/// first segment that collides and what with.
+/// The re-check of a timed trajectory before it is answered: the cubic Hermite between every
+/// two points sampled by [`segment_samples`], every sample checked by `world` (the exact world
+/// for the parry re-check). Returns the first segment that collides and what with.
 #[must_use]
 pub fn first_collision<C: Checker + ?Sized>(
     world: &C,
     timed: &[TimedPoint],
     resolution: f64,
 ) -> Option<(usize, Collision)> {
-    for (k, w) in timed.windows(2).enumerate() {
-        let (a, b) = (&w[0], &w[1]);
-        let span = a
-            .positions
-            .iter()
-            .zip(&b.positions)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max);
-        let steps = ((span / resolution).ceil() as usize).max(1);
-        let t = b.time_s - a.time_s;
-        let mut q = vec![0.0; a.positions.len()];
-        for i in 1..=steps {
-            let s = i as f64 / steps as f64;
-            for (j, v) in q.iter_mut().enumerate() {
-                *v = hermite(
+    timed.windows(2).enumerate().find_map(|(k, w)| {
+        segment_samples(&w[0], &w[1], resolution, 1).find_map(|q| world.check(&q).map(|c| (k, c)))
+    })
+}
+
+/// The cubic Hermite between two timed points (what the edge agent executes) sampled no
+/// further apart than `resolution` in any joint between the points, in at least
+/// `steps_at_least` steps: the end included, the start not.
+pub fn segment_samples<'a>(
+    a: &'a TimedPoint,
+    b: &'a TimedPoint,
+    resolution: f64,
+    steps_at_least: usize,
+) -> impl Iterator<Item = Vec<f64>> + 'a {
+    let span = a
+        .positions
+        .iter()
+        .zip(&b.positions)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    let steps = ((span / resolution).ceil() as usize).max(steps_at_least);
+    let t = b.time_s - a.time_s;
+    (1..=steps).map(move |i| {
+        let s = i as f64 / steps as f64;
+        (0..a.positions.len())
+            .map(|j| {
+                hermite(
                     a.positions[j],
                     b.positions[j],
                     a.velocities[j],
@@ -301,14 +312,10 @@ pub fn first_collision<C: Checker + ?Sized>(
                     t,
                     s,
                 )
-                .0;
-            }
-            if let Some(c) = world.check(&q) {
-                return Some((k, c));
-            }
-        }
-    }
-    None
+                .0
+            })
+            .collect()
+    })
 }
 
 #[cfg(test)]
