@@ -176,11 +176,23 @@ fn main() {
             let hier = ns_per_call(3, |i| {
                 black_box(wiring7::solve(&poses[i % n], None).ok());
             });
+            let before = ns_per_call(3, |i| {
+                black_box(wiring7::solve_reference(&poses[i % n], None).ok());
+            });
             rows.push(Row {
                 case: "wiring7: hierarchical IK (rail optimised)".into(),
                 ours_ns: hier,
                 k_ns: None,
-                note: "scan at 50 mm, Brent's search from every local minimum to 0.01 mm, all branches at each step (before: scan at 20 mm, golden section from the best: 2.26 ms on 2026-12-12)".into(),
+                note: format!(
+                    "{:.1}x faster than as first written (next row); the reachable rail in closed form, scanned at 50 mm, Brent's search from every local minimum and from each singular end to 0.01 mm, the rail cost without allocation (one 3 x 3 Cholesky per arm posture)",
+                    before / hier
+                ),
+            });
+            rows.push(Row {
+                case: "wiring7: hierarchical IK as first written (9418d29)".into(),
+                ours_ns: before,
+                k_ns: None,
+                note: "20 mm scan of the target's reach, golden section from the best sample, every candidate's Jacobian and SVD pseudo-inverse".into(),
             });
             // The rail optimiser against a brute-force scan of the whole travel at 1 mm.
             let targets = 20;

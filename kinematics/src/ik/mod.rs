@@ -138,9 +138,25 @@ pub fn choose(
     gamma: f64,
 ) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
+    // Candidates 360 degrees apart are one posture with one Jacobian: one SVD per posture.
+    let mut postures: Vec<(Vec<f64>, f64)> = Vec::new();
     for (i, q) in candidates.iter().enumerate() {
-        let kappa =
-            jacobian::jacobian(chain, q).map_or(f64::INFINITY, |j| jacobian::condition_number(&j));
+        let rail = usize::from(chain.rail_axis.is_some());
+        let key: Vec<f64> = q
+            .iter()
+            .enumerate()
+            .map(|(j, v)| if j < rail { *v } else { wrap(*v) })
+            .collect();
+        let known = postures
+            .iter()
+            .find(|(k, _)| k.iter().zip(&key).all(|(a, b)| (a - b).abs() < 1e-9))
+            .map(|(_, kappa)| *kappa);
+        let kappa = known.unwrap_or_else(|| {
+            let kappa = jacobian::jacobian(chain, q)
+                .map_or(f64::INFINITY, |j| jacobian::condition_number(&j));
+            postures.push((key, kappa));
+            kappa
+        });
         let dist = near.map_or(0.0, |p| {
             q.iter()
                 .zip(p)
