@@ -282,7 +282,7 @@ fn ours_and_rrt(md: &mut String, pairs: usize) {
 
 /// The wiring task's IK per segment of the example blueprint: the coordinated rail by the
 /// warm-started search (the default) and by the window scan it replaced, and the seed's
-/// per-point rail optimum, in one run.
+/// per-point rail optimum by ours and by the optimiser as first written, in one run.
 fn wiring_ik(md: &mut String) {
     use planning::wiring::ik::{solve_path_with, Policy, Search};
     let bp = planning::wiring::blueprint::parse(include_str!(
@@ -291,7 +291,7 @@ fn wiring_ik(md: &mut String) {
     .unwrap_or_else(|e| panic!("{e}"));
     let _ = writeln!(
         md,
-        "\n## The wiring task's IK per segment\n\nThe example blueprint's segments, solved from the end of the previous one; median of 5 runs per row.\n\n| segment | points | rail search | IK ms per segment | interruptions | arm joint displacement rad | rail displacement m |\n|---|---:|---|---:|---:|---:|---:|"
+        "\n## The wiring task's IK per segment\n\nThe example blueprint's segments, solved from the end of the previous one; median of 5 runs per row. The `before` rows are the rail searches as first written (the window scan with the seed's choice at every rail; `kinematics::ik::wiring7::solve_reference`: a 20 mm scan, golden section from the best sample, every candidate's Jacobian by SVD). They run on today's closed form and candidate choice, which are faster than then, so they understate the gain: on 2026-12-16 the same rows took 934/1074/1317 ms (coordinated) and 465/402/651 ms (per point).\n\n| segment | points | rail search | IK ms per segment | interruptions | arm joint displacement rad | rail displacement m |\n|---|---:|---|---:|---:|---:|---:|"
     );
     let mut q = RobotKind::Wiring7.description().home();
     for seg in &bp.segments {
@@ -309,9 +309,14 @@ fn wiring_ik(md: &mut String) {
                 Search::Scan,
             ),
             (
-                "the seed's optimum per point",
+                "the seed's optimum per point (ours)",
                 Policy::PerPoint,
                 Search::Warm,
+            ),
+            (
+                "the seed's optimum per point, as first written (before)",
+                Policy::PerPoint,
+                Search::Scan,
             ),
         ] {
             let mut runs: Vec<_> = (0..5)
@@ -354,14 +359,28 @@ fn main() {
         "Machine:\n\n{}\n",
         meshlink::machine::describe().join("\n")
     );
-    if !args.iter().any(|a| a == "--peers-only") {
+    // `--section <name>` runs one table only (ours, checks, wiring-ik, peers) and writes no
+    // results file: for measuring while working.
+    let section = args
+        .iter()
+        .position(|a| a == "--section")
+        .and_then(|i| args.get(i + 1))
+        .map(String::as_str);
+    let run = |name: &str| section.is_none_or(|s| s == name);
+    if run("ours") {
         ours_and_rrt(&mut md, pairs);
+    }
+    if run("checks") {
         checks(&mut md);
+    }
+    if run("wiring-ik") {
         wiring_ik(&mut md);
     }
-    side_by_side::run(&mut md, pairs);
+    if run("peers") {
+        side_by_side::run(&mut md, pairs);
+    }
     println!("\n{md}");
-    if args.iter().any(|a| a == "--bench") {
+    if section.is_none() && args.iter().any(|a| a == "--bench") {
         let out =
             std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench-results/planning.md");
         std::fs::write(&out, &md).unwrap_or_else(|e| panic!("writing {}: {e}", out.display()));

@@ -196,13 +196,15 @@ fn coordinated_warm(
 /// Half-width of the warm-started rail bracket around the predicted rail, m.
 pub const WARM_BRACKET_M: f64 = 0.002;
 
-/// How the coordinated policy searches the rail at each point.
+/// Which rail searches a path is solved with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Search {
-    /// Warm-started on the previous step's rail motion, on one branch (the default).
+    /// Ours (the default): the coordinated rail warm-started on the previous step's rail
+    /// motion, on one branch; the seed's optimum by [`wiring7::solve`].
     Warm,
-    /// A scan of the whole window, the seed's choice at every rail evaluated (the reference
-    /// the warm search is measured against).
+    /// As first written, the baseline the benchmarks measure against in the same run: the
+    /// coordinated rail by a scan of the whole window with the seed's choice at every rail
+    /// evaluated; the seed's optimum by [`wiring7::solve_reference`].
     Scan,
 }
 
@@ -227,22 +229,24 @@ pub fn solve_path_with(
     let mut q = Vec::with_capacity(path.points.len());
     let (mut interruptions, mut arm, mut rail) = (0, 0.0, 0.0);
     let mut rail_step = 0.0;
+    let optimum = |target: &nalgebra::Isometry3<f64>, prev: &[f64]| {
+        match search {
+            Search::Warm => wiring7::solve(target, Some(prev)),
+            Search::Scan => wiring7::solve_reference(target, Some(prev)),
+        }
+        .ok()
+        .map(|s| s.joints)
+    };
     for (k, p) in path.points.iter().enumerate() {
         let sol = match (policy, k, &chain) {
             (_, _, None) => None,
-            (_, 0, _) | (Policy::PerPoint, _, _) => wiring7::solve(&p.flange, Some(&prev))
-                .ok()
-                .map(|s| s.joints),
+            (_, 0, _) | (Policy::PerPoint, _, _) => optimum(&p.flange, &prev),
             (Policy::Coordinated, _, Some(c)) => match search {
                 Search::Warm => coordinated_warm(c, &p.flange, &prev, rail_step),
                 Search::Scan => None,
             }
             .or_else(|| coordinated(c, &p.flange, &prev))
-            .or_else(|| {
-                wiring7::solve(&p.flange, Some(&prev))
-                    .ok()
-                    .map(|s| s.joints)
-            }),
+            .or_else(|| optimum(&p.flange, &prev)),
             (Policy::FixedRail, _, Some(c)) => {
                 at_rail(c, &p.flange, fixed_rail.unwrap_or(prev[0]), &prev)
             }
