@@ -265,6 +265,130 @@ impl UrdfTree {
     }
 }
 
+/// A shape viewers draw for a link, in the link frame (cylinders and capsules along local z,
+/// URDF's convention).
+#[derive(Debug, Clone, PartialEq)]
+pub enum VisualShape {
+    /// Full edge lengths, m.
+    Box {
+        /// Size.
+        size: [f64; 3],
+    },
+    /// A cylinder.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length, m.
+        length: f64,
+    },
+    /// A capsule.
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Length of the straight part, m.
+        length: f64,
+    },
+    /// A sphere.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// A mesh of the robot package ([`protocol::robots::MESH_PACKAGE`]).
+    Mesh {
+        /// Path inside the package's `meshes/` (e.g. `wiring7/link5_motor.stl`).
+        path: String,
+        /// Scale per axis.
+        scale: [f64; 3],
+    },
+}
+
+/// One visual element of a link.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Visual {
+    /// Pose in the link frame.
+    pub origin: Isometry3<f64>,
+    /// Shape.
+    pub shape: VisualShape,
+    /// Colour `[r, g, b, a]`, 0..1, where the URDF gives one.
+    pub rgba: Option<[f64; 4]>,
+}
+
+/// The visual elements of every link of `tree` (indexed like [`UrdfTree::links`]): the URDF's
+/// `<visual>` elements, or its collision elements for a link that has none. The web page and
+/// the recordings' Foxglove scenes draw the robots from these.
+pub fn link_visuals(tree: &UrdfTree) -> Result<Vec<Vec<Visual>>, UrdfError> {
+    let kind = tree.kind;
+    let robot = urdf_rs::read_from_string(kind.urdf()).map_err(|e| UrdfError::Parse {
+        kind,
+        message: e.to_string(),
+    })?;
+    tree.links
+        .iter()
+        .map(|name| {
+            let Some(link) = robot.links.iter().find(|l| &l.name == name) else {
+                return Ok(Vec::new());
+            };
+            let elements: Vec<(&urdf_rs::Pose, &urdf_rs::Geometry, Option<[f64; 4]>)> =
+                if link.visual.is_empty() {
+                    link.collision
+                        .iter()
+                        .map(|c| (&c.origin, &c.geometry, None))
+                        .collect()
+                } else {
+                    link.visual
+                        .iter()
+                        .map(|v| {
+                            let rgba = v
+                                .material
+                                .as_ref()
+                                .and_then(|m| m.color.as_ref())
+                                .map(|c| c.rgba.0);
+                            (&v.origin, &v.geometry, rgba)
+                        })
+                        .collect()
+                };
+            elements
+                .into_iter()
+                .map(|(origin, g, rgba)| {
+                    Ok(Visual {
+                        origin: pose(origin),
+                        shape: visual_shape(kind, g)?,
+                        rgba,
+                    })
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn visual_shape(kind: RobotKind, g: &urdf_rs::Geometry) -> Result<VisualShape, UrdfError> {
+    Ok(match g {
+        urdf_rs::Geometry::Box { size } => VisualShape::Box { size: size.0 },
+        urdf_rs::Geometry::Cylinder { radius, length } => VisualShape::Cylinder {
+            radius: *radius,
+            length: *length,
+        },
+        urdf_rs::Geometry::Capsule { radius, length } => VisualShape::Capsule {
+            radius: *radius,
+            length: *length,
+        },
+        urdf_rs::Geometry::Sphere { radius } => VisualShape::Sphere { radius: *radius },
+        urdf_rs::Geometry::Mesh { filename, scale } => VisualShape::Mesh {
+            path: filename
+                .strip_prefix(protocol::robots::MESH_PACKAGE)
+                .ok_or_else(|| UrdfError::Parse {
+                    kind,
+                    message: format!(
+                        "mesh `{filename}` is outside {}",
+                        protocol::robots::MESH_PACKAGE
+                    ),
+                })?
+                .to_owned(),
+            scale: scale.map_or([1.0; 3], |s| s.0),
+        },
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -20,6 +20,7 @@ convex decomposition (V-HACD) splits a CAD body, so a link is the union of its p
 housings, motor bodies, the tool flange, the gripper's palm and its two tapered fingers. The
 gripper points out along the last joint axis (the flange's -y, see kinematics::ik::wiring7).
 The jackal: a base box and four wheel cylinders.
+Every collision element has a visual twin (same origin and geometry, a colour per link).
 """
 import json
 import math
@@ -377,6 +378,43 @@ def jackal(desc):
     return "\n".join(out) + "\n"
 
 
+# Colours of the visual elements, by link (the first matching prefix).
+COLOURS = [
+    ("rail_base", "0.3 0.32 0.35 1"),
+    ("carriage", "0.25 0.27 0.3 1"),
+    ("base_link", "0.25 0.27 0.3 1"),
+    ("flange", "0.2 0.2 0.22 1"),
+    ("link", None),  # the arm's colour
+    ("", "0.1 0.1 0.1 1"),  # wheels
+]
+ARM_COLOURS = {
+    "wiring7": "0.95 0.55 0.15 1",
+    "jetcobot": "0.9 0.9 0.92 1",
+    "ur5": "0.62 0.72 0.82 1",
+    "jackal": "0.95 0.8 0.1 1",
+}
+
+
+def with_visuals(kind, text):
+    """Every collision element gets a visual twin with the same origin and geometry, coloured
+    by link, so that viewers (RViz, Foxglove, the web page) draw the bodies the planner checks."""
+    out, link = [], ""
+    for line in text.splitlines():
+        out.append(line)
+        stripped = line.strip()
+        if stripped.startswith("<link name="):
+            link = stripped.split('"')[1]
+        if stripped.startswith("<collision"):
+            colour = next(c for prefix, c in COLOURS if link.startswith(prefix))
+            if colour is None or (kind == "jackal" and link == "base_link"):
+                colour = ARM_COLOURS[kind]
+            material = f'<material name="{kind}_{link}"><color rgba="{colour}"/></material>'
+            out.append(
+                line.replace("<collision", "<visual", 1).replace("</collision>", material + "</visual>")
+            )
+    return "\n".join(out) + "\n"
+
+
 def main():
     check = "--check" in sys.argv[1:]
     stale = []
@@ -388,7 +426,7 @@ def main():
     ]:
         with open(os.path.join(HERE, f"{kind}.json")) as f:
             desc = json.load(f)
-        files = {os.path.join(HERE, f"{kind}.urdf"): make(desc)}
+        files = {os.path.join(HERE, f"{kind}.urdf"): with_visuals(kind, make(desc))}
         if kind == "wiring7":
             for parts in wiring7_meshes(desc).values():
                 for name, part in parts.items():

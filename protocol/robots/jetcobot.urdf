@@ -3,6 +3,7 @@
   <link name="world"/>
   <link name="base_link">
     <collision><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><box size="0.10000000000000001 0.10000000000000001 0.080000000000000002"/></geometry></collision>
+    <visual><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><box size="0.10000000000000001 0.10000000000000001 0.080000000000000002"/></geometry><material name="jetcobot_base_link"><color rgba="0.25 0.27 0.3 1"/></material></visual>
   </link>
   <joint name="base_mount" type="fixed"><parent link="world"/><child link="base_link"/><origin xyz="0 0 0" rpy="0 0 0"/></joint>
   <joint name="joint1" type="revolute"><parent link="base_link"/><child link="link1"/><origin xyz="0 0 0.13156000000000001" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2.9321531433504737" upper="2.9321531433504737" velocity="2.7925268031909272" effort="100"/></joint>
@@ -11,24 +12,29 @@
   <joint name="joint2" type="revolute"><parent link="link1"/><child link="link2"/><origin xyz="0 0 0" rpy="1.5707963267948966 1.5707963267948966 0"/><axis xyz="0 0 1"/><limit lower="-2.3561944901923448" upper="2.3561944901923448" velocity="2.7925268031909272" effort="100"/></joint>
   <link name="link2">
     <collision><origin xyz="-0.055200000000000006 0 0" rpy="0 -1.5707963267948966 0"/><geometry><cylinder radius="0.025" length="0.11040000000000001"/></geometry></collision>
+    <visual><origin xyz="-0.055200000000000006 0 0" rpy="0 -1.5707963267948966 0"/><geometry><cylinder radius="0.025" length="0.11040000000000001"/></geometry><material name="jetcobot_link2"><color rgba="0.9 0.9 0.92 1"/></material></visual>
   </link>
   <joint name="joint3" type="revolute"><parent link="link2"/><child link="link3"/><origin xyz="-0.11040000000000001 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2.6179938779914944" upper="2.6179938779914944" velocity="2.7925268031909272" effort="100"/></joint>
   <link name="link3">
     <collision><origin xyz="-0.048000000000000001 0 0.032310000000000005" rpy="0 -0.97833588680031036 0"/><geometry><cylinder radius="0.025" length="0.1157227047730911"/></geometry></collision>
+    <visual><origin xyz="-0.048000000000000001 0 0.032310000000000005" rpy="0 -0.97833588680031036 0"/><geometry><cylinder radius="0.025" length="0.1157227047730911"/></geometry><material name="jetcobot_link3"><color rgba="0.9 0.9 0.92 1"/></material></visual>
   </link>
   <joint name="joint4" type="revolute"><parent link="link3"/><child link="link4"/><origin xyz="-0.096000000000000002 0 0.064620000000000011" rpy="0 0 -1.5707963267948966"/><axis xyz="0 0 1"/><limit lower="-2.530727415391778" upper="2.530727415391778" velocity="2.7925268031909272" effort="100"/></joint>
   <link name="link4">
     <collision><origin xyz="0 -0.036590000000000004 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.025" length="0.073180000000000009"/></geometry></collision>
+    <visual><origin xyz="0 -0.036590000000000004 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.025" length="0.073180000000000009"/></geometry><material name="jetcobot_link4"><color rgba="0.9 0.9 0.92 1"/></material></visual>
   </link>
   <joint name="joint5" type="revolute"><parent link="link4"/><child link="link5"/><origin xyz="0 -0.073180000000000009 0" rpy="1.5707963267948966 -1.5707963267948966 0"/><axis xyz="0 0 1"/><limit lower="-2.8797932657906435" upper="2.8797932657906435" velocity="2.7925268031909272" effort="100"/></joint>
   <link name="link5">
     <collision><origin xyz="0 0.024300000000000002 0" rpy="-1.5707963267948966 0 0"/><geometry><cylinder radius="0.025" length="0.048600000000000004"/></geometry></collision>
+    <visual><origin xyz="0 0.024300000000000002 0" rpy="-1.5707963267948966 0 0"/><geometry><cylinder radius="0.025" length="0.048600000000000004"/></geometry><material name="jetcobot_link5"><color rgba="0.9 0.9 0.92 1"/></material></visual>
   </link>
   <joint name="joint6" type="revolute"><parent link="link5"/><child link="link6"/><origin xyz="0 0.048600000000000004 0" rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="2.7925268031909272" effort="100"/></joint>
   <link name="link6">
   </link>
   <link name="flange">
     <collision><origin xyz="0 0 0.025" rpy="0 0 0"/><geometry><box size="0.029999999999999999 0.059999999999999998 0.050000000000000003"/></geometry></collision>
+    <visual><origin xyz="0 0 0.025" rpy="0 0 0"/><geometry><box size="0.029999999999999999 0.059999999999999998 0.050000000000000003"/></geometry><material name="jetcobot_flange"><color rgba="0.2 0.2 0.22 1"/></material></visual>
   </link>
   <joint name="flange_mount" type="fixed"><parent link="link6"/><child link="flange"/><origin xyz="0 0 0" rpy="0 0 0"/></joint>
   <link name="tool0"/>

@@ -3,31 +3,38 @@
   <link name="world"/>
   <link name="base_link">
     <collision><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><box size="0.14999999999999999 0.14999999999999999 0.080000000000000002"/></geometry></collision>
+    <visual><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><box size="0.14999999999999999 0.14999999999999999 0.080000000000000002"/></geometry><material name="ur5_base_link"><color rgba="0.25 0.27 0.3 1"/></material></visual>
   </link>
   <joint name="base_mount" type="fixed"><parent link="world"/><child link="base_link"/><origin xyz="0 0 0" rpy="0 0 0"/></joint>
   <joint name="shoulder_pan" type="revolute"><parent link="base_link"/><child link="link1"/><origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link1">
     <collision><origin xyz="0 0 0.087079500000000004" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.0041590000000000099"/></geometry></collision>
+    <visual><origin xyz="0 0 0.087079500000000004" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.0041590000000000099"/></geometry><material name="ur5_link1"><color rgba="0.62 0.72 0.82 1"/></material></visual>
   </link>
   <joint name="shoulder_lift" type="revolute"><parent link="link1"/><child link="link2"/><origin xyz="0 0 0.089159000000000002" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link2">
     <collision><origin xyz="-0.21249999999999999 0 0" rpy="0 -1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.42499999999999999"/></geometry></collision>
+    <visual><origin xyz="-0.21249999999999999 0 0" rpy="0 -1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.42499999999999999"/></geometry><material name="ur5_link2"><color rgba="0.62 0.72 0.82 1"/></material></visual>
   </link>
   <joint name="elbow" type="revolute"><parent link="link2"/><child link="link3"/><origin xyz="-0.42499999999999999 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link3">
     <collision><origin xyz="-0.19612499999999999 0 0" rpy="0 -1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.39224999999999999"/></geometry></collision>
+    <visual><origin xyz="-0.19612499999999999 0 0" rpy="0 -1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.39224999999999999"/></geometry><material name="ur5_link3"><color rgba="0.62 0.72 0.82 1"/></material></visual>
   </link>
   <joint name="wrist_1" type="revolute"><parent link="link3"/><child link="link4"/><origin xyz="-0.39224999999999999 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link4">
     <collision><origin xyz="0 0 0.054575000000000005" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.10915000000000001"/></geometry></collision>
+    <visual><origin xyz="0 0 0.054575000000000005" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.10915000000000001"/></geometry><material name="ur5_link4"><color rgba="0.62 0.72 0.82 1"/></material></visual>
   </link>
   <joint name="wrist_2" type="revolute"><parent link="link4"/><child link="link5"/><origin xyz="0 0 0.10915000000000001" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link5">
     <collision><origin xyz="0 0 0.047325000000000006" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.094650000000000012"/></geometry></collision>
+    <visual><origin xyz="0 0 0.047325000000000006" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.094650000000000012"/></geometry><material name="ur5_link5"><color rgba="0.62 0.72 0.82 1"/></material></visual>
   </link>
   <joint name="wrist_3" type="revolute"><parent link="link5"/><child link="link6"/><origin xyz="0 0 0.094650000000000012" rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link6">
     <collision><origin xyz="0 0 0.041149999999999999" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.082299999999999998"/></geometry></collision>
+    <visual><origin xyz="0 0 0.041149999999999999" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.082299999999999998"/></geometry><material name="ur5_link6"><color rgba="0.62 0.72 0.82 1"/></material></visual>
   </link>
   <link name="flange">
   </link>

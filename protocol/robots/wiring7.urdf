@@ -3,43 +3,57 @@
   <link name="world"/>
   <link name="rail_base">
     <collision><origin xyz="0 2.2 -0.05" rpy="0 0 0"/><geometry><box size="0.3 4.8 0.1"/></geometry></collision>
+    <visual><origin xyz="0 2.2 -0.05" rpy="0 0 0"/><geometry><box size="0.3 4.8 0.1"/></geometry><material name="wiring7_rail_base"><color rgba="0.3 0.32 0.35 1"/></material></visual>
   </link>
   <joint name="rail_mount" type="fixed"><parent link="world"/><child link="rail_base"/><origin xyz="0 0 0" rpy="0 0 0"/></joint>
   <link name="carriage">
     <collision><origin xyz="0 0 0.05" rpy="0 0 0"/><geometry><box size="0.29999999999999999 0.29999999999999999 0.10000000000000001"/></geometry></collision>
+    <visual><origin xyz="0 0 0.05" rpy="0 0 0"/><geometry><box size="0.29999999999999999 0.29999999999999999 0.10000000000000001"/></geometry><material name="wiring7_carriage"><color rgba="0.25 0.27 0.3 1"/></material></visual>
   </link>
   <joint name="rail" type="prismatic"><parent link="rail_base"/><child link="carriage"/><origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/><limit lower="0" upper="4.4000000000000004" velocity="1" effort="100"/></joint>
   <joint name="joint1" type="revolute"><parent link="carriage"/><child link="link1"/><origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-6.2831853071795862" upper="6.2831853071795862" velocity="2.0943951023931953" effort="100"/></joint>
   <link name="link1">
     <collision><origin xyz="0 0 0.10000000000000001" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.20000000000000001"/></geometry></collision>
+    <visual><origin xyz="0 0 0.10000000000000001" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.20000000000000001"/></geometry><material name="wiring7_link1"><color rgba="0.95 0.55 0.15 1"/></material></visual>
   </link>
   <joint name="joint2" type="revolute"><parent link="link1"/><child link="link2"/><origin xyz="0 0 0.20000000000000001" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-2.3561944901923448" upper="2.3561944901923448" velocity="2.0943951023931953" effort="100"/></joint>
   <link name="link2">
     <collision><origin xyz="0.125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.25"/></geometry></collision>
+    <visual><origin xyz="0.125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.25"/></geometry><material name="wiring7_link2"><color rgba="0.95 0.55 0.15 1"/></material></visual>
   </link>
   <joint name="joint3" type="revolute"><parent link="link2"/><child link="link3"/><origin xyz="0.25 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2.6703537555513241" upper="2.6703537555513241" velocity="2.0943951023931953" effort="100"/></joint>
   <link name="link3">
     <collision><origin xyz="0.14999999999999999 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.29999999999999999"/></geometry></collision>
+    <visual><origin xyz="0.14999999999999999 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="0.29999999999999999"/></geometry><material name="wiring7_link3"><color rgba="0.95 0.55 0.15 1"/></material></visual>
   </link>
   <joint name="joint4" type="revolute"><parent link="link3"/><child link="link4"/><origin xyz="0.29999999999999999 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-6.2831853071795862" upper="6.2831853071795862" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link4">
     <collision name="link4_body"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link4_body.stl"/></geometry></collision>
+    <visual name="link4_body"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link4_body.stl"/></geometry><material name="wiring7_link4"><color rgba="0.95 0.55 0.15 1"/></material></visual>
     <collision name="link4_housing"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link4_housing.stl"/></geometry></collision>
+    <visual name="link4_housing"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link4_housing.stl"/></geometry><material name="wiring7_link4"><color rgba="0.95 0.55 0.15 1"/></material></visual>
   </link>
   <joint name="joint5" type="revolute"><parent link="link4"/><child link="link5"/><origin xyz="0 0 0.14999999999999999" rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-3.1415926535897931" upper="3.1415926535897931" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link5">
     <collision name="link5_housing"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link5_housing.stl"/></geometry></collision>
+    <visual name="link5_housing"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link5_housing.stl"/></geometry><material name="wiring7_link5"><color rgba="0.95 0.55 0.15 1"/></material></visual>
     <collision name="link5_motor"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link5_motor.stl"/></geometry></collision>
+    <visual name="link5_motor"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link5_motor.stl"/></geometry><material name="wiring7_link5"><color rgba="0.95 0.55 0.15 1"/></material></visual>
   </link>
   <joint name="joint6" type="revolute"><parent link="link5"/><child link="link6"/><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit lower="-6.2831853071795862" upper="6.2831853071795862" velocity="3.1415926535897931" effort="100"/></joint>
   <link name="link6">
     <collision name="link6_body"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link6_body.stl"/></geometry></collision>
+    <visual name="link6_body"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link6_body.stl"/></geometry><material name="wiring7_link6"><color rgba="0.95 0.55 0.15 1"/></material></visual>
     <collision name="link6_flange"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link6_flange.stl"/></geometry></collision>
+    <visual name="link6_flange"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/link6_flange.stl"/></geometry><material name="wiring7_link6"><color rgba="0.95 0.55 0.15 1"/></material></visual>
   </link>
   <link name="flange">
     <collision name="gripper_palm"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_palm.stl"/></geometry></collision>
+    <visual name="gripper_palm"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_palm.stl"/></geometry><material name="wiring7_flange"><color rgba="0.2 0.2 0.22 1"/></material></visual>
     <collision name="gripper_finger_left"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_finger_left.stl"/></geometry></collision>
+    <visual name="gripper_finger_left"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_finger_left.stl"/></geometry><material name="wiring7_flange"><color rgba="0.2 0.2 0.22 1"/></material></visual>
     <collision name="gripper_finger_right"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_finger_right.stl"/></geometry></collision>
+    <visual name="gripper_finger_right"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://twinmesh_robots/meshes/wiring7/gripper_finger_right.stl"/></geometry><material name="wiring7_flange"><color rgba="0.2 0.2 0.22 1"/></material></visual>
   </link>
   <joint name="flange_mount" type="fixed"><parent link="link6"/><child link="flange"/><origin xyz="0 0 0.10000000000000001" rpy="-1.5707963267948966 0 0"/></joint>
   <link name="tool0"/>

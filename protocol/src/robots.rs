@@ -617,12 +617,15 @@ mod tests {
     #[test]
     fn every_mesh_the_urdfs_reference_is_embedded_and_no_other() {
         for kind in RobotKind::ALL {
-            let referenced: Vec<&str> = kind
+            // Each mesh is referenced twice: by its collision and by its visual element.
+            let mut referenced: Vec<&str> = kind
                 .urdf()
                 .split("filename=\"")
                 .skip(1)
                 .map(|rest| rest.split('"').next().unwrap())
                 .collect();
+            referenced.sort_unstable();
+            referenced.dedup();
             for f in &referenced {
                 let stl = kind
                     .mesh(f)

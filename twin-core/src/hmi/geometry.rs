@@ -120,64 +120,40 @@ fn placed(name: &str, geometry: Geometry, pose: &Isometry3<f64>) -> Shape {
     }
 }
 
-fn geometry(kind: RobotKind, g: &urdf_rs::Geometry) -> Result<Geometry, String> {
-    Ok(match g {
-        urdf_rs::Geometry::Box { size } => Geometry::Box { size: size.0 },
-        urdf_rs::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
+fn geometry(shape: &kinematics::urdf::VisualShape) -> Geometry {
+    use kinematics::urdf::VisualShape;
+    match shape {
+        VisualShape::Box { size } => Geometry::Box { size: *size },
+        VisualShape::Cylinder { radius, length } => Geometry::Cylinder {
             radius: *radius,
             length: *length,
         },
-        urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule {
+        VisualShape::Capsule { radius, length } => Geometry::Capsule {
             radius: *radius,
             length: *length,
         },
-        urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
-        urdf_rs::Geometry::Mesh { filename, scale } => {
-            let path = filename
-                .strip_prefix(protocol::robots::MESH_PACKAGE)
-                .ok_or_else(|| format!("{kind}: mesh `{filename}` is outside the package"))?;
-            Geometry::Mesh {
-                url: format!("/meshes/{path}"),
-                scale: scale.map_or([1.0; 3], |s| s.0),
-            }
-        }
-    })
+        VisualShape::Sphere { radius } => Geometry::Sphere { radius: *radius },
+        VisualShape::Mesh { path, scale } => Geometry::Mesh {
+            url: format!("/meshes/{path}"),
+            scale: *scale,
+        },
+    }
 }
 
 fn kind_model(kind: RobotKind, tree: &kinematics::urdf::UrdfTree) -> Result<KindModel, String> {
-    let robot = urdf_rs::read_from_string(kind.urdf()).map_err(|e| format!("{kind}: {e}"))?;
-    let mut links = Vec::new();
-    for name in &tree.links {
-        let link = robot
-            .links
-            .iter()
-            .find(|l| &l.name == name)
-            .ok_or_else(|| format!("{kind}: link `{name}` missing"))?;
-        // Visual geometry where the URDF has it, else the collision geometry.
-        let elements: Vec<(&urdf_rs::Pose, &urdf_rs::Geometry)> = if link.visual.is_empty() {
-            link.collision
-                .iter()
-                .map(|c| (&c.origin, &c.geometry))
-                .collect()
-        } else {
-            link.visual
-                .iter()
-                .map(|v| (&v.origin, &v.geometry))
-                .collect()
-        };
-        let mut shapes = Vec::new();
-        for (origin, g) in elements {
-            shapes.push(placed(
-                "",
-                geometry(kind, g)?,
-                &kinematics::urdf::pose(origin),
-            ));
-        }
-        links.push(LinkModel {
+    let visuals = kinematics::urdf::link_visuals(tree).map_err(|e| e.to_string())?;
+    let links = tree
+        .links
+        .iter()
+        .zip(&visuals)
+        .map(|(name, visuals)| LinkModel {
             name: name.clone(),
-            shapes,
-        });
-    }
+            shapes: visuals
+                .iter()
+                .map(|v| placed("", geometry(&v.shape), &v.origin))
+                .collect(),
+        })
+        .collect();
     let scene = planning::scene::default_placed(kind)
         .map_err(|e| format!("{kind} scene: {e}"))?
         .iter()
