@@ -38,7 +38,7 @@ use protocol::ErrorCode;
 use zenoh::bytes::Encoding;
 use zenoh::Session;
 
-pub mod foxglove;
+pub mod derived;
 pub mod history;
 pub mod repair;
 
@@ -223,7 +223,7 @@ pub struct McapSink {
     seq: u64,
     stats: Arc<RecorderStats>,
     history: Option<history::Shared>,
-    deriver: foxglove::Deriver,
+    deriver: derived::Deriver,
 }
 
 impl std::fmt::Debug for McapSink {
@@ -251,7 +251,7 @@ impl McapSink {
             seq: 0,
             stats,
             history: None,
-            deriver: foxglove::Deriver::default(),
+            deriver: derived::Deriver::default(),
         })
     }
 
@@ -380,29 +380,24 @@ impl McapSink {
         Ok(id)
     }
 
-    /// The id of Foxglove schema `name` in this file (added on first use).
+    /// The id of a derived message's Foxglove schema in this file (added on first use).
     fn foxglove_schema_id(
         w: &mut mcap::Writer<BufWriter<SharedFile>>,
         schemas: &mut HashMap<String, u16>,
-        name: &str,
+        schema: &::foxglove::Schema,
         path: &Path,
     ) -> Result<u16, RecordError> {
-        if let Some(id) = schemas.get(name) {
+        if let Some(id) = schemas.get(&schema.name) {
             return Ok(*id);
         }
-        let data = if name == "foxglove.FrameTransforms" {
-            foxglove::schema::<foxglove::FrameTransforms>(name)
-        } else {
-            foxglove::schema::<foxglove::SceneUpdate>(name)
-        };
         let id = w
-            .add_schema(name, "jsonschema", &data)
+            .add_schema(&schema.name, &schema.encoding, &schema.data)
             .map_err(|e| file_err(path, e))?;
-        schemas.insert(name.to_owned(), id);
+        schemas.insert(schema.name.clone(), id);
         Ok(id)
     }
 
-    /// Writes one sample, and the visual channels derived from it ([`foxglove`]).
+    /// Writes one sample, and the visual channels derived from it ([`derived`]).
     pub fn write(&mut self, s: &Sample) -> Result<(), RecordError> {
         self.rotate_if_due()?;
         self.put(&s.key, &s.payload, s.log_ns, s.publish_ns, None)?;
@@ -412,8 +407,14 @@ impl McapSink {
                 h.lock().push(&s.key, s.log_ns, &s.payload);
             }
         }
-        for (topic, schema, bytes) in self.deriver.derive(&s.key, &s.payload, s.log_ns) {
-            self.put(&topic, &bytes, s.log_ns, s.log_ns, Some(schema))?;
+        for d in self.deriver.derive(&s.key, &s.payload, s.log_ns) {
+            self.put(
+                &d.topic,
+                &d.payload,
+                s.log_ns,
+                s.log_ns,
+                Some((&d.schema, &d.message_encoding)),
+            )?;
         }
         Ok(())
     }
@@ -426,20 +427,26 @@ impl McapSink {
         payload: &[u8],
         log_ns: u64,
         publish_ns: u64,
-        foxglove: Option<&'static str>,
+        foxglove: Option<(&::foxglove::Schema, &str)>,
     ) -> Result<(), RecordError> {
         let path = self.path.clone();
         let Some(w) = self.writer.as_mut() else {
             return Ok(());
         };
         if !self.channels.contains_key(key) {
-            let schema_id = if let Some(name) = foxglove {
-                Self::foxglove_schema_id(w, &mut self.schemas, name, &path)?
+            let (schema_id, encoding) = if let Some((schema, encoding)) = foxglove {
+                (
+                    Self::foxglove_schema_id(w, &mut self.schemas, schema, &path)?,
+                    encoding,
+                )
             } else {
-                Self::schema_id(w, &mut self.schemas, payload, &path)?
+                (
+                    Self::schema_id(w, &mut self.schemas, payload, &path)?,
+                    "json",
+                )
             };
             let id = w
-                .add_channel(schema_id, key, "json", &BTreeMap::new())
+                .add_channel(schema_id, key, encoding, &BTreeMap::new())
                 .map_err(|e| file_err(&path, e))?;
             self.channels.insert(key.to_owned(), (id, 0));
         }

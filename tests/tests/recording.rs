@@ -78,6 +78,21 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
         "1.0,0.2,0.6,-0.8,0.1,0.3,0.2",
     ]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);
+    // An emergency stop engaged and released: the controller's status says so, and the
+    // recording's log channel has both.
+    for args in [
+        &["estop", "rw", "--reason", "recording test"][..],
+        &["estop", "rw", "--release"][..],
+    ] {
+        let out = mesh.twinctl(args);
+        assert!(out.success, "{}{}", out.stdout, out.stderr);
+    }
+    // The arm stands still: its last recorded frames are the mirror's joints.
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let state: TwinState =
+        meshlink::query::get_one(&s, &keys::twin_state("rw"), Duration::from_secs(2))
+            .await
+            .unwrap();
     // Stop the agents (nothing more is published), give the recorder time, stop the twin.
     for p in mesh.procs.iter_mut().skip(1) {
         p.kill_now();
@@ -143,16 +158,26 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     }
     assert_eq!(topics["twin/rw/plans"], 1, "{r}");
     assert_eq!(r["schemas"]["twin/rw/plans"][0], "twinmesh.plan_reply");
-    // The derived visual channels for Foxglove's 3D panel.
-    assert_eq!(
-        r["schemas"]["derived/rw/frames"][0],
-        "foxglove.FrameTransforms"
-    );
-    assert_eq!(r["schemas"]["derived/rw/scene"][0], "foxglove.SceneUpdate");
-    assert_eq!(
-        r["schemas"]["derived/rj/frames"][0],
-        "foxglove.FrameTransforms"
-    );
+    // The derived visual channels for Foxglove, decoded by mcap-protobuf-support with the
+    // files' schemas, which are the Python foxglove-sdk's byte for byte.
+    for (topic, name) in [
+        ("derived/rw/frames", "foxglove.FrameTransforms"),
+        ("derived/rw/scene", "foxglove.SceneUpdate"),
+        ("derived/rw/paths", "foxglove.SceneUpdate"),
+        ("derived/rw/log", "foxglove.Log"),
+        ("derived/rj/frames", "foxglove.FrameTransforms"),
+        ("derived/rj/scene", "foxglove.SceneUpdate"),
+        ("derived/rj/paths", "foxglove.SceneUpdate"),
+        ("derived/rj/pose", "foxglove.PoseInFrame"),
+    ] {
+        assert_eq!(r["schemas"][topic][0], name, "{topic}: {r}");
+        assert_eq!(r["schemas"][topic][1], "protobuf", "{topic}");
+        assert_eq!(r["schemas"][topic][2], "protobuf", "{topic}");
+        assert_eq!(
+            r["sdk_schemas"][topic], true,
+            "{topic}: not the SDK's schema"
+        );
+    }
     let frames = &r["first"]["derived/rw/frames"]["transforms"];
     let children: Vec<&str> = frames
         .as_array()
@@ -164,13 +189,84 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
         children.len() >= 8 && children.iter().all(|c| c.starts_with("rw/")),
         "{children:?}"
     );
-    assert!(frames[0]["rotation"]["w"].is_number() && frames[0]["timestamp"]["sec"].is_number());
-    let scene = &r["first"]["derived/rw/scene"]["entities"][0];
-    assert_eq!(scene["frame_id"], "world");
+    // The robot's body: one entity per drawn link, locked to that link's frame.
+    let entities = r["first"]["derived/rw/scene"]["entities"]
+        .as_array()
+        .unwrap();
+    let cell = entities.iter().find(|e| e["id"] == "rw/scene").unwrap();
+    assert_eq!(cell["frame_id"], "world");
     assert!(
-        !scene["cylinders"].as_array().unwrap().is_empty()
-            || !scene["cubes"].as_array().unwrap().is_empty(),
-        "{scene}"
+        cell.get("cylinders").is_some() || cell.get("cubes").is_some(),
+        "{cell}"
+    );
+    let links: Vec<&serde_json::Value> =
+        entities.iter().filter(|e| e["id"] != "rw/scene").collect();
+    assert!(links.len() >= 8, "{} link entities", links.len());
+    for e in &links {
+        let frame = e["frame_id"].as_str().unwrap();
+        assert_eq!(e["id"].as_str(), Some(frame));
+        assert_eq!(e["frame_locked"], true, "{e}");
+        assert!(children.contains(&frame), "{frame} has no transform");
+    }
+    // The wrist and gripper as embedded STL models (seed 000's meshes).
+    let models: usize = links
+        .iter()
+        .filter_map(|e| e.get("models").and_then(|m| m.as_array()))
+        .map(|m| {
+            assert!(m.iter().all(|x| x["media_type"] == "model/stl"));
+            m.len()
+        })
+        .sum();
+    assert_eq!(models, protocol::RobotKind::Wiring7.meshes().len());
+    // The last frames are the mirrored joints: the flange where FK puts it.
+    let last = r["last"]["derived/rw/frames"]["transforms"]
+        .as_array()
+        .unwrap();
+    let flange = last
+        .iter()
+        .find(|t| t["child_frame_id"] == "rw/flange")
+        .unwrap();
+    let tree = kinematics::urdf::UrdfTree::of(protocol::RobotKind::Wiring7).unwrap();
+    let i = tree.links.iter().position(|l| l == "flange").unwrap();
+    let want = tree.link_poses(&state.joints.position)[i]
+        .translation
+        .vector;
+    let t = &flange["translation"];
+    let got = nalgebra::Vector3::new(
+        t["x"].as_f64().unwrap_or(0.0),
+        t["y"].as_f64().unwrap_or(0.0),
+        t["z"].as_f64().unwrap_or(0.0),
+    );
+    assert!(
+        (got - want).norm() < 1e-3,
+        "flange {got} vs mirrored {want}"
+    );
+    // The plan as a line of flange positions; each robot's path as it moved.
+    for (topic, ids) in [
+        ("derived/rw/paths", &["rw/executed", "rw/plan"][..]),
+        ("derived/rj/paths", &["rj/executed"][..]),
+    ] {
+        assert_eq!(r["entities"][topic], serde_json::json!(ids), "{topic}");
+    }
+    let rj_path = r["last"]["derived/rj/paths"]["entities"][0]["lines"][0]["points"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert!(rj_path >= 2, "{rj_path} points driven");
+    // The e-stop in the log, as the controller reported it.
+    let logs: Vec<&str> = r["logs"]["derived/rw/log"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_str().unwrap())
+        .collect();
+    let engaged = logs
+        .iter()
+        .position(|m| m.starts_with("emergency stop engaged") && m.contains("recording test"));
+    let released = logs.iter().position(|m| *m == "emergency stop released");
+    assert!(
+        matches!((engaged, released), (Some(a), Some(b)) if a < b),
+        "{logs:?}"
     );
     // At most 10 frame updates per second per robot.
     let frames_n = topics["derived/rw/frames"].as_u64().unwrap();
