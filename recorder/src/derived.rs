@@ -692,6 +692,7 @@ mod tests {
 
     #[test]
     fn events_alarms_and_estops_become_log_entries() {
+        use fg::log::Level;
         let mut d = Deriver::default();
         let status = |estop: bool, faults: Vec<String>| {
             protocol::encode(&ControllerStatus {
@@ -725,7 +726,6 @@ mod tests {
                 messages.push((log.level, log.message));
             }
         }
-        use fg::log::Level;
         assert_eq!(
             messages,
             [
