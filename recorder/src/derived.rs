@@ -726,6 +726,33 @@ mod tests {
                 messages.push((log.level, log.message));
             }
         }
+        let event = |severity: Severity| {
+            protocol::encode(&Event {
+                header: Header {
+                    robot: "r".into(),
+                    kind: RobotKind::Jetcobot,
+                    seq: 1,
+                    tick: 1,
+                    stamp_ns: 1,
+                },
+                severity,
+                code: protocol::codes::EventCode::GripperOvercurrent,
+                message: "gripper at 61 mA".into(),
+                tick: 1,
+                subject: Some("gripper".into()),
+            })
+            .unwrap()
+        };
+        for key in [
+            protocol::keys::telemetry("r", Stream::Events),
+            protocol::keys::twin_alarms("r"),
+        ] {
+            for m in d.derive(&key, &event(Severity::Warning), 6) {
+                assert_eq!(m.topic, "derived/r/log");
+                let log = fg::Log::decode(m.payload.as_slice()).unwrap();
+                messages.push((log.level, log.message));
+            }
+        }
         assert_eq!(
             messages,
             [
@@ -738,6 +765,14 @@ mod tests {
                     "controller fault: joint 2 over temperature".to_owned()
                 ),
                 (Level::Info as i32, "emergency stop released".to_owned()),
+                (
+                    Level::Warning as i32,
+                    "event gripper.overcurrent: gripper at 61 mA (gripper)".to_owned()
+                ),
+                (
+                    Level::Error as i32,
+                    "twin alarm gripper.overcurrent: gripper at 61 mA (gripper)".to_owned()
+                ),
             ]
         );
     }
