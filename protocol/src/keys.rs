@@ -192,6 +192,9 @@ pub fn twin_plans(robot: &str) -> String {
     format!("twin/{robot}/plans")
 }
 
+/// `twin/*/plans`: every plan, rehearsal and execution the twin publishes.
+pub const TWIN_PLANS_ALL: &str = "twin/*/plans";
+
 /// `twin/<robot>/wire`: the harness wiring task of a wiring robot (a blueprint planned,
 /// rehearsed and, unless asked not to, executed; answered when done).
 #[must_use]

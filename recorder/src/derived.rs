@@ -202,9 +202,14 @@ fn log_entry(robot: &str, ns: u64, level: fg::log::Level, message: String) -> fg
 }
 
 impl Deriver {
-    /// A new file starts: every robot's scene is written again.
+    /// A new file starts (or a live client subscribed): every robot's scene and executed path
+    /// are written again, so that the file (the client) has them.
     pub fn new_file(&mut self) {
         self.scene_written.clear();
+        for t in self.trails.values_mut() {
+            t.changed = true;
+            t.last_ns = 0;
+        }
     }
 
     fn kind(&mut self, kind: RobotKind) -> Option<&KindData> {

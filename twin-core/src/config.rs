@@ -17,6 +17,10 @@ pub struct TwinConfig {
     pub record_profile: RecordProfile,
     /// The web HMI's address (`--http`; port 0: any free port).
     pub http: Option<std::net::SocketAddr>,
+    /// The live Foxglove WebSocket server's address (`--foxglove`; port 0: any free port).
+    pub foxglove: Option<std::net::SocketAddr>,
+    /// `--foxglove` may listen on a non-loopback address (`--foxglove-public`).
+    pub foxglove_public: bool,
     /// The web HMI's operators (`--http-users`, `TWINMESH_HTTP_TOKEN`); without them the HMI
     /// is open and may listen on loopback only.
     pub http_users: Option<crate::hmi::auth::Users>,
@@ -64,6 +68,8 @@ impl TwinConfig {
             record: None,
             record_profile: RecordProfile::Twinmesh,
             http: None,
+            foxglove: None,
+            foxglove_public: false,
             http_users: None,
             http_tls: None,
             recover: false,
@@ -98,6 +104,15 @@ impl TwinConfig {
                      give its operators (--http-users <file> of `<user> <token>` lines, or \
                      {}=<token>), or listen on 127.0.0.1",
                     crate::hmi::auth::TOKEN_ENV
+                ));
+            }
+        }
+        if let Some(addr) = self.foxglove {
+            if !addr.ip().is_loopback() && !self.foxglove_public {
+                return Err(format!(
+                    "--foxglove {addr} is not a loopback address: the Foxglove protocol has no \
+                     authentication, so anyone reaching the port sees the fleet; add \
+                     --foxglove-public to mean it, or listen on 127.0.0.1"
                 ));
             }
         }

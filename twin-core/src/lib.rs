@@ -18,6 +18,7 @@ pub mod alarms;
 pub mod analytics;
 pub mod config;
 pub mod execute;
+pub mod foxglove_live;
 pub mod hmi;
 pub mod intake;
 pub mod learned;

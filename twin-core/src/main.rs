@@ -73,7 +73,23 @@ struct Cli {
     #[command(flatten)]
     ros2: Ros2Args,
     #[command(flatten)]
+    foxglove: FoxgloveArgs,
+    #[command(flatten)]
     zenoh: ZenohArgs,
+}
+
+/// The live Foxglove server's flags.
+#[derive(Debug, clap::Args)]
+struct FoxgloveArgs {
+    /// Serve the twin live to the Foxglove app over the Foxglove WebSocket protocol on this
+    /// address, e.g. `127.0.0.1:8765` (port 0: any free port; the address is logged): the
+    /// robots drawn by link, their frames, paths, plans, logs, as in the recordings.
+    #[arg(long)]
+    foxglove: Option<std::net::SocketAddr>,
+    /// Let `--foxglove` listen on a non-loopback address (the protocol has no
+    /// authentication: anyone who reaches the port sees the fleet).
+    #[arg(long, requires = "foxglove")]
+    foxglove_public: bool,
 }
 
 /// The ROS 2 gateway role's flags.
@@ -127,6 +143,8 @@ fn main() -> anyhow::Result<()> {
         }),
         record_profile: cli.record_profile,
         http: cli.http,
+        foxglove: cli.foxglove.foxglove,
+        foxglove_public: cli.foxglove.foxglove_public,
         http_users,
         http_tls: cli
             .http_tls_cert

@@ -53,6 +53,8 @@ pub struct TwinCore {
     ros2: Option<Arc<ros2_gateway::Gateway>>,
     /// The rosbag2 recording (`--record-profile ros2`), closed when the twin stops.
     bag: Option<Arc<dyn ros2_gateway::UpdateSink>>,
+    /// The live Foxglove server (`--foxglove`).
+    foxglove: Option<Arc<crate::foxglove_live::FoxgloveLive>>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -90,6 +92,7 @@ impl TwinCore {
             hmi_events,
             ros2,
             bag,
+            foxglove,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
         let liveliness = follow_robots(
@@ -146,6 +149,7 @@ impl TwinCore {
             hmi,
             ros2,
             bag,
+            foxglove,
             tasks,
         })
     }
@@ -166,6 +170,12 @@ impl TwinCore {
     #[must_use]
     pub fn http_addr(&self) -> Option<std::net::SocketAddr> {
         self.hmi.as_ref().map(|h| h.addr)
+    }
+
+    /// The live Foxglove server, when serving it (`--foxglove`).
+    #[must_use]
+    pub fn foxglove(&self) -> Option<&Arc<crate::foxglove_live::FoxgloveLive>> {
+        self.foxglove.as_ref()
     }
 
     /// The models in use.
@@ -402,6 +412,9 @@ impl Drop for TwinCore {
         if let Some(b) = &self.bag {
             b.close();
         }
+        if let Some(f) = &self.foxglove {
+            f.stop();
+        }
     }
 }
 
@@ -413,6 +426,7 @@ struct Consumers {
     hmi_events: Option<tokio::sync::mpsc::Receiver<Arc<crate::intake::Arrived>>>,
     ros2: Option<Arc<ros2_gateway::Gateway>>,
     bag: Option<Arc<dyn ros2_gateway::UpdateSink>>,
+    foxglove: Option<Arc<crate::foxglove_live::FoxgloveLive>>,
 }
 
 /// The one telemetry intake: after the mirror, every consumer of checked samples (taps,
@@ -476,6 +490,14 @@ async fn consumers(
         }
         None => None,
     };
+    let foxglove = match config.foxglove {
+        Some(addr) => {
+            let live = crate::foxglove_live::FoxgloveLive::start(session, addr).await?;
+            intake.add(crate::foxglove_live::FoxgloveFeed(Arc::clone(&live)));
+            Some(live)
+        }
+        None => None,
+    };
     let ros2 = match &config.ros2 {
         Some(r) => {
             let gateway = crate::ros2::start(session, r, &config.instance, mirror).await?;
@@ -491,6 +513,7 @@ async fn consumers(
         hmi_events,
         ros2,
         bag,
+        foxglove,
     })
 }
 

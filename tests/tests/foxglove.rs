@@ -1,0 +1,163 @@
+//! (Integration tests unwrap freely: a panic is the failure report.)
+// Each test is one scenario over real processes, read top to bottom: long by design.
+#![allow(clippy::unwrap_used, clippy::too_many_lines)]
+//! The live Foxglove server (`twin-core --foxglove`), checked with a Python client of the
+//! Foxglove WebSocket protocol.
+
+use std::path::Path;
+use std::time::Duration;
+
+use protocol::keys;
+use protocol::messages::twin::TwinState;
+use twinmesh_tests::{session, wait_for, Mesh};
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_foxglove_client_gets_the_robots_their_frames_paths_and_logs_live() {
+    let _g = twinmesh_tests::serial().await;
+    let mut mesh = Mesh::twin_with(&["--foxglove", "127.0.0.1:0"]);
+    let port = mesh.procs[0].logged_port(
+        "Foxglove WebSocket server on ws://127.0.0.1:",
+        Duration::from_secs(30),
+    );
+    mesh.agent("wiring7", "rw", &[]);
+    mesh.agent("jackal", "rj", &[]);
+    let s = session(&mesh.endpoint()).await;
+    for robot in ["rw", "rj"] {
+        wait_for(Duration::from_secs(15), "the robot mirrored", || async {
+            meshlink::query::get_one::<TwinState>(
+                &s,
+                &keys::twin_state(robot),
+                Duration::from_secs(1),
+            )
+            .await
+            .ok()
+        })
+        .await;
+    }
+    // The client subscribes for 12 s while the twin plans, the jackal drives and the arm is
+    // e-stopped and released.
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("python/foxglove_ws_client.py");
+    let client = std::process::Command::new("python3")
+        .arg(script)
+        .arg(format!("ws://127.0.0.1:{port}"))
+        .args(["--seconds", "12"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    tokio::time::sleep(Duration::from_secs(3)).await;
+    for args in [
+        &[
+            "plan",
+            "rw",
+            "--goal-joints",
+            "1.0,0.2,0.6,-0.8,0.1,0.3,0.2",
+        ][..],
+        &[
+            "twist",
+            "rj",
+            "--linear",
+            "0.3",
+            "--angular",
+            "0.2",
+            "--duration-s",
+            "2",
+        ][..],
+        &["estop", "rw", "--reason", "foxglove test"][..],
+        &["estop", "rw", "--release"][..],
+    ] {
+        let out = mesh.twinctl(args);
+        assert!(out.success, "{args:?}: {}{}", out.stdout, out.stderr);
+    }
+    let out = tokio::task::spawn_blocking(move || client.wait_with_output())
+        .await
+        .unwrap()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r["server"], "twinmesh twin-core", "{r}");
+    for (topic, name) in [
+        ("derived/rw/frames", "foxglove.FrameTransforms"),
+        ("derived/rw/scene", "foxglove.SceneUpdate"),
+        ("derived/rw/paths", "foxglove.SceneUpdate"),
+        ("derived/rw/log", "foxglove.Log"),
+        ("derived/rj/frames", "foxglove.FrameTransforms"),
+        ("derived/rj/scene", "foxglove.SceneUpdate"),
+        ("derived/rj/paths", "foxglove.SceneUpdate"),
+        ("derived/rj/pose", "foxglove.PoseInFrame"),
+    ] {
+        assert_eq!(
+            r["channels"][topic],
+            serde_json::json!([name, "protobuf", "protobuf"]),
+            "{topic}: {}",
+            r["channels"]
+        );
+        assert_eq!(
+            r["sdk_schemas"][topic], true,
+            "{topic}: not the SDK's schema"
+        );
+        assert!(
+            r["counts"][topic].as_u64().unwrap_or(0) >= 1,
+            "{topic}: {}",
+            r["counts"]
+        );
+    }
+    // The scene came when the client subscribed, though the robots appeared before: every
+    // link entity locked to a frame the client receives transforms for.
+    let frames: Vec<&str> = r["last"]["derived/rw/frames"]["transforms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["child_frame_id"].as_str().unwrap())
+        .collect();
+    let entities = r["first"]["derived/rw/scene"]["entities"]
+        .as_array()
+        .unwrap();
+    let links: Vec<&serde_json::Value> =
+        entities.iter().filter(|e| e["id"] != "rw/scene").collect();
+    assert!(links.len() >= 8, "{} link entities", links.len());
+    for e in &links {
+        assert_eq!(e["frame_locked"], true, "{e}");
+        assert!(frames.contains(&e["frame_id"].as_str().unwrap()), "{e}");
+    }
+    // Frames at most 10 per second for the 12 s.
+    let n = r["counts"]["derived/rw/frames"].as_u64().unwrap();
+    assert!((20..=130).contains(&n), "{n} frame messages");
+    assert_eq!(
+        r["entities"]["derived/rw/paths"],
+        serde_json::json!(["rw/executed", "rw/plan"])
+    );
+    let driven = r["last"]["derived/rj/paths"]["entities"][0]["lines"][0]["points"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert!(driven >= 10, "{driven} points driven");
+    let logs: Vec<&str> = r["logs"]["derived/rw/log"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_str().unwrap())
+        .collect();
+    let engaged = logs
+        .iter()
+        .position(|m| m.starts_with("emergency stop engaged") && m.contains("foxglove test"));
+    let released = logs.iter().position(|m| *m == "emergency stop released");
+    assert!(
+        matches!((engaged, released), (Some(a), Some(b)) if a < b),
+        "{logs:?}"
+    );
+}
+
+#[test]
+fn a_public_foxglove_address_needs_saying_so() {
+    let mut config = twin_core::config::TwinConfig::new(meshlink::ZenohArgs::default());
+    config.foxglove = Some("0.0.0.0:8765".parse().unwrap());
+    let e = config.validate().unwrap_err();
+    assert!(e.contains("--foxglove-public"), "{e}");
+    config.foxglove_public = true;
+    config.validate().unwrap();
+}
