@@ -254,6 +254,123 @@ type = "bool"
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A device at `Basic256Sha256` `SignAndEncrypt` with one user (asyncua's server in that mode):
+/// the bridge with the mapping's certificates and the user's password from the environment
+/// mirrors it; with a wrong password, or trusting another server certificate, it is refused
+/// with the reason, and mirrors nothing.
+#[tokio::test(flavor = "multi_thread")]
+async fn a_secured_asyncua_server_with_a_user_is_mirrored_and_wrong_credentials_are_refused() {
+    let _serial = twinmesh_tests::serial().await;
+    let dir = std::env::temp_dir().join(format!("twinmesh-bridge-ua-sec-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let certs = workspace_root().join("deploy/opcua-certs.sh");
+    for (name, uri) in [
+        ("edge", "urn:twinmesh:edge-agent"),
+        ("plc", "urn:twinmesh:test-cell"),
+        ("other", "urn:twinmesh:other"),
+    ] {
+        twinmesh_tests::run_ok(std::process::Command::new(&certs).args([
+            dir.to_str().unwrap(),
+            name,
+            uri,
+        ]));
+    }
+    let cert = |n: &str| dir.join(n).display().to_string();
+    let mut server = Proc::start_program(
+        "opcua_server.py",
+        std::path::Path::new("python3"),
+        &[
+            workspace_root()
+                .join("tests/python/opcua_server.py")
+                .display()
+                .to_string(),
+            "0".to_owned(),
+            "--secure".to_owned(),
+            cert("plc.der"),
+            cert("plc.pem"),
+            "cell-operator:s3cret-pass".to_owned(),
+        ],
+    );
+    let port = server.logged_port("port=", Duration::from_secs(30));
+    let mapping = |robot: &str, server_cert: &str| {
+        let path = dir.join(format!("{robot}.toml"));
+        std::fs::write(
+            &path,
+            format!(
+                r#"robot = "{robot}"
+kind = "wiring7"
+source = "opcua"
+address = "opc.tcp://127.0.0.1:{port}/twin"
+poll_hz = 20
+security_policy = "Basic256Sha256"
+security_mode = "sign_and_encrypt"
+certificate = "{}"
+private_key = "{}"
+server_certificate = "{}"
+user = "cell-operator"
+password_env = "CELL_PASSWORD"
+
+[[read]]
+field = "joints.position.rail"
+node = "ns=2;s=Robot.Rail"
+unit = "m"
+"#,
+                cert("edge.der"),
+                cert("edge.pem"),
+                cert(server_cert)
+            ),
+        )
+        .unwrap();
+        path.display().to_string()
+    };
+    let mesh = Mesh::twin();
+    let bridge = |robot: &str, server_cert: &str, password: &str| {
+        Proc::start_program_env(
+            "edge-agent",
+            &twinmesh_tests::bin("edge-agent"),
+            &[
+                "--source".into(),
+                "opcua".into(),
+                "--mapping".into(),
+                mapping(robot, server_cert),
+                "--connect".into(),
+                mesh.endpoint(),
+            ],
+            &[("CELL_PASSWORD", std::path::Path::new(password))],
+        )
+    };
+    let _good = bridge("ua-sec", "plc.der", "s3cret-pass");
+    let wrong_password = bridge("ua-badpw", "plc.der", "guess");
+    let wrong_server = bridge("ua-badcert", "other.der", "s3cret-pass");
+    let s = session(&mesh.endpoint()).await;
+    let st = wait_for(
+        Duration::from_secs(30),
+        "ua-sec mirrored online",
+        || async { twin_state(&s, "ua-sec").await.filter(|st| st.online) },
+    )
+    .await;
+    assert!((st.joints.position[0] - 1.2345).abs() < 1e-9, "{st:?}");
+    for (p, robot, why) in [
+        (&wrong_password, "ua-badpw", "BadUserAccessDenied"),
+        (&wrong_server, "ua-badcert", "BadCertificateUntrusted"),
+    ] {
+        wait_for(Duration::from_secs(20), "the refusal logged", || async {
+            p.log()
+                .contains(&format!("the server ended the session: {why}"))
+                .then_some(())
+        })
+        .await;
+        assert!(
+            twin_state(&s, robot).await.is_none_or(|st| !st.online),
+            "{robot} is mirrored online:\n{}",
+            p.log()
+        );
+    }
+    drop(server);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// A third-party client (`tests/python/plc_client.py`, pymodbus or asyncua) on the emulated
 /// PLC: JSON of what it read, or of what it wrote.
 fn plc_client(proto: &str, port: u16, args: &[&str]) -> serde_json::Value {

@@ -13,7 +13,7 @@ use opcua::types::{
     ReadValueId, TimestampsToReturn, UserTokenPolicy, Variant, WriteValue,
 };
 
-use super::mapping::{Location, Mapping, Point, ReadField, ValueType};
+use super::mapping::{Location, Mapping, OpcuaSecurity, Point, ReadField, SignMode, ValueType};
 
 /// An OPC UA request that failed.
 #[derive(Debug, thiserror::Error)]
@@ -78,11 +78,61 @@ pub fn variant<F>(p: &Point<F>, value: f64) -> Option<Variant> {
     })
 }
 
-/// Connects to the endpoint of `m` (security None, anonymous): the session and its event loop
-/// task (aborted with the returned handle).
+/// The bridge's OPC UA application URI: a secured device's client certificate carries it as
+/// its first subject alternative name (`deploy/opcua-certs.sh` writes it so).
+pub const APPLICATION_URI: &str = "urn:twinmesh:edge-agent";
+
+/// The user token of `m` (anonymous, or its user with the password from the environment).
+fn identity(m: &Mapping) -> Result<IdentityToken, String> {
+    let Some(u) = &m.user else {
+        return Ok(IdentityToken::Anonymous);
+    };
+    let password = std::env::var(&u.password_env).map_err(|_| {
+        format!(
+            "user `{}`: the password variable {} is not set in the environment",
+            u.name, u.password_env
+        )
+    })?;
+    Ok(IdentityToken::new_user_name(u.name.clone(), password))
+}
+
+/// A private PKI directory for a secured device: the mapping's certificate and key as the
+/// client's own, and its server certificate as the only one trusted.
+fn secured_pki(s: &OpcuaSecurity) -> Result<std::path::PathBuf, String> {
+    use opcua::crypto::CertificateStore;
+    let server = CertificateStore::read_cert(&s.server_certificate)
+        .map_err(|e| format!("server_certificate {}: {e}", s.server_certificate.display()))?;
+    let absolute = |p: &std::path::Path, what: &str| {
+        std::fs::canonicalize(p).map_err(|e| format!("{what} {}: {e}", p.display()))
+    };
+    let certificate = absolute(&s.certificate, "certificate")?;
+    let private_key = absolute(&s.private_key, "private_key")?;
+    CertificateStore::read_cert(&certificate)
+        .map_err(|e| format!("certificate {}: {e}", certificate.display()))?;
+    CertificateStore::read_pkey(&private_key)
+        .map_err(|e| format!("private_key {}: {e}", private_key.display()))?;
+    let name = CertificateStore::cert_file_name(&server);
+    let pki =
+        std::env::temp_dir().join(format!("twinmesh-opcua-pki-{}-{name}", std::process::id()));
+    let trusted = pki.join("trusted");
+    std::fs::create_dir_all(&trusted)
+        .and_then(|()| std::fs::create_dir_all(pki.join("rejected")))
+        .map_err(|e| format!("{}: {e}", pki.display()))?;
+    let der = server
+        .to_der()
+        .map_err(|e| format!("server_certificate: {e}"))?;
+    std::fs::write(trusted.join(name), der).map_err(|e| format!("{}: {e}", trusted.display()))?;
+    Ok(pki)
+}
+
+/// Connects to the endpoint of `m`: security None and anonymous, or the mapping's security
+/// policy and mode with its certificates (the server's certificate must be the one the
+/// mapping trusts) and user. Returns the session and its event loop task (aborted with the
+/// returned handle).
 ///
 /// # Errors
-/// The endpoint could not be reached.
+/// The endpoint could not be reached, refused the security or the user, or a certificate or
+/// the password is missing.
 pub async fn connect(
     m: &Mapping,
 ) -> Result<
@@ -96,30 +146,64 @@ pub async fn connect(
         endpoint: m.address.clone(),
         message,
     };
-    // Security None still wants an application instance certificate: a self-signed one made
-    // once in a directory of ours (not the working directory), under a lock.
-    let pki = std::env::temp_dir().join("twinmesh-opcua-pki");
-    let mut client = super::with_pki_lock(&pki, || {
-        ClientBuilder::new()
+    let identity = identity(m).map_err(err)?;
+    let token_policy = match &m.user {
+        Some(_) => UserTokenPolicy {
+            token_type: opcua::types::UserTokenType::UserName,
+            ..UserTokenPolicy::anonymous()
+        },
+        None => UserTokenPolicy::anonymous(),
+    };
+    let (session, event_loop) = if let Some(sec) = &m.security {
+        let pki = secured_pki(sec).map_err(err)?;
+        let absolute = |p: &std::path::Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.into());
+        let mut client = ClientBuilder::new()
             .application_name("twinmesh edge-agent")
-            .application_uri("urn:twinmesh:edge-agent")
+            .application_uri(APPLICATION_URI)
             .pki_dir(&pki)
-            .create_sample_keypair(true)
-            .trust_server_certs(true)
+            .certificate_path(absolute(&sec.certificate))
+            .private_key_path(absolute(&sec.private_key))
+            .create_sample_keypair(false)
+            .trust_server_certs(false)
             .session_retry_limit(0)
             .client()
-    })
-    .map_err(|e| err(format!("client configuration: {e:?}")))?;
-    let endpoint: opcua::types::EndpointDescription = (
-        m.address.as_str(),
-        "None",
-        MessageSecurityMode::None,
-        UserTokenPolicy::anonymous(),
-    )
-        .into();
-    let (session, event_loop) = client
-        .connect_to_endpoint_directly(endpoint, IdentityToken::Anonymous)
-        .map_err(|e| err(e.to_string()))?;
+            .map_err(|e| err(format!("client configuration: {e:?}")))?;
+        let mode = match sec.mode {
+            SignMode::Sign => MessageSecurityMode::Sign,
+            SignMode::SignAndEncrypt => MessageSecurityMode::SignAndEncrypt,
+        };
+        let endpoint: opcua::types::EndpointDescription =
+            (m.address.as_str(), sec.policy.as_str(), mode, token_policy).into();
+        client
+            .connect_to_matching_endpoint(endpoint, identity)
+            .await
+            .map_err(|e| err(e.to_string()))?
+    } else {
+        // Security None still wants an application instance certificate: a self-signed one
+        // made once in a directory of ours (not the working directory), under a lock.
+        let pki = std::env::temp_dir().join("twinmesh-opcua-pki");
+        let mut client = super::with_pki_lock(&pki, || {
+            ClientBuilder::new()
+                .application_name("twinmesh edge-agent")
+                .application_uri(APPLICATION_URI)
+                .pki_dir(&pki)
+                .create_sample_keypair(true)
+                .trust_server_certs(true)
+                .session_retry_limit(0)
+                .client()
+        })
+        .map_err(|e| err(format!("client configuration: {e:?}")))?;
+        let endpoint: opcua::types::EndpointDescription = (
+            m.address.as_str(),
+            "None",
+            MessageSecurityMode::None,
+            token_policy,
+        )
+            .into();
+        client
+            .connect_to_endpoint_directly(endpoint, identity)
+            .map_err(|e| err(e.to_string()))?
+    };
     let handle = event_loop.spawn();
     if !tokio::time::timeout(
         std::time::Duration::from_secs(3),
@@ -128,8 +212,17 @@ pub async fn connect(
     .await
     .unwrap_or(false)
     {
-        handle.abort();
-        return Err(err("no connection within 3 s".into()));
+        // The event loop's end status says why (a refused user, an untrusted certificate).
+        let why = if handle.is_finished() {
+            match handle.await {
+                Ok(status) => format!("the server ended the session: {status}"),
+                Err(e) => format!("the session failed: {e}"),
+            }
+        } else {
+            handle.abort();
+            "no session within 3 s".to_owned()
+        };
+        return Err(err(why));
     }
     Ok((session, handle))
 }

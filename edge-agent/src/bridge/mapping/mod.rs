@@ -288,6 +288,42 @@ impl<F> Point<F> {
     }
 }
 
+/// Signing, or signing and encrypting, an OPC UA session's messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SignMode {
+    /// `security_mode = "sign"`.
+    Sign,
+    /// `security_mode = "sign_and_encrypt"`.
+    SignAndEncrypt,
+}
+
+/// How an OPC UA session is secured: a security policy other than `None`, the client's
+/// application instance certificate and key, and the one server certificate trusted.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OpcuaSecurity {
+    /// `security_policy`: `Basic256Sha256`, `Aes128_Sha256_RsaOaep` or `Aes256_Sha256_RsaPss`.
+    pub policy: String,
+    /// `security_mode`.
+    pub mode: SignMode,
+    /// `certificate`: the client's certificate (DER `.der` or PEM `.pem`, RSA).
+    pub certificate: std::path::PathBuf,
+    /// `private_key`: its private key (PEM).
+    pub private_key: std::path::PathBuf,
+    /// `server_certificate`: the server certificate to trust (DER or PEM); any other is
+    /// refused.
+    pub server_certificate: std::path::PathBuf,
+}
+
+/// The user an OPC UA session authenticates as; the password is read from the environment
+/// when the bridge connects, never from the file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OpcuaUser {
+    /// `user`.
+    pub name: String,
+    /// `password_env`: the environment variable holding the password.
+    pub password_env: String,
+}
+
 /// A checked mapping file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mapping {
@@ -309,6 +345,10 @@ pub struct Mapping {
     pub reads: Vec<Point<ReadField>>,
     /// Command fields.
     pub writes: Vec<Point<WriteField>>,
+    /// OPC UA security (`None`: security policy None, as before).
+    pub security: Option<OpcuaSecurity>,
+    /// OPC UA user (`None`: anonymous).
+    pub user: Option<OpcuaUser>,
 }
 
 pub(crate) mod parse;

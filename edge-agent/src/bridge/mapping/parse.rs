@@ -22,6 +22,13 @@ struct RawFile {
     unit_id: Option<Spanned<i64>>,
     poll_hz: Option<Spanned<f64>>,
     mode: Option<Spanned<String>>,
+    security_policy: Option<Spanned<String>>,
+    security_mode: Option<Spanned<String>>,
+    certificate: Option<Spanned<String>>,
+    private_key: Option<Spanned<String>>,
+    server_certificate: Option<Spanned<String>>,
+    user: Option<Spanned<String>>,
+    password_env: Option<Spanned<String>>,
     #[serde(default)]
     read: Vec<RawPoint>,
     #[serde(default)]
@@ -105,6 +112,7 @@ pub fn parse(text: &str) -> Result<Mapping, MappingError> {
         check_overlaps(&cx, &raw.read, &reads, &raw.write, &writes)?;
     }
     let mode = mode(&cx, &raw, source)?;
+    let (security, user) = security(&cx, &raw, source)?;
     Ok(Mapping {
         robot: raw.robot.into_inner(),
         kind,
@@ -115,6 +123,8 @@ pub fn parse(text: &str) -> Result<Mapping, MappingError> {
         mode,
         reads,
         writes,
+        security,
+        user,
     })
 }
 
@@ -180,6 +190,129 @@ fn device(
         }
     };
     Ok((kind, source, address, unit_id, poll_hz))
+}
+
+/// OPC UA security policies the bridge speaks besides `None`.
+const POLICIES: [&str; 3] = [
+    "Basic256Sha256",
+    "Aes128_Sha256_RsaOaep",
+    "Aes256_Sha256_RsaPss",
+];
+
+/// The OPC UA session's security and user.
+fn security(
+    cx: &Ctx<'_>,
+    raw: &RawFile,
+    source: Source,
+) -> Result<(Option<super::OpcuaSecurity>, Option<super::OpcuaUser>), MappingError> {
+    let opcua_only = [
+        ("security_policy", &raw.security_policy),
+        ("security_mode", &raw.security_mode),
+        ("certificate", &raw.certificate),
+        ("private_key", &raw.private_key),
+        ("server_certificate", &raw.server_certificate),
+        ("user", &raw.user),
+        ("password_env", &raw.password_env),
+    ];
+    if source != Source::Opcua {
+        if let Some((name, Some(v))) = opcua_only.iter().find(|(_, v)| v.is_some()) {
+            return cx.err(
+                v.span(),
+                name,
+                "an OPC UA setting; Modbus TCP has no security or users",
+            );
+        }
+        return Ok((None, None));
+    }
+    let policy = raw
+        .security_policy
+        .as_ref()
+        .map_or("None", |p| p.get_ref().as_str());
+    let security = if policy == "None" {
+        if let Some((name, Some(v))) = opcua_only[1..5].iter().find(|(_, v)| v.is_some()) {
+            return cx.err(
+                v.span(),
+                name,
+                "only with a security policy: set security_policy = \"Basic256Sha256\"",
+            );
+        }
+        None
+    } else {
+        let at = raw.security_policy.as_ref().map_or(0..0, Spanned::span);
+        if !POLICIES.contains(&policy) {
+            return cx.err(
+                at,
+                "security_policy",
+                format!("`{policy}`: use None, {}", POLICIES.join(", ")),
+            );
+        }
+        let mode = match raw
+            .security_mode
+            .as_ref()
+            .map(|m| (m.get_ref().as_str(), m.span()))
+        {
+            Some(("sign", _)) => super::SignMode::Sign,
+            Some(("sign_and_encrypt", _)) => super::SignMode::SignAndEncrypt,
+            Some((other, span)) => {
+                return cx.err(
+                    span,
+                    "security_mode",
+                    format!("`{other}`: use sign or sign_and_encrypt"),
+                )
+            }
+            None => {
+                return cx.err(
+                    at,
+                    "security_mode",
+                    "a security policy needs security_mode = \"sign\" or \"sign_and_encrypt\"",
+                )
+            }
+        };
+        let path = |name: &str, v: &Option<Spanned<String>>| match v {
+            Some(p) => Ok(std::path::PathBuf::from(p.get_ref())),
+            None => cx.err(
+                at.clone(),
+                name,
+                format!("a security policy needs {name} (a file path)"),
+            ),
+        };
+        Some(super::OpcuaSecurity {
+            policy: policy.to_owned(),
+            mode,
+            certificate: path("certificate", &raw.certificate)?,
+            private_key: path("private_key", &raw.private_key)?,
+            server_certificate: path("server_certificate", &raw.server_certificate)?,
+        })
+    };
+    let user = user(cx, raw)?;
+    if user.is_some() && security.is_none() {
+        let at = raw.user.as_ref().map_or(0..0, Spanned::span);
+        return cx.err(
+            at,
+            "user",
+            "a password over security policy None travels in clear: set a security_policy",
+        );
+    }
+    Ok((security, user))
+}
+
+/// The OPC UA user and the environment variable of its password.
+fn user(cx: &Ctx<'_>, raw: &RawFile) -> Result<Option<super::OpcuaUser>, MappingError> {
+    Ok(match (&raw.user, &raw.password_env) {
+        (Some(u), Some(p)) => Some(super::OpcuaUser {
+            name: u.get_ref().clone(),
+            password_env: p.get_ref().clone(),
+        }),
+        (Some(u), None) => {
+            return cx.err(
+                u.span(),
+                "password_env",
+                "a user needs password_env: the environment variable holding the password",
+            )
+        }
+        (None, Some(p)) => return cx.err(p.span(), "user", "password_env without a user"),
+        (None, None) => None,
+    })
 }
 
 fn mode(cx: &Ctx<'_>, raw: &RawFile, source: Source) -> Result<Mode, MappingError> {

@@ -166,3 +166,55 @@ unit = "deg"
     let e = error_of(&text.replace("unit = \"deg\"", "unit = \"deg\"\ntable = \"input\""));
     assert_eq!((e.line, e.field.as_str()), (11, "read[0].table"), "{e}");
 }
+
+#[test]
+fn opcua_security_and_users_are_checked() {
+    let text = r#"robot = "w-1"
+kind = "wiring7"
+source = "opcua"
+address = "opc.tcp://127.0.0.1:4840/twin"
+security_policy = "Basic256Sha256"
+security_mode = "sign_and_encrypt"
+certificate = "certs/edge.der"
+private_key = "certs/edge.pem"
+server_certificate = "certs/plc.der"
+user = "operator"
+password_env = "PLC_PASSWORD"
+
+[[read]]
+field = "joints.position.joint1"
+node = "ns=2;s=Robot.Joint1"
+"#;
+    let m = parse(text).unwrap();
+    let s = m.security.unwrap();
+    assert_eq!(
+        (s.policy.as_str(), s.mode),
+        ("Basic256Sha256", super::SignMode::SignAndEncrypt)
+    );
+    assert_eq!(s.server_certificate, std::path::Path::new("certs/plc.der"));
+    assert_eq!(m.user.unwrap().password_env, "PLC_PASSWORD");
+    let e = error_of(&text.replace("Basic256Sha256", "Basic128Rsa15"));
+    assert_eq!((e.line, e.field.as_str()), (5, "security_policy"), "{e}");
+    let e = error_of(&text.replace("security_mode = \"sign_and_encrypt\"\n", ""));
+    assert_eq!(e.field, "security_mode", "{e}");
+    let e = error_of(&text.replace("server_certificate = \"certs/plc.der\"\n", ""));
+    assert_eq!(e.field, "server_certificate", "{e}");
+    let e = error_of(&text.replace("password_env = \"PLC_PASSWORD\"\n", ""));
+    assert_eq!((e.line, e.field.as_str()), (10, "password_env"), "{e}");
+    // A password in clear: refused.
+    let clear = text
+        .lines()
+        .filter(|l| {
+            !["security_", "certificate", "private_key"]
+                .iter()
+                .any(|k| l.starts_with(k) || l.starts_with(&format!("server_{k}")))
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let e = error_of(&clear);
+    assert_eq!(e.field, "user", "{e}");
+    assert!(e.message.contains("in clear"), "{e}");
+    // Modbus has none of it.
+    let e = error_of(&GOOD.replace("source = \"modbus\"", "source = \"modbus\"\nuser = \"x\""));
+    assert_eq!(e.field, "user", "{e}");
+}
