@@ -266,8 +266,9 @@ impl UrdfTree {
 }
 
 /// A shape viewers draw for a link, in the link frame (cylinders and capsules along local z,
-/// URDF's convention).
-#[derive(Debug, Clone, PartialEq)]
+/// URDF's convention). Serialised for the web page as `{"type": "box", "size": [..]}` etc.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
 pub enum VisualShape {
     /// Full edge lengths, m.
     Box {
@@ -293,7 +294,8 @@ pub enum VisualShape {
         /// Radius, m.
         radius: f64,
     },
-    /// A mesh of the robot package ([`protocol::robots::MESH_PACKAGE`]).
+    /// A mesh of the robot package ([`protocol::robots::MESH_PACKAGE`]); the web page serves
+    /// it at `/meshes/<path>`.
     Mesh {
         /// Path inside the package's `meshes/` (e.g. `wiring7/link5_motor.stl`).
         path: String,

@@ -53,6 +53,22 @@ pub enum ShapeDoc {
     },
 }
 
+impl ShapeDoc {
+    /// The shape as viewers draw it (the web page, the recordings' Foxglove scene).
+    #[must_use]
+    pub fn visual(&self) -> kinematics::urdf::VisualShape {
+        use kinematics::urdf::VisualShape;
+        match *self {
+            Self::Box { size_m } => VisualShape::Box { size: size_m },
+            Self::Cylinder { radius_m, length_m } => VisualShape::Cylinder {
+                radius: radius_m,
+                length: length_m,
+            },
+            Self::Sphere { radius_m } => VisualShape::Sphere { radius: radius_m },
+        }
+    }
+}
+
 /// One object.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -483,19 +483,7 @@ impl Deriver {
                 ..Default::default()
             };
             for p in &placed {
-                let shape = match p.shape {
-                    planning::scene::ShapeDoc::Box { size_m } => VisualShape::Box { size: size_m },
-                    planning::scene::ShapeDoc::Sphere { radius_m } => {
-                        VisualShape::Sphere { radius: radius_m }
-                    }
-                    planning::scene::ShapeDoc::Cylinder { radius_m, length_m } => {
-                        VisualShape::Cylinder {
-                            radius: radius_m,
-                            length: length_m,
-                        }
-                    }
-                };
-                add_shape(kind, &mut cell, &p.pose, &shape, GREY);
+                add_shape(kind, &mut cell, &p.pose, &p.shape.visual(), GREY);
             }
             entities.push(cell);
         }
@@ -626,16 +614,20 @@ mod tests {
     use foxglove::Decode;
     use protocol::messages::telemetry::Header;
 
+    fn header(kind: RobotKind, seq: u64) -> Header {
+        Header {
+            robot: "r".into(),
+            kind,
+            seq,
+            tick: seq,
+            stamp_ns: seq,
+        }
+    }
+
     fn joints(kind: RobotKind, position: Vec<f64>, seq: u64) -> Vec<u8> {
         let n = position.len();
         protocol::encode(&JointState {
-            header: Header {
-                robot: "r".into(),
-                kind,
-                seq,
-                tick: seq,
-                stamp_ns: seq,
-            },
+            header: header(kind, seq),
             names: kind.description().joint_names(),
             position,
             velocity: vec![0.0; n],
@@ -701,13 +693,7 @@ mod tests {
         let mut d = Deriver::default();
         let status = |estop: bool, faults: Vec<String>| {
             protocol::encode(&ControllerStatus {
-                header: Header {
-                    robot: "r".into(),
-                    kind: RobotKind::Jetcobot,
-                    seq: 1,
-                    tick: 1,
-                    stamp_ns: 1,
-                },
+                header: header(RobotKind::Jetcobot, 1),
                 mode: protocol::messages::telemetry::ControllerMode::Auto,
                 estop,
                 estop_reason: estop.then(|| "test".into()),
@@ -733,13 +719,7 @@ mod tests {
         }
         let event = |severity: Severity| {
             protocol::encode(&Event {
-                header: Header {
-                    robot: "r".into(),
-                    kind: RobotKind::Jetcobot,
-                    seq: 1,
-                    tick: 1,
-                    stamp_ns: 1,
-                },
+                header: header(RobotKind::Jetcobot, 1),
                 severity,
                 code: protocol::codes::EventCode::GripperOvercurrent,
                 message: "gripper at 61 mA".into(),

@@ -5,7 +5,7 @@ subscribes to every advertised channel whose topic starts with a prefix, and dec
 message with the schema the server advertised (mcap-protobuf-support's decoder).
 
 Usage: foxglove_ws_client.py URL [--prefix derived/] [--seconds S]
-Prints one JSON document: {"server": serverInfo name, "channels": {topic: [schema name,
+Prints one JSON document: {"server": serverInfo name, "schemas": {topic: [schema name,
 schema encoding, message encoding]}, "sdk_schemas": {topic: the advertised schema is the
 Python foxglove-sdk's}, "counts": {topic: n}, "first"/"last": {topic: message},
 "entities": {scene topic: every entity id}, "logs": {log topic: every message's text}}.
@@ -31,7 +31,7 @@ def sdk_schema(name):
 
 
 async def run(url, prefix, seconds):
-    out = {"server": None, "channels": {}, "sdk_schemas": {}, "counts": {}, "first": {}, "last": {},
+    out = {"server": None, "schemas": {}, "sdk_schemas": {}, "counts": {}, "first": {}, "last": {},
            "entities": {}, "logs": {}}
     decoders, by_sub, next_sub = DecoderFactory(), {}, 1
     async with connect(url, subprotocols=["foxglove.sdk.v1"], max_size=None) as ws:
@@ -54,7 +54,7 @@ async def run(url, prefix, seconds):
                         data = base64.b64decode(ch["schema"])
                         schema = Schema(id=ch["id"], name=ch["schemaName"],
                                         encoding=ch.get("schemaEncoding", ""), data=data)
-                        out["channels"][ch["topic"]] = [ch["schemaName"], schema.encoding, ch["encoding"]]
+                        out["schemas"][ch["topic"]] = [ch["schemaName"], schema.encoding, ch["encoding"]]
                         out["sdk_schemas"][ch["topic"]] = data == sdk_schema(ch["schemaName"])
                         decode = decoders.decoder_for(ch["encoding"], schema)
                         by_sub[next_sub] = (ch["topic"], ch["schemaName"], decode)

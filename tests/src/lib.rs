@@ -7,6 +7,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
 
+pub mod foxglove;
 pub mod ros2;
 
 /// Serialises the process-heavy tests of one test binary: the machine has two cores, and

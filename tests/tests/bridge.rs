@@ -148,6 +148,20 @@ table = "coil"
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The asyncua server of `tests/python/opcua_server.py` on any free port, with `extra`
+/// arguments.
+fn asyncua_server(extra: &[String]) -> Proc {
+    let mut args = vec![
+        workspace_root()
+            .join("tests/python/opcua_server.py")
+            .display()
+            .to_string(),
+        "0".to_owned(),
+    ];
+    args.extend_from_slice(extra);
+    Proc::start_program("opcua_server.py", std::path::Path::new("python3"), &args)
+}
+
 #[tokio::test(flavor = "multi_thread")]
 async fn an_asyncua_server_is_mirrored_and_commanded_through_the_bridge() {
     asyncua_server_through_the_bridge("poll").await;
@@ -163,17 +177,7 @@ async fn an_asyncua_server_is_mirrored_through_a_subscription() {
 /// goes offline when the server dies.
 async fn asyncua_server_through_the_bridge(mode: &str) {
     let _serial = twinmesh_tests::serial().await;
-    let mut server = Proc::start_program(
-        "opcua_server.py",
-        std::path::Path::new("python3"),
-        &[
-            workspace_root()
-                .join("tests/python/opcua_server.py")
-                .display()
-                .to_string(),
-            "0".to_owned(),
-        ],
-    );
+    let mut server = asyncua_server(&[]);
     let port = server.logged_port("port=", Duration::from_secs(30));
     let dir = std::env::temp_dir().join(format!("twinmesh-bridge-ua-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -277,21 +281,12 @@ async fn a_secured_asyncua_server_with_a_user_is_mirrored_and_wrong_credentials_
         ]));
     }
     let cert = |n: &str| dir.join(n).display().to_string();
-    let mut server = Proc::start_program(
-        "opcua_server.py",
-        std::path::Path::new("python3"),
-        &[
-            workspace_root()
-                .join("tests/python/opcua_server.py")
-                .display()
-                .to_string(),
-            "0".to_owned(),
-            "--secure".to_owned(),
-            cert("plc.der"),
-            cert("plc.pem"),
-            "cell-operator:s3cret-pass".to_owned(),
-        ],
-    );
+    let mut server = asyncua_server(&[
+        "--secure".to_owned(),
+        cert("plc.der"),
+        cert("plc.pem"),
+        "cell-operator:s3cret-pass".to_owned(),
+    ]);
     let port = server.logged_port("port=", Duration::from_secs(30));
     let mapping = |robot: &str, server_cert: &str| {
         let path = dir.join(format!("{robot}.toml"));

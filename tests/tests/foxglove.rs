@@ -80,26 +80,8 @@ async fn a_foxglove_client_gets_the_robots_their_frames_paths_and_logs_live() {
     );
     let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(r["server"], "twinmesh twin-core", "{r}");
-    for (topic, name) in [
-        ("derived/rw/frames", "foxglove.FrameTransforms"),
-        ("derived/rw/scene", "foxglove.SceneUpdate"),
-        ("derived/rw/paths", "foxglove.SceneUpdate"),
-        ("derived/rw/log", "foxglove.Log"),
-        ("derived/rj/frames", "foxglove.FrameTransforms"),
-        ("derived/rj/scene", "foxglove.SceneUpdate"),
-        ("derived/rj/paths", "foxglove.SceneUpdate"),
-        ("derived/rj/pose", "foxglove.PoseInFrame"),
-    ] {
-        assert_eq!(
-            r["channels"][topic],
-            serde_json::json!([name, "protobuf", "protobuf"]),
-            "{topic}: {}",
-            r["channels"]
-        );
-        assert_eq!(
-            r["sdk_schemas"][topic], true,
-            "{topic}: not the SDK's schema"
-        );
+    twinmesh_tests::foxglove::assert_sdk_channels(&r);
+    for (topic, _) in twinmesh_tests::foxglove::CHANNELS {
         assert!(
             r["counts"][topic].as_u64().unwrap_or(0) >= 1,
             "{topic}: {}",
@@ -108,22 +90,8 @@ async fn a_foxglove_client_gets_the_robots_their_frames_paths_and_logs_live() {
     }
     // The scene came when the client subscribed, though the robots appeared before: every
     // link entity locked to a frame the client receives transforms for.
-    let frames: Vec<&str> = r["last"]["derived/rw/frames"]["transforms"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| t["child_frame_id"].as_str().unwrap())
-        .collect();
-    let entities = r["first"]["derived/rw/scene"]["entities"]
-        .as_array()
-        .unwrap();
-    let links: Vec<&serde_json::Value> =
-        entities.iter().filter(|e| e["id"] != "rw/scene").collect();
-    assert!(links.len() >= 8, "{} link entities", links.len());
-    for e in &links {
-        assert_eq!(e["frame_locked"], true, "{e}");
-        assert!(frames.contains(&e["frame_id"].as_str().unwrap()), "{e}");
-    }
+    let frames = twinmesh_tests::foxglove::children(&r["last"]["derived/rw/frames"]);
+    let _ = twinmesh_tests::foxglove::assert_robot_body(&r, "rw", 8, &frames);
     // Frames at most 10 per second for the 12 s.
     let n = r["counts"]["derived/rw/frames"].as_u64().unwrap();
     assert!((20..=130).contains(&n), "{n} frame messages");
@@ -131,25 +99,9 @@ async fn a_foxglove_client_gets_the_robots_their_frames_paths_and_logs_live() {
         r["entities"]["derived/rw/paths"],
         serde_json::json!(["rw/executed", "rw/plan"])
     );
-    let driven = r["last"]["derived/rj/paths"]["entities"][0]["lines"][0]["points"]
-        .as_array()
-        .unwrap()
-        .len();
+    let driven = twinmesh_tests::foxglove::executed_points(&r, "rj");
     assert!(driven >= 10, "{driven} points driven");
-    let logs: Vec<&str> = r["logs"]["derived/rw/log"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|m| m.as_str().unwrap())
-        .collect();
-    let engaged = logs
-        .iter()
-        .position(|m| m.starts_with("emergency stop engaged") && m.contains("foxglove test"));
-    let released = logs.iter().position(|m| *m == "emergency stop released");
-    assert!(
-        matches!((engaged, released), (Some(a), Some(b)) if a < b),
-        "{logs:?}"
-    );
+    twinmesh_tests::foxglove::assert_estop_logged(&r, "rw", "foxglove test");
 }
 
 #[test]

@@ -160,54 +160,25 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     assert_eq!(r["schemas"]["twin/rw/plans"][0], "twinmesh.plan_reply");
     // The derived visual channels for Foxglove, decoded by mcap-protobuf-support with the
     // files' schemas, which are the Python foxglove-sdk's byte for byte.
-    for (topic, name) in [
-        ("derived/rw/frames", "foxglove.FrameTransforms"),
-        ("derived/rw/scene", "foxglove.SceneUpdate"),
-        ("derived/rw/paths", "foxglove.SceneUpdate"),
-        ("derived/rw/log", "foxglove.Log"),
-        ("derived/rj/frames", "foxglove.FrameTransforms"),
-        ("derived/rj/scene", "foxglove.SceneUpdate"),
-        ("derived/rj/paths", "foxglove.SceneUpdate"),
-        ("derived/rj/pose", "foxglove.PoseInFrame"),
-    ] {
-        assert_eq!(r["schemas"][topic][0], name, "{topic}: {r}");
-        assert_eq!(r["schemas"][topic][1], "protobuf", "{topic}");
-        assert_eq!(r["schemas"][topic][2], "protobuf", "{topic}");
-        assert_eq!(
-            r["sdk_schemas"][topic], true,
-            "{topic}: not the SDK's schema"
-        );
-    }
-    let frames = &r["first"]["derived/rw/frames"]["transforms"];
-    let children: Vec<&str> = frames
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| t["child_frame_id"].as_str().unwrap())
-        .collect();
+    twinmesh_tests::foxglove::assert_sdk_channels(&r);
+    let children = twinmesh_tests::foxglove::children(&r["first"]["derived/rw/frames"]);
     assert!(
         children.len() >= 8 && children.iter().all(|c| c.starts_with("rw/")),
         "{children:?}"
     );
-    // The robot's body: one entity per drawn link, locked to that link's frame.
-    let entities = r["first"]["derived/rw/scene"]["entities"]
+    let cell = r["first"]["derived/rw/scene"]["entities"]
         .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["id"] == "rw/scene")
         .unwrap();
-    let cell = entities.iter().find(|e| e["id"] == "rw/scene").unwrap();
     assert_eq!(cell["frame_id"], "world");
     assert!(
         cell.get("cylinders").is_some() || cell.get("cubes").is_some(),
         "{cell}"
     );
-    let links: Vec<&serde_json::Value> =
-        entities.iter().filter(|e| e["id"] != "rw/scene").collect();
-    assert!(links.len() >= 8, "{} link entities", links.len());
-    for e in &links {
-        let frame = e["frame_id"].as_str().unwrap();
-        assert_eq!(e["id"].as_str(), Some(frame));
-        assert_eq!(e["frame_locked"], true, "{e}");
-        assert!(children.contains(&frame), "{frame} has no transform");
-    }
+    // The robot's body: one entity per drawn link, locked to that link's frame.
+    let links = twinmesh_tests::foxglove::assert_robot_body(&r, "rw", 8, &children);
     // The wrist and gripper as embedded STL models (seed 000's meshes).
     let models: usize = links
         .iter()
@@ -248,26 +219,10 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     ] {
         assert_eq!(r["entities"][topic], serde_json::json!(ids), "{topic}");
     }
-    let rj_path = r["last"]["derived/rj/paths"]["entities"][0]["lines"][0]["points"]
-        .as_array()
-        .unwrap()
-        .len();
+    let rj_path = twinmesh_tests::foxglove::executed_points(&r, "rj");
     assert!(rj_path >= 2, "{rj_path} points driven");
     // The e-stop in the log, as the controller reported it.
-    let logs: Vec<&str> = r["logs"]["derived/rw/log"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|m| m.as_str().unwrap())
-        .collect();
-    let engaged = logs
-        .iter()
-        .position(|m| m.starts_with("emergency stop engaged") && m.contains("recording test"));
-    let released = logs.iter().position(|m| *m == "emergency stop released");
-    assert!(
-        matches!((engaged, released), (Some(a), Some(b)) if a < b),
-        "{logs:?}"
-    );
+    twinmesh_tests::foxglove::assert_estop_logged(&r, "rw", "recording test");
     // At most 10 frame updates per second per robot.
     let frames_n = topics["derived/rw/frames"].as_u64().unwrap();
     let joints_n = topics["fleet/rw/telemetry/joints"].as_u64().unwrap();

@@ -102,11 +102,11 @@ export class View3D {
     if (geom) {
       holder.add(new THREE.Mesh(geom, material));
     } else if (g.type === 'mesh') {
-      this.stl(g.url).then(sg => {
+      this.stl(`/meshes/${g.path}`).then(sg => {
         const m = new THREE.Mesh(sg, material);
         m.scale.set(...g.scale);
         holder.add(m);
-      }).catch(e => console.warn(`mesh ${g.url}: ${e}`));
+      }).catch(e => console.warn(`mesh ${g.path}: ${e}`));
     }
     return holder;
   }

@@ -9,51 +9,13 @@ use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
 use serde::Serialize;
 
-/// A primitive or mesh, in the frame of its link or of the world. Cylinders and capsules are
-/// along their local z (URDF's convention).
-#[derive(Debug, Clone, Serialize)]
-#[serde(tag = "type", rename_all = "snake_case")]
-pub enum Geometry {
-    /// Full edge lengths, m.
-    Box {
-        /// Size.
-        size: [f64; 3],
-    },
-    /// Along local z.
-    Cylinder {
-        /// Radius, m.
-        radius: f64,
-        /// Length, m.
-        length: f64,
-    },
-    /// Along local z.
-    Capsule {
-        /// Radius, m.
-        radius: f64,
-        /// Length of the straight part, m.
-        length: f64,
-    },
-    /// A sphere.
-    Sphere {
-        /// Radius, m.
-        radius: f64,
-    },
-    /// An STL file served by the page (`/meshes/...`).
-    Mesh {
-        /// URL.
-        url: String,
-        /// Scale per axis.
-        scale: [f64; 3],
-    },
-}
-
 /// A geometry with its pose: position (m) and quaternion `[x, y, z, w]`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Shape {
     /// Name (scene objects) or empty.
     pub name: String,
-    /// Geometry.
-    pub geometry: Geometry,
+    /// Geometry (a mesh's file is served at `/meshes/<path>`).
+    pub geometry: kinematics::urdf::VisualShape,
     /// Position, m.
     pub position: [f64; 3],
     /// Orientation `[x, y, z, w]`.
@@ -110,33 +72,13 @@ fn quat(q: &UnitQuaternion<f64>) -> [f64; 4] {
     [q.i, q.j, q.k, q.w]
 }
 
-fn placed(name: &str, geometry: Geometry, pose: &Isometry3<f64>) -> Shape {
+fn placed(name: &str, geometry: kinematics::urdf::VisualShape, pose: &Isometry3<f64>) -> Shape {
     let t = pose.translation.vector;
     Shape {
         name: name.to_owned(),
         geometry,
         position: [t.x, t.y, t.z],
         quaternion: quat(&pose.rotation),
-    }
-}
-
-fn geometry(shape: &kinematics::urdf::VisualShape) -> Geometry {
-    use kinematics::urdf::VisualShape;
-    match shape {
-        VisualShape::Box { size } => Geometry::Box { size: *size },
-        VisualShape::Cylinder { radius, length } => Geometry::Cylinder {
-            radius: *radius,
-            length: *length,
-        },
-        VisualShape::Capsule { radius, length } => Geometry::Capsule {
-            radius: *radius,
-            length: *length,
-        },
-        VisualShape::Sphere { radius } => Geometry::Sphere { radius: *radius },
-        VisualShape::Mesh { path, scale } => Geometry::Mesh {
-            url: format!("/meshes/{path}"),
-            scale: *scale,
-        },
     }
 }
 
@@ -150,26 +92,14 @@ fn kind_model(kind: RobotKind, tree: &kinematics::urdf::UrdfTree) -> Result<Kind
             name: name.clone(),
             shapes: visuals
                 .iter()
-                .map(|v| placed("", geometry(&v.shape), &v.origin))
+                .map(|v| placed("", v.shape.clone(), &v.origin))
                 .collect(),
         })
         .collect();
     let scene = planning::scene::default_placed(kind)
         .map_err(|e| format!("{kind} scene: {e}"))?
         .iter()
-        .map(|p| {
-            let g = match p.shape {
-                planning::scene::ShapeDoc::Box { size_m } => Geometry::Box { size: size_m },
-                planning::scene::ShapeDoc::Cylinder { radius_m, length_m } => Geometry::Cylinder {
-                    radius: radius_m,
-                    length: length_m,
-                },
-                planning::scene::ShapeDoc::Sphere { radius_m } => {
-                    Geometry::Sphere { radius: radius_m }
-                }
-            };
-            placed(&p.name, g, &p.pose)
-        })
+        .map(|p| placed(&p.name, p.shape.visual(), &p.pose))
         .collect();
     let d = kind.description();
     let joints = d
