@@ -24,6 +24,7 @@ pub mod intake;
 pub mod learned;
 pub mod mirror;
 pub mod node;
+pub mod opcua_robotics;
 pub mod owned;
 pub mod ros2;
 pub mod safety;

@@ -1,0 +1,107 @@
+//! The OPC UA companion specifications the twin's OPC UA Robotics server is built on, loaded
+//! from the OPC Foundation's `NodeSet2` files (`twin-core/opcua/nodesets/`, vendored from the npm
+//! package `node-opcua-nodesets` with their licences) by async-opcua's `NodeSet2` importer, and
+//! their object types found by browse name.
+//!
+//! Not served yet: the server (`twin-core --opcua`) with each robot as a `MotionDeviceSystem`
+//! is still to be built on this.
+
+use opcua::nodes::{NodeSet2Import, NodeSetImport};
+use opcua::server::address_space::AddressSpace;
+use opcua::types::{NodeId, ObjectTypeId, QualifiedName};
+
+/// `http://opcfoundation.org/UA/DI/` (OPC 10000-100, Devices).
+pub const DI_URI: &str = "http://opcfoundation.org/UA/DI/";
+/// `http://opcfoundation.org/UA/IA/` (OPC 10000-200, Industrial Automation).
+pub const IA_URI: &str = "http://opcfoundation.org/UA/IA/";
+/// `http://opcfoundation.org/UA/Robotics/` (OPC 40010-1).
+pub const ROBOTICS_URI: &str = "http://opcfoundation.org/UA/Robotics/";
+
+const DI: &str = include_str!("../opcua/nodesets/Opc.Ua.Di.NodeSet2.xml");
+const IA: &str = include_str!("../opcua/nodesets/Opc.Ua.IA.NodeSet2.xml");
+const ROBOTICS: &str = include_str!("../opcua/nodesets/Opc.Ua.Robotics.NodeSet2.xml");
+
+/// The importers of DI, IA and Robotics, in dependency order.
+///
+/// # Errors
+/// A `NodeSet2` file does not parse (the vendored files do).
+pub fn imports() -> Result<Vec<Box<dyn NodeSetImport>>, String> {
+    [("DI", DI), ("IA", IA), ("Robotics", ROBOTICS)]
+        .into_iter()
+        .map(|(name, xml)| {
+            NodeSet2Import::new_str("en", xml, Vec::new())
+                .map(|i| Box::new(i) as Box<dyn NodeSetImport>)
+                .map_err(|e| format!("the {name} NodeSet2 file: {e}"))
+        })
+        .collect()
+}
+
+/// The object types with browse names `names` in namespace `ns` of `space` (the imported
+/// companion specifications' address space), found among the descendants of
+/// `BaseObjectType`.
+#[must_use]
+pub fn object_types(space: &AddressSpace, ns: u16, names: &[&str]) -> Vec<Option<NodeId>> {
+    let mut tree = opcua::nodes::DefaultTypeTree::new();
+    space.load_into_type_tree(&mut tree);
+    let base: NodeId = ObjectTypeId::BaseObjectType.into();
+    let all = tree.get_all_children(&base);
+    names
+        .iter()
+        .map(|name| {
+            let want = QualifiedName::new(ns, *name);
+            all.iter()
+                .find(|id| {
+                    space
+                        .find(**id)
+                        .is_some_and(|n| n.as_node().browse_name() == &want)
+                })
+                .map(|id| (*id).clone())
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use opcua::server::node_manager::memory::{simple_node_manager_imports, SimpleNodeManager};
+    use opcua::server::ServerBuilder;
+
+    /// The types a `MotionDeviceSystem` is made of, as OPC 40010-1 names them.
+    const TYPES: [&str; 9] = [
+        "MotionDeviceSystemType",
+        "MotionDeviceType",
+        "AxisType",
+        "PowerTrainType",
+        "MotorType",
+        "ControllerType",
+        "SafetyStateType",
+        "EmergencyStopFunctionType",
+        "ProtectiveStopFunctionType",
+    ];
+
+    #[tokio::test(flavor = "multi_thread")]
+    async fn the_robotics_types_load_from_the_nodesets_and_are_found_by_name() {
+        let pki = std::env::temp_dir().join("twinmesh-opcua-robotics-test-pki");
+        let (_server, handle) = ServerBuilder::new_anonymous("twinmesh test")
+            .create_sample_keypair(true)
+            .pki_dir(&pki)
+            .with_node_manager(simple_node_manager_imports(imports().unwrap(), "robotics"))
+            .build()
+            .unwrap();
+        let ns = handle.get_namespace_index(ROBOTICS_URI).unwrap();
+        for uri in [DI_URI, IA_URI] {
+            assert!(handle.get_namespace_index(uri).is_some(), "{uri}");
+        }
+        let manager = handle
+            .node_managers()
+            .get_of_type::<SimpleNodeManager>()
+            .unwrap();
+        let space = manager.address_space().read();
+        let found = object_types(&space, ns, &TYPES);
+        for (t, id) in TYPES.iter().zip(&found) {
+            assert!(id.is_some(), "{t} not found");
+        }
+        // The one the specification numbers 1002.
+        assert_eq!(found[0], Some(NodeId::new(ns, 1002u32)));
+    }
+}
