@@ -292,13 +292,7 @@ pub fn segment_samples<'a>(
     resolution: f64,
     steps_at_least: usize,
 ) -> impl Iterator<Item = Vec<f64>> + 'a {
-    let span = a
-        .positions
-        .iter()
-        .zip(&b.positions)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
-    let steps = ((span / resolution).ceil() as usize).max(steps_at_least);
+    let steps = crate::rrt::edge_steps(&a.positions, &b.positions, resolution).max(steps_at_least);
     let t = b.time_s - a.time_s;
     (1..=steps).map(move |i| {
         let s = i as f64 / steps as f64;

@@ -79,7 +79,13 @@ impl RobotKind {
     /// The ASCII STL of a mesh the URDF references (`package://twinmesh_robots/meshes/<path>`).
     #[must_use]
     pub fn mesh(self, filename: &str) -> Option<&'static str> {
-        let path = filename.strip_prefix(MESH_PACKAGE)?;
+        self.mesh_file(filename.strip_prefix(MESH_PACKAGE)?)
+    }
+
+    /// The STL text of the mesh at `path` inside the package's `meshes/` (e.g.
+    /// `wiring7/link5_motor.stl`), if this kind has it.
+    #[must_use]
+    pub fn mesh_file(self, path: &str) -> Option<&'static str> {
         self.meshes()
             .iter()
             .find(|(p, _)| *p == path)

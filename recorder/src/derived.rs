@@ -153,11 +153,7 @@ impl Trail {
         if self.points.len() == PATH_POINTS {
             self.points.pop_front();
         }
-        self.points.push_back(fg::Point3 {
-            x: p.x,
-            y: p.y,
-            z: p.z,
-        });
+        self.points.push_back(point(p));
         self.changed = true;
     }
 }
@@ -171,6 +167,35 @@ pub struct Deriver {
     trails: HashMap<String, Trail>,
     /// The last controller status of each robot: its faults and e-stop.
     status: HashMap<String, (Vec<String>, bool)>,
+}
+
+/// Whether an update sent last at `last` (0: never) is due at `ns` at `rate_hz`; if so, `ns`
+/// becomes the last.
+fn due(last: &mut u64, ns: u64, rate_hz: u64) -> bool {
+    if *last != 0 && ns.saturating_sub(*last) < 1_000_000_000 / rate_hz {
+        return false;
+    }
+    *last = ns;
+    true
+}
+
+fn point(p: &nalgebra::Vector3<f64>) -> fg::Point3 {
+    fg::Point3 {
+        x: p.x,
+        y: p.y,
+        z: p.z,
+    }
+}
+
+/// A scene update of `entities` on `topic`.
+fn scene_update(topic: String, entities: Vec<fg::SceneEntity>) -> Option<Derived> {
+    derived(
+        topic,
+        &fg::SceneUpdate {
+            deletions: Vec::new(),
+            entities,
+        },
+    )
 }
 
 fn line(id: String, ns: u64, points: Vec<fg::Point3>, rgba: [f64; 4]) -> fg::SceneEntity {
@@ -221,12 +246,7 @@ impl Deriver {
 
     /// Whether a rate-limited update of `what` is due at `ns` (and marks it sent).
     fn due(&mut self, what: String, ns: u64, rate_hz: u64) -> bool {
-        let last = self.last_frame_ns.entry(what).or_insert(0);
-        if *last != 0 && ns.saturating_sub(*last) < 1_000_000_000 / rate_hz {
-            return false;
-        }
-        *last = ns;
-        true
+        due(self.last_frame_ns.entry(what).or_insert(0), ns, rate_hz)
     }
 
     /// The derived messages of one message on `key` at `log_ns`.
@@ -334,27 +354,17 @@ impl Deriver {
     /// The executed path, when it changed and an update is due.
     fn executed(&mut self, robot: &str, ns: u64) -> Option<Derived> {
         let trail = self.trails.get_mut(robot)?;
-        if !trail.changed
-            || (trail.last_ns != 0
-                && ns.saturating_sub(trail.last_ns) < 1_000_000_000 / PATH_RATE_HZ)
-        {
+        if !trail.changed || !due(&mut trail.last_ns, ns, PATH_RATE_HZ) {
             return None;
         }
         trail.changed = false;
-        trail.last_ns = ns;
         let entity = line(
             format!("{robot}/executed"),
             ns,
             trail.points.iter().copied().collect(),
             EXECUTED,
         );
-        derived(
-            format!("derived/{robot}/paths"),
-            &fg::SceneUpdate {
-                deletions: Vec::new(),
-                entities: vec![entity],
-            },
-        )
+        scene_update(format!("derived/{robot}/paths"), vec![entity])
     }
 
     /// The flange along a published plan or rehearsal.
@@ -387,20 +397,12 @@ impl Deriver {
                     .iter()
                     .map(|&i| p.positions.get(i).copied().unwrap_or(0.0))
                     .collect();
-                let t = data.tree.link_poses(&q)[flange].translation.vector;
-                fg::Point3 {
-                    x: t.x,
-                    y: t.y,
-                    z: t.z,
-                }
+                point(&data.tree.link_poses(&q)[flange].translation.vector)
             })
             .collect();
-        derived(
+        scene_update(
             format!("derived/{robot}/paths"),
-            &fg::SceneUpdate {
-                deletions: Vec::new(),
-                entities: vec![line(format!("{robot}/plan"), ns, points, PLANNED)],
-            },
+            vec![line(format!("{robot}/plan"), ns, points, PLANNED)],
         )
     }
 
@@ -520,13 +522,7 @@ impl Deriver {
             }
             entities.push(entity);
         }
-        derived(
-            format!("derived/{robot}/scene"),
-            &fg::SceneUpdate {
-                deletions: Vec::new(),
-                entities,
-            },
-        )
+        scene_update(format!("derived/{robot}/scene"), entities)
     }
 }
 
@@ -556,8 +552,7 @@ fn add_shape(
             }
         }
         VisualShape::Mesh { path, scale } => {
-            let file = format!("{}{path}", protocol::robots::MESH_PACKAGE);
-            let Some(stl) = kind.mesh(&file) else {
+            let Some(stl) = kind.mesh_file(path) else {
                 tracing::warn!(%kind, path, "mesh not embedded: not drawn");
                 return;
             };

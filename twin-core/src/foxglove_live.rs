@@ -83,12 +83,6 @@ impl ServerListener for Resend {
     }
 }
 
-fn now_ns() -> u64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| u64::try_from(d.as_nanos()).unwrap_or(u64::MAX))
-}
-
 /// The SDK channel of `topic`, created on first use.
 fn channel<'a>(
     channels: &'a mut HashMap<String, Arc<foxglove::RawChannel>>,
@@ -187,7 +181,7 @@ impl FoxgloveLive {
                         queue.offer(
                             sample.key_expr().as_str(),
                             sample.payload().to_bytes().into_owned(),
-                            now_ns(),
+                            protocol::time::now_ns(),
                         );
                     })
                     .await

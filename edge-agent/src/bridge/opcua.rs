@@ -96,9 +96,17 @@ fn identity(m: &Mapping) -> Result<IdentityToken, String> {
     Ok(IdentityToken::new_user_name(u.name.clone(), password))
 }
 
-/// A private PKI directory for a secured device: the mapping's certificate and key as the
-/// client's own, and its server certificate as the only one trusted.
-fn secured_pki(s: &OpcuaSecurity) -> Result<std::path::PathBuf, String> {
+/// A private PKI directory for a secured device, and the mapping's certificate and key as
+/// absolute paths (the stack reads them relative to the directory otherwise).
+struct SecuredPki {
+    dir: std::path::PathBuf,
+    certificate: std::path::PathBuf,
+    private_key: std::path::PathBuf,
+}
+
+/// The device's PKI: the mapping's certificate and key (checked readable) as the client's
+/// own, and its server certificate as the only one trusted.
+fn secured_pki(s: &OpcuaSecurity) -> Result<SecuredPki, String> {
     use opcua::crypto::CertificateStore;
     let server = CertificateStore::read_cert(&s.server_certificate)
         .map_err(|e| format!("server_certificate {}: {e}", s.server_certificate.display()))?;
@@ -112,17 +120,30 @@ fn secured_pki(s: &OpcuaSecurity) -> Result<std::path::PathBuf, String> {
     CertificateStore::read_pkey(&private_key)
         .map_err(|e| format!("private_key {}: {e}", private_key.display()))?;
     let name = CertificateStore::cert_file_name(&server);
-    let pki =
+    let dir =
         std::env::temp_dir().join(format!("twinmesh-opcua-pki-{}-{name}", std::process::id()));
-    let trusted = pki.join("trusted");
+    let trusted = dir.join("trusted");
     std::fs::create_dir_all(&trusted)
-        .and_then(|()| std::fs::create_dir_all(pki.join("rejected")))
-        .map_err(|e| format!("{}: {e}", pki.display()))?;
+        .and_then(|()| std::fs::create_dir_all(dir.join("rejected")))
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
     let der = server
         .to_der()
         .map_err(|e| format!("server_certificate: {e}"))?;
     std::fs::write(trusted.join(name), der).map_err(|e| format!("{}: {e}", trusted.display()))?;
-    Ok(pki)
+    Ok(SecuredPki {
+        dir,
+        certificate,
+        private_key,
+    })
+}
+
+/// The client settings both security modes share.
+fn client_builder(pki: &std::path::Path) -> ClientBuilder {
+    ClientBuilder::new()
+        .application_name("twinmesh edge-agent")
+        .application_uri(APPLICATION_URI)
+        .pki_dir(pki)
+        .session_retry_limit(0)
 }
 
 /// Connects to the endpoint of `m`: security None and anonymous, or the mapping's security
@@ -156,16 +177,11 @@ pub async fn connect(
     };
     let (session, event_loop) = if let Some(sec) = &m.security {
         let pki = secured_pki(sec).map_err(err)?;
-        let absolute = |p: &std::path::Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.into());
-        let mut client = ClientBuilder::new()
-            .application_name("twinmesh edge-agent")
-            .application_uri(APPLICATION_URI)
-            .pki_dir(&pki)
-            .certificate_path(absolute(&sec.certificate))
-            .private_key_path(absolute(&sec.private_key))
+        let mut client = client_builder(&pki.dir)
+            .certificate_path(pki.certificate)
+            .private_key_path(pki.private_key)
             .create_sample_keypair(false)
             .trust_server_certs(false)
-            .session_retry_limit(0)
             .client()
             .map_err(|e| err(format!("client configuration: {e:?}")))?;
         let mode = match sec.mode {
@@ -183,13 +199,9 @@ pub async fn connect(
         // made once in a directory of ours (not the working directory), under a lock.
         let pki = std::env::temp_dir().join("twinmesh-opcua-pki");
         let mut client = super::with_pki_lock(&pki, || {
-            ClientBuilder::new()
-                .application_name("twinmesh edge-agent")
-                .application_uri(APPLICATION_URI)
-                .pki_dir(&pki)
+            client_builder(&pki)
                 .create_sample_keypair(true)
                 .trust_server_certs(true)
-                .session_retry_limit(0)
                 .client()
         })
         .map_err(|e| err(format!("client configuration: {e:?}")))?;

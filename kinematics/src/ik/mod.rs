@@ -139,24 +139,16 @@ pub fn choose(
 ) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     // Candidates 360 degrees apart are one posture with one Jacobian: one SVD per posture.
-    let mut postures: Vec<(Vec<f64>, f64)> = Vec::new();
+    let mut postures = Postures::new(chain);
     for (i, q) in candidates.iter().enumerate() {
-        let rail = usize::from(chain.rail_axis.is_some());
-        let key: Vec<f64> = q
-            .iter()
-            .enumerate()
-            .map(|(j, v)| if j < rail { *v } else { wrap(*v) })
-            .collect();
-        let known = postures
-            .iter()
-            .find(|(k, _)| k.iter().zip(&key).all(|(a, b)| (a - b).abs() < 1e-9))
-            .map(|(_, kappa)| *kappa);
-        let kappa = known.unwrap_or_else(|| {
-            let kappa = jacobian::jacobian(chain, q)
-                .map_or(f64::INFINITY, |j| jacobian::condition_number(&j));
-            postures.push((key, kappa));
-            kappa
-        });
+        let kappa = postures
+            .get_or_insert_with(q, || {
+                Some(
+                    jacobian::jacobian(chain, q)
+                        .map_or(f64::INFINITY, |j| jacobian::condition_number(&j)),
+                )
+            })
+            .unwrap_or(f64::INFINITY);
         let dist = near.map_or(0.0, |p| {
             q.iter()
                 .zip(p)
@@ -172,6 +164,45 @@ pub fn choose(
         }
     }
     best.map(|(i, _)| i)
+}
+
+/// A value per arm posture of a chain: candidates whose revolute joints differ by whole turns
+/// only (the same posture, the same Jacobian) share it.
+pub(crate) struct Postures {
+    rail: usize,
+    known: Vec<(Vec<f64>, Option<f64>)>,
+}
+
+impl Postures {
+    pub(crate) fn new(chain: &Chain) -> Self {
+        Self {
+            rail: usize::from(chain.rail_axis.is_some()),
+            known: Vec::new(),
+        }
+    }
+
+    /// The value of `q`'s posture, computed by `f` the first time (`None`: no value).
+    pub(crate) fn get_or_insert_with(
+        &mut self,
+        q: &[f64],
+        f: impl FnOnce() -> Option<f64>,
+    ) -> Option<f64> {
+        let key: Vec<f64> = q
+            .iter()
+            .enumerate()
+            .map(|(j, v)| if j < self.rail { *v } else { wrap(*v) })
+            .collect();
+        if let Some((_, v)) = self
+            .known
+            .iter()
+            .find(|(k, _)| k.iter().zip(&key).all(|(a, b)| (a - b).abs() < 1e-9))
+        {
+            return *v;
+        }
+        let v = f();
+        self.known.push((key, v));
+        v
+    }
 }
 
 /// Joint 1 of an arm whose point `p` (in the arm's base frame) lies at the signed distance

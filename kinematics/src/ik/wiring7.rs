@@ -273,8 +273,7 @@ fn rail_cost(a: &Arm, target: &Isometry3<f64>, rail: f64, near: Option<&[f64]>) 
                 continue 'solutions;
             }
             let d = x.clamp(spec.lower, spec.upper) - m;
-            let d2 = d * d;
-            mid += d2;
+            mid += d * d;
         }
         let reach = match last {
             Some((p, r)) if a.spherical_wrist && p == posture => r,
@@ -340,6 +339,13 @@ fn reachable_rail(a: &Arm, target: &Isometry3<f64>) -> Option<Vec<(f64, f64)>> {
     Some(out)
 }
 
+/// The rail travel within the arm's whole reach of `target` (empty when `lo > hi`).
+fn reach_span(a: &Arm, target: &Isometry3<f64>) -> (f64, f64) {
+    let reach = a.a2.abs() + a.a3.abs() + a.d4.abs() + a.d6.abs();
+    let py = target.translation.vector.dot(&a.axis);
+    ((py - reach).max(a.rail.0), (py + reach).min(a.rail.1))
+}
+
 /// Rail position minimising the seed's cost: a scan at [`RAIL_SCAN_STEP_M`] (finer where
 /// that finds no solution) over the rail positions that can reach the target, then Brent's
 /// search from every local minimum of the scan (the cost has one per arm posture family) and
@@ -358,11 +364,7 @@ fn optimise_rail_at(
     near: Option<&[f64]>,
     scan_step: f64,
 ) -> Option<(f64, f64)> {
-    let intervals = reachable_rail(a, target).unwrap_or_else(|| {
-        let reach = a.a2.abs() + a.a3.abs() + a.d4.abs() + a.d6.abs();
-        let py = target.translation.vector.dot(&a.axis);
-        vec![((py - reach).max(a.rail.0), (py + reach).min(a.rail.1))]
-    });
+    let intervals = reachable_rail(a, target).unwrap_or_else(|| vec![reach_span(a, target)]);
     let f = |x: f64| rail_cost(a, target, x, near).unwrap_or(f64::INFINITY);
     let mut best: Option<(f64, f64)> = None;
     let mut keep = |x: f64, c: f64| {
@@ -570,29 +572,18 @@ fn reference_rail_cost(
     let b = a.axis * (target.translation.vector.dot(&a.axis) - rail);
     let mut best: Option<f64> = None;
     // Candidates 360 degrees apart share their Jacobian: one pseudo-inverse per arm posture.
-    let mut postures: Vec<(Vec<f64>, f64)> = Vec::new();
+    let mut postures = super::Postures::new(&a.chain);
     for q in solve_at(a, target, rail, near).ok()? {
-        let key: Vec<f64> = q.iter().map(|v| wrap(*v)).collect();
-        let known = postures
-            .iter()
-            .find(|(k, _)| k.iter().zip(&key).all(|(x, y)| (x - y).abs() < 1e-9))
-            .map(|(_, r)| *r);
-        let reach = if let Some(r) = known {
-            r
-        } else {
-            let Ok(j) = crate::jacobian::jacobian(&a.chain, &q) else {
-                continue;
-            };
-            let Ok(pinv) = j
+        let Some(reach) = postures.get_or_insert_with(&q, || {
+            let j = crate::jacobian::jacobian(&a.chain, &q).ok()?;
+            let pinv = j
                 .fixed_view::<3, 6>(0, 1)
                 .into_owned()
                 .pseudo_inverse(1e-12)
-            else {
-                continue;
-            };
-            let r = (pinv * b).norm_squared();
-            postures.push((key, r));
-            r
+                .ok()?;
+            Some((pinv * b).norm_squared())
+        }) else {
+            continue;
         };
         let mid: f64 = q[1..]
             .iter()
@@ -613,10 +604,7 @@ fn reference_optimise_rail(
     near: Option<&[f64]>,
 ) -> Option<(f64, f64)> {
     const STEP_M: f64 = 0.02;
-    let reach = a.a2.abs() + a.a3.abs() + a.d4.abs() + a.d6.abs();
-    let py = target.translation.vector.dot(&a.axis);
-    let lo = (py - reach).max(a.rail.0);
-    let hi = (py + reach).min(a.rail.1);
+    let (lo, hi) = reach_span(a, target);
     if lo > hi {
         return None;
     }

@@ -186,10 +186,5 @@ impl Models {
 /// The STL text of a mesh under `/meshes/<path>`.
 #[must_use]
 pub fn mesh(path: &str) -> Option<&'static str> {
-    RobotKind::ALL.into_iter().find_map(|k| {
-        k.meshes()
-            .iter()
-            .find(|(p, _)| *p == path)
-            .map(|(_, stl)| *stl)
-    })
+    RobotKind::ALL.into_iter().find_map(|k| k.mesh_file(path))
 }
