@@ -74,8 +74,10 @@ await step('the 3D view poses robots', () => page.waitForFunction(
   () => document.querySelector('#canvas-wrap canvas') && window.twinmesh && window.twinmesh.fleet.rows.length > 0, null, { timeout: 10000 }));
 await page.waitForTimeout(1500);
 
-// The canvas draws something other than its background.
-out.canvas = await step('read the canvas', () => page.evaluate(() => {
+// The canvas draws something other than its background. A WebGL canvas read between two
+// frames can come back cleared, so it is read again (every 250 ms, for 5 s at most) until it
+// shows the scene; the last reading is the one judged.
+const measureCanvas = () => {
   const c = document.querySelector('#canvas-wrap canvas');
   const t = document.createElement('canvas');
   t.width = c.width; t.height = c.height;
@@ -91,7 +93,16 @@ out.canvas = await step('read the canvas', () => page.evaluate(() => {
     colors.add(d[i] << 16 | d[i + 1] << 8 | d[i + 2]);
   }
   return { width: t.width, height: t.height, non_background_fraction: other / (d.length / 16), colors: colors.size };
-}));
+};
+out.canvas = await step('read the canvas', async () => {
+  let last;
+  for (let i = 0; i < 20; i++) {
+    last = await page.evaluate(measureCanvas);
+    if (last.non_background_fraction > 0.01 && last.colors > 8) break;
+    await page.waitForTimeout(250);
+  }
+  return last;
+});
 if (!(out.canvas.non_background_fraction > 0.01 && out.canvas.colors > 8)) fail('the canvas draws more than its background', JSON.stringify(out.canvas));
 
 // The fleet view lists every robot and filters them.
