@@ -33,6 +33,8 @@ pub struct TwinConfig {
     pub shard: bool,
     /// The ROS 2 gateway role (`--ros2`).
     pub ros2: Option<Ros2Config>,
+    /// The OPC UA Robotics server (`--opcua`).
+    pub opcua: Option<crate::opcua_robotics::OpcuaConfig>,
 }
 
 /// What `--record` writes.
@@ -75,6 +77,7 @@ impl TwinConfig {
             recover: false,
             shard: false,
             ros2: None,
+            opcua: None,
         }
     }
 
@@ -115,6 +118,9 @@ impl TwinConfig {
                      --foxglove-public to mean it, or listen on 127.0.0.1"
                 ));
             }
+        }
+        if let Some(o) = &self.opcua {
+            o.validate()?;
         }
         if let Some(r) = &self.ros2 {
             if r.dds.domain > ros2_gateway::dds::MAX_DOMAIN {

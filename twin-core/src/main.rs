@@ -75,6 +75,8 @@ struct Cli {
     #[command(flatten)]
     foxglove: FoxgloveArgs,
     #[command(flatten)]
+    opcua: OpcuaArgs,
+    #[command(flatten)]
     zenoh: ZenohArgs,
 }
 
@@ -90,6 +92,49 @@ struct FoxgloveArgs {
     /// authentication: anyone who reaches the port sees the fleet).
     #[arg(long, requires = "foxglove")]
     foxglove_public: bool,
+}
+
+/// The OPC UA Robotics server's flags.
+#[derive(Debug, clap::Args)]
+struct OpcuaArgs {
+    /// Serve every mirrored robot as an OPC UA Robotics (OPC 40010-1) `MotionDeviceSystem`
+    /// under DI's `DeviceSet` on this address, e.g. `127.0.0.1:4840` or
+    /// `opc.tcp://0.0.0.0:4840` (port 0: any free port; the address is logged). Sign and
+    /// encrypt only (`Basic256Sha256`, `Aes256_Sha256_RsaPss`).
+    #[arg(long, value_parser = parse_opcua_addr, requires_all = ["opcua_cert", "opcua_key"])]
+    opcua: Option<std::net::SocketAddr>,
+    /// The server's certificate (DER), made by `deploy/opcua-certs.sh <dir> twin
+    /// urn:twinmesh:twin-core`.
+    #[arg(long, requires = "opcua")]
+    opcua_cert: Option<std::path::PathBuf>,
+    /// The private key of `--opcua-cert` (PEM).
+    #[arg(long, requires = "opcua")]
+    opcua_key: Option<std::path::PathBuf>,
+    /// A client certificate to trust (DER or PEM; repeat the flag for more). Others are
+    /// refused and copied to the PKI directory's `rejected/`.
+    #[arg(long, requires = "opcua")]
+    opcua_trust: Vec<std::path::PathBuf>,
+    /// The users: a file of `<user> <password>` lines (passwords of 16 characters or more;
+    /// `#` comments), the web HMI's format.
+    #[arg(long, requires = "opcua")]
+    opcua_users: Option<std::path::PathBuf>,
+    /// Accept anonymous sessions too (still signed and encrypted).
+    #[arg(long, requires = "opcua")]
+    opcua_anonymous: bool,
+    /// The PKI directory (`trusted/`, `rejected/`; default: a new one in the temporary
+    /// directory). Certificates already in its `trusted/` are trusted.
+    #[arg(long, requires = "opcua")]
+    opcua_pki: Option<std::path::PathBuf>,
+}
+
+/// `host:port`, or an `opc.tcp://host:port[/]` endpoint URL.
+fn parse_opcua_addr(s: &str) -> Result<std::net::SocketAddr, String> {
+    let bare = s
+        .strip_prefix("opc.tcp://")
+        .unwrap_or(s)
+        .trim_end_matches('/');
+    bare.parse()
+        .map_err(|e| format!("`{s}`: {e} (give ip:port or opc.tcp://ip:port)"))
 }
 
 /// The ROS 2 gateway role's flags.
@@ -124,6 +169,24 @@ fn main() -> anyhow::Result<()> {
         (None, Ok(token)) => Some(twin_core::hmi::auth::Users::single(&token)?),
         (None, Err(_)) => None,
     };
+    let opcua = match cli.opcua.opcua {
+        Some(addr) => Some(twin_core::opcua_robotics::OpcuaConfig {
+            addr,
+            certificate: cli.opcua.opcua_cert.context("--opcua needs --opcua-cert")?,
+            private_key: cli.opcua.opcua_key.context("--opcua needs --opcua-key")?,
+            trusted: cli.opcua.opcua_trust,
+            users: cli
+                .opcua
+                .opcua_users
+                .as_deref()
+                .map(twin_core::hmi::auth::Users::from_file)
+                .transpose()
+                .context("--opcua-users")?,
+            anonymous: cli.opcua.opcua_anonymous,
+            pki: cli.opcua.opcua_pki,
+        }),
+        None => None,
+    };
     let config = TwinConfig {
         instance: cli.instance,
         zenoh: cli.zenoh,
@@ -145,6 +208,7 @@ fn main() -> anyhow::Result<()> {
         http: cli.http,
         foxglove: cli.foxglove.foxglove,
         foxglove_public: cli.foxglove.foxglove_public,
+        opcua,
         http_users,
         http_tls: cli
             .http_tls_cert

@@ -55,6 +55,8 @@ pub struct TwinCore {
     bag: Option<Arc<dyn ros2_gateway::UpdateSink>>,
     /// The live Foxglove server (`--foxglove`).
     foxglove: Option<Arc<crate::foxglove_live::FoxgloveLive>>,
+    /// The OPC UA Robotics server (`--opcua`).
+    opcua: Option<Arc<crate::opcua_robotics::OpcuaRobotics>>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
 }
 
@@ -93,6 +95,7 @@ impl TwinCore {
             ros2,
             bag,
             foxglove,
+            opcua,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
         let liveliness = follow_robots(
@@ -150,6 +153,7 @@ impl TwinCore {
             ros2,
             bag,
             foxglove,
+            opcua,
             tasks,
         })
     }
@@ -176,6 +180,12 @@ impl TwinCore {
     #[must_use]
     pub fn foxglove(&self) -> Option<&Arc<crate::foxglove_live::FoxgloveLive>> {
         self.foxglove.as_ref()
+    }
+
+    /// The OPC UA Robotics server, when serving it (`--opcua`).
+    #[must_use]
+    pub fn opcua(&self) -> Option<&Arc<crate::opcua_robotics::OpcuaRobotics>> {
+        self.opcua.as_ref()
     }
 
     /// The models in use.
@@ -427,11 +437,12 @@ struct Consumers {
     ros2: Option<Arc<ros2_gateway::Gateway>>,
     bag: Option<Arc<dyn ros2_gateway::UpdateSink>>,
     foxglove: Option<Arc<crate::foxglove_live::FoxgloveLive>>,
+    opcua: Option<Arc<crate::opcua_robotics::OpcuaRobotics>>,
 }
 
 /// The one telemetry intake: after the mirror, every consumer of checked samples (taps,
 /// interlocks when on, analytics, the HMI's events when serving it, the recorder when
-/// recording, the ROS 2 gateway with `--ros2`).
+/// recording, the live Foxglove server, the OPC UA Robotics server, the ROS 2 gateway).
 ///
 /// Starts the tasks behind them: the interlocks' monitor, and the declaration of every new
 /// telemetry key.
@@ -498,6 +509,20 @@ async fn consumers(
         }
         None => None,
     };
+    let opcua = match &config.opcua {
+        Some(o) => {
+            let server = crate::opcua_robotics::OpcuaRobotics::start(
+                o,
+                &config.instance,
+                mirror,
+                config.safety.enabled,
+            )
+            .await?;
+            intake.add(crate::opcua_robotics::OpcuaFeed(Arc::clone(&server)));
+            Some(server)
+        }
+        None => None,
+    };
     let ros2 = match &config.ros2 {
         Some(r) => {
             let gateway = crate::ros2::start(session, r, &config.instance, mirror).await?;
@@ -514,6 +539,7 @@ async fn consumers(
         ros2,
         bag,
         foxglove,
+        opcua,
     })
 }
 

@@ -98,7 +98,7 @@ pub fn assess(state: &TwinState, config: &SafetyConfig) -> Option<Trip> {
     })
 }
 
-/// The robots changed since the monitor's last round.
+/// The robots changed since a monitor's last round (the interlocks', the OPC UA server's).
 #[derive(Debug, Default)]
 pub struct Changed {
     robots: Mutex<HashSet<String>>,
@@ -117,8 +117,14 @@ impl Changed {
         self.wake.notify_one();
     }
 
-    fn take(&self) -> HashSet<String> {
+    /// The robots marked since the last call (a round takes the marks).
+    pub fn take(&self) -> HashSet<String> {
         std::mem::take(&mut *self.robots.lock())
+    }
+
+    /// Waits for a mark (returns at once when one came since the last wait).
+    pub async fn wait(&self) {
+        self.wake.notified().await;
     }
 }
 
@@ -165,7 +171,7 @@ pub async fn monitor(
     // is not assessed again for a while.
     let mut tripped: HashMap<String, tokio::time::Instant> = HashMap::new();
     loop {
-        changed.wake.notified().await;
+        changed.wait().await;
         tripped.retain(|_, at| at.elapsed() < TRIP_HOLD);
         for robot in changed.take() {
             if tripped.contains_key(&robot)

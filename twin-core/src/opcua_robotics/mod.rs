@@ -1,10 +1,15 @@
-//! The OPC UA companion specifications the twin's OPC UA Robotics server is built on, loaded
-//! from the OPC Foundation's `NodeSet2` files (`twin-core/opcua/nodesets/`, vendored from the npm
-//! package `node-opcua-nodesets` with their licences) by async-opcua's `NodeSet2` importer, and
-//! their object types found by browse name.
+//! The twin's OPC UA Robotics server (`twin-core --opcua`): every mirrored robot as an
+//! OPC 40010-1 `MotionDeviceSystem`, built on the OPC Foundation's `NodeSet2` files
+//! (`twin-core/opcua/nodesets/`, vendored from the npm package `node-opcua-nodesets` with
+//! their licences) loaded by async-opcua's `NodeSet2` importer.
 //!
-//! Not served yet: the server (`twin-core --opcua`) with each robot as a `MotionDeviceSystem`
-//! is still to be built on this.
+//! * [`tree`]: one robot's instance tree and the values it takes from the mirror;
+//! * [`OpcuaRobotics`]: the server (security, users, the task that updates the values).
+
+mod server;
+pub mod tree;
+
+pub use server::{OpcuaConfig, OpcuaFeed, OpcuaRobotics, APPLICATION_URI, TWINMESH_URI};
 
 use opcua::nodes::{NodeSet2Import, NodeSetImport};
 use opcua::server::address_space::AddressSpace;
@@ -17,9 +22,9 @@ pub const IA_URI: &str = "http://opcfoundation.org/UA/IA/";
 /// `http://opcfoundation.org/UA/Robotics/` (OPC 40010-1).
 pub const ROBOTICS_URI: &str = "http://opcfoundation.org/UA/Robotics/";
 
-const DI: &str = include_str!("../opcua/nodesets/Opc.Ua.Di.NodeSet2.xml");
-const IA: &str = include_str!("../opcua/nodesets/Opc.Ua.IA.NodeSet2.xml");
-const ROBOTICS: &str = include_str!("../opcua/nodesets/Opc.Ua.Robotics.NodeSet2.xml");
+const DI: &str = include_str!("../../opcua/nodesets/Opc.Ua.Di.NodeSet2.xml");
+const IA: &str = include_str!("../../opcua/nodesets/Opc.Ua.IA.NodeSet2.xml");
+const ROBOTICS: &str = include_str!("../../opcua/nodesets/Opc.Ua.Robotics.NodeSet2.xml");
 
 /// The importers of DI, IA and Robotics, in dependency order.
 ///

@@ -1,0 +1,411 @@
+//! `twin-core --opcua <addr>`: every mirrored robot as an OPC 40010-1 `MotionDeviceSystem`
+//! ([`super::tree`]) on async-opcua's server.
+//!
+//! * Security: `Basic256Sha256` and `Aes256_Sha256_RsaPss`, sign and encrypt only. The server's
+//!   certificate and key are `--opcua-cert`/`--opcua-key` (`deploy/opcua-certs.sh <dir> twin
+//!   urn:twinmesh:twin-core`); a client's certificate must be trusted (`--opcua-trust`, or
+//!   moved from the PKI's `rejected/` to `trusted/`), others are refused.
+//! * Users: `--opcua-users`, the web HMI's file format (`<user> <password>`, passwords of 16
+//!   characters or more, compared as digests in constant time); anonymous sessions only with
+//!   `--opcua-anonymous`.
+//! * Values: the intake marks a robot on each live sample; one task reads the marked robots'
+//!   mirrored state (each robot once per round, however many samples came) and sets their
+//!   variables, notifying the subscriptions. Every second it also visits every robot (the
+//!   liveliness, robots that left the mirror).
+
+use std::collections::HashMap;
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Duration;
+
+use opcua::crypto::CertificateStore;
+use opcua::server::authenticator::{
+    user_pass_security_policy_id, AuthManager, Password, UserToken,
+};
+use opcua::server::node_manager::memory::{simple_node_manager_imports, SimpleNodeManager};
+use opcua::server::{ServerBuilder, ServerEndpoint, ServerHandle, SubscriptionCache};
+use opcua::types::{Error, StatusCode, UAString, UserTokenPolicy, UserTokenType};
+use protocol::messages::telemetry::Stream;
+
+use super::tree::{self, RobotNodes, Spec, TYPES};
+use super::{object_types, DI_URI, ROBOTICS_URI};
+use crate::hmi::auth::Users;
+use crate::mirror::Mirror;
+use crate::node::TwinError;
+use crate::safety::Changed;
+
+/// The twin's OPC UA application URI: the first subject alternative name of its certificate.
+pub const APPLICATION_URI: &str = "urn:twinmesh:twin-core";
+/// The namespace of the instances and of Twinmesh's vendor parameters.
+pub const TWINMESH_URI: &str = "urn:twinmesh:twin";
+/// The shortest sampling and publishing interval, ms (the telemetry comes at 50 Hz).
+pub const MIN_INTERVAL_MS: f64 = 10.0;
+
+/// The OPC UA Robotics server's settings (`--opcua*`).
+#[derive(Debug, Clone)]
+pub struct OpcuaConfig {
+    /// Where it listens (port 0: any free port; logged).
+    pub addr: SocketAddr,
+    /// The server's application instance certificate (DER).
+    pub certificate: PathBuf,
+    /// Its private key (PEM).
+    pub private_key: PathBuf,
+    /// Client certificates to trust (DER or PEM).
+    pub trusted: Vec<PathBuf>,
+    /// The users who may open a session.
+    pub users: Option<Users>,
+    /// Anonymous sessions are accepted too (still signed and encrypted).
+    pub anonymous: bool,
+    /// The PKI directory (`trusted/`, `rejected/`); default: one per process in the
+    /// temporary directory.
+    pub pki: Option<PathBuf>,
+}
+
+impl OpcuaConfig {
+    /// Checks the settings that need no file.
+    ///
+    /// # Errors
+    /// Neither users nor anonymous access were given.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.users.is_none() && !self.anonymous {
+            return Err(
+                "--opcua needs its users (--opcua-users <file> of `<user> <password>` \
+                 lines) or --opcua-anonymous to accept anonymous sessions"
+                    .into(),
+            );
+        }
+        Ok(())
+    }
+}
+
+/// The minimal `NodeSet2` of Twinmesh's own namespace, so that the one node manager that
+/// holds the companion specifications holds the instances too.
+const TWINMESH_NODESET: &str = r#"<?xml version="1.0" encoding="utf-8"?>
+<UANodeSet xmlns="http://opcfoundation.org/UA/2011/03/UANodeSet.xsd">
+  <NamespaceUris><Uri>urn:twinmesh:twin</Uri></NamespaceUris>
+</UANodeSet>"#;
+
+/// Accepts the configured users' passwords, and anonymous sessions when allowed.
+struct TwinAuth {
+    users: Option<Users>,
+    anonymous: bool,
+}
+
+#[async_trait::async_trait]
+impl AuthManager for TwinAuth {
+    async fn authenticate_anonymous_token(&self, _: &ServerEndpoint) -> Result<(), Error> {
+        if self.anonymous {
+            Ok(())
+        } else {
+            Err(Error::new(
+                StatusCode::BadIdentityTokenRejected,
+                "anonymous sessions are not accepted (twin-core --opcua-anonymous)",
+            ))
+        }
+    }
+
+    async fn authenticate_username_identity_token(
+        &self,
+        _: &ServerEndpoint,
+        username: &str,
+        password: &Password,
+    ) -> Result<UserToken, Error> {
+        match self.users.as_ref().and_then(|u| u.check(password.get())) {
+            Some(user) if user == username => Ok(UserToken(user.to_owned())),
+            _ => {
+                tracing::warn!(user = username, "OPC UA: wrong user or password");
+                Err(Error::new(
+                    StatusCode::BadUserAccessDenied,
+                    "wrong user or password",
+                ))
+            }
+        }
+    }
+
+    fn user_token_policies(&self, endpoint: &ServerEndpoint) -> Vec<UserTokenPolicy> {
+        let mut policies = Vec::new();
+        if self.anonymous {
+            policies.push(UserTokenPolicy {
+                // async-opcua's anonymous policy id.
+                policy_id: "anonymous".into(),
+                token_type: UserTokenType::Anonymous,
+                issued_token_type: UAString::null(),
+                issuer_endpoint_url: UAString::null(),
+                security_policy_uri: UAString::null(),
+            });
+        }
+        if self.users.is_some() {
+            policies.push(UserTokenPolicy {
+                policy_id: user_pass_security_policy_id(endpoint),
+                token_type: UserTokenType::UserName,
+                issued_token_type: UAString::null(),
+                issuer_endpoint_url: UAString::null(),
+                security_policy_uri: UAString::null(),
+            });
+        }
+        policies
+    }
+}
+
+/// The running server: it stops when dropped.
+pub struct OpcuaRobotics {
+    handle: ServerHandle,
+    changed: Arc<Changed>,
+    port: u16,
+    pki: PathBuf,
+    tasks: Vec<tokio::task::JoinHandle<()>>,
+}
+
+impl std::fmt::Debug for OpcuaRobotics {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("OpcuaRobotics")
+            .field("port", &self.port)
+            .field("pki", &self.pki)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Drop for OpcuaRobotics {
+    fn drop(&mut self) {
+        self.handle.cancel();
+        for t in &self.tasks {
+            t.abort();
+        }
+    }
+}
+
+/// The PKI directory: `trusted/` with the trusted client certificates, `rejected/` where the
+/// stack puts the refused ones. The server's own certificate and key are checked readable,
+/// and the certificate's URI checked.
+fn pki(config: &OpcuaConfig, instance: &str) -> Result<(PathBuf, PathBuf, PathBuf), String> {
+    let absolute = |p: &Path, what: &str| {
+        std::fs::canonicalize(p).map_err(|e| format!("{what} {}: {e}", p.display()))
+    };
+    let certificate = absolute(&config.certificate, "--opcua-cert")?;
+    let private_key = absolute(&config.private_key, "--opcua-key")?;
+    let own = CertificateStore::read_cert(&certificate)
+        .map_err(|e| format!("--opcua-cert {}: {e}", certificate.display()))?;
+    own.is_application_uri_valid(APPLICATION_URI).map_err(|_| {
+        format!(
+            "--opcua-cert {}: its application URI is not {APPLICATION_URI} (make it with \
+             deploy/opcua-certs.sh <dir> twin {APPLICATION_URI})",
+            certificate.display()
+        )
+    })?;
+    CertificateStore::read_pkey(&private_key)
+        .map_err(|e| format!("--opcua-key {}: {e}", private_key.display()))?;
+    let dir = config.pki.clone().unwrap_or_else(|| {
+        std::env::temp_dir().join(format!("twinmesh-opcua-{instance}-{}", std::process::id()))
+    });
+    let trusted = dir.join("trusted");
+    std::fs::create_dir_all(&trusted)
+        .and_then(|()| std::fs::create_dir_all(dir.join("rejected")))
+        .map_err(|e| format!("--opcua PKI {}: {e}", dir.display()))?;
+    for path in &config.trusted {
+        let cert = CertificateStore::read_cert(path)
+            .map_err(|e| format!("--opcua-trust {}: {e}", path.display()))?;
+        let der = cert
+            .to_der()
+            .map_err(|e| format!("--opcua-trust {}: {e}", path.display()))?;
+        let name = CertificateStore::cert_file_name(&cert);
+        std::fs::write(trusted.join(name), der)
+            .map_err(|e| format!("{}: {e}", trusted.display()))?;
+    }
+    Ok((dir, certificate, private_key))
+}
+
+impl OpcuaRobotics {
+    /// Starts the server, reading the robots from `mirror`; `interlocks`: the twin's safety
+    /// interlocks are on.
+    ///
+    /// # Errors
+    /// [`TwinError::Config`]: a certificate, key or the PKI directory is unusable, the address
+    /// cannot be bound, or the companion specifications do not load.
+    pub async fn start(
+        config: &OpcuaConfig,
+        instance: &str,
+        mirror: &Arc<Mirror>,
+        interlocks: bool,
+    ) -> Result<Arc<Self>, TwinError> {
+        let err = |e: String| TwinError::Config(format!("--opcua {}: {e}", config.addr));
+        config.validate().map_err(TwinError::Config)?;
+        let (dir, certificate, private_key) = pki(config, instance).map_err(err)?;
+        let listener = tokio::net::TcpListener::bind(config.addr)
+            .await
+            .map_err(|e| err(e.to_string()))?;
+        let addr = listener.local_addr().map_err(|e| err(e.to_string()))?;
+        let mut imports = super::imports().map_err(err)?;
+        imports.push(Box::new(
+            opcua::nodes::NodeSet2Import::new_str("en", TWINMESH_NODESET, Vec::new())
+                .map_err(|e| err(e.to_string()))?,
+        ));
+        let mut limits = opcua::server::Limits::default();
+        limits.subscriptions.min_publishing_interval_ms = MIN_INTERVAL_MS;
+        limits.subscriptions.min_sampling_interval_ms = MIN_INTERVAL_MS;
+        let (server, handle) = ServerBuilder::new()
+            .application_name("twinmesh twin-core")
+            .application_uri(APPLICATION_URI)
+            .product_uri("urn:twinmesh")
+            .host(addr.ip().to_string())
+            .port(addr.port())
+            .limits(limits)
+            .subscription_poll_interval_ms(MIN_INTERVAL_MS as u64)
+            .pki_dir(&dir)
+            .certificate_path(&certificate)
+            .private_key_path(&private_key)
+            .create_sample_keypair(false)
+            .trust_client_certs(false)
+            .add_endpoint(
+                "basic256sha256",
+                ServerEndpoint::new_basic256sha256_sign_encrypt("/", &[]),
+            )
+            .add_endpoint(
+                "aes256sha256rsapss",
+                ServerEndpoint::new_aes256_sha256_rsapss_sign_encrypt("/", &[]),
+            )
+            .discovery_urls(vec!["/".to_owned()])
+            .with_authenticator(Arc::new(TwinAuth {
+                users: config.users.clone(),
+                anonymous: config.anonymous,
+            }))
+            .with_node_manager(simple_node_manager_imports(imports, "twinmesh-robotics"))
+            .build()
+            .map_err(err)?;
+        let manager = handle
+            .node_managers()
+            .get_of_type::<SimpleNodeManager>()
+            .ok_or_else(|| err("no node manager".into()))?;
+        let index = |uri: &str| {
+            handle
+                .get_namespace_index(uri)
+                .ok_or_else(|| err(format!("namespace {uri} not loaded")))
+        };
+        let (di, robotics, twinmesh) = (index(DI_URI)?, index(ROBOTICS_URI)?, index(TWINMESH_URI)?);
+        let types = {
+            let space = manager.address_space().read();
+            let mut types = Vec::new();
+            for (is_di, name) in TYPES {
+                let ns = if is_di { di } else { robotics };
+                let found = object_types(&space, ns, &[name]).pop().flatten();
+                types.push(found.ok_or_else(|| err(format!("type {name} not found")))?);
+            }
+            types
+        };
+        let spec = Spec {
+            di,
+            robotics,
+            twinmesh,
+            types,
+            interlocks,
+        };
+        let changed = Arc::new(Changed::default());
+        let serve = tokio::spawn(async move {
+            if let Err(e) = server.run_with(listener).await {
+                tracing::error!("OPC UA server: {e}");
+            }
+        });
+        let update = tokio::spawn(update_loop(
+            Arc::clone(&changed),
+            Arc::clone(mirror),
+            manager,
+            Arc::clone(handle.subscriptions()),
+            spec,
+        ));
+        tracing::info!(
+            pki = %dir.display(),
+            "OPC UA Robotics server on opc.tcp://{addr}/ (Basic256Sha256, Aes256_Sha256_RsaPss; sign and encrypt)"
+        );
+        Ok(Arc::new(Self {
+            handle,
+            changed,
+            port: addr.port(),
+            pki: dir,
+            tasks: vec![serve, update],
+        }))
+    }
+
+    /// The port it listens on.
+    #[must_use]
+    pub fn port(&self) -> u16 {
+        self.port
+    }
+
+    /// The PKI directory (refused client certificates land in its `rejected/`).
+    #[must_use]
+    pub fn pki(&self) -> &Path {
+        &self.pki
+    }
+}
+
+/// Keeps every mirrored robot's nodes and values current.
+async fn update_loop(
+    changed: Arc<Changed>,
+    mirror: Arc<Mirror>,
+    manager: Arc<SimpleNodeManager>,
+    subscriptions: Arc<SubscriptionCache>,
+    spec: Spec,
+) {
+    let mut robots: HashMap<String, RobotNodes> = HashMap::new();
+    let mut sweep = tokio::time::interval(Duration::from_secs(1));
+    sweep.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    loop {
+        let mut round = tokio::select! {
+            () = changed.wait() => changed.take(),
+            _ = sweep.tick() => {
+                let mut all = changed.take();
+                all.extend(mirror.robot_ids());
+                all.extend(robots.keys().cloned());
+                all
+            }
+        };
+        for robot in round.drain() {
+            let Some(state) = mirror.state(&robot) else {
+                if let Some(nodes) = robots.remove(&robot) {
+                    let mut space = manager.address_space().write();
+                    for id in nodes.all.iter().rev() {
+                        space.delete(id, true);
+                    }
+                    tracing::info!(robot, "OPC UA: the robot left the mirror");
+                }
+                continue;
+            };
+            let nodes = robots.entry(robot).or_insert_with_key(|robot| {
+                let mut space = manager.address_space().write();
+                tree::build(&mut space, &spec, robot, state.kind)
+            });
+            let values = tree::values(nodes, &state);
+            if let Err(e) = manager.set_values(
+                &subscriptions,
+                values.iter().map(|(id, v)| (id, None, v.clone())),
+            ) {
+                tracing::warn!("OPC UA: setting values: {e}");
+            }
+        }
+    }
+}
+
+/// The server as a consumer of the intake: a live joints, gripper, drive or status sample
+/// marks its robot (coalescing: it never drops).
+#[derive(Debug)]
+pub struct OpcuaFeed(pub Arc<OpcuaRobotics>);
+
+impl crate::intake::Consumer for OpcuaFeed {
+    fn name(&self) -> &'static str {
+        "opcua"
+    }
+
+    fn wants(&self, s: &crate::intake::Probe<'_>) -> bool {
+        !s.late && s.stream() != Stream::Events
+    }
+
+    fn offer_probe(&self, s: &crate::intake::Probe<'_>) -> Option<bool> {
+        self.0.changed.mark(s.robot);
+        Some(true)
+    }
+
+    fn offer(&self, s: &Arc<crate::intake::Arrived>) -> bool {
+        self.0.changed.mark(&s.robot);
+        true
+    }
+}
