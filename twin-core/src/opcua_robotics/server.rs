@@ -409,3 +409,83 @@ impl crate::intake::Consumer for OpcuaFeed {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn config(users: Option<Users>, anonymous: bool) -> OpcuaConfig {
+        OpcuaConfig {
+            addr: "127.0.0.1:0".parse().unwrap(),
+            certificate: "twin.der".into(),
+            private_key: "twin.pem".into(),
+            trusted: Vec::new(),
+            users,
+            anonymous,
+            pki: None,
+        }
+    }
+
+    #[test]
+    fn the_server_needs_users_or_an_explicit_anonymous_access() {
+        let e = config(None, false).validate().unwrap_err();
+        assert!(
+            e.contains("--opcua-users") && e.contains("--opcua-anonymous"),
+            "{e}"
+        );
+        config(None, true).validate().unwrap();
+        let users = Users::parse("scada integrator-password-0123\n").unwrap();
+        config(Some(users), false).validate().unwrap();
+    }
+
+    #[tokio::test]
+    async fn anonymous_sessions_only_when_asked_for_and_only_the_right_password() {
+        let endpoint = ServerEndpoint::new_basic256sha256_sign_encrypt("/", &[]);
+        let users =
+            Users::parse("scada integrator-password-0123\nops another-password-45678\n").unwrap();
+        let strict = TwinAuth {
+            users: Some(users.clone()),
+            anonymous: false,
+        };
+        let kinds = |a: &TwinAuth| -> Vec<UserTokenType> {
+            a.user_token_policies(&endpoint)
+                .iter()
+                .map(|p| p.token_type)
+                .collect()
+        };
+        assert_eq!(kinds(&strict), [UserTokenType::UserName]);
+        let refused = strict.authenticate_anonymous_token(&endpoint).await;
+        assert_eq!(
+            refused.unwrap_err().status(),
+            StatusCode::BadIdentityTokenRejected
+        );
+        let pass = |p: &str| Password::new(p.to_owned());
+        let ok = strict
+            .authenticate_username_identity_token(
+                &endpoint,
+                "scada",
+                &pass("integrator-password-0123"),
+            )
+            .await
+            .unwrap();
+        assert_eq!(ok.0, "scada");
+        for (user, password) in [
+            ("scada", "integrator-password-0124"),
+            // Another user's password is not this user's.
+            ("scada", "another-password-45678"),
+            ("nobody", "integrator-password-0123"),
+        ] {
+            let e = strict
+                .authenticate_username_identity_token(&endpoint, user, &pass(password))
+                .await
+                .unwrap_err();
+            assert_eq!(e.status(), StatusCode::BadUserAccessDenied, "{user}");
+        }
+        let open = TwinAuth {
+            users: None,
+            anonymous: true,
+        };
+        assert_eq!(kinds(&open), [UserTokenType::Anonymous]);
+        open.authenticate_anonymous_token(&endpoint).await.unwrap();
+    }
+}

@@ -880,3 +880,28 @@ fn value(source: Source, s: &TwinState) -> Result<Variant, StatusCode> {
         }),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn units_are_encoded_as_unece_common_codes() {
+        // OPC 10000-8: the unit id is the common code's characters, one byte each.
+        assert_eq!(DEGREE.information().unit_id, 17476);
+        assert_eq!(MILLIMETRE.information().unit_id, 5_066_068);
+        assert_eq!(DEGREE_PER_SECOND.information().unit_id, 4_536_630);
+        assert_eq!(AMPERE.information().unit_id, 4_279_632);
+        assert_eq!(NEWTON_METRE.information().unit_id, 20053);
+    }
+
+    #[test]
+    fn an_interlock_stop_is_a_protective_stop_and_any_other_an_emergency_stop() {
+        assert!(by_interlock(Some(
+            "interlock.gripper.overcurrent: 61 mA (from twin-core/twin-core/safety)"
+        )));
+        assert!(by_interlock(Some("interlock.proximity: 2 mm (from x)")));
+        assert!(!by_interlock(Some("operator (from twinctl)")));
+        assert!(!by_interlock(None));
+    }
+}
