@@ -52,8 +52,9 @@ async fn a_recording_s_foxglove_scene_draws_the_robot_its_cell_and_its_paths() {
     );
     let files: Vec<String> = std::fs::read_dir(&record)
         .unwrap()
-        .map(|e| e.unwrap().path().display().to_string())
-        .filter(|p| p.ends_with(".mcap"))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .map(|p| p.display().to_string())
         .collect();
     assert!(!files.is_empty());
 
