@@ -359,28 +359,52 @@ async fn update_loop(
                 all
             }
         };
-        for robot in round.drain() {
-            let Some(state) = mirror.state(&robot) else {
-                if let Some(nodes) = robots.remove(&robot) {
-                    let mut space = manager.address_space().write();
-                    for id in nodes.all.iter().rev() {
-                        space.delete(id, true);
-                    }
-                    tracing::info!(robot, "OPC UA: the robot left the mirror");
-                }
-                continue;
-            };
-            let nodes = robots.entry(robot).or_insert_with_key(|robot| {
-                let mut space = manager.address_space().write();
-                tree::build(&mut space, &spec, robot, state.kind)
-            });
-            let values = tree::values(nodes, &state);
-            if let Err(e) = manager.set_values(
+        // A round is synchronous work on the address space (bounded by the fleet, not by the
+        // message rate): off the runtime's async workers.
+        tokio::task::block_in_place(|| {
+            update(
+                &mut round,
+                &mut robots,
+                &mirror,
+                &manager,
                 &subscriptions,
-                values.iter().map(|(id, v)| (id, None, v.clone())),
-            ) {
-                tracing::warn!("OPC UA: setting values: {e}");
+                &spec,
+            );
+        });
+    }
+}
+
+/// One round: each marked robot's nodes made if new, its values set, or its nodes removed when
+/// it left the mirror.
+fn update(
+    round: &mut std::collections::HashSet<String>,
+    robots: &mut HashMap<String, RobotNodes>,
+    mirror: &Mirror,
+    manager: &SimpleNodeManager,
+    subscriptions: &SubscriptionCache,
+    spec: &Spec,
+) {
+    for robot in round.drain() {
+        let Some(state) = mirror.state(&robot) else {
+            if let Some(nodes) = robots.remove(&robot) {
+                let mut space = manager.address_space().write();
+                for id in nodes.all.iter().rev() {
+                    space.delete(id, true);
+                }
+                tracing::info!(robot, "OPC UA: the robot left the mirror");
             }
+            continue;
+        };
+        let nodes = robots.entry(robot).or_insert_with_key(|robot| {
+            let mut space = manager.address_space().write();
+            tree::build(&mut space, spec, robot, state.kind)
+        });
+        let values = tree::values(nodes, &state);
+        if let Err(e) = manager.set_values(
+            subscriptions,
+            values.iter().map(|(id, v)| (id, None, v.clone())),
+        ) {
+            tracing::warn!("OPC UA: setting values: {e}");
         }
     }
 }
