@@ -8,9 +8,9 @@ then, for each robot given:
              and prints one JSON document: every node's type definition, the axes with their
              MotionProfile, EngineeringUnits and values, the power trains, the controller and
              the safety state.
-  subscribe  subscribes (100 ms) to every axis's ActualPosition and to the safety state's
-             EmergencyStop and ProtectiveStop for --seconds, and prints every data change as a
-             JSON line {"robot", "node", "value", "t"}.
+  subscribe  subscribes (published every 100 ms, sampled every 10 ms) to every axis's ActualPosition and to the safety state's
+             EmergencyStop and ProtectiveStop for --seconds, then prints every data change as a
+             JSON line {"robot", "node", "value", "t": when it arrived}.
 
 A refused connection prints {"refused": "<status or error>"} and exits 3.
 """
@@ -137,12 +137,16 @@ class Tree:
 
 
 class Changes:
+    """Every data change, kept until the subscription ends (printing from the callback would
+    slow the client's publish loop)."""
+
     def __init__(self, names):
         self.names = names
+        self.seen = []
 
     def datachange_notification(self, node, val, data):
         robot, name = self.names[node.nodeid.to_string()]
-        print(json.dumps({"robot": robot, "node": name, "value": val, "t": time.time()}), flush=True)
+        self.seen.append({"robot": robot, "node": name, "value": val, "t": time.time()})
 
 
 async def main():
@@ -199,11 +203,16 @@ async def main():
                     n = await tree.child(ps, tree.rob, v)
                     names[n.nodeid.to_string()] = (robot, v)
                     nodes.append(n)
-        sub = await client.create_subscription(100, Changes(names))
-        await sub.subscribe_data_change(nodes, queuesize=100)
+        changes = Changes(names)
+        sub = await client.create_subscription(100, changes)
+        # Sampled every 10 ms (the server's floor; asyncua's default is 50 ms): every
+        # mirrored sample of the 50 Hz telemetry.
+        await sub.subscribe_data_change(nodes, queuesize=100, sampling_interval=10)
         print(json.dumps({"subscribed": len(nodes)}), flush=True)
         await asyncio.sleep(a.seconds)
         await sub.delete()
+        for c in changes.seen:
+            print(json.dumps(c))
     finally:
         await client.disconnect()
 
