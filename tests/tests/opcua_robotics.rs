@@ -126,12 +126,7 @@ async fn an_asyncua_client_browses_reads_and_subscribes_to_the_robots_and_bad_cr
             .filter(|t| t.status.is_some() && t.online)
         }
     };
-    for robot in ["jc", "rw", "rj"] {
-        wait_for(Duration::from_secs(20), "the robot mirrored", || {
-            state(robot)
-        })
-        .await;
-    }
+    twinmesh_tests::wait_mirrored(&s, &["jc", "rw", "rj"], Duration::from_secs(20)).await;
 
     // Browse every robot by the specification's names, at rest.
     let me = credentials(&dir, "scada", Some(("scada", PASSWORD)));

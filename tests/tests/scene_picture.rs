@@ -13,11 +13,9 @@ use std::collections::BTreeSet;
 use std::path::Path;
 use std::time::Duration;
 
-use protocol::keys;
-use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
 use serde_json::Value;
-use twinmesh_tests::{session, wait_for, workspace_root, Mesh};
+use twinmesh_tests::{session, workspace_root, Mesh};
 
 /// Executed: the arm reaches over the bench.
 const GOAL: &str = "1.0,0.2,0.6,-0.8,0.1,0.3,0.2";
@@ -34,12 +32,7 @@ async fn a_recording_s_foxglove_scene_draws_the_robot_its_cell_and_its_paths() {
     let mut mesh = Mesh::twin_with(&["--record", record.to_str().unwrap()]);
     mesh.agent("wiring7", "rw", &[]);
     let s = session(&mesh.endpoint()).await;
-    wait_for(Duration::from_secs(20), "the robot mirrored", || async {
-        meshlink::query::get_one::<TwinState>(&s, &keys::twin_state("rw"), Duration::from_secs(1))
-            .await
-            .ok()
-    })
-    .await;
+    twinmesh_tests::wait_mirrored(&s, &["rw"], Duration::from_secs(20)).await;
     let _ = mesh.execute("rw", GOAL);
     let out = mesh.twinctl(&["plan", "rw", "--goal-joints", PLANNED, "--seed", "5"]);
     assert!(out.success, "{}{}", out.stdout, out.stderr);

@@ -97,48 +97,22 @@ struct Unit {
     name: &'static str,
 }
 
-const DEGREE: Unit = Unit {
-    code: "DD",
-    name: "°",
-};
-const MILLIMETRE: Unit = Unit {
-    code: "MMT",
-    name: "mm",
-};
-const DEGREE_PER_SECOND: Unit = Unit {
-    code: "E96",
-    name: "°/s",
-};
-const MILLIMETRE_PER_SECOND: Unit = Unit {
-    code: "C16",
-    name: "mm/s",
-};
-const AMPERE: Unit = Unit {
-    code: "AMP",
-    name: "A",
-};
-const NEWTON_METRE: Unit = Unit {
-    code: "NU",
-    name: "N·m",
-};
-const NEWTON: Unit = Unit {
-    code: "NEW",
-    name: "N",
-};
-const PERCENT: Unit = Unit {
-    code: "P1",
-    name: "%",
-};
-const DEGREE_CELSIUS: Unit = Unit {
-    code: "CEL",
-    name: "°C",
-};
-const HERTZ: Unit = Unit {
-    code: "HTZ",
-    name: "Hz",
-};
+const DEGREE: Unit = Unit::new("DD", "°");
+const MILLIMETRE: Unit = Unit::new("MMT", "mm");
+const DEGREE_PER_SECOND: Unit = Unit::new("E96", "°/s");
+const MILLIMETRE_PER_SECOND: Unit = Unit::new("C16", "mm/s");
+const AMPERE: Unit = Unit::new("AMP", "A");
+const NEWTON_METRE: Unit = Unit::new("NU", "N·m");
+const NEWTON: Unit = Unit::new("NEW", "N");
+const PERCENT: Unit = Unit::new("P1", "%");
+const DEGREE_CELSIUS: Unit = Unit::new("CEL", "°C");
+const HERTZ: Unit = Unit::new("HTZ", "Hz");
 
 impl Unit {
+    const fn new(code: &'static str, name: &'static str) -> Self {
+        Self { code, name }
+    }
+
     /// The `EUInformation`: the unit id is the common code's ASCII bytes, big-endian.
     fn information(self) -> EUInformation {
         let unit_id = self
