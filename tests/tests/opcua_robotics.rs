@@ -9,9 +9,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use protocol::keys;
 use protocol::messages::telemetry::TrajectoryPhase;
-use protocol::messages::twin::TwinState;
 use protocol::robots::RobotKind;
 use serde_json::Value;
 use twinmesh_tests::{session, wait_for, workspace_root, Mesh};
@@ -115,16 +113,7 @@ async fn an_asyncua_client_browses_reads_and_subscribes_to_the_robots_and_bad_cr
     let s = session(&mesh.endpoint()).await;
     let state = |robot: &'static str| {
         let s = s.clone();
-        async move {
-            meshlink::query::get_one::<TwinState>(
-                &s,
-                &keys::twin_state(robot),
-                Duration::from_secs(1),
-            )
-            .await
-            .ok()
-            .filter(|t| t.status.is_some() && t.online)
-        }
+        async move { twinmesh_tests::twin_state(&s, robot).await }
     };
     twinmesh_tests::wait_mirrored(&s, &["jc", "rw", "rj"], Duration::from_secs(20)).await;
 
