@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every test of Twinmesh on a fresh Debian machine with Rust: installs or checks what the
-# tests need, then builds the binaries and runs `cargo test --workspace`. `.ci/run` calls
+# tests need, then builds the binaries and the API reference (`cargo doc`, warnings are
+# errors) and runs `cargo test --workspace`. `.ci/run` calls
 # exactly this after `cargo fmt --check` and clippy. Arguments replace `--workspace` as
 # `cargo test`'s (e.g. `./test.sh -p twinmesh-tests --test shard`).
 #
@@ -85,6 +86,10 @@ if [ "$#" -gt 0 ]; then
     say "running cargo test $*"
     cargo test "$@"
 else
+    # The API reference builds without a warning (broken or private links, bad markup); the
+    # doctests run with the tests.
+    say "building the API reference (cargo doc, warnings are errors)"
+    RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
     say "running every test"
     cargo test --workspace
 fi

@@ -16,6 +16,9 @@
 //!
 //! Units: metres and radians; poses are `nalgebra::Isometry3<f64>` in the world frame.
 
+// Every public item is documented (the API reference is read by users of the crate).
+#![warn(missing_docs)]
+
 pub mod chain;
 pub mod diff_drive;
 pub mod ik;

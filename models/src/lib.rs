@@ -10,6 +10,9 @@
 //!
 //! No I/O.
 
+// Every public item is documented (the API reference is read by users of the crate).
+#![warn(missing_docs)]
+
 pub mod document;
 pub mod features;
 #[allow(clippy::needless_range_loop)]

@@ -302,6 +302,26 @@ pub struct Gd {
 
 impl Adam {
     /// Trains `net` on `b`; `progress` is called after every epoch with the loss.
+    ///
+    /// # Example
+    ///
+    /// A 1-8-1 sigmoid network learns `y = x²` on [-1, 1]:
+    ///
+    /// ```
+    /// use models::mlp::{Adam, Batch, Hidden, Mlp, Output};
+    ///
+    /// let x: Vec<f64> = (0..41).map(|i| f64::from(i) / 20.0 - 1.0).collect();
+    /// let y: Vec<f64> = x.iter().map(|v| v * v).collect();
+    /// let batch = Batch { x: &x, y: &y, n: x.len() };
+    /// // Small deterministic starting weights (the seeds' trainers draw them from a seeded RNG).
+    /// let n = Mlp::param_count(1, 8, 1);
+    /// let params = (0..n).map(|i| 0.5 * (f64::from(i as u32) * 0.7).sin()).collect();
+    /// let mut net = Mlp::new(1, 8, 1, Hidden::Sigmoid, Output::Linear, params);
+    /// let before = net.loss(&batch);
+    /// let after = Adam { lr: 0.05, epochs: 2000 }.train(&mut net, &batch, |_, _| {});
+    /// assert!(after < before / 20.0, "{before} -> {after}");
+    /// assert!((net.predict(&[0.5])[0] - 0.25).abs() < 0.05);
+    /// ```
     pub fn train(&self, net: &mut Mlp, b: &Batch<'_>, mut progress: impl FnMut(usize, f64)) -> f64 {
         let n = net.params.len();
         let (mut m, mut v, mut g) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);

@@ -15,6 +15,9 @@
 //! * [`mobile`]: the jackal's floor planner and path tracker.
 //! * [`spheres`]: each link as spheres, and the planner's fast collision check on them.
 
+// Every public item is documented (the API reference is read by users of the crate).
+#![warn(missing_docs)]
+
 pub mod calibrate;
 pub mod checker;
 pub mod collision;

@@ -141,6 +141,29 @@ pub const RECHECK_FINER: f64 = 4.0;
 /// Plans from `start` to `goal` for `kind` on the collision model `world` (the exact world
 /// or its sphere lanes); the timed trajectory is re-checked on the exact world before it is
 /// returned.
+///
+/// # Example
+///
+/// The jetcobot in its default cell, from home to a turn of its base joint:
+///
+/// ```
+/// use planning::collision::CollisionWorld;
+/// use planning::plan::{plan, Goal};
+/// use planning::rrt::RrtOptions;
+/// use protocol::RobotKind;
+///
+/// let kind = RobotKind::Jetcobot;
+/// let world = CollisionWorld::new(kind, &planning::scene::default_placed(kind)?)?;
+/// let start = kind.description().home();
+/// let mut goal = start.clone();
+/// goal[0] += 0.5;
+/// let planned = plan(&world, kind, &start, &Goal::Joints(goal.clone()), &RrtOptions::default())?;
+/// let points = &planned.trajectory.points;
+/// let end = &points[points.len() - 1];
+/// assert!(end.positions.iter().zip(&goal).all(|(a, b)| (a - b).abs() < 1e-9));
+/// assert!(planned.stats.duration_s > 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn plan<C: Checker + ?Sized>(
     world: &C,
     kind: RobotKind,

@@ -18,6 +18,9 @@
 //! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the robot
 //! descriptions are embedded at compile time).
 
+// Every public item is documented (the API reference is read by users of the crate).
+#![warn(missing_docs)]
+
 pub mod catalogue;
 pub mod codec;
 pub mod codes;

@@ -242,11 +242,11 @@ pub enum JointType {
     Prismatic,
 }
 
-/// One joint, in SI units (rad or m; per second; per second squared).
 /// The jerk limit of every joint is its acceleration limit times this, 1/s: full acceleration
 /// is reached in a tenth of a second.
 pub const JERK_PER_ACCELERATION_PER_S: f64 = 10.0;
 
+/// One joint, in SI units (rad or m; per second; per second squared).
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct JointSpec {
     /// Joint name.

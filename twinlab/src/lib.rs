@@ -2,7 +2,7 @@
 //!
 //! * [`experiment`]: the seeds' trials through the mesh (seed 002's `jetcobot-12`, planned
 //!   or executed; seed 001's `jackal-infinity` and `jackal-a-b`);
-//! * [`bench`]: the benchmarks that start the real binaries (telemetry and commands next to
+//! * [`mod@bench`]: the benchmarks that start the real binaries (telemetry and commands next to
 //!   raw Zenoh, the sharded twin, the device bridges, the wiring task), print a table and write
 //!   a results file with the machine they ran on.
 //!

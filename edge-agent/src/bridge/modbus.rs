@@ -50,9 +50,9 @@ pub enum ModbusError {
 }
 
 /// Largest number of registers one Modbus read may ask for.
-const MAX_READ: u32 = 125;
+pub const MAX_READ: u32 = 125;
 /// Largest number of bits (coils, discrete inputs) one Modbus read may ask for.
-const MAX_READ_BITS: u32 = 2000;
+pub const MAX_READ_BITS: u32 = 2000;
 
 /// Groups of ranges `(table, first, count)` covering every read point, each at most
 /// [`MAX_READ`] registers (or [`MAX_READ_BITS`] bits), points in one group when they are in

@@ -1,5 +1,5 @@
 //! Closed-form IK of the `JetCobot`: seed 002's modified D-H chain is the equivalent of the
-//! standard UR chain, solved by [`super::ur`] (up to 8 solutions).
+//! standard UR chain, solved by the shared UR-structure solver (`ik::ur`) (up to 8 solutions).
 
 use nalgebra::Isometry3;
 use protocol::RobotKind;

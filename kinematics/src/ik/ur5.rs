@@ -1,5 +1,5 @@
 //! Closed-form IK of the Universal Robots UR5: its published standard D-H chain has the UR
-//! structure directly, solved by [`super::ur`] (up to 8 solutions).
+//! structure directly, solved by the shared UR-structure solver (`ik::ur`) (up to 8 solutions).
 
 use nalgebra::Isometry3;
 use protocol::RobotKind;

@@ -5,7 +5,7 @@
 //!   `--execute`: through its execute service, rehearsed and run on the robot, with the sync
 //!   error and the latency decomposition per trial);
 //! * `jackal-infinity`, `jackal-a-b`: seed 001's synchronisation and virtual-controls-real
-//!   tests ([`jackal`]).
+//!   tests (`experiment::jackal`).
 
 mod executed;
 mod jackal;
