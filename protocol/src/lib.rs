@@ -29,6 +29,7 @@ pub mod messages;
 pub mod robots;
 pub mod schemas;
 pub mod shard;
+pub mod space;
 pub mod time;
 pub mod toml_text;
 
