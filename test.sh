@@ -25,6 +25,8 @@
 #   .venv-ros2): the ROS 2 gateway tests' real ROS 2 nodes. They run in network namespaces
 #   the tests create (unshare --net, util-linux), so DDS discovery stays on the machine.
 # - The browser test's npm packages (tests/web, `npm ci` from its lock file).
+# - mdBook 0.5.4 (`cargo install --locked`, about 4 minutes), which builds the user guide in
+#   docs/ (docs/book/), unless the mdbook on the PATH or in ~/.cargo/bin is 0.5.4.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -58,6 +60,14 @@ export ZENOHD="$ZENOHD_BIN"
 say "zenohd: $("$ZENOHD" --version 2>/dev/null | tail -1)"
 deploy/zenoh-plugins.sh
 
+# --- mdBook (the user guide) -----------------------------------------------------------------
+MDBOOK_BIN="${MDBOOK:-$(command -v mdbook || echo "$HOME/.cargo/bin/mdbook")}"
+if ! "$MDBOOK_BIN" --version 2>/dev/null | grep -q 'v0\.5\.4'; then
+    say "installing mdbook 0.5.4 (cargo install, about 4 minutes)"
+    cargo install mdbook --version 0.5.4 --locked
+    MDBOOK_BIN="$HOME/.cargo/bin/mdbook"
+fi
+
 # --- Python ----------------------------------------------------------------------------------
 VENV="${TWINMESH_VENV:-$PWD/.venv-tests}"
 if [ ! -x "$VENV/bin/python3" ]; then
@@ -90,6 +100,14 @@ else
     # doctests run with the tests.
     say "building the API reference (cargo doc, warnings are errors)"
     RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
+    # The user guide (its generated reference pages are checked by tests/tests/reference.rs).
+    say "building the user guide (mdbook build docs, warnings are errors)"
+    book_log=$("$MDBOOK_BIN" build docs 2>&1) || { echo "$book_log"; exit 1; }
+    echo "$book_log"
+    if grep -q WARN <<<"$book_log"; then
+        echo "error: mdbook warned (an unclosed HTML tag is often a <placeholder> outside backticks)" >&2
+        exit 1
+    fi
     say "running every test"
     cargo test --workspace
 fi

@@ -114,6 +114,7 @@ fn parse_stream(s: &str) -> Result<Stream, String> {
 
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
+    meshlink::markdown_help::<Cli>();
     let cli = Cli::parse();
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     match cli.command {

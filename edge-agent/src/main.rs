@@ -23,7 +23,7 @@ struct Cli {
         value_parser = meshlink::args::choices(RobotKind::ALL.map(RobotKind::as_str), |s| s.parse::<RobotKind>().map_err(|e| e.to_string()))
     )]
     kind: Option<RobotKind>,
-    /// Robot id; with --count N > 1 the robots are <robot>-1 .. <robot>-N.
+    /// Robot id; with --count N > 1 the robots are `<robot>-1` .. `<robot>-N`.
     #[arg(long, required_unless_present = "mapping")]
     robot: Option<String>,
     /// The device's mapping file with --source modbus|opcua (TOML; see
@@ -106,6 +106,7 @@ fn read_mapping(path: &std::path::Path) -> anyhow::Result<edge_agent::bridge::ma
 
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
+    meshlink::markdown_help::<Cli>();
     let cli = Cli::parse();
     if let (Some(path), Source::Ros2) = (&cli.mapping, cli.source) {
         let text = std::fs::read_to_string(path)

@@ -100,6 +100,20 @@ pub fn runtime() -> std::io::Result<tokio::runtime::Runtime> {
         .build()
 }
 
+/// `<binary> --markdown-help` (as the only argument): prints the binary's command-line
+/// reference in Markdown, every subcommand and flag from its clap definition, and exits. The
+/// user guide's CLI reference pages are generated from it. Call it before parsing.
+pub fn markdown_help<C: clap::CommandFactory>() {
+    let mut args = std::env::args().skip(1);
+    if args.next().as_deref() == Some("--markdown-help") && args.next().is_none() {
+        let options = clap_markdown::MarkdownOptions::new()
+            .show_footer(false)
+            .show_table_of_contents(true);
+        print!("{}", clap_markdown::help_markdown_custom::<C>(&options));
+        std::process::exit(0);
+    }
+}
+
 /// Installs the `tracing` subscriber of a binary: human-readable logs on stderr, filtered by
 /// `RUST_LOG` (default `info`, with Zenoh's own logs at `warn`).
 pub fn init_tracing() {

@@ -8,6 +8,7 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context};
 
 pub mod foxglove;
+pub mod reference;
 pub mod ros2;
 
 /// Serialises the process-heavy tests of one test binary: the machine has two cores, and

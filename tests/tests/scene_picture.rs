@@ -7,7 +7,7 @@
 //! library that panel is built on) draws them in headless Chromium (`tests/web/scene.mjs`).
 //!
 //! With `TWINMESH_REFRESH_PICTURES=1` the picture replaces the README's
-//! (`docs/images/recording-3d-wiring7.png`).
+//! (`docs/src/images/recording-3d-wiring7.png`).
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -137,7 +137,7 @@ async fn a_recording_s_foxglove_scene_draws_the_robot_its_cell_and_its_paths() {
         "the picture shows the scene: {report}"
     );
     if std::env::var_os("TWINMESH_REFRESH_PICTURES").is_some() {
-        let to = workspace_root().join("docs/images/recording-3d-wiring7.png");
+        let to = workspace_root().join("docs/src/images/recording-3d-wiring7.png");
         std::fs::create_dir_all(to.parent().unwrap()).unwrap();
         std::fs::copy(&picture, &to).unwrap();
         println!("picture refreshed: {}", to.display());

@@ -160,6 +160,7 @@ struct Ros2Args {
 
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
+    meshlink::markdown_help::<Cli>();
     let cli = Cli::parse();
     let http_users = match (
         &cli.http_users,

@@ -128,6 +128,7 @@ fn main() -> std::process::ExitCode {
 }
 
 fn real_main() -> anyhow::Result<()> {
+    meshlink::markdown_help::<Cli>();
     let mut cli = Cli::parse();
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime.block_on(async move {
