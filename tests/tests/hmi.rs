@@ -204,6 +204,14 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     assert!(report["rail_status"].as_str().unwrap().contains("m/s"));
     assert!(shot.is_file(), "the screenshot {}", shot.display());
     println!("screenshot: {}", shot.display());
+    let plan_shot = std::path::PathBuf::from(report["plan_screenshot"].as_str().unwrap());
+    assert!(plan_shot.is_file(), "the plan screenshot {}", plan_shot.display());
+    // The README's picture of the web HMI (TWINMESH_REFRESH_PICTURES=1 replaces it).
+    if std::env::var_os("TWINMESH_REFRESH_PICTURES").is_some() {
+        let to = twinmesh_tests::workspace_root().join("docs/src/images/hmi.png");
+        std::fs::copy(&plan_shot, &to).unwrap();
+        println!("picture refreshed: {}", to.display());
+    }
 
     // The emulated robot halted: e-stop engaged in its controller, and it does not move.
     let a = wait_for(Duration::from_secs(5), "wiring7-1 e-stopped", || async {

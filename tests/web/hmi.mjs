@@ -146,6 +146,14 @@ await step('plan a motion from the page', async () => {
   await page.waitForFunction(() => /^plan: \d+ waypoints/.test(document.querySelector('#result').textContent), null, { timeout: 15000 });
 });
 out.plan_result = await page.textContent('#result');
+// The README's picture: the wiring robot in its cell with the plan drawn (saved next to the
+// final screenshot as <name>-plan.png).
+out.plan_screenshot = await step('save the plan screenshot', async () => {
+  const planShot = shot.replace(/\.png$/, '') + '-plan.png';
+  await page.waitForTimeout(500);
+  await page.screenshot({ path: planShot });
+  return planShot;
+});
 await step('adaptive clamp from the deployed model, then grip', async () => {
   await page.fill('#cable-mm', '2.0');
   await page.click('#clamp');
