@@ -205,7 +205,11 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
     assert!(shot.is_file(), "the screenshot {}", shot.display());
     println!("screenshot: {}", shot.display());
     let plan_shot = std::path::PathBuf::from(report["plan_screenshot"].as_str().unwrap());
-    assert!(plan_shot.is_file(), "the plan screenshot {}", plan_shot.display());
+    assert!(
+        plan_shot.is_file(),
+        "the plan screenshot {}",
+        plan_shot.display()
+    );
     // The README's picture of the web HMI (TWINMESH_REFRESH_PICTURES=1 replaces it).
     if std::env::var_os("TWINMESH_REFRESH_PICTURES").is_some() {
         let to = twinmesh_tests::workspace_root().join("docs/src/images/hmi.png");
