@@ -85,9 +85,11 @@ enum Command {
     /// Data sets collected through the mesh, saved with their parameters and content hash.
     #[command(subcommand)]
     Dataset(dataset::DatasetCommand),
-    /// The seeds' model experiments on a saved data set: `pso-bp` (seed 000 Table 2).
+    /// The seeds' model experiments on a saved data set: `pso-bp` (seed 000 Table 2), `ga-bp`
+    /// (seed 001's fault diagnosis protocol), `drive-baseline` (a logistic regression on the
+    /// drive features).
     Experiment {
-        /// Experiment: `pso-bp`.
+        /// Experiment: `pso-bp`, `ga-bp` or `drive-baseline`.
         name: String,
         /// Directory of the data sets.
         #[arg(long, default_value = "data")]

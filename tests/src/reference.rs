@@ -6,7 +6,11 @@
 //!   document's JSON Schema ([`protocol::schemas::all`]) with the examples of
 //!   [`protocol::space::EXAMPLES`];
 //! * `docs/src/reference/cli/<binary>.md`: every binary's command line, from clap
-//!   (`<binary> --markdown-help`).
+//!   (`<binary> --markdown-help`);
+//! * `docs/src/reference/mapping.md` and `blueprint.md`: the file formats, from the JSON Schema
+//!   of the structs their parsers deserialize (`file_schema()` of
+//!   `edge_agent::bridge::mapping`, `edge_agent::bridge::ros2::mapping` and
+//!   `planning::wiring::blueprint`), with those schemas in `schemas/`.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -160,4 +164,252 @@ pub fn cli_pages() -> Result<Vec<Page>, String> {
             })
         })
         .collect()
+}
+
+/// The type of property `p` for the table, and the `$defs` entry it refers to (a table or an
+/// enumeration).
+fn property_type(p: &serde_json::Value) -> (String, Option<String>) {
+    let def_of = |v: &serde_json::Value| {
+        v["$ref"]
+            .as_str()
+            .and_then(|r| r.strip_prefix("#/$defs/"))
+            .map(str::to_owned)
+    };
+    // `Option<T>` is `anyOf: [T, null]` (or `type: [t, "null"]`).
+    if let Some(any) = p["anyOf"].as_array() {
+        if let Some(t) = any.iter().find(|v| v["type"] != "null") {
+            return property_type(t);
+        }
+    }
+    if let Some(d) = def_of(p) {
+        return (String::new(), Some(d));
+    }
+    let ty = match &p["type"] {
+        serde_json::Value::Array(a) => a
+            .iter()
+            .filter_map(|t| t.as_str())
+            .find(|t| *t != "null")
+            .unwrap_or("")
+            .to_owned(),
+        t => t.as_str().unwrap_or("").to_owned(),
+    };
+    if ty == "array" {
+        let (item, def) = property_type(&p["items"]);
+        let n = match (p["minItems"].as_u64(), p["maxItems"].as_u64()) {
+            (Some(a), Some(b)) if a == b => format!("{a} "),
+            _ => String::new(),
+        };
+        return (format!("array of {n}{}", plural(&item)), def);
+    }
+    (ty, None)
+}
+
+fn plural(item: &str) -> String {
+    match item {
+        "" => "tables".into(),
+        "number" => "numbers".into(),
+        "integer" => "integers".into(),
+        "string" => "strings".into(),
+        other => format!("{other}s"),
+    }
+}
+
+/// The values of an enumeration def, with their descriptions.
+fn enum_values(def: &serde_json::Value) -> Option<Vec<(String, String)>> {
+    let text = |v: &serde_json::Value| {
+        v.as_str()
+            .map(|s| s.split_whitespace().collect::<Vec<_>>().join(" "))
+            .unwrap_or_default()
+    };
+    if let Some(e) = def["enum"].as_array() {
+        return Some(
+            e.iter()
+                .map(|v| (v.as_str().unwrap_or("").to_owned(), String::new()))
+                .collect(),
+        );
+    }
+    let one = def["oneOf"].as_array()?;
+    Some(
+        one.iter()
+            .map(|v| {
+                let name = v["const"]
+                    .as_str()
+                    .or_else(|| v["enum"][0].as_str())
+                    .unwrap_or("")
+                    .to_owned();
+                (name, text(&v["description"]))
+            })
+            .collect(),
+    )
+}
+
+/// A file format's reference, from the JSON Schema of the struct its parser deserializes:
+/// one table per TOML table (the file, then each nested one as first referred to), and the
+/// values of each enumeration.
+fn format_section(t: &mut String, title: &str, schema: &serde_json::Value) {
+    let text = |v: &serde_json::Value| {
+        v.as_str()
+            .map(|s| s.split_whitespace().collect::<Vec<_>>().join(" "))
+            .unwrap_or_default()
+    };
+    let defs = &schema["$defs"];
+    // (labels, def name); the file itself first (no def).
+    let mut tables: Vec<(Vec<String>, Option<String>)> = vec![(vec![], None)];
+    let mut enums: Vec<(Vec<String>, String)> = Vec::new();
+    let mut i = 0;
+    let _ = writeln!(t, "## {title}\n");
+    while i < tables.len() {
+        let (labels, def) = tables[i].clone();
+        let node = def.as_ref().map_or(schema, |d| &defs[d.as_str()]);
+        if !labels.is_empty() {
+            let _ = writeln!(t, "### {}\n", labels.join(", "));
+        }
+        let description = text(&node["description"]);
+        if !description.is_empty() {
+            let _ = writeln!(t, "{description}\n");
+        }
+        let _ = writeln!(t, "| key | type | required | what |\n|---|---|---|---|");
+        let required: Vec<&str> = node["required"]
+            .as_array()
+            .map(|r| r.iter().filter_map(|v| v.as_str()).collect())
+            .unwrap_or_default();
+        let prefix = labels.first().map_or(String::new(), |l| {
+            format!("{}.", l.trim_matches(|c| c == '`' || c == '[' || c == ']'))
+        });
+        for (key, p) in node["properties"].as_object().into_iter().flatten() {
+            let (mut ty, def) = property_type(p);
+            let mut what = text(&p["description"]);
+            if let Some(d) = &def {
+                let target = &defs[d.as_str()];
+                let array = ty.starts_with("array");
+                let label = format!("`{prefix}{key}{}`", if array { "[]" } else { "" });
+                if let Some(values) = enum_values(target) {
+                    ty = values
+                        .iter()
+                        .map(|(v, _)| format!("`{v}`"))
+                        .collect::<Vec<_>>()
+                        .join(" \\| ");
+                    if values.iter().any(|(_, d)| !d.is_empty()) {
+                        match enums.iter_mut().find(|(_, n)| n == d) {
+                            Some((l, _)) => l.push(label),
+                            None => enums.push((vec![label], d.clone())),
+                        }
+                    }
+                } else {
+                    match tables.iter_mut().find(|(_, n)| n.as_deref() == Some(d)) {
+                        Some((l, _)) => l.push(label),
+                        None => tables.push((vec![label], Some(d.clone()))),
+                    }
+                    if !array {
+                        ty = "table".into();
+                    }
+                }
+                if what.is_empty() {
+                    what = text(&target["description"]);
+                }
+            }
+            let _ = writeln!(
+                t,
+                "| `{key}` | {ty} | {} | {} |",
+                if required.contains(&key.as_str()) {
+                    "yes"
+                } else {
+                    "—"
+                },
+                what.replace('|', "\\|")
+            );
+        }
+        t.push('\n');
+        i += 1;
+    }
+    for (labels, d) in enums {
+        let _ = writeln!(t, "### Values of {}\n", labels.join(", "));
+        for (v, what) in enum_values(&defs[d.as_str()]).unwrap_or_default() {
+            let _ = writeln!(t, "- `{v}`: {what}");
+        }
+        t.push('\n');
+    }
+}
+
+/// A file format's page and the JSON Schemas of its parts (`schemas/<file>.json`, for editors
+/// that check TOML against a schema).
+fn format_page(
+    page: &str,
+    heading: &str,
+    intro: &str,
+    parts: &[(&str, &str, schemars::Schema)],
+) -> Vec<Page> {
+    let mut t = format!(
+        "# {heading}\n\n<!-- Generated by tests/src/reference.rs from the JSON Schema of the \
+         structs the parsers deserialize (their doc comments): edit the code, then \
+         TWINMESH_REFRESH_DOCS=1 cargo test -p twinmesh-tests --test reference. -->\n\n{intro}\n\n"
+    );
+    let mut pages = Vec::new();
+    for (title, file, schema) in parts {
+        let value = schema.as_value();
+        format_section(&mut t, title, value);
+        let _ = writeln!(
+            t,
+            "The JSON Schema of this format: [`schemas/{file}.json`](schemas/{file}.json).\n"
+        );
+        pages.push(Page {
+            path: format!("docs/src/reference/schemas/{file}.json").into(),
+            text: serde_json::to_string_pretty(value).unwrap_or_default() + "\n",
+        });
+    }
+    pages.insert(
+        0,
+        Page {
+            path: format!("docs/src/reference/{page}").into(),
+            text: t.trim_end().to_owned() + "\n",
+        },
+    );
+    pages
+}
+
+/// `docs/src/reference/mapping.md`: the device bridges' mapping files (Modbus TCP, OPC UA)
+/// and the ROS 2 bridge's.
+#[must_use]
+pub fn mapping_pages() -> Vec<Page> {
+    format_page(
+        "mapping.md",
+        "Mapping files",
+        "The TOML file an edge agent bridges a device by (`edge-agent --source modbus|opcua \
+         --mapping <file>`, or `--source ros2`), with every key its parser takes; any other \
+         key is refused, and every error names the line and the field. Complete examples: \
+         `deploy/mappings/wiring7-plc.toml` (Modbus TCP), `deploy/mappings/wiring7-opcua.toml` \
+         (OPC UA), `deploy/mappings/rosbot-ros2.toml` and `rosarm-ros2.toml` (ROS 2). The \
+         guide's [Bridge a PLC](../plc.md) shows them at work.",
+        &[
+            (
+                "Modbus TCP and OPC UA devices",
+                "mapping-file",
+                edge_agent::bridge::mapping::file_schema(),
+            ),
+            (
+                "ROS 2 robots",
+                "ros2-mapping-file",
+                edge_agent::bridge::ros2::mapping::file_schema(),
+            ),
+        ],
+    )
+}
+
+/// `docs/src/reference/blueprint.md`: the wiring task's blueprint files.
+#[must_use]
+pub fn blueprint_pages() -> Vec<Page> {
+    format_page(
+        "blueprint.md",
+        "Blueprint files",
+        "The TOML file of a harness the wiring robot lays (`twinctl wire <robot> --blueprint \
+         <file>`), with every key its parser takes; any other key is refused, and every error \
+         names the segment and the field. Positions are in the robot's world frame, in metres \
+         on the bench's plane. `deploy/blueprints/harness-a.toml` is a complete example; the \
+         guide's [The wiring task](../wiring.md) lays it.",
+        &[(
+            "Blueprint",
+            "blueprint-file",
+            planning::wiring::blueprint::file_schema(),
+        )],
+    )
 }

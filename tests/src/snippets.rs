@@ -6,8 +6,9 @@
 //!   and requires a reason after `norun`, e.g. ```` ```sh norun: builds for 25 minutes ````).
 //! * A ```` ```text output ```` block right after a run block shows that block's output:
 //!   `TWINMESH_REFRESH_DOCS=1` rewrites it from the run.
-//! * Before a block runs, the demo's endpoint `tcp/127.0.0.1:7447` becomes the test mesh's and
-//!   `target/release/` the tests' binaries; `twinctl` without flags reaches the mesh through
+//! * Before a block runs, the demo's endpoint `tcp/127.0.0.1:7447` becomes the test mesh's,
+//!   its web HMI `http://127.0.0.1:8080` the test twin's, and `target/release/` the tests'
+//!   binaries; `twinctl` without flags reaches the mesh through
 //!   `ZENOH_CONFIG`.
 
 use std::path::{Path, PathBuf};
@@ -116,10 +117,12 @@ pub fn files(root: &Path) -> Vec<PathBuf> {
     files
 }
 
-/// `code` as it runs against the test mesh at `endpoint` with the binaries in `bin_dir`.
+/// `code` as it runs against the test mesh at `endpoint` (its web HMI at `http`) with the
+/// binaries in `bin_dir`.
 #[must_use]
-pub fn localise(code: &str, endpoint: &str, bin_dir: &Path) -> String {
+pub fn localise(code: &str, endpoint: &str, http: &str, bin_dir: &Path) -> String {
     code.replace("tcp/127.0.0.1:7447", endpoint)
+        .replace("http://127.0.0.1:8080", http)
         .replace("target/release/", &format!("{}/", bin_dir.display()))
 }
 

@@ -1,7 +1,8 @@
 //! (Integration tests unwrap freely: a panic is the failure report.)
 #![allow(clippy::unwrap_used)]
 //! Every command and code snippet of the README and the user guide runs against a demo mesh
-//! (a twin and demo.sh's four robots on free ports), so the docs cannot drift from the code
+//! (what demo.sh runs: a recording twin with the web HMI, the four robots and the model
+//! registry, on free ports), so the docs cannot drift from the code
 //! (`twinmesh_tests::snippets` says which blocks run and how). `TWINMESH_REFRESH_DOCS=1`
 //! rewrites the output blocks from the runs.
 
@@ -22,7 +23,8 @@ fn workdir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     for e in std::fs::read_dir(workspace_root()).unwrap().flatten() {
         let name = e.file_name();
-        if name == "target" || name.to_string_lossy().starts_with('.') {
+        // The demo's logs are the test twin's own (below), not the checkout's.
+        if name == "target" || name == "demo-logs" || name.to_string_lossy().starts_with('.') {
             continue;
         }
         std::os::unix::fs::symlink(e.path(), dir.join(&name)).unwrap();
@@ -31,8 +33,8 @@ fn workdir() -> std::path::PathBuf {
 }
 
 /// Runs `block` in `dir`; its combined output, or why it failed.
-fn run(block: &Block, dir: &Path, endpoint: &str, config: &Path) -> Result<String, String> {
-    let code = localise(&block.code, endpoint, &bin_dir());
+fn run(block: &Block, dir: &Path, mesh: &Local, config: &Path) -> Result<String, String> {
+    let code = localise(&block.code, &mesh.endpoint, &mesh.http, &bin_dir());
     let (program, file) = match block.language() {
         "python" => ("python3", dir.join("snippet.py")),
         _ => ("bash", dir.join("snippet.sh")),
@@ -82,12 +84,38 @@ fn run(block: &Block, dir: &Path, endpoint: &str, config: &Path) -> Result<Strin
     }
 }
 
+/// Where the test mesh is.
+struct Local {
+    /// Its Zenoh endpoint.
+    endpoint: String,
+    /// Its web HMI, `http://127.0.0.1:<port>`.
+    http: String,
+}
+
 #[tokio::test(flavor = "multi_thread")]
 async fn every_snippet_of_the_readme_and_the_guide_runs_against_a_demo_mesh() {
     let _g = twinmesh_tests::serial().await;
-    // The robots of demo.sh (its model registry aside).
-    let mut mesh = Mesh::demo();
-    mesh.agent("ur5", "ur5-1", &[]);
+    // What demo.sh runs: a twin recording to demo-logs/recording (of the scratch directory)
+    // with the web HMI, its four robots and the model registry on a copy of data/models.
+    let dir = workdir();
+    let recording = dir.join("demo-logs/recording");
+    std::fs::create_dir_all(&recording).unwrap();
+    let mut mesh = Mesh::twin_with(&[
+        "--record",
+        recording.to_str().unwrap(),
+        "--http",
+        "127.0.0.1:0",
+    ]);
+    let http_port =
+        mesh.procs[0].logged_port("web HMI at http://127.0.0.1:", Duration::from_secs(30));
+    for kind in ["wiring7", "jackal", "jetcobot", "ur5"] {
+        mesh.agent(kind, &format!("{kind}-1"), &[]);
+    }
+    let _registry = mesh.registry(&twinmesh_tests::registry_copy("guide"));
+    let local = Local {
+        endpoint: mesh.endpoint(),
+        http: format!("http://127.0.0.1:{http_port}"),
+    };
     let s = session(&mesh.endpoint()).await;
     wait_mirrored(
         &s,
@@ -95,7 +123,6 @@ async fn every_snippet_of_the_readme_and_the_guide_runs_against_a_demo_mesh() {
         Duration::from_secs(30),
     )
     .await;
-    let dir = workdir();
     let config = dir.join("zenoh.json5");
     std::fs::write(
         &config,
@@ -124,8 +151,7 @@ async fn every_snippet_of_the_readme_and_the_guide_runs_against_a_demo_mesh() {
                 continue;
             }
             ran += 1;
-            let endpoint = mesh.endpoint();
-            let result = tokio::task::block_in_place(|| run(&b, &dir, &endpoint, &config));
+            let result = tokio::task::block_in_place(|| run(&b, &dir, &local, &config));
             match result {
                 Ok(out) => {
                     if let Some(at) = b.output {

@@ -1,10 +1,13 @@
 //! (Integration tests unwrap freely: a panic is the failure report.)
 #![allow(clippy::unwrap_used)]
 //! The user guide's generated reference pages are current: the key space and the documents
-//! from the protocol's catalogue, the command lines from clap. A stale page fails the test;
+//! from the protocol's catalogue, the command lines from clap, the mapping and blueprint file
+//! formats from their parsers' structs. A stale page fails the test;
 //! `TWINMESH_REFRESH_DOCS=1 cargo test -p twinmesh-tests --test reference` rewrites them.
 
-use twinmesh_tests::reference::{cli_pages, document_pages, keys_page, Page};
+use twinmesh_tests::reference::{
+    blueprint_pages, cli_pages, document_pages, keys_page, mapping_pages, Page,
+};
 use twinmesh_tests::workspace_root;
 
 #[test]
@@ -12,6 +15,8 @@ fn the_generated_reference_pages_are_current() {
     let mut pages: Vec<Page> = vec![keys_page()];
     pages.extend(document_pages());
     pages.extend(cli_pages().unwrap());
+    pages.extend(mapping_pages());
+    pages.extend(blueprint_pages());
     let refresh = std::env::var_os("TWINMESH_REFRESH_DOCS").is_some();
     let mut stale = Vec::new();
     for p in &pages {

@@ -69,7 +69,7 @@ impl BlueprintError {
 }
 
 /// Which side of the cable a pillar is on, looking along the cable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Side {
     /// The pillar is on the cable's left: the cable turns left, counter-clockwise around it
@@ -91,7 +91,7 @@ impl Side {
 }
 
 /// The workbench top.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Bench {
     /// Corner, x and y, m.
@@ -112,27 +112,39 @@ impl Bench {
     }
 }
 
-#[derive(Debug, Deserialize)]
+/// A `[[pillar_grid]]`: pillars named `<row><column>`, rows `A`, `B`, .. along x and
+/// columns `1`, `2`, .. along y.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawGrid {
+    /// Position of pillar `A1`, x and y, m.
     origin_m: [f64; 2],
+    /// Spacing between rows (x) and between columns (y), m.
     step_m: [f64; 2],
+    /// Rows and columns (rows past `Z` are `AA`, `AB`, ..).
     count: [usize; 2],
+    /// Every pillar's radius, mm.
     radius_mm: f64,
+    /// Every pillar's height above the bench top, mm.
     height_mm: f64,
 }
 
-#[derive(Debug, Deserialize)]
+/// A single `[[pillar]]`.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawPillar {
+    /// Its id (unique on the bench, grid pillars included).
     id: String,
+    /// Axis position, x and y, m.
     position_m: [f64; 2],
+    /// Radius, mm.
     radius_mm: f64,
+    /// Height above the bench top, mm.
     height_mm: f64,
 }
 
 /// A connector end of a segment.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Connector {
     /// Its name.
@@ -144,7 +156,7 @@ pub struct Connector {
 }
 
 /// One pillar of a segment's route.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Wrap {
     /// Pillar id.
@@ -155,32 +167,56 @@ pub struct Wrap {
     pub wrap_deg: f64,
 }
 
-#[derive(Debug, Deserialize)]
+/// A `[[segment]]`: one wire, laid in the file's order.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawSegment {
+    /// Its id (unique), named by every error about it.
     id: String,
+    /// The cable's diameter, mm: the gripper's clamping opening comes from it.
     cable_diameter_mm: f64,
+    /// The cable's height above the bench top while it is laid, mm.
     height_mm: f64,
+    /// Gap between a pillar's surface and the cable, mm (room for the gripper); no other
+    /// pillar may come this close to the cable.
     clearance_mm: f64,
+    /// Laying speed, mm/s. Default 50.
     #[serde(default)]
     speed_mm_s: Option<f64>,
+    /// Where the cable starts.
     start: Connector,
+    /// Where it ends.
     end: Connector,
+    /// The pillars it goes around, in order (may be empty: a straight run).
     #[serde(default)]
     route: Vec<Wrap>,
 }
 
-#[derive(Debug, Deserialize)]
+/// A blueprint file (TOML): the bench, its pillars and the segments to lay. The reference
+/// page of the user guide (`docs/src/reference/blueprint.md`) is generated from these fields.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawFile {
+    /// The blueprint's name (reports and progress carry it).
     name: String,
+    /// The workbench's top, in the robot's world frame.
     bench: Bench,
+    /// Grids of pillars.
     #[serde(default)]
     pillar_grid: Vec<RawGrid>,
+    /// Single pillars.
     #[serde(default)]
     pillar: Vec<RawPillar>,
+    /// The wire segments, in laying order.
     #[serde(default)]
     segment: Vec<RawSegment>,
+}
+
+/// The JSON Schema of a blueprint file's fields, as the parser takes them (the user guide's
+/// reference page is generated from it).
+#[must_use]
+pub fn file_schema() -> schemars::Schema {
+    schemars::schema_for!(RawFile)
 }
 
 /// A guiding pillar (a vertical cylinder standing on the bench).

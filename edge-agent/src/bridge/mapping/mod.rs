@@ -82,7 +82,7 @@ pub enum Location {
 }
 
 /// The raw type of a value on the device.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum ValueType {
     /// Unsigned 16-bit.
@@ -116,7 +116,7 @@ impl ValueType {
 /// Byte order of a value over its registers, named by the bytes of a 32-bit value `A B C D`
 /// (`A` the most significant) as they appear from the first register on. 16-bit values
 /// only swap bytes (`badc`, `dcba`); 64-bit values extend the pattern to four registers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default, schemars::JsonSchema)]
 pub enum ByteOrder {
     /// Big-endian: high word first, high byte first (Modbus's own order).
     #[default]
@@ -148,7 +148,7 @@ impl ByteOrder {
 }
 
 /// A Modbus data table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Table {
     /// Holding registers (read and write, function codes 3, 6, 16).
@@ -188,7 +188,7 @@ impl std::fmt::Display for Table {
 }
 
 /// The unit a scaled value is in; converted to the protocol's unit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Unit {
     /// Metres.

@@ -12,42 +12,111 @@ use super::{
     ValueType, WriteField,
 };
 
-#[derive(Deserialize)]
+/// A mapping file (TOML): the device, then `[[read]]` and `[[write]]` entries. The reference
+/// page of the user guide (`docs/src/reference/mapping.md`) is generated from these fields.
+#[derive(Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawFile {
+    /// The robot id the bridge publishes as (ASCII letters, digits, `-` and `_`).
+    #[schemars(with = "String")]
     robot: Spanned<String>,
+    /// The robot's kind: `wiring7`, `jackal`, `jetcobot` or `ur5`. Fixes the joints that
+    /// `joints.*` fields name.
+    #[schemars(with = "String")]
     kind: Spanned<String>,
+    /// The device protocol: `modbus` or `opcua`; must match `--source`.
+    #[schemars(with = "String")]
     source: Spanned<String>,
+    /// Where the device is: `host:port` (Modbus TCP) or `opc.tcp://host:port/path` (OPC UA).
+    #[schemars(with = "String")]
     address: Spanned<String>,
+    /// Modbus unit (slave) id, 0-255. Default 1. Modbus only.
+    #[schemars(with = "Option<i64>")]
     unit_id: Option<Spanned<i64>>,
+    /// Poll rate, Hz (or an OPC UA subscription's publishing rate). Default 50.
+    #[schemars(with = "Option<f64>")]
     poll_hz: Option<Spanned<f64>>,
+    /// `poll` (read every point at `poll_hz`) or `subscribe` (OPC UA: one subscription with a
+    /// monitored item per node; the device sends changes, and a read each second checks that
+    /// it answers). Default `poll`.
+    #[schemars(with = "Option<String>")]
     mode: Option<Spanned<String>>,
+    /// OPC UA security policy: `None` (default), `Basic256Sha256`, `Aes128_Sha256_RsaOaep` or
+    /// `Aes256_Sha256_RsaPss`. Any but `None` needs `certificate`, `private_key` and
+    /// `server_certificate`.
+    #[schemars(with = "Option<String>")]
     security_policy: Option<Spanned<String>>,
+    /// OPC UA message security, required with a policy: `sign` or `sign_and_encrypt`.
+    #[schemars(with = "Option<String>")]
     security_mode: Option<Spanned<String>>,
+    /// The bridge's application certificate (DER or PEM), e.g. from `deploy/opcua-certs.sh`
+    /// (a path, relative to the agent's working directory).
+    #[schemars(with = "Option<String>")]
     certificate: Option<Spanned<String>>,
+    /// The bridge's private key (PEM).
+    #[schemars(with = "Option<String>")]
     private_key: Option<Spanned<String>>,
+    /// The device's certificate (DER or PEM): the only server certificate trusted.
+    #[schemars(with = "Option<String>")]
     server_certificate: Option<Spanned<String>>,
+    /// OPC UA user name; needs a security policy (no passwords in clear).
+    #[schemars(with = "Option<String>")]
     user: Option<Spanned<String>>,
+    /// The environment variable that holds `user`'s password.
+    #[schemars(with = "Option<String>")]
     password_env: Option<Spanned<String>>,
+    /// Telemetry read from the device, one entry per field.
     #[serde(default)]
     read: Vec<RawPoint>,
+    /// Commands written to the device, one entry per field.
     #[serde(default)]
     write: Vec<RawPoint>,
 }
 
-#[derive(Deserialize)]
+/// One `[[read]]` or `[[write]]` entry: a telemetry field or a command, and where it lives on
+/// the device.
+#[derive(Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawPoint {
+    /// Read: `joints.position.<joint>`, `joints.velocity.<joint>`, `gripper.opening_pct`,
+    /// `gripper.current_ma`, `status.estop`, `status.manual`, `status.moving` (a move in
+    /// progress). Write: `cmd.estop`, `cmd.manual`, `cmd.goal.<joint>`,
+    /// `cmd.gripper.opening_pct`, `cmd.move` (written last: the device starts the move).
+    #[schemars(with = "String")]
     field: Spanned<String>,
+    /// Modbus: the address in the table (0-based).
+    #[schemars(with = "Option<i64>")]
     register: Option<Spanned<i64>>,
+    /// OPC UA: the node id, e.g. `ns=2;s=Robot.Rail`.
+    #[schemars(with = "Option<String>")]
     node: Option<Spanned<String>>,
+    /// The raw type on the device. Default `u16` (`bool` in coils and discrete inputs).
     #[serde(rename = "type")]
+    #[schemars(with = "Option<ValueType>")]
     value_type: Option<Spanned<ValueType>>,
+    /// Byte order over the registers (Modbus). Default `abcd`.
+    #[schemars(with = "Option<ByteOrder>")]
     order: Option<Spanned<ByteOrder>>,
+    /// The Modbus table. Default `holding`; commands go to holding registers or coils.
+    #[schemars(with = "Option<Table>")]
     table: Option<Spanned<Table>>,
+    /// value = raw * scale + offset, in `unit`. Default 1.
+    #[schemars(with = "Option<f64>")]
     scale: Option<Spanned<f64>>,
+    /// See `scale`. Default 0.
+    #[schemars(with = "Option<f64>")]
     offset: Option<Spanned<f64>>,
+    /// The unit of the scaled value, converted to the protocol's (SI, or `current_ma` and
+    /// `opening_pct` as named). Default `none`.
+    #[schemars(with = "Option<Unit>")]
     unit: Option<Spanned<Unit>>,
+}
+
+/// The JSON Schema of a mapping file's fields, as the parser takes them (the user guide's
+/// reference page is generated from it).
+#[must_use]
+pub fn file_schema() -> schemars::Schema {
+    schemars::schema_for!(RawFile)
 }
 
 struct Ctx<'a> {

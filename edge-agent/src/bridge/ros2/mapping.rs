@@ -53,25 +53,60 @@ pub struct Topics {
     pub joint_trajectory: Option<(String, String)>,
 }
 
-#[derive(Deserialize)]
+/// A ROS 2 mapping file (TOML). The reference page of the user guide
+/// (`docs/src/reference/mapping.md`) is generated from these fields.
+#[derive(Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawFile {
+    /// The Twinmesh robot id the bridge publishes as.
+    #[schemars(with = "String")]
     robot: Spanned<String>,
+    /// Its kind (`wiring7`, `jackal`, `jetcobot`, `ur5`): the twin's model of it; its joints
+    /// are matched by name in `joint_states`.
+    #[schemars(with = "String")]
     kind: Spanned<String>,
+    /// `ros2`; must match `--source`.
+    #[schemars(with = "String")]
     source: Spanned<String>,
+    /// The ROS 2 domain (`ROS_DOMAIN_ID`), 0-232. Default 0.
+    #[schemars(with = "Option<i64>")]
     domain: Option<Spanned<i64>>,
+    /// The interfaces' addresses DDS uses, e.g. `["127.0.0.1"]`. Default: every interface.
+    #[schemars(with = "Option<Vec<String>>")]
     networks: Option<Spanned<Vec<String>>>,
+    /// The robot is offline when its topics are silent this long, s. Default 1.
+    #[schemars(with = "Option<f64>")]
     stale_s: Option<Spanned<f64>>,
+    /// The robot's topics.
+    #[schemars(with = "RawTopics")]
     topics: Spanned<RawTopics>,
 }
 
-#[derive(Deserialize)]
+/// The `[topics]` table: absolute ROS 2 topic names.
+#[derive(Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawTopics {
+    /// `sensor_msgs/JointState` in: the robot's joints (required).
+    #[schemars(with = "Option<String>")]
     joint_states: Option<Spanned<String>>,
+    /// `nav_msgs/Odometry` in: a mobile robot's pose and twist (required for one, refused
+    /// for an arm).
+    #[schemars(with = "Option<String>")]
     odom: Option<Spanned<String>>,
+    /// `geometry_msgs/Twist` out: a mobile robot's velocity commands (required for one,
+    /// refused for an arm).
+    #[schemars(with = "Option<String>")]
     cmd_vel: Option<Spanned<String>>,
+    /// `trajectory_msgs/JointTrajectory` out: an arm's trajectories (required for one,
+    /// refused for a mobile robot).
+    #[schemars(with = "Option<String>")]
     joint_trajectory: Option<Spanned<String>>,
+}
+
+/// The JSON Schema of a ROS 2 mapping file's fields, as the parser takes them.
+#[must_use]
+pub fn file_schema() -> schemars::Schema {
+    schemars::schema_for!(RawFile)
 }
 
 fn err<T>(
