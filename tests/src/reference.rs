@@ -273,16 +273,34 @@ fn format_section(t: &mut String, title: &str, schema: &serde_json::Value) {
             .as_array()
             .map(|r| r.iter().filter_map(|v| v.as_str()).collect())
             .unwrap_or_default();
-        let prefix = labels.first().map_or(String::new(), |l| {
-            format!("{}.", l.trim_matches(|c| c == '`' || c == '[' || c == ']'))
-        });
-        for (key, p) in node["properties"].as_object().into_iter().flatten() {
+        // Where this table is: `read[].`, `segment[].start.`; the file itself: nothing.
+        let prefixes: Vec<String> = if labels.is_empty() {
+            vec![String::new()]
+        } else {
+            labels
+                .iter()
+                .map(|l| format!("{}.", l.trim_matches('`')))
+                .collect()
+        };
+        // The required keys first, then the others, each alphabetically.
+        let mut properties: Vec<(&String, &serde_json::Value)> = node["properties"]
+            .as_object()
+            .into_iter()
+            .flatten()
+            .collect();
+        properties.sort_by_key(|(k, _)| (!required.contains(&k.as_str()), k.as_str()));
+        for (key, p) in properties {
             let (mut ty, def) = property_type(p);
             let mut what = text(&p["description"]);
             if let Some(d) = &def {
                 let target = &defs[d.as_str()];
                 let array = ty.starts_with("array");
-                let label = format!("`{prefix}{key}{}`", if array { "[]" } else { "" });
+                let suffix = if array { "[]" } else { "" };
+                let label = prefixes
+                    .iter()
+                    .map(|p| format!("`{p}{key}{suffix}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ");
                 if let Some(values) = enum_values(target) {
                     ty = values
                         .iter()

@@ -192,8 +192,9 @@ struct RawSegment {
     route: Vec<Wrap>,
 }
 
-/// A blueprint file (TOML): the bench, its pillars and the segments to lay. The reference
-/// page of the user guide (`docs/src/reference/blueprint.md`) is generated from these fields.
+// The user guide's reference page (`docs/src/reference/blueprint.md`) is generated from these
+// structs' fields and doc comments (`file_schema`).
+/// A blueprint file (TOML): the bench, its pillars and the segments to lay.
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawFile {

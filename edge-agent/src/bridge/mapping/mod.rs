@@ -355,4 +355,4 @@ pub(crate) mod parse;
 #[cfg(test)]
 mod tests;
 
-pub use parse::parse;
+pub use parse::{file_schema, parse};

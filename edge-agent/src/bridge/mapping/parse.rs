@@ -12,8 +12,9 @@ use super::{
     ValueType, WriteField,
 };
 
-/// A mapping file (TOML): the device, then `[[read]]` and `[[write]]` entries. The reference
-/// page of the user guide (`docs/src/reference/mapping.md`) is generated from these fields.
+// The user guide's reference page (`docs/src/reference/mapping.md`) is generated from these
+// structs' fields and doc comments (`file_schema`).
+/// A mapping file (TOML): the device, then `[[read]]` and `[[write]]` entries.
 #[derive(Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawFile {

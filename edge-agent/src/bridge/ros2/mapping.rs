@@ -53,8 +53,9 @@ pub struct Topics {
     pub joint_trajectory: Option<(String, String)>,
 }
 
-/// A ROS 2 mapping file (TOML). The reference page of the user guide
-/// (`docs/src/reference/mapping.md`) is generated from these fields.
+// The user guide's reference page (`docs/src/reference/mapping.md`) is generated from these
+// structs' fields and doc comments (`file_schema`).
+/// A ROS 2 mapping file (TOML): the robot, its DDS domain and its topics.
 #[derive(Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawFile {
