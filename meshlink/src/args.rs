@@ -27,7 +27,12 @@ pub struct ZenohArgs {
     )]
     pub zenoh_config: Option<PathBuf>,
     /// Zenoh mode: `peer` (default, no router needed) or `client` (through a router).
-    #[arg(long = "zenoh-mode", value_name = "MODE", global = true)]
+    #[arg(
+        long = "zenoh-mode",
+        id = "zenoh_mode",
+        value_name = "MODE",
+        global = true
+    )]
     pub mode: Option<ZenohMode>,
     /// Turn on multicast scouting (off by default).
     #[arg(long = "multicast-scouting", global = true)]

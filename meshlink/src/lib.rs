@@ -61,9 +61,28 @@ impl LinkError {
     pub fn zenoh(op: impl Into<String>, err: &zenoh::Error) -> Self {
         Self::Zenoh {
             op: op.into(),
-            message: err.to_string(),
+            message: without_location(&err.to_string()),
         }
     }
+}
+
+/// Zenoh's message without the source location its errors end with (`... at
+/// /root/.cargo/registry/.../orchestrator.rs:447.`): a user reads what failed, not where in
+/// Zenoh.
+fn without_location(message: &str) -> String {
+    let cut = message
+        .rfind(" at ")
+        .filter(|&i| {
+            let tail = message[i + 4..].trim_end_matches('.');
+            tail.rsplit_once(':').is_some_and(|(file, line)| {
+                std::path::Path::new(file)
+                    .extension()
+                    .is_some_and(|x| x == "rs")
+                    && line.chars().all(|c| c.is_ascii_digit())
+            })
+        })
+        .map_or(message, |i| &message[..i]);
+    cut.trim_end().to_owned()
 }
 
 /// Opens the process's one Zenoh session from the common flags, and logs the endpoints it
@@ -130,4 +149,20 @@ pub fn init_tracing_with(default: &str) {
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
         .try_init();
+}
+
+#[cfg(test)]
+mod without_location_tests {
+    use super::without_location;
+
+    #[test]
+    fn zenohs_source_locations_are_cut_from_its_messages() {
+        assert_eq!(
+            without_location(
+                "Unable to connect to any of [Single(tcp/127.0.0.1:9)]!  at /root/.cargo/registry/src/x/zenoh-1.10.2/src/net/runtime/orchestrator.rs:447."
+            ),
+            "Unable to connect to any of [Single(tcp/127.0.0.1:9)]!"
+        );
+        assert_eq!(without_location("meet me at noon"), "meet me at noon");
+    }
 }

@@ -55,6 +55,9 @@ fn run(block: &Block, dir: &Path, mesh: &Local, config: &Path) -> Result<String,
         .current_dir(dir)
         .env("PATH", path)
         .env("ZENOH_CONFIG", config)
+        // The outputs shown are what a user sees: errors without Rust backtraces.
+        .env("RUST_BACKTRACE", "0")
+        .env("RUST_LIB_BACKTRACE", "0")
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()

@@ -149,6 +149,9 @@ const MIN_MOVE_S: f64 = 0.2;
 
 pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
     let state = one_state(ctx, &args.robot).await?;
+    if !state.online {
+        return Err(offline(&args.robot));
+    }
     let description = state.kind.description();
     if description.is_mobile() {
         bail!(
@@ -316,6 +319,14 @@ fn report(ctx: &Ctx, id: &str, result: &str, message: &str) {
     }
 }
 
+/// The error of a command to a robot the twin mirrors as offline.
+fn offline(robot: &str) -> anyhow::Error {
+    crate::exit::Unreachable(format!(
+        "`{robot}` is offline (its edge agent's liveliness token is gone); nothing was sent"
+    ))
+    .into()
+}
+
 /// Sends a command and reports a refusal the controller raises within `wait`.
 async fn send_checked(
     ctx: &Ctx,
@@ -324,7 +335,12 @@ async fn send_checked(
     accepted_code: Option<EventCode>,
 ) -> anyhow::Result<()> {
     keys::validate_robot_id(robot)?;
-    let _ = one_state(ctx, robot).await?;
+    // A recording twin subscribes to every command key, so Zenoh alone would find a
+    // subscriber for an offline robot's commands: the twin's mirror says whether anyone
+    // serves the robot.
+    if !one_state(ctx, robot).await?.online {
+        return Err(offline(robot));
+    }
     let events = Watch::<Event>::new(ctx, robot, Stream::Events).await?;
     let kind = command.kind();
     send_command(&ctx.session, robot, &command, ctx.timeout)

@@ -33,6 +33,11 @@ pub const HELP: &str = "Exit codes: 0 done; 1 other failure; 2 usage (a bad flag
 #[error("{0}")]
 pub struct Refused(pub String);
 
+/// The robot cannot be reached: nothing was sent.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct Unreachable(pub String);
+
 /// The robot or the twin did not finish in time.
 #[derive(Debug, thiserror::Error)]
 #[error("{0}")]
@@ -47,6 +52,9 @@ pub fn code(e: &anyhow::Error) -> u8 {
         }
         if cause.is::<TimedOut>() {
             return TIMEOUT;
+        }
+        if cause.is::<Unreachable>() {
+            return UNREACHABLE;
         }
         if let Some(q) = cause.downcast_ref::<QueryError>() {
             return match q {

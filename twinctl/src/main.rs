@@ -187,3 +187,34 @@ fn real_main() -> anyhow::Result<()> {
         result
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use clap::{CommandFactory, Parser};
+
+    use super::Cli;
+
+    #[test]
+    fn subcommands_parse_next_to_the_global_zenoh_flags() {
+        Cli::command().debug_assert();
+        // `mode`'s positional once shared its id with the global `--zenoh-mode`, and clap
+        // panicked on `twinctl mode <robot> manual`.
+        for args in [
+            &["twinctl", "mode", "r-1", "manual"][..],
+            &["twinctl", "--zenoh-mode", "peer", "mode", "r-1", "auto"],
+            &["twinctl", "--json", "robots", "--kind", "jackal"],
+            &[
+                "twinctl",
+                "estop",
+                "r-1",
+                "--release",
+                "--connect",
+                "tcp/127.0.0.1:1",
+            ],
+        ] {
+            if let Err(e) = Cli::try_parse_from(args) {
+                panic!("{args:?}: {e}");
+            }
+        }
+    }
+}
