@@ -24,7 +24,7 @@ pub const TIMEOUT: u8 = 5;
 
 /// The text `twinctl --help` ends with.
 pub const HELP: &str = "Exit codes: 0 done; 1 other failure; 2 usage (a bad flag, value or Zenoh configuration); \
-3 unreachable (no session, no reply from the twin, nobody subscribed to a command); \
+3 unreachable (no session, no reply from the twin, the robot offline or nobody subscribed to a command); \
 4 refused by the twin or the robot (an error reply, a failed rehearsal, a rejected or aborted motion); \
 5 timeout (the twin's `timeout`, a motion that did not finish in time).";
 
