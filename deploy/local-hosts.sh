@@ -407,11 +407,21 @@ scenario_partition() {
         fi
         sleep 0.05
     done
-    sleep 3
-    read -r n missing first last < <(history_gaps "$robot" drive 60s)
+    # The cut's samples come from the agent's cache once the link is back: on a loaded machine
+    # they may take seconds to reach the history, so look until none is missing (15 s at most;
+    # what is still missing then is lost).
+    local n missing first last recovered_ms=-1
+    for _ in $(seq 1 15); do
+        sleep 1
+        read -r n missing first last < <(history_gaps "$robot" drive 60s)
+        if [ "$n" -gt 0 ] && [ "$missing" = 0 ]; then
+            recovered_ms=$(( $(now_ms) - t_on )); break
+        fi
+    done
     report partition "robot marked offline after the cut, ms" "$offline_ms" "$([ "$offline_ms" -ge 0 ] && echo ok || echo FAIL)"
     report partition "execute to a cut-off robot refused (offline)" "$refused" "$([ "$refused" = ok ] && echo ok || echo FAIL)"
     report partition "reconnection after the link returns, ms" "$reconnect_ms" "$([ "$reconnect_ms" -ge 0 ] && echo ok || echo FAIL)"
+    report partition "history complete after the link returns, ms" "$recovered_ms" info
     report partition "drive samples in history (seq $first..$last)" "$n" info
     report partition "samples lost during the 10 s cut" "$missing" "$([ "$n" -gt 0 ] && [ "$missing" = 0 ] && echo ok || echo FAIL)"
 }
