@@ -10,7 +10,7 @@
 #   test), nodejs and npm (the browser test's playwright-core), openssl (deploy/certs.sh),
 #   systemd (systemd-analyze verifies the units), systemd-container, openssh-server and
 #   iproute2 (deploy/local-hosts.sh deploy: three systemd hosts in network namespaces that
-#   deploy/deploy.py installs over ssh), g++
+#   deploy/deploy.py installs over ssh), curl (the guide's web API examples), g++
 #   and libclang-dev (RocksDB, in zenohd's filesystem storage backend). Installed with apt-get
 #   as root, or through sudo.
 # - zenohd 1.10.2 (Zenoh's router, pinned to our Zenoh version): `cargo install --locked`
@@ -34,7 +34,7 @@ say() { printf '== %s\n' "$*"; }
 
 # --- Debian packages -------------------------------------------------------------------------
 packages=(fonts-dejavu-core chromium openssl g++ libclang-dev systemd systemd-container
-    openssh-server openssh-client iproute2)
+    openssh-server openssh-client iproute2 curl)
 # A Node.js with npm that is not Debian's (nvm, NodeSource) will do for the browser test.
 command -v npm >/dev/null || packages+=(nodejs npm)
 need=()
