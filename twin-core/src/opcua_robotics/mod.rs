@@ -8,6 +8,7 @@
 
 mod server;
 pub mod tree;
+pub mod values;
 
 pub use server::{OpcuaConfig, OpcuaFeed, OpcuaRobotics, APPLICATION_URI, TWINMESH_URI};
 

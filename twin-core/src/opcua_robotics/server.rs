@@ -29,6 +29,7 @@ use opcua::types::{Error, StatusCode, UAString, UserTokenPolicy, UserTokenType};
 use protocol::messages::telemetry::Stream;
 
 use super::tree::{self, RobotNodes, Spec, TYPES};
+use super::values;
 use super::{object_types, DI_URI, ROBOTICS_URI};
 use crate::hmi::auth::Users;
 use crate::mirror::Mirror;
@@ -399,7 +400,7 @@ fn update(
             let mut space = manager.address_space().write();
             tree::build(&mut space, spec, robot, state.kind)
         });
-        let values = tree::values(nodes, &state);
+        let values = values::values(nodes, &state);
         if let Err(e) = manager.set_values(
             subscriptions,
             values.iter().map(|(id, v)| (id, None, v.clone())),
