@@ -585,6 +585,25 @@ pub async fn next_sample(
     }
 }
 
+/// A fresh, empty scratch directory `twinmesh-<tag>-<pid>` in the temporary directory (what
+/// an earlier run of the same process id left there is removed).
+#[must_use]
+pub fn scratch_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("twinmesh-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    dir
+}
+
+/// OPC UA application certificates in `dir`, one per `(name, application URI)`, made by
+/// `deploy/opcua-certs.sh` (`<name>.der` and `<name>.pem`).
+pub fn opcua_certs(dir: &Path, identities: &[(&str, &str)]) {
+    let script = workspace_root().join("deploy/opcua-certs.sh");
+    for (name, uri) in identities {
+        run_ok(Command::new(&script).args([&dir.to_string_lossy(), *name, *uri]));
+    }
+}
+
 /// A copy of the committed registry (`data/models`) in a fresh directory.
 #[must_use]
 pub fn registry_copy(tag: &str) -> PathBuf {

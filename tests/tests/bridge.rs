@@ -265,21 +265,15 @@ type = "bool"
 #[tokio::test(flavor = "multi_thread")]
 async fn a_secured_asyncua_server_with_a_user_is_mirrored_and_wrong_credentials_are_refused() {
     let _serial = twinmesh_tests::serial().await;
-    let dir = std::env::temp_dir().join(format!("twinmesh-bridge-ua-sec-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let certs = workspace_root().join("deploy/opcua-certs.sh");
-    for (name, uri) in [
-        ("edge", "urn:twinmesh:edge-agent"),
-        ("plc", "urn:twinmesh:test-cell"),
-        ("other", "urn:twinmesh:other"),
-    ] {
-        twinmesh_tests::run_ok(std::process::Command::new(&certs).args([
-            dir.to_str().unwrap(),
-            name,
-            uri,
-        ]));
-    }
+    let dir = twinmesh_tests::scratch_dir("bridge-ua-sec");
+    twinmesh_tests::opcua_certs(
+        &dir,
+        &[
+            ("edge", "urn:twinmesh:edge-agent"),
+            ("plc", "urn:twinmesh:test-cell"),
+            ("other", "urn:twinmesh:other"),
+        ],
+    );
     let cert = |n: &str| dir.join(n).display().to_string();
     let mut server = asyncua_server(&[
         "--secure".to_owned(),

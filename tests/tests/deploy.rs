@@ -102,9 +102,7 @@ fn the_systemd_units_verify() {
 
 #[test]
 fn the_secure_install_gives_each_service_its_keys_and_the_cloud_router_its_storage() {
-    let dir = std::env::temp_dir().join(format!("twinmesh-deploy-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = twinmesh_tests::scratch_dir("deploy");
     let topology = dir.join("topology.json");
     std::fs::copy(
         workspace_root().join("deploy/topology.example.json"),

@@ -18,9 +18,7 @@ const BLOCK_TIMEOUT: Duration = Duration::from_secs(180);
 /// A scratch directory that looks like the repository (its top-level entries linked), so that
 /// a snippet's `deploy/...` runs and the files it writes stay out of the checkout.
 fn workdir() -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("twinmesh-guide-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = twinmesh_tests::scratch_dir("guide");
     for e in std::fs::read_dir(workspace_root()).unwrap().flatten() {
         let name = e.file_name();
         // The demo's logs are the test twin's own (below), not the checkout's.

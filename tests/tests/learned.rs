@@ -132,9 +132,7 @@ const GOAL_2: &str = "-0.4,0.2,0.5,-0.2,0.3,-0.3";
 #[tokio::test(flavor = "multi_thread")]
 async fn the_learned_servo_model_and_task_survive_a_take_over_and_a_restart() {
     let _serial = twinmesh_tests::serial().await;
-    let dir = std::env::temp_dir().join(format!("twinmesh-learned-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = twinmesh_tests::scratch_dir("learned");
     let (jc, w) = (owned_by_a("jc"), owned_by_a("w"));
 
     let (mut zenohd, port) = router(&dir);

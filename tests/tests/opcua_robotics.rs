@@ -69,22 +69,15 @@ fn find<'a>(items: &'a Value, name: &str) -> &'a Value {
 async fn an_asyncua_client_browses_reads_and_subscribes_to_the_robots_and_bad_credentials_are_refused(
 ) {
     let _g = twinmesh_tests::serial().await;
-    let dir: PathBuf =
-        std::env::temp_dir().join(format!("twinmesh-opcua-robotics-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let certs = workspace_root().join("deploy/opcua-certs.sh");
-    for (name, uri) in [
-        ("twin", "urn:twinmesh:twin-core"),
-        ("scada", "urn:twinmesh:test-client"),
-        ("stranger", "urn:twinmesh:test-client"),
-    ] {
-        twinmesh_tests::run_ok(std::process::Command::new(&certs).args([
-            dir.to_str().unwrap(),
-            name,
-            uri,
-        ]));
-    }
+    let dir: PathBuf = twinmesh_tests::scratch_dir("opcua-robotics");
+    twinmesh_tests::opcua_certs(
+        &dir,
+        &[
+            ("twin", "urn:twinmesh:twin-core"),
+            ("scada", "urn:twinmesh:test-client"),
+            ("stranger", "urn:twinmesh:test-client"),
+        ],
+    );
     let users = dir.join("users");
     std::fs::write(&users, format!("# integrators\nscada {PASSWORD}\n")).unwrap();
     let pki = dir.join("pki");

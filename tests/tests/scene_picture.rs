@@ -25,8 +25,7 @@ const PLANNED: &str = "2.6,0.2,0.6,-0.8,0.1,0.3,0.2";
 #[tokio::test(flavor = "multi_thread")]
 async fn a_recording_s_foxglove_scene_draws_the_robot_its_cell_and_its_paths() {
     let _g = twinmesh_tests::serial().await;
-    let dir = std::env::temp_dir().join(format!("twinmesh-scene-picture-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = twinmesh_tests::scratch_dir("scene-picture");
     let record = dir.join("rec");
     std::fs::create_dir_all(&record).unwrap();
     let mut mesh = Mesh::twin_with(&["--record", record.to_str().unwrap()]);
