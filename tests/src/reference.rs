@@ -214,13 +214,15 @@ fn plural(item: &str) -> String {
     }
 }
 
+/// A schema description on one line (doc comments wrap).
+fn text(v: &serde_json::Value) -> String {
+    v.as_str()
+        .map(|s| s.split_whitespace().collect::<Vec<_>>().join(" "))
+        .unwrap_or_default()
+}
+
 /// The values of an enumeration def, with their descriptions.
 fn enum_values(def: &serde_json::Value) -> Option<Vec<(String, String)>> {
-    let text = |v: &serde_json::Value| {
-        v.as_str()
-            .map(|s| s.split_whitespace().collect::<Vec<_>>().join(" "))
-            .unwrap_or_default()
-    };
     if let Some(e) = def["enum"].as_array() {
         return Some(
             e.iter()
@@ -247,11 +249,6 @@ fn enum_values(def: &serde_json::Value) -> Option<Vec<(String, String)>> {
 /// one table per TOML table (the file, then each nested one as first referred to), and the
 /// values of each enumeration.
 fn format_section(t: &mut String, title: &str, schema: &serde_json::Value) {
-    let text = |v: &serde_json::Value| {
-        v.as_str()
-            .map(|s| s.split_whitespace().collect::<Vec<_>>().join(" "))
-            .unwrap_or_default()
-    };
     let defs = &schema["$defs"];
     // (labels, def name); the file itself first (no def).
     let mut tables: Vec<(Vec<String>, Option<String>)> = vec![(vec![], None)];
