@@ -109,7 +109,8 @@ def session(conf):
 
 
 def stats(s, reset=False):
-    sel = "twin/@core/*/stats" + ("?reset=true" if reset else "")
+    # Resetting is a key of its own: an acting key, which the operator identity may query.
+    sel = "twin/@core/*/reset" if reset else "twin/@core/*/stats"
     out = {}
     for r in s.get(sel, timeout=5):
         if r.ok is not None:

@@ -17,9 +17,12 @@
 //!                                     rehearse, dispatch, wait for completion, compare)
 //! twin/<robot>/drive                  queryable: DriveRequest -> DriveReply (a mobile robot
 //!                                     driven to a floor goal on the twin's plan)
+//! twin/<robot>/estop, twist, gripper,  queryables: the command document -> CommandReply (the
+//!   mode, fault                       twin checks it and forwards it on fleet/<robot>/cmd/...)
 //! twin/<robot>/alarms                 the twin's alarm Events (interlocks: over-current,
 //!                                     proximity), published
 //! twin/@core/<instance>/stats         queryable: TwinStats of one twin-core instance
+//! twin/@core/<instance>/reset         queryable: the TwinStats, then the counters reset
 //! twin/@core/<instance>/member        liveliness token of a sharded twin-core instance
 //!                                     (`--shard`): the members share the fleet by
 //!                                     [`crate::shard::owner`]
@@ -254,6 +257,39 @@ pub fn twin_clamp(robot: &str) -> String {
 /// `twin/*/clamp`: the clamping service of every robot.
 pub const TWIN_CLAMP_ALL: &str = "twin/*/clamp";
 
+/// The commands the twin forwards to a robot through a service of its own,
+/// `twin/<robot>/<command>` ([`twin_command`]): the e-stop, velocity, gripper, mode and
+/// test-bench fault commands. A trajectory goes through `twin/<robot>/execute` (planned or
+/// given, rehearsed, dispatched, watched).
+pub const TWIN_COMMAND_KINDS: [CommandKind; 5] = [
+    CommandKind::Estop,
+    CommandKind::Twist,
+    CommandKind::Gripper,
+    CommandKind::Mode,
+    CommandKind::Fault,
+];
+
+/// `twin/<robot>/<command>` (`estop`, `twist`, `gripper`, `mode`, `fault`: one of
+/// [`TWIN_COMMAND_KINDS`]): the twin's service that checks a command against the robot it
+/// mirrors and forwards it on [`command`]; the query payload is the command document.
+#[must_use]
+pub fn twin_command(robot: &str, command: CommandKind) -> String {
+    format!("twin/{robot}/{command}")
+}
+
+/// `twin/*/<command>`: the twin's forwarding service of one command kind, every robot.
+#[must_use]
+pub fn twin_command_all(command: CommandKind) -> String {
+    twin_command("*", command)
+}
+
+/// `twin/<robot>/estop`: the twin's e-stop service (forwarded at safety priority whatever
+/// the twin knows of the robot, answered when the controller confirms).
+#[must_use]
+pub fn twin_estop(robot: &str) -> String {
+    twin_command(robot, CommandKind::Estop)
+}
+
 /// `analytics/models/<name>/<version>`: a model in the registry; `<version>` is `latest` or
 /// `v<N>` (a get answers with the model document).
 #[must_use]
@@ -291,6 +327,17 @@ pub fn twin_stats(instance: &str) -> String {
 
 /// `twin/@core/*/stats`: the counters of every twin-core instance.
 pub const TWIN_STATS_ALL: &str = "twin/@core/*/stats";
+
+/// `twin/@core/<instance>/reset`: answers like [`twin_stats`], then resets the instance's
+/// counters (benchmarks, after a warm-up). A key of its own, apart from the stats, so that the
+/// access control can let every role read the stats and only the commanding roles reset them.
+#[must_use]
+pub fn twin_stats_reset(instance: &str) -> String {
+    format!("twin/@core/{instance}/reset")
+}
+
+/// `twin/@core/*/reset`: resets the counters of every twin-core instance.
+pub const TWIN_STATS_RESET_ALL: &str = "twin/@core/*/reset";
 
 /// `twin/@core/<instance>/member`: the liveliness token of a sharded twin-core instance.
 #[must_use]
@@ -417,6 +464,11 @@ pub enum ParsedKey<'a> {
         /// Instance id.
         instance: &'a str,
     },
+    /// `twin/@core/<instance>/reset`
+    StatsReset {
+        /// Instance id.
+        instance: &'a str,
+    },
     /// `twin/@core/<instance>/member`
     Member {
         /// Instance id.
@@ -489,6 +541,9 @@ pub fn parse(key: &str) -> Option<ParsedKey<'_>> {
         [Some("fleet"), Some(robot), Some("alive"), None, None] => ParsedKey::Alive { robot },
         [Some("twin"), Some("@core"), Some(instance), Some("stats"), None] => {
             ParsedKey::Stats { instance }
+        }
+        [Some("twin"), Some("@core"), Some(instance), Some("reset"), None] => {
+            ParsedKey::StatsReset { instance }
         }
         [Some("twin"), Some("@core"), Some(instance), Some("member"), None] => {
             ParsedKey::Member { instance }
@@ -602,7 +657,22 @@ mod tests {
             parse(&twin_member("a")),
             Some(ParsedKey::Member { instance: "a" })
         );
+        assert_eq!(
+            parse(&twin_stats_reset("a")),
+            Some(ParsedKey::StatsReset { instance: "a" })
+        );
         assert_eq!(parse("twin/@core/a/other"), None);
+        for c in TWIN_COMMAND_KINDS {
+            assert_eq!(
+                parse(&twin_command("r", c)),
+                Some(ParsedKey::TwinService {
+                    robot: "r",
+                    service: c.as_str()
+                })
+            );
+        }
+        assert_eq!(twin_estop("r"), "twin/r/estop");
+        assert_eq!(twin_command_all(CommandKind::Twist), "twin/*/twist");
         assert_eq!(
             parse(&twin_clamp("r")),
             Some(ParsedKey::TwinService {

@@ -6,7 +6,7 @@ use schemars::JsonSchema;
 use serde_json::{json, Value};
 
 use crate::codec::Document;
-use crate::messages::{analytics, command, telemetry, twin, wiring};
+use crate::messages::{analytics, command, control, telemetry, twin, wiring};
 
 /// The JSON Schema of document type `T`, envelope included.
 #[must_use]
@@ -54,6 +54,7 @@ pub fn all() -> Vec<(&'static str, u32, Value)> {
         command::EStop,
         command::ModeCommand,
         command::FaultCommand,
+        control::CommandReply,
         twin::TwinState,
         twin::LatencySummary,
         twin::TwinStats,
@@ -98,7 +99,7 @@ mod tests {
     #[test]
     fn every_document_has_a_schema_with_its_envelope() {
         let all = all();
-        assert_eq!(all.len(), 36);
+        assert_eq!(all.len(), 37);
         let mut names: Vec<&str> = all.iter().map(|a| a.0).collect();
         names.sort_unstable();
         names.dedup();

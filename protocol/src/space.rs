@@ -29,6 +29,46 @@ impl Role {
     }
 }
 
+/// Who may use a key on a secured mesh: what `deploy/secure.py`'s access control grants.
+/// `tests/tests/security.rs` checks the script's rules against this table and tries every
+/// role on every key that acts through real routers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Access {
+    /// Put only by the robot's own edge identity (`edge-<site>` for the robots `<site>-*`);
+    /// every other role reads it.
+    Edge,
+    /// A robot command: put only by twin-core and by the `maintenance` identity
+    /// (`twinctl --direct`); operators command through the twin's services.
+    Command,
+    /// Put, declared or stored by twin-core only; the other roles read it.
+    Twin,
+    /// Put by the model registry (`analytics`) only; the other roles read it.
+    Registry,
+    /// A queryable that only reads: every role but the edges may query it.
+    Read,
+    /// A queryable that acts (moves or stops a robot, changes the twin's state, writes what it
+    /// records): only the roles that command, twin-core, `operator` and `maintenance`.
+    Act,
+    /// A queryable that publishes a model: `analytics` only.
+    Publish,
+}
+
+impl Access {
+    /// Who may, as the reference says it.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Access::Edge => "put: the robot's edge (`edge-<site>`)",
+            Access::Command => "put: twin-core, maintenance",
+            Access::Twin => "put: twin-core",
+            Access::Registry => "put: analytics",
+            Access::Read => "query: every role but the edges",
+            Access::Act => "query: twin-core, operator, maintenance",
+            Access::Publish => "query: analytics",
+        }
+    }
+}
+
 /// One key expression of the key space.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct KeySpec {
@@ -48,6 +88,8 @@ pub struct KeySpec {
     pub errors: &'static [&'static str],
     /// What else a user needs to know.
     pub note: &'static str,
+    /// Who may use it on a secured mesh.
+    pub access: Access,
 }
 
 const fn published(
@@ -55,6 +97,7 @@ const fn published(
     by: &'static str,
     payload: &'static [&'static str],
     note: &'static str,
+    access: Access,
 ) -> KeySpec {
     KeySpec {
         pattern,
@@ -64,6 +107,7 @@ const fn published(
         payload,
         errors: &[],
         note,
+        access,
     }
 }
 
@@ -74,6 +118,7 @@ const fn queryable(
     payload: &'static [&'static str],
     errors: &'static [&'static str],
     note: &'static str,
+    access: Access,
 ) -> KeySpec {
     KeySpec {
         pattern,
@@ -83,6 +128,28 @@ const fn queryable(
         payload,
         errors,
         note,
+        access,
+    }
+}
+
+/// A command service of the twin (`twin/<robot>/<command>`): the command document in, a
+/// `twinmesh.command_reply` out.
+const fn command_service(
+    pattern: &'static str,
+    request: &'static str,
+    errors: &'static [&'static str],
+    note: &'static str,
+) -> KeySpec {
+    KeySpec {
+        pattern,
+        role: Role::Queryable,
+        by: "twin-core: checks the command against the mirrored robot and forwards it on \
+             `fleet/<robot>/cmd/...`",
+        request: Some(request),
+        payload: &["twinmesh.command_reply"],
+        errors,
+        note,
+        access: Access::Act,
     }
 }
 
@@ -103,66 +170,78 @@ pub const SPACE: &[KeySpec] = &[
         "edge agent, every control tick",
         &["twinmesh.joint_state"],
         "Priority `Data`, congestion control `Drop` (a newer sample supersedes a dropped one).",
+        Access::Edge,
     ),
     published(
         "fleet/<robot>/telemetry/gripper",
         "edge agent, every control tick (robots with a gripper)",
         &["twinmesh.gripper_state"],
         "",
+        Access::Edge,
     ),
     published(
         "fleet/<robot>/telemetry/drive",
         "edge agent, every control tick (mobile robots)",
         &["twinmesh.drive_state"],
         "",
+        Access::Edge,
     ),
     published(
         "fleet/<robot>/telemetry/status",
         "edge agent, on every change and at `--status-rate-hz`",
         &["twinmesh.controller_status"],
         "Never dropped (congestion control `Block`).",
+        Access::Edge,
     ),
     published(
         "fleet/<robot>/telemetry/events",
         "edge agent, when something happens",
         &["twinmesh.event"],
         "Never dropped.",
+        Access::Edge,
     ),
     published(
         "fleet/<robot>/cmd/trajectory",
-        "the twin, twinctl, any client",
+        "the twin (execute, wire); on an open mesh any client (`twinctl move --direct`)",
         &["twinmesh.joint_trajectory"],
         "Priority `InteractiveHigh`. The agent acknowledges on its events.",
+        Access::Command,
     ),
     published(
         "fleet/<robot>/cmd/twist",
-        "the twin, twinctl, any client (mobile robots)",
+        "the twin (drive, `twin/<robot>/twist`); on an open mesh any client (mobile robots)",
         &["twinmesh.twist"],
         "",
+        Access::Command,
     ),
     published(
         "fleet/<robot>/cmd/gripper",
-        "the twin, twinctl, any client",
+        "the twin (wire, `twin/<robot>/gripper`); on an open mesh any client",
         &["twinmesh.gripper_command"],
         "",
+        Access::Command,
     ),
     published(
         "fleet/<robot>/cmd/estop",
-        "the twin's interlocks, twinctl, any client",
+        "the twin (its interlocks, `twin/<robot>/estop`, the HMI); on an open mesh any client",
         &["twinmesh.estop"],
-        "Priority `RealTime`, express: ahead of all other traffic.",
+        "Priority `RealTime`, express: ahead of all other traffic. With the twin down, the \
+         `maintenance` identity e-stops directly (`twinctl estop --direct`).",
+        Access::Command,
     ),
     published(
         "fleet/<robot>/cmd/mode",
-        "twinctl, any client",
+        "the twin (`twin/<robot>/mode`); on an open mesh any client",
         &["twinmesh.mode"],
         "",
+        Access::Command,
     ),
     published(
         "fleet/<robot>/cmd/fault",
-        "twinctl fault (the emulated jackal's test bench)",
+        "the twin (`twin/<robot>/fault`, from `twinctl fault`: the emulated jackal's test bench)",
         &["twinmesh.fault_command"],
         "Injects a drive fault F0-F5 into an emulated jackal.",
+        Access::Command,
     ),
     KeySpec {
         pattern: "fleet/<robot>/alive",
@@ -172,6 +251,7 @@ pub const SPACE: &[KeySpec] = &[
         payload: &[],
         errors: &[],
         note: "A bridged device's agent holds it only while the device answers.",
+        access: Access::Edge,
     },
     queryable(
         "twin/<robot>/state",
@@ -180,6 +260,7 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.twin_state"],
         &[],
         "Parameters `kind=<kind>;online=<bool>` filter the robots.",
+        Access::Read,
     ),
     queryable(
         "twin/<robot>/fk",
@@ -188,6 +269,7 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.fk_reply"],
         &["no_arm", "unknown_robot"],
         "Without a payload: the mirrored joints.",
+        Access::Read,
     ),
     queryable(
         "twin/<robot>/ik",
@@ -196,6 +278,7 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.ik_reply"],
         &["unreachable", "no_arm", "unknown_robot"],
         "",
+        Access::Read,
     ),
     queryable(
         "twin/<robot>/plan",
@@ -203,7 +286,9 @@ pub const SPACE: &[KeySpec] = &[
         Some("twinmesh.plan_request"),
         &["twinmesh.plan_reply"],
         PLAN_ERRORS,
-        "The start defaults to the mirrored joints.",
+        "The start defaults to the mirrored joints. The plan is published on \
+         `twin/<robot>/plans` and recorded: an acting key.",
+        Access::Act,
     ),
     queryable(
         "twin/<robot>/rehearse",
@@ -212,6 +297,7 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.rehearse_reply"],
         PLAN_ERRORS,
         "A goal is planned first; a trajectory is rehearsed as given.",
+        Access::Act,
     ),
     queryable(
         "twin/<robot>/execute",
@@ -233,6 +319,7 @@ pub const SPACE: &[KeySpec] = &[
             "not_acknowledged",
         ],
         "Plan, rehearse, dispatch, watch, compare.",
+        Access::Act,
     ),
     queryable(
         "twin/<robot>/drive",
@@ -248,6 +335,7 @@ pub const SPACE: &[KeySpec] = &[
             "unknown_robot",
         ],
         "Plans the floor path around the obstacles and tracks it by pure pursuit.",
+        Access::Act,
     ),
     queryable(
         "twin/<robot>/wire",
@@ -263,6 +351,57 @@ pub const SPACE: &[KeySpec] = &[
             "replayed",
         ],
         "",
+        Access::Act,
+    ),
+    command_service(
+        "twin/<robot>/estop",
+        "twinmesh.estop",
+        &["bad_parameters", "not_sent", "not_acknowledged"],
+        "Sent at priority `RealTime` whatever the twin knows of the robot; answered when the \
+         controller reports the e-stop engaged (or released). Parameter `timeout_ms=<N>`: how \
+         long to wait for that (default 2000, at most 60000).",
+    ),
+    command_service(
+        "twin/<robot>/twist",
+        "twinmesh.twist",
+        &[
+            "unknown_robot",
+            "offline",
+            "replayed",
+            "not_mobile",
+            "not_sent",
+        ],
+        "A mobile robot's velocity command; answered once sent.",
+    ),
+    command_service(
+        "twin/<robot>/gripper",
+        "twinmesh.gripper_command",
+        &[
+            "unknown_robot",
+            "offline",
+            "replayed",
+            "no_gripper",
+            "not_sent",
+        ],
+        "Answered once sent; the controller's refusal is on the robot's events.",
+    ),
+    command_service(
+        "twin/<robot>/mode",
+        "twinmesh.mode",
+        &["unknown_robot", "offline", "replayed", "not_sent"],
+        "Answered once sent; the controller's `mode.changed` is on the robot's events.",
+    ),
+    command_service(
+        "twin/<robot>/fault",
+        "twinmesh.fault_command",
+        &[
+            "unknown_robot",
+            "offline",
+            "replayed",
+            "not_mobile",
+            "not_sent",
+        ],
+        "The emulated jackal's test bench.",
     ),
     published(
         "twin/<robot>/plans",
@@ -275,18 +414,21 @@ pub const SPACE: &[KeySpec] = &[
             "twinmesh.drive_reply",
         ],
         "So that recordings and viewers hold the plans.",
+        Access::Twin,
     ),
     published(
         "twin/<robot>/task",
         "twin-core, every 100 ms while a wiring task runs",
         &["twinmesh.task_progress"],
         "",
+        Access::Twin,
     ),
     published(
         "twin/<robot>/alarms",
         "twin-core, when an interlock trips or a model sees something",
         &["twinmesh.event"],
         "",
+        Access::Twin,
     ),
     KeySpec {
         pattern: "twin/<robot>/diagnosis",
@@ -295,7 +437,8 @@ pub const SPACE: &[KeySpec] = &[
         request: None,
         payload: &["twinmesh.diagnosis"],
         errors: &["no_diagnosis"],
-        note: "",
+        note: "Every role but the edges may query the latest.",
+        access: Access::Twin,
     },
     queryable(
         "twin/<robot>/history/<stream>",
@@ -311,6 +454,7 @@ pub const SPACE: &[KeySpec] = &[
         &["bad_parameters", "storage"],
         "Parameter `_time=[..]` (Zenoh's time ranges, e.g. `[now(-10m)..]`): one reply per \
          recorded sample, oldest first.",
+        Access::Read,
     ),
     queryable(
         "twin/<robot>/clamp",
@@ -319,6 +463,7 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.clamp_reply"],
         &["no_model", "no_safe_opening", "no_gripper"],
         "Or parameters `cable_diameter_mm=2.0;margin_ma=5`.",
+        Access::Act,
     ),
     queryable(
         "analytics/models/<name>/latest",
@@ -327,6 +472,7 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.model"],
         &["unknown_model"],
         "Also `analytics/models/<name>/v<N>`; wildcards answer per model and version.",
+        Access::Read,
     ),
     queryable(
         "analytics/models/<name>/publish",
@@ -335,12 +481,14 @@ pub const SPACE: &[KeySpec] = &[
         &["twinmesh.publish_reply"],
         &["bad_model", "storage"],
         "",
+        Access::Publish,
     ),
     published(
         "analytics/models/<name>/announce",
         "the model registry, on every publication and at its start",
         &["twinmesh.model_announcement"],
         "",
+        Access::Registry,
     ),
     queryable(
         "twin/@core/<instance>/stats",
@@ -348,7 +496,18 @@ pub const SPACE: &[KeySpec] = &[
         None,
         &["twinmesh.twin_stats"],
         &[],
-        "Parameter `reset=true` resets the counters.",
+        "",
+        Access::Read,
+    ),
+    queryable(
+        "twin/@core/<instance>/reset",
+        "twin-core",
+        None,
+        &["twinmesh.twin_stats"],
+        &[],
+        "The stats, then the counters reset (benchmarks, after a warm-up). The stats key \
+         refuses `reset=true`: reading is every role's, resetting is not.",
+        Access::Act,
     ),
     KeySpec {
         pattern: "twin/@core/<instance>/member",
@@ -358,6 +517,7 @@ pub const SPACE: &[KeySpec] = &[
         payload: &[],
         errors: &[],
         note: "The members share the fleet by rendezvous hashing over these tokens.",
+        access: Access::Twin,
     },
     KeySpec {
         pattern: "twin/@learned/<robot>/servo-model",
@@ -367,6 +527,7 @@ pub const SPACE: &[KeySpec] = &[
         payload: &["twinmesh.learned_servo_model"],
         errors: &[],
         note: "Read back by the robot's next owner (a take-over, a restart).",
+        access: Access::Twin,
     },
     KeySpec {
         pattern: "twin/@learned/<robot>/task",
@@ -376,6 +537,7 @@ pub const SPACE: &[KeySpec] = &[
         payload: &["twinmesh.task_progress"],
         errors: &[],
         note: "",
+        access: Access::Twin,
     },
 ];
 
@@ -478,6 +640,7 @@ mod tests {
             keys::twin_alarms(r),
             keys::twin_diagnosis(r),
             keys::twin_clamp(r),
+            keys::twin_stats_reset("<instance>"),
             keys::model("<name>", None),
             keys::model_publish("<name>"),
             keys::model_announce("<name>"),
@@ -486,6 +649,11 @@ mod tests {
             keys::twin_learned(r, Learned::ServoModel),
             keys::twin_learned(r, Learned::Task),
         ]);
+        all.extend(
+            keys::TWIN_COMMAND_KINDS
+                .iter()
+                .map(|c| keys::twin_command(r, *c)),
+        );
         all
     }
 
@@ -503,6 +671,37 @@ mod tests {
         built.sort();
         patterns.sort_unstable();
         assert_eq!(patterns, built);
+    }
+
+    #[test]
+    fn queryables_are_read_act_or_publish_and_the_rest_has_one_writer() {
+        for k in SPACE {
+            let queried = matches!(k.access, Access::Read | Access::Act | Access::Publish);
+            assert_eq!(
+                queried,
+                k.role == Role::Queryable,
+                "{}: {:?} for a {} key",
+                k.pattern,
+                k.access,
+                k.role.as_str()
+            );
+            // Robot commands and telemetry have the writers the access control grants.
+            if k.pattern.starts_with("fleet/<robot>/cmd/") {
+                assert_eq!(k.access, Access::Command, "{}", k.pattern);
+            }
+            if k.pattern.starts_with("fleet/<robot>/telemetry/") {
+                assert_eq!(k.access, Access::Edge, "{}", k.pattern);
+            }
+        }
+        // Every service that moves, stops or commands a robot acts.
+        for service in ["execute", "drive", "wire", "rehearse", "clamp", "plan"]
+            .into_iter()
+            .chain(keys::TWIN_COMMAND_KINDS.iter().map(|c| c.as_str()))
+        {
+            let pattern = format!("twin/<robot>/{service}");
+            let k = SPACE.iter().find(|k| k.pattern == pattern).unwrap();
+            assert_eq!(k.access, Access::Act, "{pattern}");
+        }
     }
 
     #[test]

@@ -47,7 +47,8 @@ pub fn keys_page() -> Page {
          brackets. Every payload is JSON with its `schema` and `version` fields \
          ([documents](documents.md)); a malformed one is refused with `bad_request` and \
          counted. Robot ids are ASCII letters, digits, `-` and `_`.\n\n\
-         | key | role | by | request | payload or reply | errors |\n|---|---|---|---|---|---|\n",
+         | key | role | by | request | payload or reply | errors | secured mesh |\n\
+         |---|---|---|---|---|---|---|\n",
     );
     for k in SPACE {
         let docs = |s: &[&str]| s.iter().map(|d| link(d)).collect::<Vec<_>>().join(", ");
@@ -64,7 +65,7 @@ pub fn keys_page() -> Page {
         };
         let _ = writeln!(
             t,
-            "| `{}` | {} | {} | {} | {} | {} |",
+            "| `{}` | {} | {} | {} | {} | {} | {} |",
             k.pattern,
             k.role.as_str(),
             by,
@@ -79,6 +80,7 @@ pub fn keys_page() -> Page {
             } else {
                 errors
             },
+            k.access.as_str(),
         );
     }
     let roles = [
@@ -89,7 +91,10 @@ pub fn keys_page() -> Page {
     ];
     let _ = write!(
         t,
-        "\nRoles: {}. A query's errors are `twinmesh.error` replies (`code`, `message`).\n",
+        "\nRoles: {}. A query's errors are `twinmesh.error` replies (`code`, `message`). The \
+         last column is who may put or query the key on a secured mesh ([Secure the \
+         mesh](../security.md#access-control-by-action)); every role but the edges reads the \
+         rest.\n",
         roles.map(Role::as_str).join(", ")
     );
     Page {

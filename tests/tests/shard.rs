@@ -159,8 +159,7 @@ async fn two_instances_share_the_fleet_and_take_over_from_each_other() {
     println!("fleet shared by twin-a and twin-b after {t:?}");
     // Each instance receives its own robots' telemetry only: over a second after a reset,
     // not one sample of the other's robots reached its subscribers.
-    let _ =
-        all_replies::<TwinStats>(&s, &format!("{}?reset=true", keys::TWIN_STATS_ALL), None).await;
+    let _ = all_replies::<TwinStats>(&s, keys::TWIN_STATS_RESET_ALL, None).await;
     tokio::time::sleep(Duration::from_secs(1)).await;
     let sh = shares(&s).await;
     for (name, st) in &sh {

@@ -1,5 +1,6 @@
 //! twin-core's queryables: every service is declared through [`serve`] (or
-//! [`serve_concurrently`] for `execute`, `wire` and `drive`, whose answers last as long as a motion),
+//! [`serve_concurrently`] for `execute`, `wire`, `drive` and the command services, whose
+//! answers last as long as a motion or wait for a controller),
 //! answered from a task, never from Zenoh's callback threads. A query naming a robot another
 //! shard member owns is let go without a reply (its owner answers).
 
@@ -177,29 +178,75 @@ async fn declare_model_and_stats_services(
         Arc::clone(intake),
         learned,
     );
+    // The stats are every role's to read; resetting them is a key of its own
+    // (`twin/@core/<instance>/reset`), which the access control grants to the commanding
+    // roles only: the stats refuse `reset=true`.
+    let reset_key = keys::twin_stats_reset(&instance);
+    let answer = Arc::new(move |parameters: &str| {
+        let counts = QueryCounters {
+            queries: c.0.load(Ordering::Relaxed),
+            errors: c.1.load(Ordering::Relaxed),
+        };
+        services::stats::answer(
+            &m,
+            &sh,
+            (&intake, &learned, &ros2),
+            &instance,
+            parameters,
+            counts,
+        )
+    });
+    let (read, reset) = (Arc::clone(&answer), answer);
+    let (reset_hint, reset_reply) = (reset_key.clone(), reset_key.clone());
     tasks.push(
         serve(
             session,
             Service::answers(stats_key),
-            (Arc::clone(&counters), shard),
+            (Arc::clone(&counters), Arc::clone(&shard)),
             move |q| {
-                let counts = QueryCounters {
-                    queries: c.0.load(Ordering::Relaxed),
-                    errors: c.1.load(Ordering::Relaxed),
-                };
-                vec![services::stats::answer(
-                    &m,
-                    &sh,
-                    (&intake, &learned, &ros2),
-                    &instance,
-                    q.parameters().as_str(),
-                    counts,
-                )]
+                let parameters = q.parameters().as_str();
+                if asks_reset(parameters) {
+                    return vec![services::error_reply(
+                        protocol::ErrorCode::BadParameters,
+                        format!("the stats are read-only: get {reset_hint} to read and reset them"),
+                    )];
+                }
+                vec![read(parameters)]
+            },
+        )
+        .await?,
+    );
+    tasks.push(
+        serve(
+            session,
+            Service::answers(reset_key),
+            (Arc::clone(&counters), shard),
+            // The stats document, answered on the reset key the query named.
+            move |_| {
+                vec![match reset("reset=true") {
+                    ServiceReply::Ok { payload, .. } => ServiceReply::Ok {
+                        key: reset_reply.clone(),
+                        payload,
+                    },
+                    err @ ServiceReply::Err(_) => err,
+                }]
             },
         )
         .await?,
     );
     Ok(tasks)
+}
+
+/// True when stats parameters ask for a reset (`reset`, `reset=true`, or anything but
+/// `reset=false`).
+fn asks_reset(parameters: &str) -> bool {
+    parameters
+        .split(';')
+        .filter_map(|p| {
+            let (k, v) = p.split_once('=').unwrap_or((p, ""));
+            (k == "reset").then_some(v)
+        })
+        .any(|v| v != "false")
 }
 
 /// The query counters (queries, errors) and the shard that decides which queries to answer.
@@ -268,7 +315,7 @@ async fn declare_long_services(
     interlocks: bool,
     (counters, shard): Gate,
 ) -> Result<Vec<tokio::task::JoinHandle<()>>, TwinError> {
-    Ok(vec![
+    let mut tasks = vec![
         serve_concurrently(
             session,
             Service::recorded(keys::TWIN_WIRE_ALL),
@@ -290,6 +337,26 @@ async fn declare_long_services(
             (Arc::clone(&counters), Arc::clone(&shard)),
         )
         .await?,
+    ];
+    // The command services (`twin/<robot>/estop`, `twist`, ...): an e-stop waits for its
+    // controller's confirmation, concurrently with every other query.
+    let commander = Arc::new(LongService::Command(crate::services::command::Commander {
+        session: session.clone(),
+        mirror: Arc::clone(&executor.mirror),
+        issuer: executor.issuer.clone(),
+    }));
+    for kind in keys::TWIN_COMMAND_KINDS {
+        tasks.push(
+            serve_shared(
+                session,
+                Service::answers(keys::twin_command_all(kind)),
+                Arc::clone(&commander),
+                (Arc::clone(&counters), Arc::clone(&shard)),
+            )
+            .await?,
+        );
+    }
+    tasks.push(
         serve_concurrently(
             session,
             Service::recorded(keys::TWIN_EXECUTE_ALL),
@@ -297,7 +364,8 @@ async fn declare_long_services(
             (counters, shard),
         )
         .await?,
-    ])
+    );
+    Ok(tasks)
 }
 
 /// A service whose answers take as long as a motion.
@@ -309,18 +377,22 @@ enum LongService {
     Wire(crate::wire::Wiring),
     /// `twin/<robot>/drive`.
     Drive(crate::services::drive::Driver),
+    /// `twin/<robot>/estop`, `twist`, `gripper`, `mode`, `fault`.
+    Command(crate::services::command::Commander),
 }
 
 impl LongService {
     async fn answer(
         &self,
         key_expr: &zenoh::key_expr::KeyExpr<'_>,
+        parameters: &str,
         payload: Option<&[u8]>,
     ) -> ServiceReply {
         match self {
             Self::Execute(e) => e.answer(key_expr, payload).await,
             Self::Wire(w) => w.answer(key_expr, payload).await,
             Self::Drive(d) => d.answer(key_expr, payload).await,
+            Self::Command(c) => c.answer(key_expr, parameters, payload).await,
         }
     }
 }
@@ -331,6 +403,16 @@ async fn serve_concurrently(
     session: &Session,
     service: Service,
     executor: LongService,
+    gate: Gate,
+) -> Result<tokio::task::JoinHandle<()>, TwinError> {
+    serve_shared(session, service, Arc::new(executor), gate).await
+}
+
+/// [`serve_concurrently`] with a service that answers several queryables.
+async fn serve_shared(
+    session: &Session,
+    service: Service,
+    executor: Arc<LongService>,
     (counters, shard): Gate,
 ) -> Result<tokio::task::JoinHandle<()>, TwinError> {
     let Service {
@@ -341,7 +423,6 @@ async fn serve_concurrently(
         .declare_queryable(key.clone())
         .await
         .map_err(|e| LinkError::zenoh(format!("declare queryable {key}"), &e))?;
-    let executor = Arc::new(executor);
     let session = session.clone();
     Ok(tokio::spawn(async move {
         while let Ok(query) = queryable.recv_async().await {
@@ -352,12 +433,18 @@ async fn serve_concurrently(
             let session = session.clone();
             tokio::spawn(async move {
                 let payload = query.payload().map(|p| p.to_bytes().into_owned());
-                tracing::info!(selector = %query.selector(), "motion requested");
-                let reply = executor.answer(query.key_expr(), payload.as_deref()).await;
+                tracing::info!(selector = %query.selector(), "requested");
+                let reply = executor
+                    .answer(
+                        query.key_expr(),
+                        query.parameters().as_str(),
+                        payload.as_deref(),
+                    )
+                    .await;
                 if let ServiceReply::Err(e) = &reply {
                     tracing::info!(
                         selector = %query.selector(),
-                        "motion refused: {}",
+                        "refused: {}",
                         String::from_utf8_lossy(e)
                     );
                 }

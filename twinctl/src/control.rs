@@ -1,4 +1,13 @@
-//! `estop`, `move`, `twist`, `gripper`, `mode`: commanding robots.
+//! `estop`, `move`, `twist`, `gripper`, `mode`, `fault`: commanding robots.
+//!
+//! Every command goes through the twin: the e-stop, twist, gripper, mode and fault commands
+//! through its command services (`twin/<robot>/estop`, ...), which check them against the
+//! mirrored robot and forward them; a move through `twin/<robot>/execute` with the
+//! trajectory (rehearsed, dispatched and watched by the twin). On a secured mesh only
+//! twin-core may put on `fleet/*/cmd/**`, so this is the operator's only path. `--direct`
+//! puts the command straight on the robot's key instead (the twin's checks, rehearsal and
+//! watch bypassed; logged as a warning and issued as `twinctl --direct`): for the
+//! `maintenance` identity, the one that may, and for an e-stop when the twin is down.
 //!
 //! Every command subscribes to the robot's events and status before it is sent, so twinctl can
 //! report what the controller did with it (accepted, completed, refused and why).
@@ -9,9 +18,11 @@ use anyhow::{bail, Context};
 use meshlink::publish::send_command;
 use protocol::keys;
 use protocol::messages::command::{
-    CommandHeader, EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
+    CommandHeader, CommandKind, EStop, GripperCommand, JointTrajectory, ModeCommand, TwistCommand,
 };
+use protocol::messages::control::CommandReply;
 use protocol::messages::telemetry::{ControllerMode, ControllerStatus, Event, Stream};
+use protocol::messages::twin::{ExecuteReply, ExecuteRequest, PlanOptionsDoc};
 use protocol::robots::JointType;
 use protocol::{Command, Document, EventCode};
 use zenoh::handlers::FifoChannelHandler;
@@ -22,6 +33,67 @@ use crate::inspect::one_state;
 use crate::Ctx;
 
 const ISSUER: &str = "twinctl";
+/// The issuer of a command sent with `--direct`: the controller's events and the recordings
+/// show that it bypassed the twin.
+const DIRECT_ISSUER: &str = "twinctl --direct";
+
+/// `--direct`, on every command.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct Direct {
+    /// Put the command straight on the robot's key (`fleet/<robot>/cmd/...`) instead of
+    /// through the twin: no check, rehearsal or interlock watch by the twin. On a secured mesh
+    /// only the `maintenance` identity may (an e-stop with the twin down); logged.
+    #[arg(long)]
+    pub direct: bool,
+}
+
+impl Direct {
+    /// The issuer to write in the command, warning that the twin is bypassed.
+    fn issuer(self, what: &str, robot: &str) -> &'static str {
+        if self.direct {
+            Self::warn_direct(what, robot)
+        } else {
+            ISSUER
+        }
+    }
+
+    /// Logs that `what` goes to `robot` bypassing the twin; the issuer that says so.
+    pub fn warn_direct(what: &str, robot: &str) -> &'static str {
+        tracing::warn!(
+            robot,
+            "direct {what} to {robot}: sent on fleet/{robot}/cmd/..., bypassing the twin's \
+             checks, rehearsal and interlock watch"
+        );
+        DIRECT_ISSUER
+    }
+}
+
+/// Calls the twin's command service of `robot` for `command` (`twin/<robot>/<command>`), with
+/// selector `parameters`.
+async fn via_twin<T: Document>(
+    ctx: &Ctx,
+    robot: &str,
+    doc: &T,
+    kind: CommandKind,
+    parameters: &str,
+    timeout: Duration,
+) -> anyhow::Result<CommandReply> {
+    let key = keys::twin_command(robot, kind);
+    meshlink::query::wait_matched(&ctx.session, &key, ctx.timeout)
+        .await
+        .with_context(|| {
+            format!(
+                "no twin answers {key}; with the twin down, the maintenance identity sends it \
+                 directly (--direct)"
+            )
+        })?;
+    let selector = if parameters.is_empty() {
+        key
+    } else {
+        format!("{key}?{parameters}")
+    };
+    Ok(meshlink::query::call(&ctx.session, &selector, doc, timeout).await?)
+}
 
 /// A subscription to one telemetry stream of one robot, decoded.
 struct Watch<T> {
@@ -74,44 +146,70 @@ pub struct EstopArgs {
     /// Reason, recorded by the controller.
     #[arg(long, default_value = "operator e-stop")]
     reason: String,
+    #[command(flatten)]
+    direct: Direct,
 }
+
+/// The longest confirmation wait the twin's e-stop service takes, ms.
+const MAX_CONFIRM_MS: u128 = 60_000;
 
 pub async fn estop(ctx: &Ctx, args: &EstopArgs) -> anyhow::Result<()> {
     keys::validate_robot_id(&args.robot)?;
-    let status = Watch::<ControllerStatus>::new(ctx, &args.robot, Stream::Status).await?;
+    let what = if args.release { "release" } else { "e-stop" };
     let doc = EStop {
-        header: CommandHeader::now(ISSUER),
+        header: CommandHeader::now(args.direct.issuer(what, &args.robot)),
         engage: !args.release,
         reason: args.reason.clone(),
     };
-    // An e-stop goes straight to the robot at the highest priority, whether or not the twin
-    // knows the robot.
-    send_command(&ctx.session, &args.robot, &doc.clone().into(), ctx.timeout).await?;
     let sent = Instant::now();
-    let deadline = sent + ctx.timeout;
+    let tick = if args.direct.direct {
+        estop_direct(ctx, &args.robot, &doc).await?
+    } else {
+        // The twin sends it at the highest priority whether or not it knows the robot, and
+        // answers when the controller confirms.
+        let wait = ctx.timeout.as_millis().clamp(1, MAX_CONFIRM_MS);
+        let reply = via_twin(
+            ctx,
+            &args.robot,
+            &doc,
+            CommandKind::Estop,
+            &format!("timeout_ms={wait}"),
+            ctx.timeout + Duration::from_secs(3),
+        )
+        .await
+        .with_context(|| format!("{what} of `{}` through the twin", args.robot))?;
+        reply.confirmed_tick.unwrap_or_default()
+    };
+    let ms = sent.elapsed().as_secs_f64() * 1e3;
+    let what = if doc.engage { "engaged" } else { "released" };
+    if ctx.json {
+        println!(
+            "{}",
+            serde_json::json!({"robot": args.robot, "estop": doc.engage, "confirmed_tick": tick,
+                "confirmed_after_ms": ms, "direct": args.direct.direct})
+        );
+    } else {
+        println!(
+            "e-stop {what} on {} (controller tick {tick}, confirmed after {ms:.1} ms)",
+            args.robot
+        );
+    }
+    Ok(())
+}
+
+/// Puts the e-stop on the robot's key and waits for its controller's confirmation; its tick.
+async fn estop_direct(ctx: &Ctx, robot: &str, doc: &EStop) -> anyhow::Result<u64> {
+    let status = Watch::<ControllerStatus>::new(ctx, robot, Stream::Status).await?;
+    send_command(&ctx.session, robot, &doc.clone().into(), ctx.timeout).await?;
+    let deadline = Instant::now() + ctx.timeout;
     while let Some(s) = status.next(deadline).await {
         if s.estop == doc.engage {
-            let what = if doc.engage { "engaged" } else { "released" };
-            if ctx.json {
-                println!(
-                    "{}",
-                    serde_json::json!({"robot": args.robot, "estop": doc.engage, "confirmed_tick": s.tick,
-                        "confirmed_after_ms": sent.elapsed().as_secs_f64() * 1e3})
-                );
-            } else {
-                println!(
-                    "e-stop {what} on {} (controller tick {}, confirmed after {:.1} ms)",
-                    args.robot,
-                    s.tick,
-                    sent.elapsed().as_secs_f64() * 1e3
-                );
-            }
-            return Ok(());
+            return Ok(s.tick);
         }
     }
     bail!(
-        "e-stop sent to `{}` but its controller did not confirm within {} ms; is the robot online?",
-        args.robot,
+        "e-stop sent to `{robot}` but its controller did not confirm within {} ms; is the robot \
+         online (and may this identity command it directly: maintenance only)?",
         ctx.timeout.as_millis()
     )
 }
@@ -139,9 +237,12 @@ pub struct MoveArgs {
     /// Trajectory id (default: generated).
     #[arg(long)]
     id: Option<String>,
-    /// Wait until the controller reports completion and show the mirrored result.
+    /// Also check that the mirror shows the goal once the motion is over (through the twin
+    /// the answer comes when the motion is over; with --direct, wait for it).
     #[arg(long)]
     wait: bool,
+    #[command(flatten)]
+    direct: Direct,
 }
 
 /// The shortest `twinctl move`, s (a move to where the robot is holds it this long).
@@ -181,11 +282,14 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
     let duration_s = timed.last().map_or(0.0, |p| p.time_s);
     let id = args.id.clone().unwrap_or_else(new_id);
     let traj = JointTrajectory {
-        header: CommandHeader::now(ISSUER),
+        header: CommandHeader::now(args.direct.issuer("move", &args.robot)),
         id: id.clone(),
         joint_names: description.joint_names(),
         points: planning::post::trajectory_points(&timed),
     };
+    if !args.direct.direct {
+        return move_via_twin(ctx, args, traj, duration_s, &goal).await;
+    }
     let events = Watch::<Event>::new(ctx, &args.robot, Stream::Events).await?;
     send_command(&ctx.session, &args.robot, &traj.clone().into(), ctx.timeout).await?;
     let deadline = Instant::now() + ctx.timeout + Duration::from_secs_f64(duration_s + 10.0);
@@ -234,6 +338,57 @@ pub async fn move_joints(ctx: &Ctx, args: &MoveArgs) -> anyhow::Result<()> {
         }
     }
     confirm_in_mirror(ctx, &args.robot, &id, &goal).await
+}
+
+/// `move` through the twin: the trajectory executed by `twin/<robot>/execute` as it is
+/// (rehearsed on the virtual robot first, dispatched, watched), answered when it is over.
+async fn move_via_twin(
+    ctx: &Ctx,
+    args: &MoveArgs,
+    traj: JointTrajectory,
+    duration_s: f64,
+    goal: &[f64],
+) -> anyhow::Result<()> {
+    let id = traj.id.clone();
+    let request = ExecuteRequest {
+        goal: None,
+        trajectory: Some(traj),
+        force: false,
+        options: PlanOptionsDoc::default(),
+    };
+    let timeout = ctx.timeout + Duration::from_secs_f64(duration_s + 15.0);
+    let reply: ExecuteReply =
+        crate::service(ctx, &keys::twin_execute(&args.robot), &request, timeout)
+            .await
+            .map_err(|e| match e.downcast_ref::<meshlink::query::QueryError>() {
+                // The robot's refusal, as the controller said it.
+                Some(meshlink::query::QueryError::Service(r))
+                    if r.code == protocol::ErrorCode::Rejected =>
+                {
+                    crate::exit::Refused(format!("trajectory {id} rejected: {}", r.message)).into()
+                }
+                _ => e.context(format!("moving `{}` through the twin", args.robot)),
+            })?;
+    if !reply.completed {
+        return Err(crate::exit::Refused(format!(
+            "trajectory {id} did not complete: {}",
+            reply.aborted.as_deref().unwrap_or("no reason given")
+        ))
+        .into());
+    }
+    if args.wait {
+        return confirm_in_mirror(ctx, &args.robot, &id, goal).await;
+    }
+    report(
+        ctx,
+        &id,
+        "completed",
+        &format!(
+            "trajectory {id} completed on {} (rehearsed and watched by the twin)",
+            args.robot
+        ),
+    );
+    Ok(())
 }
 
 /// The joint goal of `move`, in SI units, checked against the robot's limits.
@@ -327,12 +482,14 @@ fn offline(robot: &str) -> anyhow::Error {
     .into()
 }
 
-/// Sends a command and reports a refusal the controller raises within `wait`.
+/// Sends a command (through the twin's command service, or directly) and reports a refusal
+/// the controller raises within `wait`.
 async fn send_checked(
     ctx: &Ctx,
     robot: &str,
     command: Command,
     accepted_code: Option<EventCode>,
+    direct: Direct,
 ) -> anyhow::Result<()> {
     keys::validate_robot_id(robot)?;
     // A recording twin subscribes to every command key, so Zenoh alone would find a
@@ -343,9 +500,22 @@ async fn send_checked(
     }
     let events = Watch::<Event>::new(ctx, robot, Stream::Events).await?;
     let kind = command.kind();
-    send_command(&ctx.session, robot, &command, ctx.timeout)
-        .await
-        .context("sending the command")?;
+    if direct.direct {
+        send_command(&ctx.session, robot, &command, ctx.timeout)
+            .await
+            .context("sending the command")?;
+    } else {
+        let forwarded = match &command {
+            Command::Twist(d) => via_twin(ctx, robot, d, kind, "", ctx.timeout).await,
+            Command::Gripper(d) => via_twin(ctx, robot, d, kind, "", ctx.timeout).await,
+            Command::Mode(d) => via_twin(ctx, robot, d, kind, "", ctx.timeout).await,
+            Command::Fault(d) => via_twin(ctx, robot, d, kind, "", ctx.timeout).await,
+            Command::Estop(_) | Command::Trajectory(_) => {
+                bail!("{kind} goes through `twinctl estop` or `twinctl move`")
+            }
+        };
+        forwarded.with_context(|| format!("{kind} to `{robot}` through the twin"))?;
+    }
     let deadline = Instant::now() + Duration::from_millis(300).min(ctx.timeout);
     while let Some(e) = events.next(deadline).await {
         if e.code == EventCode::CommandRejected {
@@ -374,17 +544,19 @@ pub struct TwistArgs {
     /// How long the robot keeps this velocity, s.
     #[arg(long, default_value_t = 1.0)]
     duration_s: f64,
+    #[command(flatten)]
+    direct: Direct,
 }
 
 pub async fn twist(ctx: &Ctx, args: &TwistArgs) -> anyhow::Result<()> {
     let doc = TwistCommand {
-        header: CommandHeader::now(ISSUER),
+        header: CommandHeader::now(args.direct.issuer("twist", &args.robot)),
         linear: args.linear,
         angular: args.angular,
         timeout_s: args.duration_s,
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
-    send_checked(ctx, &args.robot, doc.into(), None).await
+    send_checked(ctx, &args.robot, doc.into(), None, args.direct).await
 }
 
 /// `twinctl gripper`
@@ -398,16 +570,18 @@ pub struct GripperArgs {
     /// Diameter of the cable between the jaws, mm.
     #[arg(long)]
     cable_mm: Option<f64>,
+    #[command(flatten)]
+    direct: Direct,
 }
 
 pub async fn gripper(ctx: &Ctx, args: &GripperArgs) -> anyhow::Result<()> {
     let doc = GripperCommand {
-        header: CommandHeader::now(ISSUER),
+        header: CommandHeader::now(args.direct.issuer("gripper command", &args.robot)),
         opening_pct: args.opening_pct,
         cable_diameter_mm: args.cable_mm,
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
-    send_checked(ctx, &args.robot, doc.into(), None).await
+    send_checked(ctx, &args.robot, doc.into(), None, args.direct).await
 }
 
 /// `twinctl mode`
@@ -418,6 +592,8 @@ pub struct ModeArgs {
     /// The controller mode.
     #[arg(value_parser = meshlink::args::choices(["auto", "manual"], parse_mode))]
     mode: ControllerMode,
+    #[command(flatten)]
+    direct: Direct,
 }
 
 fn parse_mode(s: &str) -> Result<ControllerMode, String> {
@@ -440,10 +616,17 @@ pub async fn mode(ctx: &Ctx, args: &ModeArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     let doc = ModeCommand {
-        header: CommandHeader::now(ISSUER),
+        header: CommandHeader::now(args.direct.issuer("mode command", &args.robot)),
         mode: args.mode,
     };
-    send_checked(ctx, &args.robot, doc.into(), Some(EventCode::ModeChanged)).await
+    send_checked(
+        ctx,
+        &args.robot,
+        doc.into(),
+        Some(EventCode::ModeChanged),
+        args.direct,
+    )
+    .await
 }
 
 /// `twinctl fault`
@@ -464,6 +647,8 @@ pub struct FaultArgs {
     /// Also set the bench condition: ground slope, degrees (with `--payload-kg`; default 0).
     #[arg(long)]
     slope_deg: Option<f64>,
+    #[command(flatten)]
+    direct: Direct,
 }
 
 fn parse_fault(s: &str) -> Result<protocol::messages::command::DriveFault, String> {
@@ -475,7 +660,7 @@ fn parse_fault(s: &str) -> Result<protocol::messages::command::DriveFault, Strin
 
 pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
     let doc = protocol::messages::command::FaultCommand {
-        header: CommandHeader::now(ISSUER),
+        header: CommandHeader::now(args.direct.issuer("fault command", &args.robot)),
         fault: args.fault,
         severity: args.severity,
         condition: (args.payload_kg.is_some() || args.slope_deg.is_some()).then(|| {
@@ -487,5 +672,5 @@ pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
         episode: None,
     };
     doc.validate().map_err(|e| anyhow::anyhow!(e))?;
-    send_checked(ctx, &args.robot, doc.into(), None).await
+    send_checked(ctx, &args.robot, doc.into(), None, args.direct).await
 }

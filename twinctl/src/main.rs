@@ -55,15 +55,17 @@ enum Command {
     /// Replay a recording's telemetry into the mesh (marked as a replay; commands are never
     /// replayed).
     Replay(replay::ReplayArgs),
-    /// Engage (or release) a robot's emergency stop.
+    /// Engage (or release) a robot's emergency stop, through the twin's e-stop service
+    /// (`--direct`: straight to the robot, for the maintenance identity with the twin down).
     Estop(control::EstopArgs),
-    /// Move an arm to a joint goal (a one-point timed trajectory).
+    /// Move an arm to a joint goal (a one-point timed trajectory, rehearsed and executed by the
+    /// twin).
     Move(control::MoveArgs),
-    /// Drive a mobile robot with a velocity command.
+    /// Drive a mobile robot with a velocity command (through the twin).
     Twist(control::TwistArgs),
-    /// Command a gripper opening.
+    /// Command a gripper opening (through the twin).
     Gripper(control::GripperArgs),
-    /// Switch a controller's mode (auto or manual).
+    /// Switch a controller's mode, auto or manual (through the twin).
     Mode(control::ModeArgs),
     /// Forward kinematics of an arm: the flange pose in the world frame.
     Fk(kin::FkArgs),
@@ -80,14 +82,15 @@ enum Command {
     /// The harness wiring task: lay a blueprint's wire segments (planned, rehearsed against the
     /// bench and its pillars, executed with adaptive clamping); prints a per-segment table.
     Wire(wire::WireArgs),
-    /// Inject a drive fault into an emulated jackal (the test bench): F0 clears it.
+    /// Inject a drive fault into an emulated jackal (the test bench), through the twin: F0
+    /// clears it.
     Fault(control::FaultArgs),
     /// The twin's online fault diagnosis of a jackal (the deployed GA-BP model).
     Diagnosis(analytics::DiagnosisArgs),
     /// Adaptive clamping: the gripper opening the deployed PSO-BP model gives for a cable.
     Clamp(analytics::ClampArgs),
-    /// Drive a jackal by velocity commands from the keyboard or a script; prints the
-    /// command-to-mirror latency the twin measured.
+    /// Drive a jackal by velocity commands from the keyboard or a script, through the twin;
+    /// prints the command-to-mirror latency the twin measured.
     Teleop(teleop::TeleopArgs),
     /// Run a seed experiment through the twin (`jetcobot-12`: seed 002's 12 planning trials).
     Experiment(twinlab::experiment::ExperimentArgs),
@@ -210,6 +213,11 @@ mod tests {
                 "--release",
                 "--connect",
                 "tcp/127.0.0.1:1",
+            ],
+            &["twinctl", "estop", "r-1", "--direct"],
+            &["twinctl", "twist", "r-1", "--linear", "0.2", "--direct"],
+            &[
+                "twinctl", "move", "r-1", "--joints", "0,0", "--direct", "--wait",
             ],
         ] {
             if let Err(e) = Cli::try_parse_from(args) {

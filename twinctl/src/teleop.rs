@@ -6,6 +6,10 @@
 //!
 //! Keys: `w`/`s` (or up/down) speed up/down by 0.1 m/s, `a`/`d` (or left/right) turn rate by
 //! 0.2 rad/s, space stops, `q` or Esc quits.
+//!
+//! The twists go through the twin's `twin/<robot>/twist` service (which checks and forwards
+//! each, keeping its stamp, so the latency still counts from twinctl's emission); `--direct`
+//! puts them on the robot's key instead (the `maintenance` identity on a secured mesh).
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -15,6 +19,8 @@ use anyhow::{bail, Context};
 use meshlink::publish::TwistStream;
 use meshlink::query::get_one;
 use protocol::keys;
+use protocol::messages::command::{CommandHeader, CommandKind, TwistCommand};
+use protocol::messages::control::CommandReply;
 use protocol::messages::twin::TwinState;
 use serde_json::json;
 
@@ -32,6 +38,62 @@ pub struct TeleopArgs {
     /// Command rate, Hz.
     #[arg(long, default_value_t = 20.0)]
     rate_hz: f64,
+    #[command(flatten)]
+    direct: crate::control::Direct,
+}
+
+/// Where the twists go: through the twin's twist service, or straight to the robot.
+enum Twists {
+    Twin {
+        key: String,
+        hold_s: f64,
+        timeout: Duration,
+    },
+    Direct(TwistStream),
+}
+
+impl Twists {
+    async fn open(ctx: &Ctx, robot: &str, hold_s: f64, direct: bool) -> anyhow::Result<Self> {
+        if direct {
+            let issuer = crate::control::Direct::warn_direct("teleop", robot);
+            return Ok(Self::Direct(
+                TwistStream::open(&ctx.session, robot, issuer, hold_s, ctx.timeout).await?,
+            ));
+        }
+        let key = keys::twin_command(robot, CommandKind::Twist);
+        meshlink::query::wait_matched(&ctx.session, &key, ctx.timeout)
+            .await
+            .with_context(|| format!("no twin answers {key} (--direct sends to the robot)"))?;
+        let twists = Self::Twin {
+            key,
+            hold_s,
+            timeout: ctx.timeout,
+        };
+        twists.send(ctx, 0.0, 0.0).await?;
+        Ok(twists)
+    }
+
+    async fn send(&self, ctx: &Ctx, linear: f64, angular: f64) -> anyhow::Result<()> {
+        match self {
+            Self::Direct(stream) => Ok(stream.send(linear, angular).await?),
+            Self::Twin {
+                key,
+                hold_s,
+                timeout,
+            } => {
+                let doc = TwistCommand {
+                    header: CommandHeader::now("twinctl-teleop"),
+                    linear,
+                    angular,
+                    timeout_s: *hold_s,
+                };
+                let _: CommandReply = meshlink::query::call(&ctx.session, key, &doc, *timeout)
+                    .await
+                    .with_context(|| format!("twist through the twin ({key})"))?;
+                Ok(())
+            }
+        }
+    }
 }
 
 /// One step of a script.
@@ -168,7 +230,14 @@ pub async fn run(ctx: &Ctx, args: &TeleopArgs) -> anyhow::Result<()> {
         }
     };
     let period = Duration::from_secs_f64(1.0 / args.rate_hz);
-    let result = drive(ctx, &args.robot, &state_key, &mut input, period, first).await;
+    let result = drive(
+        ctx,
+        (&args.robot, &state_key),
+        &mut input,
+        (period, args.direct.direct),
+        first,
+    )
+    .await;
     if matches!(input, Input::Keyboard { .. }) {
         crossterm::terminal::disable_raw_mode()?;
     }
@@ -180,21 +249,19 @@ pub async fn run(ctx: &Ctx, args: &TeleopArgs) -> anyhow::Result<()> {
 /// (one per period in which the mirror saw a new command take effect) and the commands sent.
 async fn drive(
     ctx: &Ctx,
-    robot: &str,
-    state_key: &str,
+    (robot, state_key): (&str, &str),
     input: &mut Input,
-    period: Duration,
+    (period, direct): (Duration, bool),
     first: TwinState,
 ) -> anyhow::Result<(Vec<f64>, u64)> {
     let hold = 3.0 * period.as_secs_f64();
-    let publisher =
-        TwistStream::open(&ctx.session, robot, "twinctl-teleop", hold, ctx.timeout).await?;
+    let publisher = Twists::open(ctx, robot, hold, direct).await?;
     let mut seen = first.command_latency.map_or(0, |l| l.count);
     let mut latencies = Vec::new();
     let mut sent = 0u64;
     let mut next = tokio::time::Instant::now();
     while let Some((v, w)) = input.poll()? {
-        publisher.send(v, w).await?;
+        publisher.send(ctx, v, w).await?;
         sent += 1;
         next += period;
         tokio::time::sleep_until(next).await;
@@ -207,7 +274,7 @@ async fn drive(
             }
         }
     }
-    publisher.send(0.0, 0.0).await?;
+    publisher.send(ctx, 0.0, 0.0).await?;
     Ok((latencies, sent))
 }
 

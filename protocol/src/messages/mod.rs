@@ -2,6 +2,7 @@
 //!
 //! * [`telemetry`]: robot -> mesh, on `fleet/<robot>/telemetry/<stream>`;
 //! * [`command`]: twin or operator -> robot, on `fleet/<robot>/cmd/<command>`;
+//! * [`control`]: the twin's command services' replies (`twin/<robot>/estop`, `twist`, ...);
 //! * [`twin`]: what twin-core answers on `twin/<robot>/...` and `twin/@core/...`;
 //! * [`motion`]: the motion services' requests and replies (fk, ik, plan, rehearse, execute,
 //!   drive), re-exported by [`twin`];
@@ -13,6 +14,7 @@
 
 pub mod analytics;
 pub mod command;
+pub mod control;
 pub mod motion;
 pub mod telemetry;
 pub mod twin;

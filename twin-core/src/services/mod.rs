@@ -3,6 +3,7 @@
 
 use protocol::ErrorCode;
 
+pub mod command;
 pub mod drive;
 pub mod kinematics;
 pub mod plan;

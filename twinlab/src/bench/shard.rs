@@ -47,13 +47,14 @@ async fn all_stats(
     session: &zenoh::Session,
     reset: bool,
 ) -> anyhow::Result<BTreeMap<String, TwinStats>> {
+    // Resetting is a key of its own (an acting key on a secured mesh).
     let sel = if reset {
-        format!("{}?reset=true", keys::TWIN_STATS_ALL)
+        keys::TWIN_STATS_RESET_ALL
     } else {
-        keys::TWIN_STATS_ALL.to_owned()
+        keys::TWIN_STATS_ALL
     };
     let mut out = BTreeMap::new();
-    for r in get::<TwinStats>(session, &sel, Duration::from_secs(5)).await? {
+    for r in get::<TwinStats>(session, sel, Duration::from_secs(5)).await? {
         if let Reply::Doc { doc, .. } = r {
             out.insert(doc.instance.clone(), doc);
         }

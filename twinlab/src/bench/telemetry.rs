@@ -232,7 +232,12 @@ fn joint_doc(robot: &str, seq: u64) -> JointState {
 }
 
 pub(super) async fn twin_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<TwinStats> {
-    let sel = format!("{}?reset={reset}", keys::twin_stats("bench-twin"));
+    // Resetting is a key of its own (an acting key on a secured mesh).
+    let sel = if reset {
+        keys::twin_stats_reset("bench-twin")
+    } else {
+        keys::twin_stats("bench-twin")
+    };
     Ok(get_one::<TwinStats>(session, &sel, Duration::from_secs(5)).await?)
 }
 
