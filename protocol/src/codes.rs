@@ -126,6 +126,12 @@ string_codes! {
         /// The twin's interlock e-stopped a robot that came closer to an obstacle than the
         /// collision radius.
         InterlockProximity = "interlock.proximity",
+        /// A robot's own readings stayed impossible for its model (outside the joint limits,
+        /// non-finite, faster than it can move): the twin stopped mirroring them and raised
+        /// this alarm; its interlocks act on the last plausible state.
+        SensorFault = "sensor.fault",
+        /// A robot's readings are plausible again after a sensor fault.
+        SensorFaultCleared = "sensor.fault_cleared",
         /// The online diagnosis found a drive fault.
         DiagnosisFault = "diagnosis.fault",
         /// The online diagnosis is back to normal (F0).
@@ -213,6 +219,8 @@ string_codes! {
         Unauthorized = "unauthorized",
         /// Too many failed logins from one address: wait and retry.
         TooManyAttempts = "too_many_attempts",
+        /// The request is larger than the service takes.
+        TooLarge = "too_large",
         /// Something failed inside the service.
         Internal = "internal",
     }

@@ -297,6 +297,23 @@ impl Run {
 
     fn mirrored(&mut self, robot: &str) {
         let Some(state) = (self.view)(robot) else {
+            // The robot left the mirror (evicted, or handed to another shard member): its
+            // publishers, static transform and namespace go with it.
+            if self.robots.remove(robot).is_some() {
+                if let Ok(ns) = crate::names::namespace(robot) {
+                    let prefix = format!("{ns}/");
+                    self.fleet
+                        .statics
+                        .retain(|t| !t.child_frame_id.starts_with(&prefix));
+                    let sent = self.fleet.tf_static.publish(TfMessage {
+                        transforms: self.fleet.statics.clone(),
+                    });
+                    self.stats.sent(sent.is_ok());
+                }
+                self.names.release(robot);
+                tracing::info!(robot, "ROS 2: the robot left the mirror");
+            }
+            self.refused_ids.remove(robot);
             return;
         };
         if !self.robots.contains_key(robot) {

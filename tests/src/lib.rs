@@ -621,3 +621,20 @@ pub fn registry_copy(tag: &str) -> PathBuf {
     }
     dst
 }
+
+/// `GET path` from the web HMI at `addr` over a plain socket (no client library): the whole
+/// response, headers and body (empty on a connection error).
+#[must_use]
+pub fn http_get(addr: &str, path: &str) -> String {
+    use std::io::{Read, Write};
+    let Ok(mut c) = std::net::TcpStream::connect(addr) else {
+        return String::new();
+    };
+    let mut reply = String::new();
+    let _ = write!(
+        c,
+        "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+    )
+    .and_then(|()| c.read_to_string(&mut reply).map(drop));
+    reply
+}

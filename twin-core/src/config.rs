@@ -35,6 +35,9 @@ pub struct TwinConfig {
     pub ros2: Option<Ros2Config>,
     /// The OPC UA Robotics server (`--opcua`).
     pub opcua: Option<crate::opcua_robotics::OpcuaConfig>,
+    /// Which robots and readings the mirror takes (`--robot-id`, `--max-robots`,
+    /// `--evict-after-s`, `--max-clock-skew-ms`, `--sensor-fault-after`).
+    pub admission: crate::mirror::Admission,
 }
 
 /// What `--record` writes.
@@ -78,6 +81,7 @@ impl TwinConfig {
             shard: false,
             ros2: None,
             opcua: None,
+            admission: crate::mirror::Admission::default(),
         }
     }
 
@@ -122,6 +126,7 @@ impl TwinConfig {
         if let Some(o) = &self.opcua {
             o.validate()?;
         }
+        self.admission.validate()?;
         if let Some(r) = &self.ros2 {
             if r.dds.domain > ros2_gateway::dds::MAX_DOMAIN {
                 return Err(format!(

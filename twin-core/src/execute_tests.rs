@@ -76,7 +76,7 @@ async fn fake(robot: Robot) -> Fake {
         arm_joints(ROBOT, KIND, 0, &home),
         status(ROBOT, KIND, 1, false),
     ] {
-        intake.receive(&k, &b, None, false, false);
+        intake.receive(&k, &b, None, None, false, false);
     }
     mirror.set_online(ROBOT, true);
     // Bounded, overflow counted (and checked after every execution): the fake robot's
@@ -114,7 +114,7 @@ async fn play(
     mut rx: tokio::sync::mpsc::Receiver<JointTrajectory>,
 ) {
     let put = |(k, b): (String, Vec<u8>)| {
-        feed.receive(&k, &b, Some(protocol::time::now_ns()), false, false);
+        feed.receive(&k, &b, Some(protocol::time::now_ns()), None, false, false);
     };
     let mut seq = 10;
     while let Some(t) = rx.recv().await {

@@ -92,6 +92,10 @@ pub trait Consumer: Send + Sync + std::fmt::Debug {
     /// Takes the shared sample without blocking; false when it could not (its queue is
     /// full): the sample is lost for this consumer and counted.
     fn offer(&self, sample: &Arc<Arrived>) -> bool;
+
+    /// The robot left the mirror (evicted after being gone too long): forget what is kept
+    /// for it. Never blocks. By default nothing is kept.
+    fn forget(&self, _robot: &str) {}
 }
 
 /// A cheap filter of a [`Queue`]'s samples.
@@ -267,12 +271,14 @@ impl Intake {
         });
     }
 
-    /// Takes one sample that arrived on `key`. Never blocks.
+    /// Takes one sample that arrived on `key`, stamped `source_ns` by `source` (the
+    /// publishing session, see [`crate::mirror::Source`]). Never blocks.
     pub fn receive(
         &self,
         key: &str,
         bytes: &[u8],
         source_ns: Option<u64>,
+        source: crate::mirror::Source,
         replayed: bool,
         late: bool,
     ) -> Outcome {
@@ -294,9 +300,14 @@ impl Intake {
             return Outcome::Rejected;
         };
         if late {
-            self.mirror.note_late(robot, &doc);
+            if self.mirror.note_late(robot, &doc, source).is_err() {
+                return Outcome::Rejected;
+            }
         } else {
-            match self.mirror.apply(robot, &doc, received_ns, replayed) {
+            match self
+                .mirror
+                .apply(robot, &doc, received_ns, replayed, source)
+            {
                 Ok(true) => self.declare(key),
                 Ok(false) => {}
                 Err(_) => return Outcome::Rejected,
@@ -338,6 +349,13 @@ impl Intake {
             }
         }
         Outcome::Accepted
+    }
+
+    /// Tells every consumer that `robot` left the mirror.
+    pub fn forget(&self, robot: &str) {
+        for slot in &self.consumers {
+            slot.consumer.forget(robot);
+        }
     }
 
     /// Delivered and dropped samples per consumer; `keys_undeclared` counts the keys the
@@ -446,7 +464,7 @@ mod tests {
         f.intake.add(q);
         let (key, bytes) = joints("j-1", 0);
         assert_eq!(
-            f.intake.receive(&key, &bytes, Some(7), false, false),
+            f.intake.receive(&key, &bytes, Some(7), None, false, false),
             Outcome::Accepted
         );
         // The mirror holds it, its new key is announced once, the consumers share one sample.
@@ -454,7 +472,7 @@ mod tests {
         assert!((state.joints.position[0] - 0.1).abs() < 1e-12);
         assert_eq!(f.keys.try_recv().ok(), Some(key.clone()));
         let (key2, bytes2) = joints("j-1", 1);
-        f.intake.receive(&key2, &bytes2, None, false, false);
+        f.intake.receive(&key2, &bytes2, None, None, false, false);
         assert!(
             f.keys.try_recv().is_err(),
             "a known key is not announced again"
@@ -467,7 +485,7 @@ mod tests {
         // The events queue wanted none of them.
         assert!(rx.try_recv().is_err());
         let (ekey, ebytes) = event("j-1", 0, Severity::Warning);
-        f.intake.receive(&ekey, &ebytes, None, false, false);
+        f.intake.receive(&ekey, &ebytes, None, None, false, false);
         assert_eq!(rx.try_recv().map(|s| s.stream()).ok(), Some(Stream::Events));
         let stats = f.intake.stats();
         assert_eq!(stats[0].delivered, 3);
@@ -486,14 +504,14 @@ mod tests {
             ("fleet/j-1/other", b"{}"),
         ] {
             assert_eq!(
-                f.intake.receive(k, bytes, None, false, false),
+                f.intake.receive(k, bytes, None, None, false, false),
                 Outcome::Rejected
             );
         }
         // Another robot's document on this robot's key.
         let (_, other) = joints("j-2", 0);
         assert_eq!(
-            f.intake.receive(&key, &other, None, false, false),
+            f.intake.receive(&key, &other, None, None, false, false),
             Outcome::Rejected
         );
         let rejected = f.mirror.summary().rejected;
@@ -514,7 +532,7 @@ mod tests {
         f.intake.add(Arc::clone(&keep));
         for seq in 0..5 {
             let (key, bytes) = joints("j-1", seq);
-            f.intake.receive(&key, &bytes, None, false, false);
+            f.intake.receive(&key, &bytes, None, None, false, false);
         }
         let stats = f.intake.stats();
         assert_eq!((stats[0].delivered, stats[0].dropped), (2, 3));
@@ -533,7 +551,7 @@ mod tests {
         f.intake.add(Arc::clone(&keep));
         let (key, bytes) = joints("j-1", 3);
         assert_eq!(
-            f.intake.receive(&key, &bytes, None, false, true),
+            f.intake.receive(&key, &bytes, None, None, false, true),
             Outcome::Accepted
         );
         assert!(f.mirror.state("j-1").is_none());
@@ -555,14 +573,14 @@ mod tests {
         let key = protocol::keys::telemetry(&robot, Stream::Joints);
         // Not even decoded: garbage is not rejected, it is not ours.
         assert_eq!(
-            f.intake.receive(&key, b"garbage", None, false, false),
+            f.intake.receive(&key, b"garbage", None, None, false, false),
             Outcome::NotOwned
         );
         assert!(f.mirror.summary().rejected.is_empty());
         assert_eq!(f.shard.dropped(), 1);
         // Its key is declared once.
         assert_eq!(f.keys.try_recv().ok(), Some(key.clone()));
-        f.intake.receive(&key, b"garbage", None, false, false);
+        f.intake.receive(&key, b"garbage", None, None, false, false);
         assert!(f.keys.try_recv().is_err());
         assert!(keep.0.lock().is_empty());
     }
@@ -571,10 +589,10 @@ mod tests {
     fn a_replayed_sample_marks_the_state_replayed() {
         let f = fixture(Shard::whole("a"));
         let (key, bytes) = joints("j-1", 0);
-        f.intake.receive(&key, &bytes, None, true, false);
+        f.intake.receive(&key, &bytes, None, None, true, false);
         assert!(f.mirror.state("j-1").is_some_and(|s| s.replayed));
         let (key, bytes) = joints("j-1", 1);
-        f.intake.receive(&key, &bytes, None, false, false);
+        f.intake.receive(&key, &bytes, None, None, false, false);
         assert!(f.mirror.state("j-1").is_some_and(|s| !s.replayed));
     }
 }

@@ -20,6 +20,7 @@ pub mod config;
 pub mod execute;
 pub mod foxglove_live;
 pub mod hmi;
+pub mod housekeeping;
 pub mod intake;
 pub mod learned;
 pub mod mirror;

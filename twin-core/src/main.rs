@@ -71,6 +71,8 @@ struct Cli {
     #[arg(long)]
     shard: bool,
     #[command(flatten)]
+    admission: AdmissionArgs,
+    #[command(flatten)]
     ros2: Ros2Args,
     #[command(flatten)]
     foxglove: FoxgloveArgs,
@@ -78,6 +80,50 @@ struct Cli {
     opcua: OpcuaArgs,
     #[command(flatten)]
     zenoh: ZenohArgs,
+}
+
+/// Which robots and readings the mirror takes.
+#[derive(Debug, clap::Args)]
+struct AdmissionArgs {
+    /// Mirror only this robot (repeat the flag for more; default: every announced robot).
+    /// Telemetry of another robot is refused and counted (`not_configured`).
+    #[arg(long = "robot-id", value_name = "ID")]
+    robot_ids: Vec<String>,
+    /// The most robots mirrored at once; telemetry of a further robot is refused and
+    /// counted (`robot_limit`).
+    #[arg(long, default_value_t = twin_core::mirror::Admission::default().max_robots)]
+    max_robots: usize,
+    /// Forget a robot (the mirror and every view: HMI, OPC UA, Foxglove, ROS 2) once it has
+    /// been gone this long (no liveliness token), s; 0: never.
+    #[arg(long, default_value_t = 600)]
+    evict_after_s: u64,
+    /// Refuse telemetry stamped further ahead of the twin's clock than this, ms (counted
+    /// `future_stamp`); older live stamps are mirrored but kept out of the latency figures.
+    #[arg(long, default_value_t = 10_000)]
+    max_clock_skew_ms: u64,
+    /// Raise a robot's sensor-fault alarm after this many consecutive impossible readings
+    /// (outside the joint limits, faster than the robot can move).
+    #[arg(long, default_value_t = twin_core::mirror::Admission::default().sensor_fault_after)]
+    sensor_fault_after: u64,
+    /// Mirror telemetry of robots without a liveliness token too (tools that publish
+    /// telemetry without announcing a robot; not for a plant).
+    #[arg(long)]
+    accept_unannounced: bool,
+}
+
+impl AdmissionArgs {
+    fn admission(self) -> twin_core::mirror::Admission {
+        twin_core::mirror::Admission {
+            require_announcement: !self.accept_unannounced,
+            robots: (!self.robot_ids.is_empty()).then(|| self.robot_ids.into_iter().collect()),
+            max_robots: self.max_robots,
+            evict_after: (self.evict_after_s > 0)
+                .then(|| std::time::Duration::from_secs(self.evict_after_s)),
+            clock_skew: std::time::Duration::from_millis(self.max_clock_skew_ms),
+            sensor_fault_after: self.sensor_fault_after,
+            ..twin_core::mirror::Admission::default()
+        }
+    }
 }
 
 /// The live Foxglove server's flags.
@@ -224,6 +270,7 @@ fn main() -> anyhow::Result<()> {
             },
             commands: cli.ros2.ros2_commands,
         }),
+        admission: cli.admission.admission(),
     };
     let runtime = meshlink::runtime().context("starting the tokio runtime")?;
     runtime

@@ -64,7 +64,7 @@ impl TwinCore {
     /// Declares the twin's subscribers and queryables on `session`.
     pub async fn start(session: &Session, config: &TwinConfig) -> Result<Self, TwinError> {
         config.validate().map_err(TwinError::Config)?;
-        let mirror = Arc::new(Mirror::new());
+        let mirror = Arc::new(Mirror::with_admission(config.admission.clone()));
         let taps = Arc::new(Taps::default());
         let models = Arc::new(ServoModels::default());
 
@@ -98,6 +98,14 @@ impl TwinCore {
             opcua,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
+        tasks.push(tokio::spawn(crate::housekeeping::sensor_alarms(
+            session.clone(),
+            Arc::clone(&mirror),
+        )));
+        tasks.push(tokio::spawn(crate::housekeeping::evict(
+            Arc::clone(&mirror),
+            Arc::clone(&intake),
+        )));
         let liveliness = follow_robots(
             session,
             Arc::clone(&mirror),
@@ -593,10 +601,12 @@ pub(crate) fn into_intake(
         let replayed = sample
             .attachment()
             .is_some_and(|a| a.to_bytes().as_ref() == keys::REPLAY_ATTACHMENT);
+        let stamp = sample.timestamp();
         intake.receive(
             sample.key_expr().as_str(),
             &sample.payload().to_bytes(),
-            sample.timestamp().map(|ts| ts.get_time().as_nanos()),
+            stamp.map(|ts| ts.get_time().as_nanos()),
+            stamp.map(|ts| u128::from_le_bytes(ts.get_id().to_le_bytes())),
             replayed,
             arrival == meshlink::recovery::Arrival::Late,
         );

@@ -92,4 +92,9 @@ impl Consumer for Ros2Feed {
             _ => self.1.offer(Update::Mirrored(s.robot.clone())),
         }
     }
+
+    fn forget(&self, robot: &str) {
+        // The gateway finds the robot gone from the mirror and drops its topics.
+        self.1.offer(Update::Mirrored(robot.to_owned()));
+    }
 }

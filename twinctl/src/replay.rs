@@ -109,6 +109,20 @@ pub async fn replay(ctx: &Ctx, args: &ReplayArgs) -> anyhow::Result<()> {
         tokio::time::sleep(Duration::from_millis(5)).await;
     }
     drop(probe);
+    // The twin mirrors only announced robots: the replay announces each replayed robot for
+    // as long as it runs (a live robot of the same id keeps its own agent's telemetry: the
+    // twin refuses the replay's).
+    let mut tokens = Vec::with_capacity(robots.len());
+    for robot in &robots {
+        tokens.push(
+            ctx.session
+                .liveliness()
+                .declare_token(keys::alive(robot))
+                .await
+                .map_err(|e| anyhow::anyhow!("declare liveliness token of {robot}: {e}"))?,
+        );
+    }
+    // Declarations travel at Zenoh's control priority, ahead of the samples that follow.
     let mut rounds = 0u64;
     loop {
         let start = Instant::now();

@@ -118,6 +118,28 @@ pub struct StreamCounters {
     /// oldest includes the history recovered from the agents' caches at a hand-over).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joints_seq: Option<SeqRange>,
+    /// Times a stream's `seq` jumped outside the plausible window (far ahead of what the
+    /// elapsed time allows, or back: an agent restart): the sequence restarted there, and
+    /// the jump was not counted as lost.
+    #[serde(default)]
+    pub seq_resets: u64,
+    /// Readings refused as impossible for the robot's model (outside the joint limits plus
+    /// the margin, non-finite, faster than the robot can move).
+    #[serde(default)]
+    pub implausible: u64,
+}
+
+/// A robot whose own readings stayed impossible (`TwinState::sensor_fault`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct SensorFault {
+    /// Since when, ns since the Unix epoch (twin's clock).
+    pub since_ns: u64,
+    /// The stream whose readings are impossible (`joints`, `gripper`, `drive`).
+    pub stream: String,
+    /// What was impossible in the last refused reading.
+    pub reason: String,
+    /// Consecutive readings refused.
+    pub refused: u64,
 }
 
 /// A range of sequence numbers, both ends included.
@@ -196,6 +218,10 @@ pub struct TwinState {
     /// The robot's running (or last) wiring task.
     #[serde(default)]
     pub task: Option<crate::messages::wiring::TaskProgress>,
+    /// The robot's own readings are impossible for its model: they are refused (the state
+    /// above is the last plausible one) until a plausible reading comes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_fault: Option<SensorFault>,
 }
 
 impl Document for TwinState {
@@ -263,6 +289,29 @@ pub struct TwinStats {
     /// start.
     #[serde(default)]
     pub learned: LearnedCounts,
+    /// Which robots the mirror takes, and what it refused or evicted.
+    #[serde(default)]
+    pub admission: AdmissionStats,
+}
+
+/// The mirror's admission of robots and readings (`TwinStats::admission`).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct AdmissionStats {
+    /// The most robots this instance mirrors (`--max-robots`); telemetry of a further robot
+    /// is refused (`robot_limit`).
+    pub max_robots: u64,
+    /// Robots gone (no liveliness token) longer than `evict_after_s` are forgotten by the
+    /// mirror and every view; 0: never.
+    pub evict_after_s: u64,
+    /// Robots evicted since start.
+    pub evicted: u64,
+    /// `seq` restarts (jumps outside the plausible window), all robots.
+    pub seq_resets: u64,
+    /// Readings whose stamp was older than the clock-skew window when they arrived live:
+    /// mirrored, but kept out of the latency figures.
+    pub stale_stamps: u64,
+    /// Robots whose readings are impossible now (`TwinState::sensor_fault`).
+    pub sensor_faults: u64,
 }
 
 /// Counters of the learned per-robot state (`twin/@learned/<robot>/<what>`).

@@ -3,7 +3,8 @@
 use protocol::keys::{self, ParsedKey};
 use protocol::messages::telemetry::{Header, Stream};
 use protocol::messages::twin::{
-    MirroredGripper, MirroredJoints, MirroredStatus, SeqRange, StreamCounters, TwinState,
+    MirroredGripper, MirroredJoints, MirroredStatus, SensorFault, SeqRange, StreamCounters,
+    TwinState,
 };
 use protocol::{PerStream, Telemetry};
 
@@ -43,6 +44,201 @@ pub(super) fn check<'k>(key: &'k str, bytes: &[u8]) -> Result<(&'k str, Telemetr
     Ok((robot, doc))
 }
 
+/// A source as the rejections name it.
+fn source_name(source: super::Source) -> String {
+    source.map_or_else(|| "(unstamped)".to_owned(), |id| format!("{id:x}"))
+}
+
+/// Whether a sample of `robot` from `source` may be taken (creating no entry): the entry's
+/// bound source, or for a robot not mirrored yet the admission of a new robot.
+fn admit_new(mirror: &Mirror, inner: &super::Inner, robot: &str) -> Result<(), Rejection> {
+    let a = &mirror.admission;
+    if a.robots.as_ref().is_some_and(|ids| !ids.contains(robot)) {
+        return Err(Rejection::NotConfigured(robot.to_owned()));
+    }
+    if a.require_announcement && !inner.online.contains(robot) {
+        return Err(Rejection::Unannounced(robot.to_owned()));
+    }
+    if inner.robots.len() >= a.max_robots {
+        return Err(Rejection::RobotLimit {
+            robot: robot.to_owned(),
+            max: a.max_robots,
+        });
+    }
+    Ok(())
+}
+
+/// The source check of a mirrored robot: its bound source, or a new one after the bound
+/// source went quiet and the robot announced itself again. Binds when unbound.
+fn admit_source(
+    entry: &mut Entry,
+    robot: &str,
+    source: super::Source,
+    now_ns: u64,
+    enforce: bool,
+) -> Result<(), Rejection> {
+    match entry.source {
+        Some((bound, _)) if bound == source => {}
+        Some((bound, last)) if enforce => {
+            let quiet = now_ns.saturating_sub(last) >= super::admission::REBIND_QUIET_NS;
+            if !(quiet && entry.announced_ns > last) {
+                return Err(Rejection::ForeignSource {
+                    robot: robot.to_owned(),
+                    bound: source_name(bound),
+                    found: source_name(source),
+                });
+            }
+            tracing::info!(
+                robot,
+                from = source_name(bound),
+                to = source_name(source),
+                "the robot's telemetry now comes from another session (its agent restarted)"
+            );
+        }
+        _ => {}
+    }
+    entry.source = Some((source, now_ns));
+    Ok(())
+}
+
+/// The admission of a late (recovered) sample: a mirrored robot's bound source, or an
+/// admissible new robot.
+pub(super) fn admit_late(
+    mirror: &Mirror,
+    robot: &str,
+    source: super::Source,
+) -> Result<(), Rejection> {
+    let inner = mirror.lock();
+    match inner.robots.get(robot) {
+        Some(e) => match e.source {
+            Some((bound, _)) if bound != source && mirror.admission.require_announcement => {
+                Err(Rejection::ForeignSource {
+                    robot: robot.to_owned(),
+                    bound: source_name(bound),
+                    found: source_name(source),
+                })
+            }
+            _ => Ok(()),
+        },
+        None => admit_new(mirror, &inner, robot),
+    }
+}
+
+/// A new entry for `robot`.
+fn new_entry(robot: &str, header: &Header, inner: &mut super::Inner, now_ns: u64) -> Entry {
+    let description = header.kind.description();
+    let online = inner.online.contains(robot);
+    Entry {
+        state: TwinState {
+            robot: robot.to_owned(),
+            kind: header.kind,
+            online,
+            last_stamp_ns: 0,
+            last_update_ns: 0,
+            joints: MirroredJoints {
+                names: description.joint_names(),
+                position: description.home(),
+                velocity: vec![0.0; description.joints.len()],
+                effort: vec![0.0; description.joints.len()],
+            },
+            gripper: None,
+            pose: None,
+            twist: None,
+            twin_pose: None,
+            localisation: None,
+            command_latency: None,
+            motors: None,
+            status: None,
+            latency_ms: 0.0,
+            counters: StreamCounters::default(),
+            replayed: false,
+            rail: None,
+            task: inner.restored_tasks.remove(robot),
+            sensor_fault: None,
+        },
+        last_seq: PerStream::default(),
+        last_joints: None,
+        last_rail: None,
+        last_command_stamp: None,
+        pose_filter: None,
+        last_fix_seq: None,
+        last_seq_ns: PerStream::default(),
+        source: None,
+        announced_ns: inner.announced.remove(robot).unwrap_or(now_ns),
+        offline_since_ns: (!online).then_some(now_ns),
+        implausible_run: 0,
+    }
+}
+
+/// Counts an impossible reading of `entry`; at the admission's threshold the robot gets its
+/// sensor fault (queued for the alarms).
+fn implausible(
+    entry: &mut Entry,
+    events: &mut std::collections::VecDeque<super::SensorFaultEvent>,
+    stream: Stream,
+    why: &str,
+    now_ns: u64,
+    after: u64,
+) -> bool {
+    entry.implausible_run = entry.implausible_run.saturating_add(1);
+    let c = &mut entry.state.counters;
+    c.implausible = c.implausible.saturating_add(1);
+    c.rejected = c.rejected.saturating_add(1);
+    match &mut entry.state.sensor_fault {
+        Some(f) => {
+            f.refused = entry.implausible_run;
+            f.reason = why.to_owned();
+            false
+        }
+        None if entry.implausible_run >= after => {
+            let fault = SensorFault {
+                since_ns: now_ns,
+                stream: stream.as_str().to_owned(),
+                reason: why.to_owned(),
+                refused: entry.implausible_run,
+            };
+            entry.state.sensor_fault = Some(fault.clone());
+            queue_event(events, &entry.state, Some(fault));
+            true
+        }
+        None => false,
+    }
+}
+
+fn queue_event(
+    events: &mut std::collections::VecDeque<super::SensorFaultEvent>,
+    state: &TwinState,
+    fault: Option<SensorFault>,
+) {
+    if events.len() >= super::SENSOR_EVENTS_QUEUE {
+        events.pop_front();
+    }
+    events.push_back(super::SensorFaultEvent {
+        robot: state.robot.clone(),
+        kind: state.kind,
+        fault,
+    });
+}
+
+/// Loss accounting from `seq`: a gap within the window (which grows with the time since the
+/// stream's previous sample) is loss; a jump beyond it, or back, restarts the sequence.
+fn account_seq(entry: &mut Entry, stream: Stream, seq: u64, now_ns: u64) -> (u64, bool) {
+    let Some(last) = entry.last_seq[stream] else {
+        return (0, false);
+    };
+    let elapsed_s = now_ns.saturating_sub(entry.last_seq_ns[stream]) / 1_000_000_000;
+    let window = super::admission::SEQ_WINDOW
+        .saturating_add(elapsed_s.saturating_mul(super::admission::SEQ_MAX_RATE_HZ));
+    if seq > last.saturating_add(1) {
+        let gap = seq - last - 1;
+        if gap <= window {
+            return (gap, false);
+        }
+        return (0, true);
+    }
+    (0, seq < last)
+}
+
 /// Applies a checked document of `robot`; true when it is the first on its stream.
 pub(super) fn apply(
     mirror: &Mirror,
@@ -50,96 +246,120 @@ pub(super) fn apply(
     doc: &Telemetry,
     now_ns: u64,
     replayed: bool,
+    source: super::Source,
 ) -> Result<bool, Rejection> {
     let header = doc.header();
     let stream = doc.stream();
     let description = header.kind.description();
-    let (first, latency_ns) = {
+    let skew_ns = u64::try_from(mirror.admission.clock_skew.as_nanos()).unwrap_or(u64::MAX);
+    if header.stamp_ns > now_ns.saturating_add(skew_ns) {
+        return Err(Rejection::FutureStamp {
+            robot: robot.to_owned(),
+            ahead_ms: (header.stamp_ns - now_ns) / 1_000_000,
+            window_ms: skew_ns / 1_000_000,
+        });
+    }
+    let mut woke = false;
+    let result = (|| {
         let mut guard = mirror.lock();
         let inner = &mut *guard;
-        let online = &inner.online;
-        let restored_tasks = &mut inner.restored_tasks;
+        if !inner.robots.contains_key(robot) {
+            admit_new(mirror, inner, robot)?;
+            let entry = new_entry(robot, header, inner, now_ns);
+            inner.robots.insert(robot.to_owned(), entry);
+        }
         let late_joints_first = &mut inner.late_joints_first;
-        let entry = inner
-            .robots
-            .entry(robot.to_owned())
-            .or_insert_with(|| Entry {
-                state: TwinState {
-                    robot: robot.to_owned(),
-                    kind: header.kind,
-                    online: online.contains(robot),
-                    last_stamp_ns: 0,
-                    last_update_ns: 0,
-                    joints: MirroredJoints {
-                        names: description.joint_names(),
-                        position: description.home(),
-                        velocity: vec![0.0; description.joints.len()],
-                        effort: vec![0.0; description.joints.len()],
-                    },
-                    gripper: None,
-                    pose: None,
-                    twist: None,
-                    twin_pose: None,
-                    localisation: None,
-                    command_latency: None,
-                    motors: None,
-                    status: None,
-                    latency_ms: 0.0,
-                    counters: StreamCounters::default(),
-                    replayed: false,
-                    rail: None,
-                    task: restored_tasks.remove(robot),
-                },
-                last_seq: PerStream::default(),
-                last_joints: None,
-                last_rail: None,
-                last_command_stamp: None,
-                pose_filter: None,
-                last_fix_seq: None,
-            });
+        let events = &mut inner.sensor_events;
+        let Some(entry) = inner.robots.get_mut(robot) else {
+            unreachable!("inserted above")
+        };
         if entry.state.kind != header.kind {
-            entry.state.counters.rejected += 1;
+            entry.state.counters.rejected = entry.state.counters.rejected.saturating_add(1);
             return Err(Rejection::KindMismatch {
                 robot: robot.to_owned(),
                 known: entry.state.kind.to_string(),
                 found: header.kind.to_string(),
             });
         }
-        // Loss accounting from seq gaps; a seq that goes backwards is an agent restart.
-        let first = entry.last_seq[stream].is_none();
-        if let Some(last) = entry.last_seq[stream] {
-            if header.seq > last + 1 {
-                let gap = header.seq - last - 1;
-                entry.state.counters.lost += gap;
-                inner.lost += gap;
+        if let Err(e) = admit_source(
+            entry,
+            robot,
+            source,
+            now_ns,
+            mirror.admission.require_announcement,
+        ) {
+            entry.state.counters.rejected = entry.state.counters.rejected.saturating_add(1);
+            return Err(e);
+        }
+        if let Some(why) = mirror.admission.implausible(description, doc) {
+            woke |= implausible(
+                entry,
+                events,
+                stream,
+                &why,
+                now_ns,
+                mirror.admission.sensor_fault_after,
+            );
+            return Err(Rejection::Implausible {
+                robot: robot.to_owned(),
+                stream,
+                why,
+            });
+        }
+        if matches!(stream, Stream::Joints | Stream::Gripper | Stream::Drive) {
+            entry.implausible_run = 0;
+            if entry.state.sensor_fault.take().is_some() {
+                queue_event(events, &entry.state, None);
+                woke = true;
             }
         }
+        let first = entry.last_seq[stream].is_none();
+        let (gap, reset) = account_seq(entry, stream, header.seq, now_ns);
+        let c = &mut entry.state.counters;
+        c.lost = c.lost.saturating_add(gap);
+        inner.lost = inner.lost.saturating_add(gap);
+        if reset {
+            c.seq_resets = c.seq_resets.saturating_add(1);
+            inner.seq_resets = inner.seq_resets.saturating_add(1);
+        }
         entry.last_seq[stream] = Some(header.seq);
+        entry.last_seq_ns[stream] = now_ns;
         if stream == Stream::Joints {
             let c = &mut entry.state.counters;
-            let first = c.joints_seq.map_or_else(
-                || {
-                    late_joints_first
-                        .remove(robot)
-                        .map_or(header.seq, |late| late.min(header.seq))
-                },
-                |r| r.first,
-            );
+            let first = match c.joints_seq {
+                Some(r) if !reset => r.first,
+                Some(_) => header.seq,
+                None => late_joints_first
+                    .remove(robot)
+                    .map_or(header.seq, |late| late.min(header.seq)),
+            };
             c.joints_seq = Some(SeqRange {
                 first,
                 last: header.seq,
             });
         }
-        entry.state.counters.received += 1;
-        inner.received += 1;
+        entry.state.counters.received = entry.state.counters.received.saturating_add(1);
+        inner.received = inner.received.saturating_add(1);
         apply_doc(entry, doc, header, now_ns);
         entry.state.replayed = replayed;
-        // Latency runs from emission to the moment the mirror holds the new state.
+        // Latency runs from emission to the moment the mirror holds the new state; a stamp
+        // older than the skew window (a replay, a recovered backlog, a wrong clock) is kept
+        // out of the figures.
         let latency_ns = protocol::time::now_ns().saturating_sub(header.stamp_ns);
         entry.state.latency_ms = latency_ns as f64 / 1.0e6;
-        (first, latency_ns)
-    };
-    mirror.record_latency(latency_ns);
+        let stale = latency_ns > skew_ns;
+        if stale {
+            inner.stale_stamps = inner.stale_stamps.saturating_add(1);
+        }
+        Ok((first, (!stale).then_some(latency_ns)))
+    })();
+    if woke {
+        mirror.sensor_wake.notify_one();
+    }
+    let (first, latency_ns) = result?;
+    if let Some(l) = latency_ns {
+        mirror.record_latency(l);
+    }
     Ok(first)
 }
 

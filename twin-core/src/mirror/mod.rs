@@ -5,6 +5,7 @@
 //! any check is counted by reason in [`Rejections`] and logged (rate limited), never applied.
 //! The mirror does no I/O itself: the twin's intake feeds it.
 
+pub mod admission;
 mod apply;
 mod rejections;
 #[cfg(test)]
@@ -17,6 +18,7 @@ use parking_lot::Mutex;
 use protocol::messages::twin::{LatencySummary, TwinState};
 use protocol::RobotKind;
 
+pub use admission::{Admission, Source};
 pub use rejections::{Rejection, Rejections};
 
 /// Per-robot bookkeeping next to its published state.
@@ -35,6 +37,29 @@ pub(crate) struct Entry {
     pub(crate) pose_filter: Option<kinematics::localisation::PoseFilter>,
     /// The drive `seq` of the last fix fused.
     pub(crate) last_fix_seq: Option<u64>,
+    /// When each stream's last `seq` arrived (twin's clock, ns): the `seq` window grows with
+    /// the time since.
+    pub(crate) last_seq_ns: protocol::PerStream<u64>,
+    /// The source the robot's samples come from (its agent's session), and when the last
+    /// one came (twin's clock, ns).
+    pub(crate) source: Option<(Source, u64)>,
+    /// When the robot's token last appeared (twin's clock, ns).
+    pub(crate) announced_ns: u64,
+    /// When the robot's token went away (twin's clock, ns); `None` while online.
+    pub(crate) offline_since_ns: Option<u64>,
+    /// Consecutive impossible readings.
+    pub(crate) implausible_run: u64,
+}
+
+/// A change of a robot's sensor-fault state, for the alarms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorFaultEvent {
+    /// Robot id.
+    pub robot: String,
+    /// Robot kind.
+    pub kind: RobotKind,
+    /// The fault, or `None`: cleared.
+    pub fault: Option<protocol::messages::twin::SensorFault>,
 }
 
 #[derive(Debug)]
@@ -50,7 +75,17 @@ pub(crate) struct Inner {
     /// take-over's history can come before the first live sample): the robot's mirrored range
     /// starts there.
     pub(crate) late_joints_first: HashMap<String, u64>,
+    /// When each robot's token appeared, for robots not mirrored yet (twin's clock, ns).
+    pub(crate) announced: HashMap<String, u64>,
+    pub(crate) evicted: u64,
+    pub(crate) seq_resets: u64,
+    pub(crate) stale_stamps: u64,
+    /// Sensor-fault changes not yet raised as alarms (bounded: the oldest go first).
+    pub(crate) sensor_events: std::collections::VecDeque<SensorFaultEvent>,
 }
+
+/// Sensor-fault changes kept for the alarms task.
+const SENSOR_EVENTS_QUEUE: usize = 1024;
 
 /// The mirror of every robot.
 #[derive(Debug)]
@@ -58,6 +93,9 @@ pub struct Mirror {
     inner: Mutex<Inner>,
     rejections: Rejections,
     latency_us: Mutex<Histogram<u64>>,
+    admission: Admission,
+    /// Woken when a sensor-fault change is queued.
+    sensor_wake: tokio::sync::Notify,
 }
 
 impl Default for Mirror {
@@ -81,13 +119,24 @@ pub struct MirrorSummary {
     pub rejected: BTreeMap<String, u64>,
     /// Emission-to-mirror latency.
     pub latency: LatencySummary,
+    /// Admission counters.
+    pub admission: protocol::messages::twin::AdmissionStats,
 }
 
 impl Mirror {
-    /// An empty mirror.
+    /// An empty mirror that takes any robot from any source ([`Admission::open`]: unit tests
+    /// and tools that feed it directly).
     #[must_use]
     pub fn new() -> Self {
+        Self::with_admission(Admission::open())
+    }
+
+    /// An empty mirror with these admission rules.
+    #[must_use]
+    pub fn with_admission(admission: Admission) -> Self {
         Self {
+            admission,
+            sensor_wake: tokio::sync::Notify::new(),
             inner: Mutex::new(Inner {
                 robots: HashMap::new(),
                 online: HashSet::new(),
@@ -95,6 +144,11 @@ impl Mirror {
                 lost: 0,
                 restored_tasks: HashMap::new(),
                 late_joints_first: HashMap::new(),
+                announced: HashMap::new(),
+                evicted: 0,
+                seq_resets: 0,
+                stale_stamps: 0,
+                sensor_events: std::collections::VecDeque::new(),
             }),
             rejections: Rejections::default(),
             latency_us: Mutex::new(
@@ -128,7 +182,13 @@ impl Mirror {
         replayed: bool,
     ) -> Result<bool, Rejection> {
         let (robot, doc) = self.check(key, bytes)?;
-        self.apply(robot, &doc, now_ns, replayed)
+        self.apply(robot, &doc, now_ns, replayed, None)
+    }
+
+    /// The admission rules.
+    #[must_use]
+    pub fn admission(&self) -> &Admission {
+        &self.admission
     }
 
     /// The checks of a telemetry sample that need no mirror state (key layout, stream, codec,
@@ -152,10 +212,12 @@ impl Mirror {
         })
     }
 
-    /// Applies a checked document of `robot` received at `now_ns` (`replayed`: it carried the
-    /// replay attachment); true when it is the first document on its stream.
+    /// Applies a checked document of `robot` received at `now_ns` from `source` (`replayed`:
+    /// it carried the replay attachment); true when it is the first document on its stream.
     ///
     /// # Errors
+    /// The admission's refusals (an unannounced, unnamed or one-too-many robot, another
+    /// source than the robot's agent, an impossible reading, a stamp from the future) and
     /// [`Rejection::KindMismatch`] when the robot is mirrored as another kind (counted and
     /// logged).
     pub fn apply(
@@ -164,18 +226,67 @@ impl Mirror {
         doc: &protocol::Telemetry,
         now_ns: u64,
         replayed: bool,
+        source: Source,
     ) -> Result<bool, Rejection> {
-        apply::apply(self, robot, doc, now_ns, replayed).inspect_err(|r| {
+        apply::apply(self, robot, doc, now_ns, replayed, source).inspect_err(|r| {
             self.rejections.record(&doc.key(), r);
         })
+    }
+
+    /// The sensor-fault changes since the last call (the alarms task raises them).
+    pub fn take_sensor_events(&self) -> Vec<SensorFaultEvent> {
+        self.inner.lock().sensor_events.drain(..).collect()
+    }
+
+    /// Waits until a sensor-fault change is queued.
+    pub async fn sensor_events_queued(&self) {
+        self.sensor_wake.notified().await;
+    }
+
+    /// Forgets the robots gone (offline) longer than the admission's `evict_after` at
+    /// `now_ns`; returns their ids (every view forgets them too).
+    pub fn evict_gone(&self, now_ns: u64) -> Vec<String> {
+        let Some(after) = self.admission.evict_after else {
+            return Vec::new();
+        };
+        let after_ns = u64::try_from(after.as_nanos()).unwrap_or(u64::MAX);
+        let mut inner = self.inner.lock();
+        let gone: Vec<String> = inner
+            .robots
+            .iter()
+            .filter(|(_, e)| {
+                e.offline_since_ns
+                    .is_some_and(|t| now_ns.saturating_sub(t) >= after_ns)
+            })
+            .map(|(r, _)| r.clone())
+            .collect();
+        for r in &gone {
+            inner.robots.remove(r);
+            inner.late_joints_first.remove(r);
+            inner.restored_tasks.remove(r);
+        }
+        inner.evicted = inner.evicted.saturating_add(gone.len() as u64);
+        gone
     }
 
     /// Takes note of a checked sample recovered late (older than the mirrored state, which
     /// it does not change): a joints sample older than the first one mirrored extends the
     /// robot's `joints_seq` back (a hand-over's history from the agents' caches).
-    pub fn note_late(&self, robot: &str, doc: &protocol::Telemetry) {
+    ///
+    /// # Errors
+    /// A robot the mirror would not take (not mirrored and not announced, unnamed, a source
+    /// other than its agent's): the sample goes to no consumer.
+    pub fn note_late(
+        &self,
+        robot: &str,
+        doc: &protocol::Telemetry,
+        source: Source,
+    ) -> Result<(), Rejection> {
+        apply::admit_late(self, robot, source).inspect_err(|r| {
+            self.rejections.record(&doc.key(), r);
+        })?;
         if doc.stream() != protocol::messages::telemetry::Stream::Joints {
-            return;
+            return Ok(());
         }
         let seq = doc.header().seq;
         let mut inner = self.inner.lock();
@@ -185,17 +296,19 @@ impl Mirror {
             .and_then(|e| e.state.counters.joints_seq.as_mut())
         {
             r.first = r.first.min(seq);
-            return;
+            return Ok(());
         }
         inner
             .late_joints_first
             .entry(robot.to_owned())
             .and_modify(|f| *f = (*f).min(seq))
             .or_insert(seq);
+        Ok(())
     }
 
     /// Marks a robot online or offline (its liveliness token appeared or vanished).
     pub fn set_online(&self, robot: &str, online: bool) {
+        let now = protocol::time::now_ns();
         let mut inner = self.inner.lock();
         if online {
             inner.online.insert(robot.to_owned());
@@ -204,6 +317,17 @@ impl Mirror {
         }
         if let Some(e) = inner.robots.get_mut(robot) {
             e.state.online = online;
+            if online {
+                e.announced_ns = now;
+                e.offline_since_ns = None;
+            } else {
+                e.offline_since_ns = Some(now);
+            }
+        } else if online {
+            inner.announced.insert(robot.to_owned(), now);
+        } else {
+            inner.announced.remove(robot);
+            inner.late_joints_first.remove(robot);
         }
     }
 
@@ -285,13 +409,25 @@ impl Mirror {
     /// Counters and latency.
     #[must_use]
     pub fn summary(&self) -> MirrorSummary {
-        let (robots, online, received, lost) = {
+        let (robots, online, received, lost, admission) = {
             let inner = self.inner.lock();
             (
                 inner.robots.len() as u64,
                 inner.robots.values().filter(|e| e.state.online).count() as u64,
                 inner.received,
                 inner.lost,
+                protocol::messages::twin::AdmissionStats {
+                    max_robots: self.admission.max_robots as u64,
+                    evict_after_s: self.admission.evict_after.map_or(0, |d| d.as_secs()),
+                    evicted: inner.evicted,
+                    seq_resets: inner.seq_resets,
+                    stale_stamps: inner.stale_stamps,
+                    sensor_faults: inner
+                        .robots
+                        .values()
+                        .filter(|e| e.state.sensor_fault.is_some())
+                        .count() as u64,
+                },
             )
         };
         let h = self.latency_us.lock();
@@ -302,6 +438,7 @@ impl Mirror {
             received,
             lost,
             rejected: self.rejections.counts(),
+            admission,
             latency: LatencySummary {
                 count: h.len(),
                 p50_ms: ms(h.value_at_quantile(0.5)),
@@ -316,6 +453,8 @@ impl Mirror {
         let mut inner = self.inner.lock();
         inner.received = 0;
         inner.lost = 0;
+        inner.seq_resets = 0;
+        inner.stale_stamps = 0;
         for e in inner.robots.values_mut() {
             e.state.counters = protocol::messages::twin::StreamCounters::default();
         }

@@ -49,6 +49,52 @@ pub enum Rejection {
         /// Names found.
         found: Vec<String>,
     },
+    /// A robot that is not mirrored yet and has no liveliness token.
+    #[error("robot `{0}` is not announced (no liveliness token fleet/{0}/alive): its telemetry does not create it")]
+    Unannounced(String),
+    /// A robot the configuration does not name.
+    #[error("robot `{0}` is not one of this twin's robots (--robot-id)")]
+    NotConfigured(String),
+    /// The mirror holds its most robots.
+    #[error("robot `{robot}` not mirrored: this twin already mirrors its most robots ({max}, --max-robots)")]
+    RobotLimit {
+        /// Robot id.
+        robot: String,
+        /// The bound.
+        max: usize,
+    },
+    /// A sample of a mirrored robot from another source than the robot's own agent.
+    #[error("robot `{robot}`: sample from session {found} while the robot's agent is {bound}")]
+    ForeignSource {
+        /// Robot id.
+        robot: String,
+        /// The bound source.
+        bound: String,
+        /// The sample's source.
+        found: String,
+    },
+    /// A reading impossible for the robot's model.
+    #[error("robot `{robot}`: impossible {stream} reading: {why}")]
+    Implausible {
+        /// Robot id.
+        robot: String,
+        /// The stream.
+        stream: protocol::messages::telemetry::Stream,
+        /// What is impossible.
+        why: String,
+    },
+    /// A stamp further ahead of the twin's clock than the skew window.
+    #[error(
+        "robot `{robot}`: stamp {ahead_ms} ms ahead of the twin's clock (window {window_ms} ms)"
+    )]
+    FutureStamp {
+        /// Robot id.
+        robot: String,
+        /// How far ahead, ms.
+        ahead_ms: u64,
+        /// The window, ms.
+        window_ms: u64,
+    },
 }
 
 impl Rejection {
@@ -62,6 +108,12 @@ impl Rejection {
             Rejection::RobotMismatch { .. } => "robot_mismatch",
             Rejection::KindMismatch { .. } => "kind_mismatch",
             Rejection::JointMismatch { .. } => "joint_mismatch",
+            Rejection::Unannounced(_) => "unannounced",
+            Rejection::NotConfigured(_) => "not_configured",
+            Rejection::RobotLimit { .. } => "robot_limit",
+            Rejection::ForeignSource { .. } => "foreign_source",
+            Rejection::Implausible { .. } => "implausible",
+            Rejection::FutureStamp { .. } => "future_stamp",
         }
     }
 }

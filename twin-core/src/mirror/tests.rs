@@ -261,7 +261,7 @@ fn history_recovered_before_the_first_live_sample_starts_the_mirrored_range() {
         let (_, b) = joints("h-1", seq, 0.0);
         let doc =
             protocol::Telemetry::decode(Stream::Joints, &b).unwrap_or_else(|e| unreachable!("{e}"));
-        m.note_late("h-1", &doc);
+        m.note_late("h-1", &doc, None).expect("admitted");
     }
     let (k, b) = joints("h-1", 63, 0.0);
     assert!(m.ingest(&k, &b, now()).is_ok());
@@ -274,7 +274,7 @@ fn history_recovered_before_the_first_live_sample_starts_the_mirrored_range() {
     let (_, b) = joints("h-2", 5, 0.0);
     let doc =
         protocol::Telemetry::decode(Stream::Joints, &b).unwrap_or_else(|e| unreachable!("{e}"));
-    m.note_late("h-2", &doc);
+    m.note_late("h-2", &doc, None).expect("admitted");
     m.retain_robots(|r| r != "h-2");
     let (k, b) = joints("h-2", 9, 0.0);
     assert!(m.ingest(&k, &b, now()).is_ok());
@@ -284,4 +284,258 @@ fn history_recovered_before_the_first_live_sample_starts_the_mirrored_range() {
             .map(|r| r.first),
         Some(9)
     );
+}
+
+/// A mirror with the production admission (announcement required).
+fn strict() -> Mirror {
+    Mirror::with_admission(super::Admission::default())
+}
+
+/// A joints sample of a jetcobot stamped `stamp_ns`.
+fn joints_stamped(robot: &str, seq: u64, q0: f64, stamp_ns: u64) -> protocol::Telemetry {
+    let (_, b) = joints(robot, seq, q0);
+    let mut doc =
+        protocol::Telemetry::decode(Stream::Joints, &b).unwrap_or_else(|e| unreachable!("{e}"));
+    if let protocol::Telemetry::Joints(j) = &mut doc {
+        j.header.stamp_ns = stamp_ns;
+    }
+    doc
+}
+
+fn sample(robot: &str, seq: u64, q0: f64) -> protocol::Telemetry {
+    joints_stamped(robot, seq, q0, now())
+}
+
+const AGENT: super::Source = Some(0xa9e7);
+const INTRUDER: super::Source = Some(0xbad);
+
+#[test]
+fn a_robot_enters_the_mirror_only_when_announced_named_and_within_the_bound() {
+    let m = strict();
+    let doc = sample("ghost-1", 0, 0.0);
+    let r = m.apply("ghost-1", &doc, now(), false, AGENT);
+    assert!(matches!(r, Err(super::Rejection::Unannounced(_))), "{r:?}");
+    assert!(m.state("ghost-1").is_none());
+    assert_eq!(m.summary().rejected.get("unannounced"), Some(&1));
+    m.set_online("real-1", true);
+    assert!(m
+        .apply("real-1", &sample("real-1", 0, 0.0), now(), false, AGENT)
+        .is_ok());
+    // Known robots stay taken while offline (a partition's recovered samples).
+    m.set_online("real-1", false);
+    assert!(m
+        .apply("real-1", &sample("real-1", 1, 0.0), now(), false, AGENT)
+        .is_ok());
+
+    let named = Mirror::with_admission(super::Admission {
+        robots: Some(["a-1".to_owned()].into_iter().collect()),
+        max_robots: 2,
+        ..super::Admission::default()
+    });
+    for r in ["a-1", "b-1", "c-1", "d-1"] {
+        named.set_online(r, true);
+    }
+    assert!(named
+        .apply("a-1", &sample("a-1", 0, 0.0), now(), false, AGENT)
+        .is_ok());
+    let r = named.apply("b-1", &sample("b-1", 0, 0.0), now(), false, AGENT);
+    assert!(
+        matches!(r, Err(super::Rejection::NotConfigured(_))),
+        "{r:?}"
+    );
+    let bounded = Mirror::with_admission(super::Admission {
+        max_robots: 2,
+        ..super::Admission::default()
+    });
+    for r in ["a-1", "b-1", "c-1"] {
+        bounded.set_online(r, true);
+    }
+    assert!(bounded
+        .apply("a-1", &sample("a-1", 0, 0.0), now(), false, AGENT)
+        .is_ok());
+    assert!(bounded
+        .apply("b-1", &sample("b-1", 0, 0.0), now(), false, AGENT)
+        .is_ok());
+    let r = bounded.apply("c-1", &sample("c-1", 0, 0.0), now(), false, AGENT);
+    assert!(
+        matches!(r, Err(super::Rejection::RobotLimit { max: 2, .. })),
+        "{r:?}"
+    );
+    assert_eq!(bounded.summary().robots, 2);
+    assert_eq!(bounded.summary().admission.max_robots, 2);
+}
+
+#[test]
+fn another_session_cannot_feed_a_bound_robot_until_its_agent_is_gone_and_it_is_announced_again() {
+    let m = strict();
+    m.set_online("j-1", true);
+    let t0 = now();
+    assert!(m
+        .apply("j-1", &sample("j-1", 0, 0.1), t0, false, AGENT)
+        .is_ok());
+    let r = m.apply("j-1", &sample("j-1", 1, 0.5), t0 + 1_000, false, INTRUDER);
+    assert!(
+        matches!(r, Err(super::Rejection::ForeignSource { .. })),
+        "{r:?}"
+    );
+    let s = m.state("j-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert!(
+        (s.joints.position[0] - 0.1).abs() < 1e-12,
+        "the forged reading is not mirrored"
+    );
+    // Quiet for long enough, but not announced again: still refused.
+    let later = t0 + 3 * super::admission::REBIND_QUIET_NS;
+    let r = m.apply("j-1", &sample("j-1", 2, 0.5), later, false, INTRUDER);
+    assert!(
+        matches!(r, Err(super::Rejection::ForeignSource { .. })),
+        "{r:?}"
+    );
+    // The agent restarted: its token went and came back; its new session takes over.
+    m.set_online("j-1", false);
+    m.set_online("j-1", true);
+    let restarted = Some(0x5e55);
+    let at = now() + 3 * super::admission::REBIND_QUIET_NS;
+    assert!(m
+        .apply("j-1", &sample("j-1", 0, 0.2), at, false, restarted)
+        .is_ok());
+    let r = m.apply("j-1", &sample("j-1", 1, 0.3), at + 1, false, AGENT);
+    assert!(
+        matches!(r, Err(super::Rejection::ForeignSource { .. })),
+        "{r:?}"
+    );
+}
+
+#[test]
+fn impossible_readings_are_refused_and_a_robot_that_keeps_sending_them_has_a_sensor_fault() {
+    let m = strict();
+    m.set_online("j-1", true);
+    assert!(m
+        .apply("j-1", &sample("j-1", 0, 0.1), now(), false, AGENT)
+        .is_ok());
+    let after = m.admission().sensor_fault_after;
+    for (i, q) in [100.0, 1e308, -7.0]
+        .iter()
+        .cycle()
+        .take(after as usize)
+        .enumerate()
+    {
+        let r = m.apply("j-1", &sample("j-1", 1 + i as u64, *q), now(), false, AGENT);
+        assert!(
+            matches!(r, Err(super::Rejection::Implausible { .. })),
+            "{r:?}"
+        );
+        let faulted = m.state("j-1").and_then(|s| s.sensor_fault).is_some();
+        assert_eq!(faulted, i as u64 + 1 >= after, "after {} readings", i + 1);
+    }
+    let s = m.state("j-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert!(
+        (s.joints.position[0] - 0.1).abs() < 1e-12,
+        "the last plausible state stays"
+    );
+    assert_eq!(s.counters.implausible, after);
+    assert_eq!(m.summary().admission.sensor_faults, 1);
+    let events = m.take_sensor_events();
+    assert_eq!(events.len(), 1);
+    assert_eq!(events[0].robot, "j-1");
+    assert!(events[0]
+        .fault
+        .as_ref()
+        .is_some_and(|f| f.stream == "joints"));
+    // A plausible reading clears it.
+    assert!(m
+        .apply("j-1", &sample("j-1", 20, 0.2), now(), false, AGENT)
+        .is_ok());
+    assert!(m.state("j-1").is_some_and(|s| s.sensor_fault.is_none()));
+    let events = m.take_sensor_events();
+    assert_eq!(events.len(), 1);
+    assert!(events[0].fault.is_none());
+}
+
+#[test]
+fn a_seq_jump_beyond_the_window_restarts_the_sequence_instead_of_counting_it_lost() {
+    let m = strict();
+    m.set_online("j-1", true);
+    let t = now();
+    for (i, seq) in [0, 1, u64::MAX / 2 + 1, u64::MAX / 2 + 2, 5, 8]
+        .into_iter()
+        .enumerate()
+    {
+        let r = m.apply("j-1", &sample("j-1", seq, 0.0), t + i as u64, false, AGENT);
+        assert!(r.is_ok(), "{r:?}");
+    }
+    let s = m.state("j-1").unwrap_or_else(|| unreachable!("mirrored"));
+    // 2^63 is a restart, so is the way back to 5; only 6 and 7 are lost.
+    assert_eq!(s.counters.lost, 2);
+    assert_eq!(s.counters.seq_resets, 2);
+    assert_eq!(m.summary().lost, 2);
+    assert_eq!(m.summary().admission.seq_resets, 2);
+    let seqs = s
+        .counters
+        .joints_seq
+        .unwrap_or_else(|| unreachable!("joints"));
+    assert_eq!(
+        (seqs.first, seqs.last),
+        (5, 8),
+        "the range restarts with the sequence"
+    );
+    // The window grows with the time since the stream's last sample: 10 s at 50 Hz is loss.
+    let later = t + 10_000_000_000;
+    assert!(m
+        .apply("j-1", &sample("j-1", 508, 0.0), later, false, AGENT)
+        .is_ok());
+    let s = m.state("j-1").unwrap_or_else(|| unreachable!("mirrored"));
+    assert_eq!((s.counters.lost, s.counters.seq_resets), (2 + 499, 2));
+}
+
+#[test]
+fn a_stamp_from_the_future_is_refused_and_a_stale_one_stays_out_of_the_latency() {
+    let m = strict();
+    m.set_online("j-1", true);
+    let t = now();
+    let r = m.apply(
+        "j-1",
+        &joints_stamped("j-1", 0, 0.0, 1 << 63),
+        t,
+        false,
+        AGENT,
+    );
+    assert!(
+        matches!(r, Err(super::Rejection::FutureStamp { .. })),
+        "{r:?}"
+    );
+    let r = m.apply(
+        "j-1",
+        &joints_stamped("j-1", 1, 0.0, t - 60_000_000_000),
+        t,
+        false,
+        AGENT,
+    );
+    assert!(r.is_ok(), "{r:?}");
+    let sum = m.summary();
+    assert_eq!(
+        sum.latency.count, 0,
+        "a minute-old stamp is no latency figure"
+    );
+    assert_eq!(sum.admission.stale_stamps, 1);
+    assert_eq!(sum.rejected.get("future_stamp"), Some(&1));
+}
+
+#[test]
+fn robots_gone_longer_than_the_eviction_time_are_forgotten() {
+    let m = Mirror::with_admission(super::Admission {
+        evict_after: Some(std::time::Duration::from_secs(60)),
+        ..super::Admission::default()
+    });
+    for r in ["a-1", "b-1"] {
+        m.set_online(r, true);
+        assert!(m.apply(r, &sample(r, 0, 0.0), now(), false, AGENT).is_ok());
+    }
+    m.set_online("b-1", false);
+    assert!(m.evict_gone(now() + 59_000_000_000).is_empty());
+    assert_eq!(m.evict_gone(now() + 61_000_000_000), vec!["b-1".to_owned()]);
+    assert_eq!(m.robot_ids(), vec!["a-1".to_owned()]);
+    assert_eq!(m.summary().admission.evicted, 1);
+    // Gone, its telemetry no longer creates it without a new announcement.
+    let r = m.apply("b-1", &sample("b-1", 1, 0.0), now(), false, AGENT);
+    assert!(matches!(r, Err(super::Rejection::Unannounced(_))), "{r:?}");
 }

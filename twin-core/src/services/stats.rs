@@ -76,6 +76,7 @@ pub fn answer(
         keys_undeclared: intake.keys_undeclared(),
         ros2: ros2.iter().map(|(n, s)| s.snapshot(n)).collect(),
         learned: learned.stats.counts(),
+        admission: s.admission,
     };
     encode_reply(&keys::twin_stats(instance), &doc)
 }

@@ -246,6 +246,18 @@ async fn sink_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<Lat
     Ok(get_one::<LatencySummary>(session, &sel, Duration::from_secs(5)).await?)
 }
 
+/// The liveliness token of an emulated robot (`fleet/<robot>/alive`).
+async fn announce(
+    session: &zenoh::Session,
+    robot: &str,
+) -> anyhow::Result<zenoh::liveliness::LivelinessToken> {
+    session
+        .liveliness()
+        .declare_token(keys::alive(robot))
+        .await
+        .map_err(|e| anyhow::anyhow!("declare liveliness token of {robot}: {e}"))
+}
+
 struct Run {
     robots: usize,
     rate_hz: f64,
@@ -265,6 +277,11 @@ async fn throughput_run(
 ) -> anyhow::Result<Run> {
     let mut pubs = Vec::with_capacity(robots);
     let ids: Vec<String> = (0..robots).map(|i| format!("bench-{tag}-{i}")).collect();
+    // The twin mirrors only announced robots: each emulated one has its token, as an agent's.
+    let mut tokens = Vec::with_capacity(robots);
+    for id in &ids {
+        tokens.push(announce(session, id).await?);
+    }
     for id in &ids {
         pubs.push(
             TypedPublisher::<JointState>::declare(
@@ -427,6 +444,7 @@ async fn latency_phase(
         "latency: {} samples/s on each path for {} s ...",
         args.latency_rate_hz, args.latency_secs
     );
+    let _token = announce(&session, "bench-latency").await?;
     let mirror_pub = session
         .declare_publisher(keys::telemetry("bench-latency", Stream::Joints))
         .encoding(Encoding::APPLICATION_JSON)
