@@ -10,6 +10,10 @@
 //!   paths again (they are sent once per robot, and when they change, otherwise: like once
 //!   per recording file).
 //! * Off by default; `twin-core` binds it to loopback unless an address says otherwise.
+//! * The SDK's server listens on an ephemeral loopback port; the address asked for is a
+//!   [`crate::limits::Front`] that caps and times out the clients and relays them to it
+//!   (their messages at most [`crate::limits::ListenerLimits::max_client_message`] bytes,
+//!   answered with a close frame, 1009 and its reason, otherwise).
 
 use std::collections::HashMap;
 use std::net::SocketAddr;
@@ -58,6 +62,8 @@ impl Queue {
 pub struct FoxgloveLive {
     queue: Arc<Queue>,
     server: parking_lot::Mutex<Option<foxglove::WebSocketServerHandle>>,
+    /// The front's task (the relayed connections with it).
+    relay: tokio::task::JoinHandle<()>,
     port: u16,
     _subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
 }
@@ -151,17 +157,31 @@ impl FoxgloveLive {
     /// # Errors
     /// [`TwinError::Config`] when the server cannot bind; Zenoh errors of the subscribers.
     pub async fn start(session: &Session, addr: SocketAddr) -> Result<Arc<Self>, TwinError> {
+        let err = |e: String| TwinError::Config(format!("--foxglove {addr}: {e}"));
+        // The SDK's server listens on loopback only, behind the front that caps, times out and
+        // relays the clients (crate::limits): the SDK has no caps or timeouts of its own.
+        let front = crate::limits::Front::bind("Foxglove", addr, 3)
+            .await
+            .map_err(|e| err(e.to_string()))?;
+        let public = front.local_addr().map_err(|e| err(e.to_string()))?;
         let ctx = foxglove::Context::new();
         let resend = Arc::new(AtomicBool::new(false));
         let server = foxglove::WebSocketServer::new()
             .name("twinmesh twin-core")
             .context(&ctx)
-            .bind(addr.ip().to_string(), addr.port())
+            .bind("127.0.0.1", 0)
             .listener(Arc::new(Resend(Arc::clone(&resend))))
             .start()
             .await
-            .map_err(|e| TwinError::Config(format!("--foxglove {addr}: {e}")))?;
-        let port = server.port();
+            .map_err(|e| err(e.to_string()))?;
+        let backend = SocketAddr::from(([127, 0, 0, 1], server.port()));
+        let relay = tokio::spawn(crate::limits::relay::serve(
+            front,
+            backend,
+            crate::limits::relay::Carried::WebSocket,
+            "Foxglove",
+        ));
+        let port = public.port();
         let (tx, rx) = std::sync::mpsc::sync_channel(QUEUE);
         std::thread::Builder::new()
             .name("foxglove-live".into())
@@ -193,10 +213,14 @@ impl FoxgloveLive {
         let live = Arc::new(Self {
             queue,
             server: parking_lot::Mutex::new(Some(server)),
+            relay,
             port,
             _subscribers: subscribers,
         });
-        tracing::info!("Foxglove WebSocket server on ws://{}:{port}", addr.ip());
+        tracing::info!(
+            "Foxglove WebSocket server on ws://{}:{port} (relayed to the SDK's server on {backend})",
+            addr.ip()
+        );
         Ok(live)
     }
 
@@ -219,6 +243,7 @@ impl FoxgloveLive {
 
     /// Stops the server: its listener closes, its clients are disconnected.
     pub fn stop(&self) {
+        self.relay.abort();
         if let Some(s) = self.server.lock().take() {
             // Dropping the shutdown handle aborts the client tasks at once.
             drop(s.stop());

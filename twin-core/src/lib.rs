@@ -12,6 +12,8 @@
 //!   storage for the robot's next owner;
 //! * [`shard`]: the sharded twin (`--shard`): which robots this instance owns;
 //! * [`hmi`]: the web page (`--http`): 3D view, charts, alarms and controls;
+//! * [`limits`]: what the listeners (HMI, Foxglove, OPC UA) defend: caps, timeouts, the
+//!   open-file budget, log lines limited;
 //! * [`node`]: the Zenoh wiring; [`run`] is what the `twin-core` binary calls.
 
 pub mod alarms;
@@ -23,6 +25,7 @@ pub mod hmi;
 pub mod housekeeping;
 pub mod intake;
 pub mod learned;
+pub mod limits;
 pub mod mirror;
 pub mod node;
 pub mod opcua_robotics;

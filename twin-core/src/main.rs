@@ -3,8 +3,13 @@
 use anyhow::Context;
 use clap::Parser;
 use meshlink::ZenohArgs;
+use twin_core::limits::ListenerLimits;
 use twin_core::safety::SafetyConfig;
 use twin_core::TwinConfig;
+
+/// `meshlink::init_tracing`'s filter: `RustDDS` warns of every reader it has no locator for yet
+/// during discovery, and ros2-client of every topic it creates.
+const LOG_FILTER: &str = "info,zenoh=warn,zenoh_transport=warn,rustdds=error,ros2_client=error";
 
 /// Mirror every robot's telemetry and serve `twin/<robot>/state` over Zenoh.
 #[derive(Debug, Parser)]
@@ -79,7 +84,54 @@ struct Cli {
     #[command(flatten)]
     opcua: OpcuaArgs,
     #[command(flatten)]
+    listeners: ListenerArgs,
+    #[command(flatten)]
     zenoh: ZenohArgs,
+}
+
+/// The caps and timeouts of the listeners (`--http`, `--foxglove`, `--opcua`: each has its
+/// own caps).
+#[derive(Debug, clap::Args)]
+struct ListenerArgs {
+    /// The time a client has for its request head, WebSocket upgrade, TLS handshake or OPC
+    /// UA `Hello`, s.
+    #[arg(long = "listener-header-timeout-s",
+          default_value_t = ListenerLimits::default().header_timeout.as_secs(),
+          value_parser = clap::value_parser!(u64).range(1..))]
+    header_timeout_s: u64,
+    /// Close a listener's connection that moves no byte either way this long, s (a Foxglove
+    /// client is pinged after half of it; the HMI's requests may take longer).
+    #[arg(long = "listener-idle-timeout-s",
+          default_value_t = ListenerLimits::default().idle_timeout.as_secs(),
+          value_parser = clap::value_parser!(u64).range(2..))]
+    idle_timeout_s: u64,
+    /// Connections of one client address to one listener at most (more are closed at once).
+    #[arg(long = "listener-max-per-address",
+          default_value_t = ListenerLimits::default().max_per_address)]
+    max_per_address: usize,
+    /// Connections of one listener at most (more are closed at once).
+    #[arg(long = "listener-max-connections",
+          default_value_t = ListenerLimits::default().max_connections)]
+    max_connections: usize,
+    /// Open files the listeners' connections leave to Zenoh (an e-stop session can always be
+    /// opened), the recorder and the rest; at most a quarter of the limit, which twin-core
+    /// raises to the hard limit at start.
+    #[arg(long = "listener-fd-reserve",
+          default_value_t = ListenerLimits::default().fd_reserve)]
+    fd_reserve: usize,
+}
+
+impl ListenerArgs {
+    fn limits(&self) -> ListenerLimits {
+        ListenerLimits {
+            header_timeout: std::time::Duration::from_secs(self.header_timeout_s),
+            idle_timeout: std::time::Duration::from_secs(self.idle_timeout_s),
+            max_per_address: self.max_per_address,
+            max_connections: self.max_connections,
+            fd_reserve: self.fd_reserve,
+            ..ListenerLimits::default()
+        }
+    }
 }
 
 /// Which robots and readings the mirror takes.
@@ -205,9 +257,12 @@ struct Ros2Args {
 }
 
 fn main() -> anyhow::Result<()> {
-    meshlink::init_tracing();
+    // The listeners' libraries' lines limited per call site (a client can cause them).
+    twin_core::limits::init_tracing(LOG_FILTER);
     meshlink::markdown_help::<Cli>();
     let cli = Cli::parse();
+    // The open-file limit raised, the listeners' budget made and logged.
+    twin_core::limits::configure(cli.listeners.limits());
     let http_users = match (
         &cli.http_users,
         std::env::var(twin_core::hmi::auth::TOKEN_ENV),

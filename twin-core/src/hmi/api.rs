@@ -111,13 +111,18 @@ pub fn router(shared: Arc<Shared>) -> Router {
         .route("/api/kinds/{kind}/model", get(model))
         .route("/meshes/{*path}", get(mesh))
         .route("/ws", get(super::live::upgrade))
+        // The body is read once the request is admitted (no token, no memory).
+        .route_layer(axum::middleware::from_fn(super::serve::buffered))
         .route_layer(axum::middleware::from_fn_with_state(
             Arc::clone(&shared),
             super::session::gate,
         ));
     Router::new()
         .merge(protected)
-        .route("/api/login", post(super::session::login))
+        .route(
+            "/api/login",
+            post(super::session::login).layer(axum::middleware::from_fn(super::serve::buffered)),
+        )
         .route("/api/logout", post(super::session::logout))
         .fallback(get(asset))
         .with_state(shared)
@@ -346,18 +351,20 @@ async fn history(
     Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
 }
 
-/// A request document from the page's JSON (the schema and version are added here).
+/// A request document from the page's JSON (its `schema` and `version` may be left out);
+/// unknown fields are refused.
 fn request<T: Document + for<'de> Deserialize<'de>>(body: &Bytes) -> ApiResult<T> {
-    let doc: T = serde_json::from_slice(body).map_err(|e| {
-        ApiError::new(
-            StatusCode::BAD_REQUEST,
-            ErrorCode::BadRequest,
-            e.to_string(),
-        )
-    })?;
+    let doc: T = body_as(body, &["schema", "version"])?;
     doc.validate()
         .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::BadRequest, e))?;
     Ok(doc)
+}
+
+/// A request body as `T` (unknown fields refused, but for the top-level ones `allowed`): a 400
+/// `bad_request` otherwise.
+fn body_as<T: serde::de::DeserializeOwned>(body: &[u8], allowed: &[&str]) -> ApiResult<T> {
+    super::serve::strict(body, allowed)
+        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::BadRequest, e))
 }
 
 /// Refuses commands to robots the twin does not mirror live.
@@ -480,13 +487,7 @@ async fn estop(
             reason: None,
         }
     } else {
-        serde_json::from_slice(&body).map_err(|e| {
-            ApiError::new(
-                StatusCode::BAD_REQUEST,
-                ErrorCode::BadRequest,
-                e.to_string(),
-            )
-        })?
+        body_as(&body, &[])?
     };
     let doc = EStop {
         header: CommandHeader::now(&op.issuer(&s)),
@@ -561,7 +562,7 @@ async fn mode(
     body: Bytes,
 ) -> ApiResult<Json<Sent>> {
     commandable(&s, &robot)?;
-    let b: ModeBody = serde_json::from_slice(&body).map_err(|e| {
+    let b: ModeBody = super::serve::strict(&body, &[]).map_err(|e| {
         ApiError::new(
             StatusCode::BAD_REQUEST,
             ErrorCode::BadRequest,
@@ -602,13 +603,7 @@ async fn twist(
             ),
         ));
     }
-    let b: TwistBody = serde_json::from_slice(&body).map_err(|e| {
-        ApiError::new(
-            StatusCode::BAD_REQUEST,
-            ErrorCode::BadRequest,
-            e.to_string(),
-        )
-    })?;
+    let b: TwistBody = body_as(&body, &[])?;
     if !(b.linear.is_finite() && b.angular.is_finite()) {
         return Err(ApiError::new(
             StatusCode::BAD_REQUEST,
@@ -650,13 +645,7 @@ async fn gripper(
             format!("`{robot}` ({}) has no gripper", st.kind),
         ));
     }
-    let b: GripperBody = serde_json::from_slice(&body).map_err(|e| {
-        ApiError::new(
-            StatusCode::BAD_REQUEST,
-            ErrorCode::BadRequest,
-            e.to_string(),
-        )
-    })?;
+    let b: GripperBody = body_as(&body, &[])?;
     let doc = GripperCommand {
         header: CommandHeader::now(&op.issuer(&s)),
         opening_pct: b.opening_pct,

@@ -8,8 +8,10 @@
 //! `POST /api/login {"token": ..}` sets (`HttpOnly`, `SameSite=Strict`; for the page). The page
 //! itself (HTML, scripts) is served to anyone: it holds no data. Tokens are compared in
 //! constant time (their SHA-256 digests); a client address with [`MAX_FAILURES`] wrong tokens
-//! within [`FAILURE_WINDOW`] is refused (429) until the window has passed. Without
-//! operators the HMI is open, which twin-core allows only on a loopback address.
+//! within [`FAILURE_WINDOW`] has its further wrong tokens (and requests without any) refused
+//! with 429 until the window has passed, while a valid token or session still passes (the
+//! e-stop is never locked out by someone else's guesses). Without operators the HMI is open,
+//! which twin-core allows only on a loopback address.
 //!
 //! Commands sent through the HMI carry the operator in their issuer
 //! (`twin-core/<instance>/hmi/<user>`, recorded with the command), and every control request
@@ -281,12 +283,16 @@ impl Gate {
         let Some(users) = &self.users else {
             return Ok("local".into());
         };
-        if let Some(wait) = self.throttled(from) {
-            return Err(Refusal::TooMany(wait));
-        }
+        // A valid credential always passes, from a throttled address too: the e-stop routes
+        // answer an operator whatever others tried from the same address (a NAT, a shared
+        // console). Tokens of `MIN_TOKEN_LEN` characters or more are what resists guessing;
+        // the limit keeps wrong ones from being answered as anything but 429.
         if let Some(token) = bearer {
             if let Some(user) = users.check(token) {
                 return Ok(user.to_owned());
+            }
+            if let Some(wait) = self.throttled(from) {
+                return Err(Refusal::TooMany(wait));
             }
             // Only a wrong token counts against the address (guessing); a missing or expired
             // session (a page opened before a restart) is just refused.
@@ -303,7 +309,10 @@ impl Gate {
                 sessions.remove(id);
             }
         }
-        Err(Refusal::Unauthorized)
+        match self.throttled(from) {
+            Some(wait) => Err(Refusal::TooMany(wait)),
+            None => Err(Refusal::Unauthorized),
+        }
     }
 
     /// Logs an operator in with `token`: the new session's id and the operator.
@@ -387,7 +396,7 @@ mod tests {
     }
 
     #[test]
-    fn the_gate_admits_tokens_and_sessions_and_throttles_failures() {
+    fn the_gate_throttles_wrong_tokens_but_always_admits_valid_ones() {
         let g = Gate::new(Some(
             Users::single("0123456789abcdef").unwrap_or_else(|e| panic!("{e}")),
         ));
@@ -403,8 +412,12 @@ mod tests {
         assert_eq!(g.admit(A, None, Some(&id)), Ok("operator".into()));
         g.logout(&id);
         assert_eq!(g.admit(A, None, Some(&id)), Err(Refusal::Unauthorized));
-        // Five wrong tokens (no credential, or an ended session, do not count): then even the
-        // right one is refused from that address, not from another.
+        let (live, _) = g
+            .login(A, "0123456789abcdef")
+            .unwrap_or_else(|e| panic!("{e:?}"));
+        // Five wrong tokens (no credential, or an ended session, do not count): then wrong
+        // tokens and requests without one get 429 from that address, not from another; the
+        // right token and a live session still pass.
         for _ in 0..5 {
             assert_eq!(
                 g.admit(A, Some("wrong-token-0000"), None),
@@ -412,12 +425,19 @@ mod tests {
             );
         }
         assert!(matches!(
-            g.admit(A, Some("0123456789abcdef"), None),
+            g.admit(A, Some("wrong-token-0000"), None),
             Err(Refusal::TooMany(_))
         ));
+        assert!(matches!(g.admit(A, None, None), Err(Refusal::TooMany(_))));
         assert_eq!(
-            g.admit(B, Some("0123456789abcdef"), None),
+            g.admit(A, Some("0123456789abcdef"), None),
             Ok("operator".into())
+        );
+        assert_eq!(g.admit(A, None, Some(&live)), Ok("operator".into()));
+        assert!(g.login(A, "0123456789abcdef").is_ok());
+        assert_eq!(
+            g.admit(B, Some("wrong-token-0000"), None),
+            Err(Refusal::Unauthorized)
         );
         // An open gate names the caller `local`.
         assert_eq!(Gate::new(None).admit(A, None, None), Ok("local".into()));

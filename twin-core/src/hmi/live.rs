@@ -25,8 +25,24 @@ pub const FLEET_ROWS: usize = 300;
 /// Robots posed in the 3D view at most.
 pub const WATCH_MAX: usize = 64;
 
-pub async fn upgrade(ws: WebSocketUpgrade, State(s): State<Arc<Shared>>) -> Response {
-    ws.on_upgrade(move |socket| serve(socket, s))
+/// The largest message the page sends (a subscription), bytes.
+pub const MAX_MESSAGE: usize = 64 << 10;
+
+pub async fn upgrade(
+    ws: WebSocketUpgrade,
+    State(s): State<Arc<Shared>>,
+    idle: Option<axum::Extension<crate::limits::IdleSwitch>>,
+) -> Response {
+    ws.max_message_size(MAX_MESSAGE)
+        .max_frame_size(MAX_MESSAGE)
+        .on_upgrade(move |socket| {
+            // A WebSocket is idle when no byte moves either way (the stream sends ten times a
+            // second to a page that reads it).
+            if let Some(axum::Extension(idle)) = idle {
+                idle.arm();
+            }
+            serve(socket, s)
+        })
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -112,7 +128,7 @@ async fn serve(mut socket: WebSocket, s: Arc<Shared>) {
     loop {
         tokio::select! {
             msg = socket.recv() => match msg {
-                Some(Ok(Message::Text(t))) => match serde_json::from_str::<Subscription>(&t) {
+                Some(Ok(Message::Text(t))) => match super::serve::strict::<Subscription>(t.as_bytes(), &[]) {
                     Ok(mut x) => {
                         x.watch.truncate(WATCH_MAX);
                         fleet_due |= x.filter != sub.filter;

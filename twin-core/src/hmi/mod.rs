@@ -9,13 +9,14 @@
 //! (e-stop at `RealTime` priority, express). Their errors go back to the page as
 //! `{"code": .., "message": ..}` with an HTTP status. With operators configured
 //! (`--http-users`, `TWINMESH_HTTP_TOKEN`) every route but the page's files asks for one
-//! ([`auth`]).
+//! ([`auth`]). The connections are capped and timed out ([`crate::limits`]): `serve`.
 
 mod api;
 pub mod assets;
 pub mod auth;
 pub mod geometry;
 mod live;
+mod serve;
 mod session;
 #[cfg(test)]
 mod tests;
@@ -205,32 +206,15 @@ pub async fn start(
             })?,
     );
 
-    let listener = tokio::net::TcpListener::bind(addr)
+    // One open file per connection (the relayed listeners count three).
+    let front = crate::limits::Front::bind("web HMI", addr, 1)
         .await
         .map_err(|e| TwinError::Config(format!("--http {addr}: cannot listen: {e}")))?;
-    let addr = listener
+    let addr = front
         .local_addr()
         .map_err(|e| TwinError::Config(format!("--http {addr}: {e}")))?;
-    let app = api::router(shared).into_make_service_with_connect_info::<SocketAddr>();
-    let task = match tls {
-        None => tokio::spawn(async move {
-            if let Err(e) = axum::serve(listener, app).await {
-                tracing::error!("web HMI server failed: {e}");
-            }
-        }),
-        Some(config) => {
-            use axum::serve::ListenerExt;
-            // `tap_io` gives the connections their peer address (the gate's failure limits).
-            let listener = tls::TlsListener::new(listener, config)
-                .map_err(|e| TwinError::Config(format!("--http {addr}: {e}")))?
-                .tap_io(|_| {});
-            tokio::spawn(async move {
-                if let Err(e) = axum::serve(listener, app).await {
-                    tracing::error!("web HMI server failed: {e}");
-                }
-            })
-        }
-    };
+    let app = api::router(shared);
+    let task = tokio::spawn(serve::serve(front, app, tls));
     let scheme = if secure { "https" } else { "http" };
     tracing::info!("web HMI at {scheme}://{addr}/");
     Ok(Hmi {

@@ -100,7 +100,8 @@ struct LoginBody {
 /// `POST /api/login {"token": ..}`: a session cookie for the operator of the token.
 pub(super) async fn login(State(s): State<Arc<Shared>>, req: axum::extract::Request) -> Response {
     let ip = client_ip(&req);
-    let body = match axum::body::to_bytes(req.into_body(), 64 * 1024).await {
+    // The body was read by `serve::buffered` (at most `LOGIN_BODY_LIMIT`, 413 otherwise).
+    let body = match axum::body::to_bytes(req.into_body(), super::serve::LOGIN_BODY_LIMIT).await {
         Ok(b) => b,
         Err(e) => {
             return ApiError::new(
@@ -111,13 +112,16 @@ pub(super) async fn login(State(s): State<Arc<Shared>>, req: axum::extract::Requ
             .into_response()
         }
     };
-    let Ok(b) = serde_json::from_slice::<LoginBody>(&body) else {
-        return ApiError::new(
-            StatusCode::BAD_REQUEST,
-            ErrorCode::BadRequest,
-            "expected {\"token\": \"...\"}",
-        )
-        .into_response();
+    let b = match super::serve::strict::<LoginBody>(&body, &[]) {
+        Ok(b) => b,
+        Err(e) => {
+            return ApiError::new(
+                StatusCode::BAD_REQUEST,
+                ErrorCode::BadRequest,
+                format!("{e} (expected {{\"token\": \"...\"}})"),
+            )
+            .into_response()
+        }
     };
     if !s.gate.enabled() {
         return Json(serde_json::json!({"user": "local", "auth": false})).into_response();

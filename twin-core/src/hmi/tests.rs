@@ -203,6 +203,49 @@ async fn bad_requests_get_their_status_and_code() {
     );
 }
 
+#[tokio::test]
+async fn unknown_fields_and_bodies_over_the_limit_get_json_errors() {
+    let s = shared().await;
+    // Unknown fields are refused by name, nested ones by their path.
+    for (path, body, field) in [
+        (
+            "/api/robots/c-1/estop",
+            r#"{"engage":true,"urgent":1}"#,
+            "`urgent`",
+        ),
+        (
+            "/api/robots/c-1/plan",
+            r#"{"goal":{"joints":[0],"jointz":[1]}}"#,
+            "`goal.jointz`",
+        ),
+        ("/api/login", r#"{"token":"x","user":"y"}"#, "`user`"),
+    ] {
+        let (st, doc) = call(&s, "POST", path, body).await;
+        assert_eq!(
+            (st, doc["code"].as_str()),
+            (StatusCode::BAD_REQUEST, Some("bad_request")),
+            "{path}: {doc}"
+        );
+        assert!(
+            doc["message"].as_str().is_some_and(|m| m.contains(field)),
+            "{path}: {doc}"
+        );
+    }
+    // Bodies over the limits get the JSON error document, the login's too.
+    for (path, limit) in [
+        ("/api/robots/c-1/plan", super::serve::BODY_LIMIT),
+        ("/api/login", super::serve::LOGIN_BODY_LIMIT),
+    ] {
+        let big = format!(r#"{{"token":"{}"}}"#, "x".repeat(limit));
+        let (st, doc) = call(&s, "POST", path, &big).await;
+        assert_eq!(
+            (st, doc["code"].as_str()),
+            (StatusCode::PAYLOAD_TOO_LARGE, Some("too_large")),
+            "{path}: {doc}"
+        );
+    }
+}
+
 /// `POST /api/login` with `token`: status, `Set-Cookie` and body.
 async fn login(s: &Arc<Shared>, token: &str) -> (StatusCode, Option<String>, serde_json::Value) {
     let body = serde_json::json!({ "token": token }).to_string();
@@ -343,11 +386,25 @@ async fn with_operators_nothing_moves_without_a_token_and_commands_name_their_op
     assert_eq!(st, StatusCode::NO_CONTENT);
     let (st, _, _) = call_with(&s, "GET", "/api/robots", "", &[("cookie", &session)]).await;
     assert_eq!(st, StatusCode::UNAUTHORIZED);
-    // Failed attempts are limited per address: after five, even the right token waits.
+    // Failed attempts are limited per address: after five, wrong tokens get 429, while the
+    // right one still logs in and still e-stops.
     for _ in 0..5 {
         let _ = login(&s, "wrong-token-0000").await;
     }
-    let (st, _, doc) = login(&s, "0123456789abcdef").await;
+    let (st, _, doc) = login(&s, "wrong-token-0000").await;
     assert_eq!(st, StatusCode::TOO_MANY_REQUESTS, "{doc}");
     assert_eq!(doc["code"], "too_many_attempts");
+    let (st, _, doc) = login(&s, "0123456789abcdef").await;
+    assert_eq!(st, StatusCode::OK, "{doc}");
+    let (st, _, doc) = call_with(
+        &s,
+        "POST",
+        "/api/robots/c-1/estop",
+        "{}",
+        &[("authorization", "Bearer fedcba9876543210")],
+    )
+    .await;
+    assert_eq!(st, StatusCode::OK, "{doc}");
+    let (_, e) = next_estop(&mut rx).await;
+    assert_eq!(e.header.issuer, "twin-core/test/hmi/bob");
 }

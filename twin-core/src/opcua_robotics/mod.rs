@@ -27,6 +27,39 @@ const DI: &str = include_str!("../../opcua/nodesets/Opc.Ua.Di.NodeSet2.xml");
 const IA: &str = include_str!("../../opcua/nodesets/Opc.Ua.IA.NodeSet2.xml");
 const ROBOTICS: &str = include_str!("../../opcua/nodesets/Opc.Ua.Robotics.NodeSet2.xml");
 
+/// `xml` with the white space inside its `<ByteString>` values removed: the vendored DI file
+/// breaks its base64 type dictionaries into lines, which async-opcua's loader does not decode
+/// (it warned once per value, with every line of it, and loaded them empty).
+#[must_use]
+pub fn joined_byte_strings(xml: &str) -> std::borrow::Cow<'_, str> {
+    const OPEN: &str = "<ByteString";
+    const CLOSE: &str = "</ByteString>";
+    if !xml.contains(OPEN) {
+        return std::borrow::Cow::Borrowed(xml);
+    }
+    let mut out = String::with_capacity(xml.len());
+    let mut rest = xml;
+    while let Some(at) = rest.find(OPEN) {
+        let Some(tag_end) = rest[at..].find('>').map(|i| at + i + 1) else {
+            break;
+        };
+        out.push_str(&rest[..tag_end]);
+        if rest[at..tag_end].ends_with("/>") {
+            rest = &rest[tag_end..];
+            continue;
+        }
+        let Some(close) = rest[tag_end..].find(CLOSE).map(|i| tag_end + i) else {
+            rest = &rest[tag_end..];
+            break;
+        };
+        out.extend(rest[tag_end..close].chars().filter(|c| !c.is_whitespace()));
+        out.push_str(CLOSE);
+        rest = &rest[close + CLOSE.len()..];
+    }
+    out.push_str(rest);
+    std::borrow::Cow::Owned(out)
+}
+
 /// The importers of DI, IA and Robotics, in dependency order.
 ///
 /// # Errors
@@ -35,7 +68,7 @@ pub fn imports() -> Result<Vec<Box<dyn NodeSetImport>>, String> {
     [("DI", DI), ("IA", IA), ("Robotics", ROBOTICS)]
         .into_iter()
         .map(|(name, xml)| {
-            NodeSet2Import::new_str("en", xml, Vec::new())
+            NodeSet2Import::new_str("en", &joined_byte_strings(xml), Vec::new())
                 .map(|i| Box::new(i) as Box<dyn NodeSetImport>)
                 .map_err(|e| format!("the {name} NodeSet2 file: {e}"))
         })
@@ -84,6 +117,29 @@ mod tests {
         "EmergencyStopFunctionType",
         "ProtectiveStopFunctionType",
     ];
+
+    #[test]
+    fn the_type_dictionaries_base64_is_joined_and_decodes() {
+        let joined = joined_byte_strings(DI);
+        let mut values = 0;
+        for part in joined.split("<ByteString").skip(1) {
+            let value = part
+                .split_once('>')
+                .and_then(|(_, v)| v.split_once("</ByteString>"))
+                .map(|(v, _)| v)
+                .unwrap();
+            assert!(!value.chars().any(char::is_whitespace));
+            assert!(opcua::types::ByteString::from_base64(value).is_some());
+            values += 1;
+        }
+        assert_eq!(values, 2);
+        // Elsewhere the text is unchanged.
+        assert_eq!(joined_byte_strings("<a>b c</a>"), "<a>b c</a>");
+        assert_eq!(
+            joined_byte_strings("<ByteString/><x> y</x><ByteString a=\"1\">QU\n Jj</ByteString>"),
+            "<ByteString/><x> y</x><ByteString a=\"1\">QUJj</ByteString>"
+        );
+    }
 
     #[tokio::test(flavor = "multi_thread")]
     async fn the_robotics_types_load_from_the_nodesets_and_are_found_by_name() {

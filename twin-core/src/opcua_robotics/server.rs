@@ -8,6 +8,11 @@
 //! * Users: `--opcua-users`, the web HMI's file format (`<user> <password>`, passwords of 16
 //!   characters or more, compared as digests in constant time); anonymous sessions only with
 //!   `--opcua-anonymous`.
+//! * Connections: async-opcua listens on an ephemeral loopback port behind a
+//!   [`crate::limits::Front`] on the address asked for (caps, idle timeout, the accept loop's
+//!   back-off); its `Hello` timeout is the listeners' header timeout. Past [`MAX_FAILURES`]
+//!   wrong passwords of one user name in [`FAILURE_WINDOW`] each further one is answered late
+//!   (from [`FAILURE_DELAY`], doubling, to [`MAX_FAILURE_DELAY`]).
 //! * Values: the intake marks a robot on each live sample; one task reads the marked robots'
 //!   mirrored state (each robot once per round, however many samples came) and sets their
 //!   variables, notifying the subscriptions. Every second it also visits every robot (the
@@ -87,10 +92,62 @@ const TWINMESH_NODESET: &str = r#"<?xml version="1.0" encoding="utf-8"?>
   <NamespaceUris><Uri>urn:twinmesh:twin</Uri></NamespaceUris>
 </UANodeSet>"#;
 
+/// Failed logins of one user name before its further failures are answered late.
+pub const MAX_FAILURES: u32 = 5;
+/// The window of [`MAX_FAILURES`].
+pub const FAILURE_WINDOW: Duration = Duration::from_secs(60);
+/// The first delay of a failure past [`MAX_FAILURES`]; it doubles with each further one up to
+/// [`MAX_FAILURE_DELAY`].
+pub const FAILURE_DELAY: Duration = Duration::from_millis(500);
+/// The longest delay of a failed login.
+pub const MAX_FAILURE_DELAY: Duration = Duration::from_secs(8);
+/// User names whose failures are remembered at most (the oldest windows go first).
+const FAILURE_NAMES: usize = 10_000;
+
+/// Failed logins by user name (the OPC UA stack does not tell the authenticator the client's
+/// address, and the relay would hide it): past [`MAX_FAILURES`] in [`FAILURE_WINDOW`], each
+/// further failure is answered only after a delay, so passwords cannot be tried at the
+/// stack's speed; the right password is never delayed or refused.
+#[derive(Debug, Default)]
+struct Failures(parking_lot::Mutex<HashMap<String, (u32, std::time::Instant)>>);
+
+impl Failures {
+    /// Counts a failure of `user`: how long its answer waits.
+    fn failed(&self, user: &str) -> Duration {
+        let mut f = self.0.lock();
+        if f.len() >= FAILURE_NAMES && !f.contains_key(user) {
+            f.retain(|_, (_, since)| since.elapsed() < FAILURE_WINDOW);
+            if f.len() >= FAILURE_NAMES {
+                if let Some(oldest) = f
+                    .iter()
+                    .min_by_key(|(_, (_, t))| *t)
+                    .map(|(k, _)| k.clone())
+                {
+                    f.remove(&oldest);
+                }
+            }
+        }
+        let e = f
+            .entry(user.to_owned())
+            .or_insert((0, std::time::Instant::now()));
+        if e.1.elapsed() >= FAILURE_WINDOW {
+            *e = (0, std::time::Instant::now());
+        }
+        e.0 = e.0.saturating_add(1);
+        match e.0.checked_sub(MAX_FAILURES + 1) {
+            None => Duration::ZERO,
+            Some(past) => FAILURE_DELAY
+                .saturating_mul(1 << past.min(8))
+                .min(MAX_FAILURE_DELAY),
+        }
+    }
+}
+
 /// Accepts the configured users' passwords, and anonymous sessions when allowed.
 struct TwinAuth {
     users: Option<Users>,
     anonymous: bool,
+    failures: Failures,
 }
 
 #[async_trait::async_trait]
@@ -115,7 +172,13 @@ impl AuthManager for TwinAuth {
         match self.users.as_ref().and_then(|u| u.check(password.get())) {
             Some(user) if user == username => Ok(UserToken(user.to_owned())),
             _ => {
-                tracing::warn!(user = username, "OPC UA: wrong user or password");
+                let delay = self.failures.failed(username);
+                tracing::warn!(
+                    user = username,
+                    "OPC UA: wrong user or password (answered after {} ms)",
+                    delay.as_millis()
+                );
+                tokio::time::sleep(delay).await;
                 Err(Error::new(
                     StatusCode::BadUserAccessDenied,
                     "wrong user or password",
@@ -232,10 +295,8 @@ impl OpcuaRobotics {
         let err = |e: String| TwinError::Config(format!("--opcua {}: {e}", config.addr));
         config.validate().map_err(TwinError::Config)?;
         let (dir, certificate, private_key) = pki(config, instance).map_err(err)?;
-        let listener = tokio::net::TcpListener::bind(config.addr)
-            .await
-            .map_err(|e| err(e.to_string()))?;
-        let addr = listener.local_addr().map_err(|e| err(e.to_string()))?;
+        let (front, addr, listener, backend) = bind(config.addr).await.map_err(err)?;
+        let hello = u32::try_from(front.settings().header_timeout.as_secs()).unwrap_or(u32::MAX);
         let mut imports = super::imports().map_err(err)?;
         imports.push(Box::new(
             opcua::nodes::NodeSet2Import::new_str("en", TWINMESH_NODESET, Vec::new())
@@ -252,6 +313,7 @@ impl OpcuaRobotics {
             .port(addr.port())
             .limits(limits)
             .subscription_poll_interval_ms(MIN_INTERVAL_MS as u64)
+            .hello_timeout(hello)
             .pki_dir(&dir)
             .certificate_path(&certificate)
             .private_key_path(&private_key)
@@ -269,6 +331,7 @@ impl OpcuaRobotics {
             .with_authenticator(Arc::new(TwinAuth {
                 users: config.users.clone(),
                 anonymous: config.anonymous,
+                failures: Failures::default(),
             }))
             .with_node_manager(simple_node_manager_imports(imports, "twinmesh-robotics"))
             .build()
@@ -306,6 +369,9 @@ impl OpcuaRobotics {
                 tracing::error!("OPC UA server: {e}");
             }
         });
+        let relay = behind_front(&handle, &serve, front, backend)
+            .await
+            .map_err(err)?;
         let update = tokio::spawn(update_loop(
             Arc::clone(&changed),
             Arc::clone(mirror),
@@ -322,7 +388,7 @@ impl OpcuaRobotics {
             changed,
             port: addr.port(),
             pki: dir,
-            tasks: vec![serve, update],
+            tasks: vec![relay, serve, update],
         }))
     }
 
@@ -337,6 +403,58 @@ impl OpcuaRobotics {
     pub fn pki(&self) -> &Path {
         &self.pki
     }
+}
+
+/// The front on `addr` and the loopback listener of async-opcua behind it: async-opcua
+/// listens on loopback only, behind the front that caps, times out and relays the clients
+/// ([`crate::limits`]): its accept loop neither caps nor backs off.
+async fn bind(
+    addr: SocketAddr,
+) -> Result<
+    (
+        crate::limits::Front,
+        SocketAddr,
+        tokio::net::TcpListener,
+        SocketAddr,
+    ),
+    String,
+> {
+    let front = crate::limits::Front::bind("OPC UA", addr, 3)
+        .await
+        .map_err(|e| e.to_string())?;
+    let public = front.local_addr().map_err(|e| e.to_string())?;
+    let listener = tokio::net::TcpListener::bind((std::net::Ipv4Addr::LOCALHOST, 0))
+        .await
+        .map_err(|e| e.to_string())?;
+    let backend = listener.local_addr().map_err(|e| e.to_string())?;
+    Ok((front, public, listener, backend))
+}
+
+/// Relays the connections `front` admits to the server on `backend`, once it runs: its
+/// endpoint URLs then name the front's port (`run_with` takes its listener's).
+async fn behind_front(
+    handle: &ServerHandle,
+    serve: &tokio::task::JoinHandle<()>,
+    front: crate::limits::Front,
+    backend: SocketAddr,
+) -> Result<tokio::task::JoinHandle<()>, String> {
+    let public = front.local_addr().map_err(|e| e.to_string())?;
+    let info = handle.info();
+    let since = std::time::Instant::now();
+    while info.port.load(std::sync::atomic::Ordering::Relaxed) != backend.port() {
+        if since.elapsed() > Duration::from_secs(30) || serve.is_finished() {
+            return Err("the OPC UA server did not start".into());
+        }
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+    info.port
+        .store(public.port(), std::sync::atomic::Ordering::Relaxed);
+    Ok(tokio::spawn(crate::limits::relay::serve(
+        front,
+        backend,
+        crate::limits::relay::Carried::Bytes,
+        "OPC UA",
+    )))
 }
 
 /// Keeps every mirrored robot's nodes and values current.
@@ -452,6 +570,22 @@ mod tests {
     }
 
     #[test]
+    fn failed_logins_past_the_limit_are_answered_later_and_later() {
+        let f = Failures::default();
+        for _ in 0..MAX_FAILURES {
+            assert_eq!(f.failed("scada"), Duration::ZERO);
+        }
+        assert_eq!(f.failed("scada"), FAILURE_DELAY);
+        assert_eq!(f.failed("scada"), FAILURE_DELAY * 2);
+        for _ in 0..20 {
+            f.failed("scada");
+        }
+        assert_eq!(f.failed("scada"), MAX_FAILURE_DELAY);
+        // Another user name has its own count.
+        assert_eq!(f.failed("ops"), Duration::ZERO);
+    }
+
+    #[test]
     fn the_server_needs_users_or_an_explicit_anonymous_access() {
         let e = config(None, false).validate().unwrap_err();
         assert!(
@@ -471,6 +605,7 @@ mod tests {
         let strict = TwinAuth {
             users: Some(users.clone()),
             anonymous: false,
+            failures: Failures::default(),
         };
         let kinds = |a: &TwinAuth| -> Vec<UserTokenType> {
             a.user_token_policies(&endpoint)
@@ -509,6 +644,7 @@ mod tests {
         let open = TwinAuth {
             users: None,
             anonymous: true,
+            failures: Failures::default(),
         };
         assert_eq!(kinds(&open), [UserTokenType::Anonymous]);
         open.authenticate_anonymous_token(&endpoint).await.unwrap();
