@@ -227,6 +227,16 @@ fn log_entry(robot: &str, ns: u64, level: fg::log::Level, message: String) -> fg
 }
 
 impl Deriver {
+    /// Forgets what is kept for `robot` (it left the twin's mirror).
+    pub fn forget(&mut self, robot: &str) {
+        let prefix = format!("{robot}/");
+        self.last_frame_ns
+            .retain(|what, _| what != robot && !what.starts_with(&prefix));
+        self.scene_written.retain(|r| r != robot);
+        self.trails.remove(robot);
+        self.status.remove(robot);
+    }
+
     /// A new file starts (or a live client subscribed): every robot's scene and executed path
     /// are written again, so that the file (the client) has them.
     pub fn new_file(&mut self) {

@@ -64,10 +64,16 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
         "2",
         "--http",
         "127.0.0.1:0",
+        "--foxglove",
+        "127.0.0.1:0",
     ]);
     let http = format!(
         "127.0.0.1:{}",
         mesh.procs[0].logged_port("web HMI at http://127.0.0.1:", Duration::from_secs(30))
+    );
+    let foxglove = mesh.procs[0].logged_port(
+        "Foxglove WebSocket server on ws://127.0.0.1:",
+        Duration::from_secs(30),
     );
     mesh.agent("jetcobot", "jetcobot-1", &[]);
     let s = session(&mesh.endpoint()).await;
@@ -111,6 +117,11 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
     assert_eq!(st.robots, 3, "{st:?}");
     assert_eq!(st.admission.max_robots, 3);
     assert_eq!(rejected(&st, "robot_limit"), 3);
+    let topics = foxglove_topics(foxglove);
+    assert!(
+        topics.iter().any(|t| t.starts_with("derived/token-")),
+        "{topics:?}"
+    );
 
     // Their tokens go: after the eviction time they leave the mirror and the HMI, the real
     // robot stays.
@@ -125,6 +136,45 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
     assert!(listed.contains("jetcobot-1"), "{listed}");
     assert!(!listed.contains("token-"), "{listed}");
     assert!(twin_state(&s, "jetcobot-1").await.is_some());
+    let topics = foxglove_topics(foxglove);
+    assert!(
+        !topics.iter().any(|t| t.starts_with("derived/token-")),
+        "{topics:?}"
+    );
+    assert!(
+        topics.iter().any(|t| t.starts_with("derived/jetcobot-1/")),
+        "{topics:?}"
+    );
+    // An alarm put on a key of a robot that does not exist makes no channel.
+    s.put(keys::twin_alarms("ghost-alarm"), "{}").await.unwrap();
+    let topics = foxglove_topics(foxglove);
+    assert!(
+        !topics.iter().any(|t| t.contains("ghost-alarm")),
+        "{topics:?}"
+    );
+}
+
+/// The topics the live Foxglove server on `port` advertises to a new client (the Python
+/// client of the protocol, for 2 s).
+fn foxglove_topics(port: u16) -> Vec<String> {
+    let script =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("python/foxglove_ws_client.py");
+    let out = std::process::Command::new("python3")
+        .arg(script)
+        .arg(format!("ws://127.0.0.1:{port}"))
+        .args(["--seconds", "2"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    doc["schemas"]
+        .as_object()
+        .map(|m| m.keys().cloned().collect())
+        .unwrap_or_default()
 }
 
 /// Forged readings of a real robot from another session, impossible ones (100 rad, 1e308)

@@ -30,10 +30,15 @@ use crate::TwinError;
 /// Messages the live feed holds before it drops.
 pub const QUEUE: usize = 4096;
 
-struct Item {
-    key: String,
-    payload: Vec<u8>,
-    ns: u64,
+enum Item {
+    /// A message to derive from.
+    Sample {
+        key: String,
+        payload: Vec<u8>,
+        ns: u64,
+    },
+    /// The robot left the mirror: its channels close.
+    Forget(String),
 }
 
 /// The bounded queue into the deriving thread.
@@ -44,11 +49,15 @@ struct Queue {
 
 impl Queue {
     fn offer(&self, key: &str, payload: Vec<u8>, ns: u64) -> bool {
-        match self.tx.try_send(Item {
+        self.send(Item::Sample {
             key: key.to_owned(),
             payload,
             ns,
-        }) {
+        })
+    }
+
+    fn send(&self, item: Item) -> bool {
+        match self.tx.try_send(item) {
             Ok(()) => true,
             Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) => {
                 self.dropped.fetch_add(1, Ordering::Relaxed);
@@ -126,10 +135,25 @@ fn derive_loop(rx: &Receiver<Item>, ctx: &Arc<foxglove::Context>, resend: &Atomi
     let log_schema = foxglove::messages::Log::get_schema();
     let log_encoding = foxglove::messages::Log::get_message_encoding();
     while let Ok(item) = rx.recv() {
+        let (key, payload, ns) = match item {
+            Item::Sample { key, payload, ns } => (key, payload, ns),
+            Item::Forget(robot) => {
+                let prefix = format!("derived/{robot}/");
+                channels.retain(|topic, c| {
+                    let keep = !topic.starts_with(&prefix);
+                    if !keep {
+                        c.close();
+                    }
+                    keep
+                });
+                deriver.forget(&robot);
+                continue;
+            }
+        };
         if resend.swap(false, Ordering::Relaxed) {
             deriver.new_file();
         }
-        for d in deriver.derive(&item.key, &item.payload, item.ns) {
+        for d in deriver.derive(&key, &payload, ns) {
             if let (Some(robot), Some(schema)) = (
                 d.topic
                     .strip_prefix("derived/")
@@ -140,12 +164,7 @@ fn derive_loop(rx: &Receiver<Item>, ctx: &Arc<foxglove::Context>, resend: &Atomi
                 channel(&mut channels, ctx, &log, schema, &log_encoding);
             }
             if let Some(c) = channel(&mut channels, ctx, &d.topic, &d.schema, &d.message_encoding) {
-                c.log_with_meta(
-                    &d.payload,
-                    foxglove::PartialMetadata {
-                        log_time: Some(item.ns),
-                    },
-                );
+                c.log_with_meta(&d.payload, foxglove::PartialMetadata { log_time: Some(ns) });
             }
         }
     }
@@ -156,7 +175,11 @@ impl FoxgloveLive {
     ///
     /// # Errors
     /// [`TwinError::Config`] when the server cannot bind; Zenoh errors of the subscribers.
-    pub async fn start(session: &Session, addr: SocketAddr) -> Result<Arc<Self>, TwinError> {
+    pub async fn start(
+        session: &Session,
+        addr: SocketAddr,
+        mirror: &Arc<crate::mirror::Mirror>,
+    ) -> Result<Arc<Self>, TwinError> {
         let err = |e: String| TwinError::Config(format!("--foxglove {addr}: {e}"));
         // The SDK's server listens on loopback only, behind the front that caps, times out and
         // relays the clients (crate::limits): the SDK has no caps or timeouts of its own.
@@ -194,12 +217,20 @@ impl FoxgloveLive {
         let mut subscribers = Vec::new();
         for expr in [keys::TWIN_ALARMS_ALL, keys::TWIN_PLANS_ALL] {
             let queue = Arc::clone(&queue);
+            let mirror = Arc::clone(mirror);
             subscribers.push(
                 session
                     .declare_subscriber(expr)
                     .callback(move |sample| {
+                        // Only the mirrored robots have channels: anyone can put on a key
+                        // of a robot that does not exist.
+                        let key = sample.key_expr().as_str();
+                        let robot = keys::parse(key).and_then(|k| k.robot());
+                        if robot.is_none_or(|r| mirror.kind(r).is_none()) {
+                            return;
+                        }
                         queue.offer(
-                            sample.key_expr().as_str(),
+                            key,
                             sample.payload().to_bytes().into_owned(),
                             protocol::time::now_ns(),
                         );
@@ -268,5 +299,9 @@ impl crate::intake::Consumer for FoxgloveFeed {
 
     fn offer(&self, s: &Arc<crate::intake::Arrived>) -> bool {
         self.0.offer(&s.key, s.bytes.clone(), s.received_ns)
+    }
+
+    fn forget(&self, robot: &str) {
+        self.0.queue.send(Item::Forget(robot.to_owned()));
     }
 }

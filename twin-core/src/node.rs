@@ -511,7 +511,7 @@ async fn consumers(
     };
     let foxglove = match config.foxglove {
         Some(addr) => {
-            let live = crate::foxglove_live::FoxgloveLive::start(session, addr).await?;
+            let live = crate::foxglove_live::FoxgloveLive::start(session, addr, mirror).await?;
             intake.add(crate::foxglove_live::FoxgloveFeed(Arc::clone(&live)));
             Some(live)
         }
