@@ -3,6 +3,7 @@
 
 mod bridge;
 mod commands;
+mod hostile;
 mod raw;
 mod ros2;
 mod shard;
@@ -21,6 +22,10 @@ pub enum BenchCommand {
     /// E-stop (command to robot halted) and trajectory command round-trip latency, idle and
     /// while a 1000-robot fleet floods telemetry.
     Commands(commands::CommandsArgs),
+    /// What floods from a hostile local client (ghost robots, forged readings, garbage, idle
+    /// connections to the HMI and Foxglove) cost: the twin's RSS and the operator's e-stop
+    /// latency before, during and after each.
+    Hostile(hostile::HostileArgs),
     /// The sharded twin: a 2000-robot fleet on two agent processes mirrored by 1 and by 2
     /// `twin-core --shard` instances, per-instance throughput and take-over time.
     Shard(shard::ShardArgs),
@@ -48,6 +53,7 @@ pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
     match cmd {
         BenchCommand::Telemetry(a) => telemetry::run(&a).await,
         BenchCommand::Commands(a) => commands::run(&a).await,
+        BenchCommand::Hostile(a) => hostile::run(&a).await,
         BenchCommand::Shard(a) => shard::run(&a).await,
         BenchCommand::Bridge(a) => bridge::run(&a).await,
         BenchCommand::Ros2(a) => ros2::run(&a).await,

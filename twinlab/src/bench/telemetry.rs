@@ -59,6 +59,13 @@ pub struct TelemetryArgs {
 
 pub(super) struct Child(std::process::Child);
 
+impl Child {
+    /// The process id.
+    pub(super) fn id(&self) -> u32 {
+        self.0.id()
+    }
+}
+
 impl Drop for Child {
     fn drop(&mut self) {
         let _ = self.0.kill();
@@ -90,14 +97,28 @@ pub(super) fn spawn_on_port0(
     markers: &[&str],
     timeout: Duration,
 ) -> anyhow::Result<(Child, Vec<u16>)> {
+    spawn_on_port0_logging(
+        exe,
+        args,
+        markers,
+        timeout,
+        "warn,meshlink=info,edge_agent::bridge::plc=info",
+    )
+}
+
+/// [`spawn_on_port0`] with its own `RUST_LOG` (the markers must be logged at its levels).
+pub(super) fn spawn_on_port0_logging(
+    exe: &std::path::Path,
+    args: &[String],
+    markers: &[&str],
+    timeout: Duration,
+    rust_log: &str,
+) -> anyhow::Result<(Child, Vec<u16>)> {
     use std::io::BufRead as _;
     built(exe)?;
     let mut child = std::process::Command::new(exe)
         .args(args)
-        .env(
-            "RUST_LOG",
-            "warn,meshlink=info,edge_agent::bridge::plc=info",
-        )
+        .env("RUST_LOG", rust_log)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
         .spawn()

@@ -1,0 +1,478 @@
+//! `twinctl bench hostile`: what floods from a hostile local client cost the twin: its
+//! resident memory and the operator's e-stop (through the twin's `twin/<robot>/estop`, as
+//! `twinctl estop` sends it) before, during and after each flood.
+//!
+//! A real `twin-core` (HMI and Foxglove on, `--max-robots 500`) and a real `edge-agent`
+//! (the target, a JetCobot at 50 Hz) on loopback. For each flood, in turn:
+//!
+//! * `ghosts`: valid joints documents of 10,000 robot ids nobody announced;
+//! * `announced-ghosts`: 2,000 liveliness tokens and a document for each (the mirror's bound
+//!   is 500);
+//! * `forged`: impossible readings of the real target (1e308 rad, the next `seq`) from
+//!   another session;
+//! * `garbage`: malformed payloads on the target's key;
+//! * `idle-hmi`, `idle-foxglove`: 3,000 idle TCP connections held on the web HMI's and the
+//!   Foxglove server's ports.
+//!
+//! The e-stop is measured as the operator sends it (engage, confirmed by the controller, then
+//! release) on the bench's session, and once per phase from a fresh session (what a locked-out
+//! twin would refuse). RSS is the twin's `VmRSS` (its peak during the flood).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context};
+use meshlink::{machine, ZenohArgs};
+use protocol::keys;
+use protocol::messages::command::{CommandHeader, EStop};
+use protocol::messages::control::{CommandOutcome, CommandReply};
+use protocol::messages::telemetry::{Header, JointState, Stream};
+use protocol::messages::twin::TwinStats;
+use protocol::RobotKind;
+
+use super::telemetry::{spawn, spawn_on_port0_logging, twin_stats, Child, LISTENING};
+
+/// `twinctl bench hostile`
+#[derive(Debug, clap::Args)]
+pub struct HostileArgs {
+    /// E-stops (engage and release) per phase.
+    #[arg(long, default_value_t = 30)]
+    samples: usize,
+    /// How long each flood runs before its e-stops are measured, s.
+    #[arg(long, default_value_t = 5)]
+    warm_s: u64,
+    /// Markdown results file.
+    #[arg(long, default_value = "bench-results/hostile.md")]
+    out: PathBuf,
+}
+
+const TARGET: &str = "bench-target";
+
+/// The floods, in the order they run.
+const FLOODS: [Flood; 6] = [
+    Flood::Ghosts,
+    Flood::AnnouncedGhosts,
+    Flood::Forged,
+    Flood::Garbage,
+    Flood::IdleHmi,
+    Flood::IdleFoxglove,
+];
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Flood {
+    Ghosts,
+    AnnouncedGhosts,
+    Forged,
+    Garbage,
+    IdleHmi,
+    IdleFoxglove,
+}
+
+impl Flood {
+    fn name(self) -> &'static str {
+        match self {
+            Flood::Ghosts => "ghosts (10,000 unannounced ids)",
+            Flood::AnnouncedGhosts => "announced-ghosts (2,000 tokens, bound 500)",
+            Flood::Forged => "forged (1e308 rad on the target, next seq)",
+            Flood::Garbage => "garbage (malformed on the target's key)",
+            Flood::IdleHmi => "idle-hmi (3,000 idle TCP connections)",
+            Flood::IdleFoxglove => "idle-foxglove (3,000 idle TCP connections)",
+        }
+    }
+}
+
+/// The ports of the twin's listeners.
+#[derive(Debug, Clone, Copy)]
+struct Ports {
+    zenoh: u16,
+    hmi: u16,
+    foxglove: u16,
+}
+
+/// One phase's figures.
+#[derive(Debug, Default)]
+struct Phase {
+    rss_mib: f64,
+    estop_ms: Vec<f64>,
+    failed: usize,
+    fresh_ok: usize,
+    fresh_total: usize,
+}
+
+fn rss_mib(pid: u32) -> f64 {
+    std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmRSS:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kb| kb / 1024.0)
+}
+
+fn quantile(v: &[f64], p: f64) -> f64 {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v[((v.len() - 1) as f64 * p).round() as usize]
+}
+
+/// One e-stop through the twin: engaged and confirmed by the controller; ms, or why not.
+async fn estop(session: &zenoh::Session, engage: bool) -> anyhow::Result<f64> {
+    let doc = EStop {
+        header: CommandHeader::now("bench"),
+        engage,
+        reason: "bench hostile".into(),
+    };
+    let t0 = Instant::now();
+    let reply: CommandReply = meshlink::query::call(
+        session,
+        &keys::twin_estop(TARGET),
+        &doc,
+        Duration::from_secs(5),
+    )
+    .await?;
+    if reply.outcome != CommandOutcome::Confirmed {
+        bail!("e-stop not confirmed: {}", reply.message);
+    }
+    Ok(t0.elapsed().as_secs_f64() * 1e3)
+}
+
+/// `samples` e-stops (each released) and one from a fresh session, the twin's RSS at the end
+/// (or its peak, with `peak`).
+async fn measure(
+    session: &zenoh::Session,
+    endpoint: &str,
+    pid: u32,
+    samples: usize,
+    peak: f64,
+) -> Phase {
+    let mut p = Phase::default();
+    for _ in 0..samples {
+        match estop(session, true).await {
+            Ok(ms) => p.estop_ms.push(ms),
+            Err(e) => {
+                tracing::warn!("{e}");
+                p.failed += 1;
+            }
+        }
+        if let Err(e) = estop(session, false).await {
+            tracing::warn!("release: {e}");
+        }
+    }
+    p.fresh_total = 1;
+    let fresh = async {
+        let s = meshlink::open_session(&ZenohArgs::connect_to(endpoint)).await?;
+        meshlink::query::wait_matched(&s, &keys::twin_estop(TARGET), Duration::from_secs(5))
+            .await?;
+        let ok = estop(&s, true).await.is_ok() && estop(&s, false).await.is_ok();
+        let _ = s.close().await;
+        anyhow::Ok(ok)
+    };
+    if matches!(
+        tokio::time::timeout(Duration::from_secs(15), fresh).await,
+        Ok(Ok(true))
+    ) {
+        p.fresh_ok = 1;
+    }
+    p.rss_mib = rss_mib(pid).max(peak);
+    p
+}
+
+fn joints(robot: &str, seq: u64, q: f64) -> Vec<u8> {
+    let d = RobotKind::Jetcobot.description();
+    protocol::encode(&JointState {
+        header: Header {
+            robot: robot.to_owned(),
+            kind: RobotKind::Jetcobot,
+            seq,
+            tick: seq,
+            stamp_ns: protocol::time::now_ns(),
+        },
+        names: d.joint_names(),
+        position: vec![q; 6],
+        velocity: vec![0.0; 6],
+        effort: vec![0.0; 6],
+    })
+    .unwrap_or_default()
+}
+
+async fn put(s: &zenoh::Session, robot: &str, bytes: Vec<u8>) -> anyhow::Result<()> {
+    s.put(keys::telemetry(robot, Stream::Joints), bytes)
+        .encoding(zenoh::bytes::Encoding::APPLICATION_JSON)
+        .await
+        .map_err(|e| anyhow::anyhow!("put: {e}"))
+}
+
+/// Runs `flood` from its own session until `stop`; what it sent.
+async fn flood(
+    flood: Flood,
+    endpoint: String,
+    ports: Ports,
+    stop: Arc<AtomicBool>,
+) -> anyhow::Result<u64> {
+    let s = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
+    let mut sent = 0u64;
+    let mut held = Vec::new();
+    let mut tokens = Vec::new();
+    match flood {
+        Flood::IdleHmi | Flood::IdleFoxglove => {
+            let port = if flood == Flood::IdleHmi {
+                ports.hmi
+            } else {
+                ports.foxglove
+            };
+            for _ in 0..3000 {
+                if stop.load(Ordering::Relaxed) {
+                    break;
+                }
+                if let Ok(c) = tokio::net::TcpStream::connect(("127.0.0.1", port)).await {
+                    held.push(c);
+                    sent += 1;
+                }
+            }
+            while !stop.load(Ordering::Relaxed) {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        }
+        Flood::AnnouncedGhosts => {
+            for i in 0..2000 {
+                let id = format!("ghost-token-{i}");
+                tokens.push(
+                    s.liveliness()
+                        .declare_token(keys::alive(&id))
+                        .await
+                        .map_err(|e| anyhow::anyhow!("token: {e}"))?,
+                );
+            }
+            let mut seq = 0;
+            while !stop.load(Ordering::Relaxed) {
+                for i in 0..2000 {
+                    let id = format!("ghost-token-{i}");
+                    put(&s, &id, joints(&id, seq, 0.0)).await?;
+                    sent += 1;
+                }
+                seq += 1;
+            }
+        }
+        Flood::Ghosts | Flood::Forged | Flood::Garbage => {
+            let mut i = 0u64;
+            while !stop.load(Ordering::Relaxed) {
+                match flood {
+                    Flood::Ghosts => {
+                        let id = format!("ghost-{}", i % 10_000);
+                        put(&s, &id, joints(&id, i / 10_000, 0.0)).await?;
+                    }
+                    Flood::Forged => put(&s, TARGET, joints(TARGET, 1 << 40 | i, 1e308)).await?,
+                    _ => {
+                        put(
+                            &s,
+                            TARGET,
+                            b"{\"schema\":\"twinmesh.joint_state\",".to_vec(),
+                        )
+                        .await?
+                    }
+                }
+                i += 1;
+                sent += 1;
+                if i % 64 == 0 {
+                    tokio::task::yield_now().await;
+                }
+            }
+        }
+    }
+    drop(held);
+    drop(tokens);
+    let _ = s.close().await;
+    Ok(sent)
+}
+
+struct Row {
+    flood: Flood,
+    before: Phase,
+    during: Phase,
+    after: Phase,
+    sent: u64,
+    rejected: Vec<(String, u64)>,
+}
+
+fn rejected_delta(a: &TwinStats, b: &TwinStats) -> Vec<(String, u64)> {
+    b.rejected
+        .iter()
+        .map(|(k, v)| (k.clone(), v - a.rejected.get(k).copied().unwrap_or(0)))
+        .filter(|(_, v)| *v > 0)
+        .collect()
+}
+
+fn report(machine: &[String], rows: &[Row], samples: usize, warm_s: u64) -> anyhow::Result<String> {
+    let mut md = super::results_head("twinctl bench hostile", machine);
+    writeln!(
+        md,
+        "| flood | phase | twin RSS MiB | e-stop p50 ms | e-stop p99 ms | e-stop max ms | failed | fresh session e-stop |"
+    )?;
+    writeln!(md, "|---|---|---:|---:|---:|---:|---:|---|")?;
+    for r in rows {
+        for (phase, p) in [
+            ("before", &r.before),
+            ("during", &r.during),
+            ("after", &r.after),
+        ] {
+            writeln!(
+                md,
+                "| {} | {phase} | {:.0} | {:.2} | {:.2} | {:.2} | {}/{samples} | {}/{} |",
+                r.flood.name(),
+                p.rss_mib,
+                quantile(&p.estop_ms, 0.5),
+                quantile(&p.estop_ms, 0.99),
+                quantile(&p.estop_ms, 1.0),
+                p.failed,
+                p.fresh_ok,
+                p.fresh_total
+            )?;
+        }
+    }
+    writeln!(
+        md,
+        "\n| flood | sent by the attacker | what the twin counted |"
+    )?;
+    writeln!(md, "|---|---:|---|")?;
+    for r in rows {
+        let counted: Vec<String> = r.rejected.iter().map(|(k, v)| format!("{k} {v}")).collect();
+        writeln!(
+            md,
+            "| {} | {} | {} |",
+            r.flood.name(),
+            r.sent,
+            if counted.is_empty() {
+                "(connections capped and timed out by the listener)".to_owned()
+            } else {
+                counted.join(", ")
+            }
+        )?;
+    }
+    writeln!(
+        md,
+        "\nThe e-stop is the operator's: a query on `twin/{TARGET}/estop` answered when the \
+         controller's status confirms it, then released the same way; \"fresh session\": one \
+         engage and release from a session opened during the phase (what a twin out of file \
+         descriptors refuses). \"during\": measured after the flood ran {} s, while it goes on; \
+         the RSS is the peak of the phase. \"after\": 3 s after the flood stopped. One \
+         machine: the attacker, the twin and the agent share its cores, so the e-stop figures \
+         under a flood include the attacker's CPU.",
+        warm_s
+    )?;
+    Ok(md)
+}
+
+pub async fn run(args: &HostileArgs) -> anyhow::Result<()> {
+    let exe = std::env::current_exe()?;
+    let dir = exe.parent().context("twinctl has no directory")?;
+    let machine = machine::describe();
+    println!("machine:\n{}", machine.join("\n"));
+    let (twin, ports) = spawn_on_port0_logging(
+        &dir.join("twin-core"),
+        &[
+            "--instance".into(),
+            "bench-twin".into(),
+            "--listen".into(),
+            "tcp/127.0.0.1:0".into(),
+            "--http".into(),
+            "127.0.0.1:0".into(),
+            "--foxglove".into(),
+            "127.0.0.1:0".into(),
+            "--max-robots".into(),
+            "500".into(),
+        ],
+        &[
+            LISTENING,
+            "web HMI at http://127.0.0.1:",
+            "Foxglove WebSocket server on ws://127.0.0.1:",
+        ],
+        Duration::from_secs(30),
+        "warn,meshlink=info,twin_core::hmi=info,twin_core::foxglove_live=info",
+    )?;
+    let ports = Ports {
+        zenoh: ports[0],
+        hmi: ports[1],
+        foxglove: ports[2],
+    };
+    let endpoint = format!("tcp/127.0.0.1:{}", ports.zenoh);
+    let pid = twin.id();
+    let _target: Child = spawn(
+        &dir.join("edge-agent"),
+        &[
+            "--kind".into(),
+            "jetcobot".into(),
+            "--robot".into(),
+            TARGET.into(),
+            "--connect".into(),
+            endpoint.clone(),
+        ],
+    )?;
+    let session = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while estop(&session, false).await.is_err() {
+        if Instant::now() > deadline {
+            bail!("the twin does not command {TARGET} within 30 s");
+        }
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    let mut rows = Vec::new();
+    for f in FLOODS {
+        eprintln!("{}: before", f.name());
+        let stats0 = twin_stats(&session, false).await?;
+        let before = measure(&session, &endpoint, pid, args.samples, 0.0).await;
+        let stop = Arc::new(AtomicBool::new(false));
+        let task = tokio::spawn(flood(f, endpoint.clone(), ports, Arc::clone(&stop)));
+        // The peak RSS while the flood runs.
+        let peak = Arc::new(parking_lot::Mutex::new(0.0f64));
+        let watch = {
+            let peak = Arc::clone(&peak);
+            tokio::spawn(async move {
+                loop {
+                    let r = rss_mib(pid);
+                    {
+                        let mut p = peak.lock();
+                        *p = p.max(r);
+                    }
+                    tokio::time::sleep(Duration::from_millis(200)).await;
+                }
+            })
+        };
+        tokio::time::sleep(Duration::from_secs(args.warm_s)).await;
+        eprintln!("{}: during", f.name());
+        let during_peak = *peak.lock();
+        let mut during = measure(&session, &endpoint, pid, args.samples, during_peak).await;
+        during.rss_mib = during.rss_mib.max(*peak.lock());
+        stop.store(true, Ordering::Relaxed);
+        watch.abort();
+        let sent = match task.await {
+            Ok(Ok(n)) => n,
+            Ok(Err(e)) => bail!("the {} flood failed: {e}", f.name()),
+            Err(e) => bail!("the {} flood panicked: {e}", f.name()),
+        };
+        tokio::time::sleep(Duration::from_secs(3)).await;
+        eprintln!("{}: after", f.name());
+        let after = measure(&session, &endpoint, pid, args.samples, 0.0).await;
+        let stats1 = twin_stats(&session, false).await?;
+        rows.push(Row {
+            flood: f,
+            before,
+            during,
+            after,
+            sent,
+            rejected: rejected_delta(&stats0, &stats1),
+        });
+    }
+    let md = report(&machine, &rows, args.samples, args.warm_s)?;
+    println!("{md}");
+    super::write_results(&args.out, &md)?;
+    drop(twin);
+    Ok(())
+}
