@@ -93,9 +93,8 @@ impl Admission {
         if self.max_robots == 0 {
             return Err("--max-robots must be at least 1".into());
         }
-        if !(self.margin_rad.is_finite() && self.margin_rad >= 0.0)
-            || !(self.margin_m.is_finite() && self.margin_m >= 0.0)
-        {
+        let distance = |m: f64| m.is_finite() && m >= 0.0;
+        if !(distance(self.margin_rad) && distance(self.margin_m)) {
             return Err("the plausibility margins must be finite and >= 0".into());
         }
         if !(self.velocity_factor.is_finite() && self.velocity_factor >= 1.0) {

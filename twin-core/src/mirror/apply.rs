@@ -187,7 +187,7 @@ fn implausible(
     match &mut entry.state.sensor_fault {
         Some(f) => {
             f.refused = entry.implausible_run;
-            f.reason = why.to_owned();
+            why.clone_into(&mut f.reason);
             false
         }
         None if entry.implausible_run >= after => {
@@ -237,6 +237,36 @@ fn account_seq(entry: &mut Entry, stream: Stream, seq: u64, now_ns: u64) -> (u64
         return (0, true);
     }
     (0, seq < last)
+}
+
+/// The `seq` accounting of one accepted sample on the robot's counters (loss, restarts, the
+/// joints range): the gap counted lost, and whether the sequence restarted.
+fn count_seq(
+    entry: &mut Entry,
+    late_joints_first: &mut std::collections::HashMap<String, u64>,
+    stream: Stream,
+    seq: u64,
+    now_ns: u64,
+) -> (u64, bool) {
+    let (gap, reset) = account_seq(entry, stream, seq, now_ns);
+    let c = &mut entry.state.counters;
+    c.lost = c.lost.saturating_add(gap);
+    if reset {
+        c.seq_resets = c.seq_resets.saturating_add(1);
+    }
+    entry.last_seq[stream] = Some(seq);
+    entry.last_seq_ns[stream] = now_ns;
+    if stream == Stream::Joints {
+        let first = match c.joints_seq {
+            Some(r) if !reset => r.first,
+            Some(_) => seq,
+            None => late_joints_first
+                .remove(&entry.state.robot)
+                .map_or(seq, |late| late.min(seq)),
+        };
+        c.joints_seq = Some(SeqRange { first, last: seq });
+    }
+    (gap, reset)
 }
 
 /// Applies a checked document of `robot`; true when it is the first on its stream.
@@ -314,29 +344,10 @@ pub(super) fn apply(
             }
         }
         let first = entry.last_seq[stream].is_none();
-        let (gap, reset) = account_seq(entry, stream, header.seq, now_ns);
-        let c = &mut entry.state.counters;
-        c.lost = c.lost.saturating_add(gap);
+        let (gap, reset) = count_seq(entry, late_joints_first, stream, header.seq, now_ns);
         inner.lost = inner.lost.saturating_add(gap);
         if reset {
-            c.seq_resets = c.seq_resets.saturating_add(1);
             inner.seq_resets = inner.seq_resets.saturating_add(1);
-        }
-        entry.last_seq[stream] = Some(header.seq);
-        entry.last_seq_ns[stream] = now_ns;
-        if stream == Stream::Joints {
-            let c = &mut entry.state.counters;
-            let first = match c.joints_seq {
-                Some(r) if !reset => r.first,
-                Some(_) => header.seq,
-                None => late_joints_first
-                    .remove(robot)
-                    .map_or(header.seq, |late| late.min(header.seq)),
-            };
-            c.joints_seq = Some(SeqRange {
-                first,
-                last: header.seq,
-            });
         }
         entry.state.counters.received = entry.state.counters.received.saturating_add(1);
         inner.received = inner.received.saturating_add(1);

@@ -3,7 +3,7 @@
 //! `twinctl estop` sends it) before, during and after each flood.
 //!
 //! A real `twin-core` (HMI and Foxglove on, `--max-robots 500`) and a real `edge-agent`
-//! (the target, a JetCobot at 50 Hz) on loopback. For each flood, in turn:
+//! (the target, a `JetCobot` at 50 Hz) on loopback. For each flood, in turn:
 //!
 //! * `ghosts`: valid joints documents of 10,000 robot ids nobody announced;
 //! * `announced-ghosts`: 2,000 liveliness tokens and a document for each (the mirror's bound
@@ -276,12 +276,12 @@ async fn flood(
                             TARGET,
                             b"{\"schema\":\"twinmesh.joint_state\",".to_vec(),
                         )
-                        .await?
+                        .await?;
                     }
                 }
                 i += 1;
                 sent += 1;
-                if i % 64 == 0 {
+                if i.is_multiple_of(64) {
                     tokio::task::yield_now().await;
                 }
             }
@@ -361,13 +361,67 @@ fn report(machine: &[String], rows: &[Row], samples: usize, warm_s: u64) -> anyh
         "\nThe e-stop is the operator's: a query on `twin/{TARGET}/estop` answered when the \
          controller's status confirms it, then released the same way; \"fresh session\": one \
          engage and release from a session opened during the phase (what a twin out of file \
-         descriptors refuses). \"during\": measured after the flood ran {} s, while it goes on; \
+         descriptors refuses). \"during\": measured after the flood ran {warm_s} s, while it goes on; \
          the RSS is the peak of the phase. \"after\": 3 s after the flood stopped. One \
          machine: the attacker, the twin and the agent share its cores, so the e-stop figures \
-         under a flood include the attacker's CPU.",
-        warm_s
+         under a flood include the attacker's CPU."
     )?;
     Ok(md)
+}
+
+/// One flood: the e-stops and RSS before, during and after it.
+async fn run_flood(
+    f: Flood,
+    session: &zenoh::Session,
+    endpoint: &str,
+    ports: Ports,
+    pid: u32,
+    args: &HostileArgs,
+) -> anyhow::Result<Row> {
+    eprintln!("{}: before", f.name());
+    let stats0 = twin_stats(session, false).await?;
+    let before = measure(session, endpoint, pid, args.samples, 0.0).await;
+    let stop = Arc::new(AtomicBool::new(false));
+    let task = tokio::spawn(flood(f, endpoint.to_owned(), ports, Arc::clone(&stop)));
+    // The peak RSS while the flood runs.
+    let peak = Arc::new(parking_lot::Mutex::new(0.0f64));
+    let watch = {
+        let peak = Arc::clone(&peak);
+        tokio::spawn(async move {
+            loop {
+                let r = rss_mib(pid);
+                {
+                    let mut p = peak.lock();
+                    *p = p.max(r);
+                }
+                tokio::time::sleep(Duration::from_millis(200)).await;
+            }
+        })
+    };
+    tokio::time::sleep(Duration::from_secs(args.warm_s)).await;
+    eprintln!("{}: during", f.name());
+    let during_peak = *peak.lock();
+    let mut during = measure(session, endpoint, pid, args.samples, during_peak).await;
+    during.rss_mib = during.rss_mib.max(*peak.lock());
+    stop.store(true, Ordering::Relaxed);
+    watch.abort();
+    let sent = match task.await {
+        Ok(Ok(n)) => n,
+        Ok(Err(e)) => bail!("the {} flood failed: {e}", f.name()),
+        Err(e) => bail!("the {} flood panicked: {e}", f.name()),
+    };
+    tokio::time::sleep(Duration::from_secs(3)).await;
+    eprintln!("{}: after", f.name());
+    let after = measure(session, endpoint, pid, args.samples, 0.0).await;
+    let stats1 = twin_stats(session, false).await?;
+    Ok(Row {
+        flood: f,
+        before,
+        during,
+        after,
+        sent,
+        rejected: rejected_delta(&stats0, &stats1),
+    })
 }
 
 pub async fn run(args: &HostileArgs) -> anyhow::Result<()> {
@@ -425,50 +479,7 @@ pub async fn run(args: &HostileArgs) -> anyhow::Result<()> {
     }
     let mut rows = Vec::new();
     for f in FLOODS {
-        eprintln!("{}: before", f.name());
-        let stats0 = twin_stats(&session, false).await?;
-        let before = measure(&session, &endpoint, pid, args.samples, 0.0).await;
-        let stop = Arc::new(AtomicBool::new(false));
-        let task = tokio::spawn(flood(f, endpoint.clone(), ports, Arc::clone(&stop)));
-        // The peak RSS while the flood runs.
-        let peak = Arc::new(parking_lot::Mutex::new(0.0f64));
-        let watch = {
-            let peak = Arc::clone(&peak);
-            tokio::spawn(async move {
-                loop {
-                    let r = rss_mib(pid);
-                    {
-                        let mut p = peak.lock();
-                        *p = p.max(r);
-                    }
-                    tokio::time::sleep(Duration::from_millis(200)).await;
-                }
-            })
-        };
-        tokio::time::sleep(Duration::from_secs(args.warm_s)).await;
-        eprintln!("{}: during", f.name());
-        let during_peak = *peak.lock();
-        let mut during = measure(&session, &endpoint, pid, args.samples, during_peak).await;
-        during.rss_mib = during.rss_mib.max(*peak.lock());
-        stop.store(true, Ordering::Relaxed);
-        watch.abort();
-        let sent = match task.await {
-            Ok(Ok(n)) => n,
-            Ok(Err(e)) => bail!("the {} flood failed: {e}", f.name()),
-            Err(e) => bail!("the {} flood panicked: {e}", f.name()),
-        };
-        tokio::time::sleep(Duration::from_secs(3)).await;
-        eprintln!("{}: after", f.name());
-        let after = measure(&session, &endpoint, pid, args.samples, 0.0).await;
-        let stats1 = twin_stats(&session, false).await?;
-        rows.push(Row {
-            flood: f,
-            before,
-            during,
-            after,
-            sent,
-            rejected: rejected_delta(&stats0, &stats1),
-        });
+        rows.push(run_flood(f, &session, &endpoint, ports, pid, args).await?);
     }
     let md = report(&machine, &rows, args.samples, args.warm_s)?;
     println!("{md}");
