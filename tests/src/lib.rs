@@ -638,3 +638,26 @@ pub fn http_get(addr: &str, path: &str) -> String {
     .and_then(|()| c.read_to_string(&mut reply).map(drop));
     reply
 }
+
+impl Mesh {
+    /// Starts twin-core under an open-file limit of `nofile` (soft and hard, as a service
+    /// unit may set it; `ulimit -n` in `sh`), listening on a free port, with extra flags and
+    /// environment variables.
+    #[must_use]
+    pub fn twin_limited(nofile: u64, extra: &[&str], env: &[(&str, &Path)]) -> Self {
+        let mut args = vec![
+            "-c".to_owned(),
+            format!("ulimit -n {nofile} && exec \"$0\" \"$@\""),
+            bin("twin-core").display().to_string(),
+            "--listen".into(),
+            endpoint(0),
+        ];
+        args.extend(extra.iter().map(|s| (*s).to_owned()));
+        let mut twin = Proc::start_program_env("twin-core", Path::new("/bin/sh"), &args, env);
+        let port = twin.listening_port(Duration::from_secs(30));
+        Self {
+            port,
+            procs: vec![twin],
+        }
+    }
+}

@@ -95,28 +95,28 @@ struct Cli {
 struct ListenerArgs {
     /// The time a client has for its request head, WebSocket upgrade, TLS handshake or OPC
     /// UA `Hello`, s.
-    #[arg(long = "listener-header-timeout-s",
+    #[arg(long = "listener-header-timeout-s", value_name = "LISTENER_HEADER_TIMEOUT_S",
           default_value_t = ListenerLimits::default().header_timeout.as_secs(),
           value_parser = clap::value_parser!(u64).range(1..))]
     header_timeout_s: u64,
     /// Close a listener's connection that moves no byte either way this long, s (a Foxglove
     /// client is pinged after half of it; the HMI's requests may take longer).
-    #[arg(long = "listener-idle-timeout-s",
+    #[arg(long = "listener-idle-timeout-s", value_name = "LISTENER_IDLE_TIMEOUT_S",
           default_value_t = ListenerLimits::default().idle_timeout.as_secs(),
           value_parser = clap::value_parser!(u64).range(2..))]
     idle_timeout_s: u64,
     /// Connections of one client address to one listener at most (more are closed at once).
-    #[arg(long = "listener-max-per-address",
+    #[arg(long = "listener-max-per-address", value_name = "LISTENER_MAX_PER_ADDRESS",
           default_value_t = ListenerLimits::default().max_per_address)]
     max_per_address: usize,
     /// Connections of one listener at most (more are closed at once).
-    #[arg(long = "listener-max-connections",
+    #[arg(long = "listener-max-connections", value_name = "LISTENER_MAX_CONNECTIONS",
           default_value_t = ListenerLimits::default().max_connections)]
     max_connections: usize,
     /// Open files the listeners' connections leave to Zenoh (an e-stop session can always be
     /// opened), the recorder and the rest; at most a quarter of the limit, which twin-core
     /// raises to the hard limit at start.
-    #[arg(long = "listener-fd-reserve",
+    #[arg(long = "listener-fd-reserve", value_name = "LISTENER_FD_RESERVE",
           default_value_t = ListenerLimits::default().fd_reserve)]
     fd_reserve: usize,
 }

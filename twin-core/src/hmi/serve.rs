@@ -21,8 +21,9 @@ use tower::ServiceExt;
 use super::api::ApiError;
 use crate::limits::{Admitted, Front, Guarded, IdleSwitch, ListenerLimits};
 
-/// The largest request body, bytes (axum's default limit, which the extractors still apply).
-pub const BODY_LIMIT: usize = 2 << 20;
+/// The largest request body, bytes (below axum's own limit of 2 MiB, which its extractors
+/// still apply; a trajectory of a thousand points fits).
+pub const BODY_LIMIT: usize = 1 << 20;
 /// The largest login body, bytes.
 pub const LOGIN_BODY_LIMIT: usize = 64 << 10;
 

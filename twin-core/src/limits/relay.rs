@@ -41,7 +41,7 @@ pub async fn serve(front: Front, backend: SocketAddr, carried: Carried, name: &'
         tokio::select! {
             c = front.accept() => {
                 match carried {
-                    Carried::Bytes => conns.spawn(pipe(c, backend, limits)),
+                    Carried::Bytes => conns.spawn(pipe(c, backend, limits, name)),
                     Carried::WebSocket => conns.spawn(websocket(c, backend, limits, name)),
                 };
             }
@@ -65,9 +65,21 @@ async fn connect(backend: SocketAddr, limits: &ListenerLimits) -> Option<TcpStre
     }
 }
 
+/// Logs a relayed client: the library's server sees it as the relay's local address.
+fn relayed(name: &str, peer: SocketAddr, server: &TcpStream) {
+    if let Ok(local) = server.local_addr() {
+        tracing::info!("{name}: client {peer} connected (relayed as {local})");
+    }
+}
+
 /// Relays `client` to `backend` until either side closes, fails, or the client's side is
 /// idle for the idle time.
-pub async fn pipe(client: Admitted, backend: SocketAddr, limits: ListenerLimits) {
+pub async fn pipe(
+    client: Admitted,
+    backend: SocketAddr,
+    limits: ListenerLimits,
+    name: &'static str,
+) {
     let Admitted {
         stream,
         peer,
@@ -77,7 +89,7 @@ pub async fn pipe(client: Admitted, backend: SocketAddr, limits: ListenerLimits)
         return;
     };
     let mut client = Guarded::new(stream, limits.idle_timeout, IdleSwitch::new(true));
-    tracing::debug!(%peer, "relayed to {backend}");
+    relayed(name, peer, &server);
     let (mut up, mut down) = (vec![0u8; BUF], vec![0u8; BUF]);
     loop {
         tokio::select! {
@@ -285,13 +297,15 @@ struct Upgrade {
 /// server, its response head passed back.
 async fn upgrade<C: AsyncRead + AsyncWrite + Unpin>(
     client: &mut C,
-    backend: SocketAddr,
+    (peer, backend): (SocketAddr, SocketAddr),
     limits: &ListenerLimits,
+    name: &'static str,
 ) -> Option<Upgrade> {
     let (request, early) = tokio::time::timeout(limits.header_timeout, read_head(client))
         .await
         .ok()??;
     let mut server = connect(backend, limits).await?;
+    relayed(name, peer, &server);
     server.write_all(&request).await.ok()?;
     let (response, early_down) =
         tokio::time::timeout(limits.header_timeout, read_head(&mut server))
@@ -326,7 +340,7 @@ pub async fn websocket(
         upgraded,
         early,
         early_down,
-    }) = upgrade(&mut client, backend, &limits).await
+    }) = upgrade(&mut client, (peer, backend), &limits, name).await
     else {
         tracing::debug!(%peer, "{name}: no upgrade request within the header timeout");
         return;

@@ -27,34 +27,43 @@ const DI: &str = include_str!("../../opcua/nodesets/Opc.Ua.Di.NodeSet2.xml");
 const IA: &str = include_str!("../../opcua/nodesets/Opc.Ua.IA.NodeSet2.xml");
 const ROBOTICS: &str = include_str!("../../opcua/nodesets/Opc.Ua.Robotics.NodeSet2.xml");
 
-/// `xml` with the white space inside its `<ByteString>` values removed: the vendored DI file
-/// breaks its base64 type dictionaries into lines, which async-opcua's loader does not decode
-/// (it warned once per value, with every line of it, and loaded them empty).
+/// `xml` with the white space inside its `ByteString` values (`<ByteString>`,
+/// `<uax:ByteString>`) removed: the vendored DI and IA files break their base64 type
+/// dictionaries into lines, which async-opcua's loader does not decode (it warned once per
+/// value, with every line of it, and loaded them empty).
 #[must_use]
 pub fn joined_byte_strings(xml: &str) -> std::borrow::Cow<'_, str> {
-    const OPEN: &str = "<ByteString";
-    const CLOSE: &str = "</ByteString>";
-    if !xml.contains(OPEN) {
+    if !xml.contains("ByteString") {
         return std::borrow::Cow::Borrowed(xml);
     }
     let mut out = String::with_capacity(xml.len());
     let mut rest = xml;
-    while let Some(at) = rest.find(OPEN) {
-        let Some(tag_end) = rest[at..].find('>').map(|i| at + i + 1) else {
+    while let Some(at) = rest.find('<') {
+        let tag = &rest[at + 1..];
+        let name_len = tag
+            .find(|c: char| c.is_whitespace() || c == '>' || c == '/')
+            .unwrap_or(tag.len());
+        let name = &tag[..name_len];
+        let local = name.rsplit(':').next().unwrap_or(name);
+        let Some(start_end) = tag.find('>').map(|i| at + 1 + i + 1) else {
             break;
         };
-        out.push_str(&rest[..tag_end]);
-        if rest[at..tag_end].ends_with("/>") {
-            rest = &rest[tag_end..];
-            continue;
+        let close = format!("</{name}>");
+        let value_end = (local == "ByteString" && !rest[at..start_end].ends_with("/>"))
+            .then(|| rest[start_end..].find(&close).map(|i| start_end + i))
+            .flatten();
+        match value_end {
+            Some(end) => {
+                out.push_str(&rest[..start_end]);
+                out.extend(rest[start_end..end].chars().filter(|c| !c.is_whitespace()));
+                out.push_str(&close);
+                rest = &rest[end + close.len()..];
+            }
+            _ => {
+                out.push_str(&rest[..=at]);
+                rest = &rest[at + 1..];
+            }
         }
-        let Some(close) = rest[tag_end..].find(CLOSE).map(|i| tag_end + i) else {
-            rest = &rest[tag_end..];
-            break;
-        };
-        out.extend(rest[tag_end..close].chars().filter(|c| !c.is_whitespace()));
-        out.push_str(CLOSE);
-        rest = &rest[close + CLOSE.len()..];
     }
     out.push_str(rest);
     std::borrow::Cow::Owned(out)
@@ -120,24 +129,31 @@ mod tests {
 
     #[test]
     fn the_type_dictionaries_base64_is_joined_and_decodes() {
-        let joined = joined_byte_strings(DI);
         let mut values = 0;
-        for part in joined.split("<ByteString").skip(1) {
-            let value = part
-                .split_once('>')
-                .and_then(|(_, v)| v.split_once("</ByteString>"))
-                .map(|(v, _)| v)
-                .unwrap();
-            assert!(!value.chars().any(char::is_whitespace));
-            assert!(opcua::types::ByteString::from_base64(value).is_some());
-            values += 1;
+        for (xml, open, close) in [
+            (DI, "<ByteString", "</ByteString>"),
+            (IA, "<uax:ByteString", "</uax:ByteString>"),
+        ] {
+            let joined = joined_byte_strings(xml);
+            for part in joined.split(open).skip(1) {
+                let value = part
+                    .split_once('>')
+                    .and_then(|(_, v)| v.split_once(close))
+                    .map(|(v, _)| v)
+                    .unwrap();
+                assert!(!value.chars().any(char::is_whitespace));
+                assert!(opcua::types::ByteString::from_base64(value).is_some());
+                values += 1;
+            }
         }
-        assert_eq!(values, 2);
+        assert_eq!(values, 4);
         // Elsewhere the text is unchanged.
         assert_eq!(joined_byte_strings("<a>b c</a>"), "<a>b c</a>");
         assert_eq!(
-            joined_byte_strings("<ByteString/><x> y</x><ByteString a=\"1\">QU\n Jj</ByteString>"),
-            "<ByteString/><x> y</x><ByteString a=\"1\">QUJj</ByteString>"
+            joined_byte_strings(
+                "<ByteString/><x> y</x><ua:ByteString a=\"1\">QU\n Jj</ua:ByteString> <y>"
+            ),
+            "<ByteString/><x> y</x><ua:ByteString a=\"1\">QUJj</ua:ByteString> <y>"
         );
     }
 
