@@ -79,6 +79,19 @@ services:
       - ./compose.secure/twinctl:/etc/twinmesh/certs:ro
     networks: [cloud]
     depends_on: [router-cloud]
+  # The maintenance identity's CLI: the one that may command robots directly
+  # (docker compose run --rm twinctl-maintenance estop a-1 --direct: an e-stop with the twin
+  # down). Operators command through the twin (the twinctl service above).
+  twinctl-maintenance:
+    <<: *twinmesh
+    restart: "no"
+    profiles: [tools]
+    entrypoint: ["twinctl", "--zenoh-config", "/etc/twinmesh/certs/client.json5"]
+    command: ["robots"]
+    volumes:
+      - ./compose.secure/twinctl-maintenance:/etc/twinmesh/certs:ro
+    networks: [cloud]
+    depends_on: [router-cloud]
 # What outlives the containers: the registry's models (seeded from the image), the
 # recordings, the learned-state storage.
 volumes:

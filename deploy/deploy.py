@@ -9,7 +9,7 @@ With `"secure": true` in the topology (the example has it) every link is mutual 
 routers run the default-deny access control of deploy/secure.py: `plan` and `install` first
 make the certificates on this machine (deploy/certs.sh into `<topology>.certs/`, reused when
 present): one per router (`router-cloud`, `router-edge-<site>`, with the addresses of its
-`-l` endpoints and ssh host), `twin-core`, `operator`, `analytics`, `edge-<site>` per edge
+`-l` endpoints and ssh host), `twin-core`, `operator`, `maintenance`, `analytics`, `edge-<site>` per edge
 site. Each host gets only its own keys, the CA, its router's TLS/ACL/size-limit options
 (/etc/twinmesh/router.args, one argument per line) and a client config per identity it runs
 (/etc/twinmesh/client-<identity>.json5). An edge host names its `site` (robot ids `<site>-*`).
@@ -111,7 +111,9 @@ def identities(h):
         if ident not in roles:
             roles.append(ident)
     if not is_edge(h):
-        roles.append("operator")  # twinctl on the cloud host
+        # twinctl on the cloud host: the operator's (through the twin), and maintenance's
+        # (direct commands: an e-stop with the twin down).
+        roles += ["operator", "maintenance"]
     return router, roles
 
 

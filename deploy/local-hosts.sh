@@ -4,7 +4,12 @@
 # zenohd router in each, edge agents on the edges (Zenoh clients of their router, with
 # --cache-s), twin-core (--recover --record --http), and the model registry in the cloud.
 # Every link is mutual TLS with certificates made by deploy/certs.sh, and the routers run the
-# default-deny access control of deploy/secure.py: identities by certificate common name.
+# default-deny access control of deploy/secure.py: identities by certificate common name,
+# rights by what a key does. Each host holds only its own keys: the certificates are made in
+# $STATE/topology.certs (the CA's key with them), each host gets a copy of its own identities'
+# keys in $STATE/hosts/<host>, and every process of a host runs in a mount namespace of its own
+# where the CA's directory and the other hosts' directories are empty, without capabilities
+# (it cannot mount them back).
 #
 #   deploy/local-hosts.sh up       create the namespaces and start everything
 #   deploy/local-hosts.sh test     up (if needed), run the scenarios, print the results table,
@@ -38,15 +43,44 @@ BIN="${TWINMESH_BIN:-target/release}"
 ZENOHD="${ZENOHD:-$(command -v zenohd || echo "$HOME/.cargo/bin/zenohd")}"
 PLUGINS="${ZENOH_PLUGINS_DIR:-$HOME/.zenoh/lib}"
 STATE="${TWINMESH_HOSTS_DIR:-/tmp/twinmesh-hosts}"
+# The CA's directory: every identity's key and ca.key; the harness's, never a host's.
 CERTS="$STATE/topology.certs"
 HOSTS="/run/twinmesh-hosts"
 INSTALLED="$STATE/installed"
 EDGE_A_JACKALS=5
 
 die() { echo "error: $*" >&2; exit 1; }
+# in_ns <host> <command...>: the harness itself in a host's network (it sees every file).
 in_ns() { local ns="$1"; shift; ip netns exec "tm-$ns" "$@"; }
-client() { echo "$STATE/clients/$1.json5"; }
-ctl() { in_ns cloud "$BIN/twinctl" --zenoh-config "$(client operator)" "$@"; }
+# The identities each host holds, and the host's own directory (its keys and client configs).
+host_identities() {
+    case "$1" in
+        cloud) echo "router-cloud twin-core operator maintenance analytics" ;;
+        edge-a) echo "router-edge-a edge-a guest" ;;   # the guest: the security scenario's intruder
+        edge-b) echo "router-edge-b edge-b" ;;
+    esac
+}
+host_dir() { echo "$STATE/hosts/$1"; }
+# client <host> <identity>: the identity's client configuration on that host.
+client() { echo "$STATE/hosts/$1/clients/$2.json5"; }
+# host_exec <host> <command...>: runs a command as a process of that host: in its network
+# namespace, in a mount namespace of its own where the CA's directory and the other hosts'
+# directories are empty (tmpfs over them), without capabilities (so it cannot unmount them, nor
+# enter another namespace). It execs all the way down: the command keeps the caller's $!.
+host_exec() {
+    local h="$1" o hide=("$CERTS"); shift
+    for o in cloud edge-a edge-b; do [ "$o" = "$h" ] || hide+=("$(host_dir "$o")"); done
+    ip netns exec "tm-$h" unshare --mount --propagation private -- sh -c '
+        while [ "$1" != -- ]; do
+            mkdir -p "$1" && mount -t tmpfs -o size=4k,mode=000 tm-hidden "$1" || exit 1
+            shift
+        done
+        shift
+        exec setpriv --bounding-set=-all --inh-caps=-all -- "$@"' host_exec "${hide[@]}" -- "$@"
+}
+ctl() { host_exec cloud "$BIN/twinctl" --zenoh-config "$(client cloud operator)" "$@"; }
+# mctl: twinctl as the maintenance identity (direct commands), on the cloud host.
+mctl() { host_exec cloud "$BIN/twinctl" --zenoh-config "$(client cloud maintenance)" "$@"; }
 now_ms() { date +%s%3N; }
 
 # start <host> <name> <command...>: runs it in the host's namespace, logs to $STATE/logs.
@@ -54,7 +88,7 @@ now_ms() { date +%s%3N; }
 # put a subshell in between, and `stop` would kill the subshell, not the process).
 start() {
     local host="$1" name="$2"; shift 2
-    ip netns exec "tm-$host" "$@" >"$STATE/logs/$name.log" 2>&1 &
+    host_exec "$host" "$@" >"$STATE/logs/$name.log" 2>&1 &
     echo $! >"$STATE/pids/$name"
 }
 stop() {
@@ -67,7 +101,7 @@ stop() {
 }
 
 start_twin() {
-    start cloud twin-core "$BIN/twin-core" --zenoh-config "$(client twin-core)" --recover \
+    start cloud twin-core "$BIN/twin-core" --zenoh-config "$(client cloud twin-core)" --recover \
         --record "$STATE/recording" --http 127.0.0.1:8080
 }
 
@@ -88,30 +122,60 @@ wait_online() {
 }
 
 # The routers' TLS, access control and size limit (deploy/secure.py), one --cfg per line;
-# ACL=0 leaves the access control out (still mutual TLS).
+# ACL=0 leaves the access control out (still mutual TLS). router_opts <host> cloud|edge ...
 router_opts() {
-    python3 deploy/secure.py router "$@" --certs "$CERTS" | { if [ "${ACL:-1}" = 0 ]; then grep -v '^--cfg=access_control:'; else cat; fi; }
+    local h="$1"; shift
+    python3 deploy/secure.py router "$@" --certs "$(host_dir "$h")/certs" | { if [ "${ACL:-1}" = 0 ]; then grep -v '^--cfg=access_control:'; else cat; fi; }
 }
 
-# Client configurations per identity (deploy/secure.py client): the cloud's processes connect
-# to the cloud router, each edge's to its own.
+# Each host's own keys (copies from the CA's directory: the CA's certificate and its
+# identities' keys, 0600 in 0700 directories) and a client configuration per identity
+# (deploy/secure.py client): every process connects to its own host's router on loopback.
 make_clients() {
-    mkdir -p "$STATE/clients"
-    for id in twin-core operator analytics; do
-        python3 deploy/secure.py client --certs "$CERTS" --identity "$id" --connect tls/127.0.0.1:7447 --out "$(client "$id")"
+    local h id d
+    for h in cloud edge-a edge-b; do
+        d="$(host_dir "$h")"
+        mkdir -p "$d/certs" "$d/clients"
+        chmod 700 "$d" "$d/certs"
+        cp "$CERTS/ca.pem" "$d/certs/"
+        for id in $(host_identities "$h"); do
+            cp "$CERTS/$id.pem" "$CERTS/$id.key" "$d/certs/"
+            chmod 600 "$d/certs/$id.key"
+            [[ "$id" == router-* ]] && continue
+            python3 deploy/secure.py client --certs "$d/certs" --identity "$id" --connect tls/127.0.0.1:7447 --out "$(client "$h" "$id")"
+        done
     done
-    for s in a b; do
-        python3 deploy/secure.py client --certs "$CERTS" --identity "edge-$s" --connect tls/127.0.0.1:7447 --out "$(client "edge-$s")"
-    done
-    python3 deploy/secure.py client --certs "$CERTS" --identity guest --connect tls/127.0.0.1:7447 --out "$(client guest)"
+    # The guest of edge-a also reaches the cloud router over the link (where the twin's
+    # services are).
+    python3 deploy/secure.py client --certs "$(host_dir edge-a)/certs" --identity guest \
+        --connect tls/10.77.1.1:7447 --out "$(client edge-a guest-cloud)"
     # A session without a certificate (the CA only): the routers do not let it in.
-    python3 - "$(client edge-a)" "$(client nocert)" <<'PY'
+    python3 - "$(client edge-a edge-a)" "$(client edge-a nocert)" <<'PY'
 import json, sys
 c = json.load(open(sys.argv[1]))
 for k in ("connect_private_key", "connect_certificate", "listen_private_key", "listen_certificate"):
-    c["transport"]["link"]["tls"].pop(k)
+    c["transport"]["link"]["tls"].pop(k, None)
 json.dump(c, open(sys.argv[2], "w"))
 PY
+}
+
+# What each host's processes see: their own keys, neither ca.key nor another host's.
+check_keys() {
+    local h o id bad=""
+    for h in cloud edge-a edge-b; do
+        for id in $(host_identities "$h"); do
+            host_exec "$h" test -r "$(host_dir "$h")/certs/$id.key" || bad="$bad $h:own-$id"
+        done
+        host_exec "$h" test -r "$CERTS/ca.key" && bad="$bad $h:ca.key"
+        for o in cloud edge-a edge-b; do
+            [ "$o" = "$h" ] && continue
+            for id in $(host_identities "$o"); do
+                host_exec "$h" test -r "$(host_dir "$o")/certs/$id.key" && bad="$bad $h:$o/$id"
+            done
+        done
+    done
+    [ -z "$bad" ] || die "the hosts' keys are not their own only:$bad"
+    echo "keys: each host reads only its own (not ca.key, not another host's)"
 }
 
 check_tools() {
@@ -149,12 +213,13 @@ net_up() {
     check_tools
     net_links
     deploy/certs.sh "$CERTS" router-cloud=10.77.1.1,10.77.2.1 router-edge-a=10.77.1.2 \
-        router-edge-b=10.77.2.2 twin-core operator analytics edge-a edge-b guest >"$STATE/logs/certs.log"
+        router-edge-b=10.77.2.2 twin-core operator maintenance analytics edge-a edge-b guest >"$STATE/logs/certs.log"
     make_clients
+    check_keys
     local cloud_opts edge_a_opts edge_b_opts
-    mapfile -t cloud_opts < <(router_opts cloud --sites a,b)
-    mapfile -t edge_a_opts < <(router_opts edge --site a)
-    mapfile -t edge_b_opts < <(router_opts edge --site b)
+    mapfile -t cloud_opts < <(router_opts cloud cloud --sites a,b)
+    mapfile -t edge_a_opts < <(router_opts edge-a edge --site a)
+    mapfile -t edge_b_opts < <(router_opts edge-b edge --site b)
     # The cloud router keeps the twin's learned state (its storage plugins: deploy/zenoh-plugins.sh)
     # under $STATE/storage.
     start cloud zenohd-cloud env ZENOH_BACKEND_FS_ROOT="$STATE/storage" "$ZENOHD" -c deploy/zenoh/router-cloud.json5 \
@@ -260,7 +325,7 @@ CONF
         echo "host $h: keys 0600 of twinmesh in a 0700 directory, services run as twinmesh; $(on "$h" systemd-analyze security twinmesh-router | tail -1 | sed 's/^→ //')"
     done
     # The scenarios' own identities next to the installed ones (the same CA).
-    deploy/certs.sh "$CERTS" guest >"$STATE/logs/certs.log"
+    deploy/certs.sh "$CERTS" guest maintenance >"$STATE/logs/certs.log"
     make_clients
     touch "$INSTALLED"
     wait_online $((EDGE_A_JACKALS + 2)) 60 || die "the installed twin does not see every robot online (journalctl on the hosts)"
@@ -298,12 +363,12 @@ up() {
     net_up
     start_twin
     mkdir -p "$STATE/models" && cp -r data/models/. "$STATE/models/"
-    start cloud registry "$BIN/cloud-analytics" --zenoh-config "$(client analytics)" registry --dir "$STATE/models"
-    start edge-a agents-a-jackal "$BIN/edge-agent" --zenoh-config "$(client edge-a)" --kind jackal \
+    start cloud registry "$BIN/cloud-analytics" --zenoh-config "$(client cloud analytics)" registry --dir "$STATE/models"
+    start edge-a agents-a-jackal "$BIN/edge-agent" --zenoh-config "$(client edge-a edge-a)" --kind jackal \
         --robot a --count "$EDGE_A_JACKALS" --cache-s 15
-    start edge-a agent-a-wiring "$BIN/edge-agent" --zenoh-config "$(client edge-a)" --kind wiring7 \
+    start edge-a agent-a-wiring "$BIN/edge-agent" --zenoh-config "$(client edge-a edge-a)" --kind wiring7 \
         --robot a-wiring --cache-s 15
-    start edge-b agent-b-jetcobot "$BIN/edge-agent" --zenoh-config "$(client edge-b)" --kind jetcobot \
+    start edge-b agent-b-jetcobot "$BIN/edge-agent" --zenoh-config "$(client edge-b edge-b)" --kind jetcobot \
         --robot b-jetcobot --cache-s 15
     wait_online $((EDGE_A_JACKALS + 2)) 60 || die "the twin does not see every robot online (logs: $STATE/logs)"
     echo "up: edge-a (${EDGE_A_JACKALS} jackals a-1.., wiring7 a-wiring), edge-b (jetcobot b-jetcobot), cloud (zenohd, twin-core, registry); logs in $STATE/logs"
@@ -319,7 +384,7 @@ scale() {
     local routers="zenohd-cloud=$(cat "$STATE/pids/zenohd-cloud"),zenohd-edge-a=$(cat "$STATE/pids/zenohd-edge-a"),zenohd-edge-b=$(cat "$STATE/pids/zenohd-edge-b")"
     local rc=0 perf=()
     [ "${PERF:-0}" = 1 ] && perf=(--perf)
-    in_ns cloud python3 deploy/scale.py --bin "$BIN" --state "$STATE" --clients "$STATE/clients" \
+    in_ns cloud python3 deploy/scale.py --bin "$BIN" --state "$STATE" --clients "$STATE/hosts" \
         --router-pids "$routers" --robots "$per_edge" --instances "$instances" --secs "$secs" \
         "${perf[@]}" || rc=$?
     [ "${KEEP:-0}" = 1 ] || down >/dev/null
@@ -439,7 +504,7 @@ scenario_restart() {
     sleep 1.5   # past one recorder sync (1 s): the robot's acceptance is on disk before the kill
     t_kill=$(now_ms)
     kill_twin
-    sleep 1
+    estop_twin_down
     restart_twin
     t_up=$(now_ms)
     if wait_online $((EDGE_A_JACKALS + 2)) 20; then rebuild_ms=$(( $(now_ms) - t_up )); fi
@@ -469,17 +534,31 @@ scenario_estop() {
     report estop "e-stop cloud -> edge-b, confirmed, ms" "$ms" "$(python3 -c "print('ok' if $ms >= 0 else 'FAIL')")"
 }
 
-# Intruders on edge-a (tests/python/intruder.py, the Python eclipse-zenoh client): a guest
-# (valid certificate, read-only) and the site's own agent identity try to e-stop a-1; edge-a's
-# identity tries to spoof edge-b's robot; a session without a certificate tries to connect.
+# a-1's pose x from the twin's mirror, mm.
+pose_mm() {
+    ctl --json state "$1" | python3 -c 'import json,sys; print(round(json.load(sys.stdin)["pose"]["x"] * 1000))'
+}
+
+# Intruders (tests/python/intruder.py, the Python eclipse-zenoh client), each a process of its
+# host: on edge-a a guest (valid certificate, read-only) and the site's own agent identity try
+# to e-stop a-1, edge-a's identity tries to spoof edge-b's robot, a session without a
+# certificate tries to connect, and the guest, connected to the cloud router, asks the twin to
+# drive a-1 and tries to publish a model; on the cloud host the operator puts twists on a-1
+# directly (operators command through the twin only).
 scenario_security() {
-    local estop spoofed nocert out="$STATE/logs/intruder.out"
+    local estop spoofed nocert drove published x0 x1 out="$STATE/logs/intruder.out"
     : >"$out"
-    in_ns edge-a python3 tests/python/intruder.py "$(client guest)" estop a-1 >>"$out" 2>&1 || true
-    in_ns edge-a python3 tests/python/intruder.py "$(client edge-a)" estop a-1 >>"$out" 2>&1 || true
-    in_ns edge-a python3 tests/python/intruder.py "$(client edge-a)" spoof b-jetcobot >>"$out" 2>&1 || true
-    nocert=$(in_ns edge-a python3 tests/python/intruder.py "$(client nocert)" estop a-1 2>&1 | grep -c '^open failed' || true)
+    intrude() { local h="$1"; shift; host_exec "$h" python3 tests/python/intruder.py "$@"; }
+    intrude edge-a "$(client edge-a guest)" estop a-1 >>"$out" 2>&1 || true
+    intrude edge-a "$(client edge-a edge-a)" estop a-1 >>"$out" 2>&1 || true
+    intrude edge-a "$(client edge-a edge-a)" spoof b-jetcobot >>"$out" 2>&1 || true
+    nocert=$(intrude edge-a "$(client edge-a nocert)" estop a-1 2>&1 | grep -c '^open failed' || true)
+    x0=$(pose_mm a-1)
+    drove=$(intrude edge-a "$(client edge-a guest-cloud)" drive a-1 2>&1 | tee -a "$out" | grep -c '^reply' || true)
+    published=$(intrude edge-a "$(client edge-a guest-cloud)" publish gripper-current 2>&1 | tee -a "$out" | grep -c '^reply' || true)
+    intrude cloud "$(client cloud operator)" twist a-1 >>"$out" 2>&1 || true
     sleep 1
+    x1=$(pose_mm a-1)
     estop=$(ctl --json state a-1 | python3 -c 'import json,sys; d=json.load(sys.stdin); print("engaged" if (d.get("status") or {}).get("estop") else "not engaged")')
     spoofed=$(ctl --json history b-jetcobot joints --since 20s | python3 -c '
 import json, sys
@@ -487,7 +566,21 @@ print(sum(1 for l in sys.stdin if l.strip().startswith("{") and json.loads(l)["h
     report security "guest and edge-a e-stops of a-1" "$estop" "$([ "$estop" = "not engaged" ] && echo ok || echo FAIL)"
     report security "b-jetcobot samples spoofed by edge-a recorded" "$spoofed" "$([ "$spoofed" = 0 ] && echo ok || echo FAIL)"
     report security "session without a certificate refused" "$([ "$nocert" = 1 ] && echo yes || echo no)" "$([ "$nocert" = 1 ] && echo ok || echo FAIL)"
-    [ "$(grep -c '^done' "$out")" = 3 ] || report security "intruders ran (logs/intruder.out)" no FAIL
+    report security "guest's drive of a-1 and model publish answered" "$((drove + published))" "$([ $((drove + published)) = 0 ] && echo ok || echo FAIL)"
+    report security "a-1 moved by the operator's direct twists, mm" "$((x1 - x0))" "$([ $(( (x1 - x0) * (x1 - x0) )) -lt 100 ] && echo ok || echo FAIL)"
+    [ "$(grep -c '^done' "$out")" = 6 ] || report security "intruders ran (logs/intruder.out)" no FAIL
+}
+
+# The e-stop with the twin down: the maintenance identity puts it on the robot's key directly
+# (twinctl estop --direct), confirmed by the controller; the operator's, through the twin,
+# cannot be (no twin answers).
+estop_twin_down() {
+    local ms op
+    ms=$(mctl --json estop b-jetcobot --direct --reason "twin down" | python3 -c 'import json,sys; print(round(json.load(sys.stdin)["confirmed_after_ms"], 1))' || echo -1)
+    mctl estop b-jetcobot --direct --release >/dev/null 2>&1 || true
+    if ctl estop b-jetcobot >/dev/null 2>&1; then op=sent; else op=refused; fi
+    report restart "maintenance e-stop, twin down, confirmed ms" "$ms" "$(python3 -c "print('ok' if $ms >= 0 else 'FAIL')")"
+    report restart "operator e-stop with the twin down" "$op" info
 }
 
 run_tests() {

@@ -147,10 +147,10 @@ def raw_phase(a, procs, sub_args):
     ctl = f"{a.bin}/twinctl"
     for s in ("a", "b"):
         procs.start(f"edge-{s}", f"raw-pub-{s}",
-                    [ctl, "--zenoh-config", f"{a.clients}/edge-{s}.json5", "bench", "raw-pub",
+                    [ctl, "--zenoh-config", f"{a.clients}/edge-{s}/clients/edge-{s}.json5", "bench", "raw-pub",
                      "--site", s, "--count", str(per_edge), "--rate-hz", str(a.rate_hz)])
     sub = procs.start("cloud", "raw-sub",
-                      [ctl, "--zenoh-config", f"{a.clients}/twin-core.json5", "bench", "raw-sub",
+                      [ctl, "--zenoh-config", f"{a.clients}/cloud/clients/twin-core.json5", "bench", "raw-sub",
                        "--keys", str(3 * fleet), "--secs", str(a.secs), "--timeout-s", "90",
                        *sub_args],
                       stdout=subprocess.PIPE)
@@ -180,14 +180,14 @@ def mesh_phase(a, procs, raw):
     out = []
     for i in range(1, a.instances + 1):
         procs.start("cloud", f"twin-shard-{i}",
-                    [f"{a.bin}/twin-core", "--zenoh-config", f"{a.clients}/twin-core.json5",
+                    [f"{a.bin}/twin-core", "--zenoh-config", f"{a.clients}/cloud/clients/twin-core.json5",
                      "--shard", "--instance", f"shard-{i}"])
     for s in ("a", "b"):
         procs.start(f"edge-{s}", f"agent-{s}",
-                    [f"{a.bin}/edge-agent", "--zenoh-config", f"{a.clients}/edge-{s}.json5",
+                    [f"{a.bin}/edge-agent", "--zenoh-config", f"{a.clients}/edge-{s}/clients/edge-{s}.json5",
                      "--kind", "jackal", "--robot", s, "--count", str(per_edge),
                      "--rate-hz", str(a.rate_hz)])
-    with session(f"{a.clients}/operator.json5") as s:
+    with session(f"{a.clients}/cloud/clients/operator.json5") as s:
         t_all = wait_all(s, a.instances, fleet, 300)
         starts = [log_line(f"{a.state}/logs/agent-{e}.log", "declared", 5) for e in ("a", "b")]
         out.append(f"Every robot mirrored {t_all:.1f} s after the agents started. "

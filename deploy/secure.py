@@ -1,24 +1,38 @@
 #!/usr/bin/env python3
 """The secured mesh: mutual TLS and access control for Twinmesh's zenohd routers and clients.
 
-Identities are the common names (CN) of certificates made by deploy/certs.sh:
+Identities are the common names (CN) of certificates made by deploy/certs.sh. Rights go by
+what a key does, not by the verb: every queryable is one of protocol::space's read-only,
+acting or publishing keys (READ_QUERIES, ACT_QUERIES, PUBLISH_QUERIES below; a test checks
+these lists against protocol::space), and the roles are
 
-  twin-core, operator   may command robots (put on fleet/*/cmd/**) and read everything
-  analytics             the model registry and trainer: analytics/** only, reads the rest
+  twin-core             the twin: commands robots (the only client that puts on fleet/*/cmd/**
+                        besides maintenance), serves twin/**, writes the learned-state storage
+  operator              reads everything, queries the read-only and the acting keys: commands
+                        robots only through the twin (execute, drive, estop, twist, ...), so plan,
+                        rehearsal and interlocks always apply; puts nothing
+  maintenance           the operator's rights, and direct puts on fleet/*/cmd/** (twinctl
+                        --direct, logged by twinctl): an e-stop when the twin is down
+  analytics             the model registry and trainer: analytics/** (publishing models
+                        included); reads the rest, queries the read-only keys
+  guest                 read-only (dashboards): subscribes, queries the read-only keys, puts nothing
   edge-<site>           the agents of one edge site: publish only fleet/<site>-*/ telemetry,
                         liveliness and caches, receive only their robots' commands
   router-cloud          the cloud router, as the edge routers' uplink
   router-edge-<site>    an edge router, as seen by the cloud router (same rights as its agents)
-  guest                 read-only (dashboards): subscribe and query, never put
 
 Robots of site <s> have ids starting with `<s>-` (a-1, a-wiring, b-jetcobot). Every router
-runs with default_permission deny: what is not granted is refused. Every router also drops
-any data message larger than 4 MiB (Zenoh's low-pass filter), as the codec does.
+runs with default_permission deny: what is not granted is refused (a refused put or query is
+dropped by the router). Every router also drops any data message larger than 4 MiB (Zenoh's
+low-pass filter), as the codec does. The twin's services are reached on the cloud router: an
+edge router forwards only its site's telemetry to the cloud, never a query to the twin.
 
   secure.py tls    --certs DIR --identity NAME        the transport/link/tls section (mTLS)
   secure.py acl    cloud --sites a,b                  the cloud router's access_control
   secure.py acl    edge --site a                      an edge router's access_control
   secure.py filter                                    the low_pass_filter (size limit)
+  secure.py keys                                      the queryables by what they do, and the
+                                                      put rights (what the test checks)
   secure.py router cloud|edge ... --certs DIR         the three above as zenohd --cfg options,
                                                       one per line
   secure.py client --certs DIR --identity NAME --connect tls/HOST:PORT [--out FILE]
@@ -43,12 +57,55 @@ import sys
 ALL = ["put", "delete", "declare_subscriber", "query", "declare_queryable", "reply",
        "liveliness_token", "declare_liveliness_subscriber", "liveliness_query"]
 READ = ["declare_subscriber", "query", "declare_liveliness_subscriber", "liveliness_query"]
+# Reading what is published: subscriptions and liveliness, no query (queries go by key below).
+SUBSCRIBE = ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query"]
+# What a reading client receives: samples, replies, the queryables and tokens it may find.
+ANSWERS = ["put", "delete", "reply", "declare_queryable", "liveliness_token"]
 MAX_DOCUMENT_BYTES = 4 << 20
 # `**` never matches a verbatim chunk (`@...`): the advanced publishers' `<key>/@adv/...`,
 # the twin's `twin/@core/...` and its learned state `twin/@learned/...` (kept by the cloud
 # router's storage) are named explicitly.
 EVERY_KEY = ["**", "**/@adv/**", "twin/@core/**", "twin/@learned/**"]
-COMMANDERS = ["twin-core", "operator"]
+
+# The queryables by what they do, as protocol::space says (Access::Read, Act, Publish).
+# tests/tests/security.rs checks these lists against protocol::space and tries every role on
+# every acting key through real routers.
+READ_QUERIES = [
+    "twin/*/state",
+    "twin/*/fk",
+    "twin/*/ik",
+    "twin/*/history/*",
+    "twin/*/diagnosis",             # the latest diagnosis (also published)
+    "twin/@core/*/stats",
+    "analytics/models/*/latest",
+    "analytics/models/*/v$*",       # a model by version
+    "twin/@learned/*/*",            # the twin's learned state, from the cloud router's storage
+    "fleet/*/telemetry/*/@adv/**",  # the edge agents' telemetry caches (recovery)
+]
+ACT_QUERIES = [
+    "twin/*/plan",                  # published on twin/<robot>/plans and recorded
+    "twin/*/rehearse",
+    "twin/*/execute",
+    "twin/*/drive",
+    "twin/*/wire",
+    "twin/*/clamp",
+    "twin/*/estop",
+    "twin/*/twist",
+    "twin/*/gripper",
+    "twin/*/mode",
+    "twin/*/fault",
+    "twin/@core/*/reset",           # the stats' counters reset
+]
+PUBLISH_QUERIES = ["analytics/models/*/publish"]
+# Robot commands: twin-core and maintenance put them, nobody else.
+COMMANDS = ["fleet/*/cmd/**"]
+# What twin-core puts, declares and answers besides the commands: its outputs
+# (twin/<robot>/plans, task, alarms, diagnosis), its services and their advanced publishers'
+# caches, its stats and membership, the learned-state storage.
+TWIN_OWN = ["twin/**", "twin/**/@adv/**", "twin/@core/**", "twin/@learned/**"]
+TWIN_CORE = ["twin-core"]
+OPERATORS = ["operator"]
+MAINTENANCE = ["maintenance"]
 
 
 class Error(Exception):
@@ -62,24 +119,27 @@ def site_name(s):
 
 
 def tls(certs, identity):
-    """The mTLS section: this identity's key and certificate for both listening and
-    connecting, the CA for verifying the other side, and a certificate required of every
-    peer (enable_mtls)."""
+    """The mTLS section: this identity's key and certificate for connecting (and, for a
+    router, listening), the CA for verifying the other side, and a certificate required of
+    every peer (enable_mtls). Only routers listen: a client identity's certificate has no
+    serverAuth (deploy/certs.sh), so it could not serve TLS anyway."""
     def path(name):
         p = os.path.abspath(os.path.join(certs, name))
         if not os.path.isfile(p):
             raise Error(f"{p} missing: make it with deploy/certs.sh {certs} {identity}")
         return p
     key, pem = path(f"{identity}.key"), path(f"{identity}.pem")
-    return {
+    out = {
         "root_ca_certificate": path("ca.pem"),
-        "listen_private_key": key,
-        "listen_certificate": pem,
         "connect_private_key": key,
         "connect_certificate": pem,
         "enable_mtls": True,
         "verify_name_on_connect": True,
     }
+    if identity.startswith("router-"):
+        out["listen_private_key"] = key
+        out["listen_certificate"] = pem
+    return out
 
 
 def rule(rid, messages, flows, key_exprs):
@@ -110,23 +170,67 @@ def site_rules(s):
 
 
 def base_acl():
+    """The clients' roles, the same at every router: twin-core, operator, maintenance,
+    analytics, guest (the edges' rules are per site: site_rules)."""
     rules = [
         rule("everything", ALL, ["ingress", "egress"], EVERY_KEY),
-        rule("read", READ, ["ingress"], EVERY_KEY),
-        rule("read-answers", ["put", "delete", "reply", "declare_queryable", "liveliness_token"], ["egress"], EVERY_KEY),
+        # twin-core: commands, its own keys, reads everything; receives everything.
+        rule("twin-commands", ["put", "delete"], ["ingress"], COMMANDS),
+        rule("twin-own", ["put", "delete", "declare_queryable", "reply", "liveliness_token"],
+             ["ingress"], TWIN_OWN),
+        rule("read-everything", READ, ["ingress"], EVERY_KEY),
+        rule("receive-everything", ALL, ["egress"], EVERY_KEY),
+        # Every reading role: subscriptions and liveliness anywhere, queries of the read-only
+        # keys, and what answers them.
+        rule("subscribe", SUBSCRIBE, ["ingress"], EVERY_KEY),
+        rule("query-read", ["query"], ["ingress"], READ_QUERIES),
+        rule("read-answers", ANSWERS, ["egress"], EVERY_KEY),
+        # The commanding roles query the acting keys; analytics publishes models.
+        rule("query-act", ["query"], ["ingress"], ACT_QUERIES),
         rule("analytics-own", ALL, ["ingress", "egress"], ["analytics/**"]),
+        # maintenance: direct commands (and the command subscribers' declarations, so that
+        # its publishers find the robots).
+        rule("direct-commands", ["put", "delete"], ["ingress"], COMMANDS),
+        rule("direct-commands-matching", ["declare_subscriber"], ["egress"], COMMANDS),
     ]
     subjects = [
-        {"id": "commanders", "cert_common_names": COMMANDERS},
+        {"id": "twin", "cert_common_names": TWIN_CORE},
+        {"id": "operators", "cert_common_names": OPERATORS},
+        {"id": "maintenance", "cert_common_names": MAINTENANCE},
         {"id": "analytics", "cert_common_names": ["analytics"]},
         {"id": "guests", "cert_common_names": ["guest"]},
     ]
+    reading = ["subscribe", "query-read", "read-answers"]
     policies = [
-        {"rules": ["everything"], "subjects": ["commanders"]},
-        {"rules": ["analytics-own", "read", "read-answers"], "subjects": ["analytics"]},
-        {"rules": ["read", "read-answers"], "subjects": ["guests"]},
+        {"rules": ["twin-commands", "twin-own", "read-everything", "receive-everything"],
+         "subjects": ["twin"]},
+        {"rules": reading + ["query-act"], "subjects": ["operators"]},
+        {"rules": reading + ["query-act", "direct-commands", "direct-commands-matching"],
+         "subjects": ["maintenance"]},
+        {"rules": reading + ["analytics-own"], "subjects": ["analytics"]},
+        {"rules": reading, "subjects": ["guests"]},
     ]
     return rules, subjects, policies
+
+
+def rights():
+    """What every role may do, by kind of key (what `secure.py keys` prints)."""
+    return {
+        "read_queries": READ_QUERIES,
+        "act_queries": ACT_QUERIES,
+        "publish_queries": PUBLISH_QUERIES,
+        "commands": COMMANDS,
+        "twin_own": TWIN_OWN,
+        "edge_telemetry": site_rules("<site>")[0]["key_exprs"],
+        "roles": {
+            "twin-core": {"query": ["**"], "put": COMMANDS + TWIN_OWN},
+            "operator": {"query": READ_QUERIES + ACT_QUERIES, "put": []},
+            "maintenance": {"query": READ_QUERIES + ACT_QUERIES, "put": COMMANDS},
+            "analytics": {"query": READ_QUERIES + ["analytics/**"], "put": ["analytics/**"]},
+            "guest": {"query": READ_QUERIES, "put": []},
+            "edge-<site>": {"query": [], "put": site_rules("<site>")[0]["key_exprs"]},
+        },
+    }
 
 
 def acl(role, sites=None, site=None):
@@ -194,6 +298,7 @@ COMPOSE_CLIENTS = [
     ("twin-core", "twin-core", "router-cloud"),
     ("registry", "analytics", "router-cloud"),
     ("twinctl", "operator", "router-cloud"),
+    ("twinctl-maintenance", "maintenance", "router-cloud"),
     ("agents", "edge-a", "router-edge-a"),
 ]
 IN_CONTAINER = "/etc/twinmesh/certs"
@@ -258,6 +363,7 @@ def main(argv):
     a.add_argument("--sites", default="")
     a.add_argument("--site", default="")
     sub.add_parser("filter")
+    sub.add_parser("keys")
     r = sub.add_parser("router")
     r.add_argument("role", choices=["cloud", "edge"])
     r.add_argument("--certs", required=True)
@@ -282,6 +388,8 @@ def main(argv):
         out = acl(args.role, sites=sites, site=site)
     elif args.cmd == "filter":
         out = size_filter()
+    elif args.cmd == "keys":
+        out = rights()
     elif args.cmd == "router":
         if args.role == "edge" and not site:
             raise Error("router edge needs --site")

@@ -10,8 +10,12 @@ actions:
   oversized <robot>    put one 6 MiB payload on fleet/<robot>/telemetry/joints
   poison <robot>       put a servo model with a 10 s lag on twin/@learned/<robot>/servo-model
                        (what the robot's next twin owner would rehearse with)
+  twist <robot>        put 0.5 m/s twists on fleet/<robot>/cmd/twist for 1 s (a direct command)
+  drive <robot>        ask the twin to drive <robot> to (1, 1) (a get on twin/<robot>/drive)
+  publish <name>       publish a model (a get on analytics/models/<name>/publish)
 Prints `opened` once the session is open and `done` at the end; a session the router refuses
-prints `open failed: ...` and exits 3.
+prints `open failed: ...` and exits 3. A get prints `reply` when anything answered (a
+document or an error) and `no reply` when nothing did (the router dropped it).
 """
 
 import json
@@ -69,6 +73,27 @@ def main():
                    "trajectory_id": "intruder", "estimated_ns": time.time_ns(),
                    "instance": "intruder"}
             s.put(f"twin/@learned/{robot}/servo-model", json.dumps(doc), encoding=json_enc)
+        elif action == "twist":
+            for _ in range(20):
+                twist = {"schema": "twinmesh.twist", "version": 1,
+                         "header": {"issuer": "intruder", "stamp_ns": time.time_ns()},
+                         "linear": 0.5, "angular": 0.0, "timeout_s": 0.2}
+                s.put(f"fleet/{robot}/cmd/twist", json.dumps(twist), encoding=json_enc)
+                time.sleep(0.05)
+        elif action in ("drive", "publish"):
+            if action == "drive":
+                key = f"twin/{robot}/drive"
+                req = {"schema": "twinmesh.drive_request", "version": 1, "goal_m": [1.0, 1.0]}
+            else:
+                key = f"analytics/models/{robot}/publish"
+                req = {"schema": "twinmesh.model", "version": 1}
+            answered = False
+            for reply in s.get(key, payload=json.dumps(req), encoding=json_enc, timeout=5.0):
+                answered = True
+                print(f"reply: {reply.ok.payload.to_string() if reply.ok else reply.err.payload.to_string()}"[:300],
+                      flush=True)
+            if not answered:
+                print("no reply", flush=True)
         else:
             print(f"unknown action {action}", flush=True)
             sys.exit(2)

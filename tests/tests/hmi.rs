@@ -281,14 +281,16 @@ async fn the_hmi_serves_tls_with_the_deploy_certificates() {
     let dir = std::env::temp_dir().join(format!("twinmesh-hmi-tls-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let certs_sh = twinmesh_tests::workspace_root().join("deploy/certs.sh");
+    // A web server's certificate (serverAuth, the address, its own CA): the mesh's identities
+    // are clients and cannot serve TLS.
     twinmesh_tests::run_ok(
         std::process::Command::new(&certs_sh)
             .arg(&dir)
-            .arg("twin-core"),
+            .arg("web:twin-core=127.0.0.1"),
     );
     let users = dir.join("users");
     std::fs::write(&users, format!("alice {TOKEN}\n")).unwrap();
-    let (cert, key) = (dir.join("twin-core.pem"), dir.join("twin-core.key"));
+    let (cert, key) = (dir.join("web-twin-core.pem"), dir.join("web-twin-core.key"));
     let path = |p: &Path| p.to_str().unwrap().to_owned();
     let mut mesh = Mesh::twin_with(&[
         "--http",
@@ -323,7 +325,7 @@ print(json.dumps(out))
         "-c",
         client,
         &port.to_string(),
-        &path(&dir.join("ca.pem")),
+        &path(&dir.join("web-ca.pem")),
         TOKEN,
     ]));
     let text = String::from_utf8_lossy(&out.stdout);

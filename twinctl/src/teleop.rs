@@ -49,16 +49,16 @@ enum Twists {
         hold_s: f64,
         timeout: Duration,
     },
-    Direct(TwistStream),
+    Direct(Box<TwistStream>),
 }
 
 impl Twists {
     async fn open(ctx: &Ctx, robot: &str, hold_s: f64, direct: bool) -> anyhow::Result<Self> {
         if direct {
             let issuer = crate::control::Direct::warn_direct("teleop", robot);
-            return Ok(Self::Direct(
+            return Ok(Self::Direct(Box::new(
                 TwistStream::open(&ctx.session, robot, issuer, hold_s, ctx.timeout).await?,
-            ));
+            )));
         }
         let key = keys::twin_command(robot, CommandKind::Twist);
         meshlink::query::wait_matched(&ctx.session, &key, ctx.timeout)

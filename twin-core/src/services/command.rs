@@ -136,10 +136,7 @@ impl Commander {
         };
         let what = if estop.engage { "engaged" } else { "released" };
         let deadline = sent + Duration::from_millis(confirm_ms);
-        loop {
-            let Some(left) = deadline.checked_duration_since(Instant::now()) else {
-                break;
-            };
+        while let Some(left) = deadline.checked_duration_since(Instant::now()) {
             let Ok(Ok(sample)) = tokio::time::timeout(left, status.recv_async()).await else {
                 break;
             };
