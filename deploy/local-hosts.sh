@@ -63,32 +63,38 @@ host_identities() {
 host_dir() { echo "$STATE/hosts/$1"; }
 # client <host> <identity>: the identity's client configuration on that host.
 client() { echo "$STATE/hosts/$1/clients/$2.json5"; }
-# host_exec <host> <command...>: runs a command as a process of that host: in its network
-# namespace, in a mount namespace of its own where the CA's directory and the other hosts'
-# directories are empty (tmpfs over them), without capabilities (so it cannot unmount them, nor
-# enter another namespace). It execs all the way down: the command keeps the caller's $!.
-host_exec() {
+# host_cmd <host> <command...>: sets HOST_CMD to the command line that runs a command as a
+# process of that host: in its network namespace, in a mount namespace of its own where the
+# CA's directory and the other hosts' directories are empty (tmpfs over them), without
+# capabilities (so it cannot unmount them, nor enter another namespace). It execs all the way
+# down, so "${HOST_CMD[@]}" & gives the command's own pid in $! (a function run in the
+# background would put a subshell in between).
+host_cmd() {
     local h="$1" o hide=("$CERTS"); shift
     for o in cloud edge-a edge-b; do [ "$o" = "$h" ] || hide+=("$(host_dir "$o")"); done
-    ip netns exec "tm-$h" unshare --mount --propagation private -- sh -c '
+    HOST_CMD=(ip netns exec "tm-$h" unshare --mount --propagation private -- sh -c '
         while [ "$1" != -- ]; do
             mkdir -p "$1" && mount -t tmpfs -o size=4k,mode=000 tm-hidden "$1" || exit 1
             shift
         done
         shift
-        exec setpriv --bounding-set=-all --inh-caps=-all -- "$@"' host_exec "${hide[@]}" -- "$@"
+        exec setpriv --bounding-set=-all --inh-caps=-all -- "$@"' host_exec "${hide[@]}" -- "$@")
 }
+# host_exec <host> <command...>: runs it so, in the foreground.
+host_exec() { host_cmd "$@"; "${HOST_CMD[@]}"; }
 ctl() { host_exec cloud "$BIN/twinctl" --zenoh-config "$(client cloud operator)" "$@"; }
 # mctl: twinctl as the maintenance identity (direct commands), on the cloud host.
 mctl() { host_exec cloud "$BIN/twinctl" --zenoh-config "$(client cloud maintenance)" "$@"; }
 now_ms() { date +%s%3N; }
 
-# start <host> <name> <command...>: runs it in the host's namespace, logs to $STATE/logs.
-# `ip netns exec` execs the command, so $! is the command's own pid (a function here would
-# put a subshell in between, and `stop` would kill the subshell, not the process).
+# start <host> <name> <command...>: runs it as a process of the host (host_cmd), logs to
+# $STATE/logs. Everything on the way execs the command, so $! is the command's own pid (a
+# function here would put a subshell in between, and `stop` would kill the subshell, not the
+# process).
 start() {
     local host="$1" name="$2"; shift 2
-    host_exec "$host" "$@" >"$STATE/logs/$name.log" 2>&1 &
+    host_cmd "$host" "$@"
+    "${HOST_CMD[@]}" >"$STATE/logs/$name.log" 2>&1 &
     echo $! >"$STATE/pids/$name"
 }
 stop() {
@@ -566,8 +572,8 @@ print(sum(1 for l in sys.stdin if l.strip().startswith("{") and json.loads(l)["h
     report security "guest and edge-a e-stops of a-1" "$estop" "$([ "$estop" = "not engaged" ] && echo ok || echo FAIL)"
     report security "b-jetcobot samples spoofed by edge-a recorded" "$spoofed" "$([ "$spoofed" = 0 ] && echo ok || echo FAIL)"
     report security "session without a certificate refused" "$([ "$nocert" = 1 ] && echo yes || echo no)" "$([ "$nocert" = 1 ] && echo ok || echo FAIL)"
-    report security "guest's drive of a-1 and model publish answered" "$((drove + published))" "$([ $((drove + published)) = 0 ] && echo ok || echo FAIL)"
-    report security "a-1 moved by the operator's direct twists, mm" "$((x1 - x0))" "$([ $(( (x1 - x0) * (x1 - x0) )) -lt 100 ] && echo ok || echo FAIL)"
+    report security "guest's drive and model publish answered" "$((drove + published))" "$([ $((drove + published)) = 0 ] && echo ok || echo FAIL)"
+    report security "a-1 moved by operator's direct twists, mm" "$((x1 - x0))" "$([ $(( (x1 - x0) * (x1 - x0) )) -lt 100 ] && echo ok || echo FAIL)"
     [ "$(grep -c '^done' "$out")" = 6 ] || report security "intruders ran (logs/intruder.out)" no FAIL
 }
 
