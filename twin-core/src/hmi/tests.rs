@@ -203,7 +203,7 @@ async fn bad_requests_get_their_status_and_code() {
     );
 }
 
-#[tokio::test]
+#[tokio::test(flavor = "multi_thread")]
 async fn unknown_fields_and_bodies_over_the_limit_get_json_errors() {
     let s = shared().await;
     // Unknown fields are refused by name, nested ones by their path.

@@ -52,17 +52,14 @@ pub fn joined_byte_strings(xml: &str) -> std::borrow::Cow<'_, str> {
         let value_end = (local == "ByteString" && !rest[at..start_end].ends_with("/>"))
             .then(|| rest[start_end..].find(&close).map(|i| start_end + i))
             .flatten();
-        match value_end {
-            Some(end) => {
-                out.push_str(&rest[..start_end]);
-                out.extend(rest[start_end..end].chars().filter(|c| !c.is_whitespace()));
-                out.push_str(&close);
-                rest = &rest[end + close.len()..];
-            }
-            _ => {
-                out.push_str(&rest[..=at]);
-                rest = &rest[at + 1..];
-            }
+        if let Some(end) = value_end {
+            out.push_str(&rest[..start_end]);
+            out.extend(rest[start_end..end].chars().filter(|c| !c.is_whitespace()));
+            out.push_str(&close);
+            rest = &rest[end + close.len()..];
+        } else {
+            out.push_str(&rest[..=at]);
+            rest = &rest[at + 1..];
         }
     }
     out.push_str(rest);
