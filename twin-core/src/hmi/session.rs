@@ -14,6 +14,10 @@ use serde::Deserialize;
 use super::api::ApiError;
 use super::Shared;
 
+/// The target of the operators' controls and logins in the log (every one written: the log
+/// limit of the listeners' lines does not apply to it).
+pub const AUDIT: &str = "twin_core::audit";
+
 /// The session cookie of a request, if it has one.
 fn session_cookie(headers: &axum::http::HeaderMap) -> Option<&str> {
     headers
@@ -83,7 +87,13 @@ pub(super) async fn gate(
     match s.gate.admit(client_ip(&req), bearer, session) {
         Ok(user) => {
             if req.method() == axum::http::Method::POST {
-                tracing::info!(operator = %user, path = %req.uri().path(), "web HMI control");
+                // The audit trail: a target the log limit leaves alone (crate::limits).
+                tracing::info!(
+                    target: AUDIT,
+                    operator = %user,
+                    path = %req.uri().path(),
+                    "web HMI control"
+                );
             }
             req.extensions_mut().insert(Operator(user));
             next.run(req).await
@@ -128,7 +138,7 @@ pub(super) async fn login(State(s): State<Arc<Shared>>, req: axum::extract::Requ
     }
     match s.gate.login(ip, &b.token) {
         Ok((id, user)) => {
-            tracing::info!(operator = %user, "web HMI login");
+            tracing::info!(target: AUDIT, operator = %user, "web HMI login");
             let cookie = format!(
                 "{}={id}; HttpOnly; SameSite=Strict; Path=/; Max-Age={}{}",
                 super::auth::COOKIE,

@@ -210,6 +210,7 @@ mod tests {
             "zenoh",
             "foxglovex",
             "twin_core::hmix",
+            "twin_core::audit",
             SUMMARY,
         ] {
             assert!(!limited(t), "{t}");
