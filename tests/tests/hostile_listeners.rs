@@ -463,3 +463,71 @@ async fn a_valid_token_passes_the_login_limiter_and_errors_are_json_documents() 
     );
     drop(mesh);
 }
+
+/// Wrong OPC UA passwords: past five for a user name, each further one is answered after a
+/// delay (the twin says how long); the right password still opens a session at once.
+#[tokio::test(flavor = "multi_thread")]
+async fn wrong_opcua_passwords_are_answered_later_and_the_right_one_still_passes() {
+    let _g = serial().await;
+    let dir = twinmesh_tests::scratch_dir("hostile-listeners-opcua-login");
+    twinmesh_tests::opcua_certs(
+        &dir,
+        &[
+            ("twin", "urn:twinmesh:twin-core"),
+            ("scada", "urn:twinmesh:test-client"),
+        ],
+    );
+    let password = "integrator-password-0123";
+    std::fs::write(dir.join("users"), format!("scada {password}\n")).unwrap();
+    let p = |n: &str| dir.join(n).display().to_string();
+    let (mesh, addr, _s) = twin_and_robot(
+        &[
+            "--opcua",
+            "opc.tcp://127.0.0.1:0",
+            "--opcua-cert",
+            &p("twin.der"),
+            "--opcua-key",
+            &p("twin.pem"),
+            "--opcua-trust",
+            &p("scada.der"),
+            "--opcua-users",
+            &p("users"),
+            "--opcua-pki",
+            &p("pki"),
+        ],
+        &[],
+        "OPC UA Robotics server on opc.tcp://127.0.0.1:",
+    )
+    .await;
+    let client = |password: &str| {
+        let out = std::process::Command::new("python3")
+            .arg(twinmesh_tests::workspace_root().join("tests/python/opcua_robotics_client.py"))
+            .arg(format!("opc.tcp://{addr}/"))
+            .arg("browse")
+            .args(["--cert", &p("scada.der"), "--key", &p("scada.pem")])
+            .args(["--server-cert", &p("twin.der"), "--robot", "jc"])
+            .args(["--user", "scada", "--password", password])
+            .output()
+            .unwrap();
+        (out.status.code(), twinmesh_tests::combined(&out))
+    };
+    for attempt in 1..=7 {
+        let (code, out) = client("not-the-password-0000");
+        assert_eq!(code, Some(3), "wrong password {attempt} not refused: {out}");
+    }
+    let log = mesh.procs[0].log();
+    let late: Vec<&str> = log
+        .lines()
+        .filter(|l| l.contains("OPC UA: wrong user or password"))
+        .collect();
+    assert_eq!(late.len(), 7, "{log}");
+    assert!(
+        late[..5].iter().all(|l| l.contains("answered after 0 ms")),
+        "{late:?}"
+    );
+    assert!(late[5].contains("answered after 500 ms"), "{late:?}");
+    assert!(late[6].contains("answered after 1000 ms"), "{late:?}");
+    let (code, out) = client(password);
+    assert_eq!(code, Some(0), "the right password refused: {out}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
