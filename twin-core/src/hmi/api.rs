@@ -351,10 +351,16 @@ async fn history(
     Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
 }
 
-/// A request document from the page's JSON (its `schema` and `version` may be left out);
-/// unknown fields are refused.
+/// A request document from the page's JSON (its `schema` and `version` may be left out, and
+/// are taken where a whole document is nested: a trajectory); unknown fields are refused.
 fn request<T: Document + for<'de> Deserialize<'de>>(body: &Bytes) -> ApiResult<T> {
-    let doc: T = body_as(body, &["schema", "version"])?;
+    const ENVELOPES: [&str; 4] = [
+        "schema",
+        "version",
+        "trajectory.schema",
+        "trajectory.version",
+    ];
+    let doc: T = body_as(body, &ENVELOPES)?;
     doc.validate()
         .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, ErrorCode::BadRequest, e))?;
     Ok(doc)
