@@ -365,7 +365,7 @@ async fn move_via_twin(
                 Some(meshlink::query::QueryError::Service(r))
                     if r.code == protocol::ErrorCode::Rejected =>
                 {
-                    crate::exit::Refused(format!("trajectory {id} rejected: {}", r.message)).into()
+                    crate::exit::Refused(r.message.clone()).into()
                 }
                 _ => e.context(format!("moving `{}` through the twin", args.robot)),
             })?;
