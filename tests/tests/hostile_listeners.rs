@@ -363,7 +363,9 @@ async fn the_opcua_server_holds_more_idle_connections_than_its_caps_and_the_esto
     );
     opcua_hello_is_acknowledged(addr).await;
     let log = mesh.procs[0].log();
-    let failures = lines(&log, "accept") + lines(&log, "Too many open files");
+    let failures = lines(&log, "Failed to accept")
+        + lines(&log, "accept failed")
+        + lines(&log, "Too many open files");
     assert!(
         failures < 100,
         "{failures} lines of accept failures:\n{}",
