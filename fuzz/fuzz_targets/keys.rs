@@ -27,6 +27,7 @@ libfuzzer_sys::fuzz_target!(|data: &[u8]| {
         Some(ParsedKey::ModelPublish { name }) => keys::model_publish(name),
         Some(ParsedKey::ModelAnnounce { name }) => keys::model_announce(name),
         Some(ParsedKey::Stats { instance }) => keys::twin_stats(instance),
+        Some(ParsedKey::StatsReset { instance }) => keys::twin_stats_reset(instance),
         Some(ParsedKey::Member { instance }) => keys::twin_member(instance),
         _ => return,
     };
