@@ -355,8 +355,10 @@ pub async fn websocket(
         }
         down.feed(&early_down).ok();
     }
-    if too_big.is_none()
-        && (server.write_all(&early).await.is_err() || client.write_all(&early_down).await.is_err())
+    // The server's bytes go on whole (a close frame comes only between its frames); the
+    // client's only when within the limit.
+    if client.write_all(&early_down).await.is_err()
+        || (too_big.is_none() && server.write_all(&early).await.is_err())
     {
         return;
     }
