@@ -181,14 +181,24 @@ async fn estop_halts_a_moving_robot_at_its_next_physics_step_and_it_stays_there(
         .declare_subscriber(keys::telemetry("wiring7-1", Stream::Events))
         .await
         .unwrap();
-    // A long rail move: 0.5 m -> 4.0 m over 6 s.
-    let out = mesh.twinctl(&[
-        "move",
-        "wiring7-1",
-        "--duration-s=6",
-        "--joints=4.0,0,0.785,-1.571,0,0.785,0",
-    ]);
-    assert!(out.success, "{}", out.stderr);
+    // A long rail move: 0.5 m -> 4.0 m over 6 s (twinctl move answers when the twin's
+    // execution ends: it runs beside the test, and ends aborted by the e-stop).
+    let mover = {
+        let args: Vec<String> = mesh
+            .connect_args()
+            .into_iter()
+            .chain(
+                [
+                    "move",
+                    "wiring7-1",
+                    "--duration-s=6",
+                    "--joints=4.0,0,0.785,-1.571,0,0.785,0",
+                ]
+                .map(str::to_owned),
+            )
+            .collect();
+        std::thread::spawn(move || run("twinctl", &args, Duration::from_secs(60)))
+    };
     // Wait until the rail really moves.
     let mut last: Option<JointState> = None;
     while last.as_ref().is_none_or(|j| j.velocity[0] < 0.3) {
@@ -263,6 +273,9 @@ async fn estop_halts_a_moving_robot_at_its_next_physics_step_and_it_stays_there(
     }
     let st = states(&s).await;
     assert!(st["wiring7-1"].status.as_ref().unwrap().estop);
+    // The interrupted move says so.
+    let moved = mover.join().unwrap().unwrap();
+    assert!(!moved.success, "{}{}", moved.stdout, moved.stderr);
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -512,11 +525,12 @@ async fn twist_drives_the_jackal_and_the_mirror_follows() {
         "drove {:.3} m",
         moved.x - x0
     );
-    // A gripper command to a jackal is refused with the controller's reason.
+    // A gripper command to a jackal is refused by the twin, which knows the robot's kind
+    // (nothing is sent to the robot).
     let out = mesh.twinctl(&["gripper", "jackal-1", "--opening-pct=20"]);
     assert!(!out.success);
     assert!(
-        out.stderr.contains("a jackal has no gripper"),
+        out.stderr.contains("no_gripper") && out.stderr.contains("(jackal) has no gripper"),
         "{}",
         out.stderr
     );

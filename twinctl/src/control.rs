@@ -357,18 +357,29 @@ async fn move_via_twin(
         options: PlanOptionsDoc::default(),
     };
     let timeout = ctx.timeout + Duration::from_secs_f64(duration_s + 15.0);
-    let reply: ExecuteReply =
-        crate::service(ctx, &keys::twin_execute(&args.robot), &request, timeout)
-            .await
-            .map_err(|e| match e.downcast_ref::<meshlink::query::QueryError>() {
-                // The robot's refusal, as the controller said it.
-                Some(meshlink::query::QueryError::Service(r))
-                    if r.code == protocol::ErrorCode::Rejected =>
-                {
-                    crate::exit::Refused(r.message.clone()).into()
-                }
-                _ => e.context(format!("moving `{}` through the twin", args.robot)),
-            })?;
+    let reply: anyhow::Result<ExecuteReply> =
+        crate::service(ctx, &keys::twin_execute(&args.robot), &request, timeout).await;
+    // A trajectory id the robot already executed is acknowledged, not executed again (the
+    // dispatch is idempotent): that is the answer to a resent move.
+    if let Err(e) = &reply {
+        if let Some(meshlink::query::QueryError::Service(r)) =
+            e.downcast_ref::<meshlink::query::QueryError>()
+        {
+            if r.code == protocol::ErrorCode::Duplicate {
+                report(ctx, &id, "duplicate", &r.message);
+                return Ok(());
+            }
+        }
+    }
+    let reply = reply.map_err(|e| match e.downcast_ref::<meshlink::query::QueryError>() {
+        // The robot's refusal, as the controller said it.
+        Some(meshlink::query::QueryError::Service(r))
+            if r.code == protocol::ErrorCode::Rejected =>
+        {
+            crate::exit::Refused(r.message.clone()).into()
+        }
+        _ => e.context(format!("moving `{}` through the twin", args.robot)),
+    })?;
     if !reply.completed {
         return Err(crate::exit::Refused(format!(
             "trajectory {id} did not complete: {}",
