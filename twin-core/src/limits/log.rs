@@ -52,8 +52,25 @@ impl RateLog {
 /// Lines of one call site written per interval before the rest are left out.
 pub const BURST: u32 = 20;
 
-/// The targets whose lines are limited: the listeners' code and the libraries behind them.
-const LIMITED: [&str; 18] = [
+/// The targets whose lines are limited: the listeners' code and the libraries behind them,
+/// and every part of the twin a mesh client's traffic reaches (Zenoh itself, the services and
+/// the intake, the models and learned state, the recorder, the ROS 2 gateway). The operators'
+/// controls (`twin_core::audit`) are not.
+const LIMITED: [&str; 32] = [
+    "zenoh",
+    "zenoh_transport",
+    "zenoh_link_tcp",
+    "zenoh_link_tls",
+    "zenoh_ext",
+    "twin_core::serving",
+    "twin_core::services",
+    "twin_core::intake",
+    "twin_core::mirror",
+    "twin_core::analytics",
+    "twin_core::learned",
+    "twin_core::execute",
+    "recorder",
+    "ros2_gateway",
     "foxglove",
     "opcua",
     "opcua_client",
@@ -195,22 +212,26 @@ mod tests {
     }
 
     #[test]
-    fn only_the_listeners_targets_are_limited() {
+    fn only_the_targets_a_client_reaches_are_limited() {
         for t in [
             "foxglove::websocket::connected_client",
             "opcua_server::server",
             "tungstenite",
             "twin_core::hmi::api",
             "twin_core::limits",
+            "twin_core::mirror",
+            "twin_core::serving",
+            "zenoh",
+            "zenoh_transport::unicast",
         ] {
             assert!(limited(t), "{t}");
         }
         for t in [
-            "twin_core::mirror",
-            "zenoh",
             "foxglovex",
             "twin_core::hmix",
             "twin_core::audit",
+            "twin_core::safety",
+            "twin_core::housekeeping",
             SUMMARY,
         ] {
             assert!(!limited(t), "{t}");
