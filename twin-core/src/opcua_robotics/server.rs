@@ -242,6 +242,55 @@ impl Drop for OpcuaRobotics {
 /// The PKI directory: `trusted/` with the trusted client certificates, `rejected/` where the
 /// stack puts the refused ones. The server's own certificate and key are checked readable,
 /// and the certificate's URI checked.
+/// The OPC UA server on `addr` with the companion specifications and Twinmesh's node set
+/// (a function of its own, not async: the node-set imports are not `Send` and must not live
+/// across an await, since twin-core's run future is spawned).
+fn build_server(
+    config: &OpcuaConfig,
+    addr: std::net::SocketAddr,
+    hello: u32,
+    (dir, certificate, private_key): (&Path, &Path, &Path),
+) -> Result<(opcua::server::Server, opcua::server::ServerHandle), String> {
+    let mut imports = super::imports()?;
+    imports.push(Box::new(
+        opcua::nodes::NodeSet2Import::new_str("en", TWINMESH_NODESET, Vec::new())
+            .map_err(|e| e.to_string())?,
+    ));
+    let mut limits = opcua::server::Limits::default();
+    limits.subscriptions.min_publishing_interval_ms = MIN_INTERVAL_MS;
+    limits.subscriptions.min_sampling_interval_ms = MIN_INTERVAL_MS;
+    ServerBuilder::new()
+        .application_name("twinmesh twin-core")
+        .application_uri(APPLICATION_URI)
+        .product_uri("urn:twinmesh")
+        .host(addr.ip().to_string())
+        .port(addr.port())
+        .limits(limits)
+        .subscription_poll_interval_ms(MIN_INTERVAL_MS as u64)
+        .hello_timeout(hello)
+        .pki_dir(dir)
+        .certificate_path(certificate)
+        .private_key_path(private_key)
+        .create_sample_keypair(false)
+        .trust_client_certs(false)
+        .add_endpoint(
+            "basic256sha256",
+            ServerEndpoint::new_basic256sha256_sign_encrypt("/", &[]),
+        )
+        .add_endpoint(
+            "aes256sha256rsapss",
+            ServerEndpoint::new_aes256_sha256_rsapss_sign_encrypt("/", &[]),
+        )
+        .discovery_urls(vec!["/".to_owned()])
+        .with_authenticator(Arc::new(TwinAuth {
+            users: config.users.clone(),
+            anonymous: config.anonymous,
+            failures: Failures::default(),
+        }))
+        .with_node_manager(simple_node_manager_imports(imports, "twinmesh-robotics"))
+        .build()
+}
+
 fn pki(config: &OpcuaConfig, instance: &str) -> Result<(PathBuf, PathBuf, PathBuf), String> {
     let absolute = |p: &Path, what: &str| {
         std::fs::canonicalize(p).map_err(|e| format!("{what} {}: {e}", p.display()))
@@ -297,49 +346,8 @@ impl OpcuaRobotics {
         let (dir, certificate, private_key) = pki(config, instance).map_err(err)?;
         let (front, addr, listener, backend) = bind(config.addr).await.map_err(err)?;
         let hello = u32::try_from(front.settings().header_timeout.as_secs()).unwrap_or(u32::MAX);
-        // Built in a block of its own: the imports are not `Send` and must not live across an
-        // await (twin-core's run future is spawned).
-        let (server, handle) = {
-            let mut imports = super::imports().map_err(err)?;
-            imports.push(Box::new(
-                opcua::nodes::NodeSet2Import::new_str("en", TWINMESH_NODESET, Vec::new())
-                    .map_err(|e| err(e.to_string()))?,
-            ));
-            let mut limits = opcua::server::Limits::default();
-            limits.subscriptions.min_publishing_interval_ms = MIN_INTERVAL_MS;
-            limits.subscriptions.min_sampling_interval_ms = MIN_INTERVAL_MS;
-            ServerBuilder::new()
-                .application_name("twinmesh twin-core")
-                .application_uri(APPLICATION_URI)
-                .product_uri("urn:twinmesh")
-                .host(addr.ip().to_string())
-                .port(addr.port())
-                .limits(limits)
-                .subscription_poll_interval_ms(MIN_INTERVAL_MS as u64)
-                .hello_timeout(hello)
-                .pki_dir(&dir)
-                .certificate_path(&certificate)
-                .private_key_path(&private_key)
-                .create_sample_keypair(false)
-                .trust_client_certs(false)
-                .add_endpoint(
-                    "basic256sha256",
-                    ServerEndpoint::new_basic256sha256_sign_encrypt("/", &[]),
-                )
-                .add_endpoint(
-                    "aes256sha256rsapss",
-                    ServerEndpoint::new_aes256_sha256_rsapss_sign_encrypt("/", &[]),
-                )
-                .discovery_urls(vec!["/".to_owned()])
-                .with_authenticator(Arc::new(TwinAuth {
-                    users: config.users.clone(),
-                    anonymous: config.anonymous,
-                    failures: Failures::default(),
-                }))
-                .with_node_manager(simple_node_manager_imports(imports, "twinmesh-robotics"))
-                .build()
-                .map_err(err)?
-        };
+        let (server, handle) =
+            build_server(config, addr, hello, (&dir, &certificate, &private_key)).map_err(err)?;
         let manager = handle
             .node_managers()
             .get_of_type::<SimpleNodeManager>()
