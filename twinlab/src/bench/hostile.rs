@@ -12,7 +12,9 @@
 //!   another session;
 //! * `garbage`: malformed payloads on the target's key;
 //! * `idle-hmi`, `idle-foxglove`: 3,000 idle TCP connections held on the web HMI's and the
-//!   Foxglove server's ports.
+//!   Foxglove server's ports;
+//! * `plan-queries`: `twin/<target>/plan` queries (a joint goal each), 32 in flight at a time:
+//!   work the twin must do.
 //!
 //! The e-stop is measured as the operator sends it (engage, confirmed by the controller, then
 //! release) on the bench's session, and once per phase from a fresh session (what a locked-out
@@ -29,6 +31,7 @@ use meshlink::{machine, ZenohArgs};
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, EStop};
 use protocol::messages::control::{CommandOutcome, CommandReply};
+use protocol::messages::motion::{PlanGoal, PlanOptionsDoc, PlanReply, PlanRequest};
 use protocol::messages::telemetry::{Header, JointState, Stream};
 use protocol::messages::twin::TwinStats;
 use protocol::RobotKind;
@@ -52,13 +55,14 @@ pub struct HostileArgs {
 const TARGET: &str = "bench-target";
 
 /// The floods, in the order they run.
-const FLOODS: [Flood; 6] = [
+const FLOODS: [Flood; 7] = [
     Flood::Ghosts,
     Flood::AnnouncedGhosts,
     Flood::Forged,
     Flood::Garbage,
     Flood::IdleHmi,
     Flood::IdleFoxglove,
+    Flood::PlanQueries,
 ];
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -69,6 +73,7 @@ enum Flood {
     Garbage,
     IdleHmi,
     IdleFoxglove,
+    PlanQueries,
 }
 
 impl Flood {
@@ -80,6 +85,7 @@ impl Flood {
             Flood::Garbage => "garbage (malformed on the target's key)",
             Flood::IdleHmi => "idle-hmi (3,000 idle TCP connections)",
             Flood::IdleFoxglove => "idle-foxglove (3,000 idle TCP connections)",
+            Flood::PlanQueries => "plan-queries (32 in flight)",
         }
     }
 }
@@ -210,57 +216,105 @@ async fn put(s: &zenoh::Session, robot: &str, bytes: Vec<u8>) -> anyhow::Result<
         .map_err(|e| anyhow::anyhow!("put: {e}"))
 }
 
-/// Runs `flood` from its own session until `stop`; what it sent.
+/// Holds up to 3,000 idle TCP connections to `port` until `stop`; how many.
+async fn idle_connections(port: u16, stop: &AtomicBool) -> u64 {
+    let mut held = Vec::new();
+    for _ in 0..3000 {
+        if stop.load(Ordering::Relaxed) {
+            break;
+        }
+        if let Ok(c) = tokio::net::TcpStream::connect(("127.0.0.1", port)).await {
+            held.push(c);
+        }
+    }
+    while !stop.load(Ordering::Relaxed) {
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    held.len() as u64
+}
+
+/// Plan queries for the target, 32 in flight, until `stop`: (sent, answered).
+async fn plan_queries(s: &zenoh::Session, stop: &AtomicBool) -> (u64, u64) {
+    let d = RobotKind::Jetcobot.description();
+    let mut inflight = tokio::task::JoinSet::new();
+    let (mut sent, mut answered) = (0u64, 0u64);
+    while !stop.load(Ordering::Relaxed) {
+        while inflight.len() < 32 {
+            let s = s.clone();
+            let mut goal = d.home();
+            goal[0] = 0.5 + (sent % 100) as f64 * 0.01;
+            goal[2] = 0.3;
+            let request = PlanRequest {
+                goal: PlanGoal {
+                    joints: Some(goal),
+                    pose: None,
+                },
+                start: None,
+                options: PlanOptionsDoc::default(),
+            };
+            inflight.spawn(async move {
+                meshlink::query::call::<_, PlanReply>(
+                    &s,
+                    &keys::twin_plan(TARGET),
+                    &request,
+                    Duration::from_secs(10),
+                )
+                .await
+                .is_ok()
+            });
+            sent += 1;
+        }
+        if let Some(Ok(true)) = inflight.join_next().await {
+            answered += 1;
+        }
+    }
+    inflight.abort_all();
+    (sent, answered)
+}
+
+/// Telemetry for 2,000 announced ghosts, round after round, until `stop`; what it sent.
+async fn announced_ghosts(s: &zenoh::Session, stop: &AtomicBool) -> anyhow::Result<u64> {
+    let mut tokens = Vec::new();
+    for i in 0..2000 {
+        let id = format!("ghost-token-{i}");
+        tokens.push(
+            s.liveliness()
+                .declare_token(keys::alive(&id))
+                .await
+                .map_err(|e| anyhow::anyhow!("token: {e}"))?,
+        );
+    }
+    let (mut seq, mut sent) = (0, 0);
+    while !stop.load(Ordering::Relaxed) {
+        for i in 0..2000 {
+            let id = format!("ghost-token-{i}");
+            put(s, &id, joints(&id, seq, 0.0)).await?;
+            sent += 1;
+        }
+        seq += 1;
+    }
+    drop(tokens);
+    Ok(sent)
+}
+
+/// Runs `flood` from its own session until `stop`: what it sent, and a note on what became of
+/// it where the twin counts nothing.
 async fn flood(
     flood: Flood,
     endpoint: String,
     ports: Ports,
     stop: Arc<AtomicBool>,
-) -> anyhow::Result<u64> {
+) -> anyhow::Result<(u64, Option<String>)> {
     let s = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
-    let mut sent = 0u64;
-    let mut held = Vec::new();
-    let mut tokens = Vec::new();
-    match flood {
-        Flood::IdleHmi | Flood::IdleFoxglove => {
-            let port = if flood == Flood::IdleHmi {
-                ports.hmi
-            } else {
-                ports.foxglove
-            };
-            for _ in 0..3000 {
-                if stop.load(Ordering::Relaxed) {
-                    break;
-                }
-                if let Ok(c) = tokio::net::TcpStream::connect(("127.0.0.1", port)).await {
-                    held.push(c);
-                    sent += 1;
-                }
-            }
-            while !stop.load(Ordering::Relaxed) {
-                tokio::time::sleep(Duration::from_millis(50)).await;
-            }
+    let capped = || Some("connections capped and timed out by the listener".to_owned());
+    let result = match flood {
+        Flood::IdleHmi => (idle_connections(ports.hmi, &stop).await, capped()),
+        Flood::IdleFoxglove => (idle_connections(ports.foxglove, &stop).await, capped()),
+        Flood::PlanQueries => {
+            let (sent, answered) = plan_queries(&s, &stop).await;
+            (sent, Some(format!("{answered} plans answered")))
         }
-        Flood::AnnouncedGhosts => {
-            for i in 0..2000 {
-                let id = format!("ghost-token-{i}");
-                tokens.push(
-                    s.liveliness()
-                        .declare_token(keys::alive(&id))
-                        .await
-                        .map_err(|e| anyhow::anyhow!("token: {e}"))?,
-                );
-            }
-            let mut seq = 0;
-            while !stop.load(Ordering::Relaxed) {
-                for i in 0..2000 {
-                    let id = format!("ghost-token-{i}");
-                    put(&s, &id, joints(&id, seq, 0.0)).await?;
-                    sent += 1;
-                }
-                seq += 1;
-            }
-        }
+        Flood::AnnouncedGhosts => (announced_ghosts(&s, &stop).await?, None),
         Flood::Ghosts | Flood::Forged | Flood::Garbage => {
             let mut i = 0u64;
             while !stop.load(Ordering::Relaxed) {
@@ -271,26 +325,20 @@ async fn flood(
                     }
                     Flood::Forged => put(&s, TARGET, joints(TARGET, 1 << 40 | i, 1e308)).await?,
                     _ => {
-                        put(
-                            &s,
-                            TARGET,
-                            b"{\"schema\":\"twinmesh.joint_state\",".to_vec(),
-                        )
-                        .await?;
+                        let garbage = b"{\"schema\":\"twinmesh.joint_state\",".to_vec();
+                        put(&s, TARGET, garbage).await?;
                     }
                 }
                 i += 1;
-                sent += 1;
                 if i.is_multiple_of(64) {
                     tokio::task::yield_now().await;
                 }
             }
+            (i, None)
         }
-    }
-    drop(held);
-    drop(tokens);
+    };
     let _ = s.close().await;
-    Ok(sent)
+    Ok(result)
 }
 
 struct Row {
@@ -300,6 +348,7 @@ struct Row {
     after: Phase,
     sent: u64,
     rejected: Vec<(String, u64)>,
+    note: Option<String>,
 }
 
 fn rejected_delta(a: &TwinStats, b: &TwinStats) -> Vec<(String, u64)> {
@@ -343,17 +392,18 @@ fn report(machine: &[String], rows: &[Row], samples: usize, warm_s: u64) -> anyh
     )?;
     writeln!(md, "|---|---:|---|")?;
     for r in rows {
-        let counted: Vec<String> = r.rejected.iter().map(|(k, v)| format!("{k} {v}")).collect();
+        let counted: Vec<String> = r
+            .rejected
+            .iter()
+            .map(|(k, v)| format!("{k} {v}"))
+            .chain(r.note.iter().map(|n| format!("({n})")))
+            .collect();
         writeln!(
             md,
             "| {} | {} | {} |",
             r.flood.name(),
             r.sent,
-            if counted.is_empty() {
-                "(connections capped and timed out by the listener)".to_owned()
-            } else {
-                counted.join(", ")
-            }
+            counted.join(", ")
         )?;
     }
     writeln!(
@@ -405,7 +455,7 @@ async fn run_flood(
     during.rss_mib = during.rss_mib.max(*peak.lock());
     stop.store(true, Ordering::Relaxed);
     watch.abort();
-    let sent = match task.await {
+    let (sent, note) = match task.await {
         Ok(Ok(n)) => n,
         Ok(Err(e)) => bail!("the {} flood failed: {e}", f.name()),
         Err(e) => bail!("the {} flood panicked: {e}", f.name()),
@@ -421,6 +471,7 @@ async fn run_flood(
         after,
         sent,
         rejected: rejected_delta(&stats0, &stats1),
+        note,
     })
 }
 
