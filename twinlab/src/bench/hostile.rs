@@ -414,7 +414,9 @@ fn report(machine: &[String], rows: &[Row], samples: usize, warm_s: u64) -> anyh
          descriptors refuses). \"during\": measured after the flood ran {warm_s} s, while it goes on; \
          the RSS is the peak of the phase. \"after\": 3 s after the flood stopped. One \
          machine: the attacker, the twin and the agent share its cores, so the e-stop figures \
-         under a flood include the attacker's CPU."
+         under a flood include the attacker's CPU. The attacker's puts use Zenoh's default \
+         congestion control (drop): what it sent beyond what the twin counted was dropped on \
+         the way, in the attacker's own transmit queue or the twin's."
     )?;
     Ok(md)
 }
