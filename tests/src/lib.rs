@@ -10,6 +10,7 @@ use anyhow::{bail, Context};
 pub mod foxglove;
 pub mod reference;
 pub mod ros2;
+pub mod secured;
 pub mod snippets;
 
 /// Serialises the process-heavy tests of one test binary: the machine has two cores, and
