@@ -3,7 +3,7 @@
 //! `twinctl estop` sends it) before, during and after each flood.
 //!
 //! A real `twin-core` (HMI and Foxglove on, `--max-robots 500`) and a real `edge-agent`
-//! (the target, a `JetCobot` at 50 Hz) on loopback. For each flood, in turn:
+//! (the target, an arm of `--kind`, 50 Hz) on loopback. For each flood, in turn:
 //!
 //! * `ghosts`: valid joints documents of 10,000 robot ids nobody announced;
 //! * `announced-ghosts`: 2,000 liveliness tokens and a document for each (the mirror's bound
@@ -47,6 +47,12 @@ pub struct HostileArgs {
     /// How long each flood runs before its e-stops are measured, s.
     #[arg(long, default_value_t = 5)]
     warm_s: u64,
+    /// The target robot's kind (an arm: the plan flood plans for it).
+    #[arg(long, default_value = "jetcobot", value_parser = meshlink::args::choices(
+        RobotKind::ALL.map(RobotKind::as_str),
+        |s| s.parse::<RobotKind>().map_err(|e| e.to_string()),
+    ))]
+    kind: RobotKind,
     /// Markdown results file.
     #[arg(long, default_value = "bench-results/hostile.md")]
     out: PathBuf,
@@ -191,20 +197,21 @@ async fn measure(
     p
 }
 
-fn joints(robot: &str, seq: u64, q: f64) -> Vec<u8> {
-    let d = RobotKind::Jetcobot.description();
+/// A joints document of `robot` (a `kind`) with every joint at `q`.
+fn joints(kind: RobotKind, robot: &str, seq: u64, q: f64) -> Vec<u8> {
+    let d = kind.description();
     protocol::encode(&JointState {
         header: Header {
             robot: robot.to_owned(),
-            kind: RobotKind::Jetcobot,
+            kind,
             seq,
             tick: seq,
             stamp_ns: protocol::time::now_ns(),
         },
         names: d.joint_names(),
-        position: vec![q; 6],
-        velocity: vec![0.0; 6],
-        effort: vec![0.0; 6],
+        position: vec![q; d.joints.len()],
+        velocity: vec![0.0; d.joints.len()],
+        effort: vec![0.0; d.joints.len()],
     })
     .unwrap_or_default()
 }
@@ -234,16 +241,17 @@ async fn idle_connections(port: u16, stop: &AtomicBool) -> u64 {
 }
 
 /// Plan queries for the target, 32 in flight, until `stop`: (sent, answered).
-async fn plan_queries(s: &zenoh::Session, stop: &AtomicBool) -> (u64, u64) {
-    let d = RobotKind::Jetcobot.description();
+async fn plan_queries(s: &zenoh::Session, kind: RobotKind, stop: &AtomicBool) -> (u64, u64) {
+    let d = kind.description();
     let mut inflight = tokio::task::JoinSet::new();
     let (mut sent, mut answered) = (0u64, 0u64);
     while !stop.load(Ordering::Relaxed) {
         while inflight.len() < 32 {
             let s = s.clone();
-            let mut goal = d.home();
-            goal[0] = 0.5 + (sent % 100) as f64 * 0.01;
-            goal[2] = 0.3;
+            // Home with every joint moved a little, by a step that changes with each query,
+            // within the limits.
+            let step = 0.1 + (sent % 100) as f64 * 0.002;
+            let goal: Vec<f64> = d.joints.iter().map(|j| j.clamp(j.home + step)).collect();
             let request = PlanRequest {
                 goal: PlanGoal {
                     joints: Some(goal),
@@ -273,7 +281,11 @@ async fn plan_queries(s: &zenoh::Session, stop: &AtomicBool) -> (u64, u64) {
 }
 
 /// Telemetry for 2,000 announced ghosts, round after round, until `stop`; what it sent.
-async fn announced_ghosts(s: &zenoh::Session, stop: &AtomicBool) -> anyhow::Result<u64> {
+async fn announced_ghosts(
+    s: &zenoh::Session,
+    kind: RobotKind,
+    stop: &AtomicBool,
+) -> anyhow::Result<u64> {
     let mut tokens = Vec::new();
     for i in 0..2000 {
         let id = format!("ghost-token-{i}");
@@ -288,7 +300,7 @@ async fn announced_ghosts(s: &zenoh::Session, stop: &AtomicBool) -> anyhow::Resu
     while !stop.load(Ordering::Relaxed) {
         for i in 0..2000 {
             let id = format!("ghost-token-{i}");
-            put(s, &id, joints(&id, seq, 0.0)).await?;
+            put(s, &id, joints(kind, &id, seq, 0.0)).await?;
             sent += 1;
         }
         seq += 1;
@@ -301,6 +313,7 @@ async fn announced_ghosts(s: &zenoh::Session, stop: &AtomicBool) -> anyhow::Resu
 /// it where the twin counts nothing.
 async fn flood(
     flood: Flood,
+    kind: RobotKind,
     endpoint: String,
     ports: Ports,
     stop: Arc<AtomicBool>,
@@ -311,19 +324,21 @@ async fn flood(
         Flood::IdleHmi => (idle_connections(ports.hmi, &stop).await, capped()),
         Flood::IdleFoxglove => (idle_connections(ports.foxglove, &stop).await, capped()),
         Flood::PlanQueries => {
-            let (sent, answered) = plan_queries(&s, &stop).await;
+            let (sent, answered) = plan_queries(&s, kind, &stop).await;
             (sent, Some(format!("{answered} plans answered")))
         }
-        Flood::AnnouncedGhosts => (announced_ghosts(&s, &stop).await?, None),
+        Flood::AnnouncedGhosts => (announced_ghosts(&s, kind, &stop).await?, None),
         Flood::Ghosts | Flood::Forged | Flood::Garbage => {
             let mut i = 0u64;
             while !stop.load(Ordering::Relaxed) {
                 match flood {
                     Flood::Ghosts => {
                         let id = format!("ghost-{}", i % 10_000);
-                        put(&s, &id, joints(&id, i / 10_000, 0.0)).await?;
+                        put(&s, &id, joints(kind, &id, i / 10_000, 0.0)).await?;
                     }
-                    Flood::Forged => put(&s, TARGET, joints(TARGET, 1 << 40 | i, 1e308)).await?,
+                    Flood::Forged => {
+                        put(&s, TARGET, joints(kind, TARGET, 1 << 40 | i, 1e308)).await?;
+                    }
                     _ => {
                         let garbage = b"{\"schema\":\"twinmesh.joint_state\",".to_vec();
                         put(&s, TARGET, garbage).await?;
@@ -434,7 +449,13 @@ async fn run_flood(
     let stats0 = twin_stats(session, false).await?;
     let before = measure(session, endpoint, pid, args.samples, 0.0).await;
     let stop = Arc::new(AtomicBool::new(false));
-    let task = tokio::spawn(flood(f, endpoint.to_owned(), ports, Arc::clone(&stop)));
+    let task = tokio::spawn(flood(
+        f,
+        args.kind,
+        endpoint.to_owned(),
+        ports,
+        Arc::clone(&stop),
+    ));
     // The peak RSS while the flood runs.
     let peak = Arc::new(parking_lot::Mutex::new(0.0f64));
     let watch = {
@@ -478,6 +499,12 @@ async fn run_flood(
 }
 
 pub async fn run(args: &HostileArgs) -> anyhow::Result<()> {
+    if args.kind.description().is_mobile() {
+        bail!(
+            "--kind {}: the target must be an arm (the plan flood plans for it)",
+            args.kind
+        );
+    }
     let exe = std::env::current_exe()?;
     let dir = exe.parent().context("twinctl has no directory")?;
     let machine = machine::describe();
@@ -515,7 +542,7 @@ pub async fn run(args: &HostileArgs) -> anyhow::Result<()> {
         &dir.join("edge-agent"),
         &[
             "--kind".into(),
-            "jetcobot".into(),
+            args.kind.as_str().into(),
             "--robot".into(),
             TARGET.into(),
             "--connect".into(),
