@@ -4,6 +4,41 @@
 
 use serde_json::Value;
 
+/// Starts the Python client of the Foxglove WebSocket protocol
+/// (`python/foxglove_ws_client.py`) on the live server at `ws://127.0.0.1:<port>`: it subscribes
+/// to every derived channel for `seconds` and then prints its report.
+///
+/// # Panics
+/// When `python3` does not start.
+#[must_use]
+pub fn start_client(port: u16, seconds: u32) -> std::process::Child {
+    std::process::Command::new("python3")
+        .arg(crate::workspace_root().join("tests/python/foxglove_ws_client.py"))
+        .arg(format!("ws://127.0.0.1:{port}"))
+        .args(["--seconds", &seconds.to_string()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("python3 foxglove_ws_client.py: {e}"))
+}
+
+/// Waits for a client of [`start_client`]: its report (`server`, `schemas`, `counts`, ...).
+///
+/// # Panics
+/// When the client failed or printed no JSON document.
+#[must_use]
+pub fn client_report(client: std::process::Child) -> Value {
+    let out = client
+        .wait_with_output()
+        .unwrap_or_else(|e| panic!("foxglove_ws_client.py: {e}"));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("its report: {e}"))
+}
+
 /// The channels of a wiring robot `rw` and a jackal `rj`, and their Foxglove schemas.
 pub const CHANNELS: [(&str, &str); 8] = [
     ("derived/rw/frames", "foxglove.FrameTransforms"),

@@ -516,6 +516,29 @@ pub async fn twin_state(
     .ok()
 }
 
+/// The counters of twin-core instance `instance` (`twin/@core/<instance>/stats`), `None`
+/// without an answer within 2 s.
+pub async fn twin_stats(
+    s: &zenoh::Session,
+    instance: &str,
+) -> Option<protocol::messages::twin::TwinStats> {
+    meshlink::query::get_one(
+        s,
+        &protocol::keys::twin_stats(instance),
+        Duration::from_secs(2),
+    )
+    .await
+    .ok()
+}
+
+/// The counters of the tests' one twin-core (instance `twin-core`); fails the test without
+/// an answer within 2 s.
+pub async fn core_stats(s: &zenoh::Session) -> protocol::messages::twin::TwinStats {
+    twin_stats(s, "twin-core")
+        .await
+        .unwrap_or_else(|| panic!("no answer from twin/@core/twin-core/stats within 2 s"))
+}
+
 /// Every mirrored robot's state (`twin/*/state`), by robot id (empty on a failed get).
 pub async fn states(
     s: &zenoh::Session,
@@ -623,21 +646,39 @@ pub fn registry_copy(tag: &str) -> PathBuf {
     dst
 }
 
-/// `GET path` from the web HMI at `addr` over a plain socket (no client library): the whole
-/// response, headers and body (empty on a connection error).
+/// One HTTP/1.1 request to `addr` (a plain socket: no client library needed): the status and
+/// the whole response, headers and body. A server that drops the connection (a TLS port spoken
+/// to in plain HTTP) is no answer: status 0 and the error.
+///
+/// # Panics
+/// When nothing listens on `addr`.
 #[must_use]
-pub fn http_get(addr: &str, path: &str) -> String {
+pub fn http_request(
+    addr: &str,
+    method: &str,
+    path: &str,
+    headers: &str,
+    body: &str,
+) -> (u16, String) {
     use std::io::{Read, Write};
-    let Ok(mut c) = std::net::TcpStream::connect(addr) else {
-        return String::new();
-    };
+    let mut c =
+        std::net::TcpStream::connect(addr).unwrap_or_else(|e| panic!("connect to {addr}: {e}"));
     let mut reply = String::new();
-    let _ = write!(
+    if let Err(e) = write!(
         c,
-        "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n{headers}\r\n{body}",
+        body.len()
     )
-    .and_then(|()| c.read_to_string(&mut reply).map(drop));
-    reply
+    .and_then(|()| c.read_to_string(&mut reply).map(drop))
+    {
+        return (0, e.to_string());
+    }
+    let status = reply
+        .split_whitespace()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    (status, reply)
 }
 
 impl Mesh {

@@ -97,9 +97,7 @@ pub async fn state(s: &zenoh::Session, robot: &str) -> Option<TwinState> {
 /// The twin's stats; `None` when no answer came within 2 s (the routers may be busy taking an
 /// oversized payload apart: the callers poll).
 pub async fn stats(s: &zenoh::Session) -> Option<TwinStats> {
-    meshlink::query::get_one(s, &keys::twin_stats("twin-core"), Duration::from_secs(2))
-        .await
-        .ok()
+    crate::twin_stats(s, "twin-core").await
 }
 
 /// `twinctl` with the client configuration `config` (killed after 60 s).

@@ -4,7 +4,6 @@
 //! The live Foxglove server (`twin-core --foxglove`), checked with a Python client of the
 //! Foxglove WebSocket protocol.
 
-use std::path::Path;
 use std::time::Duration;
 
 use protocol::keys;
@@ -36,15 +35,7 @@ async fn a_foxglove_client_gets_the_robots_their_frames_paths_and_logs_live() {
     }
     // The client subscribes for 12 s while the twin plans, the jackal drives and the arm is
     // e-stopped and released.
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("python/foxglove_ws_client.py");
-    let client = std::process::Command::new("python3")
-        .arg(script)
-        .arg(format!("ws://127.0.0.1:{port}"))
-        .args(["--seconds", "12"])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
+    let client = twinmesh_tests::foxglove::start_client(port, 12);
     tokio::time::sleep(Duration::from_secs(3)).await;
     for args in [
         &[
@@ -69,16 +60,9 @@ async fn a_foxglove_client_gets_the_robots_their_frames_paths_and_logs_live() {
         let out = mesh.twinctl(args);
         assert!(out.success, "{args:?}: {}{}", out.stdout, out.stderr);
     }
-    let out = tokio::task::spawn_blocking(move || client.wait_with_output())
+    let r = tokio::task::spawn_blocking(move || twinmesh_tests::foxglove::client_report(client))
         .await
-        .unwrap()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(r["server"], "twinmesh twin-core", "{r}");
     twinmesh_tests::foxglove::assert_sdk_channels(&r);
     for (topic, _) in twinmesh_tests::foxglove::CHANNELS {

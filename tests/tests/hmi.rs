@@ -99,13 +99,13 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
             r#"{"linear":0.5,"angular":0}"#,
         ),
     ] {
-        let (status, reply) = request(&http, "POST", path, "", body);
+        let (status, reply) = twinmesh_tests::http_request(&http, "POST", path, "", body);
         assert_eq!(status, 401, "{path}: {reply}");
         assert!(reply.contains("\"unauthorized\""), "{reply}");
     }
-    let (status, _) = request(&http, "GET", "/api/robots", "", "");
+    let (status, _) = twinmesh_tests::http_request(&http, "GET", "/api/robots", "", "");
     assert_eq!(status, 401);
-    let (status, reply) = request(
+    let (status, reply) = twinmesh_tests::http_request(
         &http,
         "GET",
         "/api/info",
@@ -246,31 +246,6 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
 /// The operator's token in this test.
 const TOKEN: &str = "hmi-test-token-0123456789";
 
-/// One HTTP/1.1 request to `addr` (a plain socket: no client library needed): the status and
-/// the whole response.
-fn request(addr: &str, method: &str, path: &str, headers: &str, body: &str) -> (u16, String) {
-    use std::io::{Read, Write};
-    let mut c = std::net::TcpStream::connect(addr).unwrap();
-    let mut reply = String::new();
-    // A server that drops the connection (a TLS port spoken to in plain HTTP) is no answer:
-    // status 0 and the error.
-    if let Err(e) = write!(
-        c,
-        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n{headers}\r\n{body}",
-        body.len()
-    )
-    .and_then(|()| c.read_to_string(&mut reply).map(drop))
-    {
-        return (0, e.to_string());
-    }
-    let status = reply
-        .split_whitespace()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0);
-    (status, reply)
-}
-
 /// The HMI over TLS with the deploy certificates (`deploy/certs.sh`): Python's own TLS client
 /// (the standard library's `ssl`, verifying against the deploy CA) gets the API with the token
 /// and a `Secure` session cookie, not without; plain HTTP gets no page; a key that is not a
@@ -340,7 +315,8 @@ print(json.dumps(out))
         "{cookie}"
     );
     // Plain HTTP on the TLS port: no HTTP answer.
-    let (status, _) = request(&format!("127.0.0.1:{port}"), "GET", "/api/info", "", "");
+    let (status, _) =
+        twinmesh_tests::http_request(&format!("127.0.0.1:{port}"), "GET", "/api/info", "", "");
     assert_eq!(status, 0);
     drop(mesh);
 

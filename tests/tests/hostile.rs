@@ -7,20 +7,13 @@
 
 use std::time::Duration;
 
-use meshlink::query;
 use protocol::keys;
 use protocol::messages::telemetry::{JointState, Stream};
 use protocol::messages::twin::{TwinState, TwinStats};
 use protocol::RobotKind;
-use twinmesh_tests::{serial, session, states, twin_state, wait_for, wait_mirrored, Mesh};
-
-const T: Duration = Duration::from_secs(2);
-
-async fn stats(s: &zenoh::Session) -> TwinStats {
-    query::get_one::<TwinStats>(s, &keys::twin_stats("twin-core"), T)
-        .await
-        .unwrap_or_else(|e| panic!("stats: {e}"))
-}
+use twinmesh_tests::{
+    core_stats, serial, session, states, twin_state, wait_for, wait_mirrored, Mesh,
+};
 
 /// A jetcobot joints document of `robot` at `position`, stamped now.
 fn joints(robot: &str, seq: u64, position: [f64; 6]) -> Vec<u8> {
@@ -85,7 +78,7 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
         put(&s, &ghost, joints(&ghost, 0, [0.0; 6])).await;
     }
     let st = wait_for(Duration::from_secs(10), "every ghost refused", || async {
-        let st = stats(&s).await;
+        let st = core_stats(&s).await;
         (rejected(&st, "unannounced") >= 200).then_some(st)
     })
     .await;
@@ -110,7 +103,7 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
         put(&s, &ghost, joints(&ghost, 0, [0.0; 6])).await;
     }
     let st = wait_for(Duration::from_secs(10), "the bound reached", || async {
-        let st = stats(&s).await;
+        let st = core_stats(&s).await;
         (rejected(&st, "robot_limit") >= 3).then_some(st)
     })
     .await;
@@ -127,12 +120,12 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
     // robot stays.
     drop(tokens);
     let st = wait_for(Duration::from_secs(15), "the ghosts evicted", || async {
-        let st = stats(&s).await;
+        let st = core_stats(&s).await;
         (st.robots == 1).then_some(st)
     })
     .await;
     assert_eq!(st.admission.evicted, 2);
-    let listed = twinmesh_tests::http_get(&http, "/api/robots");
+    let (_, listed) = twinmesh_tests::http_request(&http, "GET", "/api/robots", "", "");
     assert!(listed.contains("jetcobot-1"), "{listed}");
     assert!(!listed.contains("token-"), "{listed}");
     assert!(twin_state(&s, "jetcobot-1").await.is_some());
@@ -157,21 +150,9 @@ async fn ghost_robots_are_refused_bounded_and_the_gone_are_evicted() {
 /// The topics the live Foxglove server on `port` advertises to a new client (the Python
 /// client of the protocol, for 2 s).
 fn foxglove_topics(port: u16) -> Vec<String> {
-    let script =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("python/foxglove_ws_client.py");
-    let out = std::process::Command::new("python3")
-        .arg(script)
-        .arg(format!("ws://127.0.0.1:{port}"))
-        .args(["--seconds", "2"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    doc["schemas"]
+    let report =
+        twinmesh_tests::foxglove::client_report(twinmesh_tests::foxglove::start_client(port, 2));
+    report["schemas"]
         .as_object()
         .map(|m| m.keys().cloned().collect())
         .unwrap_or_default()
@@ -209,7 +190,7 @@ async fn forged_readings_of_a_real_robot_neither_reach_the_mirror_nor_e_stop_it(
     .await;
     put(&attacker, "jetcobot-1", joints("jetcobot-1", 1, [0.0; 6])).await;
     let st = wait_for(Duration::from_secs(10), "the forgeries refused", || async {
-        let st = stats(&s).await;
+        let st = core_stats(&s).await;
         (rejected(&st, "foreign_source") >= 6).then_some(st)
     })
     .await;
@@ -226,7 +207,7 @@ async fn forged_readings_of_a_real_robot_neither_reach_the_mirror_nor_e_stop_it(
     assert!(!status.estop, "the real robot was e-stopped: {status:?}");
     assert!(after.counters.lost < 100, "{:?}", after.counters);
     assert_eq!(after.counters.seq_resets, 0, "{:?}", after.counters);
-    let st = stats(&s).await;
+    let st = core_stats(&s).await;
     assert!(st.lost < 100, "{st:?}");
 }
 
@@ -315,7 +296,7 @@ async fn seq_jumps_and_wild_stamps_do_not_poison_the_counters() {
         .replace("\"seq\":6", "\"seq\":7");
     put(&robot, "odd-1", stale.into_bytes()).await;
     let st = wait_for(Duration::from_secs(10), "every sample counted", || async {
-        let st = stats(&s).await;
+        let st = core_stats(&s).await;
         (st.received >= 7 && rejected(&st, "future_stamp") >= 1).then_some(st)
     })
     .await;

@@ -73,12 +73,6 @@ fn shard_member(port: u16, instance: &str) -> Proc {
     twin(port, &["--shard", "--instance", instance, "--recover"])
 }
 
-async fn stats(s: &zenoh::Session, instance: &str) -> Option<TwinStats> {
-    get_one::<TwinStats>(s, &keys::twin_stats(instance), T)
-        .await
-        .ok()
-}
-
 /// Waits until `instance` mirrors `robots` online with status and has restored at least
 /// `models` servo models and `tasks` task progresses.
 async fn taken_on(
@@ -104,7 +98,7 @@ async fn taken_on(
         Duration::from_secs(20),
         &format!("{instance} restoring what was learned"),
         || async {
-            stats(s, instance).await.filter(|st| {
+            twinmesh_tests::twin_stats(s, instance).await.filter(|st| {
                 st.learned.models_restored >= models && st.learned.tasks_restored >= tasks
             })
         },

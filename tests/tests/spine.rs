@@ -9,18 +9,14 @@ use std::time::{Duration, Instant};
 use meshlink::query::{self, Reply};
 use protocol::keys;
 use protocol::messages::telemetry::{Event, JointState, Stream};
-use protocol::messages::twin::{TwinState, TwinStats};
+use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
-use twinmesh_tests::{next_sample, run, serial, session, states, wait_for, wait_mirrored, Mesh};
+use twinmesh_tests::{
+    core_stats, next_sample, run, serial, session, states, wait_for, wait_mirrored, Mesh,
+};
 use zenoh::sample::Sample;
 
 const T: Duration = Duration::from_secs(2);
-
-async fn stats(s: &zenoh::Session) -> TwinStats {
-    query::get_one::<TwinStats>(s, &keys::twin_stats("twin-core"), T)
-        .await
-        .unwrap_or_else(|e| panic!("stats: {e}"))
-}
 
 #[tokio::test(flavor = "multi_thread")]
 async fn three_robots_are_mirrored_within_one_second_and_answer_wildcard_once_each() {
@@ -316,7 +312,7 @@ async fn unknown_robot_and_bad_parameters_get_error_replies() {
         "{}",
         out.stderr
     );
-    let st = stats(&s).await;
+    let st = core_stats(&s).await;
     assert!(st.query_errors >= 4, "{st:?}");
     // The Zenoh flags are accepted after the subcommand too.
     let after = run(
@@ -416,7 +412,7 @@ async fn malformed_and_wrong_version_telemetry_is_rejected_and_counted_while_goo
         Duration::from_secs(10),
         "every rejection counted",
         || async {
-            let st = stats(&s).await;
+            let st = core_stats(&s).await;
             (st.rejected == expected).then_some(st)
         },
     )

@@ -166,21 +166,26 @@ impl Admission {
 
     fn drive(&self, d: &RobotDescription, s: &DriveState) -> Option<String> {
         let base = d.mobile_base.as_ref()?;
-        let v = s.twist.linear;
-        let vmax = self.velocity_factor * base.max_speed_m_s + 0.5;
-        if !v.is_finite() || v.abs() > vmax {
-            return Some(format!(
-                "base speed {v} m/s is beyond {vmax} m/s ({} x its top speed {} m/s)",
-                self.velocity_factor, base.max_speed_m_s
-            ));
-        }
-        let w = s.twist.angular;
-        let wmax = self.velocity_factor * base.max_yaw_rate_rad_s + 0.5;
-        if !w.is_finite() || w.abs() > wmax {
-            return Some(format!(
-                "base yaw rate {w} rad/s is beyond {wmax} rad/s ({} x its top yaw rate {} rad/s)",
-                self.velocity_factor, base.max_yaw_rate_rad_s
-            ));
+        // Speed or yaw rate beyond the factor times the base's top one (plus 0.5 per second).
+        let beyond = |rate: &str, value: f64, top: f64, unit: &str| {
+            let max = self.velocity_factor * top + 0.5;
+            (!value.is_finite() || value.abs() > max).then(|| {
+                format!(
+                    "base {rate} {value} {unit} is beyond {max} {unit} ({} x its top {rate} {top} {unit})",
+                    self.velocity_factor
+                )
+            })
+        };
+        let too_fast = beyond("speed", s.twist.linear, base.max_speed_m_s, "m/s").or_else(|| {
+            beyond(
+                "yaw rate",
+                s.twist.angular,
+                base.max_yaw_rate_rad_s,
+                "rad/s",
+            )
+        });
+        if too_fast.is_some() {
+            return too_fast;
         }
         // No motors at all: a base that does not measure them (a bridged ROS 2 robot).
         if !s.motors.is_empty() && s.motors.len() != base.motor_count as usize {

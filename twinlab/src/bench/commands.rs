@@ -29,7 +29,7 @@ use protocol::messages::telemetry::{Event, Stream};
 use protocol::RobotKind;
 use tokio::sync::mpsc;
 
-use super::telemetry::{spawn, FreshTwin};
+use super::telemetry::{spawn, spawn_agent, FreshTwin};
 
 /// `twinctl bench commands`
 #[derive(Debug, clap::Args)]
@@ -186,17 +186,7 @@ pub async fn run(args: &CommandsArgs) -> anyhow::Result<()> {
     let machine = machine::describe();
     println!("machine:\n{}", machine.join("\n"));
     let twin = FreshTwin::start(dir).await?;
-    let _target = spawn(
-        &dir.join("edge-agent"),
-        &[
-            "--kind".into(),
-            "jetcobot".into(),
-            "--robot".into(),
-            TARGET.into(),
-            "--connect".into(),
-            twin.endpoint.clone(),
-        ],
-    )?;
+    let _target = spawn_agent(dir, RobotKind::Jetcobot, TARGET, &twin.endpoint)?;
     let (tx, mut rx) = mpsc::unbounded_channel();
     let _sub = twin
         .session

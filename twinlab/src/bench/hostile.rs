@@ -36,7 +36,7 @@ use protocol::messages::telemetry::{Header, JointState, Stream};
 use protocol::messages::twin::TwinStats;
 use protocol::RobotKind;
 
-use super::telemetry::{spawn, spawn_on_port0_logging, twin_stats, Child, LISTENING};
+use super::telemetry::{spawn_agent, spawn_on_port0_logging, twin_stats, Child, LISTENING};
 
 /// `twinctl bench hostile`
 #[derive(Debug, clap::Args)]
@@ -538,17 +538,7 @@ pub async fn run(args: &HostileArgs) -> anyhow::Result<()> {
     };
     let endpoint = format!("tcp/127.0.0.1:{}", ports.zenoh);
     let pid = twin.id();
-    let _target: Child = spawn(
-        &dir.join("edge-agent"),
-        &[
-            "--kind".into(),
-            args.kind.as_str().into(),
-            "--robot".into(),
-            TARGET.into(),
-            "--connect".into(),
-            endpoint.clone(),
-        ],
-    )?;
+    let _target: Child = spawn_agent(dir, args.kind, TARGET, &endpoint)?;
     let session = meshlink::open_session(&ZenohArgs::connect_to(&endpoint)).await?;
     let deadline = Instant::now() + Duration::from_secs(30);
     while estop(&session, false).await.is_err() {

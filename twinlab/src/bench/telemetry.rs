@@ -175,6 +175,27 @@ fn missing<'a>(markers: &[&'a str], ports: &[Option<u16>]) -> &'a str {
         .map_or("", |(m, _)| m)
 }
 
+/// An `edge-agent` process (next to the running twinctl in `dir`) of one robot `robot` of
+/// `kind`, connected to `endpoint`.
+pub(super) fn spawn_agent(
+    dir: &std::path::Path,
+    kind: RobotKind,
+    robot: &str,
+    endpoint: &str,
+) -> anyhow::Result<Child> {
+    spawn(
+        &dir.join("edge-agent"),
+        &[
+            "--kind".into(),
+            kind.as_str().into(),
+            "--robot".into(),
+            robot.into(),
+            "--connect".into(),
+            endpoint.into(),
+        ],
+    )
+}
+
 pub(super) fn spawn(exe: &std::path::Path, args: &[String]) -> anyhow::Result<Child> {
     built(exe)?;
     let child = std::process::Command::new(exe)
