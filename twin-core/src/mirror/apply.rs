@@ -68,8 +68,43 @@ fn admit_new(mirror: &Mirror, inner: &super::Inner, robot: &str) -> Result<(), R
     Ok(())
 }
 
-/// The source check of a mirrored robot: its bound source, or a new one after the bound
-/// source went quiet and the robot announced itself again. Binds when unbound.
+/// The robot's bound source, when `source` is another one that may not take its place
+/// (`enforce`: the admission requires announcements). A new source takes the binding after
+/// the bound one went quiet and the robot announced itself again (`now_ns`: `None` for a late
+/// sample, which never moves the binding).
+fn foreign(
+    entry: &Entry,
+    robot: &str,
+    source: super::Source,
+    now_ns: Option<u64>,
+    enforce: bool,
+) -> Result<(), Rejection> {
+    let Some((bound, last)) = entry.source else {
+        return Ok(());
+    };
+    if bound == source || !enforce {
+        return Ok(());
+    }
+    let rebinds = now_ns.is_some_and(|now| {
+        now.saturating_sub(last) >= super::admission::REBIND_QUIET_NS && entry.announced_ns > last
+    });
+    if !rebinds {
+        return Err(Rejection::ForeignSource {
+            robot: robot.to_owned(),
+            bound: source_name(bound),
+            found: source_name(source),
+        });
+    }
+    tracing::info!(
+        robot,
+        from = source_name(bound),
+        to = source_name(source),
+        "the robot's telemetry now comes from another session (its agent restarted)"
+    );
+    Ok(())
+}
+
+/// The source check of a mirrored robot ([`foreign`]); binds the robot to `source`.
 fn admit_source(
     entry: &mut Entry,
     robot: &str,
@@ -77,26 +112,7 @@ fn admit_source(
     now_ns: u64,
     enforce: bool,
 ) -> Result<(), Rejection> {
-    match entry.source {
-        Some((bound, _)) if bound == source => {}
-        Some((bound, last)) if enforce => {
-            let quiet = now_ns.saturating_sub(last) >= super::admission::REBIND_QUIET_NS;
-            if !(quiet && entry.announced_ns > last) {
-                return Err(Rejection::ForeignSource {
-                    robot: robot.to_owned(),
-                    bound: source_name(bound),
-                    found: source_name(source),
-                });
-            }
-            tracing::info!(
-                robot,
-                from = source_name(bound),
-                to = source_name(source),
-                "the robot's telemetry now comes from another session (its agent restarted)"
-            );
-        }
-        _ => {}
-    }
+    foreign(entry, robot, source, Some(now_ns), enforce)?;
     entry.source = Some((source, now_ns));
     Ok(())
 }
@@ -110,16 +126,13 @@ pub(super) fn admit_late(
 ) -> Result<(), Rejection> {
     let inner = mirror.lock();
     match inner.robots.get(robot) {
-        Some(e) => match e.source {
-            Some((bound, _)) if bound != source && mirror.admission.require_announcement => {
-                Err(Rejection::ForeignSource {
-                    robot: robot.to_owned(),
-                    bound: source_name(bound),
-                    found: source_name(source),
-                })
-            }
-            _ => Ok(()),
-        },
+        Some(e) => foreign(
+            e,
+            robot,
+            source,
+            None,
+            mirror.admission.require_announcement,
+        ),
         None => admit_new(mirror, &inner, robot),
     }
 }

@@ -36,7 +36,9 @@ use protocol::messages::telemetry::{Header, JointState, Stream};
 use protocol::messages::twin::TwinStats;
 use protocol::RobotKind;
 
-use super::telemetry::{spawn_agent, spawn_on_port0_logging, twin_stats, Child, LISTENING};
+use super::telemetry::{
+    announce, spawn_agent, spawn_on_port0_logging, twin_stats, Child, LISTENING,
+};
 
 /// `twinctl bench hostile`
 #[derive(Debug, clap::Args)]
@@ -289,12 +291,7 @@ async fn announced_ghosts(
     let mut tokens = Vec::new();
     for i in 0..2000 {
         let id = format!("ghost-token-{i}");
-        tokens.push(
-            s.liveliness()
-                .declare_token(keys::alive(&id))
-                .await
-                .map_err(|e| anyhow::anyhow!("token: {e}"))?,
-        );
+        tokens.push(announce(s, &id).await?);
     }
     let (mut seq, mut sent) = (0, 0);
     while !stop.load(Ordering::Relaxed) {

@@ -289,7 +289,7 @@ async fn sink_stats(session: &zenoh::Session, reset: bool) -> anyhow::Result<Lat
 }
 
 /// The liveliness token of an emulated robot (`fleet/<robot>/alive`).
-async fn announce(
+pub(super) async fn announce(
     session: &zenoh::Session,
     robot: &str,
 ) -> anyhow::Result<zenoh::liveliness::LivelinessToken> {
