@@ -159,10 +159,31 @@ fn concrete(pattern: &str, robot: &str) -> String {
         .replace("<stream>", "joints")
 }
 
+/// Every key a query reads or acts on (the queryables and the keys read by a query), as a
+/// selector on robot a-1, with what its use is.
+fn queried() -> Vec<(String, Access)> {
+    SPACE
+        .iter()
+        .filter(|k| k.role == Role::Queryable || queried_too(k))
+        .map(|k| {
+            let selector = match concrete(k.pattern, "a-1") {
+                h if k.pattern.contains("/history/") => format!("{h}?_time=[now(-5s)..]"),
+                c => c,
+            };
+            let access = if k.role == Role::Queryable {
+                k.access
+            } else {
+                Access::Read
+            };
+            (selector, access)
+        })
+        .collect()
+}
+
 /// Whether a get of `selector` with `payload` is answered at all (a document or an error).
 /// Tried three times: a get the routers let through may still lose its reply in a burst of
-/// a hundred at once on two shared cores, while a get the routers drop is never answered,
-/// however often it is sent.
+/// a hundred at once on two shared cores, while a get the routers drop is never answered
+/// by a service, however often it is sent.
 async fn answered(s: zenoh::Session, selector: String, payload: &'static str) -> bool {
     for _ in 0..3 {
         let Ok(replies) = s
@@ -173,8 +194,16 @@ async fn answered(s: zenoh::Session, selector: String, payload: &'static str) ->
         else {
             continue;
         };
-        if replies.recv_async().await.is_ok() {
-            return true;
+        // A reply from a service: a get dropped on its way ends in a `Timeout` error (from
+        // the session or a router that forwarded it), which no service sends.
+        while let Ok(reply) = replies.recv_async().await {
+            let timeout = reply
+                .result()
+                .err()
+                .is_some_and(|e| e.payload().to_bytes().as_ref() == b"Timeout");
+            if !timeout {
+                return true;
+            }
         }
     }
     false
@@ -247,29 +276,33 @@ async fn every_role_against_every_acting_key_through_the_routers() {
     )
     .await;
 
-    // Queries: every role on every queryable of the key space (and the keys read by a query),
-    // at once; each carries a payload no service takes, so whoever answers refuses it
-    // (`bad_request` and the like) and nothing moves. Answered means the routers let it through.
-    let mut queries = tokio::task::JoinSet::new();
-    for k in SPACE
-        .iter()
-        .filter(|k| k.role == Role::Queryable || queried_too(k))
-    {
-        let selector = match concrete(k.pattern, "a-1") {
-            h if k.pattern.contains("/history/") => format!("{h}?_time=[now(-5s)..]"),
-            c => c,
-        };
-        let access = if k.role == Role::Queryable {
-            k.access
-        } else {
-            Access::Read
-        };
-        for (role, _) in ROLES {
-            let (s, selector) = (sessions[role].clone(), selector.clone());
-            queries.spawn(async move {
-                let got = answered(s, selector.clone(), "not a request").await;
-                (role, selector, access, got)
-            });
+    // Queries: every role on every queryable of the key space (and the keys read by a query);
+    // each carries a payload no service takes, so whoever answers refuses it (`bad_request`
+    // and the like) and nothing moves. Answered means the routers let it through. A client
+    // session sends a get only to a router that declared a matching queryable to it, and the
+    // routers declare the twin's queryables to each session in its own time: the allowed gets
+    // are tried until answered (30 s at most), all at once; then the refused ones, three times
+    // each, on sessions that know every queryable their rights let them see.
+    let mut table: Vec<(String, String, bool, bool)> = Vec::new();
+    for allowed in [true, false] {
+        let mut queries = tokio::task::JoinSet::new();
+        for (selector, access) in queried() {
+            for (role, _) in ROLES.into_iter().filter(|(r, _)| may(r, access) == allowed) {
+                let (s, selector) = (sessions[role].clone(), selector.clone());
+                queries.spawn(async move {
+                    let deadline = std::time::Instant::now() + Duration::from_secs(30);
+                    let mut got = answered(s.clone(), selector.clone(), "not a request").await;
+                    while allowed && !got && std::time::Instant::now() < deadline {
+                        tokio::time::sleep(Duration::from_millis(200)).await;
+                        got = answered(s.clone(), selector.clone(), "not a request").await;
+                    }
+                    (role, selector, got)
+                });
+            }
+        }
+        while let Some(r) = queries.join_next().await {
+            let (role, selector, got) = r.unwrap();
+            table.push((role.to_owned(), format!("get {selector}"), allowed, got));
         }
     }
     // Puts and tokens: every role on every other key, observed by the twin's identity (which
@@ -361,16 +394,6 @@ async fn every_role_against_every_acting_key_through_the_routers() {
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
     tokio::time::sleep(Duration::from_secs(1)).await;
-    let mut table: Vec<(String, String, bool, bool)> = Vec::new();
-    while let Some(r) = queries.join_next().await {
-        let (role, selector, access, got) = r.unwrap();
-        table.push((
-            role.to_owned(),
-            format!("get {selector}"),
-            may(role, access),
-            got,
-        ));
-    }
     for (role, key, access, tag) in &puts {
         table.push((
             (*role).to_owned(),
