@@ -26,6 +26,7 @@ pub mod codec;
 pub mod codes;
 pub mod keys;
 pub mod messages;
+pub mod robot_model;
 pub mod robots;
 pub mod schemas;
 pub mod shard;

@@ -261,6 +261,8 @@ pub struct JointSpec {
     pub max_velocity: f64,
     /// Acceleration limit.
     pub max_acceleration: f64,
+    /// Jerk limit.
+    pub max_jerk: f64,
     /// Home position, where the emulator starts.
     pub home: f64,
 }
@@ -331,6 +333,8 @@ pub struct GripperSpec {
     pub damage_current_ma: f64,
     /// Stall current of the gripper motor, mA.
     pub max_current_ma: f64,
+    /// The URDF joint that moves the jaws, when the model has one.
+    pub joint: Option<String>,
 }
 
 /// A differential-drive mobile base.
@@ -420,14 +424,11 @@ impl RobotDescription {
         self.joints.iter().map(|j| j.max_acceleration).collect()
     }
 
-    /// Jerk limits in wire order: [`JERK_PER_ACCELERATION_PER_S`] times each acceleration
-    /// limit (the seeds and the manufacturers' sheets give none).
+    /// Jerk limits in wire order (for a model whose URDF and manifest give none,
+    /// [`JERK_PER_ACCELERATION_PER_S`] times each acceleration limit).
     #[must_use]
     pub fn max_jerks(&self) -> Vec<f64> {
-        self.joints
-            .iter()
-            .map(|j| j.max_acceleration * JERK_PER_ACCELERATION_PER_S)
-            .collect()
+        self.joints.iter().map(|j| j.max_jerk).collect()
     }
 
     /// True for robots that move on wheels.
@@ -533,6 +534,7 @@ fn convert(file: FileDescription) -> Result<RobotDescription, String> {
             upper,
             max_velocity: j.max_velocity * scale,
             max_acceleration: j.max_acceleration * scale,
+            max_jerk: j.max_acceleration * scale * JERK_PER_ACCELERATION_PER_S,
             home: j.home * scale,
         });
     }
@@ -565,6 +567,7 @@ fn convert(file: FileDescription) -> Result<RobotDescription, String> {
             stroke_mm: g.stroke_mm,
             damage_current_ma: g.damage_current_ma,
             max_current_ma: g.max_current_ma,
+            joint: None,
         }),
         mobile_base: file.mobile_base,
     })
