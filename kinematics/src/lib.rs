@@ -25,6 +25,7 @@ pub mod ik;
 pub mod jacobian;
 pub mod localisation;
 pub mod optimize;
+pub mod serial;
 pub mod servo;
 pub mod spline;
 pub mod trajectory;
