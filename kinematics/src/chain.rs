@@ -5,7 +5,7 @@
 //! * **Seed 000's rail.** Its base-translation matrix puts `d7` in the x entry, while its text
 //!   says the rail translates the base "along the `Y_W`" axis. We follow the text: the wiring
 //!   robot's base frame is `T_W_B(d7) = Trans(0, d7, 0)`, the rail's zero at the world origin
-//!   (`protocol/robots/wiring7.json` carries the axis `[0, 1, 0]`). The arm then uses standard
+//!   (`robots/wiring7/model.toml` carries the axis `[0, 1, 0]`). The arm then uses standard
 //!   D-H (`Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)`) as the seed prints it.
 //! * **Seed 002's table.** It prints the standard D-H matrix, but its rows only make sense as
 //!   modified (Craig) D-H, where each row's `alpha` and `a` belong to the previous link:
@@ -14,7 +14,7 @@
 //!   (`Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)`), joints 2, 3 and 4 are
 //!   parallel, the geometry is UR-like (shoulder offset `d4`, wrist `d5`, `d6`), and the
 //!   flange reaches about 300 mm from the base axis, like the myCobot 280's rated 280 mm.
-//!   `protocol/robots/jetcobot.json` records `"convention": "modified"`; the tests check the
+//!   `robots/jetcobot/model.toml` records `convention = "modified"`; the tests check the
 //!   reach.
 //!
 //! The flange frame is the last D-H frame (seed 000's {E}, seed 002's `6_link`).

@@ -294,10 +294,10 @@ pub enum VisualShape {
         /// Radius, m.
         radius: f64,
     },
-    /// A mesh of the robot package ([`protocol::robots::MESH_PACKAGE`]); the web page serves
-    /// it at `/meshes/<path>`.
+    /// A mesh of the robot's model folder; the web page serves it at `/meshes/<path>`.
     Mesh {
-        /// Path inside the package's `meshes/` (e.g. `wiring7/link5_motor.stl`).
+        /// `<model>/<path in the model folder>` ([`protocol::robots::mesh_path`], e.g.
+        /// `wiring7/meshes/link5_motor.stl`).
         path: String,
         /// Scale per axis.
         scale: [f64; 3],
@@ -376,16 +376,10 @@ fn visual_shape(kind: RobotKind, g: &urdf_rs::Geometry) -> Result<VisualShape, U
         },
         urdf_rs::Geometry::Sphere { radius } => VisualShape::Sphere { radius: *radius },
         urdf_rs::Geometry::Mesh { filename, scale } => VisualShape::Mesh {
-            path: filename
-                .strip_prefix(protocol::robots::MESH_PACKAGE)
-                .ok_or_else(|| UrdfError::Parse {
-                    kind,
-                    message: format!(
-                        "mesh `{filename}` is outside {}",
-                        protocol::robots::MESH_PACKAGE
-                    ),
-                })?
-                .to_owned(),
+            path: protocol::robots::mesh_path(kind, filename).ok_or_else(|| UrdfError::Parse {
+                kind,
+                message: format!("mesh `{filename}` is not in the {kind} model folder"),
+            })?,
             scale: scale.map_or([1.0; 3], |s| s.0),
         },
     })

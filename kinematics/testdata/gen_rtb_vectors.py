@@ -5,25 +5,29 @@ Toolbox for Python (`pip install roboticstoolbox-python`, version recorded in th
 wiring7: a standard D-H `DHRobot` of `RevoluteDH` links on a base translated along world y by
 the rail value (seed 000, the rail along Y_W); jetcobot: a modified D-H `DHRobot` of
 `RevoluteMDH` links (seed 002's table read as Craig's convention). Parameters come from
-protocol/robots/*.json (the data); the kinematics are the toolbox's.
+robots/<kind>/model.toml (the data); the kinematics are the toolbox's.
 
 Run: python3 kinematics/testdata/gen_rtb_vectors.py  (writes rtb_fk_vectors.json next to it)
 """
 import json
 import math
 import os
+import tomllib
 
 import numpy as np
 import roboticstoolbox as rtb
 from spatialmath import SE3
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROBOTS = os.path.join(HERE, "..", "..", "protocol", "robots")
+ROBOTS = os.path.join(HERE, "..", "..", "robots")
 
 
 def load(kind):
-    with open(os.path.join(ROBOTS, f"{kind}.json")) as f:
-        return json.load(f)
+    with open(os.path.join(ROBOTS, kind, "model.toml"), "rb") as f:
+        m = tomllib.load(f)
+    m["kind"] = kind
+    m["joints"] = [dict(name=name, **j) for name, j in m["joints"].items()]
+    return m
 
 
 def arm(desc):

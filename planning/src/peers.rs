@@ -87,7 +87,7 @@ pub fn spline_samples(timed: &[TimedPoint]) -> Vec<Vec<f64>> {
 
 /// The problem file the peers read.
 ///
-/// `package_dir` holds `twinmesh_robots/` (the URDFs' mesh package); `samples[k]` are
+/// `package_dir` holds the model folders (each URDF's `package://<model>/` meshes); `samples[k]` are
 /// Twinmesh's answered path for problem `k` sampled by [`spline_samples`] (empty: none).
 #[must_use]
 pub fn problem(

@@ -9,14 +9,16 @@
 //! * [`codes`]: the event codes, error codes and model names, serialised as their strings;
 //! * [`codec`]: the one entry point that turns documents into bytes and back, checking the
 //!   schema name and version of every document it decodes;
-//! * [`robots`]: the robot descriptions (joints, limits, D-H tables, base dimensions) of the
-//!   three robot kinds, loaded from the JSON files under `protocol/robots/`;
+//! * [`robot_model`]: robot models as data, a folder holding a vendor's URDF, its meshes and an
+//!   optional `model.toml`, loaded and checked from its files in memory;
+//! * [`robots`]: the built-in robot kinds (joints, limits, D-H tables, base dimensions), the
+//!   model folders under `robots/` embedded at compile time and loaded by [`robot_model`];
 //! * [`shard`]: which twin-core instance of a sharded twin owns a robot;
 //! * [`toml_text`]: the line and field of a place in a TOML file, for the configuration
 //!   parsers' errors.
 //!
-//! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the robot
-//! descriptions are embedded at compile time).
+//! **This crate does no I/O.** It has no Zenoh, no sockets, no files at run time (the built-in
+//! models are embedded at compile time; other model folders come in as bytes).
 
 // Every public item is documented (the API reference is read by users of the crate).
 #![warn(missing_docs)]

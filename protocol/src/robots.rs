@@ -1,12 +1,16 @@
-//! Robot descriptions of the four robot kinds, as data.
+//! The built-in robot kinds, as model folders.
 //!
-//! The descriptions live in `protocol/robots/<kind>.json` (in the units of the seed documents,
-//! named in each field) and are embedded at compile time; [`RobotKind::description`] returns
-//! them converted to SI. Edge agents and twin-core both read them from here and nowhere else.
+//! Each kind is the model folder `robots/<kind>/` (its `model.toml`, in the units of the seed
+//! documents named in each joint, its URDF and meshes), embedded at compile time and loaded
+//! by [`crate::robot_model::load`], the loader of every model folder;
+//! [`RobotKind::description`] returns it in SI units. Edge agents and twin-core both read them
+//! from here and nowhere else.
 
 use std::sync::LazyLock;
 
 use serde::{Deserialize, Serialize};
+
+use crate::robot_model::{ModelFiles, RobotModel};
 
 /// The robot kinds of the interface contract.
 #[derive(
@@ -54,54 +58,71 @@ impl RobotKind {
         }
     }
 
-    /// The URDF description of this kind (`protocol/robots/<kind>.urdf`, generated from the
-    /// JSON description by `protocol/robots/gen_urdf.py`).
+    /// The model of this kind: its folder `robots/<kind>/` (embedded at compile time), loaded
+    /// by the same loader as a user's model folder.
+    #[must_use]
+    pub fn model(self) -> &'static RobotModel {
+        &BUILT_IN[self as usize]
+    }
+
+    /// The URDF of this kind (`robots/<kind>/<kind>.urdf`, generated from its `model.toml` by
+    /// `robots/gen_urdf.py`).
     #[must_use]
     pub fn urdf(self) -> &'static str {
-        match self {
-            RobotKind::Wiring7 => include_str!("../robots/wiring7.urdf"),
-            RobotKind::Jackal => include_str!("../robots/jackal.urdf"),
-            RobotKind::Jetcobot => include_str!("../robots/jetcobot.urdf"),
-            RobotKind::Ur5 => include_str!("../robots/ur5.urdf"),
-        }
+        &self.model().urdf
     }
 
-    /// The collision meshes that this kind's URDF references, as `(path, ASCII STL)` with
-    /// paths relative to `protocol/robots/meshes/`.
+    /// The mesh files this kind's URDF references, as `(path in the model folder, bytes)`.
     #[must_use]
-    pub fn meshes(self) -> &'static [(&'static str, &'static str)] {
-        match self {
-            RobotKind::Wiring7 => WIRING7_MESHES,
-            RobotKind::Jackal | RobotKind::Jetcobot | RobotKind::Ur5 => &[],
-        }
+    pub fn meshes(self) -> Vec<(&'static str, &'static [u8])> {
+        let m = self.model();
+        let paths: std::collections::BTreeSet<&str> =
+            m.meshes.values().map(String::as_str).collect();
+        paths
+            .into_iter()
+            .filter_map(|p| Some((p, m.files.get(p)?)))
+            .collect()
     }
 
-    /// The ASCII STL of a mesh the URDF references (`package://twinmesh_robots/meshes/<path>`).
+    /// The bytes of the mesh a URDF `filename` of this kind names.
     #[must_use]
-    pub fn mesh(self, filename: &str) -> Option<&'static str> {
-        self.mesh_file(filename.strip_prefix(MESH_PACKAGE)?)
+    pub fn mesh(self, filename: &str) -> Option<&'static [u8]> {
+        self.model().mesh(filename)
     }
 
-    /// The STL text of the mesh at `path` inside the package's `meshes/` (e.g.
-    /// `wiring7/link5_motor.stl`), if this kind has it.
+    /// The bytes of the mesh at `path` inside this kind's model folder (e.g.
+    /// `meshes/link5_motor.stl`), if the URDF references it.
     #[must_use]
-    pub fn mesh_file(self, path: &str) -> Option<&'static str> {
-        self.meshes()
-            .iter()
-            .find(|(p, _)| *p == path)
-            .map(|(_, text)| *text)
+    pub fn mesh_file(self, path: &str) -> Option<&'static [u8]> {
+        let m = self.model();
+        m.meshes
+            .values()
+            .any(|p| p == path)
+            .then(|| m.files.get(path))
+            .flatten()
     }
 
     /// The description of this kind.
     #[must_use]
     pub fn description(self) -> &'static RobotDescription {
-        match self {
-            RobotKind::Wiring7 => &WIRING7,
-            RobotKind::Jackal => &JACKAL,
-            RobotKind::Jetcobot => &JETCOBOT,
-            RobotKind::Ur5 => &UR5,
-        }
+        &DESCRIPTIONS[self as usize]
     }
+}
+
+/// The mesh at `<model>/<path in its folder>` (how the web page and the recordings name a
+/// mesh, [`mesh_path`]), with the kind it belongs to.
+#[must_use]
+pub fn mesh_at(path: &str) -> Option<(RobotKind, &'static [u8])> {
+    let (model, rest) = path.split_once('/')?;
+    let kind: RobotKind = model.parse().ok()?;
+    Some((kind, kind.mesh_file(rest)?))
+}
+
+/// The name of the mesh a URDF `filename` of `kind` names, as [`mesh_at`] reads it.
+#[must_use]
+pub fn mesh_path(kind: RobotKind, filename: &str) -> Option<String> {
+    let folder = kind.model().meshes.get(filename)?;
+    Some(format!("{kind}/{folder}"))
 }
 
 /// The parameters of a joint servo model (`kinematics::servo` runs it): the edge emulates a
@@ -156,49 +177,6 @@ impl Default for ServoModel {
         Self::NOMINAL
     }
 }
-
-/// How the URDFs name their mesh files: `package://twinmesh_robots/meshes/<path>`.
-pub const MESH_PACKAGE: &str = "package://twinmesh_robots/meshes/";
-
-/// The wiring robot's detailed collision parts (written by `protocol/robots/gen_urdf.py`).
-const WIRING7_MESHES: &[(&str, &str)] = &[
-    (
-        "wiring7/link4_body.stl",
-        include_str!("../robots/meshes/wiring7/link4_body.stl"),
-    ),
-    (
-        "wiring7/link4_housing.stl",
-        include_str!("../robots/meshes/wiring7/link4_housing.stl"),
-    ),
-    (
-        "wiring7/link5_housing.stl",
-        include_str!("../robots/meshes/wiring7/link5_housing.stl"),
-    ),
-    (
-        "wiring7/link5_motor.stl",
-        include_str!("../robots/meshes/wiring7/link5_motor.stl"),
-    ),
-    (
-        "wiring7/link6_body.stl",
-        include_str!("../robots/meshes/wiring7/link6_body.stl"),
-    ),
-    (
-        "wiring7/link6_flange.stl",
-        include_str!("../robots/meshes/wiring7/link6_flange.stl"),
-    ),
-    (
-        "wiring7/gripper_palm.stl",
-        include_str!("../robots/meshes/wiring7/gripper_palm.stl"),
-    ),
-    (
-        "wiring7/gripper_finger_left.stl",
-        include_str!("../robots/meshes/wiring7/gripper_finger_left.stl"),
-    ),
-    (
-        "wiring7/gripper_finger_right.stl",
-        include_str!("../robots/meshes/wiring7/gripper_finger_right.stl"),
-    ),
-];
 
 impl std::fmt::Display for RobotKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -438,161 +416,70 @@ impl RobotDescription {
     }
 }
 
-// ---- the files' own (seed-unit) layout -------------------------------------------------------
+// ---- the built-in models' folders --------------------------------------------------------
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileJoint {
-    name: String,
-    #[serde(rename = "type")]
-    joint_type: JointType,
-    unit: String,
-    #[serde(default)]
-    lower: Option<f64>,
-    #[serde(default)]
-    upper: Option<f64>,
-    max_velocity: f64,
-    max_acceleration: f64,
-    home: f64,
+/// One file of a built-in model folder, embedded: `(path in the folder, bytes)`.
+macro_rules! model_file {
+    ($kind:literal, $path:literal) => {
+        (
+            $path,
+            include_bytes!(concat!("../../robots/", $kind, "/", $path)).as_slice(),
+        )
+    };
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileDhRow {
-    joint: String,
-    alpha_deg: f64,
-    a_mm: f64,
-    d_mm: f64,
-    offset_deg: f64,
-}
+/// The built-in models' folders, in the order of [`RobotKind::ALL`].
+const BUILT_IN_FILES: [&[(&str, &[u8])]; 4] = [
+    &[
+        model_file!("wiring7", "model.toml"),
+        model_file!("wiring7", "wiring7.urdf"),
+        model_file!("wiring7", "meshes/gripper_finger_left.stl"),
+        model_file!("wiring7", "meshes/gripper_finger_right.stl"),
+        model_file!("wiring7", "meshes/gripper_palm.stl"),
+        model_file!("wiring7", "meshes/link4_body.stl"),
+        model_file!("wiring7", "meshes/link4_housing.stl"),
+        model_file!("wiring7", "meshes/link5_housing.stl"),
+        model_file!("wiring7", "meshes/link5_motor.stl"),
+        model_file!("wiring7", "meshes/link6_body.stl"),
+        model_file!("wiring7", "meshes/link6_flange.stl"),
+    ],
+    &[
+        model_file!("jackal", "model.toml"),
+        model_file!("jackal", "jackal.urdf"),
+    ],
+    &[
+        model_file!("jetcobot", "model.toml"),
+        model_file!("jetcobot", "jetcobot.urdf"),
+    ],
+    &[
+        model_file!("ur5", "model.toml"),
+        model_file!("ur5", "ur5.urdf"),
+    ],
+];
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileDh {
-    convention: DhConvention,
-    #[serde(default)]
-    #[allow(dead_code)] // documentation inside the data file
-    note: Option<String>,
-    rows: Vec<FileDhRow>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileRail {
-    joint: String,
-    axis: [f64; 3],
-    #[serde(default)]
-    #[allow(dead_code)] // documentation inside the data file
-    note: Option<String>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileGripper {
-    stroke_mm: f64,
-    damage_current_ma: f64,
-    max_current_ma: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileDescription {
-    kind: RobotKind,
-    title: String,
-    source: String,
-    joints: Vec<FileJoint>,
-    #[serde(default)]
-    rail: Option<FileRail>,
-    #[serde(default)]
-    dh: Option<FileDh>,
-    #[serde(default)]
-    gripper: Option<FileGripper>,
-    #[serde(default)]
-    mobile_base: Option<MobileBaseSpec>,
-}
-
-fn convert(file: FileDescription) -> Result<RobotDescription, String> {
-    let mut joints = Vec::with_capacity(file.joints.len());
-    for j in file.joints {
-        let scale = match j.unit.as_str() {
-            "deg" => std::f64::consts::PI / 180.0,
-            "m" | "rad" => 1.0,
-            other => return Err(format!("joint {}: unknown unit `{other}`", j.name)),
-        };
-        let (lower, upper) = match (j.joint_type, j.lower, j.upper) {
-            (JointType::Continuous, None, None) => (f64::NEG_INFINITY, f64::INFINITY),
-            (JointType::Continuous, _, _) => {
-                return Err(format!("continuous joint {} must not have limits", j.name))
-            }
-            (_, Some(lo), Some(hi)) if lo < hi => (lo * scale, hi * scale),
-            _ => return Err(format!("joint {} needs lower < upper", j.name)),
-        };
-        joints.push(JointSpec {
-            name: j.name,
-            joint_type: j.joint_type,
-            lower,
-            upper,
-            max_velocity: j.max_velocity * scale,
-            max_acceleration: j.max_acceleration * scale,
-            max_jerk: j.max_acceleration * scale * JERK_PER_ACCELERATION_PER_S,
-            home: j.home * scale,
-        });
+/// The files of a built-in kind's model folder.
+#[must_use]
+pub fn built_in_files(kind: RobotKind) -> ModelFiles {
+    let mut files = ModelFiles::new();
+    for (path, bytes) in BUILT_IN_FILES[kind as usize] {
+        // The embedded folders are small and their paths plain (the tests load them all).
+        if let Err(e) = files.insert(path, bytes.to_vec()) {
+            panic!("robots/{kind}/{path}: {e}");
+        }
     }
-    let deg = std::f64::consts::PI / 180.0;
-    let dh = file.dh.map(|t| DhTable {
-        convention: t.convention,
-        rows: t
-            .rows
-            .into_iter()
-            .map(|r| DhRow {
-                joint: r.joint,
-                alpha: r.alpha_deg * deg,
-                a: r.a_mm / 1000.0,
-                d: r.d_mm / 1000.0,
-                theta_offset: r.offset_deg * deg,
-            })
-            .collect(),
-    });
-    Ok(RobotDescription {
-        kind: file.kind,
-        title: file.title,
-        source: file.source,
-        joints,
-        rail: file.rail.map(|r| RailSpec {
-            joint: r.joint,
-            axis: r.axis,
-        }),
-        dh,
-        gripper: file.gripper.map(|g| GripperSpec {
-            stroke_mm: g.stroke_mm,
-            damage_current_ma: g.damage_current_ma,
-            max_current_ma: g.max_current_ma,
-            joint: None,
-        }),
-        mobile_base: file.mobile_base,
-    })
+    files
 }
 
-fn load(kind: RobotKind, text: &str) -> RobotDescription {
-    let file: FileDescription = serde_json::from_str(text)
-        .unwrap_or_else(|e| panic!("protocol/robots/{kind}.json is invalid: {e}"));
-    assert_eq!(
-        file.kind, kind,
-        "protocol/robots/{kind}.json has the wrong kind"
-    );
-    convert(file).unwrap_or_else(|e| panic!("protocol/robots/{kind}.json: {e}"))
+fn load_built_in(kind: RobotKind) -> RobotModel {
+    crate::robot_model::load(kind.as_str(), built_in_files(kind))
+        .unwrap_or_else(|e| panic!("the built-in model {kind} does not load: {e}"))
 }
 
-// The files are part of the build and checked by the tests below, so these never panic in a
+// The folders are part of the build and checked by the tests below, so these never panic in a
 // binary that passed its tests.
-static WIRING7: LazyLock<RobotDescription> =
-    LazyLock::new(|| load(RobotKind::Wiring7, include_str!("../robots/wiring7.json")));
-static JACKAL: LazyLock<RobotDescription> =
-    LazyLock::new(|| load(RobotKind::Jackal, include_str!("../robots/jackal.json")));
-static JETCOBOT: LazyLock<RobotDescription> =
-    LazyLock::new(|| load(RobotKind::Jetcobot, include_str!("../robots/jetcobot.json")));
-static UR5: LazyLock<RobotDescription> =
-    LazyLock::new(|| load(RobotKind::Ur5, include_str!("../robots/ur5.json")));
+static BUILT_IN: LazyLock<[RobotModel; 4]> = LazyLock::new(|| RobotKind::ALL.map(load_built_in));
+static DESCRIPTIONS: LazyLock<[RobotDescription; 4]> =
+    LazyLock::new(|| RobotKind::ALL.map(|k| k.model().description(k)));
 
 #[cfg(test)]
 mod tests {
@@ -639,7 +526,8 @@ mod tests {
                 let stl = kind
                     .mesh(f)
                     .unwrap_or_else(|| panic!("{kind}: {f} not embedded"));
-                assert!(stl.starts_with("solid ") && stl.contains("facet normal"));
+                let text = std::str::from_utf8(stl).unwrap();
+                assert!(text.starts_with("solid ") && text.contains("facet normal"));
             }
             assert_eq!(referenced.len(), kind.meshes().len(), "{kind}");
         }

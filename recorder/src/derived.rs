@@ -562,7 +562,7 @@ fn add_shape(
             }
         }
         VisualShape::Mesh { path, scale } => {
-            let Some(stl) = kind.mesh_file(path) else {
+            let Some((_, stl)) = protocol::robots::mesh_at(path) else {
                 tracing::warn!(%kind, path, "mesh not embedded: not drawn");
                 return;
             };
@@ -572,8 +572,8 @@ fn add_shape(
                 color: Some(color(rgba)),
                 override_color: true,
                 url: String::new(),
-                media_type: "model/stl".into(),
-                data: stl.as_bytes().to_vec().into(),
+                media_type: protocol::robot_model::mesh_media_type(path).into(),
+                data: stl.to_vec().into(),
             });
         }
     }

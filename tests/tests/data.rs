@@ -2,8 +2,7 @@
 
 #[test]
 fn committed_urdf_files_are_what_the_generator_writes() {
-    let script =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../protocol/robots/gen_urdf.py");
+    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/gen_urdf.py");
     twinmesh_tests::run_ok(
         std::process::Command::new("python3")
             .arg(&script)

@@ -15,13 +15,9 @@ use rand::{Rng, SeedableRng};
 #[test]
 fn planned_trajectories_are_collision_free_under_coal() {
     let dir = std::env::temp_dir().join(format!("twinmesh-{}-peers", std::process::id()));
-    let pkg = dir.join("pkg");
-    std::fs::create_dir_all(&pkg).unwrap();
-    let robots = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../protocol/robots");
-    let link = pkg.join("twinmesh_robots");
-    if !link.exists() {
-        std::os::unix::fs::symlink(&robots, &link).unwrap();
-    }
+    std::fs::create_dir_all(&dir).unwrap();
+    // The URDFs' `package://<model>/...` meshes: each model folder is a package.
+    let pkg = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
     let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("python/planning_peers.py");
     for kind in [RobotKind::Jetcobot, RobotKind::Ur5, RobotKind::Wiring7] {
         let scene = planning::scene::default_placed(kind).unwrap();

@@ -290,17 +290,10 @@ fn run_peers(problem: &Value) -> Value {
         .unwrap_or_else(|e| panic!("{}: {e}", output.display()))
 }
 
-/// The package directory that resolves the URDFs' `package://twinmesh_robots/` meshes.
+/// The package directory that resolves the URDFs' `package://<model>/...` meshes: the
+/// model folders' parent, each model folder a package.
 fn package_dir() -> PathBuf {
-    let pkg = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/planning-peers/pkg");
-    std::fs::create_dir_all(&pkg).unwrap_or_else(|e| panic!("{}: {e}", pkg.display()));
-    let link = pkg.join("twinmesh_robots");
-    if !link.exists() {
-        let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("../protocol/robots");
-        std::os::unix::fs::symlink(&robots, &link)
-            .unwrap_or_else(|e| panic!("{}: {e}", link.display()));
-    }
-    pkg
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots")
 }
 
 /// Runs every set, ours and the peers, and appends the table.

@@ -38,7 +38,7 @@ pub enum CollisionError {
 }
 
 /// A URDF mesh as a convex part: the convex hull of its vertices, scaled. Every mesh of our
-/// robots is one convex part (see `protocol/robots/gen_urdf.py`), so the hull is the mesh.
+/// robots is one convex part (see `robots/gen_urdf.py`), so the hull is the mesh.
 fn mesh_shape(
     kind: RobotKind,
     link: &str,
@@ -51,13 +51,10 @@ fn mesh_shape(
         file: filename.to_owned(),
         message,
     };
-    let text = kind.mesh(filename).ok_or_else(|| {
-        err(format!(
-            "not one of the embedded meshes ({})",
-            protocol::robots::MESH_PACKAGE
-        ))
-    })?;
-    let mesh = stl_io::read_stl(&mut std::io::Cursor::new(text.as_bytes()))
+    let bytes = kind
+        .mesh(filename)
+        .ok_or_else(|| err(format!("not a mesh of the {kind} model folder")))?;
+    let mesh = stl_io::read_stl(&mut std::io::Cursor::new(bytes))
         .map_err(|e| err(format!("not a readable STL: {e}")))?;
     let s = scale.unwrap_or([1.0; 3]);
     let points: Vec<nalgebra::Point3<f64>> = mesh

@@ -10,7 +10,7 @@ use super::blueprint::{Blueprint, BlueprintError, Segment};
 use super::route::{route, Piece, Route};
 
 /// Distance from the flange to the held cable along the gripper's axis, m (the jaws' middle:
-/// the fingers reach 32-70 mm below the flange, `protocol/robots/gen_urdf.py`).
+/// the fingers reach 32-70 mm below the flange, `robots/gen_urdf.py`).
 pub const TCP_OFFSET_M: f64 = 0.06;
 /// Height of the approach and retreat above the cable's height, m.
 pub const APPROACH_M: f64 = 0.05;

@@ -25,6 +25,21 @@ use crate::robots::{
     ServoModel,
 };
 
+/// The media type of a mesh file by its extension (`model/stl`, `model/obj`,
+/// `model/vnd.collada+xml`), as the web page and Foxglove's model primitives take it.
+#[must_use]
+pub fn mesh_media_type(path: &str) -> &'static str {
+    match path
+        .rsplit_once('.')
+        .map(|(_, x)| x.to_ascii_lowercase())
+        .as_deref()
+    {
+        Some("obj") => "model/obj",
+        Some("dae") => "model/vnd.collada+xml",
+        _ => "model/stl",
+    }
+}
+
 /// A checked robot model: everything the loader read and inferred, and the folder's files.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RobotModel {

@@ -703,7 +703,14 @@ async fn model(
 
 async fn mesh(Path(path): Path<String>) -> Response {
     match super::geometry::mesh(&path) {
-        Some(stl) => ([(header::CONTENT_TYPE, "model/stl")], stl).into_response(),
+        Some(bytes) => (
+            [(
+                header::CONTENT_TYPE,
+                protocol::robot_model::mesh_media_type(&path),
+            )],
+            bytes,
+        )
+            .into_response(),
         None => ApiError::new(
             StatusCode::NOT_FOUND,
             ErrorCode::NotFound,

@@ -183,8 +183,8 @@ impl Models {
     }
 }
 
-/// The STL text of a mesh under `/meshes/<path>`.
+/// The bytes of the mesh under `/meshes/<model>/<path in its folder>`.
 #[must_use]
-pub fn mesh(path: &str) -> Option<&'static str> {
-    RobotKind::ALL.into_iter().find_map(|k| k.mesh_file(path))
+pub fn mesh(path: &str) -> Option<&'static [u8]> {
+    protocol::robots::mesh_at(path).map(|(_, bytes)| bytes)
 }
