@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 
 /// The cell scene of a robot kind (`deploy/scenes/`, embedded at compile time): the wiring
 /// bench with its grid of guiding pillars, the `JetCobot` cell with its fixed obstacle, the
-/// jackal's 10 x 10 m floor with two cylinders, the UR5 cell with a fixture and a guard.
+/// jackal's 10 x 10 m floor with two cylinders, the UR5 cell with a fixture and a guard; any
+/// other model stands in the open (`open.json`: nothing but itself).
 #[must_use]
 pub fn default_scene(kind: protocol::RobotKind) -> &'static str {
     match kind {
@@ -22,6 +23,7 @@ pub fn default_scene(kind: protocol::RobotKind) -> &'static str {
         protocol::RobotKind::Jetcobot => include_str!("../../deploy/scenes/jetcobot-cell.json"),
         protocol::RobotKind::Jackal => include_str!("../../deploy/scenes/jackal-floor.json"),
         protocol::RobotKind::Ur5 => include_str!("../../deploy/scenes/ur5-cell.json"),
+        _ => include_str!("../../deploy/scenes/open.json"),
     }
 }
 

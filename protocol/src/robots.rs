@@ -10,61 +10,13 @@ use std::sync::LazyLock;
 
 use serde::{Deserialize, Serialize};
 
-use crate::robot_model::{ModelFiles, RobotModel};
+use crate::robot_model::ModelFiles;
 
-/// The robot kinds of the interface contract.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Hash,
-    PartialOrd,
-    Ord,
-    Serialize,
-    Deserialize,
-    schemars::JsonSchema,
-)]
-#[serde(rename_all = "lowercase")]
-pub enum RobotKind {
-    /// Seed 000: 6-axis arm on a 4.4 m linear rail with a servo-electric gripper (7 DOF).
-    Wiring7,
-    /// Seed 001: Clearpath Jackal class 4-wheel differential drive.
-    Jackal,
-    /// Seed 002: `JetCobot` (myCobot 280 class) 6-axis cobot.
-    Jetcobot,
-    /// Universal Robots UR5: 6-axis industrial arm, the published standard D-H.
-    Ur5,
-}
+mod kind;
+
+pub use kind::{RegisterError, RobotKind, UnknownKind, MAX_MODELS};
 
 impl RobotKind {
-    /// Every kind.
-    pub const ALL: [RobotKind; 4] = [
-        RobotKind::Wiring7,
-        RobotKind::Jackal,
-        RobotKind::Jetcobot,
-        RobotKind::Ur5,
-    ];
-
-    /// The contract name of the kind.
-    #[must_use]
-    pub fn as_str(self) -> &'static str {
-        match self {
-            RobotKind::Wiring7 => "wiring7",
-            RobotKind::Jackal => "jackal",
-            RobotKind::Jetcobot => "jetcobot",
-            RobotKind::Ur5 => "ur5",
-        }
-    }
-
-    /// The model of this kind: its folder `robots/<kind>/` (embedded at compile time), loaded
-    /// by the same loader as a user's model folder.
-    #[must_use]
-    pub fn model(self) -> &'static RobotModel {
-        &BUILT_IN[self as usize]
-    }
-
     /// The URDF of this kind (`robots/<kind>/<kind>.urdf`, generated from its `model.toml` by
     /// `robots/gen_urdf.py`).
     #[must_use]
@@ -100,12 +52,6 @@ impl RobotKind {
             .any(|p| p == path)
             .then(|| m.files.get(path))
             .flatten()
-    }
-
-    /// The description of this kind.
-    #[must_use]
-    pub fn description(self) -> &'static RobotDescription {
-        &DESCRIPTIONS[self as usize]
     }
 }
 
@@ -175,36 +121,6 @@ impl ServoModel {
 impl Default for ServoModel {
     fn default() -> Self {
         Self::NOMINAL
-    }
-}
-
-impl std::fmt::Display for RobotKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// An unknown robot kind name.
-#[derive(Debug, Clone, thiserror::Error)]
-#[error("unknown robot kind `{0}`; known kinds: {known}", known = RobotKind::names())]
-pub struct UnknownKind(pub String);
-
-impl RobotKind {
-    /// The kinds' names, comma-separated (for error messages and help).
-    #[must_use]
-    pub fn names() -> String {
-        RobotKind::ALL.map(RobotKind::as_str).join(", ")
-    }
-}
-
-impl std::str::FromStr for RobotKind {
-    type Err = UnknownKind;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        RobotKind::ALL
-            .into_iter()
-            .find(|k| k.as_str() == s)
-            .ok_or_else(|| UnknownKind(s.to_owned()))
     }
 }
 
@@ -461,25 +377,29 @@ const BUILT_IN_FILES: [&[(&str, &[u8])]; 4] = [
 #[must_use]
 pub fn built_in_files(kind: RobotKind) -> ModelFiles {
     let mut files = ModelFiles::new();
-    for (path, bytes) in BUILT_IN_FILES[kind as usize] {
+    for (path, bytes) in BUILT_IN_FILES[kind.index()] {
         // The embedded folders are small and their paths plain (the tests load them all).
         if let Err(e) = files.insert(path, bytes.to_vec()) {
-            panic!("robots/{kind}/{path}: {e}");
+            panic!("robots/{}/{path}: {e}", BUILT_IN_NAMES[kind.index()]);
         }
     }
     files
 }
 
-fn load_built_in(kind: RobotKind) -> RobotModel {
-    crate::robot_model::load(kind.as_str(), built_in_files(kind))
-        .unwrap_or_else(|e| panic!("the built-in model {kind} does not load: {e}"))
+/// The built-in kinds' names, in the order of [`RobotKind::ALL`] (the folders' names).
+const BUILT_IN_NAMES: [&str; 4] = ["wiring7", "jackal", "jetcobot", "ur5"];
+
+fn load_built_in(kind: RobotKind) -> kind::Entry {
+    let name = BUILT_IN_NAMES[kind.index()];
+    let model = crate::robot_model::load(name, built_in_files(kind))
+        .unwrap_or_else(|e| panic!("the built-in model {name} does not load: {e}"));
+    let description = model.description(kind);
+    kind::Entry { model, description }
 }
 
-// The folders are part of the build and checked by the tests below, so these never panic in a
+// The folders are part of the build and checked by the tests below, so this never panics in a
 // binary that passed its tests.
-static BUILT_IN: LazyLock<[RobotModel; 4]> = LazyLock::new(|| RobotKind::ALL.map(load_built_in));
-static DESCRIPTIONS: LazyLock<[RobotDescription; 4]> =
-    LazyLock::new(|| RobotKind::ALL.map(|k| k.model().description(k)));
+static BUILT_IN: LazyLock<[kind::Entry; 4]> = LazyLock::new(|| RobotKind::ALL.map(load_built_in));
 
 #[cfg(test)]
 mod tests {
@@ -571,10 +491,13 @@ mod tests {
     fn kinds_parse() {
         assert_eq!("jackal".parse::<RobotKind>().unwrap(), RobotKind::Jackal);
         assert_eq!("ur5".parse::<RobotKind>().unwrap(), RobotKind::Ur5);
+        // (Other tests of this process may have registered models: they are listed after.)
         let err = "ur10".parse::<RobotKind>().unwrap_err();
-        assert_eq!(
-            err.to_string(),
-            "unknown robot kind `ur10`; known kinds: wiring7, jackal, jetcobot, ur5"
+        assert!(
+            err.to_string().starts_with(
+                "unknown robot kind `ur10`; known kinds: wiring7, jackal, jetcobot, ur5"
+            ),
+            "{err}"
         );
     }
 }

@@ -433,3 +433,28 @@ pub fn blueprint_pages() -> Vec<Page> {
         )],
     )
 }
+
+/// `docs/src/reference/model.md`: a robot model folder's `model.toml`.
+#[must_use]
+pub fn model_pages() -> Vec<Page> {
+    format_page(
+        "model.md",
+        "Model files",
+        "The `model.toml` of a robot model folder (a vendor's URDF, its meshes and this file; \
+         the model's name is the folder's name), with every key the loader takes; any other \
+         key is refused. Every key is optional: a folder holding only a URDF and its meshes is \
+         a model, each value inferred from the URDF (base: its root link; flange: the tip of the \
+         longest chain of moving joints, a gripper's fingers left out; limits from its \
+         `<limit>` tags; acceleration twice the velocity limit per second and jerk ten times \
+         the acceleration per second where neither the URDF nor this file gives them; family \
+         from the joint types). Every error names the file, the element and the field. \
+         `robots/panda/model.toml` and `robots/jetcobot/model.toml` are complete examples; \
+         `robots/ur10/` is a bare vendor folder. The guide's [Bring your own \
+         robot](../own-robot.md) walks through one.",
+        &[(
+            "model.toml",
+            "model-file",
+            protocol::robot_model::manifest::file_schema(),
+        )],
+    )
+}

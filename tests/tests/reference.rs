@@ -6,7 +6,7 @@
 //! `TWINMESH_REFRESH_DOCS=1 cargo test -p twinmesh-tests --test reference` rewrites them.
 
 use twinmesh_tests::reference::{
-    blueprint_pages, cli_pages, document_pages, keys_page, mapping_pages, Page,
+    blueprint_pages, cli_pages, document_pages, keys_page, mapping_pages, model_pages, Page,
 };
 use twinmesh_tests::workspace_root;
 
@@ -17,6 +17,7 @@ fn the_generated_reference_pages_are_current() {
     pages.extend(cli_pages().unwrap());
     pages.extend(mapping_pages());
     pages.extend(blueprint_pages());
+    pages.extend(model_pages());
     let refresh = std::env::var_os("TWINMESH_REFRESH_DOCS").is_some();
     let mut stale = Vec::new();
     for p in &pages {

@@ -62,7 +62,7 @@ pub fn solve(
         RobotKind::Wiring7 => wiring7::solve(target, near),
         RobotKind::Jetcobot => jetcobot::solve(target, near),
         RobotKind::Ur5 => ur5::solve(target, near),
-        RobotKind::Jackal => Err(IkError::NotAnArm(kind)),
+        _ => Err(IkError::NotAnArm(kind)),
     }
 }
 

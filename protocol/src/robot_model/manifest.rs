@@ -11,6 +11,12 @@ use crate::robots::{DhConvention, MobileBaseSpec, ServoModel};
 /// The manifest's file name inside a model folder.
 pub const MANIFEST_FILE: &str = "model.toml";
 
+/// The JSON Schema of `model.toml` (the references render it).
+#[must_use]
+pub fn file_schema() -> schemars::Schema {
+    schemars::schema_for!(ModelManifest)
+}
+
 /// `model.toml`, as written (defaults are not filled in here).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -21,7 +27,10 @@ pub struct ModelManifest {
     /// Where the model and its numbers come from (vendor, version, licence).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
-    /// What kind of machine it is (default: from the joint types, see [`ModelFamily`]).
+    /// Who makes the robot (OPC UA Robotics' `Manufacturer`; default: unknown).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub manufacturer: Option<String>,
+    /// What kind of machine it is (default: from the joint types).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub family: Option<ModelFamily>,
     /// The URDF inside the folder, relative to it (default: the folder's only `*.urdf`).

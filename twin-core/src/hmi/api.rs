@@ -178,7 +178,7 @@ async fn info(State(s): State<Arc<Shared>>) -> Json<Info> {
     Json(Info {
         instance_issuer: s.issuer.clone(),
         recording: s.recording,
-        kinds: RobotKind::ALL.to_vec(),
+        kinds: RobotKind::registered(),
         twist_hold_s: TWIST_HOLD_S,
     })
 }

@@ -131,11 +131,11 @@ fn kind_model(kind: RobotKind, tree: &kinematics::urdf::UrdfTree) -> Result<Kind
 }
 
 impl Models {
-    /// The models of every kind.
+    /// The models of every kind this process knows.
     pub fn new() -> Result<Self, String> {
         let mut models = HashMap::new();
         let mut trees = HashMap::new();
-        for kind in RobotKind::ALL {
+        for kind in RobotKind::registered() {
             let tree = kinematics::urdf::UrdfTree::of(kind).map_err(|e| e.to_string())?;
             models.insert(kind, kind_model(kind, &tree)?);
             trees.insert(kind, tree);

@@ -143,6 +143,12 @@ fn manufacturer(kind: RobotKind) -> &'static str {
         RobotKind::Jackal => "Clearpath Robotics",
         RobotKind::Jetcobot => "Yahboom",
         RobotKind::Wiring7 => "unknown (seed 000's robotic wiring platform)",
+        _ => kind
+            .model()
+            .manifest
+            .manufacturer
+            .as_deref()
+            .unwrap_or("unknown"),
     }
 }
 

@@ -42,10 +42,9 @@ pub struct Worlds {
 
 /// The worlds of a kind, built once.
 pub fn worlds(kind: RobotKind) -> Result<&'static Worlds, String> {
-    static WORLDS: [OnceLock<Result<Worlds, String>>; RobotKind::ALL.len()] =
-        [const { OnceLock::new() }; RobotKind::ALL.len()];
-    let i = RobotKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
-    WORLDS[i]
+    static WORLDS: [OnceLock<Result<Worlds, String>>; protocol::robots::MAX_MODELS] =
+        [const { OnceLock::new() }; protocol::robots::MAX_MODELS];
+    WORLDS[kind.index()]
         .get_or_init(|| {
             let exact = CollisionWorld::in_default_cell(kind).map_err(|e| e.to_string())?;
             let planning = exact.clone().with_margin(PLAN_MARGIN_M);
