@@ -1,7 +1,8 @@
 //! `SerialChain` from URDFs: FK against the compiled-in arms' URDF and D-H chains, against an
 //! independent D-H product for generated chains and Franka's published D-H for the Panda, the
 //! Jacobian against finite differences, the limits as the URDF gives them, the errors named,
-//! and the closed-form family detected.
+//! and the closed-form family detected; the numeric IK's round trips (every answer within the
+//! limits and the tolerances), its determinism, its choice among solutions, its errors.
 
 // Helpers outside `#[test]` functions unwrap too: a panic is the failure report.
 #![allow(clippy::unwrap_used)]
@@ -11,6 +12,7 @@
 use std::f64::consts::FRAC_PI_2;
 use std::fmt::Write as _;
 
+use kinematics::ik::numeric::{Budget, IkOptions, NumericIk, NumericIkError};
 use kinematics::serial::{ChainFamily, JointKind, SerialChain, SerialError};
 use kinematics::urdf::UrdfChain;
 use kinematics::Chain;
@@ -522,4 +524,277 @@ fn family_detects_the_ur_structure_and_spherical_wrists() {
     ]);
     let puma = SerialChain::from_urdf_str(&puma, "base", "flange").unwrap();
     assert_eq!(puma.family(), ChainFamily::SphericalWrist);
+}
+
+/// The middle of every joint's range (the benchmark's seed configuration).
+fn middle(chain: &SerialChain) -> Vec<f64> {
+    chain
+        .limits()
+        .iter()
+        .map(|&(lo, hi)| {
+            if lo.is_finite() && hi.is_finite() {
+                0.5 * (lo + hi)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// Solves FK(q) for `n` random in-limit `q` from `seed_of(q)`; asserts every answer is within
+/// the limits and the tolerances (measured by the chain's FK); returns the successes.
+fn round_trips(
+    ik: &NumericIk,
+    n: usize,
+    rng: &mut StdRng,
+    seed_of: impl Fn(&[f64], &mut StdRng) -> Vec<f64>,
+) -> usize {
+    let chain = ik.chain();
+    let o = ik.options();
+    let mut ok = 0;
+    for _ in 0..n {
+        let q = random_q(chain, rng);
+        let target = chain.fk(&q);
+        let near = seed_of(&q, rng);
+        match ik.solve(&target, &near) {
+            Ok(a) => {
+                assert!(chain.within_limits(&a), "{a:?} outside the limits");
+                let t = chain.fk(&a);
+                let dp = (t.translation.vector - target.translation.vector).norm();
+                let dr = t.rotation.angle_to(&target.rotation);
+                assert!(dp <= o.position_tolerance_m, "{dp} m");
+                assert!(dr <= o.orientation_tolerance_rad, "{dr} rad");
+                ok += 1;
+            }
+            Err(e) => assert!(matches!(e, NumericIkError::NotFound { .. }), "{e}"),
+        }
+    }
+    ok
+}
+
+#[test]
+fn numeric_ik_round_trips_on_the_panda_stay_within_limits_and_tolerance() {
+    let mut rng = StdRng::seed_from_u64(40);
+    for tip in ["panda_link8", "panda_hand_tcp"] {
+        let ik = NumericIk::new(panda(tip));
+        let mid = middle(ik.chain());
+        // From the middle of the limits (far from most targets).
+        let ok = round_trips(&ik, 1000, &mut rng, |_, _| mid.clone());
+        assert!(ok >= 995, "{tip}: {ok}/1000 from the middle of the limits");
+        // From a configuration near the answer (tracking): every one.
+        let ok = round_trips(&ik, 1000, &mut rng, |q, rng| {
+            q.iter()
+                .map(|v| v + rng.random_range(-0.05..0.05))
+                .collect()
+        });
+        assert_eq!(ok, 1000, "{tip} from nearby configurations");
+    }
+    // A tighter tolerance is met too.
+    let tight = NumericIk::new(panda("panda_link8")).with_options(IkOptions {
+        position_tolerance_m: 1e-9,
+        orientation_tolerance_rad: 1e-9,
+        ..IkOptions::default()
+    });
+    let mid = middle(tight.chain());
+    assert!(round_trips(&tight, 200, &mut rng, |_, _| mid.clone()) >= 198);
+}
+
+#[test]
+fn numeric_ik_solves_the_ur10_and_finds_the_closed_form_solutions_of_the_ur5() {
+    let mut rng = StdRng::seed_from_u64(41);
+    let ik = NumericIk::new(ur10("tool0"));
+    let mid = middle(ik.chain());
+    assert!(round_trips(&ik, 1000, &mut rng, |_, _| mid.clone()) >= 995);
+    // Every numeric solution of the UR5 is one of its closed-form candidates (solved to
+    // 1e-10 so that near-singular poses agree too).
+    let ur5 = NumericIk::new(
+        SerialChain::from_urdf_str(RobotKind::Ur5.urdf(), "world", "flange").unwrap(),
+    )
+    .with_options(IkOptions {
+        position_tolerance_m: 1e-10,
+        orientation_tolerance_rad: 1e-10,
+        ..IkOptions::default()
+    });
+    let budget = Budget {
+        solutions: 8,
+        attempts: 300,
+        ..Budget::default()
+    };
+    let mut matched = 0;
+    for _ in 0..50 {
+        let q = random_q(ur5.chain(), &mut rng);
+        let target = ur5.chain().fk(&q);
+        let closed = kinematics::ik::ur5::solve(&target, None)
+            .unwrap()
+            .candidates;
+        let found = ur5.solutions(&target, &q, &budget).unwrap();
+        for f in &found {
+            assert!(
+                closed
+                    .iter()
+                    .any(|c| c.iter().zip(f).all(|(a, b)| (a - b).abs() < 1e-6)),
+                "{f:?} is not among {closed:?}"
+            );
+            matched += 1;
+        }
+    }
+    assert!(matched >= 100, "{matched} solutions of 50 poses");
+}
+
+#[test]
+fn numeric_ik_is_deterministic() {
+    let chain = panda("panda_link8");
+    let mut rng = StdRng::seed_from_u64(42);
+    let a = NumericIk::new(chain.clone());
+    let b = NumericIk::new(chain.clone());
+    let best_of = |seed| {
+        NumericIk::new(chain.clone()).with_options(IkOptions {
+            seed,
+            budget: Budget {
+                solutions: 4,
+                ..Budget::default()
+            },
+            ..IkOptions::default()
+        })
+    };
+    let (c, d) = (best_of(1), best_of(2));
+    let mid = middle(&chain);
+    let mut differ = 0;
+    for _ in 0..200 {
+        let target = chain.fk(&random_q(&chain, &mut rng));
+        let x = a.solve(&target, &mid);
+        assert_eq!(x, a.solve(&target, &mid), "the same solver twice");
+        assert_eq!(
+            x,
+            b.solve(&target, &mid),
+            "another solver, the same options"
+        );
+        let y = c.solve(&target, &mid);
+        assert_eq!(y, best_of(1).solve(&target, &mid));
+        differ += usize::from(y != d.solve(&target, &mid));
+    }
+    // Another seed restarts elsewhere, and finds other solutions of the redundant arm.
+    assert!(differ > 100, "{differ} of 200 differ with another seed");
+}
+
+#[test]
+fn the_criterion_resolves_the_redundancy() {
+    let chain = panda("panda_link8");
+    let budget = Budget {
+        solutions: 6,
+        attempts: 200,
+        ..Budget::default()
+    };
+    let ik = NumericIk::new(chain.clone()).with_options(IkOptions {
+        budget,
+        ..IkOptions::default()
+    });
+    let gamma = ik.options().gamma;
+    assert_eq!(gamma, kinematics::ik::wiring7::GAMMA);
+    let mut rng = StdRng::seed_from_u64(43);
+    for _ in 0..50 {
+        let q = random_q(&chain, &mut rng);
+        let target = chain.fk(&q);
+        let near = middle(&chain);
+        let found = ik.solutions(&target, &near, &budget).unwrap();
+        assert!(found.len() >= 2, "a 7-joint arm has many solutions");
+        // Distinct: each pair differs by more than the tolerance in some joint.
+        for (i, a) in found.iter().enumerate() {
+            for b in &found[i + 1..] {
+                assert!(a
+                    .iter()
+                    .zip(b)
+                    .any(|(x, y)| (x - y).abs() > ik.options().distinct_tolerance));
+            }
+        }
+        // The chosen one has the least kappa + gamma ||q - near||, computed here afresh.
+        let cost = |s: &[f64]| {
+            let kappa = kinematics::jacobian::condition_number(&chain.jacobian(s).to_dmatrix());
+            let dist: f64 = s
+                .iter()
+                .zip(&near)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt();
+            kappa + gamma * dist
+        };
+        let chosen = ik.solve(&target, &near).unwrap();
+        assert!(found.contains(&chosen));
+        let c = cost(&chosen);
+        assert!((c - ik.cost(&chosen, &near)).abs() < 1e-9);
+        assert!(found.iter().all(|f| c <= cost(f) + 1e-12), "{c}");
+    }
+}
+
+#[test]
+fn numeric_ik_errors_and_budgets() {
+    let ik = NumericIk::new(panda("panda_link8"));
+    let mid = middle(ik.chain());
+    let target = ik.chain().fk(&mid);
+    // Already there: the previous configuration itself, no step taken.
+    let (r, stats) = ik.solve_with_stats(&target, &mid);
+    assert_eq!(r.unwrap(), mid);
+    assert_eq!((stats.attempts, stats.iterations), (1, 0));
+    let e = ik.solve(&target, &[0.0; 6]).unwrap_err();
+    assert_eq!(
+        e,
+        NumericIkError::NearLength {
+            expected: 7,
+            found: 6
+        }
+    );
+    let mut bad = mid.clone();
+    bad[2] = f64::NAN;
+    assert_eq!(ik.solve(&target, &bad), Err(NumericIkError::NotFinite));
+    // Out of reach: 5 m away, every descent spent, the closest miss reported.
+    let far = Isometry3::translation(5.0, 0.0, 0.0);
+    let small = ik.clone().with_options(IkOptions {
+        budget: Budget {
+            attempts: 5,
+            ..Budget::default()
+        },
+        ..IkOptions::default()
+    });
+    let (r, stats) = small.solve_with_stats(&far, &mid);
+    match r.unwrap_err() {
+        NumericIkError::NotFound {
+            attempts,
+            best_position_m,
+            ..
+        } => {
+            assert_eq!(attempts, 5);
+            assert!(
+                best_position_m > 3.9 && best_position_m < 5.0,
+                "{best_position_m}"
+            );
+        }
+        e => panic!("{e}"),
+    }
+    assert_eq!(stats.attempts, 5);
+    let msg = small.solve(&far, &mid).unwrap_err().to_string();
+    assert!(
+        msg.contains("5 descents") && msg.contains("0.00001 m"),
+        "{msg}"
+    );
+    // A spent time budget stops after the first descent.
+    let hurried = ik.clone().with_options(IkOptions {
+        budget: Budget {
+            time: Some(std::time::Duration::ZERO),
+            ..Budget::default()
+        },
+        ..IkOptions::default()
+    });
+    let (_, stats) = hurried.solve_with_stats(&far, &mid);
+    assert_eq!(stats.attempts, 1);
+    // A joint of more than a turn takes the variant nearest to the previous configuration.
+    let ur = NumericIk::new(ur10("tool0"));
+    let q = [0.5, -1.0, 1.2, -0.4, 0.8, 0.3];
+    let mut near = q.to_vec();
+    near[0] -= std::f64::consts::TAU;
+    near[5] -= std::f64::consts::TAU;
+    let a = ur.solve(&ur.chain().fk(&q), &near).unwrap();
+    assert!(
+        (a[0] - near[0]).abs() < 1e-3 && (a[5] - near[5]).abs() < 1e-3,
+        "{a:?}"
+    );
 }

@@ -7,6 +7,7 @@
 //! solved by `ur`). Each returns every valid candidate and the chosen one.
 
 pub mod jetcobot;
+pub mod numeric;
 mod ur;
 pub mod ur5;
 pub mod wiring7;
