@@ -81,6 +81,8 @@ READ_QUERIES = [
     "analytics/models/*/v$*",       # a model by version
     "twin/@learned/*/*",            # the twin's learned state, from the cloud router's storage
     "fleet/*/telemetry/*/@adv/**",  # the edge agents' telemetry caches (recovery)
+    "robots/*/index",               # the robot models the nodes serve (index, then files)
+    "robots/*/files/**",
 ]
 ACT_QUERIES = [
     "twin/*/plan",                  # published on twin/<robot>/plans and recorded
@@ -101,8 +103,8 @@ PUBLISH_QUERIES = ["analytics/models/*/publish"]
 COMMANDS = ["fleet/*/cmd/**"]
 # What twin-core puts, declares and answers besides the commands: its outputs
 # (twin/<robot>/plans, task, alarms, diagnosis), its services and their advanced publishers'
-# caches, its stats and membership, the learned-state storage.
-TWIN_OWN = ["twin/**", "twin/**/@adv/**", "twin/@core/**", "twin/@learned/**"]
+# caches, its stats and membership, the learned-state storage, the robot models it serves.
+TWIN_OWN = ["twin/**", "twin/**/@adv/**", "twin/@core/**", "twin/@learned/**", "robots/**"]
 TWIN_CORE = ["twin-core"]
 OPERATORS = ["operator"]
 MAINTENANCE = ["maintenance"]
@@ -161,11 +163,14 @@ def site_rules(s):
         rule(f"site-{s}-tokens", ["liveliness_token"], ["ingress"], [f"{own}/**", adv]),
         rule(f"site-{s}-caches", ["declare_queryable", "reply"], ["ingress"], [f"{own}/**", adv]),
         rule(f"site-{s}-commands-in", ["declare_subscriber"], ["ingress"], [f"{own}/cmd/**"]),
+        # The robot models the site's agents run, served to a twin that lacks one (the twin
+        # checks the folder's hash and refuses another model under a name it knows).
+        rule(f"site-{s}-models", ["declare_queryable", "reply"], ["ingress"], ["robots/**"]),
         # Their commands go down; the twin's subscriptions, recovery queries and liveliness
         # interest are announced to the site (agents wait for the twin's telemetry subscriber
         # before they publish).
         rule(f"site-{s}-commands-out", ["put"], ["egress"], [f"{own}/cmd/**"]),
-        rule(f"site-{s}-interest", READ, ["egress"], ["fleet/**", "fleet/**/@adv/**"]),
+        rule(f"site-{s}-interest", READ, ["egress"], ["fleet/**", "fleet/**/@adv/**", "robots/**"]),
     ]
 
 

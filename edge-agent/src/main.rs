@@ -6,7 +6,6 @@ use edge_agent::controller::EmulatorParams;
 use edge_agent::emulator::{DriveParams, GripperParams, ServoParams};
 use edge_agent::AgentConfig;
 use meshlink::ZenohArgs;
-use protocol::RobotKind;
 
 /// Emulate robot controllers and publish their telemetry on Zenoh.
 #[derive(Debug, Parser)]
@@ -16,13 +15,20 @@ struct Cli {
     /// over Modbus TCP or OPC UA, or a ROS 2 robot's topics (each with --mapping).
     #[arg(long, value_enum, default_value_t = Source::Emulator)]
     source: Source,
-    /// Robot kind (the emulator; a bridge takes it from its mapping file).
+    /// Folders of robot model folders (each sub-folder holding a URDF is a model, named after
+    /// its folder; a model folder itself also works), whose models this agent can run
+    /// besides the built-in kinds. Repeatable.
+    #[arg(long = "models", value_name = "DIR")]
+    models: Vec<std::path::PathBuf>,
+    /// The robot's model: a built-in kind (wiring7, jackal, jetcobot, ur5) or the name of a
+    /// model folder under --models (the emulator; a bridge takes it from its mapping file).
     #[arg(
-        long,
-        required_unless_present = "mapping",
-        value_parser = meshlink::args::choices(RobotKind::ALL.map(RobotKind::as_str), |s| s.parse::<RobotKind>().map_err(|e| e.to_string()))
+        long = "model",
+        visible_alias = "kind",
+        value_name = "NAME",
+        required_unless_present = "mapping"
     )]
-    kind: Option<RobotKind>,
+    model: Option<String>,
     /// Robot id; with --count N > 1 the robots are `<robot>-1` .. `<robot>-N`.
     #[arg(long, required_unless_present = "mapping")]
     robot: Option<String>,
@@ -31,7 +37,7 @@ struct Cli {
     /// device's address and where each telemetry field and command lives on it. With
     /// --source ros2: the robot, its kind, its ROS 2 domain and topics
     /// (edge-agent/src/bridge/ros2/mapping.rs, deploy/mappings/rosbot-ros2.toml).
-    #[arg(long, conflicts_with_all = ["kind", "robot", "count"])]
+    #[arg(long, conflicts_with_all = ["model", "robot", "count"])]
     mapping: Option<std::path::PathBuf>,
     /// Number of robots in this process (one Zenoh session for all).
     #[arg(long, default_value_t = 1)]
@@ -104,10 +110,32 @@ fn read_mapping(path: &std::path::Path) -> anyhow::Result<edge_agent::bridge::ma
         .with_context(|| format!("mapping file {}", path.display()))
 }
 
+/// The emulators' parameters from the command line.
+fn emulator_params(cli: &Cli) -> EmulatorParams {
+    EmulatorParams {
+        servo: ServoParams {
+            bandwidth_hz: cli.servo_bandwidth_hz,
+            feedforward: cli.servo_feedforward,
+            dead_time_s: cli.servo_dead_time_s,
+            backlash_rad: cli.servo_backlash_rad,
+            position_noise: cli.position_noise,
+            ..ServoParams::default()
+        },
+        gripper: GripperParams::default(),
+        drive: DriveParams {
+            payload_kg: cli.payload_kg,
+            ..DriveParams::default()
+        },
+    }
+}
+
 fn main() -> anyhow::Result<()> {
     meshlink::init_tracing();
     meshlink::markdown_help::<Cli>();
     let cli = Cli::parse();
+    // The models of --models become robot kinds before anything names one (the mapping files
+    // too).
+    robot_models::register_dirs(&cli.models).context("--models")?;
     if let (Some(path), Source::Ros2) = (&cli.mapping, cli.source) {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("reading the mapping file {}", path.display()))?;
@@ -155,26 +183,13 @@ fn main() -> anyhow::Result<()> {
             format!("{:?}", cli.source).to_lowercase()
         );
     }
-    let (Some(kind), Some(robot)) = (cli.kind, cli.robot.clone()) else {
+    let (Some(model), Some(robot)) = (cli.model.as_deref(), cli.robot.clone()) else {
         anyhow::bail!(
-            "--kind and --robot are needed to emulate a robot (or --mapping to bridge one)"
+            "--model and --robot are needed to emulate a robot (or --mapping to bridge one)"
         );
     };
-    let params = EmulatorParams {
-        servo: ServoParams {
-            bandwidth_hz: cli.servo_bandwidth_hz,
-            feedforward: cli.servo_feedforward,
-            dead_time_s: cli.servo_dead_time_s,
-            backlash_rad: cli.servo_backlash_rad,
-            position_noise: cli.position_noise,
-            ..ServoParams::default()
-        },
-        gripper: GripperParams::default(),
-        drive: DriveParams {
-            payload_kg: cli.payload_kg,
-            ..DriveParams::default()
-        },
-    };
+    let kind = robot_models::kind_named(model).map_err(|e| anyhow::anyhow!("--model: {e}"))?;
+    let params = emulator_params(&cli);
     if cli.plc_listen.len() != cli.plc_mapping.len() {
         anyhow::bail!(
             "{} --plc-listen and {} --plc-mapping: give them in pairs",

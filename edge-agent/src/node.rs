@@ -353,6 +353,10 @@ pub async fn serve(
     shutdown: impl Future<Output = ()>,
 ) -> Result<(), AgentError> {
     config.validate().map_err(AgentError::Config)?;
+    // The model this agent runs, for a twin (or any node) that lacks it.
+    let _model = robot_models::mesh::serve(session, &[config.kind])
+        .await
+        .map_err(|e| AgentError::Config(format!("serving the robot model: {e}")))?;
     let mut robots = Vec::with_capacity(config.count);
     let wake = Arc::new(tokio::sync::Notify::new());
     // Each robot declares its publishers, command subscriber and liveliness token (5-6

@@ -300,6 +300,28 @@ pub fn model(name: &str, version: Option<u32>) -> String {
     }
 }
 
+/// `robots/<model>/index`: the index of a robot model folder (its hash and files), answered
+/// by every node that runs or mirrors a robot of the model.
+#[must_use]
+pub fn robot_model_index(model: &str) -> String {
+    format!("robots/{model}/index")
+}
+
+/// `robots/<model>/files/<path>`: one file of a robot model folder, raw bytes.
+#[must_use]
+pub fn robot_model_file(model: &str, path: &str) -> String {
+    format!("robots/{model}/files/{path}")
+}
+
+/// `robots/<model>/files/**`: the queryable of a model's files.
+#[must_use]
+pub fn robot_model_files_all(model: &str) -> String {
+    format!("robots/{model}/files/**")
+}
+
+/// `robots/*/index`: every served model's index.
+pub const ROBOT_MODEL_INDEX_ALL: &str = "robots/*/index";
+
 /// `analytics/models/**`: the registry's queryable.
 pub const MODELS_ALL: &str = "analytics/models/**";
 

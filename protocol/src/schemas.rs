@@ -6,7 +6,7 @@ use schemars::JsonSchema;
 use serde_json::{json, Value};
 
 use crate::codec::Document;
-use crate::messages::{analytics, command, control, telemetry, twin, wiring};
+use crate::messages::{analytics, command, control, model, telemetry, twin, wiring};
 
 /// The JSON Schema of document type `T`, envelope included.
 #[must_use]
@@ -80,6 +80,7 @@ pub fn all() -> Vec<(&'static str, u32, Value)> {
         wiring::WireRequest,
         wiring::WireReport,
         wiring::TaskProgress,
+        model::RobotModelIndex,
     ]
 }
 
@@ -99,7 +100,7 @@ mod tests {
     #[test]
     fn every_document_has_a_schema_with_its_envelope() {
         let all = all();
-        assert_eq!(all.len(), 37);
+        assert_eq!(all.len(), 38);
         let mut names: Vec<&str> = all.iter().map(|a| a.0).collect();
         names.sort_unstable();
         names.dedup();

@@ -466,6 +466,27 @@ pub const SPACE: &[KeySpec] = &[
         Access::Act,
     ),
     queryable(
+        "robots/<model>/index",
+        "every edge agent for the models it runs, every twin-core for the models it knows",
+        None,
+        &["twinmesh.robot_model_index"],
+        &[],
+        "The model folder's hash and files; `robots/*/index` lists every served model. A node \
+         meeting a model it lacks fetches the files, checks the hash, and refuses a model whose \
+         name it knows with another hash.",
+        Access::Read,
+    ),
+    queryable(
+        "robots/<model>/files/<path>",
+        "as `robots/<model>/index`",
+        None,
+        &[],
+        &[],
+        "One file of the model folder, raw bytes (`application/octet-stream`), `<path>` as the \
+         index lists it (several chunks: `meshes/visual/link0.dae`).",
+        Access::Read,
+    ),
+    queryable(
         "analytics/models/<name>/latest",
         "the model registry (`cloud-analytics registry`)",
         None,
@@ -648,6 +669,8 @@ mod tests {
             keys::twin_member("<instance>"),
             keys::twin_learned(r, Learned::ServoModel),
             keys::twin_learned(r, Learned::Task),
+            keys::robot_model_index("<model>"),
+            keys::robot_model_file("<model>", "<path>"),
         ]);
         all.extend(
             keys::TWIN_COMMAND_KINDS

@@ -3,8 +3,12 @@
 //! named after the folder, and [`Catalog`] holds the models of `--models <dir>` (each
 //! sub-folder holding a URDF is a model) beside the built-in ones.
 //!
+//! [`mesh`] serves the models a node runs over Zenoh and fetches the ones it lacks.
+//!
 //! Checking what a folder says is `protocol::robot_model::load`'s job (no I/O there); this
-//! crate only reads files, refusing anything that would leave the folder.
+//! crate only reads files (refusing anything that would leave the folder) and moves them.
+
+pub mod mesh;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -44,6 +48,14 @@ pub enum FolderError {
         folder: PathBuf,
         /// What is wrong, with file, element and field.
         source: Box<ModelError>,
+    },
+    /// A model that cannot become a robot kind of this process.
+    #[error("{folder}: {source}")]
+    Register {
+        /// Where the model was found.
+        folder: String,
+        /// Why.
+        source: protocol::robots::RegisterError,
     },
     /// Two folders give a model of one name with different files.
     #[error("model `{name}` is given twice with different files: {first} and {second}")]
@@ -236,6 +248,23 @@ impl Catalog {
         Ok(())
     }
 
+    /// Makes every model of the catalog a robot kind of this process
+    /// ([`RobotKind::register`]).
+    ///
+    /// # Errors
+    /// A model whose name this process knows with other files, or too many models.
+    pub fn register_all(&self) -> Result<Vec<RobotKind>, FolderError> {
+        self.models
+            .values()
+            .map(|(m, origin)| {
+                RobotKind::register(m.clone()).map_err(|source| FolderError::Register {
+                    folder: origin.clone(),
+                    source,
+                })
+            })
+            .collect()
+    }
+
     /// The model named `name`.
     #[must_use]
     pub fn get(&self, name: &str) -> Option<&RobotModel> {
@@ -251,6 +280,29 @@ impl Catalog {
     pub fn iter(&self) -> impl Iterator<Item = &RobotModel> {
         self.models.values().map(|(m, _)| m)
     }
+}
+
+/// Loads every model folder of `dirs` (`--models`) and registers each as a robot kind of
+/// this process, beside the built-in ones; returns the catalog.
+///
+/// # Errors
+/// A folder that cannot be read or loaded, a name given twice with different files, or a
+/// name this process already knows with other files.
+pub fn register_dirs(dirs: &[PathBuf]) -> Result<Catalog, FolderError> {
+    let catalog = Catalog::with_dirs(dirs)?;
+    catalog.register_all()?;
+    Ok(catalog)
+}
+
+/// The robot kind named `name` (a built-in kind or a registered model), or an error that
+/// lists the known ones and says where models come from.
+///
+/// # Errors
+/// No kind of that name is known.
+pub fn kind_named(name: &str) -> Result<RobotKind, String> {
+    name.parse::<RobotKind>().map_err(|e| {
+        format!("{e} (a model folder's name needs --models <dir> holding that folder)")
+    })
 }
 
 #[cfg(test)]

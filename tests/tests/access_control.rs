@@ -150,13 +150,15 @@ fn may(role: &str, access: Access) -> bool {
 }
 
 /// A key-space pattern made concrete for the table: robot `robot`, the twin's instance, the
-/// registry's gripper model, the joints stream.
+/// registry's gripper model, the joints stream, the agent's robot model and one of its files.
 fn concrete(pattern: &str, robot: &str) -> String {
     pattern
         .replace("<robot>", robot)
         .replace("<instance>", "twin-core")
         .replace("<name>", "gripper-current")
         .replace("<stream>", "joints")
+        .replace("<model>", "jetcobot")
+        .replace("<path>", "model.toml")
 }
 
 /// Every key a query reads or acts on (the queryables and the keys read by a query), as a

@@ -15,6 +15,11 @@ const LOG_FILTER: &str = "info,zenoh=warn,zenoh_transport=warn,rustdds=error,ros
 #[derive(Debug, Parser)]
 #[command(name = "twin-core", version, about)]
 struct Cli {
+    /// Folders of robot model folders (each sub-folder holding a URDF is a model, named after
+    /// its folder; a model folder itself also works) whose robots this twin mirrors, besides
+    /// the built-in kinds. Repeatable.
+    #[arg(long = "models", value_name = "DIR")]
+    models: Vec<std::path::PathBuf>,
     /// Instance id (the `<instance>` of `twin/@core/<instance>/stats`).
     #[arg(long, default_value = "twin-core")]
     instance: String,
@@ -261,6 +266,8 @@ fn main() -> anyhow::Result<()> {
     twin_core::limits::init_tracing(LOG_FILTER);
     meshlink::markdown_help::<Cli>();
     let cli = Cli::parse();
+    // The models of --models become robot kinds before the twin mirrors anything.
+    robot_models::register_dirs(&cli.models).context("--models")?;
     // The open-file limit raised, the listeners' budget made and logged.
     twin_core::limits::configure(cli.listeners.limits());
     let http_users = match (

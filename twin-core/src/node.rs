@@ -98,14 +98,7 @@ impl TwinCore {
             opcua,
         } = consumers(session, config, (&mirror, &shard, &taps), &mut tasks).await?;
         let intake = Arc::new(intake);
-        tasks.push(tokio::spawn(crate::housekeeping::sensor_alarms(
-            session.clone(),
-            Arc::clone(&mirror),
-        )));
-        tasks.push(tokio::spawn(crate::housekeeping::evict(
-            Arc::clone(&mirror),
-            Arc::clone(&intake),
-        )));
+        tasks.extend(crate::housekeeping::spawn(session, &mirror, &intake));
         let liveliness = follow_robots(
             session,
             Arc::clone(&mirror),

@@ -119,6 +119,9 @@ pub async fn service<Req: protocol::Document, Rep: protocol::Document>(
     Ok(meshlink::query::call(&ctx.session, key, request, timeout).await?)
 }
 
+/// How long twinctl waits for the mesh's robot model indexes.
+const MODEL_SYNC_TIMEOUT: Duration = Duration::from_secs(3);
+
 fn main() -> std::process::ExitCode {
     meshlink::init_tracing_with("warn,zenoh=error");
     match real_main() {
@@ -157,6 +160,13 @@ fn real_main() -> anyhow::Result<()> {
                 cli.zenoh.connect.join(", ")
             )
         })?;
+        // The robot models served on the mesh that this build lacks (a user's model folders),
+        // so that the documents naming them decode; not before an e-stop, which needs none.
+        if !matches!(cli.command, Command::Estop(_)) {
+            if let Err(e) = robot_models::mesh::sync(&session, MODEL_SYNC_TIMEOUT).await {
+                tracing::warn!("listing the robot models on the mesh: {e}");
+            }
+        }
         let ctx = Ctx {
             session,
             json: cli.json,

@@ -7,7 +7,8 @@
 //! * [`motion`]: the motion services' requests and replies (fk, ik, plan, rehearse, execute,
 //!   drive), re-exported by [`twin`];
 //! * [`analytics`]: the model registry's announcements and the twin's model-based results;
-//! * [`wiring`]: the harness wiring task (`twin/<robot>/wire`, `twin/<robot>/task`).
+//! * [`wiring`]: the harness wiring task (`twin/<robot>/wire`, `twin/<robot>/task`);
+//! * [`model`]: robot models over the mesh (`robots/<model>/index`).
 //!
 //! Units are SI unless the field name says otherwise (`current_ma`, `opening_pct`,
 //! `cable_diameter_mm`, `stamp_ns`).
@@ -15,6 +16,7 @@
 pub mod analytics;
 pub mod command;
 pub mod control;
+pub mod model;
 pub mod motion;
 pub mod telemetry;
 pub mod twin;

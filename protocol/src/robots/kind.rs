@@ -196,6 +196,17 @@ impl std::fmt::Display for RobotKind {
 #[error("unknown robot kind `{0}`; known kinds: {known}", known = RobotKind::names())]
 pub struct UnknownKind(pub String);
 
+impl UnknownKind {
+    /// The unknown name an error message of this type carries (a decoder's message embeds
+    /// it): a node meeting a model it lacks learns its name from the failure, and fetches it.
+    #[must_use]
+    pub fn name_in(message: &str) -> Option<&str> {
+        let rest = message.split_once("unknown robot kind `")?.1;
+        let name = rest.split_once('`')?.0;
+        crate::robot_model::is_model_name(name).then_some(name)
+    }
+}
+
 impl std::str::FromStr for RobotKind {
     type Err = UnknownKind;
 
@@ -283,5 +294,8 @@ mod tests {
         let e = RobotKind::register(toy("reg-toy", 3.0)).unwrap_err();
         assert!(matches!(e, RegisterError::Conflict { .. }), "{e}");
         assert!(RobotKind::names().contains("reg-toy"));
+        let e = serde_json::from_str::<RobotKind>("\"not-yet\"").unwrap_err();
+        assert_eq!(UnknownKind::name_in(&e.to_string()), Some("not-yet"));
+        assert_eq!(UnknownKind::name_in("unknown robot kind `A B`"), None);
     }
 }

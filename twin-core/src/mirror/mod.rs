@@ -96,7 +96,15 @@ pub struct Mirror {
     admission: Admission,
     /// Woken when a sensor-fault change is queued.
     sensor_wake: tokio::sync::Notify,
+    /// Robot models named by telemetry that this process does not know (to fetch).
+    wanted_models: Mutex<std::collections::BTreeSet<String>>,
+    /// Woken when a model is wanted.
+    models_wake: tokio::sync::Notify,
 }
+
+/// The most unknown model names waiting to be fetched (a peer inventing names cannot make
+/// the twin queue more).
+const MAX_WANTED_MODELS: usize = 64;
 
 impl Default for Mirror {
     fn default() -> Self {
@@ -137,6 +145,8 @@ impl Mirror {
         Self {
             admission,
             sensor_wake: tokio::sync::Notify::new(),
+            wanted_models: Mutex::new(std::collections::BTreeSet::new()),
+            models_wake: tokio::sync::Notify::new(),
             inner: Mutex::new(Inner {
                 robots: HashMap::new(),
                 online: HashSet::new(),
@@ -204,6 +214,11 @@ impl Mirror {
     ) -> Result<(&'k str, protocol::Telemetry), Rejection> {
         apply::check(key, bytes).inspect_err(|r| {
             self.rejections.record(key, r);
+            if let Rejection::Decode(e) = r {
+                if let Some(name) = protocol::robots::UnknownKind::name_in(&e.to_string()) {
+                    self.want_model(name);
+                }
+            }
             if let Some(robot) = protocol::keys::parse(key).and_then(|k| k.robot()) {
                 if let Some(e) = self.inner.lock().robots.get_mut(robot) {
                     e.state.counters.rejected += 1;
@@ -231,6 +246,27 @@ impl Mirror {
         apply::apply(self, robot, doc, now_ns, replayed, source).inspect_err(|r| {
             self.rejections.record(&doc.key(), r);
         })
+    }
+
+    /// Notes a robot model that telemetry names and this process lacks.
+    fn want_model(&self, name: &str) {
+        let mut wanted = self.wanted_models.lock();
+        if wanted.len() < MAX_WANTED_MODELS && wanted.insert(name.to_owned()) {
+            self.models_wake.notify_one();
+        }
+    }
+
+    /// Waits until a robot model is wanted, then takes every wanted name.
+    pub async fn wanted_models(&self) -> Vec<String> {
+        loop {
+            let taken: Vec<String> = std::mem::take(&mut *self.wanted_models.lock())
+                .into_iter()
+                .collect();
+            if !taken.is_empty() {
+                return taken;
+            }
+            self.models_wake.notified().await;
+        }
     }
 
     /// The sensor-fault changes since the last call (the alarms task raises them).
