@@ -33,8 +33,8 @@ pub const DEFAULT_ORIENTATION_TOLERANCE_RAD: f64 = 1e-4;
 /// A descent whose error has not halved its best for this many iterations is abandoned.
 pub const STALL_ITERATIONS: usize = 6;
 /// Weight of the squared error in the damping, `lambda = DAMPING_PER_ERROR E + LAMBDA_BAR`
-/// (Sugihara's is 1; measured on the Panda and the UR10, 0.02 needs about half the iterations
-/// and restarts, 0.005 and 0 more: `benches/ik_any_chain.rs`).
+/// (Sugihara's is 1; on the Panda's benchmark poses 0.02 takes about 40 % fewer steps and
+/// 20 % fewer restarts, 0.005 and 0 more: `bench-results/ik-any-chain.md`).
 const DAMPING_PER_ERROR: f64 = 0.02;
 /// The constant part of the damping, `lambda_bar` (Sugihara's `W_N` bias).
 const LAMBDA_BAR: f64 = 1e-6;
@@ -47,7 +47,10 @@ pub struct Budget {
     pub attempts: usize,
     /// Iterations per descent.
     pub iterations: usize,
-    /// Stop after this many distinct solutions.
+    /// Stop after this many distinct solutions (at least one). The default, 1, returns the
+    /// first found: the descent from the previous configuration's when it converges (the
+    /// continuation of the motion, about 5 us median on the Panda); more let seed 000's
+    /// criterion choose (4: about 70 us, see `bench-results/ik-any-chain.md`).
     pub solutions: usize,
     /// Wall-clock limit, checked between descents (`None`: none; a limit makes the answer
     /// depend on the machine's speed).
@@ -208,8 +211,9 @@ impl NumericIk {
     /// limits) first, then from seeded random configurations, until [`IkOptions::budget`]
     /// has [`Budget::solutions`] distinct solutions or is spent; among those, seed 000's
     /// choice: the least `kappa(J(q)) + gamma ||q - near||` (for a redundant arm, this
-    /// resolves the redundancy). Joints with more than a turn of range take the variant
-    /// nearest to `near`.
+    /// resolves the redundancy; with the default budget of one solution, the descent from
+    /// `near` resolves it). Joints with more than a turn of range take the variant nearest
+    /// to `near`.
     ///
     /// # Errors
     /// [`NumericIkError::NearLength`], [`NumericIkError::NotFinite`], or
