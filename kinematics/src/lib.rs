@@ -19,6 +19,7 @@
 // Every public item is documented (the API reference is read by users of the crate).
 #![warn(missing_docs)]
 
+pub mod arm;
 pub mod chain;
 pub mod diff_drive;
 pub mod ik;

@@ -89,6 +89,14 @@ fn joint_motion(
     Ok((motion, index))
 }
 
+/// True when `j` is fixed or one of the joints the robot reports (`names`).
+fn is_reported(names: &[String], j: &urdf_rs::Joint) -> bool {
+    matches!(
+        j.joint_type,
+        urdf_rs::JointType::Fixed | urdf_rs::JointType::Floating | urdf_rs::JointType::Planar
+    ) || names.contains(&j.name)
+}
+
 /// The chain of joints from `world` to a tip link of a robot's URDF.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UrdfChain {
@@ -190,7 +198,8 @@ pub struct TreeJoint {
     pub index: Option<usize>,
 }
 
-/// Every link of a robot's URDF and the joints between them, parents before children.
+/// Every link of a robot's URDF and the joints between them, parents before children. Moving
+/// joints the robot does not report (a gripper's fingers, mimic joints) are fixed at zero.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UrdfTree {
     /// Kind.
@@ -227,7 +236,13 @@ impl UrdfTree {
         while frontier < links.len() {
             let parent = links[frontier].clone();
             for j in robot.joints.iter().filter(|j| j.parent.link == parent) {
-                let (motion, index) = joint_motion(kind, &names, j)?;
+                // A moving joint the robot does not report (a gripper's fingers, a mimic
+                // joint) is held at its zero position.
+                let (motion, index) = if is_reported(&names, j) {
+                    joint_motion(kind, &names, j)?
+                } else {
+                    (None, None)
+                };
                 links.push(j.child.link.clone());
                 joints.push(TreeJoint {
                     name: j.name.clone(),

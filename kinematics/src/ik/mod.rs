@@ -38,6 +38,9 @@ pub enum IkError {
     /// The robot has no arm.
     #[error("a {0} has no arm")]
     NotAnArm(protocol::RobotKind),
+    /// The arm's chain could not be built from its model.
+    #[error(transparent)]
+    Arm(Box<crate::arm::ArmError>),
     /// `near` has the wrong number of joints.
     #[error("the previous configuration has {found} joints, the arm {expected}")]
     NearLength {
@@ -48,8 +51,9 @@ pub enum IkError {
     },
 }
 
-/// The closed-form IK of an arm kind: every solution for the flange pose `target` (world
-/// frame) within the joint limits, and the one nearest to `near`.
+/// The IK of an arm kind: the built-in kinds' closed forms (every solution for the flange pose
+/// `target`, world frame, within the joint limits, and the one nearest to `near`), any other
+/// arm model's numeric IK on its URDF chain ([`crate::arm::Arm::ik`]).
 ///
 /// # Errors
 /// [`IkError::NotAnArm`] for a mobile robot; otherwise the solver's error.
@@ -63,7 +67,12 @@ pub fn solve(
         RobotKind::Wiring7 => wiring7::solve(target, near),
         RobotKind::Jetcobot => jetcobot::solve(target, near),
         RobotKind::Ur5 => ur5::solve(target, near),
-        _ => Err(IkError::NotAnArm(kind)),
+        // Any other arm model: the numeric IK on its URDF chain.
+        _ => match crate::arm::Arm::of(kind) {
+            Ok(arm) => arm.ik(target, near),
+            Err(crate::arm::ArmError::NotAnArm(k)) => Err(IkError::NotAnArm(k)),
+            Err(e) => Err(IkError::Arm(Box::new(e))),
+        },
     }
 }
 

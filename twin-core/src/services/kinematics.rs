@@ -1,8 +1,9 @@
 //! `twin/<robot>/fk` and `twin/<robot>/ik`: forward and inverse kinematics of a robot's arm.
 //!
 //! The request is the query payload (`FkRequest`, `IkRequest`); an `fk` query without payload
-//! uses the mirrored joints. Poses are the flange (the last D-H frame) in the world frame,
-//! with the arm's base at the world origin (for wiring7, the rail's zero).
+//! uses the mirrored joints. Poses are the flange (the last D-H frame of a built-in kind, the
+//! model's flange link otherwise) in the world frame, with the arm's base at the world origin
+//! (for wiring7, the rail's zero).
 
 use kinematics::ik::{self, IkError};
 use kinematics::{Chain, Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
@@ -69,13 +70,43 @@ fn robot_of<'a>(key_expr: &'a KeyExpr<'_>, service: &str) -> Result<&'a str, Ser
     }
 }
 
-fn arm_of(mirror: &Mirror, robot: &str) -> Result<(RobotKind, Chain), ServiceReply> {
+/// An arm's chain: a built-in kind's D-H chain, any other arm model's URDF chain.
+enum ArmChain {
+    Dh(Chain),
+    Urdf(&'static kinematics::arm::Arm),
+}
+
+impl ArmChain {
+    /// Every frame, the flange last.
+    fn frames(&self, q: &[f64]) -> Result<Vec<Isometry3<f64>>, String> {
+        match self {
+            Self::Dh(c) => c.frames(q).map_err(|e| e.to_string()),
+            Self::Urdf(a) => {
+                let n = a.chain().dof();
+                if q.len() == n {
+                    Ok(a.frames(q))
+                } else {
+                    Err(format!("{} joint values for an arm of {n} joints", q.len()))
+                }
+            }
+        }
+    }
+}
+
+fn arm_of(mirror: &Mirror, robot: &str) -> Result<(RobotKind, ArmChain), ServiceReply> {
     let Some(kind) = mirror.kind(robot) else {
         return Err(unknown_robot(mirror, robot));
     };
-    Chain::of(kind)
-        .map(|c| (kind, c))
-        .map_err(|e| error_reply(ErrorCode::NoArm, format!("robot `{robot}`: {e}")))
+    let no_arm = |e: String| error_reply(ErrorCode::NoArm, format!("robot `{robot}`: {e}"));
+    if kind.is_built_in() {
+        Chain::of(kind)
+            .map(|c| (kind, ArmChain::Dh(c)))
+            .map_err(|e| no_arm(e.to_string()))
+    } else {
+        kinematics::arm::Arm::of(kind)
+            .map(|a| (kind, ArmChain::Urdf(a)))
+            .map_err(|e| no_arm(e.to_string()))
+    }
 }
 
 /// Answers `twin/<robot>/fk`.
@@ -105,7 +136,7 @@ pub fn fk(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
     };
     let frames = match chain.frames(&joints) {
         Ok(f) => f,
-        Err(e) => return error_reply(ErrorCode::BadRequest, e.to_string()),
+        Err(e) => return error_reply(ErrorCode::BadRequest, e),
     };
     let doc = FkReply {
         robot: robot.to_owned(),
@@ -158,7 +189,7 @@ pub fn ik(mirror: &Mirror, key_expr: &KeyExpr<'_>, payload: Option<&[u8]>) -> Se
                 IkError::Unreachable(_) => ErrorCode::Unreachable,
                 IkError::Singular(_) => ErrorCode::Singular,
                 IkError::OutOfLimits { .. } => ErrorCode::OutOfLimits,
-                IkError::NotAnArm(_) => ErrorCode::NoArm,
+                IkError::NotAnArm(_) | IkError::Arm(_) => ErrorCode::NoArm,
                 IkError::Chain(_) | IkError::NearLength { .. } => ErrorCode::BadRequest,
             };
             error_reply(code, format!("robot `{robot}`: {e}"))
