@@ -8,8 +8,9 @@
 //! * `base`: the URDF's root link;
 //! * `flange`: the child link of the last moving joint of the longest chain of moving joints
 //!   from the base (mimic joints do not count; a chain ending in prismatic joints below
-//!   revolute ones ends before them: those are a gripper's fingers); ties go to the joint
-//!   written first;
+//!   revolute ones ends before them: those are a gripper's fingers; ties go to the joint
+//!   written first), then on through fixed joints while each link has exactly one child and
+//!   it is fixed (a vendor's `flange` link after the last joint), up to where the tree branches;
 //! * `tool`: the flange;
 //! * `family`: a differential drive when every moving joint is continuous (at least two), an
 //!   arm on a rail when the chain starts with a prismatic joint, else a serial arm;
@@ -372,7 +373,7 @@ impl<'a> Tree<'a> {
 
     /// The default flange: the child of the last moving joint of the longest chain of moving
     /// non-mimic joints from `base`, fingers (trailing prismatic joints after revolute ones)
-    /// left out.
+    /// left out, then on through single fixed children.
     fn default_flange(&self, base: &str) -> Option<&'a str> {
         let mut best: Option<(usize, &str)> = None;
         for j in &self.robot.joints {
@@ -401,7 +402,22 @@ impl<'a> Tree<'a> {
                 best = Some((moving.len(), last.child.link.as_str()));
             }
         }
-        best.map(|(_, l)| l)
+        // On through fixed joints while the link has exactly one child and it is fixed (a
+        // vendor's `flange` or `link8` after the last joint), stopping where the tree branches.
+        best.map(|(_, mut link)| loop {
+            let children: Vec<&urdf_rs::Joint> = self
+                .robot
+                .joints
+                .iter()
+                .filter(|j| j.parent.link == link)
+                .collect();
+            match children.as_slice() {
+                [one] if one.joint_type == urdf_rs::JointType::Fixed => {
+                    link = one.child.link.as_str();
+                }
+                _ => break link,
+            }
+        })
     }
 
     /// True when `link` is `top` or below it through fixed joints only.

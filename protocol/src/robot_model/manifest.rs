@@ -40,7 +40,7 @@ pub struct ModelManifest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub base: Option<String>,
     /// The link the arm's kinematics end at (default: the tip of the longest chain of moving
-    /// joints, not counting a gripper's fingers).
+    /// joints, not counting a gripper's fingers, and on through a single fixed child link).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flange: Option<String>,
     /// The tool centre point, a link at or below the flange (default: the flange).

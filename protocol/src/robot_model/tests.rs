@@ -56,9 +56,10 @@ fn a_bare_vendor_folder_is_a_model_with_inferred_defaults() {
     let m = load("toy", folder(&arm_urdf(), None)).unwrap();
     assert_eq!(m.family, ModelFamily::SerialArm);
     assert_eq!(m.base, "world");
-    // The fingers are not the arm: the flange is the child of the last arm joint.
-    assert_eq!(m.flange.as_deref(), Some("l3"));
-    assert_eq!(m.tool.as_deref(), Some("l3"));
+    // The fingers are not the arm: the flange is past the last arm joint, on through its one
+    // fixed child, up to where the tree branches (the TCP and the two fingers).
+    assert_eq!(m.flange.as_deref(), Some("flange"));
+    assert_eq!(m.tool.as_deref(), Some("flange"));
     let names: Vec<&str> = m.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["j1", "j2", "j3"]);
     let j3 = &m.joints[2];
