@@ -720,6 +720,7 @@ fn the_criterion_resolves_the_redundancy() {
         };
         let chosen = ik.solve(&target, &near).unwrap();
         assert!(found.contains(&chosen));
+        assert_eq!(found[ik.choose(&found, &near).unwrap()], chosen);
         let c = cost(&chosen);
         assert!((c - ik.cost(&chosen, &near)).abs() < 1e-9);
         assert!(found.iter().all(|f| c <= cost(f) + 1e-12), "{c}");

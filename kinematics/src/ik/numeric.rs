@@ -234,7 +234,7 @@ impl NumericIk {
             Err(e) => return (Err(e), stats),
         };
         let pick = if found.len() > 1 {
-            self.choose(&found, near)
+            self.choose(&found, near).unwrap_or(0)
         } else {
             0
         };
@@ -274,16 +274,19 @@ impl NumericIk {
         kappa + self.options.gamma.max(1e-9) * dist
     }
 
-    /// The index of the least [`NumericIk::cost`] among `found`.
-    fn choose(&self, found: &[Vec<f64>], near: &[f64]) -> usize {
-        let mut best = (0, f64::INFINITY);
-        for (i, q) in found.iter().enumerate() {
+    /// The index of the least [`NumericIk::cost`] among `candidates` (`None` for none): the
+    /// choice [`NumericIk::solve`] makes, for callers that keep every solution of
+    /// [`NumericIk::solutions`] (one search instead of two).
+    #[must_use]
+    pub fn choose(&self, candidates: &[Vec<f64>], near: &[f64]) -> Option<usize> {
+        let mut best: Option<(usize, f64)> = None;
+        for (i, q) in candidates.iter().enumerate() {
             let cost = self.cost(q, near);
-            if cost < best.1 {
-                best = (i, cost);
+            if best.is_none_or(|(_, c)| cost < c) {
+                best = Some((i, cost));
             }
         }
-        best.0
+        best.map(|(i, _)| i)
     }
 
     fn search(
