@@ -121,12 +121,10 @@ impl Arm {
         self.chain().fk(q)
     }
 
-    /// Every joint frame and the flange, in the base frame.
+    /// Every joint frame, then the flange, in the base frame.
     #[must_use]
     pub fn frames(&self, q: &[f64]) -> Vec<Isometry3<f64>> {
-        let mut f = self.chain().frames(q);
-        f.push(self.fk(q));
-        f
+        self.chain().frames(q)
     }
 
     /// The configurations that put the flange at `target` (base frame): the distinct ones the
@@ -144,14 +142,13 @@ impl Arm {
             }
             other => IkError::Unreachable(other.to_string()),
         };
-        let joints = self.ik.solve(target, near).map_err(map)?;
-        let mut candidates = self
+        // One search for the distinct solutions, then seed 000's choice among them.
+        let candidates = self
             .ik
             .solutions(target, near, &self.ik.options().budget)
-            .unwrap_or_default();
-        if !candidates.iter().any(|c| c == &joints) {
-            candidates.insert(0, joints.clone());
-        }
+            .map_err(map)?;
+        let pick = self.ik.choose(&candidates, near).unwrap_or(0);
+        let joints = candidates[pick].clone();
         Ok(IkSolution { joints, candidates })
     }
 }

@@ -70,6 +70,9 @@ struct VirtualRobot {
     k: u64,
 }
 
+/// Relative tolerance of the reference velocity check ([`rehearse`]'s velocity limit).
+pub const VELOCITY_TOLERANCE: f64 = 1e-4;
+
 /// One control step of the virtual robot.
 struct Step {
     /// Index, 1-based.
@@ -286,7 +289,11 @@ pub fn rehearse(
             last,
         } = robot.step();
         for (j, spec) in description.joints.iter().enumerate() {
-            if v[j].abs() > spec.max_velocity * (1.0 + 1e-6) + 1e-9 {
+            // The sampled spline's cubic between two 20 ms samples of a profile cruising at the
+            // limit bulges above it by up to ~1e-5 of the limit where a sample's velocity is
+            // still below it (the chord steeper than the mean of the end velocities): that is
+            // interpolation, not a plan over the limit, hence the tolerance.
+            if v[j].abs() > spec.max_velocity * (1.0 + VELOCITY_TOLERANCE) + 1e-9 {
                 let vio = Violation {
                     kind: ViolationKind::VelocityLimit,
                     time_s: t,

@@ -444,7 +444,8 @@ pub fn model_pages() -> Vec<Page> {
          the model's name is the folder's name), with every key the loader takes; any other \
          key is refused. Every key is optional: a folder holding only a URDF and its meshes is \
          a model, each value inferred from the URDF (base: its root link; flange: the tip of the \
-         longest chain of moving joints, a gripper's fingers left out; limits from its \
+         longest chain of moving joints, a gripper's fingers left out, on through a single fixed \
+         child link; limits from its \
          `<limit>` tags; acceleration twice the velocity limit per second and jerk ten times \
          the acceleration per second where neither the URDF nor this file gives them; family \
          from the joint types). Every error names the file, the element and the field. \
