@@ -174,8 +174,12 @@ pub async fn serve(session: &Session, kinds: &[RobotKind]) -> Result<Served, Mes
     Ok(Served { tasks })
 }
 
-/// The indexes served for `name` (every server's).
-async fn indexes(
+/// The indexes served on `selector` (`robots/<model>/index`, `robots/*/index`), every
+/// server's reply.
+///
+/// # Errors
+/// The query could not be sent.
+pub async fn indexes(
     session: &Session,
     selector: &str,
     timeout: Duration,

@@ -6,6 +6,7 @@ mod control;
 mod exit;
 mod inspect;
 mod kin;
+mod models;
 mod recording;
 mod render;
 mod replay;
@@ -97,6 +98,10 @@ enum Command {
     /// Recording files on this machine: repair what a killed recorder left.
     #[command(subcommand)]
     Recording(recording::RecordingCommand),
+    /// Robot model folders: check one on this machine (what the nodes will read and infer),
+    /// or list the models the mesh serves.
+    #[command(subcommand)]
+    Model(models::ModelCommand),
     /// Benchmarks that print a table and write a results file.
     #[command(subcommand)]
     Bench(twinlab::bench::BenchCommand),
@@ -146,6 +151,9 @@ fn real_main() -> anyhow::Result<()> {
         if let Command::Recording(r) = &cli.command {
             return recording::run(r, cli.json);
         }
+        if let Command::Model(models::ModelCommand::Check { folders }) = &cli.command {
+            return models::check(folders, cli.json);
+        }
         if cli.zenoh.is_unconfigured() {
             cli.zenoh.connect = vec!["tcp/127.0.0.1:7447".into()];
         }
@@ -194,7 +202,12 @@ fn real_main() -> anyhow::Result<()> {
             Command::Diagnosis(a) => analytics::diagnosis(&ctx, &a).await,
             Command::Clamp(a) => analytics::clamp(&ctx, &a).await,
             Command::Experiment(a) => twinlab::experiment::run(&ctx, &a).await,
-            Command::Bench(_) | Command::Recording(_) => unreachable!("handled above"),
+            Command::Model(models::ModelCommand::List) => models::list(&ctx).await,
+            Command::Bench(_)
+            | Command::Recording(_)
+            | Command::Model(models::ModelCommand::Check { .. }) => {
+                unreachable!("handled above")
+            }
         };
         let _ = ctx.session.close().await;
         result
