@@ -4,6 +4,7 @@
 mod bridge;
 mod commands;
 mod hostile;
+mod models;
 mod raw;
 mod ros2;
 mod shard;
@@ -36,6 +37,9 @@ pub enum BenchCommand {
     /// subscriber in the same run, and the gateway's throughput for a fleet (100 robots at
     /// 50 Hz); in a network namespace of its own.
     Ros2(ros2::Ros2Args),
+    /// Robot model folders: loading one from disk and fetching it over the mesh, next to raw
+    /// Zenoh gets of the same files.
+    Models(models::ModelsArgs),
     /// The harness wiring task's figures: the example blueprint laid through the twin.
     Wiring(wiring::WiringArgs),
     /// The raw Zenoh baseline of a fleet, publishing side: one site's keys at the fleet's
@@ -52,6 +56,7 @@ pub enum BenchCommand {
 pub async fn run(cmd: BenchCommand, zenoh: &ZenohArgs) -> anyhow::Result<()> {
     match cmd {
         BenchCommand::Telemetry(a) => telemetry::run(&a).await,
+        BenchCommand::Models(a) => models::run(&a).await,
         BenchCommand::Commands(a) => commands::run(&a).await,
         BenchCommand::Hostile(a) => hostile::run(&a).await,
         BenchCommand::Shard(a) => shard::run(&a).await,
