@@ -14,6 +14,11 @@ FILES=(
     three/build/three.core.js
     three/examples/jsm/controls/OrbitControls.js
     three/examples/jsm/loaders/STLLoader.js
+    three/examples/jsm/loaders/OBJLoader.js
+    three/examples/jsm/loaders/ColladaLoader.js
+    three/examples/jsm/loaders/collada/ColladaParser.js
+    three/examples/jsm/loaders/collada/ColladaComposer.js
+    three/examples/jsm/loaders/TGALoader.js
     uplot/LICENSE
     uplot/dist/uPlot.esm.js
     uplot/dist/uPlot.min.css

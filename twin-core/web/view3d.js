@@ -1,13 +1,49 @@
 // The 3D view: every shown robot's links (from the kind's URDF geometry, posed by the twin's
-// FK) in its cell (the kind's scene objects). World frame: z up, metres.
+// FK) in its cell (the kind's scene objects). World frame: z up, metres. A link's meshes are
+// the model folder's STL, OBJ or COLLADA files (three's loaders, by the file's extension as
+// /meshes/ serves their media type).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { STLLoader } from 'three/addons/loaders/STLLoader.js';
+import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
+import { ColladaLoader } from 'three/addons/loaders/ColladaLoader.js';
 
 const BACKGROUND = 0x1b2330;
 const LINK_COLORS = [0xe8a33d, 0xc9ccd1, 0x5b8def, 0xc9ccd1, 0xe8a33d, 0x8fd694, 0xc9ccd1, 0xe8a33d, 0x9aa4b1, 0xd0d4da, 0xe8a33d];
 const SCENE_COLOR = 0x6f7c8c;
 const CELL_GAP = 1.5;
+
+// A mesh file's format by its extension, as /meshes/ gives its media type: .dae
+// model/vnd.collada+xml, .obj model/obj, anything else model/stl.
+export function meshFormat(path) {
+  const dot = path.lastIndexOf('.');
+  const ext = dot < 0 ? '' : path.slice(dot + 1).toLowerCase();
+  return ext === 'dae' ? 'collada' : ext === 'obj' ? 'obj' : 'stl';
+}
+
+// A fetched mesh file, parsed once: {format, geometry} (STL) or {format, object} (OBJ, COLLADA).
+function parseMesh(format, body, url) {
+  if (format === 'stl') {
+    const geometry = new STLLoader().parse(body);
+    geometry.computeVertexNormals();
+    return { format, geometry };
+  }
+  if (format === 'obj') return { format, object: new OBJLoader().parse(body) };
+  // ColladaLoader gives the file in three's y-up convention: it scales the scene by the file's
+  // <unit> and turns a Z_UP file by -90 deg about x. This view is z-up, so +90 deg about x
+  // turns three's y-up back: the file's up axis is the link frame's z (a Z_UP file's vertices
+  // are the link frame's, as the URDF means them), its unit metres.
+  const dae = new ColladaLoader().parse(body, url.slice(0, url.lastIndexOf('/') + 1));
+  if (!dae || !dae.scene) throw new Error('not a COLLADA document');
+  // Only the geometry: a file's own lights and cameras stay out of the view.
+  const strip = [];
+  dae.scene.traverse(o => { if (o.isLight || o.isCamera) strip.push(o); });
+  for (const o of strip) o.removeFromParent();
+  const object = new THREE.Group();
+  object.rotation.x = Math.PI / 2;
+  object.add(dae.scene);
+  return { format, object };
+}
 
 function box3OfScene(model) {
   const b = new THREE.Box3();
@@ -47,8 +83,9 @@ export class View3D {
     fill.position.set(-6, 8, 4);
     this.scene.add(fill);
     this.models = new Map();   // kind -> Promise<model>
-    this.meshes = new Map();   // url -> Promise<BufferGeometry>
-    this.robots = new Map();   // robot -> {group, links, kind, offset}
+    this.meshes = new Map();   // url -> Promise<parsed mesh> (parseMesh)
+    // robot -> {group, links, kind, offset, meshes: {requested, loaded: {stl, obj, collada}, failed}}
+    this.robots = new Map();
     this.layoutKey = '';
     this.frames = 0;           // frames drawn with robots in them (the page's test reads it)
     new ResizeObserver(() => this.resize()).observe(container);
@@ -78,18 +115,40 @@ export class View3D {
     return this.models.get(kind);
   }
 
-  stl(url) {
+  // The parsed mesh file at /meshes/<path>, fetched and parsed once for every robot.
+  mesh(path) {
+    const url = `/meshes/${path}`;
     if (!this.meshes.has(url)) {
-      this.meshes.set(url, fetch(url).then(r => r.arrayBuffer()).then(b => {
-        const g = new STLLoader().parse(b);
-        g.computeVertexNormals();
-        return g;
-      }));
+      const format = meshFormat(path);
+      this.meshes.set(url, fetch(url).then(r => {
+        if (!r.ok) throw new Error(`HTTP ${r.status}`);
+        return format === 'stl' ? r.arrayBuffer() : r.text();
+      }).then(body => parseMesh(format, body, url)));
     }
     return this.meshes.get(url);
   }
 
-  shapeMesh(shape, material) {
+  // A drawable copy of a parsed mesh. STL and OBJ (the page does not load an OBJ's .mtl) take
+  // the link's material; a COLLADA file keeps its own materials and colours unless the URDF
+  // gives the visual a material (`shape.rgba`), and those meshes are listed in `owner.own` so
+  // that update() can show the robot's state (offline, e-stop) on them too.
+  meshObject(parsed, shape, material, owner) {
+    if (parsed.format === 'stl') return new THREE.Mesh(parsed.geometry, material);
+    const object = parsed.object.clone(true);
+    const keep = parsed.format === 'collada' && !shape.rgba;
+    object.traverse(o => {
+      if (!o.isMesh) return;
+      if (!keep) { o.material = material; return; }
+      o.userData.ownMaterial = o.material;
+      if (owner.tinted) o.material = owner.material;
+      owner.own.push(o);
+    });
+    return object;
+  }
+
+  // A shape of a link or of the cell. `owner` is the link's {material, tinted, own} (own-
+  // material meshes), `stats` the robot's mesh counts.
+  shapeMesh(shape, material, owner, stats) {
     const g = shape.geometry;
     const holder = new THREE.Group();
     holder.position.set(...shape.position);
@@ -102,11 +161,18 @@ export class View3D {
     if (geom) {
       holder.add(new THREE.Mesh(geom, material));
     } else if (g.type === 'mesh') {
-      this.stl(`/meshes/${g.path}`).then(sg => {
-        const m = new THREE.Mesh(sg, material);
+      // A mesh that does not load is left out (the link draws its other shapes), logged.
+      stats.requested += 1;
+      this.mesh(g.path).then(parsed => {
+        const m = this.meshObject(parsed, shape, material, owner);
+        // The URDF's scale, in the visual's frame, on the file as its loader gives it.
         m.scale.set(...g.scale);
         holder.add(m);
-      }).catch(e => console.warn(`mesh ${g.path}: ${e}`));
+        stats.loaded[parsed.format] += 1;
+      }).catch(e => {
+        stats.failed.push(g.path);
+        console.error(`3D view: mesh ${g.path} (${meshFormat(g.path)}) not drawn: ${e && e.message ? e.message : e}`);
+      });
     }
     return holder;
   }
@@ -134,23 +200,28 @@ export class View3D {
       const group = new THREE.Group();
       group.position.copy(offset);
       group.name = r.robot;
+      const meshes = { requested: 0, loaded: { stl: 0, obj: 0, collada: 0 }, failed: [] };
       const sceneMat = new THREE.MeshStandardMaterial({ color: SCENE_COLOR, roughness: 0.8, metalness: 0.05 });
       const floorMat = new THREE.MeshStandardMaterial({ color: 0x2a3340, roughness: 1 });
       for (const s of model.scene) {
         const flat = s.geometry.type === 'box' && Math.min(...s.geometry.size) < 0.02;
-        group.add(this.shapeMesh(s, flat ? floorMat : sceneMat));
+        const mat = flat ? floorMat : sceneMat;
+        group.add(this.shapeMesh(s, mat, { material: mat, tinted: false, own: [] }, meshes));
       }
       const links = model.links.map((l, i) => {
         const lg = new THREE.Group();
+        lg.name = l.name;
         const mat = new THREE.MeshStandardMaterial({ color: LINK_COLORS[i % LINK_COLORS.length], roughness: 0.45, metalness: 0.25 });
-        for (const s of l.shapes) lg.add(this.shapeMesh(s, mat));
+        const owner = { material: mat, tinted: false, own: [] };
+        for (const s of l.shapes) lg.add(this.shapeMesh(s, mat, owner, meshes));
         lg.userData.material = mat;
         lg.userData.color = mat.color.getHex();
+        lg.userData.owner = owner;
         group.add(lg);
         return lg;
       });
       this.scene.add(group);
-      this.robots.set(r.robot, { group, links, kind: r.kind, offset });
+      this.robots.set(r.robot, { group, links, kind: r.kind, offset, meshes });
       const b = cell.clone();
       b.translate(offset);
       all.union(b);
@@ -181,9 +252,42 @@ export class View3D {
         lg.quaternion.set(p[3], p[4], p[5], p[6]);
         const color = f.estop ? 0xd6453d : (f.online ? lg.userData.color : 0x555b63);
         if (lg.userData.material.color.getHex() !== color) lg.userData.material.color.setHex(color);
+        // Meshes with their own materials wear the link's state colour while it is not normal.
+        const owner = lg.userData.owner, tinted = color !== lg.userData.color;
+        if (owner.tinted !== tinted) {
+          owner.tinted = tinted;
+          for (const m of owner.own) m.material = tinted ? owner.material : m.userData.ownMaterial;
+        }
       });
       this.frames += 1;
     }
+  }
+
+  // What is drawn of `robot` (for the browser test and the curious operator): its mesh counts
+  // and, per link, its three.js meshes, triangles, how many keep their file's own materials
+  // and their bounding box in the link frame ([min, max], m), or null when it is not shown.
+  describe(robot) {
+    const r = this.robots.get(robot);
+    if (!r) return null;
+    r.group.updateMatrixWorld(true);
+    const v = new THREE.Vector3(), toLink = new THREE.Matrix4(), m = new THREE.Matrix4();
+    const links = r.links.map(lg => {
+      toLink.copy(lg.matrixWorld).invert();
+      const box = new THREE.Box3();
+      let meshes = 0, triangles = 0, own = 0;
+      lg.traverse(o => {
+        if (!o.isMesh) return;
+        meshes += 1;
+        if (o.userData.ownMaterial) own += 1;
+        const pos = o.geometry.attributes.position;
+        triangles += (o.geometry.index ? o.geometry.index.count : pos.count) / 3;
+        m.multiplyMatrices(toLink, o.matrixWorld);
+        for (let i = 0; i < pos.count; i++) box.expandByPoint(v.fromBufferAttribute(pos, i).applyMatrix4(m));
+      });
+      return { name: lg.name, meshes, triangles, own_materials: own,
+        box: box.isEmpty() ? null : [box.min.toArray(), box.max.toArray()] };
+    });
+    return { kind: r.kind, in_scene: r.group.parent === this.scene, meshes: JSON.parse(JSON.stringify(r.meshes)), links };
   }
 
   // Keyboard focus for teleoperation.

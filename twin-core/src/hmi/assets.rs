@@ -1,7 +1,7 @@
 //! The page's files, embedded at compile time: ours from `twin-core/web/`, the front-end
-//! packages' (three.js, uPlot) from their copies vendored in `twin-core/web/vendor/` (pinned by
-//! `web/package-lock.json`, refreshed and checked against the npm registry by
-//! `web/vendor.sh`): the build needs neither Node.js nor the network.
+//! packages' (three.js with its STL, OBJ and COLLADA loaders, uPlot) from their copies vendored
+//! in `twin-core/web/vendor/` (pinned by `web/package-lock.json`, refreshed and checked against
+//! the npm registry by `web/vendor.sh`): the build needs neither Node.js nor the network.
 
 /// One embedded file: URL path, content type, bytes.
 pub type Asset = (&'static str, &'static str, &'static [u8]);
@@ -48,6 +48,31 @@ pub const ASSETS: &[Asset] = &[
         "/vendor/three/addons/loaders/STLLoader.js",
         JS,
         npm!("three/examples/jsm/loaders/STLLoader.js"),
+    ),
+    (
+        "/vendor/three/addons/loaders/OBJLoader.js",
+        JS,
+        npm!("three/examples/jsm/loaders/OBJLoader.js"),
+    ),
+    (
+        "/vendor/three/addons/loaders/ColladaLoader.js",
+        JS,
+        npm!("three/examples/jsm/loaders/ColladaLoader.js"),
+    ),
+    (
+        "/vendor/three/addons/loaders/collada/ColladaParser.js",
+        JS,
+        npm!("three/examples/jsm/loaders/collada/ColladaParser.js"),
+    ),
+    (
+        "/vendor/three/addons/loaders/collada/ColladaComposer.js",
+        JS,
+        npm!("three/examples/jsm/loaders/collada/ColladaComposer.js"),
+    ),
+    (
+        "/vendor/three/addons/loaders/TGALoader.js",
+        JS,
+        npm!("three/examples/jsm/loaders/TGALoader.js"),
     ),
     (
         "/vendor/uplot/uPlot.esm.js",
