@@ -2,8 +2,24 @@
 //! posed by forward kinematics along the URDF tree, an allowed-collision matrix, and the
 //! scene's fixed objects.
 //!
-//! URDF cylinders of the robot become capsules (conservative, cheap distances); boxes stay
-//! boxes. Scene cylinders stay exact cylinders. Adjacent links (joined by one joint) may touch.
+//! Any model's URDF collision geometry is read: boxes and spheres stay what they are, URDF
+//! cylinders become capsules (conservative, cheap distances), meshes (STL binary or ASCII,
+//! OBJ, COLLADA: [`mesh`]) become the convex hulls of their vertices, scaled as the URDF says.
+//! A non-convex vendor mesh is so covered by its hull, which fills its concavities; the
+//! sphere model measures by how much ([`crate::spheres::SphereBounds::shape_excess_m`]).
+//! Scene cylinders stay exact cylinders.
+//!
+//! The self-collision check skips the pairs of the allowed-collision matrix ([`acm`]:
+//! adjacent links, links joined through shape-less frames, pairs colliding in the default
+//! configuration or in every sampled one), listed with their reasons by [`allowed_pairs`].
+
+pub mod acm;
+pub mod mesh;
+
+pub use acm::{allowed_pairs, default_configuration, AllowedPair, Reason, ACM_SAMPLES};
+pub use mesh::MeshSurface;
+
+use std::sync::Arc;
 
 use kinematics::urdf::{UrdfError, UrdfTree};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
@@ -37,14 +53,13 @@ pub enum CollisionError {
     },
 }
 
-/// A URDF mesh as a convex part: the convex hull of its vertices, scaled. Every mesh of our
-/// robots is one convex part (see `robots/gen_urdf.py`), so the hull is the mesh.
+/// A URDF mesh as the convex hull of its vertices (scaled), and its triangles.
 fn mesh_shape(
     kind: RobotKind,
     link: &str,
     filename: &str,
     scale: Option<[f64; 3]>,
-) -> Result<SharedShape, CollisionError> {
+) -> Result<(SharedShape, MeshSurface), CollisionError> {
     let err = |message: String| CollisionError::Mesh {
         kind,
         link: link.to_owned(),
@@ -54,24 +69,35 @@ fn mesh_shape(
     let bytes = kind
         .mesh(filename)
         .ok_or_else(|| err(format!("not a mesh of the {kind} model folder")))?;
-    let mesh = stl_io::read_stl(&mut std::io::Cursor::new(bytes))
-        .map_err(|e| err(format!("not a readable STL: {e}")))?;
-    let s = scale.unwrap_or([1.0; 3]);
-    let points: Vec<nalgebra::Point3<f64>> = mesh
-        .vertices
-        .iter()
-        .map(|v| {
-            nalgebra::Point3::new(
-                f64::from(v[0]) * s[0],
-                f64::from(v[1]) * s[1],
-                f64::from(v[2]) * s[2],
-            )
-        })
-        .collect();
-    if points.len() < 4 {
-        return Err(err(format!("{} vertices, a solid needs 4", points.len())));
+    let surface = MeshSurface::read(filename, bytes, scale.unwrap_or([1.0; 3])).map_err(err)?;
+    if surface.vertices.len() < 4 {
+        return Err(err(format!(
+            "{} vertices, a solid needs 4",
+            surface.vertices.len()
+        )));
     }
-    SharedShape::convex_hull(&points).ok_or_else(|| err("its vertices span no volume".to_owned()))
+    let hull = SharedShape::convex_hull(&surface.vertices)
+        .ok_or_else(|| err("its vertices span no volume".to_owned()))?;
+    Ok((hull, surface))
+}
+
+/// What URDF geometry a [`LinkShape`] models, and so how it differs from it.
+#[derive(Debug, Clone)]
+pub enum ShapeSource {
+    /// A URDF box, sphere or capsule: the shape is the geometry.
+    Exact,
+    /// A URDF cylinder, modelled by the capsule around it: the capsule's end caps reach
+    /// `radius_m` beyond the cylinder's flat ends.
+    Cylinder {
+        /// Radius, m.
+        radius_m: f64,
+        /// Length, m.
+        length_m: f64,
+    },
+    /// A URDF mesh, modelled by the convex hull of its vertices: the hull fills the mesh's
+    /// concavities (what it adds is measured by the sphere model,
+    /// `spheres::SphereBounds::shape_excess_m`).
+    Mesh(Arc<MeshSurface>),
 }
 
 /// A shape attached to a link.
@@ -83,6 +109,8 @@ pub struct LinkShape {
     pub local: Isometry3<f64>,
     /// The shape.
     pub shape: SharedShape,
+    /// The URDF geometry it models.
+    pub source: ShapeSource,
 }
 
 /// What a configuration collides with.
@@ -125,58 +153,6 @@ fn scene_shape(s: &ShapeDoc) -> (SharedShape, bool) {
     }
 }
 
-/// Samples this many seeded configurations to find the always-touching link pairs.
-pub const ACM_SAMPLES: usize = 200;
-
-fn always_touching(
-    tree: &UrdfTree,
-    shapes: &[LinkShape],
-    allowed: &[Vec<bool>],
-    kind: RobotKind,
-) -> Vec<(usize, usize)> {
-    use rand::{Rng, SeedableRng};
-    let mut rng = rand::rngs::StdRng::seed_from_u64(0x7e1e);
-    let joints = &kind.description().joints;
-    let n = tree.links.len();
-    let mut count = vec![vec![0usize; n]; n];
-    for _ in 0..ACM_SAMPLES {
-        let q: Vec<f64> = joints
-            .iter()
-            .map(|j| {
-                if j.lower.is_finite() {
-                    rng.random_range(j.lower..j.upper)
-                } else {
-                    rng.random_range(-std::f64::consts::PI..std::f64::consts::PI)
-                }
-            })
-            .collect();
-        let links = tree.link_poses(&q);
-        for (i, a) in shapes.iter().enumerate() {
-            for b in shapes.iter().skip(i + 1) {
-                if allowed[a.link][b.link] {
-                    continue;
-                }
-                let pa = links[a.link] * a.local;
-                let pb = links[b.link] * b.local;
-                if query::intersection_test(&pa, a.shape.as_ref(), &pb, b.shape.as_ref())
-                    .unwrap_or(false)
-                {
-                    count[a.link][b.link] += 1;
-                }
-            }
-        }
-    }
-    let mut out = Vec::new();
-    for (a, row) in count.iter().enumerate() {
-        for (b, c) in row.iter().enumerate() {
-            if *c == ACM_SAMPLES {
-                out.push((a, b));
-            }
-        }
-    }
-    out
-}
-
 /// A fixed object of the cell.
 #[derive(Debug, Clone)]
 pub struct SceneObject {
@@ -197,8 +173,10 @@ pub struct CollisionWorld {
     pub tree: UrdfTree,
     /// Every link shape.
     pub shapes: Vec<LinkShape>,
-    /// `allowed[a][b]`: links a and b may touch.
+    /// `allowed[a][b]`: links a and b may touch (the self-collision check skips them).
     pub allowed: Vec<Vec<bool>>,
+    /// The allowed pairs of links with shapes, with their reasons ([`acm`]).
+    pub allowed_pairs: Vec<AllowedPair>,
     /// Scene objects.
     pub scene: Vec<SceneObject>,
     /// Per link: true when a joint moves it relative to the world. Links that never move (the
@@ -231,58 +209,40 @@ impl CollisionWorld {
             };
             for c in &link.collision {
                 let local = kinematics::urdf::pose(&c.origin);
-                let shape = match &c.geometry {
-                    urdf_rs::Geometry::Box { size } => {
-                        SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0)
+                let (shape, source) = match &c.geometry {
+                    urdf_rs::Geometry::Box { size } => (
+                        SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
+                        ShapeSource::Exact,
+                    ),
+                    urdf_rs::Geometry::Cylinder { radius, length } => (
+                        SharedShape::capsule_z(length / 2.0, *radius),
+                        ShapeSource::Cylinder {
+                            radius_m: *radius,
+                            length_m: *length,
+                        },
+                    ),
+                    urdf_rs::Geometry::Capsule { radius, length } => (
+                        SharedShape::capsule_z(length / 2.0, *radius),
+                        ShapeSource::Exact,
+                    ),
+                    urdf_rs::Geometry::Sphere { radius } => {
+                        (SharedShape::ball(*radius), ShapeSource::Exact)
                     }
-                    urdf_rs::Geometry::Cylinder { radius, length }
-                    | urdf_rs::Geometry::Capsule { radius, length } => {
-                        SharedShape::capsule_z(length / 2.0, *radius)
-                    }
-                    urdf_rs::Geometry::Sphere { radius } => SharedShape::ball(*radius),
                     urdf_rs::Geometry::Mesh { filename, scale } => {
-                        mesh_shape(kind, &link.name, filename, scale.map(|v| v.0))?
+                        let (hull, surface) =
+                            mesh_shape(kind, &link.name, filename, scale.map(|v| v.0))?;
+                        (hull, ShapeSource::Mesh(Arc::new(surface)))
                     }
                 };
                 shapes.push(LinkShape {
                     link: index,
                     local,
                     shape,
+                    source,
                 });
             }
         }
-        let n = tree.links.len();
-        let mut allowed = vec![vec![false; n]; n];
-        for (i, row) in allowed.iter_mut().enumerate() {
-            row[i] = true;
-        }
-        for j in &tree.joints {
-            allowed[j.parent][j.child] = true;
-            allowed[j.child][j.parent] = true;
-        }
-        // Links joined through shape-less frames (fixed joints to flange/tool0) are adjacent too.
-        let has_shape: Vec<bool> = (0..n).map(|l| shapes.iter().any(|s| s.link == l)).collect();
-        for j in &tree.joints {
-            if !has_shape[j.child] {
-                for k in tree.joints.iter().filter(|k| k.parent == j.child) {
-                    allowed[j.parent][k.child] = true;
-                    allowed[k.child][j.parent] = true;
-                }
-            }
-            if !has_shape[j.parent] {
-                for k in tree.joints.iter().filter(|k| k.child == j.parent) {
-                    allowed[k.parent][j.child] = true;
-                    allowed[j.child][k.parent] = true;
-                }
-            }
-        }
-        // As MoveIt's setup assistant does: pairs that touch in every sampled configuration
-        // are structural (a base column standing on its carriage), not collisions.
-        let always = always_touching(&tree, &shapes, &allowed, kind);
-        for (a, b) in always {
-            allowed[a][b] = true;
-            allowed[b][a] = true;
-        }
+        let (allowed, allowed_pairs) = acm::build(&tree, &shapes, kind);
         let scene = scene
             .iter()
             .map(|p| {
@@ -309,6 +269,7 @@ impl CollisionWorld {
             tree,
             shapes,
             allowed,
+            allowed_pairs,
             scene,
             moves,
             margin_m: 0.0,
@@ -442,6 +403,83 @@ impl CollisionWorld {
     }
 }
 
+/// Models the tests build: the vendor folders of `robots/`, and a small arm whose meshes are
+/// in every format.
+#[cfg(test)]
+pub(crate) mod testing {
+    use protocol::robot_model::ModelFiles;
+    use protocol::RobotKind;
+
+    /// A vendor model folder of `robots/` (`panda`, `ur10`), registered.
+    pub(crate) fn vendor(name: &str) -> RobotKind {
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../robots")
+            .join(name);
+        RobotKind::register(robot_models::load_folder(&folder).unwrap()).unwrap()
+    }
+
+    /// A four-joint arm whose links are an OBJ, a COLLADA (in millimetres) and an ASCII STL
+    /// cube scaled by the URDF, a cylinder with a hand-made collision sphere, and a ball on a
+    /// tool frame; `l3` carries a plate that touches `l1` at the zero configuration.
+    pub(crate) fn formats_arm() -> RobotKind {
+        let cube = super::mesh::tests::cube_files();
+        let text = |name: &str| {
+            cube.iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, t)| t.clone().into_bytes())
+                .unwrap()
+        };
+        let mesh = |f: &str, s: &str| {
+            format!(
+                r#"<geometry><mesh filename="package://fmt/meshes/{f}" scale="{s}"/></geometry>"#
+            )
+        };
+        let joint = |n: &str, p: &str, c: &str, z: f64, axis: &str| {
+            format!(
+                r#"<joint name="{n}" type="revolute"><parent link="{p}"/><child link="{c}"/><origin xyz="0 0 {z}"/><axis xyz="{axis}"/><limit lower="-2.9" upper="2.9" velocity="1" effort="1"/></joint>"#
+            )
+        };
+        let urdf = format!(
+            r#"<robot name="fmt">
+<link name="base"><collision><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
+<link name="l1"><collision><origin xyz="0 0 0.15"/>{m1}</collision></link>
+<link name="l2"><collision><origin xyz="0 0 0.1"/>{m2}</collision></link>
+<link name="l3"><collision><origin xyz="0 0 0.1"/>{m3}</collision>
+  <collision><origin xyz="0 0 -0.35"/><geometry><box size="0.3 0.3 0.02"/></geometry></collision></link>
+<link name="l4"><collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.02" length="0.1"/></geometry></collision></link>
+<link name="flange"/>
+<link name="tool"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+{j1}
+{j2}
+{j3}
+{j4}
+<joint name="flange_mount" type="fixed"><parent link="l4"/><child link="flange"/><origin xyz="0 0 0.1"/></joint>
+<joint name="tool_mount" type="fixed"><parent link="flange"/><child link="tool"/><origin xyz="0 0 0.02"/></joint>
+</robot>
+"#,
+            m1 = mesh("l1.obj", "0.1 0.1 0.2"),
+            m2 = mesh("l2.dae", "0.08 0.08 0.2"),
+            m3 = mesh("l3.stl", "0.06 0.06 0.2"),
+            j1 = joint("j1", "base", "l1", 0.05, "0 0 1"),
+            j2 = joint("j2", "l1", "l2", 0.3, "0 1 0"),
+            j3 = joint("j3", "l2", "l3", 0.25, "0 1 0"),
+            j4 = joint("j4", "l3", "l4", 0.2, "0 0 1"),
+        );
+        let toml = "flange = \"flange\"\ntool = \"tool\"\n\n[[collision_sphere]]\nlink = \"l4\"\ncenter_m = [0.0, 0.0, 0.05]\nradius_m = 0.03\n";
+        let mut files = ModelFiles::new();
+        for (path, bytes) in [
+            ("urdf/fmt.urdf", urdf.into_bytes()),
+            ("model.toml", toml.as_bytes().to_vec()),
+            ("meshes/l1.obj", text("cube.obj")),
+            ("meshes/l2.dae", text("cube.dae")),
+            ("meshes/l3.stl", text("cube.stl")),
+        ] {
+            files.insert(path, bytes).unwrap();
+        }
+        RobotKind::register(protocol::robot_model::load("fmt", files).unwrap()).unwrap()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -559,5 +597,107 @@ mod tests {
         let c = w.check(&home).expect("collides with the post");
         assert!(c.with_scene && c.other == "post");
         assert!(w.clearance(&home).unwrap().distance_m < 1e-9);
+    }
+
+    /// Meshes in OBJ, COLLADA (its unit applied) and ASCII STL become hulls of the URDF's
+    /// scaled size; a cylinder a capsule; the allowed pairs carry their reasons.
+    #[test]
+    fn every_mesh_format_is_read_scaled_and_the_allowed_pairs_are_listed() {
+        let kind = testing::formats_arm();
+        let w = CollisionWorld::new(kind, &[]).unwrap();
+        let link = |n: &str| w.tree.links.iter().position(|l| l == n).unwrap();
+        for (name, size) in [
+            ("l1", [0.1, 0.1, 0.2]),
+            ("l2", [0.08, 0.08, 0.2]),
+            ("l3", [0.06, 0.06, 0.2]),
+        ] {
+            let s = w
+                .shapes
+                .iter()
+                .find(|s| s.link == link(name) && matches!(s.source, ShapeSource::Mesh(_)))
+                .unwrap();
+            assert!(s.shape.as_convex_polyhedron().is_some(), "{name}");
+            let e = s.shape.compute_local_aabb().extents();
+            for (got, want) in e.iter().zip(size) {
+                assert!((got - want).abs() < 1e-6, "{name}: {e:?}");
+            }
+        }
+        let l4 = w.shapes.iter().find(|s| s.link == link("l4")).unwrap();
+        assert!(l4.shape.as_capsule().is_some());
+        assert!(
+            matches!(l4.source, ShapeSource::Cylinder { radius_m, .. } if (radius_m - 0.02).abs() < 1e-12)
+        );
+
+        let pairs = allowed_pairs(kind).unwrap();
+        let reason = |a: &str, b: &str| {
+            pairs
+                .iter()
+                .find(|p| (p.a == a && p.b == b) || (p.a == b && p.b == a))
+                .map(|p| p.reason)
+        };
+        assert_eq!(reason("base", "l1"), Some(Reason::Adjacent));
+        assert_eq!(reason("l3", "l4"), Some(Reason::Adjacent));
+        assert_eq!(reason("l4", "tool"), Some(Reason::ThroughFrames));
+        assert_eq!(reason("l1", "l3"), Some(Reason::Default), "{pairs:#?}");
+        assert_eq!(reason("base", "l4"), None);
+        assert_eq!(pairs, w.allowed_pairs);
+        for p in &pairs {
+            assert!(w.allowed[link(&p.a)][link(&p.b)] && w.allowed[link(&p.b)][link(&p.a)]);
+        }
+        // The plate is not checked against l1; other pairs are, and collide at times.
+        let zero = default_configuration(kind);
+        assert_eq!(zero, vec![0.0; 4]);
+        assert_eq!(w.check(&zero), None);
+        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        let hits = (0..500)
+            .filter(|_| {
+                let q: Vec<f64> = (0..4).map(|_| rng.random_range(-2.9..2.9)).collect();
+                w.check(&q).is_some()
+            })
+            .count();
+        assert!(hits > 10 && hits < 490, "{hits} of 500 collide");
+    }
+
+    /// `MoveIt`'s own allowed pairs of the Panda (its SRDF, `robots/panda/srdf`): each pair it
+    /// disables as adjacent or colliding by default is allowed here too; and every model's
+    /// pairs are listed.
+    #[test]
+    fn the_pandas_srdf_adjacent_and_default_pairs_are_found() {
+        let panda = testing::vendor("panda");
+        let srdf = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../robots/panda/srdf/panda.srdf"),
+        )
+        .unwrap();
+        let w = CollisionWorld::new(panda, &[]).unwrap();
+        let link = |n: &str| w.tree.links.iter().position(|l| l == n).unwrap();
+        let mut srdf_pairs = 0;
+        for line in srdf.lines().filter(|l| l.contains("<disable_collisions")) {
+            let attr = |k: &str| {
+                let at = line.find(&format!("{k}=\"")).unwrap() + k.len() + 2;
+                line[at..].split('"').next().unwrap().to_owned()
+            };
+            let (a, b, why) = (attr("link1"), attr("link2"), attr("reason"));
+            if why == "Adjacent" || why == "Default" {
+                srdf_pairs += 1;
+                assert!(w.allowed[link(&a)][link(&b)], "{a} {b} ({why})");
+            }
+        }
+        assert!(srdf_pairs >= 10, "{srdf_pairs}");
+        let ur10 = testing::vendor("ur10");
+        for kind in [
+            RobotKind::Wiring7,
+            RobotKind::Jetcobot,
+            RobotKind::Ur5,
+            RobotKind::Jackal,
+            panda,
+            ur10,
+        ] {
+            let pairs = allowed_pairs(kind).unwrap();
+            assert!(!pairs.is_empty(), "{kind}");
+            for p in &pairs {
+                println!("{kind}: {} {} {}", p.a, p.b, p.reason);
+            }
+        }
     }
 }

@@ -1,43 +1,59 @@
 //! Each link of a robot as spheres, and the planner's fast collision check on them
 //! ([`SphereWorld`]).
 //!
-//! Every link with collision shapes gets two sets of spheres:
+//! The spheres are generated from the collision geometry of any model's URDF, as
+//! [`crate::collision::CollisionWorld`] models it: boxes, balls, capsules (URDF cylinders)
+//! and convex hulls of the meshes (STL binary or ASCII, OBJ, COLLADA, scaled). A vendor
+//! mesh that is not convex is covered through its hull, which fills its concavities; what the
+//! hull adds is measured ([`SphereBounds::shape_excess_m`]: about 1 cm on the Panda's and the
+//! UR10's links, see `tests/tests/collision_model.rs`). Every link with collision shapes gets
+//! two sets of spheres:
 //!
 //! * **outer** spheres, conservative: their union covers the link's shapes (every point of a
 //!   shape is inside some sphere), so a configuration whose outer spheres touch nothing is
-//!   free for the exact shapes too. What they add beyond the shapes is the approximation
-//!   error, measured per link ([`LinkSpheres::overshoot_m`]) and bounded by construction:
+//!   free for the exact shapes too. What they add beyond the shapes is bounded per link
+//!   ([`LinkSpheres::outer_excess_m`], guaranteed) and by construction:
 //!   - a ball is itself;
-//!   - a capsule (URDF cylinders are modelled as capsules by [`crate::collision`]) of radius
-//!     `r` along a segment is covered by balls centred on the segment, both ends included, at
-//!     most `s` apart, of radius `sqrt(r² + (s/2)²)`: a point of the capsule's side is within
-//!     `r` of the segment, perpendicular to it, and that foot is within `s/2` of a centre
-//!     along it; a point of an end cap is within `r` of the end's centre;
+//!   - a capsule of radius `r` along a segment is covered by balls centred on the segment,
+//!     both ends included, at most `s` apart, of radius `sqrt(r² + (s/2)²)`: a point of the
+//!     capsule's side is within `r` of the segment, perpendicular to it, and that foot is
+//!     within `s/2` of a centre along it; a point of an end cap is within `r` of the end's
+//!     centre. They reach at most `sqrt(r² + (s/2)²) - r` beyond it;
 //!   - a box or a convex mesh is cut into a grid of cells no larger than `cell`; each cell
-//!     that meets the shape gets the ball that circumscribes the cell (centre at the cell's
-//!     centre, radius half its diagonal), which covers the cell and so the shape's part in it.
-//! * **inner** spheres, contained in the shapes: a configuration whose inner spheres touch an
-//!   obstacle or another link's inner spheres is in collision for the exact shapes too
-//!   (a capsule's balls of its own radius on its segment, a box's largest balls along its
-//!   long axes, a ball itself, a convex mesh's inscribed ball at its vertices' centroid).
+//!     that meets the shape gets a ball around the shape's part in it (a box's cell: its
+//!     circumscribed ball; a mesh's: the ball about the part's bounding box centre through
+//!     its farthest vertex), so the balls cover the shape and reach at most `√3·cell` beyond
+//!     it.
+//!
+//!   A model's hand-made `collision_sphere`s (its `model.toml`), when it gives some for a
+//!   link, replace the generated outer spheres of that link: the check is then only as
+//!   conservative as they cover the link ([`SphereBounds::uncovered_m`] measures it).
+//! * **inner** spheres, inside the URDF geometry: a configuration whose inner spheres touch
+//!   an obstacle or another link's inner spheres is in collision for the exact shapes and
+//!   the vendor's geometry too (a capsule's balls of its own radius on its segment, kept a
+//!   radius from a URDF cylinder's flat ends; a box's largest balls along its long axes; a
+//!   ball itself; up to six balls at a convex mesh's grid centres inside both the hull and
+//!   the vendor's closed mesh, each of radius its distance to the nearer surface).
+//!
+//! [`bounds`] measures every gap on samples of the geometry ([`SphereBounds`]).
 //!
 //! The check ([`SphereWorld`]) answers from the spheres when they decide (outer free, or
 //! inner hit) and asks the exact parry world only for the configurations between the two,
 //! so its answers are the exact world's. Radii are padded (outer) and shrunk (inner) by
 //! [`F32_PAD_M`] for the single-precision lanes.
-//!
-//! The overshoot of the outer union is estimated by sampling points on each sphere and
-//! taking the largest distance from the shape (an estimate from below of the true bound,
-//! stated as measured).
 
+mod bounds;
+mod cover;
 mod lanes;
 mod model;
 mod world;
 
+pub use bounds::{
+    geometry_distance, measure, shape_excess, surface_samples, SphereBounds, BOUND_SPACING_M,
+};
 pub use world::{EdgeStats, SphereWorld};
 
-use nalgebra::{Isometry3, Point3, Vector3};
-use parry3d_f64::shape::{Shape, TypedShape};
+use nalgebra::{Point3, Vector3};
 
 use crate::collision::{CollisionWorld, LinkShape};
 
@@ -75,6 +91,21 @@ impl Default for SphereParams {
     }
 }
 
+impl SphereParams {
+    /// The most an outer sphere of a capsule of radius `radius_m` can reach beyond it, m.
+    #[must_use]
+    pub fn capsule_excess_m(&self, radius_m: f64) -> f64 {
+        (radius_m * radius_m + self.spacing_m * self.spacing_m / 4.0).sqrt() - radius_m
+    }
+
+    /// The most an outer sphere of a box or convex mesh cut into cells no larger than
+    /// [`Self::cell_m`] can reach beyond it (twice a cell's circumscribed radius), m.
+    #[must_use]
+    pub fn cell_excess_m(&self) -> f64 {
+        3f64.sqrt() * self.cell_m
+    }
+}
+
 /// The spheres of one link.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkSpheres {
@@ -86,295 +117,78 @@ pub struct LinkSpheres {
     pub inner: Vec<Sphere>,
     /// One sphere around all the outer ones (the check's first test), in the link frame.
     pub bound: Sphere,
-    /// The largest distance from the link's shapes of any point of the outer spheres found by
-    /// sampling, m.
-    pub overshoot_m: f64,
+    /// No point of an outer sphere is farther than this from the link's shapes, m: for each
+    /// sphere of radius `r` whose centre is at signed distance `d` from the shapes (negative
+    /// inside), `max(0, r + d)` (a ball of radius `-d` about an inside centre is in the
+    /// shapes, so a point of the sphere is within `r + d` of it; an outside centre is `d`
+    /// from them), the largest over the spheres.
+    pub outer_excess_m: f64,
+    /// True when the outer spheres are the model's hand-made `collision_sphere`s.
+    pub hand_made: bool,
 }
 
-/// Outer and inner spheres of `s` (in the link frame), or `None` for a shape kind not handled.
-fn cover(s: &LinkShape, p: SphereParams) -> Option<(Vec<Sphere>, Vec<Sphere>)> {
-    let at = |v: Point3<f64>| s.local * v;
-    match s.shape.as_typed_shape() {
-        TypedShape::Ball(b) => {
-            let one = Sphere {
-                centre: at(Point3::origin()),
-                radius: b.radius,
-            };
-            Some((vec![one], vec![one]))
-        }
-        TypedShape::Capsule(c) => {
-            let (a, b) = (c.segment.a, c.segment.b);
-            let len = (b - a).norm();
-            let n = (len / p.spacing_m).ceil().max(1.0) as usize;
-            let step = len / n as f64;
-            let radius = (c.radius * c.radius + step * step / 4.0).sqrt();
-            let centres: Vec<Point3<f64>> = (0..=n)
-                .map(|i| at(a + (b - a) * (i as f64 / n as f64)))
-                .collect();
-            let spheres = |radius: f64| {
-                centres
-                    .iter()
-                    .map(|&centre| Sphere { centre, radius })
-                    .collect()
-            };
-            Some((spheres(radius), spheres(c.radius)))
-        }
-        TypedShape::Cuboid(c) => Some((
-            box_cells(c.half_extents, &s.local, p.cell_m),
-            box_inner(c.half_extents, &s.local),
-        )),
-        TypedShape::ConvexPolyhedron(poly) => {
-            let cells = clipped_cells(poly, p.cell_m);
-            let inner = convex_inner(s.shape.as_ref(), &cells, 6);
-            let at_all = |v: Vec<Sphere>| {
-                v.into_iter()
-                    .map(|sp| Sphere {
-                        centre: at(sp.centre),
-                        radius: sp.radius,
-                    })
-                    .collect()
-            };
-            Some((at_all(cells), at_all(inner)))
-        }
-        _ => None,
-    }
-}
-
-/// The largest balls inside a box of half extents `h` (posed by `local`): radius the smallest
-/// half extent, centres along the other axes at most one diameter apart.
-fn box_inner(h: Vector3<f64>, local: &Isometry3<f64>) -> Vec<Sphere> {
-    let r = h.min();
-    if r <= 0.0 {
-        return Vec::new();
-    }
-    let axis = |half: f64| -> Vec<f64> {
-        let room = half - r;
-        let n = (2.0 * room / (2.0 * r)).ceil() as usize;
-        if n == 0 {
-            vec![0.0]
-        } else {
-            (0..=n)
-                .map(|i| -room + 2.0 * room * i as f64 / n as f64)
-                .collect()
-        }
-    };
-    let mut out = Vec::new();
-    for x in axis(h.x) {
-        for y in axis(h.y) {
-            for z in axis(h.z) {
-                out.push(Sphere {
-                    centre: local * Point3::new(x, y, z),
-                    radius: r,
-                });
-            }
-        }
-    }
-    out
-}
-
-/// A box (half extents `h`, posed by `local`) cut into equal cells no smaller than its
-/// thickness nor than `cell` (a flat plate becomes one layer of cells), each covered by its
-/// circumscribed ball: the cells partition the box, so the balls cover it.
-fn box_cells(h: Vector3<f64>, local: &Isometry3<f64>, cell: f64) -> Vec<Sphere> {
-    let c = cell.max(2.0 * h.min());
-    let counts = h.map(|v| (2.0 * v / c).ceil().max(1.0) as usize);
-    let size = Vector3::new(
-        2.0 * h.x / counts.x as f64,
-        2.0 * h.y / counts.y as f64,
-        2.0 * h.z / counts.z as f64,
-    );
-    let radius = size.norm() / 2.0;
-    let mut out = Vec::new();
-    for i in 0..counts.x {
-        for j in 0..counts.y {
-            for k in 0..counts.z {
-                let centre = Point3::from(
-                    -h + Vector3::new(i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5)
-                        .component_mul(&size),
-                );
-                out.push(Sphere {
-                    centre: local * centre,
-                    radius,
-                });
-            }
-        }
-    }
-    out
-}
-
-/// A convex polyhedron (in its own frame) cut by a grid of cells no larger than `cell`; each
-/// cell that meets it gets the smallest ball about the centre of the part's bounding box that
-/// holds every vertex of the part (the cell clipped by the polyhedron). The part is convex,
-/// so the ball holds all of it; the balls of all cells cover the polyhedron.
-///
-/// The part's vertices are the polyhedron's vertices inside the cell, the cell's corners
-/// inside the polyhedron, the polyhedron's edges crossing the cell's faces and the cell's
-/// edges crossing the polyhedron's faces.
-fn clipped_cells(poly: &parry3d_f64::shape::ConvexPolyhedron, cell: f64) -> Vec<Sphere> {
-    use parry3d_f64::query::{PointQuery, Ray, RayCast};
-    const EPS: f64 = 1e-9;
-    let aabb = poly.compute_local_aabb();
-    let extent = aabb.maxs - aabb.mins;
-    let counts = extent.map(|e| (e / cell).ceil().max(1.0) as usize);
-    let size = Vector3::new(
-        extent.x / counts.x as f64,
-        extent.y / counts.y as f64,
-        extent.z / counts.z as f64,
-    );
-    let points = poly.points();
-    let edges: Vec<(Point3<f64>, Point3<f64>)> = poly
-        .edges()
+/// The signed distance of `p` (link frame) from the union of `shapes`, m: negative inside.
+fn signed_distance(shapes: &[&LinkShape], p: &Point3<f64>) -> f64 {
+    shapes
         .iter()
-        .map(|e| (points[e.vertices.x as usize], points[e.vertices.y as usize]))
-        .collect();
-    let mut out = Vec::new();
-    for i in 0..counts.x {
-        for j in 0..counts.y {
-            for k in 0..counts.z {
-                let lo =
-                    aabb.mins + Vector3::new(i as f64, j as f64, k as f64).component_mul(&size);
-                let hi = lo + size;
-                let inside =
-                    |p: &Point3<f64>| (0..3).all(|a| p[a] >= lo[a] - EPS && p[a] <= hi[a] + EPS);
-                let mut part: Vec<Point3<f64>> =
-                    points.iter().filter(|p| inside(p)).copied().collect();
-                let corner = |m: usize| {
-                    Point3::new(
-                        if m & 1 == 0 { lo.x } else { hi.x },
-                        if m & 2 == 0 { lo.y } else { hi.y },
-                        if m & 4 == 0 { lo.z } else { hi.z },
-                    )
-                };
-                for m in 0..8 {
-                    let c = corner(m);
-                    if poly.contains_local_point(&c) {
-                        part.push(c);
-                    }
-                }
-                for (a, b) in &edges {
-                    for axis in 0..3 {
-                        for plane in [lo[axis], hi[axis]] {
-                            let d = b[axis] - a[axis];
-                            if d.abs() < EPS {
-                                continue;
-                            }
-                            let t = (plane - a[axis]) / d;
-                            if (0.0..=1.0).contains(&t) {
-                                let p = a + (b - a) * t;
-                                if inside(&p) {
-                                    part.push(p);
-                                }
-                            }
-                        }
-                    }
-                }
-                for m in 0..8 {
-                    for bit in [1, 2, 4] {
-                        if m & bit != 0 {
-                            continue;
-                        }
-                        let (u, v) = (corner(m), corner(m | bit));
-                        let len = (v - u).norm();
-                        for (from, to) in [(u, v), (v, u)] {
-                            let ray = Ray::new(from, (to - from) / len);
-                            if let Some(t) = poly.cast_local_ray(&ray, len, false) {
-                                part.push(ray.point_at(t));
-                            }
-                        }
-                    }
-                }
-                if part.is_empty() {
-                    continue;
-                }
-                let (mut plo, mut phi) = (part[0], part[0]);
-                for p in &part {
-                    plo = plo.inf(p);
-                    phi = phi.sup(p);
-                }
-                let centre = nalgebra::center(&plo, &phi);
-                let radius = part.iter().map(|p| (p - centre).norm()).fold(0.0, f64::max) + EPS;
-                out.push(Sphere { centre, radius });
+        .map(|s| {
+            let proj = s.shape.project_point(&s.local, p, false);
+            let d = (proj.point - p).norm();
+            if proj.is_inside {
+                -d
+            } else {
+                d
             }
-        }
-    }
-    out
-}
-
-/// Up to `most` balls inside a convex shape (in its own frame): at the cell centres inside it,
-/// each of radius its distance to the surface, the largest first, none centred in one taken.
-fn convex_inner(shape: &dyn Shape, cells: &[Sphere], most: usize) -> Vec<Sphere> {
-    let mut candidates: Vec<Sphere> = cells
-        .iter()
-        .filter(|c| shape.contains_local_point(&c.centre))
-        .map(|c| Sphere {
-            centre: c.centre,
-            radius: (shape.project_local_point(&c.centre, false).point - c.centre).norm(),
         })
-        .filter(|c| c.radius > 0.0)
-        .collect();
-    candidates.sort_by(|a, b| b.radius.total_cmp(&a.radius));
-    let mut out: Vec<Sphere> = Vec::new();
-    for c in candidates {
-        if out.len() == most {
-            break;
-        }
-        if out.iter().all(|o| (o.centre - c.centre).norm() > o.radius) {
-            out.push(c);
-        }
-    }
-    out
+        .fold(f64::INFINITY, f64::min)
 }
 
-/// The largest distance from the link's shapes of sampled points on its spheres.
-fn overshoot(shapes: &[&LinkShape], spheres: &[Sphere]) -> f64 {
-    // 26 directions: the faces, edges and corners of a cube.
-    let mut dirs = Vec::with_capacity(26);
-    for x in -1i32..=1 {
-        for y in -1i32..=1 {
-            for z in -1i32..=1 {
-                if (x, y, z) != (0, 0, 0) {
-                    dirs.push(Vector3::new(f64::from(x), f64::from(y), f64::from(z)).normalize());
-                }
-            }
-        }
-    }
-    let mut worst = 0.0f64;
-    for s in spheres {
-        for d in &dirs {
-            let p = s.centre + d * s.radius;
-            let dist = shapes
-                .iter()
-                .map(|l| l.shape.distance_to_point(&l.local, &p, true))
-                .fold(f64::INFINITY, f64::min);
-            worst = worst.max(dist);
-        }
-    }
-    worst
+/// The guaranteed excess of `spheres` over `shapes` ([`LinkSpheres::outer_excess_m`]).
+fn outer_excess(shapes: &[&LinkShape], spheres: &[Sphere]) -> f64 {
+    spheres
+        .iter()
+        .map(|s| s.radius + signed_distance(shapes, &s.centre))
+        .fold(0.0, f64::max)
 }
 
-/// The spheres of every link of `world` that has shapes.
+/// The spheres of every link of `world` that has shapes; a link the model gives hand-made
+/// `collision_sphere`s for takes them as its outer spheres.
 ///
 /// # Errors
 /// A link shape of a kind with no covering (a triangle mesh that is not convex, ...), named.
 pub fn link_spheres(world: &CollisionWorld, p: SphereParams) -> Result<Vec<LinkSpheres>, String> {
+    let hand_made = &world.tree.kind.model().spheres;
     let mut out: Vec<LinkSpheres> = Vec::new();
     for link in 0..world.tree.links.len() {
         let shapes: Vec<&LinkShape> = world.shapes.iter().filter(|s| s.link == link).collect();
-        if shapes.is_empty() {
+        let name = &world.tree.links[link];
+        let hand: Vec<Sphere> = hand_made
+            .iter()
+            .filter(|s| s.link == *name)
+            .map(|s| Sphere {
+                centre: Point3::from(s.center_m),
+                radius: s.radius_m,
+            })
+            .collect();
+        if shapes.is_empty() && hand.is_empty() {
             continue;
         }
         let (mut spheres, mut inner) = (Vec::new(), Vec::new());
         for s in &shapes {
-            let (o, i) = cover(s, p).ok_or_else(|| {
-                format!(
-                    "link `{}`: a shape with no sphere covering",
-                    world.tree.links[link]
-                )
-            })?;
+            let (o, i) = cover::cover(s, p)
+                .ok_or_else(|| format!("link `{name}`: a shape with no sphere covering"))?;
             spheres.extend(o);
             inner.extend(i);
         }
-        let overshoot_m = overshoot(&shapes, &spheres);
+        let is_hand_made = !hand.is_empty();
+        if is_hand_made {
+            spheres = hand;
+        }
+        let outer_excess_m = if shapes.is_empty() {
+            0.0
+        } else {
+            outer_excess(&shapes, &spheres)
+        };
         let centre = Point3::from(
             spheres
                 .iter()
@@ -391,10 +205,20 @@ pub fn link_spheres(world: &CollisionWorld, p: SphereParams) -> Result<Vec<LinkS
             spheres,
             inner,
             bound: Sphere { centre, radius },
-            overshoot_m,
+            outer_excess_m,
+            hand_made: is_hand_made,
         });
     }
     Ok(out)
+}
+
+/// The bounds of `world`'s spheres made with `p` ([`SphereBounds`], one per link with
+/// spheres).
+///
+/// # Errors
+/// As [`link_spheres`].
+pub fn bounds(world: &CollisionWorld, p: SphereParams) -> Result<Vec<SphereBounds>, String> {
+    Ok(measure(world, &link_spheres(world, p)?))
 }
 
 #[cfg(test)]
@@ -436,7 +260,11 @@ mod tests {
                         );
                     }
                 }
-                assert!(l.overshoot_m < 0.05, "{kind}: overshoot {}", l.overshoot_m);
+                assert!(
+                    l.outer_excess_m < 0.05,
+                    "{kind}: excess {}",
+                    l.outer_excess_m
+                );
             }
             assert!(checked > 400, "{kind}: {checked} points checked");
         }
@@ -485,15 +313,135 @@ mod tests {
     fn a_capsules_spheres_overshoot_by_the_bound_at_most() {
         let shape = LinkShape {
             link: 0,
-            local: Isometry3::identity(),
+            local: nalgebra::Isometry3::identity(),
             shape: parry3d_f64::shape::SharedShape::capsule_z(0.1, 0.025),
+            source: crate::collision::ShapeSource::Exact,
         };
         let p = SphereParams::default();
-        let (spheres, inner) = cover(&shape, p).unwrap();
+        let (spheres, inner) = cover::cover(&shape, p).unwrap();
         assert_eq!(inner.len(), spheres.len());
         assert_eq!(spheres.len(), 11, "0.2 m at 2 cm: 10 steps, 11 centres");
         let bound = (0.025f64.powi(2) + 0.01f64.powi(2)).sqrt() - 0.025;
-        let o = overshoot(&[&shape], &spheres);
+        let o = bounds::sampled_excess(&[&shape], &spheres);
         assert!(o <= bound + 1e-9, "{o} > {bound}");
+        let guaranteed = outer_excess(&[&shape], &spheres);
+        assert!(
+            (guaranteed - bound).abs() < 1e-9 && guaranteed <= p.capsule_excess_m(0.025) + 1e-12,
+            "{guaranteed} vs {bound}"
+        );
+    }
+
+    /// The Panda's and the UR10's spheres, from their vendor meshes (binary STL, not convex):
+    /// every sample of the meshes' surfaces is in an outer sphere, every sample of the inner
+    /// spheres is inside the meshes' solids, and the outer spheres reach beyond the hulls by
+    /// at most the guaranteed excess, itself within the construction's bound.
+    #[test]
+    fn vendor_meshes_are_covered_within_the_stated_bounds() {
+        for name in ["panda", "ur10"] {
+            let kind = crate::collision::testing::vendor(name);
+            let world = CollisionWorld::new(kind, &[]).unwrap();
+            for p in [
+                SphereParams::default(),
+                SphereParams {
+                    spacing_m: 0.01,
+                    cell_m: 0.015,
+                },
+            ] {
+                let links = link_spheres(&world, p).unwrap();
+                let bounds = measure(&world, &links);
+                assert!(bounds.len() >= 7, "{name}: {} links", bounds.len());
+                // The bounds the module doc states for these arms.
+                let stated = if p == SphereParams::default() {
+                    0.027
+                } else {
+                    0.016
+                };
+                for b in &bounds {
+                    let at = format!("{name} cell {} {}", p.cell_m, b.link);
+                    assert!(!b.hand_made, "{at}");
+                    assert!(
+                        b.uncovered_m <= 1e-9,
+                        "{at}: a surface sample outside by {}",
+                        b.uncovered_m
+                    );
+                    assert!(
+                        b.inner_outside_m <= 1e-9,
+                        "{at}: an inner sphere outside by {}",
+                        b.inner_outside_m
+                    );
+                    assert!(b.inner_spheres > 0, "{at}");
+                    assert!(
+                        b.outer_excess_m + 1e-9 >= b.outer_excess_sampled_m,
+                        "{at}: {b:?}"
+                    );
+                    assert!(
+                        b.outer_excess_m <= p.cell_excess_m().min(stated),
+                        "{at}: {b:?}"
+                    );
+                    // The Panda's meshes are nearly convex; the UR10's upper arm and forearm are not.
+                    let hull = if name == "panda" { 0.005 } else { 0.065 };
+                    assert!(b.shape_excess_m <= hull, "{at}: {b:?}");
+                    println!(
+                        "{name} cell {:.0} mm {:<18} outer {:>3} inner {} excess {:5.1} mm (sampled {:5.1}) hull {:5.1} mm uncovered {:.3} inner outside {:.3} shortfall {:5.1} mm, {} samples, {} open",
+                        p.cell_m * 1e3,
+                        b.link,
+                        b.outer_spheres,
+                        b.inner_spheres,
+                        b.outer_excess_m * 1e3,
+                        b.outer_excess_sampled_m * 1e3,
+                        b.shape_excess_m * 1e3,
+                        b.uncovered_m * 1e3,
+                        b.inner_outside_m * 1e3,
+                        b.inner_shortfall_m.unwrap_or(f64::NAN) * 1e3,
+                        b.surface_samples,
+                        b.open_meshes,
+                    );
+                }
+            }
+        }
+    }
+
+    /// The test arm of every mesh format: its generated spheres cover its meshes, its inner
+    /// spheres are inside them (and inside the cylinder, short of its flat ends), and the
+    /// hand-made sphere of `l4` replaces that link's outer spheres, leaving the ends of its
+    /// cylinder uncovered (measured).
+    #[test]
+    fn hand_made_spheres_replace_a_links_outer_spheres_and_are_measured() {
+        let kind = crate::collision::testing::formats_arm();
+        let world = CollisionWorld::new(kind, &[]).unwrap();
+        let links = link_spheres(&world, SphereParams::default()).unwrap();
+        let bounds = measure(&world, &links);
+        let l4 = world.tree.links.iter().position(|l| l == "l4").unwrap();
+        let spheres = links.iter().find(|l| l.link == l4).unwrap();
+        assert!(spheres.hand_made);
+        assert_eq!(
+            spheres.spheres,
+            vec![Sphere {
+                centre: Point3::new(0.0, 0.0, 0.05),
+                radius: 0.03
+            }]
+        );
+        assert!(!spheres.inner.is_empty());
+        for b in &bounds {
+            assert!(b.inner_outside_m <= 1e-9, "{b:?}");
+            if b.link == "l4" {
+                // The cylinder's rim, (0.02, 0, 0) and (0.02, 0, 0.1), is 0.054 m from the
+                // sphere's centre: 0.024 m outside it.
+                let rim = (0.02f64.powi(2) + 0.05f64.powi(2)).sqrt() - 0.03;
+                assert!((b.uncovered_m - rim).abs() < 1e-3, "{b:?}");
+                assert!(
+                    b.hand_made && (b.shape_excess_m - 0.02).abs() < 1e-12,
+                    "{b:?}"
+                );
+            } else {
+                assert!(b.uncovered_m <= 1e-9, "{b:?}");
+                assert!(!b.hand_made, "{b:?}");
+            }
+        }
+        // The cubes are convex: their hulls add nothing but the sampling step.
+        for name in ["l1", "l2", "l3"] {
+            let b = bounds.iter().find(|b| b.link == name).unwrap();
+            assert!(b.shape_excess_m <= BOUND_SPACING_M + 1e-9, "{b:?}");
+        }
     }
 }
