@@ -2,7 +2,46 @@
 //! (`python/mcap_count.py`) and a live client (`python/foxglove_ws_client.py`) print the same
 //! document (`schemas`, `sdk_schemas`, `first`, `last`, `entities`, `logs`).
 
+use std::path::{Path, PathBuf};
+
 use serde_json::Value;
+
+/// The MCAP files in `dir`, in name order.
+///
+/// # Panics
+/// When `dir` cannot be read.
+#[must_use]
+pub fn mcap_files(dir: &Path) -> Vec<PathBuf> {
+    let mut f: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    f.sort();
+    f
+}
+
+/// The Python `mcap` reader's view of `files` (`python/mcap_count.py`; `stream`: read as a
+/// stream, as for a file whose writer was killed).
+///
+/// # Panics
+/// When the script fails or prints no JSON document.
+#[must_use]
+pub fn mcap_count(files: &[PathBuf], stream: bool) -> Value {
+    let mut cmd = std::process::Command::new("python3");
+    cmd.arg(crate::workspace_root().join("tests/python/mcap_count.py"));
+    if stream {
+        cmd.arg("--stream");
+    }
+    let out = crate::run_ok(cmd.args(files));
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "mcap_count.py: {e}: {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
+}
 
 /// Starts the Python client of the Foxglove WebSocket protocol
 /// (`python/foxglove_ws_client.py`) on the live server at `ws://127.0.0.1:<port>`: it subscribes

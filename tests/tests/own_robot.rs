@@ -7,6 +7,7 @@
 //! test's own D-H computation, an IK round trip, a plan whose every point the test re-checks,
 //! an emulated execution and the mirror at the goal.
 
+use std::fmt::Write as _;
 use std::time::Duration;
 
 use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
@@ -46,32 +47,35 @@ fn dh_fk(q: &[f64]) -> Isometry3<f64> {
     t
 }
 
-/// An ASCII STL box of half-sizes `h` centred at the origin.
+/// An ASCII STL box of half-sizes `h` centred at the origin: per axis and side, the face's
+/// four corners turned about the outward normal, two triangles each.
 fn stl_box(h: [f64; 3]) -> String {
-    let v = |i: usize| {
-        [
-            if i & 1 == 0 { -h[0] } else { h[0] },
-            if i & 2 == 0 { -h[1] } else { h[1] },
-            if i & 4 == 0 { -h[2] } else { h[2] },
-        ]
-    };
-    let faces = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
     let mut s = String::from("solid base\n");
-    for f in faces {
-        for tri in [[f[0], f[1], f[2]], [f[0], f[2], f[3]]] {
-            s.push_str("facet normal 0 0 0\nouter loop\n");
-            for i in tri {
-                let p = v(i);
-                s.push_str(&format!("vertex {} {} {}\n", p[0], p[1], p[2]));
+    for axis in 0..3 {
+        let (u, w) = ((axis + 1) % 3, (axis + 2) % 3);
+        for side in [-1.0, 1.0] {
+            let corner = |a: f64, b: f64| {
+                let mut p = [0.0; 3];
+                p[axis] = side * h[axis];
+                // Counter-clockwise seen from outside on either side.
+                p[u] = a * h[u];
+                p[w] = side * b * h[w];
+                p
+            };
+            let quad = [
+                corner(-1.0, -1.0),
+                corner(1.0, -1.0),
+                corner(1.0, 1.0),
+                corner(-1.0, 1.0),
+            ];
+            for tri in [[0, 1, 2], [0, 2, 3]] {
+                s.push_str("facet normal 0 0 0\nouter loop\n");
+                for i in tri {
+                    let p = quad[i];
+                    let _ = writeln!(s, "vertex {} {} {}", p[0], p[1], p[2]);
+                }
+                s.push_str("endloop\nendfacet\n");
             }
-            s.push_str("endloop\nendfacet\n");
         }
     }
     s.push_str("endsolid base\n");
@@ -86,25 +90,28 @@ fn urdf(name: &str) -> String {
     let mut origin = (0.0, 0.0, 0.0);
     for (i, &(a, alpha, d)) in DH.iter().enumerate() {
         let link = format!("link{}", i + 1);
-        out.push_str(&format!(
-            "  <link name=\"{link}\"><collision><geometry><sphere radius=\"0.03\"/></geometry></collision></link>\n"
-        ));
-        out.push_str(&format!(
-            "  <joint name=\"j{}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"{link}\"/><origin xyz=\"{} 0 {}\" rpy=\"{} 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"{}\" upper=\"{}\" velocity=\"1.5\" effort=\"50\"/></joint>\n",
+        let _ = writeln!(
+            out,
+            "  <link name=\"{link}\"><collision><geometry><sphere radius=\"0.03\"/></geometry></collision></link>"
+        );
+        let _ = writeln!(
+            out,
+            "  <joint name=\"j{}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"{link}\"/><origin xyz=\"{} 0 {}\" rpy=\"{} 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"{}\" upper=\"{}\" velocity=\"1.5\" effort=\"50\"/></joint>",
             i + 1,
             origin.0,
             origin.2,
             origin.1,
             -LIMIT,
             LIMIT
-        ));
+        );
         parent = link;
         origin = (a, alpha, d);
     }
-    out.push_str(&format!(
+    let _ = write!(
+        out,
         "  <link name=\"flange\"/>\n  <joint name=\"flange_mount\" type=\"fixed\"><parent link=\"{parent}\"/><child link=\"flange\"/><origin xyz=\"{} 0 {}\" rpy=\"{} 0 0\"/></joint>\n</robot>\n",
         origin.0, origin.2, origin.1
-    ));
+    );
     out
 }
 
@@ -148,8 +155,9 @@ async fn a_model_the_code_never_saw_is_emulated_fetched_solved_planned_and_execu
     std::fs::write(folder.join("urdf").join(format!("{name}.urdf")), urdf(name)).unwrap();
     std::fs::write(folder.join("meshes/base.stl"), stl_box([0.08, 0.08, 0.05])).unwrap();
 
-    // The twin knows only the built-in kinds; the agent runs the folder.
-    let mut mesh = Mesh::twin();
+    // The twin knows only the built-in kinds (and records); the agent runs the folder.
+    let recording = root.join("recording");
+    let mut mesh = Mesh::twin_with(&["--record", recording.to_str().unwrap()]);
     let models = root.display().to_string();
     mesh.agent(name, "g7-1", &["--models", &models]);
     let s = session(&mesh.endpoint()).await;
@@ -292,6 +300,29 @@ async fn a_model_the_code_never_saw_is_emulated_fetched_solved_planned_and_execu
         reply.sync_error_deg
     );
     assert_eq!(RobotKind::find(name), Some(kind));
+
+    // The recording carries it: its telemetry, the plan, and the derived Foxglove frames and
+    // body (the base's STL mesh), read by the Python `mcap` library.
     let _ = s.close().await;
+    assert!(
+        mesh.procs[0].terminate(Duration::from_secs(20)),
+        "twin-core stops"
+    );
+    let files = twinmesh_tests::foxglove::mcap_files(&recording);
+    assert!(!files.is_empty(), "no recording in {}", recording.display());
+    let counts = twinmesh_tests::foxglove::mcap_count(&files, false);
+    let topic = |t: &str| counts["topics"][t].as_u64().unwrap_or(0);
+    assert!(
+        topic("fleet/g7-1/telemetry/joints") > 10,
+        "{}",
+        counts["topics"]
+    );
+    assert!(topic("twin/g7-1/plans") >= 1, "{}", counts["topics"]);
+    assert!(topic("derived/g7-1/frames") > 10, "{}", counts["topics"]);
+    let entities = counts["entities"]["derived/g7-1/scene"].to_string();
+    assert!(
+        entities.contains("base_link"),
+        "the body's entities: {entities}"
+    );
     let _ = std::fs::remove_dir_all(&root);
 }

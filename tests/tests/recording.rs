@@ -3,36 +3,14 @@
 #![allow(clippy::unwrap_used, clippy::too_many_lines)]
 //! The recorder role of twin-core (`--record <dir>`), checked with the Python `mcap` library.
 
-use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use meshlink::publish::TypedPublisher;
 use protocol::keys;
 use protocol::messages::command::{CommandHeader, TwistCommand};
 use protocol::messages::twin::TwinState;
+use twinmesh_tests::foxglove::{mcap_count, mcap_files};
 use twinmesh_tests::{session, wait_for, Mesh};
-
-fn mcap_files(dir: &Path) -> Vec<PathBuf> {
-    let mut f: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
-        .collect();
-    f.sort();
-    f
-}
-
-/// The Python `mcap` reader's view of the files.
-fn python_count(files: &[PathBuf], stream: bool) -> serde_json::Value {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("python/mcap_count.py");
-    let mut cmd = std::process::Command::new("python3");
-    cmd.arg(script);
-    if stream {
-        cmd.arg("--stream");
-    }
-    let out = twinmesh_tests::run_ok(cmd.args(files));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
 
 async fn mirrored(s: &zenoh::Session, robot: &str) {
     wait_for(Duration::from_secs(15), "the robot mirrored", || async {
@@ -104,7 +82,7 @@ async fn a_recording_holds_every_published_message_with_json_schema_channels() {
     );
     let files = mcap_files(&dir);
     assert!(!files.is_empty(), "no recording in {}", dir.display());
-    let r = python_count(&files, false);
+    let r = mcap_count(&files, false);
     assert!(
         r["summary"].as_array().unwrap().iter().all(|b| b == true),
         "{r}"
@@ -246,7 +224,7 @@ async fn a_recorder_killed_with_sigkill_leaves_a_file_the_next_start_finishes_an
     mesh.procs[0].kill_now();
     let files = mcap_files(&dir);
     assert_eq!(files.len(), 1);
-    let r = python_count(&files, true);
+    let r = mcap_count(&files, true);
     assert_eq!(r["json_ok"], true);
     let topic = "fleet/rk/telemetry/drive";
     let count = r["topics"][topic].as_u64().unwrap();
@@ -270,7 +248,7 @@ async fn a_recorder_killed_with_sigkill_leaves_a_file_the_next_start_finishes_an
     let s = session(&again.endpoint()).await;
     mirrored(&s, "rk2").await;
     // The Python `mcap` library's seeking reader (make_reader) now reads the killed file.
-    let seeking = python_count(std::slice::from_ref(&killed), false);
+    let seeking = mcap_count(std::slice::from_ref(&killed), false);
     assert_eq!(seeking["summary"], serde_json::json!([true]), "{seeking}");
     assert_eq!(seeking["topics"][topic].as_u64(), Some(count), "{seeking}");
     assert_eq!(seeking["seq"][topic], r["seq"][topic], "{seeking}");

@@ -42,12 +42,7 @@ async fn a_recording_s_foxglove_scene_draws_the_robot_its_cell_and_its_paths() {
         "{}",
         mesh.procs[0].log()
     );
-    let files: Vec<String> = std::fs::read_dir(&record)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
-        .map(|p| p.display().to_string())
-        .collect();
+    let files = twinmesh_tests::foxglove::mcap_files(&record);
     assert!(!files.is_empty());
 
     // The scene as Foxglove assembles it.
