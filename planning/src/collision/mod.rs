@@ -342,6 +342,42 @@ impl CollisionWorld {
         None
     }
 
+    /// Every pair of links of the robot that collide at `q` (not allowed, shapes
+    /// intersecting), once each, in the URDF tree's link order: what [`Self::check`] stops at
+    /// the first of.
+    #[must_use]
+    pub fn self_collisions(&self, q: &[f64]) -> Vec<Collision> {
+        let posed = self.posed(q);
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        for (i, a) in self.shapes.iter().enumerate() {
+            for (j, b) in self.shapes.iter().enumerate().skip(i + 1) {
+                let key = (a.link.min(b.link), a.link.max(b.link));
+                if self.allowed[a.link][b.link] || pairs.contains(&key) {
+                    continue;
+                }
+                if query::intersection_test(
+                    &posed[i],
+                    a.shape.as_ref(),
+                    &posed[j],
+                    b.shape.as_ref(),
+                )
+                .unwrap_or(true)
+                {
+                    pairs.push(key);
+                }
+            }
+        }
+        pairs.sort_unstable();
+        pairs
+            .into_iter()
+            .map(|(a, b)| Collision {
+                link: self.tree.links[a].clone(),
+                other: self.tree.links[b].clone(),
+                with_scene: false,
+            })
+            .collect()
+    }
+
     fn touches_scene(&self, pose: &Isometry3<f64>, a: &LinkShape, o: &SceneObject) -> bool {
         if self.margin_m > 0.0 {
             query::distance(pose, a.shape.as_ref(), &o.pose, o.shape.as_ref())

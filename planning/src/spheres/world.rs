@@ -198,6 +198,13 @@ impl SphereWorld {
         &self.links
     }
 
+    /// How closely the spheres fit the URDF geometry, measured per link (see
+    /// [`super::SphereBounds`]; samples the surfaces, so it takes a moment).
+    #[must_use]
+    pub fn bounds(&self) -> Vec<super::SphereBounds> {
+        super::measure(&self.world, &self.links)
+    }
+
     /// Outer spheres over all moving links.
     #[must_use]
     pub fn sphere_count(&self) -> usize {
@@ -445,6 +452,18 @@ impl SphereWorld {
         }
         let lanes = self.lanes_of(&[q]);
         Self::with_scratch(|sc| self.classify(&lanes, true, sc).maybe != 0)
+    }
+
+    /// True when the inner spheres alone prove that configuration `q` collides: they are
+    /// inside the URDF geometry (the vendor's meshes too), so it collides as well. False
+    /// proves nothing.
+    #[must_use]
+    pub fn collision_proved(&self, q: &[f64]) -> bool {
+        if self.fixed_collide || q.len() != self.dof {
+            return false;
+        }
+        let lanes = self.lanes_of(&[q]);
+        Self::with_scratch(|sc| self.classify(&lanes, true, sc).hit) != 0
     }
 
     /// True when configuration `q` collides: the exact answer, from the spheres when they
