@@ -2,16 +2,27 @@
 // downloaded browser): node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>
 // [<second arm>] [<operator token>] (a robot of another arm kind: its view, its 3D model and a
 // plan; the token logs in on the page's login form first).
+// node hmi.mjs meshes <url> <robot>[,<robot>...] <screenshot.png> [<operator token>]: the
+// overview's 3D view of those robots drawn from their models' mesh files: waits until every
+// mesh the view requested for each is drawn or failed, then reports the /meshes/ responses,
+// the view's description of each robot (View3D.describe: mesh counts, per link its meshes,
+// own materials, box in the link frame), the view's errors for meshes it could not draw
+// (mesh_errors, not console_errors) and the canvas.
 // Prints one JSON document with what it saw; exits non-zero, naming the step, when a step fails.
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
-const [url, arm, jackal, fleetSize, shot, secondArm, token] = process.argv.slice(2);
+const meshesMode = process.argv[2] === 'meshes';
+const [url, arm, jackal, fleetSize, shot, secondArm, token] = meshesMode
+  ? [process.argv[3], process.argv[4], '-', String((process.argv[4] || '').split(',').length), process.argv[5], undefined, process.argv[6]]
+  : process.argv.slice(2);
 if (!url || !arm || !jackal || !fleetSize || !shot) {
-  console.error('usage: node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png>');
+  console.error('usage: node hmi.mjs <url> <arm robot> <jackal> <fleet size> <screenshot.png> [<second arm>] [<token>]\n'
+    + '       node hmi.mjs meshes <url> <robot> <screenshot.png> [<token>]');
   process.exit(2);
 }
 const out = { console_errors: [], expected_http_errors: [], steps: [] };
+if (meshesMode) out.mesh_errors = [];
 let current = 'start';
 // Steps that provoke an error answer of the twin: the browser logs the 4xx response.
 const PROVOKING = new Set(['a goal outside the limits shows the twin\'s error']);
@@ -47,6 +58,7 @@ browser = await step('launch chromium', () => chromium.launch({
 const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
 page.on('console', (m) => {
   if (m.type() !== 'error') return;
+  if (meshesMode && /^3D view: mesh .* not drawn/.test(m.text())) { out.mesh_errors.push(m.text()); return; }
   if (PROVOKING.has(current) && /status of 4\d\d/.test(m.text())) out.expected_http_errors.push(`${current}: ${m.text()}`);
   else out.console_errors.push(`${current}: ${m.text()}`);
 });
@@ -54,6 +66,14 @@ out.foreign_requests = [];
 page.on('request', (r) => { if (new URL(r.url()).host !== new URL(url).host) out.foreign_requests.push(r.url()); });
 page.on('pageerror', (e) => out.console_errors.push(`page error: ${e.message}`));
 page.on('requestfailed', (r) => out.console_errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));
+// Every mesh file the page fetched: its path, status and media type.
+out.mesh_responses = [];
+page.on('response', (r) => {
+  const u = new URL(r.url());
+  if (u.host === new URL(url).host && u.pathname.startsWith('/meshes/')) {
+    out.mesh_responses.push({ path: u.pathname, status: r.status(), content_type: r.headers()['content-type'] || '' });
+  }
+});
 
 await step('load the page', () => page.goto(url, { waitUntil: 'load' }));
 if (token) {
@@ -72,6 +92,21 @@ await step('the fleet arrives over the WebSocket', () => page.waitForFunction(
   (n) => window.twinmesh && window.twinmesh.fleet.total >= n, Number(fleetSize), { timeout: 20000 }));
 await step('the 3D view poses robots', () => page.waitForFunction(
   () => document.querySelector('#canvas-wrap canvas') && window.twinmesh && window.twinmesh.fleet.rows.length > 0, null, { timeout: 10000 }));
+if (meshesMode) {
+  // Each requested mesh either drawn or failed (parsing megabytes of COLLADA on a software
+  // renderer's shared cores takes seconds: the limit only bounds a hang).
+  out.mesh_counts = await step('the robots\' meshes are loaded', () => page.waitForFunction((list) => {
+    const counts = {};
+    for (const a of list) {
+      const r = window.twinmesh.view3d.robots.get(a);
+      if (!r) return false;
+      const m = r.meshes, done = m.loaded.stl + m.loaded.obj + m.loaded.collada + m.failed.length;
+      if (!(m.requested > 0 && done === m.requested)) return false;
+      counts[a] = JSON.parse(JSON.stringify(m));
+    }
+    return counts;
+  }, arm.split(','), { timeout: 180000, polling: 250 }).then(h => h.jsonValue()));
+}
 await page.waitForTimeout(1500);
 
 // The canvas draws something other than its background. A WebGL canvas read between two
@@ -104,6 +139,17 @@ out.canvas = await step('read the canvas', async () => {
   return last;
 });
 if (!(out.canvas.non_background_fraction > 0.01 && out.canvas.colors > 8)) fail('the canvas draws more than its background', JSON.stringify(out.canvas));
+
+if (meshesMode) {
+  out.drawn = await step('describe the drawn robots', () => page.evaluate(
+    (list) => Object.fromEntries(list.map(a => [a, window.twinmesh.view3d.describe(a)])), arm.split(',')));
+  await step('save a screenshot', () => page.screenshot({ path: shot }));
+  const png = PNG.sync.read(await import('node:fs').then(fs => fs.readFileSync(shot)));
+  out.screenshot = { path: shot, width: png.width, height: png.height };
+  await browser.close();
+  console.log(JSON.stringify(out));
+  process.exit(out.console_errors.length ? 3 : 0);
+}
 
 // The fleet view lists every robot and filters them.
 await step('open the fleet view', () => page.click('button[data-view="fleet"]'));

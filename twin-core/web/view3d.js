@@ -164,10 +164,12 @@ export class View3D {
       // A mesh that does not load is left out (the link draws its other shapes), logged.
       stats.requested += 1;
       this.mesh(g.path).then(parsed => {
-        const m = this.meshObject(parsed, shape, material, owner);
-        // The URDF's scale, in the visual's frame, on the file as its loader gives it.
-        m.scale.set(...g.scale);
-        holder.add(m);
+        // The URDF's scale, in the visual's frame, on the file as its loader gives it (a group
+        // of its own: a COLLADA object's axis turn would otherwise come after it).
+        const scaled = new THREE.Group();
+        scaled.scale.set(...g.scale);
+        scaled.add(this.meshObject(parsed, shape, material, owner));
+        holder.add(scaled);
         stats.loaded[parsed.format] += 1;
       }).catch(e => {
         stats.failed.push(g.path);
