@@ -120,8 +120,12 @@ async fn measure(
         }
     });
     let timeout = Duration::from_secs(30);
-    // Warm: the client has learned the queryables.
-    let _ = robot_models::mesh::fetch(client, &name, Some(&model.hash), timeout).await?;
+    // Warm: the client learns the new queryables by gossip (a get before reaches nobody).
+    let deadline = Instant::now() + timeout;
+    while let Err(e) = robot_models::mesh::fetch(client, &name, Some(&model.hash), timeout).await {
+        anyhow::ensure!(Instant::now() < deadline, "fetching {name}: {e}");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
     let mut fetch = Vec::with_capacity(rounds);
     let mut rawt = Vec::with_capacity(rounds);
     for _ in 0..rounds {
