@@ -172,12 +172,25 @@ struct Tally {
     spheres_not_coal: usize,
     exact_not_coal: usize,
     proved_not_coal: usize,
+    /// Configurations the spheres of 1.5 cm cells flag, and of those coal finds free.
+    fine: usize,
+    fine_not_coal: usize,
     coal_pairs: BTreeMap<Pair, usize>,
+    /// Per link pair, configurations the hulls find it colliding and coal does not.
+    hull_only_pairs: BTreeMap<Pair, usize>,
 }
 
 /// Compares coal's verdicts with ours, configuration by configuration: no miss.
 fn compare(kind: RobotKind, fast: &SphereWorld, qs: &[Vec<f64>], answer: &Value) -> Tally {
     let world = fast.world();
+    let fine = SphereWorld::new(
+        world.clone(),
+        SphereParams {
+            spacing_m: 0.01,
+            cell_m: 0.015,
+        },
+    )
+    .expect("the fine sphere model");
     let coal = answer["colliding"].as_array().expect("coal's verdicts");
     assert_eq!(coal.len(), qs.len());
     let mut t = Tally::default();
@@ -195,9 +208,10 @@ fn compare(kind: RobotKind, fast: &SphereWorld, qs: &[Vec<f64>], answer: &Value)
         assert_eq!(by_exact, !exact.is_empty(), "{kind}: {q:?}");
         assert_eq!(fast.collides(q), by_exact, "{kind}: {q:?}");
         let by_inner = fast.collision_proved(q);
+        let by_fine = fine.collides_conservative(q);
         if by_coal {
             assert!(
-                by_spheres,
+                by_spheres && by_fine,
                 "{kind}: coal finds {coal_pairs:?} at {q:?}, the spheres miss it"
             );
             assert!(
@@ -205,9 +219,14 @@ fn compare(kind: RobotKind, fast: &SphereWorld, qs: &[Vec<f64>], answer: &Value)
                 "{kind}: coal finds {coal_pairs:?} at {q:?}, the hulls {exact:?}"
             );
         }
+        for p in exact.difference(&coal_pairs) {
+            *t.hull_only_pairs.entry(p.clone()).or_default() += 1;
+        }
         for p in coal_pairs {
             *t.coal_pairs.entry(p).or_default() += 1;
         }
+        t.fine += usize::from(by_fine);
+        t.fine_not_coal += usize::from(by_fine && !by_coal);
         t.coal += usize::from(by_coal);
         t.spheres += usize::from(by_spheres);
         t.exact += usize::from(by_exact);
@@ -234,7 +253,8 @@ fn no_self_collision_coal_finds_on_the_vendor_meshes_is_missed_by_the_spheres() 
         println!(
             "{kind}: {} configurations, coal {:.2} s over {} pairs: coal finds {} in self-collision; \
              the outer spheres flag {} ({} coal finds free), the exact hulls {} ({} coal finds free), \
-             the inner spheres prove {} ({} coal finds free); misses: 0",
+             the inner spheres prove {} ({} coal finds free); with 1.5 cm cells the outer spheres flag {} \
+             ({} coal finds free); misses: 0",
             qs.len(),
             answer["seconds"].as_f64().unwrap_or(f64::NAN),
             answer["pairs"],
@@ -245,10 +265,16 @@ fn no_self_collision_coal_finds_on_the_vendor_meshes_is_missed_by_the_spheres() 
             t.exact_not_coal,
             t.proved,
             t.proved_not_coal,
+            t.fine,
+            t.fine_not_coal,
         );
         println!(
             "{kind}: link pairs coal finds colliding (configurations): {:?}",
             t.coal_pairs
+        );
+        println!(
+            "{kind}: link pairs only the hulls find colliding (configurations): {:?}",
+            t.hull_only_pairs
         );
         assert!(
             t.coal > CONFIGURATIONS / 50,

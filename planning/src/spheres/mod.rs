@@ -3,11 +3,16 @@
 //!
 //! The spheres are generated from the collision geometry of any model's URDF, as
 //! [`crate::collision::CollisionWorld`] models it: boxes, balls, capsules (URDF cylinders)
-//! and convex hulls of the meshes (STL binary or ASCII, OBJ, COLLADA, scaled). A vendor
-//! mesh that is not convex is covered through its hull, which fills its concavities; what the
-//! hull adds is measured ([`SphereBounds::shape_excess_m`]: about 1 cm on the Panda's and the
-//! UR10's links, see `tests/tests/collision_model.rs`). Every link with collision shapes gets
-//! two sets of spheres:
+//! and convex hulls of the meshes (STL binary or ASCII, OBJ, COLLADA, scaled as the URDF
+//! says). **A vendor mesh that is not convex is covered through its convex hull**, which
+//! fills its concavities: the exact world and the spheres then see more robot than there is.
+//! What the hull adds is measured ([`SphereBounds::shape_excess_m`], which includes its 4 mm
+//! sampling step): 4.1-4.4 mm on the Panda's links (nearly convex meshes), 15-20 mm on the
+//! UR10's shoulder and wrists, 48 mm on its forearm and 60 mm on its upper arm (the housings
+//! at the ends of a tube). On the UR10 this is most of the model's conservatism: of 4000
+//! random configurations the hulls call 1670 colliding, coal on the meshes 568.
+//!
+//! Every link with collision shapes gets two sets of spheres:
 //!
 //! * **outer** spheres, conservative: their union covers the link's shapes (every point of a
 //!   shape is inside some sphere), so a configuration whose outer spheres touch nothing is
@@ -18,12 +23,18 @@
 //!     both ends included, at most `s` apart, of radius `sqrt(r² + (s/2)²)`: a point of the
 //!     capsule's side is within `r` of the segment, perpendicular to it, and that foot is
 //!     within `s/2` of a centre along it; a point of an end cap is within `r` of the end's
-//!     centre. They reach at most `sqrt(r² + (s/2)²) - r` beyond it;
-//!   - a box or a convex mesh is cut into a grid of cells no larger than `cell`; each cell
-//!     that meets the shape gets a ball around the shape's part in it (a box's cell: its
-//!     circumscribed ball; a mesh's: the ball about the part's bounding box centre through
-//!     its farthest vertex), so the balls cover the shape and reach at most `√3·cell` beyond
-//!     it.
+//!     centre. They reach at most `sqrt(r² + (s/2)²) - r` beyond it
+//!     ([`SphereParams::capsule_excess_m`]);
+//!   - a box or a convex mesh is cut into a grid of cells no larger than `cell` (a box: no
+//!     smaller than its thickness); each cell that meets the shape gets a ball around the
+//!     shape's part in it (a box's cell: its circumscribed ball; a mesh's: the ball about the
+//!     part's bounding box centre through its farthest vertex), so the balls cover the shape
+//!     and reach at most `√3·cell` beyond it ([`SphereParams::cell_excess_m`]).
+//!
+//!   Measured on the Panda and the UR10 (`tests/tests/collision_model.rs` prints every
+//!   link): at the default 3 cm cells no outer sphere reaches more than 27 mm beyond the
+//!   link's shapes (18-27 mm on their mesh links), at 1.5 cm cells 16 mm; add
+//!   [`SphereBounds::shape_excess_m`] for the distance to the vendor's own mesh.
 //!
 //!   A model's hand-made `collision_sphere`s (its `model.toml`), when it gives some for a
 //!   link, replace the generated outer spheres of that link: the check is then only as
@@ -33,7 +44,8 @@
 //!   the vendor's geometry too (a capsule's balls of its own radius on its segment, kept a
 //!   radius from a URDF cylinder's flat ends; a box's largest balls along its long axes; a
 //!   ball itself; up to six balls at a convex mesh's grid centres inside both the hull and
-//!   the vendor's closed mesh, each of radius its distance to the nearer surface).
+//!   the vendor's mesh (its winding number), each of radius its distance to the nearer
+//!   surface).
 //!
 //! [`bounds`] measures every gap on samples of the geometry ([`SphereBounds`]).
 //!
@@ -81,8 +93,9 @@ pub struct SphereParams {
 }
 
 impl Default for SphereParams {
-    /// 2 cm spacing, 3 cm cells: at most 1 mm of overshoot along a 4.5 cm capsule, 2.6 cm at
-    /// a box's corner (where the exact check decides what the spheres cannot).
+    /// 2 cm spacing, 3 cm cells: at most 1 mm of excess along a capsule of 4.5 cm radius,
+    /// 52 mm (`√3·cell`) on a box or mesh by construction, 27 mm measured on the Panda's and
+    /// the UR10's links (where the exact check decides what the spheres cannot).
     fn default() -> Self {
         Self {
             spacing_m: 0.02,
