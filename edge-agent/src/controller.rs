@@ -33,6 +33,9 @@ pub const GOAL_TOLERANCE: f64 = 1.0e-3;
 /// Time after a trajectory's end within which it must settle, s.
 pub const SETTLE_TIMEOUT_S: f64 = 5.0;
 
+/// A stalled joint this far behind its reference (rad, or m) aborts the motion.
+pub const STALL_ABORT_ERROR: f64 = 0.05;
+
 /// A command as the controller receives it: decoded by the catalogue, or why it could not be
 /// (reported as a `command.rejected` event).
 pub type Incoming = Result<Command, CommandError>;
@@ -424,7 +427,70 @@ impl Controller {
         }
     }
 
+    /// A fault of one arm joint: a stall (the joint holds under full torque; a motion that
+    /// needs it is aborted) or an encoder loss (its reading freezes), or its clearing.
+    fn handle_joint_fault(
+        &mut self,
+        f: &FaultCommand,
+        jf: &protocol::messages::command::JointFault,
+    ) {
+        use protocol::messages::command::JointFaultKind;
+        if self.drive.is_some() {
+            return self.reject(
+                "fault",
+                &format!(
+                    "a {} has no arm joints: drive faults are F0-F5",
+                    self.description.kind
+                ),
+                None,
+            );
+        }
+        let Some(i) = self
+            .description
+            .joints
+            .iter()
+            .position(|j| j.name == jf.joint)
+        else {
+            return self.reject(
+                "fault",
+                &format!(
+                    "no joint `{}` on a {} (its joints: {})",
+                    jf.joint,
+                    self.description.kind,
+                    self.description.joint_names().join(", ")
+                ),
+                None,
+            );
+        };
+        self.servo.set_fault(i, jf.kind);
+        let tag = |k: JointFaultKind| format!("joint.{}:{}", k.as_str(), jf.joint);
+        for k in [JointFaultKind::Stall, JointFaultKind::EncoderLoss] {
+            if jf.kind == JointFaultKind::Clear || k == jf.kind {
+                let t = tag(k);
+                self.faults.retain(|x| *x != t);
+            }
+        }
+        if jf.kind != JointFaultKind::Clear {
+            self.faults.push(tag(jf.kind));
+        }
+        self.status_changed = true;
+        self.event(
+            Severity::Info,
+            EventCode::FaultInjected,
+            format!(
+                "joint fault {} on `{}` by {}",
+                jf.kind.as_str(),
+                jf.joint,
+                f.header.issuer
+            ),
+            None,
+        );
+    }
+
     fn handle_fault(&mut self, f: &FaultCommand) {
+        if let Some(jf) = &f.joint {
+            return self.handle_joint_fault(f, jf);
+        }
         let Some(d) = &mut self.drive else {
             return self.reject(
                 "fault",
@@ -533,6 +599,20 @@ impl Controller {
                 None => (self.hold.clone(), vec![0.0; n]),
             };
             self.servo.step(&reference, &velocity, dt);
+            // A stalled joint that the motion needs to move aborts it.
+            let stuck = self.servo.stalled().into_iter().find_map(|i| {
+                let err = (reference[i] - self.servo.positions()[i]).abs();
+                (err > STALL_ABORT_ERROR).then_some((i, err))
+            });
+            if let (Some((i, err)), true) = (stuck, self.active.is_some()) {
+                let name = self.description.joints[i].name.clone();
+                self.finish(
+                    TrajectoryPhase::Aborted,
+                    Some(format!(
+                        "joint `{name}` stalled: {err:.3} behind its reference"
+                    )),
+                );
+            }
             if let Some(a) = &self.active {
                 if a.elapsed_s >= a.duration_s() {
                     let err = a
@@ -609,6 +689,59 @@ mod tests {
                 velocities: vec![],
             }],
         })
+    }
+
+    fn joint_fault(joint: &str, kind: protocol::messages::command::JointFaultKind) -> Command {
+        Command::Fault(FaultCommand {
+            header: CommandHeader::now("test"),
+            fault: protocol::messages::command::DriveFault::F0,
+            joint: Some(protocol::messages::command::JointFault {
+                joint: joint.into(),
+                kind,
+            }),
+            severity: 1.0,
+            condition: None,
+            episode: None,
+        })
+    }
+
+    #[test]
+    fn a_stalled_joint_holds_and_aborts_the_motion_an_encoder_loss_freezes_its_reading() {
+        use protocol::messages::command::JointFaultKind;
+        let kind = RobotKind::Jetcobot;
+        let mut c = Controller::new("c1", kind, EmulatorParams::default(), 7);
+        c.handle(Ok(joint_fault("joint3", JointFaultKind::Stall)));
+        assert!(c.faults().contains(&"joint.stall:joint3".to_owned()), "{:?}", c.faults());
+        c.handle(Ok(goal("g1", vec![0.3, 0.2, -0.4, 0.1, 0.5, -0.6], 1.0, kind)));
+        for _ in 0..200 {
+            c.step(0.01);
+        }
+        let p = c.trajectory().unwrap();
+        assert_eq!(p.phase, TrajectoryPhase::Aborted);
+        assert!(
+            p.abort_reason.as_deref().unwrap_or_default().contains("joint `joint3` stalled"),
+            "{p:?}"
+        );
+        assert!(c.positions()[2].abs() < 1e-9, "the stalled joint held: {:?}", c.positions());
+        // Cleared, the joint moves again; a lost encoder reads its frozen value while it moves.
+        c.handle(Ok(joint_fault("joint3", JointFaultKind::Clear)));
+        assert!(c.faults().is_empty(), "{:?}", c.faults());
+        c.handle(Ok(joint_fault("joint2", JointFaultKind::EncoderLoss)));
+        c.handle(Ok(goal("g2", vec![0.0, 0.5, 0.0, 0.0, 0.0, 0.0], 1.0, kind)));
+        let mut readings = Vec::new();
+        for _ in 0..200 {
+            readings.push(c.step(0.01).joints.position[1]);
+        }
+        assert!(readings.iter().all(|v| (v - readings[0]).abs() < 1e-12), "frozen reading");
+        assert!((c.positions()[1] - 0.5).abs() < 0.01, "the joint itself moved");
+        // An arm joint that is not there, and a joint fault on a jackal, are refused.
+        c.take_events();
+        c.handle(Ok(joint_fault("joint9", JointFaultKind::Stall)));
+        let ev = c.take_events();
+        assert_eq!(ev[0].code, EventCode::CommandRejected, "{ev:?}");
+        let mut j = Controller::new("j1", RobotKind::Jackal, EmulatorParams::default(), 7);
+        j.handle(Ok(joint_fault("front_left_wheel", JointFaultKind::Stall)));
+        assert_eq!(j.take_events()[0].code, EventCode::CommandRejected);
     }
 
     #[test]

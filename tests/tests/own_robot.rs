@@ -301,6 +301,39 @@ async fn a_model_the_code_never_saw_is_emulated_fetched_solved_planned_and_execu
     );
     assert_eq!(RobotKind::find(name), Some(kind));
 
+    // The emulated arm's joint faults, through the twin: a stalled joint aborts the motion
+    // that needs it, and cleared, the motion runs.
+    let out = mesh.twinctl(&["fault", "g7-1", "stall", "--joint", "j2"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let home = kind
+        .description()
+        .home()
+        .iter()
+        .map(|v| format!("{v:.6}"))
+        .collect::<Vec<_>>()
+        .join(",");
+    let out = mesh.twinctl(&["execute", "g7-1", "--goal-joints", &home, "--seed", "5"]);
+    assert!(
+        !out.success,
+        "a motion through a stalled joint: {}",
+        out.stdout
+    );
+    assert!(
+        format!("{}{}", out.stdout, out.stderr).contains("joint `j2` stalled"),
+        "{}{}",
+        out.stdout,
+        out.stderr
+    );
+    let out = mesh.twinctl(&["fault", "g7-1", "clear", "--joint", "j2"]);
+    assert!(out.success, "{}{}", out.stdout, out.stderr);
+    let _ = mesh.execute("g7-1", &home);
+    let out = mesh.twinctl(&["fault", "g7-1", "stall", "--joint", "j9"]);
+    assert!(
+        !out.success && out.stderr.contains("no arm joint `j9`"),
+        "{}",
+        out.stderr
+    );
+
     // The recording carries it: its telemetry, the plan, and the derived Foxglove frames and
     // body (the base's STL mesh), read by the Python `mcap` library.
     let _ = s.close().await;

@@ -643,12 +643,19 @@ pub async fn mode(ctx: &Ctx, args: &ModeArgs) -> anyhow::Result<()> {
 /// `twinctl fault`
 #[derive(Debug, clap::Args)]
 pub struct FaultArgs {
-    /// Robot id (an emulated jackal).
+    /// Robot id (an emulated jackal, or an emulated arm with --joint).
     robot: String,
-    /// Fault: F0 (clear), F1 bearing wear, F2 broken gear tooth, F3 open motor phase, F4 tyre
-    /// pressure loss, F5 encoder signal loss.
-    #[arg(value_parser = meshlink::args::choices(["F0", "F1", "F2", "F3", "F4", "F5"], parse_fault))]
-    fault: protocol::messages::command::DriveFault,
+    /// Fault: a drive fault of a jackal, F0 (clear), F1 bearing wear, F2 broken gear tooth, F3
+    /// open motor phase, F4 tyre pressure loss, F5 encoder signal loss; or, with --joint, a
+    /// fault of an arm joint: stall, `encoder_loss`, clear.
+    #[arg(value_parser = meshlink::args::choices(
+        ["F0", "F1", "F2", "F3", "F4", "F5", "stall", "encoder_loss", "clear"],
+        parse_fault
+    ))]
+    fault: FaultArg,
+    /// The arm joint of a joint fault (its name in the robot's description).
+    #[arg(long)]
+    joint: Option<String>,
     /// Severity, 0..=1 (0.1 incipient, 1 fully developed).
     #[arg(long, default_value_t = 1.0)]
     severity: f64,
@@ -662,17 +669,56 @@ pub struct FaultArgs {
     direct: Direct,
 }
 
-fn parse_fault(s: &str) -> Result<protocol::messages::command::DriveFault, String> {
-    protocol::messages::command::DriveFault::ALL
+/// A fault on the command line: a drive fault or a joint fault's kind.
+#[derive(Debug, Clone, Copy)]
+pub enum FaultArg {
+    /// A jackal's drive fault.
+    Drive(protocol::messages::command::DriveFault),
+    /// An arm joint's fault (with --joint).
+    Joint(protocol::messages::command::JointFaultKind),
+}
+
+fn parse_fault(s: &str) -> Result<FaultArg, String> {
+    use protocol::messages::command::{DriveFault, JointFaultKind};
+    DriveFault::ALL
         .into_iter()
         .find(|f| format!("{f:?}").eq_ignore_ascii_case(s))
-        .ok_or_else(|| format!("unknown fault `{s}`; known: F0, F1, F2, F3, F4, F5"))
+        .map(FaultArg::Drive)
+        .or_else(|| {
+            JointFaultKind::ALL
+                .into_iter()
+                .find(|k| k.as_str() == s)
+                .map(FaultArg::Joint)
+        })
+        .ok_or_else(|| {
+            format!(
+                "unknown fault `{s}`; known: F0, F1, F2, F3, F4, F5, stall, encoder_loss, clear"
+            )
+        })
 }
 
 pub async fn fault(ctx: &Ctx, args: &FaultArgs) -> anyhow::Result<()> {
+    use protocol::messages::command::{DriveFault, JointFault};
+    let (fault, joint) = match (args.fault, &args.joint) {
+        (FaultArg::Drive(f), None) => (f, None),
+        (FaultArg::Joint(kind), Some(j)) => (
+            DriveFault::F0,
+            Some(JointFault {
+                joint: j.clone(),
+                kind,
+            }),
+        ),
+        (FaultArg::Joint(k), None) => {
+            anyhow::bail!("a joint fault ({}) needs --joint <name>", k.as_str())
+        }
+        (FaultArg::Drive(f), Some(_)) => {
+            anyhow::bail!("{f:?} is a drive fault: --joint goes with stall, encoder_loss or clear")
+        }
+    };
     let doc = protocol::messages::command::FaultCommand {
         header: CommandHeader::now(args.direct.issuer("fault command", &args.robot)),
-        fault: args.fault,
+        fault,
+        joint,
         severity: args.severity,
         condition: (args.payload_kg.is_some() || args.slope_deg.is_some()).then(|| {
             protocol::messages::command::BenchCondition {

@@ -484,6 +484,7 @@ async fn start(f: &TypedPublisher<FaultCommand>, p: &Planned) -> Result<(), Link
     f.put(&FaultCommand {
         header: CommandHeader::now("cloud-analytics"),
         fault: p.fault,
+        joint: None,
         severity: p.severity,
         condition: Some(BenchCondition {
             payload_kg: p.payload_kg,
@@ -499,6 +500,7 @@ async fn clear(f: &TypedPublisher<FaultCommand>) -> Result<(), LinkError> {
     f.put(&FaultCommand {
         header: CommandHeader::now("cloud-analytics"),
         fault: DriveFault::F0,
+        joint: None,
         severity: 0.0,
         condition: Some(BenchCondition::default()),
         episode: None,

@@ -133,6 +133,10 @@ struct Joint {
     torque: f64,
     /// Integral of the position error, rad·s.
     integral: f64,
+    /// The drive cannot move the joint (a stall fault).
+    stalled: bool,
+    /// The encoder's frozen reading, while its signal is lost (an encoder-loss fault).
+    encoder_frozen: Option<f64>,
 }
 
 /// The servos of all joints of a robot.
@@ -243,10 +247,44 @@ impl ArmServo {
                     a: 0.0,
                     torque: 0.0,
                     integral: 0.0,
+                    stalled: false,
+                    encoder_frozen: None,
                 }
             })
             .collect();
         Self { joints, params }
+    }
+
+    /// Sets or clears a fault of joint `i` (a stall: the drive cannot move it; an encoder
+    /// loss: its reading freezes at its current position); false when there is no such joint.
+    pub fn set_fault(
+        &mut self,
+        i: usize,
+        fault: protocol::messages::command::JointFaultKind,
+    ) -> bool {
+        use protocol::messages::command::JointFaultKind;
+        let Some(j) = self.joints.get_mut(i) else {
+            return false;
+        };
+        match fault {
+            JointFaultKind::Stall => j.stalled = true,
+            JointFaultKind::EncoderLoss => j.encoder_frozen = Some(j.q),
+            JointFaultKind::Clear => {
+                j.stalled = false;
+                j.encoder_frozen = None;
+            }
+        }
+        true
+    }
+
+    /// The stalled joints, by index.
+    #[must_use]
+    pub fn stalled(&self) -> Vec<usize> {
+        self.joints
+            .iter()
+            .enumerate()
+            .filter_map(|(i, j)| j.stalled.then_some(i))
+            .collect()
     }
 
     /// Number of joints.
@@ -291,6 +329,20 @@ impl ArmServo {
             .zip(reference.iter().zip(reference_velocity))
         {
             let (q0, v0) = (j.q, j.v);
+            if j.stalled {
+                // The jammed joint holds where it is; its drive pushes at its torque limit.
+                j.vm = 0.0;
+                j.v = 0.0;
+                j.a = 0.0;
+                j.integral = 0.0;
+                let limit = p.torque_margin * j.spec.max_acceleration;
+                j.torque = if (r - j.q).abs() > 1e-6 {
+                    limit * (r - j.q).signum()
+                } else {
+                    0.0
+                };
+                continue;
+            }
             for k in 1..=n as usize {
                 // The reference along the period, back from its end along its velocity.
                 let rk = r - vr * (dt - k as f64 * h);
@@ -336,8 +388,14 @@ impl ArmServo {
             effort: Vec::with_capacity(n),
         };
         for j in &self.joints {
-            m.position.push(j.q + noise(pn));
-            m.velocity.push(j.v + noise(vn));
+            // A lost encoder reports its frozen reading and no motion.
+            if let Some(frozen) = j.encoder_frozen {
+                m.position.push(frozen);
+                m.velocity.push(0.0);
+            } else {
+                m.position.push(j.q + noise(pn));
+                m.velocity.push(j.v + noise(vn));
+            }
             // The drive torque times a nominal inertia (N·m; N for the rail); for wheels
             // driven by the drive emulator, inertia times acceleration.
             let inertia = if j.spec.joint_type == JointType::Prismatic {

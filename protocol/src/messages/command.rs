@@ -253,11 +253,50 @@ impl Document for ModeCommand {
     const VERSION: u32 = 1;
 }
 
+/// A fault of one joint of an emulated arm.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct JointFault {
+    /// The joint, by its name in the robot's description.
+    pub joint: String,
+    /// What happens to it.
+    pub kind: JointFaultKind,
+}
+
+/// What a joint fault does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum JointFaultKind {
+    /// The joint's drive cannot move it (a jammed gear, a seized brake): the joint holds where
+    /// it is under full torque, and a motion that needs it is aborted.
+    Stall,
+    /// The joint's encoder signal is lost: its reported position freezes at the last reading
+    /// and its velocity reads zero, while the joint itself still moves.
+    EncoderLoss,
+    /// The joint is healthy again.
+    Clear,
+}
+
+impl JointFaultKind {
+    /// Every kind.
+    pub const ALL: [JointFaultKind; 3] = [Self::Stall, Self::EncoderLoss, Self::Clear];
+
+    /// The kind's name, as on the wire.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Stall => "stall",
+            Self::EncoderLoss => "encoder_loss",
+            Self::Clear => "clear",
+        }
+    }
+}
+
 /// The drive faults of seed 001's Table 1.
 #[derive(
     Debug,
     Clone,
     Copy,
+    Default,
     PartialEq,
     Eq,
     Hash,
@@ -269,6 +308,7 @@ impl Document for ModeCommand {
 )]
 pub enum DriveFault {
     /// Normal.
+    #[default]
     F0,
     /// Early motor-bearing wear (front-left motor).
     F1,
@@ -300,14 +340,19 @@ impl DriveFault {
     }
 }
 
-/// Injects a drive fault into an emulated robot (the test bench; a controller bridging real
-/// hardware refuses it). `F0` clears the fault.
+/// Injects a fault into an emulated robot (the test bench; a controller bridging real
+/// hardware refuses it): a drive fault of a mobile robot (`F0` clears it), or with `joint` a
+/// fault of one arm joint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct FaultCommand {
     /// Issuer and emission time.
     pub header: CommandHeader,
-    /// The fault.
+    /// The drive fault (a mobile robot's; `F0` with `joint`).
+    #[serde(default)]
     pub fault: DriveFault,
+    /// A fault of one arm joint instead of a drive fault.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint: Option<JointFault>,
     /// Severity, 0..=1: 0.1 is incipient, 1 fully developed.
     pub severity: f64,
     /// The test bench's operating condition from now on (payload, slope); absent: unchanged.
@@ -410,6 +455,13 @@ impl Document for FaultCommand {
     fn validate(&self) -> Result<(), String> {
         if !(0.0..=1.0).contains(&self.severity) {
             return Err(format!("severity {} must be within 0..=1", self.severity));
+        }
+        if self.joint.is_some()
+            && (self.fault != DriveFault::F0 || self.condition.is_some() || self.episode.is_some())
+        {
+            return Err(
+                "a joint fault or a drive fault (with its condition and episode), not both".into(),
+            );
         }
         if let Some(c) = &self.condition {
             if !(0.0..=50.0).contains(&c.payload_kg) {

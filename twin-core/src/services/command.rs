@@ -172,6 +172,24 @@ impl Commander {
         crate::execute::dispatchable(robot, &state)?;
         let description = state.kind.description();
         match command {
+            // An arm joint's fault goes to an arm that has the joint.
+            Command::Fault(f) if f.joint.is_some() => match &f.joint {
+                Some(j)
+                    if description.is_mobile()
+                        || !description.joints.iter().any(|s| s.name == j.joint) =>
+                {
+                    Err(error_reply(
+                        ErrorCode::BadRequest,
+                        format!(
+                            "robot `{robot}` is a {} with no arm joint `{}` (its joints: {})",
+                            state.kind,
+                            j.joint,
+                            description.joint_names().join(", ")
+                        ),
+                    ))
+                }
+                _ => Ok(()),
+            },
             Command::Twist(_) | Command::Fault(_) if !description.is_mobile() => Err(error_reply(
                 ErrorCode::NotMobile,
                 format!(
