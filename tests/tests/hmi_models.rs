@@ -8,8 +8,9 @@
 //! every one of the Panda's `.dae` files (200, `model/vnd.collada+xml`) and draws every link
 //! with a visual from them, with the files' own materials; each drawn link's box in its link
 //! frame is the one of the vendor's collision STL of that link (read here), so the unit and
-//! the up axis hold. The test model's boxes are the ones its files, scales and units give; the
-//! broken file is logged on the console, its link drawn with nothing, and the view goes on.
+//! the up axis hold; E-STOP pressed on the page colours those meshes too. The test model's
+//! boxes are the ones its files, scales and units give; the broken file is logged on the
+//! console, its link drawn with nothing, and the view goes on.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -180,6 +181,7 @@ async fn the_page_draws_the_pandas_collada_meshes_and_every_mesh_format() {
         assert!(meshes >= 1, "{name}: {l}");
         assert_eq!(l["own_materials"].as_u64().unwrap(), meshes, "{name}: {l}");
         assert!(l["triangles"].as_f64().unwrap() > 100.0, "{name}: {l}");
+        assert_eq!(l["state_coloured"], 0, "{name}: {l}");
     }
     // Metres and Z_UP honoured: each arm link's drawn box (its frame; no visual origin) is its
     // collision STL's within 1 cm (the collision meshes are the visuals' simplified hulls).
@@ -201,6 +203,21 @@ async fn the_page_draws_the_pandas_collada_meshes_and_every_mesh_format() {
     );
     let mirrored = ([-l.1[0], -l.1[1], l.0[2]], [-l.0[0], -l.0[1], l.1[2]]);
     assert!(near(&r, &mirrored, 1e-4), "{l:?} {r:?}");
+
+    // E-STOP pressed on the page: the Panda's own-material meshes wear the e-stop colour.
+    let estopped = drawn_links(&report["estopped"]);
+    for (name, files) in &visuals {
+        let l = &estopped[name];
+        assert_eq!(
+            l["state_coloured"], l["meshes"],
+            "{name} shows the e-stop on every mesh: {l}"
+        );
+        assert_eq!(
+            l["meshes"].as_u64() > Some(0),
+            !files.is_empty(),
+            "{name}: {l}"
+        );
+    }
 
     // ---- The test model: each format, unit, up axis and scale; the broken file.
     let m1 = &report["drawn"]["m1"];

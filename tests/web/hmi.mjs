@@ -7,7 +7,8 @@
 // mesh the view requested for each is drawn or failed, then reports the /meshes/ responses,
 // the view's description of each robot (View3D.describe: mesh counts, per link its meshes,
 // own materials, box in the link frame), the view's errors for meshes it could not draw
-// (mesh_errors, not console_errors) and the canvas.
+// (mesh_errors, not console_errors) and the canvas; then presses E-STOP for the first robot
+// and reports its description again once the page shows the e-stop (estopped).
 // Prints one JSON document with what it saw; exits non-zero, naming the step, when a step fails.
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
@@ -146,6 +147,21 @@ if (meshesMode) {
   await step('save a screenshot', () => page.screenshot({ path: shot }));
   const png = PNG.sync.read(await import('node:fs').then(fs => fs.readFileSync(shot)));
   out.screenshot = { path: shot, width: png.width, height: png.height };
+  const first = arm.split(',')[0];
+  await step('press E-STOP for the first robot', async () => {
+    await page.selectOption('#robot-select', first);
+    await page.waitForFunction((a) => window.twinmesh.detail && window.twinmesh.detail.robot === a, first, { timeout: 10000 });
+    await page.click('#estop');
+    await page.waitForFunction(() => /ENGAGED/.test((document.querySelector('dd[data-k="e-stop"]') || {}).textContent || ''), null, { timeout: 10000 });
+  });
+  // The next frames carry the e-stop: the view colours the robot (its own-material meshes too).
+  out.estopped = await step('the 3D view shows the e-stop', () => page.waitForFunction((a) => {
+    const d = window.twinmesh.view3d.describe(a);
+    if (!d) return false;
+    const m = d.meshes, done = m.loaded.stl + m.loaded.obj + m.loaded.collada + m.failed.length;
+    return done === m.requested && d.links.some(l => l.state_coloured > 0)
+      && d.links.every(l => l.state_coloured === l.own_materials) && d;
+  }, first, { timeout: 10000, polling: 250 }).then(h => h.jsonValue()));
   await browser.close();
   console.log(JSON.stringify(out));
   process.exit(out.console_errors.length ? 3 : 0);

@@ -267,7 +267,8 @@ export class View3D {
 
   // What is drawn of `robot` (for the browser test and the curious operator): its mesh counts
   // and, per link, its three.js meshes, triangles, how many keep their file's own materials
-  // and their bounding box in the link frame ([min, max], m), or null when it is not shown.
+  // (and how many of those wear the state colour now) and their bounding box in the link
+  // frame ([min, max], m), or null when it is not shown.
   describe(robot) {
     const r = this.robots.get(robot);
     if (!r) return null;
@@ -276,17 +277,18 @@ export class View3D {
     const links = r.links.map(lg => {
       toLink.copy(lg.matrixWorld).invert();
       const box = new THREE.Box3();
-      let meshes = 0, triangles = 0, own = 0;
+      let meshes = 0, triangles = 0, own = 0, stateColoured = 0;
       lg.traverse(o => {
         if (!o.isMesh) return;
         meshes += 1;
         if (o.userData.ownMaterial) own += 1;
+        if (o.userData.ownMaterial && o.material !== o.userData.ownMaterial) stateColoured += 1;
         const pos = o.geometry.attributes.position;
         triangles += (o.geometry.index ? o.geometry.index.count : pos.count) / 3;
         m.multiplyMatrices(toLink, o.matrixWorld);
         for (let i = 0; i < pos.count; i++) box.expandByPoint(v.fromBufferAttribute(pos, i).applyMatrix4(m));
       });
-      return { name: lg.name, meshes, triangles, own_materials: own,
+      return { name: lg.name, meshes, triangles, own_materials: own, state_coloured: stateColoured,
         box: box.isEmpty() ? null : [box.min.toArray(), box.max.toArray()] };
     });
     return { kind: r.kind, in_scene: r.group.parent === this.scene, meshes: JSON.parse(JSON.stringify(r.meshes)), links };
