@@ -164,8 +164,9 @@ export class View3D {
       // A mesh that does not load is left out (the link draws its other shapes), logged.
       stats.requested += 1;
       this.mesh(g.path).then(parsed => {
-        // The URDF's scale, in the visual's frame, on the file as its loader gives it (a group
-        // of its own: a COLLADA object's axis turn would otherwise come after it).
+        // The URDF's scale, in the visual's frame, on the file as its loader gives it: a group
+        // of its own (on the COLLADA object itself it would act before the object's axis turn,
+        // in three's y-up frame).
         const scaled = new THREE.Group();
         scaled.scale.set(...g.scale);
         scaled.add(this.meshObject(parsed, shape, material, owner));
