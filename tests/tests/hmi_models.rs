@@ -36,17 +36,10 @@ async fn the_page_draws_the_pandas_collada_meshes_and_every_mesh_format() {
     let root = scratch_dir("hmi-models");
     write_mix_model(&root.join(MIX));
 
-    // The twin draws a model it knows from its --models (the page's geometry is built when
-    // the HMI starts); the agents emulate them.
+    // The twin knows the Panda from its --models; the test's own model it has never seen: it
+    // fetches it from the agent, and the page draws both.
     let (robots_arg, root_arg) = (robots.display().to_string(), root.display().to_string());
-    let mut mesh = Mesh::twin_with(&[
-        "--http",
-        "127.0.0.1:0",
-        "--models",
-        &robots_arg,
-        "--models",
-        &root_arg,
-    ]);
+    let mut mesh = Mesh::twin_with(&["--http", "127.0.0.1:0", "--models", &robots_arg]);
     let http = format!(
         "127.0.0.1:{}",
         mesh.procs[0].logged_port("web HMI at http://127.0.0.1:", Duration::from_secs(30))

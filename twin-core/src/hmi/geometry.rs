@@ -2,8 +2,6 @@
 //! the planner's collision model is built from) and its cell's scene objects, and every link's
 //! pose for a mirrored state (FK through the URDF tree, the same as the recordings' frames).
 
-use std::collections::HashMap;
-
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use protocol::messages::twin::TwinState;
 use protocol::RobotKind;
@@ -61,11 +59,12 @@ pub struct KindModel {
     pub damage_current_ma: Option<f64>,
 }
 
-/// The models of every kind and the URDF trees that pose them.
+/// The models of every kind and the URDF trees that pose them: the kinds known at start
+/// built then, a kind registered later (a model the twin fetched from the mesh) at its first
+/// use.
 #[derive(Debug)]
 pub struct Models {
-    models: HashMap<RobotKind, KindModel>,
-    trees: HashMap<RobotKind, kinematics::urdf::UrdfTree>,
+    by_kind: Vec<std::sync::OnceLock<Option<(KindModel, kinematics::urdf::UrdfTree)>>>,
 }
 
 fn quat(q: &UnitQuaternion<f64>) -> [f64; 4] {
@@ -131,29 +130,46 @@ fn kind_model(kind: RobotKind, tree: &kinematics::urdf::UrdfTree) -> Result<Kind
 }
 
 impl Models {
-    /// The models of every kind this process knows.
+    /// The models of every kind this process knows now (the others come at first use).
     pub fn new() -> Result<Self, String> {
-        let mut models = HashMap::new();
-        let mut trees = HashMap::new();
+        let by_kind = (0..protocol::robots::MAX_MODELS)
+            .map(|_| std::sync::OnceLock::new())
+            .collect();
+        let models = Self { by_kind };
         for kind in RobotKind::registered() {
-            let tree = kinematics::urdf::UrdfTree::of(kind).map_err(|e| e.to_string())?;
-            models.insert(kind, kind_model(kind, &tree)?);
-            trees.insert(kind, tree);
+            let built = Self::build(kind)?;
+            let _ = models.by_kind[kind.index()].set(Some(built));
         }
-        Ok(Self { models, trees })
+        Ok(models)
+    }
+
+    fn build(kind: RobotKind) -> Result<(KindModel, kinematics::urdf::UrdfTree), String> {
+        let tree = kinematics::urdf::UrdfTree::of(kind).map_err(|e| e.to_string())?;
+        Ok((kind_model(kind, &tree)?, tree))
+    }
+
+    fn entry(&self, kind: RobotKind) -> Option<&(KindModel, kinematics::urdf::UrdfTree)> {
+        self.by_kind
+            .get(kind.index())?
+            .get_or_init(|| {
+                Self::build(kind)
+                    .map_err(|e| tracing::warn!(%kind, "the web page's model of {kind}: {e}"))
+                    .ok()
+            })
+            .as_ref()
     }
 
     /// The model of `kind`.
     #[must_use]
     pub fn model(&self, kind: RobotKind) -> Option<&KindModel> {
-        self.models.get(&kind)
+        self.entry(kind).map(|(m, _)| m)
     }
 
     /// Every link's world pose for a mirrored state, as `[x, y, z, qx, qy, qz, qw]` rounded
     /// to 0.1 mm and 1e-5: mobile robots are placed by their tracked pose.
     #[must_use]
     pub fn link_poses(&self, state: &TwinState) -> Vec<[f64; 7]> {
-        let Some(tree) = self.trees.get(&state.kind) else {
+        let Some((_, tree)) = self.entry(state.kind) else {
             return Vec::new();
         };
         let base = state.pose.as_ref().map_or_else(Isometry3::identity, |p| {
