@@ -4,8 +4,11 @@
 //! * [`chain`]: the arms as D-H chains (standard for `wiring7`, modified/Craig for `jetcobot`,
 //!   see the module doc for the two traps of the seeds), forward kinematics of every link frame;
 //! * [`jacobian`]: geometric Jacobian, condition number, manipulability;
-//! * [`ik`]: the closed-form inverse kinematics of both arms (all branches), the wiring robot's
-//!   rail optimisation, the choice among candidates;
+//! * [`ik`]: the closed-form inverse kinematics of the built-in arms (all branches), the wiring
+//!   robot's rail optimisation, the choice among candidates, and [`ik::numeric`], the numeric
+//!   IK of any serial chain;
+//! * [`serial`]: any URDF's serial chain (FK, frames, Jacobian) from a base link to a tip;
+//! * [`arm`]: an arm model's chain from its base to its flange and its numeric IK;
 //! * [`diff_drive`]: seed 001 eq. 6, forward and inverse, odometry;
 //! * [`localisation`]: the twin's pose estimate of a mobile base, odometry re-anchored by the
 //!   robot's absolute fixes (an extended Kalman filter);

@@ -1,4 +1,5 @@
-//! Closed-form inverse kinematics of the three arms; [`solve`] picks the solver of a kind.
+//! Inverse kinematics: the closed forms of the three built-in arms and, for any other arm
+//! model, the numeric solver ([`numeric`], through [`crate::arm`]); [`solve`] picks a kind's.
 //!
 //! The arms have three parallel axes after a vertical joint 1, with a lateral offset `d4`
 //! along those axes, so joint 1 has two closed-form branches (the seeds' "simple formulas",
