@@ -103,17 +103,22 @@ async fn an_asyncua_client_browses_reads_and_subscribes_to_the_robots_and_bad_cr
     mesh.agent("jetcobot", "jc", &[]);
     mesh.agent("wiring7", "rw", &[]);
     mesh.agent("jackal", "rj", &[]);
+    // A vendor arm the twin does not have: it fetches the model from the agent.
+    let robots = twinmesh_tests::workspace_root().join("robots");
+    mesh.agent("panda", "pp", &["--models", &robots.display().to_string()]);
+    robot_models::register_dirs(&[robots]).unwrap();
+    let panda = RobotKind::find("panda").unwrap();
     let s = session(&mesh.endpoint()).await;
     let state = |robot: &'static str| {
         let s = s.clone();
         async move { twinmesh_tests::twin_state(&s, robot).await }
     };
-    twinmesh_tests::wait_mirrored(&s, &["jc", "rw", "rj"], Duration::from_secs(20)).await;
+    twinmesh_tests::wait_mirrored(&s, &["jc", "rw", "rj", "pp"], Duration::from_secs(30)).await;
 
     // Browse every robot by the specification's names, at rest.
     let me = credentials(&dir, "scada", Some(("scada", PASSWORD)));
     let mut args = me.clone();
-    for r in ["jc", "rw", "rj"] {
+    for r in ["jc", "rw", "rj", "pp"] {
         args.extend(["--robot".into(), r.into()]);
     }
     let (code, docs, err) = client(port, "browse", &args);
@@ -124,6 +129,7 @@ async fn an_asyncua_client_browses_reads_and_subscribes_to_the_robots_and_bad_cr
         ("jc", RobotKind::Jetcobot),
         ("rw", RobotKind::Wiring7),
         ("rj", RobotKind::Jackal),
+        ("pp", panda),
     ] {
         let r = doc["robots"]
             .as_array()

@@ -42,8 +42,10 @@ fn bridge(mesh: &mut Mesh, file: &str) {
 /// (a) An rclpy subscriber sees the twin: each robot's `joint_states` carry the mirrored
 /// values (the one with the twin's newest stamp has its positions exactly), `robot_description`
 /// is the URDF (latched: the subscriber joins after it was published), the jackal's `odom` is
-/// the twin's estimate in `jackal_1/odom`, and a controller event reaches `/diagnostics`.
+/// the twin's estimate in `jackal_1/odom`, and a controller event reaches `/diagnostics`; a
+/// vendor Panda the twin fetched from its agent publishes its URDF and joints the same way.
 #[test]
+#[allow(clippy::too_many_lines)] // one scenario: three robots seen through ROS 2
 fn an_rclpy_subscriber_sees_the_mirrored_robots() {
     if !ros2::in_own_netns("an_rclpy_subscriber_sees_the_mirrored_robots") {
         return;
@@ -52,11 +54,24 @@ fn an_rclpy_subscriber_sees_the_mirrored_robots() {
         let mut mesh = Mesh::twin_with(&["--ros2", "--ros2-networks", "127.0.0.1"]);
         mesh.agent("jetcobot", "jetcobot-1", &[]);
         mesh.agent("jackal", "jackal-1", &[]);
+        // A vendor arm the twin does not have: it fetches the model from the agent.
+        let robots = twinmesh_tests::workspace_root().join("robots");
+        let robots_arg = robots.display().to_string();
+        mesh.agent("panda", "panda-1", &["--models", &robots_arg]);
+        robot_models::register_dirs(&[robots]).unwrap();
         let s = session(&mesh.endpoint()).await;
-        wait_mirrored(&s, &["jetcobot-1", "jackal-1"], LONG).await;
+        wait_mirrored(&s, &["jetcobot-1", "jackal-1", "panda-1"], LONG).await;
         let watch = ros2::node(
             "rclpy-watch",
-            &["watch", "--arm", "jetcobot_1", "--mobile", "jackal_1"],
+            &[
+                "watch",
+                "--arm",
+                "jetcobot_1",
+                "--arm",
+                "panda_1",
+                "--mobile",
+                "jackal_1",
+            ],
         );
 
         // The arm moves; then its joint_states carry what the twin holds.
@@ -90,6 +105,23 @@ fn an_rclpy_subscriber_sees_the_mirrored_robots() {
         })
         .await;
         assert_eq!(desc["data"].as_str(), Some(RobotKind::Jetcobot.urdf()));
+        // The vendor arm: its URDF and its joints, as the twin mirrors them.
+        let panda = RobotKind::find("panda").unwrap();
+        let desc = wait_for(LONG, "the Panda's robot_description", || async {
+            ros2::lines(&watch, "/panda_1/robot_description")
+                .into_iter()
+                .next()
+        })
+        .await;
+        assert_eq!(desc["data"].as_str(), Some(panda.urdf()));
+        let js = wait_for(LONG, "the Panda's joint_states", || async {
+            ros2::lines(&watch, "/panda_1/joint_states")
+                .into_iter()
+                .next()
+        })
+        .await;
+        let names: Vec<String> = serde_json::from_value(js["name"].clone()).unwrap();
+        assert_eq!(names, panda.description().joint_names());
         let desc = ros2::lines(&watch, "/jackal_1/robot_description");
         assert!(desc
             .first()
