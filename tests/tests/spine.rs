@@ -538,7 +538,7 @@ fn bad_flags_get_clear_errors() {
         (
             "edge-agent",
             vec!["--kind", "ur10", "--robot", "x"],
-            "[possible values: wiring7, jackal, jetcobot, ur5]",
+            "unknown robot kind `ur10`; known kinds: wiring7, jackal, jetcobot, ur5 (a model folder's name needs --models <dir> holding that folder)",
         ),
         (
             "edge-agent",
