@@ -574,6 +574,31 @@ pub async fn wait_mirrored(
     .await
 }
 
+/// Runs the page's browser test `tests/web/hmi.mjs` with `args` (Node.js driving Chromium)
+/// for at most `timeout`: its JSON report and whether it exited successfully.
+///
+/// # Panics
+/// When Node.js does not start, the run outlasts `timeout`, or no report is printed.
+pub async fn hmi_mjs(args: &[&str], timeout: Duration) -> (serde_json::Value, bool) {
+    let script = workspace_root().join("tests/web/hmi.mjs");
+    let node = tokio::process::Command::new("node")
+        .arg(&script)
+        .args(args)
+        .kill_on_drop(true)
+        .output();
+    let out = tokio::time::timeout(timeout, node)
+        .await
+        .unwrap_or_else(|_| panic!("the browser test finishes within {timeout:?}"))
+        .unwrap_or_else(|e| panic!("node (Node.js) runs tests/web/hmi.mjs: {e}"));
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    );
+    let report: serde_json::Value = serde_json::from_str(stdout.trim())
+        .unwrap_or_else(|e| panic!("hmi.mjs printed no report ({e}): {stdout}\n{stderr}"));
+    (report, out.status.success())
+}
+
 /// Polls `f` every 10 ms until it returns `Some`, or fails after `timeout` with `what`.
 pub async fn wait_for<T, F, Fut>(timeout: Duration, what: &str, mut f: F) -> T
 where

@@ -132,37 +132,26 @@ async fn the_web_page_shows_the_twin_and_its_controls_reach_the_robots() {
 
     let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hmi-screenshot.png");
     let url = format!("http://{http}/");
-    let node = tokio::process::Command::new("node")
-        .arg(web.join("hmi.mjs"))
-        .args([
+    let fleet = (FLEET + 4).to_string();
+    let shot_arg = shot.to_string_lossy();
+    let (report, succeeded) = twinmesh_tests::hmi_mjs(
+        &[
             url.as_str(),
             "wiring7-1",
             "jackal-1",
-            &(FLEET + 4).to_string(),
-            &shot.to_string_lossy(),
+            &fleet,
+            &shot_arg,
             "ur5-1",
             TOKEN,
-        ])
-        .kill_on_drop(true)
-        .output();
-    let out = tokio::time::timeout(Duration::from_secs(240), node)
-        .await
-        .expect("the browser test finishes within 240 s")
-        .expect("node (Node.js) runs tests/web/hmi.mjs");
-    let (stdout, stderr) = (
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr),
-    );
-    let report: serde_json::Value = serde_json::from_str(stdout.trim())
-        .unwrap_or_else(|e| panic!("hmi.mjs printed no report ({e}): {stdout}\n{stderr}"));
+        ],
+        Duration::from_secs(240),
+    )
+    .await;
     println!("{}", serde_json::to_string_pretty(&report).unwrap());
     assert!(
-        out.status.success(),
+        succeeded,
         "the browser test failed at `{}`: {}\nconsole errors: {}\nforeign requests: {}",
-        report["failed"],
-        report["detail"],
-        report["console_errors"],
-        report["foreign_requests"]
+        report["failed"], report["detail"], report["console_errors"], report["foreign_requests"]
     );
     assert_eq!(report["console_errors"], serde_json::json!([]));
     assert!(report["fleet_rows"].as_u64().unwrap() >= (FLEET + 4) as u64);

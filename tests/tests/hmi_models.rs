@@ -53,21 +53,12 @@ async fn the_page_draws_the_pandas_collada_meshes_and_every_mesh_format() {
 
     let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hmi-models.png");
     let url = format!("http://{http}/");
-    let node = tokio::process::Command::new("node")
-        .arg(web.join("hmi.mjs"))
-        .args(["meshes", url.as_str(), "p1,m1", &shot.to_string_lossy()])
-        .kill_on_drop(true)
-        .output();
-    let out = tokio::time::timeout(Duration::from_secs(300), node)
-        .await
-        .expect("the browser test finishes within 300 s")
-        .expect("node (Node.js) runs tests/web/hmi.mjs");
-    let (stdout, stderr) = (
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr),
-    );
-    let report: serde_json::Value = serde_json::from_str(stdout.trim())
-        .unwrap_or_else(|e| panic!("hmi.mjs printed no report ({e}): {stdout}\n{stderr}"));
+    let shot_arg = shot.to_string_lossy();
+    let (report, succeeded) = twinmesh_tests::hmi_mjs(
+        &["meshes", url.as_str(), "p1,m1", &shot_arg],
+        Duration::from_secs(300),
+    )
+    .await;
     let mut shown = report.clone();
     if let Some(drawn) = shown
         .get_mut("drawn")
@@ -82,11 +73,9 @@ async fn the_page_draws_the_pandas_collada_meshes_and_every_mesh_format() {
     }
     println!("{}", serde_json::to_string_pretty(&shown).unwrap());
     assert!(
-        out.status.success(),
+        succeeded,
         "the browser test failed at `{}`: {}\nconsole errors: {}",
-        report["failed"],
-        report["detail"],
-        report["console_errors"]
+        report["failed"], report["detail"], report["console_errors"]
     );
     assert_eq!(report["console_errors"], serde_json::json!([]));
     assert_eq!(report["foreign_requests"], serde_json::json!([]));

@@ -293,6 +293,15 @@ impl CollisionWorld {
             .collect()
     }
 
+    /// Whether shapes `i` and `j` (posed at `posed`) of two links that may not touch
+    /// intersect (an undecidable GJK answer counts as a collision).
+    fn shapes_collide(&self, posed: &[Isometry3<f64>], i: usize, j: usize) -> bool {
+        let (a, b) = (&self.shapes[i], &self.shapes[j]);
+        !self.allowed[a.link][b.link]
+            && query::intersection_test(&posed[i], a.shape.as_ref(), &posed[j], b.shape.as_ref())
+                .unwrap_or(true)
+    }
+
     /// The first collision of configuration `q` (self or scene), if any.
     ///
     /// Broad phase first: the exact (GJK) test runs only for pairs whose world bounding boxes
@@ -320,17 +329,10 @@ impl CollisionWorld {
                 }
             }
             for (j, b) in self.shapes.iter().enumerate().skip(i + 1) {
-                if self.allowed[a.link][b.link] || !boxes[i].intersects(&boxes[j]) {
+                if !boxes[i].intersects(&boxes[j]) {
                     continue;
                 }
-                if query::intersection_test(
-                    &posed[i],
-                    a.shape.as_ref(),
-                    &posed[j],
-                    b.shape.as_ref(),
-                )
-                .unwrap_or(true)
-                {
+                if self.shapes_collide(&posed, i, j) {
                     return Some(Collision {
                         link: self.tree.links[a.link].clone(),
                         other: self.tree.links[b.link].clone(),
@@ -352,17 +354,10 @@ impl CollisionWorld {
         for (i, a) in self.shapes.iter().enumerate() {
             for (j, b) in self.shapes.iter().enumerate().skip(i + 1) {
                 let key = (a.link.min(b.link), a.link.max(b.link));
-                if self.allowed[a.link][b.link] || pairs.contains(&key) {
+                if pairs.contains(&key) {
                     continue;
                 }
-                if query::intersection_test(
-                    &posed[i],
-                    a.shape.as_ref(),
-                    &posed[j],
-                    b.shape.as_ref(),
-                )
-                .unwrap_or(true)
-                {
+                if self.shapes_collide(&posed, i, j) {
                     pairs.push(key);
                 }
             }
