@@ -530,9 +530,10 @@ impl SerialChain {
         q.get(i).copied().unwrap_or(0.0)
     }
 
-    /// The tip in the base frame as a rotation matrix and a translation.
+    /// Walks the chain for `q`: each joint's fixed part then its motion, `visit(i, step, t)`
+    /// with the frame after joint `i`'s motion (its axis along z); the last joint's frame.
     #[inline]
-    pub(crate) fn fk_rigid(&self, q: &[f64]) -> Rigid {
+    fn walk(&self, q: &[f64], mut visit: impl FnMut(usize, &Step, &Rigid)) -> Rigid {
         debug_assert_eq!(q.len(), self.dof(), "joint values for the chain");
         let mut t = Rigid::identity();
         for (i, s) in self.steps.iter().enumerate() {
@@ -543,8 +544,15 @@ impl SerialChain {
             } else {
                 t.rotate_z(v);
             }
+            visit(i, s, &t);
         }
-        t.mul(&self.tip_step)
+        t
+    }
+
+    /// The tip in the base frame as a rotation matrix and a translation.
+    #[inline]
+    pub(crate) fn fk_rigid(&self, q: &[f64]) -> Rigid {
+        self.walk(q, |_, _, _| {}).mul(&self.tip_step)
     }
 
     /// The tip pose (the tool's, if one is set) in the base link's frame for joint values `q`
@@ -561,25 +569,16 @@ impl SerialChain {
     /// included). Allocates the returned vector.
     #[must_use]
     pub fn frames(&self, q: &[f64]) -> Vec<Isometry3<f64>> {
-        debug_assert_eq!(q.len(), self.dof(), "joint values for the chain");
         let mut out = Vec::with_capacity(self.dof() + 1);
-        let mut t = Rigid::identity();
-        for (i, (s, un)) in self.steps.iter().zip(&self.unalign).enumerate() {
-            t = t.mul(&s.fixed);
-            let v = Self::value(q, i);
-            if s.prismatic {
-                t.translate_z(v);
-            } else {
-                t.rotate_z(v);
-            }
+        let t = self.walk(q, |i, _, t| {
             out.push(
                 Rigid {
-                    r: t.r * un,
+                    r: t.r * self.unalign[i],
                     t: t.t,
                 }
                 .to_iso(),
             );
-        }
+        });
         out.push(t.mul(&self.tip_step).to_iso());
         out
     }
@@ -588,16 +587,7 @@ impl SerialChain {
     /// chain's).
     #[inline]
     pub(crate) fn fk_jacobian_into(&self, q: &[f64], jac: &mut Jacobian) -> Rigid {
-        debug_assert_eq!(q.len(), self.dof(), "joint values for the chain");
-        let mut t = Rigid::identity();
-        for (i, s) in self.steps.iter().enumerate() {
-            t = t.mul(&s.fixed);
-            let v = Self::value(q, i);
-            if s.prismatic {
-                t.translate_z(v);
-            } else {
-                t.rotate_z(v);
-            }
+        let t = self.walk(q, |i, s, t| {
             let z: Vector3<f64> = t.r.column(2).into_owned();
             let mut col = jac.m.column_mut(i);
             if s.prismatic {
@@ -608,7 +598,7 @@ impl SerialChain {
                 col.fixed_rows_mut::<3>(0).copy_from(&(-z.cross(&t.t)));
                 col.fixed_rows_mut::<3>(3).copy_from(&z);
             }
-        }
+        });
         let tip = t.mul(&self.tip_step);
         for (i, s) in self.steps.iter().enumerate() {
             if !s.prismatic {
