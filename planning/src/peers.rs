@@ -1,8 +1,9 @@
 //! A planning problem as the peer planners read it (`tests/python/planning_peers.py`: OMPL
-//! with coal, roboplan): the robot's URDF, its collision shapes exactly as
-//! [`CollisionWorld`] models them, the cell's objects, the allowed-collision pairs, start/goal
-//! pairs, Twinmesh's own paths sampled along their splines, and probe configurations with the
-//! exact world's answers (to show both checkers see the same geometry). No I/O: a JSON value.
+//! with coal, roboplan): the robot's URDF (for its kinematics), its collision shapes exactly as
+//! [`CollisionWorld`] models them (a mesh as its convex hull's points and faces), the cell's
+//! objects, the allowed-collision pairs, start/goal pairs, Twinmesh's own paths sampled along
+//! their splines, and probe configurations with the exact world's answers (to show both
+//! checkers see the same geometry). No I/O: a JSON value.
 
 use nalgebra::Isometry3;
 use parry3d_f64::shape::TypedShape;
@@ -61,9 +62,15 @@ pub fn shapes_json(w: &CollisionWorld) -> Vec<Value> {
                 TypedShape::Ball(b) => {
                     json!({"link": link, "type": "sphere", "radius": b.radius, "pose": pose})
                 }
-                TypedShape::ConvexPolyhedron(c) => json!({"link": link, "type": "convex",
-                    "points": c.points().iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>(),
-                    "pose": pose}),
+                TypedShape::ConvexPolyhedron(c) => {
+                    // The hull's faces as triangles over its points: for a peer that takes a
+                    // mesh file, not points (roboplan reads its shapes from a URDF).
+                    let (points, triangles) = c.to_trimesh();
+                    json!({"link": link, "type": "convex",
+                        "points": points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>(),
+                        "triangles": triangles,
+                        "pose": pose})
+                }
                 _ => panic!("{link}: a shape the peers are not given"),
             }
         })
@@ -87,8 +94,13 @@ pub fn spline_samples(timed: &[TimedPoint]) -> Vec<Vec<f64>> {
 
 /// The problem file the peers read.
 ///
-/// `package_dir` holds the model folders (each URDF's `package://<model>/` meshes); `samples[k]` are
-/// Twinmesh's answered path for problem `k` sampled by [`spline_samples`] (empty: none).
+/// The peers take the robot's shapes from `shapes` ([`shapes_json`]: a mesh as its convex hull's
+/// points and faces), never from the URDF's own collision elements, so a vendor URDF whose
+/// meshes are named by a package that is not on disk (the Panda's
+/// `package://example-robot-data/...`) is planned on exactly the shapes [`CollisionWorld`]
+/// checks. `package_dir` holds the model folders (each built-in URDF's `package://<model>/`
+/// meshes), given to roboplan's URDF loader as its package path; `samples[k]` are Twinmesh's
+/// answered path for problem `k` sampled by [`spline_samples`] (empty: none).
 #[must_use]
 pub fn problem(
     kind: RobotKind,

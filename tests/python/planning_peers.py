@@ -11,16 +11,24 @@ paths densely sampled) and writes, for every problem:
   Twinmesh checks (capsules, boxes, balls, convex hulls), the same allowed pairs, the same
   rule that links that never move are not checked against the cell. Validity checking
   resolution set so that no step of an edge exceeds Twinmesh's 0.02 rad in any joint.
-* roboplan 0.7's RRT in RRTConnect mode (C++ with Pinocchio and coal) on a URDF whose
-  cylinders are capsules (each URDF cylinder plus a ball at either end: the same union) with
-  the same allowed pairs and cell objects.
+* roboplan 0.7's RRT in RRTConnect mode (C++ with Pinocchio and coal) on a copy of the URDF
+  whose collision elements are Twinmesh's shapes: each capsule a cylinder and a ball at either
+  end (the same union), boxes and balls as they are, each convex hull an OBJ file of its faces
+  (which coal reads as a triangle mesh: a surface, so a shape wholly inside a hull is not a
+  contact for roboplan; every edge leaves a free start, so it crosses the surface first). The
+  vendor's own mesh files are never needed, so a URDF whose meshes are named by a package that
+  is not on disk (the Panda's `package://example-robot-data/...`) plans on the same shapes.
+  It plans the problem's joints only (a joint group): joints the problem leaves out (a
+  gripper's fingers) stay at zero, as Twinmesh holds them. Same allowed pairs and cell objects.
 * Twinmesh's paths checked by the coal model, sample by sample.
 
 usage: planning_peers.py [--check-only] <problem.json> <answer.json>
 """
 
 import json
+import os
 import sys
+import tempfile
 import time
 import xml.etree.ElementTree as ET
 
@@ -168,41 +176,75 @@ def ompl_plans(p, world):
     return out
 
 
-def capsule_urdf(urdf):
-    """The URDF with every cylinder collision replaced by a cylinder and two end balls."""
-    root = ET.fromstring(urdf)
-    for link in root.iter("link"):
+def _floats(v):
+    return " ".join(repr(float(x)) for x in v)
+
+
+def shapes_urdf(p, mesh_dir):
+    """The URDF with its collision elements replaced by Twinmesh's shapes (`p["shapes"]`): a
+    capsule as a cylinder and two end balls, a box or ball as itself, a convex hull as an OBJ
+    file of its faces written into `mesh_dir` (named by its absolute path)."""
+    root = ET.fromstring(p["urdf"])
+    links = {l.get("name"): l for l in root.iter("link")}
+    for link in links.values():
         for col in list(link.findall("collision")):
-            cyl = col.find("geometry/cylinder")
-            if cyl is None:
-                continue
-            r, length = float(cyl.get("radius")), float(cyl.get("length"))
-            origin = col.find("origin")
-            xyz = [float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split()]
-            rpy = [float(v) for v in (origin.get("rpy", "0 0 0") if origin is not None else "0 0 0").split()]
-            pose = pin.SE3(pin.rpy.rpyToMatrix(*rpy), np.array(xyz))
+            link.remove(col)
+
+    def add(link, pose, tag, **attrs):
+        col = ET.SubElement(link, "collision")
+        rpy = pin.rpy.matrixToRpy(pose.rotation)
+        ET.SubElement(col, "origin", xyz=_floats(pose.translation), rpy=_floats(rpy))
+        geo = ET.SubElement(col, "geometry")
+        ET.SubElement(geo, tag, **attrs)
+
+    for k, s in enumerate(p["shapes"]):
+        link = links[s["link"]]
+        pose = iso(s["pose"])
+        t = s["type"]
+        if t == "box":
+            add(link, pose, "box", size=_floats(s["size"]))
+        elif t == "sphere":
+            add(link, pose, "sphere", radius=repr(float(s["radius"])))
+        elif t == "capsule":
+            r, length = float(s["radius"]), float(s["length"])
+            add(link, pose, "cylinder", radius=repr(r), length=repr(length))
             for sign in (-1.0, 1.0):
-                end = pose.act(np.array([0.0, 0.0, sign * length / 2.0]))
-                ball = ET.SubElement(link, "collision")
-                ET.SubElement(ball, "origin", xyz=" ".join(repr(float(v)) for v in end), rpy="0 0 0")
-                geo = ET.SubElement(ball, "geometry")
-                ET.SubElement(geo, "sphere", radius=repr(r))
+                end = pose * pin.SE3(np.eye(3), np.array([0.0, 0.0, sign * length / 2.0]))
+                add(link, end, "sphere", radius=repr(r))
+        elif t == "convex":
+            path = os.path.join(mesh_dir, f"hull-{k}.obj")
+            with open(path, "w") as f:
+                for v in s["points"]:
+                    f.write(f"v {_floats(v)}\n")
+                for a, b, c in s["triangles"]:
+                    f.write(f"f {a + 1} {b + 1} {c + 1}\n")
+            add(link, pose, "mesh", filename=path)
+        else:
+            raise ValueError(f"shape type {t}")
     return ET.tostring(root, encoding="unicode")
 
 
 def roboplan_plans(p):
-    desc = rc.loadUrdfSceneDescriptionFromXml(capsule_urdf(p["urdf"]), [p["package_dir"]])
+    # The hull files are read by the loader; nothing else needs them afterwards.
+    with tempfile.TemporaryDirectory(prefix="twinmesh-roboplan-") as mesh_dir:
+        desc = rc.loadUrdfSceneDescriptionFromXml(shapes_urdf(p, mesh_dir), [p["package_dir"]])
     scene = rc.Scene("twinmesh", desc)
+    # Plan the problem's joints only; the others (a gripper's fingers) stay at the scene's
+    # neutral (zero) positions, as Twinmesh's kinematics hold them.
+    scene.addGroup("twinmesh", p["joints"])
     scene_names = {o["name"] for o in p["scene"]}
+    # The cell's objects hang on the URDF's `world` link, or on Pinocchio's `universe` frame
+    # for a URDF without one (the Panda's root is its base link, which has a shape of its own).
+    world = "world" if "world" in p["links"] else "universe"
     for o in p["scene"]:
         m = np.array(o["pose"], dtype=float, order="F")
         color = np.array([0.5, 0.5, 0.5, 1.0])
         if o["type"] == "box":
-            scene.addBoxGeometry(o["name"], "world", rc.Box(*o["size"]), m, color)
+            scene.addBoxGeometry(o["name"], world, rc.Box(*o["size"]), m, color)
         elif o["type"] == "cylinder":
-            scene.addCylinderGeometry(o["name"], "world", rc.Cylinder(o["radius"], o["length"]), m, color)
+            scene.addCylinderGeometry(o["name"], world, rc.Cylinder(o["radius"], o["length"]), m, color)
         elif o["type"] == "sphere":
-            scene.addSphereGeometry(o["name"], "world", rc.Sphere(o["radius"]), m, color)
+            scene.addSphereGeometry(o["name"], world, rc.Sphere(o["radius"]), m, color)
     pairs = [tuple(a) for a in p["allowed"]]
     fixed = [l for l in p["links"] if l not in set(p["moving"])]
     pairs += [(l, o["name"]) for l in fixed for o in p["scene"]]
@@ -212,25 +254,25 @@ def roboplan_plans(p):
     # The cell's objects hang on the `world` body: pairs of a body with itself, or of a body
     # with no geometry, are nothing to disable.
     has = lambda b: len(scene.getCollisionGeometryIDs(b)) > 0
-    pairs = [(a, b) for a, b in pairs if has(a) and has(b) and not (a == "world" and b in scene_names)]
+    pairs = [(a, b) for a, b in pairs if has(a) and has(b) and not (a == world and b in scene_names)]
     scene.setCollisions(pairs, False)
     opts = rr.RRTOptions()
+    opts.group_name = "twinmesh"
     opts.rrt_connect = True
     opts.max_connection_distance = p["max_step"]
     opts.collision_check_step_size = p["resolution"]
     opts.max_planning_time = p["time_budget_s"]
-    names = scene.getJointNames()
-    order = [names.index(n) for n in p["joints"]]
+    joints = list(p["joints"])
+    # The group's positions are in its own joint order.
+    group = list(scene.getJointGroupInfo("twinmesh").joint_names)
+    to_group = [joints.index(n) for n in group]
     out = []
     for k, (start, goal) in enumerate(p["problems"]):
         scene.setRngSeed(k + 1)
         planner = rr.RRT(scene, opts)
-        qs, qg = np.zeros(len(names)), np.zeros(len(names))
-        for i, j in enumerate(order):
-            qs[j], qg[j] = start[i], goal[i]
         s, g = rc.JointConfiguration(), rc.JointConfiguration()
-        s.joint_names, s.positions = names, qs
-        g.joint_names, g.positions = names, qg
+        s.joint_names, s.positions = group, np.array([start[i] for i in to_group], dtype=float)
+        g.joint_names, g.positions = group, np.array([goal[i] for i in to_group], dtype=float)
         t = time.perf_counter()
         try:
             path = planner.plan(s, g)
@@ -238,7 +280,11 @@ def roboplan_plans(p):
         except RuntimeError:  # roboplan raises when it finds no path
             ok, path = False, None
         ms = (time.perf_counter() - t) * 1e3
-        pts = [[float(q[j]) for j in order] for q in path.positions] if ok else []
+        pts = []
+        if ok:
+            # The group's positions, in the order its path names them.
+            order = [list(path.joint_names).index(n) for n in joints]
+            pts = [[float(q[j]) for j in order] for q in path.positions]
         out.append({"ok": ok, "time_ms": ms, "path": pts})
     return out
 
@@ -262,7 +308,10 @@ def main():
     }
     if not check_only:
         answer["ompl"] = ompl_plans(p, world)
-        answer["roboplan"] = roboplan_plans(p)
+        try:
+            answer["roboplan"] = roboplan_plans(p)
+        except Exception as e:  # a model roboplan cannot take: said in the results, not fatal
+            answer["roboplan_error"] = f"{type(e).__name__}: {e}"
     with open(args[1], "w") as f:
         json.dump(answer, f)
 

@@ -2,7 +2,9 @@
 //! world and on the sphere lanes) next to the `rrt` crate's `dual_rrt_connect` on the seed 002
 //! scenario (12 sequential trials, 20 seeds each) and random free pairs per arm; one
 //! configuration's check three ways; the wiring task's IK per segment; and ours next to OMPL
-//! and roboplan (`side_by_side.rs`) on the same shapes, cells and problems.
+//! and roboplan (`side_by_side.rs`) on the same shapes, cells and problems. The arms are the
+//! built-in seed arms and the Franka Panda, a model folder (`robots/panda`: example-robot-data's
+//! URDF and meshes) loaded and registered as a kind when the bench starts.
 //!
 //! `cargo bench -p planning [-- --pairs N]` prints a table and writes
 //! `bench-results/planning.md` with the machine. The `rrt` crate checks only the nodes it
@@ -73,6 +75,14 @@ fn limits(kind: RobotKind) -> Vec<(f64, f64)> {
     kind.description().limits()
 }
 
+/// The Panda's model folder (`robots/panda`), loaded and registered: a kind of this process.
+fn panda() -> RobotKind {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/panda");
+    let model =
+        robot_models::load_folder(&folder).unwrap_or_else(|e| panic!("{}: {e}", folder.display()));
+    RobotKind::register(model).unwrap_or_else(|e| panic!("{}: {e}", folder.display()))
+}
+
 const PLANNERS: usize = 5;
 
 /// Runs every planner on one problem and records them.
@@ -133,13 +143,18 @@ fn run_problem(
 }
 
 /// One collision check per configuration, three ways, on the same seeded configurations.
-fn checks(md: &mut String) {
+fn checks(md: &mut String, panda: RobotKind) {
     const N: usize = 20_000;
     let _ = writeln!(
         md,
-        "\n## One configuration's collision check\n\n{N} seeded random configurations per arm (about half of them colliding), ns per check.\n\n| arm | check | median ns | mean ns | same answer as exact |\n|---|---|---:|---:|---:|"
+        "\n## One configuration's collision check\n\n{N} seeded random configurations per arm (how many collide under the exact check is in each arm's last row; the Panda in the open scene, so its own links only), ns per check.\n\n| arm | check | median ns | mean ns | same answer as exact |\n|---|---|---:|---:|---:|"
     );
-    for kind in [RobotKind::Jetcobot, RobotKind::Wiring7, RobotKind::Ur5] {
+    for kind in [
+        RobotKind::Jetcobot,
+        RobotKind::Wiring7,
+        RobotKind::Ur5,
+        panda,
+    ] {
         let w = world(kind);
         let spheres = spheres(&w);
         let lim = limits(kind);
@@ -152,6 +167,7 @@ fn checks(md: &mut String) {
             })
             .collect();
         let exact: Vec<bool> = qs.iter().map(|q| w.check(q).is_some()).collect();
+        let colliding = exact.iter().filter(|&&e| e).count();
         let mut time = |name: &str, f: &dyn Fn(&[f64]) -> bool| {
             let mut ns = Vec::with_capacity(N);
             let mut same = 0;
@@ -185,7 +201,7 @@ fn checks(md: &mut String) {
         let after = spheres.stats();
         let _ = writeln!(
             md,
-            "| {kind} | (undecided by the spheres: {} of {N}) | | | |",
+            "| {kind} | (colliding: {colliding} of {N}; undecided by the spheres: {} of {N}) | | | |",
             after.exact - before.exact
         );
     }
@@ -193,7 +209,7 @@ fn checks(md: &mut String) {
 
 /// Ours on the exact world and on the sphere lanes, and the `rrt` crate, on the seed 002
 /// trials and random free pairs.
-fn ours_and_rrt(md: &mut String, pairs: usize) {
+fn ours_and_rrt(md: &mut String, pairs: usize, panda: RobotKind) {
     let _ = writeln!(
         *md,
         "| problem set | planner | median ms | p95 ms | max ms | success |"
@@ -235,8 +251,13 @@ fn ours_and_rrt(md: &mut String, pairs: usize) {
         );
     }
 
-    // Random collision-free pairs per arm.
-    for kind in [RobotKind::Jetcobot, RobotKind::Wiring7, RobotKind::Ur5] {
+    // Random collision-free pairs per arm (the Panda in the open scene: self-collision only).
+    for kind in [
+        RobotKind::Jetcobot,
+        RobotKind::Wiring7,
+        RobotKind::Ur5,
+        panda,
+    ] {
         let w = world(kind);
         let fast = spheres(&w);
         let lim = limits(kind);
@@ -261,10 +282,15 @@ fn ours_and_rrt(md: &mut String, pairs: usize) {
                 eprintln!("{kind}: {done}/{pairs} pairs");
             }
         }
+        let cell = if kind == panda {
+            " (open scene, self-collision only)"
+        } else {
+            ""
+        };
         for (name, st) in names.iter().zip(s.iter_mut()) {
             let _ = writeln!(
                 md,
-                "| {kind}: {pairs} random free pairs | {name} | {} |",
+                "| {kind}{cell}: {pairs} random free pairs | {name} | {} |",
                 st.row()
             );
         }
@@ -276,7 +302,8 @@ fn ours_and_rrt(md: &mut String, pairs: usize) {
          without parry), checking every edge at 0.02; the post-processed rows include the \
          jerk-limited timing and the exact re-check of the timed trajectory. The rrt crate uses \
          the exact check on its nodes only (its paths are re-checked here at 0.02 and count as \
-         failures when they cross an obstacle)."
+         failures when they cross an obstacle). The seed arms stand in their default cells, the \
+         Panda (its vendor URDF, every mesh as its convex hull) in the open scene."
     );
 }
 
@@ -352,6 +379,7 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .and_then(|v| v.parse().ok())
         .unwrap_or(1000usize);
+    let panda = panda();
     let mut md = String::new();
     let _ = writeln!(md, "# cargo bench -p planning\n");
     let _ = writeln!(
@@ -368,16 +396,16 @@ fn main() {
         .map(String::as_str);
     let run = |name: &str| section.is_none_or(|s| s == name);
     if run("ours") {
-        ours_and_rrt(&mut md, pairs);
+        ours_and_rrt(&mut md, pairs, panda);
     }
     if run("checks") {
-        checks(&mut md);
+        checks(&mut md, panda);
     }
     if run("wiring-ik") {
         wiring_ik(&mut md);
     }
     if run("peers") {
-        side_by_side::run(&mut md, pairs);
+        side_by_side::run(&mut md, pairs, panda);
     }
     println!("\n{md}");
     if section.is_none() && args.iter().any(|a| a == "--bench") {
