@@ -296,6 +296,7 @@ fn ours(set: &Set, fast: &SphereWorld, cols: &mut [Column]) -> Vec<Vec<Vec<f64>>
             c.solved += 1;
             c.lengths.push(planning::plan::path_length(&p.waypoints));
         }
+        let searched = r.is_ok();
         let t = Instant::now();
         let r = plan(fast, set.kind, a, &Goal::Joints(b.clone()), &o);
         let c = &mut cols[1];
@@ -307,7 +308,13 @@ fn ours(set: &Set, fast: &SphereWorld, cols: &mut [Column]) -> Vec<Vec<Vec<f64>>
                 c.lengths.push(p.stats.path_length);
                 dense.push(planning::peers::trajectory_samples(a, &p.trajectory));
             }
-            Err(_) => dense.push(Vec::new()),
+            Err(e) => {
+                if searched {
+                    // The search alone found a path and the pipeline gave it up: say why.
+                    eprintln!("{}: problem {i}: the pipeline failed: {e}", set.name);
+                }
+                dense.push(Vec::new());
+            }
         }
     }
     dense
